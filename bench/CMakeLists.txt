@@ -1,0 +1,1 @@
+# adhroll-bench: added with the benchmarks.

@@ -1,0 +1,1 @@
+# adhroll-generate: added with the table generator.

@@ -1,0 +1,40 @@
+// Argument checks that raise adhroll::Error with the value and the valid range in the message.
+#pragma once
+#include <cmath>
+#include <sstream>
+#include <string>
+
+#include "adhroll/error.hpp"
+
+namespace adhroll::detail {
+
+inline std::string format_double(double v) {
+  std::ostringstream s;
+  s.precision(17);
+  s << v;
+  return s.str();
+}
+
+[[noreturn]] inline void fail(ErrorKind kind, const std::string& what) { throw Error(kind, what); }
+
+/// name must be finite and > 0.
+inline void require_positive(const char* name, double v) {
+  if (!(std::isfinite(v) && v > 0.0))
+    fail(ErrorKind::bad_argument, std::string(name) + " = " + format_double(v) +
+                                      " is invalid: it must be finite and > 0");
+}
+
+/// name must be finite.
+inline void require_finite(const char* name, double v) {
+  if (!std::isfinite(v))
+    fail(ErrorKind::bad_argument, std::string(name) + " = " + format_double(v) + " is invalid: it must be finite");
+}
+
+/// name must be finite and lie in [lo, hi].
+inline void require_in(const char* name, double v, double lo, double hi) {
+  if (!(std::isfinite(v) && v >= lo && v <= hi))
+    fail(ErrorKind::bad_argument, std::string(name) + " = " + format_double(v) + " is outside the valid range [" +
+                                      format_double(lo) + ", " + format_double(hi) + "]");
+}
+
+}  // namespace adhroll::detail

@@ -1,0 +1,313 @@
+// The exact Maugis-Dugdale curve. Every formula cites physics.md (corrected seed) or Maugis (1992).
+#include "adhroll/exact.hpp"
+
+#include <boost/math/quadrature/gauss_kronrod.hpp>
+#include <boost/math/tools/toms748_solve.hpp>
+#include <cmath>
+#include <cstdint>
+#include <string>
+
+#include "adhroll/detail/check.hpp"
+#include "adhroll/detail/roots.hpp"
+
+namespace adhroll {
+
+namespace {
+
+constexpr double pi = 3.141592653589793238462643383279502884;
+constexpr double half_pi = 1.570796326794896619231321691639751442;
+
+// A1(theta) = alpha sqrt(1-alpha^2) + (1 - 2 alpha^2) theta = sin(2t)/2 - t cos(2t), alpha = cos t.
+// It is O(t^3) built from O(t) terms, so for small t use its series (physics.md section 7):
+// A1 = integral_0^t 2u sin(2u) du = sum_k (-1)^k 2^(2k+2) t^(2k+3) / ((2k+1)! (2k+3)).
+double A1_of(double t) noexcept {
+  if (t >= 0.6) return 0.5 * std::sin(2.0 * t) - t * std::cos(2.0 * t);
+  const double t2 = t * t;
+  double term = 4.0 / 3.0 * t2 * t, sum = term;
+  for (int k = 0; k < 30; ++k) {
+    term *= -4.0 * t2 * (2 * k + 3) / ((2.0 * k + 2) * (2 * k + 3) * (2 * k + 5));
+    sum += term;
+    if (std::fabs(term) <= 1e-17 * std::fabs(sum)) break;
+  }
+  return sum;
+}
+
+// A2(theta) = theta sqrt(1-alpha^2) - 1 + alpha = t sin t + cos t - 1 = integral_0^t u cos u du
+//           = sum_k (-1)^k t^(2k+2) / ((2k)! (2k+2)).
+double A2_of(double t) noexcept {
+  if (t >= 0.6) return t * std::sin(t) + std::cos(t) - 1.0;
+  const double t2 = t * t;
+  double term = 0.5 * t2, sum = term;
+  for (int k = 0; k < 30; ++k) {
+    term *= -t2 * (2 * k + 2) / ((2.0 * k + 1) * (2 * k + 2) * (2 * k + 4));
+    sum += term;
+    if (std::fabs(term) <= 1e-17 * std::fabs(sum)) break;
+  }
+  return sum;
+}
+
+// The root of a b^2 + c b = 1 that does not cancel: b = 2/(c + sqrt(c^2 + 4a)) (physics.md section 3).
+double stable_root(double a, double c) noexcept { return 2.0 / (c + std::sqrt(c * c + 4.0 * a)); }
+
+double beta0_of(double lambda) noexcept {
+  // (2.8) at alpha = 0 in Maugis units: (lambda/2) A1 beta^2 + (4/3) lambda^2 A2 beta = 1,
+  // A1(pi/2) = pi/2, A2(pi/2) = pi/2 - 1.
+  return stable_root(0.25 * pi * lambda, 4.0 / 3.0 * lambda * lambda * (half_pi - 1.0));
+}
+
+double beta_star_of(double lambda) noexcept { return 8.0 * lambda / (3.0 * pi); }
+
+using boost::math::tools::eps_tolerance;
+
+// Root in lambda of g(lambda), bracketed on [1e-2, 1e2] (toms748).
+template <class G>
+double lambda_root(G g) {
+  std::uintmax_t iters = 200;
+  auto r = boost::math::tools::toms748_solve(g, 1e-2, 1e2, eps_tolerance<double>(52), iters);
+  return 0.5 * (r.first + r.second);
+}
+
+// Root of a smooth function of theta with a sign change on [lo, hi] (toms748), used for the roots of
+// d delta/d theta (fold) and dP/d theta (pull-off).
+template <class G>
+double theta_root(G g, double lo, double hi) {
+  std::uintmax_t iters = 200;
+  auto r = boost::math::tools::toms748_solve(g, lo, hi, eps_tolerance<double>(53), iters);
+  return 0.5 * (r.first + r.second);
+}
+
+}  // namespace
+
+const char* to_string(Branch b) noexcept {
+  switch (b) {
+    case Branch::none: return "none";
+    case Branch::no_contact: return "no_contact";
+    case Branch::contact: return "contact";
+  }
+  return "?";
+}
+
+double lambda_fold_switch() {
+  return lambda_root([](double l) { return beta0_of(l) - beta_star_of(l); });
+}
+double lambda_landing_switch() {
+  return lambda_root([](double l) { return beta0_of(l) - 2.0 * beta_star_of(l); });
+}
+
+MaugisPoint MaugisCurve::no_contact(double beta) const noexcept {
+  // seed (2.10) in Maugis units (physics.md section 4, similarity).
+  MaugisPoint p;
+  p.param = beta;
+  p.delta = 0.5 * beta * beta - beta_star_ * beta + delta_r_;
+  p.P = -half_pi * lambda_ * beta * beta;
+  p.A = 0.0;
+  p.B = beta;
+  p.ddelta = beta - beta_star_;
+  p.dP = -pi * lambda_ * beta;
+  p.dA = 0.0;
+  p.branch = Branch::no_contact;
+  return p;
+}
+
+MaugisPoint MaugisCurve::contact(double t) const noexcept {
+  const double l = lambda_;
+  const double al = std::cos(t), st = std::sin(t);  // alpha = a/b, sqrt(1 - alpha^2)
+  // (2.8) in Maugis units: (lambda/2) A1 B^2 + (4/3) lambda^2 A2 B = 1 (Maugis 1992 eq. 6.17).
+  const double a = 0.5 * l * A1_of(t), c = 4.0 / 3.0 * l * l * A2_of(t);
+  const double B = stable_root(a, c);
+  // dA1/dt = 2t sin 2t, dA2/dt = t cos t; implicit differentiation of (2.8) gives dB/dt.
+  const double da = l * t * std::sin(2.0 * t), dc = 4.0 / 3.0 * l * l * t * al;
+  const double dB = -(da * B * B + dc * B) / (2.0 * a * B + c);
+  MaugisPoint p;
+  p.param = t;
+  p.B = B;
+  p.A = al * B;
+  p.dA = -st * B + al * dB;
+  // corrected (2.9): c = alpha^2 b^2 - 2 p0 b sqrt(1-alpha^2)  ->  delta = A^2 - (4/3) lambda B sin t
+  p.delta = p.A * p.A - 4.0 / 3.0 * l * B * st;
+  p.ddelta = 2.0 * p.A * p.dA - 4.0 / 3.0 * l * (dB * st + B * al);
+  // corrected (2.9): q = (4/3) a^3 - 2 p0 b^2 (alpha sqrt(1-alpha^2) + theta)
+  //   ->  P = A^3 - lambda B^2 (alpha sin t + t);  d(alpha sin t + t)/dt = 2 alpha^2
+  const double g = al * st + t;
+  p.P = p.A * p.A * p.A - l * B * B * g;
+  p.dP = 3.0 * p.A * p.A * p.dA - l * (2.0 * B * dB * g + B * B * 2.0 * al * al);
+  p.branch = Branch::contact;
+  return p;
+}
+
+MaugisCurve::MaugisCurve(double lambda) : lambda_(lambda) {
+  detail::require_positive("lambda", lambda);
+  beta_star_ = beta_star_of(lambda);
+  beta0_ = beta0_of(lambda);
+  delta_r_ = -2.0 / (pi * lambda);  // c^r/D = -2/(pi lambda): c^r = -gammabar (physics.md section 4)
+  onset_ = contact(half_pi);
+  onset_.B = beta0_;  // the same root, written once
+
+  // Fold: closed form on the no-contact branch, else the root of d delta/d theta on the contact branch.
+  if (fold_on_no_contact()) {
+    fold_ = no_contact(beta_star_);
+  } else {
+    double lo = 0.5;
+    while (contact(lo).ddelta >= 0.0 && lo > 1e-12) lo *= 0.5;
+    const double th = theta_root([this](double t) { return contact(t).ddelta; }, lo, half_pi);
+    fold_ = contact(th);
+  }
+
+  // Landing of the jump-in at delta_r (physics.md section 4): first stable point with delta = delta_r.
+  if (lands_on_no_contact()) {
+    landing_ = no_contact(2.0 * beta_star_);  // delta(beta) = delta_r at beta = 2 beta*
+  } else {
+    landing_ = contact(solve_contact(delta_r_, fold_on_no_contact() ? half_pi : fold_.param));
+  }
+
+  // Pull-off: P falls along the no-contact branch (dP/dbeta < 0); on the contact branch P is minimal
+  // where dP/dtheta = 0, unless it already rises at onset.
+  if (onset_.dP <= 0.0) {
+    pull_off_ = onset_;
+  } else {
+    double lo = 0.5;
+    while (contact(lo).dP >= 0.0 && lo > 1e-12) lo *= 0.5;
+    pull_off_ = contact(theta_root([this](double t) { return contact(t).dP; }, lo, half_pi));
+  }
+
+  // Loss dw = -integral P d delta over the stable branch from the fold to the landing (corrected 4.1).
+  // On the no-contact branch the integral is closed: -int P d delta = (pi/2) lambda [B^4/4 - beta* B^3/3].
+  const auto nc_primitive = [this](double b) {
+    return half_pi * lambda_ * (0.25 * b * b * b * b - beta_star_ * b * b * b / 3.0);
+  };
+  if (lands_on_no_contact()) {
+    // physics.md: dw = (17/12) pi p0bar b*^4 in rho units = (17/24) pi lambda beta*^4 in Maugis units.
+    dw_ = 17.0 / 24.0 * pi * lambda_ * std::pow(beta_star_, 4);
+  } else {
+    double nc = 0.0, t_top = fold_.param;
+    if (fold_on_no_contact()) {
+      nc = nc_primitive(beta0_) - nc_primitive(beta_star_);
+      t_top = half_pi;
+    }
+    // Along theta the stable branch runs from t_top down to the landing; d delta = ddelta dtheta.
+    const auto f = [this](double t) {
+      const MaugisPoint p = contact(t);
+      return p.P * p.ddelta;
+    };
+    double err = 0.0;
+    const double quad = boost::math::quadrature::gauss_kronrod<double, 31>::integrate(
+        f, landing_.param, t_top, 20, 1e-15, &err);
+    dw_ = nc + quad;
+  }
+}
+
+double MaugisCurve::solve_contact(double delta, double theta_top) const {
+  // delta(theta) decreases monotonically on the stable part (0, theta_top]; delta -> inf as theta -> 0.
+  const MaugisPoint top = contact(theta_top);
+  if (delta <= top.delta) return theta_top;
+  // Hertz-tail estimate delta ~ 3/(2 lambda theta^3) (A1 ~ 4/3 theta^3) for the first guess.
+  double guess = std::cbrt(1.5 / (lambda_ * std::fmax(delta, 1e-300)));
+  guess = std::fmin(guess, 0.5 * theta_top);
+  double lo = guess;
+  MaugisPoint plo = contact(lo);
+  while (plo.delta <= delta) {
+    lo *= 0.25;
+    plo = contact(lo);
+    if (lo < 1e-100) detail::fail(ErrorKind::internal, "contact solve: no bracket for delta = " + detail::format_double(delta));
+  }
+  return detail::bracketed_newton(
+      [this, delta](double t) {
+        const MaugisPoint p = contact(t);
+        return std::pair<double, double>(p.delta - delta, p.ddelta);
+      },
+      lo, theta_top, plo.delta - delta, top.delta - delta, lo);
+}
+
+MaugisPoint MaugisCurve::stable(double delta) const {
+  if (!(std::isfinite(delta) && delta >= delta_l()))
+    detail::fail(ErrorKind::bad_argument, "c/D = " + detail::format_double(delta) +
+                                              " is below the jump-out c^l/D = " + detail::format_double(delta_l()) +
+                                              " (or not finite): there is no stable state");
+  if (fold_on_no_contact()) {
+    if (delta <= onset_.delta) {
+      // Stable root of delta(beta): beta = beta* + sqrt(2 (delta - delta_l)), no cancellation.
+      return no_contact(beta_star_ + std::sqrt(2.0 * (delta - fold_.delta)));
+    }
+    return contact(solve_contact(delta, half_pi));
+  }
+  return contact(solve_contact(delta, fold_.param));
+}
+
+void MaugisCurve::check_single_fold(int samples) const {
+  // d delta/ds along s: beta up the no-contact branch, then -d delta/d theta as theta falls to 0.
+  int changes = 0;
+  double prev = -1.0;  // at s = 0 (beta = 0) d delta/ds = -beta* < 0
+  auto visit = [&](double slope) {
+    if ((slope > 0.0) != (prev > 0.0) && slope != 0.0) ++changes;
+    if (slope != 0.0) prev = slope;
+  };
+  for (int i = 1; i <= samples; ++i) visit(no_contact(beta0_ * i / samples).ddelta);
+  // theta log-spaced from pi/2 down to 1e-6 (deep in the Hertz tail).
+  for (int i = 1; i <= samples; ++i) {
+    const double t = half_pi * std::pow(1e-6 / half_pi, static_cast<double>(i) / samples);
+    visit(-contact(t).ddelta);
+  }
+  if (changes != 1)
+    detail::fail(ErrorKind::internal, "lambda = " + detail::format_double(lambda_) + ": the curve has " +
+                                          std::to_string(changes) + " folds, expected exactly one");
+}
+
+// ---------------------------------------------------------------------------------------------------
+ExactAsperity::ExactAsperity(const Material& m) : material_(m), curve_(m.lambda()) {}
+
+AsperityState ExactAsperity::to_rho_units(const MaugisPoint& p) const noexcept {
+  const MaugisScales& s = material_.scales();
+  return AsperityState{p.delta * s.D_over_rho, p.P * s.F_over_Estar_rho2, p.A * s.L_over_rho,
+                       p.B * s.L_over_rho, p.branch};
+}
+
+double ExactAsperity::c_r() const noexcept { return -material_.gamma_bar(); }
+double ExactAsperity::c_l() const noexcept { return curve_.delta_l() * material_.scales().D_over_rho; }
+double ExactAsperity::c_contact() const noexcept {
+  return curve_.delta_contact() * material_.scales().D_over_rho;
+}
+double ExactAsperity::dw() const noexcept { return curve_.dw() * material_.scales().energy_over_Estar_rho3(); }
+double ExactAsperity::pull_off() const noexcept { return curve_.pull_off() * material_.scales().F_over_Estar_rho2; }
+AsperityState ExactAsperity::landing() const noexcept {
+  AsperityState s = to_rho_units(curve_.landing());
+  s.c_over_rho = c_r();
+  return s;
+}
+
+void ExactAsperity::check_c(double c) const {
+  if (!std::isfinite(c) || c > max_c_over_rho)
+    detail::fail(ErrorKind::bad_argument, "c/rho = " + detail::format_double(c) +
+                                              " is outside the supported range (-inf, " +
+                                              detail::format_double(max_c_over_rho) + "]");
+}
+
+AsperityState ExactAsperity::approach(double c) const {
+  check_c(c);
+  if (c < c_r()) return AsperityState{c, 0, 0, 0, Branch::none};
+  AsperityState s = to_rho_units(curve_.stable(c / material_.scales().D_over_rho));
+  s.c_over_rho = c;
+  return s;
+}
+
+AsperityState ExactAsperity::withdrawal(double c) const {
+  check_c(c);
+  const double delta = c / material_.scales().D_over_rho;
+  if (delta < curve_.delta_l()) return AsperityState{c, 0, 0, 0, Branch::none};
+  AsperityState s = to_rho_units(curve_.stable(delta));
+  s.c_over_rho = c;
+  return s;
+}
+
+double ExactAsperity::pressure(const AsperityState& s, double r) const {
+  detail::require_finite("r/rho", r);
+  r = std::fabs(r);
+  const double p0 = material_.p0_bar();
+  const double a = s.a_over_rho, b = s.b_over_rho;
+  if (s.branch == Branch::none || r >= b) return 0.0;
+  if (s.branch == Branch::no_contact || r >= a) return -p0;  // seed (2.3): -p0 in the adhesive zone
+  // physics.md section 3: p = (2/pi) sqrt(a^2 - r^2) - (2 p0/pi) arctan sqrt((b^2 - a^2)/(a^2 - r^2))
+  const double ar = (a - r) * (a + r);
+  return 2.0 / pi * std::sqrt(ar) - 2.0 * p0 / pi * std::atan(std::sqrt((b - a) * (b + a) / ar));
+}
+
+}  // namespace adhroll

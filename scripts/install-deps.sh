@@ -1,0 +1,27 @@
+#!/usr/bin/env bash
+# Installs every Debian 12 package adhroll needs (build, tests, benchmarks, plots, fuzzing).
+# Run as root. Does nothing when everything is already installed.
+set -euo pipefail
+packages=(
+  build-essential cmake
+  libeigen3-dev libboost-dev libhdf5-dev hdf5-tools libgsl-dev
+  libbenchmark-dev catch2
+  gnuplot-nox
+  clang libclang-rt-14-dev
+)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install-deps: all ${#packages[@]} packages present" >&2
+  exit 0
+fi
+if [ "$(id -u)" -ne 0 ]; then
+  echo "install-deps: missing ${missing[*]}; run as root" >&2
+  exit 1
+fi
+echo "install-deps: installing ${missing[*]}" >&2
+export DEBIAN_FRONTEND=noninteractive
+apt-get update -qq
+apt-get install -y -qq --no-install-recommends "${missing[@]}"
