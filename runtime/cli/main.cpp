@@ -1,1 +1,21 @@
-int main() { return 0; }
+// adhroll: the query tool. JSON on stdout; errors on stderr with exit 1 (usage, bad input) or 2 (bad
+// table file). The contract is in engineering.md ("The adhroll command line").
+#include <cstdio>
+#include <exception>
+#include <iostream>
+
+#include "adhroll/error.hpp"
+#include "commands.hpp"
+
+int main(int argc, char** argv) {
+  try {
+    std::cout << adhroll::cli::run(argc, argv) << '\n';
+    return 0;
+  } catch (const adhroll::Error& e) {
+    std::cerr << "adhroll: error: " << e.what() << '\n';
+    return e.kind() == adhroll::ErrorKind::bad_table ? 2 : 1;
+  } catch (const std::exception& e) {
+    std::cerr << "adhroll: error: " << e.what() << '\n';
+    return 1;
+  }
+}
