@@ -23,6 +23,7 @@ endif()
 find_package(Boost REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(HDF5 REQUIRED COMPONENTS C HL)
+find_package(Threads REQUIRED)
 
 enable_testing()
 add_subdirectory(runtime)

@@ -1,12 +1,35 @@
+# The default table, embedded as an HDF5 file image (assembled from tables/default.h5 with .incbin;
+# the generated .S lives in the build tree, never in the source tree).
+set(ADHROLL_DEFAULT_TABLE "${PROJECT_SOURCE_DIR}/tables/default.h5" CACHE FILEPATH "Table embedded in the library")
+if(EXISTS "${ADHROLL_DEFAULT_TABLE}")
+  set(ADHROLL_EMBED_DIRECTIVE ".incbin \"${ADHROLL_DEFAULT_TABLE}\"")
+  set(ADHROLL_EMBED_DEPENDS "${ADHROLL_DEFAULT_TABLE}")
+else()
+  # Bootstrap only: without a table, TableSet::embedded() raises adhroll::Error saying so.
+  message(WARNING "ADHROLL_DEFAULT_TABLE=${ADHROLL_DEFAULT_TABLE} does not exist: the library embeds no table")
+  set(ADHROLL_EMBED_DIRECTIVE "")
+  set(ADHROLL_EMBED_DEPENDS "")
+endif()
+enable_language(ASM)
+configure_file(src/embedded.S.in ${CMAKE_CURRENT_BINARY_DIR}/embedded.S @ONLY)
+set_source_files_properties(${CMAKE_CURRENT_BINARY_DIR}/embedded.S PROPERTIES OBJECT_DEPENDS "${ADHROLL_EMBED_DEPENDS}")
+
 add_library(adhroll
   src/material.cpp
   src/exact.cpp
+  src/family.cpp
+  src/asperity.cpp
+  src/table.cpp
+  src/h5.cpp
+  src/embedded.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/embedded.S
 )
 add_library(adhroll::adhroll ALIAS adhroll)
 target_include_directories(adhroll PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
-target_link_libraries(adhroll PRIVATE Boost::headers adhroll_warnings)
+target_include_directories(adhroll PRIVATE ${HDF5_INCLUDE_DIRS})
+target_link_libraries(adhroll PRIVATE Boost::headers ${HDF5_HL_LIBRARIES} ${HDF5_LIBRARIES} adhroll_warnings)
 target_compile_features(adhroll PUBLIC cxx_std_17)
 
 # The CLI's commands as a library, so that tests and the fuzzer call them in-process.

@@ -12,3 +12,4 @@ function(adhroll_test name)
 endfunction()
 
 adhroll_test(test_exact test_exact.cpp)
+adhroll_test(test_cylinder test_cylinder.cpp)

@@ -191,7 +191,7 @@ MaugisCurve::MaugisCurve(double lambda) : lambda_(lambda) {
     };
     double err = 0.0;
     const double quad = boost::math::quadrature::gauss_kronrod<double, 31>::integrate(
-        f, landing_.param, t_top, 20, 1e-15, &err);
+        f, landing_.param, t_top, 10, 1e-13, &err);
     dw_ = nc + quad;
   }
 }

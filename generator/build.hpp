@@ -1,0 +1,40 @@
+// Builds and verifies the lambda family and the user's grid of scalars from the exact model.
+#pragma once
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "adhroll/detail/family.hpp"
+#include "spec.hpp"
+
+namespace adhroll::gen {
+
+/// The 2-D datasets over (gamma_bar, p0_bar), in rho units; row-major [i_gamma][i_p0].
+struct GridScalars {
+  std::vector<double> gamma_bar, p0_bar;
+  std::vector<double> lambda, c_r, c_l, dw, pull_off, c_contact;
+};
+
+struct VerifyReport {
+  double max_err_P = 0, max_err_A = 0;  ///< normalized: |dP|/max(|P|,1), |dA|/max(A,1), Maugis units
+  long checks = 0;
+};
+
+using Progress = std::function<void(const std::string& stage, std::size_t done, std::size_t total)>;
+
+/// lambda range covered by the grid's corners.
+void lambda_range(const Spec& s, double& lambda_min, double& lambda_max);
+
+detail::CurveFamily build_family(const Spec& s, int threads, const Progress& progress);
+GridScalars build_grid(const Spec& s, int threads, const Progress& progress);
+
+/// Checks every curve (finite, single fold, monotone) and spot-checks the interpolant at mid-cell
+/// points in x and in lambda against the exact model. Throws adhroll::Error naming the grid point if
+/// a check fails or an error exceeds `tolerance`.
+VerifyReport verify_family(const detail::CurveFamily& f, int threads, double tolerance, const Progress& progress);
+
+/// Runs f(i) for i in [0, n) on `threads` threads; results must be written to per-i slots so that the
+/// output does not depend on the thread count. Rethrows the first exception.
+void parallel_for(std::size_t n, int threads, const std::function<void(std::size_t)>& f);
+
+}  // namespace adhroll::gen

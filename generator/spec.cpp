@@ -1,0 +1,97 @@
+#include "spec.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <functional>
+#include <map>
+#include <sstream>
+
+#include "adhroll/detail/check.hpp"
+#include "adhroll/detail/schema.hpp"
+
+namespace adhroll::gen {
+
+namespace {
+std::string num(double v) {
+  char b[40];
+  std::snprintf(b, sizeof b, "%.17g", v);
+  return b;
+}
+}  // namespace
+
+std::string Spec::canonical() const {
+  std::ostringstream s;
+  s << "gamma_bar_min = " << num(gamma_bar_min) << "\n"
+    << "gamma_bar_max = " << num(gamma_bar_max) << "\n"
+    << "gamma_bar_count = " << gamma_bar_count << "\n"
+    << "p0_bar_min = " << num(p0_bar_min) << "\n"
+    << "p0_bar_max = " << num(p0_bar_max) << "\n"
+    << "p0_bar_count = " << p0_bar_count << "\n"
+    << "lambda_nodes_per_decade = " << num(lambda_nodes_per_decade) << "\n"
+    << "curve_nodes = " << curve_nodes << "\n"
+    << "c_max_over_rho = " << num(c_max_over_rho) << "\n"
+    << "fold_band = " << num(fold_band) << "\n"
+    << "exact_zone_band = " << num(exact_zone_band) << "\n"
+    << "exact_zone_x = " << num(exact_zone_x) << "\n"
+    << "verify_tolerance = " << num(verify_tolerance) << "\n";
+  return s.str();
+}
+
+std::string spec_hash(const std::string& text) { return detail::fnv1a64_hex(text); }
+
+Spec parse_spec(const std::string& text, const std::string& origin) {
+  Spec s;
+  struct Field {
+    std::function<void(double)> set;
+    double lo, hi;
+    bool integer;
+  };
+  const std::map<std::string, Field> fields = {
+      {"gamma_bar_min", {[&](double v) { s.gamma_bar_min = v; }, 1e-12, 1e6, false}},
+      {"gamma_bar_max", {[&](double v) { s.gamma_bar_max = v; }, 1e-12, 1e6, false}},
+      {"gamma_bar_count", {[&](double v) { s.gamma_bar_count = static_cast<int>(v); }, 1, 10000, true}},
+      {"p0_bar_min", {[&](double v) { s.p0_bar_min = v; }, 1e-12, 1e3, false}},
+      {"p0_bar_max", {[&](double v) { s.p0_bar_max = v; }, 1e-12, 1e3, false}},
+      {"p0_bar_count", {[&](double v) { s.p0_bar_count = static_cast<int>(v); }, 1, 10000, true}},
+      {"lambda_nodes_per_decade", {[&](double v) { s.lambda_nodes_per_decade = v; }, 2, 100000, false}},
+      {"curve_nodes", {[&](double v) { s.curve_nodes = static_cast<int>(v); }, 8, 1000000, true}},
+      {"c_max_over_rho", {[&](double v) { s.c_max_over_rho = v; }, 1e-6, 10, false}},
+      {"fold_band", {[&](double v) { s.fold_band = v; }, 1, 2, false}},
+      {"exact_zone_band", {[&](double v) { s.exact_zone_band = v; }, 1, 4, false}},
+      {"exact_zone_x", {[&](double v) { s.exact_zone_x = v; }, 0, 2, false}},
+      {"verify_tolerance", {[&](double v) { s.verify_tolerance = v; }, 1e-12, 1, false}},
+  };
+  std::istringstream in(text);
+  std::string line;
+  int n = 0;
+  while (std::getline(in, line)) {
+    ++n;
+    const std::string at = origin + ":" + std::to_string(n) + ": ";
+    if (auto h = line.find('#'); h != std::string::npos) line.erase(h);
+    const auto first = line.find_first_not_of(" \t\r");
+    if (first == std::string::npos) continue;
+    const auto eq = line.find('=');
+    if (eq == std::string::npos) detail::fail(ErrorKind::bad_argument, at + "expected 'key = value', got '" + line + "'");
+    auto trim = [](std::string t) {
+      const auto a = t.find_first_not_of(" \t\r"), b = t.find_last_not_of(" \t\r");
+      return a == std::string::npos ? std::string() : t.substr(a, b - a + 1);
+    };
+    const std::string key = trim(line.substr(0, eq)), val = trim(line.substr(eq + 1));
+    auto it = fields.find(key);
+    if (it == fields.end()) detail::fail(ErrorKind::bad_argument, at + "unknown key '" + key + "'");
+    char* end = nullptr;
+    const double v = std::strtod(val.c_str(), &end);
+    if (val.empty() || *end != '\0' || !std::isfinite(v))
+      detail::fail(ErrorKind::bad_argument, at + key + " = '" + val + "' is not a finite number");
+    if (v < it->second.lo || v > it->second.hi || (it->second.integer && std::floor(v) != v))
+      detail::fail(ErrorKind::bad_argument, at + key + " = " + val + " is outside the valid range [" +
+                                                num(it->second.lo) + ", " + num(it->second.hi) + "]" +
+                                                (it->second.integer ? " (a whole number)" : ""));
+    it->second.set(v);
+  }
+  if (!(s.gamma_bar_min <= s.gamma_bar_max)) detail::fail(ErrorKind::bad_argument, origin + ": gamma_bar_min > gamma_bar_max");
+  if (!(s.p0_bar_min <= s.p0_bar_max)) detail::fail(ErrorKind::bad_argument, origin + ": p0_bar_min > p0_bar_max");
+  return s;
+}
+
+}  // namespace adhroll::gen

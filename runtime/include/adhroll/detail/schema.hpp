@@ -1,0 +1,61 @@
+// The HDF5 table schema: every dataset and attribute name, in one place (tables/README.md documents it).
+#pragma once
+#include <cstdint>
+#include <cstdio>
+#include <string>
+
+namespace adhroll::detail::schema {
+
+constexpr const char* format_name = "adhroll-table";
+constexpr int format_version = 1;
+constexpr const char* model_name = "Maugis-Dugdale asperity, Goryacheva & Makhovskaya (2007) as corrected in physics.md";
+
+// Root attributes.
+constexpr const char* attr_format = "format";
+constexpr const char* attr_format_version = "format_version";
+constexpr const char* attr_model = "model";
+constexpr const char* attr_library_version = "library_version";
+constexpr const char* attr_spec = "spec";
+constexpr const char* attr_spec_hash = "spec_hash";
+constexpr const char* attr_created = "created";
+// Per-dataset attributes.
+constexpr const char* attr_units = "units";
+constexpr const char* attr_meaning = "meaning";
+
+// The user's grid, 2-D over [gamma_bar][p0_bar], rho units.
+constexpr const char* grid_gamma = "/grid/gamma_bar";
+constexpr const char* grid_p0 = "/grid/p0_bar";
+constexpr const char* grid_lambda = "/grid/lambda";
+constexpr const char* grid_c_r = "/grid/c_r";
+constexpr const char* grid_c_l = "/grid/c_l";
+constexpr const char* grid_dw = "/grid/dw";
+constexpr const char* grid_pull_off = "/grid/pull_off";
+constexpr const char* grid_c_contact = "/grid/c_contact";
+
+// The lambda family, Maugis units.
+constexpr const char* family_lambda = "/family/lambda";
+constexpr const char* family_pieces = "/family/lambda_pieces";  // [n_pieces][2]: first node, count
+constexpr const char* family_curves = "/family/curves";         // [n_lambda][n_x][4]
+constexpr const char* attr_x_step = "x_step";
+constexpr const char* attr_fold_band = "fold_band";
+constexpr const char* attr_exact_zone_band = "exact_zone_band";
+constexpr const char* attr_exact_zone_x = "exact_zone_x";
+constexpr const char* attr_c_max = "c_max_over_rho";
+
+/// FNV-1a 64-bit hash as 16 lower-case hex digits (the spec hash).
+inline std::string fnv1a64_hex(const std::string& s) {
+  std::uint64_t h = 1469598103934665603ULL;
+  for (unsigned char c : s) {
+    h ^= c;
+    h *= 1099511628211ULL;
+  }
+  char b[17];
+  std::snprintf(b, sizeof b, "%016llx", static_cast<unsigned long long>(h));
+  return b;
+}
+
+}  // namespace adhroll::detail::schema
+
+namespace adhroll::detail {
+using schema::fnv1a64_hex;
+}

@@ -1,0 +1,62 @@
+// adhroll::TableSet: an immutable, validated asperity table (a file, or the embedded default).
+// Loading validates everything once; afterwards nothing touches HDF5. Copies share the data.
+#pragma once
+#include <cstddef>
+#include <memory>
+#include <string>
+
+#include "adhroll/asperity.hpp"
+
+namespace adhroll {
+
+namespace detail {
+struct TableData;
+}
+
+/// The rectangle of (gammabar, p0bar) a table covers, and what it implies.
+struct TableDomain {
+  double gamma_bar_min, gamma_bar_max;  ///< gamma/(p0 rho)
+  double p0_bar_min, p0_bar_max;        ///< p0/E*
+  double lambda_min, lambda_max;        ///< lambda over the rectangle's corners
+  double c_max_over_rho;                ///< largest supported penetration c/rho
+};
+
+/// What the table file says of itself (root attributes).
+struct TableInfo {
+  std::string source;           ///< file path, or "embedded:default"
+  std::string format;           ///< "adhroll-table"
+  long long format_version = 0;
+  std::string model, library_version, spec, spec_hash, created;
+  std::size_t n_gamma = 0, n_p0 = 0;      ///< the user's grid
+  std::size_t n_lambda = 0, n_x = 0;      ///< the lambda family
+  std::size_t bytes = 0;                  ///< memory held by the tables
+};
+
+/// What to do when a material lies outside the table's domain.
+enum class Fallback {
+  none,  ///< raise adhroll::Error(out_of_domain) naming the domain (default)
+  exact  ///< bind the exact model instead (microseconds per state instead of nanoseconds)
+};
+
+class TableSet {
+ public:
+  /// Opens and validates a table file. Throws adhroll::Error(bad_table) naming the file and dataset.
+  static TableSet open(const std::string& path);
+  /// Opens and validates a table from an HDF5 file image in memory (the bytes are copied).
+  static TableSet from_image(const void* data, std::size_t size, const std::string& name);
+  /// The default table compiled into the library (loaded once, shared, thread-safe).
+  static TableSet embedded();
+
+  const TableInfo& info() const noexcept;
+  const TableDomain& domain() const noexcept;
+
+  /// Binds a material: lambda, the scales, the exact scalars and the material's own 1-D curve.
+  /// Throws adhroll::Error for bad parameters, or out_of_domain unless fallback == Fallback::exact.
+  Asperity asperity(double gamma_over_p0rho, double p0_over_Estar, Fallback fallback = Fallback::none) const;
+
+ private:
+  explicit TableSet(std::shared_ptr<const detail::TableData> d) : data_(std::move(d)) {}
+  std::shared_ptr<const detail::TableData> data_;
+};
+
+}  // namespace adhroll

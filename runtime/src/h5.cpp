@@ -1,0 +1,218 @@
+#include "h5.hpp"
+
+#include <hdf5_hl.h>
+
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <mutex>
+
+#include "adhroll/detail/check.hpp"
+#include "adhroll/detail/schema.hpp"
+
+namespace adhroll::h5 {
+
+namespace {
+// HDF5 prints its error stack by default; adhroll reports errors as exceptions instead.
+void silence_hdf5() {
+  static std::once_flag once;
+  std::call_once(once, [] { H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); });
+}
+}  // namespace
+
+void File::fail(const std::string& what) const { detail::fail(ErrorKind::bad_table, name_ + ": " + what); }
+
+File File::open_read(const std::string& path) {
+  silence_hdf5();
+  File f;
+  f.name_ = path;
+  struct stat st {};
+  if (::stat(path.c_str(), &st) != 0) f.fail("does not exist");
+  if (S_ISDIR(st.st_mode)) f.fail("is a directory, not a table file");
+  if (::access(path.c_str(), R_OK) != 0) f.fail("is not readable");
+  if (H5Fis_hdf5(path.c_str()) <= 0) f.fail("is not an HDF5 file");
+  const hid_t id = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  if (id < 0) f.fail("cannot be opened as an HDF5 file");
+  f.file_ = Handle(id, H5Fclose);
+  return f;
+}
+
+File File::open_image(const void* data, std::size_t size, const std::string& name, bool keep_buffer) {
+  silence_hdf5();
+  File f;
+  f.name_ = name;
+  if (data == nullptr || size == 0) f.fail("empty file image");
+  const unsigned flags = keep_buffer ? (H5LT_FILE_IMAGE_DONT_COPY | H5LT_FILE_IMAGE_DONT_RELEASE) : 0u;
+  const hid_t id = H5LTopen_file_image(const_cast<void*>(data), size, flags);
+  if (id < 0) f.fail("is not a valid HDF5 file image");
+  f.file_ = Handle(id, H5Fclose);
+  return f;
+}
+
+File File::create(const std::string& path) {
+  silence_hdf5();
+  File f;
+  f.name_ = path;
+  const hid_t id = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+  if (id < 0) f.fail("cannot be created");
+  f.file_ = Handle(id, H5Fclose);
+  return f;
+}
+
+bool File::exists(const std::string& path) const {
+  // Check each link along the path (H5Lexists requires the parents to exist).
+  std::size_t pos = 0;
+  while ((pos = path.find('/', pos + 1)) != std::string::npos)
+    if (H5Lexists(file_.get(), path.substr(0, pos).c_str(), H5P_DEFAULT) <= 0) return false;
+  return H5Lexists(file_.get(), path.c_str(), H5P_DEFAULT) > 0;
+}
+
+Handle File::open_object(const std::string& path) const {
+  if (path != "/" && !exists(path)) fail("missing object '" + path + "'");
+  const hid_t id = H5Oopen(file_.get(), path.c_str(), H5P_DEFAULT);
+  if (id < 0) fail("cannot open object '" + path + "'");
+  return Handle(id, H5Oclose);
+}
+
+Array File::read_doubles(const std::string& name) const {
+  if (!exists(name)) fail("missing dataset '" + name + "'");
+  Handle ds(H5Dopen2(file_.get(), name.c_str(), H5P_DEFAULT), H5Dclose);
+  if (ds.get() < 0) fail("cannot open dataset '" + name + "'");
+  Handle type(H5Dget_type(ds.get()), H5Tclose);
+  if (type.get() < 0 || H5Tget_class(type.get()) != H5T_FLOAT) fail("dataset '" + name + "' is not floating point");
+  Handle space(H5Dget_space(ds.get()), H5Sclose);
+  const int rank = space.get() < 0 ? -1 : H5Sget_simple_extent_ndims(space.get());
+  if (rank < 1 || rank > 4) fail("dataset '" + name + "' has an unexpected rank");
+  Array a;
+  a.dims.resize(static_cast<std::size_t>(rank));
+  H5Sget_simple_extent_dims(space.get(), a.dims.data(), nullptr);
+  hsize_t n = 1;
+  for (hsize_t d : a.dims) {
+    if (d == 0 || d > (hsize_t(1) << 28)) fail("dataset '" + name + "' has an unexpected size");
+    n *= d;
+  }
+  if (n > (hsize_t(1) << 28)) fail("dataset '" + name + "' is too large");
+  a.data.resize(static_cast<std::size_t>(n));
+  if (H5Dread(ds.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, a.data.data()) < 0)
+    fail("cannot read dataset '" + name + "' (corrupt or truncated file)");
+  return a;
+}
+
+std::vector<long long> File::read_ints(const std::string& name, std::vector<hsize_t>& dims) const {
+  if (!exists(name)) fail("missing dataset '" + name + "'");
+  Handle ds(H5Dopen2(file_.get(), name.c_str(), H5P_DEFAULT), H5Dclose);
+  if (ds.get() < 0) fail("cannot open dataset '" + name + "'");
+  Handle type(H5Dget_type(ds.get()), H5Tclose);
+  if (type.get() < 0 || H5Tget_class(type.get()) != H5T_INTEGER) fail("dataset '" + name + "' is not integer");
+  Handle space(H5Dget_space(ds.get()), H5Sclose);
+  const int rank = space.get() < 0 ? -1 : H5Sget_simple_extent_ndims(space.get());
+  if (rank < 1 || rank > 2) fail("dataset '" + name + "' has an unexpected rank");
+  dims.resize(static_cast<std::size_t>(rank));
+  H5Sget_simple_extent_dims(space.get(), dims.data(), nullptr);
+  hsize_t n = 1;
+  for (hsize_t d : dims) n *= d;
+  if (n == 0 || n > (hsize_t(1) << 20)) fail("dataset '" + name + "' has an unexpected size");
+  std::vector<long long> v(static_cast<std::size_t>(n));
+  if (H5Dread(ds.get(), H5T_NATIVE_LLONG, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()) < 0)
+    fail("cannot read dataset '" + name + "'");
+  return v;
+}
+
+std::string File::read_string_attr(const std::string& object, const std::string& attr) const {
+  Handle obj = open_object(object);
+  if (H5Aexists(obj.get(), attr.c_str()) <= 0) fail("missing attribute '" + attr + "' on '" + object + "'");
+  Handle a(H5Aopen(obj.get(), attr.c_str(), H5P_DEFAULT), H5Aclose);
+  Handle type(H5Aget_type(a.get()), H5Tclose);
+  if (a.get() < 0 || type.get() < 0 || H5Tget_class(type.get()) != H5T_STRING || H5Tis_variable_str(type.get()) != 0)
+    fail("attribute '" + attr + "' on '" + object + "' is not a fixed-length string");
+  const std::size_t n = H5Tget_size(type.get());
+  if (n == 0 || n > (1u << 20)) fail("attribute '" + attr + "' on '" + object + "' has a bad size");
+  std::string s(n, '\0');
+  Handle mem(H5Tcopy(H5T_C_S1), H5Tclose);
+  H5Tset_size(mem.get(), n);
+  if (H5Aread(a.get(), mem.get(), s.data()) < 0) fail("cannot read attribute '" + attr + "' on '" + object + "'");
+  if (auto z = s.find('\0'); z != std::string::npos) s.resize(z);
+  return s;
+}
+
+long long File::read_int_attr(const std::string& object, const std::string& attr) const {
+  Handle obj = open_object(object);
+  if (H5Aexists(obj.get(), attr.c_str()) <= 0) fail("missing attribute '" + attr + "' on '" + object + "'");
+  Handle a(H5Aopen(obj.get(), attr.c_str(), H5P_DEFAULT), H5Aclose);
+  Handle type(H5Aget_type(a.get()), H5Tclose);
+  Handle space(H5Aget_space(a.get()), H5Sclose);
+  if (a.get() < 0 || type.get() < 0 || H5Tget_class(type.get()) != H5T_INTEGER || H5Sget_simple_extent_npoints(space.get()) != 1)
+    fail("attribute '" + attr + "' on '" + object + "' is not a scalar integer");
+  long long v = 0;
+  if (H5Aread(a.get(), H5T_NATIVE_LLONG, &v) < 0) fail("cannot read attribute '" + attr + "' on '" + object + "'");
+  return v;
+}
+
+double File::read_double_attr(const std::string& object, const std::string& attr) const {
+  Handle obj = open_object(object);
+  if (H5Aexists(obj.get(), attr.c_str()) <= 0) fail("missing attribute '" + attr + "' on '" + object + "'");
+  Handle a(H5Aopen(obj.get(), attr.c_str(), H5P_DEFAULT), H5Aclose);
+  Handle type(H5Aget_type(a.get()), H5Tclose);
+  Handle space(H5Aget_space(a.get()), H5Sclose);
+  if (a.get() < 0 || type.get() < 0 || H5Tget_class(type.get()) != H5T_FLOAT || H5Sget_simple_extent_npoints(space.get()) != 1)
+    fail("attribute '" + attr + "' on '" + object + "' is not a scalar float");
+  double v = 0;
+  if (H5Aread(a.get(), H5T_NATIVE_DOUBLE, &v) < 0) fail("cannot read attribute '" + attr + "' on '" + object + "'");
+  return v;
+}
+
+void File::create_group(const std::string& path) {
+  Handle g(H5Gcreate2(file_.get(), path.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
+  if (g.get() < 0) fail("cannot create group '" + path + "'");
+}
+
+void File::write_doubles(const std::string& name, const std::vector<hsize_t>& dims, const double* data,
+                         const std::string& units, const std::string& meaning) {
+  Handle space(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr), H5Sclose);
+  Handle ds(H5Dcreate2(file_.get(), name.c_str(), H5T_IEEE_F64LE, space.get(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Dclose);
+  if (space.get() < 0 || ds.get() < 0) fail("cannot create dataset '" + name + "'");
+  if (H5Dwrite(ds.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) < 0) fail("cannot write dataset '" + name + "'");
+  write_string_attr(name, detail::schema::attr_units, units);
+  write_string_attr(name, detail::schema::attr_meaning, meaning);
+}
+
+void File::write_ints(const std::string& name, const std::vector<hsize_t>& dims, const long long* data,
+                      const std::string& units, const std::string& meaning) {
+  Handle space(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr), H5Sclose);
+  Handle ds(H5Dcreate2(file_.get(), name.c_str(), H5T_STD_I64LE, space.get(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Dclose);
+  if (space.get() < 0 || ds.get() < 0) fail("cannot create dataset '" + name + "'");
+  if (H5Dwrite(ds.get(), H5T_NATIVE_LLONG, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) < 0) fail("cannot write dataset '" + name + "'");
+  write_string_attr(name, detail::schema::attr_units, units);
+  write_string_attr(name, detail::schema::attr_meaning, meaning);
+}
+
+void File::write_string_attr(const std::string& object, const std::string& attr, const std::string& value) {
+  Handle obj = open_object(object);
+  Handle type(H5Tcopy(H5T_C_S1), H5Tclose);
+  H5Tset_size(type.get(), value.empty() ? 1 : value.size());
+  H5Tset_strpad(type.get(), H5T_STR_NULLPAD);
+  Handle space(H5Screate(H5S_SCALAR), H5Sclose);
+  Handle a(H5Acreate2(obj.get(), attr.c_str(), type.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose);
+  const std::string v = value.empty() ? std::string(1, '\0') : value;
+  if (a.get() < 0 || H5Awrite(a.get(), type.get(), v.data()) < 0) fail("cannot write attribute '" + attr + "' on '" + object + "'");
+}
+
+void File::write_int_attr(const std::string& object, const std::string& attr, long long value) {
+  Handle obj = open_object(object);
+  Handle space(H5Screate(H5S_SCALAR), H5Sclose);
+  Handle a(H5Acreate2(obj.get(), attr.c_str(), H5T_STD_I64LE, space.get(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose);
+  if (a.get() < 0 || H5Awrite(a.get(), H5T_NATIVE_LLONG, &value) < 0) fail("cannot write attribute '" + attr + "' on '" + object + "'");
+}
+
+void File::write_double_attr(const std::string& object, const std::string& attr, double value) {
+  Handle obj = open_object(object);
+  Handle space(H5Screate(H5S_SCALAR), H5Sclose);
+  Handle a(H5Acreate2(obj.get(), attr.c_str(), H5T_IEEE_F64LE, space.get(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose);
+  if (a.get() < 0 || H5Awrite(a.get(), H5T_NATIVE_DOUBLE, &value) < 0) fail("cannot write attribute '" + attr + "' on '" + object + "'");
+}
+
+void File::flush() {
+  if (H5Fflush(file_.get(), H5F_SCOPE_GLOBAL) < 0) fail("cannot flush");
+}
+
+}  // namespace adhroll::h5

@@ -1,0 +1,75 @@
+// The thin HDF5 layer: every HDF5 C call of adhroll goes through here, and every failure becomes an
+// adhroll::Error(bad_table) naming the file and the object. Internal (not installed).
+#pragma once
+#include <hdf5.h>
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+namespace adhroll::h5 {
+
+/// An owned HDF5 identifier, closed with its matching H5*close.
+class Handle {
+ public:
+  Handle() = default;
+  Handle(hid_t id, herr_t (*close)(hid_t)) : id_(id), close_(close) {}
+  Handle(Handle&& o) noexcept : id_(o.id_), close_(o.close_) { o.id_ = H5I_INVALID_HID; }
+  Handle& operator=(Handle&& o) noexcept {
+    if (this != &o) { reset(); id_ = o.id_; close_ = o.close_; o.id_ = H5I_INVALID_HID; }
+    return *this;
+  }
+  Handle(const Handle&) = delete;
+  Handle& operator=(const Handle&) = delete;
+  ~Handle() { reset(); }
+  hid_t get() const { return id_; }
+
+ private:
+  void reset() {
+    if (id_ >= 0 && close_) close_(id_);
+    id_ = H5I_INVALID_HID;
+  }
+  hid_t id_ = H5I_INVALID_HID;
+  herr_t (*close_)(hid_t) = nullptr;
+};
+
+struct Array {
+  std::vector<hsize_t> dims;
+  std::vector<double> data;
+};
+
+/// A file opened for reading (from disk, or from an in-memory file image) or created for writing.
+class File {
+ public:
+  static File open_read(const std::string& path);
+  /// Opens a file image; the bytes are copied unless `keep_buffer` (then they must outlive the File).
+  static File open_image(const void* data, std::size_t size, const std::string& name, bool keep_buffer);
+  static File create(const std::string& path);
+
+  const std::string& name() const { return name_; }
+
+  bool exists(const std::string& path) const;
+  Array read_doubles(const std::string& dataset) const;
+  std::vector<long long> read_ints(const std::string& dataset, std::vector<hsize_t>& dims) const;
+  std::string read_string_attr(const std::string& object, const std::string& attr) const;
+  long long read_int_attr(const std::string& object, const std::string& attr) const;
+  double read_double_attr(const std::string& object, const std::string& attr) const;
+
+  void write_doubles(const std::string& dataset, const std::vector<hsize_t>& dims, const double* data,
+                     const std::string& units, const std::string& meaning);
+  void write_ints(const std::string& dataset, const std::vector<hsize_t>& dims, const long long* data,
+                  const std::string& units, const std::string& meaning);
+  void write_string_attr(const std::string& object, const std::string& attr, const std::string& value);
+  void write_int_attr(const std::string& object, const std::string& attr, long long value);
+  void write_double_attr(const std::string& object, const std::string& attr, double value);
+  void create_group(const std::string& path);
+  void flush();
+
+ private:
+  [[noreturn]] void fail(const std::string& what) const;
+  Handle open_object(const std::string& path) const;
+  std::string name_;
+  Handle file_;
+};
+
+}  // namespace adhroll::h5

@@ -1,0 +1,497 @@
+// Tests of the rough cylinder (physics.md sections 5-6). Tags [cylinder], [hard].
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <map>
+#include <limits>
+#include <thread>
+#include <vector>
+
+#include "adhroll/cylinder.hpp"
+
+using namespace adhroll;
+
+namespace {
+
+constexpr double pi = 3.141592653589793238462643383279502884;
+
+// 2 sin^2(i pi/N): seed (2.1) with l/(2R) = pi/N, written here independently of the library.
+double s_of(long long i, long long N) {
+  const double t = std::sin(pi * static_cast<double>(i) / static_cast<double>(N));
+  return 2.0 * t * t;
+}
+
+// The direct sum of seed (2.13): every asperity up to N/2 on both sides, straight from ExactAsperity.
+struct Direct {
+  double P = 0, abs_sum = 0, area = 0;
+  long long nr = 0, nl = 0;
+};
+Direct direct_sum(const ExactAsperity& e, double rho, long long N, double c) {
+  Direct d;
+  const AsperityState centre = e.approach(c / rho);
+  if (centre.branch == Branch::none) return d;  // below c^r nothing interacts
+  const auto add = [&](const AsperityState& st) {
+    d.P += st.q_over_Estar_rho2 * rho * rho;
+    d.abs_sum += std::fabs(st.q_over_Estar_rho2) * rho * rho;
+    d.area += pi * st.a_over_rho * st.a_over_rho * rho * rho;
+  };
+  add(centre);
+  for (long long i = 1; i <= N / 2; ++i) {
+    const double ci = (c - s_of(i, N)) / rho;
+    const AsperityState r = e.approach(ci), l = e.withdrawal(ci);
+    if (r.branch != Branch::none) { ++d.nr; add(r); }
+    if (l.branch != Branch::none) { ++d.nl; add(l); }
+  }
+  return d;
+}
+
+// Breakpoints of P(c) on [c^r, c_top], computed here: c^r, c^r + s_i, c^l + s_i (R units).
+std::vector<double> breakpoints(const ExactAsperity& e, double rho, long long N, double c_top) {
+  const double cr = e.c_r() * rho, cl = e.c_l() * rho;
+  std::vector<double> b{cr};
+  for (long long i = 1; i <= N / 2 && cr + s_of(i, N) <= c_top; ++i) b.push_back(cr + s_of(i, N));
+  for (long long i = 1; i <= N / 2 && cl + s_of(i, N) <= c_top; ++i)
+    if (cl + s_of(i, N) > cr) b.push_back(cl + s_of(i, N));
+  std::sort(b.begin(), b.end());
+  return b;
+}
+
+// A dense brute-force picture of P(c) on [c^r, c_top]: K + 1 samples per piece, clustered towards the piece
+// start (where a newly entered left asperity makes P fall like -sqrt), nudged 1e-9 of the piece inside it.
+struct Scan {
+  std::vector<double> bp;                        // piece starts
+  std::vector<std::vector<double>> c, P;         // per piece
+};
+Scan dense_scan(const ExactCylinder& cyl, const ExactAsperity& e, double rho, long long N, double c_top, int K) {
+  Scan s;
+  s.bp = breakpoints(e, rho, N, c_top);
+  for (std::size_t k = 0; k < s.bp.size(); ++k) {
+    const double a = s.bp[k], b = k + 1 < s.bp.size() ? s.bp[k + 1] : c_top, w = b - a;
+    std::vector<double> cs, ps;
+    for (int j = 0; j <= K; ++j) {
+      const double t = static_cast<double>(j) / K;
+      const double c = a + w * (1e-9 + (1.0 - 2e-9) * t * t);
+      cs.push_back(c);
+      ps.push_back(cyl.load_over_EstarR2(c));
+    }
+    s.c.push_back(cs);
+    s.P.push_back(ps);
+  }
+  return s;
+}
+
+// Compares solve_load(T) with the scan: every sign change of P - T inside a piece holds exactly one returned
+// root and no root lies elsewhere; every sign change across a breakpoint (from P = 0 below c^r at the first)
+// is a returned gap at that breakpoint, and there are no others.
+void check_against_scan(const ExactCylinder& cyl, const Scan& s, double T, double force_scale, double c_top) {
+  INFO("target P/(E* R^2) = " << T);
+  const LoadSolutions sol = cyl.solve_load(T);
+  std::vector<double> roots;
+  for (double r : sol.c_over_R)
+    if (r < c_top) roots.push_back(r);
+  std::vector<std::pair<double, double>> brute_roots;
+  std::vector<double> brute_gaps;
+  double prev = 0.0;  // P below c^r
+  for (std::size_t k = 0; k < s.c.size(); ++k) {
+    if (std::min(prev, s.P[k][0]) < T && T < std::max(prev, s.P[k][0])) brute_gaps.push_back(s.bp[k]);
+    for (std::size_t j = 0; j + 1 < s.c[k].size(); ++j)
+      if ((s.P[k][j] < T) != (s.P[k][j + 1] < T)) brute_roots.emplace_back(s.c[k][j], s.c[k][j + 1]);
+    prev = s.P[k].back();
+  }
+  REQUIRE(roots.size() == brute_roots.size());
+  for (std::size_t i = 0; i < roots.size(); ++i) {
+    CHECK(roots[i] >= brute_roots[i].first);
+    CHECK(roots[i] <= brute_roots[i].second);
+  }
+  for (double r : sol.c_over_R) {
+    // c is converged to ~2e-15 relative; P's slope times that is ~1e-13 of the load scale, so 1e-10 is loose.
+    CHECK(std::fabs(cyl.load_over_EstarR2(r) - T) <= 1e-10 * std::max(std::fabs(T), force_scale));
+  }
+  std::vector<double> gaps;
+  for (const LoadGap& g : sol.gaps) {
+    if (g.c_over_R >= c_top) continue;
+    gaps.push_back(g.c_over_R);
+    // A gap is a real jump over the target.
+    CHECK(std::min(g.load_below_over_EstarR2, g.load_above_over_EstarR2) < T);
+    CHECK(std::max(g.load_below_over_EstarR2, g.load_above_over_EstarR2) > T);
+    CHECK(g.load_above_over_EstarR2 == Approx(cyl.load_over_EstarR2(g.c_over_R)).epsilon(1e-12));
+  }
+  REQUIRE(gaps.size() == brute_gaps.size());
+  for (std::size_t i = 0; i < gaps.size(); ++i) {
+    // The test's breakpoint c* + s_i and the library's (the smallest double where the asperity counts)
+    // differ by rounding only: a few ulps of the c^r/R scale.
+    CHECK(std::fabs(gaps[i] - brute_gaps[i]) <= 1e-14);
+  }
+}
+
+// Targets that probe one scan: levels across the range of P, negative ones, and dips inside pieces
+// (both ends above the target, a minimum below it: two roots in one piece).
+std::vector<double> targets_from(const Scan& s) {
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  for (const auto& p : s.P)
+    for (double v : p) { lo = std::min(lo, v); hi = std::max(hi, v); }
+  std::vector<double> t{0.0, 0.5 * s.P[0][0], 0.999 * lo + 0.001 * hi, 0.9 * lo + 0.1 * hi,
+                        0.5 * (lo + hi), 0.99 * hi + 0.01 * lo};
+  int dips = 0;
+  for (std::size_t k = 0; k < s.P.size() && dips < 3; ++k) {
+    const auto& p = s.P[k];
+    const double ends = std::min(p.front(), p.back());
+    const double m = *std::min_element(p.begin(), p.end());
+    if (m < ends - 1e-6 * std::fabs(ends)) {
+      t.push_back(0.5 * (m + ends));
+      ++dips;
+    }
+  }
+  return t;
+}
+
+}  // namespace
+
+TEST_CASE("P(c), counts and S_r equal a direct sum over all asperities", "[cylinder]") {
+  struct Case { double gamma, p0, rho; long long N; };
+  // Fig. 4's material (lambda 1.13), a small lambda (fold and landing on the no-contact branch), lambda ~ 5.
+  for (const Case k : {Case{0.01, 0.1, 0.01, 5000}, Case{1.0, 0.1, 0.01, 500}, Case{1e-4, 0.1, 0.02, 2000}}) {
+    const ExactAsperity e(Material(k.gamma, k.p0));
+    const ExactCylinder cyl(e, Geometry{k.rho, k.N});
+    const double cr = e.c_r() * k.rho, cl = e.c_l() * k.rho;
+    // Not c^r itself: there the test's test in rho units and the library's in R units may differ by an ulp.
+    std::vector<double> cs{cr - 1e-9, cr * (1 - 1e-12), -0.5 * cr, 0.0, 1e-4, 1e-3, 0.01, cyl.max_c_over_R()};
+    for (long long i : {1LL, 2LL, 5LL, 11LL}) {  // just above and below breakpoints on both sides
+      for (double b : {cr + s_of(i, k.N), cl + s_of(i, k.N)}) {
+        if (b <= cr) continue;
+        cs.push_back(b + 1e-12 * std::fabs(b) + 1e-18);
+        cs.push_back(b - 1e-12 * std::fabs(b) - 1e-18);
+      }
+    }
+    for (double c : cs) {
+      INFO("gamma " << k.gamma << " N " << k.N << " c/R = " << c);
+      const Direct d = direct_sum(e, k.rho, k.N, c);
+      const CylinderState st = cyl.state(c);
+      // The same terms summed in another order: rounding grows with sum |q_i| (about 1e-16 per term, <= ~1e3
+      // terms), not with |P|, which cancels where the adhesive edges balance the middle.
+      CHECK(std::fabs(cyl.load_over_EstarR2(c) - d.P) <= 1e-13 * d.abs_sum);
+      CHECK(std::fabs(st.load_over_EstarR2 - d.P) <= 1e-13 * d.abs_sum);
+      CHECK(st.N_r == d.nr);
+      CHECK(st.N_l == d.nl);
+      CHECK(cyl.counts(c).N_r == d.nr);
+      CHECK(cyl.counts(c).N_l == d.nl);
+      // Sum of positive terms: only summation order differs.
+      CHECK(cyl.real_area_over_R2(c) == Approx(d.area).epsilon(1e-13).margin(1e-300));
+      CHECK(st.real_area_over_R2 == Approx(d.area).epsilon(1e-13).margin(1e-300));
+      const double sn = c < cr ? 0.0 : std::pow(2 * pi / k.N, 2) * static_cast<double>(1 + d.nr + d.nl);
+      CHECK(cyl.nominal_area_over_R2(c) == Approx(sn).epsilon(1e-15));  // one product, a few ulps
+    }
+  }
+}
+
+TEST_CASE("below c^r nothing interacts", "[cylinder]") {
+  const ExactAsperity e(Material(0.01, 0.1));
+  const ExactCylinder cyl(e, Geometry{0.01, 5000});
+  for (double c : {std::nextafter(cyl.c_r_over_R(), -1.0), 0.5 * (cyl.c_r_over_R() + cyl.c_l_over_R()), -1.0, -1e300}) {
+    CHECK(cyl.load_over_EstarR2(c) == 0.0);
+    CHECK(cyl.counts(c).N_r == 0);
+    CHECK(cyl.counts(c).N_l == 0);
+    CHECK(cyl.real_area_over_R2(c) == 0.0);
+    CHECK(cyl.nominal_area_over_R2(c) == 0.0);
+    CHECK(cyl.profile(c).empty());
+    CHECK(cyl.moment_over_EstarR3(c) == 0.0);
+  }
+  // At c^r exactly the central asperity has jumped in, and left ones with c_i >= c^l hang on.
+  const Counts n = cyl.counts(cyl.c_r_over_R());
+  CHECK(n.N_r == 0);
+  CHECK(n.N_l > 0);
+  CHECK(cyl.load_over_EstarR2(cyl.c_r_over_R()) < 0.0);
+}
+
+TEST_CASE("closed-form counts match brute-force counting", "[cylinder]") {
+  for (long long N : {1LL, 3LL, 4LL, 7LL, 100LL, 5000LL, 1000003LL}) {
+    const ExactAsperity e(Material(0.01, 0.1));
+    const double rho = N < 10 ? 0.05 : 0.01;
+    const ExactCylinder cyl(e, Geometry{rho, N});
+    const double cr = e.c_r() * rho, cl = e.c_l() * rho;
+    std::vector<double> cs;
+    for (int j = 0; j <= 400; ++j) cs.push_back(cr + (cyl.max_c_over_R() - cr) * std::pow(j / 400.0, 3));
+    for (long long i = 1; i <= std::min(N / 2, 300LL); i += 7)
+      for (double b : {cr + s_of(i, N), cl + s_of(i, N)})
+        for (double d : {-1e-13, 0.0, 1e-13}) cs.push_back(b + d);
+    for (double c : cs) {
+      if (!(c <= cyl.max_c_over_R()) || c < cr) continue;
+      long long nr = 0, nl = 0;  // the definitions of physics.md section 5, counted one by one
+      for (long long i = 1; i <= N / 2; ++i) {
+        if (c - s_of(i, N) >= cr) ++nr;
+        if (c - s_of(i, N) >= cl) ++nl;
+      }
+      INFO("N " << N << " c/R = " << c);
+      const Counts n = cyl.counts(c);
+      CHECK(n.N_r == nr);
+      CHECK(n.N_l == nl);
+    }
+  }
+}
+
+TEST_CASE("the profile lists every interacting asperity with its state", "[cylinder]") {
+  const ExactAsperity e(Material(0.01, 0.1));
+  const double rho = 0.01;
+  const long long N = 5000;
+  const ExactCylinder cyl(e, Geometry{rho, N});
+  const double c = 1e-3;
+  const std::vector<ProfilePoint> p = cyl.profile(c);
+  const Counts n = cyl.counts(c);
+  REQUIRE(p.size() == static_cast<std::size_t>(1 + n.N_r + n.N_l));
+  double sum = 0, abs_sum = 0;
+  for (std::size_t k = 0; k < p.size(); ++k) {
+    const ProfilePoint& a = p[k];
+    if (k > 0) CHECK(a.x_over_R > p[k - 1].x_over_R);  // increasing x
+    const double ci = c - s_of(a.index, N);
+    const AsperityState st = a.side == Side::left ? e.withdrawal(ci / rho) : e.approach(ci / rho);
+    CHECK(a.x_over_R == Approx((a.side == Side::left ? -1.0 : 1.0) * a.index * 2 * pi / N).epsilon(1e-15));
+    CHECK(a.c_over_R == Approx(ci).epsilon(1e-15));
+    // The same model call, converted with products rounded differently: a few ulps.
+    CHECK(a.q_over_EstarR2 == Approx(st.q_over_Estar_rho2 * rho * rho).epsilon(1e-15));
+    CHECK(a.a_over_R == Approx(st.a_over_rho * rho).epsilon(1e-15));
+    CHECK(a.branch == st.branch);
+    CHECK(a.branch != Branch::none);
+    sum += a.q_over_EstarR2;
+    abs_sum += std::fabs(a.q_over_EstarR2);
+  }
+  CHECK(std::fabs(sum - cyl.load_over_EstarR2(c)) <= 1e-13 * abs_sum);  // summation order only
+}
+
+TEST_CASE("Fig. 4: the paper's case, and its adhesion-free limit", "[cylinder]") {
+  const double rho = 0.01;
+  const long long N = 5000;
+  const double P = 1.25e-4;
+  const ExactAsperity e(Material(0.01, 0.1));
+  const ExactCylinder cyl(e, Geometry{rho, N});
+  const LoadSolutions sol = cyl.solve_load(P);
+  REQUIRE(sol.c_over_R.size() == 1);
+  CHECK(sol.gaps.empty());
+  const double c = sol.c_over_R[0];
+  const Counts n = cyl.counts(c);
+  // The corrected model does not reproduce the paper's N^r = 46, N^l = 53 (physics.md section 5); it gives
+  // fewer, with the leaving side still the longer one.
+  CHECK(n.N_l > n.N_r);
+  const std::vector<ProfilePoint> p = cyl.profile(c);
+  const auto centre = std::find_if(p.begin(), p.end(), [](const ProfilePoint& a) { return a.side == Side::center; });
+  CHECK(centre->q_over_EstarR2 > 0.0);    // positive in the middle
+  CHECK(p.front().q_over_EstarR2 < 0.0);  // negative at both edges
+  CHECK(p.back().q_over_EstarR2 < 0.0);
+  // Asymmetric: the first moment of the forces about the centre does not vanish. Its scale is sum |q x|.
+  double m = 0, m_abs = 0;
+  for (const ProfilePoint& a : p) {
+    m += a.q_over_EstarR2 * a.x_over_R;
+    m_abs += std::fabs(a.q_over_EstarR2 * a.x_over_R);
+  }
+  CHECK(std::fabs(m) > 1e-6 * m_abs);
+
+  // Without adhesion (gamma -> 0 at fixed p0: w = gamma p0 -> 0): the same load gives a symmetric, positive
+  // profile and a vanishing moment.
+  const ExactAsperity e0(Material(1e-9, 0.1));
+  const ExactCylinder cyl0(e0, Geometry{rho, N});
+  const LoadSolutions sol0 = cyl0.solve_load(P);
+  REQUIRE(sol0.c_over_R.size() == 1);
+  const std::vector<ProfilePoint> p0 = cyl0.profile(sol0.c_over_R[0]);
+  const Counts n0 = cyl0.counts(sol0.c_over_R[0]);
+  double qmax = 0;
+  for (const ProfilePoint& a : p0) qmax = std::max(qmax, std::fabs(a.q_over_EstarR2));
+  CHECK(n0.N_l - n0.N_r <= 1);  // the hysteresis band [c^l, c^r] is ~1e-9 R wide: at most one extra
+  std::map<long long, double> left, right;
+  for (const ProfilePoint& a : p0) {
+    // Adhesive forces scale with w/(E* rho) = 1e-10 against Hertz forces ~ (c/rho)^1.5 ~ 1: 1e-6 is loose.
+    CHECK(a.q_over_EstarR2 >= -1e-6 * qmax);
+    (a.side == Side::left ? left : right)[a.index] = a.q_over_EstarR2;
+  }
+  REQUIRE(std::min(n0.N_r, n0.N_l) >= 10);
+  for (long long i = 1; i <= std::min(n0.N_r, n0.N_l); ++i)
+    CHECK(std::fabs(left.at(i) - right.at(i)) <= 1e-6 * qmax);  // the same 1e-10 adhesion scale
+  // The loss scales like (F D) ~ w^(5/3) in the JKR-like limit: far below Fig. 4's.
+  CHECK(cyl0.moment_over_EstarR3(sol0.c_over_R[0]) < 1e-8 * cyl.moment_over_EstarR3(c));
+}
+
+TEST_CASE("there is contact at negative loads (the paper's Fig. 5 claim)", "[cylinder]") {
+  const ExactAsperity e(Material(0.01, 0.1));
+  const ExactCylinder cyl(e, Geometry{0.01, 10000});
+  // Just above c^r the load is already negative (the central asperity lands adhesively, left ones hang on).
+  const double P_r = cyl.load_over_EstarR2(cyl.c_r_over_R());
+  REQUIRE(P_r < 0.0);
+  const double T = 0.5 * P_r;
+  const LoadSolutions sol = cyl.solve_load(T);
+  REQUIRE(!sol.c_over_R.empty());
+  for (double c : sol.c_over_R) {
+    const CylinderState st = cyl.state(c);
+    CHECK(st.N_r + st.N_l + 1 > 0);
+    CHECK(st.real_area_over_R2 > 0.0);  // real contact spots, not only adhesive discs
+    CHECK(st.load_over_EstarR2 < 0.0);
+  }
+  // The jump at c^r from P = 0 passes over T.
+  REQUIRE(!sol.gaps.empty());
+  CHECK(sol.gaps.front().c_over_R == cyl.c_r_over_R());
+  CHECK(sol.gaps.front().load_below_over_EstarR2 == 0.0);
+}
+
+TEST_CASE("the stable branch is unimodal and convex in c (the inverse relies on it)", "[cylinder][hard]") {
+  for (double lambda : {0.05, 0.2, 0.5, 0.65, 0.66, 0.9, 0.94, 1.13, 2.0, 5.0, 30.0, 200.0}) {
+    const double p0 = 0.1, gamma = 9.0 / (16 * pi) * std::pow(2 * std::pow(p0, 2.0 / 3) / lambda, 3);
+    const ExactAsperity e(Material(gamma, p0));
+    const double D = e.material().scales().D_over_rho;
+    const double span = std::min(std::max(30 * D, 3 * (e.c_r() - e.c_l())), 9.9 - e.c_l());
+    const int n = 3000;
+    std::vector<double> c(n), q(n);
+    for (int i = 0; i < n; ++i) {
+      const double t = (i + 1.0) / n;
+      c[i] = e.c_l() + span * t * t * t;  // dense near the fold
+      q[i] = e.withdrawal(c[i]).q_over_Estar_rho2;
+    }
+    int minima = 0;
+    for (int i = 1; i + 1 < n; ++i) {
+      const double s1 = (q[i] - q[i - 1]) / (c[i] - c[i - 1]), s2 = (q[i + 1] - q[i]) / (c[i + 1] - c[i]);
+      INFO("lambda " << lambda << " c/rho " << c[i]);
+      // Slopes from states solved to ~1e-15 over steps >= 1e-9 span: 1e-7 relative covers their rounding.
+      CHECK(s2 >= s1 - 1e-7 * std::fabs(s1));
+      if (s1 < 0 && s2 >= 0) ++minima;
+    }
+    CHECK(minima == 1);
+  }
+}
+
+TEST_CASE("solve_load finds every root and gap that a dense scan finds (N = 500, whole domain)", "[cylinder][hard]") {
+  const double rho = 0.01;
+  const long long N = 500;
+  for (const double gamma : {0.01, 1.0, 1e-4}) {
+    const ExactAsperity e(Material(gamma, 0.1));
+    const ExactCylinder cyl(e, Geometry{rho, N});
+    const double c_top = cyl.max_c_over_R();
+    const Scan s = dense_scan(cyl, e, rho, N, c_top, 64);
+    const double force = std::fabs(e.pull_off()) * rho * rho;
+    for (double T : targets_from(s)) check_against_scan(cyl, s, T, force, std::numeric_limits<double>::infinity());
+    // Targets above every P in the domain: nothing, cleanly.
+    const LoadSolutions none = cyl.solve_load(2.0 * cyl.load_over_EstarR2(c_top));
+    CHECK(none.c_over_R.empty());
+    CHECK(none.gaps.empty());
+  }
+}
+
+TEST_CASE("solve_load at Fig. 4's geometry against a dense scan, positive and negative targets", "[cylinder][hard]") {
+  const double rho = 0.01;
+  const long long N = 5000;
+  const ExactAsperity e(Material(0.01, 0.1));
+  const ExactCylinder cyl(e, Geometry{rho, N});
+  // The scan covers c/R <= 3e-3 (P there is ~10x the paper's load); targets stay well below P(3e-3).
+  const double c_top = 3e-3;
+  const Scan s = dense_scan(cyl, e, rho, N, c_top, 48);
+  const double force = std::fabs(e.pull_off()) * rho * rho;
+  std::vector<double> targets = targets_from(s);
+  targets.erase(std::remove_if(targets.begin(), targets.end(), [&](double t) { return t > 0.5 * s.P.back().back(); }),
+                targets.end());
+  for (double t : {1.25e-4, 5e-5, -1e-6, -1e-5}) targets.push_back(t);
+  for (double T : targets) check_against_scan(cyl, s, T, force, c_top);
+  // The paper's load is reached at one c, with a handful of sums (tens of P evaluations, not thousands).
+  const LoadSolutions sol = cyl.solve_load(1.25e-4);
+  const Counts n = cyl.counts(sol.c_over_R.at(0));
+  CHECK(sol.asperity_evaluations < 40 * (1 + n.N_r + n.N_l));
+}
+
+TEST_CASE("the moment: single level jumps at c^r, Gaussian rises smoothly and saturates (Fig. 6)", "[cylinder]") {
+  const double rho = 0.01, sigma = 0.01;
+  const long long N = 10000;
+  const ExactAsperity e(Material(0.1, 0.1));
+  const ExactCylinder cyl(e, Geometry{rho, N});
+  const double cr = cyl.c_r_over_R();
+  const double M_sat = N * e.dw() * rho * rho * rho / (2 * pi);  // seed (4.2), dw converted to R units
+  CHECK(cyl.moment_over_EstarR3(std::nextafter(cr, -1.0)) == 0.0);
+  CHECK(cyl.moment_over_EstarR3(cr) == Approx(M_sat).epsilon(1e-15));  // the same products, reordered
+  CHECK(cyl.moment_over_EstarR3(0.05) == Approx(M_sat).epsilon(1e-15));
+
+  const GaussianHeights g{sigma};
+  double prev = 0;
+  const double slope_max = M_sat / (sigma * std::sqrt(2 * pi));  // N dw/(2 pi) times phi(0)/sigma
+  for (int j = 0; j <= 2000; ++j) {
+    const double c = cr - 8 * sigma + (cyl.max_c_over_R() - cr + 8 * sigma) * j / 2000.0;
+    const double M = cyl.moment_over_EstarR3(c, g);
+    const double dc = (cyl.max_c_over_R() - cr + 8 * sigma) / 2000.0;
+    CHECK(M >= prev);                                   // monotone
+    if (j > 0) CHECK(M - prev <= slope_max * dc * (1 + 1e-12));  // continuous: no step above the max slope
+    prev = M;
+  }
+  CHECK(cyl.moment_over_EstarR3(cr, g) == Approx(0.5 * M_sat).epsilon(1e-15));  // Phi(0) = 1/2
+  // Phi(8) = 1 - 6.2e-16: saturated to rounding.
+  CHECK(cyl.moment_over_EstarR3(cr + 8 * sigma, g) == Approx(M_sat).epsilon(2e-15));
+  // The paper's option drops the c^r shift: N Phi(c/sigma), checked against erf (another formula for Phi,
+  // accurate to ~1e-16 absolute here).
+  const GaussianHeights gp{sigma, GaussianN1::paper};
+  for (double c : {-0.03, -0.01, -1e-3, 0.0, 0.005, 0.02}) {
+    const double phi = 0.5 * (1.0 + std::erf(c / (sigma * std::sqrt(2.0))));
+    CHECK(cyl.moment_over_EstarR3(c, gp) == Approx(N * phi * e.dw() * std::pow(rho, 3) / (2 * pi)).epsilon(1e-13).margin(1e-30));
+    CHECK(cyl.moment_over_EstarR3(c, gp) == Approx(cyl.moment_over_EstarR3(c + cr, g)).epsilon(1e-13).margin(1e-30));
+  }
+}
+
+TEST_CASE("every entry point rejects bad input with adhroll::Error", "[cylinder]") {
+  const ExactAsperity e(Material(0.01, 0.1));
+  const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
+  for (double r : {0.0, -0.01, 1.0, 1.5, nan, inf, -inf}) {
+    REQUIRE_THROWS_AS(validate(Geometry{r, 100}), Error);
+    REQUIRE_THROWS_AS(ExactCylinder(e, Geometry{r, 100}), Error);
+  }
+  for (long long N : {0LL, -5LL, Geometry::max_N + 1}) REQUIRE_THROWS_AS(ExactCylinder(e, Geometry{0.01, N}), Error);
+  // Nothing can interact: the loop (c^r - c^l)/R would exceed the 90-degree arc.
+  REQUIRE_THROWS_AS(ExactCylinder(ExactAsperity(Material(1.0, 10.0)), Geometry{0.9, 100}), Error);
+
+  const ExactCylinder cyl(e, Geometry{0.01, 5000});
+  const GaussianHeights g{0.01};
+  const double above = std::nextafter(cyl.max_c_over_R(), inf);
+  for (double c : {nan, inf, -inf, above, 1.0}) {
+    REQUIRE_THROWS_AS(cyl.counts(c), Error);
+    REQUIRE_THROWS_AS(cyl.load_over_EstarR2(c), Error);
+    REQUIRE_THROWS_AS(cyl.real_area_over_R2(c), Error);
+    REQUIRE_THROWS_AS(cyl.nominal_area_over_R2(c), Error);
+    REQUIRE_THROWS_AS(cyl.state(c), Error);
+    REQUIRE_THROWS_AS(cyl.profile(c), Error);
+    REQUIRE_THROWS_AS(cyl.moment_over_EstarR3(c), Error);
+    REQUIRE_THROWS_AS(cyl.moment_over_EstarR3(c, g), Error);
+  }
+  CHECK_NOTHROW(cyl.load_over_EstarR2(cyl.max_c_over_R()));
+  for (double sg : {0.0, -0.01, nan, inf})
+    REQUIRE_THROWS_AS(cyl.moment_over_EstarR3(0.0, GaussianHeights{sg}), Error);
+  for (double T : {nan, inf, -inf}) REQUIRE_THROWS_AS(cyl.solve_load(T), Error);
+  // The message names the value and the range.
+  try {
+    cyl.load_over_EstarR2(1.0);
+    FAIL("no throw");
+  } catch (const Error& err) {
+    CHECK(err.kind() == ErrorKind::bad_argument);
+    CHECK_THAT(err.what(), Catch::Contains("c/R = 1") && Catch::Contains("0.1"));
+  }
+}
+
+TEST_CASE("two threads evaluating one cylinder get identical results", "[cylinder]") {
+  const ExactCylinder cyl(ExactAsperity(Material(0.01, 0.1)), Geometry{0.01, 5000});
+  std::vector<double> cs;
+  for (int j = 0; j < 60; ++j) cs.push_back(-2e-4 + 2.2e-3 * j / 59.0);
+  const std::vector<double> loads{1.25e-4, -1e-6, 3e-5};
+  struct Out {
+    std::vector<double> v;
+  };
+  const auto work = [&](Out& o) {
+    for (double c : cs) {
+      const CylinderState st = cyl.state(c);
+      o.v.insert(o.v.end(), {st.load_over_EstarR2, st.real_area_over_R2, static_cast<double>(st.N_r),
+                             static_cast<double>(st.N_l), cyl.moment_over_EstarR3(c, GaussianHeights{0.01})});
+    }
+    for (double P : loads) {
+      const LoadSolutions s = cyl.solve_load(P);
+      o.v.insert(o.v.end(), s.c_over_R.begin(), s.c_over_R.end());
+      for (const LoadGap& g : s.gaps) o.v.push_back(g.c_over_R);
+    }
+  };
+  Out a, b, serial;
+  std::thread t1(work, std::ref(a)), t2(work, std::ref(b));
+  t1.join();
+  t2.join();
+  work(serial);
+  REQUIRE(a.v.size() == serial.v.size());
+  CHECK(a.v == b.v);       // bitwise: evaluation is deterministic and shares no mutable state
+  CHECK(a.v == serial.v);
+}
