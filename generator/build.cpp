@@ -15,7 +15,7 @@ namespace adhroll::gen {
 namespace {
 
 double log_spaced(double lo, double hi, int n, int i) {
-  if (n == 1) return lo;
+  if (i == 0) return lo;
   if (i == n - 1) return hi;
   return std::exp(std::log(lo) + (std::log(hi) - std::log(lo)) * i / (n - 1));
 }
@@ -69,7 +69,7 @@ detail::CurveFamily build_family(const Spec& s, int threads, const Progress& pro
     hi = std::min(hi, lmax);
     if (!(hi > lo)) continue;
     const double a = std::log(lo), b = std::log(hi);
-    const int n = std::max(4, static_cast<int>(std::ceil((b - a) / std::log(10.0) * s.lambda_nodes_per_decade)) + 1);
+    const int n = std::max(detail::kLambdaStencil, static_cast<int>(std::ceil((b - a) / std::log(10.0) * s.lambda_nodes_per_decade)) + 1);
     f.pieces.push_back({a, b, f.lambda.size(), static_cast<std::size_t>(n)});
     for (int i = 0; i < n; ++i) f.lambda.push_back(i == 0 ? lo : i == n - 1 ? hi : std::exp(a + (b - a) * i / (n - 1)));
   }
@@ -148,10 +148,14 @@ VerifyReport verify_family(const detail::CurveFamily& f, int threads, double tol
       const MaugisCurve c(lam);
       if (m == 1) c.check_single_fold();
       const double delta_s = detail::piece_start(c).delta_s;
+      // The runtime solves the exact model below this x for lambda near the fold switch (table.cpp).
+      const bool zone = std::fabs(ll - std::log(lambda_fold_switch())) < std::log(f.exact_zone_band);
+      const double x_exact = zone ? f.exact_zone_x : 0.0;
       for (std::size_t j = 0; j + 1 < f.n_x; ++j) {
         // mid-cell in x, plus a point near the cell's start (denser checks near the fold)
         for (double frac : {0.5, 0.1}) {
           const double x = f.x_step * (static_cast<double>(j) + frac);
+          if (x < x_exact) continue;
           const double y = std::pow(x, 6);
           const MaugisPoint ex = c.stable(delta_s + y);
           const detail::PA v = detail::eval_curve(curve.data(), f.n_x, 1.0 / f.x_step, y);

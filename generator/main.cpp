@@ -1,4 +1,4 @@
-// adhroll-generate [--spec FILE] --out FILE [--threads N]
+// adhroll-generate [--spec FILE] --out FILE [--threads N]   |   adhroll-generate [--spec FILE] --print-spec
 // Builds the asperity tables from the exact model, verifies them, and writes them atomically:
 // a temporary file in the target directory, renamed over --out only when complete.
 #include <algorithm>
@@ -70,8 +70,12 @@ int main(int argc, char** argv) {
         const long n = std::strtol(v.c_str(), &end, 10);
         if (*end != '\0' || n < 1 || n > 256) return usage("--threads = '" + v + "' must be a whole number in [1, 256]");
         threads = static_cast<int>(n);
+      } else if (a == "--print-spec") {
+        // The canonical text of the spec that would be used (the default, or --spec's).
+        std::cout << (spec_path.empty() ? gen::Spec{} : gen::parse_spec(read_file(spec_path), spec_path)).canonical();
+        return 0;
       } else if (a == "--help" || a == "-h") {
-        std::cout << "usage: adhroll-generate [--spec FILE] --out FILE [--threads N]\n";
+        std::cout << "usage: adhroll-generate [--spec FILE] --out FILE [--threads N]\n       adhroll-generate [--spec FILE] --print-spec\n";
         return 0;
       } else return usage("unknown argument '" + a + "'");
     } catch (const std::exception& e) {

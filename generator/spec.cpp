@@ -1,6 +1,7 @@
 #include "spec.hpp"
 
 #include <cmath>
+#include <cstdlib>
 #include <cstdio>
 #include <functional>
 #include <map>
@@ -12,9 +13,17 @@
 namespace adhroll::gen {
 
 namespace {
+// Shortest decimal text that reads back as the same double.
 std::string num(double v) {
   char b[40];
-  std::snprintf(b, sizeof b, "%.17g", v);
+  if (std::floor(v) == v && std::fabs(v) < 1e15) {
+    std::snprintf(b, sizeof b, "%.0f", v);
+    return b;
+  }
+  for (int prec = 1; prec <= 17; ++prec) {
+    std::snprintf(b, sizeof b, "%.*g", prec, v);
+    if (std::strtod(b, nullptr) == v) break;
+  }
   return b;
 }
 }  // namespace

@@ -13,9 +13,9 @@ struct Spec {
   double p0_bar_min = 1e-3, p0_bar_max = 1.0;
   int p0_bar_count = 31;
   // The lambda family: nodes per decade of lambda in each regime piece (uniform in log lambda).
-  double lambda_nodes_per_decade = 160;
+  double lambda_nodes_per_decade = 130;
   // Curve resolution: nodes of x = (delta - delta_s)^(1/6) per curve.
-  int curve_nodes = 600;
+  int curve_nodes = 700;
   // The c range: from c^l up to c_max_over_rho for every material of the grid.
   double c_max_over_rho = 10.0;
   // Near the fold switch lambda_1 = 0.93795 the fold and contact onset merge and the curve changes its
@@ -25,7 +25,7 @@ struct Spec {
   // Materials with lambda in [lambda_1/exact_zone_band, lambda_1*exact_zone_band] solve the exact model
   // for states with x = (c/D - c_s/D)^(1/6) < exact_zone_x, next to the fold or onset.
   double exact_zone_band = 1.5;
-  double exact_zone_x = 0.25;
+  double exact_zone_x = 0.4;
   // The generator refuses to write a table whose spot-check error exceeds this (normalized, Maugis units).
   double verify_tolerance = 1e-7;
 

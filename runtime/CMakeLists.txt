@@ -22,6 +22,7 @@ add_library(adhroll
   src/table.cpp
   src/h5.cpp
   src/embedded.cpp
+  src/cylinder.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/embedded.S
 )
 add_library(adhroll::adhroll ALIAS adhroll)

@@ -130,6 +130,7 @@ std::string File::read_string_attr(const std::string& object, const std::string&
   std::string s(n, '\0');
   Handle mem(H5Tcopy(H5T_C_S1), H5Tclose);
   H5Tset_size(mem.get(), n);
+  H5Tset_strpad(mem.get(), H5T_STR_NULLPAD);
   if (H5Aread(a.get(), mem.get(), s.data()) < 0) fail("cannot read attribute '" + attr + "' on '" + object + "'");
   if (auto z = s.find('\0'); z != std::string::npos) s.resize(z);
   return s;

@@ -72,7 +72,6 @@ TableData load_table(const h5::File& f) {
   // The lambda family.
   CurveFamily& fam = t.family;
   fam.lambda = read_1d(f, sc::family_lambda);
-  require_increasing(f, sc::family_lambda, fam.lambda);
   if (!(fam.lambda.front() > 0)) bad(f, "dataset '/family/lambda' must be > 0");
   std::vector<hsize_t> pd;
   const std::vector<long long> pieces = f.read_ints(sc::family_pieces, pd);
@@ -80,9 +79,14 @@ TableData load_table(const h5::File& f) {
   std::size_t expect_first = 0;
   for (std::size_t p = 0; p < pd[0]; ++p) {
     const long long first = pieces[2 * p], count = pieces[2 * p + 1];
-    if (first != static_cast<long long>(expect_first) || count < 4 || first + count > static_cast<long long>(fam.lambda.size()))
+    if (first != static_cast<long long>(expect_first) || count < detail::kLambdaStencil || first + count > static_cast<long long>(fam.lambda.size()))
       bad(f, "dataset '/family/lambda_pieces' row " + std::to_string(p) + " is inconsistent with '/family/lambda'");
     const auto fi = static_cast<std::size_t>(first), ci = static_cast<std::size_t>(count);
+    // Strictly increasing within a piece; a piece starts at or above the previous one's end (pieces
+    // meeting at the landing switch share that lambda; around the fold switch they leave a gap).
+    require_increasing(f, sc::family_lambda, std::vector<double>(fam.lambda.begin() + first, fam.lambda.begin() + first + count));
+    if (fi > 0 && !(fam.lambda[fi] >= fam.lambda[fi - 1]))
+      bad(f, "dataset '/family/lambda' decreases between pieces at index " + std::to_string(fi));
     fam.pieces.push_back({std::log(fam.lambda[fi]), std::log(fam.lambda[fi + ci - 1]), fi, ci});
     // Uniform in log(lambda), so that the index is computed, not searched.
     const double du = (fam.pieces.back().log_lambda_hi - fam.pieces.back().log_lambda_lo) / static_cast<double>(ci - 1);

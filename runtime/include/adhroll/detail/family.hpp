@@ -34,12 +34,12 @@ enum NodeComponent : std::size_t { kPt = 0, kdPt = 1, kAt = 2, kdAt = 3, kCompon
 struct LambdaPiece {
   double log_lambda_lo, log_lambda_hi;  ///< ends, both nodes
   std::size_t first;                    ///< index of the first node in the family
-  std::size_t count;                    ///< nodes in this piece (>= 4)
+  std::size_t count;                    ///< nodes in this piece (>= kLambdaStencil)
 };
 
 struct CurveFamily {
-  std::vector<double> lambda;            ///< [n_lambda] all nodes, increasing (pieces share no node)
-  std::vector<LambdaPiece> pieces;       ///< 3 pieces, split at the regime switches
+  std::vector<double> lambda;            ///< [n_lambda] nodes, piece after piece, increasing in each
+  std::vector<LambdaPiece> pieces;       ///< split at lambda_2, with a gap around lambda_1
   double x_step = 0;                     ///< uniform step of x = (delta - delta_s)^(1/6)
   std::size_t n_x = 0;                   ///< nodes per curve, x_j = j * x_step
   std::vector<double> nodes;             ///< [n_lambda][n_x][kComponents], row-major
@@ -75,10 +75,13 @@ inline double hermite(double t, double f0, double d0, double f1, double d1) {
   return (2 * t3 - 3 * t2 + 1) * f0 + (t3 - 2 * t2 + t) * d0 + (-2 * t3 + 3 * t2) * f1 + (t3 - t2) * d1;
 }
 
-/// The lambda-interpolation stencil: up to 4 node indices in one piece and their Lagrange weights.
+/// Points of the Lagrange stencil in log(lambda).
+constexpr int kLambdaStencil = 6;
+
+/// The lambda-interpolation stencil: kLambdaStencil node indices in one piece and their weights.
 struct LambdaStencil {
   std::size_t first = 0, count = 0;
-  std::array<double, 4> weight{};
+  std::array<double, kLambdaStencil> weight{};
 };
 
 /// Index of the piece holding log_lambda, or pieces.size() if outside. At a switch (a shared end),
@@ -89,21 +92,23 @@ inline std::size_t piece_of(const CurveFamily& f, double log_lambda) {
   return f.pieces.size();
 }
 
-/// 4-point Lagrange stencil in log(lambda) inside piece p (uniform nodes, computed index, no search).
+/// Lagrange stencil of kLambdaStencil points in log(lambda) inside piece p, centred on the cell that
+/// holds log_lambda and shifted inwards at the piece's ends (uniform nodes, computed index, no search).
 inline LambdaStencil lambda_stencil(const CurveFamily& f, std::size_t p, double log_lambda) {
   const LambdaPiece& pc = f.pieces[p];
   const double du = (pc.log_lambda_hi - pc.log_lambda_lo) / static_cast<double>(pc.count - 1);
   const double s = (log_lambda - pc.log_lambda_lo) / du;
-  long k = static_cast<long>(std::floor(s)) - 1;  // stencil k..k+3 around the cell [k+1, k+2]
+  constexpr long half = kLambdaStencil / 2;
+  long k = static_cast<long>(std::floor(s)) - (half - 1);
   if (k < 0) k = 0;
-  if (k > static_cast<long>(pc.count) - 4) k = static_cast<long>(pc.count) - 4;
+  if (k > static_cast<long>(pc.count) - kLambdaStencil) k = static_cast<long>(pc.count) - kLambdaStencil;
   LambdaStencil st;
   st.first = pc.first + static_cast<std::size_t>(k);
-  st.count = 4;
+  st.count = kLambdaStencil;
   const double r = s - static_cast<double>(k);  // position in node units relative to node k
-  for (int i = 0; i < 4; ++i) {
+  for (int i = 0; i < kLambdaStencil; ++i) {
     double w = 1.0;
-    for (int j = 0; j < 4; ++j)
+    for (int j = 0; j < kLambdaStencil; ++j)
       if (j != i) w *= (r - j) / static_cast<double>(i - j);
     st.weight[static_cast<std::size_t>(i)] = w;
   }
