@@ -13,3 +13,13 @@ endfunction()
 
 adhroll_test(test_exact test_exact.cpp)
 adhroll_test(test_cylinder test_cylinder.cpp)
+adhroll_test(test_integral_equation test_integral_equation.cpp)
+
+# The peer-code reference data sits in the shared folder beside the clone (../shared in CI).
+target_compile_definitions(test_exact PRIVATE ADHROLL_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data")
+
+adhroll_test(test_table test_table.cpp)
+target_link_libraries(test_table PRIVATE adhroll_generator)
+target_compile_definitions(test_table PRIVATE
+  ADHROLL_DEFAULT_TABLE_PATH="${PROJECT_SOURCE_DIR}/tables/default.h5"
+  ADHROLL_DEFAULT_SPEC_PATH="${PROJECT_SOURCE_DIR}/tables/default.spec")

@@ -22,6 +22,7 @@ Asperity::Asperity(const Material& m, std::shared_ptr<const std::vector<double>>
   delta_s_ = detail::piece_start(curve_).delta_s;
   delta_onset_ = curve_.delta_onset();
   delta_l_ = curve_.delta_l();
+  c_l_ = delta_l_ * D_;
   beta_star_ = curve_.beta_star();
   half_pi_lambda_ = half_pi * curve_.lambda();
   no_contact_piece_ = curve_.fold_on_no_contact();
@@ -66,14 +67,13 @@ AsperityState Asperity::state(double c, double delta) const {
 AsperityState Asperity::approach(double c) const {
   check_c(c);
   if (c < c_r()) return AsperityState{c, 0, 0, 0, Branch::none};
-  return state(c, c * inv_D_);
+  return state(c, delta_of(c));
 }
 
 AsperityState Asperity::withdrawal(double c) const {
   check_c(c);
-  const double delta = c * inv_D_;
-  if (delta < delta_l_) return AsperityState{c, 0, 0, 0, Branch::none};
-  return state(c, delta);
+  if (c < c_l_) return AsperityState{c, 0, 0, 0, Branch::none};
+  return state(c, delta_of(c));
 }
 
 void Asperity::check_batch(const double* c, std::size_t n) const {
@@ -86,7 +86,7 @@ void Asperity::approach(const double* c, std::size_t n, double* q, double* a) co
   const double cr = c_r();
   for (std::size_t i = 0; i < n; ++i) {
     PA v{0.0, 0.0};
-    if (c[i] >= cr) v = stable(c[i] * inv_D_);
+    if (c[i] >= cr) v = stable(delta_of(c[i]));
     if (q) q[i] = v.P * F_;
     if (a) a[i] = v.A * L_;
   }
@@ -95,9 +95,8 @@ void Asperity::approach(const double* c, std::size_t n, double* q, double* a) co
 void Asperity::withdrawal(const double* c, std::size_t n, double* q, double* a) const {
   check_batch(c, n);
   for (std::size_t i = 0; i < n; ++i) {
-    const double delta = c[i] * inv_D_;
     PA v{0.0, 0.0};
-    if (delta >= delta_l_) v = stable(delta);
+    if (c[i] >= c_l_) v = stable(delta_of(c[i]));
     if (q) q[i] = v.P * F_;
     if (a) a[i] = v.A * L_;
   }

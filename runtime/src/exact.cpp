@@ -281,21 +281,26 @@ void ExactAsperity::check_c(double c) const {
                                               detail::format_double(max_c_over_rho) + "]");
 }
 
-AsperityState ExactAsperity::approach(double c) const {
-  check_c(c);
-  if (c < c_r()) return AsperityState{c, 0, 0, 0, Branch::none};
-  AsperityState s = to_rho_units(curve_.stable(c / material_.scales().D_over_rho));
+AsperityState ExactAsperity::stable_state(double c) const {
+  // Interaction is decided on c itself (c >= c^l, c^r); the product may land an ulp below delta_l.
+  // c * (1/D), as in the table runtime (asperity.hpp), so that both see the same delta: next to the
+  // fold the state is sensitive to the last ulp of delta (a - a_l ~ sqrt(delta - delta_l)).
+  const double delta = std::fmax(c * (1.0 / material_.scales().D_over_rho), curve_.delta_l());
+  AsperityState s = to_rho_units(curve_.stable(delta));
   s.c_over_rho = c;
   return s;
 }
 
+AsperityState ExactAsperity::approach(double c) const {
+  check_c(c);
+  if (c < c_r()) return AsperityState{c, 0, 0, 0, Branch::none};
+  return stable_state(c);
+}
+
 AsperityState ExactAsperity::withdrawal(double c) const {
   check_c(c);
-  const double delta = c / material_.scales().D_over_rho;
-  if (delta < curve_.delta_l()) return AsperityState{c, 0, 0, 0, Branch::none};
-  AsperityState s = to_rho_units(curve_.stable(delta));
-  s.c_over_rho = c;
-  return s;
+  if (c < c_l()) return AsperityState{c, 0, 0, 0, Branch::none};
+  return stable_state(c);
 }
 
 double ExactAsperity::pressure(const AsperityState& s, double r) const {

@@ -23,7 +23,7 @@ class Asperity {
 
   // Scalars: solved exactly at bind time (Maugis-unit closed forms and root solves; not interpolated).
   double c_r() const noexcept { return -material_.gamma_bar(); }
-  double c_l() const noexcept { return curve_.delta_l() * D_; }
+  double c_l() const noexcept { return c_l_; }
   double c_contact() const noexcept { return curve_.delta_contact() * D_; }
   double dw() const noexcept { return curve_.dw() * F_ * D_; }
   double pull_off() const noexcept { return curve_.pull_off() * F_; }
@@ -55,13 +55,16 @@ class Asperity {
   /// P, A (Maugis units) on the stable branch at delta >= delta_l.
   PA stable(double delta) const;
   AsperityState state(double c, double delta) const;
+  /// delta of an interacting c: interaction is decided on c itself, and the product may land an ulp
+  /// below delta_l.
+  double delta_of(double c) const noexcept { const double d = c * inv_D_; return d < delta_l_ ? delta_l_ : d; }
 
   Material material_;
   MaugisCurve curve_;
   std::shared_ptr<const std::vector<double>> nodes_;  // [n_x][4], derivatives times x_step; null = exact
   std::size_t n_x_ = 0;
   double inv_x_step_ = 0, y_max_ = 0, y_exact_ = 0;
-  double D_, inv_D_, F_, L_;
+  double D_, inv_D_, F_, L_, c_l_;
   double delta_s_, delta_onset_, delta_l_, beta_star_, half_pi_lambda_;
   bool no_contact_piece_;
 };

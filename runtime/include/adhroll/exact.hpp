@@ -9,6 +9,7 @@
 // tail). theta is used instead of alpha = a/b so that 1 - alpha is never formed (physics.md section 7).
 // A state is stable where d delta/ds > 0; the curve has exactly one fold (the minimum of delta).
 #pragma once
+#include "adhroll/error.hpp"
 #include "adhroll/material.hpp"
 
 namespace adhroll {
@@ -143,6 +144,7 @@ class ExactAsperity {
 
  private:
   void check_c(double c_over_rho) const;
+  AsperityState stable_state(double c_over_rho) const;
   Material material_;
   MaugisCurve curve_;
 };

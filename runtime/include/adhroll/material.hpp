@@ -1,5 +1,6 @@
 // Material parameters of one asperity and the Maugis (1992) similarity scales.
 #pragma once
+#include "adhroll/error.hpp"
 
 namespace adhroll {
 

@@ -1,0 +1,274 @@
+// adhroll-bench: Google Benchmark timings of the runtime's hot paths (engineering.md, "Benchmarks").
+// Every benchmark cycles through a pre-generated, seeded array of inputs drawn inside the domain (never
+// one repeated point, which a branch predictor and the caches would learn), and reports items/s.
+// Scripts depend on the benchmark names; bench/README.md lists what each one measures.
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <cstddef>
+#include <fstream>
+#include <iterator>
+#include <string>
+#include <vector>
+
+#include "adhroll/asperity.hpp"
+#include "adhroll/cylinder.hpp"
+#include "adhroll/exact.hpp"
+#include "adhroll/table.hpp"
+#include "sampling.hpp"
+
+#ifndef ADHROLL_DEFAULT_TABLE_PATH
+#error "ADHROLL_DEFAULT_TABLE_PATH must name tables/default.h5 (set by bench/CMakeLists.txt)"
+#endif
+
+namespace {
+
+using namespace adhroll;
+using adhroll::bench::Rng;
+
+constexpr std::size_t kPoints = 4096;  // a power of two: the cycling index is a mask
+constexpr std::size_t kMask = kPoints - 1;
+
+// The paper's asperity (Fig. 4): gamma/(p0 rho) = 0.01, p0/E* = 0.1 (lambda = 1.13).
+constexpr double kPaperGammaBar = 0.01, kPaperP0Bar = 0.1;
+// Fig. 4's cylinder: rho/R = 0.01, N = 5000, operated at P/(E* R^2) = 1.25e-4.
+constexpr double kRhoOverR = 0.01;
+constexpr long long kN = 5000;
+constexpr double kPaperLoad_over_EstarR2 = 1.25e-4;
+constexpr double kSigmaOverR = 0.01;
+
+// Lambda band that binding leaves to the exact curve: lambda_1/fold_band .. lambda_1*fold_band with the
+// default spec's fold_band = 1.1 around lambda_1 = 0.93795 (generator/spec.hpp).
+constexpr double kFoldBandLo = 0.853, kFoldBandHi = 1.032;
+
+// --- asperity states --------------------------------------------------------------------------------
+
+struct AsperityInputs {
+  Asperity table;
+  ExactAsperity exact;
+  std::vector<double> c_over_rho;
+};
+
+const AsperityInputs& paper_asperity() {
+  static const AsperityInputs in = [] {
+    Asperity t = TableSet::embedded().asperity(kPaperGammaBar, kPaperP0Bar);
+    ExactAsperity e(Material(kPaperGammaBar, kPaperP0Bar));
+    Rng r(0xA5BE7171);
+    std::vector<double> c(kPoints);
+    for (double& x : c) x = bench::draw_c_mixed(r, e.c_l(), e.c_r(), 1.0);
+    return AsperityInputs{std::move(t), std::move(e), std::move(c)};
+  }();
+  return in;
+}
+
+void BM_AsperityTable(benchmark::State& state) {
+  const AsperityInputs& in = paper_asperity();
+  std::size_t i = 0;
+  for (auto _ : state) {
+    AsperityState s = in.table.withdrawal(in.c_over_rho[i]);
+    benchmark::DoNotOptimize(s);
+    i = (i + 1) & kMask;
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_AsperityTable);
+
+void BM_AsperityTableBatch(benchmark::State& state) {
+  const AsperityInputs& in = paper_asperity();
+  std::vector<double> q(kPoints), a(kPoints);
+  for (auto _ : state) {
+    in.table.withdrawal(in.c_over_rho.data(), kPoints, q.data(), a.data());
+    benchmark::DoNotOptimize(q.data());
+    benchmark::DoNotOptimize(a.data());
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(kPoints));
+}
+BENCHMARK(BM_AsperityTableBatch);
+
+void BM_AsperityExact(benchmark::State& state) {
+  const AsperityInputs& in = paper_asperity();
+  std::size_t i = 0;
+  for (auto _ : state) {
+    AsperityState s = in.exact.withdrawal(in.c_over_rho[i]);
+    benchmark::DoNotOptimize(s);
+    i = (i + 1) & kMask;
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_AsperityExact);
+
+// --- binding a scene ----------------------------------------------------------------------------------
+
+std::vector<bench::MaterialPoint> materials(bool fold_band) {
+  Rng r(fold_band ? 0xF01DBA4D : 0xB1ADB1AD);
+  const bench::Domain d;
+  std::vector<bench::MaterialPoint> m(kPoints);
+  for (auto& x : m) x = fold_band ? bench::draw_material_at_lambda(r, d, kFoldBandLo, kFoldBandHi) : bench::draw_material(r, d);
+  return m;
+}
+
+void bind_scenes(benchmark::State& state, const std::vector<bench::MaterialPoint>& m) {
+  const TableSet table = TableSet::embedded();
+  std::size_t i = 0;
+  for (auto _ : state) {
+    Asperity a = table.asperity(m[i].gamma_bar, m[i].p0_bar);
+    benchmark::DoNotOptimize(a);
+    i = (i + 1) & kMask;
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+
+void BM_SceneBind(benchmark::State& state) {
+  static const std::vector<bench::MaterialPoint> m = materials(false);
+  bind_scenes(state, m);
+}
+BENCHMARK(BM_SceneBind);
+
+void BM_SceneBindFoldBand(benchmark::State& state) {
+  static const std::vector<bench::MaterialPoint> m = materials(true);
+  bind_scenes(state, m);
+}
+BENCHMARK(BM_SceneBindFoldBand)->Unit(benchmark::kMicrosecond);
+
+// --- the cylinder -------------------------------------------------------------------------------------
+
+struct CylinderInputs {
+  BasicCylinder<Asperity> cylinder;
+  double c0_over_R;                  // P(c0) = 1.25e-4
+  std::vector<double> c_over_R;      // c0 +- 30 %
+  std::vector<double> loads;         // 1.25e-4 +- 30 %, one in eight negative
+};
+
+const CylinderInputs& paper_cylinder() {
+  static const CylinderInputs in = [] {
+    BasicCylinder<Asperity> cyl(TableSet::embedded().asperity(kPaperGammaBar, kPaperP0Bar), Geometry{kRhoOverR, kN});
+    const LoadSolutions op = cyl.solve_load(kPaperLoad_over_EstarR2);
+    if (op.c_over_R.empty()) throw Error(ErrorKind::internal, "adhroll-bench: P = 1.25e-4 has no solution on Fig. 4's cylinder");
+    const double c0 = op.c_over_R.front();
+    Rng r(0xC711DE75);
+    std::vector<double> c(kPoints), p(kPoints);
+    for (double& x : c) x = c0 * r.uniform(0.7, 1.3);
+    // Negative loads: a few times smaller than the operating load, where P(c) has several roots or none.
+    for (double& x : p) x = r.uniform() < 0.125 ? -r.log_uniform(1e-7, 1e-5) : kPaperLoad_over_EstarR2 * r.uniform(0.7, 1.3);
+    return CylinderInputs{std::move(cyl), c0, std::move(c), std::move(p)};
+  }();
+  return in;
+}
+
+void BM_CylinderLoad(benchmark::State& state) {
+  const CylinderInputs& in = paper_cylinder();
+  std::size_t i = 0;
+  double asperities = 0;
+  for (auto _ : state) {
+    double P = in.cylinder.load_over_EstarR2(in.c_over_R[i]);
+    benchmark::DoNotOptimize(P);
+    i = (i + 1) & kMask;
+  }
+  for (double c : in.c_over_R) {
+    const Counts n = in.cylinder.counts(c);
+    asperities += static_cast<double>(1 + n.N_r + n.N_l);
+  }
+  state.SetItemsProcessed(state.iterations());
+  state.counters["asperities_per_call"] = asperities / static_cast<double>(kPoints);
+}
+BENCHMARK(BM_CylinderLoad);
+
+void BM_CylinderInverse(benchmark::State& state) {
+  const CylinderInputs& in = paper_cylinder();
+  std::size_t i = 0;
+  double roots = 0, calls = 0, n = 0;
+  for (auto _ : state) {
+    LoadSolutions s = in.cylinder.solve_load(in.loads[i]);
+    benchmark::DoNotOptimize(s);
+    roots += static_cast<double>(s.c_over_R.size());
+    calls += static_cast<double>(s.asperity_evaluations);
+    n += 1;
+    i = (i + 1) & kMask;
+  }
+  state.SetItemsProcessed(state.iterations());
+  state.counters["roots_per_call"] = roots / n;
+  state.counters["model_calls_per_call"] = calls / n;
+}
+BENCHMARK(BM_CylinderInverse)->Unit(benchmark::kMicrosecond);
+
+void BM_Moment(benchmark::State& state) {
+  const CylinderInputs& in = paper_cylinder();
+  std::size_t i = 0;
+  for (auto _ : state) {
+    double M = in.cylinder.moment_over_EstarR3(in.c_over_R[i]);
+    benchmark::DoNotOptimize(M);
+    i = (i + 1) & kMask;
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_Moment);
+
+void BM_MomentGaussian(benchmark::State& state) {
+  const CylinderInputs& in = paper_cylinder();
+  const GaussianHeights h{kSigmaOverR, GaussianN1::shifted_by_c_r};
+  std::size_t i = 0;
+  for (auto _ : state) {
+    double M = in.cylinder.moment_over_EstarR3(in.c_over_R[i], h);
+    benchmark::DoNotOptimize(M);
+    i = (i + 1) & kMask;
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_MomentGaussian);
+
+// --- loading a table ------------------------------------------------------------------------------------
+
+enum class TableSource { file, embedded };
+
+const std::vector<char>& default_table_bytes() {
+  static const std::vector<char> bytes = [] {
+    std::ifstream f(ADHROLL_DEFAULT_TABLE_PATH, std::ios::binary);
+    if (!f) throw Error(ErrorKind::bad_table, std::string("adhroll-bench: cannot read ") + ADHROLL_DEFAULT_TABLE_PATH);
+    return std::vector<char>(std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>());
+  }();
+  return bytes;
+}
+
+// file: TableSet::open on tables/default.h5 (the OS page cache keeps it warm after the first run).
+// embedded: TableSet::from_image on the same bytes in memory, which is the code path of
+// TableSet::embedded() (that one loads once and caches, so it cannot be timed itself).
+void BM_TableLoad(benchmark::State& state, TableSource source) {
+  const std::vector<char>& bytes = default_table_bytes();
+  for (auto _ : state) {
+    TableSet t = source == TableSource::file ? TableSet::open(ADHROLL_DEFAULT_TABLE_PATH)
+                                             : TableSet::from_image(bytes.data(), bytes.size(), "bench:image");
+    benchmark::DoNotOptimize(t);
+  }
+  state.SetItemsProcessed(state.iterations());
+  state.SetBytesProcessed(state.iterations() * static_cast<std::int64_t>(bytes.size()));
+}
+BENCHMARK_CAPTURE(BM_TableLoad, file, TableSource::file)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_TableLoad, embedded, TableSource::embedded)->Unit(benchmark::kMillisecond);
+
+std::string cpu_model() {
+  std::ifstream f("/proc/cpuinfo");
+  for (std::string line; std::getline(f, line);)
+    if (line.rfind("model name", 0) == 0) {
+      const std::size_t colon = line.find(':');
+      if (colon != std::string::npos) return line.substr(line.find_first_not_of(" \t", colon + 1));
+    }
+  return "unknown";
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  // The figures only mean something next to the machine and build that produced them (engineering.md).
+  benchmark::AddCustomContext("cpu_model", cpu_model());
+  benchmark::AddCustomContext("compiler", ADHROLL_BENCH_COMPILER);
+  benchmark::AddCustomContext("cxx_flags", ADHROLL_BENCH_CXX_FLAGS);
+  const TableInfo& info = TableSet::embedded().info();
+  benchmark::AddCustomContext("table", info.source + ": " + std::to_string(info.n_lambda) + " lambda x " +
+                                           std::to_string(info.n_x) + " nodes, " + std::to_string(info.bytes) + " bytes");
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
