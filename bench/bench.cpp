@@ -15,11 +15,8 @@
 #include "adhroll/cylinder.hpp"
 #include "adhroll/exact.hpp"
 #include "adhroll/table.hpp"
+#include "build_info.hpp"
 #include "sampling.hpp"
-
-#ifndef ADHROLL_DEFAULT_TABLE_PATH
-#error "ADHROLL_DEFAULT_TABLE_PATH must name tables/default.h5 (set by bench/CMakeLists.txt)"
-#endif
 
 namespace {
 

@@ -30,7 +30,7 @@ target_include_directories(adhroll PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
 target_include_directories(adhroll PRIVATE ${HDF5_INCLUDE_DIRS})
-target_link_libraries(adhroll PRIVATE Boost::headers ${HDF5_HL_LIBRARIES} ${HDF5_LIBRARIES} adhroll_warnings)
+target_link_libraries(adhroll PRIVATE Boost::headers ${HDF5_HL_LIBRARIES} ${HDF5_LIBRARIES} $<BUILD_INTERFACE:adhroll_warnings>)
 target_compile_features(adhroll PUBLIC cxx_std_17)
 
 # The CLI's commands as a library, so that tests and the fuzzer call them in-process.
@@ -41,3 +41,24 @@ target_link_libraries(adhroll_cli_commands PUBLIC adhroll PRIVATE adhroll_warnin
 add_executable(adhroll_cli cli/main.cpp)
 set_target_properties(adhroll_cli PROPERTIES OUTPUT_NAME adhroll RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 target_link_libraries(adhroll_cli PRIVATE adhroll_cli_commands adhroll_warnings)
+
+# Installation: headers, the library (with its embedded table), the default table file, and an
+# exported package (find_package(adhroll CONFIG REQUIRED) -> adhroll::adhroll).
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+install(DIRECTORY include/adhroll DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(TARGETS adhroll EXPORT adhrollTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(TARGETS adhroll_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+if(EXISTS "${ADHROLL_DEFAULT_TABLE}")
+  install(FILES "${ADHROLL_DEFAULT_TABLE}" DESTINATION ${CMAKE_INSTALL_DATADIR}/adhroll)
+endif()
+install(EXPORT adhrollTargets NAMESPACE adhroll:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/adhroll)
+configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/adhrollConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/adhrollConfig.cmake INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/adhroll)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/adhrollConfigVersion.cmake
+  VERSION ${PROJECT_VERSION} COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/adhrollConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/adhrollConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/adhroll)

@@ -23,3 +23,22 @@ target_link_libraries(test_table PRIVATE adhroll_generator)
 target_compile_definitions(test_table PRIVATE
   ADHROLL_DEFAULT_TABLE_PATH="${PROJECT_SOURCE_DIR}/tables/default.h5"
   ADHROLL_DEFAULT_SPEC_PATH="${PROJECT_SOURCE_DIR}/tables/default.spec")
+
+# The installed package works for a downstream project (find_package(adhroll CONFIG REQUIRED)).
+add_test(NAME consumer_find_package COMMAND ${CMAKE_COMMAND}
+  -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
+  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/consumer_work -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.cmake)
+
+# Each public header compiles on its own (one translation unit per header).
+file(GLOB adhroll_public_headers RELATIVE ${PROJECT_SOURCE_DIR}/runtime/include ${PROJECT_SOURCE_DIR}/runtime/include/adhroll/*.hpp)
+set(header_sources "")
+foreach(h ${adhroll_public_headers})
+  string(MAKE_C_IDENTIFIER ${h} id)
+  set(src ${CMAKE_CURRENT_BINARY_DIR}/header_check/${id}.cpp)
+  file(WRITE ${src}.in "#include <${h}>\n#include <${h}>\n")
+  configure_file(${src}.in ${src} COPYONLY)
+  list(APPEND header_sources ${src})
+endforeach()
+add_library(header_check OBJECT ${header_sources})
+target_link_libraries(header_check PRIVATE adhroll::adhroll adhroll_warnings)
+target_compile_options(header_check PRIVATE -std=c++17)

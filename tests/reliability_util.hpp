@@ -1,6 +1,7 @@
 // Helpers for the reliability tests (test_reliability.cpp, test_threads.cpp): temporary directories,
 // whole-file I/O, and running a built program with its stdout and stderr captured.
 #pragma once
+#include <fcntl.h>
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>

@@ -684,52 +684,123 @@ LoadSolutions BasicCylinder<Model>::solve_load(double target) const {
     }
   }
 
-  // The piece holding v_lo.
-  long long nr = count_side(v_lo, cr_), nl = count_side(v_lo, cl_);
-  double u_c = cr_;
-  if (nr >= 1) u_c = std::max(u_c, breakpoint(cr_, nr));
-  if (nl >= 1) u_c = std::max(u_c, breakpoint(cl_, nl));
-  Sample u, v;
-  sample(u_c, nr, nl, u, calls);
-  if (u_c == cr_) {  // the jump at c^r from P = 0
-    const double above = u.sum * rho2_;
-    if (above == target) res.c_over_R.push_back(cr_);
-    if ((0.0 < target && target < above) || (above < target && target < 0.0))
-      res.gaps.push_back(LoadGap{cr_, 0.0, above});
-  }
+  // Branch and bound over [u0, E): u0 starts the piece holding v_lo, E is the first breakpoint above c_hi
+  // (or c_max). A node spans breakpoints [a, e) and carries the sums at a (asperities of a's piece) and at
+  // e- (those of the piece before e); its per-asperity bounds decide whether the target can be met inside.
   const double inf = std::numeric_limits<double>::infinity();
-  for (;;) {
-    const double br = nr + 1 <= i_max_ ? breakpoint(cr_, nr + 1) : inf;
-    const double bl = nl + 1 <= i_max_ ? breakpoint(cl_, nl + 1) : inf;
-    double v_c = std::min(br, bl);
-    const bool last = !(v_c <= c_max_);
-    if (last) v_c = c_max_;
-    sample(v_c, nr, nl, v, calls);  // P(v-)
-    if (v_c > u.c) solve_piece(u, v, nr, nl, target, res.c_over_R, calls);
-    if (last) break;
-    // Enter every asperity whose breakpoint is v_c, then P(v+) = P(v).
-    long long nr2 = nr, nl2 = nl;
-    while (nr2 + 1 <= i_max_ && breakpoint(cr_, nr2 + 1) == v_c) ++nr2;
-    while (nl2 + 1 <= i_max_ && breakpoint(cl_, nl2 + 1) == v_c) ++nl2;
-    Sample w;
-    w.c = v_c;
+  const auto next_after = [&](double c) {  // the first breakpoint > c (inf if none in the table)
+    const long long nr = count_side(c, cr_), nl = count_side(c, cl_);
+    return std::min(nr + 1 <= i_max_ ? breakpoint(cr_, nr + 1) : inf, nl + 1 <= i_max_ ? breakpoint(cl_, nl + 1) : inf);
+  };
+  const auto last_at_or_below = [&](double c) {  // the last breakpoint <= c (c^r if none)
+    const long long nr = count_side(c, cr_), nl = count_side(c, cl_);
+    double b = cr_;
+    if (nr >= 1) b = std::max(b, breakpoint(cr_, nr));
+    if (nl >= 1) b = std::max(b, breakpoint(cl_, nl));
+    return b;
+  };
+  const auto counts_before = [&](double e, long long& nr, long long& nl) {  // the piece ending at e
+    nr = count_side(e, cr_);
+    nl = count_side(e, cl_);
+    while (nr >= 1 && breakpoint(cr_, nr) == e) --nr;
+    while (nl >= 1 && breakpoint(cl_, nl) == e) --nl;
+  };
+  struct Node {
+    Sample a, e;
+    long long nra, nla, nre, nle;
+  };
+  // Lower and upper bounds of P on [a, e) (rho units). Asperities of a's piece range over [a - s_i, e - s_i];
+  // later ones are inactive (0) or range over [threshold, e - s_i]. f is unimodal: its max on a range is at an
+  // end, its min too unless the range may hold the pull-off.
+  const auto bounds = [&](const Node& n, double& lo, double& hi) {
+    lo = hi = 0;
+    const auto umin = [&](double ax, double ay, double qx, double qy) {
+      return ay <= po_lo_ ? qy : (ax >= po_hi_ ? qx : std::min(q_po_lb_, std::min(qx, qy)));
+    };
+    std::size_t ka = 0, ke = 0;
+    const auto side = [&](long long i0, long long na, long long ne, double thr, double qthr) {
+      for (long long i = i0; i <= ne; ++i, ++ke) {
+        const double ay = n.e.c - s_[i], qy = n.e.q[ke];
+        if (i <= na) {
+          const double qx = n.a.q[ka++];
+          lo += umin(n.a.c - s_[i], ay, qx, qy);
+          hi += std::max(qx, qy);
+        } else {
+          lo += std::min(0.0, umin(thr, ay, qthr, qy));
+          hi += std::max(0.0, std::max(qthr, qy));
+        }
+      }
+    };
+    side(0, n.nra, n.nre, cr_, landing_.q_over_Estar_rho2);
+    side(1, n.nla, n.nle, cl_, fold_.q_over_Estar_rho2);
+  };
+  // The sum just above breakpoint m, from the one just below plus the asperities entering at m.
+  const auto extend = [&](const Sample& below, long long nr, long long nl, long long nr2, long long nl2, Sample& w) {
+    w.c = below.c;
+    w.q.clear();
     w.q.reserve(static_cast<std::size_t>(nr2 + 1 + nl2));
-    w.q.assign(v.q.begin(), v.q.begin() + (nr + 1));
-    for (long long i = nr + 1; i <= nr2; ++i) w.q.push_back(right_state(v_c - s_[i]).q_over_Estar_rho2);
-    w.q.insert(w.q.end(), v.q.begin() + (nr + 1), v.q.end());
-    for (long long i = nl + 1; i <= nl2; ++i) w.q.push_back(left_state(v_c - s_[i]).q_over_Estar_rho2);
+    w.q.assign(below.q.begin(), below.q.begin() + (nr + 1));
+    for (long long i = nr + 1; i <= nr2; ++i) w.q.push_back(right_state(below.c - s_[i]).q_over_Estar_rho2);
+    w.q.insert(w.q.end(), below.q.begin() + (nr + 1), below.q.end());
+    for (long long i = nl + 1; i <= nl2; ++i) w.q.push_back(left_state(below.c - s_[i]).q_over_Estar_rho2);
     calls += (nr2 - nr) + (nl2 - nl);
     w.sum = 0;
-    for (double q : w.q) w.sum += q;  // the order of sum_fixed
-    const double below = v.sum * rho2_, above = w.sum * rho2_;
-    if (above == target) res.c_over_R.push_back(v_c);
+    for (double q : w.q) w.sum += q;  // the order of sum_fixed, so w.sum equals load_over_EstarR2 at m
+  };
+  const auto jump = [&](double m, double below, double above) {
+    if (above == target) res.c_over_R.push_back(m);
     if ((below < target && target < above) || (above < target && target < below))
-      res.gaps.push_back(LoadGap{v_c, below, above});
-    nr = nr2;
-    nl = nl2;
-    u = std::move(w);
-    if (v_c >= c_hi) break;  // P > target from c_hi on: no root or gap beyond
+      res.gaps.push_back(LoadGap{m, below, above});
+  };
+
+  Node root;
+  root.nra = count_side(v_lo, cr_);
+  root.nla = count_side(v_lo, cl_);
+  const double u0 = last_at_or_below(v_lo);
+  sample(u0, root.nra, root.nla, root.a, calls);
+  if (u0 == cr_) jump(cr_, 0.0, root.a.sum * rho2_);  // the jump at c^r from P = 0
+  const double e0 = std::min(next_after(c_hi), c_max_);
+  counts_before(e0, root.nre, root.nle);
+  if (e0 == c_max_ && next_after(std::nextafter(c_max_, -inf)) > c_max_) {  // c_max is not a breakpoint
+    root.nre = count_side(c_max_, cr_);
+    root.nle = count_side(c_max_, cl_);
   }
+  sample(e0, root.nre, root.nle, root.e, calls);
+  std::vector<Node> stack;
+  stack.push_back(std::move(root));
+  while (!stack.empty()) {
+    Node n = std::move(stack.back());
+    stack.pop_back();
+    if (n.nre == n.nra && n.nle == n.nla) {  // one piece: P is continuous and convex on it
+      if (n.e.c > n.a.c) solve_piece(n.a, n.e, n.nra, n.nla, target, res.c_over_R, calls);
+      continue;
+    }
+    double lo, hi;
+    bounds(n, lo, hi);
+    if (lo * rho2_ > target || hi * rho2_ < target) continue;
+    // Split at a breakpoint near the middle of (a, e).
+    const double mid = 0.5 * (n.a.c + n.e.c);
+    double m = next_after(mid);
+    if (!(m < n.e.c)) m = last_at_or_below(mid);
+    if (!(m > n.a.c && m < n.e.c))
+      detail::fail(ErrorKind::internal, "solve_load: no breakpoint inside [" + detail::format_double(n.a.c) + ", " +
+                                            detail::format_double(n.e.c) + ")");
+    long long nrm, nlm;
+    counts_before(m, nrm, nlm);
+    const long long nrm2 = count_side(m, cr_), nlm2 = count_side(m, cl_);
+    Node left, right;
+    sample(m, nrm, nlm, left.e, calls);
+    extend(left.e, nrm, nlm, nrm2, nlm2, right.a);
+    jump(m, left.e.sum * rho2_, right.a.sum * rho2_);
+    left.a = std::move(n.a);
+    left.nra = n.nra; left.nla = n.nla; left.nre = nrm; left.nle = nlm;
+    right.e = std::move(n.e);
+    right.nra = nrm2; right.nla = nlm2; right.nre = n.nre; right.nle = n.nle;
+    stack.push_back(std::move(right));
+    stack.push_back(std::move(left));
+  }
+  std::sort(res.gaps.begin(), res.gaps.end(),
+            [](const LoadGap& x, const LoadGap& y) { return x.c_over_R < y.c_over_R; });
   std::sort(res.c_over_R.begin(), res.c_over_R.end());
   res.c_over_R.erase(std::unique(res.c_over_R.begin(), res.c_over_R.end()), res.c_over_R.end());
   res.asperity_evaluations = calls;
