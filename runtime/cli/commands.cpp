@@ -3,6 +3,7 @@
 #include <map>
 
 #include "adhroll/exact.hpp"
+#include "adhroll/cylinder.hpp"
 #include "adhroll/table.hpp"
 #include "adhroll/detail/check.hpp"
 #include "args.hpp"
@@ -15,6 +16,8 @@ const std::map<std::string, CommandSpec>& command_specs() {
   static const std::map<std::string, CommandSpec> specs = {
       {"asperity", {{"gamma", "p0", "source", "table", "c"}, {}}},
       {"info", {{"table"}, {}}},
+      {"cylinder", {{"gamma", "p0", "rho-over-R", "N", "c", "load", "sigma-over-R", "source", "table"},
+                    {"profile", "paper-gaussian"}}},
   };
   return specs;
 }
@@ -55,6 +58,65 @@ std::string asperity(const Args& a) {
   return asperity_json(table_of(a).asperity(g, p0), cs);
 }
 
+// ---- cylinder: R units (c/R, P/(E* R^2), S/R^2, M/(E* R^3)) -------------------------------------
+template <class Model>
+void cylinder_state(Json& j, const BasicCylinder<Model>& cyl, double c, const Args& a) {
+  const CylinderState st = cyl.state(c);
+  double M;
+  if (a.has("sigma-over-R")) {
+    GaussianHeights h;
+    h.sigma_over_R = a.number("sigma-over-R");
+    h.n1 = a.switches.count("paper-gaussian") ? GaussianN1::paper : GaussianN1::shifted_by_c_r;
+    M = cyl.moment_over_EstarR3(c, h);
+  } else {
+    M = cyl.moment_over_EstarR3(c);
+  }
+  j.open('{').field("c", c).field("P", st.load_over_EstarR2).key("N_r").integer(st.N_r).key("N_l").integer(st.N_l);
+  j.field("S_r", st.real_area_over_R2).field("S_n", st.nominal_area_over_R2).field("M", M);
+  if (a.switches.count("profile")) {
+    j.key("asperities").open('[');
+    for (const ProfilePoint& p : cyl.profile(c)) {
+      j.open('{').field("x", p.x_over_R).field("c", p.c_over_R).field("q", p.q_over_EstarR2).field("a", p.a_over_R);
+      j.key("branch").string(p.side == Side::right ? "approach" : p.side == Side::left ? "withdrawal" : "center");
+      j.key("state").string(to_string(p.branch)).close('}');
+    }
+    j.close(']');
+  }
+  j.close('}');
+}
+
+template <class Model>
+std::string cylinder_json(const Model& model, const Args& a) {
+  Geometry g;
+  g.rho_over_R = a.number("rho-over-R");
+  g.N = a.count("N");
+  if (a.switches.count("paper-gaussian") && !a.has("sigma-over-R"))
+    detail::fail(ErrorKind::bad_argument, "--paper-gaussian needs --sigma-over-R");
+  const BasicCylinder<Model> cyl(model, g);
+  Json j;
+  if (a.has("c") == a.has("load"))
+    detail::fail(ErrorKind::bad_argument, "adhroll cylinder: give exactly one of --c C and --load P");
+  if (a.has("c")) {
+    cylinder_state(j, cyl, a.number("c"), a);
+    return j.text();
+  }
+  const LoadSolutions sol = cyl.solve_load(a.number("load"));
+  j.open('{').field("load", sol.load_over_EstarR2).key("solutions").open('[');
+  for (double c : sol.c_over_R) cylinder_state(j, cyl, c, a);
+  j.close(']').key("gaps").open('[');
+  for (const LoadGap& gp : sol.gaps)
+    j.open('{').field("c", gp.c_over_R).field("P_below", gp.load_below_over_EstarR2).field("P_above", gp.load_above_over_EstarR2).close('}');
+  j.close(']').key("zero_without_contact").boolean(sol.zero_without_contact).close('}');
+  return j.text();
+}
+
+std::string cylinder(const Args& a) {
+  const bool exact = use_exact(a);
+  const double g = a.number("gamma"), p0 = a.number("p0");
+  if (exact) return cylinder_json(ExactAsperity(Material(g, p0)), a);
+  return cylinder_json(table_of(a).asperity(g, p0), a);
+}
+
 std::string info(const Args& a) {
   const TableSet t = table_of(a);
   const TableInfo& i = t.info();
@@ -78,6 +140,7 @@ std::string run(int argc, const char* const* argv) {
   const Args a = parse(argc, argv, command_specs());
   if (a.command == "asperity") return asperity(a);
   if (a.command == "info") return info(a);
+  if (a.command == "cylinder") return cylinder(a);
   detail::fail(ErrorKind::internal, "command '" + a.command + "' has no handler");
 }
 

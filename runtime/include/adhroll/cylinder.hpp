@@ -761,10 +761,6 @@ LoadSolutions BasicCylinder<Model>::solve_load(double target) const {
   if (u0 == cr_) jump(cr_, 0.0, root.a.sum * rho2_);  // the jump at c^r from P = 0
   const double e0 = std::min(next_after(c_hi), c_max_);
   counts_before(e0, root.nre, root.nle);
-  if (e0 == c_max_ && next_after(std::nextafter(c_max_, -inf)) > c_max_) {  // c_max is not a breakpoint
-    root.nre = count_side(c_max_, cr_);
-    root.nle = count_side(c_max_, cl_);
-  }
   sample(e0, root.nre, root.nle, root.e, calls);
   std::vector<Node> stack;
   stack.push_back(std::move(root));
