@@ -42,3 +42,25 @@ endforeach()
 add_library(header_check OBJECT ${header_sources})
 target_link_libraries(header_check PRIVATE adhroll::adhroll adhroll_warnings)
 target_compile_options(header_check PRIVATE -std=c++17)
+
+# Reliability (issue 7): bad input through the library and the CLI, corrupt tables, an interrupted
+# generator. It runs the built programs, and damages copies of the default table with the HDF5 C API.
+adhroll_test(test_reliability test_reliability.cpp)
+target_include_directories(test_reliability PRIVATE ${HDF5_INCLUDE_DIRS})
+target_link_libraries(test_reliability PRIVATE ${HDF5_HL_LIBRARIES} ${HDF5_LIBRARIES})
+target_compile_definitions(test_reliability PRIVATE
+  ADHROLL_CLI="$<TARGET_FILE:adhroll_cli>"
+  ADHROLL_DEFAULT_TABLE_PATH="${PROJECT_SOURCE_DIR}/tables/default.h5")
+add_dependencies(test_reliability adhroll_cli)
+if(TARGET adhroll-generate)
+  target_compile_definitions(test_reliability PRIVATE ADHROLL_GENERATE="$<TARGET_FILE:adhroll-generate>")
+  add_dependencies(test_reliability adhroll-generate)
+else()
+  target_compile_definitions(test_reliability PRIVATE ADHROLL_GENERATE="")
+endif()
+
+# Thread safety (Catch2 tag [threads]; ctest label "threads", which the tsan test preset selects).
+add_executable(test_threads test_threads.cpp $<TARGET_OBJECTS:adhroll_test_main>)
+target_link_libraries(test_threads PRIVATE adhroll::adhroll Catch2::Catch2 Threads::Threads adhroll_warnings)
+target_compile_definitions(test_threads PRIVATE ADHROLL_DEFAULT_TABLE_PATH="${PROJECT_SOURCE_DIR}/tables/default.h5")
+catch_discover_tests(test_threads PROPERTIES LABELS threads)

@@ -128,7 +128,11 @@ void check_against_scan(const ExactCylinder& cyl, const Scan& s, double T, doubl
 
 // Targets that probe one scan: levels across the range of P, negative ones, and dips inside pieces
 // (both ends above the target, a minimum below it: two roots in one piece).
-std::vector<double> targets_from(const Scan& s) {
+struct Targets {
+  std::vector<double> t;
+  int dips = 0;  // targets inside a dip of one piece
+};
+Targets targets_from(const Scan& s) {
   double lo = std::numeric_limits<double>::infinity(), hi = -lo;
   for (const auto& p : s.P)
     for (double v : p) { lo = std::min(lo, v); hi = std::max(hi, v); }
@@ -144,7 +148,7 @@ std::vector<double> targets_from(const Scan& s) {
       ++dips;
     }
   }
-  return t;
+  return Targets{t, dips};
 }
 
 }  // namespace
@@ -205,6 +209,35 @@ TEST_CASE("below c^r nothing interacts", "[cylinder]") {
   CHECK(cyl.load_over_EstarR2(cyl.c_r_over_R()) < 0.0);
 }
 
+TEST_CASE("an asperity entering at a left breakpoint carries the fold force", "[cylinder]") {
+  // At lambda = 2 ExactAsperity::withdrawal(c_l()) itself lands an ulp below the fold and returns no state;
+  // the cylinder must still give the entering asperity its fold state, never a silent 0.
+  for (const double gamma : {9.0 / (16 * pi) * std::pow(std::pow(0.1, 2.0 / 3), 3), 0.01}) {
+    const ExactAsperity e(Material(gamma, 0.1));
+    const double rho = 0.01;
+    const long long N = 5000;
+    const ExactCylinder cyl(e, Geometry{rho, N});
+    // The fold force from just above the fold: q - q(c^l) ~ sqrt(c - c^l), so 1e-14 relative moves q ~1e-7.
+    const double q_fold = e.withdrawal(e.c_l() * (1 - 1e-14)).q_over_Estar_rho2 * rho * rho;
+    REQUIRE(q_fold < 0.0);
+    for (long long k : {3LL, 10LL, 25LL}) {
+      // The smallest c at which left asperity k counts (the library's breakpoint, found through counts()).
+      double b = cyl.c_l_over_R() + s_of(k, N);
+      if (b <= cyl.c_r_over_R()) continue;
+      while (cyl.counts(b).N_l < k) b = std::nextafter(b, 1.0);
+      while (cyl.counts(std::nextafter(b, -1.0)).N_l >= k) b = std::nextafter(b, -1.0);
+      const std::vector<ProfilePoint> p = cyl.profile(b);
+      REQUIRE(p.front().side == Side::left);
+      REQUIRE(p.front().index == k);
+      CHECK(p.front().branch != Branch::none);
+      CHECK(p.front().q_over_EstarR2 == Approx(q_fold).epsilon(1e-6));
+      // And P jumps there by that force.
+      const double jump = cyl.load_over_EstarR2(b) - cyl.load_over_EstarR2(std::nextafter(b, -1.0));
+      CHECK(jump == Approx(q_fold).epsilon(1e-6).margin(1e-12 * std::fabs(cyl.load_over_EstarR2(b))));
+    }
+  }
+}
+
 TEST_CASE("closed-form counts match brute-force counting", "[cylinder]") {
   for (long long N : {1LL, 3LL, 4LL, 7LL, 100LL, 5000LL, 1000003LL}) {
     const ExactAsperity e(Material(0.01, 0.1));
@@ -219,9 +252,9 @@ TEST_CASE("closed-form counts match brute-force counting", "[cylinder]") {
     for (double c : cs) {
       if (!(c <= cyl.max_c_over_R()) || c < cr) continue;
       long long nr = 0, nl = 0;  // the definitions of physics.md section 5, counted one by one
-      for (long long i = 1; i <= N / 2; ++i) {
+      for (long long i = 1; i <= N / 2 && c - s_of(i, N) >= cl; ++i) {  // s_i increases up to N/2
         if (c - s_of(i, N) >= cr) ++nr;
-        if (c - s_of(i, N) >= cl) ++nl;
+        ++nl;
       }
       INFO("N " << N << " c/R = " << c);
       const Counts n = cyl.counts(c);
@@ -365,7 +398,9 @@ TEST_CASE("solve_load finds every root and gap that a dense scan finds (N = 500,
     const double c_top = cyl.max_c_over_R();
     const Scan s = dense_scan(cyl, e, rho, N, c_top, 64);
     const double force = std::fabs(e.pull_off()) * rho * rho;
-    for (double T : targets_from(s)) check_against_scan(cyl, s, T, force, std::numeric_limits<double>::infinity());
+    const Targets t = targets_from(s);
+    CHECK(t.dips >= 1);  // the two-roots-in-one-piece case is exercised
+    for (double T : t.t) check_against_scan(cyl, s, T, force, std::numeric_limits<double>::infinity());
     // Targets above every P in the domain: nothing, cleanly.
     const LoadSolutions none = cyl.solve_load(2.0 * cyl.load_over_EstarR2(c_top));
     CHECK(none.c_over_R.empty());
@@ -382,7 +417,9 @@ TEST_CASE("solve_load at Fig. 4's geometry against a dense scan, positive and ne
   const double c_top = 3e-3;
   const Scan s = dense_scan(cyl, e, rho, N, c_top, 48);
   const double force = std::fabs(e.pull_off()) * rho * rho;
-  std::vector<double> targets = targets_from(s);
+  const Targets tg = targets_from(s);
+  CHECK(tg.dips >= 1);  // the two-roots-in-one-piece case is exercised
+  std::vector<double> targets = tg.t;
   targets.erase(std::remove_if(targets.begin(), targets.end(), [&](double t) { return t > 0.5 * s.P.back().back(); }),
                 targets.end());
   for (double t : {1.25e-4, 5e-5, -1e-6, -1e-5}) targets.push_back(t);

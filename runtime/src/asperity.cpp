@@ -13,7 +13,7 @@ constexpr double half_pi = 1.570796326794896619231321691639751442;
 
 Asperity::Asperity(const Material& m, std::shared_ptr<const std::vector<double>> nodes, std::size_t n_x,
                    double x_step, double y_max, double y_exact)
-    : material_(m), curve_(m.lambda()), nodes_(std::move(nodes)), n_x_(n_x) {
+    : material_(m), curve_(m.lambda()), nodes_(std::move(nodes)), n_x_(n_x), y_max_(-1.0) {
   const MaugisScales& s = m.scales();
   D_ = s.D_over_rho;
   inv_D_ = 1.0 / s.D_over_rho;
@@ -27,6 +27,7 @@ Asperity::Asperity(const Material& m, std::shared_ptr<const std::vector<double>>
   half_pi_lambda_ = half_pi * curve_.lambda();
   no_contact_piece_ = curve_.fold_on_no_contact();
   if (nodes_) {
+    node_data_ = nodes_->data();
     inv_x_step_ = 1.0 / x_step;
     y_max_ = y_max;
     y_exact_ = y_exact;
@@ -45,8 +46,8 @@ Asperity::PA Asperity::stable(double delta) const {
     return {-half_pi_lambda_ * b * b, 0.0};
   }
   const double y = delta - delta_s_;
-  if (nodes_ && y >= y_exact_ && y <= y_max_) {
-    const detail::PA v = detail::eval_curve(nodes_->data(), n_x_, inv_x_step_, y);
+  if (y >= y_exact_ && y <= y_max_) {  // y_max_ < 0 without a table (exact fallback)
+    const detail::PA v = detail::eval_curve(node_data_, n_x_, inv_x_step_, y);
     return {v.P, v.A};
   }
   const MaugisPoint p = curve_.stable(delta);  // exact fallback, or the exact zone near lambda_1

@@ -62,6 +62,7 @@ class Asperity {
   Material material_;
   MaugisCurve curve_;
   std::shared_ptr<const std::vector<double>> nodes_;  // [n_x][4], derivatives times x_step; null = exact
+  const double* node_data_ = nullptr;                 // nodes_->data(), kept alive by nodes_
   std::size_t n_x_ = 0;
   double inv_x_step_ = 0, y_max_ = 0, y_exact_ = 0;
   double D_, inv_D_, F_, L_, c_l_;

@@ -186,9 +186,14 @@ class BasicCylinder {
   ///     window of width c0 - threshold at indices >= i0(c), and 2 sin^2 is convex in i (arc <= 90 deg),
   ///     so Nb <= 2 + (c0 - threshold)/(s_{i0+1} - s_{i0}) (one for the window, one for rounding). LB is
   ///     nondecreasing; once LB(c_hi) > target nothing above c_hi can meet it. Bisection finds c_hi.
-  ///   * The pieces in [v_lo, c_hi] are then scanned one by one. Bisections stop when at most one
-  ///     breakpoint is left between the ends (counts are O(1)), so the cost is O(log) sums plus the few
-  ///     pieces near the roots.
+  ///   * Both searches start at c^r and double their step, then bisect until at most one breakpoint is left
+  ///     between the ends (counts are O(1)); a sum never looks far above the answer.
+  ///   * Inside [v_lo, c_hi], branch and bound over breakpoint-aligned intervals [a, e): with the sums at a
+  ///     and e-, each asperity is bounded on the interval (old ones by their two end values and, if they may
+  ///     pass it, the pull-off; ones entering inside by 0, their threshold state and their value at e-);
+  ///     intervals whose bounds exclude the target are dropped, the others split at a breakpoint near the
+  ///     middle (the jump there is checked for a gap) down to single pieces.
+  /// Cost: ~16 sums at Fig. 4 (1.2e3 asperity states), 20-55 sums for N from 5e3 to 1e6.
   /// Roots are converged to about 2e-15 relative in c. Throws adhroll::Error if the target is not finite.
   LoadSolutions solve_load(double load_over_EstarR2) const;
 

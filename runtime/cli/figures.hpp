@@ -1,0 +1,109 @@
+// The paper's figures 3-7 (Goryacheva & Makhovskaya 2007; physics.md sections 5-6): their data, computed
+// with the library's public API, and `adhroll figures --out DIR`, which writes them as CSV + PNG (gnuplot).
+//
+// Units as in the paper: one asperity in rho units (c/rho, q/(E* rho^2)); the cylinder in R units per row
+// (x/R, c/R, P/(E* R^2), S/R^2, M/(E* R^3)). The data functions are exposed so that the tests assert the
+// paper's claims on exactly the numbers that are plotted (tests/test_paper.cpp).
+#pragma once
+#include <string>
+#include <vector>
+
+#include "adhroll/cylinder.hpp"
+#include "adhroll/exact.hpp"
+
+namespace adhroll::cli {
+
+/// Writes fig3.png..fig7.png and fig3.csv..fig7.csv into out_dir (created if missing); returns a JSON
+/// summary (key numbers of each figure) as text. Throws adhroll::Error on failure (e.g. gnuplot missing).
+/// The gnuplot scripts fig3.gp..fig7.gp are left next to the CSVs, so a figure can be restyled by hand.
+std::string write_figures(const std::string& out_dir);
+
+namespace paper {
+
+// ---- Fig. 3: q(c) of one asperity -------------------------------------------------------------------
+struct CurvePoint {
+  AsperityState state;  ///< rho units
+  bool stable = false;  ///< d c/ds > 0 along the curve
+};
+struct Fig3Panel {
+  double gamma_bar = 0, p0_bar = 0, lambda = 0;
+  double c_r = 0, c_l = 0, c_contact = 0, dw = 0, pull_off = 0;  ///< rho units (exact model)
+  AsperityState landing, fold;                                    ///< after the jump-in; at the jump-out
+  double c_min = 0, c_max = 0;                                    ///< plotted range of c/rho
+  std::vector<CurvePoint> curve;    ///< the whole equilibrium curve (exact), in the order of its parameter s
+  std::vector<double> c;            ///< grid for the branches (contains c^l, c^r and the double below c^r)
+  std::vector<double> q_r, q_l;     ///< approach / withdrawal branches on the grid (table model)
+  double dw_quadrature = 0;         ///< -integral of the plotted q^l over [c^l, c^r] (trapezoids)
+};
+/// Panel (a): the paper's gammabar = 0.01, p0bar = 0.1 (lambda = 1.13: fold and landing on the contact
+/// branch, so the no-contact part is all unstable). Panel (b): gammabar = 0.1, p0bar = 0.1 (Fig. 6's case,
+/// lambda = 0.52: the whole loop lies on the no-contact branch).
+std::vector<Fig3Panel> fig3_data();
+
+// ---- Fig. 4: mean pressure per asperity -------------------------------------------------------------
+struct Fig4Case {
+  double gamma_bar = 0, p0_bar = 0;
+  std::vector<double> roots;         ///< every c/R with P(c) = target (solve_load); the first is plotted
+  CylinderState state;               ///< at roots.front()
+  double moment = 0;                 ///< single-level M/(E* R^3) at roots.front()
+  std::vector<ProfilePoint> profile; ///< by increasing x
+  bool exact_model = false;          ///< bound with Fallback::exact (outside the table's domain)
+};
+struct Fig4Data {
+  double rho_over_R = 0, load = 0, pitch = 0;  ///< pitch = l/R = 2 pi/N
+  long long N = 0;
+  Fig4Case adhesion, no_adhesion;  ///< gammabar = 0.01 and 1e-9 (exact model), p0bar = 0.1
+};
+Fig4Data fig4_data();
+
+// ---- Fig. 5: contact areas against the load --------------------------------------------------------
+struct Fig5Point {
+  double c = 0, P = 0, S_n = 0, S_r = 0;
+  long long N_r = 0, N_l = 0;
+  long long piece = 0;  ///< index of the interval between breakpoints of P(c) (fixed set of asperities)
+};
+struct Fig5Curve {
+  double gamma_bar = 0, p0_bar = 0, c_r = 0, c_l = 0;
+  bool exact_model = false;
+  std::vector<Fig5Point> points;  ///< ascending c, from just below c^r; pieces sampled end to end
+  double P_min = 0;               ///< least P of the samples with contact (< 0 with adhesion)
+};
+struct Fig5Data {
+  double rho_over_R = 0, P_max = 0;
+  long long N = 0;
+  Fig5Curve adhesion, no_adhesion;
+};
+Fig5Data fig5_data();
+
+// ---- Fig. 6: moment against d = -c ------------------------------------------------------------------
+struct Fig6Point {
+  double d = 0, M_single = 0, M_gauss = 0;
+};
+struct Fig6Data {
+  double gamma_bar = 0, p0_bar = 0, rho_over_R = 0, sigma_over_R = 0;
+  long long N = 0;
+  double c_r = 0, M_saturation = 0;  ///< c^r/R; N dw/(2 pi)
+  std::vector<Fig6Point> points;     ///< ascending d (includes d = -c^r and the double above it)
+};
+Fig6Data fig6_data();
+
+// ---- Fig. 7: moment against the work of adhesion ----------------------------------------------------
+struct Fig7Point {
+  double x = 0;  ///< gamma/(p0 R)
+  double gamma_bar = 0, lambda = 0, dw = 0, M = 0;  ///< dw in rho units, M/(E* R^3)
+};
+struct Fig7Curve {
+  double rho_over_R = 0;
+  double x_saturation = 0;  ///< gamma/(p0 R) at lambda = lambda_landing_switch() (gammabar = 16 p0bar^2/pi)
+  double M_saturation = 0;  ///< N (17/12) pi p0bar b*^4 rho^3/(2 pi), the closed form
+  std::vector<Fig7Point> points;
+};
+struct Fig7Data {
+  double p0_bar = 0, c_over_R = 0;  ///< penetration used (>= c^r for every point)
+  long long N = 0;
+  std::vector<Fig7Curve> curves;    ///< rho/R = 0.01 and 0.012
+};
+Fig7Data fig7_data();
+
+}  // namespace paper
+}  // namespace adhroll::cli
