@@ -3,7 +3,7 @@
 find_package(benchmark REQUIRED)
 
 # What the figures were built with: they are published next to the compiler and flags (engineering.md).
-# A configured header, not -D definitions, so that flags with spaces and quotes survive intact.
+# A configured header, not -D definitions, so that flags with spaces and brackets survive intact.
 string(TOUPPER "${CMAKE_BUILD_TYPE}" _adhroll_bt)
 string(STRIP "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${_adhroll_bt}} [${CMAKE_BUILD_TYPE}]" _adhroll_flags)
 configure_file(build_info.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/build_info.hpp @ONLY)
@@ -12,6 +12,21 @@ add_executable(adhroll-bench bench.cpp)
 set_target_properties(adhroll-bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 target_link_libraries(adhroll-bench PRIVATE adhroll::adhroll benchmark::benchmark adhroll_warnings)
 target_include_directories(adhroll-bench PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
+# BM_TableLoad reads the shipped table itself (file and image paths).
+target_compile_definitions(adhroll-bench PRIVATE ADHROLL_DEFAULT_TABLE_PATH="${PROJECT_SOURCE_DIR}/tables/default.h5")
 
 # Runs every benchmark once, briefly: proves they still build and run, asserts nothing about speed.
 add_test(NAME bench_smoke COMMAND adhroll-bench --benchmark_min_time=0.01)
+
+# adhroll-report generates its coarse and fine tables with adhroll-generate (found beside itself).
+if(TARGET adhroll-generate)
+  add_executable(adhroll-report report.cpp)
+  set_target_properties(adhroll-report PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+  target_link_libraries(adhroll-report PRIVATE adhroll::adhroll Boost::headers adhroll_warnings)
+  target_include_directories(adhroll-report PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
+  target_compile_definitions(adhroll-report PRIVATE ADHROLL_DEFAULT_TABLE_PATH="${PROJECT_SOURCE_DIR}/tables/default.h5")
+  add_dependencies(adhroll-report adhroll-generate)
+  # A small run (one generated table, few points, no plot) into the build tree: the report still works.
+  add_test(NAME bench_report_smoke
+           COMMAND adhroll-report --quick --no-plot --out ${CMAKE_CURRENT_BINARY_DIR}/report-smoke)
+endif()

@@ -58,6 +58,16 @@ const AsperityInputs& paper_asperity() {
   return in;
 }
 
+// Share of the inputs that the table answers with the exact solve (Fig. 4's lambda = 1.13 lies in the exact
+// zone around the fold switch): they cost about as much as BM_AsperityExact's calls.
+double exact_zone_share(const AsperityInputs& in) {
+  const std::string& spec = TableSet::embedded().info().spec;
+  const double band = std::stod(bench::spec_value(spec, "exact_zone_band")), x = std::stod(bench::spec_value(spec, "exact_zone_x"));
+  double n = 0;
+  for (double c : in.c_over_rho) n += bench::in_exact_zone(in.exact, c, band, x) ? 1.0 : 0.0;
+  return n / static_cast<double>(in.c_over_rho.size());
+}
+
 void BM_AsperityTable(benchmark::State& state) {
   const AsperityInputs& in = paper_asperity();
   std::size_t i = 0;
@@ -67,6 +77,7 @@ void BM_AsperityTable(benchmark::State& state) {
     i = (i + 1) & kMask;
   }
   state.SetItemsProcessed(state.iterations());
+  state.counters["exact_zone_share"] = exact_zone_share(in);
 }
 BENCHMARK(BM_AsperityTable);
 
@@ -80,6 +91,7 @@ void BM_AsperityTableBatch(benchmark::State& state) {
     benchmark::ClobberMemory();
   }
   state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(kPoints));
+  state.counters["exact_zone_share"] = exact_zone_share(in);
 }
 BENCHMARK(BM_AsperityTableBatch);
 
@@ -97,15 +109,32 @@ BENCHMARK(BM_AsperityExact);
 
 // --- binding a scene ----------------------------------------------------------------------------------
 
-std::vector<bench::MaterialPoint> materials(bool fold_band) {
-  Rng r(fold_band ? 0xF01DBA4D : 0xB1ADB1AD);
+enum class BindSet { domain, tabulated, fold_band };
+
+bool in_fold_band(const bench::MaterialPoint& m) {
+  const double lambda = maugis_lambda(m.gamma_bar, m.p0_bar);
+  return lambda >= kFoldBandLo && lambda <= kFoldBandHi;
+}
+
+std::vector<bench::MaterialPoint> materials(BindSet set) {
+  Rng r(0xB1ADB1AD + static_cast<std::uint64_t>(set));
   const bench::Domain d;
   std::vector<bench::MaterialPoint> m(kPoints);
-  for (auto& x : m) x = fold_band ? bench::draw_material_at_lambda(r, d, kFoldBandLo, kFoldBandHi) : bench::draw_material(r, d);
+  for (auto& x : m) {
+    if (set == BindSet::fold_band) {
+      x = bench::draw_material_at_lambda(r, d, kFoldBandLo, kFoldBandHi);
+      continue;
+    }
+    do x = bench::draw_material(r, d);
+    while (set == BindSet::tabulated && in_fold_band(x));
+  }
   return m;
 }
 
-void bind_scenes(benchmark::State& state, const std::vector<bench::MaterialPoint>& m) {
+void bind_scenes(benchmark::State& state, BindSet set) {
+  static const std::vector<bench::MaterialPoint> sets[] = {materials(BindSet::domain), materials(BindSet::tabulated),
+                                                           materials(BindSet::fold_band)};
+  const std::vector<bench::MaterialPoint>& m = sets[static_cast<int>(set)];
   const TableSet table = TableSet::embedded();
   std::size_t i = 0;
   for (auto _ : state) {
@@ -114,18 +143,22 @@ void bind_scenes(benchmark::State& state, const std::vector<bench::MaterialPoint
     i = (i + 1) & kMask;
   }
   state.SetItemsProcessed(state.iterations());
+  // Share of the inputs whose lambda lies in the fold band (bound with the exact curve, ~100x slower).
+  double band = 0;
+  for (const auto& x : m) band += in_fold_band(x) ? 1.0 : 0.0;
+  state.counters["fold_band_share"] = band / static_cast<double>(kPoints);
 }
 
-void BM_SceneBind(benchmark::State& state) {
-  static const std::vector<bench::MaterialPoint> m = materials(false);
-  bind_scenes(state, m);
-}
-BENCHMARK(BM_SceneBind);
+// Log-uniform over the whole default domain: the mean includes the few materials of the fold band.
+void BM_SceneBind(benchmark::State& state) { bind_scenes(state, BindSet::domain); }
+BENCHMARK(BM_SceneBind)->Unit(benchmark::kMicrosecond);
 
-void BM_SceneBindFoldBand(benchmark::State& state) {
-  static const std::vector<bench::MaterialPoint> m = materials(true);
-  bind_scenes(state, m);
-}
+// The same draw without the fold band: a material bound by interpolating the tabulated family.
+void BM_SceneBindTabulated(benchmark::State& state) { bind_scenes(state, BindSet::tabulated); }
+BENCHMARK(BM_SceneBindTabulated)->Unit(benchmark::kMicrosecond);
+
+// lambda log-uniform in the fold band [0.853, 1.032]: binding solves the material's own exact curve.
+void BM_SceneBindFoldBand(benchmark::State& state) { bind_scenes(state, BindSet::fold_band); }
 BENCHMARK(BM_SceneBindFoldBand)->Unit(benchmark::kMicrosecond);
 
 // --- the cylinder -------------------------------------------------------------------------------------

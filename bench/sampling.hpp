@@ -1,9 +1,13 @@
-// Seeded random inputs shared by adhroll-bench and adhroll-report: materials inside a table's domain,
-// materials at a given lambda, and penetrations on the withdrawal branch. Everything is reproducible
-// from the seed on any standard library (no std::*_distribution, whose output is implementation-defined).
+// Inputs shared by adhroll-bench and adhroll-report: seeded random materials inside a table's domain,
+// materials at a given lambda, penetrations on the withdrawal branch, and which of them a table answers
+// with the exact solve. The random draws are reproducible from the seed on any standard library (no
+// std::*_distribution, whose output is implementation-defined).
 #pragma once
 #include <cmath>
 #include <cstdint>
+#include <string>
+
+#include "adhroll/exact.hpp"
 
 namespace adhroll::bench {
 
@@ -70,6 +74,36 @@ inline double draw_c_mixed(Rng& r, double c_l, double c_r, double c_max) {
   if (r.uniform() < 0.5) return r.uniform(c_l, c_r);
   const double band = c_r - c_l;
   return std::fmin(c_r + r.log_uniform(1e-3 * band, c_max - c_r), c_max);
+}
+
+/// The value of `key` in a spec's "key = value" text (TableInfo::spec), or "" if absent.
+inline std::string spec_value(const std::string& spec, const std::string& key) {
+  std::size_t pos = 0;
+  while (pos < spec.size()) {
+    std::size_t end = spec.find('\n', pos);
+    if (end == std::string::npos) end = spec.size();
+    const std::string line = spec.substr(pos, end - pos);
+    pos = end + 1;
+    const std::size_t eq = line.find('=');
+    if (eq == std::string::npos) continue;
+    const auto trim = [](std::string x) {
+      x.erase(0, x.find_first_not_of(" \t"));
+      x.erase(x.find_last_not_of(" \t\r") + 1);
+      return x;
+    };
+    if (trim(line.substr(0, eq)) == key) return trim(line.substr(eq + 1));
+  }
+  return "";
+}
+
+/// True when a table built with (exact_zone_band, exact_zone_x) answers the withdrawal state at c/rho with the
+/// exact solve: lambda within x exact_zone_band of lambda_1 = 0.93795 and x = ((c - c_s)/D)^(1/6) < exact_zone_x,
+/// c_s the start of the tabulated contact piece (contact onset, or c^l when the fold is on the contact
+/// branch, i.e. c_contact()). generator/spec.hpp documents the zone; runtime/src/table.cpp applies it.
+inline bool in_exact_zone(const ExactAsperity& e, double c_over_rho, double exact_zone_band, double exact_zone_x) {
+  static const double l1 = lambda_fold_switch();
+  const double y = (c_over_rho - e.c_contact()) / e.material().scales().D_over_rho;
+  return std::fabs(std::log(e.lambda() / l1)) < std::log(exact_zone_band) && y >= 0 && y < std::pow(exact_zone_x, 6);
 }
 
 }  // namespace adhroll::bench

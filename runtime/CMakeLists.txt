@@ -34,7 +34,7 @@ target_link_libraries(adhroll PRIVATE Boost::headers ${HDF5_HL_LIBRARIES} ${HDF5
 target_compile_features(adhroll PUBLIC cxx_std_17)
 
 # The CLI's commands as a library, so that tests and the fuzzer call them in-process.
-add_library(adhroll_cli_commands STATIC cli/args.cpp cli/commands.cpp)
+add_library(adhroll_cli_commands STATIC cli/args.cpp cli/commands.cpp cli/figures.cpp)
 target_include_directories(adhroll_cli_commands PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cli)
 target_link_libraries(adhroll_cli_commands PUBLIC adhroll PRIVATE adhroll_warnings)
 

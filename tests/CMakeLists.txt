@@ -64,3 +64,7 @@ add_executable(test_threads test_threads.cpp $<TARGET_OBJECTS:adhroll_test_main>
 target_link_libraries(test_threads PRIVATE adhroll::adhroll Catch2::Catch2 Threads::Threads adhroll_warnings)
 target_compile_definitions(test_threads PRIVATE ADHROLL_DEFAULT_TABLE_PATH="${PROJECT_SOURCE_DIR}/tables/default.h5")
 catch_discover_tests(test_threads PROPERTIES LABELS threads)
+
+# The paper's figures (tag [paper]): the data functions and `adhroll figures` live in the CLI's command library.
+adhroll_test(test_paper test_paper.cpp)
+target_link_libraries(test_paper PRIVATE adhroll_cli_commands)

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "adhroll/cylinder.hpp"
+#include "adhroll/table.hpp"
 
 using namespace adhroll;
 
@@ -48,8 +49,7 @@ Direct direct_sum(const ExactAsperity& e, double rho, long long N, double c) {
 }
 
 // Breakpoints of P(c) on [c^r, c_top], computed here: c^r, c^r + s_i, c^l + s_i (R units).
-std::vector<double> breakpoints(const ExactAsperity& e, double rho, long long N, double c_top) {
-  const double cr = e.c_r() * rho, cl = e.c_l() * rho;
+std::vector<double> breakpoints(double cr, double cl, long long N, double c_top) {
   std::vector<double> b{cr};
   for (long long i = 1; i <= N / 2 && cr + s_of(i, N) <= c_top; ++i) b.push_back(cr + s_of(i, N));
   for (long long i = 1; i <= N / 2 && cl + s_of(i, N) <= c_top; ++i)
@@ -64,9 +64,10 @@ struct Scan {
   std::vector<double> bp;                        // piece starts
   std::vector<std::vector<double>> c, P;         // per piece
 };
-Scan dense_scan(const ExactCylinder& cyl, const ExactAsperity& e, double rho, long long N, double c_top, int K) {
+template <class Cylinder>
+Scan dense_scan(const Cylinder& cyl, double c_top, int K) {
   Scan s;
-  s.bp = breakpoints(e, rho, N, c_top);
+  s.bp = breakpoints(cyl.c_r_over_R(), cyl.c_l_over_R(), cyl.geometry().N, c_top);
   for (std::size_t k = 0; k < s.bp.size(); ++k) {
     const double a = s.bp[k], b = k + 1 < s.bp.size() ? s.bp[k + 1] : c_top, w = b - a;
     std::vector<double> cs, ps;
@@ -85,7 +86,8 @@ Scan dense_scan(const ExactCylinder& cyl, const ExactAsperity& e, double rho, lo
 // Compares solve_load(T) with the scan: every sign change of P - T inside a piece holds exactly one returned
 // root and no root lies elsewhere; every sign change across a breakpoint (from P = 0 below c^r at the first)
 // is a returned gap at that breakpoint, and there are no others.
-void check_against_scan(const ExactCylinder& cyl, const Scan& s, double T, double force_scale, double c_top) {
+template <class Cylinder>
+void check_against_scan(const Cylinder& cyl, const Scan& s, double T, double force_scale, double c_top) {
   INFO("target P/(E* R^2) = " << T);
   const LoadSolutions sol = cyl.solve_load(T);
   std::vector<double> roots;
@@ -210,8 +212,8 @@ TEST_CASE("below c^r nothing interacts", "[cylinder]") {
 }
 
 TEST_CASE("an asperity entering at a left breakpoint carries the fold force", "[cylinder]") {
-  // At lambda = 2 ExactAsperity::withdrawal(c_l()) itself lands an ulp below the fold and returns no state;
-  // the cylinder must still give the entering asperity its fold state, never a silent 0.
+  // At the breakpoint c_i sits on c^l to the ulp (R units converted to rho units): the entering asperity
+  // must carry its fold state, never a silent 0 from a threshold test that rounds the other way.
   for (const double gamma : {9.0 / (16 * pi) * std::pow(std::pow(0.1, 2.0 / 3), 3), 0.01}) {
     const ExactAsperity e(Material(gamma, 0.1));
     const double rho = 0.01;
@@ -396,7 +398,7 @@ TEST_CASE("solve_load finds every root and gap that a dense scan finds (N = 500,
     const ExactAsperity e(Material(gamma, 0.1));
     const ExactCylinder cyl(e, Geometry{rho, N});
     const double c_top = cyl.max_c_over_R();
-    const Scan s = dense_scan(cyl, e, rho, N, c_top, 64);
+    const Scan s = dense_scan(cyl, c_top, 64);
     const double force = std::fabs(e.pull_off()) * rho * rho;
     const Targets t = targets_from(s);
     CHECK(t.dips >= 1);  // the two-roots-in-one-piece case is exercised
@@ -415,7 +417,7 @@ TEST_CASE("solve_load at Fig. 4's geometry against a dense scan, positive and ne
   const ExactCylinder cyl(e, Geometry{rho, N});
   // The scan covers c/R <= 3e-3 (P there is ~10x the paper's load); targets stay well below P(3e-3).
   const double c_top = 3e-3;
-  const Scan s = dense_scan(cyl, e, rho, N, c_top, 48);
+  const Scan s = dense_scan(cyl, c_top, 48);
   const double force = std::fabs(e.pull_off()) * rho * rho;
   const Targets tg = targets_from(s);
   CHECK(tg.dips >= 1);  // the two-roots-in-one-piece case is exercised
@@ -428,6 +430,32 @@ TEST_CASE("solve_load at Fig. 4's geometry against a dense scan, positive and ne
   const LoadSolutions sol = cyl.solve_load(1.25e-4);
   const Counts n = cyl.counts(sol.c_over_R.at(0));
   CHECK(sol.asperity_evaluations < 40 * (1 + n.N_r + n.N_l));
+}
+
+TEST_CASE("the same code serves the table model: loads, and every root against a dense scan", "[cylinder][table][hard]") {
+  const double rho = 0.01;
+  const long long N = 5000;
+  const Asperity table = TableSet::embedded().asperity(0.01, 0.1);
+  const ExactAsperity e(Material(0.01, 0.1));
+  const BasicCylinder<Asperity> cyl(table, Geometry{rho, N});
+  const ExactCylinder ref(e, Geometry{rho, N});
+  for (double c : {-5e-5, 1e-4, 9.27e-4, 3e-3, 0.05}) {
+    const Direct d = direct_sum(e, rho, N, c);
+    INFO("c/R = " << c);
+    CHECK(cyl.counts(c).N_r == ref.counts(c).N_r);
+    CHECK(cyl.counts(c).N_l == ref.counts(c).N_l);
+    // The table's states are within ~5e-8 of the exact ones (tables/README.md); 1e-6 of sum |q| is loose.
+    CHECK(std::fabs(cyl.load_over_EstarR2(c) - ref.load_over_EstarR2(c)) <= 1e-6 * d.abs_sum);
+  }
+  const double c_top = 3e-3;
+  const Scan s = dense_scan(cyl, c_top, 48);
+  const double force = std::fabs(e.pull_off()) * rho * rho;
+  for (double T : {1.25e-4, 5e-5, 0.0, -1e-6, -1e-5, -1.3e-5}) check_against_scan(cyl, s, T, force, c_top);
+  const LoadSolutions a = cyl.solve_load(1.25e-4), b = ref.solve_load(1.25e-4);
+  REQUIRE(a.c_over_R.size() == 1);
+  REQUIRE(b.c_over_R.size() == 1);
+  // dc = dP / P'(c) with dP ~ 1e-7 relative of the sum: ~1e-7 relative in c.
+  CHECK(a.c_over_R[0] == Approx(b.c_over_R[0]).epsilon(1e-6));
 }
 
 TEST_CASE("the moment: single level jumps at c^r, Gaussian rises smoothly and saturates (Fig. 6)", "[cylinder]") {

@@ -853,33 +853,60 @@ TEST_CASE("a generator killed mid-run leaves no table and keeps the previous one
   }
 }
 
-TEST_CASE("a generator killed while writing leaves either the old table or a complete new one",
+namespace {
+
+/// Starts the default generation over a previous good table, waits until the temporary file appears
+/// (the write phase, which lasts a few hundred ms for the default table), then sends `sig`.
+void kill_while_writing(int sig) {
+  TempDir dir;
+  const std::string out = dir / "table.h5";
+  fs::copy_file(default_table, out);
+  const std::vector<unsigned char> before = read_bytes(out);
+  int err_fd = -1;
+  const pid_t pid = start_generator(out, &err_fd);
+  // The summary line ("... spot checks ...") is printed just before the temporary file is created.
+  const bool summary = wait_for_line(err_fd, "spot checks");
+  bool hit = false;
+  const auto t0 = std::chrono::steady_clock::now();
+  while (summary && !hit && std::chrono::steady_clock::now() - t0 < std::chrono::seconds(20)) {
+    hit = !temp_files(dir.path()).empty();
+    if (!hit) {
+      if (::waitpid(pid, nullptr, WNOHANG) != 0) break;  // it finished before we saw the temp file
+      std::this_thread::sleep_for(std::chrono::microseconds(200));
+    }
+  }
+  ::kill(pid, sig);
+  ::close(err_fd);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  REQUIRE(summary);
+  CHECK(hit);  // the signal arrived while the temporary file existed (mid-write)
+  REQUIRE(fs::exists(out));
+  const std::vector<unsigned char> after = read_bytes(out);
+  if (hit) {
+    CHECK(after == before);  // the rename comes only after the write and a full re-validation
+  } else if (after != before) {
+    CHECK_NOTHROW(TableSet::open(out));  // it finished first: the new table must be complete
+  }
+  // After SIGINT the generator removes its temporary file; after SIGKILL it cannot (acceptable).
+  if (sig == SIGINT) CHECK(temp_files(dir.path()).empty());
+}
+
+}  // namespace
+
+TEST_CASE("a generator interrupted (SIGINT) while writing keeps the old table and removes its temporary file",
           "[reliability][generator][slow]") {
   if (generator.empty()) {
     WARN("SKIPPED: this build has no adhroll-generate (ADHROLL_BUILD_GENERATOR=OFF)");
     return;
   }
-  for (int sig : {SIGINT, SIGKILL}) {
-    INFO((sig == SIGINT ? "SIGINT" : "SIGKILL"));
-    TempDir dir;
-    const std::string out = dir / "table.h5";
-    fs::copy_file(default_table, out);
-    const std::vector<unsigned char> before = read_bytes(out);
-    int err_fd = -1;
-    const pid_t pid = start_generator(out, &err_fd);
-    // The summary line ("... spot checks ...") is printed just before the temporary file is written.
-    const bool seen = wait_for_line(err_fd, "spot checks");
-    ::kill(pid, sig);
-    ::close(err_fd);
-    const int status = wait_status(pid);
-    REQUIRE(seen);
-    INFO("exited normally: " << WIFEXITED(status) << ", signalled: " << WIFSIGNALED(status));
-    REQUIRE(fs::exists(out));
-    const std::vector<unsigned char> after = read_bytes(out);
-    if (after != before) {
-      // The rename happened before the signal: the new table must be complete and valid.
-      CHECK_NOTHROW(TableSet::open(out));
-    }
-    if (sig == SIGINT) CHECK(temp_files(dir.path()).empty());
+  kill_while_writing(SIGINT);
+}
+
+TEST_CASE("a generator killed (SIGKILL) while writing keeps the old table", "[reliability][generator][slow]") {
+  if (generator.empty()) {
+    WARN("SKIPPED: this build has no adhroll-generate (ADHROLL_BUILD_GENERATOR=OFF)");
+    return;
   }
+  kill_while_writing(SIGKILL);
 }

@@ -36,6 +36,15 @@ struct Errors {
   }
 };
 
+// Number of elements that differ (bit for bit, as doubles compare), or -1 for a size mismatch; a
+// failing CHECK then prints one number, not a million.
+long mismatches(const std::vector<double>& a, const std::vector<double>& b) {
+  if (a.size() != b.size()) return -1;
+  long n = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) n += !(a[i] == b[i]);
+  return n;
+}
+
 double log_uniform(std::mt19937_64& rng, double lo, double hi) {
   return std::exp(std::uniform_real_distribution<double>(std::log(lo), std::log(hi))(rng));
 }
@@ -182,12 +191,12 @@ TEST_CASE("regenerating the committed spec on one thread gives the committed dat
   const detail::CurveFamily fam = gen::build_family(spec, 1, nullptr);  // committed file: 2 threads
   const gen::GridScalars grid = gen::build_grid(spec, 1, nullptr);
   const h5::File f = h5::File::open_read(ADHROLL_DEFAULT_TABLE_PATH);
-  CHECK(f.read_doubles(detail::schema::family_curves).data == fam.nodes);
-  CHECK(f.read_doubles(detail::schema::family_lambda).data == fam.lambda);
-  CHECK(f.read_doubles(detail::schema::grid_c_l).data == grid.c_l);
-  CHECK(f.read_doubles(detail::schema::grid_dw).data == grid.dw);
-  CHECK(f.read_doubles(detail::schema::grid_pull_off).data == grid.pull_off);
-  CHECK(f.read_doubles(detail::schema::grid_lambda).data == grid.lambda);
-  CHECK(f.read_doubles(detail::schema::grid_c_contact).data == grid.c_contact);
+  CHECK(mismatches(f.read_doubles(detail::schema::family_curves).data, fam.nodes) == 0);
+  CHECK(mismatches(f.read_doubles(detail::schema::family_lambda).data, fam.lambda) == 0);
+  CHECK(mismatches(f.read_doubles(detail::schema::grid_c_l).data, grid.c_l) == 0);
+  CHECK(mismatches(f.read_doubles(detail::schema::grid_dw).data, grid.dw) == 0);
+  CHECK(mismatches(f.read_doubles(detail::schema::grid_pull_off).data, grid.pull_off) == 0);
+  CHECK(mismatches(f.read_doubles(detail::schema::grid_lambda).data, grid.lambda) == 0);
+  CHECK(mismatches(f.read_doubles(detail::schema::grid_c_contact).data, grid.c_contact) == 0);
   CHECK(f.read_double_attr(detail::schema::family_curves, detail::schema::attr_x_step) == fam.x_step);
 }

@@ -227,45 +227,58 @@ TEST_CASE("a shared table cylinder answers loads and inverses from 8 threads lik
   for (int t = 0; t < kThreads; ++t) CHECK(same_bits(got[t], ref));
 }
 
-// The HDF5 layer silences HDF5's own error printing once (std::call_once), but Debian's thread-safe
-// HDF5 keeps that setting per thread: a load that fails on any other thread prints an HDF5-DIAG stack
-// on stderr besides throwing. Expected to fail until h5.cpp silences every thread (see the report).
-TEST_CASE("a corrupt table rejected on a worker thread prints nothing on stderr", "[threads][hdf5]") {
+// Two HDF5 quirks make a failed load on a worker thread noisy, found here:
+//  * h5.cpp silences HDF5's own error printing once (std::call_once), but Debian's thread-safe HDF5
+//    keeps that setting per thread, so a load failing on any other thread prints an HDF5-DIAG stack;
+//  * the failed HDF5 calls leave entries on that thread's error stack; once the thread has exited,
+//    HDF5's atexit shutdown cannot release them and prints "HDF5: infinite loop closing library".
+// Both are only visible on stderr, and the second only at process exit, so the check runs this test
+// binary again as a child on the hidden test below and looks at the child's whole stderr.
+// Expected to fail until h5.cpp silences and clears per thread (see the reliability report).
+TEST_CASE("child: corrupt tables rejected on worker threads", "[.][threads-child]") {
   adhroll::testing::TempDir tmp;
   // The HDF5 signature followed by junk: HDF5 itself fails (H5Fopen), not adhroll's checks.
   std::vector<unsigned char> junk = {0x89, 'H', 'D', 'F', '\r', '\n', 0x1a, '\n'};
   for (int i = 0; i < 2000; ++i) junk.push_back(static_cast<unsigned char>(i * 37 + 11));
   const std::string bad = tmp / "junk.h5";
   adhroll::testing::write_bytes(bad, junk);
-  const std::string err_path = tmp / "stderr.txt";
-
-  // Redirect fd 2 to a file while the two loads run.
-  std::fflush(stderr);
-  const int saved = ::dup(2);
-  REQUIRE(saved >= 0);
-  FILE* capture = std::fopen(err_path.c_str(), "w");
-  REQUIRE(capture != nullptr);
-  ::dup2(::fileno(capture), 2);
-  int kinds[2] = {-1, -1};
-  const auto load = [&](int slot) {
+  std::atomic<int> rejected{0};
+  const auto load = [&] {
+    // The image first: the exit-time message needs the failed H5Fopen's entries left on the stack.
+    try {
+      (void)TableSet::from_image(junk.data(), junk.size(), "image:junk");
+    } catch (const adhroll::Error& e) {
+      if (e.kind() == ErrorKind::bad_table) rejected.fetch_add(1);
+    }
     try {
       (void)TableSet::open(bad);
     } catch (const adhroll::Error& e) {
-      kinds[slot] = static_cast<int>(e.kind());
-    } catch (...) {
+      if (e.kind() == ErrorKind::bad_table) rejected.fetch_add(1);
     }
   };
-  load(0);  // the main thread (which also runs the library's one-time silencing)
-  std::thread worker(load, 1);
-  worker.join();
-  std::fflush(stderr);
-  ::dup2(saved, 2);
-  ::close(saved);
-  std::fclose(capture);
+  // Only worker threads: one first (the library's one-time silencing runs there), then three together.
+  // (On HDF5 1.10.8 the exit-time message needs failures on exited threads and none on the main one.)
+  std::thread first(load);
+  first.join();
+  std::vector<std::thread> ts;
+  for (int t = 0; t < 3; ++t) ts.emplace_back(load);
+  for (auto& th : ts) th.join();
+  REQUIRE(rejected.load() == 8);
+}
 
-  CHECK(kinds[0] == static_cast<int>(ErrorKind::bad_table));
-  CHECK(kinds[1] == static_cast<int>(ErrorKind::bad_table));
-  const std::string printed = adhroll::testing::read_text(err_path);
-  INFO("stderr during the loads:\n" << printed);
-  CHECK(printed.empty());
+TEST_CASE("corrupt tables rejected on worker threads print nothing on stderr, during the run or at exit",
+          "[threads][hdf5]") {
+  char self[4096];
+  const ssize_t n = ::readlink("/proc/self/exe", self, sizeof self - 1);
+  REQUIRE(n > 0);
+  self[n] = '\0';
+  const adhroll::testing::RunResult r =
+      adhroll::testing::run_program(self, {"child: corrupt tables rejected on worker threads"});
+  INFO("child stdout:\n" << r.out);
+  INFO("child stderr:\n" << r.err);
+  REQUIRE(r.signal == 0);
+  REQUIRE(r.exit_code == 0);  // the child's own REQUIRE passed: every load was rejected as bad_table
+  CHECK(r.err.find("HDF5-DIAG") == std::string::npos);
+  CHECK(r.err.find("infinite loop closing library") == std::string::npos);
+  CHECK(r.err.empty());
 }

@@ -28,7 +28,7 @@ struct CurvePoint {
 struct Fig3Panel {
   double gamma_bar = 0, p0_bar = 0, lambda = 0;
   double c_r = 0, c_l = 0, c_contact = 0, dw = 0, pull_off = 0;  ///< rho units (exact model)
-  AsperityState landing, fold;                                    ///< after the jump-in; at the jump-out
+  AsperityState landing, fold, onset;  ///< after the jump-in; at the jump-out; where a > 0 begins (alpha = 0)
   double c_min = 0, c_max = 0;                                    ///< plotted range of c/rho
   std::vector<CurvePoint> curve;    ///< the whole equilibrium curve (exact), in the order of its parameter s
   std::vector<double> c;            ///< grid for the branches (contains c^l, c^r and the double below c^r)

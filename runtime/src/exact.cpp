@@ -72,8 +72,13 @@ double lambda_root(G g) {
 template <class G>
 double theta_root(G g, double lo, double hi) {
   std::uintmax_t iters = 200;
-  auto r = boost::math::tools::toms748_solve(g, lo, hi, eps_tolerance<double>(53), iters);
-  return 0.5 * (r.first + r.second);
+  try {
+    auto r = boost::math::tools::toms748_solve(g, lo, hi, eps_tolerance<double>(53), iters);
+    return 0.5 * (r.first + r.second);
+  } catch (const std::exception& e) {  // Boost's evaluation_error: keep the library's one error type
+    detail::fail(ErrorKind::internal, std::string("root of the curve on theta in [") + detail::format_double(lo) + ", " +
+                                          detail::format_double(hi) + "]: " + e.what());
+  }
 }
 
 }  // namespace
@@ -146,6 +151,10 @@ MaugisCurve::MaugisCurve(double lambda) : lambda_(lambda) {
   // Fold: closed form on the no-contact branch, else the root of d delta/d theta on the contact branch.
   if (fold_on_no_contact()) {
     fold_ = no_contact(beta_star_);
+  } else if (!(onset_.ddelta > 0.0)) {
+    // beta* exceeds beta0 by a few ulps (lambda within rounding of the switch): d delta/d theta at
+    // onset is rounding noise, and the fold is at onset.
+    fold_ = onset_;
   } else {
     double lo = 0.5;
     while (contact(lo).ddelta >= 0.0 && lo > 1e-12) lo *= 0.5;
@@ -203,6 +212,11 @@ double MaugisCurve::solve_contact(double delta, double theta_top) const {
   // Hertz-tail estimate delta ~ 3/(2 lambda theta^3) (A1 ~ 4/3 theta^3) for the first guess.
   double guess = std::cbrt(1.5 / (lambda_ * std::fmax(delta, 1e-300)));
   guess = std::fmin(guess, 0.5 * theta_top);
+  return solve_contact_from(delta, theta_top, top.delta, guess);
+}
+
+double MaugisCurve::solve_contact_from(double delta, double theta_hi, double delta_hi, double guess) const {
+  // Bracket [lo, theta_hi] with delta(lo) > delta >= delta(theta_hi), lo shrinking from the guess.
   double lo = guess;
   MaugisPoint plo = contact(lo);
   while (plo.delta <= delta) {
@@ -215,7 +229,13 @@ double MaugisCurve::solve_contact(double delta, double theta_top) const {
         const MaugisPoint p = contact(t);
         return std::pair<double, double>(p.delta - delta, p.ddelta);
       },
-      lo, theta_top, plo.delta - delta, top.delta - delta, lo);
+      lo, theta_hi, plo.delta - delta, delta_hi - delta, lo);
+}
+
+MaugisPoint MaugisCurve::stable_below(double delta, const MaugisPoint& below) const {
+  // delta above below.delta on the stable contact branch: theta lies under below.param.
+  if (!(below.branch == Branch::contact && delta > below.delta)) return stable(delta);
+  return contact(solve_contact_from(delta, below.param, below.delta, 0.97 * below.param));
 }
 
 MaugisPoint MaugisCurve::stable(double delta) const {

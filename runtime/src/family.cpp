@@ -18,6 +18,7 @@ PieceStart piece_start(const MaugisCurve& c) {
 void exact_nodes(const MaugisCurve& c, double x_step, std::size_t j0, std::size_t j1, double* out) {
   const PieceStart ps = piece_start(c);
   double theta_prev = 0.0;
+  MaugisPoint prev{};
   for (std::size_t j = j0; j < j1; ++j, out += kComponents) {
     const double x = x_step * static_cast<double>(j);
     MaugisPoint p;
@@ -27,7 +28,8 @@ void exact_nodes(const MaugisCurve& c, double x_step, std::size_t j0, std::size_
       p = c.contact(ps.theta);
       nd = {p.P, 0.0, p.A, 0.0};
     } else {
-      p = c.stable(ps.delta_s + std::pow(x, 6));
+      const double delta = ps.delta_s + std::pow(x, 6);
+      p = j > j0 ? c.stable_below(delta, prev) : c.stable(delta);
       // d/dy = (d/dtheta)/(d delta/dtheta) on the contact branch, y = delta - delta_s.
       nd = make_node(x, p.P, p.dP / p.ddelta, p.A, p.dA / p.ddelta);
     }
@@ -36,6 +38,7 @@ void exact_nodes(const MaugisCurve& c, double x_step, std::size_t j0, std::size_
       fail(ErrorKind::internal, "lambda = " + format_double(c.lambda()) + ", x = " + format_double(x) +
                                     ": the stable branch is not monotone in c");
     theta_prev = p.param;
+    prev = p;
     for (std::size_t k = 0; k < kComponents; ++k) out[k] = nd[k];
   }
 }

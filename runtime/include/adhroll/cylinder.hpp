@@ -287,7 +287,7 @@ BasicCylinder<Model>::BasicCylinder(Model model, const Geometry& geometry)
   i_max_ = static_cast<long long>(s_.size()) - 2;
 
   landing_ = model_.landing();
-  // The fold state; the model's own threshold test may reject c_l() itself by an ulp.
+  // The fold state. A model that tests its threshold after a unit conversion may reject c_l() by an ulp.
   double x = cl_rho_;
   fold_ = model_.withdrawal(x);
   for (int k = 0; k < 16 && fold_.branch == Branch::none; ++k) {

@@ -84,6 +84,9 @@ class MaugisCurve {
   /// delta >= delta_r). Solved to about 1e-15 relative in the curve parameter.
   /// Throws adhroll::Error if delta is not finite or delta < delta_l.
   MaugisPoint stable(double delta) const;
+  /// The same, warm-started from a stable contact state `below` with a smaller delta (its theta bounds
+  /// the answer): a few Newton steps when the two are close. Used to tabulate consecutive nodes.
+  MaugisPoint stable_below(double delta, const MaugisPoint& below) const;
 
   /// Samples d delta/ds at `samples` points per branch and throws Error(internal) unless it changes
   /// sign exactly once (a single fold). Used by the tests and by the generator on every curve.
@@ -91,6 +94,7 @@ class MaugisCurve {
 
  private:
   double solve_contact(double delta, double theta_top) const;
+  double solve_contact_from(double delta, double theta_hi, double delta_hi, double guess) const;
   double lambda_;
   double beta_star_, beta0_, delta_r_;
   MaugisPoint onset_, fold_, landing_, pull_off_;
