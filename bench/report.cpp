@@ -1145,6 +1145,9 @@ int run(const Options& opt) {
      << "- The scalar figures on many materials are higher than `adhroll-bench`'s BM_AsperityTable (one scene, whose curve "
         "stays in L1): here " << qs.material.size() << " scenes of tens of kB each take turns, and a scene's first states miss the "
         "cache.\n"
+     << "- pchip's nodes for the " << qs.material.size() << " materials take " << bytes_h(pchips.bytes_per_material * static_cast<double>(qs.material.size()))
+     << ", beyond the caches: its binary searches (two per call, over " << pchip_nodes
+     << " nodes) mostly miss. On one hot material it is several times faster; its error does not change.\n"
      << "- Binding is not in the per-call figures; see the setup column (its mean includes the few materials in the fold band) "
         "and `adhroll-bench`'s BM_SceneBind* (materials with λ in [0.853, 1.032] bind the exact curve and take about a "
         "millisecond).\n"

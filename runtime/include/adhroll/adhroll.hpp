@@ -1,0 +1,9 @@
+// adhroll: the umbrella header.
+#pragma once
+#include "adhroll/asperity.hpp"
+#include "adhroll/cylinder.hpp"
+#include "adhroll/error.hpp"
+#include "adhroll/exact.hpp"
+#include "adhroll/material.hpp"
+#include "adhroll/table.hpp"
+#include "adhroll/version.hpp"
