@@ -52,7 +52,7 @@ using Clock = std::chrono::steady_clock;
 constexpr double pi = 3.141592653589793238462643383279502884;
 constexpr double nan_v = std::numeric_limits<double>::quiet_NaN();
 // Where a zero error is drawn on the log-log plot (the exact model's, by definition).
-constexpr double kPlotErrorFloor = 1e-17;
+constexpr double kPlotErrorFloor = 1e-12;
 
 // ---------------------------------------------------------------------------------------------------
 // Options and environment.
@@ -940,7 +940,8 @@ int run(const Options& opt) {
     const RootErrors re = root_errors(cs, cyl_tables[i]->roots);
     rows.push_back(Row{"cylinder inverse", "adhroll table", cases[order[i]].label, stats_of(re.e), &cyl_tables[i]->inverse, nullptr,
                        cyl_tables[i]->setup_us, static_cast<double>(tables[order[i]].info().bytes), nan_v,
-                       re.mismatched ? std::to_string(re.mismatched) + " loads with a different number of roots" : ""});
+                       re.mismatched ? std::to_string(re.mismatched) + " of " + std::to_string(cs.loads.size()) + " loads with a different number of roots than the exact model"
+                                    : "the number of roots matches the exact model's on all " + std::to_string(cs.loads.size()) + " loads"});
   }
 
   // --- the plot's data: one point per method and resolution ---
@@ -1147,7 +1148,7 @@ int run(const Options& opt) {
         "cache.\n"
      << "- pchip's nodes for the " << qs.material.size() << " materials take " << bytes_h(pchips.bytes_per_material * static_cast<double>(qs.material.size()))
      << ", beyond the caches: its binary searches (two per call, over " << pchip_nodes
-     << " nodes) mostly miss. On one hot material it is several times faster; its error does not change.\n"
+     << " nodes) pay cache misses here that one hot material would not (its error does not depend on that).\n"
      << "- Binding is not in the per-call figures; see the setup column (its mean includes the few materials in the fold band) "
         "and `adhroll-bench`'s BM_SceneBind* (materials with λ in [0.853, 1.032] bind the exact curve and take about a "
         "millisecond).\n"

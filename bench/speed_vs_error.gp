@@ -2,14 +2,14 @@
 #   gnuplot -e "datafile='DIR/speed_vs_error.dat'; outfile='DIR/speed_vs_error.png'" bench/speed_vs_error.gp
 # Blocks (index): 0/1 asperity, all points, scalar/batch; 2 p0bar = 0.1 slice, scalar; 3/4 asperity, typical
 # points, scalar/batch; 5 cylinder P(c); 6 cylinder inverse. Columns: max normalized error, ns per call,
-# label, a factor on y for the label (alternating, so that neighbours do not overlap). A zero error (the exact model's) is drawn at 1e-17.
+# label, a factor on y for the label (alternating, so that neighbours do not overlap). A zero error (the exact model's) is drawn at 1e-12.
 if (strstrt(GPVAL_TERMINALS, "pngcairo") > 0) {
   set terminal pngcairo size 2100,750 font "Sans,10" noenhanced
 } else {
   set terminal png size 2100,750
 }
 set output outfile
-set multiplot layout 1,3 title "adhroll: ns per call against max normalized error (log-log). Tables labelled lambda nodes per decade/curve nodes, * = shipped default; the exact model is drawn at 1e-17 (its error is 0)."
+set multiplot layout 1,3 title "adhroll: ns per call against max normalized error (log-log). Tables labelled lambda nodes per decade/curve nodes, * = shipped default; the exact model is drawn at 1e-12 (its error is 0)."
 set logscale xy
 set format x "%.0e"
 set format y "%g"
@@ -17,7 +17,7 @@ set grid
 set xlabel "max normalized error against the exact model"
 set ylabel "ns per call"
 set key top right box opaque
-set xrange [1e-18:1e3]
+set xrange [1e-13:1e2]
 set offsets 0, 0, graph 0.15, graph 0.15
 
 set title "asperity q^l, a^l: all points (hard cases over-represented)"

@@ -7,6 +7,7 @@
 #include "adhroll/table.hpp"
 #include "adhroll/detail/check.hpp"
 #include "args.hpp"
+#include "figures.hpp"
 #include "json.hpp"
 
 namespace adhroll::cli {
@@ -16,6 +17,7 @@ const std::map<std::string, CommandSpec>& command_specs() {
   static const std::map<std::string, CommandSpec> specs = {
       {"asperity", {{"gamma", "p0", "source", "table", "c"}, {}}},
       {"info", {{"table"}, {}}},
+      {"figures", {{"out"}, {}}},
       {"cylinder", {{"gamma", "p0", "rho-over-R", "N", "c", "load", "sigma-over-R", "source", "table"},
                     {"profile", "paper-gaussian"}}},
   };
@@ -140,6 +142,7 @@ std::string run(int argc, const char* const* argv) {
   const Args a = parse(argc, argv, command_specs());
   if (a.command == "asperity") return asperity(a);
   if (a.command == "info") return info(a);
+  if (a.command == "figures") return write_figures(a.get("out"));
   if (a.command == "cylinder") return cylinder(a);
   detail::fail(ErrorKind::internal, "command '" + a.command + "' has no handler");
 }

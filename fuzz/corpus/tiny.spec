@@ -1,0 +1,9 @@
+gamma_bar_min = 0.001
+gamma_bar_max = 0.1
+gamma_bar_count = 2
+p0_bar_min = 0.01
+p0_bar_max = 0.3
+p0_bar_count = 2
+lambda_nodes_per_decade = 4
+curve_nodes = 12
+verify_tolerance = 1
