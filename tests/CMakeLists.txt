@@ -7,7 +7,7 @@ target_link_libraries(adhroll_test_main PUBLIC Catch2::Catch2)
 # One executable per area; ctest sees every TEST_CASE through catch_discover_tests.
 function(adhroll_test name)
   add_executable(${name} ${ARGN} $<TARGET_OBJECTS:adhroll_test_main>)
-  target_link_libraries(${name} PRIVATE adhroll::adhroll Catch2::Catch2 Boost::headers adhroll_warnings)
+  target_link_libraries(${name} PRIVATE adhroll::adhroll Catch2::Catch2 Boost::headers Eigen3::Eigen adhroll_warnings)
   catch_discover_tests(${name})
 endfunction()
 
@@ -40,7 +40,7 @@ foreach(h ${adhroll_public_headers})
   list(APPEND header_sources ${src})
 endforeach()
 add_library(header_check OBJECT ${header_sources})
-target_link_libraries(header_check PRIVATE adhroll::adhroll adhroll_warnings)
+target_link_libraries(header_check PRIVATE adhroll::adhroll Eigen3::Eigen adhroll_warnings)
 target_compile_options(header_check PRIVATE -std=c++17)
 
 # Reliability (issue 7): bad input through the library and the CLI, corrupt tables, an interrupted

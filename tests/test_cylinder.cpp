@@ -118,6 +118,7 @@ void check_against_scan(const Cylinder& cyl, const Scan& s, double T, double for
     // A gap is a real jump over the target.
     CHECK(std::min(g.load_below_over_EstarR2, g.load_above_over_EstarR2) < T);
     CHECK(std::max(g.load_below_over_EstarR2, g.load_above_over_EstarR2) > T);
+    // P(c+) is reported as the sum at c itself (P is continuous from the right): equal up to rounding.
     CHECK(g.load_above_over_EstarR2 == Approx(cyl.load_over_EstarR2(g.c_over_R)).epsilon(1e-12));
   }
   REQUIRE(gaps.size() == brute_gaps.size());
@@ -183,7 +184,7 @@ TEST_CASE("P(c), counts and S_r equal a direct sum over all asperities", "[cylin
       CHECK(st.N_l == d.nl);
       CHECK(cyl.counts(c).N_r == d.nr);
       CHECK(cyl.counts(c).N_l == d.nl);
-      // Sum of positive terms: only summation order differs.
+      // Sum of positive terms: only summation order differs (exactly 0 when no spot is in contact).
       CHECK(cyl.real_area_over_R2(c) == Approx(d.area).epsilon(1e-13).margin(1e-300));
       CHECK(st.real_area_over_R2 == Approx(d.area).epsilon(1e-13).margin(1e-300));
       const double sn = c < cr ? 0.0 : std::pow(2 * pi / k.N, 2) * static_cast<double>(1 + d.nr + d.nl);
@@ -281,6 +282,7 @@ TEST_CASE("the profile lists every interacting asperity with its state", "[cylin
     if (k > 0) CHECK(a.x_over_R > p[k - 1].x_over_R);  // increasing x
     const double ci = c - s_of(a.index, N);
     const AsperityState st = a.side == Side::left ? e.withdrawal(ci / rho) : e.approach(ci / rho);
+    // One or two roundings each, ordered differently than here: 1e-15 relative.
     CHECK(a.x_over_R == Approx((a.side == Side::left ? -1.0 : 1.0) * a.index * 2 * pi / N).epsilon(1e-15));
     CHECK(a.c_over_R == Approx(ci).epsilon(1e-15));
     // The same model call, converted with products rounded differently: a few ulps.
@@ -319,7 +321,7 @@ TEST_CASE("Fig. 4: the paper's case, and its adhesion-free limit", "[cylinder]")
     m += a.q_over_EstarR2 * a.x_over_R;
     m_abs += std::fabs(a.q_over_EstarR2 * a.x_over_R);
   }
-  CHECK(std::fabs(m) > 1e-6 * m_abs);
+  CHECK(std::fabs(m) > 1e-6 * m_abs);  // rounding alone would leave ~1e-14 of the scale; the edges give ~1e-2
 
   // Without adhesion (gamma -> 0 at fixed p0: w = gamma p0 -> 0): the same load gives a symmetric, positive
   // profile and a vanishing moment.
@@ -467,7 +469,7 @@ TEST_CASE("the moment: single level jumps at c^r, Gaussian rises smoothly and sa
   const double M_sat = N * e.dw() * rho * rho * rho / (2 * pi);  // seed (4.2), dw converted to R units
   CHECK(cyl.moment_over_EstarR3(std::nextafter(cr, -1.0)) == 0.0);
   CHECK(cyl.moment_over_EstarR3(cr) == Approx(M_sat).epsilon(1e-15));  // the same products, reordered
-  CHECK(cyl.moment_over_EstarR3(0.05) == Approx(M_sat).epsilon(1e-15));
+  CHECK(cyl.moment_over_EstarR3(0.05) == Approx(M_sat).epsilon(1e-15));  // the same: flat above c^r
 
   const GaussianHeights g{sigma};
   double prev = 0;
@@ -489,6 +491,8 @@ TEST_CASE("the moment: single level jumps at c^r, Gaussian rises smoothly and sa
   for (double c : {-0.03, -0.01, -1e-3, 0.0, 0.005, 0.02}) {
     const double phi = 0.5 * (1.0 + std::erf(c / (sigma * std::sqrt(2.0))));
     CHECK(cyl.moment_over_EstarR3(c, gp) == Approx(N * phi * e.dw() * std::pow(rho, 3) / (2 * pi)).epsilon(1e-13).margin(1e-30));
+    // The shift identity N Phi(c/sigma) = N Phi(((c + c^r) - c^r)/sigma): c + c^r - c^r rounds by ~1e-19,
+    // times Phi' / sigma: far below 1e-13 relative.
     CHECK(cyl.moment_over_EstarR3(c, gp) == Approx(cyl.moment_over_EstarR3(c + cr, g)).epsilon(1e-13).margin(1e-30));
   }
 }

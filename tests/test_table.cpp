@@ -7,6 +7,7 @@
 #include <sstream>
 #include <vector>
 
+#include "adhroll/asperity_eigen.hpp"
 #include "adhroll/detail/schema.hpp"
 #include "adhroll/exact.hpp"
 #include "adhroll/table.hpp"
@@ -199,4 +200,18 @@ TEST_CASE("regenerating the committed spec on one thread gives the committed dat
   CHECK(mismatches(f.read_doubles(detail::schema::grid_lambda).data, grid.lambda) == 0);
   CHECK(mismatches(f.read_doubles(detail::schema::grid_c_contact).data, grid.c_contact) == 0);
   CHECK(f.read_double_attr(detail::schema::family_curves, detail::schema::attr_x_step) == fam.x_step);
+}
+
+TEST_CASE("Eigen batch overloads agree with the scalar calls and check sizes", "[table]") {
+  const Asperity a = TableSet::embedded().asperity(0.003, 0.05);
+  Eigen::ArrayXd c = Eigen::ArrayXd::LinSpaced(64, a.c_l(), 0.5), q(64), r(64);
+  withdrawal(a, c, q, r);
+  for (Eigen::Index i = 0; i < c.size(); ++i) {
+    CHECK(q[i] == a.q_l(c[i]));  // the same code path: identical
+    CHECK(r[i] == a.a_l(c[i]));
+  }
+  approach(a, c, q, r);
+  for (Eigen::Index i = 0; i < c.size(); ++i) CHECK(q[i] == a.q_r(c[i]));
+  Eigen::ArrayXd small(3);
+  REQUIRE_THROWS_AS(withdrawal(a, c, small, r), adhroll::Error);
 }

@@ -1,0 +1,28 @@
+// Eigen overloads of adhroll::Asperity's batch calls (include this header only where Eigen is used).
+#pragma once
+#include <Eigen/Core>
+
+#include "adhroll/asperity.hpp"
+#include "adhroll/detail/check.hpp"
+
+namespace adhroll {
+
+/// q^l and a^l at every c/rho of `c` (sizes must match). Same validation and results as the pointer call.
+inline void withdrawal(const Asperity& m, const Eigen::Ref<const Eigen::ArrayXd>& c, Eigen::Ref<Eigen::ArrayXd> q,
+                       Eigen::Ref<Eigen::ArrayXd> a) {
+  if (q.size() != c.size() || a.size() != c.size())
+    detail::fail(ErrorKind::bad_argument, "batch call: c, q and a must have the same size (" + std::to_string(c.size()) +
+                                              ", " + std::to_string(q.size()) + ", " + std::to_string(a.size()) + ")");
+  m.withdrawal(c.data(), static_cast<std::size_t>(c.size()), q.data(), a.data());
+}
+
+/// q^r and a^r at every c/rho of `c`.
+inline void approach(const Asperity& m, const Eigen::Ref<const Eigen::ArrayXd>& c, Eigen::Ref<Eigen::ArrayXd> q,
+                     Eigen::Ref<Eigen::ArrayXd> a) {
+  if (q.size() != c.size() || a.size() != c.size())
+    detail::fail(ErrorKind::bad_argument, "batch call: c, q and a must have the same size (" + std::to_string(c.size()) +
+                                              ", " + std::to_string(q.size()) + ", " + std::to_string(a.size()) + ")");
+  m.approach(c.data(), static_cast<std::size_t>(c.size()), q.data(), a.data());
+}
+
+}  // namespace adhroll
