@@ -4,9 +4,10 @@
 // Expected: JSON text, or adhroll::Error. A bug: any other exception (uncaught, so libFuzzer reports
 // it), a crash or sanitizer report, or output that is not a JSON object.
 //
-// Sandbox: the process works in a fresh temporary directory holding a small valid table (t.h5), junk
-// (junk.h5) and a directory (dir.h5), and inputs with an argument containing '/' are skipped, so
-// --table only ever reaches those. The `figures` command (it writes files and runs gnuplot) is skipped.
+// Sandbox: a fresh temporary directory holds a small valid table (t.h5), junk (junk.h5) and a
+// directory (dir.h5). Inputs with an argument containing '/' are skipped, and the value after --table
+// (or of --table=) is prefixed with that directory, so --table only ever reaches files there. The
+// `figures` command (it writes files and runs gnuplot) is skipped.
 #include <unistd.h>
 
 #include <cstddef>
@@ -23,14 +24,19 @@
 
 namespace fs = std::filesystem;
 
+namespace {
+std::string g_sandbox;  // no trailing '/'
+}
+
 extern "C" int LLVMFuzzerInitialize(int*, char***) {
+  // No chdir: libFuzzer reads and writes its corpus directories by the paths it was given.
   char tmpl[] = "/tmp/adhroll-fuzz-cli.XXXXXX";
   if (!::mkdtemp(tmpl)) std::abort();
+  g_sandbox = tmpl;
   std::error_code ec;
-  fs::copy_file(ADHROLL_FUZZ_SMALL_TABLE, fs::path(tmpl) / "t.h5", ec);  // a missing seed is not fatal
-  std::ofstream(fs::path(tmpl) / "junk.h5") << "\x89HDF\r\n\x1a\n not really";
-  fs::create_directory(fs::path(tmpl) / "dir.h5");
-  if (::chdir(tmpl) != 0) std::abort();
+  fs::copy_file(ADHROLL_FUZZ_SMALL_TABLE, fs::path(g_sandbox) / "t.h5", ec);  // a missing seed is not fatal
+  std::ofstream(fs::path(g_sandbox) / "junk.h5") << "\x89HDF\r\n\x1a\n not really";
+  fs::create_directory(fs::path(g_sandbox) / "dir.h5");
   return 0;
 }
 
@@ -51,6 +57,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   for (std::size_t i = 1; i < args.size(); ++i)
     if (args[i].find('/') != std::string::npos) return 0;  // sandbox: no paths outside the work dir
   if (args.size() > 1 && args[1] == "figures") return 0;    // writes files and runs gnuplot
+  for (std::size_t i = 1; i < args.size(); ++i) {
+    if (args[i] == "--table" && i + 1 < args.size()) args[i + 1] = g_sandbox + "/" + args[i + 1];
+    else if (args[i].rfind("--table=", 0) == 0) args[i] = "--table=" + g_sandbox + "/" + args[i].substr(8);
+  }
 
   std::vector<const char*> argv;
   for (const std::string& a : args) argv.push_back(a.c_str());

@@ -20,6 +20,20 @@ namespace {
   std::abort();
 }
 
+// ADHROLL_FUZZ_KNOWN_NONFINITE=1: a non-finite result from a loaded table is a known finding
+// (fuzz/README.md); count it instead of stopping, so that a long run can look for other bugs.
+const bool g_known_nonfinite = [] {
+  const char* e = std::getenv("ADHROLL_FUZZ_KNOWN_NONFINITE");
+  return e != nullptr && *e == '1';
+}();
+long g_nonfinite = 0;
+
+void nonfinite(double v) {
+  if (!g_known_nonfinite) bug("a loaded table evaluated to a non-finite value", v);
+  if (++g_nonfinite == 1 || g_nonfinite % 1000 == 0)
+    std::fprintf(stderr, "fuzz_table_image: known finding: non-finite value from a loaded table (%ld so far)\n", g_nonfinite);
+}
+
 void exercise(const adhroll::TableSet& t) {
   const adhroll::TableDomain& d = t.domain();
   // A few materials inside the domain: the corners and the geometric centre.
@@ -33,7 +47,10 @@ void exercise(const adhroll::TableSet& t) {
           const double c = x < 0 ? x * g : x * d.c_max_over_rho / 10.0;
           const adhroll::AsperityState r = a.approach(c), l = a.withdrawal(c);
           for (double v : {r.q_over_Estar_rho2, r.a_over_rho, l.q_over_Estar_rho2, l.a_over_rho})
-            if (!std::isfinite(v)) bug("a loaded table evaluated to a non-finite value", v);
+            if (!std::isfinite(v)) {
+              nonfinite(v);
+              return;
+            }
         }
       } catch (const adhroll::Error&) {
         // A parameter the table cannot serve: reported as an error, which is the policy.

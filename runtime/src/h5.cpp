@@ -13,14 +13,21 @@
 namespace adhroll::h5 {
 
 namespace {
-// HDF5 prints its error stack by default; adhroll reports errors as exceptions instead.
+// HDF5 prints its error stack by default; adhroll reports errors as exceptions instead. The thread-safe
+// HDF5 keeps one error stack (and its auto-print setting) per thread, so each thread turns it off.
 void silence_hdf5() {
-  static std::once_flag once;
-  std::call_once(once, [] { H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); });
+  thread_local bool silenced = false;
+  if (!silenced) {
+    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+    silenced = true;
+  }
 }
 }  // namespace
 
-void File::fail(const std::string& what) const { detail::fail(ErrorKind::bad_table, name_ + ": " + what); }
+void File::fail(const std::string& what) const {
+  H5Eclear2(H5E_DEFAULT);  // drop this thread's HDF5 error records: the exception carries the message
+  detail::fail(ErrorKind::bad_table, name_ + ": " + what);
+}
 
 File File::open_read(const std::string& path) {
   silence_hdf5();

@@ -59,7 +59,9 @@ TableData load_table(const h5::File& f) {
   t.p0_bar = read_1d(f, sc::grid_p0);
   require_increasing(f, sc::grid_gamma, t.gamma_bar);
   require_increasing(f, sc::grid_p0, t.p0_bar);
-  if (!(t.gamma_bar.front() > 0 && t.p0_bar.front() > 0)) bad(f, "grid axes must be > 0");
+  for (const auto& [name, axis] : {std::pair<const char*, const std::vector<double>*>{sc::grid_gamma, &t.gamma_bar}, {sc::grid_p0, &t.p0_bar}})
+    if (!(axis->front() > 0))
+      bad(f, std::string("dataset '") + name + "' starts at " + format_double(axis->front()) + ": grid axes must be > 0");
   in.n_gamma = t.gamma_bar.size();
   in.n_p0 = t.p0_bar.size();
   for (const char* name : {sc::grid_lambda, sc::grid_c_r, sc::grid_c_l, sc::grid_dw, sc::grid_pull_off, sc::grid_c_contact}) {
@@ -72,7 +74,7 @@ TableData load_table(const h5::File& f) {
   // The lambda family.
   CurveFamily& fam = t.family;
   fam.lambda = read_1d(f, sc::family_lambda);
-  if (!(fam.lambda.front() > 0)) bad(f, "dataset '/family/lambda' must be > 0");
+  if (!(fam.lambda.front() > 0)) bad(f, "dataset '/family/lambda' starts at " + format_double(fam.lambda.front()) + ": it must be > 0");
   std::vector<hsize_t> pd;
   const std::vector<long long> pieces = f.read_ints(sc::family_pieces, pd);
   if (pd.size() != 2 || pd[1] != 2 || pd[0] < 1) bad(f, "dataset '/family/lambda_pieces' must have shape [n][2]");
@@ -102,13 +104,18 @@ TableData load_table(const h5::File& f) {
   require_finite_all(f, sc::family_curves, curves.data);
   fam.n_x = static_cast<std::size_t>(curves.dims[1]);
   fam.nodes = std::move(curves.data);
-  fam.x_step = f.read_double_attr(sc::family_curves, sc::attr_x_step);
-  fam.fold_band = f.read_double_attr(sc::family_curves, sc::attr_fold_band);
-  fam.exact_zone_band = f.read_double_attr(sc::family_curves, sc::attr_exact_zone_band);
-  fam.exact_zone_x = f.read_double_attr(sc::family_curves, sc::attr_exact_zone_x);
-  if (!(std::isfinite(fam.x_step) && fam.x_step > 0)) bad(f, "attribute 'x_step' on '/family/curves' must be finite and > 0");
-  if (!(fam.fold_band >= 1 && fam.fold_band <= 2 && fam.exact_zone_band >= 1 && fam.exact_zone_band <= 4 && fam.exact_zone_x >= 0 && fam.exact_zone_x <= 2))
-    bad(f, "attributes 'fold_band', 'exact_zone_band', 'exact_zone_x' on '/family/curves' are out of range");
+  // A scalar attribute of /family/curves, checked against its valid range.
+  const auto curve_attr = [&](const char* name, double lo, double hi, bool open_lo) {
+    const double v = f.read_double_attr(sc::family_curves, name);
+    if (!(std::isfinite(v) && (open_lo ? v > lo : v >= lo) && v <= hi))
+      bad(f, std::string("attribute '") + name + "' on '/family/curves' = " + format_double(v) + " is outside " +
+                 (open_lo ? "(" : "[") + format_double(lo) + ", " + format_double(hi) + "]");
+    return v;
+  };
+  fam.x_step = curve_attr(sc::attr_x_step, 0.0, 1.0, true);
+  fam.fold_band = curve_attr(sc::attr_fold_band, 1.0, 2.0, false);
+  fam.exact_zone_band = curve_attr(sc::attr_exact_zone_band, 1.0, 4.0, false);
+  fam.exact_zone_x = curve_attr(sc::attr_exact_zone_x, 0.0, 2.0, false);
   fam.delta_max = std::pow(fam.x_step * static_cast<double>(fam.n_x - 1), 6);
   in.n_lambda = fam.lambda.size();
   in.n_x = fam.n_x;
@@ -123,7 +130,7 @@ TableData load_table(const h5::File& f) {
   d.lambda_max = maugis_lambda(d.gamma_bar_min, d.p0_bar_max);
   d.c_max_over_rho = f.read_double_attr("/", sc::attr_c_max);
   if (!(d.c_max_over_rho > 0 && d.c_max_over_rho <= ExactAsperity::max_c_over_rho))
-    bad(f, "attribute 'c_max_over_rho' must be in (0, 10]");
+    bad(f, "attribute 'c_max_over_rho' = " + format_double(d.c_max_over_rho) + " is outside (0, 10]");
   // The family must cover the domain: lambda range, and c_max at the smallest D.
   if (fam.lambda.front() > d.lambda_min * (1 + 1e-12) || fam.lambda.back() < d.lambda_max * (1 - 1e-12))
     bad(f, "dataset '/family/lambda' does not cover the grid's lambda range");
@@ -179,7 +186,9 @@ TableSet TableSet::open(const std::string& path) {
 }
 
 TableSet TableSet::from_image(const void* data, std::size_t size, const std::string& name) {
-  return TableSet(std::make_shared<const TableData>(detail::load_table(h5::File::open_image(data, size, name, false))));
+  // load_table copies everything out and closes the image before returning, so HDF5 need not copy the
+  // bytes (copying made a 10 MB image take ~100 ms to open instead of ~3 ms).
+  return TableSet(std::make_shared<const TableData>(detail::load_table(h5::File::open_image(data, size, name, true))));
 }
 
 const TableInfo& TableSet::info() const noexcept { return data_->info; }
