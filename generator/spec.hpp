@@ -24,7 +24,7 @@ struct Spec {
   double fold_band = 1.1;
   // Materials with lambda in [lambda_1/exact_zone_band, lambda_1*exact_zone_band] solve the exact model
   // for states with x = (c/D - c_s/D)^(1/6) < exact_zone_x, next to the fold or onset.
-  double exact_zone_band = 1.5;
+  double exact_zone_band = 1.15;
   double exact_zone_x = 0.4;
   // The generator refuses to write a table whose spot-check error exceeds this (normalized, Maugis units).
   double verify_tolerance = 1e-7;

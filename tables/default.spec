@@ -10,6 +10,6 @@ lambda_nodes_per_decade = 130
 curve_nodes = 700
 c_max_over_rho = 10
 fold_band = 1.1
-exact_zone_band = 1.5
+exact_zone_band = 1.15
 exact_zone_x = 0.4
 verify_tolerance = 1e-07

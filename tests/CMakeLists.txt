@@ -68,3 +68,7 @@ catch_discover_tests(test_threads PROPERTIES LABELS threads)
 # The paper's figures (tag [paper]): the data functions and `adhroll figures` live in the CLI's command library.
 adhroll_test(test_paper test_paper.cpp)
 target_link_libraries(test_paper PRIVATE adhroll_cli_commands)
+# test_reliability also replays the fuzz findings (fuzz/regressions/) through the fuzz targets' entry points.
+target_link_libraries(test_reliability PRIVATE adhroll_cli_commands)
+target_include_directories(test_reliability PRIVATE ${PROJECT_SOURCE_DIR}/fuzz)
+target_compile_definitions(test_reliability PRIVATE ADHROLL_FUZZ_DIR="${PROJECT_SOURCE_DIR}/fuzz")

@@ -12,6 +12,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <functional>
@@ -909,4 +910,81 @@ TEST_CASE("a generator killed (SIGKILL) while writing keeps the old table", "[re
     return;
   }
   kill_while_writing(SIGKILL);
+}
+
+// =====================================================================================================
+// 4. Fuzz findings, replayed through the fuzz targets' own entry points (fuzz/entry_points.hpp). Each
+// file in fuzz/regressions/<target>/ is an input that once crashed or broke the policy; the seeds of
+// fuzz/corpus/cli_args/ are replayed too. Run under the asan preset, these catch memory errors again.
+
+#include "commands.hpp"
+#include "entry_points.hpp"
+
+namespace {
+std::vector<std::string> files_in(const std::string& dir) {
+  std::vector<std::string> v;
+  if (!fs::is_directory(dir)) return v;
+  for (const auto& e : fs::directory_iterator(dir))
+    if (e.is_regular_file() && e.path().filename().string().rfind("README", 0) != 0) v.push_back(e.path().string());
+  std::sort(v.begin(), v.end());
+  return v;
+}
+}  // namespace
+
+TEST_CASE("fuzz findings: table images are rejected, or load and evaluate to finite numbers", "[reliability][fuzz][table]") {
+  const std::vector<std::string> files = files_in(std::string(ADHROLL_FUZZ_DIR) + "/regressions/table_image");
+  REQUIRE_FALSE(files.empty());
+  for (const std::string& f : files) {
+    INFO("replaying " << f);
+    const std::vector<unsigned char> b = read_bytes(f);
+    adhroll::fuzz::TableOutcome o;
+    REQUIRE_NOTHROW(o = adhroll::fuzz::load_and_evaluate(b.data(), b.size()));
+    if (!o.loaded) CHECK(static_cast<int>(o.kind) == static_cast<int>(ErrorKind::bad_table));
+    INFO("non-finite value " << o.value << " at " << o.where);
+    CHECK_FALSE(o.non_finite);
+  }
+}
+
+TEST_CASE("fuzz findings and seeds: argument vectors give JSON or adhroll::Error", "[reliability][fuzz][cli]") {
+  TempDir sandbox;
+  adhroll::fuzz::make_cli_sandbox(sandbox.path(), ADHROLL_DEFAULT_TABLE_PATH);
+  std::vector<std::string> files = files_in(std::string(ADHROLL_FUZZ_DIR) + "/regressions/cli_args");
+  const std::vector<std::string> seeds = files_in(std::string(ADHROLL_FUZZ_DIR) + "/corpus/cli_args");
+  files.insert(files.end(), seeds.begin(), seeds.end());
+  REQUIRE(files.size() >= seeds.size());
+  REQUIRE_FALSE(seeds.empty());
+  for (const std::string& f : files) {
+    INFO("replaying " << f);
+    const std::vector<unsigned char> b = read_bytes(f);
+    std::vector<std::string> args;
+    if (!adhroll::fuzz::cli_args(b.data(), b.size(), sandbox.path(), args)) continue;
+    std::vector<const char*> argv;
+    for (const std::string& a : args) argv.push_back(a.c_str());
+    argv.push_back(nullptr);
+    try {
+      const std::string out = adhroll::cli::run(static_cast<int>(args.size()), argv.data());
+      CHECK(adhroll::fuzz::is_json_object(out));
+    } catch (const adhroll::Error&) {
+      SUCCEED("rejected with adhroll::Error");
+    } catch (const std::exception& e) {
+      FAIL_CHECK("not an adhroll::Error: " << e.what());
+    }
+  }
+}
+
+// Found by fuzz_cli_args (fuzz/regressions/cli_args/cylinder-few-asperities-load): with N = 12 and
+// rho/R = 0.01 no neighbour can ever interact (2 sin^2(pi/12) = 0.134 > c_max/R = 0.1), and the inverse's
+// lower-bound band for the left side read s_[2] of a 2-element table (heap-buffer-overflow under ASan;
+// a silently garbage bound otherwise). The root must be the one state P(c) = target.
+TEST_CASE("a cylinder with no interacting neighbours inverts its load", "[reliability][fuzz][cylinder]") {
+  const Geometry geom{0.01, 12};
+  const BasicCylinder<Asperity> cyl(TableSet::embedded().asperity(0.01, 0.2), geom);
+  REQUIRE(cyl.counts(cyl.max_c_over_R()).N_r == 0);
+  const LoadSolutions s = cyl.solve_load(1e-4);
+  REQUIRE(s.c_over_R.size() == 1);
+  // Roots converge to ~2e-15 relative in c (cylinder.hpp); P is smooth there, so 1e-9 relative in P is
+  // a loose bound that only a wrong root would miss.
+  CHECK(cyl.load_over_EstarR2(s.c_over_R[0]) == Approx(1e-4).epsilon(1e-9));
+  const ExactCylinder ecyl(ExactAsperity(Material(0.01, 0.2)), geom);
+  CHECK(ecyl.solve_load(1e-4).c_over_R.size() == 1);
 }
