@@ -26,6 +26,8 @@
 #include "adhroll/error.hpp"
 #include "adhroll/exact.hpp"
 #include "adhroll/table.hpp"
+#include "commands.hpp"       // runtime/cli: adhroll::cli::run
+#include "entry_points.hpp"   // fuzz/: what the fuzz targets do with one input
 #include "reliability_util.hpp"
 
 using namespace adhroll;
@@ -916,9 +918,6 @@ TEST_CASE("a generator killed (SIGKILL) while writing keeps the old table", "[re
 // 4. Fuzz findings, replayed through the fuzz targets' own entry points (fuzz/entry_points.hpp). Each
 // file in fuzz/regressions/<target>/ is an input that once crashed or broke the policy; the seeds of
 // fuzz/corpus/cli_args/ are replayed too. Run under the asan preset, these catch memory errors again.
-
-#include "commands.hpp"
-#include "entry_points.hpp"
 
 namespace {
 std::vector<std::string> files_in(const std::string& dir) {
