@@ -102,6 +102,12 @@ TableData load_table(const h5::File& f) {
   if (curves.dims.size() != 3 || curves.dims[0] != fam.lambda.size() || curves.dims[2] != detail::kComponents || curves.dims[1] < 8)
     bad(f, "dataset '/family/curves' must have shape [n_lambda][n_x][4] with n_x >= 8");
   require_finite_all(f, sc::family_curves, curves.data);
+  // Scaled values are O(1) (they tend to constants in the Hertz tail); a bound far above that keeps
+  // every evaluation finite: Hermite, Lagrange weights and the Hertz scale (1 + w)^3 <= 1e12 cannot
+  // overflow from 1e100.
+  for (std::size_t i = 0; i < curves.data.size(); ++i)
+    if (!(std::fabs(curves.data[i]) <= 1e100))
+      bad(f, "dataset '/family/curves' has the implausible value " + format_double(curves.data[i]) + " at flat index " + std::to_string(i));
   fam.n_x = static_cast<std::size_t>(curves.dims[1]);
   fam.nodes = std::move(curves.data);
   // A scalar attribute of /family/curves, checked against its valid range.
