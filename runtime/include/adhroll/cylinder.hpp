@@ -260,6 +260,15 @@ BasicCylinder<Model>::BasicCylinder(Model model, const Geometry& geometry)
   cr_ = cr_rho_ * rho_;
   cl_ = cl_rho_ * rho_;
   dw_ = model_.dw() * rho2_ * rho_;
+  // The model needs the asperities' adhesive range small against the cylinder (physics.md section 1,
+  // rho << R): a jump-out below -R/2 is outside it, and at |c^l| >> R the breakpoints c^l + 2 sin^2(i pi/N)
+  // are not even representable apart (a fuzz finding: gamma/(p0 rho) = 4e45 hung the inverse).
+  if (!(cl_ > -0.5))
+    detail::fail(ErrorKind::bad_argument,
+                 "c^l/R = " + detail::format_double(cl_) + " (gamma/(p0 rho) = " + detail::format_double(-cr_rho_) +
+                     ", rho/R = " + detail::format_double(rho_) +
+                     ") is outside the model: the jump-out penetration must lie above -R/2, i.e. the adhesive range "
+                     "must be small against the cylinder radius");
 
   // Largest c/R: c/rho <= max_c_over_rho exactly as the model will see it, and (c - c^l)/R <= 1.
   double cm = Model::max_c_over_rho * rho_;
