@@ -143,30 +143,26 @@ std::string File::read_string_attr(const std::string& object, const std::string&
   return s;
 }
 
-long long File::read_int_attr(const std::string& object, const std::string& attr) const {
+template <class T>
+T File::read_scalar_attr(const std::string& object, const std::string& attr, int type_class, hid_t mem_type) const {
   Handle obj = open_object(object);
   if (H5Aexists(obj.get(), attr.c_str()) <= 0) fail("missing attribute '" + attr + "' on '" + object + "'");
   Handle a(H5Aopen(obj.get(), attr.c_str(), H5P_DEFAULT), H5Aclose);
   Handle type(H5Aget_type(a.get()), H5Tclose);
   Handle space(H5Aget_space(a.get()), H5Sclose);
-  if (a.get() < 0 || type.get() < 0 || H5Tget_class(type.get()) != H5T_INTEGER || H5Sget_simple_extent_npoints(space.get()) != 1)
-    fail("attribute '" + attr + "' on '" + object + "' is not a scalar integer");
-  long long v = 0;
-  if (H5Aread(a.get(), H5T_NATIVE_LLONG, &v) < 0) fail("cannot read attribute '" + attr + "' on '" + object + "'");
+  if (a.get() < 0 || type.get() < 0 || H5Tget_class(type.get()) != type_class || H5Sget_simple_extent_npoints(space.get()) != 1)
+    fail("attribute '" + attr + "' on '" + object + "' is not a scalar of the expected type");
+  T v{};
+  if (H5Aread(a.get(), mem_type, &v) < 0) fail("cannot read attribute '" + attr + "' on '" + object + "'");
   return v;
 }
 
+long long File::read_int_attr(const std::string& object, const std::string& attr) const {
+  return read_scalar_attr<long long>(object, attr, H5T_INTEGER, H5T_NATIVE_LLONG);
+}
+
 double File::read_double_attr(const std::string& object, const std::string& attr) const {
-  Handle obj = open_object(object);
-  if (H5Aexists(obj.get(), attr.c_str()) <= 0) fail("missing attribute '" + attr + "' on '" + object + "'");
-  Handle a(H5Aopen(obj.get(), attr.c_str(), H5P_DEFAULT), H5Aclose);
-  Handle type(H5Aget_type(a.get()), H5Tclose);
-  Handle space(H5Aget_space(a.get()), H5Sclose);
-  if (a.get() < 0 || type.get() < 0 || H5Tget_class(type.get()) != H5T_FLOAT || H5Sget_simple_extent_npoints(space.get()) != 1)
-    fail("attribute '" + attr + "' on '" + object + "' is not a scalar float");
-  double v = 0;
-  if (H5Aread(a.get(), H5T_NATIVE_DOUBLE, &v) < 0) fail("cannot read attribute '" + attr + "' on '" + object + "'");
-  return v;
+  return read_scalar_attr<double>(object, attr, H5T_FLOAT, H5T_NATIVE_DOUBLE);
 }
 
 void File::create_group(const std::string& path) {
@@ -174,24 +170,24 @@ void File::create_group(const std::string& path) {
   if (g.get() < 0) fail("cannot create group '" + path + "'");
 }
 
-void File::write_doubles(const std::string& name, const std::vector<hsize_t>& dims, const double* data,
-                         const std::string& units, const std::string& meaning) {
+void File::write_dataset(const std::string& name, const std::vector<hsize_t>& dims, hid_t file_type, hid_t mem_type,
+                         const void* data, const std::string& units, const std::string& meaning) {
   Handle space(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr), H5Sclose);
-  Handle ds(H5Dcreate2(file_.get(), name.c_str(), H5T_IEEE_F64LE, space.get(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Dclose);
+  Handle ds(H5Dcreate2(file_.get(), name.c_str(), file_type, space.get(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Dclose);
   if (space.get() < 0 || ds.get() < 0) fail("cannot create dataset '" + name + "'");
-  if (H5Dwrite(ds.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) < 0) fail("cannot write dataset '" + name + "'");
+  if (H5Dwrite(ds.get(), mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) < 0) fail("cannot write dataset '" + name + "'");
   write_string_attr(name, detail::schema::attr_units, units);
   write_string_attr(name, detail::schema::attr_meaning, meaning);
 }
 
+void File::write_doubles(const std::string& name, const std::vector<hsize_t>& dims, const double* data,
+                         const std::string& units, const std::string& meaning) {
+  write_dataset(name, dims, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, data, units, meaning);
+}
+
 void File::write_ints(const std::string& name, const std::vector<hsize_t>& dims, const long long* data,
                       const std::string& units, const std::string& meaning) {
-  Handle space(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr), H5Sclose);
-  Handle ds(H5Dcreate2(file_.get(), name.c_str(), H5T_STD_I64LE, space.get(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Dclose);
-  if (space.get() < 0 || ds.get() < 0) fail("cannot create dataset '" + name + "'");
-  if (H5Dwrite(ds.get(), H5T_NATIVE_LLONG, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) < 0) fail("cannot write dataset '" + name + "'");
-  write_string_attr(name, detail::schema::attr_units, units);
-  write_string_attr(name, detail::schema::attr_meaning, meaning);
+  write_dataset(name, dims, H5T_STD_I64LE, H5T_NATIVE_LLONG, data, units, meaning);
 }
 
 void File::write_string_attr(const std::string& object, const std::string& attr, const std::string& value) {
