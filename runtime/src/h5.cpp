@@ -86,19 +86,30 @@ Array File::read_doubles(const std::string& name) const {
   Handle ds(H5Dopen2(file_.get(), name.c_str(), H5P_DEFAULT), H5Dclose);
   if (ds.get() < 0) fail("cannot open dataset '" + name + "'");
   Handle type(H5Dget_type(ds.get()), H5Tclose);
-  if (type.get() < 0 || H5Tget_class(type.get()) != H5T_FLOAT) fail("dataset '" + name + "' is not floating point");
+  // Exactly a 64-bit float: a corrupt type (e.g. a 13-gigabit "float") would make HDF5's conversion
+  // allocate without bound (a fuzz finding).
+  if (type.get() < 0 || H5Tget_class(type.get()) != H5T_FLOAT || H5Tget_size(type.get()) != sizeof(double) ||
+      H5Tequal(type.get(), H5T_IEEE_F64LE) <= 0)
+    fail("dataset '" + name + "' is not a 64-bit IEEE float dataset");
   Handle space(H5Dget_space(ds.get()), H5Sclose);
   const int rank = space.get() < 0 ? -1 : H5Sget_simple_extent_ndims(space.get());
   if (rank < 1 || rank > 4) fail("dataset '" + name + "' has an unexpected rank");
   Array a;
   a.dims.resize(static_cast<std::size_t>(rank));
   H5Sget_simple_extent_dims(space.get(), a.dims.data(), nullptr);
+  // At most 2^25 values (256 MB; the default table's largest dataset has 1.3 million), checked as the
+  // product grows so that it cannot overflow, and never more than the bytes the dataset can hold.
+  constexpr hsize_t max_values = hsize_t(1) << 25;
   hsize_t n = 1;
   for (hsize_t d : a.dims) {
-    if (d == 0 || d > (hsize_t(1) << 28)) fail("dataset '" + name + "' has an unexpected size");
+    if (d == 0 || d > max_values / n) fail("dataset '" + name + "' has an unexpected size");
     n *= d;
   }
-  if (n > (hsize_t(1) << 28)) fail("dataset '" + name + "' is too large");
+  // A corrupt header can claim far more values than the file holds: compare with the stored bytes before
+  // allocating (adhroll writes every dataset in full, uncompressed).
+  if (H5Dget_storage_size(ds.get()) < n * sizeof(double))
+    fail("dataset '" + name + "' claims " + std::to_string(n) + " values but stores only " +
+         std::to_string(H5Dget_storage_size(ds.get())) + " bytes (corrupt or truncated file)");
   a.data.resize(static_cast<std::size_t>(n));
   if (H5Dread(ds.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, a.data.data()) < 0)
     fail("cannot read dataset '" + name + "' (corrupt or truncated file)");
@@ -110,15 +121,18 @@ std::vector<long long> File::read_ints(const std::string& name, std::vector<hsiz
   Handle ds(H5Dopen2(file_.get(), name.c_str(), H5P_DEFAULT), H5Dclose);
   if (ds.get() < 0) fail("cannot open dataset '" + name + "'");
   Handle type(H5Dget_type(ds.get()), H5Tclose);
-  if (type.get() < 0 || H5Tget_class(type.get()) != H5T_INTEGER) fail("dataset '" + name + "' is not integer");
+  if (type.get() < 0 || H5Tget_class(type.get()) != H5T_INTEGER || H5Tget_size(type.get()) != sizeof(long long))
+    fail("dataset '" + name + "' is not a 64-bit integer dataset");
   Handle space(H5Dget_space(ds.get()), H5Sclose);
   const int rank = space.get() < 0 ? -1 : H5Sget_simple_extent_ndims(space.get());
   if (rank < 1 || rank > 2) fail("dataset '" + name + "' has an unexpected rank");
   dims.resize(static_cast<std::size_t>(rank));
   H5Sget_simple_extent_dims(space.get(), dims.data(), nullptr);
   hsize_t n = 1;
-  for (hsize_t d : dims) n *= d;
-  if (n == 0 || n > (hsize_t(1) << 20)) fail("dataset '" + name + "' has an unexpected size");
+  for (hsize_t d : dims) {
+    if (d == 0 || d > (hsize_t(1) << 20) / n) fail("dataset '" + name + "' has an unexpected size");
+    n *= d;
+  }
   std::vector<long long> v(static_cast<std::size_t>(n));
   if (H5Dread(ds.get(), H5T_NATIVE_LLONG, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()) < 0)
     fail("cannot read dataset '" + name + "'");
@@ -150,7 +164,8 @@ T File::read_scalar_attr(const std::string& object, const std::string& attr, int
   Handle a(H5Aopen(obj.get(), attr.c_str(), H5P_DEFAULT), H5Aclose);
   Handle type(H5Aget_type(a.get()), H5Tclose);
   Handle space(H5Aget_space(a.get()), H5Sclose);
-  if (a.get() < 0 || type.get() < 0 || H5Tget_class(type.get()) != type_class || H5Sget_simple_extent_npoints(space.get()) != 1)
+  if (a.get() < 0 || type.get() < 0 || H5Tget_class(type.get()) != type_class || H5Tget_size(type.get()) != sizeof(T) ||
+      H5Sget_simple_extent_npoints(space.get()) != 1)
     fail("attribute '" + attr + "' on '" + object + "' is not a scalar of the expected type");
   T v{};
   if (H5Aread(a.get(), mem_type, &v) < 0) fail("cannot read attribute '" + attr + "' on '" + object + "'");
