@@ -569,6 +569,8 @@ typename BasicCylinder<Model>::Tail BasicCylinder<Model>::tail(double c, long lo
     if (!(cz_ > thr)) return 0.0;
     if (!std::isfinite(cz_)) return static_cast<double>(i_max_ + 1);
     const long long i0 = std::max(i_min, c < cz_ ? 0LL : count_side(c, cz_));  // one below the true i0
+    // Past the table's end (its last entry never interacts) at most the window's two can sit in the band.
+    if (static_cast<std::size_t>(i0) + 1 >= s_.size()) return 2.0;
     const double gap = s_[static_cast<std::size_t>(i0) + 1] - s_[static_cast<std::size_t>(i0)];
     return std::min(2.0 + std::floor((cz_ - thr) / gap), static_cast<double>(i_max_ + 1));
   };
