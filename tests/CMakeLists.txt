@@ -27,6 +27,7 @@ target_compile_definitions(test_table PRIVATE
 # The installed package works for a downstream project (find_package(adhroll CONFIG REQUIRED)).
 add_test(NAME consumer_find_package COMMAND ${CMAKE_COMMAND}
   -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
+  "-DCXX_FLAGS=${CMAKE_CXX_FLAGS}"
   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/consumer_work -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.cmake)
 
 # Each public header compiles on its own (one translation unit per header).
