@@ -54,7 +54,10 @@ foreach(target table_image cli_args)
     file(GLOB seeds CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/corpus/cli_args/*")
   endif()
   if(seeds OR found)
-    add_test(NAME fuzz_${target}_regressions COMMAND fuzz_${target} ${seeds} ${found})
-    set_tests_properties(fuzz_${target}_regressions PROPERTIES LABELS fuzz)
+    # The limits of fuzz/run.sh: a hang or a runaway allocation fails the test instead of stalling it.
+    add_test(NAME fuzz_${target}_regressions
+             COMMAND fuzz_${target} -timeout=30 -rss_limit_mb=2048 -malloc_limit_mb=131072 ${seeds} ${found})
+    set_tests_properties(fuzz_${target}_regressions PROPERTIES LABELS fuzz
+      ENVIRONMENT "ASAN_OPTIONS=allocator_may_return_null=1;LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp:print_suppressions=0")
   endif()
 endforeach()

@@ -18,10 +18,12 @@ mkdir -p "$work" build/fuzz/artifacts
 # HDF5 trusts size fields: a corrupt file can ask for a 60 GB buffer. glibc's malloc refuses it and the
 # load fails cleanly (exit 2 in the release build); under ASan, let malloc return null the same way.
 export ASAN_OPTIONS="allocator_may_return_null=1${ASAN_OPTIONS:+:$ASAN_OPTIONS}"
-export LSAN_OPTIONS="suppressions=$PWD/fuzz/lsan.supp${LSAN_OPTIONS:+:$LSAN_OPTIONS}"
+export LSAN_OPTIONS="suppressions=$PWD/fuzz/lsan.supp:print_suppressions=0${LSAN_OPTIONS:+:$LSAN_OPTIONS}"
+# FUZZ_SEED=N: a fixed seed (with RUNS instead of a time limit, the run is then reproducible, as in CI).
+if [ -n "${FUZZ_SEED:-}" ]; then extra_seed=(-seed="$FUZZ_SEED"); else extra_seed=(); fi
 # FUZZ_KEEP_GOING=1: fork mode with one worker, which saves each finding and carries on (for long runs).
 extra=()
 if [ "${FUZZ_KEEP_GOING:-0}" = 1 ]; then extra=(-fork=1 -ignore_crashes=1 -ignore_timeouts=1 -ignore_ooms=1); fi
 exec "build/fuzz/fuzz_$target" -max_total_time="$secs" -runs="$runs" -max_len="$max_len" -timeout=10 \
-  -rss_limit_mb=2048 -malloc_limit_mb=131072 -print_final_stats=1 "${extra[@]}" \
+  -rss_limit_mb=2048 -malloc_limit_mb=131072 -print_final_stats=1 "${extra_seed[@]}" "${extra[@]}" \
   -artifact_prefix="build/fuzz/artifacts/$target-" "$work" "$seeds"

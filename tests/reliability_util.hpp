@@ -3,10 +3,15 @@
 #pragma once
 #include <fcntl.h>
 #include <spawn.h>
+#include <sys/resource.h>
+#include <sys/time.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <signal.h>
+
 #include <cerrno>
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -15,6 +20,7 @@
 #include <iterator>
 #include <stdexcept>
 #include <string>
+#include <thread>
 #include <vector>
 
 extern char** environ;
@@ -70,13 +76,16 @@ inline std::string read_text(const std::string& path) {
 }
 
 struct RunResult {
-  int exit_code = -1;   ///< WEXITSTATUS, or -1 if the program did not exit normally
-  int signal = 0;       ///< the terminating signal, if any (a crash shows here)
+  int exit_code = -1;     ///< WEXITSTATUS, or -1 if the program did not exit normally
+  int signal = 0;         ///< the terminating signal, if any (a crash shows here)
+  bool timed_out = false; ///< killed (SIGKILL) after the time limit
+  long max_rss_kb = 0;    ///< the program's peak resident set (getrusage ru_maxrss)
   std::string out, err;
 };
 
-/// Runs `exe args...` (no shell, so arguments reach it verbatim), stdout and stderr captured.
-inline RunResult run_program(const std::string& exe, const std::vector<std::string>& args) {
+/// Runs `exe args...` (no shell, so arguments reach it verbatim), stdout and stderr captured. With
+/// timeout_s > 0 the program is killed after that many seconds (timed_out is then set).
+inline RunResult run_program(const std::string& exe, const std::vector<std::string>& args, double timeout_s = 0) {
   TempDir io;
   const std::string out_path = io / "stdout", err_path = io / "stderr";
   posix_spawn_file_actions_t fa;
@@ -94,9 +103,28 @@ inline RunResult run_program(const std::string& exe, const std::vector<std::stri
   posix_spawn_file_actions_destroy(&fa);
   if (rc != 0) throw std::runtime_error("posix_spawn " + exe + ": " + std::strerror(rc));
   int status = 0;
-  while (::waitpid(pid, &status, 0) < 0)
-    if (errno != EINTR) throw std::runtime_error("waitpid failed");
+  struct rusage ru {};
   RunResult r;
+  if (timeout_s > 0) {
+    const auto t0 = std::chrono::steady_clock::now();
+    for (;;) {
+      const pid_t w = ::wait4(pid, &status, WNOHANG, &ru);
+      if (w == pid) break;
+      if (w < 0 && errno != EINTR) throw std::runtime_error("waitpid failed");
+      if (std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() > timeout_s) {
+        ::kill(pid, SIGKILL);
+        r.timed_out = true;
+        while (::wait4(pid, &status, 0, &ru) < 0)
+          if (errno != EINTR) throw std::runtime_error("waitpid failed");
+        break;
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+  } else {
+    while (::wait4(pid, &status, 0, &ru) < 0)
+      if (errno != EINTR) throw std::runtime_error("waitpid failed");
+  }
+  r.max_rss_kb = ru.ru_maxrss;
   if (WIFEXITED(status)) r.exit_code = WEXITSTATUS(status);
   if (WIFSIGNALED(status)) r.signal = WTERMSIG(status);
   r.out = read_text(out_path);

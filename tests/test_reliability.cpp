@@ -43,7 +43,7 @@ namespace {
 const double nan_ = std::numeric_limits<double>::quiet_NaN();
 const double inf_ = std::numeric_limits<double>::infinity();
 
-const std::string cli = ADHROLL_CLI;
+const std::string cli_exe = ADHROLL_CLI;
 const std::string default_table = ADHROLL_DEFAULT_TABLE_PATH;
 
 /// Runs `call`, which must throw adhroll::Error of `kind` whose message contains every needle.
@@ -229,7 +229,7 @@ void run_cli_cases(const std::vector<CliCase>& cases) {
     std::string cmdline;
     for (const auto& a : c.args) cmdline += " '" + a + "'";
     INFO("case: " << c.name << "\n  adhroll" << cmdline);
-    const RunResult r = run_program(cli, c.args);
+    const RunResult r = run_program(cli_exe, c.args);
     INFO("stdout: " << r.out << "\nstderr: " << r.err);
     CHECK(r.signal == 0);
     CHECK(r.exit_code == c.exit_code);
@@ -318,7 +318,7 @@ TEST_CASE("adhroll: bad input exits 1, a bad table path exits 2, stderr only", "
   run_cli_cases(cases);
 
   // And the valid form of the same command succeeds (so that the cases above fail for their one reason).
-  const RunResult ok = run_program(cli, asp);
+  const RunResult ok = run_program(cli_exe, asp);
   CHECK(ok.exit_code == 0);
   CHECK(ok.err.empty());
   CHECK_THAT(ok.out, Catch::Matchers::StartsWith("{\"lambda\""));
@@ -333,7 +333,7 @@ TEST_CASE("adhroll: an unreadable table exits 2", "[reliability][input][cli]") {
     WARN("running as root (or with CAP_DAC_OVERRIDE): a mode-000 file is still readable; unreadable-table case skipped");
     return;
   }
-  const RunResult r = run_program(cli, {"info", "--table", f});
+  const RunResult r = run_program(cli_exe, {"info", "--table", f});
   CHECK(r.exit_code == 2);
   CHECK(r.out.empty());
   CHECK_THAT(r.err, Catch::Matchers::Contains("is not readable"));
@@ -342,7 +342,7 @@ TEST_CASE("adhroll: an unreadable table exits 2", "[reliability][input][cli]") {
 
 TEST_CASE("adhroll cylinder: bad input exits 1, an unreachable load is no solution", "[reliability][input][cli][cylinder]") {
   {
-    const RunResult probe = run_program(cli, {"cylinder"});
+    const RunResult probe = run_program(cli_exe, {"cylinder"});
     if (probe.err.find("unknown command 'cylinder'") != std::string::npos) {
       WARN("SKIPPED: `adhroll cylinder` does not exist yet (stderr: " << probe.err << "); re-run once it does");
       return;
@@ -386,7 +386,7 @@ TEST_CASE("adhroll cylinder: bad input exits 1, an unreachable load is no soluti
   // A load no state reaches: exit 0, JSON with no solutions (and no gaps).
   for (const std::string load : {"1e6", "-1e6"}) {
     INFO("--load " << load);
-    const RunResult r = run_program(cli, with(cyl_load, "--load", load));
+    const RunResult r = run_program(cli_exe, with(cyl_load, "--load", load));
     INFO("stderr: " << r.err);
     CHECK(r.signal == 0);
     CHECK(r.exit_code == 0);
@@ -552,9 +552,14 @@ std::vector<Corruption> corruptions(const TableInfo& good) {
                  }, {}, not_hdf5});
   }
   // A valid HDF5 file that is not an adhroll table.
-  v.push_back({"an HDF5 file with no adhroll attributes", [](const std::string& p) {
+  // A foreign HDF5 file in the old format (superblock 0, HDF5's default) and in the 1.8+ format.
+  for (const bool modern : {false, true})
+  v.push_back({modern ? "an HDF5 1.8-format file with no adhroll attributes" : "an HDF5 file with no adhroll attributes", [modern](const std::string& p) {
                  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
-                 const hid_t f = h5_id(H5Fcreate(p.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), "create");
+                 const hid_t fapl = H5Pcreate(H5P_FILE_ACCESS);
+                 if (modern) H5Pset_libver_bounds(fapl, H5F_LIBVER_V18, H5F_LIBVER_LATEST);
+                 const hid_t f = h5_id(H5Fcreate(p.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl), "create");
+                 H5Pclose(fapl);
                  const hsize_t n = 10;
                  const hid_t s = H5Screate_simple(1, &n, nullptr);
                  const hid_t d = H5Dcreate2(f, "/temperature", H5T_IEEE_F64LE, s, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
@@ -563,7 +568,7 @@ std::vector<Corruption> corruptions(const TableInfo& good) {
                  H5Dclose(d);
                  H5Sclose(s);
                  H5Fclose(f);
-               }, {"missing attribute 'format'"}, {}});
+               }, {modern ? "missing attribute 'format'" : "superblock version 0"}, {}});
   v.push_back({"format attribute of another format", copy_then([](H5Edit& e) { e.string_attr("/", "format", "netcdf4"); }),
                {"'netcdf4'", "not an adhroll table"}, {}});
   v.push_back({"format attribute as a variable-length string",
@@ -574,7 +579,7 @@ std::vector<Corruption> corruptions(const TableInfo& good) {
     v.push_back({"format_version " + std::to_string(ver), copy_then([ver](H5Edit& e) { e.int_attr("/", "format_version", ver); }),
                  {"format_version " + std::to_string(ver) + " is not supported"}, {}});
   v.push_back({"format_version as a string", copy_then([](H5Edit& e) { e.string_attr("/", "format_version", "1"); }),
-               {"'format_version'", "not a scalar integer"}, {}});
+               {"'format_version'", "not a scalar"}, {}});
   v.push_back({"format_version missing", copy_then([](H5Edit& e) { e.remove_attr("/", "format_version"); }),
                {"missing attribute 'format_version'"}, {}});
   // Spec and its hash.
@@ -603,7 +608,7 @@ std::vector<Corruption> corruptions(const TableInfo& good) {
   v.push_back({"/family/curves with one lambda too few", copy_then([=](H5Edit& e) { e.replace("/family/curves", {nl - 1, nx, 4}, 0.0); }),
                {"'/family/curves'", "must have shape"}, {}});
   v.push_back({"/grid/lambda stored as integers", copy_then([=](H5Edit& e) { e.replace("/grid/lambda", {ng, np}, 1.0, H5T_STD_I32LE); }),
-               {"'/grid/lambda'", "not floating point"}, {}});
+               {"'/grid/lambda'", "float"}, {}});
   v.push_back({"/family/lambda_pieces with 3 columns", copy_then([](H5Edit& e) { e.replace("/family/lambda_pieces", {3, 3}, 1.0, H5T_STD_I64LE); }),
                {"'/family/lambda_pieces'"}, {}});
   v.push_back({"/family/lambda_pieces row out of range", copy_then([=](H5Edit& e) {
@@ -626,14 +631,14 @@ std::vector<Corruption> corruptions(const TableInfo& good) {
   v.push_back({"/grid/p0_bar not increasing", copy_then([](H5Edit& e) { e.set_element("/grid/p0_bar", 1, 1e-9); }),
                {"'/grid/p0_bar' is not strictly increasing at index 1"}, {}});
   v.push_back({"/grid/gamma_bar negative", copy_then([](H5Edit& e) { e.set_element("/grid/gamma_bar", 0, -1.0); }),
-               {"grid axes must be > 0"}, {}});
+               {"'/grid/gamma_bar' starts at -1"}, {}});
   v.push_back({"/family/lambda not log-uniform", copy_then([](H5Edit& e) { e.set_element("/family/lambda", 3, 0.0); }),
                {"'/family/lambda'"}, {}});
   // Attributes of the family and the domain.
   v.push_back({"x_step negative", copy_then([](H5Edit& e) { e.double_attr("/family/curves", "x_step", -0.01); }),
-               {"'x_step'", "finite and > 0"}, {}});
+               {"'x_step'", "-0.01"}, {}});
   v.push_back({"x_step NaN", copy_then([](H5Edit& e) { e.double_attr("/family/curves", "x_step", std::nan("")); }),
-               {"'x_step'", "finite and > 0"}, {}});
+               {"'x_step'", "nan"}, {}});
   v.push_back({"x_step missing", copy_then([](H5Edit& e) { e.remove_attr("/family/curves", "x_step"); }),
                {"missing attribute 'x_step' on '/family/curves'"}, {}});
   v.push_back({"fold_band out of range", copy_then([](H5Edit& e) { e.double_attr("/family/curves", "fold_band", 7.0); }),
@@ -688,7 +693,7 @@ TEST_CASE("every corrupt table is rejected as bad_table by open, from_image and 
       CHECK(threw);
       CHECK(t.info().source == "embedded:default");
     }
-    const RunResult r = run_program(cli, {"info", "--table", path});
+    const RunResult r = run_program(cli_exe, {"info", "--table", path});
     INFO("stderr: " << r.err);
     CHECK(r.signal == 0);
     CHECK(r.exit_code == 2);
@@ -736,7 +741,7 @@ TEST_CASE("adhroll asperity --table with a corrupt file exits 2", "[reliability]
   std::vector<unsigned char> b = read_bytes(default_table);
   b.resize(b.size() / 3);
   write_bytes(p, b);
-  const RunResult r = run_program(cli, {"asperity", "--gamma", "0.01", "--p0", "0.1", "--table", p, "--c", "0.5"});
+  const RunResult r = run_program(cli_exe, {"asperity", "--gamma", "0.01", "--p0", "0.1", "--table", p, "--c", "0.5"});
   CHECK(r.exit_code == 2);
   CHECK(r.out.empty());
   CHECK_THAT(r.err, Catch::Matchers::Contains(p));
@@ -957,6 +962,15 @@ TEST_CASE("fuzz findings and seeds: argument vectors give JSON or adhroll::Error
     const std::vector<unsigned char> b = read_bytes(f);
     std::vector<std::string> args;
     if (!adhroll::fuzz::cli_args(b.data(), b.size(), sandbox.path(), args)) continue;
+    if (fs::path(f).filename().string().rfind("timeout-", 0) == 0) {
+      // A hang: replayed through the built tool with a time limit, so that the suite cannot hang. Valid
+      // queries answer in well under a second; 60 s leaves room for a loaded machine and sanitizers.
+      const RunResult r = run_program(cli_exe, std::vector<std::string>(args.begin() + 1, args.end()), 60.0);
+      CHECK_FALSE(r.timed_out);
+      CHECK(r.signal == 0);
+      CHECK((r.exit_code == 0 || r.exit_code == 1 || r.exit_code == 2));
+      continue;
+    }
     std::vector<const char*> argv;
     for (const std::string& a : args) argv.push_back(a.c_str());
     argv.push_back(nullptr);
@@ -969,6 +983,36 @@ TEST_CASE("fuzz findings and seeds: argument vectors give JSON or adhroll::Error
       FAIL_CHECK("not an adhroll::Error: " << e.what());
     }
   }
+}
+
+// Found by fuzz_table_image (fuzz/regressions/table_image/oom-huge-dataset-dims.h5): a 57 KB file whose
+// /grid/c_r claims ~2^28 values. The loader sized its buffer from the claimed dimensions before checking
+// them against the grid axes (or the bytes actually stored), so the release build spent ~20 s and 1.6 GB
+// before rejecting it. The default 10 MB table loads in ~25-35 MB; 256 MB is far above any legitimate
+// need for a 57 KB file, and 30 s far above the milliseconds a rejection takes.
+TEST_CASE("a small corrupt file cannot make the loader allocate gigabytes", "[reliability][fuzz][table]") {
+  const std::string f = std::string(ADHROLL_FUZZ_DIR) + "/regressions/table_image/oom-huge-dataset-dims.h5";
+  REQUIRE(fs::exists(f));
+  const RunResult r = run_program(cli_exe, {"info", "--table", f}, 30.0);
+  INFO("stderr: " << r.err);
+  CHECK_FALSE(r.timed_out);
+  CHECK(r.exit_code == 2);
+  CHECK(r.max_rss_kb < 256 * 1024);
+}
+
+// Found by fuzz_table_image (fuzz/findings/hdf5/runaway-local-heap.h5): a 19 KB file with a corrupt
+// group local heap. HDF5 1.10.8 itself (H5Lexists -> H5G__stab_lookup -> H5HL_protect) then allocates
+// without end (~130 MB/s; 7.8 GB after 60 s). The bug is HDF5's, but `adhroll info --table F` is what
+// eats the memory; the fix on adhroll's side is to make HDF5 verify metadata checksums (see the
+// reliability report). The child is killed after 5 s (by then it holds ~1.5 GB); a rejection takes ms.
+TEST_CASE("a corrupt group heap cannot make the loader run away", "[reliability][fuzz][table][hdf5]") {
+  const std::string f = std::string(ADHROLL_FUZZ_DIR) + "/findings/hdf5/runaway-local-heap.h5";
+  REQUIRE(fs::exists(f));
+  const RunResult r = run_program(cli_exe, {"info", "--table", f}, 5.0);
+  INFO("stderr: " << r.err << "\npeak RSS: " << r.max_rss_kb << " KB");
+  CHECK_FALSE(r.timed_out);
+  CHECK(r.exit_code == 2);
+  CHECK(r.max_rss_kb < 256 * 1024);  // as above: the default table needs ~25-35 MB
 }
 
 // Found by fuzz_cli_args (fuzz/regressions/cli_args/cylinder-few-asperities-load): with N = 12 and

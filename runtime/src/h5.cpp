@@ -41,7 +41,19 @@ File File::open_read(const std::string& path) {
   const hid_t id = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
   if (id < 0) f.fail("cannot be opened as an HDF5 file");
   f.file_ = Handle(id, H5Fclose);
+  f.require_checksummed_format();
   return f;
+}
+
+void File::require_checksummed_format() const {
+  // adhroll writes the HDF5 1.8+ file format (superblock >= 2), whose metadata carry checksums, so HDF5
+  // rejects corrupt headers instead of walking them. Older files use local heaps that HDF5 1.10 can
+  // follow without end when corrupt (a fuzz finding: 7.8 GB in 60 s), so they are refused up front.
+  H5F_info2_t info;
+  if (H5Fget_info2(file_.get(), &info) < 0) fail("cannot read the superblock");
+  if (info.super.version < 2)
+    fail("superblock version " + std::to_string(info.super.version) +
+         " is not an adhroll table's (adhroll-generate writes version >= 2, with metadata checksums)");
 }
 
 File File::open_image(const void* data, std::size_t size, const std::string& name, bool keep_buffer) {
@@ -53,6 +65,7 @@ File File::open_image(const void* data, std::size_t size, const std::string& nam
   const hid_t id = H5LTopen_file_image(const_cast<void*>(data), size, flags);
   if (id < 0) f.fail("is not a valid HDF5 file image");
   f.file_ = Handle(id, H5Fclose);
+  f.require_checksummed_format();
   return f;
 }
 
@@ -60,7 +73,11 @@ File File::create(const std::string& path) {
   silence_hdf5();
   File f;
   f.name_ = path;
-  const hid_t id = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+  // The 1.8+ format (superblock 2+, checksummed metadata, no local heaps): see require_checksummed_format.
+  Handle fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
+  if (fapl.get() < 0 || H5Pset_libver_bounds(fapl.get(), H5F_LIBVER_V18, H5F_LIBVER_LATEST) < 0)
+    f.fail("cannot set the file format version");
+  const hid_t id = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl.get());
   if (id < 0) f.fail("cannot be created");
   f.file_ = Handle(id, H5Fclose);
   return f;

@@ -67,6 +67,7 @@ class File {
 
  private:
   [[noreturn]] void fail(const std::string& what) const;
+  void require_checksummed_format() const;
   template <class T>
   T read_scalar_attr(const std::string& object, const std::string& attr, int type_class, hid_t mem_type) const;
   void write_dataset(const std::string& name, const std::vector<hsize_t>& dims, hid_t file_type, hid_t mem_type,
