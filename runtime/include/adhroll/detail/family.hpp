@@ -13,9 +13,11 @@
 // lambda = 0.93795, where delta - delta_l ~ alpha^3, i.e. A ~ x^2. The stored values are scaled by the
 // Hertz growth, Pt = P/(1+w)^3 and At = A/(1+w) with w = x^3 = sqrt(delta - delta_s), so that they tend
 // to constants in the tail. Each node stores (Pt, dPt/dx, At, dAt/dx); derivatives come from the closed
-// forms by the chain rule (no finite differences). Interpolation: cubic Hermite in x, and 4-point
-// Lagrange in log(lambda) within each lambda piece. The lambda axis is split at the regime switches
-// (0.65519 and 0.93795), each piece uniform in log(lambda) with its end points as nodes.
+// forms by the chain rule (no finite differences). Interpolation: cubic Hermite in x, and
+// kLambdaStencil-point Lagrange in log(lambda) within each lambda piece. The lambda axis is split at the
+// landing switch 0.65519 and leaves a gap around the fold switch 0.93795 (there the fold and onset merge
+// on a scale no fixed grid resolves: a material in the gap binds its own exact curve); each piece is
+// uniform in log(lambda) with its end points as nodes.
 #pragma once
 #include <array>
 #include <cmath>
