@@ -47,6 +47,11 @@ target_compile_definitions(fuzz_cli_args PRIVATE ADHROLL_FUZZ_SMALL_TABLE="${ADH
 # (libFuzzer runs the files it is given and exits; it fuzzes only when given a directory.)
 foreach(target table_image cli_args)
   file(GLOB found CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/regressions/${target}/*")
+  if(target STREQUAL "table_image")
+    # HDF5's own findings: the loader now refuses them before HDF5 parses them (fuzz/README.md).
+    file(GLOB hdf5_findings CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/findings/hdf5/*")
+    list(APPEND found ${hdf5_findings})
+  endif()
   list(FILTER found EXCLUDE REGEX "README")
   if(target STREQUAL "table_image")
     set(seeds ${seed_tables})

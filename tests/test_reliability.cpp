@@ -1,8 +1,9 @@
-// Reliability: bad input everywhere (library and CLI), corrupt tables (file, file image, CLI), and an
-// interrupted generator. Tags [reliability] plus [input], [cli], [table][corrupt], [generator][slow].
+// Reliability: bad input everywhere (library and CLI), corrupt tables (file, file image, CLI), an
+// interrupted generator, and the fuzzers' findings replayed. Tags [reliability] plus [input], [cli],
+// [table][corrupt], [generator][slow], [fuzz].
 //
 // Paths come from CMake: ADHROLL_CLI (build/.../adhroll), ADHROLL_GENERATE (adhroll-generate),
-// ADHROLL_DEFAULT_TABLE_PATH (tables/default.h5).
+// ADHROLL_DEFAULT_TABLE_PATH (tables/default.h5), ADHROLL_FUZZ_DIR (fuzz/).
 #include <catch2/catch.hpp>
 
 #include <hdf5.h>
@@ -748,9 +749,8 @@ TEST_CASE("adhroll asperity --table with a corrupt file exits 2", "[reliability]
 }
 
 // A flipped byte in a dataset's payload keeps every value finite and the shapes intact: only a checksum
-// could see it. The format has none (the spec hash covers the spec only), so this is expected to fail
-// until the writer adds one (see the reliability report): [!mayfail].
-TEST_CASE("a flipped byte in the payload of /family/curves is detected", "[reliability][table][corrupt][checksum][!mayfail]") {
+// can see it. Every dataset is written with a Fletcher-32 checksum that HDF5 verifies on read.
+TEST_CASE("a flipped byte in the payload of /family/curves is detected", "[reliability][table][corrupt][checksum]") {
   TempDir tmp;
   std::vector<unsigned char> b = read_bytes(default_table);
   const std::size_t at = b.size() / 2;  // inside /family/curves, which holds ~99% of the file
@@ -936,8 +936,12 @@ std::vector<std::string> files_in(const std::string& dir) {
 }  // namespace
 
 TEST_CASE("fuzz findings: table images are rejected, or load and evaluate to finite numbers", "[reliability][fuzz][table]") {
-  const std::vector<std::string> files = files_in(std::string(ADHROLL_FUZZ_DIR) + "/regressions/table_image");
+  std::vector<std::string> files = files_in(std::string(ADHROLL_FUZZ_DIR) + "/regressions/table_image");
   REQUIRE_FALSE(files.empty());
+  // HDF5's own out-of-bounds reads (fuzz/findings/hdf5/): safe to replay now that the loader refuses
+  // pre-1.8 superblocks before HDF5 parses them; under ASan a regression there aborts this test.
+  for (const std::string& f : files_in(std::string(ADHROLL_FUZZ_DIR) + "/findings/hdf5"))
+    if (fs::path(f).filename().string().rfind("heap-overflow-", 0) == 0) files.push_back(f);
   for (const std::string& f : files) {
     INFO("replaying " << f);
     const std::vector<unsigned char> b = read_bytes(f);

@@ -123,13 +123,13 @@ Array File::read_doubles(const std::string& name) const {
     n *= d;
   }
   // A corrupt header can claim far more values than the file holds: compare with the stored bytes before
-  // allocating (adhroll writes every dataset in full, uncompressed).
+  // allocating (adhroll writes every dataset in full, uncompressed, checksummed).
   if (H5Dget_storage_size(ds.get()) < n * sizeof(double))
     fail("dataset '" + name + "' claims " + std::to_string(n) + " values but stores only " +
          std::to_string(H5Dget_storage_size(ds.get())) + " bytes (corrupt or truncated file)");
   a.data.resize(static_cast<std::size_t>(n));
   if (H5Dread(ds.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, a.data.data()) < 0)
-    fail("cannot read dataset '" + name + "' (corrupt or truncated file)");
+    fail("cannot read dataset '" + name + "' (corrupt or truncated file, or its checksum does not match)");
   return a;
 }
 
@@ -205,7 +205,13 @@ void File::create_group(const std::string& path) {
 void File::write_dataset(const std::string& name, const std::vector<hsize_t>& dims, hid_t file_type, hid_t mem_type,
                          const void* data, const std::string& units, const std::string& meaning) {
   Handle space(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr), H5Sclose);
-  Handle ds(H5Dcreate2(file_.get(), name.c_str(), file_type, space.get(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Dclose);
+  // One chunk per dataset with a Fletcher-32 checksum, which HDF5 verifies on every read: a flipped bit
+  // in the data is an error, not a wrong number.
+  Handle dcpl(H5Pcreate(H5P_DATASET_CREATE), H5Pclose);
+  if (dcpl.get() < 0 || H5Pset_chunk(dcpl.get(), static_cast<int>(dims.size()), dims.data()) < 0 ||
+      H5Pset_fletcher32(dcpl.get()) < 0)
+    fail("cannot set up dataset '" + name + "'");
+  Handle ds(H5Dcreate2(file_.get(), name.c_str(), file_type, space.get(), H5P_DEFAULT, dcpl.get(), H5P_DEFAULT), H5Dclose);
   if (space.get() < 0 || ds.get() < 0) fail("cannot create dataset '" + name + "'");
   if (H5Dwrite(ds.get(), mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) < 0) fail("cannot write dataset '" + name + "'");
   write_string_attr(name, detail::schema::attr_units, units);
