@@ -19,11 +19,13 @@ mkdir -p "$work" build/fuzz/artifacts
 # load fails cleanly (exit 2 in the release build); under ASan, let malloc return null the same way.
 export ASAN_OPTIONS="allocator_may_return_null=1${ASAN_OPTIONS:+:$ASAN_OPTIONS}"
 export LSAN_OPTIONS="suppressions=$PWD/fuzz/lsan.supp:print_suppressions=0${LSAN_OPTIONS:+:$LSAN_OPTIONS}"
+# -timeout=60: a valid query can take seconds under ASan (N = 8e6 asperities at rho/R = 0.8: ~1.1 million
+# interact, and the load inverse sums them a few hundred times: 3.7 s in the release build, 11 s here).
 # FUZZ_SEED=N: a fixed seed (with RUNS instead of a time limit, the run is then reproducible, as in CI).
 if [ -n "${FUZZ_SEED:-}" ]; then extra_seed=(-seed="$FUZZ_SEED"); else extra_seed=(); fi
 # FUZZ_KEEP_GOING=1: fork mode with one worker, which saves each finding and carries on (for long runs).
 extra=()
 if [ "${FUZZ_KEEP_GOING:-0}" = 1 ]; then extra=(-fork=1 -ignore_crashes=1 -ignore_timeouts=1 -ignore_ooms=1); fi
-exec "build/fuzz/fuzz_$target" -max_total_time="$secs" -runs="$runs" -max_len="$max_len" -timeout=10 \
+exec "build/fuzz/fuzz_$target" -max_total_time="$secs" -runs="$runs" -max_len="$max_len" -timeout=60 \
   -rss_limit_mb=2048 -malloc_limit_mb=131072 -print_final_stats=1 "${extra_seed[@]}" "${extra[@]}" \
   -artifact_prefix="build/fuzz/artifacts/$target-" "$work" "$seeds"
