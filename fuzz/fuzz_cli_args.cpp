@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -27,6 +28,10 @@ extern "C" int LLVMFuzzerInitialize(int*, char***) {
   if (!::mkdtemp(tmpl)) std::abort();
   g_sandbox = tmpl;
   adhroll::fuzz::make_cli_sandbox(g_sandbox, ADHROLL_FUZZ_SMALL_TABLE);
+  std::atexit([] {  // every process (fork mode starts many) removes its own sandbox
+    std::error_code ec;
+    std::filesystem::remove_all(g_sandbox, ec);
+  });
   return 0;
 }
 

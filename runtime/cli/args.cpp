@@ -18,7 +18,7 @@ double parse_double(const std::string& text, const std::string& what) {
   const double v = std::strtod(s, &end);
   if (end == s || *end != '\0')
     fail(ErrorKind::bad_argument, what + " = '" + text + "' is not a number");
-  if (!std::isfinite(v) || errno == ERANGE)
+  if (!std::isfinite(v) || (errno == ERANGE && std::fabs(v) == HUGE_VAL))  // underflow to a tiny value is fine
     fail(ErrorKind::bad_argument, what + " = '" + text + "' is not a finite number in double range");
   return v;
 }
