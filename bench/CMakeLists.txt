@@ -2,7 +2,7 @@
 # Both binaries land in the build directory's top, beside adhroll and adhroll-generate.
 find_package(benchmark REQUIRED)
 
-# What the figures were built with: they are published next to the compiler and flags (engineering.md).
+# What the figures were built with: they are published next to the compiler and flags.
 # A configured header, not -D definitions, so that flags with spaces and brackets survive intact.
 string(TOUPPER "${CMAKE_BUILD_TYPE}" _adhroll_bt)
 string(STRIP "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${_adhroll_bt}} [${CMAKE_BUILD_TYPE}]" _adhroll_flags)

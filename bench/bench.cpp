@@ -1,4 +1,4 @@
-// adhroll-bench: Google Benchmark timings of the runtime's hot paths (engineering.md, "Benchmarks").
+// adhroll-bench: Google Benchmark timings of the runtime's hot paths (docs/design.md, "Benchmarks").
 // Every benchmark cycles through a pre-generated, seeded array of inputs drawn inside the domain (never
 // one repeated point, which a branch predictor and the caches would learn), and reports items/s.
 // Scripts depend on the benchmark names; bench/README.md lists what each one measures.
@@ -291,7 +291,7 @@ std::string cpu_model() {
 int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
-  // The figures only mean something next to the machine and build that produced them (engineering.md).
+  // The figures only mean something next to the machine and build that produced them.
   benchmark::AddCustomContext("cpu_model", cpu_model());
   benchmark::AddCustomContext("compiler", ADHROLL_BENCH_COMPILER);
   benchmark::AddCustomContext("cxx_flags", ADHROLL_BENCH_CXX_FLAGS);

@@ -1,4 +1,4 @@
-// adhroll-report: the speed-versus-error report (engineering.md, "Benchmarks").
+// adhroll-report: the speed-versus-error report (docs/design.md, "Benchmarks").
 //
 //   adhroll-report --out DIR [--quick] [--no-plot] [--seed N] [--reps N] [--generator PATH]
 //
@@ -32,7 +32,7 @@
 #include <time.h>
 #include <unistd.h>
 
-// Boost 1.74's pchip.hpp calls isnan unqualified; g++ 12 needs it in scope (engineering.md).
+// Boost 1.74's pchip.hpp calls isnan unqualified; g++ 12 needs it in scope.
 using std::isnan;
 #include <boost/math/interpolators/pchip.hpp>
 
@@ -543,7 +543,7 @@ QuerySet typical_subset(const QuerySet& qs) {
 
 /// The naive table: one rectangular grid over (log gammabar, c/rho) at fixed p0bar, the withdrawal state at
 /// every node (0 below that node's c^l), bilinear with a computed index. It interpolates across the
-/// fold's jump and over the Hertz tail's curvature: what engineering.md's design rules avoid.
+/// fold's jump and over the Hertz tail's curvature: what docs/design.md's design rules avoid.
 struct BilinearRun {
   std::size_t n_gamma = 0, n_c = 0;
   double log_g0 = 0, inv_dlog_g = 0, c0 = 0, inv_dc = 0;

@@ -15,8 +15,8 @@ adhroll_test(test_exact test_exact.cpp)
 adhroll_test(test_cylinder test_cylinder.cpp)
 adhroll_test(test_integral_equation test_integral_equation.cpp)
 
-# The peer-code reference data sits in the shared folder beside the clone (../shared in CI).
-target_compile_definitions(test_exact PRIVATE ADHROLL_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data")
+# Peer-code reference values live in tests/data (tests/data/README.md gives their provenance).
+target_compile_definitions(test_exact PRIVATE ADHROLL_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 
 adhroll_test(test_table test_table.cpp)
 target_link_libraries(test_table PRIVATE adhroll_generator)
@@ -44,7 +44,7 @@ add_library(header_check OBJECT ${header_sources})
 target_link_libraries(header_check PRIVATE adhroll::adhroll Eigen3::Eigen adhroll_warnings)
 target_compile_options(header_check PRIVATE -std=c++17)
 
-# Reliability (issue 7): bad input through the library and the CLI, corrupt tables, an interrupted
+# Reliability: bad input through the library and the CLI, corrupt tables, an interrupted
 # generator. It runs the built programs, and damages copies of the default table with the HDF5 C API.
 adhroll_test(test_reliability test_reliability.cpp)
 target_include_directories(test_reliability PRIVATE ${HDF5_INCLUDE_DIRS})

@@ -1,4 +1,4 @@
-// Tests of the rough cylinder (physics.md sections 5-6). Tags [cylinder], [hard].
+// Tests of the rough cylinder (docs/model.md §6-§7). Tags [cylinder], [hard].
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -18,13 +18,13 @@ namespace {
 
 constexpr double pi = 3.141592653589793238462643383279502884;
 
-// 2 sin^2(i pi/N): seed (2.1) with l/(2R) = pi/N, written here independently of the library.
+// 2 sin^2(i pi/N): GM2007 (2.1) with l/(2R) = pi/N, written here independently of the library.
 double s_of(long long i, long long N) {
   const double t = std::sin(pi * static_cast<double>(i) / static_cast<double>(N));
   return 2.0 * t * t;
 }
 
-// The direct sum of seed (2.13): every asperity up to N/2 on both sides, straight from ExactAsperity.
+// The direct sum of GM2007 (2.13): every asperity up to N/2 on both sides, straight from ExactAsperity.
 struct Direct {
   double P = 0, abs_sum = 0, area = 0;
   long long nr = 0, nl = 0;
@@ -254,7 +254,7 @@ TEST_CASE("closed-form counts match brute-force counting", "[cylinder]") {
         for (double d : {-1e-13, 0.0, 1e-13}) cs.push_back(b + d);
     for (double c : cs) {
       if (!(c <= cyl.max_c_over_R()) || c < cr) continue;
-      long long nr = 0, nl = 0;  // the definitions of physics.md section 5, counted one by one
+      long long nr = 0, nl = 0;  // the definitions of docs/model.md §6, counted one by one
       for (long long i = 1; i <= N / 2 && c - s_of(i, N) >= cl; ++i) {  // s_i increases up to N/2
         if (c - s_of(i, N) >= cr) ++nr;
         ++nl;
@@ -307,7 +307,7 @@ TEST_CASE("Fig. 4: the paper's case, and its adhesion-free limit", "[cylinder]")
   CHECK(sol.gaps.empty());
   const double c = sol.c_over_R[0];
   const Counts n = cyl.counts(c);
-  // The corrected model does not reproduce the paper's N^r = 46, N^l = 53 (physics.md section 5); it gives
+  // The corrected model does not reproduce the paper's N^r = 46, N^l = 53 (docs/model.md §6); it gives
   // fewer, with the leaving side still the longer one.
   CHECK(n.N_l > n.N_r);
   const std::vector<ProfilePoint> p = cyl.profile(c);
@@ -470,7 +470,7 @@ TEST_CASE("the moment: single level jumps at c^r, Gaussian rises smoothly and sa
   const ExactAsperity e(Material(0.1, 0.1));
   const ExactCylinder cyl(e, Geometry{rho, N});
   const double cr = cyl.c_r_over_R();
-  const double M_sat = N * e.dw() * rho * rho * rho / (2 * pi);  // seed (4.2), dw converted to R units
+  const double M_sat = N * e.dw() * rho * rho * rho / (2 * pi);  // GM2007 (4.2), dw converted to R units
   CHECK(cyl.moment_over_EstarR3(std::nextafter(cr, -1.0)) == 0.0);
   CHECK(cyl.moment_over_EstarR3(cr) == Approx(M_sat).epsilon(1e-15));  // the same products, reordered
   CHECK(cyl.moment_over_EstarR3(0.05) == Approx(M_sat).epsilon(1e-15));  // the same: flat above c^r

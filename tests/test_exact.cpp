@@ -25,7 +25,7 @@ constexpr double eps = std::numeric_limits<double>::epsilon();
 const double qnan = std::numeric_limits<double>::quiet_NaN();
 const double inf = std::numeric_limits<double>::infinity();
 
-// gammabar for a Maugis lambda at fixed p0bar: physics.md section 2, lambda = 2 p0^(2/3) (9/(16 pi g))^(1/3),
+// gammabar for a Maugis lambda at fixed p0bar: docs/model.md §2, lambda = 2 p0^(2/3) (9/(16 pi g))^(1/3),
 // so gammabar = (9/(16 pi)) (2/lambda)^3 p0^2 (gammabar ~ p0^2 at fixed lambda).
 double gamma_for_lambda(double lambda, double p0) { return 9.0 / (16.0 * pi) * std::pow(2.0 / lambda, 3) * p0 * p0; }
 
@@ -55,11 +55,11 @@ std::string full(double v) {
 // Regimes
 // ---------------------------------------------------------------------------------------------------
 
-TEST_CASE("regime switches found by the branch logic match physics.md's closed forms", "[exact]") {
+TEST_CASE("regime switches found by the branch logic match docs/model.md's closed forms", "[exact]") {
   // toms748 to 52 bits on a smooth function: a few ulps of lambda ~ 1e-15 relative; allow 1e-13.
   CHECK(lambda_fold_switch() == Approx(2.0 * std::cbrt(9.0 * pi / (128.0 * (pi - 1.0)))).epsilon(1e-13));
   CHECK(lambda_landing_switch() == Approx(2.0 * std::cbrt(9.0 / 256.0)).epsilon(1e-13));
-  // physics.md section 4 prints them as 0.93795 and 0.65519.
+  // docs/model.md §4 gives them as 0.93795 and 0.65519.
   CHECK(lambda_fold_switch() == Approx(0.93795).margin(5e-6));
   CHECK(lambda_landing_switch() == Approx(0.65519).margin(5e-6));
 }
@@ -77,7 +77,7 @@ TEST_CASE("the fold and landing predicates flip exactly at the switch points", "
   CHECK_FALSE(f_hi.lands_on_no_contact());
   CHECK(l_lo.fold_on_no_contact());
   CHECK(l_hi.fold_on_no_contact());
-  // The fold on the no-contact branch is the closed form c^l = -gammabar - 8 p0^2/pi^2 (physics.md section 4),
+  // The fold on the no-contact branch is the closed form c^l = -gammabar - 8 p0^2/pi^2 (docs/model.md §4),
   // i.e. delta_l = delta_r - beta*^2/2 in Maugis units.
   CHECK(f_lo.delta_l() == Approx(f_lo.delta_r() - 0.5 * f_lo.beta_star() * f_lo.beta_star()).epsilon(4 * eps));
   CHECK(f_hi.fold().branch == Branch::contact);
@@ -160,7 +160,7 @@ TEST_CASE("the contact and no-contact branches meet at alpha = 0 (theta = pi/2) 
 }
 
 // ---------------------------------------------------------------------------------------------------
-// Limits and anchor values (physics.md section 4)
+// Limits and anchor values (docs/model.md §5)
 // ---------------------------------------------------------------------------------------------------
 
 TEST_CASE("pull-off tends to -2 F (DMT, lambda -> 0) and -1.5 F (JKR, lambda -> inf)", "[exact]") {
@@ -185,7 +185,7 @@ TEST_CASE("pull-off tends to -2 F (DMT, lambda -> 0) and -1.5 F (JKR, lambda -> 
 }
 
 TEST_CASE("fixed-grip jump-out tends to the JKR values c^l/D = -3 6^(-2/3) and q/F = -5/6", "[exact]") {
-  const double delta_jkr = -3.0 * std::pow(6.0, -2.0 / 3.0);  // -0.90856 (physics.md section 4)
+  const double delta_jkr = -3.0 * std::pow(6.0, -2.0 / 3.0);  // -0.90856 (docs/model.md §4)
   CHECK(delta_jkr == Approx(-0.90856).margin(5e-6));
   const MaugisCurve m2(1e2), m3(1e3);
   const double dd2 = std::fabs(m2.delta_l() - delta_jkr), dd3 = std::fabs(m3.delta_l() - delta_jkr);
@@ -223,7 +223,7 @@ TEST_CASE("Hertz tail: q -> (4/3) c^(3/2) at small adhesion, with a deviation fa
   CHECK(ex.withdrawal(10.0).q_over_Estar_rho2 / (4.0 / 3.0 * std::pow(10.0, 1.5)) == Approx(1.0).epsilon(1.5e-9));
 }
 
-TEST_CASE("anchor values of physics.md: pull-off, loss and jump-in", "[exact]") {
+TEST_CASE("anchor values of docs/model.md: pull-off, loss and jump-in", "[exact]") {
   SECTION("pull-off/F to the 6 printed digits") {
     // The anchors are rounded to 6 significant digits: the true value lies within half a unit of the last.
     CHECK(MaugisCurve(0.1).pull_off() == Approx(-1.95059).margin(5e-6));
@@ -246,7 +246,7 @@ TEST_CASE("anchor values of physics.md: pull-off, loss and jump-in", "[exact]") 
       for (double p0 : {1e-3, 0.1, 0.5}) {
         const ExactAsperity ex(Material(g, p0));
         INFO("gammabar = " << g << ", p0bar = " << p0);
-        // gammabar/D = 2/(pi lambda) is an identity between the formulas for D and lambda (physics.md
+        // gammabar/D = 2/(pi lambda) is an identity between the formulas for D and lambda (docs/model.md
         // sections 2 and 4); each side carries a few roundings of cbrt and pow: 8 ulps.
         CHECK(rel(ex.c_r() / ex.material().scales().D_over_rho, -2.0 / (pi * ex.lambda())) <= 8 * eps);
         CHECK(ex.c_r() == -g);
@@ -267,7 +267,7 @@ TEST_CASE("anchor values of physics.md: pull-off, loss and jump-in", "[exact]") 
 // ---------------------------------------------------------------------------------------------------
 
 TEST_CASE("the contact branch matches the ContactEngineering/Adhesion reference values", "[exact]") {
-  const std::string path = std::string(ADHROLL_SHARED_DATA) + "/maugis_contact_branch_reference.csv";
+  const std::string path = std::string(ADHROLL_TEST_DATA) + "/maugis_contact_branch_reference.csv";
   std::ifstream in(path);
   INFO("reference file " << path);
   REQUIRE(in.good());
@@ -312,7 +312,7 @@ TEST_CASE("the contact branch matches the ContactEngineering/Adhesion reference 
 TEST_CASE("similarity: (gammabar, p0bar) pairs with equal lambda give the same curve in Maugis units", "[exact]") {
   double max_err = 0.0;
   for (double lambda : {0.4, 0.8, 3.0}) {
-    // gammabar ~ p0bar^2 keeps lambda fixed (physics.md section 2).
+    // gammabar ~ p0bar^2 keeps lambda fixed (docs/model.md §2).
     std::vector<ExactAsperity> family;
     for (double p0 : {1e-3, 1e-2, 0.05, 0.2, 0.5}) family.push_back(asperity_with_lambda(lambda, p0));
     const auto scaled = [](const ExactAsperity& ex) {
@@ -348,7 +348,7 @@ struct RhoState {
   long double c, q, a, b;
 };
 
-// Contact branch in rho units, written out from physics.md section 3 (corrected seed 2.8-2.9), in long
+// Contact branch in rho units, written out from docs/model.md §3 (GM2007 (2.8)-(2.9), corrected), in long
 // double: A1 = O(theta^3) is built from O(theta) terms and loses ~2 log10(1/theta) digits (< 4 at the
 // theta >= 0.05 used here), leaving ~1e-15.
 RhoState contact_closed_form(double theta, double g, double p0) {
@@ -365,7 +365,7 @@ RhoState contact_closed_form(double theta, double g, double p0) {
 
 }  // namespace
 
-TEST_CASE("the library's branches, scaled by D, F and L, equal physics.md's rho-unit closed forms", "[exact]") {
+TEST_CASE("the library's branches, scaled by D, F and L, equal docs/model.md's rho-unit closed forms", "[exact]") {
   double max_err = 0.0;
   const auto check = [&](const char* what, double lib, long double ref, long double scale) {
     const double err = static_cast<double>(std::fabs(lib - ref) / scale);
@@ -391,7 +391,7 @@ TEST_CASE("the library's branches, scaled by D, F and L, equal physics.md's rho-
       check("b", s.b_over_rho, r.b, r.b);
       CHECK(s.branch == Branch::contact);
     }
-    // No-contact branch, seed (2.10): c = b^2/2 - 4 p0 b/pi - gammabar, q = -pi p0 b^2, up to b0 (the contact
+    // No-contact branch, GM2007 (2.10): c = b^2/2 - 4 p0 b/pi - gammabar, q = -pi p0 b^2, up to b0 (the contact
     // branch's b at alpha = 0).
     const long double b0 = contact_closed_form(half_pi, g, p0).b;
     check("b0", ex.curve().beta0() * ex.material().scales().L_over_rho, b0, b0);
@@ -416,7 +416,7 @@ TEST_CASE("the library's branches, scaled by D, F and L, equal physics.md's rho-
 
 namespace {
 
-// dw = -int_{c^l}^{c^r} q^l(c) dc (corrected seed 4.1) from withdrawal states alone. c = c^l + t^2 removes
+// dw = -int_{c^l}^{c^r} q^l(c) dc (GM2007 (4.1), corrected) from withdrawal states alone. c = c^l + t^2 removes
 // the square root at the fold (q^l - q(c^l) ~ sqrt(c - c^l)), so the integrand is smooth in t except at
 // contact onset (a kink), where the range is split. Gauss-Kronrod (61 points, adaptive) then converges
 // exponentially. Its error estimate is the Gauss-Kronrod difference, i.e. the error of the 30-point Gauss
@@ -461,7 +461,7 @@ TEST_CASE("the DMT closed-form loss (17/12) pi p0 b*^4 holds while the loop lies
     for (double lambda : {0.01, 0.05, 0.3, 0.6, 0.65}) {
       const ExactAsperity ex = asperity_with_lambda(lambda, p0);
       REQUIRE(ex.curve().lands_on_no_contact());
-      const double bs = 4.0 * p0 / pi;  // b* = 4 p0/pi (physics.md section 4)
+      const double bs = 4.0 * p0 / pi;  // b* = 4 p0/pi (docs/model.md §4)
       const double closed = 17.0 / 12.0 * pi * p0 * std::pow(bs, 4);
       const double by_c = loss_by_c_integral(ex);
       INFO("p0 = " << p0 << ", lambda = " << lambda << ": closed form " << full(closed) << ", dw = " << full(ex.dw())
@@ -624,7 +624,7 @@ TEST_CASE("bad input raises adhroll::Error naming the value", "[exact]") {
 TEST_CASE("the pressure is -p0 in the adhesive zone, 0 beyond b, and compressive at a Hertz-like centre", "[exact]") {
   const ExactAsperity ex = asperity_with_lambda(1.0, 0.1);
   const double p0 = 0.1;
-  SECTION("contact state: -p0 on a < r < b, 0 beyond b (seed 2.3)") {
+  SECTION("contact state: -p0 on a < r < b, 0 beyond b (GM2007 (2.3))") {
     const AsperityState s = ex.to_rho_units(ex.curve().contact(std::acos(0.5)));
     const double a = s.a_over_rho, b = s.b_over_rho;
     for (double r : {a * (1 + 1e-12), 0.5 * (a + b), b * (1 - 1e-12)}) {

@@ -1,4 +1,4 @@
-// The exact model against the integral equation (2.4) of the seed, solved here by quadrature
+// The exact model against the integral equation GM2007 (2.4), solved here by quadrature
 // (issue: exact model, "The integral equation (2.4)"). Tags [exact], [hard].
 //
 // Units: rho = 1, E* = 1. (2.4) reads
@@ -26,7 +26,7 @@ namespace {
 constexpr double pi = 3.141592653589793238462643383279502884;
 constexpr double eps = std::numeric_limits<double>::epsilon();
 
-// gammabar for a Maugis lambda at fixed p0bar: physics.md section 2, lambda = 2 p0^(2/3) (9/(16 pi g))^(1/3).
+// gammabar for a Maugis lambda at fixed p0bar: docs/model.md §2, lambda = 2 p0^(2/3) (9/(16 pi g))^(1/3).
 double gamma_for_lambda(double lambda, double p0) { return 9.0 / (16.0 * pi) * std::pow(2.0 / lambda, 3) * p0 * p0; }
 
 // K(t) given t and its complement 1 - t. Away from t = 1 this is Boost's ellint_1; near t = 1 (where t
@@ -80,7 +80,7 @@ double displacement(const Pressure& p, double r, double a, double b) {
         },
         x0, x1);
   }
-  return 4.0 / pi * sum;  // seed (2.4), E* = 1
+  return 4.0 / pi * sum;  // GM2007 (2.4), E* = 1
 }
 
 // 2 pi int_0^b s f(s) ds, split at a.
@@ -224,13 +224,13 @@ TEST_CASE("the contact pressure tends to -p0 at the contact edge, with the squar
     const AsperityState& s = B.s;
     const double a = s.a_over_rho, b = s.b_over_rho, p0 = B.ex.material().p0_bar();
     INFO("lambda = " << k.lambda << ", 1 - alpha = " << k.one_minus_alpha);
-    // At and beyond a the adhesive stress -p0 acts (seed 2.3).
+    // At and beyond a the adhesive stress -p0 acts (GM2007 (2.3)).
     CHECK(B.ex.pressure(s, a) == -p0);
     for (double e : {1e-4, 1e-8, 1e-12}) {
       const double r = a * (1.0 - e);
       const double d = B.ex.pressure(s, r) + p0;
       // Exact bounds from arctan X in [pi/2 - 1/X, pi/2], X = sqrt((b^2-a^2)/(a^2-r^2)), in the pressure of
-      // physics.md section 3: (2/pi) w <= p + p0 <= (2/pi) w (1 + p0/sqrt(b^2-a^2)), w = sqrt(a^2 - r^2).
+      // docs/model.md §3: (2/pi) w <= p + p0 <= (2/pi) w (1 + p0/sqrt(b^2-a^2)), w = sqrt(a^2 - r^2).
       const double w = std::sqrt((a - r) * (a + r));
       const double lo = 2.0 / pi * w, hi = lo * (1.0 + p0 / std::sqrt((b - a) * (b + a)));
       // p is a difference of terms of size <= max(p0, 2a/pi): 8 ulps of that on either side.

@@ -1,4 +1,4 @@
-// The paper's claims about its Figs. 3-7 (physics.md sections 5-6), asserted on the numbers that
+// The paper's claims about its Figs. 3-7 (docs/model.md §6-§7), asserted on the numbers that
 // `adhroll figures` plots (runtime/cli/figures.hpp) and on the library directly. Tag [paper].
 #include <catch2/catch.hpp>
 
@@ -27,7 +27,7 @@ constexpr double pi = 3.141592653589793238462643383279502884;
 double rel(double a, double b) { return std::fabs(a - b) / std::max(std::fabs(a), std::fabs(b)); }
 
 /// (17/12) pi p0bar b*^4 with b* = 4 p0bar/pi: the loss when the loop lies wholly on the no-contact branch
-/// (physics.md section 4), rho units.
+/// (docs/model.md §4), rho units.
 double dw_no_contact(double p0) { return 17.0 / 12.0 * pi * p0 * std::pow(4.0 * p0 / pi, 4); }
 
 /// Standard normal CDF, written here independently of the library.
@@ -44,7 +44,7 @@ const paper::Fig5Data& fig5() {
 
 }  // namespace
 
-TEST_CASE("Fig. 3: the shaded area is the loss, the branches jump where physics.md says", "[paper]") {
+TEST_CASE("Fig. 3: the shaded area is the loss, the branches jump where docs/model.md says", "[paper]") {
   const std::vector<paper::Fig3Panel> panels = paper::fig3_data();
   REQUIRE(panels.size() == 2);
   for (const paper::Fig3Panel& f : panels) {
@@ -93,7 +93,7 @@ TEST_CASE("Fig. 4: adhesive pressure is positive in the middle, negative at both
   CHECK(pr.back().q_over_EstarR2 < 0.0);    // approaching edge: just jumped in, still pulled
   CHECK(k.state.N_l > k.state.N_r);         // c^l < c^r: more asperities stick on the leaving side
   CHECK(k.moment > 0.0);
-  // The model's counts for the paper's case, for the record: the paper prints N^r = 46, N^l = 53 (physics.md
+  // The model's counts for the paper's case, for the record: the paper prints N^r = 46, N^l = 53 (docs/model.md
   // section 5 says the corrected model does not reproduce them; nothing is tuned to).
   WARN("Fig. 4 (adhesion): c/R = " << k.state.c_over_R << ", N^r = " << k.state.N_r << ", N^l = " << k.state.N_l
                                     << ", roots = " << k.roots.size());
@@ -239,7 +239,7 @@ TEST_CASE("Fig. 7: M grows with gamma, saturates for lambda <= 0.65519, and is l
   REQUIRE(d.curves.size() == 2);
   for (const paper::Fig7Curve& k : d.curves) {
     INFO("rho/R = " << k.rho_over_R);
-    // The closed-form level, from physics.md independently of figures.cpp.
+    // The closed-form level, from docs/model.md independently of figures.cpp.
     const double level = static_cast<double>(d.N) * dw_no_contact(d.p0_bar) * std::pow(k.rho_over_R, 3) / (2.0 * pi);
     CHECK(rel(k.M_saturation, level) < 1e-14);
     int saturated = 0, rising = 0;

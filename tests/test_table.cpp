@@ -23,7 +23,7 @@ struct Sample {
   double g, p, c;
 };
 
-// Normalized errors (issue 4): q by max(|q|, F), a by max(a, L), rho units.
+// Normalized errors: q by max(|q|, F), a by max(a, L), rho units.
 struct Errors {
   std::vector<double> q, a;
   void add(const Material& m, const AsperityState& t, const AsperityState& e) {

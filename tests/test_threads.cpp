@@ -1,4 +1,4 @@
-// Thread safety (engineering.md: "every evaluation is const, allocates nothing and is safe from many
+// Thread safety (docs/design.md: "every evaluation is const, allocates nothing and is safe from many
 // threads"; "shared mutable caches" are to be avoided). Tag [threads]; ctest label "threads", which the
 // tsan test preset runs under ThreadSanitizer.
 //

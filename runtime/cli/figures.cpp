@@ -29,7 +29,7 @@ constexpr double inf = std::numeric_limits<double>::infinity();
 
 double below(double x) { return std::nextafter(x, -inf); }
 
-/// 2 sin^2(i pi/N) (seed eq. 2.1 with l/(2R) = pi/N), R units.
+/// 2 sin^2(i pi/N) (GM2007 (2.1) with l/(2R) = pi/N), R units.
 double s_of(long long i, long long N) {
   const double t = std::sin(pi * static_cast<double>(i) / static_cast<double>(N));
   return 2.0 * t * t;

@@ -1,4 +1,4 @@
-// The paper's figures 3-7 (Goryacheva & Makhovskaya 2007; physics.md sections 5-6): their data, computed
+// The paper's figures 3-7 (Goryacheva & Makhovskaya 2007; docs/model.md §6-§7): their data, computed
 // with the library's public API, and `adhroll figures --out DIR`, which writes them as CSV + PNG (gnuplot).
 //
 // Units as in the paper: one asperity in rho units (c/rho, q/(E* rho^2)); the cylinder in R units per row

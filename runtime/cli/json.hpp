@@ -1,4 +1,4 @@
-// A minimal JSON writer for the CLI's stdout contract (engineering.md): numbers at full precision.
+// A minimal JSON writer for the CLI's stdout contract: numbers at full precision.
 #pragma once
 #include <cmath>
 #include <cstdio>

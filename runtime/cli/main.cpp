@@ -1,5 +1,5 @@
 // adhroll: the query tool. JSON on stdout; errors on stderr with exit 1 (usage, bad input) or 2 (bad
-// table file). The contract is in engineering.md ("The adhroll command line").
+// table file). The contract is in docs/design.md ("The adhroll command line").
 #include <cstdio>
 #include <exception>
 #include <iostream>

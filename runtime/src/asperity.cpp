@@ -41,7 +41,7 @@ AsperityState Asperity::landing() const noexcept {
 
 Asperity::PA Asperity::stable(double delta) const {
   if (no_contact_piece_ && delta <= delta_onset_) {
-    // No-contact branch, closed form (seed 2.10): beta = beta* + sqrt(2 (delta - delta_l)), A = 0.
+    // No-contact branch, closed form (GM2007 (2.10)): beta = beta* + sqrt(2 (delta - delta_l)), A = 0.
     const double b = beta_star_ + std::sqrt(2.0 * (delta - delta_l_));
     return {-half_pi_lambda_ * b * b, 0.0};
   }

@@ -1,4 +1,4 @@
-// The exact Maugis-Dugdale curve. Every formula cites physics.md (corrected seed) or Maugis (1992).
+// The exact Maugis-Dugdale curve. Every formula cites GM2007 (as corrected in docs/model.md), docs/model.md or Maugis (1992).
 #include "adhroll/exact.hpp"
 
 #include <boost/math/quadrature/gauss_kronrod.hpp>
@@ -18,7 +18,7 @@ constexpr double pi = 3.141592653589793238462643383279502884;
 constexpr double half_pi = 1.570796326794896619231321691639751442;
 
 // A1(theta) = alpha sqrt(1-alpha^2) + (1 - 2 alpha^2) theta = sin(2t)/2 - t cos(2t), alpha = cos t.
-// It is O(t^3) built from O(t) terms, so for small t use its series (physics.md section 7):
+// It is O(t^3) built from O(t) terms, so for small t use its series (docs/model.md §11):
 // A1 = integral_0^t 2u sin(2u) du = sum_k (-1)^k 2^(2k+2) t^(2k+3) / ((2k+1)! (2k+3)).
 double A1_of(double t) noexcept {
   if (t >= 0.6) return 0.5 * std::sin(2.0 * t) - t * std::cos(2.0 * t);
@@ -46,7 +46,7 @@ double A2_of(double t) noexcept {
   return sum;
 }
 
-// The root of a b^2 + c b = 1 that does not cancel: b = 2/(c + sqrt(c^2 + 4a)) (physics.md section 3).
+// The root of a b^2 + c b = 1 that does not cancel: b = 2/(c + sqrt(c^2 + 4a)) (docs/model.md §3).
 double stable_root(double a, double c) noexcept { return 2.0 / (c + std::sqrt(c * c + 4.0 * a)); }
 
 double beta0_of(double lambda) noexcept {
@@ -100,7 +100,7 @@ double lambda_landing_switch() {
 }
 
 MaugisPoint MaugisCurve::no_contact(double beta) const noexcept {
-  // seed (2.10) in Maugis units (physics.md section 4, similarity).
+  // GM2007 (2.10) in Maugis units (docs/model.md §2, similarity).
   MaugisPoint p;
   p.param = beta;
   p.delta = 0.5 * beta * beta - beta_star_ * beta + delta_r_;
@@ -144,7 +144,7 @@ MaugisCurve::MaugisCurve(double lambda) : lambda_(lambda) {
   detail::require_positive("lambda", lambda);
   beta_star_ = beta_star_of(lambda);
   beta0_ = beta0_of(lambda);
-  delta_r_ = -2.0 / (pi * lambda);  // c^r/D = -2/(pi lambda): c^r = -gammabar (physics.md section 4)
+  delta_r_ = -2.0 / (pi * lambda);  // c^r/D = -2/(pi lambda): c^r = -gammabar (docs/model.md §4)
   onset_ = contact(half_pi);
   onset_.B = beta0_;  // the same root, written once
 
@@ -162,7 +162,7 @@ MaugisCurve::MaugisCurve(double lambda) : lambda_(lambda) {
     fold_ = contact(th);
   }
 
-  // Landing of the jump-in at delta_r (physics.md section 4): first stable point with delta = delta_r.
+  // Landing of the jump-in at delta_r (docs/model.md §4): first stable point with delta = delta_r.
   if (lands_on_no_contact()) {
     landing_ = no_contact(2.0 * beta_star_);  // delta(beta) = delta_r at beta = 2 beta*
   } else {
@@ -185,7 +185,7 @@ MaugisCurve::MaugisCurve(double lambda) : lambda_(lambda) {
     return half_pi * lambda_ * (0.25 * b * b * b * b - beta_star_ * b * b * b / 3.0);
   };
   if (lands_on_no_contact()) {
-    // physics.md: dw = (17/12) pi p0bar b*^4 in rho units = (17/24) pi lambda beta*^4 in Maugis units.
+    // docs/model.md: dw = (17/12) pi p0bar b*^4 in rho units = (17/24) pi lambda beta*^4 in Maugis units.
     dw_ = 17.0 / 24.0 * pi * lambda_ * std::pow(beta_star_, 4);
   } else {
     double nc = 0.0, t_top = fold_.param;
@@ -329,8 +329,8 @@ double ExactAsperity::pressure(const AsperityState& s, double r) const {
   const double p0 = material_.p0_bar();
   const double a = s.a_over_rho, b = s.b_over_rho;
   if (s.branch == Branch::none || r >= b) return 0.0;
-  if (s.branch == Branch::no_contact || r >= a) return -p0;  // seed (2.3): -p0 in the adhesive zone
-  // physics.md section 3: p = (2/pi) sqrt(a^2 - r^2) - (2 p0/pi) arctan sqrt((b^2 - a^2)/(a^2 - r^2))
+  if (s.branch == Branch::no_contact || r >= a) return -p0;  // GM2007 (2.3): -p0 in the adhesive zone
+  // docs/model.md §3: p = (2/pi) sqrt(a^2 - r^2) - (2 p0/pi) arctan sqrt((b^2 - a^2)/(a^2 - r^2))
   const double ar = (a - r) * (a + r);
   return 2.0 / pi * std::sqrt(ar) - 2.0 * p0 / pi * std::atan(std::sqrt((b - a) * (b + a) / ar));
 }

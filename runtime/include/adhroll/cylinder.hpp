@@ -1,4 +1,4 @@
-// The rough cylinder (physics.md sections 5-6; seed sections 2-4): N identical asperities of tip
+// The rough cylinder (docs/model.md §6-§7; GM2007 sections 2-4): N identical asperities of tip
 // radius rho around one cross-section of a rigid cylinder of radius R, rolling on an elastic half-space.
 //
 // Units. The cylinder works in R units: c/R, x/R, a/R, P/(E* R^2), S/R^2, M/(E* R^3), all per row (one
@@ -10,15 +10,15 @@
 // approaching, q^r) and left (x < 0, leaving, q^l) neighbours both run i = 1, 2, ...; profile() lists them
 // by increasing x: left i = N^l..1, centre, right i = 1..N^r.
 //
-// Choices this file makes (physics.md asks for them to be written down):
+// Choices this file makes (docs/model.md §10 lists every such choice):
 //  * c < c^r: no asperity ever jumped in during steady rolling, so nothing interacts: P = 0,
-//    N^r = N^l = 0, S_r = S_n = 0 and the single-level moment is 0 (the seed's wording would allow
+//    N^r = N^l = 0, S_r = S_n = 0 and the single-level moment is 0 (the paper's wording would allow
 //    N^l > 0 there; that state cannot be reached).
 //  * Domain: c/R is finite and c/R <= max_c_over_R() = min(Model::max_c_over_rho rho/R, 1 + c^l/R).
 //    The second bound keeps the interacting arc within 90 degrees of the centre (2 sin^2(i pi/N) <= 1):
 //    no asperity is counted on both sides, and 2 sin^2(i pi/N) is convex in i there, which the inverse's
 //    stop rule uses. It only bites for rho/R >~ 0.09 (c/R = 1 is the cylinder sunk to its axis).
-//  * S_n counts every interacting asperity (a > 0 or not), as the seed's formula does.
+//  * S_n counts every interacting asperity (a > 0 or not), as the paper's formula does.
 #pragma once
 #include <algorithm>
 #include <cmath>
@@ -59,8 +59,8 @@ struct Counts {
 /// Everything the cylinder sums at one central penetration, in R units.
 struct CylinderState {
   double c_over_R = 0;
-  double load_over_EstarR2 = 0;     ///< P/(E* R^2), seed (2.13)
-  long long N_r = 0, N_l = 0;       ///< seed (2.11)-(2.12), corrected
+  double load_over_EstarR2 = 0;     ///< P/(E* R^2), GM2007 (2.13)
+  long long N_r = 0, N_l = 0;       ///< GM2007 (2.11)-(2.12), corrected
   double real_area_over_R2 = 0;     ///< S_r/R^2 = pi (a0^2 + sum a_i^2)
   double nominal_area_over_R2 = 0;  ///< S_n/R^2 = (l/R)^2 (1 + N^r + N^l)
 };
@@ -70,7 +70,7 @@ struct ProfilePoint {
   long long index = 0;          ///< i >= 0 from the central asperity
   Side side = Side::center;
   double x_over_R = 0;          ///< +i l/R on the right (approaching), -i l/R on the left
-  double c_over_R = 0;          ///< c_i/R, seed (2.1)
+  double c_over_R = 0;          ///< c_i/R, GM2007 (2.1)
   double q_over_EstarR2 = 0;    ///< force, > 0 compressive
   double a_over_R = 0;          ///< contact radius
   Branch branch = Branch::none;
@@ -78,11 +78,11 @@ struct ProfilePoint {
 
 /// How N1 (asperities whose largest penetration per turn exceeds c^r) follows from Gaussian heights.
 enum class GaussianN1 {
-  shifted_by_c_r,  ///< N1 = N Phi((c - c^r)/sigma): an asperity raised by t reaches c + t (physics.md 6)
-  paper            ///< N1 = N Phi(c/sigma): the seed's (4.4), which drops c^r
+  shifted_by_c_r,  ///< N1 = N Phi((c - c^r)/sigma): an asperity raised by t reaches c + t (docs/model.md §7)
+  paper            ///< N1 = N Phi(c/sigma): the paper's (4.4), which drops c^r
 };
 
-/// Asperity heights Gaussian with r.m.s. sigma (seed (4.4)).
+/// Asperity heights Gaussian with r.m.s. sigma (GM2007 (4.4)).
 struct GaussianHeights {
   double sigma_over_R = 0;  ///< finite, > 0
   GaussianN1 n1 = GaussianN1::shifted_by_c_r;
@@ -146,22 +146,22 @@ class BasicCylinder {
   double dw_over_EstarR3() const noexcept { return dw_; }  ///< loss per asperity cycle, R units
 
   /// N^r, N^l at central penetration c/R. O(1): the closed form N = floor((N/pi) arcsin sqrt((c - c*)/(2R)))
-  /// (seed (2.11)-(2.12) with its l/(2R) corrected to 2R/l = N/pi), guarded by checking c_i directly.
+  /// (GM2007 (2.11)-(2.12) with its l/(2R) corrected to 2R/l = N/pi), guarded by checking c_i directly.
   Counts counts(double c_over_R) const;
-  /// P/(E* R^2) = q0 + sum_{i<=N^r} q^r(c_i) + sum_{i<=N^l} q^l(c_i) (seed (2.13)); only the forces.
+  /// P/(E* R^2) = q0 + sum_{i<=N^r} q^r(c_i) + sum_{i<=N^l} q^l(c_i) (GM2007 (2.13)); only the forces.
   double load_over_EstarR2(double c_over_R) const;
-  /// S_r/R^2 = pi (a0^2 + sum a_i^2) (seed section 3); only the contact radii.
+  /// S_r/R^2 = pi (a0^2 + sum a_i^2) (GM2007 section 3); only the contact radii.
   double real_area_over_R2(double c_over_R) const;
-  /// S_n/R^2 = (l/R)^2 (1 + N^r + N^l) (seed section 3), 0 when nothing interacts. O(1).
+  /// S_n/R^2 = (l/R)^2 (1 + N^r + N^l) (GM2007 section 3), 0 when nothing interacts. O(1).
   double nominal_area_over_R2(double c_over_R) const;
   /// Load, counts and both areas from one pass over the asperities.
   CylinderState state(double c_over_R) const;
   /// Every interacting asperity by increasing x (allocates the returned vector).
   std::vector<ProfilePoint> profile(double c_over_R) const;
 
-  /// Single-level roughness: M/(E* R^3) = N1 dw/(2 pi) with N1 = N if c >= c^r, else 0 (seed (4.2)-(4.3)).
+  /// Single-level roughness: M/(E* R^3) = N1 dw/(2 pi) with N1 = N if c >= c^r, else 0 (GM2007 (4.2)-(4.3)).
   double moment_over_EstarR3(double c_over_R) const;
-  /// Gaussian heights: N1 = N Phi((c - c^r)/sigma) by default, or the seed's N Phi(c/sigma) (seed (4.4)).
+  /// Gaussian heights: N1 = N Phi((c - c^r)/sigma) by default, or the paper's N Phi(c/sigma) (GM2007 (4.4)).
   double moment_over_EstarR3(double c_over_R, const GaussianHeights& heights) const;
 
   /// Every c in the domain with P(c) = target, every jump of P over the target, or nothing.
@@ -260,7 +260,7 @@ BasicCylinder<Model>::BasicCylinder(Model model, const Geometry& geometry)
   cr_ = cr_rho_ * rho_;
   cl_ = cl_rho_ * rho_;
   dw_ = model_.dw() * rho2_ * rho_;
-  // The model needs the asperities' adhesive range small against the cylinder (physics.md section 1,
+  // The model needs the asperities' adhesive range small against the cylinder (docs/model.md §6,
   // rho << R): a jump-out below -R/2 is outside it, and at |c^l| >> R the breakpoints c^l + 2 sin^2(i pi/N)
   // are not even representable apart (a fuzz finding: gamma/(p0 rho) = 4e45 hung the inverse).
   if (!(cl_ > -0.5))
@@ -280,7 +280,7 @@ BasicCylinder<Model>::BasicCylinder(Model model, const Geometry& geometry)
                      detail::format_double(c_max_) + " (min(" + detail::format_double(Model::max_c_over_rho) +
                      " rho/R, 1 + c^l/R)): nothing could ever interact");
 
-  // seed (2.1): c_i = c - 2R sin^2(i l/(2R)), l/(2R) = pi/N; tabulate up to the first i that cannot
+  // GM2007 (2.1): c_i = c - 2R sin^2(i l/(2R)), l/(2R) = pi/N; tabulate up to the first i that cannot
   // interact anywhere in the domain (c_max - s_i < c^l), which also serves as a sentinel. Past i = N/4
   // (s > 1 > c_max - c^l) nothing interacts; +inf there also stops the periodic sin^2 for small N.
   s_.push_back(0.0);
@@ -367,7 +367,7 @@ long long BasicCylinder<Model>::count_side(double c, double thr) const noexcept 
   // #{i >= 1 : c - s_i >= thr}; s_i increases, so it is a prefix 1..n.
   if (!(c - s_[1] >= thr)) return 0;
   constexpr double inv_pi = 0.318309886183790671537767526745028724;
-  // Closed form, seed (2.11)-(2.12) corrected: n = floor((2R/l) arcsin sqrt((c - thr)/(2R))), 2R/l = N/pi.
+  // Closed form, GM2007 (2.11)-(2.12) corrected: n = floor((2R/l) arcsin sqrt((c - thr)/(2R))), 2R/l = N/pi.
   const double x = std::min(0.5 * (c - thr), 1.0);
   double nf = std::floor(static_cast<double>(geom_.N) * inv_pi * std::asin(std::sqrt(x)));
   long long n = nf < 1.0 ? 1 : (nf > static_cast<double>(i_max_) ? i_max_ : static_cast<long long>(nf));
@@ -408,7 +408,7 @@ AsperityState BasicCylinder<Model>::left_state(double ci) const {
 template <class Model>
 template <bool Areas>
 void BasicCylinder<Model>::sum_fixed(double c, long long nr, long long nl, double& q, double& a2) const {
-  // seed (2.13): centre and right on q^r, left on q^l; c_i from seed (2.1).
+  // GM2007 (2.13): centre and right on q^r, left on q^l; c_i from GM2007 (2.1).
   for (long long i = 0; i <= nr; ++i) {
     const AsperityState st = right_state(c - s_[i]);
     q += st.q_over_Estar_rho2;
@@ -499,7 +499,7 @@ template <class Model>
 double BasicCylinder<Model>::moment_over_EstarR3(double c) const {
   constexpr double two_pi = 6.283185307179586476925286766559005768;
   check_c(c);
-  // seed (4.2)-(4.3): N1 = N for c >= c^r (the same test that makes the central asperity interact).
+  // GM2007 (4.2)-(4.3): N1 = N for c >= c^r (the same test that makes the central asperity interact).
   return c >= cr_ ? static_cast<double>(geom_.N) * dw_ / two_pi : 0.0;
 }
 
@@ -508,7 +508,7 @@ double BasicCylinder<Model>::moment_over_EstarR3(double c, const GaussianHeights
   constexpr double two_pi = 6.283185307179586476925286766559005768;
   check_c(c);
   detail::require_positive("sigma/R", h.sigma_over_R);
-  // seed (4.4) with Gauss' law; physics.md section 6 restores the c^r shift (the default).
+  // GM2007 (4.4) with Gauss' law; docs/model.md §7 restores the c^r shift (the default).
   const double z = (h.n1 == GaussianN1::paper ? c : c - cr_) / h.sigma_over_R;
   return static_cast<double>(geom_.N) * detail::normal_cdf(z) * dw_ / two_pi;
 }

@@ -1,4 +1,4 @@
-// The exact Maugis-Dugdale asperity model (physics.md sections 3-4, corrected seed eqs. 2.8-2.10).
+// The exact Maugis-Dugdale asperity model (docs/model.md §3-§4; GM2007 (2.8)-(2.10), corrected).
 //
 // Units. MaugisCurve works in Maugis units, where the whole curve depends on lambda alone:
 //   delta = c/D, P = q/F, A = a/L, B = b/L, energies /(F D).
@@ -6,7 +6,7 @@
 //
 // The curve. Its parameter s runs up the no-contact branch (parameter beta = b/L in [0, beta0]) and
 // then along the contact branch (parameter theta = arccos(a/b) from pi/2 down towards 0, the Hertz
-// tail). theta is used instead of alpha = a/b so that 1 - alpha is never formed (physics.md section 7).
+// tail). theta is used instead of alpha = a/b so that 1 - alpha is never formed (docs/model.md §11).
 // A state is stable where d delta/ds > 0; the curve has exactly one fold (the minimum of delta).
 #pragma once
 #include "adhroll/error.hpp"
@@ -16,8 +16,8 @@ namespace adhroll {
 
 enum class Branch {
   none,        ///< no interaction: q = a = b = 0
-  no_contact,  ///< adhesive disc of radius b, no contact (a = 0), seed eq. (2.10)
-  contact      ///< contact disc of radius a inside an adhesive ring, seed eqs. (2.8)-(2.9)
+  no_contact,  ///< adhesive disc of radius b, no contact (a = 0), GM2007 (2.10)
+  contact      ///< contact disc of radius a inside an adhesive ring, GM2007 (2.8)-(2.9)
 };
 
 const char* to_string(Branch b) noexcept;
@@ -45,9 +45,9 @@ class MaugisCurve {
   double lambda() const noexcept { return lambda_; }
 
   /// No-contact branch at b/L = beta: delta = beta^2/2 - (8/(3pi)) lambda beta - 2/(pi lambda),
-  /// P = -(pi/2) lambda beta^2 (seed eq. 2.10 in Maugis units).
+  /// P = -(pi/2) lambda beta^2 (GM2007 (2.10) in Maugis units).
   MaugisPoint no_contact(double beta) const noexcept;
-  /// Contact branch at theta = arccos(a/b) in (0, pi/2] (corrected seed eqs. 2.8-2.9).
+  /// Contact branch at theta = arccos(a/b) in (0, pi/2] (GM2007 (2.8)-(2.9), corrected).
   MaugisPoint contact(double theta) const noexcept;
 
   /// b/L of the no-contact fold, beta* = 8 lambda/(3 pi) (d delta/d beta = 0).
@@ -59,7 +59,7 @@ class MaugisCurve {
   /// True when 2 beta* <= beta0: the jump-in lands on the no-contact branch (lambda <= 0.65519).
   bool lands_on_no_contact() const noexcept { return 2.0 * beta_star_ <= beta0_; }
 
-  /// c^r/D = -2/(pi lambda): the gap at the tip reaches h0 (physics.md section 4).
+  /// c^r/D = -2/(pi lambda): the gap at the tip reaches h0 (docs/model.md §4).
   double delta_r() const noexcept { return delta_r_; }
   /// c^l/D: the minimum of delta over the curve (jump-out).
   double delta_l() const noexcept { return fold_.delta; }
@@ -74,7 +74,7 @@ class MaugisCurve {
   /// The stable state the jump-in at delta_r lands on.
   const MaugisPoint& landing() const noexcept { return landing_; }
   /// Loss per approach-separation cycle, dw/(F D) = -integral of P over [delta_l, delta_r] on the stable
-  /// branch (corrected seed eq. 4.1).
+  /// branch (GM2007 (4.1), corrected).
   double dw() const noexcept { return dw_; }
   /// Pull-off force: min P over the curve (load control).
   double pull_off() const noexcept { return pull_off_.P; }
@@ -102,9 +102,9 @@ class MaugisCurve {
 };
 
 /// lambda where the fold leaves the no-contact branch (beta* = beta0), found by the branch logic
-/// (a bracketed root of beta0(lambda) - beta*(lambda)); physics.md gives 2 (9pi/(128(pi-1)))^(1/3).
+/// (a bracketed root of beta0(lambda) - beta*(lambda)); docs/model.md gives 2 (9pi/(128(pi-1)))^(1/3).
 double lambda_fold_switch();
-/// lambda up to which the jump-in lands on the no-contact branch (2 beta* = beta0); physics.md gives
+/// lambda up to which the jump-in lands on the no-contact branch (2 beta* = beta0); docs/model.md gives
 /// 2 (9/256)^(1/3).
 double lambda_landing_switch();
 
@@ -136,11 +136,11 @@ class ExactAsperity {
   double pull_off() const noexcept;   ///< min q/(E* rho^2) over the curve (< 0)
   AsperityState landing() const noexcept;  ///< the state right after the jump-in at c^r
 
-  /// Approach branch q^r: no interaction below c^r, else the stable state (physics.md section 4).
+  /// Approach branch q^r: no interaction below c^r, else the stable state (docs/model.md §4).
   AsperityState approach(double c_over_rho) const;
   /// Withdrawal branch q^l: no interaction below c^l, else the stable state.
   AsperityState withdrawal(double c_over_rho) const;
-  /// Pressure p/E* at radius r/rho for a state (physics.md section 3; seed eq. 2.3 outside a).
+  /// Pressure p/E* at radius r/rho for a state (docs/model.md §3; GM2007 (2.3) outside a).
   double pressure(const AsperityState& s, double r_over_rho) const;
 
   /// A Maugis-unit curve point converted to rho units.

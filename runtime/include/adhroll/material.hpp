@@ -5,7 +5,7 @@
 namespace adhroll {
 
 /// The Maugis scales in rho units (rho = 1, E* = 1). K = 4E*/3, w = gamma.
-///   L = (pi w rho^2 / K)^(1/3), D = L^2/rho, F = pi w rho, energy = F D   (physics.md section 4)
+///   L = (pi w rho^2 / K)^(1/3), D = L^2/rho, F = pi w rho, energy = F D   (docs/model.md §2)
 struct MaugisScales {
   double lambda;        ///< Maugis parameter, lambda = 2 p0bar^(2/3) (9/(16 pi gammabar))^(1/3)
   double L_over_rho;    ///< radius scale L/rho
@@ -33,7 +33,7 @@ class Material {
   MaugisScales scales_;
 };
 
-/// lambda of (gammabar, p0bar) without validation (physics.md section 2).
+/// lambda of (gammabar, p0bar) without validation (docs/model.md §2).
 double maugis_lambda(double gamma_over_p0rho, double p0_over_Estar) noexcept;
 
 }  // namespace adhroll

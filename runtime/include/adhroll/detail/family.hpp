@@ -2,7 +2,7 @@
 // Shared by the generator (which fills and verifies it) and the runtime (which evaluates it), so both
 // use the same maps and the same interpolant.
 //
-// The stable branch of the curve at one lambda (physics.md section 4) has at most two pieces:
+// The stable branch of the curve at one lambda (docs/model.md §4) has at most two pieces:
 //   - a no-contact piece [delta_l, delta_onset] when the fold is on the no-contact branch
 //     (lambda < 0.93795); it has a closed form and is not tabulated;
 //   - a contact piece starting at delta_s (= delta_onset, or delta_l when the fold is on the contact
@@ -32,7 +32,7 @@ class MaugisCurve;
 
 namespace adhroll::detail {
 
-/// Node layout: values of one node next to each other (engineering.md: no search, contiguous nodes).
+/// Node layout: values of one node next to each other (docs/design.md: no search, contiguous nodes).
 enum NodeComponent : std::size_t { kPt = 0, kdPt = 1, kAt = 2, kdAt = 3, kComponents = 4 };
 
 struct LambdaPiece {

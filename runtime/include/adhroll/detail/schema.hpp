@@ -8,7 +8,9 @@ namespace adhroll::detail::schema {
 
 constexpr const char* format_name = "adhroll-table";
 constexpr int format_version = 1;
-constexpr const char* model_name = "Maugis-Dugdale asperity, Goryacheva & Makhovskaya (2007) as corrected in physics.md";
+constexpr const char* model_name =
+    "Maugis-Dugdale asperities on a rough rolling cylinder, after Goryacheva & Makhovskaya (2007), "
+    "with the misprints of its eqs. (2.9), (2.11), (2.12) and (4.1) corrected";
 
 // Root attributes.
 constexpr const char* attr_format = "format";
