@@ -23,6 +23,7 @@ add_library(adhroll
   src/h5.cpp
   src/embedded.cpp
   src/cylinder.cpp
+  src/contact.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/embedded.S
 )
 add_library(adhroll::adhroll ALIAS adhroll)

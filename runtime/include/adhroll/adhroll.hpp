@@ -1,6 +1,7 @@
 // adhroll: the umbrella header.
 #pragma once
 #include "adhroll/asperity.hpp"
+#include "adhroll/contact.hpp"
 #include "adhroll/cylinder.hpp"
 #include "adhroll/error.hpp"
 #include "adhroll/exact.hpp"
