@@ -1,4 +1,5 @@
 // Tests of the rough cylinder (docs/model.md §6-§7). Tags [cylinder], [hard].
+#include <boost/math/constants/constants.hpp>
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -10,13 +11,14 @@
 #include <vector>
 
 #include "adhroll/cylinder.hpp"
+#include "adhroll/detail/cylinder_impl.hpp"  // to bind the cylinder to the test's own models
 #include "adhroll/table.hpp"
 
 using namespace adhroll;
 
 namespace {
 
-constexpr double pi = 3.141592653589793238462643383279502884;
+using boost::math::double_constants::pi;
 
 // 2 sin^2(i pi/N): GM2007 (2.1) with l/(2R) = pi/N, written here independently of the library.
 double s_of(long long i, long long N) {
@@ -567,4 +569,158 @@ TEST_CASE("two threads evaluating one cylinder get identical results", "[cylinde
   REQUIRE(a.v.size() == serial.v.size());
   CHECK(a.v == b.v);       // bitwise: evaluation is deterministic and shares no mutable state
   CHECK(a.v == serial.v);
+}
+
+TEST_CASE("the README's quoted numbers: Fig. 4's solution and counts, Fig. 5's lowest load with contact", "[cylinder]") {
+  // README, "The paper's figures": at P/(E* R^2) = 1.25e-4 (gammabar 0.01, p0bar 0.1, rho/R 0.01, N 5000)
+  // c/R = 9.27e-4 with N^r = 36, N^l = 37 and one solution; at N = 1e4 there is contact down to
+  // P/(E* R^2) = -2.66e-5. Each is asserted to its quoted digits, for the table (which the figures use) and
+  // the exact model.
+  const auto check = [](const auto& model) {
+    const BasicCylinder<std::decay_t<decltype(model)>> fig4(model, Geometry{0.01, 5000});
+    const LoadSolutions s = fig4.solve_load(1.25e-4);
+    REQUIRE(s.c_over_R.size() == 1);
+    CHECK(s.gaps.empty());
+    CHECK(std::fabs(s.c_over_R[0] - 9.27e-4) <= 0.005e-4);  // half a unit of the quoted third digit
+    CHECK(fig4.counts(s.c_over_R[0]).N_r == 36);
+    CHECK(fig4.counts(s.c_over_R[0]).N_l == 37);
+    // The lowest load P_min rounds to -2.66e-5: no state reaches -2.665e-5 (no root and no jump over it, and
+    // solve_load's set is complete), while -2.655e-5 is reached, with real contact spots.
+    const BasicCylinder<std::decay_t<decltype(model)>> fig5(model, Geometry{0.01, 10000});
+    const LoadSolutions below = fig5.solve_load(-2.665e-5), above = fig5.solve_load(-2.655e-5);
+    CHECK(below.c_over_R.empty());
+    CHECK(below.gaps.empty());
+    REQUIRE(!above.c_over_R.empty());
+    for (double c : above.c_over_R) CHECK(fig5.real_area_over_R2(c) > 0.0);
+  };
+  SECTION("table") { check(TableSet::embedded().asperity(0.01, 0.1)); }
+  SECTION("exact") { check(ExactAsperity(Material(0.01, 0.1))); }
+}
+
+namespace {
+
+// A toy asperity with exactly the structure the cylinder relies on, in rho units: the stable branch is the
+// parabola f(c) = k (c - c_m)^2 + q_min (unimodal, convex, negative minimum), jump-in at c_r, jump-out at
+// c_l < c_r. Bound through adhroll/detail/cylinder_impl.hpp, as a user's own model would be.
+struct ParabolaAsperity {
+  static constexpr double max_c_over_rho = 10.0;
+  double k = 2.0, c_m = -0.3, q_min = -0.1, cr = -0.2, cl = -0.45;
+  double f(double c) const { return k * (c - c_m) * (c - c_m) + q_min; }
+  AsperityState on_branch(double c) const { return AsperityState{c, f(c), std::sqrt(c - cl), 0.0, Branch::contact}; }
+  AsperityState approach(double c) const { return c < cr ? AsperityState{c, 0, 0, 0, Branch::none} : on_branch(c); }
+  AsperityState withdrawal(double c) const { return c < cl ? AsperityState{c, 0, 0, 0, Branch::none} : on_branch(c); }
+  double c_r() const { return cr; }
+  double c_l() const { return cl; }
+  double dw() const {  // -int_{c_l}^{c_r} f dc
+    return -(k / 3.0 * (std::pow(cr - c_m, 3) - std::pow(cl - c_m, 3)) + q_min * (cr - cl));
+  }
+  AsperityState landing() const { return on_branch(cr); }
+};
+
+// The same exact model behind a wrapper type: a second instantiation of the template.
+struct WrappedExact {
+  static constexpr double max_c_over_rho = ExactAsperity::max_c_over_rho;
+  ExactAsperity e;
+  AsperityState approach(double c) const { return e.approach(c); }
+  AsperityState withdrawal(double c) const { return e.withdrawal(c); }
+  double c_r() const { return e.c_r(); }
+  double c_l() const { return e.c_l(); }
+  double dw() const { return e.dw(); }
+  AsperityState landing() const { return e.landing(); }
+};
+
+}  // namespace
+
+TEST_CASE("a custom model binds through the implementation header: parabola asperities, solved in closed form", "[cylinder]") {
+  const ParabolaAsperity m;
+  const double rho = 0.01;
+  const long long N = 2000;
+  const BasicCylinder<ParabolaAsperity> cyl(m, Geometry{rho, N});
+  const double cr = m.cr * rho, cl = m.cl * rho, c_top = 3e-3;
+  REQUIRE(cyl.c_r_over_R() == cr);
+  CHECK(cyl.dw_over_EstarR3() == Approx(m.dw() * rho * rho * rho).epsilon(1e-15));
+  // On a piece with interacting offsets d_i = s_i + c_m rho (n of them, mean d), GM2007 (2.13) gives
+  // P(c) = k sum (c - d_i)^2 + n q_min rho^2 = k n (c - d)^2 + k sum (d_i - d)^2 + n q_min rho^2.
+  struct Piece {
+    double a, b, d, n, k, base;  // [a, b), mean offset, count, curvature, P at c = d
+    double P(double c) const { return k * n * (c - d) * (c - d) + base; }
+  };
+  const std::vector<double> bp = breakpoints(cr, cl, N, c_top);
+  std::vector<Piece> pieces;
+  for (std::size_t j = 0; j + 1 < bp.size(); ++j) {
+    const double mid = 0.5 * (bp[j] + bp[j + 1]);
+    // Right i >= 0 with c_i >= c^r, left i >= 1 with c_i >= c^l (docs/model.md §6).
+    std::vector<double> d;
+    for (long long i = 0; i <= N / 4; ++i) {
+      const double ci = mid - s_of(i, N);
+      if (ci >= cr) d.push_back(s_of(i, N) + m.c_m * rho);
+      if (i >= 1 && ci >= cl) d.push_back(s_of(i, N) + m.c_m * rho);
+    }
+    double mean = 0, var = 0;
+    for (double x : d) mean += x;
+    mean /= static_cast<double>(d.size());
+    for (double x : d) var += (x - mean) * (x - mean);
+    const double n = static_cast<double>(d.size());
+    pieces.push_back(Piece{bp[j], bp[j + 1], mean, n, m.k, m.k * var + n * m.q_min * rho * rho});
+  }
+  double P_lo = 0, P_hi = 0;
+  for (const Piece& p : pieces) {
+    P_lo = std::min({P_lo, p.P(p.a), p.P(std::clamp(p.d, p.a, p.b))});
+    P_hi = std::max(P_hi, p.P(p.b));
+  }
+  int roots_checked = 0, gaps_checked = 0;
+  double max_err = 0;
+  for (int t = 0; t <= 40; ++t) {
+    const double T = P_lo + (0.5 * P_hi - P_lo) * (t + 0.37) / 41.0;  // off the grid of round values
+    INFO("target " << T);
+    std::vector<double> want_roots, want_gaps;
+    double prev = 0.0;  // P below c^r
+    for (const Piece& p : pieces) {
+      const double w = (T - p.base) / (p.k * p.n);
+      if (w >= 0)
+        for (double c : {p.d - std::sqrt(w), p.d + std::sqrt(w)})
+          if (c >= p.a && c < p.b) want_roots.push_back(c);
+      const double at = p.P(p.a);
+      if ((prev < T && T < at) || (at < T && T < prev)) want_gaps.push_back(p.a);
+      prev = p.P(p.b);
+    }
+    std::sort(want_roots.begin(), want_roots.end());
+    const LoadSolutions sol = cyl.solve_load(T);
+    std::vector<double> roots, gaps;
+    for (double c : sol.c_over_R)
+      if (c < bp.back()) roots.push_back(c);
+    for (const LoadGap& g : sol.gaps)
+      if (g.c_over_R < bp.back()) gaps.push_back(g.c_over_R);
+    REQUIRE(roots.size() == want_roots.size());
+    for (std::size_t i = 0; i < roots.size(); ++i) {
+      // The library stops TOMS 748 at 2e-15 |c| + 1e-16 rho; the closed form carries a few ulps of c and of
+      // the mean offset d. The targets stay off tangencies (two roots merging), where c is ill-conditioned.
+      CHECK(std::fabs(roots[i] - want_roots[i]) <= 1e-14 * std::fabs(want_roots[i]) + 1e-17);
+      max_err = std::max(max_err, std::fabs(roots[i] - want_roots[i]));
+      ++roots_checked;
+    }
+    REQUIRE(gaps.size() == want_gaps.size());
+    for (std::size_t i = 0; i < gaps.size(); ++i) {
+      CHECK(std::fabs(gaps[i] - want_gaps[i]) <= 1e-14);  // breakpoints, computed two ways: a few ulps of c^l
+      ++gaps_checked;
+    }
+  }
+  CHECK(roots_checked >= 40);
+  CHECK(gaps_checked >= 5);
+  WARN("parabola asperities: " << roots_checked << " roots, max |c - closed form| = " << max_err << " R");
+}
+
+TEST_CASE("a second instantiation of the template gives the library's results bit for bit", "[cylinder]") {
+  const ExactAsperity e(Material(0.01, 0.1));
+  const ExactCylinder lib(e, Geometry{0.01, 5000});
+  const BasicCylinder<WrappedExact> own(WrappedExact{e}, Geometry{0.01, 5000});
+  for (double c : {-5e-5, 1e-4, 9.27e-4, 2e-3}) {
+    CHECK(own.load_over_EstarR2(c) == lib.load_over_EstarR2(c));
+    CHECK(own.real_area_over_R2(c) == lib.real_area_over_R2(c));
+  }
+  for (double T : {1.25e-4, -1e-6}) {
+    const LoadSolutions a = own.solve_load(T), b = lib.solve_load(T);
+    CHECK(a.c_over_R == b.c_over_R);
+    CHECK(a.asperity_evaluations == b.asperity_evaluations);
+  }
 }

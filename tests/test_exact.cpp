@@ -1,6 +1,7 @@
 // Tests of the exact Maugis-Dugdale model (issue: exact model). Tags [exact], [hard].
 // The integral equation (2.4) checks are in test_integral_equation.cpp.
 #include <algorithm>
+#include <boost/math/constants/constants.hpp>
 #include <boost/math/quadrature/gauss_kronrod.hpp>
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -19,8 +20,8 @@ using namespace adhroll;
 
 namespace {
 
-constexpr double pi = 3.141592653589793238462643383279502884;
-constexpr double half_pi = 1.570796326794896619231321691639751442;
+using boost::math::double_constants::half_pi;
+using boost::math::double_constants::pi;
 constexpr double eps = std::numeric_limits<double>::epsilon();
 const double qnan = std::numeric_limits<double>::quiet_NaN();
 const double inf = std::numeric_limits<double>::infinity();
@@ -60,8 +61,8 @@ TEST_CASE("regime switches found by the branch logic match docs/model.md's close
   CHECK(lambda_fold_switch() == Approx(2.0 * std::cbrt(9.0 * pi / (128.0 * (pi - 1.0)))).epsilon(1e-13));
   CHECK(lambda_landing_switch() == Approx(2.0 * std::cbrt(9.0 / 256.0)).epsilon(1e-13));
   // docs/model.md §4 gives them as 0.93795 and 0.65519.
-  CHECK(lambda_fold_switch() == Approx(0.93795).margin(5e-6));
-  CHECK(lambda_landing_switch() == Approx(0.65519).margin(5e-6));
+  CHECK(lambda_fold_switch() == Approx(0.93795).epsilon(0).margin(5e-6));
+  CHECK(lambda_landing_switch() == Approx(0.65519).epsilon(0).margin(5e-6));
 }
 
 TEST_CASE("the fold and landing predicates flip exactly at the switch points", "[exact]") {
@@ -186,14 +187,14 @@ TEST_CASE("pull-off tends to -2 F (DMT, lambda -> 0) and -1.5 F (JKR, lambda -> 
 
 TEST_CASE("fixed-grip jump-out tends to the JKR values c^l/D = -3 6^(-2/3) and q/F = -5/6", "[exact]") {
   const double delta_jkr = -3.0 * std::pow(6.0, -2.0 / 3.0);  // -0.90856 (docs/model.md §4)
-  CHECK(delta_jkr == Approx(-0.90856).margin(5e-6));
+  CHECK(delta_jkr == Approx(-0.90856).epsilon(0).margin(5e-6));
   const MaugisCurve m2(1e2), m3(1e3);
   const double dd2 = std::fabs(m2.delta_l() - delta_jkr), dd3 = std::fabs(m3.delta_l() - delta_jkr);
   const double dP2 = std::fabs(m2.fold().P + 5.0 / 6.0), dP3 = std::fabs(m3.fold().P + 5.0 / 6.0);
   INFO("|c^l/D - JKR| = " << dd2 << " (lambda 1e2), " << dd3 << " (1e3); |q/F + 5/6| = " << dP2 << ", " << dP3);
   // Observed convergence is O(lambda^-2): the deviation falls by ~100 per decade (checked, 50..200).
-  CHECK(dd2 / dd3 == Approx(100.0).margin(50.0));
-  CHECK(dP2 / dP3 == Approx(100.0).margin(50.0));
+  CHECK(dd2 / dd3 == Approx(100.0).epsilon(0).margin(50.0));
+  CHECK(dP2 / dP3 == Approx(100.0).epsilon(0).margin(50.0));
   // At lambda = 1e3 that rate predicts 1.4e-7 and 3.8e-8; tolerances are twice and thrice those.
   CHECK(dd3 <= 3e-7);
   CHECK(dP3 <= 1e-7);
@@ -223,23 +224,70 @@ TEST_CASE("Hertz tail: q -> (4/3) c^(3/2) at small adhesion, with a deviation fa
   CHECK(ex.withdrawal(10.0).q_over_Estar_rho2 / (4.0 / 3.0 * std::pow(10.0, 1.5)) == Approx(1.0).epsilon(1.5e-9));
 }
 
+TEST_CASE("the pull-off is the minimum of dense withdrawal samples, from both sides", "[exact]") {
+  // The sweep below checks one side (no state falls below the pull-off). Here the minimum of dense samples
+  // of q^l must also come down to it: 1001 uniform samples on [c^l, min(c^l + 2 (c_po - c^l), 10)], then
+  // 1001 on the two spacings around the best one, three times (a final spacing 8e-9 of the first).
+  // q^l is convex in c (tested in test_cylinder.cpp over lambda), so its minimizer lies within one spacing h
+  // of the best sample c_k, and the slope there is at most the steeper of the two neighbouring secants: the
+  // best sample lies above the pull-off by at most max(|q_{k+1} - q_k|, |q_k - q_{k-1}|) (O(h^2) at a smooth
+  // minimum, O(h) at the contact-onset corner of the DMT-like curves). 1e-13 relative is added for the
+  // states' rounding.
+  const int n = 1001;
+  double max_ratio = 0.0, max_tol = 0.0;
+  for (double lambda : log_space(0.005, 200.0, 24)) {
+    const ExactAsperity ex = asperity_with_lambda(lambda, 0.1);
+    const double D = ex.material().scales().D_over_rho, cl = ex.c_l(), po = ex.pull_off();
+    const double c_po = ex.curve().pull_off_point().delta * D;
+    INFO("lambda = " << full(lambda) << ", c^l = " << full(cl) << ", pull-off point c = " << full(c_po));
+    REQUIRE(c_po > cl);
+    double lo = cl, hi = std::min(cl + 2.0 * (c_po - cl), ExactAsperity::max_c_over_rho);
+    for (int level = 0; level < 4; ++level) {
+      const double h = (hi - lo) / (n - 1);
+      std::vector<double> q(n);
+      for (int j = 0; j < n; ++j) q[j] = ex.withdrawal(lo + h * j).q_over_Estar_rho2;
+      const int k = static_cast<int>(std::min_element(q.begin(), q.end()) - q.begin());
+      INFO("level " << level << ": samples on [" << full(lo) << ", " << full(hi) << "], best at " << k);
+      REQUIRE(k > 0);
+      REQUIRE(k < n - 1);
+      const double tol = std::max(std::fabs(q[k + 1] - q[k]), std::fabs(q[k] - q[k - 1])) + 1e-13 * std::fabs(po);
+      INFO("best sample q = " << full(q[k]) << " at c = " << full(lo + h * k) << ", pull-off " << full(po)
+                              << ", tolerance " << tol);
+      CHECK(q[k] >= po - 1e-13 * std::fabs(po));
+      CHECK(q[k] - po <= tol);
+      // The minimizer within one spacing of the best sample, while the spacing is far above the width over
+      // which q is flat to rounding (~1e-8 of the scale: finer levels resolve the value, not the place).
+      if (level == 0) CHECK(std::fabs(lo + h * k - c_po) <= h * (1 + 1e-6));
+      if (level == 3) {
+        max_ratio = std::max(max_ratio, (q[k] - po) / tol);
+        max_tol = std::max(max_tol, tol / std::fabs(po));
+      }
+      const double c_k = lo + h * k;
+      lo = c_k - h;
+      hi = c_k + h;
+    }
+  }
+  WARN("pull-off against dense samples: max (best sample - pull-off) / tolerance = "
+       << max_ratio << ", max final tolerance / |pull-off| = " << max_tol);
+}
+
 TEST_CASE("anchor values of docs/model.md: pull-off, loss and jump-in", "[exact]") {
   SECTION("pull-off/F to the 6 printed digits") {
     // The anchors are rounded to 6 significant digits: the true value lies within half a unit of the last.
-    CHECK(MaugisCurve(0.1).pull_off() == Approx(-1.95059).margin(5e-6));
-    CHECK(MaugisCurve(1.0).pull_off() == Approx(-1.60073).margin(5e-6));
-    CHECK(MaugisCurve(5.0).pull_off() == Approx(-1.50635).margin(5e-6));
+    CHECK(MaugisCurve(0.1).pull_off() == Approx(-1.95059).epsilon(0).margin(5e-6));
+    CHECK(MaugisCurve(1.0).pull_off() == Approx(-1.60073).epsilon(0).margin(5e-6));
+    CHECK(MaugisCurve(5.0).pull_off() == Approx(-1.50635).epsilon(0).margin(5e-6));
   }
   SECTION("dw/(F D) to the printed digits") {
     // Half a unit of each anchor's last printed digit.
-    CHECK(MaugisCurve(0.1).dw() == Approx(1.2e-5).margin(0.05e-5));
-    CHECK(MaugisCurve(1.0).dw() == Approx(0.4963).margin(5e-5));
-    CHECK(MaugisCurve(5.0).dw() == Approx(1.112).margin(5e-4));
-    CHECK(MaugisCurve(100.0).dw() == Approx(1.2665).margin(5e-5));
+    CHECK(MaugisCurve(0.1).dw() == Approx(1.2e-5).epsilon(0).margin(0.05e-5));
+    CHECK(MaugisCurve(1.0).dw() == Approx(0.4963).epsilon(0).margin(5e-5));
+    CHECK(MaugisCurve(5.0).dw() == Approx(1.112).epsilon(0).margin(5e-4));
+    CHECK(MaugisCurve(100.0).dw() == Approx(1.2665).epsilon(0).margin(5e-5));
     // JKR limit 1.27494: dw converges as 1/lambda (observed: the gap to the limit falls 10x per decade), so
     // Richardson extrapolation of lambda = 1e3, 1e4 removes it; the O(lambda^-2) rest is < 1e-6.
     const double d3 = MaugisCurve(1e3).dw(), d4 = MaugisCurve(1e4).dw();
-    CHECK(d4 + (d4 - d3) / 9.0 == Approx(1.27494).margin(5e-6 + 1e-6));
+    CHECK(d4 + (d4 - d3) / 9.0 == Approx(1.27494).epsilon(0).margin(5e-6 + 1e-6));
   }
   SECTION("jump-in c^r/D = -2/(pi lambda), i.e. c^r = -gammabar exactly") {
     for (double g : {1e-4, 0.01, 1.0, 30.0})
@@ -352,7 +400,7 @@ struct RhoState {
 // double: A1 = O(theta^3) is built from O(theta) terms and loses ~2 log10(1/theta) digits (< 4 at the
 // theta >= 0.05 used here), leaving ~1e-15.
 RhoState contact_closed_form(double theta, double g, double p0) {
-  const long double pi_l = 3.141592653589793238462643383279502884L;
+  const long double pi_l = boost::math::long_double_constants::pi;
   const long double t = theta, al = std::cos(t), sa = std::sin(t);
   const long double A1 = al * sa + (1 - 2 * al * al) * t, A2 = t * sa - 1 + al;
   // (2.8): (b^2/pi) A1 + (4 p0 b/pi) A2 = gammabar, the root that does not cancel.

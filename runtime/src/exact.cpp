@@ -1,10 +1,10 @@
 // The exact Maugis-Dugdale curve. Every formula cites GM2007 (as corrected in docs/model.md), docs/model.md or Maugis (1992).
 #include "adhroll/exact.hpp"
 
+#include <boost/math/constants/constants.hpp>
 #include <boost/math/quadrature/gauss_kronrod.hpp>
 #include <boost/math/tools/toms748_solve.hpp>
 #include <cmath>
-#include <cstdint>
 #include <string>
 
 #include "adhroll/detail/check.hpp"
@@ -14,8 +14,8 @@ namespace adhroll {
 
 namespace {
 
-constexpr double pi = 3.141592653589793238462643383279502884;
-constexpr double half_pi = 1.570796326794896619231321691639751442;
+using boost::math::double_constants::half_pi;
+using boost::math::double_constants::pi;
 
 // A1(theta) = alpha sqrt(1-alpha^2) + (1 - 2 alpha^2) theta = sin(2t)/2 - t cos(2t), alpha = cos t.
 // It is O(t^3) built from O(t) terms, so for small t use its series (docs/model.md §11):
@@ -59,26 +59,18 @@ double beta_star_of(double lambda) noexcept { return 8.0 * lambda / (3.0 * pi); 
 
 using boost::math::tools::eps_tolerance;
 
-// Root in lambda of g(lambda), bracketed on [1e-2, 1e2] (toms748).
+// Root in lambda of g(lambda), bracketed on [1e-2, 1e2] (TOMS 748 to 52 bits).
 template <class G>
 double lambda_root(G g) {
-  std::uintmax_t iters = 200;
-  auto r = boost::math::tools::toms748_solve(g, 1e-2, 1e2, eps_tolerance<double>(52), iters);
-  return 0.5 * (r.first + r.second);
+  const double lo = 1e-2, hi = 1e2;
+  return detail::bracketed_root(g, lo, hi, g(lo), g(hi), eps_tolerance<double>(52), detail::RootPick::midpoint);
 }
 
-// Root of a smooth function of theta with a sign change on [lo, hi] (toms748), used for the roots of
-// d delta/d theta (fold) and dP/d theta (pull-off).
+// Root of a smooth function of theta with a sign change on [lo, hi] (TOMS 748 to 53 bits), used for the
+// roots of d delta/d theta (fold) and dP/d theta (pull-off).
 template <class G>
 double theta_root(G g, double lo, double hi) {
-  std::uintmax_t iters = 200;
-  try {
-    auto r = boost::math::tools::toms748_solve(g, lo, hi, eps_tolerance<double>(53), iters);
-    return 0.5 * (r.first + r.second);
-  } catch (const std::exception& e) {  // Boost's evaluation_error: keep the library's one error type
-    detail::fail(ErrorKind::internal, std::string("root of the curve on theta in [") + detail::format_double(lo) + ", " +
-                                          detail::format_double(hi) + "]: " + e.what());
-  }
+  return detail::bracketed_root(g, lo, hi, g(lo), g(hi), eps_tolerance<double>(53), detail::RootPick::midpoint);
 }
 
 }  // namespace

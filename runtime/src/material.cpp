@@ -1,5 +1,6 @@
 #include "adhroll/material.hpp"
 
+#include <boost/math/constants/constants.hpp>
 #include <cmath>
 
 #include "adhroll/detail/check.hpp"
@@ -7,7 +8,7 @@
 namespace adhroll {
 
 namespace {
-constexpr double pi = 3.141592653589793238462643383279502884;
+using boost::math::double_constants::pi;
 }
 
 double maugis_lambda(double g, double p) noexcept {
