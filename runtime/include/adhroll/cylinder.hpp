@@ -184,24 +184,16 @@ class BasicCylinder {
   /// The state of an asperity at c_i/R on the approach (q^r) or the withdrawal (q^l) branch, rho units.
   AsperityState right_state(double ci_over_R) const;
   AsperityState left_state(double ci_over_R) const;
-  AsperityState state_at(double c, long long i, bool on_approach) const {
-    return on_approach ? right_state(c - s_[i]) : left_state(c - s_[i]);
-  }
+  /// Asperity i's state at central penetration c, on the approach or the withdrawal branch.
+  AsperityState state_at(double c, long long i, bool on_approach) const;
   /// Visits the interacting asperities in the library's one summation order: the centre and the right ones
   /// i = 0..nr on the approach branch, then the left ones i = 1..nl on the withdrawal branch; f(i, on_approach).
   template <class F>
-  static void for_each_interacting(long long nr, long long nl, F&& f) {
-    for (long long i = 0; i <= nr; ++i) f(i, true);
-    for (long long i = 1; i <= nl; ++i) f(i, false);
-  }
+  static void for_each_interacting(long long nr, long long nl, F&& f);
   /// Sums of q and a^2 (rho units) over a fixed set of asperities, in for_each_interacting's order.
   template <bool Areas>
   void sum_fixed(double c, long long nr, long long nl, double& q, double& a2) const;
-  double sum_q(double c, long long nr, long long nl) const {
-    double q = 0, a2 = 0;
-    sum_fixed<false>(c, nr, nl, q, a2);
-    return q;
-  }
+  double sum_q(double c, long long nr, long long nl) const;
 
   Model model_;
   Geometry geom_;

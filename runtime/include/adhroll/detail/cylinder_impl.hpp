@@ -213,6 +213,18 @@ AsperityState BasicCylinder<Model>::left_state(double ci) const {
 }
 
 template <class Model>
+AsperityState BasicCylinder<Model>::state_at(double c, long long i, bool on_approach) const {
+  return on_approach ? right_state(c - s_[i]) : left_state(c - s_[i]);  // c_i from GM2007 (2.1)
+}
+
+template <class Model>
+template <class F>
+void BasicCylinder<Model>::for_each_interacting(long long nr, long long nl, F&& f) {
+  for (long long i = 0; i <= nr; ++i) f(i, true);
+  for (long long i = 1; i <= nl; ++i) f(i, false);
+}
+
+template <class Model>
 template <bool Areas>
 void BasicCylinder<Model>::sum_fixed(double c, long long nr, long long nl, double& q, double& a2) const {
   // GM2007 (2.13): centre and right on q^r, left on q^l; c_i from GM2007 (2.1).
@@ -221,6 +233,13 @@ void BasicCylinder<Model>::sum_fixed(double c, long long nr, long long nl, doubl
     q += st.q_over_Estar_rho2;
     if (Areas) a2 += st.a_over_rho * st.a_over_rho;
   });
+}
+
+template <class Model>
+double BasicCylinder<Model>::sum_q(double c, long long nr, long long nl) const {
+  double q = 0, a2 = 0;
+  sum_fixed<false>(c, nr, nl, q, a2);
+  return q;
 }
 
 template <class Model>
