@@ -16,6 +16,9 @@ void validate(const Geometry& g) {
   if (!(g.N >= 1 && g.N <= Geometry::max_N))
     detail::fail(ErrorKind::bad_argument, "N = " + std::to_string(g.N) + " is outside the valid range [1, " +
                                               std::to_string(Geometry::max_N) + "]");
+  if (!(std::isfinite(g.phase) && g.phase >= 0.0 && g.phase < 1.0))
+    detail::fail(ErrorKind::bad_argument, "lattice phase = " + detail::format_double(g.phase) +
+                                              " is outside the valid range [0, 1)");
 }
 
 const char* to_string(Side s) noexcept {

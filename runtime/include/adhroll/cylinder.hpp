@@ -9,6 +9,11 @@
 // Index order. Asperity i >= 0 is counted from the central one (i = 0, penetration c). Right (x > 0,
 // approaching, q^r) and left (x < 0, leaving, q^l) neighbours both run i = 1, 2, ...; profile() lists them
 // by increasing x: left i = N^l..1, centre, right i = 1..N^r.
+// Lattice phase phi (Geometry::phase, docs/model.md §8): the asperities sit at t = i + phi pitches from the
+// bottom on the approach side (i = 0, 1, ...) and at t = -(i - phi) on the leaving side (i = 1, 2, ...);
+// c_i = c - 2R sin^2(pi t/N). At phi = 0 this is the lattice above. At phi > 0 no asperity sits at the
+// bottom: N^r counts every approaching one (i >= 0), Side::center does not occur, and S_n = l^2 (N^r + N^l).
+// Every asperity still passes the bottom at penetration c, so the moment does not depend on phi.
 //
 // Choices this file makes (docs/model.md §10 lists every such choice):
 //  * c < c^r: no asperity ever jumped in during steady rolling, so nothing interacts: P = 0,
@@ -47,11 +52,14 @@ namespace adhroll {
 struct Geometry {
   double rho_over_R = 0;  ///< asperity tip radius over cylinder radius, finite, in (0, 1)
   long long N = 0;        ///< asperities around one cross-section, in [1, max_N]; pitch l/R = 2 pi/N
+  /// Lattice phase phi in [0, 1): the asperities sit at angles (i + phi) 2 pi/N from the bottom, i integer.
+  /// 0 is the paper's lattice, with one asperity exactly at the centre (docs/model.md §8).
+  double phase = 0;
   static constexpr long long max_N = 10'000'000;
 };
 
 /// Throws adhroll::Error (bad_argument) naming the value and the valid range unless 0 < rho/R < 1
-/// (finite) and 1 <= N <= Geometry::max_N.
+/// (finite), 1 <= N <= Geometry::max_N and 0 <= phase < 1.
 void validate(const Geometry& g);
 
 enum class Side { left, center, right };
@@ -81,6 +89,25 @@ struct ProfilePoint {
   double q_over_EstarR2 = 0;    ///< force, > 0 compressive
   double a_over_R = 0;          ///< contact radius
   Branch branch = Branch::none;
+};
+
+/// Expectations over Gaussian heights, or averages over the lattice phase (docs/model.md §8), in R units:
+/// the counts are real numbers.
+struct MeanCylinderState {
+  double c_over_R = 0;
+  double load_over_EstarR2 = 0;      ///< expected or averaged P/(E* R^2)
+  double N_r = 0, N_l = 0;           ///< expected or averaged counts (at phase 0 N_r leaves out the centre)
+  double real_area_over_R2 = 0;      ///< S_r/R^2 = pi sum E[a_i^2]
+  double nominal_area_over_R2 = 0;   ///< S_n/R^2 = (l/R)^2 E[number of interacting asperities]
+  double load_error_over_EstarR2 = 0;  ///< estimate of the quadrature and tail-cut error of the load
+};
+
+/// How c/R moves over the lattice phase at a fixed load: how much a steadily rolling cylinder bobs.
+struct PhaseRange {
+  double load_over_EstarR2 = 0;  ///< the load
+  bool reached = false;          ///< some phase has a root; the rest is meaningful only then
+  double c_min_over_R = 0, c_max_over_R = 0;  ///< the lowest and the highest root over all phases
+  double phase_at_min = 0, phase_at_max = 0;  ///< where they occur
 };
 
 /// How N1 (asperities whose largest penetration per turn exceeds c^r) follows from Gaussian heights.
@@ -125,6 +152,10 @@ struct LoadSolutions {
 namespace detail {
 template <class Model>
 class LoadInverse;
+template <class Model>
+class ArcIntegrals;
+template <class Model>
+class PhaseAverageInverse;
 }  // namespace detail
 
 template <class Model>
@@ -136,6 +167,9 @@ class BasicCylinder {
   /// finds (with the model's own calls) the fold force, the zero and the minimum of the stable branch
   /// that the inverse's bounds use.
   BasicCylinder(Model model, const Geometry& geometry);
+
+  /// The same cylinder with its lattice at another phase (validated; the model's scalars are kept).
+  BasicCylinder with_phase(double phase) const;
 
   const Model& model() const noexcept { return model_; }
   const Geometry& geometry() const noexcept { return geom_; }
@@ -164,6 +198,16 @@ class BasicCylinder {
   /// Gaussian heights: N1 = N Phi((c - c^r)/sigma) by default, or the paper's N Phi(c/sigma) (GM2007 (4.4)).
   double moment_over_EstarR3(double c_over_R, const GaussianHeights& heights) const;
 
+  /// Averages over the lattice phase at c/R (docs/model.md §8), computed as the continuum integral over the
+  /// contact arc (not by sampling), with its quadrature error estimate. The moment does not depend on phi.
+  MeanCylinderState phase_average(double c_over_R) const;
+  /// Every c with phase-averaged P(c) = target (continuous above c^r; a gap at c^r when the jump from 0
+  /// passes over the target). Roots closer than 1e-8 of |c| are not told apart.
+  LoadSolutions solve_load_phase_average(double load_over_EstarR2) const;
+  /// The range of the roots of P(c) = target over the lattice phase (32 phases, then Brent's method on the
+  /// extremes to 1e-8 in phi): how much a cylinder rolling under that load bobs.
+  PhaseRange phase_range(double load_over_EstarR2) const;
+
   /// Every c in the domain with P(c) = target, every jump of P over the target, or nothing: the set is
   /// complete (per-asperity bounds prove that no piece left out can meet the target; the method is
   /// described in adhroll/detail/cylinder_inverse.hpp and docs/model.md §6). Roots are converged to about
@@ -173,21 +217,35 @@ class BasicCylinder {
 
  private:
   friend class detail::LoadInverse<Model>;
+  friend class detail::ArcIntegrals<Model>;
+  friend class detail::PhaseAverageInverse<Model>;
 
   void init_fold();           // fold_: the state at c^l
   void init_branch_bounds();  // q_po_lb_, po_lo_, po_hi_, cz_: the stable branch's minimum and zero
   void check_c(double c_over_R) const;
-  /// #{i >= 1 : c - s_i >= thr}, O(1).
-  long long count_side(double c, double thr) const noexcept;
-  /// The smallest double c with c - s_i >= thr: asperity i interacts from c on, exactly as count_side says.
-  double breakpoint(double thr, long long i) const noexcept;
+  /// One side of the lattice: the approach side holds t_i = i + phi (i >= 0: the centre at phi = 0), the
+  /// leaving side t_i = i - phi (i >= 1), t in pitches from the bottom.
+  struct LatticeSide {
+    std::vector<double> s;  // s[i] = 2 sin^2(pi t_i/N) = (c - c_i)/R, increasing; the last entry never interacts
+    long long i_min = 0;    // the first index
+    long long i_max = 0;    // the last index that can interact anywhere in the domain (s.size() - 2)
+    double thr = 0;         // the threshold, c^r/R or c^l/R
+  };
+  void tabulate(LatticeSide& side, double shift, long long i_min, double thr);
+  const LatticeSide& side(bool on_approach) const noexcept { return on_approach ? right_ : left_; }
+  /// The last index i >= i_min of the side with c - s_i >= thr, or i_min - 1 if none. O(1).
+  long long last_index(const LatticeSide& side, double c, double thr) const noexcept;
+  long long last_right(double c) const noexcept { return last_index(right_, c, cr_); }
+  long long last_left(double c) const noexcept { return last_index(left_, c, cl_); }
+  /// The smallest double c with c - s_i >= thr: asperity i interacts from c on, exactly as last_index says.
+  double breakpoint(long long i, bool on_approach) const noexcept;
   /// The state of an asperity at c_i/R on the approach (q^r) or the withdrawal (q^l) branch, rho units.
   AsperityState right_state(double ci_over_R) const;
   AsperityState left_state(double ci_over_R) const;
   /// Asperity i's state at central penetration c, on the approach or the withdrawal branch.
   AsperityState state_at(double c, long long i, bool on_approach) const;
-  /// Visits the interacting asperities in the library's one summation order: the centre and the right ones
-  /// i = 0..nr on the approach branch, then the left ones i = 1..nl on the withdrawal branch; f(i, on_approach).
+  /// Visits the interacting asperities in the library's one summation order: the approach side i = 0..nr
+  /// (the centre first at phase 0), then the leaving side i = 1..nl; f(i, on_approach). nr = -1: none.
   template <class F>
   static void for_each_interacting(long long nr, long long nl, F&& f);
   /// Sums of q and a^2 (rho units) over a fixed set of asperities, in for_each_interacting's order.
@@ -207,8 +265,8 @@ class BasicCylinder {
   double cz_;                   // R units: f >= 0 and increasing for c_i >= cz_ (+inf if never)
   double po_lo_, po_hi_;        // R units: the minimum of f lies in [po_lo_, po_hi_]
   double q_po_lb_;              // rho units: a lower bound of f on the stable branch (< 0)
-  std::vector<double> s_;       // s_[i] = 2 sin^2(i pi/N), i = 0..i_max_+1 (the last one never interacts)
-  long long i_max_;
+  double c_on_;                 // R units: contact onset on the stable branch (c^l when the fold has contact)
+  LatticeSide right_, left_;    // the approach and the leaving side of the lattice
 };
 
 using ExactCylinder = BasicCylinder<ExactAsperity>;

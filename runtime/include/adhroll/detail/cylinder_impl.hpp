@@ -15,6 +15,7 @@
 #include "adhroll/cylinder.hpp"
 #include "adhroll/detail/check.hpp"
 #include "adhroll/detail/cylinder_inverse.hpp"
+#include "adhroll/detail/cylinder_phase.hpp"
 #include "adhroll/detail/roots.hpp"
 
 namespace adhroll {
@@ -66,24 +67,44 @@ BasicCylinder<Model>::BasicCylinder(Model model, const Geometry& geometry)
                      detail::format_double(c_max_) + " (min(" + detail::format_double(Model::max_c_over_rho) +
                      " rho/R, 1 + c^l/R)): nothing could ever interact");
 
-  // GM2007 (2.1): c_i = c - 2R sin^2(i l/(2R)), l/(2R) = pi/N; tabulate up to the first i that cannot
-  // interact anywhere in the domain (c_max - s_i < c^l), which also serves as a sentinel. Past i = N/4
-  // (s > 1 > c_max - c^l) nothing interacts; +inf there also stops the periodic sin^2 for small N.
-  s_.push_back(0.0);
-  for (long long i = 1;; ++i) {
-    if (4 * i > geom_.N) {
-      s_.push_back(std::numeric_limits<double>::infinity());
-      break;
-    }
-    const double t = std::sin(pi * static_cast<double>(i) / static_cast<double>(geom_.N));
-    s_.push_back(2.0 * t * t);
-    if (!(c_max_ - s_.back() >= cl_)) break;
-  }
-  i_max_ = static_cast<long long>(s_.size()) - 2;
+  tabulate(right_, geom_.phase, 0, cr_);
+  tabulate(left_, -geom_.phase, 1, cl_);
 
   landing_ = model_.landing();
   init_fold();
   init_branch_bounds();
+}
+
+template <class Model>
+void BasicCylinder<Model>::tabulate(LatticeSide& side, double shift, long long i_min, double thr) {
+  // GM2007 (2.1): c_i = c - 2R sin^2(t_i l/(2R)), l/(2R) = pi/N, t_i = i + shift; tabulate up to the first i
+  // that cannot interact anywhere in the domain (c_max - s_i < c^l), which also serves as a sentinel. Past
+  // t = N/4 (s > 1 > c_max - c^l) nothing interacts; +inf there also stops the periodic sin^2 for small N.
+  using boost::math::double_constants::pi;
+  side.s.clear();
+  side.i_min = i_min;
+  side.thr = thr;
+  for (long long i = 0;; ++i) {
+    const double t_i = static_cast<double>(i) + shift;
+    if (4.0 * t_i > static_cast<double>(geom_.N)) {
+      side.s.push_back(std::numeric_limits<double>::infinity());
+      break;
+    }
+    const double t = std::sin(pi * t_i / static_cast<double>(geom_.N));
+    side.s.push_back(2.0 * t * t);
+    if (i >= i_min && !(c_max_ - side.s.back() >= cl_)) break;
+  }
+  side.i_max = static_cast<long long>(side.s.size()) - 2;
+}
+
+template <class Model>
+BasicCylinder<Model> BasicCylinder<Model>::with_phase(double phase) const {
+  BasicCylinder<Model> out(*this);
+  out.geom_.phase = phase;
+  validate(out.geom_);
+  out.tabulate(out.right_, phase, 0, cr_);
+  out.tabulate(out.left_, -phase, 1, cl_);
+  return out;
 }
 
 template <class Model>
@@ -147,6 +168,18 @@ void BasicCylinder<Model>::init_branch_bounds() {
   } else {
     cz_ = std::numeric_limits<double>::infinity();
   }
+  // Contact onset (a kink of f when the fold lies on the no-contact branch): the lowest c with a > 0, by
+  // bisection on the model's own states (the phase and height integrals split there).
+  double lo = cl_rho_, hi = xpos;
+  if (fold_.a_over_rho > 0.0 || !(model_.withdrawal(hi).a_over_rho > 0.0)) {
+    c_on_ = cl_;
+  } else {
+    for (int k = 0; k < 200 && hi - lo > 4.0 * std::numeric_limits<double>::epsilon() * std::fabs(hi); ++k) {
+      const double m = 0.5 * (lo + hi);
+      (model_.withdrawal(m).a_over_rho > 0.0 ? hi : lo) = m;
+    }
+    c_on_ = hi * rho_;
+  }
 }
 
 template <class Model>
@@ -159,27 +192,32 @@ void BasicCylinder<Model>::check_c(double c) const {
 }
 
 template <class Model>
-long long BasicCylinder<Model>::count_side(double c, double thr) const noexcept {
-  // #{i >= 1 : c - s_i >= thr}; s_i increases, so it is a prefix 1..n.
-  if (!(c - s_[1] >= thr)) return 0;
-  // Closed form, GM2007 (2.11)-(2.12) corrected: n = floor((2R/l) arcsin sqrt((c - thr)/(2R))), 2R/l = N/pi.
+long long BasicCylinder<Model>::last_index(const LatticeSide& side, double c, double thr) const noexcept {
+  // The s_i increase, so the interacting indices are a prefix i_min..n.
+  const std::vector<double>& s = side.s;
+  if (!(c - s[side.i_min] >= thr)) return side.i_min - 1;
+  // Closed form, GM2007 (2.11)-(2.12) corrected: t = (2R/l) arcsin sqrt((c - thr)/(2R)), 2R/l = N/pi, and the
+  // last t_i = i +- phi below it.
   const double x = std::min(0.5 * (c - thr), 1.0);
-  double nf = std::floor(static_cast<double>(geom_.N) * boost::math::double_constants::one_div_pi * std::asin(std::sqrt(x)));
-  long long n = nf < 1.0 ? 1 : (nf > static_cast<double>(i_max_) ? i_max_ : static_cast<long long>(nf));
+  const double shift = side.i_min == 0 ? -geom_.phase : geom_.phase;
+  const double nf = std::floor(static_cast<double>(geom_.N) * boost::math::double_constants::one_div_pi * std::asin(std::sqrt(x)) + shift);
+  const double lo = static_cast<double>(side.i_min), hi = static_cast<double>(side.i_max);
+  long long n = nf < lo ? side.i_min : (nf > hi ? side.i_max : static_cast<long long>(nf));
   // Guard the floor against rounding by the defining test itself.
-  while (n < i_max_ && c - s_[n + 1] >= thr) ++n;
-  while (n > 1 && !(c - s_[n] >= thr)) --n;
+  while (n < side.i_max && c - s[n + 1] >= thr) ++n;
+  while (n > side.i_min && !(c - s[n] >= thr)) --n;
   return n;
 }
 
 template <class Model>
-double BasicCylinder<Model>::breakpoint(double thr, long long i) const noexcept {
-  const double inf = std::numeric_limits<double>::infinity();
-  double b = thr + s_[i];
-  while (!(b - s_[i] >= thr)) b = std::nextafter(b, inf);
+double BasicCylinder<Model>::breakpoint(long long i, bool on_approach) const noexcept {
+  const LatticeSide& sd = side(on_approach);
+  const double inf = std::numeric_limits<double>::infinity(), thr = sd.thr, si = sd.s[i];
+  double b = thr + si;
+  while (!(b - si >= thr)) b = std::nextafter(b, inf);
   for (;;) {
     const double p = std::nextafter(b, -inf);
-    if (p - s_[i] >= thr) b = p; else break;
+    if (p - si >= thr) b = p; else break;
   }
   return b;
 }
@@ -214,7 +252,7 @@ AsperityState BasicCylinder<Model>::left_state(double ci) const {
 
 template <class Model>
 AsperityState BasicCylinder<Model>::state_at(double c, long long i, bool on_approach) const {
-  return on_approach ? right_state(c - s_[i]) : left_state(c - s_[i]);  // c_i from GM2007 (2.1)
+  return on_approach ? right_state(c - right_.s[i]) : left_state(c - left_.s[i]);  // c_i from GM2007 (2.1)
 }
 
 template <class Model>
@@ -246,14 +284,14 @@ template <class Model>
 Counts BasicCylinder<Model>::counts(double c) const {
   check_c(c);
   if (c < cr_) return Counts{};
-  return Counts{count_side(c, cr_), count_side(c, cl_)};
+  return Counts{last_right(c) + (geom_.phase == 0.0 ? 0 : 1), last_left(c)};
 }
 
 template <class Model>
 double BasicCylinder<Model>::load_over_EstarR2(double c) const {
   check_c(c);
   if (c < cr_) return 0.0;
-  return sum_q(c, count_side(c, cr_), count_side(c, cl_)) * rho2_;
+  return sum_q(c, last_right(c), last_left(c)) * rho2_;
 }
 
 template <class Model>
@@ -261,15 +299,15 @@ double BasicCylinder<Model>::real_area_over_R2(double c) const {
   check_c(c);
   if (c < cr_) return 0.0;
   double q = 0, a2 = 0;
-  sum_fixed<true>(c, count_side(c, cr_), count_side(c, cl_), q, a2);
+  sum_fixed<true>(c, last_right(c), last_left(c), q, a2);
   return boost::math::double_constants::pi * a2 * rho2_;  // S_r = pi sum a_i^2 (GM2007 section 3)
 }
 
 template <class Model>
 double BasicCylinder<Model>::nominal_area_over_R2(double c) const {
-  const Counts n = counts(c);
+  check_c(c);
   if (c < cr_) return 0.0;
-  return pitch_ * pitch_ * static_cast<double>(1 + n.N_r + n.N_l);
+  return pitch_ * pitch_ * static_cast<double>(1 + last_right(c) + last_left(c));  // every interacting one
 }
 
 template <class Model>
@@ -278,13 +316,14 @@ CylinderState BasicCylinder<Model>::state(double c) const {
   CylinderState r;
   r.c_over_R = c;
   if (c < cr_) return r;
-  r.N_r = count_side(c, cr_);
-  r.N_l = count_side(c, cl_);
+  const long long nr = last_right(c), nl = last_left(c);
+  r.N_r = nr + (geom_.phase == 0.0 ? 0 : 1);  // at phase 0 the centre is not counted on the right
+  r.N_l = nl;
   double q = 0, a2 = 0;
-  sum_fixed<true>(c, r.N_r, r.N_l, q, a2);
+  sum_fixed<true>(c, nr, nl, q, a2);
   r.load_over_EstarR2 = q * rho2_;
   r.real_area_over_R2 = boost::math::double_constants::pi * a2 * rho2_;
-  r.nominal_area_over_R2 = pitch_ * pitch_ * static_cast<double>(1 + r.N_r + r.N_l);
+  r.nominal_area_over_R2 = pitch_ * pitch_ * static_cast<double>(1 + nr + nl);
   return r;
 }
 
@@ -293,15 +332,17 @@ std::vector<ProfilePoint> BasicCylinder<Model>::profile(double c) const {
   check_c(c);
   std::vector<ProfilePoint> out;
   if (c < cr_) return out;
-  const long long nr = count_side(c, cr_), nl = count_side(c, cl_);
+  const long long nr = last_right(c), nl = last_left(c);
   out.resize(static_cast<std::size_t>(1 + nr + nl));
-  // By increasing x: left i = N^l..1 at slots 0..N^l-1, the centre at N^l, right i = 1..N^r after it.
+  // By increasing x: left i = N^l..1 at slots 0..N^l-1, then the approach side i = 0..: t_i = i + phi pitches
+  // from the bottom on the right, -(i - phi) on the left.
+  const double phi = geom_.phase;
   for_each_interacting(nr, nl, [&](long long i, bool on_approach) {
     const AsperityState st = state_at(c, i, on_approach);
-    const Side side = i == 0 ? Side::center : (on_approach ? Side::right : Side::left);
-    const double sign = on_approach ? 1.0 : -1.0;
+    const Side where = i == 0 && phi == 0.0 ? Side::center : (on_approach ? Side::right : Side::left);
+    const double x = on_approach ? (static_cast<double>(i) + phi) * pitch_ : -((static_cast<double>(i) - phi) * pitch_);
     out[static_cast<std::size_t>(on_approach ? nl + i : nl - i)] =
-        ProfilePoint{i, side, sign * static_cast<double>(i) * pitch_, c - s_[i], st.q_over_Estar_rho2 * rho2_,
+        ProfilePoint{i, where, x, c - side(on_approach).s[i], st.q_over_Estar_rho2 * rho2_,
                      st.a_over_rho * rho_, st.branch};
   });
   return out;
@@ -321,6 +362,75 @@ double BasicCylinder<Model>::moment_over_EstarR3(double c, const GaussianHeights
   // GM2007 (4.4) with Gauss' law; docs/model.md §7 restores the c^r shift (the default).
   const double z = (h.n1 == GaussianN1::paper ? c : c - cr_) / h.sigma_over_R;
   return static_cast<double>(geom_.N) * detail::normal_cdf(z) * dw_ / boost::math::double_constants::two_pi;
+}
+
+template <class Model>
+MeanCylinderState BasicCylinder<Model>::phase_average(double c) const {
+  check_c(c);
+  MeanCylinderState r;
+  r.c_over_R = c;
+  if (c < cr_) return r;
+  const detail::ArcIntegrals<Model> arc(*this);
+  double err = 0, err_a = 0;
+  r.load_over_EstarR2 = arc.q_sum(c, err) * rho2_;
+  r.load_error_over_EstarR2 = err * rho2_;
+  r.real_area_over_R2 = boost::math::double_constants::pi * arc.a2_sum(c, err_a) * rho2_;
+  r.N_r = arc.arc_length(c - cr_);
+  r.N_l = arc.arc_length(c - cl_);
+  r.nominal_area_over_R2 = pitch_ * pitch_ * (r.N_r + r.N_l);
+  return r;
+}
+
+template <class Model>
+LoadSolutions BasicCylinder<Model>::solve_load_phase_average(double target) const {
+  detail::require_finite("P/(E* R^2)", target);
+  return detail::PhaseAverageInverse<Model>(*this, target).run();
+}
+
+template <class Model>
+PhaseRange BasicCylinder<Model>::phase_range(double target) const {
+  detail::require_finite("P/(E* R^2)", target);
+  PhaseRange r;
+  r.load_over_EstarR2 = target;
+  const double inf = std::numeric_limits<double>::infinity();
+  // The lowest and the highest root at phase phi (+inf and -inf when there is none).
+  const auto ends = [&](double phi) {
+    const LoadSolutions s = with_phase(phi - std::floor(phi)).solve_load(target);
+    return s.c_over_R.empty() ? std::pair<double, double>(inf, -inf)
+                              : std::pair<double, double>(s.c_over_R.front(), s.c_over_R.back());
+  };
+  const int K = 32;
+  std::vector<std::pair<double, double>> e(K);
+  int jmin = 0, jmax = 0;
+  for (int j = 0; j < K; ++j) {
+    e[j] = ends(static_cast<double>(j) / K);
+    if (e[j].first < e[jmin].first) jmin = j;
+    if (e[j].second > e[jmax].second) jmax = j;
+  }
+  if (!std::isfinite(e[jmin].first)) return r;
+  r.reached = true;
+  // Refine each extreme over the two neighbouring grid cells (the root moves continuously with phi between
+  // the phases where an asperity enters, where it jumps).
+  const auto refine = [&](int j, bool lowest, double& c_best, double& phi_best) {
+    c_best = lowest ? e[j].first : e[j].second;
+    phi_best = static_cast<double>(j) / K;
+    const auto f = [&](double phi) {
+      const std::pair<double, double> v = ends(phi);
+      const double c = lowest ? v.first : -v.second;
+      return std::isfinite(c) ? c : 1e300;
+    };
+    std::uintmax_t iters = 60;
+    const std::pair<double, double> m =
+        boost::math::tools::brent_find_minima(f, (j - 1.0) / K, (j + 1.0) / K, 27, iters);
+    const double c = lowest ? m.second : -m.second;
+    if (lowest ? c < c_best : c > c_best) {
+      c_best = c;
+      phi_best = m.first - std::floor(m.first);
+    }
+  };
+  refine(jmin, true, r.c_min_over_R, r.phase_at_min);
+  refine(jmax, false, r.c_max_over_R, r.phase_at_max);
+  return r;
 }
 
 template <class Model>

@@ -83,8 +83,8 @@ class LoadInverse {
   };
 
   double to_R(double sum_rho) const noexcept { return sum_rho * cyl_.rho2_; }
-  long long n_right(double c) const noexcept { return cyl_.count_side(c, cyl_.cr_); }
-  long long n_left(double c) const noexcept { return cyl_.count_side(c, cyl_.cl_); }
+  long long n_right(double c) const noexcept { return cyl_.last_right(c); }
+  long long n_left(double c) const noexcept { return cyl_.last_left(c); }
 
   // --- the scan window -------------------------------------------------------------------------------
 
@@ -94,8 +94,8 @@ class LoadInverse {
     const auto& y = cyl_;
     const long long nr = n_right(c), nl = n_left(c);
     const double hr = std::max(y.cr_, y.cz_), hl = std::max(y.cl_, y.cz_);
-    const long long nhr = c >= hr ? 1 + y.count_side(c, hr) : 0;  // right asperities (with the centre) in c_i >= c0
-    const long long nhl = y.count_side(c, hl);
+    const long long nhr = 1 + y.last_index(y.right_, c, hr);  // approach side (with the centre) in c_i >= c0
+    const long long nhl = y.last_index(y.left_, c, hl);
     const double thr_r = std::max(0.0, y.landing_.q_over_Estar_rho2), thr_l = std::max(0.0, y.fold_.q_over_Estar_rho2);
     double pos = 0, ub = 0;
     y.for_each_interacting(nhr - 1, nhl, [&](long long i, bool on_approach) {
@@ -106,21 +106,23 @@ class LoadInverse {
     calls_ += nhr + nhl;
     ub += thr_r * static_cast<double>(nr + 1 - nhr) + thr_l * static_cast<double>(nl - nhl);
     t.ub = ub;
-    t.lb = pos + y.q_po_lb_ * (band(c, y.cr_, 0) + band(c, y.cl_, 1));
+    t.lb = pos + y.q_po_lb_ * (band(c, y.right_) + band(c, y.left_));
     if (to_R(t.lb) > target_) lb_above_ = std::min(lb_above_, c); else lb_below_ = std::max(lb_below_, c);
     return t;
   }
 
-  /// Nb: how many asperities can ever sit in [thr, c0) at c' >= c, from the smallest index i0 they can have.
-  double band(double c, double thr, long long i_min) const {
+  /// Nb: how many asperities of a side can ever sit in [thr, c0) at c' >= c, from the smallest index i0
+  /// they can have.
+  double band(double c, const typename BasicCylinder<Model>::LatticeSide& side) const {
     const auto& y = cyl_;
-    if (!(y.cz_ > thr)) return 0.0;
-    if (!std::isfinite(y.cz_)) return static_cast<double>(y.i_max_ + 1);
-    const long long i0 = std::max(i_min, c < y.cz_ ? 0LL : y.count_side(c, y.cz_));  // one below the true i0
+    if (!(y.cz_ > side.thr)) return 0.0;
+    if (!std::isfinite(y.cz_)) return static_cast<double>(side.i_max + 1);
+    // One below the true i0.
+    const long long i0 = std::max(side.i_min, c < y.cz_ ? 0LL : y.last_index(side, c, y.cz_));
     // Past the table's end (its last entry never interacts) at most the window's two can sit in the band.
-    if (static_cast<std::size_t>(i0) + 1 >= y.s_.size()) return 2.0;
-    const double gap = y.s_[static_cast<std::size_t>(i0) + 1] - y.s_[static_cast<std::size_t>(i0)];
-    return std::min(2.0 + std::floor((y.cz_ - thr) / gap), static_cast<double>(y.i_max_ + 1));
+    if (static_cast<std::size_t>(i0) + 1 >= side.s.size()) return 2.0;
+    const double gap = side.s[static_cast<std::size_t>(i0) + 1] - side.s[static_cast<std::size_t>(i0)];
+    return std::min(2.0 + std::floor((y.cz_ - side.thr) / gap), static_cast<double>(side.i_max + 1));
   }
 
   long long between(double a, double b) const noexcept {  // breakpoints in (a, b]
@@ -130,7 +132,10 @@ class LoadInverse {
     return b - a <= 4.0 * std::numeric_limits<double>::epsilon() * std::max(std::fabs(a), std::fabs(b));
   }
   /// The first step of both searches: the cost of a sum grows with c, so never look far above c^r.
-  double first_step() const noexcept { return std::max(cyl_.s_[1], cyl_.cr_ - cyl_.cl_); }
+  double first_step() const noexcept {
+    const std::vector<double>& s = cyl_.right_.s;
+    return std::max(s.size() > 1 ? s[1] : inf, cyl_.cr_ - cyl_.cl_);
+  }
 
   /// v_lo: P < target on [c^r, v_lo] (only possible for a target > 0, as P = 0 below c^r). False when
   /// P <= UB(c_max) < target everywhere: nothing can meet the target.
@@ -184,23 +189,23 @@ class LoadInverse {
   double next_after(double c) const {  // the first breakpoint > c (inf if none in the table)
     const auto& y = cyl_;
     const long long nr = n_right(c), nl = n_left(c);
-    return std::min(nr + 1 <= y.i_max_ ? y.breakpoint(y.cr_, nr + 1) : inf,
-                    nl + 1 <= y.i_max_ ? y.breakpoint(y.cl_, nl + 1) : inf);
+    return std::min(nr + 1 <= y.right_.i_max ? y.breakpoint(nr + 1, true) : inf,
+                    nl + 1 <= y.left_.i_max ? y.breakpoint(nl + 1, false) : inf);
   }
   double last_at_or_below(double c) const {  // the last breakpoint <= c (c^r if none)
     const auto& y = cyl_;
     const long long nr = n_right(c), nl = n_left(c);
     double b = y.cr_;
-    if (nr >= 1) b = std::max(b, y.breakpoint(y.cr_, nr));
-    if (nl >= 1) b = std::max(b, y.breakpoint(y.cl_, nl));
+    if (nr >= 0) b = std::max(b, y.breakpoint(nr, true));  // at phase 0 the centre's is c^r itself
+    if (nl >= 1) b = std::max(b, y.breakpoint(nl, false));
     return b;
   }
   void counts_before(double e, long long& nr, long long& nl) const {  // the piece ending at e
     const auto& y = cyl_;
     nr = n_right(e);
     nl = n_left(e);
-    while (nr >= 1 && y.breakpoint(y.cr_, nr) == e) --nr;
-    while (nl >= 1 && y.breakpoint(y.cl_, nl) == e) --nl;
+    while (nr >= 0 && y.breakpoint(nr, true) == e) --nr;
+    while (nl >= 1 && y.breakpoint(nl, false) == e) --nl;
   }
 
   // --- sums --------------------------------------------------------------------------------------------
@@ -247,10 +252,11 @@ class LoadInverse {
     lo = hi = 0;
     std::size_t ka = 0, ke = 0;
     y.for_each_interacting(n.nre, n.nle, [&](long long i, bool on_approach) {
-      const double ay = n.e.c - y.s_[i], qy = n.e.q[ke++];
+      const double si = y.side(on_approach).s[i];
+      const double ay = n.e.c - si, qy = n.e.q[ke++];
       if (i <= (on_approach ? n.nra : n.nla)) {
         const double qx = n.a.q[ka++];
-        lo += unimodal_min(n.a.c - y.s_[i], ay, qx, qy);
+        lo += unimodal_min(n.a.c - si, ay, qx, qy);
         hi += std::max(qx, qy);
       } else {
         const double thr = on_approach ? y.cr_ : y.cl_;
@@ -331,8 +337,9 @@ class LoadInverse {
   double lower(const Sample& x, const Sample& y, long long nr, long long nl) const {
     double lo = 0;
     std::size_t k = 0;
-    cyl_.for_each_interacting(nr, nl, [&](long long i, bool) {
-      lo += unimodal_min(x.c - cyl_.s_[i], y.c - cyl_.s_[i], x.q[k], y.q[k]);
+    cyl_.for_each_interacting(nr, nl, [&](long long i, bool on_approach) {
+      const double si = cyl_.side(on_approach).s[i];
+      lo += unimodal_min(x.c - si, y.c - si, x.q[k], y.q[k]);
       ++k;
     });
     return lo;

@@ -1,0 +1,293 @@
+// The average over the lattice phase (docs/model.md §8), as the continuum integral over the contact arc.
+// Included by detail/cylinder_impl.hpp.
+//
+// Averaging a lattice sum over phi in [0, 1) turns it into an integral over t, the position in pitches:
+//   avg_phi sum_{i >= 0} F(i + phi) = int_0^inf F(t) dt,   avg_phi sum_{i >= 1} F(i - phi) = int_0^inf F(t) dt.
+// With s = 2 sin^2(pi t/N) = (c - c_t)/R and v = sqrt(s), dt = (N/pi) dv / sqrt(2 - v^2), so each side gives
+//   I(c) = (N/pi) int_0^{sqrt(c - thr)} F(c - v^2) dv / sqrt(2 - v^2)
+// (thr = c^r on the approach side, c^l on the leaving side, which counts only for c >= c^r). The counts are
+// the arc lengths t_thr = (N/pi) arcsin sqrt((c - thr)/2), and S_n = l^2 (t_r + t_l). The integrand is smooth
+// in v except at the contact onset of a lambda < 0.938 curve (a kink: the integral is split there) and, on the
+// leaving side, at the fold v = sqrt(c - c^l), where q ~ q(c^l) - k sqrt(c - c^l): there v = v_l - tau^2.
+#pragma once
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <utility>
+#include <vector>
+
+#include "adhroll/cylinder.hpp"
+#include "adhroll/detail/check.hpp"
+#include "adhroll/detail/cylinder_quadrature.hpp"
+#include "adhroll/detail/roots.hpp"
+
+namespace adhroll::detail {
+
+/// Integrals over the contact arc of one cylinder (rho units for q and a^2, asperities for the counts).
+template <class Model>
+class ArcIntegrals {
+ public:
+  explicit ArcIntegrals(const BasicCylinder<Model>& cylinder) : cyl_(cylinder) {}
+
+  /// The phase-averaged sum of q over both sides at c (rho units; 0 below c^r, where nothing interacts).
+  /// Adds its quadrature error estimate to err.
+  double q_sum(double c, double& err) const {
+    if (c < cyl_.cr_) return 0.0;
+    const auto q = [](const AsperityState& st) { return st.q_over_Estar_rho2; };
+    return side_integral(true, c, q, err) + side_integral(false, c, q, err);
+  }
+  /// The same for a^2 (rho units).
+  double a2_sum(double c, double& err) const {
+    if (c < cyl_.cr_) return 0.0;
+    const auto a2 = [](const AsperityState& st) { return st.a_over_rho * st.a_over_rho; };
+    return side_integral(true, c, a2, err) + side_integral(false, c, a2, err);
+  }
+  long long calls() const noexcept { return calls_; }
+
+  /// t(x) = (N/pi) arcsin sqrt(x/2): the arc, in pitches, over which c - c_t <= x.
+  double arc_length(double x) const noexcept {
+    if (!(x > 0.0)) return 0.0;
+    return static_cast<double>(cyl_.geom_.N) * boost::math::double_constants::one_div_pi *
+           std::asin(std::sqrt(std::min(0.5 * x, 1.0)));
+  }
+
+  /// Bounds of the averaged load over c in [a, b] (c^r <= a < b), rho units, with the quadrature error
+  /// estimate added: each asperity at t is bounded on [a, b] as in the single-level inverse (old ones by their
+  /// two end values and the pull-off if they may pass it; ones entering inside by 0, their threshold state and
+  /// their value at b).
+  void bounds(double a, double b, double& lo, double& hi) const {
+    lo = hi = 0;
+    double err_lo = 0, err_hi = 0;
+    const auto& y = cyl_;
+    for (bool approach : {true, false}) {
+      const double thr = threshold(approach), q_thr = threshold_force(approach);
+      const double va = std::sqrt(std::max(0.0, a - thr)), vb = std::sqrt(std::max(0.0, b - thr));
+      const auto w = [](double v) { return 1.0 / std::sqrt(2.0 - v * v); };
+      // Asperities interacting over all of [a, b]: v in [0, va].
+      const auto old_lo = [&](double v) {
+        const double x = a - v * v, z = b - v * v;
+        return w(v) * unimodal_min(x, z, force(approach, x), force(approach, z));
+      };
+      const auto old_hi = [&](double v) {
+        return w(v) * std::max(force(approach, a - v * v), force(approach, b - v * v));
+      };
+      // Asperities entering inside: v in (va, vb].
+      const auto new_lo = [&](double v) {
+        const double z = b - v * v;
+        return w(v) * std::min(0.0, unimodal_min(thr, z, q_thr, force(approach, z)));
+      };
+      const auto new_hi = [&](double v) { return w(v) * std::max(0.0, std::max(q_thr, force(approach, b - v * v))); };
+      const bool fold = !approach;  // on the leaving side the force has a sqrt at the threshold (the fold)
+      lo += pieces(old_lo, 0.0, va, fold, err_lo) + pieces(new_lo, va, vb, fold, err_lo);
+      hi += pieces(old_hi, 0.0, va, fold, err_hi) + pieces(new_hi, va, vb, fold, err_hi);
+    }
+    const double scale = static_cast<double>(y.geom_.N) * boost::math::double_constants::one_div_pi;
+    lo = lo * scale - err_lo * scale;
+    hi = hi * scale + err_hi * scale;
+  }
+
+  /// UB(v): for every c <= v the averaged load is at most this (rho units); nondecreasing in v.
+  double upper_monotone(double v) const {
+    double ub = 0, err = 0;
+    for (bool approach : {true, false}) {
+      const double thr = threshold(approach), q_thr = std::max(0.0, threshold_force(approach));
+      const double vt = std::sqrt(std::max(0.0, v - thr));
+      const auto g = [&](double s) {
+        return std::max(q_thr, force(approach, v - s * s)) / std::sqrt(2.0 - s * s);
+      };
+      ub += pieces(g, 0.0, vt, !approach, err);
+    }
+    const double scale = static_cast<double>(cyl_.geom_.N) * boost::math::double_constants::one_div_pi;
+    return (ub + err) * scale;
+  }
+
+  /// LB(c): for every c' >= c the averaged load is at least this (rho units); nondecreasing in c. The
+  /// asperities at c_t >= c0 (where f >= 0 and rises) add, and those that can sit in [thr, c0) at any c' >= c
+  /// cover an arc of at most t(max(0, c - c0) + c0 - thr) - t(max(0, c - c0)) (t(x) is concave).
+  double lower_monotone(double c) const {
+    const auto& y = cyl_;
+    double pos = 0, err = 0, band = 0;
+    for (bool approach : {true, false}) {
+      const double thr = threshold(approach);
+      if (!std::isfinite(y.cz_)) {
+        band += arc_length(y.c_max_ - thr);
+        continue;
+      }
+      const double hr = std::max(thr, y.cz_);
+      const double vh = std::sqrt(std::max(0.0, c - hr));
+      const auto g = [&](double s) { return force(approach, c - s * s) / std::sqrt(2.0 - s * s); };
+      pos += pieces(g, 0.0, vh, false, err) * static_cast<double>(y.geom_.N) * boost::math::double_constants::one_div_pi;
+      if (y.cz_ > thr) {
+        const double x0 = std::max(0.0, c - y.cz_);
+        band += arc_length(x0 + (y.cz_ - thr)) - arc_length(x0);
+      }
+    }
+    return pos - err * static_cast<double>(y.geom_.N) * boost::math::double_constants::one_div_pi + y.q_po_lb_ * band;
+  }
+
+ private:
+  double threshold(bool approach) const noexcept { return approach ? cyl_.cr_ : cyl_.cl_; }
+  double threshold_force(bool approach) const noexcept {
+    return (approach ? cyl_.landing_ : cyl_.fold_).q_over_Estar_rho2;
+  }
+  /// q (rho units) of an asperity at c_t/R = u on its side's branch.
+  double force(bool approach, double u) const {
+    ++calls_;
+    return (approach ? cyl_.right_state(u) : cyl_.left_state(u)).q_over_Estar_rho2;
+  }
+  /// f's minimum over c_t in [x, z] from its values there (as LoadInverse::unimodal_min).
+  double unimodal_min(double x, double z, double qx, double qz) const noexcept {
+    const auto& y = cyl_;
+    return z <= y.po_lo_ ? qz : (x >= y.po_hi_ ? qx : std::min(y.q_po_lb_, std::min(qx, qz)));
+  }
+
+  /// int_{v0}^{v1} g(v) dv, with v = v1 - tau^2 when the integrand has a fold at v1 (kinks inside, where an
+  /// asperity passes its contact onset or a bound switches ends, are left to the adaptive rule).
+  template <class G>
+  double pieces(G& g, double v0, double v1, bool fold_at_v1, double& err, double tol = kBoundTolerance) const {
+    if (!(v1 > v0)) return 0.0;
+    return fold_at_v1 ? integrate_sqrt_at_upper(g, v0, v1, err, tol) : integrate(g, v0, v1, err, tol);
+  }
+
+  /// (N/pi) int_0^{sqrt(c - thr)} X(state(c - v^2)) dv / sqrt(2 - v^2) on one side (GM2007 (2.13) averaged
+  /// over the phase), split at the contact onset v_on = sqrt(c - c_on) when it lies inside.
+  template <class X>
+  double side_integral(bool approach, double c, X x, double& err) const {
+    const auto& y = cyl_;
+    const double thr = threshold(approach);
+    if (c < thr) return 0.0;
+    const double vt = std::sqrt(c - thr);
+    const auto g = [&](double v) {
+      const double u = c - v * v;
+      ++calls_;
+      return x(approach ? y.right_state(u) : y.left_state(u)) / std::sqrt(2.0 - v * v);
+    };
+    const double v_on = y.c_on_ > thr && y.c_on_ < c ? std::sqrt(c - y.c_on_) : 0.0;
+    const double sum = integrate(g, 0.0, v_on, err) + pieces(g, v_on, vt, !approach, err, kQuadratureTolerance);
+    return sum * static_cast<double>(y.geom_.N) * boost::math::double_constants::one_div_pi;
+  }
+
+  const BasicCylinder<Model>& cyl_;
+  mutable long long calls_ = 0;  // model calls (a cost diagnostic); an ArcIntegrals is used by one thread
+};
+
+/// Every c with phase-averaged P(c) = target (docs/model.md §8). The average is continuous above c^r and jumps
+/// at c^r from 0 (the leaving side hangs on there). A scan window from monotone bounds (as in LoadInverse),
+/// then branch and bound: an interval is dropped once the per-asperity bounds of the averaged load exclude
+/// the target, else split in two, down to 1e-8 of |c| (roots closer than that are not told apart); a leaf
+/// with a sign change holds a root (TOMS 748).
+template <class Model>
+class PhaseAverageInverse {
+ public:
+  PhaseAverageInverse(const BasicCylinder<Model>& cylinder, double target)
+      : cyl_(cylinder), arc_(cylinder), target_(target) {
+    res_.load_over_EstarR2 = target;
+    res_.zero_without_contact = target == 0.0;
+  }
+
+  LoadSolutions run() {
+    const double cr = cyl_.cr_;
+    const double at_cr = g(cr);  // the jump at c^r from P = 0
+    if (at_cr == 0.0) res_.c_over_R.push_back(cr);
+    if ((target_ > 0.0 && at_cr > 0.0 && 0.0 < target_) || (target_ < 0.0 && at_cr < 0.0)) {
+      // 0 - target and P(c^r) - target have opposite signs: the jump passes over the target.
+      res_.gaps.push_back(LoadGap{cr, 0.0, at_cr + target_});
+    }
+    double v_lo, c_hi;
+    if (window(v_lo, c_hi)) search(v_lo, at_cr_if(v_lo, at_cr), c_hi);
+    std::sort(res_.c_over_R.begin(), res_.c_over_R.end());
+    res_.c_over_R.erase(std::unique(res_.c_over_R.begin(), res_.c_over_R.end()), res_.c_over_R.end());
+    res_.asperity_evaluations = arc_.calls();
+    return std::move(res_);
+  }
+
+ private:
+  double g(double c) {  // P(c) - target, R units
+    double err = 0;
+    const double P = arc_.q_sum(c, err) * cyl_.rho2_;
+    err_ = std::max(err_, err * cyl_.rho2_);
+    return P - target_;
+  }
+  double at_cr_if(double c, double at_cr) { return c == cyl_.cr_ ? at_cr : g(c); }
+
+  /// [v_lo, c_hi] outside which the averaged load cannot meet the target. False: nothing can.
+  bool window(double& v_lo, double& c_hi) {
+    const double cr = cyl_.cr_, c_max = cyl_.c_max_, rho2 = cyl_.rho2_;
+    const double h0 = std::max(cyl_.pitch_ * cyl_.pitch_, cr - cyl_.cl_);
+    v_lo = cr;
+    if (target_ > 0.0 && arc_.upper_monotone(cr) * rho2 < target_) {
+      double a = cr, b = cr, h = h0;
+      for (;;) {
+        b = std::min(cr + h, c_max);
+        if (arc_.upper_monotone(b) * rho2 >= target_) break;
+        if (b == c_max) return false;
+        a = b;
+        h *= 2.0;
+      }
+      while (b - a > 1e-3 * (b - cr)) {
+        const double m = 0.5 * (a + b);
+        (arc_.upper_monotone(m) * rho2 < target_ ? a : b) = m;
+      }
+      v_lo = a;
+    }
+    c_hi = c_max;
+    double a = v_lo, h = std::max(h0, v_lo - cr);
+    for (;;) {
+      const double c = std::min(a + h, c_max);
+      if (arc_.lower_monotone(c) * rho2 > target_) {
+        double lo = a, hi = c;
+        while (hi - lo > 1e-3 * (hi - cr)) {
+          const double m = 0.5 * (lo + hi);
+          (arc_.lower_monotone(m) * rho2 > target_ ? hi : lo) = m;
+        }
+        c_hi = hi;
+        break;
+      }
+      if (c == c_max) break;
+      a = c;
+      h *= 2.0;
+    }
+    return true;
+  }
+
+  struct Interval {
+    double a, ga, b, gb;
+  };
+
+  void search(double a, double ga, double b) {
+    if (!(b > a)) return;
+    std::vector<Interval> stack{Interval{a, ga, b, g(b)}};
+    if (stack.back().gb == 0.0) res_.c_over_R.push_back(b);
+    while (!stack.empty()) {
+      const Interval n = stack.back();
+      stack.pop_back();
+      const bool change = (n.ga < 0.0) != (n.gb < 0.0);
+      const bool leaf = n.b - n.a <= 1e-8 * (std::fabs(n.a) + std::fabs(n.b)) + 1e-10 * (cyl_.cr_ - cyl_.cl_);
+      if (change && leaf) {
+        res_.c_over_R.push_back(bracketed_root([this](double c) { return g(c); }, n.a, n.b, n.ga, n.gb,
+                                               RelAbsTolerance{2e-15, 1e-16 * cyl_.rho_}, RootPick::smaller_residual));
+        continue;
+      }
+      double lo, hi;
+      arc_.bounds(n.a, n.b, lo, hi);
+      if (lo * cyl_.rho2_ > target_ || hi * cyl_.rho2_ < target_) continue;
+      if (leaf) {  // not excluded, no sign change: a tangency, if the residual is within the integrals' error
+        const double r = std::fabs(n.ga) <= std::fabs(n.gb) ? n.a : n.b;
+        if (std::min(std::fabs(n.ga), std::fabs(n.gb)) <= 4.0 * err_) res_.c_over_R.push_back(r);
+        continue;
+      }
+      const double m = 0.5 * (n.a + n.b), gm = g(m);
+      if (gm == 0.0) res_.c_over_R.push_back(m);
+      stack.push_back(Interval{m, gm, n.b, n.gb});
+      stack.push_back(Interval{n.a, n.ga, m, gm});
+    }
+  }
+
+  const BasicCylinder<Model>& cyl_;
+  ArcIntegrals<Model> arc_;
+  const double target_;
+  double err_ = 0;  // the largest quadrature error estimate of P seen, R units
+  LoadSolutions res_;
+};
+
+}  // namespace adhroll::detail

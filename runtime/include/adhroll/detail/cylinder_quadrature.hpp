@@ -1,0 +1,68 @@
+// Quadrature for the cylinder's expectations and phase averages (docs/model.md §8). Included by
+// detail/cylinder_impl.hpp.
+//
+// Adaptive Gauss-Kronrod (Boost's 15-point rule): a panel is accepted when its rule and the sum of the rule on
+// its two halves agree to its share of the tolerance, and the difference is added to the error estimate (a
+// conservative one for the halves' sum, which is returned). The tolerance is relative to the integrand's L1
+// norm, so that integrals that cancel (forces of both signs along the arc) do not subdivide forever. This
+// difference, unlike K15 - G7, tracks the real error for the table model, whose cubic Hermite cells make the
+// integrand only C^1 (there K15 - G7 overestimates the error by 10^3 and subdivides needlessly).
+#pragma once
+#include <boost/math/quadrature/gauss_kronrod.hpp>
+#include <cmath>
+
+namespace adhroll::detail {
+
+/// The relative tolerance of every cylinder integral, against the L1 norm of its integrand: far below the
+/// default table's own error (4e-8 of the force scale).
+constexpr double kQuadratureTolerance = 1e-10;
+
+/// K15 on [a, b]; L1 receives the rule's estimate of int |g|.
+template <class G>
+double kronrod15(G& g, double a, double b, double* L1 = nullptr) {
+  double e = 0;
+  return boost::math::quadrature::gauss_kronrod<double, 15>::integrate(g, a, b, 0, 0.0, &e, L1);
+}
+
+/// Refines the panel [a, b] whose K15 is q until it and its halves agree to abs_tol (at most depth levels).
+template <class G>
+double kronrod_refine(G& g, double a, double b, double q, double abs_tol, int depth, double& err) {
+  const double m = 0.5 * (a + b);
+  const double ql = kronrod15(g, a, m), qr = kronrod15(g, m, b), q2 = ql + qr;
+  const double d = std::fabs(q2 - q);
+  if (d <= abs_tol || depth == 0 || !(m > a && b > m)) {
+    err += d;
+    return q2;
+  }
+  return kronrod_refine(g, a, m, ql, 0.5 * abs_tol, depth - 1, err) +
+         kronrod_refine(g, m, b, qr, 0.5 * abs_tol, depth - 1, err);
+}
+
+/// Bounds (which add their error estimate as a margin) need far less: 1e-6 of the L1 norm.
+constexpr double kBoundTolerance = 1e-6;
+
+/// int_a^b g to tol of int_a^b |g|; adds its error estimate to err.
+template <class G>
+double integrate(G&& g, double a, double b, double& err, double tol = kQuadratureTolerance) {
+  if (!(b > a)) return 0.0;
+  double L1 = 0;
+  const double q = kronrod15(g, a, b, &L1);
+  return kronrod_refine(g, a, b, q, tol * L1, 20, err);
+}
+
+/// int_a^b g where g(x) ~ g(b) + k sqrt(b - x) at the upper end (a fold crossed there): with x = b - tau^2 the
+/// integrand 2 tau g(b - tau^2) is smooth.
+template <class G>
+double integrate_sqrt_at_upper(G&& g, double a, double b, double& err, double tol = kQuadratureTolerance) {
+  if (!(b > a)) return 0.0;
+  return integrate([&](double tau) { return 2.0 * tau * g(b - tau * tau); }, 0.0, std::sqrt(b - a), err, tol);
+}
+
+/// int_a^b g where g(x) ~ g(a) + k sqrt(x - a) at the lower end: x = a + tau^2.
+template <class G>
+double integrate_sqrt_at_lower(G&& g, double a, double b, double& err, double tol = kQuadratureTolerance) {
+  if (!(b > a)) return 0.0;
+  return integrate([&](double tau) { return 2.0 * tau * g(a + tau * tau); }, 0.0, std::sqrt(b - a), err, tol);
+}
+
+}  // namespace adhroll::detail
