@@ -7,6 +7,7 @@
 #include <functional>
 #include <map>
 #include <limits>
+#include <random>
 #include <thread>
 #include <vector>
 
@@ -50,12 +51,20 @@ Direct direct_sum(const ExactAsperity& e, double rho, long long N, double c) {
   return d;
 }
 
-// Breakpoints of P(c) on [c^r, c_top], computed here: c^r, c^r + s_i, c^l + s_i (R units).
-std::vector<double> breakpoints(double cr, double cl, long long N, double c_top) {
+// 2 sin^2(pi t/N) at a lattice position t (in pitches from the bottom), for the lattice phase.
+double s_at(double t, long long N) {
+  const double v = std::sin(pi * t / static_cast<double>(N));
+  return 2.0 * v * v;
+}
+
+// Breakpoints of P(c) on [c^r, c_top], computed here: c^r, c^r + s(i + phi) (i >= 0), c^l + s(i - phi)
+// (i >= 1), R units. At phase 0 these are c^r, c^r + s_i, c^l + s_i.
+std::vector<double> breakpoints(double cr, double cl, long long N, double c_top, double phase = 0.0) {
   std::vector<double> b{cr};
-  for (long long i = 1; i <= N / 2 && cr + s_of(i, N) <= c_top; ++i) b.push_back(cr + s_of(i, N));
-  for (long long i = 1; i <= N / 2 && cl + s_of(i, N) <= c_top; ++i)
-    if (cl + s_of(i, N) > cr) b.push_back(cl + s_of(i, N));
+  for (long long i = phase == 0.0 ? 1 : 0; 4 * (i + phase) <= N && cr + s_at(i + phase, N) <= c_top; ++i)
+    b.push_back(cr + s_at(i + phase, N));
+  for (long long i = 1; 4 * (i - phase) <= N && cl + s_at(i - phase, N) <= c_top; ++i)
+    if (cl + s_at(i - phase, N) > cr) b.push_back(cl + s_at(i - phase, N));
   std::sort(b.begin(), b.end());
   return b;
 }
@@ -69,7 +78,7 @@ struct Scan {
 template <class Cylinder>
 Scan dense_scan(const Cylinder& cyl, double c_top, int K) {
   Scan s;
-  s.bp = breakpoints(cyl.c_r_over_R(), cyl.c_l_over_R(), cyl.geometry().N, c_top);
+  s.bp = breakpoints(cyl.c_r_over_R(), cyl.c_l_over_R(), cyl.geometry().N, c_top, cyl.geometry().phase);
   for (std::size_t k = 0; k < s.bp.size(); ++k) {
     const double a = s.bp[k], b = k + 1 < s.bp.size() ? s.bp[k + 1] : c_top, w = b - a;
     std::vector<double> cs, ps;
@@ -722,5 +731,469 @@ TEST_CASE("a second instantiation of the template gives the library's results bi
     const LoadSolutions a = own.solve_load(T), b = lib.solve_load(T);
     CHECK(a.c_over_R == b.c_over_R);
     CHECK(a.asperity_evaluations == b.asperity_evaluations);
+  }
+}
+
+// ---------------------------------------------------------------------------------------------------
+// The lattice phase (docs/model.md §8)
+// ---------------------------------------------------------------------------------------------------
+
+namespace {
+
+// GM2007 (2.13) summed directly over the lattice at phase phi: approach side t = i + phi (i >= 0), leaving
+// side t = i - phi (i >= 1), c_t = c - 2 sin^2(pi t/N); the leaving side counts only for c >= c^r.
+Direct direct_sum_at_phase(const ExactAsperity& e, double rho, long long N, double phi, double c) {
+  Direct d;
+  if (e.approach(c / rho).branch == Branch::none) return d;
+  const auto add = [&](const AsperityState& st) {
+    d.P += st.q_over_Estar_rho2 * rho * rho;
+    d.abs_sum += std::fabs(st.q_over_Estar_rho2) * rho * rho;
+    d.area += pi * st.a_over_rho * st.a_over_rho * rho * rho;
+  };
+  for (long long i = 0; 4 * (i + phi) <= N; ++i) {
+    const AsperityState r = e.approach((c - s_at(i + phi, N)) / rho);
+    if (r.branch == Branch::none) continue;
+    if (i > 0 || phi > 0) ++d.nr;  // at phase 0 the centre is not counted on the right
+    add(r);
+  }
+  for (long long i = 1; 4 * (i - phi) <= N; ++i) {
+    const AsperityState l = e.withdrawal((c - s_at(i - phi, N)) / rho);
+    if (l.branch == Branch::none) continue;
+    ++d.nl;
+    add(l);
+  }
+  return d;
+}
+
+}  // namespace
+
+TEST_CASE("at any lattice phase the state equals a direct sum over the shifted lattice", "[cylinder][phase]") {
+  const ExactAsperity e(Material(0.01, 0.1));
+  const double rho = 0.01;
+  const long long N = 5000;
+  const ExactCylinder base(e, Geometry{rho, N});
+  for (double phi : {0.0, 0.25, 0.5, 0.9, 0.999}) {
+    const ExactCylinder cyl = base.with_phase(phi);
+    CHECK(cyl.geometry().phase == phi);
+    for (double c : {base.c_r_over_R(), -5e-5, 0.0, 3e-4, 9.27e-4, 2e-3}) {
+      INFO("phase " << phi << " c/R = " << c);
+      const Direct d = direct_sum_at_phase(e, rho, N, phi, c);
+      const CylinderState st = cyl.state(c);
+      // The same terms in another order: rounding grows with sum |q_i| (as at phase 0).
+      CHECK(std::fabs(st.load_over_EstarR2 - d.P) <= 1e-13 * d.abs_sum);
+      CHECK(st.N_r == d.nr);
+      CHECK(st.N_l == d.nl);
+      CHECK(cyl.counts(c).N_r == d.nr);
+      CHECK(st.real_area_over_R2 == Approx(d.area).epsilon(1e-13).margin(1e-300));
+      // Every interacting asperity once: at phase 0 the centre plus both sides.
+      const double n = static_cast<double>(d.nr + d.nl + (phi == 0.0 ? 1 : 0));
+      CHECK(st.nominal_area_over_R2 == Approx(std::pow(2 * pi / N, 2) * n).epsilon(1e-15));
+      const std::vector<ProfilePoint> p = cyl.profile(c);
+      REQUIRE(p.size() == static_cast<std::size_t>(n));
+      for (std::size_t k = 1; k < p.size(); ++k) CHECK(p[k].x_over_R > p[k - 1].x_over_R);
+      for (const ProfilePoint& a : p) {
+        // x = +(i + phi) l on the approach side, -(i - phi) l on the leaving side; a centre only at phase 0.
+        const double t = a.side == Side::left ? -(a.index - phi) : a.index + phi;
+        CHECK(a.x_over_R == Approx(t * 2 * pi / N).epsilon(1e-15).margin(1e-300));
+        CHECK((a.side == Side::center) == (phi == 0.0 && a.index == 0));
+      }
+    }
+  }
+  // Phase 0 through with_phase is the constructor's lattice, bit for bit; just below phase 1 the lattice
+  // is nearly the phase-0 one with the centre on the leaving side, where q^l = q^r above c^r: P is continuous.
+  const ExactCylinder zero = base.with_phase(0.0), near_one = base.with_phase(1.0 - 1e-9);
+  for (double c : {0.0, 9.27e-4}) {
+    CHECK(zero.load_over_EstarR2(c) == base.load_over_EstarR2(c));
+    // Moving every asperity by 1e-9 pitch changes each c_i by < 2 (1e-9 pi/N) sqrt(2 (c - c_i)): far below
+    // 1e-9 of the force scale.
+    const Direct d = direct_sum(e, rho, N, c);
+    CHECK(std::fabs(near_one.load_over_EstarR2(c) - base.load_over_EstarR2(c)) <= 1e-9 * d.abs_sum);
+  }
+  // The moment does not depend on the phase (every asperity passes the bottom at penetration c).
+  CHECK(base.with_phase(0.3).moment_over_EstarR3(9e-4) == base.moment_over_EstarR3(9e-4));
+  for (double bad : {-0.1, 1.0, 1.5, std::numeric_limits<double>::quiet_NaN()}) {
+    REQUIRE_THROWS_AS(base.with_phase(bad), Error);
+    REQUIRE_THROWS_AS(ExactCylinder(e, Geometry{rho, N, bad}), Error);
+  }
+}
+
+TEST_CASE("solve_load at a lattice phase finds every root and gap that a dense scan finds", "[cylinder][phase][hard]") {
+  const Asperity table = TableSet::embedded().asperity(0.01, 0.1);
+  const ExactAsperity e(Material(0.01, 0.1));
+  const double rho = 0.01, c_top = 3e-3;
+  const double force = std::fabs(e.pull_off()) * rho * rho;
+  for (double phi : {0.3, 0.75}) {
+    const BasicCylinder<Asperity> cyl(table, Geometry{rho, 5000, phi});
+    const Scan s = dense_scan(cyl, c_top, 48);
+    const Targets tg = targets_from(s);
+    std::vector<double> targets = tg.t;
+    targets.erase(std::remove_if(targets.begin(), targets.end(), [&](double t) { return t > 0.5 * s.P.back().back(); }),
+                  targets.end());
+    for (double t : {1.25e-4, -1e-6, -1e-5}) targets.push_back(t);
+    for (double T : targets) check_against_scan(cyl, s, T, force, c_top);
+  }
+}
+
+TEST_CASE("the phase average is the continuum integral: a dense phase scan agrees with it", "[cylinder][phase]") {
+  const Asperity table = TableSet::embedded().asperity(0.01, 0.1);
+  const double rho = 0.01;
+  const long long N = 5000;
+  const BasicCylinder<Asperity> cyl(table, Geometry{rho, N});
+  const int M = 4096;  // midpoint rule over phi
+  // P(c, phi) is smooth in phi except where an asperity enters: once per side per period, by the threshold
+  // force (landing or fold). The midpoint rule's error at a jump J is at most |J|/(2M), plus O(1/M^2) for the
+  // smooth rest: the tolerance is twice the jumps' share. The counts jump by 1 there: 2/M.
+  const double jumps = (std::fabs(table.landing().q_over_Estar_rho2) + std::fabs(table.withdrawal(table.c_l()).q_over_Estar_rho2)) * rho * rho;
+  const double jumps_a = (std::pow(table.landing().a_over_rho, 2) + std::pow(table.withdrawal(table.c_l()).a_over_rho, 2)) * pi * rho * rho;
+  for (double c : {cyl.c_r_over_R() * (1 - 1e-9), -5e-5, 0.0, 5e-4, 9.27e-4, 2e-3}) {
+    INFO("c/R = " << c);
+    double P = 0, S = 0, Nr = 0, Nl = 0;
+    for (int j = 0; j < M; ++j) {
+      const CylinderState st = cyl.with_phase((j + 0.5) / M).state(c);
+      P += st.load_over_EstarR2 / M;
+      S += st.real_area_over_R2 / M;
+      Nr += static_cast<double>(st.N_r) / M;
+      Nl += static_cast<double>(st.N_l) / M;
+    }
+    const MeanCylinderState avg = cyl.phase_average(c);
+    CHECK(std::fabs(avg.load_over_EstarR2 - P) <= jumps / M + avg.load_error_over_EstarR2);
+    CHECK(std::fabs(avg.real_area_over_R2 - S) <= jumps_a / M + 1e-9 * S);
+    CHECK(std::fabs(avg.N_r - Nr) <= 2.0 / M);
+    CHECK(std::fabs(avg.N_l - Nl) <= 2.0 / M);
+    CHECK(avg.nominal_area_over_R2 == Approx(std::pow(2 * pi / N, 2) * (avg.N_r + avg.N_l)).epsilon(1e-15));
+    // The quadrature's own error estimate is far below the scan's resolution.
+    CHECK(avg.load_error_over_EstarR2 <= 1e-9 * std::max(std::fabs(P), jumps));
+  }
+  // Below c^r nothing interacts at any phase.
+  const MeanCylinderState none = cyl.phase_average(std::nextafter(cyl.c_r_over_R(), -1.0));
+  CHECK(none.load_over_EstarR2 == 0.0);
+  CHECK(none.N_r == 0.0);
+  CHECK(none.N_l == 0.0);
+}
+
+TEST_CASE("roots of the phase-averaged load, and the bobbing range over the phase", "[cylinder][phase]") {
+  const Asperity table = TableSet::embedded().asperity(0.01, 0.1);
+  const BasicCylinder<Asperity> cyl(table, Geometry{0.01, 5000});
+  // A scan of the averaged P(c) on [c^r, 3e-3] (it is continuous above c^r): every sign change holds a root.
+  std::vector<double> cs, Ps;
+  const double c0 = cyl.c_r_over_R(), c1 = 3e-3;
+  for (int j = 0; j <= 600; ++j) {
+    const double t = j / 600.0, c = c0 + (c1 - c0) * t * t;
+    cs.push_back(c);
+    Ps.push_back(cyl.phase_average(c).load_over_EstarR2);
+  }
+  for (double T : {1.25e-4, 5e-5, 0.0, -5e-6, -1e-5, -2e-5}) {
+    INFO("target " << T);
+    const LoadSolutions sol = cyl.solve_load_phase_average(T);
+    int changes = 0;
+    for (std::size_t j = 0; j + 1 < cs.size(); ++j) changes += (Ps[j] < T) != (Ps[j + 1] < T);
+    std::size_t below = 0;
+    for (double c : sol.c_over_R) {
+      if (c < c1) ++below;
+      const MeanCylinderState m = cyl.phase_average(c);
+      // Roots are converged to ~1e-15 relative in c; P's slope times that, plus the integrals' error.
+      CHECK(std::fabs(m.load_over_EstarR2 - T) <= 1e-12 * std::max(std::fabs(T), 1e-4) + 2 * m.load_error_over_EstarR2);
+    }
+    CHECK(below == static_cast<std::size_t>(changes));
+    // The jump at c^r from 0 to the hanging leaving side is the only gap.
+    const double at_cr = cyl.phase_average(c0).load_over_EstarR2;
+    const bool over = (0.0 < T && T < at_cr) || (at_cr < T && T < 0.0);
+    CHECK(sol.gaps.size() == (over ? 1u : 0u));
+  }
+  // Bobbing: at the paper's load every phase has its roots within [c_min, c_max], and both ends are roots.
+  const PhaseRange r = cyl.phase_range(1.25e-4);
+  REQUIRE(r.reached);
+  CHECK(r.c_min_over_R < r.c_max_over_R);
+  for (int j = 0; j < 40; ++j) {
+    const LoadSolutions s = cyl.with_phase((j + 0.37) / 40).solve_load(1.25e-4);
+    for (double c : s.c_over_R) {
+      CHECK(c >= r.c_min_over_R);
+      CHECK(c <= r.c_max_over_R);
+    }
+  }
+  const auto has = [&](double phi, double c) {
+    for (double x : cyl.with_phase(phi).solve_load(1.25e-4).c_over_R)
+      if (x == c) return true;
+    return false;
+  };
+  CHECK(has(r.phase_at_min, r.c_min_over_R));
+  CHECK(has(r.phase_at_max, r.c_max_over_R));
+  // An unreachable load is reached at no phase.
+  CHECK_FALSE(cyl.phase_range(10.0).reached);
+}
+
+// ---------------------------------------------------------------------------------------------------
+// Gaussian heights in the load, the areas and the counts (docs/model.md §8)
+// ---------------------------------------------------------------------------------------------------
+
+TEST_CASE("the Gauss-Hermite rules integrate the normal moments exactly", "[cylinder][gaussian]") {
+  for (int n : {10, 16}) {
+    const detail::NormalRule& r = detail::normal_rule(n);
+    REQUIRE(r.x.size() == static_cast<std::size_t>(n));
+    // E[Z^(2k)] = (2k - 1)!!, exact for 2k < 2n; rounding of n terms of size up to (2k-1)!!: 1e-13 relative.
+    double dfact = 1;
+    for (int k = 0; 2 * k < 2 * n; ++k) {
+      if (k > 0) dfact *= 2 * k - 1;
+      double m = 0, odd = 0;
+      for (int j = 0; j < n; ++j) {
+        m += r.w[j] * std::pow(r.x[j], 2 * k);
+        odd += r.w[j] * std::pow(r.x[j], 2 * k + 1);
+      }
+      INFO("n = " << n << ", E[Z^" << 2 * k << "]");
+      CHECK(m == Approx(dfact).epsilon(1e-13));
+      CHECK(std::fabs(odd) <= 1e-13 * dfact * 10);  // symmetric nodes: 0 up to rounding
+    }
+  }
+}
+
+namespace {
+
+// Seeded Monte Carlo over independent heights, written out from the model's definition: asperity i at
+// c_i + z_i; approach side on q^r, leaving side on q^l if c + z_i >= c^r and c_i + z_i >= c^l. Every asperity
+// whose c_i is within 10 sigma of its threshold is drawn (the library cuts at 8).
+struct MonteCarlo {
+  double P = 0, P_se = 0, S = 0, S_se = 0, Nr = 0, Nr_se = 0, Nl = 0, Nl_se = 0;
+};
+MonteCarlo monte_carlo(const Asperity& m, double rho, long long N, double c, double sigma, int samples, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> z(0.0, sigma);
+  const double cr = m.c_r() * rho, cl = m.c_l() * rho;
+  double s[4][2] = {};
+  for (int k = 0; k < samples; ++k) {
+    double P = 0, S = 0, Nr = 0, Nl = 0;
+    for (long long i = 0; 4 * i <= N && c - s_of(i, N) + 10 * sigma >= cr; ++i) {
+      const double u = c - s_of(i, N) + z(rng);
+      if (u < cr) continue;
+      const AsperityState st = m.approach(u / rho);
+      P += st.q_over_Estar_rho2 * rho * rho;
+      S += pi * st.a_over_rho * st.a_over_rho * rho * rho;
+      if (i > 0) Nr += 1;
+    }
+    for (long long i = 1; 4 * i <= N && c - s_of(i, N) + 10 * sigma >= cl; ++i) {
+      const double zi = z(rng), u = c - s_of(i, N) + zi;
+      if (c + zi < cr || u < cl) continue;
+      const AsperityState st = m.withdrawal(u / rho);
+      P += st.q_over_Estar_rho2 * rho * rho;
+      S += pi * st.a_over_rho * st.a_over_rho * rho * rho;
+      Nl += 1;
+    }
+    const double v[4] = {P, S, Nr, Nl};
+    for (int q = 0; q < 4; ++q) {
+      s[q][0] += v[q];
+      s[q][1] += v[q] * v[q];
+    }
+  }
+  MonteCarlo r;
+  double* out[4][2] = {{&r.P, &r.P_se}, {&r.S, &r.S_se}, {&r.Nr, &r.Nr_se}, {&r.Nl, &r.Nl_se}};
+  for (int q = 0; q < 4; ++q) {
+    const double mean = s[q][0] / samples, var = s[q][1] / samples - mean * mean;
+    *out[q][0] = mean;
+    *out[q][1] = std::sqrt(std::max(var, 0.0) / (samples - 1));
+  }
+  return r;
+}
+
+}  // namespace
+
+TEST_CASE("Gaussian heights: seeded Monte Carlo agrees with the quadrature within 4 standard errors", "[cylinder][gaussian]") {
+  const Asperity table = TableSet::embedded().asperity(0.01, 0.1);
+  const double rho = 0.01;
+  const long long N = 5000;
+  const BasicCylinder<Asperity> cyl(table, Geometry{rho, N});
+  double worst = 0;
+  for (double sigma : {1e-4, 2e-5}) {
+    const GaussianHeights h{sigma};
+    for (double c : {-1.5e-4, -5e-5, 0.0, 5e-4, 9.27e-4}) {
+      INFO("sigma/R = " << sigma << ", c/R = " << c);
+      const MeanCylinderState e = cyl.state(c, h);
+      const MonteCarlo mc = monte_carlo(table, rho, N, c, sigma, 4000, 0x5eed0000 + static_cast<std::uint64_t>(c * 1e7 + 1e4));
+      const auto within = [&](double x, double mean, double se) {
+        worst = std::max(worst, std::fabs(x - mean) / se);
+        return std::fabs(x - mean) <= 4.0 * se;
+      };
+      CHECK(within(e.load_over_EstarR2, mc.P, mc.P_se));
+      CHECK(within(e.real_area_over_R2, mc.S, mc.S_se));
+      CHECK(within(e.N_r, mc.Nr, mc.Nr_se));
+      CHECK(within(e.N_l, mc.Nl, mc.Nl_se));
+      CHECK(e.load_over_EstarR2 == Approx(cyl.load_over_EstarR2(c, h)).epsilon(0));
+      // The centre interacts with probability Phi((c - c^r)/sigma), the moment's N1/N: S_n counts it.
+      const double centre = 0.5 * std::erfc(-(c - cyl.c_r_over_R()) / (sigma * std::sqrt(2.0)));
+      CHECK(e.nominal_area_over_R2 == Approx(std::pow(2 * pi / N, 2) * (centre + e.N_r + e.N_l)).epsilon(1e-12));
+      CHECK(cyl.moment_over_EstarR3(c, h) == Approx(N * centre * cyl.dw_over_EstarR3() / (2 * pi)).epsilon(1e-14));
+      // The quadrature's error estimate is far below the Monte Carlo's resolution.
+      CHECK(e.load_error_over_EstarR2 <= 1e-3 * mc.P_se);
+    }
+  }
+  WARN("Gaussian heights against Monte Carlo (4000 samples): worst |difference| = " << worst << " standard errors");
+}
+
+TEST_CASE("Gaussian heights tend to single level as sigma -> 0", "[cylinder][gaussian]") {
+  const Asperity table = TableSet::embedded().asperity(0.01, 0.1);
+  const BasicCylinder<Asperity> cyl(table, Geometry{0.01, 5000});
+  // Away from breakpoints the single-level P is smooth, and E[P(c + sigma Z)] - P(c) = sigma^2 P''(c)/2 + ...:
+  // the difference falls 100 times per decade of sigma until rounding (1e-16 of sum |q_i|) is reached.
+  for (double c : {2.5e-4, 9.1e-4}) {
+    const CylinderState single = cyl.state(c);
+    double prev = std::numeric_limits<double>::infinity();
+    for (double sigma : {1e-7, 1e-8, 1e-9}) {
+      INFO("c/R = " << c << ", sigma/R = " << sigma);
+      const MeanCylinderState g = cyl.state(c, GaussianHeights{sigma});
+      const double d = std::fabs(g.load_over_EstarR2 - single.load_over_EstarR2);
+      CHECK(d <= std::max(0.02 * prev, 1e-13 * std::fabs(single.load_over_EstarR2)));
+      CHECK(d <= 1e-6 * std::fabs(single.load_over_EstarR2));
+      prev = d;
+      CHECK(g.N_r == Approx(static_cast<double>(single.N_r)).epsilon(1e-12));
+      CHECK(g.N_l == Approx(static_cast<double>(single.N_l)).epsilon(1e-12));
+      CHECK(g.real_area_over_R2 == Approx(single.real_area_over_R2).epsilon(1e-6));
+      CHECK(g.nominal_area_over_R2 == Approx(single.nominal_area_over_R2).epsilon(1e-12));
+    }
+  }
+  // Below c^r - 8 sigma nothing reaches its threshold.
+  const MeanCylinderState none = cyl.state(cyl.c_r_over_R() - 9e-6, GaussianHeights{1e-6});
+  CHECK(none.load_over_EstarR2 == 0.0);
+  CHECK(none.N_l == 0.0);
+}
+
+TEST_CASE("Gaussian roots of P(c) = P satisfy it, and no sign change of the expected load is missed", "[cylinder][gaussian]") {
+  const Asperity table = TableSet::embedded().asperity(0.01, 0.1);
+  const BasicCylinder<Asperity> cyl(table, Geometry{0.01, 5000});
+  for (double sigma : {1e-4, 1e-5}) {
+    const GaussianHeights h{sigma};
+    // A scan of the expected load (smooth) at sigma/4 over [c^r - 8 sigma, 2e-3].
+    const double c0 = cyl.c_r_over_R() - 8 * sigma, c1 = 2e-3;
+    std::vector<double> cs, Ps;
+    for (double c = c0; c <= c1; c += 0.25 * sigma) {
+      cs.push_back(c);
+      Ps.push_back(cyl.load_over_EstarR2(c, h));
+    }
+    for (double T : {1.25e-4, 2e-5, 0.0, -3e-6, -8e-6}) {
+      INFO("sigma/R = " << sigma << ", target " << T);
+      const LoadSolutions sol = cyl.solve_load(T, h);
+      CHECK(sol.gaps.empty());
+      CHECK(sol.zero_without_contact == (T == 0.0));
+      int changes = 0;
+      for (std::size_t j = 0; j + 1 < cs.size(); ++j) changes += (Ps[j] < T) != (Ps[j + 1] < T) && Ps[j] != 0.0;
+      std::size_t inside = 0;
+      for (double c : sol.c_over_R) {
+        if (c > c0 && c < c1) ++inside;
+        const MeanCylinderState m = cyl.state(c, h);
+        // TOMS 748 stops at 2e-15 of c; P's slope is at most ~1e2 of the load scale per unit c/R.
+        CHECK(std::fabs(m.load_over_EstarR2 - T) <= 1e-12 * std::max(std::fabs(T), 1e-4) + 2 * m.load_error_over_EstarR2);
+      }
+      CHECK(inside == static_cast<std::size_t>(changes));
+    }
+  }
+}
+
+TEST_CASE("Gaussian heights with the phase: the phase average smoothed, and its roots", "[cylinder][gaussian][phase]") {
+  const Asperity table = TableSet::embedded().asperity(0.01, 0.1);
+  const BasicCylinder<Asperity> cyl(table, Geometry{0.01, 5000});
+  const double sigma = 5e-5;
+  const GaussianHeights h{sigma};
+  // Smoothing commutes with averaging: the phase average of the expected load equals the expectation of the
+  // phase average. A 64-phase midpoint average of the expected load (smooth in phi once heights are random:
+  // its error falls fast) against the smoothed continuum.
+  for (double c : {0.0, 9e-4}) {
+    double avg = 0;
+    for (int j = 0; j < 64; ++j) avg += cyl.with_phase((j + 0.5) / 64).load_over_EstarR2(c, h) / 64;
+    const MeanCylinderState m = cyl.phase_average(c, h);
+    INFO("c/R = " << c);
+    CHECK(std::fabs(m.load_over_EstarR2 - avg) <= 1e-6 * std::fabs(avg));
+  }
+  const LoadSolutions sol = cyl.solve_load_phase_average(1.25e-4, h);
+  REQUIRE(sol.c_over_R.size() == 1);
+  CHECK(std::fabs(cyl.phase_average(sol.c_over_R[0], h).load_over_EstarR2 - 1.25e-4) <= 1e-12);
+}
+
+TEST_CASE("Gaussian calls reject bad sigma and c beyond the domain less 8 sigma", "[cylinder][gaussian]") {
+  const ExactCylinder cyl(ExactAsperity(Material(0.01, 0.1)), Geometry{0.01, 5000});
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  for (double sg : {0.0, -1e-4, nan, std::numeric_limits<double>::infinity()}) {
+    REQUIRE_THROWS_AS(cyl.state(0.0, GaussianHeights{sg}), Error);
+    REQUIRE_THROWS_AS(cyl.solve_load(1e-4, GaussianHeights{sg}), Error);
+  }
+  const GaussianHeights h{1e-3};
+  const double hi = cyl.max_c_over_R() - 8e-3;
+  CHECK_NOTHROW(cyl.load_over_EstarR2(hi * (1 - 1e-12), h));
+  REQUIRE_THROWS_AS(cyl.load_over_EstarR2(std::nextafter(hi, 1.0) + 1e-12, h), Error);
+  REQUIRE_THROWS_AS(cyl.state(nan, h), Error);
+  try {
+    cyl.state(0.095, h);
+    FAIL("no throw");
+  } catch (const Error& err) {
+    CHECK(err.kind() == ErrorKind::bad_argument);
+    CHECK_THAT(err.what(), Catch::Contains("0.095") && Catch::Contains("8 sigma"));
+  }
+}
+
+// ---------------------------------------------------------------------------------------------------
+// Validity warnings (docs/model.md §9)
+// ---------------------------------------------------------------------------------------------------
+
+TEST_CASE("validity warnings appear and disappear where they should", "[cylinder][warnings]") {
+  const ExactAsperity e(Material(0.01, 0.1));
+  const auto kinds = [](const std::vector<Warning>& w) {
+    std::vector<WarningKind> k;
+    for (const Warning& x : w) k.push_back(x.kind);
+    return k;
+  };
+  SECTION("Fig. 4 at the paper's load stretches the spot assumptions") {
+    const ExactCylinder cyl(e, Geometry{0.01, 5000});
+    const std::vector<Warning> w = cyl.warnings(9.27e-4);
+    CHECK(kinds(w) == std::vector<WarningKind>{WarningKind::spots_overlap, WarningKind::large_contact_radius});
+    const double a = e.approach(9.27e-4 / 0.01).a_over_rho * 0.01;
+    CHECK(w[0].value == a);
+    CHECK(w[0].limit == Approx(pi / 5000).epsilon(1e-15));
+    CHECK(w[1].value == Approx(a / 0.01).epsilon(1e-15));
+    CHECK(w[1].limit == 0.2);
+    CHECK_THAT(w[0].message, Catch::Contains("half the pitch") && Catch::Contains("0.003557") && Catch::Contains("0.0006283"));
+    CHECK_THAT(w[1].message, Catch::Contains("a/rho = 0.3557") && Catch::Contains("> 0.2"));
+  }
+  SECTION("a sparse lattice under a light load stretches nothing") {
+    const ExactCylinder cyl(e, Geometry{0.01, 500});
+    CHECK(cyl.warnings(1e-5).empty());
+    CHECK(cyl.warnings(-1.0).empty());  // nothing interacts
+    CHECK(cyl.warnings(1e-5, GaussianHeights{1e-6}).empty());
+  }
+  SECTION("the spot warnings switch on exactly where a crosses its limit") {
+    const double rho = 0.01;
+    const long long N = 500;
+    const ExactCylinder cyl(e, Geometry{rho, N});
+    // a(c) rises with c: bisect for a = l/2 and a = 0.2 rho on the model's own approach branch.
+    const auto crossing = [&](double limit) {
+      double lo = 0.0, hi = 0.09;
+      for (int k = 0; k < 200; ++k) {
+        const double m = 0.5 * (lo + hi);
+        (e.approach(m / rho).a_over_rho * rho > limit ? hi : lo) = m;
+      }
+      return std::pair<double, double>(lo, hi);
+    };
+    for (auto [limit, kind] : {std::pair<double, WarningKind>{pi / N, WarningKind::spots_overlap},
+                               {0.2 * rho, WarningKind::large_contact_radius}}) {
+      const auto [lo, hi] = crossing(limit);
+      const auto has = [&, kind = kind](double c) {
+        const std::vector<WarningKind> k = kinds(cyl.warnings(c));
+        return std::find(k.begin(), k.end(), kind) != k.end();
+      };
+      CHECK_FALSE(has(lo));
+      CHECK(has(hi));
+    }
+  }
+  SECTION("a long adhesive range is flagged at every c, and only then") {
+    const ExactCylinder long_range(ExactAsperity(Material(1.0, 0.1)), Geometry{0.02, 500});  // |c^l| >= 0.02 R
+    const std::vector<Warning> w = long_range.warnings(-1.0);
+    REQUIRE(w.size() == 1);
+    CHECK(w[0].kind == WarningKind::long_adhesive_range);
+    CHECK(w[0].value == Approx(-long_range.c_l_over_R()).epsilon(1e-15));
+    CHECK(std::string(to_string(w[0].kind)) == "long_adhesive_range");
+    const ExactCylinder short_range(e, Geometry{0.02, 500});
+    CHECK(short_range.warnings(-1.0).empty());
+  }
+  SECTION("with Gaussian heights the spot is the r.m.s. one at the bottom") {
+    const ExactCylinder cyl(e, Geometry{0.01, 5000});
+    // Below c^r single level has no spots; tall asperities reach contact with Gaussian heights.
+    const double c = cyl.c_r_over_R() - 2e-4;
+    CHECK(cyl.warnings(c).empty());
+    CHECK_FALSE(cyl.warnings(c, GaussianHeights{1e-3}).empty());
   }
 }

@@ -110,13 +110,40 @@ struct PhaseRange {
   double phase_at_min = 0, phase_at_max = 0;  ///< where they occur
 };
 
+/// An assumption of the model that a scene stretches (docs/model.md §9).
+enum class WarningKind {
+  spots_overlap,         ///< contact radius a > l/2: neighbouring spots overlap, the asperities interact
+  large_contact_radius,  ///< a/rho > 0.2: Hertz's small-slope (paraboloid) assumption fails
+  long_adhesive_range,   ///< |c^l|/R > 0.01: the adhesive range is not small against the cylinder
+};
+const char* to_string(WarningKind k) noexcept;
+
+/// One stretched assumption, with the value that stretches it and the limit it passes.
+struct Warning {
+  WarningKind kind = WarningKind::spots_overlap;
+  double value = 0;     ///< a/R, a/rho or |c^l|/R
+  double limit = 0;     ///< l/(2R), 0.2 or 0.01
+  std::string message;  ///< names the assumption and both numbers
+};
+
+/// The limits the warnings use (docs/model.md §9 gives the reasons).
+struct WarningLimits {
+  /// a/rho above which the paraboloid tip r^2/(2 rho) that Hertz (and Maugis) use is off the sphere's gap by
+  /// more than a^2/(4 rho^2) = 1 % at the contact edge, where the surface slope reaches 0.2 (11 degrees).
+  static constexpr double max_a_over_rho = 0.2;
+  /// |c^l|/R above which tips hang on more than 1 % of R away from the surface.
+  static constexpr double max_jump_out_over_R = 0.01;
+};
+
 /// How N1 (asperities whose largest penetration per turn exceeds c^r) follows from Gaussian heights.
 enum class GaussianN1 {
   shifted_by_c_r,  ///< N1 = N Phi((c - c^r)/sigma): an asperity raised by t reaches c + t (docs/model.md §7)
   paper            ///< N1 = N Phi(c/sigma): the paper's (4.4), which drops c^r
 };
 
-/// Asperity heights Gaussian with r.m.s. sigma (GM2007 (4.4)).
+/// Asperity heights Gaussian with r.m.s. sigma (GM2007 (4.4); docs/model.md §7-§8), independent from one
+/// asperity to the next. n1 only chooses the moment's N1; loads, areas and counts always use the heights as
+/// they are (an asperity raised by z sits at c_i + z).
 struct GaussianHeights {
   double sigma_over_R = 0;  ///< finite, > 0
   GaussianN1 n1 = GaussianN1::shifted_by_c_r;
@@ -156,6 +183,8 @@ template <class Model>
 class ArcIntegrals;
 template <class Model>
 class PhaseAverageInverse;
+template <class Model>
+class GaussianSums;
 }  // namespace detail
 
 template <class Model>
@@ -198,15 +227,36 @@ class BasicCylinder {
   /// Gaussian heights: N1 = N Phi((c - c^r)/sigma) by default, or the paper's N Phi(c/sigma) (GM2007 (4.4)).
   double moment_over_EstarR3(double c_over_R, const GaussianHeights& heights) const;
 
+  /// Gaussian heights (docs/model.md §8): P, S_r, S_n, N^r and N^l as expectations over independent heights,
+  /// by quadrature (heights cut at 8 sigma; error estimate in the result), at this cylinder's phase. Only the
+  /// asperities that can reach their threshold within 8 sigma are touched. c/R + 8 sigma/R must lie in the
+  /// domain (c/R <= max_c_over_R()).
+  MeanCylinderState state(double c_over_R, const GaussianHeights& heights) const;
+  double load_over_EstarR2(double c_over_R, const GaussianHeights& heights) const;
+  /// Every c with expected P(c) = target. The expected load is smooth, so there are no gaps: each root lies
+  /// within 8 sigma of a sign change of the single-level P - target, and there are at most as many roots as
+  /// such changes (the Gaussian kernel is variation diminishing), which makes the set complete whenever that
+  /// many are found (detail/cylinder_gaussian.hpp).
+  LoadSolutions solve_load(double load_over_EstarR2, const GaussianHeights& heights) const;
+
   /// Averages over the lattice phase at c/R (docs/model.md §8), computed as the continuum integral over the
   /// contact arc (not by sampling), with its quadrature error estimate. The moment does not depend on phi.
   MeanCylinderState phase_average(double c_over_R) const;
   /// Every c with phase-averaged P(c) = target (continuous above c^r; a gap at c^r when the jump from 0
   /// passes over the target). Roots closer than 1e-8 of |c| are not told apart.
   LoadSolutions solve_load_phase_average(double load_over_EstarR2) const;
+  /// Both: the phase average smoothed over Gaussian heights, and its roots (as for solve_load with heights).
+  MeanCylinderState phase_average(double c_over_R, const GaussianHeights& heights) const;
+  LoadSolutions solve_load_phase_average(double load_over_EstarR2, const GaussianHeights& heights) const;
   /// The range of the roots of P(c) = target over the lattice phase (32 phases, then Brent's method on the
   /// extremes to 1e-8 in phi): how much a cylinder rolling under that load bobs.
   PhaseRange phase_range(double load_over_EstarR2) const;
+
+  /// The assumptions stretched at c/R (empty when none is), at any phase: the spot is the largest one an
+  /// asperity reaches, at the bottom of its path (penetration c); with Gaussian heights its r.m.s. radius
+  /// sqrt(E[a^2]) there. Allocates the returned list.
+  std::vector<Warning> warnings(double c_over_R) const;
+  std::vector<Warning> warnings(double c_over_R, const GaussianHeights& heights) const;
 
   /// Every c in the domain with P(c) = target, every jump of P over the target, or nothing: the set is
   /// complete (per-asperity bounds prove that no piece left out can meet the target; the method is
@@ -219,6 +269,15 @@ class BasicCylinder {
   friend class detail::LoadInverse<Model>;
   friend class detail::ArcIntegrals<Model>;
   friend class detail::PhaseAverageInverse<Model>;
+  friend class detail::GaussianSums<Model>;
+
+  /// The warnings for a spot of radius a/R at the bottom (a = 0: none), and the geometry's own.
+  std::vector<Warning> warnings_for(double a_over_R) const;
+  /// Validates sigma and c for the Gaussian calls: c/R + 8 sigma/R <= max_c_over_R().
+  void check_gaussian(double c_over_R, const GaussianHeights& heights) const;
+  /// The Gaussian domain's ends: below lo nothing reaches c^r; hi is the largest c.
+  double gaussian_lo(double sigma) const noexcept;
+  double gaussian_hi(double sigma) const noexcept;
 
   void init_fold();           // fold_: the state at c^l
   void init_branch_bounds();  // q_po_lb_, po_lo_, po_hi_, cz_: the stable branch's minimum and zero

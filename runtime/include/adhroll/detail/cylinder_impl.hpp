@@ -6,14 +6,17 @@
 #include <boost/math/constants/constants.hpp>
 #include <boost/math/tools/minima.hpp>
 #include <cmath>
+#include <complex>
 #include <cstdint>
 #include <limits>
+#include <sstream>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "adhroll/cylinder.hpp"
 #include "adhroll/detail/check.hpp"
+#include "adhroll/detail/cylinder_gaussian.hpp"
 #include "adhroll/detail/cylinder_inverse.hpp"
 #include "adhroll/detail/cylinder_phase.hpp"
 #include "adhroll/detail/roots.hpp"
@@ -21,11 +24,6 @@
 namespace adhroll {
 
 namespace detail {
-
-/// Standard normal CDF, Phi(z) = erfc(-z/sqrt 2)/2 (accurate in both tails).
-inline double normal_cdf(double z) noexcept {
-  return 0.5 * std::erfc(-z * boost::math::double_constants::one_div_root_two);
-}
 
 /// c/R from c/rho as the cylinder converts it: c_max/R with (c_max/R)/(rho/R) <= max_c_over_rho exactly.
 inline double largest_c_over_R(double max_c_over_rho, double rho_over_R) noexcept {
@@ -434,9 +432,193 @@ PhaseRange BasicCylinder<Model>::phase_range(double target) const {
 }
 
 template <class Model>
+double BasicCylinder<Model>::gaussian_lo(double sigma) const noexcept {
+  return cr_ - detail::kGaussianCut * sigma;
+}
+
+template <class Model>
+double BasicCylinder<Model>::gaussian_hi(double sigma) const noexcept {
+  return c_max_ - detail::kGaussianCut * sigma;
+}
+
+template <class Model>
+void BasicCylinder<Model>::check_gaussian(double c, const GaussianHeights& h) const {
+  detail::require_positive("sigma/R", h.sigma_over_R);
+  const double hi = gaussian_hi(h.sigma_over_R);
+  if (!std::isfinite(c) || c > hi)
+    detail::fail(ErrorKind::bad_argument,
+                 "c/R = " + detail::format_double(c) + " is outside the supported range with Gaussian heights (-inf, " +
+                     detail::format_double(hi) + "]: c/R + 8 sigma/R (sigma/R = " + detail::format_double(h.sigma_over_R) +
+                     ") must not exceed the largest supported c/R = " + detail::format_double(c_max_));
+}
+
+template <class Model>
+MeanCylinderState BasicCylinder<Model>::state(double c, const GaussianHeights& h) const {
+  check_gaussian(c, h);
+  const typename detail::GaussianSums<Model>::Sums s = detail::GaussianSums<Model>(*this, h.sigma_over_R).at(c);
+  MeanCylinderState r;
+  r.c_over_R = c;
+  r.load_over_EstarR2 = s.q * rho2_;
+  r.N_r = s.n_r;
+  r.N_l = s.n_l;
+  r.real_area_over_R2 = boost::math::double_constants::pi * s.a2 * rho2_;
+  r.nominal_area_over_R2 = pitch_ * pitch_ * s.n_all;
+  r.load_error_over_EstarR2 = s.err * rho2_;
+  return r;
+}
+
+template <class Model>
+double BasicCylinder<Model>::load_over_EstarR2(double c, const GaussianHeights& h) const {
+  check_gaussian(c, h);
+  return detail::GaussianSums<Model>(*this, h.sigma_over_R).at(c).q * rho2_;
+}
+
+namespace detail {
+
+/// The single-level sign changes of P - target: its roots and gaps, ascending.
+inline std::vector<double> sign_changes(const LoadSolutions& s) {
+  std::vector<double> x = s.c_over_R;
+  for (const LoadGap& g : s.gaps) x.push_back(g.c_over_R);
+  std::sort(x.begin(), x.end());
+  return x;
+}
+
+}  // namespace detail
+
+template <class Model>
+LoadSolutions BasicCylinder<Model>::solve_load(double target, const GaussianHeights& h) const {
+  detail::require_finite("P/(E* R^2)", target);
+  detail::require_positive("sigma/R", h.sigma_over_R);
+  const LoadSolutions single = solve_load(target);
+  LoadSolutions res;
+  res.load_over_EstarR2 = target;
+  res.zero_without_contact = target == 0.0;
+  const detail::GaussianSums<Model> sums(*this, h.sigma_over_R);
+  const auto g = [&](double c) { return sums.at(c).q * rho2_ - target; };
+  const double lo = gaussian_lo(h.sigma_over_R);
+  detail::smoothed_roots(g, detail::sign_changes(single), h.sigma_over_R, lo, gaussian_hi(h.sigma_over_R),
+                         1e-16 * rho_, res.c_over_R);
+  if (target == 0.0)  // c <= lo are zeros already (zero_without_contact)
+    res.c_over_R.erase(std::remove_if(res.c_over_R.begin(), res.c_over_R.end(), [&](double c) { return c <= lo; }),
+                       res.c_over_R.end());
+  res.asperity_evaluations = single.asperity_evaluations + sums.calls();
+  return res;
+}
+
+template <class Model>
+MeanCylinderState BasicCylinder<Model>::phase_average(double c, const GaussianHeights& h) const {
+  check_gaussian(c, h);
+  const double sigma = h.sigma_over_R, K = detail::kGaussianCut;
+  MeanCylinderState r;
+  r.c_over_R = c;
+  const double z_r = (cr_ - c) / sigma;  // below it the phase average is 0; above it rises like sqrt
+  if (z_r >= K) return r;
+  const detail::ArcIntegrals<Model> arc(*this);
+  using QA = std::complex<double>;
+  const auto g = [&](double z) {
+    double e = 0;
+    const double y = c + sigma * z;
+    return QA(arc.q_sum(y, e), arc.a2_sum(y, e)) * detail::normal_pdf(z);
+  };
+  const auto n = [&](double z) {
+    const double y = c + sigma * z;
+    return QA(arc.arc_length(y - cr_), arc.arc_length(y - cl_)) * detail::normal_pdf(z);
+  };
+  double err = 0, err_n = 0;
+  const double z0 = std::max(-K, z_r);
+  const QA v = z_r > -K ? detail::integrate_sqrt_at_lower(g, z0, K, err) : detail::integrate(g, z0, K, err);
+  const QA m = z_r > -K ? detail::integrate_sqrt_at_lower(n, z0, K, err_n) : detail::integrate(n, z0, K, err_n);
+  r.load_over_EstarR2 = v.real() * rho2_;
+  r.real_area_over_R2 = boost::math::double_constants::pi * v.imag() * rho2_;
+  r.N_r = m.real();
+  r.N_l = m.imag();
+  r.nominal_area_over_R2 = pitch_ * pitch_ * (r.N_r + r.N_l);
+  r.load_error_over_EstarR2 = err * rho2_;
+  return r;
+}
+
+template <class Model>
+LoadSolutions BasicCylinder<Model>::solve_load_phase_average(double target, const GaussianHeights& h) const {
+  detail::require_finite("P/(E* R^2)", target);
+  detail::require_positive("sigma/R", h.sigma_over_R);
+  const LoadSolutions avg = solve_load_phase_average(target);
+  LoadSolutions res;
+  res.load_over_EstarR2 = target;
+  res.zero_without_contact = target == 0.0;
+  const detail::ArcIntegrals<Model> arc(*this);
+  const double sigma = h.sigma_over_R, K = detail::kGaussianCut;
+  const auto g = [&](double c) {
+    const double z_r = (cr_ - c) / sigma;
+    if (z_r >= K) return -target;
+    const auto f = [&](double z) {
+      double e = 0;
+      return arc.q_sum(c + sigma * z, e) * detail::normal_pdf(z);
+    };
+    double err = 0;
+    const double z0 = std::max(-K, z_r);
+    const double v = z_r > -K ? detail::integrate_sqrt_at_lower(f, z0, K, err) : detail::integrate(f, z0, K, err);
+    return v * rho2_ - target;
+  };
+  const double lo = gaussian_lo(sigma);
+  detail::smoothed_roots(g, detail::sign_changes(avg), sigma, lo, gaussian_hi(sigma), 1e-16 * rho_, res.c_over_R);
+  if (target == 0.0)
+    res.c_over_R.erase(std::remove_if(res.c_over_R.begin(), res.c_over_R.end(), [&](double c) { return c <= lo; }),
+                       res.c_over_R.end());
+  res.asperity_evaluations = avg.asperity_evaluations + arc.calls();
+  return res;
+}
+
+template <class Model>
 LoadSolutions BasicCylinder<Model>::solve_load(double target) const {
   detail::require_finite("P/(E* R^2)", target);
   return detail::LoadInverse<Model>(*this, target).run();
+}
+
+namespace detail {
+
+/// A number for a message: 4 significant digits.
+inline std::string short_number(double v) {
+  std::ostringstream s;
+  s.precision(4);
+  s << v;
+  return s.str();
+}
+
+}  // namespace detail
+
+template <class Model>
+std::vector<Warning> BasicCylinder<Model>::warnings_for(double a) const {
+  using detail::short_number;
+  std::vector<Warning> w;
+  const double half_pitch = 0.5 * pitch_;
+  if (a > half_pitch)
+    w.push_back(Warning{WarningKind::spots_overlap, a, half_pitch,
+                        "contact spots wider than half the pitch: a/R = " + short_number(a) + " > l/(2R) = " +
+                            short_number(half_pitch) + " (neighbouring asperities interact; the model assumes they do not)"});
+  const double a_rho = a / rho_;
+  if (a_rho > WarningLimits::max_a_over_rho)
+    w.push_back(Warning{WarningKind::large_contact_radius, a_rho, WarningLimits::max_a_over_rho,
+                        "contact radius large against the tip radius: a/rho = " + short_number(a_rho) + " > " +
+                            short_number(WarningLimits::max_a_over_rho) + " (Hertz's small-slope assumption fails)"});
+  const double range = std::fabs(cl_);
+  if (range > WarningLimits::max_jump_out_over_R)
+    w.push_back(Warning{WarningKind::long_adhesive_range, range, WarningLimits::max_jump_out_over_R,
+                        "adhesive range not small against the cylinder: |c^l|/R = " + short_number(range) + " > " +
+                            short_number(WarningLimits::max_jump_out_over_R) +
+                            " (tips hang on far from the surface; the model treats the adhesion as local to the tips)"});
+  return w;
+}
+
+template <class Model>
+std::vector<Warning> BasicCylinder<Model>::warnings(double c) const {
+  check_c(c);
+  return warnings_for(c >= cr_ ? right_state(c).a_over_rho * rho_ : 0.0);
+}
+
+template <class Model>
+std::vector<Warning> BasicCylinder<Model>::warnings(double c, const GaussianHeights& h) const {
+  check_gaussian(c, h);
+  return warnings_for(std::sqrt(detail::GaussianSums<Model>(*this, h.sigma_over_R).bottom_a2(c)) * rho_);
 }
 
 }  // namespace adhroll

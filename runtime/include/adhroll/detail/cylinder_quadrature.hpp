@@ -10,6 +10,7 @@
 #pragma once
 #include <boost/math/quadrature/gauss_kronrod.hpp>
 #include <cmath>
+#include <complex>
 
 namespace adhroll::detail {
 
@@ -17,19 +18,21 @@ namespace adhroll::detail {
 /// default table's own error (4e-8 of the force scale).
 constexpr double kQuadratureTolerance = 1e-10;
 
-/// K15 on [a, b]; L1 receives the rule's estimate of int |g|.
+/// K15 on [a, b]; L1 receives the rule's estimate of int |g|. g may return double or std::complex<double>
+/// (two real integrands on the same nodes).
 template <class G>
-double kronrod15(G& g, double a, double b, double* L1 = nullptr) {
+auto kronrod15(G& g, double a, double b, double* L1 = nullptr) {
   double e = 0;
   return boost::math::quadrature::gauss_kronrod<double, 15>::integrate(g, a, b, 0, 0.0, &e, L1);
 }
 
 /// Refines the panel [a, b] whose K15 is q until it and its halves agree to abs_tol (at most depth levels).
-template <class G>
-double kronrod_refine(G& g, double a, double b, double q, double abs_tol, int depth, double& err) {
+template <class G, class V>
+V kronrod_refine(G& g, double a, double b, V q, double abs_tol, int depth, double& err) {
+  using std::abs;
   const double m = 0.5 * (a + b);
-  const double ql = kronrod15(g, a, m), qr = kronrod15(g, m, b), q2 = ql + qr;
-  const double d = std::fabs(q2 - q);
+  const V ql = kronrod15(g, a, m), qr = kronrod15(g, m, b), q2 = ql + qr;
+  const double d = abs(q2 - q);
   if (d <= abs_tol || depth == 0 || !(m > a && b > m)) {
     err += d;
     return q2;
@@ -43,25 +46,44 @@ constexpr double kBoundTolerance = 1e-6;
 
 /// int_a^b g to tol of int_a^b |g|; adds its error estimate to err.
 template <class G>
-double integrate(G&& g, double a, double b, double& err, double tol = kQuadratureTolerance) {
-  if (!(b > a)) return 0.0;
+auto integrate(G&& g, double a, double b, double& err, double tol = kQuadratureTolerance) {
+  using V = decltype(g(a));
+  if (!(b > a)) return V(0);
   double L1 = 0;
-  const double q = kronrod15(g, a, b, &L1);
+  const V q = kronrod15(g, a, b, &L1);
+  return kronrod_refine(g, a, b, q, tol * L1, 20, err);
+}
+
+/// int_a^b g for a panel on which K15 is expected to be exact to rounding (a smooth integrand on a short
+/// panel): K15 with Boost's |K15 - G7| as its (conservative) error estimate, refined as in integrate() only if
+/// that exceeds tol of the L1 norm.
+template <class G>
+auto integrate_panel(G&& g, double a, double b, double& err, double tol) {
+  using V = decltype(g(a));
+  if (!(b > a)) return V(0);
+  double e = 0, L1 = 0;
+  const V q = boost::math::quadrature::gauss_kronrod<double, 15>::integrate(g, a, b, 0, 0.0, &e, &L1);
+  if (e <= tol * L1) {
+    err += e;
+    return q;
+  }
   return kronrod_refine(g, a, b, q, tol * L1, 20, err);
 }
 
 /// int_a^b g where g(x) ~ g(b) + k sqrt(b - x) at the upper end (a fold crossed there): with x = b - tau^2 the
 /// integrand 2 tau g(b - tau^2) is smooth.
 template <class G>
-double integrate_sqrt_at_upper(G&& g, double a, double b, double& err, double tol = kQuadratureTolerance) {
-  if (!(b > a)) return 0.0;
+auto integrate_sqrt_at_upper(G&& g, double a, double b, double& err, double tol = kQuadratureTolerance) {
+  using V = decltype(g(a));
+  if (!(b > a)) return V(0);
   return integrate([&](double tau) { return 2.0 * tau * g(b - tau * tau); }, 0.0, std::sqrt(b - a), err, tol);
 }
 
 /// int_a^b g where g(x) ~ g(a) + k sqrt(x - a) at the lower end: x = a + tau^2.
 template <class G>
-double integrate_sqrt_at_lower(G&& g, double a, double b, double& err, double tol = kQuadratureTolerance) {
-  if (!(b > a)) return 0.0;
+auto integrate_sqrt_at_lower(G&& g, double a, double b, double& err, double tol = kQuadratureTolerance) {
+  using V = decltype(g(a));
+  if (!(b > a)) return V(0);
   return integrate([&](double tau) { return 2.0 * tau * g(a + tau * tau); }, 0.0, std::sqrt(b - a), err, tol);
 }
 
