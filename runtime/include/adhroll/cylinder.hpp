@@ -242,6 +242,8 @@ class BasicCylinder {
   /// Averages over the lattice phase at c/R (docs/model.md §8), computed as the continuum integral over the
   /// contact arc (not by sampling), with its quadrature error estimate. The moment does not depend on phi.
   MeanCylinderState phase_average(double c_over_R) const;
+  /// Its load alone (half the work: no area integral).
+  double phase_average_load_over_EstarR2(double c_over_R) const;
   /// Every c with phase-averaged P(c) = target (continuous above c^r; a gap at c^r when the jump from 0
   /// passes over the target). Roots closer than 1e-8 of |c| are not told apart.
   LoadSolutions solve_load_phase_average(double load_over_EstarR2) const;

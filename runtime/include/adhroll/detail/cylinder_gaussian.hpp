@@ -32,25 +32,12 @@
 
 namespace adhroll::detail {
 
-/// Heights are cut at |z| <= kGaussianCut standard deviations.
-constexpr double kGaussianCut = 8.0;
-
 /// Gauss-Hermite rule for the standard normal weight: sum_k w[k] g(x[k]) = E[g(Z)] for polynomials g of degree
 /// < 2n (sum w = 1). n = 10 or 16, computed once (src/cylinder.cpp).
 struct NormalRule {
   std::vector<double> x, w;
 };
 const NormalRule& normal_rule(int n);
-
-/// Standard normal CDF, Phi(z) = erfc(-z/sqrt 2)/2 (accurate in both tails).
-inline double normal_cdf(double z) noexcept {
-  return 0.5 * std::erfc(-z * boost::math::double_constants::one_div_root_two);
-}
-
-/// Standard normal density.
-inline double normal_pdf(double z) noexcept {
-  return boost::math::double_constants::one_div_root_two_pi * std::exp(-0.5 * z * z);
-}
 
 /// int_{z0}^{z1} g(z) dz for an integrand carrying the standard normal density: split at z = -4, -2, 0, 2, 4
 /// (a 15-point rule is exact to rounding for the density on such panels), each panel by K15 with its
@@ -213,6 +200,34 @@ bool smoothed_roots(Gfun&& g, const std::vector<double>& changes, double sigma, 
   }
   std::sort(roots.begin(), roots.end());
   return found == changes.size();
+}
+
+}  // namespace adhroll::detail
+
+namespace adhroll::detail {
+
+/// The single-level sign changes of P - target: its roots and gaps, ascending.
+inline std::vector<double> sign_changes(const LoadSolutions& s) {
+  std::vector<double> x = s.c_over_R;
+  for (const LoadGap& g : s.gaps) x.push_back(g.c_over_R);
+  std::sort(x.begin(), x.end());
+  return x;
+}
+
+/// LoadSolutions for a load smoothed over Gaussian heights: the roots of g (= smoothed P - target) on
+/// [lo, hi] from the sign changes of the unsmoothed solutions `single` (smoothed_roots); no gaps. Below lo the
+/// smoothed load is 0, so a target of 0 is met there too (zero_without_contact), and roots there are dropped.
+template <class Gfun>
+LoadSolutions smoothed_solutions(Gfun&& g, double target, const LoadSolutions& single, double sigma, double lo,
+                                 double hi, double abs_tol) {
+  LoadSolutions res;
+  res.load_over_EstarR2 = target;
+  res.zero_without_contact = target == 0.0;
+  smoothed_roots(g, sign_changes(single), sigma, lo, hi, abs_tol, res.c_over_R);
+  if (target == 0.0)
+    res.c_over_R.erase(std::remove_if(res.c_over_R.begin(), res.c_over_R.end(), [&](double c) { return c <= lo; }),
+                       res.c_over_R.end());
+  return res;
 }
 
 }  // namespace adhroll::detail

@@ -380,6 +380,13 @@ MeanCylinderState BasicCylinder<Model>::phase_average(double c) const {
 }
 
 template <class Model>
+double BasicCylinder<Model>::phase_average_load_over_EstarR2(double c) const {
+  check_c(c);
+  double err = 0;
+  return detail::ArcIntegrals<Model>(*this).q_sum(c, err) * rho2_;
+}
+
+template <class Model>
 LoadSolutions BasicCylinder<Model>::solve_load_phase_average(double target) const {
   detail::require_finite("P/(E* R^2)", target);
   return detail::PhaseAverageInverse<Model>(*this, target).run();
@@ -473,34 +480,16 @@ double BasicCylinder<Model>::load_over_EstarR2(double c, const GaussianHeights& 
   return detail::GaussianSums<Model>(*this, h.sigma_over_R).at(c).q * rho2_;
 }
 
-namespace detail {
-
-/// The single-level sign changes of P - target: its roots and gaps, ascending.
-inline std::vector<double> sign_changes(const LoadSolutions& s) {
-  std::vector<double> x = s.c_over_R;
-  for (const LoadGap& g : s.gaps) x.push_back(g.c_over_R);
-  std::sort(x.begin(), x.end());
-  return x;
-}
-
-}  // namespace detail
 
 template <class Model>
 LoadSolutions BasicCylinder<Model>::solve_load(double target, const GaussianHeights& h) const {
   detail::require_finite("P/(E* R^2)", target);
   detail::require_positive("sigma/R", h.sigma_over_R);
   const LoadSolutions single = solve_load(target);
-  LoadSolutions res;
-  res.load_over_EstarR2 = target;
-  res.zero_without_contact = target == 0.0;
   const detail::GaussianSums<Model> sums(*this, h.sigma_over_R);
-  const auto g = [&](double c) { return sums.at(c).q * rho2_ - target; };
-  const double lo = gaussian_lo(h.sigma_over_R);
-  detail::smoothed_roots(g, detail::sign_changes(single), h.sigma_over_R, lo, gaussian_hi(h.sigma_over_R),
-                         1e-16 * rho_, res.c_over_R);
-  if (target == 0.0)  // c <= lo are zeros already (zero_without_contact)
-    res.c_over_R.erase(std::remove_if(res.c_over_R.begin(), res.c_over_R.end(), [&](double c) { return c <= lo; }),
-                       res.c_over_R.end());
+  LoadSolutions res = detail::smoothed_solutions(
+      [&](double c) { return sums.at(c).q * rho2_ - target; }, target, single, h.sigma_over_R,
+      gaussian_lo(h.sigma_over_R), gaussian_hi(h.sigma_over_R), 1e-16 * rho_);
   res.asperity_evaluations = single.asperity_evaluations + sums.calls();
   return res;
 }
@@ -508,30 +497,19 @@ LoadSolutions BasicCylinder<Model>::solve_load(double target, const GaussianHeig
 template <class Model>
 MeanCylinderState BasicCylinder<Model>::phase_average(double c, const GaussianHeights& h) const {
   check_gaussian(c, h);
-  const double sigma = h.sigma_over_R, K = detail::kGaussianCut;
+  using QA = std::complex<double>;
+  const detail::ArcIntegrals<Model> arc(*this);
+  double err = 0, err_a = 0, err_n = 0;
+  const QA v = arc.smoothed(c, h.sigma_over_R, err, [&](double y) { return QA(arc.q_sum(y, err_a), arc.a2_sum(y, err_a)); });
+  const QA n = arc.smoothed(c, h.sigma_over_R, err_n, [&](double y) {
+    return QA(arc.arc_length(y - cr_), arc.arc_length(y - cl_));
+  });
   MeanCylinderState r;
   r.c_over_R = c;
-  const double z_r = (cr_ - c) / sigma;  // below it the phase average is 0; above it rises like sqrt
-  if (z_r >= K) return r;
-  const detail::ArcIntegrals<Model> arc(*this);
-  using QA = std::complex<double>;
-  const auto g = [&](double z) {
-    double e = 0;
-    const double y = c + sigma * z;
-    return QA(arc.q_sum(y, e), arc.a2_sum(y, e)) * detail::normal_pdf(z);
-  };
-  const auto n = [&](double z) {
-    const double y = c + sigma * z;
-    return QA(arc.arc_length(y - cr_), arc.arc_length(y - cl_)) * detail::normal_pdf(z);
-  };
-  double err = 0, err_n = 0;
-  const double z0 = std::max(-K, z_r);
-  const QA v = z_r > -K ? detail::integrate_sqrt_at_lower(g, z0, K, err) : detail::integrate(g, z0, K, err);
-  const QA m = z_r > -K ? detail::integrate_sqrt_at_lower(n, z0, K, err_n) : detail::integrate(n, z0, K, err_n);
   r.load_over_EstarR2 = v.real() * rho2_;
   r.real_area_over_R2 = boost::math::double_constants::pi * v.imag() * rho2_;
-  r.N_r = m.real();
-  r.N_l = m.imag();
+  r.N_r = n.real();
+  r.N_l = n.imag();
   r.nominal_area_over_R2 = pitch_ * pitch_ * (r.N_r + r.N_l);
   r.load_error_over_EstarR2 = err * rho2_;
   return r;
@@ -542,28 +520,13 @@ LoadSolutions BasicCylinder<Model>::solve_load_phase_average(double target, cons
   detail::require_finite("P/(E* R^2)", target);
   detail::require_positive("sigma/R", h.sigma_over_R);
   const LoadSolutions avg = solve_load_phase_average(target);
-  LoadSolutions res;
-  res.load_over_EstarR2 = target;
-  res.zero_without_contact = target == 0.0;
   const detail::ArcIntegrals<Model> arc(*this);
-  const double sigma = h.sigma_over_R, K = detail::kGaussianCut;
   const auto g = [&](double c) {
-    const double z_r = (cr_ - c) / sigma;
-    if (z_r >= K) return -target;
-    const auto f = [&](double z) {
-      double e = 0;
-      return arc.q_sum(c + sigma * z, e) * detail::normal_pdf(z);
-    };
-    double err = 0;
-    const double z0 = std::max(-K, z_r);
-    const double v = z_r > -K ? detail::integrate_sqrt_at_lower(f, z0, K, err) : detail::integrate(f, z0, K, err);
-    return v * rho2_ - target;
+    double err = 0, e = 0;
+    return arc.smoothed(c, h.sigma_over_R, err, [&](double y) { return arc.q_sum(y, e); }) * rho2_ - target;
   };
-  const double lo = gaussian_lo(sigma);
-  detail::smoothed_roots(g, detail::sign_changes(avg), sigma, lo, gaussian_hi(sigma), 1e-16 * rho_, res.c_over_R);
-  if (target == 0.0)
-    res.c_over_R.erase(std::remove_if(res.c_over_R.begin(), res.c_over_R.end(), [&](double c) { return c <= lo; }),
-                       res.c_over_R.end());
+  LoadSolutions res = detail::smoothed_solutions(g, target, avg, h.sigma_over_R, gaussian_lo(h.sigma_over_R),
+                                                 gaussian_hi(h.sigma_over_R), 1e-16 * rho_);
   res.asperity_evaluations = avg.asperity_evaluations + arc.calls();
   return res;
 }

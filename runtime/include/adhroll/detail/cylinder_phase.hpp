@@ -44,6 +44,19 @@ class ArcIntegrals {
   }
   long long calls() const noexcept { return calls_; }
 
+  /// E[F(c + sigma Z)] for a function F of c that vanishes below c^r (a phase average), heights cut at
+  /// |z| <= 8: over z from max(-8, (c^r - c)/sigma), with z = z0 + tau^2 there, where the approach side's arc
+  /// rises like sqrt(c - c^r). f may return double or std::complex<double>.
+  template <class F>
+  auto smoothed(double c, double sigma, double& err, F f) const {
+    constexpr double K = kGaussianCut;
+    const double z_r = (cyl_.cr_ - c) / sigma;
+    using V = decltype(f(c));
+    if (z_r >= K) return V(0);
+    const auto g = [&](double z) { return f(c + sigma * z) * normal_pdf(z); };
+    return z_r > -K ? integrate_sqrt_at_lower(g, z_r, K, err) : integrate(g, -K, K, err);
+  }
+
   /// t(x) = (N/pi) arcsin sqrt(x/2): the arc, in pitches, over which c - c_t <= x.
   double arc_length(double x) const noexcept {
     if (!(x > 0.0)) return 0.0;

@@ -8,11 +8,26 @@
 // difference, unlike K15 - G7, tracks the real error for the table model, whose cubic Hermite cells make the
 // integrand only C^1 (there K15 - G7 overestimates the error by 10^3 and subdivides needlessly).
 #pragma once
+#include <boost/math/constants/constants.hpp>
 #include <boost/math/quadrature/gauss_kronrod.hpp>
 #include <cmath>
 #include <complex>
 
 namespace adhroll::detail {
+
+/// Gaussian heights are cut at |z| <= kGaussianCut standard deviations: 2 Phi(-8) = 1.2e-15 of the mass
+/// is left out.
+constexpr double kGaussianCut = 8.0;
+
+/// Standard normal CDF, Phi(z) = erfc(-z/sqrt 2)/2 (accurate in both tails).
+inline double normal_cdf(double z) noexcept {
+  return 0.5 * std::erfc(-z * boost::math::double_constants::one_div_root_two);
+}
+
+/// Standard normal density.
+inline double normal_pdf(double z) noexcept {
+  return boost::math::double_constants::one_div_root_two_pi * std::exp(-0.5 * z * z);
+}
 
 /// The relative tolerance of every cylinder integral, against the L1 norm of its integrand: far below the
 /// default table's own error (4e-8 of the force scale).
