@@ -172,6 +172,7 @@ struct LoadSolutions {
 /// Model must provide, in rho units (rho = 1, E* = 1):
 ///   AsperityState approach(double c_over_rho) const;    // q^r branch, Branch::none below c_r
 ///   AsperityState withdrawal(double c_over_rho) const;  // q^l branch, Branch::none below c_l
+///   (for c >= c_r() the two return the same state, bit for bit: both are the stable branch there)
 ///   double c_r() const; double c_l() const; double dw() const;
 ///   AsperityState landing() const;                      // the state right after the jump-in at c_r
 ///   static constexpr double max_c_over_rho;
@@ -301,7 +302,8 @@ class BasicCylinder {
   /// The smallest double c with c - s_i >= thr: asperity i interacts from c on, exactly as last_index says.
   double breakpoint(long long i, bool on_approach) const noexcept;
   /// The state of an asperity at c_i/R on the approach (q^r) or the withdrawal (q^l) branch, rho units.
-  AsperityState right_state(double ci_over_R) const;
+  /// from_model (if given) says whether the model itself answered (not the threshold fallback).
+  AsperityState right_state(double ci_over_R, bool* from_model = nullptr) const;
   AsperityState left_state(double ci_over_R) const;
   /// Asperity i's state at central penetration c, on the approach or the withdrawal branch.
   AsperityState state_at(double c, long long i, bool on_approach) const;
@@ -309,10 +311,17 @@ class BasicCylinder {
   /// (the centre first at phase 0), then the leaving side i = 1..nl; f(i, on_approach). nr = -1: none.
   template <class F>
   static void for_each_interacting(long long nr, long long nl, F&& f);
+  /// The same order with the states: f(i, on_approach, state). At phase 0 a leaving asperity i <= nr reuses
+  /// its approaching twin's state (same c_i; above c^r both branches are the stable state), which halves
+  /// the model calls and changes no value.
+  /// Returns the number of model calls made.
+  template <class F>
+  long long for_each_state(double c, long long nr, long long nl, F&& f) const;
   /// Sums of q and a^2 (rho units) over a fixed set of asperities, in for_each_interacting's order.
+  /// Both return the number of model calls made.
   template <bool Areas>
-  void sum_fixed(double c, long long nr, long long nl, double& q, double& a2) const;
-  double sum_q(double c, long long nr, long long nl) const;
+  long long sum_fixed(double c, long long nr, long long nl, double& q, double& a2) const;
+  double sum_q(double c, long long nr, long long nl, long long* calls = nullptr) const;
 
   Model model_;
   Geometry geom_;

@@ -221,10 +221,11 @@ double BasicCylinder<Model>::breakpoint(long long i, bool on_approach) const noe
 }
 
 template <class Model>
-AsperityState BasicCylinder<Model>::right_state(double ci) const {
+AsperityState BasicCylinder<Model>::right_state(double ci, bool* from_model) const {
   // The unit conversion may put c_i an ulp below the model's c_r although ci >= c^r/R: clamp.
   const double x = std::max(ci / rho_, cr_rho_);
   AsperityState s = model_.approach(x);
+  if (from_model) *from_model = s.branch != Branch::none;
   if (s.branch == Branch::none) {
     if (!(x <= cr_rho_ + 1e-12 * (1.0 + std::fabs(cr_rho_))))
       detail::fail(ErrorKind::internal, "cylinder: the model's approach branch is empty at c/rho = " + detail::format_double(x));
@@ -261,20 +262,50 @@ void BasicCylinder<Model>::for_each_interacting(long long nr, long long nl, F&& 
 }
 
 template <class Model>
+template <class F>
+long long BasicCylinder<Model>::for_each_state(double c, long long nr, long long nl, F&& f) const {
+  constexpr long long kTwins = 256;  // twins kept on the stack; beyond, the leaving side calls the model
+  AsperityState twin[kTwins];
+  bool reuse[kTwins];
+  const bool shared = geom_.phase == 0.0;  // both sides at the same offsets
+  for (long long i = 0; i <= nr; ++i) {
+    const double ci = c - right_.s[i];
+    bool from_model = false;
+    const AsperityState st = right_state(ci, &from_model);
+    f(i, true, st);
+    if (i < kTwins) {
+      twin[i] = st;
+      // The leaving twin sees x = max(ci/rho, c^l/rho): the same x exactly when ci/rho >= c^r/rho.
+      reuse[i] = shared && from_model && ci / rho_ >= cr_rho_;
+    }
+  }
+  long long calls = nr + 1;
+  for (long long i = 1; i <= nl; ++i) {
+    if (i <= nr && i < kTwins && reuse[i]) {
+      f(i, false, twin[i]);
+    } else {
+      f(i, false, left_state(c - left_.s[i]));
+      ++calls;
+    }
+  }
+  return calls;
+}
+
+template <class Model>
 template <bool Areas>
-void BasicCylinder<Model>::sum_fixed(double c, long long nr, long long nl, double& q, double& a2) const {
+long long BasicCylinder<Model>::sum_fixed(double c, long long nr, long long nl, double& q, double& a2) const {
   // GM2007 (2.13): centre and right on q^r, left on q^l; c_i from GM2007 (2.1).
-  for_each_interacting(nr, nl, [&](long long i, bool on_approach) {
-    const AsperityState st = state_at(c, i, on_approach);
+  return for_each_state(c, nr, nl, [&](long long, bool, const AsperityState& st) {
     q += st.q_over_Estar_rho2;
     if (Areas) a2 += st.a_over_rho * st.a_over_rho;
   });
 }
 
 template <class Model>
-double BasicCylinder<Model>::sum_q(double c, long long nr, long long nl) const {
+double BasicCylinder<Model>::sum_q(double c, long long nr, long long nl, long long* calls) const {
   double q = 0, a2 = 0;
-  sum_fixed<false>(c, nr, nl, q, a2);
+  const long long n = sum_fixed<false>(c, nr, nl, q, a2);
+  if (calls) *calls += n;
   return q;
 }
 
@@ -335,8 +366,7 @@ std::vector<ProfilePoint> BasicCylinder<Model>::profile(double c) const {
   // By increasing x: left i = N^l..1 at slots 0..N^l-1, then the approach side i = 0..: t_i = i + phi pitches
   // from the bottom on the right, -(i - phi) on the left.
   const double phi = geom_.phase;
-  for_each_interacting(nr, nl, [&](long long i, bool on_approach) {
-    const AsperityState st = state_at(c, i, on_approach);
+  for_each_state(c, nr, nl, [&](long long i, bool on_approach, const AsperityState& st) {
     const Side where = i == 0 && phi == 0.0 ? Side::center : (on_approach ? Side::right : Side::left);
     const double x = on_approach ? (static_cast<double>(i) + phi) * pitch_ : -((static_cast<double>(i) - phi) * pitch_);
     out[static_cast<std::size_t>(on_approach ? nl + i : nl - i)] =

@@ -98,12 +98,11 @@ class LoadInverse {
     const long long nhl = y.last_index(y.left_, c, hl);
     const double thr_r = std::max(0.0, y.landing_.q_over_Estar_rho2), thr_l = std::max(0.0, y.fold_.q_over_Estar_rho2);
     double pos = 0, ub = 0;
-    y.for_each_interacting(nhr - 1, nhl, [&](long long i, bool on_approach) {
-      const double q = y.state_at(c, i, on_approach).q_over_Estar_rho2;
+    calls_ += y.for_each_state(c, nhr - 1, nhl, [&](long long, bool on_approach, const AsperityState& st) {
+      const double q = st.q_over_Estar_rho2;
       pos += q;
       ub += std::max(on_approach ? thr_r : thr_l, q);
     });
-    calls_ += nhr + nhl;
     ub += thr_r * static_cast<double>(nr + 1 - nhr) + thr_l * static_cast<double>(nl - nhl);
     t.ub = ub;
     t.lb = pos + y.q_po_lb_ * (band(c, y.right_) + band(c, y.left_));
@@ -215,11 +214,10 @@ class LoadInverse {
     out.q.resize(static_cast<std::size_t>(nr + 1 + nl));
     double sum = 0;
     std::size_t k = 0;
-    cyl_.for_each_interacting(nr, nl, [&](long long i, bool on_approach) {
-      sum += (out.q[k++] = cyl_.state_at(c, i, on_approach).q_over_Estar_rho2);
+    calls_ += cyl_.for_each_state(c, nr, nl, [&](long long, bool, const AsperityState& st) {
+      sum += (out.q[k++] = st.q_over_Estar_rho2);
     });
     out.sum = sum;
-    calls_ += nr + 1 + nl;
   }
 
   /// The sum just above breakpoint m, from the one just below (nr, nl) plus the asperities entering at m.
@@ -350,11 +348,7 @@ class LoadInverse {
     const double eps = std::numeric_limits<double>::epsilon();
     const double abs_tol = 1e-16 * cyl_.rho_;
     const double v_in = std::nextafter(v.c, -inf);  // v belongs to the next piece
-    const auto g = [&](double c) {
-      ++calls_;
-      calls_ += nr + nl;
-      return to_R(cyl_.sum_q(c, nr, nl)) - target_;
-    };
+    const auto g = [&](double c) { return to_R(cyl_.sum_q(c, nr, nl, &calls_)) - target_; };
     std::vector<std::pair<Sample, Sample>> stack;
     stack.emplace_back(u, v);
     while (!stack.empty()) {
