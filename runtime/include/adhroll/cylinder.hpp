@@ -317,6 +317,11 @@ class BasicCylinder {
   /// Returns the number of model calls made.
   template <class F>
   long long for_each_state(double c, long long nr, long long nl, F&& f) const;
+  /// The same for the force and the contact radius alone: f(i, on_approach, q, a), rho units. With a model
+  /// that has the batch call withdrawal(const double* c, size_t n, double* q, double* a) (the table), the
+  /// states come from it, in chunks (the same values: above c^r the stable branch is the withdrawal one).
+  template <class F>
+  long long for_each_qa(double c, long long nr, long long nl, F&& f) const;
   /// Sums of q and a^2 (rho units) over a fixed set of asperities, in for_each_interacting's order.
   /// Both return the number of model calls made.
   template <bool Areas>

@@ -11,6 +11,7 @@
 #include <limits>
 #include <sstream>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -24,6 +25,14 @@
 namespace adhroll {
 
 namespace detail {
+
+/// Whether a model has the batch call withdrawal(const double* c, size_t n, double* q, double* a).
+template <class M, class = void>
+struct has_batch_withdrawal : std::false_type {};
+template <class M>
+struct has_batch_withdrawal<M, std::void_t<decltype(std::declval<const M&>().withdrawal(
+                                   static_cast<const double*>(nullptr), std::size_t(0), static_cast<double*>(nullptr),
+                                   static_cast<double*>(nullptr)))>> : std::true_type {};
 
 /// c/R from c/rho as the cylinder converts it: c_max/R with (c_max/R)/(rho/R) <= max_c_over_rho exactly.
 inline double largest_c_over_R(double max_c_over_rho, double rho_over_R) noexcept {
@@ -196,9 +205,12 @@ long long BasicCylinder<Model>::last_index(const LatticeSide& side, double c, do
   if (!(c - s[side.i_min] >= thr)) return side.i_min - 1;
   // Closed form, GM2007 (2.11)-(2.12) corrected: t = (2R/l) arcsin sqrt((c - thr)/(2R)), 2R/l = N/pi, and the
   // last t_i = i +- phi below it.
-  const double x = std::min(0.5 * (c - thr), 1.0);
+  // (The guess only has to be close: the guards below make the count exact. Below x = 1e-2 two terms of
+  // arcsin y = y + y^3/6 + ... leave < 1e-8 relative, and skip the libm call.)
+  const double x = std::min(0.5 * (c - thr), 1.0), y = std::sqrt(x);
+  const double arc = x < 1e-2 ? y * (1.0 + x / 6.0) : std::asin(y);
   const double shift = side.i_min == 0 ? -geom_.phase : geom_.phase;
-  const double nf = std::floor(static_cast<double>(geom_.N) * boost::math::double_constants::one_div_pi * std::asin(std::sqrt(x)) + shift);
+  const double nf = std::floor(static_cast<double>(geom_.N) * boost::math::double_constants::one_div_pi * arc + shift);
   const double lo = static_cast<double>(side.i_min), hi = static_cast<double>(side.i_max);
   long long n = nf < lo ? side.i_min : (nf > hi ? side.i_max : static_cast<long long>(nf));
   // Guard the floor against rounding by the defining test itself.
@@ -261,28 +273,34 @@ void BasicCylinder<Model>::for_each_interacting(long long nr, long long nl, F&& 
   for (long long i = 1; i <= nl; ++i) f(i, false);
 }
 
+namespace detail {
+constexpr long long kTwins = 256;  // approaching twins kept on the stack; beyond, the leaving side calls the model
+}  // namespace detail
+
 template <class Model>
 template <class F>
 long long BasicCylinder<Model>::for_each_state(double c, long long nr, long long nl, F&& f) const {
-  constexpr long long kTwins = 256;  // twins kept on the stack; beyond, the leaving side calls the model
-  AsperityState twin[kTwins];
-  bool reuse[kTwins];
+  // Not AsperityState (its member initializers would clear the whole array on every call).
+  double tq[detail::kTwins], ta[detail::kTwins], tb[detail::kTwins], tc[detail::kTwins];
+  Branch tbr[detail::kTwins];
+  bool reuse[detail::kTwins];
   const bool shared = geom_.phase == 0.0;  // both sides at the same offsets
   for (long long i = 0; i <= nr; ++i) {
     const double ci = c - right_.s[i];
     bool from_model = false;
     const AsperityState st = right_state(ci, &from_model);
     f(i, true, st);
-    if (i < kTwins) {
-      twin[i] = st;
+    if (i < detail::kTwins) {
+      tq[i] = st.q_over_Estar_rho2, ta[i] = st.a_over_rho, tb[i] = st.b_over_rho, tc[i] = st.c_over_rho;
+      tbr[i] = st.branch;
       // The leaving twin sees x = max(ci/rho, c^l/rho): the same x exactly when ci/rho >= c^r/rho.
       reuse[i] = shared && from_model && ci / rho_ >= cr_rho_;
     }
   }
   long long calls = nr + 1;
   for (long long i = 1; i <= nl; ++i) {
-    if (i <= nr && i < kTwins && reuse[i]) {
-      f(i, false, twin[i]);
+    if (i <= nr && i < detail::kTwins && reuse[i]) {
+      f(i, false, AsperityState{tc[i], tq[i], ta[i], tb[i], tbr[i]});
     } else {
       f(i, false, left_state(c - left_.s[i]));
       ++calls;
@@ -292,12 +310,65 @@ long long BasicCylinder<Model>::for_each_state(double c, long long nr, long long
 }
 
 template <class Model>
+template <class F>
+long long BasicCylinder<Model>::for_each_qa(double c, long long nr, long long nl, F&& f) const {
+  if constexpr (!detail::has_batch_withdrawal<Model>::value) {
+    return for_each_state(c, nr, nl, [&](long long i, bool on_approach, const AsperityState& st) {
+      f(i, on_approach, st.q_over_Estar_rho2, st.a_over_rho);
+    });
+  } else {
+    // The batch call answers withdrawal(x) for each x >= c_l(), the value right_state and left_state get:
+    // above c^r from approach(x), the same state. It is never empty there, so no threshold fallback arises.
+    constexpr long long kChunk = 128;
+    double x[kChunk], q[kChunk], a[kChunk], tq[detail::kTwins], ta[detail::kTwins];
+    bool reuse[detail::kTwins];
+    const bool shared = geom_.phase == 0.0;
+    long long calls = 0;
+    for (long long i0 = 0; i0 <= nr; i0 += kChunk) {
+      const long long n = std::min(kChunk, nr + 1 - i0);
+      for (long long k = 0; k < n; ++k) x[k] = (c - right_.s[i0 + k]) / rho_;
+      for (long long k = 0; k < n; ++k) {
+        const long long i = i0 + k;
+        if (i < detail::kTwins) reuse[i] = shared && x[k] >= cr_rho_;
+        x[k] = std::max(x[k], cr_rho_);
+      }
+      model_.withdrawal(x, static_cast<std::size_t>(n), q, a);
+      calls += n;
+      for (long long k = 0; k < n; ++k) {
+        const long long i = i0 + k;
+        f(i, true, q[k], a[k]);
+        if (i < detail::kTwins) tq[i] = q[k], ta[i] = a[k];
+      }
+    }
+    for (long long i0 = 1; i0 <= nl; i0 += kChunk) {
+      const long long n = std::min(kChunk, nl + 1 - i0);
+      long long m = 0;
+      const auto twin = [&](long long i) { return i <= nr && i < detail::kTwins && reuse[i]; };
+      for (long long k = 0; k < n; ++k)
+        if (!twin(i0 + k)) x[m++] = std::max((c - left_.s[i0 + k]) / rho_, cl_rho_);
+      if (m > 0) model_.withdrawal(x, static_cast<std::size_t>(m), q, a);
+      calls += m;
+      for (long long k = 0, j = 0; k < n; ++k) {
+        const long long i = i0 + k;
+        if (twin(i)) {
+          f(i, false, tq[i], ta[i]);
+        } else {
+          f(i, false, q[j], a[j]);
+          ++j;
+        }
+      }
+    }
+    return calls;
+  }
+}
+
+template <class Model>
 template <bool Areas>
 long long BasicCylinder<Model>::sum_fixed(double c, long long nr, long long nl, double& q, double& a2) const {
   // GM2007 (2.13): centre and right on q^r, left on q^l; c_i from GM2007 (2.1).
-  return for_each_state(c, nr, nl, [&](long long, bool, const AsperityState& st) {
-    q += st.q_over_Estar_rho2;
-    if (Areas) a2 += st.a_over_rho * st.a_over_rho;
+  return for_each_qa(c, nr, nl, [&](long long, bool, double qi, double ai) {
+    q += qi;
+    if (Areas) a2 += ai * ai;
   });
 }
 

@@ -98,15 +98,19 @@ class LoadInverse {
     const long long nhl = y.last_index(y.left_, c, hl);
     const double thr_r = std::max(0.0, y.landing_.q_over_Estar_rho2), thr_l = std::max(0.0, y.fold_.q_over_Estar_rho2);
     double pos = 0, ub = 0;
-    calls_ += y.for_each_state(c, nhr - 1, nhl, [&](long long, bool on_approach, const AsperityState& st) {
-      const double q = st.q_over_Estar_rho2;
+    calls_ += y.for_each_qa(c, nhr - 1, nhl, [&](long long, bool on_approach, double q, double) {
       pos += q;
       ub += std::max(on_approach ? thr_r : thr_l, q);
     });
     ub += thr_r * static_cast<double>(nr + 1 - nhr) + thr_l * static_cast<double>(nl - nhl);
     t.ub = ub;
     t.lb = pos + y.q_po_lb_ * (band(c, y.right_) + band(c, y.left_));
-    if (to_R(t.lb) > target_) lb_above_ = std::min(lb_above_, c); else lb_below_ = std::max(lb_below_, c);
+    const double g = to_R(t.lb) - target_;
+    if (g > 0.0) {
+      if (c < lb_above_) lb_above_ = c, g_above_ = g;
+    } else if (c > lb_below_) {
+      lb_below_ = c, g_below_ = g;
+    }
     return t;
   }
 
@@ -136,50 +140,73 @@ class LoadInverse {
     return std::max(s.size() > 1 ? s[1] : inf, cyl_.cr_ - cyl_.cl_);
   }
 
+  /// Shrinks [a, b] around the crossing of an increasing bound g (g(a) on the "a" side, g(b) not) until
+  /// it holds at most one breakpoint: false position, Illinois-weighted, kept 1/32 of the width from the ends.
+  /// on_a(g) says which side a value is on.
+  template <class G, class OnA>
+  void shrink(double& a, double ga, double& b, double gb, G g, OnA on_a) {
+    int last = 0;
+    while (between(a, b) > 1 && !narrow(a, b)) {
+      const double w = b - a;
+      double m = gb > ga ? a - ga * w / (gb - ga) : 0.5 * (a + b);
+      m = std::min(std::max(m, a + w / 32), b - w / 32);
+      const double gm = g(m);
+      if (on_a(gm)) {
+        a = m, ga = gm;
+        if (last < 0) gb *= 0.5;
+        last = -1;
+      } else {
+        b = m, gb = gm;
+        if (last > 0) ga *= 0.5;
+        last = 1;
+      }
+    }
+  }
+
   /// v_lo: P < target on [c^r, v_lo] (only possible for a target > 0, as P = 0 below c^r). False when
   /// P <= UB(c_max) < target everywhere: nothing can meet the target.
   bool find_v_lo(double& v_lo) {
     const double cr = cyl_.cr_, c_max = cyl_.c_max_;
     v_lo = cr;
-    if (!(target_ > 0.0 && to_R(tail(cr).ub) < target_)) return true;
-    double a = cr, b = cr, h = first_step();
+    const auto g = [this](double c) { return to_R(tail(c).ub) - target_; };
+    double ga = g(cr);
+    if (!(target_ > 0.0 && ga < 0.0)) return true;
+    double a = cr, b = cr, gb = ga, h = first_step();
     for (;;) {
       b = std::min(cr + h, c_max);
-      if (to_R(tail(b).ub) >= target_) break;
+      gb = g(b);
+      if (gb >= 0.0) break;
       if (b == c_max) return false;
-      a = b;
+      a = b, ga = gb;
       h *= 2.0;
     }
-    while (between(a, b) > 1 && !narrow(a, b)) {
-      const double m = 0.5 * (a + b);
-      (to_R(tail(m).ub) < target_ ? a : b) = m;
-    }
+    shrink(a, ga, b, gb, g, [](double x) { return x < 0.0; });
     v_lo = a;
     return true;
   }
 
   /// c_hi: P > target on [c_hi, c_max].
   double find_c_hi(double v_lo) {
+    const auto g = [this](double c) { return to_R(tail(c).lb) - target_; };
     if (lb_below_ < v_lo && lb_above_ > v_lo) tail(v_lo);
     if (lb_above_ <= v_lo) return v_lo;
     double a = std::max(v_lo, lb_below_), b = lb_above_;
+    double ga = a == lb_below_ ? g_below_ : g(a), gb = g_above_;
     if (!std::isfinite(b)) {  // expand upwards from a
       double h = std::max(first_step(), a - cyl_.cr_);
       for (;;) {
         const double c = std::min(a + h, cyl_.c_max_);
-        if (to_R(tail(c).lb) > target_) {
+        gb = g(c);
+        if (gb > 0.0) {
           b = c;
           break;
         }
         if (c == cyl_.c_max_) return cyl_.c_max_;
-        a = c;
+        a = c, ga = gb;
         h *= 2.0;
       }
     }
-    while (between(a, b) > 1 && !narrow(a, b)) {
-      const double m = 0.5 * (a + b);
-      (to_R(tail(m).lb) > target_ ? b : a) = m;
-    }
+    shrink(a, ga, b, gb, g, [](double x) { return !(x > 0.0); });
     return b;
   }
 
@@ -214,8 +241,8 @@ class LoadInverse {
     out.q.resize(static_cast<std::size_t>(nr + 1 + nl));
     double sum = 0;
     std::size_t k = 0;
-    calls_ += cyl_.for_each_state(c, nr, nl, [&](long long, bool, const AsperityState& st) {
-      sum += (out.q[k++] = st.q_over_Estar_rho2);
+    calls_ += cyl_.for_each_qa(c, nr, nl, [&](long long, bool, double q, double) {
+      sum += (out.q[k++] = q);
     });
     out.sum = sum;
   }
@@ -378,6 +405,7 @@ class LoadInverse {
   long long calls_ = 0;                   // model calls so far (LoadSolutions::asperity_evaluations)
   double lb_below_ = -inf;                // the largest c seen with LB(c) <= target
   double lb_above_ = inf;                 // the smallest c seen with LB(c) > target
+  double g_below_ = 0, g_above_ = 0;      // LB - target there
   LoadSolutions res_;
 };
 
