@@ -32,6 +32,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <deque>
 #include <limits>
 #include <utility>
 #include <vector>
@@ -376,13 +377,13 @@ class LoadInverse {
     const double abs_tol = 1e-16 * cyl_.rho_;
     const double v_in = std::nextafter(v.c, -inf);  // v belongs to the next piece
     const auto g = [&](double c) { return to_R(cyl_.sum_q(c, nr, nl, &calls_)) - target_; };
-    std::vector<std::pair<Sample, Sample>> stack;
-    stack.emplace_back(u, v);
+    // Intervals by their end samples: u and v themselves, and midpoints kept in a deque (stable addresses).
+    std::deque<Sample> mids;
+    std::vector<std::pair<const Sample*, const Sample*>> stack{{&u, &v}};
     while (!stack.empty()) {
-      std::pair<Sample, Sample> it = std::move(stack.back());
+      const Sample& x = *stack.back().first;
+      const Sample& y = *stack.back().second;
       stack.pop_back();
-      const Sample& x = it.first;
-      const Sample& y = it.second;
       const double gx = to_R(x.sum) - target_, gy = to_R(y.sum) - target_;
       if ((gx < 0.0) != (gy < 0.0)) {  // convex: exactly one crossing in between
         const double r = bracketed_root(g, x.c, y.c, gx, gy, RelAbsTolerance{2e-15, abs_tol}, RootPick::smaller_residual);
@@ -392,11 +393,11 @@ class LoadInverse {
       if (gx < 0.0) continue;  // convex and below the target at both ends: below it throughout
       if (to_R(lower(x, y, nr, nl)) > target_) continue;
       if (y.c - x.c <= 4.0 * eps * std::max(std::fabs(x.c), std::fabs(y.c)) + abs_tol) continue;  // a tangency
-      Sample m;
+      Sample& m = mids.emplace_back();
       sample(0.5 * (x.c + y.c), nr, nl, m);
       if (to_R(m.sum) - target_ == 0.0) res_.c_over_R.push_back(m.c);
-      stack.emplace_back(m, y);
-      stack.emplace_back(x, std::move(m));
+      stack.emplace_back(&m, &y);
+      stack.emplace_back(&x, &m);
     }
   }
 
