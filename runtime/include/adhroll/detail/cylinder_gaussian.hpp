@@ -81,19 +81,28 @@ class GaussianSums {
     const auto& y = cyl_;
     const double K = kGaussianCut * sigma_;
     if (c + K < y.cr_) return s;  // nothing reaches c^r
+    // At phase 0 a leaving asperity has its approaching twin's c_i; when the twin's window lies wholly above
+    // c^r (and holds no kink) both integrate the same stable branch over the same nodes: reuse it.
+    constexpr long long kTwins = 256;
+    One twin[kTwins];
+    long long n_twins = 0;
     for (long long i = 0; i <= y.right_.i_max; ++i) {
       const double x = c - y.right_.s[i];
       if (x + K < y.cr_) break;
-      add(true, x, y.cr_, s);
+      const One e = expect(true, x, y.cr_);
+      s.q += e.q, s.a2 += e.a2, s.err += e.err;
+      if (i < kTwins) twin[i] = e, n_twins = i + 1;
       const double p = normal_cdf((x - y.cr_) / sigma_);
       s.n_all += p;
       if (i > 0 || y.geom_.phase != 0.0) s.n_r += p;
     }
+    const bool shared = y.geom_.phase == 0.0;
     for (long long i = 1; i <= y.left_.i_max; ++i) {
       const double x = c - y.left_.s[i];
       if (x + K < y.cl_) break;
       const double L = std::max(y.cl_, y.cr_ - y.left_.s[i]);  // jumped in at the bottom, not yet out
-      add(false, x, L, s);
+      const One e = shared && i < n_twins && twin[i].smooth ? twin[i] : expect(false, x, L);
+      s.q += e.q, s.a2 += e.a2, s.err += e.err;
       const double p = normal_cdf((x - L) / sigma_);
       s.n_all += p;
       s.n_l += p;
@@ -105,16 +114,19 @@ class GaussianSums {
 
   /// E[a^2] (rho units) of an asperity at the bottom of its path (penetration c).
   double bottom_a2(double c) const {
-    Sums s;
-    if (c + kGaussianCut * sigma_ >= cyl_.cr_) add(true, c, cyl_.cr_, s);
-    return s.a2;
+    return c + kGaussianCut * sigma_ >= cyl_.cr_ ? expect(true, c, cyl_.cr_).a2 : 0.0;
   }
 
  private:
   using QA = std::complex<double>;  // (q, a^2) integrated together: Boost's rule takes complex values
 
-  /// Adds E[q], E[a^2] of the asperity at c_i = x whose states count for u = x + sigma z >= L.
-  void add(bool approach, double x, double L, Sums& s) const {
+  struct One {  // no member initializers: an array of them is not cleared on every call
+    double q, a2, err;
+    bool smooth;  // Gauss-Hermite over the whole window
+  };
+
+  /// E[q], E[a^2] of the asperity at c_i = x whose states count for u = x + sigma z >= L.
+  One expect(bool approach, double x, double L) const {
     const auto& y = cyl_;
     const double K = kGaussianCut * sigma_;
     const auto state = [&](double u) {
@@ -123,26 +135,40 @@ class GaussianSums {
       return QA(st.q_over_Estar_rho2, st.a_over_rho * st.a_over_rho);
     };
     const bool kink = y.c_on_ > std::max(L, x - K) && y.c_on_ < x + K;
-    if (x - K >= L && !kink) {  // smooth over the whole window: Gauss-Hermite
-      const NormalRule &r16 = normal_rule(16), &r10 = normal_rule(10);
-      QA v16 = 0, v10 = 0;
-      for (std::size_t k = 0; k < r16.x.size(); ++k) v16 += r16.w[k] * state(x + sigma_ * r16.x[k]);
-      for (std::size_t k = 0; k < r10.x.size(); ++k) v10 += r10.w[k] * state(x + sigma_ * r10.x[k]);
-      s.q += v16.real();
-      s.a2 += v16.imag();
-      s.err += std::fabs(v16.real() - v10.real());
-      return;
+    One r{0.0, 0.0, 0.0, false};
+    if (x - K >= L && !kink) {  // smooth over the whole window: Gauss-Hermite, 16 nodes against 10
+      const QA v16 = hermite(x, 16), v10 = hermite(x, 10);
+      r.q = v16.real(), r.a2 = v16.imag(), r.err = std::fabs(v16.real() - v10.real()), r.smooth = true;
+      return r;
     }
     const double z0 = std::max(-kGaussianCut, (L - x) / sigma_);
     const auto g = [&](double z) { return state(x + sigma_ * z) * normal_pdf(z); };
     const bool fold = !approach && L == y.cl_ && z0 > -kGaussianCut;
     const double z_on = kink ? (y.c_on_ - x) / sigma_ : z0;
-    double err = 0;
-    QA v = normal_panels(g, z0, z_on, fold, err);
-    v += normal_panels(g, z_on, kGaussianCut, fold && !kink, err);
-    s.q += v.real();
-    s.a2 += v.imag();
-    s.err += err;
+    QA v = normal_panels(g, z0, z_on, fold, r.err);
+    v += normal_panels(g, z_on, kGaussianCut, fold && !kink, r.err);
+    r.q = v.real(), r.a2 = v.imag();
+    return r;
+  }
+
+  /// sum_k w_k (q, a^2)(x + sigma x_k) over an n-node rule whose nodes all lie above c^r: the stable branch,
+  /// through the model's batch call when it has one.
+  QA hermite(double x, int n) const {
+    const NormalRule& r = normal_rule(n);
+    double u[16], q[16], a[16];
+    for (int k = 0; k < n; ++k) u[k] = (x + sigma_ * r.x[k]) / cyl_.rho_;
+    calls_ += n;
+    if constexpr (has_batch_withdrawal<Model>::value) {
+      cyl_.model_.withdrawal(u, static_cast<std::size_t>(n), q, a);
+    } else {
+      for (int k = 0; k < n; ++k) {
+        const AsperityState st = cyl_.model_.withdrawal(u[k]);
+        q[k] = st.q_over_Estar_rho2, a[k] = st.a_over_rho;
+      }
+    }
+    QA v = 0;
+    for (int k = 0; k < n; ++k) v += r.w[k] * QA(q[k], a[k] * a[k]);
+    return v;
   }
 
   const BasicCylinder<Model>& cyl_;

@@ -26,14 +26,6 @@ namespace adhroll {
 
 namespace detail {
 
-/// Whether a model has the batch call withdrawal(const double* c, size_t n, double* q, double* a).
-template <class M, class = void>
-struct has_batch_withdrawal : std::false_type {};
-template <class M>
-struct has_batch_withdrawal<M, std::void_t<decltype(std::declval<const M&>().withdrawal(
-                                   static_cast<const double*>(nullptr), std::size_t(0), static_cast<double*>(nullptr),
-                                   static_cast<double*>(nullptr)))>> : std::true_type {};
-
 /// c/R from c/rho as the cylinder converts it: c_max/R with (c_max/R)/(rho/R) <= max_c_over_rho exactly.
 inline double largest_c_over_R(double max_c_over_rho, double rho_over_R) noexcept {
   double cm = max_c_over_rho * rho_over_R;

@@ -12,8 +12,19 @@
 #include <boost/math/quadrature/gauss_kronrod.hpp>
 #include <cmath>
 #include <complex>
+#include <cstddef>
+#include <type_traits>
+#include <utility>
 
 namespace adhroll::detail {
+
+/// Whether a model has the batch call withdrawal(const double* c, size_t n, double* q, double* a).
+template <class M, class = void>
+struct has_batch_withdrawal : std::false_type {};
+template <class M>
+struct has_batch_withdrawal<M, std::void_t<decltype(std::declval<const M&>().withdrawal(
+                                   static_cast<const double*>(nullptr), std::size_t(0), static_cast<double*>(nullptr),
+                                   static_cast<double*>(nullptr)))>> : std::true_type {};
 
 /// Gaussian heights are cut at |z| <= kGaussianCut standard deviations: 2 Phi(-8) = 1.2e-15 of the mass
 /// is left out.
