@@ -32,15 +32,11 @@ class ArcIntegrals {
   /// The phase-averaged sum of q over both sides at c (rho units; 0 below c^r, where nothing interacts).
   /// Adds its quadrature error estimate to err.
   double q_sum(double c, double& err) const {
-    if (c < cyl_.cr_) return 0.0;
-    const auto q = [](const AsperityState& st) { return st.q_over_Estar_rho2; };
-    return side_integral(true, c, q, err) + side_integral(false, c, q, err);
+    return arc_sum(c, [](const AsperityState& st) { return st.q_over_Estar_rho2; }, err);
   }
   /// The same for a^2 (rho units).
   double a2_sum(double c, double& err) const {
-    if (c < cyl_.cr_) return 0.0;
-    const auto a2 = [](const AsperityState& st) { return st.a_over_rho * st.a_over_rho; };
-    return side_integral(true, c, a2, err) + side_integral(false, c, a2, err);
+    return arc_sum(c, [](const AsperityState& st) { return st.a_over_rho * st.a_over_rho; }, err);
   }
   long long calls() const noexcept { return calls_; }
 
@@ -162,22 +158,33 @@ class ArcIntegrals {
     return fold_at_v1 ? integrate_sqrt_at_upper(g, v0, v1, err, tol) : integrate(g, v0, v1, err, tol);
   }
 
-  /// (N/pi) int_0^{sqrt(c - thr)} X(state(c - v^2)) dv / sqrt(2 - v^2) on one side (GM2007 (2.13) averaged
-  /// over the phase), split at the contact onset v_on = sqrt(c - c_on) when it lies inside.
+  /// Both sides of GM2007 (2.13) averaged over the phase: (N/pi) int X(state(c - v^2)) dv / sqrt(2 - v^2) over
+  /// v in [0, sqrt(c - c^r)] (approach side) and [0, sqrt(c - c^l)] (leaving side; c >= c^r). The two
+  /// integrands agree on [0, v_r], where both are the stable branch above c^r: that part is integrated once
+  /// and counted twice. Each part is split at the contact onset v_on = sqrt(c - c_on) when it lies inside,
+  /// and the leaving part ends at the fold, v = v_l - tau^2.
   template <class X>
-  double side_integral(bool approach, double c, X x, double& err) const {
+  double arc_sum(double c, X x, double& err) const {
     const auto& y = cyl_;
-    const double thr = threshold(approach);
-    if (c < thr) return 0.0;
-    const double vt = std::sqrt(c - thr);
+    if (c < y.cr_) return 0.0;
+    const double vr = std::sqrt(c - y.cr_), vl = std::sqrt(c - y.cl_);
     const auto g = [&](double v) {
       const double u = c - v * v;
       ++calls_;
-      return x(approach ? y.right_state(u) : y.left_state(u)) / std::sqrt(2.0 - v * v);
+      return x(u >= y.cr_ ? y.right_state(u) : y.left_state(u)) / std::sqrt(2.0 - v * v);
     };
-    const double v_on = y.c_on_ > thr && y.c_on_ < c ? std::sqrt(c - y.c_on_) : 0.0;
-    const double sum = integrate(g, 0.0, v_on, err) + pieces(g, v_on, vt, !approach, err, kQuadratureTolerance);
-    return sum * static_cast<double>(y.geom_.N) * boost::math::double_constants::one_div_pi;
+    const auto v_on = [&](double lo, double hi) {  // the onset's v if c_on lies in (lo, hi) (u), else 0
+      return y.c_on_ > lo && y.c_on_ < hi ? std::sqrt(c - y.c_on_) : -1.0;
+    };
+    double err_common = 0;
+    const double k1 = v_on(y.cr_, c);
+    const double common = k1 > 0.0 ? integrate(g, 0.0, k1, err_common) + integrate(g, k1, vr, err_common)
+                                   : integrate(g, 0.0, vr, err_common);
+    const double k2 = v_on(y.cl_, y.cr_);
+    const double extra = k2 > 0.0 ? integrate(g, vr, k2, err) + integrate_sqrt_at_upper(g, k2, vl, err)
+                                  : integrate_sqrt_at_upper(g, vr, vl, err);
+    err += 2.0 * err_common;
+    return (2.0 * common + extra) * static_cast<double>(y.geom_.N) * boost::math::double_constants::one_div_pi;
   }
 
   const BasicCylinder<Model>& cyl_;
@@ -202,12 +209,13 @@ class PhaseAverageInverse {
     const double cr = cyl_.cr_;
     const double at_cr = g(cr);  // the jump at c^r from P = 0
     if (at_cr == 0.0) res_.c_over_R.push_back(cr);
-    if ((target_ > 0.0 && at_cr > 0.0 && 0.0 < target_) || (target_ < 0.0 && at_cr < 0.0)) {
+    if ((target_ > 0.0 && at_cr > 0.0) || (target_ < 0.0 && at_cr < 0.0)) {
       // 0 - target and P(c^r) - target have opposite signs: the jump passes over the target.
       res_.gaps.push_back(LoadGap{cr, 0.0, at_cr + target_});
     }
     double v_lo, c_hi;
     if (window(v_lo, c_hi)) search(v_lo, at_cr_if(v_lo, at_cr), c_hi);
+    merge_tangencies();
     std::sort(res_.c_over_R.begin(), res_.c_over_R.end());
     res_.c_over_R.erase(std::unique(res_.c_over_R.begin(), res_.c_over_R.end()), res_.c_over_R.end());
     res_.asperity_evaluations = arc_.calls();
@@ -286,7 +294,7 @@ class PhaseAverageInverse {
       if (lo * cyl_.rho2_ > target_ || hi * cyl_.rho2_ < target_) continue;
       if (leaf) {  // not excluded, no sign change: a tangency, if the residual is within the integrals' error
         const double r = std::fabs(n.ga) <= std::fabs(n.gb) ? n.a : n.b;
-        if (std::min(std::fabs(n.ga), std::fabs(n.gb)) <= 4.0 * err_) res_.c_over_R.push_back(r);
+        if (std::min(std::fabs(n.ga), std::fabs(n.gb)) <= 4.0 * err_) tangencies_.push_back(r);
         continue;
       }
       const double m = 0.5 * (n.a + n.b), gm = g(m);
@@ -296,10 +304,24 @@ class PhaseAverageInverse {
     }
   }
 
+  /// A tangency leaf next to a root found by a sign change is that root's neighbour (|P - target| is small
+  /// there too): keep only tangencies farther than a leaf width from every root.
+  void merge_tangencies() {
+    for (double t : tangencies_) {
+      const double w = 2e-8 * std::fabs(t) + 2e-10 * (cyl_.cr_ - cyl_.cl_);
+      bool near = false;
+      for (double r : res_.c_over_R) near = near || std::fabs(r - t) <= w;
+      for (double r : kept_) near = near || std::fabs(r - t) <= w;
+      if (!near) kept_.push_back(t);
+    }
+    res_.c_over_R.insert(res_.c_over_R.end(), kept_.begin(), kept_.end());
+  }
+
   const BasicCylinder<Model>& cyl_;
   ArcIntegrals<Model> arc_;
   const double target_;
   double err_ = 0;  // the largest quadrature error estimate of P seen, R units
+  std::vector<double> tangencies_, kept_;  // leaves that touch the target without crossing it
   LoadSolutions res_;
 };
 

@@ -10,6 +10,7 @@
 #pragma once
 #include <boost/math/constants/constants.hpp>
 #include <boost/math/quadrature/gauss_kronrod.hpp>
+#include <algorithm>
 #include <cmath>
 #include <complex>
 #include <cstddef>
@@ -53,14 +54,20 @@ auto kronrod15(G& g, double a, double b, double* L1 = nullptr) {
 }
 
 /// Refines the panel [a, b] whose K15 is q until it and its halves agree to abs_tol (at most depth levels).
+/// The error estimate of an accepted pair of halves is the larger of that difference and their K15 - G7
+/// differences: the first tracks smooth integrands, the second bounds the table's C^1 ones, for which two
+/// K15 sums can agree by chance (measured: 4e-14 reported against 4e-12 actual without it).
 template <class G, class V>
 V kronrod_refine(G& g, double a, double b, V q, double abs_tol, int depth, double& err) {
   using std::abs;
   const double m = 0.5 * (a + b);
-  const V ql = kronrod15(g, a, m), qr = kronrod15(g, m, b), q2 = ql + qr;
+  double el = 0, er = 0;
+  const V ql = boost::math::quadrature::gauss_kronrod<double, 15>::integrate(g, a, m, 0, 0.0, &el, nullptr);
+  const V qr = boost::math::quadrature::gauss_kronrod<double, 15>::integrate(g, m, b, 0, 0.0, &er, nullptr);
+  const V q2 = ql + qr;
   const double d = abs(q2 - q);
   if (d <= abs_tol || depth == 0 || !(m > a && b > m)) {
-    err += d;
+    err += std::max(d, el + er);
     return q2;
   }
   return kronrod_refine(g, a, m, ql, 0.5 * abs_tol, depth - 1, err) +
