@@ -1197,3 +1197,65 @@ TEST_CASE("validity warnings appear and disappear where they should", "[cylinder
     CHECK_FALSE(cyl.warnings(c, GaussianHeights{1e-3}).empty());
   }
 }
+
+TEST_CASE("Gaussian heights on parabola asperities equal the truncated-normal moments in closed form", "[cylinder][gaussian]") {
+  // For f(u) = k (u - c_m)^2 + q_min and u = x + sigma Z counted for Z >= beta = (L - x)/sigma:
+  //   E[f 1] = k (d^2 P + 2 d sigma phi(beta) + sigma^2 (P + beta phi(beta))) + q_min P,  d = x - c_m,
+  //   P = 1 - Phi(beta), and a^2 = u - c_l gives E[a^2 1] = (x - c_l) P + sigma phi(beta)
+  // (E[Z 1] = phi(beta), E[Z^2 1] = P + beta phi(beta)). Both Gauss-Hermite (asperities far from their
+  // threshold) and the Gauss-Kronrod panels (near it) are checked; rho units inside, R units outside.
+  const ParabolaAsperity m;
+  const double rho = 0.01;
+  const long long N = 2000;
+  const BasicCylinder<ParabolaAsperity> cyl(m, Geometry{rho, N});
+  const double cr = m.cr, cl = m.cl;  // rho units
+  for (double sigma_rho : {0.02, 0.2}) {
+    const GaussianHeights h{sigma_rho * rho};
+    for (double c_rho : {-0.3, 0.0, 0.2}) {
+      double P = 0, S = 0, Nr = 0, Nl = 0, scale = 0;
+      const auto add = [&](double x, double L, bool right, long long i) {
+        const double beta = (L - x) / sigma_rho, pr = 0.5 * std::erfc(beta / std::sqrt(2.0));
+        const double ph = std::exp(-0.5 * beta * beta) / std::sqrt(2 * pi), d = x - m.c_m;
+        const double q = m.k * (d * d * pr + 2 * d * sigma_rho * ph + sigma_rho * sigma_rho * (pr + beta * ph)) + m.q_min * pr;
+        P += q * rho * rho;
+        scale += std::fabs(q) * rho * rho;
+        S += pi * ((x - cl) * pr + sigma_rho * ph) * rho * rho;
+        (right ? Nr : Nl) += (right && i == 0) ? 0.0 : pr;
+      };
+      for (long long i = 0; 4 * i <= N; ++i) {
+        const double x = c_rho - s_of(i, N) / rho;
+        if (x + 10 * sigma_rho < cl) break;
+        add(x, cr, true, i);
+        if (i > 0) add(x, std::max(cl, cr - s_of(i, N) / rho), false, i);
+      }
+      INFO("sigma/rho = " << sigma_rho << ", c/rho = " << c_rho);
+      const MeanCylinderState e = cyl.state(c_rho * rho, h);
+      // Quadrature to ~1e-12 of the force scale (Gauss-Hermite is exact for this quadratic; the panels'
+      // estimate bounds the rest), and the 8-sigma cut leaves 1e-15 of the mass.
+      CHECK(std::fabs(e.load_over_EstarR2 - P) <= 1e-11 * scale + e.load_error_over_EstarR2);
+      // The area has no error estimate of its own: the panels accept at 1e-9 of the L1 norm of (q, a^2)
+      // together, up to 6 panels per asperity (measured: 4e-9 at the tail-dominated c/rho = -0.3).
+      CHECK(e.real_area_over_R2 == Approx(S).epsilon(1e-8));
+      CHECK(e.N_r == Approx(Nr).epsilon(1e-12).margin(1e-14));
+      CHECK(e.N_l == Approx(Nl).epsilon(1e-12).margin(1e-14));
+    }
+  }
+}
+
+TEST_CASE("Gaussian heights: the exact model and the table agree to the table's accuracy", "[cylinder][gaussian]") {
+  const double rho = 0.01;
+  const BasicCylinder<Asperity> table(TableSet::embedded().asperity(0.01, 0.1), Geometry{rho, 5000});
+  const ExactCylinder exact(ExactAsperity(Material(0.01, 0.1)), Geometry{rho, 5000});
+  const GaussianHeights h{2e-5};
+  for (double c : {-5e-5, 5e-4, 9.27e-4}) {
+    INFO("c/R = " << c);
+    const MeanCylinderState a = table.state(c, h), b = exact.state(c, h);
+    // Each table state is within 1e-7 of max(|q|, F) (the runtime's bound), so the expectation of the sum is
+    // within 1e-7 (sum E|q_i| + n F); sum E|q_i| <= 2 max(|P|, ...) is bounded here by the single-level scale.
+    const double F = Material(0.01, 0.1).scales().F_over_Estar_rho2 * rho * rho;
+    const Direct d = direct_sum(exact.model(), rho, 5000, c);
+    CHECK(std::fabs(a.load_over_EstarR2 - b.load_over_EstarR2) <= 1e-7 * (2 * d.abs_sum + (b.N_r + b.N_l + 1) * F));
+    CHECK(a.N_r == Approx(b.N_r).epsilon(1e-12));
+    CHECK(a.N_l == Approx(b.N_l).epsilon(1e-12));
+  }
+}
