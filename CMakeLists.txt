@@ -20,13 +20,15 @@ if(ADHROLL_WARNINGS_AS_ERRORS)
   target_compile_options(adhroll_warnings INTERFACE -Werror)
 endif()
 
+# What the library itself needs; every other dependency is found where it is used (CLI11, nlohmann/json,
+# Threads, Eigen, Catch2, Google Benchmark).
 find_package(Boost REQUIRED)
-find_package(Eigen3 3.4 REQUIRED NO_MODULE)
-find_package(HDF5 REQUIRED COMPONENTS C HL)
-find_package(Threads REQUIRED)
+find_package(HDF5 REQUIRED COMPONENTS C HL)  # imported targets hdf5::hdf5, hdf5::hdf5_hl
 
 enable_testing()
 add_subdirectory(runtime)
+add_subdirectory(tools/common)
+add_subdirectory(paper)
 if(ADHROLL_BUILD_GENERATOR)
   add_subdirectory(generator)
 endif()

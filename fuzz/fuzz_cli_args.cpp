@@ -42,7 +42,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   for (const std::string& a : args) argv.push_back(a.c_str());
   argv.push_back(nullptr);
   try {
-    const std::string out = adhroll::cli::run(static_cast<int>(args.size()), argv.data());
+    const std::string out = adhroll::cli::run(static_cast<int>(args.size()), argv.data()).text;
     if (!adhroll::fuzz::is_json_object(out)) {
       std::fprintf(stderr, "fuzz_cli_args: BUG: output is not a JSON object: %.200s\n", out.c_str());
       std::abort();

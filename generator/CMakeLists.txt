@@ -1,9 +1,13 @@
 # adhroll-generate: solves the exact model and writes tables. (It may link GSL; the runtime may not.
-# It currently needs nothing beyond the library.)
+# It currently needs nothing beyond the library.) It writes tables through the library's internal
+# interface (adhroll_internal: the table's writer and reader, the HDF5 layer).
+find_package(Threads REQUIRED)
+find_package(CLI11 2 CONFIG REQUIRED)
+
 add_library(adhroll_generator STATIC build.cpp spec.cpp)
-target_include_directories(adhroll_generator PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/runtime/src ${HDF5_INCLUDE_DIRS})
-target_link_libraries(adhroll_generator PUBLIC adhroll::adhroll Threads::Threads PRIVATE adhroll_warnings)
+target_include_directories(adhroll_generator PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(adhroll_generator PUBLIC adhroll adhroll_internal PRIVATE Threads::Threads adhroll_warnings)
 
 add_executable(adhroll-generate main.cpp)
 set_target_properties(adhroll-generate PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
-target_link_libraries(adhroll-generate PRIVATE adhroll_generator adhroll_warnings)
+target_link_libraries(adhroll-generate PRIVATE adhroll_generator adhroll_tools_common CLI11::CLI11 adhroll_warnings)

@@ -27,27 +27,31 @@ add_library(adhroll
   ${CMAKE_CURRENT_BINARY_DIR}/embedded.S
 )
 add_library(adhroll::adhroll ALIAS adhroll)
+# version.hpp is generated from project(VERSION) into the build tree and installed with the other headers.
+configure_file(include/adhroll/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/include/adhroll/version.hpp @ONLY)
 target_include_directories(adhroll PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>
   $<INSTALL_INTERFACE:include>)
-target_include_directories(adhroll PRIVATE ${HDF5_INCLUDE_DIRS})
-target_link_libraries(adhroll PRIVATE Boost::headers ${HDF5_HL_LIBRARIES} ${HDF5_LIBRARIES} $<BUILD_INTERFACE:adhroll_warnings>)
+target_include_directories(adhroll PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/internal)
+target_link_libraries(adhroll PRIVATE Boost::headers hdf5::hdf5_hl hdf5::hdf5 $<BUILD_INTERFACE:adhroll_warnings>)
 target_compile_features(adhroll PUBLIC cxx_std_17)
 
-# The CLI's commands as a library, so that tests and the fuzzer call them in-process.
-add_library(adhroll_cli_commands STATIC cli/args.cpp cli/commands.cpp cli/figures.cpp)
-target_include_directories(adhroll_cli_commands PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cli)
-target_link_libraries(adhroll_cli_commands PUBLIC adhroll PRIVATE adhroll_warnings)
+# The library's internal interface (the table's reader and writer, the HDF5 layer), for the generator and
+# the tests that write or inspect table files. Never installed.
+add_library(adhroll_internal INTERFACE)
+target_include_directories(adhroll_internal INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/internal)
+target_link_libraries(adhroll_internal INTERFACE adhroll hdf5::hdf5)
 
-add_executable(adhroll_cli cli/main.cpp)
-set_target_properties(adhroll_cli PROPERTIES OUTPUT_NAME adhroll RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
-target_link_libraries(adhroll_cli PRIVATE adhroll_cli_commands adhroll_warnings)
+# The `adhroll` query tool.
+add_subdirectory(cli)
 
 # Installation: headers, the library (with its embedded table), the default table file, and an
 # exported package (find_package(adhroll CONFIG REQUIRED) -> adhroll::adhroll).
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
-install(DIRECTORY include/adhroll DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY include/adhroll DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.hpp")
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/include/adhroll/version.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/adhroll)
 install(TARGETS adhroll EXPORT adhrollTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}

@@ -1,4 +1,7 @@
 find_package(Catch2 REQUIRED)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)  # asperity_eigen.hpp and the tests that use it
+find_package(Threads REQUIRED)
+find_package(nlohmann_json 3.2 CONFIG REQUIRED)
 include(Catch)
 
 add_library(adhroll_test_main OBJECT test_main.cpp)
@@ -47,8 +50,7 @@ target_compile_options(header_check PRIVATE -std=c++17)
 # Reliability: bad input through the library and the CLI, corrupt tables, an interrupted
 # generator. It runs the built programs, and damages copies of the default table with the HDF5 C API.
 adhroll_test(test_reliability test_reliability.cpp)
-target_include_directories(test_reliability PRIVATE ${HDF5_INCLUDE_DIRS})
-target_link_libraries(test_reliability PRIVATE ${HDF5_HL_LIBRARIES} ${HDF5_LIBRARIES})
+target_link_libraries(test_reliability PRIVATE hdf5::hdf5 adhroll_tools_common nlohmann_json::nlohmann_json)
 target_compile_definitions(test_reliability PRIVATE
   ADHROLL_CLI="$<TARGET_FILE:adhroll_cli>"
   ADHROLL_DEFAULT_TABLE_PATH="${PROJECT_SOURCE_DIR}/tables/default.h5")
@@ -66,9 +68,9 @@ target_link_libraries(test_threads PRIVATE adhroll::adhroll Catch2::Catch2 Threa
 target_compile_definitions(test_threads PRIVATE ADHROLL_DEFAULT_TABLE_PATH="${PROJECT_SOURCE_DIR}/tables/default.h5")
 catch_discover_tests(test_threads PROPERTIES LABELS threads)
 
-# The paper's figures (tag [paper]): the data functions and `adhroll figures` live in the CLI's command library.
+# The paper's figures (tag [paper]): the data and `adhroll figures` (paper/).
 adhroll_test(test_paper test_paper.cpp)
-target_link_libraries(test_paper PRIVATE adhroll_cli_commands)
+target_link_libraries(test_paper PRIVATE adhroll_paper nlohmann_json::nlohmann_json)
 # test_reliability also replays the fuzz findings (fuzz/regressions/) through the fuzz targets' entry points.
 target_link_libraries(test_reliability PRIVATE adhroll_cli_commands)
 target_include_directories(test_reliability PRIVATE ${PROJECT_SOURCE_DIR}/fuzz)

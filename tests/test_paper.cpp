@@ -15,10 +15,11 @@
 #include "adhroll/asperity.hpp"
 #include "adhroll/cylinder.hpp"
 #include "adhroll/table.hpp"
-#include "figures.hpp"
+#include "figures.hpp"  // paper/
+#include "output.hpp"   // paper/
 
 using namespace adhroll;
-namespace paper = adhroll::cli::paper;
+
 
 namespace {
 
@@ -278,7 +279,7 @@ TEST_CASE("adhroll figures writes the five PNGs and CSVs", "[paper]") {
   namespace fs = std::filesystem;
   const fs::path dir = fs::temp_directory_path() /
                        ("adhroll-test-figures-" + std::to_string(std::chrono::steady_clock::now().time_since_epoch().count()));
-  const std::string json = cli::write_figures((dir / "sub").string());  // creates missing parents too
+  const std::string json = paper::write_figures((dir / "sub").string());  // creates missing parents too
   for (int k = 3; k <= 7; ++k)
     for (const char* ext : {".png", ".csv"}) {
       const fs::path f = dir / "sub" / ("fig" + std::to_string(k) + ext);
@@ -295,7 +296,7 @@ TEST_CASE("adhroll figures writes the five PNGs and CSVs", "[paper]") {
   CHECK(json.find("\"fig7\"") != std::string::npos);
   // A directory that cannot be created is an adhroll::Error.
   std::ofstream(dir / "plain-file") << "x";
-  CHECK_THROWS_AS(cli::write_figures((dir / "plain-file" / "out").string()), Error);
+  CHECK_THROWS_AS(paper::write_figures((dir / "plain-file" / "out").string()), Error);
   std::error_code ec;
   fs::remove_all(dir, ec);
 }

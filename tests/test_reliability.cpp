@@ -979,7 +979,7 @@ TEST_CASE("fuzz findings and seeds: argument vectors give JSON or adhroll::Error
     for (const std::string& a : args) argv.push_back(a.c_str());
     argv.push_back(nullptr);
     try {
-      const std::string out = adhroll::cli::run(static_cast<int>(args.size()), argv.data());
+      const std::string out = adhroll::cli::run(static_cast<int>(args.size()), argv.data()).text;
       CHECK(adhroll::fuzz::is_json_object(out));
     } catch (const adhroll::Error&) {
       SUCCEED("rejected with adhroll::Error");

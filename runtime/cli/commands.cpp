@@ -1,32 +1,34 @@
 #include "commands.hpp"
 
-#include <map>
+#include <nlohmann/json.hpp>
 
-#include "adhroll/exact.hpp"
 #include "adhroll/cylinder.hpp"
+#include "adhroll/exact.hpp"
 #include "adhroll/table.hpp"
-#include "adhroll/detail/check.hpp"
-#include "args.hpp"
-#include "figures.hpp"
-#include "json.hpp"
+#include "adhroll/version.hpp"
+#include "options.hpp"
 
 namespace adhroll::cli {
 namespace {
 
-const std::map<std::string, CommandSpec>& command_specs() {
-  static const std::map<std::string, CommandSpec> specs = {
-      {"asperity", {{"gamma", "p0", "source", "table", "c"}, {}}},
-      {"info", {{"table"}, {}}},
-      {"figures", {{"out"}, {}}},
-      {"cylinder", {{"gamma", "p0", "rho-over-R", "N", "c", "load", "sigma-over-R", "source", "table"},
-                    {"profile", "paper-gaussian"}}},
-  };
-  return specs;
+using Json = nlohmann::ordered_json;  // keys in the contract's order
+
+/// The tool's JSON text: compact, every double in its shortest form that reads back to the same double,
+/// bytes that are not UTF-8 (a corrupt table's strings) replaced by U+FFFD.
+std::string text(const Json& j) { return j.dump(-1, ' ', false, Json::error_handler_t::replace); }
+
+// ---- the flags the query commands share ----------------------------------------------------------------
+
+void add_material_flags(CLI::App& c) {
+  add_value(c, "gamma", "G", "gamma/(p0 rho) = h0/rho: the adhesive range over the asperity radius, > 0 "
+                             "(the default table covers [1e-5, 1])", true);
+  add_value(c, "p0", "P0", "p0/E*: the Maugis-Dugdale adhesive stress over the contact modulus, > 0 "
+                           "(the default table covers [1e-3, 1])", true);
 }
 
-void write_state_pair(Json& j, double c, const AsperityState& r, const AsperityState& l) {
-  j.open('{').field("c", c).field("q_r", r.q_over_Estar_rho2).field("a_r", r.a_over_rho);
-  j.field("q_l", l.q_over_Estar_rho2).field("a_l", l.a_over_rho).close('}');
+void add_source_flags(CLI::App& c) {
+  add_value(c, "source", "table|exact", "table (default): interpolate the table; exact: solve the exact model");
+  add_value(c, "table", "FILE", "an HDF5 table (tables/README.md); default: the default table built into adhroll");
 }
 
 TableSet table_of(const Args& a) { return a.has("table") ? TableSet::open(a.get("table")) : TableSet::embedded(); }
@@ -34,57 +36,79 @@ TableSet table_of(const Args& a) { return a.has("table") ? TableSet::open(a.get(
 /// --source: "table" (default) or "exact".
 bool use_exact(const Args& a) {
   const std::string source = a.has("source") ? a.get("source") : "table";
-  if (source != "exact" && source != "table")
-    detail::fail(ErrorKind::bad_argument, "--source = '" + source + "' is invalid: use table or exact");
-  if (source == "exact" && a.has("table"))
-    detail::fail(ErrorKind::bad_argument, "--table is meaningless with --source exact");
+  if (source != "exact" && source != "table") usage_error(a.command(), "--source = '" + source + "' is invalid: use table or exact");
+  if (source == "exact" && a.has("table")) usage_error(a.command(), "--table is meaningless with --source exact");
   return source == "exact";
 }
 
-template <class Model>
-std::string asperity_json(const Model& e, const std::vector<double>& cs) {
-  Json j;
-  j.open('{').field("lambda", e.lambda()).field("c_r", e.c_r()).field("c_l", e.c_l());
-  j.field("dw", e.dw()).field("pull_off", e.pull_off());
-  j.key("points").open('[');
-  for (double c : cs) write_state_pair(j, c, e.approach(c), e.withdrawal(c));
-  j.close(']').close('}');
-  return j.text();
-}
-
-std::string asperity(const Args& a) {
+/// Runs body(model) on the exact model or on the table's, as --source says.
+template <class Body>
+std::string with_model(const Args& a, const Body& body) {
   const bool exact = use_exact(a);
   const double g = a.number("gamma"), p0 = a.number("p0");
-  const std::vector<double> cs = a.numbers("c");
-  if (exact) return asperity_json(ExactAsperity(Material(g, p0)), cs);
-  return asperity_json(table_of(a).asperity(g, p0), cs);
+  if (exact) return body(ExactAsperity(Material(g, p0)));
+  return body(table_of(a).asperity(g, p0));
 }
 
-// ---- cylinder: R units (c/R, P/(E* R^2), S/R^2, M/(E* R^3)) -------------------------------------
+// ---- asperity: rho units (c/rho, q/(E* rho^2), a/rho, dw/(E* rho^3)) ---------------------------------
+
 template <class Model>
-void cylinder_state(Json& j, const BasicCylinder<Model>& cyl, double c, const Args& a) {
+std::string asperity_json(const Model& e, const std::vector<double>& cs) {
+  Json points = Json::array();
+  for (double c : cs) {
+    const AsperityState r = e.approach(c), l = e.withdrawal(c);
+    points.push_back(Json{{"c", c}, {"q_r", r.q_over_Estar_rho2}, {"a_r", r.a_over_rho}, {"q_l", l.q_over_Estar_rho2},
+                          {"a_l", l.a_over_rho}});
+  }
+  return text(Json{{"lambda", e.lambda()}, {"c_r", e.c_r()}, {"c_l", e.c_l()}, {"dw", e.dw()},
+                   {"pull_off", e.pull_off()}, {"points", points}});
+}
+
+Command asperity_command() {
+  Command c;
+  c.name = "asperity";
+  c.summary =
+      "One asperity: its approach (q^r, a^r) and withdrawal (q^l, a^l) states at each penetration c, with the "
+      "material's lambda, jump-in c^r, jump-out c^l, loss per cycle dw and pull-off force.\n"
+      "Prints {\"lambda\",\"c_r\",\"c_l\",\"dw\",\"pull_off\",\"points\":[{\"c\",\"q_r\",\"a_r\",\"q_l\",\"a_l\"}]} in rho "
+      "units: c/rho, q/(E* rho^2), a/rho, dw/(E* rho^3); c > 0 is pressed in, q > 0 compressive.";
+  c.example = "adhroll asperity --gamma 0.01 --p0 0.1 --c=-0.017,-0.015,0,0.05";
+  c.add_flags = [](CLI::App& s) {
+    add_material_flags(s);
+    add_value(s, "c", "C1[,C2,...]", "penetrations c/rho, comma-separated, each <= 10 (write a list that starts with "
+                                      "'-' as --c -0.015,0 or --c=-0.015,0)", true);
+    add_source_flags(s);
+  };
+  c.run = [](const Args& a) {
+    return with_model(a, [&](const auto& model) { return asperity_json(model, a.numbers("c")); });
+  };
+  return c;
+}
+
+// ---- cylinder: R units (c/R, P/(E* R^2), S/R^2, M/(E* R^3)) -------------------------------------------
+
+template <class Model>
+Json cylinder_state(const BasicCylinder<Model>& cyl, double c, const Args& a) {
   const CylinderState st = cyl.state(c);
   double M;
   if (a.has("sigma-over-R")) {
     GaussianHeights h;
     h.sigma_over_R = a.number("sigma-over-R");
-    h.n1 = a.switches.count("paper-gaussian") ? GaussianN1::paper : GaussianN1::shifted_by_c_r;
+    h.n1 = a.on("paper-gaussian") ? GaussianN1::paper : GaussianN1::shifted_by_c_r;
     M = cyl.moment_over_EstarR3(c, h);
   } else {
     M = cyl.moment_over_EstarR3(c);
   }
-  j.open('{').field("c", c).field("P", st.load_over_EstarR2).key("N_r").integer(st.N_r).key("N_l").integer(st.N_l);
-  j.field("S_r", st.real_area_over_R2).field("S_n", st.nominal_area_over_R2).field("M", M);
-  if (a.switches.count("profile")) {
-    j.key("asperities").open('[');
-    for (const ProfilePoint& p : cyl.profile(c)) {
-      j.open('{').field("x", p.x_over_R).field("c", p.c_over_R).field("q", p.q_over_EstarR2).field("a", p.a_over_R);
-      j.key("branch").string(p.side == Side::right ? "approach" : p.side == Side::left ? "withdrawal" : "center");
-      j.key("state").string(to_string(p.branch)).close('}');
-    }
-    j.close(']');
+  Json j{{"c", c}, {"P", st.load_over_EstarR2}, {"N_r", st.N_r}, {"N_l", st.N_l}, {"S_r", st.real_area_over_R2},
+         {"S_n", st.nominal_area_over_R2}, {"M", M}};
+  if (a.on("profile")) {
+    Json& list = j["asperities"] = Json::array();
+    for (const ProfilePoint& p : cyl.profile(c))
+      list.push_back(Json{{"x", p.x_over_R}, {"c", p.c_over_R}, {"q", p.q_over_EstarR2}, {"a", p.a_over_R},
+                          {"branch", p.side == Side::right ? "approach" : p.side == Side::left ? "withdrawal" : "center"},
+                          {"state", to_string(p.branch)}});
   }
-  j.close('}');
+  return j;
 }
 
 template <class Model>
@@ -92,59 +116,171 @@ std::string cylinder_json(const Model& model, const Args& a) {
   Geometry g;
   g.rho_over_R = a.number("rho-over-R");
   g.N = a.count("N");
-  if (a.switches.count("paper-gaussian") && !a.has("sigma-over-R"))
-    detail::fail(ErrorKind::bad_argument, "--paper-gaussian needs --sigma-over-R");
+  if (a.on("paper-gaussian") && !a.has("sigma-over-R")) usage_error(a.command(), "--paper-gaussian needs --sigma-over-R");
   const BasicCylinder<Model> cyl(model, g);
-  Json j;
-  if (a.has("c") == a.has("load"))
-    detail::fail(ErrorKind::bad_argument, "adhroll cylinder: give exactly one of --c C and --load P");
-  if (a.has("c")) {
-    cylinder_state(j, cyl, a.number("c"), a);
-    return j.text();
-  }
+  if (a.has("c") == a.has("load")) usage_error(a.command(), "give exactly one of --c C and --load P");
+  if (a.has("c")) return text(cylinder_state(cyl, a.number("c"), a));
   const LoadSolutions sol = cyl.solve_load(a.number("load"));
-  j.open('{').field("load", sol.load_over_EstarR2).key("solutions").open('[');
-  for (double c : sol.c_over_R) cylinder_state(j, cyl, c, a);
-  j.close(']').key("gaps").open('[');
+  Json solutions = Json::array(), gaps = Json::array();
+  for (double c : sol.c_over_R) solutions.push_back(cylinder_state(cyl, c, a));
   for (const LoadGap& gp : sol.gaps)
-    j.open('{').field("c", gp.c_over_R).field("P_below", gp.load_below_over_EstarR2).field("P_above", gp.load_above_over_EstarR2).close('}');
-  j.close(']').key("zero_without_contact").boolean(sol.zero_without_contact).close('}');
-  return j.text();
+    gaps.push_back(Json{{"c", gp.c_over_R}, {"P_below", gp.load_below_over_EstarR2}, {"P_above", gp.load_above_over_EstarR2}});
+  return text(Json{{"load", sol.load_over_EstarR2}, {"solutions", solutions}, {"gaps", gaps},
+                   {"zero_without_contact", sol.zero_without_contact}});
 }
 
-std::string cylinder(const Args& a) {
-  const bool exact = use_exact(a);
-  const double g = a.number("gamma"), p0 = a.number("p0");
-  if (exact) return cylinder_json(ExactAsperity(Material(g, p0)), a);
-  return cylinder_json(table_of(a).asperity(g, p0), a);
+Command cylinder_command() {
+  Command c;
+  c.name = "cylinder";
+  c.summary =
+      "A rigid cylinder on an elastic half-space in steady rolling, N asperities per row around its circumference. "
+      "With --c: its load, the interacting asperities on the approach (N_r) and withdrawal (N_l) sides, the real and "
+      "nominal contact areas and the rolling-resistance moment. With --load: every penetration that carries the load, "
+      "and the jumps of P(c) over it.\n"
+      "Prints {\"c\",\"P\",\"N_r\",\"N_l\",\"S_r\",\"S_n\",\"M\"} with --c, and {\"load\",\"solutions\":[{...the same...}],"
+      "\"gaps\":[{\"c\",\"P_below\",\"P_above\"}],\"zero_without_contact\"} with --load, in R units: c/R, P/(E* R^2), "
+      "S/R^2, M/(E* R^3), per row.";
+  c.example = "adhroll cylinder --gamma 0.01 --p0 0.1 --rho-over-R 0.01 --N 5000 --load 1.25e-4";
+  c.add_flags = [](CLI::App& s) {
+    add_material_flags(s);
+    add_value(s, "rho-over-R", "X", "rho/R: the asperity radius over the cylinder radius, 0 < X < 1", true);
+    add_value(s, "N", "N", "asperities around the circumference, a whole number in [1, 1e7] (pitch l = 2 pi R/N)", true);
+    add_value(s, "c", "C", "the cylinder's penetration c/R (give exactly one of --c and --load)");
+    add_value(s, "load", "P", "the load P/(E* R^2) per row: prints every c/R that carries it");
+    add_value(s, "sigma-over-R", "S", "sigma/R > 0: Gaussian asperity heights for the moment M (default: single-level "
+                                      "heights)");
+    add_switch(s, "paper-gaussian", "with --sigma-over-R: N1 = N Phi(c/sigma), as the paper prints it (default: "
+                                    "N Phi((c - c^r)/sigma))");
+    add_switch(s, "profile", "adds \"asperities\":[{\"x\",\"c\",\"q\",\"a\",\"branch\",\"state\"}], one per interacting "
+                             "asperity (R units)");
+    add_source_flags(s);
+  };
+  c.run = [](const Args& a) { return with_model(a, [&](const auto& model) { return cylinder_json(model, a); }); };
+  return c;
 }
 
-std::string info(const Args& a) {
+// ---- info ------------------------------------------------------------------------------------------------
+
+std::string info_json(const Args& a) {
   const TableSet t = table_of(a);
   const TableInfo& i = t.info();
   const TableDomain& d = t.domain();
-  Json j;
-  j.open('{').key("source").string(i.source).key("format").string(i.format).key("format_version").integer(i.format_version);
-  j.key("model").string(i.model).key("library_version").string(i.library_version).key("created").string(i.created);
-  j.key("spec_hash").string(i.spec_hash).key("spec").string(i.spec);
-  j.key("grid").open('{').key("n_gamma").integer(static_cast<long long>(i.n_gamma)).key("n_p0").integer(static_cast<long long>(i.n_p0)).close('}');
-  j.key("family").open('{').key("n_lambda").integer(static_cast<long long>(i.n_lambda)).key("n_x").integer(static_cast<long long>(i.n_x));
-  j.key("bytes").integer(static_cast<long long>(i.bytes)).close('}');
-  j.key("domain").open('{').field("gamma_min", d.gamma_bar_min).field("gamma_max", d.gamma_bar_max);
-  j.field("p0_min", d.p0_bar_min).field("p0_max", d.p0_bar_max).field("lambda_min", d.lambda_min).field("lambda_max", d.lambda_max);
-  j.field("c_max", d.c_max_over_rho).close('}').close('}');
-  return j.text();
+  const auto size = [](std::size_t n) { return static_cast<long long>(n); };
+  return text(Json{{"source", i.source}, {"format", i.format}, {"format_version", i.format_version}, {"model", i.model},
+                   {"library_version", i.library_version}, {"created", i.created}, {"spec_hash", i.spec_hash},
+                   {"spec", i.spec}, {"grid", Json{{"n_gamma", size(i.n_gamma)}, {"n_p0", size(i.n_p0)}}},
+                   {"family", Json{{"n_lambda", size(i.n_lambda)}, {"n_x", size(i.n_x)}, {"bytes", size(i.bytes)}}},
+                   {"domain", Json{{"gamma_min", d.gamma_bar_min}, {"gamma_max", d.gamma_bar_max}, {"p0_min", d.p0_bar_min},
+                                   {"p0_max", d.p0_bar_max}, {"lambda_min", d.lambda_min}, {"lambda_max", d.lambda_max},
+                                   {"c_max", d.c_max_over_rho}}}});
+}
+
+Command info_command() {
+  Command c;
+  c.name = "info";
+  c.summary =
+      "A table's metadata (source, format, model, library version, creation time, the spec it was built from and "
+      "its hash), its sizes, and its domain: the ranges of gamma/(p0 rho), p0/E*, lambda and c/rho it serves.";
+  c.example = "adhroll info --table tables/default.h5";
+  c.add_flags = [](CLI::App& s) {
+    add_value(s, "table", "FILE", "an HDF5 table (tables/README.md); default: the default table built into adhroll");
+  };
+  c.run = info_json;
+  return c;
+}
+
+// ---- the tool: help, version, dispatch --------------------------------------------------------------------
+
+const char* const kDescription =
+    "adhroll " ADHROLL_VERSION_STRING ": the adhesive rolling resistance of a rigid rough cylinder on an elastic "
+    "half-space (Goryacheva & Makhovskaya 2007), from the exact Maugis-Dugdale asperity model or its HDF5 table.\n"
+    "Every command prints one JSON object on stdout. Errors go to stderr, with exit code 1 for a usage error or "
+    "bad input and 2 for a bad table file.";
+
+const char* const kFooter =
+    "Units: one asperity in rho units (c/rho, q/(E* rho^2), a/rho, dw/(E* rho^3)), the cylinder in R units (c/R, "
+    "P/(E* R^2), S/R^2, M/(E* R^3)); the material is gamma/(p0 rho) and p0/E* (docs/design.md). c > 0 is pressed in, "
+    "q > 0 compressive.\n"
+    "Run 'adhroll help COMMAND' or 'adhroll COMMAND --help' for one command.\n"
+    "Examples:";
+
+std::string names_of(const std::vector<Command>& commands) {
+  std::string s;
+  for (const Command& c : commands) s += c.name + ", ";
+  return s + "help";
+}
+
+/// The subcommand called `name`, or null.
+const CLI::App* find_command(const CLI::App& app, const std::string& name) {
+  const std::vector<const CLI::App*> found =
+      app.get_subcommands([&](const CLI::App* s) { return s->get_name() == name; });
+  return found.empty() ? nullptr : found.front();
+}
+
+/// CLI11's help text without its final newline (the caller prints one).
+std::string trimmed(std::string s) {
+  while (!s.empty() && s.back() == '\n') s.pop_back();
+  return s;
 }
 
 }  // namespace
 
-std::string run(int argc, const char* const* argv) {
-  const Args a = parse(argc, argv, command_specs());
-  if (a.command == "asperity") return asperity(a);
-  if (a.command == "info") return info(a);
-  if (a.command == "figures") return write_figures(a.get("out"));
-  if (a.command == "cylinder") return cylinder(a);
-  detail::fail(ErrorKind::internal, "command '" + a.command + "' has no handler");
+std::vector<Command> query_commands() { return {asperity_command(), cylinder_command(), info_command()}; }
+
+Output run(int argc, const char* const* argv, const std::vector<Command>& commands) {
+  CLI::App app(kDescription, "adhroll");
+  app.set_help_flag("-h,--help", "print this help (every command and flag) and exit");
+  app.set_version_flag("--version", "adhroll " ADHROLL_VERSION_STRING, "print the version and exit");
+  app.get_formatter()->label("SUBCOMMAND", "COMMAND");
+  std::string footer = kFooter;
+  for (const Command& c : commands) footer += "\n  " + c.example;
+  app.footer(footer + "\n  adhroll help cylinder");
+  app.require_subcommand(0, 1);
+  std::vector<CLI::App*> subs;
+  for (const Command& c : commands) {
+    CLI::App* s = app.add_subcommand(c.name, c.summary)->group("Commands");
+    s->set_help_flag("-h,--help", "print this command's help and exit");
+    s->footer("Example:\n  " + c.example);
+    c.add_flags(*s);
+    subs.push_back(s);
+  }
+  CLI::App* help = app.add_subcommand("help", "Prints the help of every command, or of one.")->group("Commands");
+  help->footer("Example:\n  adhroll help cylinder");
+  std::string topic;
+  help->add_option("command", topic, "the command to describe (default: all of them)");
+  const std::string names = names_of(commands);
+  const std::string all_help = trimmed(app.help("", CLI::AppFormatMode::All));
+
+  // A missing or unknown command, in words CLI11 would not use.
+  if (argc < 2) usage_error("", "no command given; commands: " + names);
+  const std::string first = argv[1];
+  const bool is_flag = first.size() > 1 && first[0] == '-';
+  if (!is_flag && !find_command(app, first)) usage_error("", "unknown command '" + first + "'; commands: " + names);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp&) {
+    return {app.get_subcommands().empty() ? all_help : trimmed(app.help()), false};
+  } catch (const CLI::CallForVersion& e) {
+    return {e.what(), false};
+  } catch (const CLI::ParseError& e) {
+    const std::vector<CLI::App*> chosen = app.get_subcommands();
+    const CLI::App& where = chosen.empty() ? app : *chosen.front();
+    std::string message = e.what();
+    if (dynamic_cast<const CLI::ExtrasError*>(&e)) {  // CLI11 2.1 lists them backwards: name them in order
+      message = "unexpected arguments (an unknown flag, or a value without its flag):";
+      for (const std::string& w : where.remaining()) message += " '" + w + "'";
+    }
+    usage_error(chosen.empty() ? "" : where.get_name(), message);
+  }
+  if (help->parsed()) {
+    if (topic.empty()) return {all_help, false};
+    const CLI::App* s = find_command(app, topic);
+    if (!s) usage_error("help", "unknown command '" + topic + "'; commands: " + names);
+    return {trimmed(s->help("adhroll")), false};
+  }
+  for (std::size_t k = 0; k < commands.size(); ++k)
+    if (subs[k]->parsed()) return {commands[k].run(Args(commands[k].name, *subs[k])), true};
+  usage_error("", "no command given; commands: " + names);
 }
 
 }  // namespace adhroll::cli

@@ -1,5 +1,6 @@
 // The paper's figures 3-7 (Goryacheva & Makhovskaya 2007; docs/model.md §6-§7): their data, computed
-// with the library's public API, and `adhroll figures --out DIR`, which writes them as CSV + PNG (gnuplot).
+// with the library's public API. output.hpp writes them (`adhroll figures --out DIR`: CSV, and PNG through
+// the gnuplot scripts paper/fig3.gp..fig7.gp).
 //
 // Units as in the paper: one asperity in rho units (c/rho, q/(E* rho^2)); the cylinder in R units per row
 // (x/R, c/R, P/(E* R^2), S/R^2, M/(E* R^3)). The data functions are exposed so that the tests assert the
@@ -8,17 +9,15 @@
 #include <string>
 #include <vector>
 
+#include "adhroll/asperity.hpp"
 #include "adhroll/cylinder.hpp"
 #include "adhroll/exact.hpp"
 
-namespace adhroll::cli {
+namespace adhroll::paper {
 
-/// Writes fig3.png..fig7.png and fig3.csv..fig7.csv into out_dir (created if missing); returns a JSON
-/// summary (key numbers of each figure) as text. Throws adhroll::Error on failure (e.g. gnuplot missing).
-/// The gnuplot scripts fig3.gp..fig7.gp are left next to the CSVs, so a figure can be restyled by hand.
-std::string write_figures(const std::string& out_dir);
-
-namespace paper {
+/// The model every figure plots: the table where it covers the material, else the exact model
+/// (Fallback::exact).
+Asperity bind(double gamma_bar, double p0_bar);
 
 // ---- Fig. 3: q(c) of one asperity -------------------------------------------------------------------
 struct CurvePoint {
@@ -105,5 +104,4 @@ struct Fig7Data {
 };
 Fig7Data fig7_data();
 
-}  // namespace paper
-}  // namespace adhroll::cli
+}  // namespace adhroll::paper
