@@ -1,25 +1,27 @@
-// adhroll-generate [--spec FILE] --out FILE [--threads N]   |   adhroll-generate [--spec FILE] --print-spec
-// Builds the asperity tables from the exact model, verifies them, and writes them atomically:
-// a temporary file in the target directory, renamed over --out only when complete.
+// adhroll-generate: builds the asperity tables from the exact model, verifies them, and writes them
+// atomically: a temporary file in the target directory, renamed over --out only when complete and
+// re-read. `adhroll-generate --help` lists the flags; tables/README.md documents specs and the schema.
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <csignal>
 #include <cstdio>
-#include <ctime>
-#include <fstream>
 #include <iostream>
 #include <mutex>
-#include <sstream>
 #include <string>
 #include <thread>
 #include <unistd.h>
 
-#include "adhroll/detail/check.hpp"
+#include <CLI/CLI.hpp>
+
+#include "adhroll/version.hpp"
+#include "adhroll_tools/files.hpp"
+#include "adhroll_tools/time.hpp"
 #include "build.hpp"
 #include "table_data.hpp"
 
 namespace {
+
+using namespace adhroll;
 
 std::string g_tmp;  // the temporary file, removed on SIGINT/SIGTERM
 
@@ -29,99 +31,126 @@ extern "C" void on_signal(int sig) {
   std::raise(sig);
 }
 
-std::string read_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) adhroll::detail::fail(adhroll::ErrorKind::bad_argument, "--spec " + path + ": cannot be read");
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
+struct Options {
+  std::string spec_path, out;
+  int threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  bool print_spec = false;
+};
+
+const char* const kDescription =
+    "adhroll-generate " ADHROLL_VERSION_STRING ": builds an asperity table (HDF5) from the exact Maugis-Dugdale "
+    "model, spot-checks it against the model, and writes it atomically (a temporary file beside --out, renamed "
+    "into place when complete and re-read). Progress goes to stderr. A table that fails a check is never written.";
+
+const char* const kFooter =
+    "Exit status: 0 written (or printed); 1 a usage error, a bad spec, a failed check or a write failure "
+    "(nothing is left at --out).\n"
+    "Examples:\n"
+    "  adhroll-generate --out tables/default.h5\n"
+    "  adhroll-generate --spec coarse.spec --out coarse.h5 --threads 2\n"
+    "  adhroll-generate --spec coarse.spec --print-spec";
+
+/// Parses the command line; returns false (after printing help or the version) when there is nothing to build.
+bool parse(int argc, char** argv, Options& o) {
+  CLI::App app(kDescription, "adhroll-generate");
+  app.set_help_flag("-h,--help", "print this help and exit");
+  app.set_version_flag("--version", "adhroll-generate " ADHROLL_VERSION_STRING, "print the version and exit");
+  app.footer(kFooter);
+  app.add_option("--spec", o.spec_path,
+                 "the table to build, as 'key = value' lines (tables/README.md lists the keys, their ranges and "
+                 "defaults); default: the default table's spec (tables/default.spec)")
+      ->type_name("FILE");
+  app.add_option("--out", o.out, "the table file to write (required unless --print-spec)")->type_name("FILE");
+  app.add_option("--threads", o.threads, "worker threads, in [1, 256] (default: the hardware's, here " +
+                                             std::to_string(o.threads) + "); the table does not depend on it")
+      ->check(CLI::Range(1, 256))
+      ->type_name("N");
+  app.add_flag("--print-spec", o.print_spec, "print the canonical text of the spec that would be "
+                                                                   "used (the default, or --spec's) and exit");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp&) {
+    std::cout << app.help();
+    return false;
+  } catch (const CLI::CallForVersion& e) {
+    std::cout << e.what() << '\n';
+    return false;
+  } catch (const CLI::ParseError& e) {
+    throw Error(ErrorKind::bad_argument, e.what());
+  }
+  if (!o.print_spec && o.out.empty()) throw Error(ErrorKind::bad_argument, "missing --out FILE");
+  return true;
 }
 
-std::string utc_now() {
-  const std::time_t t = std::time(nullptr);
-  char b[32];
-  std::strftime(b, sizeof b, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&t));
-  return b;
+gen::Spec read_spec(const std::string& path) {
+  if (path.empty()) return gen::Spec{};
+  std::string text;
+  try {
+    text = tools::read_text(path);
+  } catch (const Error& e) {
+    throw Error(e.kind(), std::string("--spec ") + e.what());
+  }
+  return gen::parse_spec(text, path);
 }
 
-int usage(const std::string& msg) {
-  std::cerr << "adhroll-generate: error: " << msg << "\nusage: adhroll-generate [--spec FILE] --out FILE [--threads N]\n";
-  return 1;
+/// About 10 lines per stage on stderr, whatever the size (the order of completion varies by thread).
+void show_progress(const std::string& stage, std::size_t done, std::size_t total) {
+  static std::mutex m;
+  std::lock_guard<std::mutex> lock(m);
+  const std::size_t step = std::max<std::size_t>(1, total / 10);
+  if (done % step == 0 || done == total) std::fprintf(stderr, "adhroll-generate: %-7s %zu/%zu\n", stage.c_str(), done, total);
+}
+
+/// Writes the table into a temporary file beside `out`, re-reads and validates it as the runtime will, then
+/// renames it over `out`. SIGINT and SIGTERM remove the temporary file.
+void write_atomically(const std::string& out, const gen::Spec& spec, const detail::CurveFamily& fam,
+                      const gen::GridScalars& grid) {
+  const std::size_t slash = out.find_last_of('/');
+  const std::string dir = slash == std::string::npos ? "." : out.substr(0, slash);
+  g_tmp = dir + "/.adhroll-generate." + std::to_string(::getpid()) + ".tmp";
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+  {
+    h5::File f = h5::File::create(g_tmp);
+    detail::GridDatasets g{grid.gamma_bar, grid.p0_bar, grid.lambda, grid.c_r, grid.c_l, grid.dw, grid.pull_off, grid.c_contact};
+    detail::write_table(f, fam, g, spec.canonical(), tools::utc_now(), spec.c_max_over_rho);
+  }
+  (void)detail::load_table(h5::File::open_read(g_tmp));
+  if (std::rename(g_tmp.c_str(), out.c_str()) != 0)
+    throw Error(ErrorKind::io, "--out " + out + ": cannot rename the finished table into place");
+  g_tmp.clear();
+}
+
+int generate(const Options& o) {
+  const gen::Spec spec = read_spec(o.spec_path);
+  if (o.print_spec) {
+    std::cout << spec.canonical();
+    return 0;
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  const detail::CurveFamily fam = gen::build_family(spec, o.threads, show_progress);
+  const gen::GridScalars grid = gen::build_grid(spec, o.threads, show_progress);
+  const gen::VerifyReport rep = gen::verify_family(fam, o.threads, spec.verify_tolerance, show_progress);
+  const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::fprintf(stderr, "adhroll-generate: %zu lambda nodes x %zu curve nodes; %ld spot checks, max error q %.2e, a %.2e (normalized); %.1f s on %d threads\n",
+               fam.lambda.size(), fam.n_x, rep.checks, rep.max_err_P, rep.max_err_A, secs, o.threads);
+  write_atomically(o.out, spec, fam, grid);
+  std::fprintf(stderr, "adhroll-generate: wrote %s\n", o.out.c_str());
+  return 0;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  using namespace adhroll;
-  std::string spec_path, out;
-  int threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    auto value = [&](const char* flag) -> std::string {
-      if (i + 1 >= argc) throw std::runtime_error(std::string(flag) + " needs a value");
-      return argv[++i];
-    };
-    try {
-      if (a == "--spec") spec_path = value("--spec");
-      else if (a == "--out") out = value("--out");
-      else if (a == "--threads") {
-        const std::string v = value("--threads");
-        char* end = nullptr;
-        const long n = std::strtol(v.c_str(), &end, 10);
-        if (*end != '\0' || n < 1 || n > 256) return usage("--threads = '" + v + "' must be a whole number in [1, 256]");
-        threads = static_cast<int>(n);
-      } else if (a == "--print-spec") {
-        // The canonical text of the spec that would be used (the default, or --spec's).
-        std::cout << (spec_path.empty() ? gen::Spec{} : gen::parse_spec(read_file(spec_path), spec_path)).canonical();
-        return 0;
-      } else if (a == "--help" || a == "-h") {
-        std::cout << "usage: adhroll-generate [--spec FILE] --out FILE [--threads N]\n       adhroll-generate [--spec FILE] --print-spec\n";
-        return 0;
-      } else return usage("unknown argument '" + a + "'");
-    } catch (const std::exception& e) {
-      return usage(e.what());
-    }
-  }
-  if (out.empty()) return usage("missing --out FILE");
-
+  Options o;
   try {
-    const gen::Spec spec = spec_path.empty() ? gen::Spec{} : gen::parse_spec(read_file(spec_path), spec_path);
-    const auto t0 = std::chrono::steady_clock::now();
-    const gen::Progress progress = [](const std::string& stage, std::size_t done, std::size_t total) {
-      static std::mutex m;
-      std::lock_guard<std::mutex> lock(m);
-      // About 10 lines per stage, whatever the size (the order of completion varies by thread).
-      const std::size_t step = std::max<std::size_t>(1, total / 10);
-      if (done % step == 0 || done == total)
-        std::fprintf(stderr, "adhroll-generate: %-7s %zu/%zu\n", stage.c_str(), done, total);
-    };
-    const detail::CurveFamily fam = gen::build_family(spec, threads, progress);
-    const gen::GridScalars grid = gen::build_grid(spec, threads, progress);
-    const gen::VerifyReport rep = gen::verify_family(fam, threads, spec.verify_tolerance, progress);
-    const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    std::fprintf(stderr, "adhroll-generate: %zu lambda nodes x %zu curve nodes; %ld spot checks, max error q %.2e, a %.2e (normalized); %.1f s on %d threads\n",
-                 fam.lambda.size(), fam.n_x, rep.checks, rep.max_err_P, rep.max_err_A, secs, threads);
-
-    // Atomic write: temporary file beside --out, renamed when complete.
-    const std::size_t slash = out.find_last_of('/');
-    const std::string dir = slash == std::string::npos ? "." : out.substr(0, slash);
-    g_tmp = dir + "/.adhroll-generate." + std::to_string(::getpid()) + ".tmp";
-    std::signal(SIGINT, on_signal);
-    std::signal(SIGTERM, on_signal);
-    {
-      h5::File f = h5::File::create(g_tmp);
-      detail::GridDatasets g{grid.gamma_bar, grid.p0_bar, grid.lambda, grid.c_r, grid.c_l, grid.dw, grid.pull_off, grid.c_contact};
-      detail::write_table(f, fam, g, spec.canonical(), utc_now(), spec.c_max_over_rho);
-    }
-    // Re-open and validate what was written, exactly as the runtime will.
-    (void)detail::load_table(h5::File::open_read(g_tmp));
-    if (std::rename(g_tmp.c_str(), out.c_str()) != 0) {
-      ::unlink(g_tmp.c_str());
-      throw Error(ErrorKind::bad_argument, "--out " + out + ": cannot rename the finished table into place");
-    }
-    g_tmp.clear();
-    std::fprintf(stderr, "adhroll-generate: wrote %s\n", out.c_str());
-    return 0;
+    if (!parse(argc, argv, o)) return 0;
+  } catch (const std::exception& e) {
+    std::cerr << "adhroll-generate: error: " << e.what() << "\nRun 'adhroll-generate --help' for usage.\n";
+    return 1;
+  }
+  try {
+    return generate(o);
   } catch (const std::exception& e) {
     if (!g_tmp.empty()) ::unlink(g_tmp.c_str());
     std::cerr << "adhroll-generate: error: " << e.what() << '\n';

@@ -18,6 +18,7 @@
 
 #include "adhroll/error.hpp"
 #include "adhroll_tools/files.hpp"
+#include "adhroll_tools/gnuplot.hpp"
 #include "adhroll_tools/process.hpp"
 #include "figures.hpp"
 
@@ -39,40 +40,11 @@ std::string num(double v) {
   return b;
 }
 
-/// A gnuplot single-quoted string ('' escapes a quote).
-std::string gp_quote(const std::string& s) {
-  std::string r = "'";
-  for (char ch : s) r += ch == '\'' ? std::string("''") : std::string(1, ch);
-  return r + "'";
-}
-
-/// One gnuplot run: a figure's script and the variables it is given (numbers at full precision).
+/// One gnuplot run: a figure's script (the text of paper/<name>.gp) and the numbers it draws.
 struct Plot {
-  std::string name;    ///< fig3 .. fig7
-  const char* script;  ///< the text of paper/<name>.gp
-  std::string vars;    ///< gnuplot -e assignments
-
-  Plot(std::string n, const char* s) : name(std::move(n)), script(s) {}
-  Plot& set(const std::string& key, double v) {
-    char b[40];
-    std::snprintf(b, sizeof b, "%.17g", v);
-    vars += key + " = " + b + "; ";
-    return *this;
-  }
-  Plot& set(const std::string& key, const std::string& s) {
-    vars += key + " = " + gp_quote(s) + "; ";
-    return *this;
-  }
-  Plot& set_array(const std::string& key, const std::vector<double>& v) {
-    vars += "array " + key + "[" + std::to_string(v.size()) + "] = [";
-    for (std::size_t i = 0; i < v.size(); ++i) {
-      char b[40];
-      std::snprintf(b, sizeof b, "%.17g", v[i]);
-      vars += (i ? ", " : "") + std::string(b);
-    }
-    vars += "]; ";
-    return *this;
-  }
+  std::string name;  ///< fig3 .. fig7
+  const char* script;
+  tools::GnuplotVars vars;
 };
 
 // ---- Fig. 3 ----
@@ -101,7 +73,7 @@ Plot fig3(const fs::path& dir, const std::vector<Fig3Panel>& panels, Json& j) {
 
   // Per panel: the numbers its title, arrows and labels show. q_mid: q^l at the middle of [c^l, c^r], where
   // the loss label points.
-  Plot plot("fig3", adhroll_paper_fig3_gp);
+  Plot plot{"fig3", adhroll_paper_fig3_gp, {}};
   std::vector<double> gamma, p0, lambda, c_min, c_max, c_r, c_l, dw, q_mid, landing_q, onset_c, onset_q;
   for (const Fig3Panel& f : panels) {
     double q = 0;
@@ -112,10 +84,10 @@ Plot fig3(const fs::path& dir, const std::vector<Fig3Panel>& panels, Json& j) {
     dw.push_back(f.dw), q_mid.push_back(q), landing_q.push_back(f.landing.q_over_Estar_rho2);
     onset_c.push_back(f.onset.c_over_rho), onset_q.push_back(f.onset.q_over_Estar_rho2);
   }
-  plot.set_array("gamma", gamma).set_array("p0", p0).set_array("lambda", lambda).set_array("c_min", c_min);
-  plot.set_array("c_max", c_max).set_array("c_r", c_r).set_array("c_l", c_l).set_array("dw", dw);
-  plot.set_array("q_mid", q_mid).set_array("landing_q", landing_q).set_array("onset_c", onset_c);
-  plot.set_array("onset_q", onset_q);
+  plot.vars.set_array("gamma", gamma).set_array("p0", p0).set_array("lambda", lambda).set_array("c_min", c_min);
+  plot.vars.set_array("c_max", c_max).set_array("c_r", c_r).set_array("c_l", c_l).set_array("dw", dw);
+  plot.vars.set_array("q_mid", q_mid).set_array("landing_q", landing_q).set_array("onset_c", onset_c);
+  plot.vars.set_array("onset_q", onset_q);
 
   Json& out = j["fig3"] = Json::array();
   for (const Fig3Panel& f : panels)
@@ -147,11 +119,11 @@ Plot fig4(const fs::path& dir, const Fig4Data& d, Json& j) {
           << "," << num(p.q_over_EstarR2 / l2) << "," << num(p.a_over_R) << "\n";
   tools::write_text((dir / "fig4.csv").string(), csv.str());
 
-  Plot plot("fig4", adhroll_paper_fig4_gp);
-  plot.set("load", d.load).set("rho", d.rho_over_R).set("N", static_cast<double>(d.N));
-  plot.set("A_c", d.adhesion.state.c_over_R).set("A_Nr", static_cast<double>(d.adhesion.state.N_r));
-  plot.set("A_Nl", static_cast<double>(d.adhesion.state.N_l)).set("B_c", d.no_adhesion.state.c_over_R);
-  plot.set("B_Nr", static_cast<double>(d.no_adhesion.state.N_r)).set("B_Nl", static_cast<double>(d.no_adhesion.state.N_l));
+  Plot plot{"fig4", adhroll_paper_fig4_gp, {}};
+  plot.vars.set("load", d.load).set("rho", d.rho_over_R).set("N", static_cast<double>(d.N));
+  plot.vars.set("A_c", d.adhesion.state.c_over_R).set("A_Nr", static_cast<double>(d.adhesion.state.N_r));
+  plot.vars.set("A_Nl", static_cast<double>(d.adhesion.state.N_l)).set("B_c", d.no_adhesion.state.c_over_R);
+  plot.vars.set("B_Nr", static_cast<double>(d.no_adhesion.state.N_r)).set("B_Nl", static_cast<double>(d.no_adhesion.state.N_l));
 
   j["fig4"] = Json{{"load", d.load}, {"rho_over_R", d.rho_over_R}, {"N", d.N}, {"paper_N_r", 46}, {"paper_N_l", 53},
                    {"adhesion", fig4_case(d.adhesion)}, {"no_adhesion", fig4_case(d.no_adhesion)}};
@@ -186,9 +158,9 @@ Plot fig5(const fs::path& dir, const Fig5Data& d, Json& j) {
       sr_max = std::max(sr_max, p.S_r);
       if (k == &d.adhesion && p.P <= zoom_hi) zoom_sn = std::max(zoom_sn, p.S_n), zoom_sr = std::max(zoom_sr, p.S_r);
     }
-  Plot plot("fig5", adhroll_paper_fig5_gp);
-  plot.set("rho", d.rho_over_R).set("N", static_cast<double>(d.N)).set("P_max", d.P_max).set("P_min", d.adhesion.P_min);
-  plot.set_array("S_max", {sn_max, sr_max}).set_array("S_zoom", {zoom_sn, zoom_sr});
+  Plot plot{"fig5", adhroll_paper_fig5_gp, {}};
+  plot.vars.set("rho", d.rho_over_R).set("N", static_cast<double>(d.N)).set("P_max", d.P_max).set("P_min", d.adhesion.P_min);
+  plot.vars.set_array("S_max", {sn_max, sr_max}).set_array("S_zoom", {zoom_sn, zoom_sr});
 
   j["fig5"] = Json{{"rho_over_R", d.rho_over_R}, {"N", d.N}, {"P_max", d.P_max},
                    {"adhesion", fig5_curve(d.adhesion)}, {"no_adhesion", fig5_curve(d.no_adhesion)}};
@@ -203,10 +175,10 @@ Plot fig6(const fs::path& dir, const Fig6Data& d, Json& j) {
     csv << num(p.d) << "," << num(-p.d) << "," << num(p.M_single) << "," << num(p.M_gauss) << "\n";
   tools::write_text((dir / "fig6.csv").string(), csv.str());
 
-  Plot plot("fig6", adhroll_paper_fig6_gp);
-  plot.set("gamma", d.gamma_bar).set("p0", d.p0_bar).set("rho", d.rho_over_R).set("N", static_cast<double>(d.N));
-  plot.set("sigma", d.sigma_over_R).set("c_r", d.c_r).set("M_sat", d.M_saturation);
-  plot.set("d_min", d.points.front().d).set("d_max", d.points.back().d);
+  Plot plot{"fig6", adhroll_paper_fig6_gp, {}};
+  plot.vars.set("gamma", d.gamma_bar).set("p0", d.p0_bar).set("rho", d.rho_over_R).set("N", static_cast<double>(d.N));
+  plot.vars.set("sigma", d.sigma_over_R).set("c_r", d.c_r).set("M_sat", d.M_saturation);
+  plot.vars.set("d_min", d.points.front().d).set("d_max", d.points.back().d);
 
   j["fig6"] = Json{{"gamma_over_p0rho", d.gamma_bar}, {"p0_over_Estar", d.p0_bar}, {"rho_over_R", d.rho_over_R},
                    {"sigma_over_R", d.sigma_over_R}, {"N", d.N}, {"c_r_over_R", d.c_r}, {"M_saturation", d.M_saturation},
@@ -232,10 +204,10 @@ Plot fig7(const fs::path& dir, const Fig7Data& d, Json& j) {
     x_sat.push_back(k.x_saturation);
     M_max = std::max(M_max, k.M_saturation);
   }
-  Plot plot("fig7", adhroll_paper_fig7_gp);
-  plot.set("p0", d.p0_bar).set("N", static_cast<double>(d.N)).set("c", d.c_over_R).set("M_max", M_max);
-  plot.set("x_min", d.curves[0].points.front().x).set("x_max", d.curves[0].points.back().x);
-  plot.set_array("rho", rho).set_array("x_sat", x_sat);
+  Plot plot{"fig7", adhroll_paper_fig7_gp, {}};
+  plot.vars.set("p0", d.p0_bar).set("N", static_cast<double>(d.N)).set("c", d.c_over_R).set("M_max", M_max);
+  plot.vars.set("x_min", d.curves[0].points.front().x).set("x_max", d.curves[0].points.back().x);
+  plot.vars.set_array("rho", rho).set_array("x_sat", x_sat);
 
   Json curves = Json::array();
   for (const Fig7Curve& k : d.curves)
@@ -264,21 +236,11 @@ std::string png_terminal() {
   return cairo ? "pngcairo" : "png";
 }
 
-/// Runs one plot (its script on stdin, read as a file so that errors stop it); "" or what went wrong.
+/// Draws one plot; "" or what went wrong.
 std::string draw(const fs::path& dir, const std::string& terminal, Plot p) {
-  const fs::path png = dir / (p.name + ".png");
-  std::error_code ec;
-  fs::remove(png, ec);
-  p.set("csv", (dir / (p.name + ".csv")).string()).set("png", png.string()).set("terminal", terminal);
-  const std::vector<std::string> argv = {"gnuplot", "-e", p.vars, "/dev/stdin"};
-  tools::RunOptions opt;
-  opt.input = p.script;
-  const tools::ProcessResult r = tools::run_process(argv, opt);
-  const std::string where = "paper/" + p.name + ".gp (" + tools::command_line(argv) + ")";
-  if (r.exit_code != 0)
-    return "gnuplot failed on " + where + ", status " + std::to_string(r.exit_code) + ": " + r.err + r.out;
-  if (!fs::exists(png, ec) || fs::file_size(png, ec) == 0) return "gnuplot did not write " + png.string() + ": " + r.err;
-  return "";
+  const std::string png = (dir / (p.name + ".png")).string();
+  p.vars.set("csv", (dir / (p.name + ".csv")).string()).set("png", png).set("terminal", terminal);
+  return tools::run_gnuplot(p.vars, "paper/" + p.name + ".gp", png, p.script);
 }
 
 /// Draws every plot at once (one gnuplot each: they are independent) and checks each one.
