@@ -1,6 +1,7 @@
 # bench/: adhroll-bench (Google Benchmark timings) and adhroll-report (speed against error, REPORT.md + PNG).
 # Both binaries land in the build directory's top, beside adhroll and adhroll-generate.
 find_package(benchmark REQUIRED)
+find_package(CLI11 2 CONFIG REQUIRED)
 
 # What the figures were built with: they are published next to the compiler and flags.
 # A configured header, not -D definitions, so that flags with spaces and brackets survive intact.
@@ -22,7 +23,7 @@ add_test(NAME bench_smoke COMMAND adhroll-bench --benchmark_min_time=0.01)
 if(TARGET adhroll-generate)
   add_executable(adhroll-report report.cpp)
   set_target_properties(adhroll-report PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
-  target_link_libraries(adhroll-report PRIVATE adhroll::adhroll Boost::headers adhroll_warnings)
+  target_link_libraries(adhroll-report PRIVATE adhroll::adhroll adhroll_tools_common Boost::headers CLI11::CLI11 adhroll_warnings)
   target_include_directories(adhroll-report PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
   target_compile_definitions(adhroll-report PRIVATE ADHROLL_DEFAULT_TABLE_PATH="${PROJECT_SOURCE_DIR}/tables/default.h5")
   add_dependencies(adhroll-report adhroll-generate)
