@@ -1,5 +1,5 @@
 // What the fuzz targets do with one input, shared with the Catch2 replay of saved findings
-// (tests/test_reliability.cpp, "fuzz regressions"), so that both go through the same entry points.
+// (tests/test_fuzz_regressions.cpp), so that both go through the same entry points.
 #pragma once
 #include <cmath>
 #include <cstddef>
@@ -11,6 +11,7 @@
 
 #include "adhroll/error.hpp"
 #include "adhroll/table.hpp"
+#include "commands.hpp"  // runtime/cli: adhroll::cli::run, Output
 
 namespace adhroll::fuzz {
 
@@ -71,8 +72,9 @@ inline void make_cli_sandbox(const std::string& dir, const std::string& small_ta
 }
 
 /// Turns a fuzz input into argv for adhroll::cli::run: argv[0] = "adhroll", then the input split on
-/// '\n' and '\0'. Returns false for inputs the target skips: more than 64 arguments, an argument with
-/// a '/' (no paths outside the sandbox), or the `figures` command (it writes files and runs gnuplot).
+/// '\n' and '\0'. Returns false for inputs the target skips: more than 64 arguments, or an argument with
+/// a '/' (no paths outside the sandbox). (`adhroll figures`, which writes files and runs gnuplot, is not
+/// among the commands run() is given here: it answers "unknown command".)
 /// The value after --table (or of --table=) is prefixed with the sandbox directory.
 inline bool cli_args(const std::uint8_t* data, std::size_t size, const std::string& sandbox, std::vector<std::string>& args) {
   args.assign(1, "adhroll");
@@ -90,7 +92,6 @@ inline bool cli_args(const std::uint8_t* data, std::size_t size, const std::stri
   if (args.size() > 65) return false;
   for (std::size_t i = 1; i < args.size(); ++i)
     if (args[i].find('/') != std::string::npos) return false;
-  if (args.size() > 1 && args[1] == "figures") return false;
   for (std::size_t i = 1; i < args.size(); ++i) {
     if (args[i] == "--table" && i + 1 < args.size()) args[i + 1] = sandbox + "/" + args[i + 1];
     else if (args[i].rfind("--table=", 0) == 0) args[i] = "--table=" + sandbox + "/" + args[i].substr(8);
@@ -100,5 +101,8 @@ inline bool cli_args(const std::uint8_t* data, std::size_t size, const std::stri
 
 /// True if `out` looks like the JSON object every command prints.
 inline bool is_json_object(const std::string& out) { return !out.empty() && out.front() == '{' && out.back() == '}'; }
+
+/// What run() may print: a command's JSON object, or (for --help, help and --version) some text.
+inline bool is_valid_output(const cli::Output& out) { return out.json ? is_json_object(out.text) : !out.text.empty(); }
 
 }  // namespace adhroll::fuzz

@@ -2,11 +2,12 @@
 // function main() calls). The input is split on '\n' and '\0' into argv[1..] (entry_points.hpp, shared
 // with the Catch2 replay of saved findings).
 //
-// Expected: a JSON object, or adhroll::Error. A bug: any other exception (uncaught, so libFuzzer
+// Expected: a JSON object (help text for --help, help and --version), or adhroll::Error. A bug: any other exception (uncaught, so libFuzzer
 // reports it), a crash or sanitizer report, or output that is not a JSON object.
 //
 // Sandbox: --table only ever reaches a temporary directory holding a small valid table (t.h5), junk
-// (junk.h5) and a directory (dir.h5); the `figures` command is skipped (see cli_args()).
+// (junk.h5) and a directory (dir.h5). The fuzzed command set is the query commands' (no `figures`: it is
+// added by the adhroll executable alone, so nothing here writes files or runs gnuplot).
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
@@ -42,9 +43,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   for (const std::string& a : args) argv.push_back(a.c_str());
   argv.push_back(nullptr);
   try {
-    const std::string out = adhroll::cli::run(static_cast<int>(args.size()), argv.data()).text;
-    if (!adhroll::fuzz::is_json_object(out)) {
-      std::fprintf(stderr, "fuzz_cli_args: BUG: output is not a JSON object: %.200s\n", out.c_str());
+    const adhroll::cli::Output out = adhroll::cli::run(static_cast<int>(args.size()), argv.data());
+    if (!adhroll::fuzz::is_valid_output(out)) {
+      std::fprintf(stderr, "fuzz_cli_args: BUG: output is not a JSON object (or help text): %.200s\n", out.text.c_str());
       std::abort();
     }
   } catch (const adhroll::Error&) {

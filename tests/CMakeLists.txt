@@ -10,7 +10,7 @@ target_link_libraries(adhroll_test_main PUBLIC Catch2::Catch2)
 # One executable per area; ctest sees every TEST_CASE through catch_discover_tests.
 function(adhroll_test name)
   add_executable(${name} ${ARGN} $<TARGET_OBJECTS:adhroll_test_main>)
-  target_link_libraries(${name} PRIVATE adhroll::adhroll Catch2::Catch2 Boost::headers Eigen3::Eigen adhroll_warnings)
+  target_link_libraries(${name} PRIVATE adhroll::adhroll Catch2::Catch2 Boost::headers adhroll_warnings)
   catch_discover_tests(${name})
 endfunction()
 
@@ -22,7 +22,7 @@ adhroll_test(test_integral_equation test_integral_equation.cpp)
 target_compile_definitions(test_exact PRIVATE ADHROLL_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 
 adhroll_test(test_table test_table.cpp)
-target_link_libraries(test_table PRIVATE adhroll_generator)
+target_link_libraries(test_table PRIVATE adhroll_generator Eigen3::Eigen)
 target_compile_definitions(test_table PRIVATE
   ADHROLL_DEFAULT_TABLE_PATH="${PROJECT_SOURCE_DIR}/tables/default.h5"
   ADHROLL_DEFAULT_SPEC_PATH="${PROJECT_SOURCE_DIR}/tables/default.spec")
@@ -47,31 +47,53 @@ add_library(header_check OBJECT ${header_sources})
 target_link_libraries(header_check PRIVATE adhroll::adhroll Eigen3::Eigen adhroll_warnings)
 target_compile_options(header_check PRIVATE -std=c++17)
 
-# Reliability: bad input through the library and the CLI, corrupt tables, an interrupted
-# generator. It runs the built programs, and damages copies of the default table with the HDF5 C API.
-adhroll_test(test_reliability test_reliability.cpp)
-target_link_libraries(test_reliability PRIVATE hdf5::hdf5 adhroll_tools_common nlohmann_json::nlohmann_json)
-target_compile_definitions(test_reliability PRIVATE
-  ADHROLL_CLI="$<TARGET_FILE:adhroll_cli>"
-  ADHROLL_DEFAULT_TABLE_PATH="${PROJECT_SOURCE_DIR}/tables/default.h5")
-add_dependencies(test_reliability adhroll_cli)
+# Reliability, one executable per area (they share reliability_util.hpp): bad input through the library
+# (test_input) and the command-line tools (test_cli), corrupt tables (test_corrupt_tables), the generator's
+# refusals and interruptions (test_generator), and the fuzzers' findings replayed through the fuzz targets'
+# entry points (test_fuzz_regressions). They run the built programs.
+set(adhroll_programs ADHROLL_CLI="$<TARGET_FILE:adhroll_cli>" ADHROLL_DEFAULT_TABLE_PATH="${PROJECT_SOURCE_DIR}/tables/default.h5")
 if(TARGET adhroll-generate)
-  target_compile_definitions(test_reliability PRIVATE ADHROLL_GENERATE="$<TARGET_FILE:adhroll-generate>")
-  add_dependencies(test_reliability adhroll-generate)
+  list(APPEND adhroll_programs ADHROLL_GENERATE="$<TARGET_FILE:adhroll-generate>")
 else()
-  target_compile_definitions(test_reliability PRIVATE ADHROLL_GENERATE="")
+  list(APPEND adhroll_programs ADHROLL_GENERATE="")
 endif()
+if(TARGET adhroll-report)
+  list(APPEND adhroll_programs ADHROLL_REPORT="$<TARGET_FILE:adhroll-report>")
+else()
+  list(APPEND adhroll_programs ADHROLL_REPORT="")
+endif()
+function(adhroll_reliability_test name)
+  adhroll_test(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE adhroll_tools_common)
+  target_compile_definitions(${name} PRIVATE ${adhroll_programs})
+  add_dependencies(${name} adhroll_cli)
+  foreach(t adhroll-generate adhroll-report)
+    if(TARGET ${t})
+      add_dependencies(${name} ${t})
+    endif()
+  endforeach()
+endfunction()
+
+adhroll_reliability_test(test_input)
+adhroll_reliability_test(test_cli)
+target_link_libraries(test_cli PRIVATE adhroll_cli_commands nlohmann_json::nlohmann_json)
+adhroll_reliability_test(test_corrupt_tables)
+target_link_libraries(test_corrupt_tables PRIVATE hdf5::hdf5)  # it damages copies of the default table
+if(TARGET adhroll_generator)
+  adhroll_reliability_test(test_generator)
+  target_link_libraries(test_generator PRIVATE adhroll_generator)
+endif()
+adhroll_reliability_test(test_fuzz_regressions)
+target_link_libraries(test_fuzz_regressions PRIVATE adhroll_cli_commands)
+target_include_directories(test_fuzz_regressions PRIVATE ${PROJECT_SOURCE_DIR}/fuzz)
+target_compile_definitions(test_fuzz_regressions PRIVATE ADHROLL_FUZZ_DIR="${PROJECT_SOURCE_DIR}/fuzz")
 
 # Thread safety (Catch2 tag [threads]; ctest label "threads", which the tsan test preset selects).
 add_executable(test_threads test_threads.cpp $<TARGET_OBJECTS:adhroll_test_main>)
-target_link_libraries(test_threads PRIVATE adhroll::adhroll Catch2::Catch2 Threads::Threads adhroll_warnings)
+target_link_libraries(test_threads PRIVATE adhroll::adhroll adhroll_tools_common Catch2::Catch2 Threads::Threads adhroll_warnings)
 target_compile_definitions(test_threads PRIVATE ADHROLL_DEFAULT_TABLE_PATH="${PROJECT_SOURCE_DIR}/tables/default.h5")
 catch_discover_tests(test_threads PROPERTIES LABELS threads)
 
 # The paper's figures (tag [paper]): the data and `adhroll figures` (paper/).
 adhroll_test(test_paper test_paper.cpp)
 target_link_libraries(test_paper PRIVATE adhroll_paper nlohmann_json::nlohmann_json)
-# test_reliability also replays the fuzz findings (fuzz/regressions/) through the fuzz targets' entry points.
-target_link_libraries(test_reliability PRIVATE adhroll_cli_commands)
-target_include_directories(test_reliability PRIVATE ${PROJECT_SOURCE_DIR}/fuzz)
-target_compile_definitions(test_reliability PRIVATE ADHROLL_FUZZ_DIR="${PROJECT_SOURCE_DIR}/fuzz")
