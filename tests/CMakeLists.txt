@@ -27,6 +27,9 @@ target_compile_definitions(test_table PRIVATE
   ADHROLL_DEFAULT_TABLE_PATH="${PROJECT_SOURCE_DIR}/tables/default.h5"
   ADHROLL_DEFAULT_SPEC_PATH="${PROJECT_SOURCE_DIR}/tables/default.spec")
 
+# The table's fast cube root against its documented error bound.
+adhroll_test(test_fast_cbrt test_fast_cbrt.cpp)
+
 # The installed package works for a downstream project (find_package(adhroll CONFIG REQUIRED)).
 add_test(NAME consumer_find_package COMMAND ${CMAKE_COMMAND}
   -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer

@@ -1,12 +1,17 @@
 // The paper's claims about its Figs. 3-7 (docs/model.md §6-§7), asserted on the numbers that
-// `adhroll figures` plots (runtime/cli/figures.hpp) and on the library directly. Tag [paper].
+// `adhroll figures` plots (paper/figures.hpp) and on the library directly. Tag [paper].
 #include <catch2/catch.hpp>
+
+#include <boost/math/constants/constants.hpp>
+#include <boost/math/quadrature/gauss_kronrod.hpp>
+#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <functional>
 #include <fstream>
 #include <limits>
 #include <string>
@@ -14,6 +19,7 @@
 
 #include "adhroll/asperity.hpp"
 #include "adhroll/cylinder.hpp"
+#include "adhroll/exact.hpp"
 #include "adhroll/table.hpp"
 #include "figures.hpp"  // paper/
 #include "output.hpp"   // paper/
@@ -23,7 +29,10 @@ using namespace adhroll;
 
 namespace {
 
-constexpr double pi = 3.141592653589793238462643383279502884;
+using boost::math::double_constants::pi;
+using boost::math::double_constants::root_two;
+using boost::math::double_constants::root_two_pi;
+using boost::math::double_constants::two_pi;
 
 double rel(double a, double b) { return std::fabs(a - b) / std::max(std::fabs(a), std::fabs(b)); }
 
@@ -32,7 +41,18 @@ double rel(double a, double b) { return std::fabs(a - b) / std::max(std::fabs(a)
 double dw_no_contact(double p0) { return 17.0 / 12.0 * pi * p0 * std::pow(4.0 * p0 / pi, 4); }
 
 /// Standard normal CDF, written here independently of the library.
-double Phi(double z) { return 0.5 * std::erfc(-z / std::sqrt(2.0)); }
+double Phi(double z) { return 0.5 * std::erfc(-z / root_two); }
+
+/// The loss per cycle from the withdrawal states themselves: dw = -integral of q^l(c) dc over [c^l, c^r]
+/// (q^r = 0 there), rho units, by adaptive Gauss-Kronrod on the exact model's states. c = c^l + (c^r - c^l) u^2
+/// removes the fold's sqrt(c - c^l), so the integrand is smooth in u. Returns the integral; *error gets the
+/// quadrature's own error estimate.
+double dw_by_quadrature(double gamma_bar, double p0_bar, double* error) {
+  const ExactAsperity e(Material(gamma_bar, p0_bar));
+  const double cl = e.c_l(), w = e.c_r() - e.c_l();
+  const auto f = [&](double u) { return -e.withdrawal(cl + w * u * u).q_over_Estar_rho2 * 2.0 * w * u; };
+  return boost::math::quadrature::gauss_kronrod<double, 61>::integrate(f, 0.0, 1.0, 15, 1e-14, error);
+}
 
 const paper::Fig4Data& fig4() {
   static const paper::Fig4Data d = paper::fig4_data();
@@ -206,7 +226,7 @@ TEST_CASE("Fig. 6: single-level M jumps at d = -c^r, Gaussian M rises smoothly, 
   const double cr = cyl.c_r_over_R();
   CHECK(cr == d.c_r);
   // The level: N dw/(2 pi), and dw is the no-contact closed form here (lambda = 0.52 <= 0.655; 1e-12: rounding).
-  const double level = static_cast<double>(d.N) * cyl.dw_over_EstarR3() / (2.0 * pi);
+  const double level = static_cast<double>(d.N) * cyl.dw_over_EstarR3() / two_pi;
   CHECK(rel(d.M_saturation, level) < 1e-15);
   CHECK(rel(cyl.dw_over_EstarR3(), dw_no_contact(d.p0_bar) * std::pow(d.rho_over_R, 3)) < 1e-12);
   // The jump: 0 for c < c^r (the double below), the full level from c^r on.
@@ -219,7 +239,7 @@ TEST_CASE("Fig. 6: single-level M jumps at d = -c^r, Gaussian M rises smoothly, 
   // Gaussian: continuous and monotone in c. d is ascending, so M falls; its steepest slope is level phi(0)/sigma,
   // which bounds every step between neighbours (plus 4 ulp of the level: the pair at c^r and the double below it is
   // 2e-19 apart, far below M's own rounding).
-  const double slope = level / (std::sqrt(2.0 * pi) * d.sigma_over_R);
+  const double slope = level / (root_two_pi * d.sigma_over_R);
   for (std::size_t i = 1; i < d.points.size(); ++i) {
     const paper::Fig6Point &a = d.points[i - 1], &b = d.points[i];
     CHECK(b.M_gauss <= a.M_gauss);
@@ -240,16 +260,22 @@ TEST_CASE("Fig. 7: M grows with gamma, saturates for lambda <= 0.65519, and is l
   REQUIRE(d.curves.size() == 2);
   for (const paper::Fig7Curve& k : d.curves) {
     INFO("rho/R = " << k.rho_over_R);
-    // The closed-form level, from docs/model.md independently of figures.cpp.
-    const double level = static_cast<double>(d.N) * dw_no_contact(d.p0_bar) * std::pow(k.rho_over_R, 3) / (2.0 * pi);
+    const double rho3 = std::pow(k.rho_over_R, 3), N = static_cast<double>(d.N);
+    // The closed-form level (docs/model.md), for the rising part below it.
+    const double level = N * dw_no_contact(d.p0_bar) * rho3 / two_pi;
     CHECK(rel(k.M_saturation, level) < 1e-14);
     int saturated = 0, rising = 0;
     for (std::size_t i = 0; i < k.points.size(); ++i) {
       const paper::Fig7Point& p = k.points[i];
       if (p.lambda <= lambda_landing_switch() * (1 - 1e-9)) {
-        // The loop lies wholly on the no-contact branch: dw = (17/12) pi p0bar b*^4 whatever gammabar. 1e-12: the
-        // closed forms in Maugis units and their rescaling by F D ~ gammabar^(5/3) round at ~1e-15.
-        CHECK(rel(p.M, level) < 1e-12);
+        // Saturated: the loop lies wholly on the no-contact branch. Against the loss integrated from this
+        // material's own withdrawal states (M = N dw/(2 pi), GM2007 (4.2)-(4.3)): the quadrature converges to its
+        // 1e-14 target (its estimate is checked), the exact states are solved to ~1e-14, and over gammabar <= 1
+        // the two agree to 2e-13 (measured); 1e-11 leaves a margin of 50.
+        double error = 0;
+        const double dw = dw_by_quadrature(p.gamma_bar, d.p0_bar, &error);
+        CHECK(error <= 1e-13 * dw);
+        CHECK(rel(p.M, N * dw * rho3 / two_pi) < 1e-11);
         ++saturated;
       } else if (p.lambda > lambda_landing_switch() * (1 + 1e-9) && i + 1 < k.points.size()) {
         CHECK(k.points[i + 1].M > p.M);  // strictly rising with gamma below saturation
@@ -274,29 +300,64 @@ TEST_CASE("Fig. 7: M grows with gamma, saturates for lambda <= 0.65519, and is l
   CHECK(rel(d.curves[1].M_saturation / d.curves[0].M_saturation, std::pow(0.012 / 0.01, 3)) < 1e-14);
 }
 
-TEST_CASE("adhroll figures writes the five PNGs and CSVs", "[paper]") {
+namespace {
+
+/// Runs `call`, which must throw adhroll::Error of `kind`; returns its message.
+std::string error_of(const std::function<void()>& call, ErrorKind kind) {
+  try {
+    call();
+  } catch (const Error& e) {
+    CHECK(static_cast<int>(e.kind()) == static_cast<int>(kind));
+    return e.what();
+  }
+  FAIL_CHECK("no adhroll::Error");
+  return "";
+}
+
+}  // namespace
+
+TEST_CASE("adhroll figures writes the five PNGs and CSVs and sums them up in JSON", "[paper]") {
   REQUIRE(std::system("command -v gnuplot >/dev/null 2>&1") == 0);  // scripts/install-deps.sh installs gnuplot-nox
   namespace fs = std::filesystem;
   const fs::path dir = fs::temp_directory_path() /
                        ("adhroll-test-figures-" + std::to_string(std::chrono::steady_clock::now().time_since_epoch().count()));
-  const std::string json = paper::write_figures((dir / "sub").string());  // creates missing parents too
+  const nlohmann::json j = nlohmann::json::parse(paper::write_figures((dir / "sub").string()));  // creates parents too
+  std::vector<std::string> files;
   for (int k = 3; k <= 7; ++k)
     for (const char* ext : {".png", ".csv"}) {
       const fs::path f = dir / "sub" / ("fig" + std::to_string(k) + ext);
       INFO(f.string());
       REQUIRE(fs::exists(f));
       CHECK(fs::file_size(f) > 0);
+      files.push_back(f.filename().string());
     }
+  CHECK(j["files"] == files);
+  std::size_t entries = 0;
+  for (const auto& e : fs::directory_iterator(dir / "sub")) entries += e.is_regular_file() ? 1 : 0;
+  CHECK(entries == files.size());  // nothing else: the scripts live in paper/, no logs or probes are left
   // Each CSV starts with its header line.
   std::ifstream csv(dir / "sub" / "fig4.csv");
   std::string header;
   std::getline(csv, header);
   CHECK(header.rfind("case,gamma_over_p0rho,index,side,x_over_R", 0) == 0);
-  CHECK(json.front() == '{');
-  CHECK(json.find("\"fig7\"") != std::string::npos);
-  // A directory that cannot be created is an adhroll::Error.
+  // The summary carries the plotted numbers at full precision.
+  CHECK(j["fig4"]["adhesion"]["c_over_R"].get<double>() == fig4().adhesion.state.c_over_R);
+  CHECK(j["fig4"]["adhesion"]["N_l"].get<long long>() == fig4().adhesion.state.N_l);
+  CHECK(j["fig5"]["adhesion"]["P_min_with_contact"].get<double>() == fig5().adhesion.P_min);
+  CHECK(j["fig6"]["M_saturation"].get<double>() == paper::fig6_data().M_saturation);
+  CHECK(j["fig3"][1]["dw_quadrature"].get<double>() == paper::fig3_data()[1].dw_quadrature);
+
+  // Failures are errors of their kind: an empty --out is bad input; a directory that cannot be created and
+  // a missing gnuplot are I/O failures (exit 1 in the tool, like bad input; never bad_table's 2).
+  CHECK_THAT(error_of([] { paper::write_figures(""); }, ErrorKind::bad_argument), Catch::Matchers::Contains("--out DIR is empty"));
   std::ofstream(dir / "plain-file") << "x";
-  CHECK_THROWS_AS(paper::write_figures((dir / "plain-file" / "out").string()), Error);
+  CHECK_THAT(error_of([&] { paper::write_figures((dir / "plain-file" / "out").string()); }, ErrorKind::io),
+             Catch::Matchers::Contains("cannot create the directory"));
+  const std::string path = std::getenv("PATH") ? std::getenv("PATH") : "";
+  ::setenv("PATH", (dir / "sub").c_str(), 1);  // a PATH without gnuplot
+  const std::string no_gnuplot = error_of([&] { paper::write_figures((dir / "again").string()); }, ErrorKind::io);
+  ::setenv("PATH", path.c_str(), 1);
+  CHECK_THAT(no_gnuplot, Catch::Matchers::Contains("needs gnuplot on PATH"));
   std::error_code ec;
   fs::remove_all(dir, ec);
 }
