@@ -11,7 +11,7 @@ configure_file(build_info.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/build_info.hpp @ONL
 
 add_executable(adhroll-bench bench.cpp)
 set_target_properties(adhroll-bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
-target_link_libraries(adhroll-bench PRIVATE adhroll::adhroll benchmark::benchmark adhroll_warnings)
+target_link_libraries(adhroll-bench PRIVATE adhroll::adhroll Boost::headers benchmark::benchmark adhroll_warnings)
 target_include_directories(adhroll-bench PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
 # BM_TableLoad reads the shipped table itself (file and image paths).
 target_compile_definitions(adhroll-bench PRIVATE ADHROLL_DEFAULT_TABLE_PATH="${PROJECT_SOURCE_DIR}/tables/default.h5")

@@ -7,6 +7,8 @@
 #include <cstdint>
 #include <string>
 
+#include <boost/math/constants/constants.hpp>
+
 #include "adhroll/exact.hpp"
 
 namespace adhroll::bench {
@@ -48,7 +50,7 @@ struct MaterialPoint {
 /// gammabar giving Maugis parameter lambda at p0bar: lambda = 2 p0bar^(2/3) (9/(16 pi gammabar))^(1/3)
 /// (docs/model.md §2) inverted, gammabar = 9 p0bar^2 / (2 pi lambda^3).
 inline double gamma_bar_for_lambda(double lambda, double p0_bar) noexcept {
-  constexpr double pi = 3.141592653589793238462643383279502884;
+  using boost::math::double_constants::pi;
   return 9.0 * p0_bar * p0_bar / (2.0 * pi * lambda * lambda * lambda);
 }
 

@@ -8,6 +8,7 @@
 // whose modulus approaches 1 only at s = r, where its complement |r - s|/max(r, s) is formed exactly.
 // The gap is h(r) = u(r) + r^2/2 - c (parabolic tip, c > 0 pressed in).
 #include <algorithm>
+#include <boost/math/constants/constants.hpp>
 #include <boost/math/quadrature/gauss_kronrod.hpp>
 #include <boost/math/quadrature/tanh_sinh.hpp>
 #include <boost/math/special_functions/ellint_1.hpp>
@@ -23,7 +24,7 @@ using namespace adhroll;
 
 namespace {
 
-constexpr double pi = 3.141592653589793238462643383279502884;
+using boost::math::double_constants::pi;
 constexpr double eps = std::numeric_limits<double>::epsilon();
 
 // gammabar for a Maugis lambda at fixed p0bar: docs/model.md §2, lambda = 2 p0^(2/3) (9/(16 pi g))^(1/3).

@@ -1,6 +1,7 @@
 // The exact Maugis-Dugdale curve. Every formula cites GM2007 (as corrected in docs/model.md), docs/model.md or Maugis (1992).
 #include "adhroll/exact.hpp"
 
+#include <boost/math/constants/constants.hpp>
 #include <boost/math/quadrature/gauss_kronrod.hpp>
 #include <boost/math/tools/toms748_solve.hpp>
 #include <cmath>
@@ -14,8 +15,8 @@ namespace adhroll {
 
 namespace {
 
-constexpr double pi = 3.141592653589793238462643383279502884;
-constexpr double half_pi = 1.570796326794896619231321691639751442;
+using boost::math::double_constants::half_pi;
+using boost::math::double_constants::pi;
 
 // A1(theta) = alpha sqrt(1-alpha^2) + (1 - 2 alpha^2) theta = sin(2t)/2 - t cos(2t), alpha = cos t.
 // It is O(t^3) built from O(t) terms, so for small t use its series (docs/model.md §11):

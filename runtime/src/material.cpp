@@ -2,12 +2,14 @@
 
 #include <cmath>
 
+#include <boost/math/constants/constants.hpp>
+
 #include "adhroll/detail/check.hpp"
 
 namespace adhroll {
 
 namespace {
-constexpr double pi = 3.141592653589793238462643383279502884;
+using boost::math::double_constants::pi;
 }
 
 double maugis_lambda(double g, double p) noexcept {
