@@ -34,7 +34,6 @@
 #include <time.h>
 #include <unistd.h>
 
-#include <CLI/CLI.hpp>
 #include <boost/math/constants/constants.hpp>
 // Boost 1.74's pchip.hpp calls isnan unqualified; g++ 12 needs it in scope.
 using std::isnan;
@@ -45,6 +44,7 @@ using std::isnan;
 #include "adhroll/exact.hpp"
 #include "adhroll/table.hpp"
 #include "adhroll/version.hpp"
+#include "adhroll_tools/command_line.hpp"
 #include "adhroll_tools/files.hpp"
 #include "adhroll_tools/gnuplot.hpp"
 #include "adhroll_tools/process.hpp"
@@ -1273,8 +1273,7 @@ const char* const kFooter =
 /// Parses the command line into `o`; false (after printing help or the version) when there is nothing to run.
 bool parse(int argc, char** argv, Options& o) {
   CLI::App app(kDescription, "adhroll-report");
-  app.set_help_flag("-h,--help", "print this help and exit");
-  app.set_version_flag("--version", "adhroll-report " ADHROLL_VERSION_STRING, "print the version and exit");
+  tools::add_help_and_version(app, ADHROLL_VERSION_STRING);
   app.footer(kFooter);
   app.add_option("--out", o.out_dir, "the directory to write into (created if missing)")->type_name("DIR")->required();
   app.add_flag("--quick", o.quick, "a small run (one generated table, 40 materials, 3 repetitions): the ctest smoke test");
@@ -1286,17 +1285,7 @@ bool parse(int argc, char** argv, Options& o) {
       ->type_name("N");
   app.add_option("--generator", o.generator, "the adhroll-generate to make the tables with (default: the one beside "
                                              "this program)")->type_name("PATH");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::CallForHelp&) {
-    std::cout << app.help();
-    return false;
-  } catch (const CLI::CallForVersion& e) {
-    std::cout << e.what() << '\n';
-    return false;
-  } catch (const CLI::ParseError& e) {
-    throw Error(ErrorKind::bad_argument, e.what());
-  }
+  if (!tools::parse_command_line(app, argc, argv)) return false;
   o.plot = !no_plot;
   return true;
 }
@@ -1305,16 +1294,5 @@ bool parse(int argc, char** argv, Options& o) {
 
 int main(int argc, char** argv) {
   Options opt;
-  try {
-    if (!parse(argc, argv, opt)) return 0;
-  } catch (const std::exception& e) {
-    std::cerr << "adhroll-report: error: " << e.what() << "\nRun 'adhroll-report --help' for usage.\n";
-    return 1;
-  }
-  try {
-    return run(opt);
-  } catch (const std::exception& e) {
-    std::cerr << "adhroll-report: error: " << e.what() << '\n';
-    return 1;
-  }
+  return tools::tool_main("adhroll-report", [&] { return parse(argc, argv, opt); }, [&] { return run(opt); });
 }

@@ -11,9 +11,8 @@
 #include <thread>
 #include <unistd.h>
 
-#include <CLI/CLI.hpp>
-
 #include "adhroll/version.hpp"
+#include "adhroll_tools/command_line.hpp"
 #include "adhroll_tools/files.hpp"
 #include "adhroll_tools/time.hpp"
 #include "build.hpp"
@@ -53,12 +52,11 @@ const char* const kFooter =
 /// Parses the command line; returns false (after printing help or the version) when there is nothing to build.
 bool parse(int argc, char** argv, Options& o) {
   CLI::App app(kDescription, "adhroll-generate");
-  app.set_help_flag("-h,--help", "print this help and exit");
-  app.set_version_flag("--version", "adhroll-generate " ADHROLL_VERSION_STRING, "print the version and exit");
+  tools::add_help_and_version(app, ADHROLL_VERSION_STRING);
   app.footer(kFooter);
   app.add_option("--spec", o.spec_path,
                  "the table to build, as 'key = value' lines (tables/README.md lists the keys, their ranges and "
-                 "defaults); default: the default table's spec (tables/default.spec)")
+                 "defaults; --print-spec without --spec prints the defaults); default: the default table's spec")
       ->type_name("FILE");
   app.add_option("--out", o.out, "the table file to write (required unless --print-spec)")->type_name("FILE");
   app.add_option("--threads", o.threads, "worker threads, in [1, 256] (default: the hardware's, here " +
@@ -66,18 +64,8 @@ bool parse(int argc, char** argv, Options& o) {
       ->check(CLI::Range(1, 256))
       ->type_name("N");
   app.add_flag("--print-spec", o.print_spec, "print the canonical text of the spec that would be "
-                                                                   "used (the default, or --spec's) and exit");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::CallForHelp&) {
-    std::cout << app.help();
-    return false;
-  } catch (const CLI::CallForVersion& e) {
-    std::cout << e.what() << '\n';
-    return false;
-  } catch (const CLI::ParseError& e) {
-    throw Error(ErrorKind::bad_argument, e.what());
-  }
+                                             "used (the default, or --spec's) and exit");
+  if (!tools::parse_command_line(app, argc, argv)) return false;
   if (!o.print_spec && o.out.empty()) throw Error(ErrorKind::bad_argument, "missing --out FILE");
   return true;
 }
@@ -143,17 +131,12 @@ int generate(const Options& o) {
 
 int main(int argc, char** argv) {
   Options o;
-  try {
-    if (!parse(argc, argv, o)) return 0;
-  } catch (const std::exception& e) {
-    std::cerr << "adhroll-generate: error: " << e.what() << "\nRun 'adhroll-generate --help' for usage.\n";
-    return 1;
-  }
-  try {
-    return generate(o);
-  } catch (const std::exception& e) {
-    if (!g_tmp.empty()) ::unlink(g_tmp.c_str());
-    std::cerr << "adhroll-generate: error: " << e.what() << '\n';
-    return 1;
-  }
+  return tools::tool_main("adhroll-generate", [&] { return parse(argc, argv, o); }, [&] {
+    try {
+      return generate(o);
+    } catch (...) {
+      if (!g_tmp.empty()) ::unlink(g_tmp.c_str());
+      throw;
+    }
+  });
 }
