@@ -38,6 +38,7 @@ add_test(NAME consumer_find_package COMMAND ${CMAKE_COMMAND}
 
 # Each public header compiles on its own (one translation unit per header).
 file(GLOB adhroll_public_headers RELATIVE ${PROJECT_SOURCE_DIR}/runtime/include ${PROJECT_SOURCE_DIR}/runtime/include/adhroll/*.hpp)
+list(APPEND adhroll_public_headers adhroll/version.hpp)  # generated into the build tree
 set(header_sources "")
 foreach(h ${adhroll_public_headers})
   string(MAKE_C_IDENTIFIER ${h} id)

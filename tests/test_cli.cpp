@@ -372,6 +372,9 @@ TEST_CASE("adhroll asperity prints the library's values, table and exact", "[rel
   std::vector<std::string> exact = args;
   exact.insert(exact.end(), {"--source", "exact"});
   check_asperity_json(cli_json(exact), ExactAsperity(Material(0.01, 0.1)), cs);
+  // Tiny penetrations that strtod flags as underflow (ERANGE) are still the numbers written: accepted.
+  check_asperity_json(cli_json({"asperity", "--gamma", "0.01", "--p0", "0.1", "--c", "1e-320,-4.9e-324"}),
+                      TableSet::embedded().asperity(0.01, 0.1), {1e-320, -4.9e-324});
   // A value that starts with '-', given as the next argument; and an explicit --table.
   check_asperity_json(cli_json({"asperity", "--gamma", "0.1", "--p0", "0.1", "--c", "-0.105", "--table", default_table}),
                       TableSet::open(default_table).asperity(0.1, 0.1), {-0.105});
