@@ -433,6 +433,7 @@ QuerySet typical_subset(const QuerySet& qs) {
 /// typical subset, or the p0bar slice). To compare another method, add it to asperity_methods().
 struct AsperityMethod {
   std::string method, resolution;
+  std::string plot_label;      ///< its point's label on the plot
   std::string breakdown_name;  ///< its column in "Where the error sits" ("": not listed, as the reference)
   bool reference = false;      ///< the exact model: its rows say "the reference"
   std::string note;            ///< on its row for the whole set
@@ -445,6 +446,7 @@ AsperityMethod exact_method(const QuerySet& qs) {
   AsperityMethod m;
   m.method = "exact root solve (`ExactAsperity`)";
   m.resolution = "—";
+  m.plot_label = "exact (error 0)";
   m.reference = true;
   m.note = "the reference";
   m.setup_us = qs.exact_construct_us;
@@ -470,6 +472,15 @@ struct TableCase {
   double generate_s = 0;
 };
 
+/// A table's label on the plot: "lambda nodes per decade/curve nodes", * for the shipped default.
+std::string plot_label_of(const TableCase& tc) {
+  std::string t = tc.label.substr(0, tc.label.find(" (default)"));  // "130/dec × 700 (default)" -> "130/700*"
+  const std::string per_decade = "/dec × ";
+  const std::size_t at = t.find(per_decade);
+  if (at != std::string::npos) t.replace(at, per_decade.size(), "/");
+  return t + (tc.shipped ? "*" : "");
+}
+
 /// adhroll's table: one bound scene per material of `materials` (shared by its query sets).
 AsperityMethod table_method(const TableSet& ts, const TableCase& tc, const QuerySet& materials) {
   auto scenes = std::make_shared<std::vector<Asperity>>();
@@ -478,6 +489,7 @@ AsperityMethod table_method(const TableSet& ts, const TableCase& tc, const Query
   AsperityMethod m;
   m.method = "adhroll table";
   m.resolution = tc.label;
+  m.plot_label = plot_label_of(tc);
   m.breakdown_name = "table " + tc.label;
   m.setup_us = std::chrono::duration<double, std::micro>(Clock::now() - t0).count() / static_cast<double>(materials.material.size());
   m.table_bytes = static_cast<double>(ts.info().bytes);
@@ -534,6 +546,7 @@ AsperityMethod pchip_method(const QuerySet& qs, int nodes) {
   AsperityMethod m;
   m.method = "Boost.Math `pchip` per material";
   m.resolution = std::to_string(nodes) + " c nodes";
+  m.plot_label = "pchip " + m.resolution;
   m.breakdown_name = "pchip";
   m.note = "no batch call; its binary search is included";
   m.setup_us = std::chrono::duration<double, std::micro>(Clock::now() - t0).count() / static_cast<double>(qs.exact.size());
@@ -606,6 +619,7 @@ AsperityMethod bilinear_method(double p0_bar, std::size_t n_gamma, std::size_t n
   AsperityMethod m;
   m.method = "naive bilinear over (log γ̄, c)";
   m.resolution = std::to_string(n_gamma) + " × " + std::to_string(n_c);
+  m.plot_label = "bilinear " + m.resolution;
   m.note = "built in " + fixed(build_s, 1) + " s for this one p̄0";
   m.table_bytes = static_cast<double>(br->node.size() * sizeof(double));
   m.scene_bytes = 0;
@@ -681,7 +695,7 @@ CylinderSet make_cylinder_set(std::uint64_t seed, bool quick) {
 
 /// One model under Fig. 4's cylinder: its answers and its timed passes (P(c), and all roots of P(c) = P).
 struct CylinderMethod {
-  std::string method, resolution;
+  std::string method, resolution, plot_label;
   double table_bytes = 0, setup_us = 0;
   bool reference = false;
   std::vector<double> P;
@@ -691,13 +705,15 @@ struct CylinderMethod {
 
 template <class Model>
 std::unique_ptr<CylinderMethod> cylinder_method(Model model, const CylinderSet& cs, const std::string& method,
-                                                const std::string& resolution, double table_bytes) {
+                                                const std::string& resolution, const std::string& plot_label,
+                                                double table_bytes) {
   const auto t0 = Clock::now();
   auto cyl = std::make_shared<const BasicCylinder<Model>>(std::move(model), Geometry{kRhoOverR, kN});
   auto m = std::make_unique<CylinderMethod>();
   m->setup_us = std::chrono::duration<double, std::micro>(Clock::now() - t0).count();
   m->method = method;
   m->resolution = resolution;
+  m->plot_label = plot_label;
   m->table_bytes = table_bytes;
   m->P.assign(cs.c_over_R.size(), 0);
   m->roots.assign(cs.loads.size(), {});
@@ -744,7 +760,7 @@ std::vector<double> load_errors(const CylinderSet& cs, const std::vector<double>
 // The report's rows.
 
 struct Row {
-  std::string group, method, resolution;
+  std::string group, method, resolution, plot_label;
   ErrorStats err;
   const Timed* scalar = nullptr;  // null: no such call
   const Timed* batch = nullptr;
@@ -767,7 +783,7 @@ std::string row_md(const Row& r) {
 
 Row asperity_row(const Group& g, const MethodRun& run) {
   const AsperityMethod& m = *run.method;
-  Row r{g.name, m.method, m.resolution, {}, &run.scalar, m.batch ? &run.batch : nullptr, m.setup_us, m.table_bytes,
+  Row r{g.name, m.method, m.resolution, m.plot_label, {}, &run.scalar, m.batch ? &run.batch : nullptr, m.setup_us, m.table_bytes,
         m.scene_bytes, m.reference || g.whole_set ? m.note : ""};
   const PointErrors pe = asperity_errors(*g.q, run.scalar_out);
   r.err = stats_of(pe.e, &pe.e_q, &pe.e_a);
@@ -781,7 +797,7 @@ Row asperity_row(const Group& g, const MethodRun& run) {
 std::vector<Row> cylinder_rows(const CylinderSet& cs, const std::vector<std::unique_ptr<CylinderMethod>>& cyl) {
   std::vector<Row> rows;
   for (const auto& c : cyl)
-    rows.push_back(Row{"cylinder P(c)", c->method, c->resolution, stats_of(load_errors(cs, c->P)), &c->load, nullptr,
+    rows.push_back(Row{"cylinder P(c)", c->method, c->resolution, c->plot_label, stats_of(load_errors(cs, c->P)), &c->load, nullptr,
                        c->setup_us, c->table_bytes, nan_v, c->reference ? "the reference" : ""});
   for (const auto& c : cyl) {
     const RootErrors re = root_errors(cs, c->roots);
@@ -789,7 +805,7 @@ std::vector<Row> cylinder_rows(const CylinderSet& cs, const std::vector<std::uni
     const std::string note = c->reference ? "the reference"
                              : re.mismatched ? std::to_string(re.mismatched) + " of " + n + " loads with a different number of roots than the exact model"
                                              : "the number of roots matches the exact model's on all " + n + " loads";
-    rows.push_back(Row{"cylinder inverse", c->method, c->resolution, stats_of(re.e), &c->inverse, nullptr, c->setup_us,
+    rows.push_back(Row{"cylinder inverse", c->method, c->resolution, c->plot_label, stats_of(re.e), &c->inverse, nullptr, c->setup_us,
                        c->table_bytes, nan_v, note});
   }
   return rows;
@@ -916,11 +932,11 @@ std::vector<AsperityMethod> slice_methods(const Context& cx, const Tables& t, co
 std::vector<std::unique_ptr<CylinderMethod>> cylinder_methods(const Context& cx, const Tables& t, const CylinderSet& cs) {
   cx.say("cylinder: exact reference");
   std::vector<std::unique_ptr<CylinderMethod>> m;
-  m.push_back(cylinder_method(ExactAsperity(Material(kPaperGammaBar, kPaperP0Bar)), cs, "exact model", "—", 0));
+  m.push_back(cylinder_method(ExactAsperity(Material(kPaperGammaBar, kPaperP0Bar)), cs, "exact model", "—", "exact (error 0)", 0));
   m.back()->reference = true;
   for (std::size_t k = 0; k < t.cases.size(); ++k)
     m.push_back(cylinder_method(t.sets[k].asperity(kPaperGammaBar, kPaperP0Bar), cs, "adhroll table", t.cases[k].label,
-                                static_cast<double>(t.sets[k].info().bytes)));
+                                plot_label_of(t.cases[k]), static_cast<double>(t.sets[k].info().bytes)));
   return m;
 }
 
@@ -977,20 +993,6 @@ void collect_rows(Report& rp) {
   rp.inv_first_row = rp.cyl_first_row + rp.cyl.size();
 }
 
-/// A row's short label on the plot: tables as "lambda nodes per decade/curve nodes", * for the shipped default.
-std::string plot_label(const Row& r) {
-  if (r.method.rfind("exact", 0) == 0) return "exact (error 0)";
-  if (r.method.rfind("adhroll", 0) == 0) {
-    std::string t = r.resolution.substr(0, r.resolution.find(" (default)"));
-    const std::string per_decade = "/dec × ";
-    const std::size_t at = t.find(per_decade);
-    if (at != std::string::npos) t.replace(at, per_decade.size(), "/");
-    return t + (r.resolution.find("default") != std::string::npos ? "*" : "");
-  }
-  if (r.method.find("pchip") != std::string::npos) return "pchip " + r.resolution;
-  return "bilinear " + r.resolution;
-}
-
 /// speed_vs_error.dat: one block (gnuplot index) per plot series, as bench/speed_vs_error.gp reads them.
 void write_plot_data(const fs::path& dat, const Report& rp) {
   std::ostringstream f;
@@ -1002,7 +1004,7 @@ void write_plot_data(const fs::path& dat, const Report& rp) {
       const Row& r = rp.rows[i];
       const double ns = batch ? r.ns_batch() : r.ns_scalar();
       if (std::isnan(ns)) continue;
-      f << std::max(r.err.max, kPlotErrorFloor) << ' ' << ns << " \"" << plot_label(r) + suffix << "\" " << (nth++ % 2 ? 0.62 : 1.6) << "\n";
+      f << std::max(r.err.max, kPlotErrorFloor) << ' ' << ns << " \"" << r.plot_label + suffix << "\" " << (nth++ % 2 ? 0.62 : 1.6) << "\n";
     }
   };
   block("# index 0: asperity, all points, scalar\n", 0, rp.typ_first_row, false, "");
