@@ -1,9 +1,6 @@
-// adhroll's safeguarded Newton solver: Newton's method kept inside a sign-change bracket, falling back to
-// (geometric, for wide positive brackets) bisection when a step leaves the bracket or stalls. It solves
-// delta(theta) = delta on the contact branch, where d delta/d theta comes with the point: the stable states
-// and the landing (exact.cpp). The other roots are found by Boost.Math's toms748_solve: the fold and the
-// pull-off (zeros of d delta/d theta and dP/d theta), the regime switches in lambda (exact.cpp), and the
-// cylinder's inverse P(c) = P.
+// The one safeguarded root finder of adhroll: Newton's method kept inside a sign-change bracket,
+// falling back to (geometric, for wide positive brackets) bisection when a step leaves the bracket or
+// stalls. Used for every 1-D solve on the curve (stable states, landing, fold, pull-off).
 #pragma once
 #include <cmath>
 #include <utility>
