@@ -223,64 +223,79 @@ std::string trimmed(std::string s) {
   return s;
 }
 
+/// The tool's CLI11 parser: one subcommand per command, and `help [COMMAND]`.
+struct Tool {
+  CLI::App app{kDescription, "adhroll"};
+  std::vector<CLI::App*> subs;  // one per command, in order
+  CLI::App* help = nullptr;
+  std::string topic;  // help's argument
+  std::string names;  // "asperity, cylinder, ..., help"
+  const std::vector<Command>& commands;
+
+  explicit Tool(const std::vector<Command>& c) : names(names_of(c)), commands(c) {
+    app.set_help_flag("-h,--help", "print this help (every command and flag) and exit");
+    app.set_version_flag("--version", "adhroll " ADHROLL_VERSION_STRING, "print the version and exit");
+    app.get_formatter()->label("SUBCOMMAND", "COMMAND");
+    std::string footer = kFooter;
+    for (const Command& c : commands) footer += "\n  " + c.example;
+    app.footer(footer + "\n  adhroll help cylinder");
+    app.require_subcommand(0, 1);
+    for (const Command& c : commands) {
+      CLI::App* s = app.add_subcommand(c.name, c.summary)->group("Commands");
+      s->set_help_flag("-h,--help", "print this command's help and exit");
+      s->footer("Example:\n  " + c.example);
+      c.add_flags(*s);
+      subs.push_back(s);
+    }
+    help = app.add_subcommand("help", "Prints the help of every command, or of one.")->group("Commands");
+    help->footer("Example:\n  adhroll help cylinder");
+    help->add_option("command", topic, "the command to describe (default: all of them)");
+  }
+  /// Every command's help (from a fresh parser: once a subcommand is parsed, CLI11 formats that one alone).
+  std::string all_help() const { return trimmed(Tool(commands).app.help("", CLI::AppFormatMode::All)); }
+
+  /// Parses argv; returns the help or version text if that is what was asked for, "" otherwise.
+  std::string parse(int argc, const char* const* argv) {
+    // A missing or unknown command, in words CLI11 would not use.
+    if (argc < 2) usage_error("", "no command given; commands: " + names);
+    const std::string first = argv[1];
+    if (!(first.size() > 1 && first[0] == '-') && !find_command(app, first))
+      usage_error("", "unknown command '" + first + "'; commands: " + names);
+    try {
+      app.parse(argc, argv);
+    } catch (const CLI::CallForHelp&) {
+      return app.get_subcommands().empty() ? all_help() : trimmed(app.help());
+    } catch (const CLI::CallForVersion& e) {
+      return e.what();
+    } catch (const CLI::ParseError& e) {
+      const std::vector<CLI::App*> chosen = app.get_subcommands();
+      const CLI::App& where = chosen.empty() ? app : *chosen.front();
+      std::string message = e.what();
+      if (dynamic_cast<const CLI::ExtrasError*>(&e)) {  // CLI11 2.1 lists them backwards: name them in order
+        message = "unexpected arguments (an unknown flag, or a value without its flag):";
+        for (const std::string& w : where.remaining()) message += " '" + w + "'";
+      }
+      usage_error(chosen.empty() ? "" : where.get_name(), message);
+    }
+    if (!help->parsed()) return "";
+    if (topic.empty()) return all_help();
+    const CLI::App* s = find_command(app, topic);
+    if (!s) usage_error("help", "unknown command '" + topic + "'; commands: " + names);
+    return trimmed(s->help("adhroll"));
+  }
+};
+
 }  // namespace
 
 std::vector<Command> query_commands() { return {asperity_command(), cylinder_command(), info_command()}; }
 
 Output run(int argc, const char* const* argv, const std::vector<Command>& commands) {
-  CLI::App app(kDescription, "adhroll");
-  app.set_help_flag("-h,--help", "print this help (every command and flag) and exit");
-  app.set_version_flag("--version", "adhroll " ADHROLL_VERSION_STRING, "print the version and exit");
-  app.get_formatter()->label("SUBCOMMAND", "COMMAND");
-  std::string footer = kFooter;
-  for (const Command& c : commands) footer += "\n  " + c.example;
-  app.footer(footer + "\n  adhroll help cylinder");
-  app.require_subcommand(0, 1);
-  std::vector<CLI::App*> subs;
-  for (const Command& c : commands) {
-    CLI::App* s = app.add_subcommand(c.name, c.summary)->group("Commands");
-    s->set_help_flag("-h,--help", "print this command's help and exit");
-    s->footer("Example:\n  " + c.example);
-    c.add_flags(*s);
-    subs.push_back(s);
-  }
-  CLI::App* help = app.add_subcommand("help", "Prints the help of every command, or of one.")->group("Commands");
-  help->footer("Example:\n  adhroll help cylinder");
-  std::string topic;
-  help->add_option("command", topic, "the command to describe (default: all of them)");
-  const std::string names = names_of(commands);
-  const std::string all_help = trimmed(app.help("", CLI::AppFormatMode::All));
-
-  // A missing or unknown command, in words CLI11 would not use.
-  if (argc < 2) usage_error("", "no command given; commands: " + names);
-  const std::string first = argv[1];
-  const bool is_flag = first.size() > 1 && first[0] == '-';
-  if (!is_flag && !find_command(app, first)) usage_error("", "unknown command '" + first + "'; commands: " + names);
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::CallForHelp&) {
-    return {app.get_subcommands().empty() ? all_help : trimmed(app.help()), false};
-  } catch (const CLI::CallForVersion& e) {
-    return {e.what(), false};
-  } catch (const CLI::ParseError& e) {
-    const std::vector<CLI::App*> chosen = app.get_subcommands();
-    const CLI::App& where = chosen.empty() ? app : *chosen.front();
-    std::string message = e.what();
-    if (dynamic_cast<const CLI::ExtrasError*>(&e)) {  // CLI11 2.1 lists them backwards: name them in order
-      message = "unexpected arguments (an unknown flag, or a value without its flag):";
-      for (const std::string& w : where.remaining()) message += " '" + w + "'";
-    }
-    usage_error(chosen.empty() ? "" : where.get_name(), message);
-  }
-  if (help->parsed()) {
-    if (topic.empty()) return {all_help, false};
-    const CLI::App* s = find_command(app, topic);
-    if (!s) usage_error("help", "unknown command '" + topic + "'; commands: " + names);
-    return {trimmed(s->help("adhroll")), false};
-  }
+  Tool tool(commands);
+  const std::string text = tool.parse(argc, argv);
+  if (!text.empty()) return {text, false};
   for (std::size_t k = 0; k < commands.size(); ++k)
-    if (subs[k]->parsed()) return {commands[k].run(Args(commands[k].name, *subs[k])), true};
-  usage_error("", "no command given; commands: " + names);
+    if (tool.subs[k]->parsed()) return {commands[k].run(Args(commands[k].name, *tool.subs[k])), true};
+  usage_error("", "no command given; commands: " + tool.names);
 }
 
 }  // namespace adhroll::cli
