@@ -1,5 +1,6 @@
 #include "adhroll/material.hpp"
 
+#include <boost/math/constants/constants.hpp>
 #include <cmath>
 
 #include <boost/math/constants/constants.hpp>
