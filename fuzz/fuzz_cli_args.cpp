@@ -1,6 +1,6 @@
-// libFuzzer target: arbitrary argument vectors for the `adhroll` tool, through adhroll::cli::run (the
-// function main() calls). The input is split on '\n' and '\0' into argv[1..] (entry_points.hpp, shared
-// with the Catch2 replay of saved findings).
+// libFuzzer target: arbitrary argument vectors for the `adhroll` tool, through adhroll::cli::Tool::run (what
+// main() calls; one parser is kept for the whole run). The input is split on '\n' and '\0' into argv[1..]
+// (entry_points.hpp, shared with the Catch2 replay of saved findings).
 //
 // Expected: a JSON object (help text for --help, help and --version), or adhroll::Error. A bug: any other exception (uncaught, so libFuzzer
 // reports it), a crash or sanitizer report, or output that is not a JSON object.
@@ -43,7 +43,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   for (const std::string& a : args) argv.push_back(a.c_str());
   argv.push_back(nullptr);
   try {
-    const adhroll::cli::Output out = adhroll::cli::run(static_cast<int>(args.size()), argv.data());
+    static adhroll::cli::Tool tool;  // the query commands; its parser is built once
+    const adhroll::cli::Output out = tool.run(static_cast<int>(args.size()), argv.data());
     if (!adhroll::fuzz::is_valid_output(out)) {
       std::fprintf(stderr, "fuzz_cli_args: BUG: output is not a JSON object (or help text): %.200s\n", out.text.c_str());
       std::abort();

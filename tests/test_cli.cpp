@@ -424,6 +424,24 @@ TEST_CASE("adhroll info prints the table's metadata and domain", "[reliability][
                               {"c_max", d.c_max_over_rho}});
 }
 
+TEST_CASE("one adhroll::cli::Tool runs many argument vectors, each as a fresh one would", "[reliability][cli]") {
+  cli::Tool tool;
+  const auto run = [&](std::vector<const char*> argv) { return tool.run(static_cast<int>(argv.size()), argv.data()); };
+  const auto fresh = [](std::vector<const char*> argv) { return cli::run(static_cast<int>(argv.size()), argv.data()); };
+  const std::vector<const char*> ok = {"adhroll", "asperity", "--gamma", "0.01", "--p0", "0.1", "--c", "0.05"};
+  const std::vector<const char*> exact = {"adhroll", "asperity", "--gamma", "0.01", "--p0", "0.1", "--c", "0.05", "--source", "exact"};
+  const std::vector<const char*> repeated = {"adhroll", "asperity", "--gamma", "0.01", "--gamma", "0.1", "--p0", "0.1", "--c", "0"};
+  const std::vector<const char*> help_one = {"adhroll", "help", "info"}, help_all = {"adhroll", "help"};
+  for (int pass = 0; pass < 2; ++pass) {
+    CHECK(run(exact).text == fresh(exact).text);
+    CHECK(run(ok).text == fresh(ok).text);  // --source from the run before is not remembered
+    CHECK_THROWS_AS(run(repeated), Error);  // a failed parse, then a good one
+    CHECK(run(ok).text == fresh(ok).text);
+    CHECK(run(help_one).text == fresh(help_one).text);
+    CHECK(run(help_all).text == fresh(help_all).text);  // the topic from the run before is not remembered
+  }
+}
+
 TEST_CASE("adhroll::cli::run in-process prints what the tool prints", "[reliability][cli]") {
   const std::vector<std::string> args = {"adhroll", "asperity", "--gamma", "0.01", "--p0", "0.1", "--c", "-0.015,0,0.05"};
   std::vector<const char*> argv;

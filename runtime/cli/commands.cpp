@@ -223,8 +223,10 @@ std::string trimmed(std::string s) {
   return s;
 }
 
+}  // namespace
+
 /// The tool's CLI11 parser: one subcommand per command, and `help [COMMAND]`.
-struct Tool {
+struct Tool::Parser {
   CLI::App app{kDescription, "adhroll"};
   std::vector<CLI::App*> subs;  // one per command, in order
   CLI::App* help = nullptr;
@@ -232,7 +234,7 @@ struct Tool {
   std::string names;  // "asperity, cylinder, ..., help"
   const std::vector<Command>& commands;
 
-  explicit Tool(const std::vector<Command>& c) : names(names_of(c)), commands(c) {
+  explicit Parser(const std::vector<Command>& c) : names(names_of(c)), commands(c) {
     app.set_help_flag("-h,--help", "print this help (every command and flag) and exit");
     app.set_version_flag("--version", "adhroll " ADHROLL_VERSION_STRING, "print the version and exit");
     app.get_formatter()->label("SUBCOMMAND", "COMMAND");
@@ -252,7 +254,7 @@ struct Tool {
     help->add_option("command", topic, "the command to describe (default: all of them)");
   }
   /// Every command's help (from a fresh parser: once a subcommand is parsed, CLI11 formats that one alone).
-  std::string all_help() const { return trimmed(Tool(commands).app.help("", CLI::AppFormatMode::All)); }
+  std::string all_help() const { return trimmed(Parser(commands).app.help("", CLI::AppFormatMode::All)); }
 
   /// Parses argv; returns the help or version text if that is what was asked for, "" otherwise.
   std::string parse(int argc, const char* const* argv) {
@@ -261,6 +263,7 @@ struct Tool {
     const std::string first = argv[1];
     if (!(first.size() > 1 && first[0] == '-') && !find_command(app, first))
       usage_error("", "unknown command '" + first + "'; commands: " + names);
+    topic.clear();  // CLI11 clears its own state when it parses again, not the variables it fills
     try {
       app.parse(argc, argv);
     } catch (const CLI::CallForHelp&) {
@@ -285,17 +288,20 @@ struct Tool {
   }
 };
 
-}  // namespace
-
 std::vector<Command> query_commands() { return {asperity_command(), cylinder_command(), info_command()}; }
 
-Output run(int argc, const char* const* argv, const std::vector<Command>& commands) {
-  Tool tool(commands);
-  const std::string text = tool.parse(argc, argv);
+Tool::Tool(std::vector<Command> commands) : commands_(std::move(commands)), parser_(std::make_unique<Parser>(commands_)) {}
+
+Tool::~Tool() = default;
+
+Output Tool::run(int argc, const char* const* argv) {
+  const std::string text = parser_->parse(argc, argv);
   if (!text.empty()) return {text, false};
-  for (std::size_t k = 0; k < commands.size(); ++k)
-    if (tool.subs[k]->parsed()) return {commands[k].run(Args(commands[k].name, *tool.subs[k])), true};
-  usage_error("", "no command given; commands: " + tool.names);
+  for (std::size_t k = 0; k < commands_.size(); ++k)
+    if (parser_->subs[k]->parsed()) return {commands_[k].run(Args(commands_[k].name, *parser_->subs[k])), true};
+  usage_error("", "no command given; commands: " + parser_->names);
 }
+
+Output run(int argc, const char* const* argv, const std::vector<Command>& commands) { return Tool(commands).run(argc, argv); }
 
 }  // namespace adhroll::cli

@@ -2,6 +2,7 @@
 // CLI11 and returns what the tool prints on stdout. The contract: docs/design.md ("The adhroll command line").
 #pragma once
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -31,9 +32,26 @@ struct Output {
   bool json = false;
 };
 
-/// Runs `adhroll argv[1..]` with these commands, plus `help [COMMAND]`, `--help` (on the tool and on each
-/// command) and `--version`. Throws adhroll::Error: bad_argument for a usage error (the message ends with a
-/// hint to --help), or whatever the command raises.
+/// The tool with a set of commands, plus `help [COMMAND]`, `--help` (on the tool and on each command) and
+/// `--version`. Its parser is built once: a caller that runs many argument vectors (the fuzzer) keeps one.
+/// Not thread-safe: one per thread.
+class Tool {
+ public:
+  explicit Tool(std::vector<Command> commands = query_commands());
+  ~Tool();
+  Tool(const Tool&) = delete;
+  Tool& operator=(const Tool&) = delete;
+  /// Runs `adhroll argv[1..]`. Throws adhroll::Error: bad_argument for a usage error (the message ends with
+  /// a hint to --help), or whatever the command raises.
+  Output run(int argc, const char* const* argv);
+
+ private:
+  struct Parser;
+  std::vector<Command> commands_;
+  std::unique_ptr<Parser> parser_;
+};
+
+/// Tool(commands).run(argc, argv).
 Output run(int argc, const char* const* argv, const std::vector<Command>& commands = query_commands());
 
 }  // namespace adhroll::cli
