@@ -11,7 +11,6 @@
 
 #include "adhroll/error.hpp"
 #include "adhroll/table.hpp"
-#include "commands.hpp"  // runtime/cli: adhroll::cli::run, Output
 
 namespace adhroll::fuzz {
 
@@ -102,7 +101,8 @@ inline bool cli_args(const std::uint8_t* data, std::size_t size, const std::stri
 /// True if `out` looks like the JSON object every command prints.
 inline bool is_json_object(const std::string& out) { return !out.empty() && out.front() == '{' && out.back() == '}'; }
 
-/// What run() may print: a command's JSON object, or (for --help, help and --version) some text.
-inline bool is_valid_output(const cli::Output& out) { return out.json ? is_json_object(out.text) : !out.text.empty(); }
+/// What adhroll::cli::run may print (its Output's text and json): a command's JSON object, or (for --help,
+/// help and --version) some text.
+inline bool is_valid_output(const std::string& text, bool json) { return json ? is_json_object(text) : !text.empty(); }
 
 }  // namespace adhroll::fuzz

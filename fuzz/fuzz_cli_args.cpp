@@ -45,7 +45,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   try {
     static adhroll::cli::Tool tool;  // the query commands; its parser is built once
     const adhroll::cli::Output out = tool.run(static_cast<int>(args.size()), argv.data());
-    if (!adhroll::fuzz::is_valid_output(out)) {
+    if (!adhroll::fuzz::is_valid_output(out.text, out.json)) {
       std::fprintf(stderr, "fuzz_cli_args: BUG: output is not a JSON object (or help text): %.200s\n", out.text.c_str());
       std::abort();
     }

@@ -84,7 +84,7 @@ TEST_CASE("fuzz findings and seeds: argument vectors give JSON (or help) or adhr
     argv.push_back(nullptr);
     try {
       const adhroll::cli::Output out = adhroll::cli::run(static_cast<int>(args.size()), argv.data());
-      CHECK(adhroll::fuzz::is_valid_output(out));
+      CHECK(adhroll::fuzz::is_valid_output(out.text, out.json));
     } catch (const adhroll::Error&) {
       SUCCEED("rejected with adhroll::Error");
     } catch (const std::exception& e) {
