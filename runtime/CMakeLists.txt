@@ -24,6 +24,9 @@ add_library(adhroll
   src/embedded.cpp
   src/cylinder.cpp
   src/contact.cpp
+  src/any_model.cpp
+  src/si.cpp
+  src/c_api.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/embedded.S
 )
 add_library(adhroll::adhroll ALIAS adhroll)
@@ -31,7 +34,10 @@ target_include_directories(adhroll PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
 target_include_directories(adhroll PRIVATE ${HDF5_INCLUDE_DIRS})
-target_link_libraries(adhroll PRIVATE Boost::headers ${HDF5_HL_LIBRARIES} ${HDF5_LIBRARIES} $<BUILD_INTERFACE:adhroll_warnings>)
+# Boost is header-only and private: consumers never see it. HDF5 is linked by its libraries' paths, which the
+# exported target records, so the package config needs no FindHDF5 (which would require the C language).
+target_link_libraries(adhroll PRIVATE $<BUILD_INTERFACE:Boost::headers> ${HDF5_HL_LIBRARIES} ${HDF5_LIBRARIES}
+  $<BUILD_INTERFACE:adhroll_warnings>)
 target_compile_features(adhroll PUBLIC cxx_std_17)
 
 # The CLI's commands as a library, so that tests and the fuzzer call them in-process.
@@ -57,6 +63,11 @@ if(EXISTS "${ADHROLL_DEFAULT_TABLE}")
   install(FILES "${ADHROLL_DEFAULT_TABLE}" DESTINATION ${CMAKE_INSTALL_DATADIR}/adhroll)
 endif()
 install(EXPORT adhrollTargets NAMESPACE adhroll:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/adhroll)
+# The C++ runtime a C-only consumer must add when it links this static library with its C compiler: the
+# libraries the C++ compiler links implicitly beyond those of the C compiler (libstdc++ and libm with g++).
+set(ADHROLL_CXX_RUNTIME_LIBRARIES ${CMAKE_CXX_IMPLICIT_LINK_LIBRARIES})
+list(REMOVE_ITEM ADHROLL_CXX_RUNTIME_LIBRARIES ${CMAKE_C_IMPLICIT_LINK_LIBRARIES})
+list(REMOVE_DUPLICATES ADHROLL_CXX_RUNTIME_LIBRARIES)
 configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/adhrollConfig.cmake.in
   ${CMAKE_CURRENT_BINARY_DIR}/adhrollConfig.cmake INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/adhroll)
 write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/adhrollConfigVersion.cmake

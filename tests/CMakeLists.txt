@@ -24,11 +24,22 @@ target_compile_definitions(test_table PRIVATE
   ADHROLL_DEFAULT_TABLE_PATH="${PROJECT_SOURCE_DIR}/tables/default.h5"
   ADHROLL_DEFAULT_SPEC_PATH="${PROJECT_SOURCE_DIR}/tables/default.spec")
 
-# The installed package works for a downstream project (find_package(adhroll CONFIG REQUIRED)).
-add_test(NAME consumer_find_package COMMAND ${CMAKE_COMMAND}
-  -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
-  "-DCXX_FLAGS=${CMAKE_CXX_FLAGS}"
-  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/consumer_work -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.cmake)
+# The installed package works for downstream projects (find_package(adhroll CONFIG REQUIRED)) that enable
+# only C++ or only C: each test installs into its own scratch prefix, builds the project and runs it.
+# adhroll_consumer_test(<name> <project dir> <C|CXX> [program]) is also used for examples/.
+function(adhroll_consumer_test name dir lang)
+  set(program consumer)
+  if(ARGC GREATER 3)
+    set(program ${ARGV3})
+  endif()
+  # The tree's sanitizer flags (asan preset) must reach the consumer's compile and link lines.
+  add_test(NAME ${name} COMMAND ${CMAKE_COMMAND}
+    -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${dir} -DLANG=${lang} -DPROGRAM=${program}
+    "-DFLAGS=${CMAKE_CXX_FLAGS}" -DWORK=${CMAKE_CURRENT_BINARY_DIR}/${name}_work
+    -P ${PROJECT_SOURCE_DIR}/tests/consumer/run.cmake)
+endfunction()
+adhroll_consumer_test(consumer_cxx ${CMAKE_CURRENT_SOURCE_DIR}/consumer/cxx CXX)
+adhroll_consumer_test(consumer_c ${CMAKE_CURRENT_SOURCE_DIR}/consumer/c C)
 
 # Each public header compiles on its own (one translation unit per header).
 file(GLOB adhroll_public_headers RELATIVE ${PROJECT_SOURCE_DIR}/runtime/include ${PROJECT_SOURCE_DIR}/runtime/include/adhroll/*.hpp)

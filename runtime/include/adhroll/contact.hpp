@@ -13,6 +13,12 @@ namespace adhroll {
 
 class Asperity;
 
+/// Which branch of the hysteresis loop a query follows: approach (q^r, c increasing, nothing below c^r) or
+/// withdrawal (q^l, c decreasing, attached down to c^l). step() picks the branch itself from the history.
+enum class Direction { approach, withdrawal };
+
+const char* to_string(Direction d) noexcept;
+
 /// What a DEM code stores per contact: two doubles, all zero meaning "never touched".
 /// Plain data, so that it can live in a host code's per-contact or per-atom arrays.
 struct ContactHistory {

@@ -1,6 +1,6 @@
-# A downstream project: finds the installed adhroll package and links it (run by the consumer test).
+# A downstream C++ project (C++ only: no C language enabled) that finds the installed adhroll package.
 cmake_minimum_required(VERSION 3.20)
-project(adhroll_consumer LANGUAGES C CXX)
+project(adhroll_consumer_cxx LANGUAGES CXX)
 find_package(adhroll 0.1 CONFIG REQUIRED)
 add_executable(consumer main.cpp)
 target_link_libraries(consumer PRIVATE adhroll::adhroll)

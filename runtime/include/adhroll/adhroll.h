@@ -1,0 +1,97 @@
+/* adhroll's C API (C99, and C++): the asperity, its per-contact hysteresis and the rough cylinder.
+ *
+ * Units as the command line tool: rho units for one asperity (c/rho, q/(E* rho^2), a/rho,
+ * dw/(E* rho^3), with gamma_over_p0rho = gamma/(p0 rho) and p0_over_Estar = p0/E*), R units for the
+ * cylinder (c/R, P/(E* R^2), S/R^2, M/(E* R^3), per row of asperities). c > 0 is pressed in, q > 0 is
+ * compressive.
+ *
+ * Errors. Every int function returns ADHROLL_OK or an error code. A failing call sets this thread's
+ * message (adhroll_last_error(), which names the offending value and the valid range), writes nothing
+ * through its output pointers, and leaves *out NULL. A successful call sets the message to "". No C++
+ * exception crosses this interface.
+ *
+ * Threads. Handles are immutable after creation and every call on them is thread-safe; free a handle
+ * only when no call uses it. An adhroll_contact belongs to its caller (one per contact, not shared).
+ * A cylinder or an asperity keeps what it needs alive: the table and the asperity it was made from
+ * may be freed first.
+ */
+#ifndef ADHROLL_ADHROLL_H
+#define ADHROLL_ADHROLL_H
+
+#include <stddef.h>
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+enum { ADHROLL_OK = 0, ADHROLL_BAD_ARGUMENT = 1, ADHROLL_BAD_TABLE = 2, ADHROLL_OUT_OF_DOMAIN = 3,
+       ADHROLL_INTERNAL = 4 };
+enum { ADHROLL_APPROACH = 0, ADHROLL_WITHDRAWAL = 1 };
+typedef struct adhroll_table adhroll_table;        /* opaque */
+typedef struct adhroll_asperity adhroll_asperity;  /* opaque: a bound material (table or exact) */
+typedef struct adhroll_cylinder adhroll_cylinder;  /* opaque */
+/* Per-contact hysteresis: state[0] is 1 while attached, else 0; state[1] counts the completed
+   attach-detach loops (each lost dw). All zero: never touched. Other values are refused. */
+typedef struct adhroll_contact { double state[2]; } adhroll_contact;  /* all zero: never touched */
+
+/* The library's version, "major.minor.patch". */
+const char* adhroll_version(void);
+/* This thread's last failure; "" after a successful call. Valid until this thread's next call. */
+const char* adhroll_last_error(void);  /* this thread's last failure; "" after a successful call */
+
+/* Opens and validates a table file (ADHROLL_BAD_TABLE if it is missing or bad). */
+int  adhroll_table_open(const char* path, adhroll_table** out);   /* path NULL: embedded default */
+void adhroll_table_free(adhroll_table* t);                          /* free(NULL) is a no-op */
+
+/* Binds a material. On a table: ADHROLL_OUT_OF_DOMAIN outside the table's domain unless exact_fallback
+   is 1 (then the exact model serves it); exact_fallback must be 0 or 1. t NULL: the exact model, for
+   any finite gamma_over_p0rho > 0 and p0_over_Estar > 0. */
+int  adhroll_asperity_bind(const adhroll_table* t, double gamma_over_p0rho, double p0_over_Estar,
+                           int exact_fallback, adhroll_asperity** out);  /* t NULL: exact model */
+void adhroll_asperity_free(adhroll_asperity* a);
+/* Maugis' lambda, jump-in c^r/rho, jump-out c^l/rho, loss per cycle dw/(E* rho^3) and pull-off
+   min q/(E* rho^2). */
+int  adhroll_asperity_scalars(const adhroll_asperity* a, double* lambda, double* c_r, double* c_l,
+                              double* dw, double* pull_off);         /* any output may be NULL */
+/* n states on one branch (ADHROLL_APPROACH: q^r, ADHROLL_WITHDRAWAL: q^l): q/(E* rho^2) and a/rho at
+   each c/rho <= 10. Every c is checked before anything is written; q may be the same array as
+   c_over_rho. */
+int  adhroll_asperity_eval(const adhroll_asperity* a, int branch, size_t n, const double* c_over_rho,
+                           double* q, double* a_over_rho);           /* q or a_over_rho may be NULL */
+/* Advances the contact to c/rho and returns its state: from all zero, q = 0 until c >= c^r (jump-in),
+   then the stable branch until c < c^l (jump-out), then q = 0 until c >= c^r again. On failure *h is
+   unchanged. q or a_over_rho may be NULL. */
+int  adhroll_contact_step(const adhroll_asperity* a, adhroll_contact* h, double c_over_rho,
+                          double* q, double* a_over_rho);            /* hysteresis kept in *h */
+
+/* N asperities of radius rho around the cylinder's cross-section: 0 < rho_over_R < 1, 1 <= N <= 1e7. */
+int  adhroll_cylinder_new(const adhroll_asperity* a, double rho_over_R, long long N,
+                          adhroll_cylinder** out);
+void adhroll_cylinder_free(adhroll_cylinder* c);
+/* Load, interacting neighbours (approaching N_r, leaving N_l), real and nominal areas at central
+   penetration c/R. Any output may be NULL. */
+int  adhroll_cylinder_state(const adhroll_cylinder* c, double c_over_R, double* P, long long* N_r,
+                            long long* N_l, double* S_r, double* S_n);  /* R units, as the CLI */
+/* Rolling-resistance moment M/(E* R^3) per row. */
+int  adhroll_cylinder_moment(const adhroll_cylinder* c, double c_over_R, double sigma_over_R,
+                             double* M);                 /* sigma 0: single level; > 0: Gaussian */
+/* Every c/R with P(c) = P, ascending; *n_roots is their number, of which the first
+   min(capacity, *n_roots) are written (c_roots may be NULL if capacity is 0). No root is not an error:
+   the load is then never reached, or P(c) jumps over it. */
+int  adhroll_cylinder_solve_load(const adhroll_cylinder* c, double P, size_t capacity,
+                                 double* c_roots, size_t* n_roots);  /* n_roots: all; writes
+                                                                        min(capacity, n_roots) */
+
+/* --- Additions ------------------------------------------------------------------------------------ */
+
+/* 1 if the asperity computes its states by root solves (the exact model, or a table's exact fallback),
+   0 if it interpolates the table. */
+int  adhroll_asperity_is_exact(const adhroll_asperity* a, int* is_exact);
+/* The cylinder's jump-in c^r/R, jump-out c^l/R and largest supported c/R. Any output may be NULL. */
+int  adhroll_cylinder_limits(const adhroll_cylinder* c, double* c_r, double* c_l, double* max_c);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* ADHROLL_ADHROLL_H */

@@ -1,0 +1,151 @@
+// adhroll::si: the asperity and the rough cylinder in SI units (metres, newtons, pascals, joules).
+//
+// A Sphere is one Maugis-Dugdale asperity described the way ContactEngineering/Adhesion's MaugisDugdale
+// describes it: radius rho [m], contact modulus E* (elastic_modulus) [Pa], work of adhesion w [J/m^2] and
+// cohesive stress p0 [Pa]. The model's parameters follow (docs/model.md §2):
+//   gamma/(p0 rho) = w / (p0 rho),   p0/E* = p0 / E*,
+// and its rho-unit results scale back as
+//   penetration c = (c/rho) rho,  force = (q/(E* rho^2)) E* rho^2,  radius a = (a/rho) rho,
+//   energy = (dw/(E* rho^3)) E* rho^3.
+// Signs as everywhere in adhroll: penetration > 0 is pressed in, force > 0 is compressive.
+//
+// A Cylinder is the rough cylinder of docs/model.md §6-§7 in SI units: radius R [m] with N of these
+// asperities around each cross-section. One "ring" is one row of N asperities, which covers a length
+// l = 2 pi R/N of the cylinder; "per length" values are the ring's divided by l. Its scales are
+//   c = (c/R) R,  load per ring P = (P/(E* R^2)) E* R^2,  moment per ring M = (M/(E* R^3)) E* R^3,
+//   area per ring S = (S/R^2) R^2.
+//
+// The model's source (Source): by default the embedded table, with the exact model outside the table's
+// domain (microseconds instead of nanoseconds per state there); Source::table refuses materials outside the
+// table, Source::exact always solves the exact model. Every object is immutable and thread-safe; every
+// input is validated and an adhroll::Error names the SI value and, for the model's parameters, the
+// derived dimensionless one.
+#pragma once
+#include <cstddef>
+#include <memory>
+
+#include "adhroll/contact.hpp"
+#include "adhroll/table.hpp"
+
+namespace adhroll {
+namespace detail {
+class AnyAsperity;
+class AnyCylinder;
+}  // namespace detail
+
+namespace si {
+
+/// Where a Sphere's states come from.
+enum class Source {
+  automatic,  ///< the table; the exact model outside its domain (default)
+  table,      ///< the table only: adhroll::Error(out_of_domain) outside its domain
+  exact       ///< the exact model (root solves, about a microsecond per state)
+};
+
+const char* to_string(Source s) noexcept;
+
+/// One state of a Sphere, SI units.
+struct SphereState {
+  double penetration = 0;     ///< m
+  double force = 0;           ///< N, > 0 compressive
+  double contact_radius = 0;  ///< m (0 when not in contact)
+};
+
+class Sphere {
+ public:
+  /// Binds the asperity on the embedded default table (or the exact model, per `source`).
+  /// Throws adhroll::Error naming the value unless every argument is finite and > 0, and if the derived
+  /// gamma/(p0 rho), p0/E* are refused by the model (or, with Source::table, lie outside the table).
+  Sphere(double radius, double elastic_modulus, double work_of_adhesion, double cohesive_stress,
+         Source source = Source::automatic);
+  /// The same on a given table (ignored with Source::exact).
+  Sphere(const TableSet& table, double radius, double elastic_modulus, double work_of_adhesion,
+         double cohesive_stress, Source source = Source::automatic);
+
+  double radius() const noexcept { return rho_; }                    ///< m
+  double elastic_modulus() const noexcept { return Estar_; }         ///< E*, Pa
+  double work_of_adhesion() const noexcept { return w_; }            ///< J/m^2
+  double cohesive_stress() const noexcept { return p0_; }            ///< Pa
+  double gamma_over_p0rho() const noexcept;                          ///< w/(p0 rho)
+  double p0_over_Estar() const noexcept;                             ///< p0/E*
+  double lambda() const noexcept;                                    ///< Maugis' parameter
+  /// True when the states come from root solves (Source::exact, or outside the table with automatic).
+  bool evaluates_exactly() const noexcept;
+
+  double jump_in_penetration() const noexcept;   ///< c^r, m (< 0: the gap closes before contact)
+  double jump_out_penetration() const noexcept;  ///< c^l, m
+  double pull_off_force() const noexcept;        ///< the most tensile force on the curve, N (< 0)
+  double loss_per_cycle() const noexcept;        ///< energy lost per approach-withdrawal cycle, J (> 0)
+
+  /// Force [N] at a penetration [m] on the approach or withdrawal branch (0 where nothing interacts).
+  /// Throws adhroll::Error naming the penetration unless it is finite and at most max_penetration().
+  double force(double penetration, Direction d = Direction::approach) const;
+  /// Contact radius [m] at a penetration [m] on one branch.
+  double contact_radius(double penetration, Direction d = Direction::approach) const;
+  SphereState state(double penetration, Direction d = Direction::approach) const;
+  /// n states on one branch; force or contact_radius may be null. Validates every penetration first and
+  /// throws before writing anything.
+  void evaluate(Direction d, const double* penetration, std::size_t n, double* force, double* contact_radius) const;
+  /// Advances the per-contact history (adhroll/contact.hpp) to `penetration` and returns the state there.
+  SphereState step(ContactHistory& h, double penetration) const;
+  double max_penetration() const noexcept;  ///< m (10 rho)
+
+  /// The bound model in rho units.
+  const detail::AnyAsperity& model() const noexcept { return *model_; }
+
+ private:
+  std::shared_ptr<const detail::AnyAsperity> model_;
+  double rho_, Estar_, w_, p0_;
+};
+
+/// A rough cylinder's state at one penetration, SI units ("ring": one row of N asperities, length 2 pi R/N).
+struct CylinderState {
+  double penetration = 0;            ///< c of the central asperity, m
+  double load_per_ring = 0;          ///< P, N
+  double load_per_length = 0;        ///< P/l, N/m
+  double moment_per_ring = 0;        ///< M, N m
+  double moment_per_length = 0;      ///< M/l, N m/m
+  long long N_r = 0, N_l = 0;        ///< interacting neighbours, approaching and leaving
+  double real_area_per_ring = 0;     ///< S_r, m^2
+  double nominal_area_per_ring = 0;  ///< S_n, m^2
+};
+
+class Cylinder {
+ public:
+  /// N copies of `asperity` around each cross-section of a cylinder of radius R [m]. Throws adhroll::Error
+  /// naming the value unless R is finite and > asperity.radius() (rho/R in (0, 1)) and 1 <= N <= 1e7.
+  Cylinder(const Sphere& asperity, double radius, long long N);
+
+  const Sphere& asperity() const noexcept { return sphere_; }
+  double radius() const noexcept { return R_; }          ///< R, m
+  long long asperities_per_ring() const noexcept;         ///< N
+  double ring_length() const noexcept;                    ///< l = 2 pi R/N, m
+  double max_penetration() const noexcept;                ///< largest supported c, m
+
+  /// Load, counts, areas and moment at penetration c [m]. sigma [m] is the r.m.s. of Gaussian asperity
+  /// heights for the moment (GM2007 (4.4)); 0 means single-level heights. Throws adhroll::Error naming
+  /// the value for a penetration outside (-inf, max_penetration()] or sigma not finite and >= 0.
+  CylinderState at_penetration(double penetration, double sigma = 0.0) const;
+  double load_per_length(double penetration) const;                        ///< N/m
+  double moment_per_length(double penetration, double sigma = 0.0) const;  ///< N m/m
+
+  /// The state under a load per unit length [N/m] (> 0): the smallest penetration with P(c) = load, i.e.
+  /// the first equilibrium reached when the cylinder is lowered onto the surface under that load. Throws
+  /// adhroll::Error (bad_argument) naming the load and the jumps of P around it when the load is never
+  /// reached, or when P(c) first jumps over it (no equilibrium there: the cylinder would sit at the jump).
+  CylinderState at_load(double load_per_length, double sigma = 0.0) const;
+  /// Rolling-resistance coefficient mu_r = M/(P R) at that state (docs/model.md §7), dimensionless.
+  double rolling_resistance(double load_per_length, double sigma = 0.0) const;
+
+  /// The bound model in R units.
+  const detail::AnyCylinder& model() const noexcept { return *cyl_; }
+
+ private:
+  CylinderState state_at(double c_over_R, double sigma) const;
+  Sphere sphere_;
+  std::shared_ptr<const detail::AnyCylinder> cyl_;
+  double R_, Estar_;
+};
+
+}  // namespace si
+}  // namespace adhroll

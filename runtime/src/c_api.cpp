@@ -1,0 +1,226 @@
+// The C API (adhroll/adhroll.h) over the C++ library. Every entry point runs its body through guard(),
+// which catches every exception, maps adhroll::ErrorKind to a return code and keeps the message per
+// thread. Bodies compute everything first and write their outputs last, so a failing call writes nothing
+// (not even *out, which a caller initialises to NULL).
+#include "adhroll/adhroll.h"
+
+#include <cmath>
+#include <exception>
+#include <new>
+#include <optional>
+#include <string>
+
+#include "adhroll/detail/any_model.hpp"
+#include "adhroll/detail/check.hpp"
+#include "adhroll/version.hpp"
+
+struct adhroll_table {
+  adhroll::TableSet table;
+};
+struct adhroll_asperity {
+  adhroll::detail::AnyAsperity model;
+};
+struct adhroll_cylinder {
+  adhroll::detail::AnyCylinder cylinder;
+};
+
+namespace {
+
+using adhroll::ErrorKind;
+using adhroll::detail::fail;
+using adhroll::detail::format_double;
+
+thread_local std::string last_error;
+thread_local bool out_of_memory = false;  // the message itself could not be built
+
+int code_of(ErrorKind k) noexcept {
+  switch (k) {
+    case ErrorKind::bad_argument: return ADHROLL_BAD_ARGUMENT;
+    case ErrorKind::out_of_domain: return ADHROLL_OUT_OF_DOMAIN;
+    case ErrorKind::bad_table: return ADHROLL_BAD_TABLE;
+    case ErrorKind::internal: return ADHROLL_INTERNAL;
+  }
+  return ADHROLL_INTERNAL;
+}
+
+/// Runs body(); returns ADHROLL_OK, or the failure's code with the message "<function>: <what>".
+template <class Body>
+int guard(const char* function, Body&& body) noexcept {
+  out_of_memory = false;
+  try {
+    try {
+      body();
+      last_error.clear();
+      return ADHROLL_OK;
+    } catch (const adhroll::Error& e) {
+      last_error = std::string(function) + ": " + e.what();
+      return code_of(e.kind());
+    } catch (const std::bad_alloc&) {
+      last_error = std::string(function) + ": out of memory";
+    } catch (const std::exception& e) {
+      last_error = std::string(function) + ": internal error: " + e.what();
+    } catch (...) {
+      last_error = std::string(function) + ": internal error (unknown exception)";
+    }
+  } catch (...) {  // building the message itself failed (no memory): report a static one
+    last_error.clear();
+    out_of_memory = true;
+  }
+  return ADHROLL_INTERNAL;
+}
+
+void require(bool ok, const std::string& what) {
+  if (!ok) fail(ErrorKind::bad_argument, what);
+}
+
+template <class T>
+void require_handle(const T* p, const char* name) {
+  require(p != nullptr, std::string(name) + " is NULL: pass a handle made by its adhroll_*_new/open/bind call");
+}
+
+void require_out(const void* p, const char* name) { require(p != nullptr, std::string(name) + " is NULL"); }
+
+adhroll::Direction direction_of(int branch) {
+  if (branch == ADHROLL_APPROACH) return adhroll::Direction::approach;
+  if (branch == ADHROLL_WITHDRAWAL) return adhroll::Direction::withdrawal;
+  fail(ErrorKind::bad_argument, "branch = " + std::to_string(branch) +
+                                    " is invalid: it must be ADHROLL_APPROACH (0) or ADHROLL_WITHDRAWAL (1)");
+}
+
+template <class T>
+void put(T* out, T v) noexcept {
+  if (out) *out = v;
+}
+
+}  // namespace
+
+extern "C" {
+
+const char* adhroll_version(void) { return ADHROLL_VERSION_STRING; }
+
+const char* adhroll_last_error(void) {
+  return out_of_memory ? "adhroll: out of memory (while reporting an error)" : last_error.c_str();
+}
+
+int adhroll_table_open(const char* path, adhroll_table** out) {
+  return guard("adhroll_table_open", [&] {
+    require_out(out, "out");
+    adhroll::TableSet t = path ? adhroll::TableSet::open(path) : adhroll::TableSet::embedded();
+    *out = new adhroll_table{std::move(t)};
+  });
+}
+
+void adhroll_table_free(adhroll_table* t) { delete t; }
+
+int adhroll_asperity_bind(const adhroll_table* t, double gamma_over_p0rho, double p0_over_Estar, int exact_fallback,
+                          adhroll_asperity** out) {
+  return guard("adhroll_asperity_bind", [&] {
+    require_out(out, "out");
+    require(exact_fallback == 0 || exact_fallback == 1,
+            "exact_fallback = " + std::to_string(exact_fallback) + " is invalid: it must be 0 or 1");
+    const adhroll::Fallback fb = exact_fallback ? adhroll::Fallback::exact : adhroll::Fallback::none;
+    *out = new adhroll_asperity{
+        adhroll::detail::AnyAsperity::bind(t ? &t->table : nullptr, gamma_over_p0rho, p0_over_Estar, fb)};
+  });
+}
+
+void adhroll_asperity_free(adhroll_asperity* a) { delete a; }
+
+int adhroll_asperity_scalars(const adhroll_asperity* a, double* lambda, double* c_r, double* c_l, double* dw,
+                             double* pull_off) {
+  return guard("adhroll_asperity_scalars", [&] {
+    require_handle(a, "asperity");
+    put(lambda, a->model.lambda());
+    put(c_r, a->model.c_r());
+    put(c_l, a->model.c_l());
+    put(dw, a->model.dw());
+    put(pull_off, a->model.pull_off());
+  });
+}
+
+int adhroll_asperity_eval(const adhroll_asperity* a, int branch, size_t n, const double* c_over_rho, double* q,
+                          double* a_over_rho) {
+  return guard("adhroll_asperity_eval", [&] {
+    require_handle(a, "asperity");
+    const adhroll::Direction d = direction_of(branch);
+    require(n == 0 || c_over_rho != nullptr, "c_over_rho is NULL with n = " + std::to_string(n));
+    a->model.evaluate(d, c_over_rho, n, q, a_over_rho);  // validates every c before writing
+  });
+}
+
+int adhroll_contact_step(const adhroll_asperity* a, adhroll_contact* h, double c_over_rho, double* q,
+                         double* a_over_rho) {
+  return guard("adhroll_contact_step", [&] {
+    require_handle(a, "asperity");
+    require(h != nullptr, "contact is NULL: pass the caller's adhroll_contact (all zero when new)");
+    adhroll::ContactHistory hist{h->state[0], h->state[1]};
+    const adhroll::AsperityState s = a->model.step(hist, c_over_rho);  // validates hist and c first
+    h->state[0] = hist.attached;
+    h->state[1] = hist.detachments;
+    put(q, s.q_over_Estar_rho2);
+    put(a_over_rho, s.a_over_rho);
+  });
+}
+
+int adhroll_cylinder_new(const adhroll_asperity* a, double rho_over_R, long long N, adhroll_cylinder** out) {
+  return guard("adhroll_cylinder_new", [&] {
+    require_out(out, "out");
+    require_handle(a, "asperity");
+    *out = new adhroll_cylinder{adhroll::detail::AnyCylinder(a->model, adhroll::Geometry{rho_over_R, N})};
+  });
+}
+
+void adhroll_cylinder_free(adhroll_cylinder* c) { delete c; }
+
+int adhroll_cylinder_state(const adhroll_cylinder* c, double c_over_R, double* P, long long* N_r, long long* N_l,
+                           double* S_r, double* S_n) {
+  return guard("adhroll_cylinder_state", [&] {
+    require_handle(c, "cylinder");
+    const adhroll::CylinderState s = c->cylinder.state(c_over_R);
+    put(P, s.load_over_EstarR2);
+    put(N_r, s.N_r);
+    put(N_l, s.N_l);
+    put(S_r, s.real_area_over_R2);
+    put(S_n, s.nominal_area_over_R2);
+  });
+}
+
+int adhroll_cylinder_moment(const adhroll_cylinder* c, double c_over_R, double sigma_over_R, double* M) {
+  return guard("adhroll_cylinder_moment", [&] {
+    require_handle(c, "cylinder");
+    require_out(M, "M");
+    *M = c->cylinder.moment_over_EstarR3(c_over_R, sigma_over_R);
+  });
+}
+
+int adhroll_cylinder_solve_load(const adhroll_cylinder* c, double P, size_t capacity, double* c_roots,
+                                size_t* n_roots) {
+  return guard("adhroll_cylinder_solve_load", [&] {
+    require_handle(c, "cylinder");
+    require_out(n_roots, "n_roots");
+    require(capacity == 0 || c_roots != nullptr, "c_roots is NULL with capacity = " + std::to_string(capacity));
+    const adhroll::LoadSolutions sol = c->cylinder.solve_load(P);
+    const size_t n = sol.c_over_R.size();
+    for (size_t i = 0; i < n && i < capacity; ++i) c_roots[i] = sol.c_over_R[i];
+    *n_roots = n;
+  });
+}
+
+int adhroll_asperity_is_exact(const adhroll_asperity* a, int* is_exact) {
+  return guard("adhroll_asperity_is_exact", [&] {
+    require_handle(a, "asperity");
+    require_out(is_exact, "is_exact");
+    *is_exact = a->model.evaluates_exactly() ? 1 : 0;
+  });
+}
+
+int adhroll_cylinder_limits(const adhroll_cylinder* c, double* c_r, double* c_l, double* max_c) {
+  return guard("adhroll_cylinder_limits", [&] {
+    require_handle(c, "cylinder");
+    put(c_r, c->cylinder.c_r_over_R());
+    put(c_l, c->cylinder.c_l_over_R());
+    put(max_c, c->cylinder.max_c_over_R());
+  });
+}
+
+}  // extern "C"

@@ -1,0 +1,239 @@
+// SI units over the rho-unit asperity and the R-unit cylinder (adhroll/si.hpp).
+#include "adhroll/si.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include "adhroll/detail/any_model.hpp"
+#include "adhroll/detail/check.hpp"
+
+namespace adhroll::si {
+namespace {
+
+constexpr double pi = 3.141592653589793238462643383279502884;
+
+using detail::format_double;
+
+std::string with_unit(double v, const char* unit) { return format_double(v) + " " + unit; }
+
+void require_positive_si(const char* where, const char* name, double v, const char* unit) {
+  if (!(std::isfinite(v) && v > 0.0))
+    detail::fail(ErrorKind::bad_argument, std::string(where) + ": " + name + " = " + with_unit(v, unit) +
+                                              " is invalid: it must be finite and > 0");
+}
+
+/// The largest x with x / scale <= limit, so that the dimensionless check passes for every x <= it.
+double largest_scaled(double limit, double scale) {
+  double x = limit * scale;
+  while (x / scale > limit) x = std::nextafter(x, -std::numeric_limits<double>::infinity());
+  return x;
+}
+
+/// A product of SI inputs that must stay a normal, finite double (e.g. E* rho^3 for energies).
+double checked_scale(const std::string& where, const char* name, double v) {
+  if (!(std::isfinite(v) && v >= std::numeric_limits<double>::min()))
+    detail::fail(ErrorKind::bad_argument, where + ": " + name + " = " + format_double(v) +
+                                              " is not a normal double: the inputs' magnitudes are out of range");
+  return v;
+}
+
+std::string sphere_args(double rho, double E, double w, double p0) {
+  return "si::Sphere(radius = " + with_unit(rho, "m") + ", elastic_modulus = " + with_unit(E, "Pa") +
+         ", work_of_adhesion = " + with_unit(w, "J/m^2") + ", cohesive_stress = " + with_unit(p0, "Pa") + ")";
+}
+
+detail::AnyAsperity bind_sphere(const TableSet* table, double rho, double E, double w, double p0, Source source) {
+  const char* where = "si::Sphere";
+  require_positive_si(where, "radius", rho, "m");
+  require_positive_si(where, "elastic_modulus", E, "Pa");
+  require_positive_si(where, "work_of_adhesion", w, "J/m^2");
+  require_positive_si(where, "cohesive_stress", p0, "Pa");
+  const std::string args = sphere_args(rho, E, w, p0);
+  checked_scale(args, "E* rho^3 (the energy scale, J)", E * rho * rho * rho);
+  // docs/model.md §2: gamma/(p0 rho) = h0/rho with h0 = w/p0, and p0/E*.
+  const double gamma_bar = w / (p0 * rho), p0_bar = p0 / E;
+  try {
+    if (source == Source::exact) return detail::AnyAsperity::bind(nullptr, gamma_bar, p0_bar, Fallback::none);
+    const Fallback fb = source == Source::automatic ? Fallback::exact : Fallback::none;
+    if (table) return detail::AnyAsperity::bind(table, gamma_bar, p0_bar, fb);
+    const TableSet t = TableSet::embedded();
+    return detail::AnyAsperity::bind(&t, gamma_bar, p0_bar, fb);
+  } catch (const Error& e) {
+    throw Error(e.kind(), args + ": " + e.what());
+  }
+}
+
+}  // namespace
+
+const char* to_string(Source s) noexcept {
+  switch (s) {
+    case Source::automatic: return "automatic";
+    case Source::table: return "table";
+    case Source::exact: return "exact";
+  }
+  return "?";
+}
+
+// ---------------------------------------------------------------------------------------------------
+// Sphere
+
+Sphere::Sphere(double radius, double E, double w, double p0, Source source)
+    : model_(std::make_shared<const detail::AnyAsperity>(bind_sphere(nullptr, radius, E, w, p0, source))),
+      rho_(radius), Estar_(E), w_(w), p0_(p0) {}
+
+Sphere::Sphere(const TableSet& table, double radius, double E, double w, double p0, Source source)
+    : model_(std::make_shared<const detail::AnyAsperity>(bind_sphere(&table, radius, E, w, p0, source))),
+      rho_(radius), Estar_(E), w_(w), p0_(p0) {}
+
+double Sphere::gamma_over_p0rho() const noexcept { return model_->material().gamma_bar(); }
+double Sphere::p0_over_Estar() const noexcept { return model_->material().p0_bar(); }
+double Sphere::lambda() const noexcept { return model_->lambda(); }
+bool Sphere::evaluates_exactly() const noexcept { return model_->evaluates_exactly(); }
+
+double Sphere::jump_in_penetration() const noexcept { return model_->c_r() * rho_; }
+double Sphere::jump_out_penetration() const noexcept { return model_->c_l() * rho_; }
+double Sphere::pull_off_force() const noexcept { return model_->pull_off() * Estar_ * rho_ * rho_; }
+double Sphere::loss_per_cycle() const noexcept { return model_->dw() * Estar_ * rho_ * rho_ * rho_; }
+double Sphere::max_penetration() const noexcept {
+  return largest_scaled(detail::AnyAsperity::max_c_over_rho, rho_);
+}
+
+namespace {
+void check_penetration(double pen, double max_pen) {
+  if (!(std::isfinite(pen) && pen <= max_pen))
+    detail::fail(ErrorKind::bad_argument, "penetration = " + with_unit(pen, "m") +
+                                              " is outside the supported range (-inf, " + with_unit(max_pen, "m") +
+                                              "] (c/rho <= 10)");
+}
+}  // namespace
+
+SphereState Sphere::state(double pen, Direction d) const {
+  check_penetration(pen, max_penetration());
+  const AsperityState s = model_->state(d, pen / rho_);
+  return SphereState{pen, s.q_over_Estar_rho2 * Estar_ * rho_ * rho_, s.a_over_rho * rho_};
+}
+double Sphere::force(double pen, Direction d) const { return state(pen, d).force; }
+double Sphere::contact_radius(double pen, Direction d) const { return state(pen, d).contact_radius; }
+
+void Sphere::evaluate(Direction d, const double* pen, std::size_t n, double* force, double* radius) const {
+  if (n > 0 && pen == nullptr) detail::fail(ErrorKind::bad_argument, "si::Sphere batch call: penetration is null with n > 0");
+  const double max_pen = max_penetration();
+  for (std::size_t i = 0; i < n; ++i) check_penetration(pen[i], max_pen);
+  // Chunks on the stack: rho units in, SI out, no allocation.
+  constexpr std::size_t chunk = 256;
+  double c[chunk], q[chunk], a[chunk];
+  const double fs = Estar_ * rho_ * rho_;
+  for (std::size_t i0 = 0; i0 < n; i0 += chunk) {
+    const std::size_t m = std::min(chunk, n - i0);
+    for (std::size_t k = 0; k < m; ++k) c[k] = pen[i0 + k] / rho_;
+    model_->evaluate(d, c, m, force ? q : nullptr, radius ? a : nullptr);
+    for (std::size_t k = 0; k < m; ++k) {
+      if (force) force[i0 + k] = q[k] * fs;
+      if (radius) radius[i0 + k] = a[k] * rho_;
+    }
+  }
+}
+
+SphereState Sphere::step(ContactHistory& h, double pen) const {
+  check_penetration(pen, max_penetration());
+  const AsperityState s = model_->step(h, pen / rho_);
+  return SphereState{pen, s.q_over_Estar_rho2 * Estar_ * rho_ * rho_, s.a_over_rho * rho_};
+}
+
+// ---------------------------------------------------------------------------------------------------
+// Cylinder
+
+namespace {
+std::shared_ptr<const detail::AnyCylinder> bind_cylinder(const Sphere& s, double R, long long N) {
+  require_positive_si("si::Cylinder", "radius", R, "m");
+  const std::string args = "si::Cylinder(radius = " + with_unit(R, "m") + ", N = " + std::to_string(N) +
+                           ", asperity radius = " + with_unit(s.radius(), "m") + ")";
+  checked_scale(args, "E* R^3 (the moment scale, N m)", s.elastic_modulus() * R * R * R);
+  try {
+    return std::make_shared<const detail::AnyCylinder>(s.model(), Geometry{s.radius() / R, N});
+  } catch (const Error& e) {
+    throw Error(e.kind(), args + ": " + e.what());
+  }
+}
+void check_sigma(double sigma) {
+  if (!(std::isfinite(sigma) && sigma >= 0.0))
+    detail::fail(ErrorKind::bad_argument, "si::Cylinder: sigma = " + with_unit(sigma, "m") +
+                                              " is invalid: it must be finite and >= 0 (0: single-level heights)");
+}
+}  // namespace
+
+Cylinder::Cylinder(const Sphere& asperity, double radius, long long N)
+    : sphere_(asperity), cyl_(bind_cylinder(asperity, radius, N)), R_(radius), Estar_(asperity.elastic_modulus()) {}
+
+long long Cylinder::asperities_per_ring() const noexcept { return cyl_->geometry().N; }
+double Cylinder::ring_length() const noexcept { return 2.0 * pi * R_ / static_cast<double>(asperities_per_ring()); }
+double Cylinder::max_penetration() const noexcept { return largest_scaled(cyl_->max_c_over_R(), R_); }
+
+CylinderState Cylinder::at_penetration(double pen, double sigma) const {
+  if (!std::isfinite(pen) || pen > max_penetration())
+    detail::fail(ErrorKind::bad_argument, "si::Cylinder: penetration = " + with_unit(pen, "m") +
+                                              " is outside the supported range (-inf, " +
+                                              with_unit(max_penetration(), "m") + "]");
+  check_sigma(sigma);
+  return state_at(pen / R_, sigma);
+}
+
+CylinderState Cylinder::state_at(double c, double sigma) const {
+  const adhroll::CylinderState s = cyl_->state(c);
+  const double l = ring_length(), R2 = R_ * R_;
+  CylinderState out;
+  out.penetration = c * R_;
+  out.load_per_ring = s.load_over_EstarR2 * Estar_ * R2;
+  out.load_per_length = out.load_per_ring / l;
+  out.moment_per_ring = cyl_->moment_over_EstarR3(c, sigma / R_) * Estar_ * R2 * R_;
+  out.moment_per_length = out.moment_per_ring / l;
+  out.N_r = s.N_r;
+  out.N_l = s.N_l;
+  out.real_area_per_ring = s.real_area_over_R2 * R2;
+  out.nominal_area_per_ring = s.nominal_area_over_R2 * R2;
+  return out;
+}
+
+double Cylinder::load_per_length(double pen) const { return at_penetration(pen).load_per_length; }
+double Cylinder::moment_per_length(double pen, double sigma) const { return at_penetration(pen, sigma).moment_per_length; }
+
+CylinderState Cylinder::at_load(double W, double sigma) const {
+  if (!(std::isfinite(W) && W > 0.0))
+    detail::fail(ErrorKind::bad_argument, "si::Cylinder: load_per_length = " + with_unit(W, "N/m") +
+                                              " is invalid: it must be finite and > 0 (a cylinder lowered under a "
+                                              "zero or tensile load never reaches contact)");
+  check_sigma(sigma);
+  const double l = ring_length(), scale = Estar_ * R_ * R_;
+  const double P = W * l / scale;  // P/(E* R^2) per ring
+  const LoadSolutions sol = cyl_->solve_load(P);
+  const std::string load = "load_per_length = " + with_unit(W, "N/m") + " (P/(E* R^2) = " + format_double(P) + ")";
+  const auto jumps = [&] {
+    std::string s;
+    for (const LoadGap& g : sol.gaps)
+      s += (s.empty() ? "" : "; ") + std::string("P/l jumps from ") +
+           with_unit(g.load_below_over_EstarR2 * scale / l, "N/m") + " to " +
+           with_unit(g.load_above_over_EstarR2 * scale / l, "N/m") + " at c = " + with_unit(g.c_over_R * R_, "m");
+    return s;
+  };
+  if (sol.c_over_R.empty())
+    detail::fail(ErrorKind::bad_argument,
+                 "si::Cylinder: " + load + " is never reached up to the largest supported penetration " +
+                     with_unit(max_penetration(), "m") +
+                     (sol.gaps.empty() ? std::string(": P(c) stays below it") : ": it falls in a jump of P(c): " + jumps()));
+  const double c = sol.c_over_R.front();
+  if (!sol.gaps.empty() && sol.gaps.front().c_over_R < c)
+    detail::fail(ErrorKind::bad_argument,
+                 "si::Cylinder: " + load + " is first met where P(c) jumps over it, so no equilibrium is reached when "
+                 "the cylinder is lowered under it (" + jumps() + "; the smallest equilibrium above is c = " +
+                     with_unit(c * R_, "m") + ")");
+  return state_at(c, sigma);
+}
+
+double Cylinder::rolling_resistance(double W, double sigma) const {
+  const CylinderState s = at_load(W, sigma);
+  return s.moment_per_ring / (s.load_per_ring * R_);  // mu_r = M/(P R), docs/model.md §7
+}
+
+}  // namespace adhroll::si
