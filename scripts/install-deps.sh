@@ -7,6 +7,7 @@ packages=(
   libeigen3-dev libboost-dev libhdf5-dev hdf5-tools libgsl-dev
   libbenchmark-dev catch2
   gnuplot-nox
+  python3-dev pybind11-dev python3-pybind11 python3-numpy python3-pytest python3-matplotlib
   clang libclang-rt-14-dev
 )
 missing=()

@@ -2,14 +2,26 @@
 #include "adhroll/detail/any_model.hpp"
 
 #include <cmath>
+#include <string>
 
 #include "adhroll/detail/check.hpp"
 
 namespace adhroll::detail {
 
-AnyAsperity AnyAsperity::bind(const TableSet* table, double g, double p, Fallback fallback) {
-  if (table) return AnyAsperity(table->asperity(g, p, fallback));
-  return AnyAsperity(ExactAsperity(Material(g, p)));
+AnyAsperity AnyAsperity::bind(const TableSet* table, double g, double p, Fallback fallback, const char* hint) {
+  if (!table) return AnyAsperity(ExactAsperity(Material(g, p)));
+  try {
+    return AnyAsperity(table->asperity(g, p, fallback));
+  } catch (const Error& e) {
+    if (e.kind() != ErrorKind::out_of_domain || !hint) throw;
+    // TableSet's message ends with the C++ way to ask for the fallback; say it the caller's way.
+    std::string what = e.what();
+    const std::string cxx = "(pass Fallback::exact to use the exact model)";
+    const std::string own = std::string("(pass ") + hint + " to use the exact model)";
+    const std::size_t at = what.find(cxx);
+    if (at == std::string::npos) what += " " + own; else what.replace(at, cxx.size(), own);
+    throw Error(e.kind(), what);
+  }
 }
 
 bool AnyAsperity::evaluates_exactly() const noexcept {

@@ -120,7 +120,8 @@ int adhroll_asperity_bind(const adhroll_table* t, double gamma_over_p0rho, doubl
             "exact_fallback = " + std::to_string(exact_fallback) + " is invalid: it must be 0 or 1");
     const adhroll::Fallback fb = exact_fallback ? adhroll::Fallback::exact : adhroll::Fallback::none;
     *out = new adhroll_asperity{
-        adhroll::detail::AnyAsperity::bind(t ? &t->table : nullptr, gamma_over_p0rho, p0_over_Estar, fb)};
+        adhroll::detail::AnyAsperity::bind(t ? &t->table : nullptr, gamma_over_p0rho, p0_over_Estar, fb,
+                                                          "exact_fallback = 1")};
   });
 }
 

@@ -57,9 +57,10 @@ detail::AnyAsperity bind_sphere(const TableSet* table, double rho, double E, dou
   try {
     if (source == Source::exact) return detail::AnyAsperity::bind(nullptr, gamma_bar, p0_bar, Fallback::none);
     const Fallback fb = source == Source::automatic ? Fallback::exact : Fallback::none;
-    if (table) return detail::AnyAsperity::bind(table, gamma_bar, p0_bar, fb);
+    const char* hint = "the automatic or the exact source";
+    if (table) return detail::AnyAsperity::bind(table, gamma_bar, p0_bar, fb, hint);
     const TableSet t = TableSet::embedded();
-    return detail::AnyAsperity::bind(&t, gamma_bar, p0_bar, fb);
+    return detail::AnyAsperity::bind(&t, gamma_bar, p0_bar, fb, hint);
   } catch (const Error& e) {
     throw Error(e.kind(), args + ": " + e.what());
   }

@@ -25,8 +25,10 @@ class AnyAsperity {
   explicit AnyAsperity(Asperity a) : m_(std::move(a)) {}
   explicit AnyAsperity(ExactAsperity e) : m_(std::move(e)) {}
   /// Binds (gammabar, p0bar) on `table` (TableSet::asperity with `fallback`), or the exact model when
-  /// `table` is null. Throws adhroll::Error as those do.
-  static AnyAsperity bind(const TableSet* table, double gamma_over_p0rho, double p0_over_Estar, Fallback fallback);
+  /// `table` is null. Throws adhroll::Error as those do; an out_of_domain message then says how to ask for
+  /// the fallback in the caller's own terms (`fallback_hint`, e.g. "exact_fallback = 1") if one is given.
+  static AnyAsperity bind(const TableSet* table, double gamma_over_p0rho, double p0_over_Estar, Fallback fallback,
+                          const char* fallback_hint = nullptr);
 
   const Variant& variant() const noexcept { return m_; }
   /// True for the exact model (ExactAsperity); a table-bound asperity on its exact fallback is not.
