@@ -14,6 +14,7 @@ endfunction()
 adhroll_test(test_exact test_exact.cpp)
 adhroll_test(test_cylinder test_cylinder.cpp)
 adhroll_test(test_integral_equation test_integral_equation.cpp)
+adhroll_test(test_contact test_contact.cpp)
 
 # Peer-code reference values live in tests/data (tests/data/README.md gives their provenance).
 target_compile_definitions(test_exact PRIVATE ADHROLL_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
