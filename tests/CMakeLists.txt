@@ -15,6 +15,11 @@ adhroll_test(test_exact test_exact.cpp)
 adhroll_test(test_cylinder test_cylinder.cpp)
 adhroll_test(test_integral_equation test_integral_equation.cpp)
 adhroll_test(test_contact test_contact.cpp)
+adhroll_test(test_si test_si.cpp)
+# The C API from C++ (its thread test runs under the tsan preset too, hence the label on the whole binary).
+add_executable(test_c_api test_c_api.cpp $<TARGET_OBJECTS:adhroll_test_main>)
+target_link_libraries(test_c_api PRIVATE adhroll::adhroll Catch2::Catch2 Threads::Threads adhroll_warnings)
+catch_discover_tests(test_c_api PROPERTIES LABELS threads)
 
 # Peer-code reference values live in tests/data (tests/data/README.md gives their provenance).
 target_compile_definitions(test_exact PRIVATE ADHROLL_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")

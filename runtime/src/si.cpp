@@ -2,6 +2,7 @@
 #include "adhroll/si.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -16,7 +17,12 @@ constexpr double pi = 3.141592653589793238462643383279502884;
 
 using detail::format_double;
 
-std::string with_unit(double v, const char* unit) { return format_double(v) + " " + unit; }
+/// The shortest decimal that reads back as v (SI inputs are shown as the user typed them), and its unit.
+std::string with_unit(double v, const char* unit) {
+  char buf[32];
+  const std::to_chars_result r = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, r.ptr) + " " + unit;
+}
 
 void require_positive_si(const char* where, const char* name, double v, const char* unit) {
   if (!(std::isfinite(v) && v > 0.0))
@@ -95,7 +101,7 @@ bool Sphere::evaluates_exactly() const noexcept { return model_->evaluates_exact
 
 double Sphere::jump_in_penetration() const noexcept { return model_->c_r() * rho_; }
 double Sphere::jump_out_penetration() const noexcept { return model_->c_l() * rho_; }
-double Sphere::pull_off_force() const noexcept { return model_->pull_off() * Estar_ * rho_ * rho_; }
+double Sphere::pull_off_force() const noexcept { return model_->pull_off() * force_scale(); }
 double Sphere::loss_per_cycle() const noexcept { return model_->dw() * Estar_ * rho_ * rho_ * rho_; }
 double Sphere::max_penetration() const noexcept {
   return largest_scaled(detail::AnyAsperity::max_c_over_rho, rho_);
@@ -113,7 +119,7 @@ void check_penetration(double pen, double max_pen) {
 SphereState Sphere::state(double pen, Direction d) const {
   check_penetration(pen, max_penetration());
   const AsperityState s = model_->state(d, pen / rho_);
-  return SphereState{pen, s.q_over_Estar_rho2 * Estar_ * rho_ * rho_, s.a_over_rho * rho_};
+  return SphereState{pen, s.q_over_Estar_rho2 * force_scale(), s.a_over_rho * rho_};
 }
 double Sphere::force(double pen, Direction d) const { return state(pen, d).force; }
 double Sphere::contact_radius(double pen, Direction d) const { return state(pen, d).contact_radius; }
@@ -125,7 +131,7 @@ void Sphere::evaluate(Direction d, const double* pen, std::size_t n, double* for
   // Chunks on the stack: rho units in, SI out, no allocation.
   constexpr std::size_t chunk = 256;
   double c[chunk], q[chunk], a[chunk];
-  const double fs = Estar_ * rho_ * rho_;
+  const double fs = force_scale();
   for (std::size_t i0 = 0; i0 < n; i0 += chunk) {
     const std::size_t m = std::min(chunk, n - i0);
     for (std::size_t k = 0; k < m; ++k) c[k] = pen[i0 + k] / rho_;
@@ -140,7 +146,7 @@ void Sphere::evaluate(Direction d, const double* pen, std::size_t n, double* for
 SphereState Sphere::step(ContactHistory& h, double pen) const {
   check_penetration(pen, max_penetration());
   const AsperityState s = model_->step(h, pen / rho_);
-  return SphereState{pen, s.q_over_Estar_rho2 * Estar_ * rho_ * rho_, s.a_over_rho * rho_};
+  return SphereState{pen, s.q_over_Estar_rho2 * force_scale(), s.a_over_rho * rho_};
 }
 
 // ---------------------------------------------------------------------------------------------------

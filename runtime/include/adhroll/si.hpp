@@ -94,6 +94,7 @@ class Sphere {
   const detail::AnyAsperity& model() const noexcept { return *model_; }
 
  private:
+  double force_scale() const noexcept { return Estar_ * rho_ * rho_; }  ///< E* rho^2, N: one rounding order
   std::shared_ptr<const detail::AnyAsperity> model_;
   double rho_, Estar_, w_, p0_;
 };
