@@ -18,6 +18,20 @@ target_compile_definitions(adhroll-bench PRIVATE ADHROLL_DEFAULT_TABLE_PATH="${P
 # Runs every benchmark once, briefly: proves they still build and run, asserts nothing about speed.
 add_test(NAME bench_smoke COMMAND adhroll-bench --benchmark_min_time=0.01)
 
+# adhroll-bench-embed: the C API and the Python module beside the C++ calls, in one run (embeds Python).
+if(TARGET adhroll_python)
+  # Imported targets are per directory: find them again (the same cached interpreter as python/).
+  find_package(Python3 REQUIRED COMPONENTS Interpreter Development)
+  find_package(pybind11 CONFIG REQUIRED)
+  add_executable(adhroll-bench-embed bench_embed.cpp)
+  set_target_properties(adhroll-bench-embed PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+  target_link_libraries(adhroll-bench-embed PRIVATE adhroll::adhroll benchmark::benchmark pybind11::embed adhroll_warnings)
+  target_include_directories(adhroll-bench-embed PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
+  target_compile_definitions(adhroll-bench-embed PRIVATE ADHROLL_PYTHON_DIR="${PROJECT_BINARY_DIR}/python")
+  add_dependencies(adhroll-bench-embed adhroll_python)
+  add_test(NAME bench_embed_smoke COMMAND adhroll-bench-embed --benchmark_min_time=0.01)
+endif()
+
 # adhroll-report generates its coarse and fine tables with adhroll-generate (found beside itself).
 if(TARGET adhroll-generate)
   add_executable(adhroll-report report.cpp)

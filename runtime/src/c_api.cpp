@@ -69,16 +69,15 @@ int guard(const char* function, Body&& body) noexcept {
   return ADHROLL_INTERNAL;
 }
 
-void require(bool ok, const std::string& what) {
-  if (!ok) fail(ErrorKind::bad_argument, what);
-}
-
+// The checks build their messages only when they fail: a successful call allocates nothing for them.
 template <class T>
 void require_handle(const T* p, const char* name) {
-  require(p != nullptr, std::string(name) + " is NULL: pass a handle made by its adhroll_*_new/open/bind call");
+  if (!p) fail(ErrorKind::bad_argument, std::string(name) + " is NULL: pass a handle made by its adhroll_*_new/open/bind call");
 }
 
-void require_out(const void* p, const char* name) { require(p != nullptr, std::string(name) + " is NULL"); }
+void require_out(const void* p, const char* name) {
+  if (!p) fail(ErrorKind::bad_argument, std::string(name) + " is NULL");
+}
 
 adhroll::Direction direction_of(int branch) {
   if (branch == ADHROLL_APPROACH) return adhroll::Direction::approach;
@@ -116,8 +115,8 @@ int adhroll_asperity_bind(const adhroll_table* t, double gamma_over_p0rho, doubl
                           adhroll_asperity** out) {
   return guard("adhroll_asperity_bind", [&] {
     require_out(out, "out");
-    require(exact_fallback == 0 || exact_fallback == 1,
-            "exact_fallback = " + std::to_string(exact_fallback) + " is invalid: it must be 0 or 1");
+    if (exact_fallback != 0 && exact_fallback != 1)
+      fail(ErrorKind::bad_argument, "exact_fallback = " + std::to_string(exact_fallback) + " is invalid: it must be 0 or 1");
     const adhroll::Fallback fb = exact_fallback ? adhroll::Fallback::exact : adhroll::Fallback::none;
     *out = new adhroll_asperity{
         adhroll::detail::AnyAsperity::bind(t ? &t->table : nullptr, gamma_over_p0rho, p0_over_Estar, fb,
@@ -144,7 +143,7 @@ int adhroll_asperity_eval(const adhroll_asperity* a, int branch, size_t n, const
   return guard("adhroll_asperity_eval", [&] {
     require_handle(a, "asperity");
     const adhroll::Direction d = direction_of(branch);
-    require(n == 0 || c_over_rho != nullptr, "c_over_rho is NULL with n = " + std::to_string(n));
+    if (n > 0 && !c_over_rho) fail(ErrorKind::bad_argument, "c_over_rho is NULL with n = " + std::to_string(n));
     a->model.evaluate(d, c_over_rho, n, q, a_over_rho);  // validates every c before writing
   });
 }
@@ -153,7 +152,7 @@ int adhroll_contact_step(const adhroll_asperity* a, adhroll_contact* h, double c
                          double* a_over_rho) {
   return guard("adhroll_contact_step", [&] {
     require_handle(a, "asperity");
-    require(h != nullptr, "contact is NULL: pass the caller's adhroll_contact (all zero when new)");
+    if (!h) fail(ErrorKind::bad_argument, "contact is NULL: pass the caller's adhroll_contact (all zero when new)");
     adhroll::ContactHistory hist{h->state[0], h->state[1]};
     const adhroll::AsperityState s = a->model.step(hist, c_over_rho);  // validates hist and c first
     h->state[0] = hist.attached;
@@ -199,7 +198,8 @@ int adhroll_cylinder_solve_load(const adhroll_cylinder* c, double P, size_t capa
   return guard("adhroll_cylinder_solve_load", [&] {
     require_handle(c, "cylinder");
     require_out(n_roots, "n_roots");
-    require(capacity == 0 || c_roots != nullptr, "c_roots is NULL with capacity = " + std::to_string(capacity));
+    if (capacity > 0 && !c_roots)
+      fail(ErrorKind::bad_argument, "c_roots is NULL with capacity = " + std::to_string(capacity));
     const adhroll::LoadSolutions sol = c->cylinder.solve_load(P);
     const size_t n = sol.c_over_R.size();
     for (size_t i = 0; i < n && i < capacity; ++i) c_roots[i] = sol.c_over_R[i];
