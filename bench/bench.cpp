@@ -16,6 +16,7 @@
 #include "adhroll/exact.hpp"
 #include "adhroll/table.hpp"
 #include "build_info.hpp"
+#include "machine.hpp"
 #include "sampling.hpp"
 
 namespace {
@@ -276,23 +277,13 @@ void BM_TableLoad(benchmark::State& state, TableSource source) {
 BENCHMARK_CAPTURE(BM_TableLoad, file, TableSource::file)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_TableLoad, embedded, TableSource::embedded)->Unit(benchmark::kMillisecond);
 
-std::string cpu_model() {
-  std::ifstream f("/proc/cpuinfo");
-  for (std::string line; std::getline(f, line);)
-    if (line.rfind("model name", 0) == 0) {
-      const std::size_t colon = line.find(':');
-      if (colon != std::string::npos) return line.substr(line.find_first_not_of(" \t", colon + 1));
-    }
-  return "unknown";
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   // The figures only mean something next to the machine and build that produced them.
-  benchmark::AddCustomContext("cpu_model", cpu_model());
+  benchmark::AddCustomContext("cpu_model", bench::cpu_model());
   benchmark::AddCustomContext("compiler", ADHROLL_BENCH_COMPILER);
   benchmark::AddCustomContext("cxx_flags", ADHROLL_BENCH_CXX_FLAGS);
   const TableInfo& info = TableSet::embedded().info();

@@ -256,8 +256,15 @@ adhroll::Fallback parse_fallback(const std::string& f) {
 
 void bind_asperities(py::module_& m) {
   py::class_<PyTable>(m, "Table", "An immutable, validated asperity table: the embedded default, or a file.")
-      .def(py::init([] { return PyTable{adhroll::TableSet::embedded()}; }))
-      .def(py::init([](const std::string& path) { return PyTable{adhroll::TableSet::open(path)}; }), py::arg("path"))
+      .def(py::init([](py::object path) {
+             if (path.is_none()) return PyTable{adhroll::TableSet::embedded()};
+             py::object p = path;  // str, or an os.PathLike (pathlib.Path) of str
+             if (!py::isinstance<py::str>(p) && py::hasattr(p, "__fspath__")) p = p.attr("__fspath__")();
+             if (!py::isinstance<py::str>(p))
+               wrong_type("path = " + short_repr(path) + " is not a str or an os.PathLike of str");
+             return PyTable{adhroll::TableSet::open(p.cast<std::string>())};
+           }),
+           py::arg("path") = py::none(), "Table() is the embedded default table; Table(path) opens a file.")
       .def(
           "asperity",
           [](const PyTable& t, double g, double p, const std::string& fallback) {

@@ -2,6 +2,7 @@
 binds. Run by ctest (python_pytest) with PYTHONPATH pointing at build/<preset>/python."""
 import math
 import os
+import pathlib
 import re
 import threading
 import time
@@ -52,6 +53,8 @@ def test_table_from_file_equals_the_embedded_table(asp):
         pytest.skip("ADHROLL_DEFAULT_TABLE_PATH not set (ctest sets it)")
     t = adhroll.Table(path)
     assert t.source == path
+    assert adhroll.Table(pathlib.Path(path)).source == path  # an os.PathLike works too
+    assert adhroll.Table(None).source == adhroll.Table().source == "embedded:default"
     b = t.asperity(G, P0)
     c = c_samples(asp)
     assert np.array_equal(b.q(c, branch="withdrawal"), asp.q(c, branch="withdrawal"))
@@ -60,6 +63,8 @@ def test_table_from_file_equals_the_embedded_table(asp):
 def test_missing_or_bad_table_file_raises_table_error(tmp_path):
     with pytest.raises(adhroll.TableError, match="does-not-exist.h5"):
         adhroll.Table(str(tmp_path / "does-not-exist.h5"))
+    with pytest.raises(adhroll.ArgumentTypeError, match="path = 3"):
+        adhroll.Table(3)
     junk = tmp_path / "junk.h5"
     junk.write_bytes(b"not an HDF5 file" * 100)
     with pytest.raises(adhroll.TableError, match="junk.h5"):

@@ -6,5 +6,6 @@
 #include "adhroll/error.hpp"
 #include "adhroll/exact.hpp"
 #include "adhroll/material.hpp"
+#include "adhroll/si.hpp"
 #include "adhroll/table.hpp"
 #include "adhroll/version.hpp"
