@@ -83,10 +83,12 @@ void BM_EmbedCBatch(benchmark::State& state) {
   adhroll_table_free(t);
 }
 
-/// The module's Asperity for the same material, bound in the embedded interpreter.
+/// The module's Asperity for the same material, bound in the embedded interpreter. Kept as a raw reference:
+/// a static py::object would be released after main() has finalized the interpreter.
 py::object python_asperity() {
-  static py::object asp = py::module_::import("adhroll").attr("Table")().attr("asperity")(0.01, 0.1);
-  return asp;
+  static PyObject* const asp =
+      py::object(py::module_::import("adhroll").attr("Table")().attr("asperity")(0.01, 0.1)).release().ptr();
+  return py::reinterpret_borrow<py::object>(asp);
 }
 
 void BM_EmbedPythonArray(benchmark::State& state) {
