@@ -181,22 +181,22 @@ py::object contact_step(PyContact& self, py::handle c) {
     const adhroll::AsperityState s = self.model.step(self.history, *in.scalar);
     return py::make_tuple(s.q_over_Estar_rho2, s.a_over_rho);
   }
-  // A path: stepped in order (C order for arrays of several dimensions); the history changes only if
-  // every step succeeds.
+  // A path: stepped in order (C order for arrays of several dimensions) on a copy of the history, without
+  // the GIL; the Contact's history is read and written back with the GIL held, and only if every step succeeds.
   py::array_t<double> q(in.shape), a(in.shape);
   const double* x = in.array.data();
   double *qo = q.mutable_data(), *ao = a.mutable_data();
   const std::size_t n = in.size();
+  adhroll::ContactHistory h = self.history;
   {
     py::gil_scoped_release nogil;
-    adhroll::ContactHistory h = self.history;
     for (std::size_t i = 0; i < n; ++i) {
       const adhroll::AsperityState s = self.model.step(h, x[i]);
       qo[i] = s.q_over_Estar_rho2;
       ao[i] = s.a_over_rho;
     }
-    self.history = h;
   }
+  self.history = h;
   return py::make_tuple(std::move(q), std::move(a));
 }
 
