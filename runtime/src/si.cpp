@@ -240,7 +240,7 @@ CylinderState Cylinder::at_load(double W, double sigma) const {
 
 double Cylinder::rolling_resistance(double W, double sigma) const {
   const CylinderState s = at_load(W, sigma);
-  return s.moment_per_ring / (s.load_per_ring * R_);  // mu_r = M/(P R), docs/model.md §7
+  return s.moment_per_ring / (s.load_per_ring * R_);  // mu_r = M/(P R): the moment of docs/model.md §7 per unit load and radius
 }
 
 }  // namespace adhroll::si

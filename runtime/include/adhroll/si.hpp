@@ -135,7 +135,7 @@ class Cylinder {
   /// adhroll::Error (bad_argument) naming the load and the jumps of P around it when the load is never
   /// reached, or when P(c) first jumps over it (no equilibrium there: the cylinder would sit at the jump).
   CylinderState at_load(double load_per_length, double sigma = 0.0) const;
-  /// Rolling-resistance coefficient mu_r = M/(P R) at that state (docs/model.md §7), dimensionless.
+  /// Rolling-resistance coefficient mu_r = M/(P R) at that state (M of docs/model.md §7), dimensionless.
   double rolling_resistance(double load_per_length, double sigma = 0.0) const;
 
   /// The bound model in R units.
