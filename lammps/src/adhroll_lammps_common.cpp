@@ -1,0 +1,140 @@
+// Argument parsing, collective errors, table loading (adhroll_lammps_common.h).
+#include "adhroll_lammps_common.h"
+
+#include <climits>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <vector>
+
+#include <adhroll/error.hpp>
+
+namespace adhroll_lammps {
+
+using LAMMPS_NS::LAMMPS;
+
+std::string num(double v) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
+
+void ArgReader::fail(const std::string& msg) const {
+  lmp_->error->all(FLERR, std::string("fix ") + style_ + ": " + msg);
+}
+
+std::string ArgReader::word(const std::string& what) {
+  if (i_ >= narg_) fail("missing value: expected " + what + " after '" + std::string(arg_[i_ - 1]) + "'");
+  return arg_[i_++];
+}
+
+double ArgReader::number(const std::string& what) {
+  const std::string w = word(what);
+  char* end = nullptr;
+  const double v = std::strtod(w.c_str(), &end);
+  if (w.empty() || *end != '\0' || !std::isfinite(v))
+    fail(what + " = '" + w + "' is not a finite number");
+  return v;
+}
+
+double ArgReader::positive(const std::string& what) {
+  const double v = number(what);
+  if (!(v > 0.0)) fail(what + " = " + num(v) + " is invalid: it must be > 0");
+  return v;
+}
+
+long long ArgReader::integer(const std::string& what, long long lo, long long hi) {
+  const std::string w = word(what);
+  char* end = nullptr;
+  const long long v = std::strtoll(w.c_str(), &end, 10);
+  if (w.empty() || *end != '\0') fail(what + " = '" + w + "' is not an integer");
+  if (v < lo || v > hi)
+    fail(what + " = " + w + " is outside the valid range [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+  return v;
+}
+
+bool ArgReader::number_or_null(const std::string& what, double& v) {
+  if (i_ < narg_ && std::string(arg_[i_]) == "NULL") {
+    ++i_;
+    return false;
+  }
+  v = number(what + " (a number or NULL)");
+  return true;
+}
+
+void stop_if_any(LAMMPS* lmp, const std::string& local_message) {
+  int mine = local_message.empty() ? INT_MAX : lmp->comm->me, first = INT_MAX;
+  MPI_Allreduce(&mine, &first, 1, MPI_INT, MPI_MIN, lmp->world);
+  if (first == INT_MAX) return;
+  int n = static_cast<int>(local_message.size());
+  MPI_Bcast(&n, 1, MPI_INT, first, lmp->world);
+  std::vector<char> text(local_message.begin(), local_message.end());
+  text.resize(static_cast<std::size_t>(n));
+  MPI_Bcast(text.data(), n, MPI_CHAR, first, lmp->world);
+  lmp->error->all(FLERR, std::string(text.begin(), text.end()));
+}
+
+bool ModelOptions::parse(const std::string& key, ArgReader& args) {
+  if (key == "model") {
+    const std::string v = args.word("table or exact after 'model'");
+    if (v == "table") exact = false;
+    else if (v == "exact") exact = true;
+    else args.fail("model = '" + v + "' is invalid: it must be table or exact");
+  } else if (key == "table") {
+    table_path = args.word("a table file after 'table'");
+  } else if (key == "fallback") {
+    const std::string v = args.word("none or exact after 'fallback'");
+    if (v == "none") fallback_exact = false;
+    else if (v == "exact") fallback_exact = true;
+    else args.fail("fallback = '" + v + "' is invalid: it must be none or exact");
+  } else if (key == "cache") {
+    cache_capacity = static_cast<std::size_t>(args.integer("the cache capacity (radii)", 1, 100000000));
+  } else {
+    return false;
+  }
+  return true;
+}
+
+std::shared_ptr<const adhroll::TableSet> open_table(LAMMPS* lmp, const std::string& style,
+                                                    const ModelOptions& options) {
+  std::shared_ptr<const adhroll::TableSet> table;
+  std::string msg;
+  try {
+    table = std::make_shared<const adhroll::TableSet>(options.table_path.empty()
+                                                          ? adhroll::TableSet::embedded()
+                                                          : adhroll::TableSet::open(options.table_path));
+  } catch (const std::exception& e) {
+    msg = "fix " + style + ": cannot use the table " +
+          (options.table_path.empty() ? std::string("(embedded default)") : "'" + options.table_path + "'") +
+          ": " + e.what();
+  }
+  stop_if_any(lmp, msg);
+  return table;
+}
+
+void write_total(LAMMPS* lmp, FILE* fp, double local) {
+  double total = 0.0;
+  MPI_Allreduce(&local, &total, 1, MPI_DOUBLE, MPI_SUM, lmp->world);
+  if (lmp->comm->me == 0) {
+    const int size = static_cast<int>(sizeof(double));
+    std::fwrite(&size, sizeof(int), 1, fp);
+    std::fwrite(&total, sizeof(double), 1, fp);
+  }
+}
+
+double read_total(LAMMPS* lmp, const char* buf) {
+  double total = 0.0;
+  std::memcpy(&total, buf, sizeof(double));
+  return lmp->comm->me == 0 ? total : 0.0;
+}
+
+void Planes::parse(ArgReader& args, const std::string& keyword) {
+  has_lo = args.number_or_null(keyword + " LO", lo);
+  has_hi = args.number_or_null(keyword + " HI", hi);
+  if (!has_lo && !has_hi) args.fail(keyword + " NULL NULL defines no wall: give LO, HI or both");
+  if (has_lo && has_hi && !(lo < hi))
+    args.fail(keyword + " LO = " + num(lo) + " must be below HI = " + num(hi));
+}
+
+}  // namespace adhroll_lammps

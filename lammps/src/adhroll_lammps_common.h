@@ -1,0 +1,132 @@
+// What fix adhroll/wall and fix adhroll/roll share: argument parsing, collective errors, the choice of asperity
+// model, and the per-radius cache of bound models (lammps/README.md documents all of it).
+#pragma once
+#include <cstddef>
+#include <cstdio>
+#include <memory>
+#include <string>
+#include <unordered_map>
+
+#include <adhroll/asperity.hpp>
+#include <adhroll/exact.hpp>
+#include <adhroll/table.hpp>
+
+#include "lammps_headers.h"
+
+namespace adhroll_lammps {
+
+/// A number as %.17g, for error messages.
+std::string num(double v);
+
+/// Reads the words of a fix command one keyword at a time; every failure stops LAMMPS through error->all with
+/// a message that starts with "fix <style>:" and names the word. All ranks parse the same words, so error->all
+/// is safe here.
+class ArgReader {
+ public:
+  ArgReader(LAMMPS_NS::LAMMPS* lmp, const std::string& style, int narg, char** arg, int first)
+      : lmp_(lmp), style_(style), narg_(narg), arg_(arg), i_(first) {}
+
+  bool done() const { return i_ >= narg_; }
+  /// The next word (error if none is left; `what` says what was expected).
+  std::string word(const std::string& what);
+  /// The next word as a finite number.
+  double number(const std::string& what);
+  /// The next word as a finite number > 0.
+  double positive(const std::string& what);
+  /// The next word as an integer in [lo, hi].
+  long long integer(const std::string& what, long long lo, long long hi);
+  /// The next word as a finite number, or NULL (returns false).
+  bool number_or_null(const std::string& what, double& v);
+  [[noreturn]] void fail(const std::string& msg) const;
+
+ private:
+  LAMMPS_NS::LAMMPS* lmp_;
+  std::string style_;
+  int narg_;
+  char** arg_;
+  int i_;
+};
+
+/// Stops LAMMPS on every rank when any rank has a message (empty: nothing wrong), printing the message of the
+/// lowest such rank. Collective: every rank must call it.
+void stop_if_any(LAMMPS_NS::LAMMPS* lmp, const std::string& local_message);
+
+/// Where the asperity model comes from: the `model`, `table`, `fallback` and `cache` keywords.
+struct ModelOptions {
+  bool exact = false;            ///< model exact: the exact model for every radius
+  std::string table_path;        ///< table FILE (empty: the embedded default table)
+  bool fallback_exact = false;   ///< fallback exact: the exact model where the table does not reach
+  std::size_t cache_capacity = 4096;  ///< most radii kept bound at once (cache N)
+
+  /// Consumes `key` and its value if it is one of the four keywords; false if it is not one of them.
+  bool parse(const std::string& key, ArgReader& args);
+  adhroll::Fallback fallback() const { return fallback_exact ? adhroll::Fallback::exact : adhroll::Fallback::none; }
+};
+
+/// Opens the table (or the embedded one) on every rank; stops LAMMPS with the file's error on failure.
+std::shared_ptr<const adhroll::TableSet> open_table(LAMMPS_NS::LAMMPS* lmp, const std::string& style,
+                                                    const ModelOptions& options);
+
+/// Bound models (or anything built from one radius) keyed by the exact radius value, filled lazily.
+/// At most `capacity` entries: inserting into a full cache empties it first (entries are immutable and
+/// cheap to rebuild; only a step that needs more distinct radii than the capacity pays for it every step).
+template <class Value>
+class RadiusCache {
+ public:
+  explicit RadiusCache(std::size_t capacity = 1) : capacity_(capacity < 1 ? 1 : capacity) {}
+
+  /// The entry for `radius`, built with make(radius) if absent. The reference is valid until the next get().
+  template <class Make>
+  const Value& get(double radius, Make&& make) {
+    if (last_ && radius == last_radius_) return *last_;
+    auto it = map_.find(radius);
+    if (it == map_.end()) {
+      Value v = make(radius);  // may throw: the cache is left as it was
+      if (map_.size() >= capacity_) {
+        map_.clear();
+        ++flushes_;
+      }
+      it = map_.emplace(radius, std::move(v)).first;
+    }
+    last_radius_ = radius;
+    last_ = &it->second;
+    return it->second;
+  }
+
+  /// Empties the cache and sets its capacity (>= 1).
+  void reset(std::size_t capacity) {
+    clear();
+    capacity_ = capacity < 1 ? 1 : capacity;
+  }
+  std::size_t size() const { return map_.size(); }
+  std::size_t flushes() const { return flushes_; }
+  void clear() {
+    map_.clear();
+    last_ = nullptr;
+  }
+
+ private:
+  std::size_t capacity_;
+  std::unordered_map<double, Value> map_;
+  double last_radius_ = 0;
+  const Value* last_ = nullptr;
+  std::size_t flushes_ = 0;
+};
+
+/// A wall plane normal to one axis: `lo` faces +axis, `hi` faces -axis; either may be absent (NULL).
+struct Planes {
+  bool has_lo = false, has_hi = false;
+  double lo = 0, hi = 0;
+  /// Reads "LO HI" (numbers or NULL) after the plane keyword; requires one plane at least and LO < HI.
+  void parse(ArgReader& args, const std::string& keyword);
+};
+
+/// Global restart data of both fixes: one double, the cumulative loss summed over ranks. Collective.
+void write_total(LAMMPS_NS::LAMMPS* lmp, FILE* fp, double local);
+/// The share of the restart file's total this rank takes: all of it on rank 0, none elsewhere.
+double read_total(LAMMPS_NS::LAMMPS* lmp, const char* buf);
+
+/// Registers fix adhroll/wall and fix adhroll/roll in this LAMMPS instance's style map (before its input runs).
+void register_styles(LAMMPS_NS::LAMMPS* lmp);
+
+}  // namespace adhroll_lammps

@@ -1,0 +1,218 @@
+// fix adhroll/roll (fix_adhroll_roll.h; lammps/README.md documents the command, its units and its output).
+//
+// Per disk of radius R and per wall: c = R - (distance from the centre to the plane). One row of the lattice
+// (a pitch of axis length) carries, in steady rolling, the load P_row = E* R^2 load_over_EstarR2(c/R)
+// (GM2007 (2.13)) and the moment M_row = E* R^3 moment_over_EstarR3(c/R) (GM2007 (4.2)-(4.4), docs/model.md
+// §7), and a unit length of the disk carries `rows` rows. So the force on the disk along the wall's normal is
+// rows P_row and the rolling-resistance torque about z has magnitude M = rows M_row, times LAMMPS's unit length.
+//
+// Near omega = 0 (lammps/README.md, "At rest"): with I = inertia m R^2 and k = dt ftm2v / I, the spin the
+// disk would have half a step later without this torque is w* = omega_z + k tau_z (tau_z: the torque already
+// on the atom). The fix applies -sign(w*) min(M, |w*|/k): the full moment while it cannot reverse the spin
+// within one step, else exactly what stops it. A disk at rest stays at rest while the other torques on it
+// stay below M; there is no chatter about omega = 0.
+#include "fix_adhroll_roll.h"
+
+#include <cmath>
+#include <cstring>
+#include <exception>
+
+#include <adhroll/material.hpp>
+
+using namespace LAMMPS_NS;
+using namespace FixConst;
+using adhroll_lammps::num;
+
+namespace {
+const char* const kStyle = "adhroll/roll";
+constexpr double kPi = 3.141592653589793238462643383279502884;
+}  // namespace
+
+FixAdhrollRoll::FixAdhrollRoll(LAMMPS* lmp, int narg, char** arg) : Fix(lmp, narg, arg) {
+  adhroll_lammps::ArgReader args(lmp, kStyle, narg, arg, 3);
+  if (!atom->sphere_flag || !atom->omega_flag || !atom->torque_flag || !atom->rmass_flag)
+    args.fail("requires atom_style sphere (radius, per-atom mass, omega and torque)");
+  if (domain->dimension != 2) args.fail("needs a 2-d simulation (dimension 2: disks are cylinders of unit length)");
+  bool have_plane = false, have_work = false, have_cohesion = false, have_modulus = false, have_rho = false,
+       have_ring = false;
+  while (!args.done()) {
+    const std::string key = args.word("a keyword");
+    if (key == "yplane") {
+      planes_.parse(args, "yplane");
+      have_plane = true;
+    } else if (key == "work") {
+      work_ = args.positive("work W (energy/area)");
+      have_work = true;
+    } else if (key == "cohesion") {
+      cohesion_ = args.positive("cohesion P0 (pressure)");
+      have_cohesion = true;
+    } else if (key == "modulus") {
+      modulus_ = args.positive("modulus ESTAR (pressure)");
+      have_modulus = true;
+    } else if (key == "rho") {
+      rho_ = args.positive("rho RHO (asperity tip radius, length)");
+      have_rho = true;
+    } else if (key == "ring") {
+      ring_ = args.integer("ring N (asperities around the circumference)", 1, adhroll::Geometry::max_N);
+      have_ring = true;
+    } else if (key == "rows") {
+      rows_ = args.positive("rows NROWS (rows of asperities per unit length, 1/length)");
+    } else if (key == "sigma") {
+      sigma_ = args.positive("sigma S (r.m.s. asperity height, length)");
+    } else if (key == "inertia") {
+      inertia_ = args.positive("inertia F (I = F m R^2)");
+    } else if (!options_.parse(key, args)) {
+      args.fail("unknown keyword '" + key +
+                "' (expected yplane, work, cohesion, modulus, rho, ring, rows, sigma, inertia, model, table, "
+                "fallback or cache)");
+    }
+  }
+  if (!have_plane) args.fail("missing 'yplane YLO YHI'");
+  if (!have_work) args.fail("missing 'work W' (work of adhesion, energy/area)");
+  if (!have_cohesion) args.fail("missing 'cohesion P0' (Dugdale cohesive stress, pressure)");
+  if (!have_modulus) args.fail("missing 'modulus ESTAR' (contact modulus, pressure)");
+  if (!have_rho) args.fail("missing 'rho RHO' (asperity tip radius, length)");
+  if (!have_ring) args.fail("missing 'ring N' (asperities around the circumference)");
+  if (options_.exact && !options_.table_path.empty()) args.fail("'table FILE' cannot be used with 'model exact'");
+
+  // One asperity material for every disk: gammabar = W/(P0 rho), p0bar = P0/E*.
+  const double gamma_bar = work_ / (cohesion_ * rho_), p0_bar = cohesion_ / modulus_;
+  try {
+    if (options_.exact) exact_model_.emplace(adhroll::Material(gamma_bar, p0_bar));
+  } catch (const std::exception& e) {
+    args.fail(std::string("the asperity (W/(P0 rho), P0/ESTAR) = (") + num(gamma_bar) + ", " + num(p0_bar) +
+              "): " + e.what());
+  }
+  if (!options_.exact) {
+    const auto table = adhroll_lammps::open_table(lmp, kStyle, options_);
+    try {
+      table_model_.emplace(table->asperity(gamma_bar, p0_bar, options_.fallback()));
+    } catch (const std::exception& e) {
+      args.fail(std::string("the asperity (W/(P0 rho), P0/ESTAR) = (") + num(gamma_bar) + ", " + num(p0_bar) +
+                "): " + e.what() + "; use 'model exact' or 'fallback exact'");
+    }
+  }
+  table_cache_.reset(options_.cache_capacity);
+  exact_cache_.reset(options_.cache_capacity);
+
+  restart_global = 1;
+  dynamic_group_allow = 1;
+  vector_flag = 1;
+  size_vector = 3;
+  global_freq = 1;
+  extvector = 1;
+}
+
+int FixAdhrollRoll::setmask() { return POST_FORCE; }
+
+void FixAdhrollRoll::init() {
+  if (std::strncmp(update->integrate_style, "respa", 5) == 0)
+    error->all(FLERR, std::string("fix ") + kStyle + " does not support run_style respa");
+}
+
+double FixAdhrollRoll::rows_per_length(double R) const {
+  return rows_ > 0.0 ? rows_ : static_cast<double>(ring_) / (2.0 * kPi * R);
+}
+
+template <class Model>
+void FixAdhrollRoll::check_atoms(const Model& model, adhroll_lammps::RadiusCache<adhroll::BasicCylinder<Model>>& cache) {
+  std::string msg;
+  const double* radius = atom->radius;
+  const int* mask = atom->mask;
+  for (int i = 0; i < atom->nlocal && msg.empty(); ++i) {
+    if (!(mask[i] & groupbit)) continue;
+    const double R = radius[i];
+    try {
+      cache.get(R, [&](double r) { return adhroll::BasicCylinder<Model>(model, adhroll::Geometry{rho_ / r, ring_}); });
+    } catch (const std::exception& e) {
+      msg = std::string("fix ") + kStyle + ": atom " + std::to_string(static_cast<long long>(atom->tag[i])) +
+            " has radius " + num(R) + " (rho/R = " + num(rho_ / R) + "): " + e.what();
+    }
+  }
+  adhroll_lammps::stop_if_any(lmp, msg);
+}
+
+void FixAdhrollRoll::setup(int vflag) {
+  if (options_.exact) check_atoms(*exact_model_, exact_cache_);
+  else check_atoms(*table_model_, table_cache_);
+  post_force(vflag);
+}
+
+void FixAdhrollRoll::post_force(int /*vflag*/) {
+  all_current_ = false;
+  local_[0] = local_[1] = 0.0;
+  if (options_.exact) apply(*exact_model_, exact_cache_);
+  else apply(*table_model_, table_cache_);
+}
+
+template <class Model>
+void FixAdhrollRoll::apply(const Model& model, adhroll_lammps::RadiusCache<adhroll::BasicCylinder<Model>>& cache) {
+  double** x = atom->x;
+  double** f = atom->f;
+  double** omega = atom->omega;
+  double** torque = atom->torque;
+  const double* radius = atom->radius;
+  const double* rmass = atom->rmass;
+  const int* mask = atom->mask;
+  const double dt = update->dt;
+  const double ftm2v = force->ftm2v;
+  const auto make = [&](double r) { return adhroll::BasicCylinder<Model>(model, adhroll::Geometry{rho_ / r, ring_}); };
+  for (int i = 0; i < atom->nlocal; ++i) {
+    if (!(mask[i] & groupbit)) continue;
+    const double R = radius[i];
+    const double k = dt * ftm2v / (inertia_ * rmass[i] * R * R);  // spin change per unit torque over one step
+    const double rows = rows_per_length(R);
+    for (int w = 0; w < 2; ++w) {
+      if (!(w == 0 ? planes_.has_lo : planes_.has_hi)) continue;
+      const double c_over_R = (R - (w == 0 ? x[i][1] - planes_.lo : planes_.hi - x[i][1])) / R;
+      double P = 0, M = 0;
+      bool contact = false;
+      try {
+        const adhroll::BasicCylinder<Model>& cyl = cache.get(R, make);
+        contact = c_over_R >= cyl.c_r_over_R();
+        P = rows * modulus_ * R * R * cyl.load_over_EstarR2(c_over_R);
+        M = rows * modulus_ * R * R * R *
+            (sigma_ > 0.0 ? cyl.moment_over_EstarR3(c_over_R, adhroll::GaussianHeights{sigma_ / R})
+                          : cyl.moment_over_EstarR3(c_over_R));
+      } catch (const std::exception& e) {
+        error->one(FLERR, std::string("fix ") + kStyle + ": atom " +
+                              std::to_string(static_cast<long long>(atom->tag[i])) + " (radius " + num(R) +
+                              ", c/R = " + num(c_over_R) + " at the " + (w == 0 ? "lower" : "upper") +
+                              " wall): " + e.what());
+      }
+      const double fy = w == 0 ? P : -P;  // P > 0 pushes the disk off the wall
+      f[i][1] += fy;
+      local_[0] -= fy;
+      if (contact) local_[1] += 1.0;
+      // The rolling-resistance torque, limited near omega = 0 (see the top of this file).
+      const double w_pred = omega[i][2] + k * torque[i][2];
+      const double tau = std::min(M, std::fabs(w_pred) / k);
+      const double tau_z = w_pred > 0.0 ? -tau : (w_pred < 0.0 ? tau : 0.0);
+      torque[i][2] += tau_z;
+      // Work against the torque this step: -tau_z omega(n) dt, with omega(n) the full-step spin.
+      const double w_full = omega[i][2] + 0.5 * k * torque[i][2];
+      loss_local_ -= tau_z * w_full * dt;
+    }
+  }
+}
+
+double FixAdhrollRoll::compute_vector(int n) {
+  if (!all_current_) {
+    const double local[3] = {local_[0], local_[1], loss_local_};
+    MPI_Allreduce(local, all_, 3, MPI_DOUBLE, MPI_SUM, world);
+    all_current_ = true;
+  }
+  return all_[n];
+}
+
+void FixAdhrollRoll::write_restart(FILE* fp) { adhroll_lammps::write_total(lmp, fp, loss_local_); }
+
+void FixAdhrollRoll::restart(char* buf) {
+  loss_local_ = adhroll_lammps::read_total(lmp, buf);
+  all_current_ = false;
+}
+
+double FixAdhrollRoll::memory_usage() {
+  return static_cast<double>(table_cache_.size()) * sizeof(TableCylinder) +
+         static_cast<double>(exact_cache_.size()) * sizeof(ExactCylinder);
+}

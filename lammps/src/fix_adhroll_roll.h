@@ -1,0 +1,74 @@
+// fix adhroll/roll: the rough-cylinder model (docs/model.md §6-§8) for disks rolling on flat walls in 2-d
+// (lammps/README.md documents the command, its units and its output). LAMMPS's 2-d disks are cylinders of
+// unit length along z; each is a rigid cylinder of its own radius R whose surface carries a lattice of
+// Maugis-Dugdale asperities of tip radius rho: N around the circumference, `rows` per unit length of the axis.
+//
+//   fix ID group-ID adhroll/roll yplane YLO YHI work W cohesion P0 modulus ESTAR rho RHO ring N [rows NROWS]
+//       [sigma S] [inertia F] [model table|exact] [table FILE] [fallback none|exact] [cache N]
+#ifdef FIX_CLASS
+// clang-format off
+FixStyle(adhroll/roll,FixAdhrollRoll);
+// clang-format on
+#else
+
+#ifndef ADHROLL_LAMMPS_FIX_ADHROLL_ROLL_H
+#define ADHROLL_LAMMPS_FIX_ADHROLL_ROLL_H
+
+#include <memory>
+#include <optional>
+
+#include <adhroll/asperity.hpp>
+#include <adhroll/cylinder.hpp>
+#include <adhroll/exact.hpp>
+#include <adhroll/table.hpp>
+
+#include "adhroll_lammps_common.h"
+
+namespace LAMMPS_NS {
+
+class FixAdhrollRoll : public Fix {
+ public:
+  FixAdhrollRoll(class LAMMPS*, int, char**);
+  int setmask() override;
+  void init() override;
+  void setup(int) override;
+  void post_force(int) override;
+  double compute_vector(int) override;
+  void write_restart(FILE*) override;
+  void restart(char*) override;
+  double memory_usage() override;
+
+ private:
+  using TableCylinder = adhroll::BasicCylinder<adhroll::Asperity>;
+  using ExactCylinder = adhroll::BasicCylinder<adhroll::ExactAsperity>;
+
+  template <class Model>
+  void apply(const Model& model, adhroll_lammps::RadiusCache<adhroll::BasicCylinder<Model>>& cache);
+  template <class Model>
+  void check_atoms(const Model& model, adhroll_lammps::RadiusCache<adhroll::BasicCylinder<Model>>& cache);
+  /// Rows of asperities per unit length for a disk of radius R: `rows`, or N/(2 pi R) (square lattice).
+  double rows_per_length(double R) const;
+
+  adhroll_lammps::Planes planes_;
+  double work_ = 0, cohesion_ = 0, modulus_ = 0;  // W (energy/area), P0 and E* (pressure)
+  double rho_ = 0;                                // asperity tip radius (length)
+  long long ring_ = 0;                            // asperities around the circumference
+  double rows_ = 0;                               // rows per unit length (0: square lattice)
+  double sigma_ = 0;                              // r.m.s. asperity height (length; 0: single level)
+  double inertia_ = 0.5;                          // I = inertia m R^2
+  adhroll_lammps::ModelOptions options_;
+  std::optional<adhroll::Asperity> table_model_;
+  std::optional<adhroll::ExactAsperity> exact_model_;
+  adhroll_lammps::RadiusCache<TableCylinder> table_cache_;
+  adhroll_lammps::RadiusCache<ExactCylinder> exact_cache_;
+
+  double local_[2] = {0, 0};  // this rank, this step: wall force along y, disks in contact
+  double loss_local_ = 0;     // this rank: cumulative work against the rolling-resistance torque
+  double all_[3] = {0, 0, 0};
+  bool all_current_ = false;
+};
+
+}  // namespace LAMMPS_NS
+
+#endif
+#endif

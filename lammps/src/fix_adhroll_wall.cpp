@@ -1,0 +1,292 @@
+// fix adhroll/wall (fix_adhroll_wall.h; lammps/README.md documents the command, its units and its output).
+//
+// Per atom i of radius r and per wall: c = r - (distance from the centre to the plane), and in rho units
+// (rho = r) the asperity has gammabar = W/(P0 r) and p0bar = P0/E*. adhroll::step advances the atom's
+// ContactHistory for that wall to c/r (the hysteresis rule of docs/model.md §4: jump-in at c^r, jump-out below
+// c^l) and returns q/(E* r^2); the force on the atom along the wall's normal is q E* r^2 (q > 0 pushes the atom
+// away from the wall). A completed detachment dissipated dw E* r^3 (docs/model.md §5), which the fix adds to
+// its cumulative loss.
+#include "fix_adhroll_wall.h"
+
+#include <cmath>
+#include <cstring>
+#include <exception>
+#include <type_traits>
+
+#include <adhroll/contact.hpp>
+#include <adhroll/material.hpp>
+
+using namespace LAMMPS_NS;
+using namespace FixConst;
+using adhroll_lammps::num;
+
+namespace {
+const char* const kStyle = "adhroll/wall";
+}
+
+FixAdhrollWall::FixAdhrollWall(LAMMPS* lmp, int narg, char** arg) : Fix(lmp, narg, arg) {
+  adhroll_lammps::ArgReader args(lmp, kStyle, narg, arg, 3);
+  if (!atom->radius_flag)
+    args.fail("requires atom_style sphere (atoms with a radius); this run's atom style has no radius");
+  if (domain->dimension != 3)
+    args.fail("needs a 3-d simulation (walls normal to z); in 2-d use fix adhroll/roll");
+  bool have_plane = false, have_work = false, have_cohesion = false, have_modulus = false;
+  while (!args.done()) {
+    const std::string key = args.word("a keyword");
+    if (key == "zplane") {
+      planes_.parse(args, "zplane");
+      have_plane = true;
+    } else if (key == "work") {
+      work_ = args.positive("work W (energy/area)");
+      have_work = true;
+    } else if (key == "cohesion") {
+      cohesion_ = args.positive("cohesion P0 (pressure)");
+      have_cohesion = true;
+    } else if (key == "modulus") {
+      modulus_ = args.positive("modulus ESTAR (pressure)");
+      have_modulus = true;
+    } else if (!options_.parse(key, args)) {
+      args.fail("unknown keyword '" + key +
+                "' (expected zplane, work, cohesion, modulus, model, table, fallback or cache)");
+    }
+  }
+  if (!have_plane) args.fail("missing 'zplane ZLO ZHI'");
+  if (!have_work) args.fail("missing 'work W' (work of adhesion, energy/area)");
+  if (!have_cohesion) args.fail("missing 'cohesion P0' (Dugdale cohesive stress, pressure)");
+  if (!have_modulus) args.fail("missing 'modulus ESTAR' (contact modulus, pressure)");
+  if (options_.exact && !options_.table_path.empty()) args.fail("'table FILE' cannot be used with 'model exact'");
+  if (domain->zperiodic)
+    error->warning(FLERR, std::string("fix ") + kStyle + ": z is periodic; the walls act only as planes inside the box");
+
+  if (!options_.exact) {
+    table_ = adhroll_lammps::open_table(lmp, kStyle, options_);
+    const adhroll::TableDomain& d = table_->domain();
+    const double p0bar = cohesion_ / modulus_;
+    if (!options_.fallback_exact && !(p0bar >= d.p0_bar_min && p0bar <= d.p0_bar_max))
+      args.fail("cohesion/modulus = P0/ESTAR = " + num(p0bar) + " is outside the table's domain p0/E* in [" +
+                num(d.p0_bar_min) + ", " + num(d.p0_bar_max) + "]; use 'model exact' or 'fallback exact'");
+  }
+  table_cache_.reset(options_.cache_capacity);
+  exact_cache_.reset(options_.cache_capacity);
+
+  restart_global = 1;
+  restart_peratom = 1;
+  create_attribute = 1;
+  dynamic_group_allow = 1;
+  vector_flag = 1;
+  size_vector = 3;
+  global_freq = 1;
+  extvector = 1;
+  peratom_flag = 1;
+  size_peratom_cols = n_cols;
+  peratom_freq = 1;
+  maxexchange = n_cols;
+
+  FixAdhrollWall::grow_arrays(atom->nmax);
+  atom->add_callback(Atom::GROW);
+  atom->add_callback(Atom::RESTART);
+  for (int i = 0; i < atom->nlocal; ++i) FixAdhrollWall::set_arrays(i);
+}
+
+FixAdhrollWall::~FixAdhrollWall() {
+  atom->delete_callback(id, Atom::GROW);
+  atom->delete_callback(id, Atom::RESTART);
+  memory->destroy(state_);
+}
+
+int FixAdhrollWall::setmask() { return POST_FORCE; }
+
+void FixAdhrollWall::init() {
+  if (std::strncmp(update->integrate_style, "respa", 5) == 0)
+    error->all(FLERR, std::string("fix ") + kStyle + " does not support run_style respa");
+}
+
+double FixAdhrollWall::gamma_bar(double radius) const { return work_ / (cohesion_ * radius); }
+
+adhroll::Asperity FixAdhrollWall::bind_table(double radius) const {
+  return table_->asperity(gamma_bar(radius), cohesion_ / modulus_, options_.fallback());
+}
+
+adhroll::ExactAsperity FixAdhrollWall::bind_exact(double radius) const {
+  return adhroll::ExactAsperity(adhroll::Material(gamma_bar(radius), cohesion_ / modulus_));
+}
+
+void FixAdhrollWall::check_atoms() {
+  // Everything a bind or a step would reject, found before the run, on every rank at once.
+  std::string msg;
+  const double* radius = atom->radius;
+  const int* mask = atom->mask;
+  double** x = atom->x;
+  for (int i = 0; i < atom->nlocal && msg.empty(); ++i) {
+    if (!(mask[i] & groupbit)) continue;
+    const double r = radius[i];
+    const std::string who = "atom " + std::to_string(static_cast<long long>(atom->tag[i])) + " has radius " + num(r);
+    if (!(std::isfinite(r) && r > 0.0)) {
+      msg = who + ": every atom of the group must be a sphere of finite radius > 0";
+      break;
+    }
+    const double g = gamma_bar(r);
+    if (!(std::isfinite(g) && g > 0.0)) {
+      msg = who + ", so gamma/(p0 rho) = W/(P0 radius) = " + num(g) + " is not finite";
+      break;
+    }
+    if (table_ && !options_.fallback_exact) {
+      const adhroll::TableDomain& d = table_->domain();
+      if (!(g >= d.gamma_bar_min && g <= d.gamma_bar_max)) {
+        msg = who + ", so gamma/(p0 rho) = W/(P0 radius) = " + num(g) + " lies outside the table's domain [" +
+              num(d.gamma_bar_min) + ", " + num(d.gamma_bar_max) + "] (radii from " +
+              num(work_ / (cohesion_ * d.gamma_bar_max)) + " to " + num(work_ / (cohesion_ * d.gamma_bar_min)) +
+              " in this run's units); use 'model exact' or 'fallback exact'";
+        break;
+      }
+    }
+    for (int w = 0; w < 2; ++w) {
+      if (!(w == 0 ? planes_.has_lo : planes_.has_hi)) continue;
+      const double c = r - (w == 0 ? x[i][2] - planes_.lo : planes_.hi - x[i][2]);
+      if (!(c / r <= adhroll::ExactAsperity::max_c_over_rho))
+        msg = who + " and penetrates the " + (w == 0 ? "lower" : "upper") + " wall by c = " + num(c) +
+              " (c/radius = " + num(c / r) + "; at most " + num(adhroll::ExactAsperity::max_c_over_rho) +
+              " is supported): is it on the wrong side of the wall?";
+    }
+  }
+  if (!msg.empty()) msg = std::string("fix ") + kStyle + ": " + msg;
+  adhroll_lammps::stop_if_any(lmp, msg);
+}
+
+void FixAdhrollWall::setup(int vflag) {
+  check_atoms();
+  post_force(vflag);
+}
+
+void FixAdhrollWall::post_force(int /*vflag*/) {
+  all_current_ = false;
+  local_[0] = local_[1] = local_[2] = 0.0;
+  if (options_.exact) apply(exact_cache_);
+  else apply(table_cache_);
+}
+
+template <class Model>
+void FixAdhrollWall::apply(adhroll_lammps::RadiusCache<Model>& cache) {
+  double** x = atom->x;
+  double** f = atom->f;
+  const double* radius = atom->radius;
+  const int* mask = atom->mask;
+  const int nlocal = atom->nlocal;
+  const std::size_t flushes = cache.flushes();
+  const auto bind = [this](double r) {
+    if constexpr (std::is_same_v<Model, adhroll::Asperity>) return bind_table(r);
+    else return bind_exact(r);
+  };
+  for (int i = 0; i < nlocal; ++i) {
+    state_[i][n_state] = 0.0;
+    if (!(mask[i] & groupbit)) continue;
+    const double r = radius[i];
+    double fz = 0.0;
+    bool attached = false;
+    for (int w = 0; w < 2; ++w) {
+      if (!(w == 0 ? planes_.has_lo : planes_.has_hi)) continue;
+      double* s = state_[i] + 2 * w;
+      const double c_over_rho = (r - (w == 0 ? x[i][2] - planes_.lo : planes_.hi - x[i][2])) / r;
+      // Detached and below c^r = -gammabar (the comparison step() makes): nothing acts and nothing changes.
+      if (s[0] == 0.0 && c_over_rho < -gamma_bar(r)) continue;
+      try {
+        const Model& model = cache.get(r, bind);
+        adhroll::ContactHistory h{s[0], s[1]};
+        const adhroll::AsperityState st = adhroll::step(model, h, c_over_rho);
+        if (h.detachments != s[1]) loss_local_ += (h.detachments - s[1]) * model.dw() * modulus_ * r * r * r;
+        s[0] = h.attached;
+        s[1] = h.detachments;
+        const double q = st.q_over_Estar_rho2 * modulus_ * r * r;  // > 0 pushes the atom off the wall
+        fz += w == 0 ? q : -q;
+        attached = attached || adhroll::attached(h);
+      } catch (const std::exception& e) {
+        error->one(FLERR, std::string("fix ") + kStyle + ": atom " +
+                              std::to_string(static_cast<long long>(atom->tag[i])) + " (radius " + num(r) +
+                              ", c/radius = " + num(c_over_rho) + " at the " + (w == 0 ? "lower" : "upper") +
+                              " wall): " + e.what());
+      }
+    }
+    f[i][2] += fz;
+    state_[i][n_state] = fz;
+    local_[0] -= fz;  // the force the atom exerts on the walls
+    if (attached) local_[1] += 1.0;
+  }
+  if (cache.flushes() != flushes) warn_flushes(cache.flushes());
+}
+
+void FixAdhrollWall::warn_flushes(std::size_t flushes) {
+  if (flushes_warned_ != 0) return;
+  flushes_warned_ = flushes;
+  error->warning(FLERR, std::string("fix ") + kStyle + ": more than " + std::to_string(options_.cache_capacity) +
+                            " distinct radii interacted with the wall, so the per-radius cache was emptied and is "
+                            "refilled as needed; if this happens every step, raise 'cache N'");
+}
+
+double FixAdhrollWall::compute_vector(int n) {
+  if (!all_current_) {
+    const double local[3] = {local_[0], local_[1], loss_local_};
+    MPI_Allreduce(local, all_, 3, MPI_DOUBLE, MPI_SUM, world);
+    all_current_ = true;
+  }
+  return all_[n];
+}
+
+// ---- global restart data: the cumulative loss (summed over ranks; restored on rank 0) ----
+
+void FixAdhrollWall::write_restart(FILE* fp) { adhroll_lammps::write_total(lmp, fp, loss_local_); }
+
+void FixAdhrollWall::restart(char* buf) {
+  loss_local_ = adhroll_lammps::read_total(lmp, buf);
+  all_current_ = false;
+}
+
+// ---- per-atom state: grown, copied, exchanged and written to restart files with the atoms ----
+
+double FixAdhrollWall::memory_usage() {
+  double bytes = static_cast<double>(atom->nmax) * n_cols * sizeof(double);
+  bytes += static_cast<double>(table_cache_.size()) * sizeof(adhroll::Asperity);
+  bytes += static_cast<double>(exact_cache_.size()) * sizeof(adhroll::ExactAsperity);
+  return bytes;
+}
+
+void FixAdhrollWall::grow_arrays(int nmax) {
+  memory->grow(state_, nmax, n_cols, "adhroll/wall:state");
+  array_atom = state_;
+}
+
+void FixAdhrollWall::copy_arrays(int i, int j, int /*delflag*/) {
+  for (int m = 0; m < n_cols; ++m) state_[j][m] = state_[i][m];
+}
+
+void FixAdhrollWall::set_arrays(int i) {
+  for (int m = 0; m < n_cols; ++m) state_[i][m] = 0.0;  // never touched
+}
+
+int FixAdhrollWall::pack_exchange(int i, double* buf) {
+  for (int m = 0; m < n_cols; ++m) buf[m] = state_[i][m];
+  return n_cols;
+}
+
+int FixAdhrollWall::unpack_exchange(int nlocal, double* buf) {
+  for (int m = 0; m < n_cols; ++m) state_[nlocal][m] = buf[m];
+  return n_cols;
+}
+
+int FixAdhrollWall::pack_restart(int i, double* buf) {
+  buf[0] = n_state + 1;  // LAMMPS's convention: the first value counts this fix's values, itself included
+  for (int m = 0; m < n_state; ++m) buf[m + 1] = state_[i][m];
+  return n_state + 1;
+}
+
+void FixAdhrollWall::unpack_restart(int nlocal, int nth) {
+  double** extra = atom->extra;
+  int m = 0;
+  for (int k = 0; k < nth; ++k) m += static_cast<int>(extra[nlocal][m]);  // skip the fixes stored before this one
+  ++m;
+  for (int k = 0; k < n_state; ++k) state_[nlocal][k] = extra[nlocal][m++];
+  state_[nlocal][n_state] = 0.0;  // recomputed at the next force evaluation
+}
+
+int FixAdhrollWall::size_restart(int /*nlocal*/) { return n_state + 1; }
+
+int FixAdhrollWall::maxsize_restart() { return n_state + 1; }

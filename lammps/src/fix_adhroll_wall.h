@@ -1,0 +1,86 @@
+// fix adhroll/wall: every atom (atom_style sphere) a Maugis-Dugdale sphere of its own radius against flat walls
+// normal to z, with its hysteresis kept per atom and per wall (lammps/README.md documents the command).
+//
+//   fix ID group-ID adhroll/wall zplane ZLO ZHI work W cohesion P0 modulus ESTAR [model table|exact] [table FILE]
+//       [fallback none|exact] [cache N]
+#ifdef FIX_CLASS
+// clang-format off
+FixStyle(adhroll/wall,FixAdhrollWall);
+// clang-format on
+#else
+
+#ifndef ADHROLL_LAMMPS_FIX_ADHROLL_WALL_H
+#define ADHROLL_LAMMPS_FIX_ADHROLL_WALL_H
+
+#include <memory>
+#include <string>
+
+#include <adhroll/asperity.hpp>
+#include <adhroll/contact.hpp>
+#include <adhroll/exact.hpp>
+#include <adhroll/table.hpp>
+
+#include "adhroll_lammps_common.h"
+
+namespace LAMMPS_NS {
+
+class FixAdhrollWall : public Fix {
+ public:
+  FixAdhrollWall(class LAMMPS*, int, char**);
+  ~FixAdhrollWall() override;
+  int setmask() override;
+  void init() override;
+  void setup(int) override;
+  void post_force(int) override;
+  double compute_vector(int) override;
+
+  void write_restart(FILE*) override;
+  void restart(char*) override;
+
+  double memory_usage() override;
+  void grow_arrays(int) override;
+  void copy_arrays(int, int, int) override;
+  void set_arrays(int) override;
+  int pack_exchange(int, double*) override;
+  int unpack_exchange(int, double*) override;
+  int pack_restart(int, double*) override;
+  void unpack_restart(int, int) override;
+  int size_restart(int) override;
+  int maxsize_restart() override;
+
+  /// Per-atom columns, also the per-atom output f_ID[1..5]: the hysteresis state (attached, detachments) for the
+  /// lower wall, then for the upper one, kept through exchange and restart; then this step's wall force on the
+  /// atom along z (recomputed every step, so exchanged but not written to restart files).
+  static constexpr int n_state = 4;
+  static constexpr int n_cols = 5;
+
+ private:
+  template <class Model>
+  void apply(adhroll_lammps::RadiusCache<Model>& cache);
+  /// gammabar = W/(P0 radius): the one expression both the binds and the skip test use.
+  double gamma_bar(double radius) const;
+  adhroll::Asperity bind_table(double radius) const;
+  adhroll::ExactAsperity bind_exact(double radius) const;
+  /// Collective: every atom of the group has a usable radius (stops LAMMPS naming the first bad one).
+  void check_atoms();
+  void warn_flushes(std::size_t flushes);
+
+  adhroll_lammps::Planes planes_;
+  double work_ = 0, cohesion_ = 0, modulus_ = 0;  // W (energy/area), P0 and E* (pressure)
+  adhroll_lammps::ModelOptions options_;
+  std::shared_ptr<const adhroll::TableSet> table_;
+  adhroll_lammps::RadiusCache<adhroll::Asperity> table_cache_;
+  adhroll_lammps::RadiusCache<adhroll::ExactAsperity> exact_cache_;
+  std::size_t flushes_warned_ = 0;
+
+  double** state_ = nullptr;  // [nmax][n_cols]
+  double local_[3] = {0, 0, 0};   // this rank, this step: wall force along z, attached atoms, 0
+  double loss_local_ = 0;         // this rank: cumulative loss since the fix was made (plus the restart's total)
+  double all_[3] = {0, 0, 0};
+  bool all_current_ = false;
+};
+
+}  // namespace LAMMPS_NS
+
+#endif
+#endif

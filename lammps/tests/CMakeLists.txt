@@ -1,0 +1,16 @@
+# Tests of adhroll inside LAMMPS (lammps/tests/README.md): each runs adhroll-lammps on an input script (most of
+# them the examples in examples/lammps/) and checks the dumps with adhroll-lammps-check, on 1 and on 2 ranks.
+find_package(CLI11 CONFIG REQUIRED)
+add_executable(adhroll-lammps-check check.cpp)
+target_link_libraries(adhroll-lammps-check PRIVATE adhroll::adhroll CLI11::CLI11 adhroll_warnings)
+
+set(ADHROLL_LAMMPS_MPIRUN "${MPIEXEC_EXECUTABLE}" CACHE FILEPATH "mpirun used by the 2-rank LAMMPS tests")
+function(adhroll_lammps_test name script)
+  add_test(NAME ${name} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/${script}
+    $<TARGET_FILE:adhroll-lammps> $<TARGET_FILE:adhroll-lammps-check> ${ADHROLL_LAMMPS_MPIRUN}
+    ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/${name} ${ARGN})
+  set_tests_properties(${name} PROPERTIES LABELS lammps TIMEOUT 300)
+endfunction()
+
+adhroll_lammps_test(lammps_cycle_exact cycle.sh exact)
+adhroll_lammps_test(lammps_cycle_table cycle.sh table)

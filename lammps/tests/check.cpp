@@ -1,0 +1,356 @@
+// adhroll-lammps-check: checks the dumps and printed totals of adhroll-lammps runs against adhroll's C++ API.
+// Each subcommand prints what it measured and exits 1 when a check fails (lammps/tests/README.md lists them).
+#include <CLI/CLI.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <map>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include <adhroll/adhroll.hpp>
+
+#include "dump.hpp"
+
+namespace {
+
+using adhroll_check::Frame;
+using adhroll_check::read_dump;
+constexpr double kEps = std::numeric_limits<double>::epsilon();
+constexpr double kPi = 3.141592653589793238462643383279502884;
+
+int failures = 0;
+
+void expect(bool ok, const std::string& what) {
+  std::printf("%s: %s\n", ok ? "ok  " : "FAIL", what.c_str());
+  if (!ok) ++failures;
+}
+
+std::string g(double v) {
+  char b[40];
+  std::snprintf(b, sizeof b, "%.6g", v);
+  return b;
+}
+
+/// The run's material, in its own units: W (energy/area), P0 and E* (pressure).
+struct Material {
+  double W = 0, P0 = 0, E = 0;
+  std::string table;  // empty: the embedded table
+  void add(CLI::App& app) {
+    app.add_option("--work", W, "W")->required();
+    app.add_option("--cohesion", P0, "P0")->required();
+    app.add_option("--modulus", E, "E*")->required();
+    app.add_option("--table", table, "table file (default: embedded)");
+  }
+  adhroll::TableSet tables() const {
+    return table.empty() ? adhroll::TableSet::embedded() : adhroll::TableSet::open(table);
+  }
+};
+
+/// One sphere of radius r under either model, with its own hysteresis.
+class Sphere {
+ public:
+  Sphere(const Material& m, double r, bool exact) : r_(r) {
+    const double gb = m.W / (m.P0 * r), pb = m.P0 / m.E;
+    if (exact) exact_.emplace(adhroll::Material(gb, pb));
+    else table_.emplace(m.tables().asperity(gb, pb));
+  }
+  adhroll::AsperityState step(double c_over_rho) {
+    return exact_ ? adhroll::step(*exact_, h_, c_over_rho) : adhroll::step(*table_, h_, c_over_rho);
+  }
+  const adhroll::ContactHistory& history() const { return h_; }
+  double c_r() const { return exact_ ? exact_->c_r() : table_->c_r(); }
+  double c_l() const { return exact_ ? exact_->c_l() : table_->c_l(); }
+  double dw() const { return exact_ ? exact_->dw() : table_->dw(); }
+  double q_landing() const { return (exact_ ? exact_->landing() : table_->landing()).q_over_Estar_rho2; }
+  double q_fold() const { return exact_ ? exact_->withdrawal(c_l()).q_over_Estar_rho2 : table_->q_l(c_l()); }
+  double F() const {  // Maugis force scale F/(E* rho^2) = pi gammabar p0bar
+    const adhroll::Material& m = exact_ ? exact_->material() : table_->material();
+    return m.scales().F_over_Estar_rho2;
+  }
+  double radius() const { return r_; }
+
+ private:
+  double r_;
+  std::optional<adhroll::Asperity> table_;
+  std::optional<adhroll::ExactAsperity> exact_;
+  adhroll::ContactHistory h_;
+};
+
+// ---- cycle: one sphere's dumped force against the exact curve and against the run's own model ----
+
+struct CycleOptions {
+  std::string dump, model = "table";
+  Material mat;
+  double zlo = 0, tol_exact = 0, tol_same = 0, loss = 0;
+  long long id = 1;
+};
+
+void cycle(const CycleOptions& o) {
+  const auto frames = read_dump(o.dump);
+  const double r = frames[0].at(frames[0].row_of(o.id), "radius");
+  Sphere exact(o.mat, r, true), same(o.mat, r, o.model == "exact");
+  const double Er2 = o.mat.E * r * r;
+  double err_exact = 0, err_same = 0, area = 0, h = 0, c_prev = 0, q_prev = 0;
+  bool flags_agree = true, attached_seen = false;
+  for (std::size_t k = 0; k < frames.size(); ++k) {
+    const Frame& f = frames[k];
+    const std::size_t row = f.row_of(o.id);
+    const double c = (r - (f.at(row, "z") - o.zlo)) / r;
+    const double q = f.at(row, "fz") / Er2;
+    const double qe = exact.step(c).q_over_Estar_rho2, qs = same.step(c).q_over_Estar_rho2;
+    err_exact = std::max(err_exact, std::fabs(q - qe) / std::max(std::fabs(qe), exact.F()));
+    err_same = std::max(err_same, std::fabs(q - qs) / std::max(std::fabs(qs), exact.F()));
+    flags_agree = flags_agree && f.at(row, "f_w[1]") == same.history().attached &&
+                  f.at(row, "f_w[2]") == same.history().detachments;
+    attached_seen = attached_seen || same.history().attached == 1.0;
+    if (k > 0) {  // loop area: trapezoids of the dumped q over the dumped c
+      area += 0.5 * (q + q_prev) * (c - c_prev);
+      h = std::max(h, std::fabs(c - c_prev));
+    }
+    c_prev = c;
+    q_prev = q;
+  }
+  expect(frames.size() > 100, std::to_string(frames.size()) + " dumped steps");
+  expect(attached_seen && same.history().detachments == 1.0 && same.history().attached == 0.0,
+         "the sphere jumped in and out exactly once");
+  expect(flags_agree, "the dumped attached/detachment flags (f_w[1], f_w[2]) follow adhroll::step at every step");
+  expect(err_exact <= o.tol_exact, "dumped q against the exact model: max error " + g(err_exact) +
+                                       " (normalized by max(|q|, F)) <= " + g(o.tol_exact));
+  expect(err_same <= o.tol_same, "dumped q against the run's own model (" + o.model + "): max error " + g(err_same) +
+                                     " <= " + g(o.tol_same));
+  // The loop area: the only discretization error is where q jumps (at c^r on the way in, at c^l on the way
+  // out), each worth at most half a step times the jump; the smooth parts' trapezoid errors are O(h^1.5)
+  // (a square root at the fold). So the bound is h (|q_landing| + |q_fold|).
+  const double dw = same.dw(), tol = h * (std::fabs(same.q_landing()) + std::fabs(same.q_fold()));
+  expect(std::fabs(area - dw) <= tol, "loop area of the dump " + g(area) + " against dw " + g(dw) + ": error " +
+                                          g(std::fabs(area - dw)) + " (" + g(std::fabs(area - dw) / dw) +
+                                          " relative) <= the time-step bound " + g(tol) + " (step in c/rho " + g(h) + ")");
+  const double loss_expected = dw * o.mat.E * r * r * r;
+  expect(std::fabs(o.loss - loss_expected) <= 1e-13 * loss_expected,
+         "the fix's cumulative loss " + g(o.loss) + " equals dw E* r^3 = " + g(loss_expected) + " to 1e-13 (rounding)");
+}
+
+// ---- same: two dumps hold the same frames, value for value (text), apart from ignored columns ----
+
+struct SameOptions {
+  std::string a, b;
+  std::vector<std::string> ignore;
+  long long from_step = std::numeric_limits<long long>::min();
+  long long min_frames = 1;
+};
+
+void same(const SameOptions& o) {
+  const auto fa = read_dump(o.a), fb = read_dump(o.b);
+  std::vector<const Frame*> A, B;
+  for (const auto& f : fa)
+    if (f.step >= o.from_step) A.push_back(&f);
+  for (const auto& f : fb)
+    if (f.step >= o.from_step) B.push_back(&f);
+  expect(A.size() == B.size() && static_cast<long long>(A.size()) >= o.min_frames,
+         std::to_string(A.size()) + " and " + std::to_string(B.size()) + " frames from step " +
+             (o.from_step == std::numeric_limits<long long>::min() ? std::string("0") : std::to_string(o.from_step)) +
+             " (at least " + std::to_string(o.min_frames) + ")");
+  long long values = 0, differ = 0;
+  std::string first;
+  for (std::size_t k = 0; k < std::min(A.size(), B.size()); ++k) {
+    const Frame& x = *A[k];
+    const Frame& y = *B[k];
+    if (x.step != y.step || x.text.size() != y.text.size()) {
+      ++differ;
+      if (first.empty()) first = "frame " + std::to_string(k) + ": steps or atom counts differ";
+      continue;
+    }
+    for (std::size_t col = 0; col < x.columns.size(); ++col) {
+      if (std::find(o.ignore.begin(), o.ignore.end(), x.columns[col]) != o.ignore.end()) continue;
+      const std::size_t col_b = y.column(x.columns[col]);
+      for (std::size_t row = 0; row < x.text.size(); ++row, ++values) {
+        if (x.text[row][col] == y.text[row][col_b]) continue;
+        ++differ;
+        if (first.empty())
+          first = "step " + std::to_string(x.step) + ", row " + std::to_string(row) + ", " + x.columns[col] + ": " +
+                  x.text[row][col] + " vs " + y.text[row][col_b];
+      }
+    }
+  }
+  expect(differ == 0 && values > 0, std::to_string(values) + " values compared, " + std::to_string(differ) +
+                                        " differ" + (first.empty() ? "" : " (first: " + first + ")"));
+}
+
+// ---- band: at a step, atoms attached inside the hysteresis band [c^l, c^r), where only the state tells ----
+
+struct BandOptions {
+  std::string dump, model = "table";
+  Material mat;
+  double zlo = 0;
+  long long step = 0, min = 1;
+  bool need_procs = false;
+};
+
+void band(const BandOptions& o) {
+  const auto frames = read_dump(o.dump);
+  long long best = -1;
+  std::set<long long> procs;
+  std::size_t band_frames = 0;
+  std::map<double, std::pair<double, double>> thresholds;  // radius -> (c^l, c^r)
+  for (const Frame& f : frames) {
+    if (o.step >= 0 && f.step != o.step) continue;
+    long long n = 0;
+    for (std::size_t row = 0; row < f.value.size(); ++row) {
+      const double r = f.at(row, "radius");
+      auto it = thresholds.find(r);
+      if (it == thresholds.end()) {
+        const Sphere s(o.mat, r, o.model == "exact");
+        it = thresholds.emplace(r, std::make_pair(s.c_l(), s.c_r())).first;
+      }
+      const double c = (r - (f.at(row, "z") - o.zlo)) / r;
+      if (c >= it->second.first && c < it->second.second && f.at(row, "f_w[1]") == 1.0 && f.at(row, "f_w[5]") < 0.0) {
+        ++n;
+        if (f.has("proc")) procs.insert(static_cast<long long>(f.at(row, "proc")));
+      }
+    }
+    if (n > 0) ++band_frames;
+    best = std::max(best, n);
+  }
+  expect(best >= o.min, (o.step >= 0 ? "at step " + std::to_string(o.step) + ", " : std::string("")) +
+                            std::to_string(best) + " atoms attached with an adhesive force inside the band [c^l, c^r) "
+                            "(at least " + std::to_string(o.min) + ")");
+  if (o.need_procs)
+    expect(procs.count(0) && procs.count(1), "while attached in the band the sphere was owned by ranks {" +
+                                                 [&] { std::string s; for (auto p : procs) s += std::to_string(p) + " "; return s; }() +
+                                                 "} over " + std::to_string(band_frames) + " frames (needs 0 and 1)");
+}
+
+// ---- deposition: the cumulative loss against sum(detachments x dw E* r^3), the totals against the dump ----
+
+struct DepositionOptions {
+  std::string dump, model = "table";
+  Material mat;
+  double loss = 0, force = 0, attached = 0;
+  long long min_atoms = 1000;
+};
+
+void deposition(const DepositionOptions& o) {
+  const Frame& f = read_dump(o.dump).back();
+  const adhroll::TableSet tables = o.mat.tables();
+  double sum = 0, f_abs = 0, f_sum = 0;
+  long long events = 0, attached = 0;
+  std::set<double> radii;
+  for (std::size_t row = 0; row < f.value.size(); ++row) {
+    const double r = f.at(row, "radius");
+    radii.insert(r);
+    const double gb = o.mat.W / (o.mat.P0 * r), pb = o.mat.P0 / o.mat.E;
+    const double dw = o.model == "exact" ? adhroll::ExactAsperity(adhroll::Material(gb, pb)).dw()
+                                         : tables.asperity(gb, pb).dw();
+    const double det = f.at(row, "f_w[2]") + f.at(row, "f_w[4]");
+    events += static_cast<long long>(det);
+    sum += det * dw * o.mat.E * r * r * r;
+    if (f.at(row, "f_w[1]") == 1.0 || f.at(row, "f_w[3]") == 1.0) ++attached;
+    f_sum += f.at(row, "f_w[5]");
+    f_abs += std::fabs(f.at(row, "f_w[5]"));
+  }
+  const long long n = static_cast<long long>(f.value.size());
+  expect(n >= o.min_atoms, std::to_string(n) + " atoms of " + std::to_string(radii.size()) + " distinct radii (at least " +
+                               std::to_string(o.min_atoms) + " atoms)");
+  expect(events > 0, std::to_string(events) + " completed detachments, " + std::to_string(attached) + " atoms attached at the end");
+  // Both sums add the same per-atom terms in different orders: |difference| <= 2 n eps sum (all terms >= 0).
+  const double tol_loss = 2.0 * static_cast<double>(n) * kEps * sum;
+  expect(std::fabs(o.loss - sum) <= tol_loss, "cumulative loss " + g(o.loss) + " against sum(detachments x dw E* r^3) " +
+                                                  g(sum) + ": difference " + g(std::fabs(o.loss - sum)) +
+                                                  " <= 2 n eps sum = " + g(tol_loss));
+  expect(o.attached == static_cast<double>(attached), "attached atoms: fix " + g(o.attached) + ", dump " + std::to_string(attached));
+  const double tol_f = 2.0 * static_cast<double>(n) * kEps * f_abs;
+  expect(std::fabs(o.force + f_sum) <= tol_f, "force on the wall " + g(o.force) + " against -sum(f_w[5]) " + g(-f_sum) +
+                                                  ": difference " + g(std::fabs(o.force + f_sum)) + " <= 2 n eps sum|f| = " + g(tol_f));
+}
+
+// ---- totals: two runs' global vectors agree to the rounding of their different summation orders ----
+
+struct TotalsOptions {
+  std::string dump;  // the final frame gives n, sum|f| and the loss scale
+  std::vector<double> a, b;  // force, attached, loss
+};
+
+void totals(const TotalsOptions& o) {
+  const Frame& f = read_dump(o.dump).back();
+  double f_abs = 0;
+  for (std::size_t row = 0; row < f.value.size(); ++row) f_abs += std::fabs(f.at(row, "f_w[5]"));
+  const double n = static_cast<double>(f.value.size());
+  // Each total is within n eps sum|terms| of the exact sum, so two of them within 2 n eps sum|terms|.
+  const double tol_f = 2.0 * n * kEps * f_abs, tol_loss = 2.0 * n * kEps * std::fabs(o.a[2]);
+  expect(std::fabs(o.a[0] - o.b[0]) <= tol_f, "force on the wall: " + g(o.a[0]) + " and " + g(o.b[0]) + ", difference " +
+                                                  g(std::fabs(o.a[0] - o.b[0])) + " <= 2 n eps sum|f| = " + g(tol_f));
+  expect(o.a[1] == o.b[1], "attached atoms: " + g(o.a[1]) + " and " + g(o.b[1]));
+  expect(std::fabs(o.a[2] - o.b[2]) <= tol_loss, "cumulative loss: " + g(o.a[2]) + " and " + g(o.b[2]) + ", difference " +
+                                                     g(std::fabs(o.a[2] - o.b[2])) + " <= 2 n eps loss = " + g(tol_loss));
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"adhroll-lammps-check: checks adhroll-lammps dumps against adhroll's C++ API"};
+  app.require_subcommand(1);
+
+  CycleOptions co;
+  auto* c = app.add_subcommand("cycle", "one sphere through one approach-withdrawal cycle");
+  c->add_option("--dump", co.dump)->required();
+  co.mat.add(*c);
+  c->add_option("--model", co.model)->check(CLI::IsMember({"table", "exact"}));
+  c->add_option("--zlo", co.zlo);
+  c->add_option("--id", co.id);
+  c->add_option("--tol-exact", co.tol_exact, "max normalized error against the exact model")->required();
+  c->add_option("--tol-same", co.tol_same, "max normalized error against the run's model")->required();
+  c->add_option("--loss", co.loss, "the fix's cumulative loss (f_ID[3])")->required();
+
+  SameOptions so;
+  auto* s = app.add_subcommand("same", "two dumps agree value for value");
+  s->add_option("--a", so.a)->required();
+  s->add_option("--b", so.b)->required();
+  s->add_option("--ignore", so.ignore, "columns not compared");
+  s->add_option("--from-step", so.from_step);
+  s->add_option("--min-frames", so.min_frames);
+
+  BandOptions bo;
+  auto* b = app.add_subcommand("band", "atoms attached inside the hysteresis band");
+  b->add_option("--dump", bo.dump)->required();
+  bo.mat.add(*b);
+  b->add_option("--model", bo.model)->check(CLI::IsMember({"table", "exact"}));
+  b->add_option("--zlo", bo.zlo);
+  b->add_option("--step", bo.step, "the step to look at (-1: every step)")->required();
+  b->add_option("--min", bo.min);
+  b->add_flag("--need-procs", bo.need_procs, "the band atoms must have been on ranks 0 and 1 (dump column proc)");
+
+  DepositionOptions dpo;
+  auto* d = app.add_subcommand("deposition", "cumulative loss and totals of a deposition");
+  d->add_option("--dump", dpo.dump)->required();
+  dpo.mat.add(*d);
+  d->add_option("--model", dpo.model)->check(CLI::IsMember({"table", "exact"}));
+  d->add_option("--loss", dpo.loss)->required();
+  d->add_option("--force", dpo.force)->required();
+  d->add_option("--attached", dpo.attached)->required();
+  d->add_option("--min-atoms", dpo.min_atoms);
+
+  TotalsOptions to;
+  auto* t = app.add_subcommand("totals", "two runs' global vectors agree");
+  t->add_option("--dump", to.dump)->required();
+  t->add_option("--a", to.a, "force attached loss")->required()->expected(3);
+  t->add_option("--b", to.b, "force attached loss")->required()->expected(3);
+
+  CLI11_PARSE(app, argc, argv);
+  try {
+    if (*c) cycle(co);
+    if (*s) same(so);
+    if (*b) band(bo);
+    if (*d) deposition(dpo);
+    if (*t) totals(to);
+  } catch (const std::exception& e) {
+    std::printf("FAIL: %s\n", e.what());
+    return 1;
+  }
+  std::printf("%s\n", failures == 0 ? "all checks passed" : (std::to_string(failures) + " check(s) failed").c_str());
+  return failures == 0 ? 0 : 1;
+}
