@@ -14,3 +14,5 @@ endfunction()
 
 adhroll_lammps_test(lammps_cycle_exact cycle.sh exact)
 adhroll_lammps_test(lammps_cycle_table cycle.sh table)
+adhroll_lammps_test(lammps_migration migrate.sh)
+adhroll_lammps_test(lammps_deposition deposition.sh)

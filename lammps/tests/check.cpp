@@ -181,6 +181,20 @@ void same(const SameOptions& o) {
                                         " differ" + (first.empty() ? "" : " (first: " + first + ")"));
 }
 
+// ---- moved: atoms owned by another rank in dump b than in dump a (column proc) ----
+
+void moved(const std::string& a, const std::string& b, long long min) {
+  const auto fa = read_dump(a), fb = read_dump(b);
+  const Frame& x = fa.back();
+  const Frame& y = fb.back();
+  long long n = 0;
+  for (std::size_t row = 0; row < x.value.size(); ++row) {
+    const long long id = static_cast<long long>(x.at(row, "id"));
+    if (x.at(row, "proc") != y.at(y.row_of(id), "proc")) ++n;
+  }
+  expect(n >= min, std::to_string(n) + " atoms changed rank between the two dumps (at least " + std::to_string(min) + ")");
+}
+
 // ---- band: at a step, atoms attached inside the hysteresis band [c^l, c^r), where only the state tells ----
 
 struct BandOptions {
@@ -235,7 +249,8 @@ struct DepositionOptions {
 };
 
 void deposition(const DepositionOptions& o) {
-  const Frame& f = read_dump(o.dump).back();
+  const auto frames = read_dump(o.dump);
+  const Frame& f = frames.back();
   const adhroll::TableSet tables = o.mat.tables();
   double sum = 0, f_abs = 0, f_sum = 0;
   long long events = 0, attached = 0;
@@ -276,7 +291,8 @@ struct TotalsOptions {
 };
 
 void totals(const TotalsOptions& o) {
-  const Frame& f = read_dump(o.dump).back();
+  const auto frames = read_dump(o.dump);
+  const Frame& f = frames.back();
   double f_abs = 0;
   for (std::size_t row = 0; row < f.value.size(); ++row) f_abs += std::fabs(f.at(row, "f_w[5]"));
   const double n = static_cast<double>(f.value.size());
@@ -340,6 +356,13 @@ int main(int argc, char** argv) {
   t->add_option("--a", to.a, "force attached loss")->required()->expected(3);
   t->add_option("--b", to.b, "force attached loss")->required()->expected(3);
 
+  std::string ma, mb;
+  long long mmin = 1;
+  auto* m = app.add_subcommand("moved", "atoms changed rank between two dumps");
+  m->add_option("--a", ma)->required();
+  m->add_option("--b", mb)->required();
+  m->add_option("--min", mmin);
+
   CLI11_PARSE(app, argc, argv);
   try {
     if (*c) cycle(co);
@@ -347,6 +370,7 @@ int main(int argc, char** argv) {
     if (*b) band(bo);
     if (*d) deposition(dpo);
     if (*t) totals(to);
+    if (*m) moved(ma, mb, mmin);
   } catch (const std::exception& e) {
     std::printf("FAIL: %s\n", e.what());
     return 1;
