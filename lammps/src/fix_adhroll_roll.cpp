@@ -189,9 +189,9 @@ void FixAdhrollRoll::apply(const Model& model, adhroll_lammps::RadiusCache<adhro
       const double tau = std::min(M, std::fabs(w_pred) / k);
       const double tau_z = w_pred > 0.0 ? -tau : (w_pred < 0.0 ? tau : 0.0);
       torque[i][2] += tau_z;
-      // Work against the torque this step: -tau_z omega(n) dt, with omega(n) the full-step spin.
-      const double w_full = omega[i][2] + 0.5 * k * torque[i][2];
-      loss_local_ -= tau_z * w_full * dt;
+      // Work against the torque over this step, -tau_z omega(n) dt with omega(n) the full-step spin; counted once
+      // per step (setup recomputes the forces of a step already counted).
+      if (!update->setupflag) loss_local_ -= tau_z * (omega[i][2] + 0.5 * k * torque[i][2]) * dt;
     }
   }
 }

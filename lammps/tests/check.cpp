@@ -305,6 +305,84 @@ void totals(const TotalsOptions& o) {
                                                      g(std::fabs(o.a[2] - o.b[2])) + " <= 2 n eps loss = " + g(tol_loss));
 }
 
+// ---- roll: a disk's normal force, its spin-down under the rolling-resistance moment, and its stop ----
+
+struct RollOptions {
+  std::string dump, model = "table";
+  Material mat;
+  double rho = 0, rows = 0, sigma = 0, ylo = 0, inertia = 0.5, dt = 0;
+  long long ring = 0, id = 1;
+  std::vector<double> fix;  // the fix's global vector: force on the wall, disks in contact, cumulative loss
+};
+
+void roll(const RollOptions& o) {
+  const auto frames = read_dump(o.dump);
+  const Frame& f0 = frames.front();
+  const std::size_t r0 = f0.row_of(o.id);
+  const double R = f0.at(r0, "radius"), m = f0.at(r0, "mass"), I = o.inertia * m * R * R;
+  const double c_over_R = (R - (f0.at(r0, "y") - o.ylo)) / R;
+  const double rows = o.rows > 0 ? o.rows : static_cast<double>(o.ring) / (2.0 * kPi * R);
+  const double gb = o.mat.W / (o.mat.P0 * o.rho), pb = o.mat.P0 / o.mat.E;
+  const adhroll::Asperity asp = o.mat.tables().asperity(gb, pb);
+  const adhroll::BasicCylinder<adhroll::Asperity> cyl(asp, adhroll::Geometry{o.rho / R, o.ring});
+  // Normal force per unit length: rows x P_row (GM2007 (2.13) through the cylinder model).
+  const double P = rows * o.mat.E * R * R * cyl.load_over_EstarR2(c_over_R);
+  expect(std::fabs(o.fix[0] + P) <= 1e-12 * std::fabs(P), "force on the wall " + g(o.fix[0]) + " = -rows P_row(c) = " +
+                                                              g(-P) + " to 1e-12 (c/R = " + g(c_over_R) + ")");
+  // The moment per unit length, in closed form: each of the N asperities of each row completes one loop per
+  // revolution (a fraction Phi((c - c^r)/sigma) of them with Gaussian heights), so 2 pi M = rows N Phi dw E* rho^3.
+  const double phi = o.sigma > 0 ? 0.5 * std::erfc(-(c_over_R * R - asp.c_r() * o.rho) / (o.sigma * std::sqrt(2.0))) : 1.0;
+  const double M = rows * static_cast<double>(o.ring) * phi * asp.dw() * o.mat.E * std::pow(o.rho, 3) / (2.0 * kPi);
+  // The dumped spin: theta by trapezoids (exact for the constant torque Verlet applies), KE = I omega^2 / 2.
+  std::vector<double> w, theta, ke;
+  for (const Frame& f : frames) {
+    w.push_back(f.at(f.row_of(o.id), "omegaz"));
+    theta.push_back(theta.empty() ? 0.0 : theta.back() + 0.5 * (w[w.size() - 2] + w.back()) * o.dt);
+    ke.push_back(0.5 * I * w.back() * w.back());
+  }
+  const double w0 = w.front();
+  if (w0 == 0.0) {
+    expect(std::all_of(w.begin(), w.end(), [](double x) { return x == 0.0; }),
+           "a disk at rest stays at rest: omega = 0 at all " + std::to_string(w.size()) + " steps");
+    expect(o.fix[2] == 0.0, "and no work is done against its torque: " + g(o.fix[2]));
+    return;
+  }
+  // Energy lost per revolution against 2 pi M: KE is linear in theta while the full moment acts.
+  const auto ke_at = [&](double th) {
+    const std::size_t k = static_cast<std::size_t>(std::upper_bound(theta.begin(), theta.end(), th) - theta.begin());
+    const double t = (th - theta[k - 1]) / (theta[k] - theta[k - 1]);
+    return ke[k - 1] + t * (ke[k] - ke[k - 1]);
+  };
+  const int revs = static_cast<int>(std::floor(theta.back() / (2.0 * kPi)));
+  double worst = 0;
+  for (int j = 1; j <= revs; ++j)
+    worst = std::max(worst, std::fabs((ke_at(2.0 * kPi * (j - 1)) - ke_at(2.0 * kPi * j)) / (2.0 * kPi * M) - 1.0));
+  expect(revs >= 3, std::to_string(revs) + " full revolutions before the disk stopped (at least 3)");
+  // Rounding only: theta sums ~1e4 trapezoids (relative n eps), and the KE differences cancel ~revs digits.
+  expect(worst <= 1e-9, "energy lost per revolution = 2 pi M = " + g(2.0 * kPi * M) + " to " + g(worst) +
+                            " relative (<= 1e-9) over every revolution");
+  // The stop: the spin falls by k M per step (k = dt/I) and stops at step w0/(k M), never reversing after.
+  const double k = o.dt / I;
+  std::size_t stop = w.size();
+  for (std::size_t n = 0; n < w.size(); ++n)
+    if (std::fabs(w[n]) <= 1e-12 * std::fabs(w0)) { stop = n; break; }
+  const double predicted = std::fabs(w0) / (k * M);
+  expect(stop < w.size() && std::fabs(static_cast<double>(stop) - predicted) <= 1.0,
+         "the spin stops at step " + std::to_string(stop) + ", predicted w0 I/(M dt) = " + g(predicted) + " (within one step)");
+  bool quiet = true, monotone = true;
+  for (std::size_t n = 1; n < w.size(); ++n) {
+    if (n >= stop && std::fabs(w[n]) > 1e-12 * std::fabs(w0)) quiet = false;
+    if (std::fabs(w[n]) > std::fabs(w[n - 1]) || w[n] * w0 < -1e-12 * w0 * w0) monotone = false;
+  }
+  expect(monotone, "|omega| never grows and omega never reverses (no chatter about omega = 0)");
+  expect(quiet, "after the stop |omega| <= 1e-12 w0 for the remaining " + std::to_string(w.size() - stop) + " steps");
+  // The fix's cumulative work against the torque: counted once per step with the full-step spin, so within one
+  // step's work M w0 dt of the energy the spin lost.
+  const double lost = ke.front() - ke.back(), tol = M * std::fabs(w0) * o.dt;
+  expect(std::fabs(o.fix[2] - lost) <= tol, "the fix's cumulative loss " + g(o.fix[2]) + " against the spin's energy loss " +
+                                                g(lost) + ": difference " + g(std::fabs(o.fix[2] - lost)) + " <= M w0 dt = " + g(tol));
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -363,6 +441,20 @@ int main(int argc, char** argv) {
   m->add_option("--b", mb)->required();
   m->add_option("--min", mmin);
 
+  RollOptions ro;
+  auto* r = app.add_subcommand("roll", "a disk spinning down under fix adhroll/roll");
+  r->add_option("--dump", ro.dump)->required();
+  ro.mat.add(*r);
+  r->add_option("--rho", ro.rho)->required();
+  r->add_option("--ring", ro.ring)->required();
+  r->add_option("--rows", ro.rows, "rows per unit length (default: square lattice)");
+  r->add_option("--sigma", ro.sigma, "r.m.s. asperity height (default: single level)");
+  r->add_option("--ylo", ro.ylo);
+  r->add_option("--inertia", ro.inertia);
+  r->add_option("--dt", ro.dt)->required();
+  r->add_option("--id", ro.id);
+  r->add_option("--fix", ro.fix, "the fix's global vector")->required()->expected(3);
+
   CLI11_PARSE(app, argc, argv);
   try {
     if (*c) cycle(co);
@@ -371,6 +463,7 @@ int main(int argc, char** argv) {
     if (*d) deposition(dpo);
     if (*t) totals(to);
     if (*m) moved(ma, mb, mmin);
+    if (*r) roll(ro);
   } catch (const std::exception& e) {
     std::printf("FAIL: %s\n", e.what());
     return 1;
