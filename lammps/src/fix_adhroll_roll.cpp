@@ -74,9 +74,12 @@ FixAdhrollRoll::FixAdhrollRoll(LAMMPS* lmp, int narg, char** arg) : Fix(lmp, nar
   if (!have_rho) args.fail("missing 'rho RHO' (asperity tip radius, length)");
   if (!have_ring) args.fail("missing 'ring N' (asperities around the circumference)");
   if (options_.exact && !options_.table_path.empty()) args.fail("'table FILE' cannot be used with 'model exact'");
+  // LAMMPS's pressure units need not be energy/volume (real: atm, metal: bar): nktv2p converts.
+  cohesion_e_ = cohesion_ / force->nktv2p;
+  modulus_e_ = modulus_ / force->nktv2p;
 
   // One asperity material for every disk: gammabar = W/(P0 rho), p0bar = P0/E*.
-  const double gamma_bar = work_ / (cohesion_ * rho_), p0_bar = cohesion_ / modulus_;
+  const double gamma_bar = work_ / (cohesion_e_ * rho_), p0_bar = cohesion_ / modulus_;
   try {
     if (options_.exact) exact_model_.emplace(adhroll::Material(gamma_bar, p0_bar));
   } catch (const std::exception& e) {
@@ -100,7 +103,7 @@ FixAdhrollRoll::FixAdhrollRoll(LAMMPS* lmp, int narg, char** arg) : Fix(lmp, nar
   vector_flag = 1;
   size_vector = 3;
   global_freq = 1;
-  extvector = 1;
+  extvector = 0;  // totals, never divided by the atom count (thermo_modify norm, the default in lj units)
 }
 
 int FixAdhrollRoll::setmask() { return POST_FORCE; }
@@ -108,6 +111,8 @@ int FixAdhrollRoll::setmask() { return POST_FORCE; }
 void FixAdhrollRoll::init() {
   if (std::strncmp(update->integrate_style, "respa", 5) == 0)
     error->all(FLERR, std::string("fix ") + kStyle + " does not support run_style respa");
+  if (update->whichflag == 2)
+    error->warning(FLERR, std::string("fix ") + kStyle + " does not act during energy minimization");
 }
 
 double FixAdhrollRoll::rows_per_length(double R) const {
@@ -170,8 +175,8 @@ void FixAdhrollRoll::apply(const Model& model, adhroll_lammps::RadiusCache<adhro
       try {
         const adhroll::BasicCylinder<Model>& cyl = cache.get(R, make);
         contact = c_over_R >= cyl.c_r_over_R();
-        P = rows * modulus_ * R * R * cyl.load_over_EstarR2(c_over_R);
-        M = rows * modulus_ * R * R * R *
+        P = rows * modulus_e_ * R * R * cyl.load_over_EstarR2(c_over_R);
+        M = rows * modulus_e_ * R * R * R *
             (sigma_ > 0.0 ? cyl.moment_over_EstarR3(c_over_R, adhroll::GaussianHeights{sigma_ / R})
                           : cyl.moment_over_EstarR3(c_over_R));
       } catch (const std::exception& e) {

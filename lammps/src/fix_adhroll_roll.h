@@ -51,6 +51,7 @@ class FixAdhrollRoll : public Fix {
 
   adhroll_lammps::Planes planes_;
   double work_ = 0, cohesion_ = 0, modulus_ = 0;  // W (energy/area), P0 and E* (pressure)
+  double cohesion_e_ = 0, modulus_e_ = 0;          // P0 and E* as energy/volume (pressure / force->nktv2p)
   double rho_ = 0;                                // asperity tip radius (length)
   long long ring_ = 0;                            // asperities around the circumference
   double rows_ = 0;                               // rows per unit length (0: square lattice)

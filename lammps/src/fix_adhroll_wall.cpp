@@ -1,7 +1,8 @@
 // fix adhroll/wall (fix_adhroll_wall.h; lammps/README.md documents the command, its units and its output).
 //
 // Per atom i of radius r and per wall: c = r - (distance from the centre to the plane), and in rho units
-// (rho = r) the asperity has gammabar = W/(P0 r) and p0bar = P0/E*. adhroll::step advances the atom's
+// (rho = r) the asperity has gammabar = W/(P0 r) and p0bar = P0/E* (P0 and E* as energy/volume, i.e. LAMMPS's
+// pressure divided by force->nktv2p, which is 1 in si, cgs and lj units). adhroll::step advances the atom's
 // ContactHistory for that wall to c/r (the hysteresis rule of docs/model.md §4: jump-in at c^r, jump-out below
 // c^l) and returns q/(E* r^2); the force on the atom along the wall's normal is q E* r^2 (q > 0 pushes the atom
 // away from the wall). A completed detachment dissipated dw E* r^3 (docs/model.md §5), which the fix adds to
@@ -55,6 +56,9 @@ FixAdhrollWall::FixAdhrollWall(LAMMPS* lmp, int narg, char** arg) : Fix(lmp, nar
   if (!have_cohesion) args.fail("missing 'cohesion P0' (Dugdale cohesive stress, pressure)");
   if (!have_modulus) args.fail("missing 'modulus ESTAR' (contact modulus, pressure)");
   if (options_.exact && !options_.table_path.empty()) args.fail("'table FILE' cannot be used with 'model exact'");
+  // LAMMPS's pressure units need not be energy/volume (real: atm, metal: bar): nktv2p converts.
+  cohesion_e_ = cohesion_ / force->nktv2p;
+  modulus_e_ = modulus_ / force->nktv2p;
   if (domain->zperiodic)
     error->warning(FLERR, std::string("fix ") + kStyle + ": z is periodic; the walls act only as planes inside the box");
 
@@ -76,7 +80,7 @@ FixAdhrollWall::FixAdhrollWall(LAMMPS* lmp, int narg, char** arg) : Fix(lmp, nar
   vector_flag = 1;
   size_vector = 3;
   global_freq = 1;
-  extvector = 1;
+  extvector = 0;  // totals, never divided by the atom count (thermo_modify norm, the default in lj units)
   peratom_flag = 1;
   size_peratom_cols = n_cols;
   peratom_freq = 1;
@@ -99,9 +103,11 @@ int FixAdhrollWall::setmask() { return POST_FORCE; }
 void FixAdhrollWall::init() {
   if (std::strncmp(update->integrate_style, "respa", 5) == 0)
     error->all(FLERR, std::string("fix ") + kStyle + " does not support run_style respa");
+  if (update->whichflag == 2)
+    error->warning(FLERR, std::string("fix ") + kStyle + " does not act during energy minimization");
 }
 
-double FixAdhrollWall::gamma_bar(double radius) const { return work_ / (cohesion_ * radius); }
+double FixAdhrollWall::gamma_bar(double radius) const { return work_ / (cohesion_e_ * radius); }
 
 adhroll::Asperity FixAdhrollWall::bind_table(double radius) const {
   return table_->asperity(gamma_bar(radius), cohesion_ / modulus_, options_.fallback());
@@ -135,7 +141,7 @@ void FixAdhrollWall::check_atoms() {
       if (!(g >= d.gamma_bar_min && g <= d.gamma_bar_max)) {
         msg = who + ", so gamma/(p0 rho) = W/(P0 radius) = " + num(g) + " lies outside the table's domain [" +
               num(d.gamma_bar_min) + ", " + num(d.gamma_bar_max) + "] (radii from " +
-              num(work_ / (cohesion_ * d.gamma_bar_max)) + " to " + num(work_ / (cohesion_ * d.gamma_bar_min)) +
+              num(work_ / (cohesion_e_ * d.gamma_bar_max)) + " to " + num(work_ / (cohesion_e_ * d.gamma_bar_min)) +
               " in this run's units); use 'model exact' or 'fallback exact'";
         break;
       }
@@ -193,10 +199,10 @@ void FixAdhrollWall::apply(adhroll_lammps::RadiusCache<Model>& cache) {
         const Model& model = cache.get(r, bind);
         adhroll::ContactHistory h{s[0], s[1]};
         const adhroll::AsperityState st = adhroll::step(model, h, c_over_rho);
-        if (h.detachments != s[1]) loss_local_ += (h.detachments - s[1]) * model.dw() * modulus_ * r * r * r;
+        if (h.detachments != s[1]) loss_local_ += (h.detachments - s[1]) * model.dw() * modulus_e_ * r * r * r;
         s[0] = h.attached;
         s[1] = h.detachments;
-        const double q = st.q_over_Estar_rho2 * modulus_ * r * r;  // > 0 pushes the atom off the wall
+        const double q = st.q_over_Estar_rho2 * modulus_e_ * r * r;  // > 0 pushes the atom off the wall
         fz += w == 0 ? q : -q;
         attached = attached || adhroll::attached(h);
       } catch (const std::exception& e) {

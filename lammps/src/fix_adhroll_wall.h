@@ -67,6 +67,7 @@ class FixAdhrollWall : public Fix {
 
   adhroll_lammps::Planes planes_;
   double work_ = 0, cohesion_ = 0, modulus_ = 0;  // W (energy/area), P0 and E* (pressure)
+  double cohesion_e_ = 0, modulus_e_ = 0;          // P0 and E* as energy/volume (pressure / force->nktv2p)
   adhroll_lammps::ModelOptions options_;
   std::shared_ptr<const adhroll::TableSet> table_;
   adhroll_lammps::RadiusCache<adhroll::Asperity> table_cache_;

@@ -36,15 +36,22 @@ std::string g(double v) {
   return b;
 }
 
-/// The run's material, in its own units: W (energy/area), P0 and E* (pressure).
+/// The run's material, in its own units: W (energy/area), P0 and E* (pressure; divided by nktv2p, LAMMPS's
+/// pressure per energy/volume, they are energy/volume: this struct keeps them so).
 struct Material {
   double W = 0, P0 = 0, E = 0;
+  double nktv2p = 1;
   std::string table;  // empty: the embedded table
   void add(CLI::App& app) {
     app.add_option("--work", W, "W")->required();
     app.add_option("--cohesion", P0, "P0")->required();
     app.add_option("--modulus", E, "E*")->required();
+    app.add_option("--nktv2p", nktv2p, "the units' pressure per energy/volume (1 in si, cgs, lj)");
     app.add_option("--table", table, "table file (default: embedded)");
+    app.final_callback([this] {
+      P0 /= nktv2p;
+      E /= nktv2p;
+    });
   }
   adhroll::TableSet tables() const {
     return table.empty() ? adhroll::TableSet::embedded() : adhroll::TableSet::open(table);
@@ -86,7 +93,8 @@ class Sphere {
 struct CycleOptions {
   std::string dump, model = "table";
   Material mat;
-  double zlo = 0, tol_exact = 0, tol_same = 0, loss = 0;
+  double plane = 0, tol_exact = 0, tol_same = 0, loss = 0;
+  std::string side = "lo";  // lo: the plane faces +z (ZLO); hi: it faces -z (ZHI)
   long long id = 1;
 };
 
@@ -100,13 +108,17 @@ void cycle(const CycleOptions& o) {
   for (std::size_t k = 0; k < frames.size(); ++k) {
     const Frame& f = frames[k];
     const std::size_t row = f.row_of(o.id);
-    const double c = (r - (f.at(row, "z") - o.zlo)) / r;
-    const double q = f.at(row, "fz") / Er2;
+    const double s = o.side == "lo" ? 1.0 : -1.0;  // the wall's normal, into the box
+    const double c = (r - s * (f.at(row, "z") - o.plane)) / r;
+    const double q = s * f.at(row, "fz") / Er2;
     const double qe = exact.step(c).q_over_Estar_rho2, qs = same.step(c).q_over_Estar_rho2;
     err_exact = std::max(err_exact, std::fabs(q - qe) / std::max(std::fabs(qe), exact.F()));
     err_same = std::max(err_same, std::fabs(q - qs) / std::max(std::fabs(qs), exact.F()));
-    flags_agree = flags_agree && f.at(row, "f_w[1]") == same.history().attached &&
-                  f.at(row, "f_w[2]") == same.history().detachments;
+    const std::string att = o.side == "lo" ? "f_w[1]" : "f_w[3]", det = o.side == "lo" ? "f_w[2]" : "f_w[4]";
+    const std::string other_att = o.side == "lo" ? "f_w[3]" : "f_w[1]", other_det = o.side == "lo" ? "f_w[4]" : "f_w[2]";
+    flags_agree = flags_agree && f.at(row, att) == same.history().attached &&
+                  f.at(row, det) == same.history().detachments && f.at(row, other_att) == 0.0 &&
+                  f.at(row, other_det) == 0.0 && f.at(row, "f_w[5]") == f.at(row, "fz");
     attached_seen = attached_seen || same.history().attached == 1.0;
     if (k > 0) {  // loop area: trapezoids of the dumped q over the dumped c
       area += 0.5 * (q + q_prev) * (c - c_prev);
@@ -118,7 +130,8 @@ void cycle(const CycleOptions& o) {
   expect(frames.size() > 100, std::to_string(frames.size()) + " dumped steps");
   expect(attached_seen && same.history().detachments == 1.0 && same.history().attached == 0.0,
          "the sphere jumped in and out exactly once");
-  expect(flags_agree, "the dumped attached/detachment flags (f_w[1], f_w[2]) follow adhroll::step at every step");
+  expect(flags_agree, "the dumped state of the " + o.side + " wall (f_w[1..4]) follows adhroll::step at every step, the "
+                      "other wall's stays untouched, and f_w[5] is the force");
   expect(err_exact <= o.tol_exact, "dumped q against the exact model: max error " + g(err_exact) +
                                        " (normalized by max(|q|, F)) <= " + g(o.tol_exact));
   expect(err_same <= o.tol_same, "dumped q against the run's own model (" + o.model + "): max error " + g(err_same) +
@@ -394,7 +407,8 @@ int main(int argc, char** argv) {
   c->add_option("--dump", co.dump)->required();
   co.mat.add(*c);
   c->add_option("--model", co.model)->check(CLI::IsMember({"table", "exact"}));
-  c->add_option("--zlo", co.zlo);
+  c->add_option("--plane", co.plane, "the wall's position");
+  c->add_option("--side", co.side, "lo (the wall faces +z) or hi (it faces -z)")->check(CLI::IsMember({"lo", "hi"}));
   c->add_option("--id", co.id);
   c->add_option("--tol-exact", co.tol_exact, "max normalized error against the exact model")->required();
   c->add_option("--tol-same", co.tol_same, "max normalized error against the run's model")->required();
