@@ -33,9 +33,9 @@ endif()
 if(ADHROLL_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
-# adhroll inside LAMMPS (lammps/README.md), whenever an installed LAMMPS is found.
+# adhroll inside LAMMPS (lammps/README.md), whenever an installed LAMMPS is found (not in the fuzz build).
 find_package(LAMMPS QUIET)
-if(LAMMPS_FOUND)
+if(LAMMPS_FOUND AND NOT ADHROLL_BUILD_FUZZ)
   add_subdirectory(lammps)
 endif()
 if(ADHROLL_BUILD_BENCH)

@@ -7,6 +7,7 @@ packages=(
   libeigen3-dev libboost-dev libhdf5-dev hdf5-tools libgsl-dev
   libbenchmark-dev catch2
   gnuplot-nox
+  lammps liblammps-dev libfmt-dev openmpi-bin libcli11-dev
   clang libclang-rt-14-dev
 )
 missing=()

@@ -9,7 +9,9 @@ function(adhroll_lammps_test name script)
   add_test(NAME ${name} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/${script}
     $<TARGET_FILE:adhroll-lammps> $<TARGET_FILE:adhroll-lammps-check> ${ADHROLL_LAMMPS_MPIRUN}
     ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/${name} ${ARGN})
-  set_tests_properties(${name} PROPERTIES LABELS lammps TIMEOUT 300)
+  # Under the asan preset: OpenMPI and LAMMPS (not instrumented, partly dlopen'ed) leak at exit in ways no
+  # suppression can name, so leak checking is off for these tests; ASan and UBSan still check adhroll's code.
+  set_tests_properties(${name} PROPERTIES LABELS lammps TIMEOUT 300 ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
 endfunction()
 
 adhroll_lammps_test(lammps_cycle_exact cycle.sh exact)
