@@ -1,6 +1,7 @@
 // Argument parsing, collective errors, table loading (adhroll_lammps_common.h).
 #include "adhroll_lammps_common.h"
 
+#include <cctype>
 #include <climits>
 #include <cmath>
 #include <cstdio>
@@ -33,8 +34,7 @@ double ArgReader::number(const std::string& what) {
   const std::string w = word(what);
   char* end = nullptr;
   const double v = std::strtod(w.c_str(), &end);
-  if (w.empty() || *end != '\0' || !std::isfinite(v))
-    fail(what + " = '" + w + "' is not a finite number");
+  if (w.empty() || *end != '\0' || !std::isfinite(v)) fail(what + " = '" + w + "' is not a finite number");
   return v;
 }
 
@@ -78,16 +78,22 @@ void stop_if_any(LAMMPS* lmp, const std::string& local_message) {
 bool ModelOptions::parse(const std::string& key, ArgReader& args) {
   if (key == "model") {
     const std::string v = args.word("table or exact after 'model'");
-    if (v == "table") exact = false;
-    else if (v == "exact") exact = true;
-    else args.fail("model = '" + v + "' is invalid: it must be table or exact");
+    if (v == "table")
+      exact = false;
+    else if (v == "exact")
+      exact = true;
+    else
+      args.fail("model = '" + v + "' is invalid: it must be table or exact");
   } else if (key == "table") {
     table_path = args.word("a table file after 'table'");
   } else if (key == "fallback") {
     const std::string v = args.word("none or exact after 'fallback'");
-    if (v == "none") fallback_exact = false;
-    else if (v == "exact") fallback_exact = true;
-    else args.fail("fallback = '" + v + "' is invalid: it must be none or exact");
+    if (v == "none")
+      fallback_exact = false;
+    else if (v == "exact")
+      fallback_exact = true;
+    else
+      args.fail("fallback = '" + v + "' is invalid: it must be none or exact");
   } else if (key == "cache") {
     cache_capacity = static_cast<std::size_t>(args.integer("the cache capacity (radii)", 1, 100000000));
   } else {
@@ -101,16 +107,44 @@ std::shared_ptr<const adhroll::TableSet> open_table(LAMMPS* lmp, const std::stri
   std::shared_ptr<const adhroll::TableSet> table;
   std::string msg;
   try {
-    table = std::make_shared<const adhroll::TableSet>(options.table_path.empty()
-                                                          ? adhroll::TableSet::embedded()
-                                                          : adhroll::TableSet::open(options.table_path));
+    table = std::make_shared<const adhroll::TableSet>(
+        options.table_path.empty() ? adhroll::TableSet::embedded() : adhroll::TableSet::open(options.table_path));
   } catch (const std::exception& e) {
     msg = "fix " + style + ": cannot use the table " +
-          (options.table_path.empty() ? std::string("(embedded default)") : "'" + options.table_path + "'") +
-          ": " + e.what();
+          (options.table_path.empty() ? std::string("(embedded default)") : "'" + options.table_path + "'") + ": " +
+          e.what();
   }
   stop_if_any(lmp, msg);
   return table;
+}
+
+bool CommonOptions::parse(const std::string& key, ArgReader& args) {
+  if (key == plane_keyword)
+    planes.parse(args, plane_keyword);
+  else if (key == "work")
+    work = args.positive("work W (energy/area)");
+  else if (key == "cohesion")
+    cohesion = args.positive("cohesion P0 (pressure)");
+  else if (key == "modulus")
+    modulus = args.positive("modulus ESTAR (pressure)");
+  else
+    return model.parse(key, args);
+  return true;
+}
+
+void CommonOptions::finish(ArgReader& args, LAMMPS* lmp) {
+  const std::string axis(1, static_cast<char>(std::toupper(static_cast<unsigned char>(plane_keyword[0]))));
+  if (!planes.has_lo && !planes.has_hi) args.fail("missing '" + plane_keyword + " " + axis + "LO " + axis + "HI'");
+  if (!(work > 0)) args.fail("missing 'work W' (work of adhesion, energy/area)");
+  if (!(cohesion > 0)) args.fail("missing 'cohesion P0' (Dugdale cohesive stress, pressure)");
+  if (!(modulus > 0)) args.fail("missing 'modulus ESTAR' (contact modulus, pressure)");
+  if (model.exact && !model.table_path.empty()) args.fail("'table FILE' cannot be used with 'model exact'");
+  cohesion_e = cohesion / lmp->force->nktv2p;
+  modulus_e = modulus / lmp->force->nktv2p;
+}
+
+std::string CommonOptions::keywords() const {
+  return plane_keyword + ", work, cohesion, modulus, model, table, fallback, cache";
 }
 
 void write_total(LAMMPS* lmp, FILE* fp, double local) {
@@ -133,8 +167,7 @@ void Planes::parse(ArgReader& args, const std::string& keyword) {
   has_lo = args.number_or_null(keyword + " LO", lo);
   has_hi = args.number_or_null(keyword + " HI", hi);
   if (!has_lo && !has_hi) args.fail(keyword + " NULL NULL defines no wall: give LO, HI or both");
-  if (has_lo && has_hi && !(lo < hi))
-    args.fail(keyword + " LO = " + num(lo) + " must be below HI = " + num(hi));
+  if (has_lo && has_hi && !(lo < hi)) args.fail(keyword + " LO = " + num(lo) + " must be below HI = " + num(hi));
 }
 
 }  // namespace adhroll_lammps

@@ -3,6 +3,7 @@
 #pragma once
 #include <cstddef>
 #include <cstdio>
+#include <utility>
 #include <memory>
 #include <string>
 #include <unordered_map>
@@ -53,9 +54,9 @@ void stop_if_any(LAMMPS_NS::LAMMPS* lmp, const std::string& local_message);
 
 /// Where the asperity model comes from: the `model`, `table`, `fallback` and `cache` keywords.
 struct ModelOptions {
-  bool exact = false;            ///< model exact: the exact model for every radius
-  std::string table_path;        ///< table FILE (empty: the embedded default table)
-  bool fallback_exact = false;   ///< fallback exact: the exact model where the table does not reach
+  bool exact = false;                 ///< model exact: the exact model for every radius
+  std::string table_path;             ///< table FILE (empty: the embedded default table)
+  bool fallback_exact = false;        ///< fallback exact: the exact model where the table does not reach
   std::size_t cache_capacity = 4096;  ///< most radii kept bound at once (cache N)
 
   /// Consumes `key` and its value if it is one of the four keywords; false if it is not one of them.
@@ -119,6 +120,25 @@ struct Planes {
   double lo = 0, hi = 0;
   /// Reads "LO HI" (numbers or NULL) after the plane keyword; requires one plane at least and LO < HI.
   void parse(ArgReader& args, const std::string& keyword);
+};
+
+/// The keywords both fixes take: the planes (under the fix's own keyword), the asperity material
+/// (work, cohesion, modulus) and the model (model, table, fallback, cache).
+struct CommonOptions {
+  explicit CommonOptions(std::string plane_keyword) : plane_keyword(std::move(plane_keyword)) {}
+  std::string plane_keyword;  ///< zplane or yplane
+  Planes planes;
+  double work = 0, cohesion = 0, modulus = 0;  ///< W (energy/area), P0 and E* (pressure)
+  double cohesion_e = 0, modulus_e = 0;        ///< P0 and E* as energy/volume (pressure / force->nktv2p)
+  ModelOptions model;
+
+  /// Consumes `key` and its values if it is one of these keywords; false if it is not.
+  bool parse(const std::string& key, ArgReader& args);
+  /// After the last keyword: requires the plane and the material, checks the combinations, and converts the
+  /// pressures (LAMMPS's pressure units need not be energy/volume: real uses atm, metal bar).
+  void finish(ArgReader& args, LAMMPS_NS::LAMMPS* lmp);
+  /// The keywords parse() knows, for an "unknown keyword" message.
+  std::string keywords() const;
 };
 
 /// Global restart data of both fixes: one double, the cumulative loss summed over ranks. Collective.

@@ -28,28 +28,16 @@ const char* const kStyle = "adhroll/roll";
 constexpr double kPi = 3.141592653589793238462643383279502884;
 }  // namespace
 
-FixAdhrollRoll::FixAdhrollRoll(LAMMPS* lmp, int narg, char** arg) : Fix(lmp, narg, arg) {
+FixAdhrollRoll::FixAdhrollRoll(LAMMPS* lmp, int narg, char** arg) : Fix(lmp, narg, arg), opt_("yplane") {
   adhroll_lammps::ArgReader args(lmp, kStyle, narg, arg, 3);
   if (!atom->sphere_flag || !atom->omega_flag || !atom->torque_flag || !atom->rmass_flag)
     args.fail("requires atom_style sphere (radius, per-atom mass, omega and torque)");
   if (domain->dimension != 2) args.fail("needs a 2-d simulation (dimension 2: disks are cylinders of unit length)");
-  bool have_plane = false, have_work = false, have_cohesion = false, have_modulus = false, have_rho = false,
-       have_ring = false;
+  bool have_rho = false, have_ring = false;
   while (!args.done()) {
     const std::string key = args.word("a keyword");
-    if (key == "yplane") {
-      planes_.parse(args, "yplane");
-      have_plane = true;
-    } else if (key == "work") {
-      work_ = args.positive("work W (energy/area)");
-      have_work = true;
-    } else if (key == "cohesion") {
-      cohesion_ = args.positive("cohesion P0 (pressure)");
-      have_cohesion = true;
-    } else if (key == "modulus") {
-      modulus_ = args.positive("modulus ESTAR (pressure)");
-      have_modulus = true;
-    } else if (key == "rho") {
+    if (opt_.parse(key, args)) continue;
+    if (key == "rho") {
       rho_ = args.positive("rho RHO (asperity tip radius, length)");
       have_rho = true;
     } else if (key == "ring") {
@@ -61,42 +49,33 @@ FixAdhrollRoll::FixAdhrollRoll(LAMMPS* lmp, int narg, char** arg) : Fix(lmp, nar
       sigma_ = args.positive("sigma S (r.m.s. asperity height, length)");
     } else if (key == "inertia") {
       inertia_ = args.positive("inertia F (I = F m R^2)");
-    } else if (!options_.parse(key, args)) {
-      args.fail("unknown keyword '" + key +
-                "' (expected yplane, work, cohesion, modulus, rho, ring, rows, sigma, inertia, model, table, "
-                "fallback or cache)");
+    } else {
+      args.fail("unknown keyword '" + key + "' (expected " + opt_.keywords() + ", rho, ring, rows, sigma or inertia)");
     }
   }
-  if (!have_plane) args.fail("missing 'yplane YLO YHI'");
-  if (!have_work) args.fail("missing 'work W' (work of adhesion, energy/area)");
-  if (!have_cohesion) args.fail("missing 'cohesion P0' (Dugdale cohesive stress, pressure)");
-  if (!have_modulus) args.fail("missing 'modulus ESTAR' (contact modulus, pressure)");
+  opt_.finish(args, lmp);
   if (!have_rho) args.fail("missing 'rho RHO' (asperity tip radius, length)");
   if (!have_ring) args.fail("missing 'ring N' (asperities around the circumference)");
-  if (options_.exact && !options_.table_path.empty()) args.fail("'table FILE' cannot be used with 'model exact'");
-  // LAMMPS's pressure units need not be energy/volume (real: atm, metal: bar): nktv2p converts.
-  cohesion_e_ = cohesion_ / force->nktv2p;
-  modulus_e_ = modulus_ / force->nktv2p;
 
   // One asperity material for every disk: gammabar = W/(P0 rho), p0bar = P0/E*.
-  const double gamma_bar = work_ / (cohesion_e_ * rho_), p0_bar = cohesion_ / modulus_;
+  const double gamma_bar = opt_.work / (opt_.cohesion_e * rho_), p0_bar = opt_.cohesion / opt_.modulus;
   try {
-    if (options_.exact) exact_model_.emplace(adhroll::Material(gamma_bar, p0_bar));
+    if (opt_.model.exact) exact_model_.emplace(adhroll::Material(gamma_bar, p0_bar));
   } catch (const std::exception& e) {
     args.fail(std::string("the asperity (W/(P0 rho), P0/ESTAR) = (") + num(gamma_bar) + ", " + num(p0_bar) +
               "): " + e.what());
   }
-  if (!options_.exact) {
-    const auto table = adhroll_lammps::open_table(lmp, kStyle, options_);
+  if (!opt_.model.exact) {
+    const auto table = adhroll_lammps::open_table(lmp, kStyle, opt_.model);
     try {
-      table_model_.emplace(table->asperity(gamma_bar, p0_bar, options_.fallback()));
+      table_model_.emplace(table->asperity(gamma_bar, p0_bar, opt_.model.fallback()));
     } catch (const std::exception& e) {
       args.fail(std::string("the asperity (W/(P0 rho), P0/ESTAR) = (") + num(gamma_bar) + ", " + num(p0_bar) +
                 "): " + e.what() + "; use 'model exact' or 'fallback exact'");
     }
   }
-  table_cache_.reset(options_.cache_capacity);
-  exact_cache_.reset(options_.cache_capacity);
+  table_cache_.reset(opt_.model.cache_capacity);
+  exact_cache_.reset(opt_.model.cache_capacity);
 
   restart_global = 1;
   dynamic_group_allow = 1;
@@ -120,7 +99,8 @@ double FixAdhrollRoll::rows_per_length(double R) const {
 }
 
 template <class Model>
-void FixAdhrollRoll::check_atoms(const Model& model, adhroll_lammps::RadiusCache<adhroll::BasicCylinder<Model>>& cache) {
+void FixAdhrollRoll::check_atoms(const Model& model,
+                                 adhroll_lammps::RadiusCache<adhroll::BasicCylinder<Model>>& cache) {
   std::string msg;
   const double* radius = atom->radius;
   const int* mask = atom->mask;
@@ -138,16 +118,20 @@ void FixAdhrollRoll::check_atoms(const Model& model, adhroll_lammps::RadiusCache
 }
 
 void FixAdhrollRoll::setup(int vflag) {
-  if (options_.exact) check_atoms(*exact_model_, exact_cache_);
-  else check_atoms(*table_model_, table_cache_);
+  if (opt_.model.exact)
+    check_atoms(*exact_model_, exact_cache_);
+  else
+    check_atoms(*table_model_, table_cache_);
   post_force(vflag);
 }
 
 void FixAdhrollRoll::post_force(int /*vflag*/) {
   all_current_ = false;
   local_[0] = local_[1] = 0.0;
-  if (options_.exact) apply(*exact_model_, exact_cache_);
-  else apply(*table_model_, table_cache_);
+  if (opt_.model.exact)
+    apply(*exact_model_, exact_cache_);
+  else
+    apply(*table_model_, table_cache_);
 }
 
 template <class Model>
@@ -168,22 +152,21 @@ void FixAdhrollRoll::apply(const Model& model, adhroll_lammps::RadiusCache<adhro
     const double k = dt * ftm2v / (inertia_ * rmass[i] * R * R);  // spin change per unit torque over one step
     const double rows = rows_per_length(R);
     for (int w = 0; w < 2; ++w) {
-      if (!(w == 0 ? planes_.has_lo : planes_.has_hi)) continue;
-      const double c_over_R = (R - (w == 0 ? x[i][1] - planes_.lo : planes_.hi - x[i][1])) / R;
+      if (!(w == 0 ? opt_.planes.has_lo : opt_.planes.has_hi)) continue;
+      const double c_over_R = (R - (w == 0 ? x[i][1] - opt_.planes.lo : opt_.planes.hi - x[i][1])) / R;
       double P = 0, M = 0;
       bool contact = false;
       try {
         const adhroll::BasicCylinder<Model>& cyl = cache.get(R, make);
         contact = c_over_R >= cyl.c_r_over_R();
-        P = rows * modulus_e_ * R * R * cyl.load_over_EstarR2(c_over_R);
-        M = rows * modulus_e_ * R * R * R *
+        P = rows * opt_.modulus_e * R * R * cyl.load_over_EstarR2(c_over_R);
+        M = rows * opt_.modulus_e * R * R * R *
             (sigma_ > 0.0 ? cyl.moment_over_EstarR3(c_over_R, adhroll::GaussianHeights{sigma_ / R})
                           : cyl.moment_over_EstarR3(c_over_R));
       } catch (const std::exception& e) {
         error->one(FLERR, std::string("fix ") + kStyle + ": atom " +
-                              std::to_string(static_cast<long long>(atom->tag[i])) + " (radius " + num(R) +
-                              ", c/R = " + num(c_over_R) + " at the " + (w == 0 ? "lower" : "upper") +
-                              " wall): " + e.what());
+                              std::to_string(static_cast<long long>(atom->tag[i])) + " (radius " + num(R) + ", c/R = " +
+                              num(c_over_R) + " at the " + (w == 0 ? "lower" : "upper") + " wall): " + e.what());
       }
       const double fy = w == 0 ? P : -P;  // P > 0 pushes the disk off the wall
       f[i][1] += fy;

@@ -43,21 +43,18 @@ class FixAdhrollRoll : public Fix {
   using ExactCylinder = adhroll::BasicCylinder<adhroll::ExactAsperity>;
 
   template <class Model>
-  void apply(const Model& model, adhroll_lammps::RadiusCache<adhroll::BasicCylinder<Model>>& cache);
+  void apply(const Model& model, adhroll_lammps::RadiusCache<adhroll::BasicCylinder<Model> >& cache);
   template <class Model>
-  void check_atoms(const Model& model, adhroll_lammps::RadiusCache<adhroll::BasicCylinder<Model>>& cache);
+  void check_atoms(const Model& model, adhroll_lammps::RadiusCache<adhroll::BasicCylinder<Model> >& cache);
   /// Rows of asperities per unit length for a disk of radius R: `rows`, or N/(2 pi R) (square lattice).
   double rows_per_length(double R) const;
 
-  adhroll_lammps::Planes planes_;
-  double work_ = 0, cohesion_ = 0, modulus_ = 0;  // W (energy/area), P0 and E* (pressure)
-  double cohesion_e_ = 0, modulus_e_ = 0;          // P0 and E* as energy/volume (pressure / force->nktv2p)
-  double rho_ = 0;                                // asperity tip radius (length)
-  long long ring_ = 0;                            // asperities around the circumference
-  double rows_ = 0;                               // rows per unit length (0: square lattice)
-  double sigma_ = 0;                              // r.m.s. asperity height (length; 0: single level)
-  double inertia_ = 0.5;                          // I = inertia m R^2
-  adhroll_lammps::ModelOptions options_;
+  adhroll_lammps::CommonOptions opt_;
+  double rho_ = 0;        // asperity tip radius (length)
+  long long ring_ = 0;    // asperities around the circumference
+  double rows_ = 0;       // rows per unit length (0: square lattice)
+  double sigma_ = 0;      // r.m.s. asperity height (length; 0: single level)
+  double inertia_ = 0.5;  // I = inertia m R^2
   std::optional<adhroll::Asperity> table_model_;
   std::optional<adhroll::ExactAsperity> exact_model_;
   adhroll_lammps::RadiusCache<TableCylinder> table_cache_;

@@ -25,53 +25,30 @@ namespace {
 const char* const kStyle = "adhroll/wall";
 }
 
-FixAdhrollWall::FixAdhrollWall(LAMMPS* lmp, int narg, char** arg) : Fix(lmp, narg, arg) {
+FixAdhrollWall::FixAdhrollWall(LAMMPS* lmp, int narg, char** arg) : Fix(lmp, narg, arg), opt_("zplane") {
   adhroll_lammps::ArgReader args(lmp, kStyle, narg, arg, 3);
   if (!atom->radius_flag)
     args.fail("requires atom_style sphere (atoms with a radius); this run's atom style has no radius");
-  if (domain->dimension != 3)
-    args.fail("needs a 3-d simulation (walls normal to z); in 2-d use fix adhroll/roll");
-  bool have_plane = false, have_work = false, have_cohesion = false, have_modulus = false;
+  if (domain->dimension != 3) args.fail("needs a 3-d simulation (walls normal to z); in 2-d use fix adhroll/roll");
   while (!args.done()) {
     const std::string key = args.word("a keyword");
-    if (key == "zplane") {
-      planes_.parse(args, "zplane");
-      have_plane = true;
-    } else if (key == "work") {
-      work_ = args.positive("work W (energy/area)");
-      have_work = true;
-    } else if (key == "cohesion") {
-      cohesion_ = args.positive("cohesion P0 (pressure)");
-      have_cohesion = true;
-    } else if (key == "modulus") {
-      modulus_ = args.positive("modulus ESTAR (pressure)");
-      have_modulus = true;
-    } else if (!options_.parse(key, args)) {
-      args.fail("unknown keyword '" + key +
-                "' (expected zplane, work, cohesion, modulus, model, table, fallback or cache)");
-    }
+    if (!opt_.parse(key, args)) args.fail("unknown keyword '" + key + "' (expected " + opt_.keywords() + ")");
   }
-  if (!have_plane) args.fail("missing 'zplane ZLO ZHI'");
-  if (!have_work) args.fail("missing 'work W' (work of adhesion, energy/area)");
-  if (!have_cohesion) args.fail("missing 'cohesion P0' (Dugdale cohesive stress, pressure)");
-  if (!have_modulus) args.fail("missing 'modulus ESTAR' (contact modulus, pressure)");
-  if (options_.exact && !options_.table_path.empty()) args.fail("'table FILE' cannot be used with 'model exact'");
-  // LAMMPS's pressure units need not be energy/volume (real: atm, metal: bar): nktv2p converts.
-  cohesion_e_ = cohesion_ / force->nktv2p;
-  modulus_e_ = modulus_ / force->nktv2p;
+  opt_.finish(args, lmp);
   if (domain->zperiodic)
-    error->warning(FLERR, std::string("fix ") + kStyle + ": z is periodic; the walls act only as planes inside the box");
+    error->warning(FLERR,
+                   std::string("fix ") + kStyle + ": z is periodic; the walls act only as planes inside the box");
 
-  if (!options_.exact) {
-    table_ = adhroll_lammps::open_table(lmp, kStyle, options_);
+  if (!opt_.model.exact) {
+    table_ = adhroll_lammps::open_table(lmp, kStyle, opt_.model);
     const adhroll::TableDomain& d = table_->domain();
-    const double p0bar = cohesion_ / modulus_;
-    if (!options_.fallback_exact && !(p0bar >= d.p0_bar_min && p0bar <= d.p0_bar_max))
+    const double p0bar = opt_.cohesion / opt_.modulus;
+    if (!opt_.model.fallback_exact && !(p0bar >= d.p0_bar_min && p0bar <= d.p0_bar_max))
       args.fail("cohesion/modulus = P0/ESTAR = " + num(p0bar) + " is outside the table's domain p0/E* in [" +
                 num(d.p0_bar_min) + ", " + num(d.p0_bar_max) + "]; use 'model exact' or 'fallback exact'");
   }
-  table_cache_.reset(options_.cache_capacity);
-  exact_cache_.reset(options_.cache_capacity);
+  table_cache_.reset(opt_.model.cache_capacity);
+  exact_cache_.reset(opt_.model.cache_capacity);
 
   restart_global = 1;
   restart_peratom = 1;
@@ -107,14 +84,14 @@ void FixAdhrollWall::init() {
     error->warning(FLERR, std::string("fix ") + kStyle + " does not act during energy minimization");
 }
 
-double FixAdhrollWall::gamma_bar(double radius) const { return work_ / (cohesion_e_ * radius); }
+double FixAdhrollWall::gamma_bar(double radius) const { return opt_.work / (opt_.cohesion_e * radius); }
 
 adhroll::Asperity FixAdhrollWall::bind_table(double radius) const {
-  return table_->asperity(gamma_bar(radius), cohesion_ / modulus_, options_.fallback());
+  return table_->asperity(gamma_bar(radius), opt_.cohesion / opt_.modulus, opt_.model.fallback());
 }
 
 adhroll::ExactAsperity FixAdhrollWall::bind_exact(double radius) const {
-  return adhroll::ExactAsperity(adhroll::Material(gamma_bar(radius), cohesion_ / modulus_));
+  return adhroll::ExactAsperity(adhroll::Material(gamma_bar(radius), opt_.cohesion / opt_.modulus));
 }
 
 void FixAdhrollWall::check_atoms() {
@@ -136,19 +113,20 @@ void FixAdhrollWall::check_atoms() {
       msg = who + ", so gamma/(p0 rho) = W/(P0 radius) = " + num(g) + " is not finite";
       break;
     }
-    if (table_ && !options_.fallback_exact) {
+    if (table_ && !opt_.model.fallback_exact) {
       const adhroll::TableDomain& d = table_->domain();
       if (!(g >= d.gamma_bar_min && g <= d.gamma_bar_max)) {
         msg = who + ", so gamma/(p0 rho) = W/(P0 radius) = " + num(g) + " lies outside the table's domain [" +
               num(d.gamma_bar_min) + ", " + num(d.gamma_bar_max) + "] (radii from " +
-              num(work_ / (cohesion_e_ * d.gamma_bar_max)) + " to " + num(work_ / (cohesion_e_ * d.gamma_bar_min)) +
+              num(opt_.work / (opt_.cohesion_e * d.gamma_bar_max)) + " to " +
+              num(opt_.work / (opt_.cohesion_e * d.gamma_bar_min)) +
               " in this run's units); use 'model exact' or 'fallback exact'";
         break;
       }
     }
     for (int w = 0; w < 2; ++w) {
-      if (!(w == 0 ? planes_.has_lo : planes_.has_hi)) continue;
-      const double c = r - (w == 0 ? x[i][2] - planes_.lo : planes_.hi - x[i][2]);
+      if (!(w == 0 ? opt_.planes.has_lo : opt_.planes.has_hi)) continue;
+      const double c = r - (w == 0 ? x[i][2] - opt_.planes.lo : opt_.planes.hi - x[i][2]);
       if (!(c / r <= adhroll::ExactAsperity::max_c_over_rho))
         msg = who + " and penetrates the " + (w == 0 ? "lower" : "upper") + " wall by c = " + num(c) +
               " (c/radius = " + num(c / r) + "; at most " + num(adhroll::ExactAsperity::max_c_over_rho) +
@@ -167,8 +145,10 @@ void FixAdhrollWall::setup(int vflag) {
 void FixAdhrollWall::post_force(int /*vflag*/) {
   all_current_ = false;
   local_[0] = local_[1] = local_[2] = 0.0;
-  if (options_.exact) apply(exact_cache_);
-  else apply(table_cache_);
+  if (opt_.model.exact)
+    apply(exact_cache_);
+  else
+    apply(table_cache_);
 }
 
 template <class Model>
@@ -180,8 +160,10 @@ void FixAdhrollWall::apply(adhroll_lammps::RadiusCache<Model>& cache) {
   const int nlocal = atom->nlocal;
   const std::size_t flushes = cache.flushes();
   const auto bind = [this](double r) {
-    if constexpr (std::is_same_v<Model, adhroll::Asperity>) return bind_table(r);
-    else return bind_exact(r);
+    if constexpr (std::is_same_v<Model, adhroll::Asperity>)
+      return bind_table(r);
+    else
+      return bind_exact(r);
   };
   for (int i = 0; i < nlocal; ++i) {
     state_[i][n_state] = 0.0;
@@ -190,19 +172,19 @@ void FixAdhrollWall::apply(adhroll_lammps::RadiusCache<Model>& cache) {
     double fz = 0.0;
     bool attached = false;
     for (int w = 0; w < 2; ++w) {
-      if (!(w == 0 ? planes_.has_lo : planes_.has_hi)) continue;
+      if (!(w == 0 ? opt_.planes.has_lo : opt_.planes.has_hi)) continue;
       double* s = state_[i] + 2 * w;
-      const double c_over_rho = (r - (w == 0 ? x[i][2] - planes_.lo : planes_.hi - x[i][2])) / r;
+      const double c_over_rho = (r - (w == 0 ? x[i][2] - opt_.planes.lo : opt_.planes.hi - x[i][2])) / r;
       // Detached and below c^r = -gammabar (the comparison step() makes): nothing acts and nothing changes.
       if (s[0] == 0.0 && c_over_rho < -gamma_bar(r)) continue;
       try {
         const Model& model = cache.get(r, bind);
         adhroll::ContactHistory h{s[0], s[1]};
         const adhroll::AsperityState st = adhroll::step(model, h, c_over_rho);
-        if (h.detachments != s[1]) loss_local_ += (h.detachments - s[1]) * model.dw() * modulus_e_ * r * r * r;
+        if (h.detachments != s[1]) loss_local_ += (h.detachments - s[1]) * model.dw() * opt_.modulus_e * r * r * r;
         s[0] = h.attached;
         s[1] = h.detachments;
-        const double q = st.q_over_Estar_rho2 * modulus_e_ * r * r;  // > 0 pushes the atom off the wall
+        const double q = st.q_over_Estar_rho2 * opt_.modulus_e * r * r;  // > 0 pushes the atom off the wall
         fz += w == 0 ? q : -q;
         attached = attached || adhroll::attached(h);
       } catch (const std::exception& e) {
@@ -223,7 +205,7 @@ void FixAdhrollWall::apply(adhroll_lammps::RadiusCache<Model>& cache) {
 void FixAdhrollWall::warn_flushes(std::size_t flushes) {
   if (flushes_warned_ != 0) return;
   flushes_warned_ = flushes;
-  error->warning(FLERR, std::string("fix ") + kStyle + ": more than " + std::to_string(options_.cache_capacity) +
+  error->warning(FLERR, std::string("fix ") + kStyle + ": more than " + std::to_string(opt_.model.cache_capacity) +
                             " distinct radii interacted with the wall, so the per-radius cache was emptied and is "
                             "refilled as needed; if this happens every step, raise 'cache N'");
 }

@@ -65,18 +65,15 @@ class FixAdhrollWall : public Fix {
   void check_atoms();
   void warn_flushes(std::size_t flushes);
 
-  adhroll_lammps::Planes planes_;
-  double work_ = 0, cohesion_ = 0, modulus_ = 0;  // W (energy/area), P0 and E* (pressure)
-  double cohesion_e_ = 0, modulus_e_ = 0;          // P0 and E* as energy/volume (pressure / force->nktv2p)
-  adhroll_lammps::ModelOptions options_;
+  adhroll_lammps::CommonOptions opt_;
   std::shared_ptr<const adhroll::TableSet> table_;
   adhroll_lammps::RadiusCache<adhroll::Asperity> table_cache_;
   adhroll_lammps::RadiusCache<adhroll::ExactAsperity> exact_cache_;
   std::size_t flushes_warned_ = 0;
 
-  double** state_ = nullptr;  // [nmax][n_cols]
-  double local_[3] = {0, 0, 0};   // this rank, this step: wall force along z, attached atoms, 0
-  double loss_local_ = 0;         // this rank: cumulative loss since the fix was made (plus the restart's total)
+  double** state_ = nullptr;     // [nmax][n_cols]
+  double local_[3] = {0, 0, 0};  // this rank, this step: wall force along z, attached atoms, 0
+  double loss_local_ = 0;        // this rank: cumulative loss since the fix was made (plus the restart's total)
   double all_[3] = {0, 0, 0};
   bool all_current_ = false;
 };

@@ -63,8 +63,10 @@ class Sphere {
  public:
   Sphere(const Material& m, double r, bool exact) : r_(r) {
     const double gb = m.W / (m.P0 * r), pb = m.P0 / m.E;
-    if (exact) exact_.emplace(adhroll::Material(gb, pb));
-    else table_.emplace(m.tables().asperity(gb, pb));
+    if (exact)
+      exact_.emplace(adhroll::Material(gb, pb));
+    else
+      table_.emplace(m.tables().asperity(gb, pb));
   }
   adhroll::AsperityState step(double c_over_rho) {
     return exact_ ? adhroll::step(*exact_, h_, c_over_rho) : adhroll::step(*table_, h_, c_over_rho);
@@ -115,7 +117,8 @@ void cycle(const CycleOptions& o) {
     err_exact = std::max(err_exact, std::fabs(q - qe) / std::max(std::fabs(qe), exact.F()));
     err_same = std::max(err_same, std::fabs(q - qs) / std::max(std::fabs(qs), exact.F()));
     const std::string att = o.side == "lo" ? "f_w[1]" : "f_w[3]", det = o.side == "lo" ? "f_w[2]" : "f_w[4]";
-    const std::string other_att = o.side == "lo" ? "f_w[3]" : "f_w[1]", other_det = o.side == "lo" ? "f_w[4]" : "f_w[2]";
+    const std::string other_att = o.side == "lo" ? "f_w[3]" : "f_w[1]",
+                      other_det = o.side == "lo" ? "f_w[4]" : "f_w[2]";
     flags_agree = flags_agree && f.at(row, att) == same.history().attached &&
                   f.at(row, det) == same.history().detachments && f.at(row, other_att) == 0.0 &&
                   f.at(row, other_det) == 0.0 && f.at(row, "f_w[5]") == f.at(row, "fz");
@@ -130,19 +133,21 @@ void cycle(const CycleOptions& o) {
   expect(frames.size() > 100, std::to_string(frames.size()) + " dumped steps");
   expect(attached_seen && same.history().detachments == 1.0 && same.history().attached == 0.0,
          "the sphere jumped in and out exactly once");
-  expect(flags_agree, "the dumped state of the " + o.side + " wall (f_w[1..4]) follows adhroll::step at every step, the "
-                      "other wall's stays untouched, and f_w[5] is the force");
+  expect(flags_agree, "the dumped state of the " + o.side +
+                          " wall (f_w[1..4]) follows adhroll::step at every step, the "
+                          "other wall's stays untouched, and f_w[5] is the force");
   expect(err_exact <= o.tol_exact, "dumped q against the exact model: max error " + g(err_exact) +
                                        " (normalized by max(|q|, F)) <= " + g(o.tol_exact));
-  expect(err_same <= o.tol_same, "dumped q against the run's own model (" + o.model + "): max error " + g(err_same) +
-                                     " <= " + g(o.tol_same));
+  expect(err_same <= o.tol_same,
+         "dumped q against the run's own model (" + o.model + "): max error " + g(err_same) + " <= " + g(o.tol_same));
   // The loop area: the only discretization error is where q jumps (at c^r on the way in, at c^l on the way
   // out), each worth at most half a step times the jump; the smooth parts' trapezoid errors are O(h^1.5)
   // (a square root at the fold). So the bound is h (|q_landing| + |q_fold|).
   const double dw = same.dw(), tol = h * (std::fabs(same.q_landing()) + std::fabs(same.q_fold()));
   expect(std::fabs(area - dw) <= tol, "loop area of the dump " + g(area) + " against dw " + g(dw) + ": error " +
                                           g(std::fabs(area - dw)) + " (" + g(std::fabs(area - dw) / dw) +
-                                          " relative) <= the time-step bound " + g(tol) + " (step in c/rho " + g(h) + ")");
+                                          " relative) <= the time-step bound " + g(tol) + " (step in c/rho " + g(h) +
+                                          ")");
   const double loss_expected = dw * o.mat.E * r * r * r;
   expect(std::fabs(o.loss - loss_expected) <= 1e-13 * loss_expected,
          "the fix's cumulative loss " + g(o.loss) + " equals dw E* r^3 = " + g(loss_expected) + " to 1e-13 (rounding)");
@@ -190,8 +195,8 @@ void same(const SameOptions& o) {
       }
     }
   }
-  expect(differ == 0 && values > 0, std::to_string(values) + " values compared, " + std::to_string(differ) +
-                                        " differ" + (first.empty() ? "" : " (first: " + first + ")"));
+  expect(differ == 0 && values > 0, std::to_string(values) + " values compared, " + std::to_string(differ) + " differ" +
+                                        (first.empty() ? "" : " (first: " + first + ")"));
 }
 
 // ---- moved: atoms owned by another rank in dump b than in dump a (column proc) ----
@@ -205,7 +210,8 @@ void moved(const std::string& a, const std::string& b, long long min) {
     const long long id = static_cast<long long>(x.at(row, "id"));
     if (x.at(row, "proc") != y.at(y.row_of(id), "proc")) ++n;
   }
-  expect(n >= min, std::to_string(n) + " atoms changed rank between the two dumps (at least " + std::to_string(min) + ")");
+  expect(n >= min,
+         std::to_string(n) + " atoms changed rank between the two dumps (at least " + std::to_string(min) + ")");
 }
 
 // ---- band: at a step, atoms attached inside the hysteresis band [c^l, c^r), where only the state tells ----
@@ -244,12 +250,19 @@ void band(const BandOptions& o) {
     best = std::max(best, n);
   }
   expect(best >= o.min, (o.step >= 0 ? "at step " + std::to_string(o.step) + ", " : std::string("")) +
-                            std::to_string(best) + " atoms attached with an adhesive force inside the band [c^l, c^r) "
-                            "(at least " + std::to_string(o.min) + ")");
+                            std::to_string(best) +
+                            " atoms attached with an adhesive force inside the band [c^l, c^r) "
+                            "(at least " +
+                            std::to_string(o.min) + ")");
   if (o.need_procs)
-    expect(procs.count(0) && procs.count(1), "while attached in the band the sphere was owned by ranks {" +
-                                                 [&] { std::string s; for (auto p : procs) s += std::to_string(p) + " "; return s; }() +
-                                                 "} over " + std::to_string(band_frames) + " frames (needs 0 and 1)");
+    expect(
+        procs.count(0) && procs.count(1), "while attached in the band the sphere was owned by ranks {" +
+                                              [&] {
+                                                std::string s;
+                                                for (auto p : procs) s += std::to_string(p) + " ";
+                                                return s;
+                                              }() +
+                                              "} over " + std::to_string(band_frames) + " frames (needs 0 and 1)");
 }
 
 // ---- deposition: the cumulative loss against sum(detachments x dw E* r^3), the totals against the dump ----
@@ -272,8 +285,8 @@ void deposition(const DepositionOptions& o) {
     const double r = f.at(row, "radius");
     radii.insert(r);
     const double gb = o.mat.W / (o.mat.P0 * r), pb = o.mat.P0 / o.mat.E;
-    const double dw = o.model == "exact" ? adhroll::ExactAsperity(adhroll::Material(gb, pb)).dw()
-                                         : tables.asperity(gb, pb).dw();
+    const double dw =
+        o.model == "exact" ? adhroll::ExactAsperity(adhroll::Material(gb, pb)).dw() : tables.asperity(gb, pb).dw();
     const double det = f.at(row, "f_w[2]") + f.at(row, "f_w[4]");
     events += static_cast<long long>(det);
     sum += det * dw * o.mat.E * r * r * r;
@@ -282,24 +295,27 @@ void deposition(const DepositionOptions& o) {
     f_abs += std::fabs(f.at(row, "f_w[5]"));
   }
   const long long n = static_cast<long long>(f.value.size());
-  expect(n >= o.min_atoms, std::to_string(n) + " atoms of " + std::to_string(radii.size()) + " distinct radii (at least " +
-                               std::to_string(o.min_atoms) + " atoms)");
-  expect(events > 0, std::to_string(events) + " completed detachments, " + std::to_string(attached) + " atoms attached at the end");
+  expect(n >= o.min_atoms, std::to_string(n) + " atoms of " + std::to_string(radii.size()) +
+                               " distinct radii (at least " + std::to_string(o.min_atoms) + " atoms)");
+  expect(events > 0,
+         std::to_string(events) + " completed detachments, " + std::to_string(attached) + " atoms attached at the end");
   // Both sums add the same per-atom terms in different orders: |difference| <= 2 n eps sum (all terms >= 0).
   const double tol_loss = 2.0 * static_cast<double>(n) * kEps * sum;
-  expect(std::fabs(o.loss - sum) <= tol_loss, "cumulative loss " + g(o.loss) + " against sum(detachments x dw E* r^3) " +
-                                                  g(sum) + ": difference " + g(std::fabs(o.loss - sum)) +
-                                                  " <= 2 n eps sum = " + g(tol_loss));
-  expect(o.attached == static_cast<double>(attached), "attached atoms: fix " + g(o.attached) + ", dump " + std::to_string(attached));
+  expect(std::fabs(o.loss - sum) <= tol_loss, "cumulative loss " + g(o.loss) +
+                                                  " against sum(detachments x dw E* r^3) " + g(sum) + ": difference " +
+                                                  g(std::fabs(o.loss - sum)) + " <= 2 n eps sum = " + g(tol_loss));
+  expect(o.attached == static_cast<double>(attached),
+         "attached atoms: fix " + g(o.attached) + ", dump " + std::to_string(attached));
   const double tol_f = 2.0 * static_cast<double>(n) * kEps * f_abs;
   expect(std::fabs(o.force + f_sum) <= tol_f, "force on the wall " + g(o.force) + " against -sum(f_w[5]) " + g(-f_sum) +
-                                                  ": difference " + g(std::fabs(o.force + f_sum)) + " <= 2 n eps sum|f| = " + g(tol_f));
+                                                  ": difference " + g(std::fabs(o.force + f_sum)) +
+                                                  " <= 2 n eps sum|f| = " + g(tol_f));
 }
 
 // ---- totals: two runs' global vectors agree to the rounding of their different summation orders ----
 
 struct TotalsOptions {
-  std::string dump;  // the final frame gives n, sum|f| and the loss scale
+  std::string dump;          // the final frame gives n, sum|f| and the loss scale
   std::vector<double> a, b;  // force, attached, loss
 };
 
@@ -311,11 +327,13 @@ void totals(const TotalsOptions& o) {
   const double n = static_cast<double>(f.value.size());
   // Each total is within n eps sum|terms| of the exact sum, so two of them within 2 n eps sum|terms|.
   const double tol_f = 2.0 * n * kEps * f_abs, tol_loss = 2.0 * n * kEps * std::fabs(o.a[2]);
-  expect(std::fabs(o.a[0] - o.b[0]) <= tol_f, "force on the wall: " + g(o.a[0]) + " and " + g(o.b[0]) + ", difference " +
-                                                  g(std::fabs(o.a[0] - o.b[0])) + " <= 2 n eps sum|f| = " + g(tol_f));
+  expect(std::fabs(o.a[0] - o.b[0]) <= tol_f, "force on the wall: " + g(o.a[0]) + " and " + g(o.b[0]) +
+                                                  ", difference " + g(std::fabs(o.a[0] - o.b[0])) +
+                                                  " <= 2 n eps sum|f| = " + g(tol_f));
   expect(o.a[1] == o.b[1], "attached atoms: " + g(o.a[1]) + " and " + g(o.b[1]));
-  expect(std::fabs(o.a[2] - o.b[2]) <= tol_loss, "cumulative loss: " + g(o.a[2]) + " and " + g(o.b[2]) + ", difference " +
-                                                     g(std::fabs(o.a[2] - o.b[2])) + " <= 2 n eps loss = " + g(tol_loss));
+  expect(std::fabs(o.a[2] - o.b[2]) <= tol_loss, "cumulative loss: " + g(o.a[2]) + " and " + g(o.b[2]) +
+                                                     ", difference " + g(std::fabs(o.a[2] - o.b[2])) +
+                                                     " <= 2 n eps loss = " + g(tol_loss));
 }
 
 // ---- roll: a disk's normal force, its spin-down under the rolling-resistance moment, and its stop ----
@@ -340,11 +358,12 @@ void roll(const RollOptions& o) {
   const adhroll::BasicCylinder<adhroll::Asperity> cyl(asp, adhroll::Geometry{o.rho / R, o.ring});
   // Normal force per unit length: rows x P_row (GM2007 (2.13) through the cylinder model).
   const double P = rows * o.mat.E * R * R * cyl.load_over_EstarR2(c_over_R);
-  expect(std::fabs(o.fix[0] + P) <= 1e-12 * std::fabs(P), "force on the wall " + g(o.fix[0]) + " = -rows P_row(c) = " +
-                                                              g(-P) + " to 1e-12 (c/R = " + g(c_over_R) + ")");
+  expect(std::fabs(o.fix[0] + P) <= 1e-12 * std::fabs(P),
+         "force on the wall " + g(o.fix[0]) + " = -rows P_row(c) = " + g(-P) + " to 1e-12 (c/R = " + g(c_over_R) + ")");
   // The moment per unit length, in closed form: each of the N asperities of each row completes one loop per
   // revolution (a fraction Phi((c - c^r)/sigma) of them with Gaussian heights), so 2 pi M = rows N Phi dw E* rho^3.
-  const double phi = o.sigma > 0 ? 0.5 * std::erfc(-(c_over_R * R - asp.c_r() * o.rho) / (o.sigma * std::sqrt(2.0))) : 1.0;
+  const double phi =
+      o.sigma > 0 ? 0.5 * std::erfc(-(c_over_R * R - asp.c_r() * o.rho) / (o.sigma * std::sqrt(2.0))) : 1.0;
   const double M = rows * static_cast<double>(o.ring) * phi * asp.dw() * o.mat.E * std::pow(o.rho, 3) / (2.0 * kPi);
   // The dumped spin: theta by trapezoids (exact for the constant torque Verlet applies), KE = I omega^2 / 2.
   std::vector<double> w, theta, ke;
@@ -378,10 +397,14 @@ void roll(const RollOptions& o) {
   const double k = o.dt / I;
   std::size_t stop = w.size();
   for (std::size_t n = 0; n < w.size(); ++n)
-    if (std::fabs(w[n]) <= 1e-12 * std::fabs(w0)) { stop = n; break; }
+    if (std::fabs(w[n]) <= 1e-12 * std::fabs(w0)) {
+      stop = n;
+      break;
+    }
   const double predicted = std::fabs(w0) / (k * M);
   expect(stop < w.size() && std::fabs(static_cast<double>(stop) - predicted) <= 1.0,
-         "the spin stops at step " + std::to_string(stop) + ", predicted w0 I/(M dt) = " + g(predicted) + " (within one step)");
+         "the spin stops at step " + std::to_string(stop) + ", predicted w0 I/(M dt) = " + g(predicted) +
+             " (within one step)");
   bool quiet = true, monotone = true;
   for (std::size_t n = 1; n < w.size(); ++n) {
     if (n >= stop && std::fabs(w[n]) > 1e-12 * std::fabs(w0)) quiet = false;
@@ -392,8 +415,9 @@ void roll(const RollOptions& o) {
   // The fix's cumulative work against the torque: counted once per step with the full-step spin, so within one
   // step's work M w0 dt of the energy the spin lost.
   const double lost = ke.front() - ke.back(), tol = M * std::fabs(w0) * o.dt;
-  expect(std::fabs(o.fix[2] - lost) <= tol, "the fix's cumulative loss " + g(o.fix[2]) + " against the spin's energy loss " +
-                                                g(lost) + ": difference " + g(std::fabs(o.fix[2] - lost)) + " <= M w0 dt = " + g(tol));
+  expect(std::fabs(o.fix[2] - lost) <= tol, "the fix's cumulative loss " + g(o.fix[2]) +
+                                                " against the spin's energy loss " + g(lost) + ": difference " +
+                                                g(std::fabs(o.fix[2] - lost)) + " <= M w0 dt = " + g(tol));
 }
 
 }  // namespace

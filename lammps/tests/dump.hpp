@@ -48,7 +48,8 @@ inline std::vector<Frame> read_dump(const std::string& path) {
     if (!std::getline(in, line)) throw std::runtime_error(path + ": truncated (expected " + what + ")");
   };
   while (std::getline(in, line)) {
-    if (line.rfind("ITEM: TIMESTEP", 0) != 0) throw std::runtime_error(path + ": expected ITEM: TIMESTEP, got '" + line + "'");
+    if (line.rfind("ITEM: TIMESTEP", 0) != 0)
+      throw std::runtime_error(path + ": expected ITEM: TIMESTEP, got '" + line + "'");
     Frame f;
     need("a timestep");
     f.step = std::stoll(line);
@@ -58,7 +59,8 @@ inline std::vector<Frame> read_dump(const std::string& path) {
     need("ITEM: BOX BOUNDS");
     for (int k = 0; k < 3; ++k) need("a box bound");
     need("ITEM: ATOMS");
-    if (line.rfind("ITEM: ATOMS", 0) != 0) throw std::runtime_error(path + ": expected ITEM: ATOMS, got '" + line + "'");
+    if (line.rfind("ITEM: ATOMS", 0) != 0)
+      throw std::runtime_error(path + ": expected ITEM: ATOMS, got '" + line + "'");
     std::istringstream head(line.substr(11));
     for (std::string c; head >> c;) f.columns.push_back(c);
     for (long long r = 0; r < n; ++r) {
