@@ -147,9 +147,18 @@ std::string CommonOptions::keywords() const {
   return plane_keyword + ", work, cohesion, modulus, model, table, fallback, cache";
 }
 
-void write_total(LAMMPS* lmp, FILE* fp, double local) {
+double GlobalVector::get(LAMMPS* lmp, int n) {
+  if (!current_) {
+    const double mine[3] = {step_[0], step_[1], loss_};
+    MPI_Allreduce(mine, all_, 3, MPI_DOUBLE, MPI_SUM, lmp->world);
+    current_ = true;
+  }
+  return all_[n];
+}
+
+void GlobalVector::write_restart(LAMMPS* lmp, FILE* fp) const {
   double total = 0.0;
-  MPI_Allreduce(&local, &total, 1, MPI_DOUBLE, MPI_SUM, lmp->world);
+  MPI_Allreduce(&loss_, &total, 1, MPI_DOUBLE, MPI_SUM, lmp->world);
   if (lmp->comm->me == 0) {
     const int size = static_cast<int>(sizeof(double));
     std::fwrite(&size, sizeof(int), 1, fp);
@@ -157,10 +166,11 @@ void write_total(LAMMPS* lmp, FILE* fp, double local) {
   }
 }
 
-double read_total(LAMMPS* lmp, const char* buf) {
+void GlobalVector::read_restart(LAMMPS* lmp, const char* buf) {
   double total = 0.0;
   std::memcpy(&total, buf, sizeof(double));
-  return lmp->comm->me == 0 ? total : 0.0;
+  loss_ = lmp->comm->me == 0 ? total : 0.0;
+  current_ = false;
 }
 
 void Planes::parse(ArgReader& args, const std::string& keyword) {

@@ -141,10 +141,31 @@ struct CommonOptions {
   std::string keywords() const;
 };
 
-/// Global restart data of both fixes: one double, the cumulative loss summed over ranks. Collective.
-void write_total(LAMMPS_NS::LAMMPS* lmp, FILE* fp, double local);
-/// The share of the restart file's total this rank takes: all of it on rank 0, none elsewhere.
-double read_total(LAMMPS_NS::LAMMPS* lmp, const char* buf);
+/// Both fixes' global vector: [0] the force on the walls and [1] a count, this step, summed over ranks; [2] a
+/// cumulative loss (energy), kept in restart files. Each rank adds its own atoms' shares.
+class GlobalVector {
+ public:
+  /// Call at every force evaluation, before adding: forgets the last step's [0] and [1].
+  void new_step() {
+    step_[0] = step_[1] = 0.0;
+    current_ = false;
+  }
+  void add_force(double f) { step_[0] += f; }
+  void add_count() { step_[1] += 1.0; }
+  void add_loss(double e) { loss_ += e; }
+  /// Entry n (0, 1, 2) summed over ranks (one MPI_Allreduce per step). Collective.
+  double get(LAMMPS_NS::LAMMPS* lmp, int n);
+  /// The fix's global restart data: the cumulative loss summed over ranks (written by rank 0). Collective.
+  void write_restart(LAMMPS_NS::LAMMPS* lmp, FILE* fp) const;
+  /// Takes the restart file's total: all of it on rank 0, none elsewhere.
+  void read_restart(LAMMPS_NS::LAMMPS* lmp, const char* buf);
+
+ private:
+  double step_[2] = {0, 0};
+  double loss_ = 0;
+  double all_[3] = {0, 0, 0};
+  bool current_ = false;
+};
 
 /// Registers fix adhroll/wall and fix adhroll/roll in this LAMMPS instance's style map (before its input runs).
 void register_styles(LAMMPS_NS::LAMMPS* lmp);

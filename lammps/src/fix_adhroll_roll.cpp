@@ -126,8 +126,7 @@ void FixAdhrollRoll::setup(int vflag) {
 }
 
 void FixAdhrollRoll::post_force(int /*vflag*/) {
-  all_current_ = false;
-  local_[0] = local_[1] = 0.0;
+  vector_.new_step();
   if (opt_.model.exact)
     apply(*exact_model_, exact_cache_);
   else
@@ -170,8 +169,8 @@ void FixAdhrollRoll::apply(const Model& model, adhroll_lammps::RadiusCache<adhro
       }
       const double fy = w == 0 ? P : -P;  // P > 0 pushes the disk off the wall
       f[i][1] += fy;
-      local_[0] -= fy;
-      if (contact) local_[1] += 1.0;
+      vector_.add_force(-fy);
+      if (contact) vector_.add_count();
       // The rolling-resistance torque, limited near omega = 0 (see the top of this file).
       const double w_pred = omega[i][2] + k * torque[i][2];
       const double tau = std::min(M, std::fabs(w_pred) / k);
@@ -179,26 +178,16 @@ void FixAdhrollRoll::apply(const Model& model, adhroll_lammps::RadiusCache<adhro
       torque[i][2] += tau_z;
       // Work against the torque over this step, -tau_z omega(n) dt with omega(n) the full-step spin; counted once
       // per step (setup recomputes the forces of a step already counted).
-      if (!update->setupflag) loss_local_ -= tau_z * (omega[i][2] + 0.5 * k * torque[i][2]) * dt;
+      if (!update->setupflag) vector_.add_loss(-tau_z * (omega[i][2] + 0.5 * k * torque[i][2]) * dt);
     }
   }
 }
 
-double FixAdhrollRoll::compute_vector(int n) {
-  if (!all_current_) {
-    const double local[3] = {local_[0], local_[1], loss_local_};
-    MPI_Allreduce(local, all_, 3, MPI_DOUBLE, MPI_SUM, world);
-    all_current_ = true;
-  }
-  return all_[n];
-}
+double FixAdhrollRoll::compute_vector(int n) { return vector_.get(lmp, n); }
 
-void FixAdhrollRoll::write_restart(FILE* fp) { adhroll_lammps::write_total(lmp, fp, loss_local_); }
+void FixAdhrollRoll::write_restart(FILE* fp) { vector_.write_restart(lmp, fp); }
 
-void FixAdhrollRoll::restart(char* buf) {
-  loss_local_ = adhroll_lammps::read_total(lmp, buf);
-  all_current_ = false;
-}
+void FixAdhrollRoll::restart(char* buf) { vector_.read_restart(lmp, buf); }
 
 double FixAdhrollRoll::memory_usage() {
   return static_cast<double>(table_cache_.size()) * sizeof(TableCylinder) +

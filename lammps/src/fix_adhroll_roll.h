@@ -60,10 +60,7 @@ class FixAdhrollRoll : public Fix {
   adhroll_lammps::RadiusCache<TableCylinder> table_cache_;
   adhroll_lammps::RadiusCache<ExactCylinder> exact_cache_;
 
-  double local_[2] = {0, 0};  // this rank, this step: wall force along y, disks in contact
-  double loss_local_ = 0;     // this rank: cumulative work against the rolling-resistance torque
-  double all_[3] = {0, 0, 0};
-  bool all_current_ = false;
+  adhroll_lammps::GlobalVector vector_;  // wall force along y, disks in contact, cumulative work against the torque
 };
 
 }  // namespace LAMMPS_NS

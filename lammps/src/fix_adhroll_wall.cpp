@@ -143,8 +143,7 @@ void FixAdhrollWall::setup(int vflag) {
 }
 
 void FixAdhrollWall::post_force(int /*vflag*/) {
-  all_current_ = false;
-  local_[0] = local_[1] = local_[2] = 0.0;
+  vector_.new_step();
   if (opt_.model.exact)
     apply(exact_cache_);
   else
@@ -181,7 +180,7 @@ void FixAdhrollWall::apply(adhroll_lammps::RadiusCache<Model>& cache) {
         const Model& model = cache.get(r, bind);
         adhroll::ContactHistory h{s[0], s[1]};
         const adhroll::AsperityState st = adhroll::step(model, h, c_over_rho);
-        if (h.detachments != s[1]) loss_local_ += (h.detachments - s[1]) * model.dw() * opt_.modulus_e * r * r * r;
+        if (h.detachments != s[1]) vector_.add_loss((h.detachments - s[1]) * model.dw() * opt_.modulus_e * r * r * r);
         s[0] = h.attached;
         s[1] = h.detachments;
         const double q = st.q_over_Estar_rho2 * opt_.modulus_e * r * r;  // > 0 pushes the atom off the wall
@@ -196,8 +195,8 @@ void FixAdhrollWall::apply(adhroll_lammps::RadiusCache<Model>& cache) {
     }
     f[i][2] += fz;
     state_[i][n_state] = fz;
-    local_[0] -= fz;  // the force the atom exerts on the walls
-    if (attached) local_[1] += 1.0;
+    vector_.add_force(-fz);  // the force the atom exerts on the walls
+    if (attached) vector_.add_count();
   }
   if (cache.flushes() != flushes) warn_flushes(cache.flushes());
 }
@@ -210,23 +209,11 @@ void FixAdhrollWall::warn_flushes(std::size_t flushes) {
                             "refilled as needed; if this happens every step, raise 'cache N'");
 }
 
-double FixAdhrollWall::compute_vector(int n) {
-  if (!all_current_) {
-    const double local[3] = {local_[0], local_[1], loss_local_};
-    MPI_Allreduce(local, all_, 3, MPI_DOUBLE, MPI_SUM, world);
-    all_current_ = true;
-  }
-  return all_[n];
-}
+double FixAdhrollWall::compute_vector(int n) { return vector_.get(lmp, n); }
 
-// ---- global restart data: the cumulative loss (summed over ranks; restored on rank 0) ----
+void FixAdhrollWall::write_restart(FILE* fp) { vector_.write_restart(lmp, fp); }
 
-void FixAdhrollWall::write_restart(FILE* fp) { adhroll_lammps::write_total(lmp, fp, loss_local_); }
-
-void FixAdhrollWall::restart(char* buf) {
-  loss_local_ = adhroll_lammps::read_total(lmp, buf);
-  all_current_ = false;
-}
+void FixAdhrollWall::restart(char* buf) { vector_.read_restart(lmp, buf); }
 
 // ---- per-atom state: grown, copied, exchanged and written to restart files with the atoms ----
 

@@ -71,11 +71,8 @@ class FixAdhrollWall : public Fix {
   adhroll_lammps::RadiusCache<adhroll::ExactAsperity> exact_cache_;
   std::size_t flushes_warned_ = 0;
 
-  double** state_ = nullptr;     // [nmax][n_cols]
-  double local_[3] = {0, 0, 0};  // this rank, this step: wall force along z, attached atoms, 0
-  double loss_local_ = 0;        // this rank: cumulative loss since the fix was made (plus the restart's total)
-  double all_[3] = {0, 0, 0};
-  bool all_current_ = false;
+  double** state_ = nullptr;             // [nmax][n_cols]
+  adhroll_lammps::GlobalVector vector_;  // wall force along z, attached atoms, cumulative loss
 };
 
 }  // namespace LAMMPS_NS
