@@ -299,11 +299,12 @@ void deposition(const DepositionOptions& o) {
                                " distinct radii (at least " + std::to_string(o.min_atoms) + " atoms)");
   expect(events > 0,
          std::to_string(events) + " completed detachments, " + std::to_string(attached) + " atoms attached at the end");
-  // Both sums add the same per-atom terms in different orders: |difference| <= 2 n eps sum (all terms >= 0).
-  const double tol_loss = 2.0 * static_cast<double>(n) * kEps * sum;
-  expect(std::fabs(o.loss - sum) <= tol_loss, "cumulative loss " + g(o.loss) +
-                                                  " against sum(detachments x dw E* r^3) " + g(sum) + ": difference " +
-                                                  g(std::fabs(o.loss - sum)) + " <= 2 n eps sum = " + g(tol_loss));
+  // The fix adds one term per detachment (on each rank, then over ranks), this sum one per atom: each is within
+  // (its number of terms) eps sum of the exact sum (all terms >= 0).
+  const double tol_loss = static_cast<double>(events + n) * kEps * sum;
+  expect(std::fabs(o.loss - sum) <= tol_loss,
+         "cumulative loss " + g(o.loss) + " against sum(detachments x dw E* r^3) " + g(sum) + ": difference " +
+             g(std::fabs(o.loss - sum)) + " <= (detachments + atoms) eps sum = " + g(tol_loss));
   expect(o.attached == static_cast<double>(attached),
          "attached atoms: fix " + g(o.attached) + ", dump " + std::to_string(attached));
   const double tol_f = 2.0 * static_cast<double>(n) * kEps * f_abs;
@@ -322,18 +323,22 @@ struct TotalsOptions {
 void totals(const TotalsOptions& o) {
   const auto frames = read_dump(o.dump);
   const Frame& f = frames.back();
-  double f_abs = 0;
-  for (std::size_t row = 0; row < f.value.size(); ++row) f_abs += std::fabs(f.at(row, "f_w[5]"));
+  double f_abs = 0, events = 0;
+  for (std::size_t row = 0; row < f.value.size(); ++row) {
+    f_abs += std::fabs(f.at(row, "f_w[5]"));
+    events += f.at(row, "f_w[2]") + f.at(row, "f_w[4]");
+  }
   const double n = static_cast<double>(f.value.size());
-  // Each total is within n eps sum|terms| of the exact sum, so two of them within 2 n eps sum|terms|.
-  const double tol_f = 2.0 * n * kEps * f_abs, tol_loss = 2.0 * n * kEps * std::fabs(o.a[2]);
+  // Each total is within (its number of terms) eps sum|terms| of the exact sum: n for the force, one per
+  // detachment for the loss. Two of them differ by at most twice that.
+  const double tol_f = 2.0 * n * kEps * f_abs, tol_loss = 2.0 * events * kEps * std::fabs(o.a[2]);
   expect(std::fabs(o.a[0] - o.b[0]) <= tol_f, "force on the wall: " + g(o.a[0]) + " and " + g(o.b[0]) +
                                                   ", difference " + g(std::fabs(o.a[0] - o.b[0])) +
                                                   " <= 2 n eps sum|f| = " + g(tol_f));
   expect(o.a[1] == o.b[1], "attached atoms: " + g(o.a[1]) + " and " + g(o.b[1]));
   expect(std::fabs(o.a[2] - o.b[2]) <= tol_loss, "cumulative loss: " + g(o.a[2]) + " and " + g(o.b[2]) +
                                                      ", difference " + g(std::fabs(o.a[2] - o.b[2])) +
-                                                     " <= 2 n eps loss = " + g(tol_loss));
+                                                     " <= 2 detachments eps loss = " + g(tol_loss));
 }
 
 // ---- roll: a disk's normal force, its spin-down under the rolling-resistance moment, and its stop ----
