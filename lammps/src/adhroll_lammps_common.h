@@ -7,6 +7,7 @@
 #include <memory>
 #include <string>
 #include <unordered_map>
+#include <vector>
 
 #include <adhroll/asperity.hpp>
 #include <adhroll/exact.hpp>
@@ -71,27 +72,42 @@ std::shared_ptr<const adhroll::TableSet> open_table(LAMMPS_NS::LAMMPS* lmp, cons
 /// Bound models (or anything built from one radius) keyed by the exact radius value, filled lazily.
 /// At most `capacity` entries: inserting into a full cache empties it first (entries are immutable and
 /// cheap to rebuild; only a step that needs more distinct radii than the capacity pays for it every step).
+/// A slot hint (a double kept per atom, any value is safe) skips the hash lookup when the atom's radius is
+/// still where it was last time.
 template <class Value>
 class RadiusCache {
  public:
   explicit RadiusCache(std::size_t capacity = 1) : capacity_(capacity < 1 ? 1 : capacity) {}
 
-  /// The entry for `radius`, built with make(radius) if absent. The reference is valid until the next get().
+  /// The entry for `radius`, built with make(radius) if absent; `slot` is read as a hint and set to the
+  /// entry's slot. The reference is valid until the next get().
   template <class Make>
-  const Value& get(double radius, Make&& make) {
-    if (last_ && radius == last_radius_) return *last_;
-    auto it = map_.find(radius);
-    if (it == map_.end()) {
+  const Value& get(double radius, Make&& make, double& slot) {
+    if (slot >= 0.0 && slot < static_cast<double>(entries_.size())) {  // false for NaN too
+      const auto& e = entries_[static_cast<std::size_t>(slot)];
+      if (e.first == radius) return e.second;
+    }
+    std::size_t k;
+    const auto it = index_.find(radius);
+    if (it != index_.end()) {
+      k = it->second;
+    } else {
       Value v = make(radius);  // may throw: the cache is left as it was
-      if (map_.size() >= capacity_) {
-        map_.clear();
+      if (entries_.size() >= capacity_) {
+        clear();
         ++flushes_;
       }
-      it = map_.emplace(radius, std::move(v)).first;
+      k = entries_.size();
+      entries_.emplace_back(radius, std::move(v));
+      index_.emplace(radius, k);
     }
-    last_radius_ = radius;
-    last_ = &it->second;
-    return it->second;
+    slot = static_cast<double>(k);
+    return entries_[k].second;
+  }
+  /// The same with one hint for all callers: fast when consecutive calls share a radius.
+  template <class Make>
+  const Value& get(double radius, Make&& make) {
+    return get(radius, std::forward<Make>(make), last_slot_);
   }
 
   /// Empties the cache and sets its capacity (>= 1).
@@ -99,18 +115,18 @@ class RadiusCache {
     clear();
     capacity_ = capacity < 1 ? 1 : capacity;
   }
-  std::size_t size() const { return map_.size(); }
+  std::size_t size() const { return entries_.size(); }
   std::size_t flushes() const { return flushes_; }
   void clear() {
-    map_.clear();
-    last_ = nullptr;
+    entries_.clear();
+    index_.clear();
   }
 
  private:
   std::size_t capacity_;
-  std::unordered_map<double, Value> map_;
-  double last_radius_ = 0;
-  const Value* last_ = nullptr;
+  std::vector<std::pair<double, Value>> entries_;
+  std::unordered_map<double, std::size_t> index_;
+  double last_slot_ = -1.0;
   std::size_t flushes_ = 0;
 };
 

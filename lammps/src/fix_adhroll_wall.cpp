@@ -59,9 +59,9 @@ FixAdhrollWall::FixAdhrollWall(LAMMPS* lmp, int narg, char** arg) : Fix(lmp, nar
   global_freq = 1;
   extvector = 0;  // totals, never divided by the atom count (thermo_modify norm, the default in lj units)
   peratom_flag = 1;
-  size_peratom_cols = n_cols;
+  size_peratom_cols = n_output;
   peratom_freq = 1;
-  maxexchange = n_cols;
+  maxexchange = n_output;
 
   FixAdhrollWall::grow_arrays(atom->nmax);
   atom->add_callback(Atom::GROW);
@@ -177,7 +177,7 @@ void FixAdhrollWall::apply(adhroll_lammps::RadiusCache<Model>& cache) {
       // Detached and below c^r = -gammabar (the comparison step() makes): nothing acts and nothing changes.
       if (s[0] == 0.0 && c_over_rho < -gamma_bar(r)) continue;
       try {
-        const Model& model = cache.get(r, bind);
+        const Model& model = cache.get(r, bind, state_[i][n_output]);
         adhroll::ContactHistory h{s[0], s[1]};
         const adhroll::AsperityState st = adhroll::step(model, h, c_over_rho);
         if (h.detachments != s[1]) vector_.add_loss((h.detachments - s[1]) * model.dw() * opt_.modulus_e * r * r * r);
@@ -234,17 +234,19 @@ void FixAdhrollWall::copy_arrays(int i, int j, int /*delflag*/) {
 }
 
 void FixAdhrollWall::set_arrays(int i) {
-  for (int m = 0; m < n_cols; ++m) state_[i][m] = 0.0;  // never touched
+  for (int m = 0; m < n_output; ++m) state_[i][m] = 0.0;  // never touched
+  state_[i][n_output] = -1.0;                             // no slot hint
 }
 
 int FixAdhrollWall::pack_exchange(int i, double* buf) {
-  for (int m = 0; m < n_cols; ++m) buf[m] = state_[i][m];
-  return n_cols;
+  for (int m = 0; m < n_output; ++m) buf[m] = state_[i][m];
+  return n_output;
 }
 
 int FixAdhrollWall::unpack_exchange(int nlocal, double* buf) {
-  for (int m = 0; m < n_cols; ++m) state_[nlocal][m] = buf[m];
-  return n_cols;
+  for (int m = 0; m < n_output; ++m) state_[nlocal][m] = buf[m];
+  state_[nlocal][n_output] = -1.0;  // this rank's cache has other slots
+  return n_output;
 }
 
 int FixAdhrollWall::pack_restart(int i, double* buf) {
@@ -259,7 +261,8 @@ void FixAdhrollWall::unpack_restart(int nlocal, int nth) {
   for (int k = 0; k < nth; ++k) m += static_cast<int>(extra[nlocal][m]);  // skip the fixes stored before this one
   ++m;
   for (int k = 0; k < n_state; ++k) state_[nlocal][k] = extra[nlocal][m++];
-  state_[nlocal][n_state] = 0.0;  // recomputed at the next force evaluation
+  state_[nlocal][n_state] = 0.0;    // recomputed at the next force evaluation
+  state_[nlocal][n_output] = -1.0;  // no slot hint
 }
 
 int FixAdhrollWall::size_restart(int /*nlocal*/) { return n_state + 1; }
