@@ -18,8 +18,11 @@ target_compile_options(adhroll_lammps_styles PRIVATE -Wno-unused-parameter)
 set_target_properties(adhroll_lammps_styles PROPERTIES INTERFACE_SYSTEM_INCLUDE_DIRECTORIES "")
 
 add_executable(adhroll-lammps src/main.cpp)
-set_target_properties(adhroll-lammps PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+# BUILD_WITH_INSTALL_RPATH: the MPI link flags carry an rpath that CMake cannot rewrite at install time.
+set_target_properties(adhroll-lammps PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}
+  BUILD_WITH_INSTALL_RPATH ON)
 target_link_libraries(adhroll-lammps PRIVATE adhroll_lammps_styles adhroll_warnings)
+install(TARGETS adhroll-lammps RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 # Plugin glue, only where LAMMPS was built with the PLUGIN package (its lammpsplugin.h is installed).
 find_file(ADHROLL_LAMMPSPLUGIN_H lammpsplugin.h PATHS ${LAMMPS_INCLUDE_DIRS} /usr/include/lammps NO_DEFAULT_PATH)
