@@ -22,3 +22,8 @@ adhroll_lammps_test(lammps_restart restart.sh)
 adhroll_lammps_test(lammps_bad_input bad_input.sh)
 adhroll_lammps_test(lammps_cli cli.sh)
 adhroll_lammps_test(lammps_roll roll.sh)
+
+# The benchmark script runs (a few spheres, a few steps; timings are not checked).
+add_test(NAME lammps_bench_smoke COMMAND bash -c
+  "${PROJECT_SOURCE_DIR}/lammps/bench/bench.sh $<TARGET_FILE:adhroll-lammps> 1 4 200 | tee /dev/stderr | grep -c 'adhroll/wall / wall/gran' | grep -qx 4")
+set_tests_properties(lammps_bench_smoke PROPERTIES LABELS lammps TIMEOUT 120 ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
