@@ -19,6 +19,8 @@
 
 #include <adhroll/material.hpp>
 
+#include "rolling_rule.h"
+
 using namespace LAMMPS_NS;
 using namespace FixConst;
 using adhroll_lammps::num;
@@ -172,9 +174,7 @@ void FixAdhrollRoll::apply(const Model& model, adhroll_lammps::RadiusCache<adhro
       vector_.add_force(-fy);
       if (contact) vector_.add_count();
       // The rolling-resistance torque, limited near omega = 0 (see the top of this file).
-      const double w_pred = omega[i][2] + k * torque[i][2];
-      const double tau = std::min(M, std::fabs(w_pred) / k);
-      const double tau_z = w_pred > 0.0 ? -tau : (w_pred < 0.0 ? tau : 0.0);
+      const double tau_z = adhroll_lammps::resisting_torque(M, omega[i][2], torque[i][2], k);
       torque[i][2] += tau_z;
       // Work against the torque over this step, -tau_z omega(n) dt with omega(n) the full-step spin; counted once
       // per step (setup recomputes the forces of a step already counted).

@@ -27,3 +27,11 @@ adhroll_lammps_test(lammps_roll roll.sh)
 add_test(NAME lammps_bench_smoke COMMAND bash -c
   "${PROJECT_SOURCE_DIR}/lammps/bench/bench.sh $<TARGET_FILE:adhroll-lammps> 1 4 200 | tee /dev/stderr | grep -c 'adhroll/wall / wall/gran' | grep -qx 4")
 set_tests_properties(lammps_bench_smoke PROPERTIES LABELS lammps TIMEOUT 120 ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
+
+# The rule at omega ~ 0 on its own (Catch2; no LAMMPS needed).
+find_package(Catch2 REQUIRED)
+include(Catch)
+add_executable(test_rolling_rule test_rolling_rule.cpp $<TARGET_OBJECTS:adhroll_test_main>)
+target_include_directories(test_rolling_rule PRIVATE ${PROJECT_SOURCE_DIR}/lammps/src)
+target_link_libraries(test_rolling_rule PRIVATE Catch2::Catch2 adhroll_warnings)
+catch_discover_tests(test_rolling_rule PROPERTIES LABELS lammps)
