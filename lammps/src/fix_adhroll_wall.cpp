@@ -219,7 +219,9 @@ void FixAdhrollWall::restart(char* buf) { vector_.read_restart(lmp, buf); }
 
 double FixAdhrollWall::memory_usage() {
   double bytes = static_cast<double>(atom->nmax) * n_cols * sizeof(double);
-  bytes += static_cast<double>(table_cache_.size()) * sizeof(adhroll::Asperity);
+  // A table-bound material also holds its own curve: n_x nodes of 4 doubles (fallback ones hold none; counted).
+  const double curve = table_ ? static_cast<double>(table_->info().n_x) * 4.0 * sizeof(double) : 0.0;
+  bytes += static_cast<double>(table_cache_.size()) * (sizeof(adhroll::Asperity) + curve);
   bytes += static_cast<double>(exact_cache_.size()) * sizeof(adhroll::ExactAsperity);
   return bytes;
 }
