@@ -40,6 +40,11 @@ endif()
 if(ADHROLL_BUILD_TESTS)
   add_subdirectory(examples)  # after tests/ (its consumer-test function) and python/
 endif()
+# adhroll inside LAMMPS (lammps/README.md), whenever an installed LAMMPS is found (not in the fuzz build).
+find_package(LAMMPS QUIET)
+if(LAMMPS_FOUND AND NOT ADHROLL_BUILD_FUZZ)
+  add_subdirectory(lammps)
+endif()
 if(ADHROLL_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
