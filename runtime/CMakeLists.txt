@@ -24,6 +24,9 @@ add_library(adhroll
   src/embedded.cpp
   src/cylinder.cpp
   src/contact.cpp
+  src/any_model.cpp
+  src/si.cpp
+  src/c_api.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/embedded.S
 )
 add_library(adhroll::adhroll ALIAS adhroll)
@@ -34,7 +37,16 @@ target_include_directories(adhroll PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>
   $<INSTALL_INTERFACE:include>)
 target_include_directories(adhroll PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/internal)
-target_link_libraries(adhroll PRIVATE Boost::headers hdf5::hdf5_hl hdf5::hdf5 $<BUILD_INTERFACE:adhroll_warnings>)
+# Boost is header-only and private: consumers never see it. HDF5: the imported targets in the build tree;
+# the installed package names its libraries by path, which the exported target records, so the package
+# config needs no FindHDF5 (which would require the C language).
+set(adhroll_hdf5_installed "")
+foreach(lib ${HDF5_HL_LIBRARIES} ${HDF5_LIBRARIES})
+  list(APPEND adhroll_hdf5_installed "$<INSTALL_INTERFACE:${lib}>")
+endforeach()
+target_link_libraries(adhroll PRIVATE $<BUILD_INTERFACE:Boost::headers>
+  $<BUILD_INTERFACE:hdf5::hdf5_hl> $<BUILD_INTERFACE:hdf5::hdf5> ${adhroll_hdf5_installed}
+  $<BUILD_INTERFACE:adhroll_warnings>)
 target_compile_features(adhroll PUBLIC cxx_std_17)
 
 # The library's internal interface (the table's reader and writer, the HDF5 layer), for the generator and
@@ -50,7 +62,7 @@ add_subdirectory(cli)
 # exported package (find_package(adhroll CONFIG REQUIRED) -> adhroll::adhroll).
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
-install(DIRECTORY include/adhroll DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.hpp")
+install(DIRECTORY include/adhroll DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.hpp" PATTERN "*.h")
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/include/adhroll/version.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/adhroll)
 install(TARGETS adhroll EXPORT adhrollTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
@@ -61,6 +73,11 @@ if(EXISTS "${ADHROLL_DEFAULT_TABLE}")
   install(FILES "${ADHROLL_DEFAULT_TABLE}" DESTINATION ${CMAKE_INSTALL_DATADIR}/adhroll)
 endif()
 install(EXPORT adhrollTargets NAMESPACE adhroll:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/adhroll)
+# The C++ runtime a C-only consumer must add when it links this static library with its C compiler: the
+# libraries the C++ compiler links implicitly beyond those of the C compiler (libstdc++ and libm with g++).
+set(ADHROLL_CXX_RUNTIME_LIBRARIES ${CMAKE_CXX_IMPLICIT_LINK_LIBRARIES})
+list(REMOVE_ITEM ADHROLL_CXX_RUNTIME_LIBRARIES ${CMAKE_C_IMPLICIT_LINK_LIBRARIES})
+list(REMOVE_DUPLICATES ADHROLL_CXX_RUNTIME_LIBRARIES)
 configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/adhrollConfig.cmake.in
   ${CMAKE_CURRENT_BINARY_DIR}/adhrollConfig.cmake INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/adhroll)
 write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/adhrollConfigVersion.cmake
