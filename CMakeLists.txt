@@ -12,6 +12,7 @@ set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 option(ADHROLL_BUILD_TESTS "Build the Catch2 test suite" ON)
 option(ADHROLL_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(ADHROLL_BUILD_GENERATOR "Build adhroll-generate (links GSL)" ON)
+option(ADHROLL_BUILD_PYTHON "Build the Python module adhroll (pybind11, /usr/bin/python3)" ON)
 option(ADHROLL_WARNINGS_AS_ERRORS "Treat warnings as errors" OFF)
 
 add_library(adhroll_warnings INTERFACE)
@@ -20,18 +21,31 @@ if(ADHROLL_WARNINGS_AS_ERRORS)
   target_compile_options(adhroll_warnings INTERFACE -Werror)
 endif()
 
+# What the library itself needs; every other dependency is found where it is used (CLI11, nlohmann/json,
+# Threads, Eigen, Catch2, Google Benchmark).
 find_package(Boost REQUIRED)
-find_package(Eigen3 3.4 REQUIRED NO_MODULE)
-find_package(HDF5 REQUIRED COMPONENTS C HL)
-find_package(Threads REQUIRED)
+find_package(HDF5 REQUIRED COMPONENTS C HL)  # imported targets hdf5::hdf5, hdf5::hdf5_hl
 
 enable_testing()
 add_subdirectory(runtime)
+add_subdirectory(tools/common)
+add_subdirectory(paper)
 if(ADHROLL_BUILD_GENERATOR)
   add_subdirectory(generator)
 endif()
 if(ADHROLL_BUILD_TESTS)
   add_subdirectory(tests)
+endif()
+if(ADHROLL_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
+if(ADHROLL_BUILD_TESTS)
+  add_subdirectory(examples)  # after tests/ (its consumer-test function) and python/
+endif()
+# adhroll inside LAMMPS (lammps/README.md), whenever an installed LAMMPS is found (not in the fuzz build).
+find_package(LAMMPS QUIET)
+if(LAMMPS_FOUND AND NOT ADHROLL_BUILD_FUZZ)
+  add_subdirectory(lammps)
 endif()
 if(ADHROLL_BUILD_BENCH)
   add_subdirectory(bench)

@@ -1,7 +1,57 @@
-// The CLI's commands, callable in-process (tests, fuzzing): run() returns the JSON text or throws.
+// The `adhroll` tool's commands, callable in-process (tests, fuzzing): run() parses an argument vector with
+// CLI11 and returns what the tool prints on stdout. The contract: docs/design.md ("The adhroll command line").
 #pragma once
+#include <functional>
+#include <memory>
 #include <string>
+#include <vector>
+
+namespace CLI {
+class App;
+}
 
 namespace adhroll::cli {
-std::string run(int argc, const char* const* argv);
-}
+
+class Args;
+
+/// One command of the tool.
+struct Command {
+  std::string name;
+  std::string summary;  ///< what it does and prints, units included (its help's first lines)
+  std::string example;  ///< one complete call (its help's last line)
+  std::function<void(CLI::App&)> add_flags;       ///< declares its flags (options.hpp)
+  std::function<std::string(const Args&)> run;    ///< its JSON; throws adhroll::Error
+};
+
+/// The query commands: asperity, cylinder, info. (`adhroll` itself adds figures: figures_command.hpp.)
+std::vector<Command> query_commands();
+
+/// What the tool prints on stdout: a command's JSON, or the help or version text.
+struct Output {
+  std::string text;
+  bool json = false;
+};
+
+/// The tool with a set of commands, plus `help [COMMAND]`, `--help` (on the tool and on each command) and
+/// `--version`. Its parser is built once: a caller that runs many argument vectors (the fuzzer) keeps one.
+/// Not thread-safe: one per thread.
+class Tool {
+ public:
+  explicit Tool(std::vector<Command> commands = query_commands());
+  ~Tool();
+  Tool(const Tool&) = delete;
+  Tool& operator=(const Tool&) = delete;
+  /// Runs `adhroll argv[1..]`. Throws adhroll::Error: bad_argument for a usage error (the message ends with
+  /// a hint to --help), or whatever the command raises.
+  Output run(int argc, const char* const* argv);
+
+ private:
+  struct Parser;
+  std::vector<Command> commands_;
+  std::unique_ptr<Parser> parser_;
+};
+
+/// Tool(commands).run(argc, argv).
+Output run(int argc, const char* const* argv, const std::vector<Command>& commands = query_commands());
+
+}  // namespace adhroll::cli

@@ -3,6 +3,8 @@
 #include <boost/math/constants/constants.hpp>
 #include <cmath>
 
+#include <boost/math/constants/constants.hpp>
+
 #include "adhroll/detail/check.hpp"
 
 namespace adhroll {
