@@ -331,13 +331,21 @@ void check_asperity_json(const Json& j, const Model& m, const std::vector<double
   }
 }
 
+/// "warnings" is the library's list of messages, in its order.
+void check_warnings(const Json& j, const std::vector<Warning>& w) {
+  REQUIRE(j.is_array());
+  REQUIRE(j.size() == w.size());
+  for (std::size_t i = 0; i < w.size(); ++i) CHECK(j[i] == w[i].message);
+}
+
 template <class Model>
 void check_cylinder_state(const Json& j, const BasicCylinder<Model>& cyl, double c, const GaussianHeights* h, bool profile) {
   const CylinderState st = cyl.state(c);
   const double M = h ? cyl.moment_over_EstarR3(c, *h) : cyl.moment_over_EstarR3(c);
   check_numbers(j, {{"c", c}, {"P", st.load_over_EstarR2}, {"N_r", static_cast<double>(st.N_r)}, {"N_l", static_cast<double>(st.N_l)},
                     {"S_r", st.real_area_over_R2}, {"S_n", st.nominal_area_over_R2}, {"M", M}},
-                profile ? std::set<std::string>{"asperities"} : std::set<std::string>{});
+                profile ? std::set<std::string>{"asperities", "warnings"} : std::set<std::string>{"warnings"});
+  check_warnings(j["warnings"], cyl.warnings(c));
   if (!profile) return;
   const std::vector<ProfilePoint> pr = cyl.profile(c);
   REQUIRE(j["asperities"].size() == pr.size());
@@ -350,10 +358,18 @@ void check_cylinder_state(const Json& j, const BasicCylinder<Model>& cyl, double
   }
 }
 
+/// The expected (Gaussian heights) or phase-averaged state: the counts are real numbers.
+void check_mean_state(const Json& j, const MeanCylinderState& st, double M, const std::vector<Warning>& w) {
+  check_numbers(j, {{"c", st.c_over_R}, {"P", st.load_over_EstarR2}, {"N_r", st.N_r}, {"N_l", st.N_l},
+                    {"S_r", st.real_area_over_R2}, {"S_n", st.nominal_area_over_R2}, {"M", M}},
+                {"warnings"});
+  check_warnings(j["warnings"], w);
+}
+
 template <class Model>
 void check_load_json(const Json& j, const BasicCylinder<Model>& cyl, double load, bool profile) {
   const LoadSolutions sol = cyl.solve_load(load);
-  check_numbers(j, {{"load", sol.load_over_EstarR2}}, {"solutions", "gaps", "zero_without_contact"});
+  check_numbers(j, {{"load", sol.load_over_EstarR2}}, {"solutions", "gaps", "zero_without_contact", "warnings"});
   REQUIRE(j["solutions"].size() == sol.c_over_R.size());
   for (std::size_t i = 0; i < sol.c_over_R.size(); ++i) check_cylinder_state(j["solutions"][i], cyl, sol.c_over_R[i], nullptr, profile);
   REQUIRE(j["gaps"].size() == sol.gaps.size());
@@ -403,6 +419,64 @@ TEST_CASE("adhroll cylinder prints the library's values: a penetration, a load, 
   check_load_json(cli_json(with({"--load", "1.25e-4", "--profile"})), table, 1.25e-4, true);
   check_load_json(cli_json(with({"--load", "1.25e-4", "--source", "exact"})), exact, 1.25e-4, false);
   check_load_json(cli_json(with({"--load", "-1e-5"})), table, -1e-5, false);  // a load carried at P < 0 (or a gap)
+}
+
+TEST_CASE("adhroll cylinder: Gaussian heights, the lattice phase, the phase average and warnings (docs/model.md §8-§9)",
+          "[reliability][cli][cylinder]") {
+  const auto with = [](const std::string& N, std::vector<std::string> extra) {
+    std::vector<std::string> a = {"cylinder", "--gamma", "0.01", "--p0", "0.1", "--rho-over-R", "0.01", "--N", N};
+    a.insert(a.end(), extra.begin(), extra.end());
+    return a;
+  };
+  const BasicCylinder<Asperity> table(TableSet::embedded().asperity(0.01, 0.1), Geometry{0.01, 5000});
+  const GaussianHeights h{1e-5};
+  // --heights gaussian: expectations over the heights; M uses them too.
+  check_mean_state(cli_json(with("5000", {"--c", "9e-4", "--heights", "gaussian", "--sigma-over-R", "1e-5"})),
+                             table.state(9e-4, h), table.moment_over_EstarR3(9e-4, h), table.warnings(9e-4, h));
+  // --phase: the shifted lattice, integer counts.
+  const BasicCylinder<Asperity> shifted = table.with_phase(0.25);
+  check_cylinder_state(cli_json(with("5000", {"--c", "9e-4", "--phase", "0.25"})), shifted, 9e-4, nullptr, false);
+  check_cylinder_state(cli_json(with("5000", {"--c", "9e-4", "--phase", "0.25", "--profile"})), shifted, 9e-4, nullptr, true);
+  // --phase-average, alone and with heights.
+  check_mean_state(cli_json(with("5000", {"--c", "9e-4", "--phase-average"})), table.phase_average(9e-4),
+                             table.moment_over_EstarR3(9e-4), table.warnings(9e-4));
+  check_mean_state(
+      cli_json(with("5000", {"--c", "9e-4", "--phase-average", "--heights", "gaussian", "--sigma-over-R", "1e-5"})),
+      table.phase_average(9e-4, h), table.moment_over_EstarR3(9e-4, h), table.warnings(9e-4, h));
+  // --load with them: the roots of the expected or averaged load, no gaps.
+  for (const auto& [extra, sol] : std::vector<std::pair<std::vector<std::string>, LoadSolutions>>{
+           {{"--heights", "gaussian", "--sigma-over-R", "1e-5"}, table.solve_load(1.25e-4, h)},
+           {{"--phase-average"}, table.solve_load_phase_average(1.25e-4)}}) {
+    const Json j = cli_json(with("5000", [&] {
+      std::vector<std::string> e = {"--load", "1.25e-4"};
+      e.insert(e.end(), extra.begin(), extra.end());
+      return e;
+    }()));
+    check_numbers(j, {{"load", 1.25e-4}}, {"solutions", "gaps", "zero_without_contact", "warnings"});
+    REQUIRE(j["solutions"].size() == sol.c_over_R.size());
+    REQUIRE(!sol.c_over_R.empty());
+    CHECK(j["solutions"][0]["c"].get<double>() == sol.c_over_R[0]);
+    CHECK(j["gaps"].empty());
+    CHECK(j["warnings"].size() == 2);  // Fig. 4's spots overlap and are large against rho
+  }
+  // A scene that stretches nothing prints an empty list.
+  const Json quiet = cli_json(with("500", {"--c", "1e-5"}));
+  REQUIRE(quiet["warnings"].is_array());
+  CHECK(quiet["warnings"].empty());
+  // Bad combinations and values are usage errors or bad input (exit 1), with a message.
+  for (const std::vector<std::string>& bad : {with("500", {"--c", "1e-5", "--heights", "gaussian"}),
+                                             with("500", {"--c", "1e-5", "--heights", "tall", "--sigma-over-R", "1e-5"}),
+                                             with("500", {"--c", "1e-5", "--phase", "1"}),
+                                             with("500", {"--c", "1e-5", "--phase", "-0.1"}),
+                                             with("500", {"--c", "1e-5", "--phase", "0.5", "--phase-average"}),
+                                             with("500", {"--c", "1e-5", "--phase-average", "--profile"}),
+                                             with("500", {"--c", "0.095", "--heights", "gaussian", "--sigma-over-R", "1e-3"})}) {
+    const RunResult r = run_program(cli_exe, bad);
+    INFO("stderr: " << r.err);
+    CHECK(r.exit_code == 1);
+    CHECK(r.out.empty());
+    CHECK_THAT(r.err, Catch::Matchers::StartsWith("adhroll: error: "));
+  }
 }
 
 TEST_CASE("adhroll info prints the table's metadata and domain", "[reliability][cli]") {
@@ -460,8 +534,8 @@ namespace {
 /// The contract's commands and their flags (docs/design.md, "The adhroll command line").
 const std::vector<std::pair<std::string, std::vector<std::string>>> kCommands = {
     {"asperity", {"--gamma", "--p0", "--c", "--source", "--table"}},
-    {"cylinder", {"--gamma", "--p0", "--rho-over-R", "--N", "--c", "--load", "--sigma-over-R", "--paper-gaussian", "--profile",
-                  "--source", "--table"}},
+    {"cylinder", {"--gamma", "--p0", "--rho-over-R", "--N", "--c", "--load", "--sigma-over-R", "--heights", "--phase",
+                  "--phase-average", "--paper-gaussian", "--profile", "--source", "--table"}},
     {"info", {"--table"}},
     {"figures", {"--out"}},
 };

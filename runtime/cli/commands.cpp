@@ -1,5 +1,6 @@
 #include "commands.hpp"
 
+#include <algorithm>
 #include <nlohmann/json.hpp>
 
 #include "adhroll/cylinder.hpp"
@@ -87,20 +88,60 @@ Command asperity_command() {
 
 // ---- cylinder: R units (c/R, P/(E* R^2), S/R^2, M/(E* R^3)) -------------------------------------------
 
-template <class Model>
-Json cylinder_state(const BasicCylinder<Model>& cyl, double c, const Args& a) {
-  const CylinderState st = cyl.state(c);
-  double M;
-  if (a.has("sigma-over-R")) {
-    GaussianHeights h;
-    h.sigma_over_R = a.number("sigma-over-R");
-    h.n1 = a.on("paper-gaussian") ? GaussianN1::paper : GaussianN1::shifted_by_c_r;
-    M = cyl.moment_over_EstarR3(c, h);
-  } else {
-    M = cyl.moment_over_EstarR3(c);
+/// How the cylinder command evaluates a state: --heights single|gaussian, --phase-average (docs/model.md §8).
+struct CylinderMode {
+  bool gaussian = false;  ///< P, S_r, N_r, N_l as expectations over Gaussian heights
+  bool average = false;   ///< ... averaged over the lattice phase
+  bool sigma = false;     ///< --sigma-over-R given: the moment uses Gaussian heights
+  GaussianHeights heights;
+};
+
+CylinderMode cylinder_mode(const Args& a) {
+  CylinderMode m;
+  const std::string heights = a.has("heights") ? a.get("heights") : "single";
+  if (heights != "single" && heights != "gaussian")
+    usage_error(a.command(), "--heights = '" + heights + "' is invalid: use single or gaussian");
+  m.gaussian = heights == "gaussian";
+  m.average = a.on("phase-average");
+  m.sigma = a.has("sigma-over-R");
+  if (m.gaussian && !m.sigma) usage_error(a.command(), "--heights gaussian needs --sigma-over-R");
+  if (a.on("paper-gaussian") && !m.sigma) usage_error(a.command(), "--paper-gaussian needs --sigma-over-R");
+  if (m.average && a.has("phase")) usage_error(a.command(), "--phase is meaningless with --phase-average");
+  if (a.on("profile") && (m.gaussian || m.average))
+    usage_error(a.command(), "--profile lists single-level asperities at one phase: it is meaningless with "
+                             "--heights gaussian or --phase-average");
+  if (m.sigma) {
+    m.heights.sigma_over_R = a.number("sigma-over-R");
+    m.heights.n1 = a.on("paper-gaussian") ? GaussianN1::paper : GaussianN1::shifted_by_c_r;
   }
-  Json j{{"c", c}, {"P", st.load_over_EstarR2}, {"N_r", st.N_r}, {"N_l", st.N_l}, {"S_r", st.real_area_over_R2},
-         {"S_n", st.nominal_area_over_R2}, {"M", M}};
+  return m;
+}
+
+Json messages(const std::vector<Warning>& w) {
+  Json list = Json::array();
+  for (const Warning& x : w) list.push_back(x.message);
+  return list;
+}
+
+template <class Model>
+std::vector<Warning> cylinder_warnings(const BasicCylinder<Model>& cyl, double c, const CylinderMode& m) {
+  return m.gaussian ? cyl.warnings(c, m.heights) : cyl.warnings(c);
+}
+
+template <class Model>
+Json cylinder_state(const BasicCylinder<Model>& cyl, double c, const Args& a, const CylinderMode& m) {
+  const double M = m.sigma ? cyl.moment_over_EstarR3(c, m.heights) : cyl.moment_over_EstarR3(c);
+  Json j;
+  if (m.gaussian || m.average) {  // the counts are real numbers
+    const MeanCylinderState st = m.average ? (m.gaussian ? cyl.phase_average(c, m.heights) : cyl.phase_average(c))
+                                           : cyl.state(c, m.heights);
+    j = Json{{"c", c}, {"P", st.load_over_EstarR2}, {"N_r", st.N_r}, {"N_l", st.N_l}, {"S_r", st.real_area_over_R2},
+             {"S_n", st.nominal_area_over_R2}, {"M", M}};
+  } else {
+    const CylinderState st = cyl.state(c);
+    j = Json{{"c", c}, {"P", st.load_over_EstarR2}, {"N_r", st.N_r}, {"N_l", st.N_l}, {"S_r", st.real_area_over_R2},
+             {"S_n", st.nominal_area_over_R2}, {"M", M}};
+  }
   if (a.on("profile")) {
     Json& list = j["asperities"] = Json::array();
     for (const ProfilePoint& p : cyl.profile(c))
@@ -108,7 +149,14 @@ Json cylinder_state(const BasicCylinder<Model>& cyl, double c, const Args& a) {
                           {"branch", p.side == Side::right ? "approach" : p.side == Side::left ? "withdrawal" : "center"},
                           {"state", to_string(p.branch)}});
   }
+  j["warnings"] = messages(cylinder_warnings(cyl, c, m));
   return j;
+}
+
+template <class Model>
+LoadSolutions cylinder_solve(const BasicCylinder<Model>& cyl, double load, const CylinderMode& m) {
+  if (m.average) return m.gaussian ? cyl.solve_load_phase_average(load, m.heights) : cyl.solve_load_phase_average(load);
+  return m.gaussian ? cyl.solve_load(load, m.heights) : cyl.solve_load(load);
 }
 
 template <class Model>
@@ -116,17 +164,27 @@ std::string cylinder_json(const Model& model, const Args& a) {
   Geometry g;
   g.rho_over_R = a.number("rho-over-R");
   g.N = a.count("N");
-  if (a.on("paper-gaussian") && !a.has("sigma-over-R")) usage_error(a.command(), "--paper-gaussian needs --sigma-over-R");
+  if (a.has("phase")) g.phase = a.number("phase");
+  const CylinderMode m = cylinder_mode(a);
   const BasicCylinder<Model> cyl(model, g);
   if (a.has("c") == a.has("load")) usage_error(a.command(), "give exactly one of --c C and --load P");
-  if (a.has("c")) return text(cylinder_state(cyl, a.number("c"), a));
-  const LoadSolutions sol = cyl.solve_load(a.number("load"));
+  if (a.has("c")) return text(cylinder_state(cyl, a.number("c"), a, m));
+  const LoadSolutions sol = cylinder_solve(cyl, a.number("load"), m);
   Json solutions = Json::array(), gaps = Json::array();
-  for (double c : sol.c_over_R) solutions.push_back(cylinder_state(cyl, c, a));
+  // The scene's warnings: the geometry's own, and for each kind the worst of the solutions'.
+  std::vector<Warning> worst = cyl.scene_warnings();
+  for (double c : sol.c_over_R) {
+    solutions.push_back(cylinder_state(cyl, c, a, m));
+    for (const Warning& w : cylinder_warnings(cyl, c, m)) {
+      const auto same = std::find_if(worst.begin(), worst.end(), [&](const Warning& x) { return x.kind == w.kind; });
+      if (same == worst.end()) worst.push_back(w);
+      else if (w.value > same->value) *same = w;
+    }
+  }
   for (const LoadGap& gp : sol.gaps)
     gaps.push_back(Json{{"c", gp.c_over_R}, {"P_below", gp.load_below_over_EstarR2}, {"P_above", gp.load_above_over_EstarR2}});
   return text(Json{{"load", sol.load_over_EstarR2}, {"solutions", solutions}, {"gaps", gaps},
-                   {"zero_without_contact", sol.zero_without_contact}});
+                   {"zero_without_contact", sol.zero_without_contact}, {"warnings", messages(worst)}});
 }
 
 Command cylinder_command() {
@@ -137,9 +195,11 @@ Command cylinder_command() {
       "With --c: its load, the interacting asperities on the approach (N_r) and withdrawal (N_l) sides, the real and "
       "nominal contact areas and the rolling-resistance moment. With --load: every penetration that carries the load, "
       "and the jumps of P(c) over it.\n"
-      "Prints {\"c\",\"P\",\"N_r\",\"N_l\",\"S_r\",\"S_n\",\"M\"} with --c, and {\"load\",\"solutions\":[{...the same...}],"
-      "\"gaps\":[{\"c\",\"P_below\",\"P_above\"}],\"zero_without_contact\"} with --load, in R units: c/R, P/(E* R^2), "
-      "S/R^2, M/(E* R^3), per row.";
+      "Prints {\"c\",\"P\",\"N_r\",\"N_l\",\"S_r\",\"S_n\",\"M\",\"warnings\"} with --c, and {\"load\",\"solutions\":"
+      "[{...the same...}],\"gaps\":[{\"c\",\"P_below\",\"P_above\"}],\"zero_without_contact\",\"warnings\"} with --load, in "
+      "R units: c/R, P/(E* R^2), S/R^2, M/(E* R^3), per row. \"warnings\" lists each model assumption the scene "
+      "stretches, with its values (empty when none): contact spots wider than half the pitch, a/rho > 0.2, "
+      "|c^l|/R > 0.01. With --heights gaussian or --phase-average the counts are real numbers.";
   c.example = "adhroll cylinder --gamma 0.01 --p0 0.1 --rho-over-R 0.01 --N 5000 --load 1.25e-4";
   c.add_flags = [](CLI::App& s) {
     add_material_flags(s);
@@ -147,8 +207,17 @@ Command cylinder_command() {
     add_value(s, "N", "N", "asperities around the circumference, a whole number in [1, 1e7] (pitch l = 2 pi R/N)", true);
     add_value(s, "c", "C", "the cylinder's penetration c/R (give exactly one of --c and --load)");
     add_value(s, "load", "P", "the load P/(E* R^2) per row: prints every c/R that carries it");
-    add_value(s, "sigma-over-R", "S", "sigma/R > 0: Gaussian asperity heights for the moment M (default: single-level "
-                                      "heights)");
+    add_value(s, "sigma-over-R", "S", "sigma/R > 0: r.m.s. of Gaussian asperity heights. With --heights single "
+                                      "(default) only the moment M uses them; with --heights gaussian everything does");
+    add_value(s, "heights", "single|gaussian", "single (default: single-level heights): every asperity at one level, as "
+                                               "the paper computes P, S and N; "
+                                               "gaussian: P, S_r, S_n, N_r, N_l are expectations over independent "
+                                               "Gaussian heights of r.m.s. --sigma-over-R (needs it; c/R + 8 sigma/R "
+                                               "must stay in the domain)");
+    add_value(s, "phase", "F", "lattice phase 0 <= F < 1 (default 0): the asperities sit at angles (i + F) 2 pi/N "
+                               "from the bottom; 0 puts one at the bottom, as the paper does");
+    add_switch(s, "phase-average", "P, S_r, S_n, N_r, N_l averaged over the lattice phase (the continuum integral "
+                                   "over the contact arc); with --load, every c/R where the averaged P meets it");
     add_switch(s, "paper-gaussian", "with --sigma-over-R: N1 = N Phi(c/sigma), as the paper prints it (default: "
                                     "N Phi((c - c^r)/sigma))");
     add_switch(s, "profile", "adds \"asperities\":[{\"x\",\"c\",\"q\",\"a\",\"branch\",\"state\"}], one per interacting "

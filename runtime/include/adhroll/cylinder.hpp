@@ -260,6 +260,8 @@ class BasicCylinder {
   /// sqrt(E[a^2]) there. Allocates the returned list.
   std::vector<Warning> warnings(double c_over_R) const;
   std::vector<Warning> warnings(double c_over_R, const GaussianHeights& heights) const;
+  /// The warnings that hold at every c (the geometry's own: a long adhesive range).
+  std::vector<Warning> scene_warnings() const { return warnings_for(0.0); }
 
   /// Every c in the domain with P(c) = target, every jump of P over the target, or nothing: the set is
   /// complete (per-asperity bounds prove that no piece left out can meet the target; the method is
