@@ -1,6 +1,9 @@
 # Fig. 5 of Goryacheva & Makhovskaya (2007): the nominal and real contact areas against the load, with and
-# without adhesion, each panel with an inset on the negative loads. `adhroll figures --out DIR` writes
-# DIR/fig5.csv (paper/figures.hpp, Fig5Data) and runs this script with its numbers (paper/output.cpp):
+# without adhesion, each panel with an inset on the negative loads; beside them (beyond the paper) the
+# adhesive case with Gaussian asperity heights, whose expected areas are single smooth curves.
+# `adhroll figures --out DIR` writes DIR/fig5.csv (paper/figures.hpp, Fig5Data), DIR/fig5_gaussian.csv
+# (Fig5Gaussian: c/R, P/(E* R^2), S_n/R^2, S_r/R^2, N^r, N^l, expectations; its path in csv_gauss, its
+# sigma/R in sigma) and runs this script with its numbers (paper/output.cpp):
 #   gnuplot -e "csv='DIR/fig5.csv'; png='DIR/fig5.png'; terminal='pngcairo'; rho = 0.01; ..." fig5.gp
 # Numbers (R units): rho = rho/R, N; P_max (the sweep's end), P_min (the least load with contact, with
 # adhesion); per panel k (1: S_n, 2: S_r) S_max[k] (the largest area) and S_zoom[k] (the largest area, with
@@ -49,7 +52,8 @@ do for [k = 1:2] {
   plot csv skip 1 using ($4*fP):(piece(2, 'adhesion') ? column(col)*fS : NaN) with lines lw 3 lc rgb '#b22222' title '1: adhesion, {/Symbol g}/(p_0{/Symbol r}) = 0.01', \
     '' skip 1 using ($4*fP):(strcol(1) eq 'adhesion' && $2 > 0 ? column(col)*fS : NaN) with lines lw 0.7 lc rgb '#b22222' title 'thin: jumps of P(c) (an asperity enters)', \
     '' skip 1 using ($4*fP):(piece(2, 'no_adhesion') ? column(col)*fS : NaN) with lines lw 3 lc rgb '#1f4e9c' title '2: no adhesion, {/Symbol g}/(p_0{/Symbol r}) = 10^{-9}', \
-    '' skip 1 using ($4*fP):(strcol(1) eq 'no_adhesion' && $2 > 0 ? column(col)*fS : NaN) with lines lw 0.7 lc rgb '#1f4e9c' notitle
+    '' skip 1 using ($4*fP):(strcol(1) eq 'no_adhesion' && $2 > 0 ? column(col)*fS : NaN) with lines lw 0.7 lc rgb '#1f4e9c' notitle, \
+    csv_gauss skip 1 using ($2*fP):(column(col - 2)*fS) with lines lw 2 dt 2 lc rgb '#2e8b57' title sprintf('3: adhesion, Gaussian heights {/Symbol s}/R = %g (expectations)', sigma)
   # Inset: the negative loads, where the curve turns back (two states at one P) and jumps at each entry.
   ix0 = k == 1 ? x0 + 0.29 : x0 + 0.11
   iy0 = k == 1 ? 0.18 : 0.5
@@ -63,7 +67,8 @@ do for [k = 1:2] {
   set yrange [0:1.1 * S_zoom[k] * fS]
   unset key
   plot csv skip 1 using ($4*fP):(piece(2, 'adhesion') ? column(col)*fS : NaN) with lines lw 3 lc rgb '#b22222', \
-    '' skip 1 using ($4*fP):(strcol(1) eq 'adhesion' && $2 > 0 ? column(col)*fS : NaN) with lines lw 0.7 lc rgb '#b22222'
+    '' skip 1 using ($4*fP):(strcol(1) eq 'adhesion' && $2 > 0 ? column(col)*fS : NaN) with lines lw 0.7 lc rgb '#b22222', \
+    csv_gauss skip 1 using ($2*fP):(column(col - 2)*fS) with lines lw 2 dt 2 lc rgb '#2e8b57'
   unset object 1; set tics font ',12'; set title font ',12' offset 0,0
 }
 unset multiplot

@@ -22,6 +22,8 @@ constexpr double inf = std::numeric_limits<double>::infinity();
 
 double below(double x) { return std::nextafter(x, -inf); }
 
+constexpr double fig5_P_max = 3e-4;  // Fig. 5's sweep ends where P passes this
+
 /// 2 sin^2(i pi/N) (GM2007 (2.1) with l/(2R) = pi/N), R units.
 double s_of(long long i, long long N) {
   const double t = std::sin(pi * static_cast<double>(i) / static_cast<double>(N));
@@ -200,10 +202,72 @@ Fig5Data fig5_data() {
   Fig5Data d;
   d.rho_over_R = 0.01;
   d.N = 10000;
-  d.P_max = 3e-4;
+  d.P_max = fig5_P_max;
   const Geometry geo{d.rho_over_R, d.N};
   d.adhesion = fig5_curve(0.01, 0.1, geo, d.P_max);
   d.no_adhesion = fig5_curve(1e-9, 0.1, geo, d.P_max);
+  return d;
+}
+
+Fig5Gaussian fig5_gaussian_data() {
+  Fig5Gaussian f;
+  f.gamma_bar = 0.01;
+  f.p0_bar = 0.1;
+  f.rho_over_R = 0.01;
+  f.N = 10000;
+  f.sigma_over_R = 2e-5;
+  const double P_max = fig5_P_max;
+  const BasicCylinder<Asperity> cyl(bind(f.gamma_bar, f.p0_bar), Geometry{f.rho_over_R, f.N});
+  const GaussianHeights h{f.sigma_over_R};
+  // The expected P(c) is smooth on the scale sigma: samples sigma/4 apart from where the first asperity can
+  // reach c^r, until P passes P_max.
+  f.P_min = inf;
+  for (double c = cyl.c_r_over_R() - 8.0 * f.sigma_over_R;; c += 0.25 * f.sigma_over_R) {
+    const MeanCylinderState st = cyl.state(c, h);
+    f.points.push_back(Fig5GaussPoint{c, st.load_over_EstarR2, st.nominal_area_over_R2, st.real_area_over_R2, st.N_r, st.N_l});
+    f.max_load_error = std::max(f.max_load_error, st.load_error_over_EstarR2);
+    if (st.real_area_over_R2 > 0.0) f.P_min = std::min(f.P_min, st.load_over_EstarR2);
+    if (st.load_over_EstarR2 > P_max) break;
+  }
+  return f;
+}
+
+Fig8Data fig8_data() {
+  Fig8Data d;
+  d.gamma_bar = 0.01;
+  d.p0_bar = 0.1;
+  d.rho_over_R = 0.01;
+  d.N = 5000;
+  d.phases = 64;
+  d.load = 1.25e-4;
+  const BasicCylinder<Asperity> cyl(bind(d.gamma_bar, d.p0_bar), Geometry{d.rho_over_R, d.N});
+  d.c_r = cyl.c_r_over_R();
+  std::vector<BasicCylinder<Asperity>> lattices;
+  for (int j = 0; j < d.phases; ++j) lattices.push_back(cyl.with_phase(static_cast<double>(j) / d.phases));
+  const auto point = [&](double c) {
+    Fig8Point p;
+    p.c = c;
+    p.P_average = cyl.phase_average_load_over_EstarR2(c);
+    p.P_low = inf;
+    p.P_high = -inf;
+    for (const BasicCylinder<Asperity>& l : lattices) {
+      const double P = l.load_over_EstarR2(c);
+      p.P_low = std::min(p.P_low, P);
+      p.P_high = std::max(p.P_high, P);
+      p.P_sampled_mean += P / d.phases;
+    }
+    p.P_phase0 = lattices.front().load_over_EstarR2(c);
+    return p;
+  };
+  const int n = 400, m = 1200;
+  const double c_top = 1.2e-3;
+  for (int k = 0; k <= n; ++k) {
+    const double t = static_cast<double>(k) / n;
+    d.points.push_back(point(d.c_r + (c_top - d.c_r) * t * t));  // dense near c^r
+  }
+  d.bobbing = cyl.phase_range(d.load);
+  d.average_root = cyl.solve_load_phase_average(d.load).c_over_R.at(0);
+  for (int k = 0; k <= m; ++k) d.zoom.push_back(point(d.average_root + 1e-4 * (2.0 * k / m - 1.0)));
   return d;
 }
 

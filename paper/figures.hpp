@@ -1,4 +1,4 @@
-// The paper's figures 3-7 (Goryacheva & Makhovskaya 2007; docs/model.md §6-§7): their data, computed
+// The paper's figures 3-7 (and two beyond it: Fig. 5 with Gaussian heights, Fig. 8 the phase average) (Goryacheva & Makhovskaya 2007; docs/model.md §6-§7): their data, computed
 // with the library's public API. output.hpp writes them (`adhroll figures --out DIR`: CSV, and PNG through
 // the gnuplot scripts paper/fig3.gp..fig7.gp).
 //
@@ -74,6 +74,21 @@ struct Fig5Data {
 };
 Fig5Data fig5_data();
 
+// ---- Fig. 5 with Gaussian heights (beyond the paper; docs/model.md §8) -------------------------------
+struct Fig5GaussPoint {
+  double c = 0, P = 0, S_n = 0, S_r = 0, N_r = 0, N_l = 0;  ///< expectations over the heights (real counts)
+};
+struct Fig5Gaussian {
+  double gamma_bar = 0, p0_bar = 0, rho_over_R = 0, sigma_over_R = 0;
+  long long N = 0;
+  std::vector<Fig5GaussPoint> points;  ///< ascending c, from c^r - 8 sigma until P passes Fig5Data::P_max
+  double P_min = 0;                    ///< least expected P of the samples with S_r > 0
+  double max_load_error = 0;           ///< the largest quadrature error estimate of P over the samples
+};
+/// Fig. 5's adhesive case (gammabar = 0.01, p0bar = 0.1, rho/R = 0.01, N = 1e4) with independent Gaussian
+/// heights of sigma/R = 2e-5: the expected P(c) is smooth, so the areas are single curves in c.
+Fig5Gaussian fig5_gaussian_data();
+
 // ---- Fig. 6: moment against d = -c ------------------------------------------------------------------
 struct Fig6Point {
   double d = 0, M_single = 0, M_gauss = 0;
@@ -103,5 +118,28 @@ struct Fig7Data {
   std::vector<Fig7Curve> curves;    ///< rho/R = 0.01 and 0.012
 };
 Fig7Data fig7_data();
+
+// ---- Fig. 8 (beyond the paper): the load averaged over the lattice phase --------------------------------
+struct Fig8Point {
+  double c = 0;
+  double P_average = 0;    ///< the continuum integral over the contact arc (BasicCylinder::phase_average)
+  double P_low = 0, P_high = 0;  ///< the least and the largest P(c, phi) over the sampled phases
+  double P_phase0 = 0;     ///< the paper's lattice (phi = 0)
+  double P_sampled_mean = 0;  ///< the mean over the sampled phases (a check on the integral)
+};
+struct Fig8Data {
+  double gamma_bar = 0, p0_bar = 0, rho_over_R = 0, c_r = 0;
+  long long N = 0;
+  int phases = 0;                  ///< phi = j/phases, j = 0..phases-1
+  std::vector<Fig8Point> points;   ///< ascending c, from c^r
+  std::vector<Fig8Point> zoom;     ///< ascending c, 1e-4 R either side of average_root, dense
+  double load = 0;                 ///< the paper's load, where the cylinder's bobbing is reported
+  PhaseRange bobbing;              ///< the range of the roots of P(c) = load over the phase
+  double average_root = 0;         ///< the root of the averaged P(c) = load
+};
+/// Fig. 4's cylinder (gammabar = 0.01, p0bar = 0.1, rho/R = 0.01, N = 5000): P averaged over the lattice
+/// phase, with the band between its least and largest value over 64 phases (sampled: the band's edges are
+/// within one phase step of the true extremes).
+Fig8Data fig8_data();
 
 }  // namespace adhroll::paper

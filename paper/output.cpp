@@ -24,7 +24,7 @@
 
 extern "C" {  // paper/fig3.gp .. fig7.gp, NUL-terminated (scripts.S, assembled by the build)
 extern const char adhroll_paper_fig3_gp[], adhroll_paper_fig4_gp[], adhroll_paper_fig5_gp[], adhroll_paper_fig6_gp[],
-    adhroll_paper_fig7_gp[];
+    adhroll_paper_fig7_gp[], adhroll_paper_fig8_gp[];
 }
 
 namespace adhroll::paper {
@@ -139,7 +139,7 @@ Json fig5_curve(const Fig5Curve& k) {
               {"samples", static_cast<long long>(k.points.size())}, {"P_min_with_contact", k.P_min}};
 }
 
-Plot fig5(const fs::path& dir, const Fig5Data& d, Json& j) {
+Plot fig5(const fs::path& dir, const Fig5Data& d, const Fig5Gaussian& g, Json& j) {
   std::ostringstream csv;
   csv << "case,piece,c_over_R,P_over_EstarR2,S_n_over_R2,S_r_over_R2,N_r,N_l\n";
   for (const Fig5Curve* k : {&d.adhesion, &d.no_adhesion}) {
@@ -148,6 +148,13 @@ Plot fig5(const fs::path& dir, const Fig5Data& d, Json& j) {
           << "," << num(p.S_n) << "," << num(p.S_r) << "," << p.N_r << "," << p.N_l << "\n";
   }
   tools::write_text((dir / "fig5.csv").string(), csv.str());
+  // Gaussian heights beside them, in a file of their own (the expectations: real counts).
+  std::ostringstream gcsv;
+  gcsv << "c_over_R,P_over_EstarR2,S_n_over_R2,S_r_over_R2,N_r,N_l\n";
+  for (const Fig5GaussPoint& p : g.points)
+    gcsv << num(p.c) << "," << num(p.P) << "," << num(p.S_n) << "," << num(p.S_r) << "," << num(p.N_r) << "," << num(p.N_l) << "\n";
+  const fs::path gauss_csv = dir / "fig5_gaussian.csv";
+  tools::write_text(gauss_csv.string(), gcsv.str());
 
   // The axes' extents: the largest areas overall, and in the inset (adhesion, P up to -P_min/4).
   double sn_max = 0, sr_max = 0, zoom_sn = 0, zoom_sr = 0;
@@ -158,12 +165,42 @@ Plot fig5(const fs::path& dir, const Fig5Data& d, Json& j) {
       sr_max = std::max(sr_max, p.S_r);
       if (k == &d.adhesion && p.P <= zoom_hi) zoom_sn = std::max(zoom_sn, p.S_n), zoom_sr = std::max(zoom_sr, p.S_r);
     }
+  for (const Fig5GaussPoint& p : g.points)
+    if (p.P <= d.P_max) sn_max = std::max(sn_max, p.S_n), sr_max = std::max(sr_max, p.S_r);
   Plot plot{"fig5", adhroll_paper_fig5_gp, {}};
   plot.vars.set("rho", d.rho_over_R).set("N", static_cast<double>(d.N)).set("P_max", d.P_max).set("P_min", d.adhesion.P_min);
   plot.vars.set_array("S_max", {sn_max, sr_max}).set_array("S_zoom", {zoom_sn, zoom_sr});
+  plot.vars.set("csv_gauss", gauss_csv.string()).set("sigma", g.sigma_over_R);
 
   j["fig5"] = Json{{"rho_over_R", d.rho_over_R}, {"N", d.N}, {"P_max", d.P_max},
                    {"adhesion", fig5_curve(d.adhesion)}, {"no_adhesion", fig5_curve(d.no_adhesion)}};
+  j["fig5_gaussian"] = Json{{"gamma_over_p0rho", g.gamma_bar}, {"sigma_over_R", g.sigma_over_R},
+                            {"samples", static_cast<long long>(g.points.size())}, {"P_min_with_contact", g.P_min},
+                            {"max_load_error", g.max_load_error}};
+  return plot;
+}
+
+// ---- Fig. 8 ----
+Plot fig8(const fs::path& dir, const Fig8Data& d, Json& j) {
+  std::ostringstream csv;
+  csv << "set,c_over_R,P_average,P_low,P_high,P_phase0,P_sampled_mean\n";
+  double band = 0;
+  for (const auto* set : {&d.points, &d.zoom})
+    for (const Fig8Point& p : *set) {
+      csv << (set == &d.points ? "sweep," : "zoom,") << num(p.c) << "," << num(p.P_average) << "," << num(p.P_low) << ","
+          << num(p.P_high) << "," << num(p.P_phase0) << "," << num(p.P_sampled_mean) << "\n";
+      band = std::max(band, p.P_high - p.P_low);
+    }
+  tools::write_text((dir / "fig8.csv").string(), csv.str());
+  Plot plot{"fig8", adhroll_paper_fig8_gp, {}};
+  plot.vars.set("rho", d.rho_over_R).set("N", static_cast<double>(d.N)).set("phases", static_cast<double>(d.phases));
+  plot.vars.set("c_r", d.c_r).set("c_top", d.points.back().c).set("P_top", d.points.back().P_high).set("band", band);
+  plot.vars.set("load", d.load).set("c_bob_lo", d.bobbing.c_min_over_R).set("c_bob_hi", d.bobbing.c_max_over_R);
+  plot.vars.set("c_avg_root", d.average_root).set("zoom_lo", d.zoom.front().c).set("zoom_hi", d.zoom.back().c);
+  j["fig8"] = Json{{"gamma_over_p0rho", d.gamma_bar}, {"rho_over_R", d.rho_over_R}, {"N", d.N}, {"phases", d.phases},
+                   {"largest_band", band}, {"load", d.load}, {"root_of_average", d.average_root},
+                   {"bobbing", Json{{"c_min_over_R", d.bobbing.c_min_over_R}, {"c_max_over_R", d.bobbing.c_max_over_R},
+                                    {"phase_at_min", d.bobbing.phase_at_min}, {"phase_at_max", d.bobbing.phase_at_max}}}};
   return plot;
 }
 
@@ -274,12 +311,14 @@ std::string write_figures(const std::string& out_dir) {
   std::vector<Plot> plots;
   plots.push_back(fig3(dir, fig3_data(), j));
   plots.push_back(fig4(dir, fig4_data(), j));
-  plots.push_back(fig5(dir, fig5_data(), j));
+  plots.push_back(fig5(dir, fig5_data(), fig5_gaussian_data(), j));
   plots.push_back(fig6(dir, fig6_data(), j));
   plots.push_back(fig7(dir, fig7_data(), j));
+  plots.push_back(fig8(dir, fig8_data(), j));
   draw_all(dir, terminal, plots);
   Json files = Json::array();
   for (const Plot& p : plots) files.push_back(p.name + ".png"), files.push_back(p.name + ".csv");
+  files.push_back("fig5_gaussian.csv");
   j["files"] = files;
   return j.dump(-1, ' ', false, Json::error_handler_t::replace);
 }

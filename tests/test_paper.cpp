@@ -316,14 +316,67 @@ std::string error_of(const std::function<void()>& call, ErrorKind kind) {
 
 }  // namespace
 
-TEST_CASE("adhroll figures writes the five PNGs and CSVs and sums them up in JSON", "[paper]") {
+TEST_CASE("Fig. 5 with Gaussian heights: single smooth curves, real counts, contact at negative P", "[paper]") {
+  const paper::Fig5Gaussian g = paper::fig5_gaussian_data();
+  const paper::Fig5Data& d = fig5();
+  REQUIRE(g.points.size() > 100);
+  const double pitch = two_pi / static_cast<double>(g.N);
+  bool fractional = false;
+  for (std::size_t k = 0; k < g.points.size(); ++k) {
+    const paper::Fig5GaussPoint& p = g.points[k];
+    INFO("c/R = " << p.c);
+    // The expected number of interacting asperities grows with c (each one's probability Phi does): S_n is a
+    // single increasing curve in c, where single level jumps.
+    if (k > 0) CHECK(p.S_n >= g.points[k - 1].S_n);
+    if (k > 0) CHECK(p.S_r >= g.points[k - 1].S_r);
+    // S_n counts the centre's probability (in [0, 1]) beside N^r and N^l: summed in another order, so equal to
+    // rounding at the ends (1e-13 of ~100 terms).
+    CHECK(p.S_n >= pitch * pitch * (p.N_r + p.N_l) * (1 - 1e-13));
+    CHECK(p.S_n <= pitch * pitch * (p.N_r + p.N_l + 1.0) * (1 + 1e-13));
+    fractional = fractional || std::fabs(p.N_r - std::round(p.N_r)) > 1e-3;
+  }
+  CHECK(fractional);  // the counts are real numbers
+  // Contact at negative load survives the heights, within 5 % of single level's least load (sigma = 0.2 |c^r|
+  // moves each asperity by far less than the load's own scale of c).
+  CHECK(g.P_min < 0.0);
+  CHECK(std::fabs(g.P_min - d.adhesion.P_min) <= 0.05 * std::fabs(d.adhesion.P_min));
+  // The quadrature error is far below the plotted scale.
+  CHECK(g.max_load_error <= 1e-9 * d.P_max);
+}
+
+TEST_CASE("Fig. 8: the phase average is the sampled phases' mean, inside their band; the cylinder bobs", "[paper]") {
+  const paper::Fig8Data d = paper::fig8_data();
+  const Asperity a = TableSet::embedded().asperity(d.gamma_bar, d.p0_bar);
+  // The rectangle rule over 64 phases errs by at most the jumps (an asperity enters once per side per
+  // period, by its threshold force) over 64, twice for margin; the continuum integral is far more accurate.
+  const double jumps = (std::fabs(a.landing().q_over_Estar_rho2) + std::fabs(a.withdrawal(a.c_l()).q_over_Estar_rho2)) *
+                       d.rho_over_R * d.rho_over_R;
+  for (const auto* set : {&d.points, &d.zoom})
+    for (const paper::Fig8Point& p : *set) {
+      INFO("c/R = " << p.c);
+      CHECK(std::fabs(p.P_average - p.P_sampled_mean) <= 2.0 * jumps / d.phases);
+      CHECK(p.P_low <= p.P_phase0);
+      CHECK(p.P_phase0 <= p.P_high);
+      CHECK(p.P_low - 2.0 * jumps / d.phases <= p.P_average);
+      CHECK(p.P_average <= p.P_high + 2.0 * jumps / d.phases);
+    }
+  // The ripple is a few threshold forces wide; the cylinder under the paper's load bobs over a range of c/R
+  // that holds the root of the averaged load.
+  CHECK(d.bobbing.reached);
+  CHECK(d.bobbing.c_min_over_R < d.average_root);
+  CHECK(d.average_root < d.bobbing.c_max_over_R);
+  WARN("Fig. 8: at P/(E* R^2) = " << d.load << " c/R bobs over [" << d.bobbing.c_min_over_R << ", " << d.bobbing.c_max_over_R
+                                  << "]; the averaged load's root is " << d.average_root);
+}
+
+TEST_CASE("adhroll figures writes the PNGs and CSVs of Figs. 3-8 and sums them up in JSON", "[paper]") {
   REQUIRE(std::system("command -v gnuplot >/dev/null 2>&1") == 0);  // scripts/install-deps.sh installs gnuplot-nox
   namespace fs = std::filesystem;
   const fs::path dir = fs::temp_directory_path() /
                        ("adhroll-test-figures-" + std::to_string(std::chrono::steady_clock::now().time_since_epoch().count()));
   const nlohmann::json j = nlohmann::json::parse(paper::write_figures((dir / "sub").string()));  // creates parents too
   std::vector<std::string> files;
-  for (int k = 3; k <= 7; ++k)
+  for (int k = 3; k <= 8; ++k)
     for (const char* ext : {".png", ".csv"}) {
       const fs::path f = dir / "sub" / ("fig" + std::to_string(k) + ext);
       INFO(f.string());
@@ -331,6 +384,8 @@ TEST_CASE("adhroll figures writes the five PNGs and CSVs and sums them up in JSO
       CHECK(fs::file_size(f) > 0);
       files.push_back(f.filename().string());
     }
+  REQUIRE(fs::file_size(dir / "sub" / "fig5_gaussian.csv") > 0);
+  files.push_back("fig5_gaussian.csv");
   CHECK(j["files"] == files);
   std::size_t entries = 0;
   for (const auto& e : fs::directory_iterator(dir / "sub")) entries += e.is_regular_file() ? 1 : 0;
