@@ -11,7 +11,7 @@ set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
 option(ADHROLL_BUILD_TESTS "Build the Catch2 test suite" ON)
 option(ADHROLL_BUILD_BENCH "Build the Google Benchmark programs" ON)
-option(ADHROLL_BUILD_GENERATOR "Build adhroll-generate (links GSL)" ON)
+option(ADHROLL_BUILD_GENERATOR "Build adhroll-generate, the table generator" ON)
 option(ADHROLL_BUILD_PYTHON "Build the Python module adhroll (pybind11, /usr/bin/python3)" ON)
 option(ADHROLL_WARNINGS_AS_ERRORS "Treat warnings as errors" OFF)
 

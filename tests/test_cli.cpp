@@ -111,10 +111,10 @@ TEST_CASE("adhroll: bad input exits 1, a bad table path exits 2, stderr only", "
   cases.push_back({"--gamma 0", with(asp, "--gamma", "0"), 1, {"gamma/(p0 rho) = 0 "}});
   cases.push_back({"--gamma -1", with(asp, "--gamma", "-1"), 1, {"gamma/(p0 rho) = -1 "}});
   cases.push_back({"--p0 0 (exact)", with(asp_exact, "--p0", "0"), 1, {"p0/E* = 0 "}});
-  cases.push_back({"--p0 -0.1 (exact)", with(asp_exact, "--p0", "-0.1"), 1, {"p0/E* = -0.10000000000000001"}});
+  cases.push_back({"--p0 -0.1 (exact)", with(asp_exact, "--p0", "-0.1"), 1, {"p0/E* = -0.1 "}});
   // c above the supported max (10 rho), alone or in a list.
   cases.push_back({"--c 10.5", with(asp, "--c", "10.5"), 1, {"c/rho = 10.5", "10]"}});
-  cases.push_back({"--c 1e6 (exact)", with(asp_exact, "--c", "1e6"), 1, {"c/rho = 1000000"}});
+  cases.push_back({"--c 1e6 (exact)", with(asp_exact, "--c", "1e6"), 1, {"c/rho = 1e+06 "}});
   cases.push_back({"--c list with 11", with(asp, "--c", "0.1,0.2,11"), 1, {"c/rho = 11"}});
   cases.push_back({"--c list with nan", with(asp, "--c", "0.1,nan"), 1, {"'nan'"}});
   cases.push_back({"--c list with an empty item", with(asp, "--c", "0.1,,0.2"), 1, {"--c", "empty value"}});

@@ -102,7 +102,7 @@ TEST_CASE("adhroll-generate refuses a table that fails its spot checks, and writ
     return;
   }
   const std::string tight = kSmallSpec + "verify_tolerance = 1e-12\n";  // the later line wins
-  check_refusal(tight, {"interpolation error ", " above the tolerance 9.9999999999999998e-13 at lambda = "});
+  check_refusal(tight, {"interpolation error ", " above the tolerance 1e-12 at lambda = "});
   // The same spec at a tolerance it meets is written: the refusal above is the tolerance's doing.
   TempDir dir;
   tools::write_text(dir / "ok.spec", kSmallSpec);
@@ -152,7 +152,7 @@ TEST_CASE("check_single_fold refuses a curve with other than one fold, naming la
   const MaugisCurve c(1.1);
   CHECK_NOTHROW(c.check_single_fold());
   testing::check_error([&] { c.check_single_fold(0); }, ErrorKind::internal,
-                       {"lambda = 1.1000000000000001", "the curve has 0 folds, expected exactly one"});
+                       {"lambda = 1.1:", "the curve has 0 folds, expected exactly one"});
 }
 
 namespace {

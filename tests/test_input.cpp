@@ -63,12 +63,12 @@ TEST_CASE("every bad parameter raises adhroll::Error naming the value", "[reliab
   cases.push_back({"Material overflowing lambda", [] { Material(1e-300, 1e300); }, arg, {"e-300", "outside double range"}});
   // Outside the table's domain (no fallback): out_of_domain, naming the value and the domain.
   cases.push_back({"table gamma below the domain", [] { (void)TableSet::embedded().asperity(1e-9, 0.1); },
-                   ErrorKind::out_of_domain, {"gamma/(p0 rho) = 1.0000000000000001e-09", "outside the table's domain"}});
+                   ErrorKind::out_of_domain, {"gamma/(p0 rho) = 1e-09,", "outside the table's domain"}});
   cases.push_back({"table p0 above the domain", [] { (void)TableSet::embedded().asperity(0.01, 2.0); },
                    ErrorKind::out_of_domain, {"p0/E* = 2", "outside the table's domain"}});
   // Penetrations: finite and <= 10 rho (the supported max).
   const std::vector<std::pair<double, std::string>> bad_c = {
-      {nan_, "nan"}, {inf_, "inf"}, {-inf_, "-inf"}, {10.5, "10.5"}, {1e300, "1.0000000000000001e+300"}};
+      {nan_, "nan"}, {inf_, "inf"}, {-inf_, "-inf"}, {10.5, "10.5"}, {1e300, "1e+300"}};
   for (const auto& [v, text] : bad_c) {
     cases.push_back({"ExactAsperity::approach c = " + text, [&ex, v = v] { (void)ex.approach(v); }, arg, {"c/rho = " + text, "10]"}});
     cases.push_back({"ExactAsperity::withdrawal c = " + text, [&ex, v = v] { (void)ex.withdrawal(v); }, arg, {"c/rho = " + text}});

@@ -115,7 +115,7 @@ TEST_CASE("Fig. 4: adhesive pressure is positive in the middle, negative at both
   CHECK(k.state.N_l > k.state.N_r);         // c^l < c^r: more asperities stick on the leaving side
   CHECK(k.moment > 0.0);
   // The model's counts for the paper's case, for the record: the paper prints N^r = 46, N^l = 53 (docs/model.md
-  // section 5 says the corrected model does not reproduce them; nothing is tuned to).
+  // §6 says the corrected model does not reproduce them; nothing is tuned to).
   WARN("Fig. 4 (adhesion): c/R = " << k.state.c_over_R << ", N^r = " << k.state.N_r << ", N^l = " << k.state.N_l
                                     << ", roots = " << k.roots.size());
 }

@@ -3,6 +3,7 @@
 #include <nlohmann/json.hpp>
 
 #include "adhroll/cylinder.hpp"
+#include "adhroll/detail/any_model.hpp"
 #include "adhroll/exact.hpp"
 #include "adhroll/table.hpp"
 #include "adhroll/version.hpp"
@@ -47,7 +48,9 @@ std::string with_model(const Args& a, const Body& body) {
   const bool exact = use_exact(a);
   const double g = a.number("gamma"), p0 = a.number("p0");
   if (exact) return body(ExactAsperity(Material(g, p0)));
-  return body(table_of(a).asperity(g, p0));
+  // Outside the table's domain the message says how to ask for the exact model on this command line.
+  const TableSet t = table_of(a);
+  return body(std::get<Asperity>(detail::AnyAsperity::bind(&t, g, p0, Fallback::none, "--source exact").variant()));
 }
 
 // ---- asperity: rho units (c/rho, q/(E* rho^2), a/rho, dw/(E* rho^3)) ---------------------------------
@@ -115,7 +118,7 @@ template <class Model>
 std::string cylinder_json(const Model& model, const Args& a) {
   Geometry g;
   g.rho_over_R = a.number("rho-over-R");
-  g.N = a.count("N");
+  g.N = a.count("N", Geometry::max_N);
   if (a.on("paper-gaussian") && !a.has("sigma-over-R")) usage_error(a.command(), "--paper-gaussian needs --sigma-over-R");
   const BasicCylinder<Model> cyl(model, g);
   if (a.has("c") == a.has("load")) usage_error(a.command(), "give exactly one of --c C and --load P");

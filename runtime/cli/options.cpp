@@ -59,10 +59,10 @@ std::vector<double> Args::numbers(const std::string& flag) const {
   return out;
 }
 
-long long Args::count(const std::string& flag) const {
+long long Args::count(const std::string& flag, long long max) const {
   const double v = number(flag);
-  if (!(v >= 1.0 && v <= 1e12 && std::floor(v) == v))
-    usage_error(command_, "--" + flag + " = " + get(flag) + " must be a whole number in [1, 1e12]");
+  if (!(v >= 1.0 && v <= static_cast<double>(max) && std::floor(v) == v))
+    usage_error(command_, "--" + flag + " = " + get(flag) + " must be a whole number in [1, " + std::to_string(max) + "]");
   return static_cast<long long>(v);
 }
 

@@ -34,8 +34,8 @@ class Args {
   double number(const std::string& flag) const;
   /// Comma-separated finite doubles.
   std::vector<double> numbers(const std::string& flag) const;
-  /// A whole number in [1, 1e12] (e.g. N); written as a number, so 5000, 5e3 and 5000.0 are all accepted.
-  long long count(const std::string& flag) const;
+  /// A whole number in [1, max] (e.g. N); written as a number, so 5000, 5e3 and 5000.0 are all accepted.
+  long long count(const std::string& flag, long long max) const;
 
  private:
   std::string command_;

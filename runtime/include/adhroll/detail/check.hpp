@@ -1,18 +1,18 @@
 // Argument checks that raise adhroll::Error with the value and the valid range in the message.
 #pragma once
+#include <charconv>
 #include <cmath>
-#include <sstream>
 #include <string>
 
 #include "adhroll/error.hpp"
 
 namespace adhroll::detail {
 
+/// The shortest text that reads back as the same double ("0.1", "1e-12", "nan", "-inf").
 inline std::string format_double(double v) {
-  std::ostringstream s;
-  s.precision(17);
-  s << v;
-  return s.str();
+  char buf[32];
+  const std::to_chars_result r = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, r.ptr);
 }
 
 [[noreturn]] inline void fail(ErrorKind kind, const std::string& what) { throw Error(kind, what); }
