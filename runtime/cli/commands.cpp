@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include "adhroll/cylinder.hpp"
+#include "adhroll/detail/any_model.hpp"
 #include "adhroll/exact.hpp"
 #include "adhroll/table.hpp"
 #include "adhroll/version.hpp"
@@ -48,7 +49,9 @@ std::string with_model(const Args& a, const Body& body) {
   const bool exact = use_exact(a);
   const double g = a.number("gamma"), p0 = a.number("p0");
   if (exact) return body(ExactAsperity(Material(g, p0)));
-  return body(table_of(a).asperity(g, p0));
+  // Outside the table's domain the message says how to ask for the exact model on this command line.
+  const TableSet t = table_of(a);
+  return body(std::get<Asperity>(detail::AnyAsperity::bind(&t, g, p0, Fallback::none, "--source exact").variant()));
 }
 
 // ---- asperity: rho units (c/rho, q/(E* rho^2), a/rho, dw/(E* rho^3)) ---------------------------------
@@ -163,7 +166,7 @@ template <class Model>
 std::string cylinder_json(const Model& model, const Args& a) {
   Geometry g;
   g.rho_over_R = a.number("rho-over-R");
-  g.N = a.count("N");
+  g.N = a.count("N", Geometry::max_N);
   if (a.has("phase")) g.phase = a.number("phase");
   const CylinderMode m = cylinder_mode(a);
   const BasicCylinder<Model> cyl(model, g);
