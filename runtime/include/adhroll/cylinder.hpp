@@ -324,6 +324,12 @@ class BasicCylinder {
   /// states come from it, in chunks (the same values: above c^r the stable branch is the withdrawal one).
   template <class F>
   long long for_each_qa(double c, long long nr, long long nl, F&& f) const;
+  template <class F>
+  long long for_each_qa_chunked(double c, long long nr, long long nl, F&& f) const;
+  /// The forces (and contact radii, if a is not null) of for_each_interacting's asperities written in its
+  /// order, q[0..nr + nl]: q[i] for the approach side, q[nr + i] for the leaving side. Sums over the array
+  /// then keep their accumulators in registers. Returns the number of model calls made.
+  long long qa_array(double c, long long nr, long long nl, double* q, double* a) const;
   /// Sums of q and a^2 (rho units) over a fixed set of asperities, in for_each_interacting's order.
   /// Both return the number of model calls made.
   template <bool Areas>

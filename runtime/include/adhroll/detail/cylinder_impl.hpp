@@ -311,53 +311,120 @@ long long BasicCylinder<Model>::for_each_qa(double c, long long nr, long long nl
   } else {
     // The batch call answers withdrawal(x) for each x >= c_l(), the value right_state and left_state get:
     // above c^r from approach(x), the same state. It is never empty there, so no threshold fallback arises.
-    constexpr long long kChunk = 128;
-    double x[kChunk], q[kChunk], a[kChunk], tq[detail::kTwins], ta[detail::kTwins];
-    bool reuse[detail::kTwins];
-    const bool shared = geom_.phase == 0.0;
-    long long calls = 0;
-    for (long long i0 = 0; i0 <= nr; i0 += kChunk) {
-      const long long n = std::min(kChunk, nr + 1 - i0);
-      for (long long k = 0; k < n; ++k) x[k] = (c - right_.s[i0 + k]) / rho_;
-      for (long long k = 0; k < n; ++k) {
-        const long long i = i0 + k;
-        if (i < detail::kTwins) reuse[i] = shared && x[k] >= cr_rho_;
-        x[k] = std::max(x[k], cr_rho_);
-      }
-      model_.withdrawal(x, static_cast<std::size_t>(n), q, a);
-      calls += n;
-      for (long long k = 0; k < n; ++k) {
-        const long long i = i0 + k;
-        f(i, true, q[k], a[k]);
-        if (i < detail::kTwins) tq[i] = q[k], ta[i] = a[k];
-      }
-    }
-    for (long long i0 = 1; i0 <= nl; i0 += kChunk) {
-      const long long n = std::min(kChunk, nl + 1 - i0);
-      long long m = 0;
-      const auto twin = [&](long long i) { return i <= nr && i < detail::kTwins && reuse[i]; };
-      for (long long k = 0; k < n; ++k)
-        if (!twin(i0 + k)) x[m++] = std::max((c - left_.s[i0 + k]) / rho_, cl_rho_);
-      if (m > 0) model_.withdrawal(x, static_cast<std::size_t>(m), q, a);
-      calls += m;
-      for (long long k = 0, j = 0; k < n; ++k) {
-        const long long i = i0 + k;
-        if (twin(i)) {
-          f(i, false, tq[i], ta[i]);
-        } else {
-          f(i, false, q[j], a[j]);
-          ++j;
-        }
-      }
-    }
-    return calls;
+    // x = (c - s_i)/rho falls with i, so the twins a leaving asperity can reuse (x >= c^r/rho, before the
+    // clamp) are a prefix i <= k_twin, and the leaving side calls the model for one contiguous range.
+    constexpr long long kBuf = detail::kTwins;
+    if (nr >= kBuf || nl >= kBuf) return for_each_qa_chunked(c, nr, nl, f);
+    double x[kBuf], q[kBuf], a[kBuf], xl[kBuf], ql[kBuf], al[kBuf];
+    for (long long k = 0; k <= nr; ++k) x[k] = (c - right_.s[k]) / rho_;
+    long long k_twin = nr;
+    while (k_twin >= 0 && !(x[k_twin] >= cr_rho_)) --k_twin;
+    for (long long k = 0; k <= nr; ++k) x[k] = std::max(x[k], cr_rho_);
+    if (nr >= 0) model_.withdrawal(x, static_cast<std::size_t>(nr + 1), q, a);
+    const long long l0 = geom_.phase == 0.0 ? std::min(std::max(k_twin, 0LL), nl) + 1 : 1;  // first own left index
+    const long long nown = nl + 1 - l0;
+    for (long long j = 0; j < nown; ++j) xl[j] = std::max((c - left_.s[l0 + j]) / rho_, cl_rho_);
+    if (nown > 0) model_.withdrawal(xl, static_cast<std::size_t>(nown), ql, al);
+    for (long long k = 0; k <= nr; ++k) f(k, true, q[k], a[k]);
+    for (long long i = 1; i < l0; ++i) f(i, false, q[i], a[i]);
+    for (long long j = 0; j < nown; ++j) f(l0 + j, false, ql[j], al[j]);
+    return nr + 1 + std::max(nown, 0LL);
   }
+}
+
+template <class Model>
+long long BasicCylinder<Model>::qa_array(double c, long long nr, long long nl, double* q, double* a) const {
+  if constexpr (detail::has_batch_withdrawal<Model>::value) {
+    constexpr long long kBuf = detail::kTwins;
+    if (nr < kBuf && nl < kBuf) {  // as for_each_qa's batch path, writing straight into the caller's arrays
+      double x[kBuf];
+      for (long long k = 0; k <= nr; ++k) x[k] = (c - right_.s[k]) / rho_;
+      long long k_twin = nr;
+      while (k_twin >= 0 && !(x[k_twin] >= cr_rho_)) --k_twin;
+      for (long long k = 0; k <= nr; ++k) x[k] = std::max(x[k], cr_rho_);
+      if (nr >= 0) model_.withdrawal(x, static_cast<std::size_t>(nr + 1), q, a);
+      const long long l0 = geom_.phase == 0.0 ? std::min(std::max(k_twin, 0LL), nl) + 1 : 1;
+      const long long nown = nl + 1 - l0;
+      for (long long i = 1; i < l0; ++i) {
+        q[nr + i] = q[i];
+        if (a) a[nr + i] = a[i];
+      }
+      for (long long j = 0; j < nown; ++j) x[j] = std::max((c - left_.s[l0 + j]) / rho_, cl_rho_);
+      if (nown > 0) model_.withdrawal(x, static_cast<std::size_t>(nown), q + nr + l0, a ? a + nr + l0 : nullptr);
+      return nr + 1 + std::max(nown, 0LL);
+    }
+  }
+  long long k = 0;
+  return for_each_qa(c, nr, nl, [&](long long, bool, double qi, double ai) {
+    q[k] = qi;
+    if (a) a[k] = ai;
+    ++k;
+  });
+}
+
+template <class Model>
+template <class F>
+long long BasicCylinder<Model>::for_each_qa_chunked(double c, long long nr, long long nl, F&& f) const {
+  // for_each_qa's batch path for sides longer than its buffers: the same values, in chunks.
+  constexpr long long kChunk = 128;
+  double x[kChunk], q[kChunk], a[kChunk], tq[detail::kTwins], ta[detail::kTwins];
+  bool reuse[detail::kTwins];
+  const bool shared = geom_.phase == 0.0;
+  long long calls = 0;
+  for (long long i0 = 0; i0 <= nr; i0 += kChunk) {
+    const long long n = std::min(kChunk, nr + 1 - i0);
+    for (long long k = 0; k < n; ++k) x[k] = (c - right_.s[i0 + k]) / rho_;
+    for (long long k = 0; k < n; ++k) {
+      const long long i = i0 + k;
+      if (i < detail::kTwins) reuse[i] = shared && x[k] >= cr_rho_;
+      x[k] = std::max(x[k], cr_rho_);
+    }
+    model_.withdrawal(x, static_cast<std::size_t>(n), q, a);
+    calls += n;
+    for (long long k = 0; k < n; ++k) {
+      const long long i = i0 + k;
+      f(i, true, q[k], a[k]);
+      if (i < detail::kTwins) tq[i] = q[k], ta[i] = a[k];
+    }
+  }
+  for (long long i0 = 1; i0 <= nl; i0 += kChunk) {
+    const long long n = std::min(kChunk, nl + 1 - i0);
+    long long m = 0;
+    const auto twin = [&](long long i) { return i <= nr && i < detail::kTwins && reuse[i]; };
+    for (long long k = 0; k < n; ++k)
+      if (!twin(i0 + k)) x[m++] = std::max((c - left_.s[i0 + k]) / rho_, cl_rho_);
+    if (m > 0) model_.withdrawal(x, static_cast<std::size_t>(m), q, a);
+    calls += m;
+    for (long long k = 0, j = 0; k < n; ++k) {
+      const long long i = i0 + k;
+      if (twin(i)) {
+        f(i, false, tq[i], ta[i]);
+      } else {
+        f(i, false, q[j], a[j]);
+        ++j;
+      }
+    }
+  }
+  return calls;
 }
 
 template <class Model>
 template <bool Areas>
 long long BasicCylinder<Model>::sum_fixed(double c, long long nr, long long nl, double& q, double& a2) const {
   // GM2007 (2.13): centre and right on q^r, left on q^l; c_i from GM2007 (2.1).
+  constexpr long long kBuf = 2 * detail::kTwins;
+  if (nr + 1 + nl <= kBuf) {
+    double qs[kBuf], as[kBuf];
+    const long long calls = qa_array(c, nr, nl, qs, Areas ? as : nullptr);
+    double sq = q, sa = a2;  // local accumulators, in the same order
+    for (long long k = 0; k < nr + 1 + nl; ++k) {
+      sq += qs[k];
+      if (Areas) sa += as[k] * as[k];
+    }
+    q = sq;
+    a2 = sa;
+    return calls;
+  }
   return for_each_qa(c, nr, nl, [&](long long, bool, double qi, double ai) {
     q += qi;
     if (Areas) a2 += ai * ai;

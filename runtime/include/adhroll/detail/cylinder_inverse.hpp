@@ -34,6 +34,7 @@
 #include <cstddef>
 #include <deque>
 #include <limits>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -93,20 +94,27 @@ class LoadInverse {
   Tail tail(double c) {
     Tail t;
     const auto& y = cyl_;
-    const long long nr = n_right(c), nl = n_left(c);
+    const std::pair<long long, long long> n = counts(c);
+    const long long nr = n.first, nl = n.second;
     const double hr = std::max(y.cr_, y.cz_), hl = std::max(y.cl_, y.cz_);
-    const long long nhr = 1 + y.last_index(y.right_, c, hr);  // approach side (with the centre) in c_i >= c0
-    const long long nhl = y.last_index(y.left_, c, hl);
+    const long long nhr = 1 + last_above(y.right_, c, hr, nr);  // approach side (with the centre) in c_i >= c0
+    const long long nhl = last_above(y.left_, c, hl, nl);
     const double thr_r = std::max(0.0, y.landing_.q_over_Estar_rho2), thr_l = std::max(0.0, y.fold_.q_over_Estar_rho2);
     double pos = 0, ub = 0;
-    calls_ += y.for_each_qa(c, nhr - 1, nhl, [&](long long, bool on_approach, double q, double) {
+    const long long m = nhr + nhl;
+    tail_q_.resize(static_cast<std::size_t>(std::max(m, 0LL)));
+    calls_ += y.qa_array(c, nhr - 1, nhl, tail_q_.data(), nullptr);
+    for (long long k = 0; k < m; ++k) {  // the approach side first (k < nhr), as for_each_interacting visits
+      const double q = tail_q_[static_cast<std::size_t>(k)];
       pos += q;
-      ub += std::max(on_approach ? thr_r : thr_l, q);
-    });
+      ub += std::max(k < nhr ? thr_r : thr_l, q);
+    }
     ub += thr_r * static_cast<double>(nr + 1 - nhr) + thr_l * static_cast<double>(nl - nhl);
     t.ub = ub;
-    t.lb = pos + y.q_po_lb_ * (band(c, y.right_) + band(c, y.left_));
-    const double g = to_R(t.lb) - target_;
+    // band()'s i0 is the last index with c_i >= c0: when c0 is above the threshold (the only case in which
+    // band() needs it) that is the count just taken with hr = c0 (or hl = c0).
+    t.lb = pos + y.q_po_lb_ * (band(y.right_, std::max(0LL, nhr - 1)) + band(y.left_, std::max(1LL, nhl)));
+    const double g = value_of_lb(t.lb);  // > 0 exactly when LB > target
     if (g > 0.0) {
       if (c < lb_above_) lb_above_ = c, g_above_ = g;
     } else if (c > lb_below_) {
@@ -116,21 +124,37 @@ class LoadInverse {
   }
 
   /// Nb: how many asperities of a side can ever sit in [thr, c0) at c' >= c, from the smallest index i0
-  /// they can have.
-  double band(double c, const typename BasicCylinder<Model>::LatticeSide& side) const {
+  /// they can have; i0 = max(i_min, the last index with c_i >= c0), one below the true i0.
+  double band(const typename BasicCylinder<Model>::LatticeSide& side, long long i0) const {
     const auto& y = cyl_;
     if (!(y.cz_ > side.thr)) return 0.0;
     if (!std::isfinite(y.cz_)) return static_cast<double>(side.i_max + 1);
-    // One below the true i0.
-    const long long i0 = std::max(side.i_min, c < y.cz_ ? 0LL : y.last_index(side, c, y.cz_));
     // Past the table's end (its last entry never interacts) at most the window's two can sit in the band.
     if (static_cast<std::size_t>(i0) + 1 >= side.s.size()) return 2.0;
     const double gap = side.s[static_cast<std::size_t>(i0) + 1] - side.s[static_cast<std::size_t>(i0)];
     return std::min(2.0 + std::floor((y.cz_ - side.thr) / gap), static_cast<double>(side.i_max + 1));
   }
 
-  long long between(double a, double b) const noexcept {  // breakpoints in (a, b]
-    return (n_right(b) - n_right(a)) + (n_left(b) - n_left(a));
+  /// The last index with c - s_i >= h (h >= the side's threshold), from n, the last one with c - s_i >= thr:
+  /// a few steps down, as few asperities sit in [thr, h); last_index() when more do.
+  long long last_above(const typename BasicCylinder<Model>::LatticeSide& side, double c, double h, long long n) const {
+    for (int step = 0; step < 8; ++step, --n)
+      if (n < side.i_min || c - side.s[n] >= h) return n < side.i_min ? side.i_min - 1 : n;
+    return cyl_.last_index(side, c, h);
+  }
+
+  /// (n_right(c), n_left(c)), remembered for the last few c: the window searches ask for the counts at
+  /// their bracket's ends again and again.
+  std::pair<long long, long long> counts(double c) {
+    for (const Counted& k : counted_)
+      if (k.c == c) return {k.nr, k.nl};
+    Counted& k = counted_[next_counted_++ % kCounted];
+    k = Counted{c, n_right(c), n_left(c)};
+    return {k.nr, k.nl};
+  }
+  long long between(double a, double b) {  // breakpoints in (a, b]
+    const std::pair<long long, long long> na = counts(a), nb = counts(b);
+    return (nb.first - na.first) + (nb.second - na.second);
   }
   static bool narrow(double a, double b) noexcept {
     return b - a <= 4.0 * std::numeric_limits<double>::epsilon() * std::max(std::fabs(a), std::fabs(b));
@@ -164,22 +188,30 @@ class LoadInverse {
     }
   }
 
+  /// A bound's distance to a positive target as the searches interpolate it: sqrt(max(b, 0)) - sqrt(target).
+  /// The load grows like (c - c0)^2 (Hertz: each asperity's q like c_i^(3/2), over an arc like c^(1/2)), so
+  /// this is nearly linear in c and false position lands in one or two steps; the sign is the bound's.
+  double gap(double bound) const { return std::sqrt(std::max(to_R(bound), 0.0)) - std::sqrt(target_); }
+
   /// v_lo: P < target on [c^r, v_lo] (only possible for a target > 0, as P = 0 below c^r). False when
   /// P <= UB(c_max) < target everywhere: nothing can meet the target.
   bool find_v_lo(double& v_lo) {
     const double cr = cyl_.cr_, c_max = cyl_.c_max_;
     v_lo = cr;
-    const auto g = [this](double c) { return to_R(tail(c).ub) - target_; };
+    if (!(target_ > 0.0)) return true;
+    const auto g = [this](double c) { return gap(tail(c).ub); };
     double ga = g(cr);
-    if (!(target_ > 0.0 && ga < 0.0)) return true;
-    double a = cr, b = cr, gb = ga, h = first_step();
-    for (;;) {
-      b = std::min(cr + h, c_max);
-      gb = g(b);
-      if (gb >= 0.0) break;
+    if (!(ga < 0.0)) return true;
+    // Out from c^r: each step extrapolates the two last values (at least doubling, at most 16 times the
+    // last step), a quarter beyond the predicted crossing so as to bracket it.
+    double a = cr, b = std::min(cr + first_step(), c_max), gb = g(b);
+    while (gb < 0.0) {
       if (b == c_max) return false;
+      const double w = b - a, slope = (gb - ga) / w;
+      const double step = slope > 0.0 ? 1.25 * (-gb / slope) : 16.0 * w;
       a = b, ga = gb;
-      h *= 2.0;
+      b = std::min(b + std::min(std::max(step, w), 16.0 * w), c_max);
+      gb = g(b);
     }
     shrink(a, ga, b, gb, g, [](double x) { return x < 0.0; });
     v_lo = a;
@@ -188,7 +220,8 @@ class LoadInverse {
 
   /// c_hi: P > target on [c_hi, c_max].
   double find_c_hi(double v_lo) {
-    const auto g = [this](double c) { return to_R(tail(c).lb) - target_; };
+    // LB - target, or (for a positive target) the same gap as find_v_lo's: either way > 0 past c_hi.
+    const auto g = [this](double c) { return value_of_lb(tail(c).lb); };
     if (lb_below_ < v_lo && lb_above_ > v_lo) tail(v_lo);
     if (lb_above_ <= v_lo) return v_lo;
     double a = std::max(v_lo, lb_below_), b = lb_above_;
@@ -211,52 +244,63 @@ class LoadInverse {
     return b;
   }
 
+  /// What the c_hi search interpolates: gap(LB) for a positive target, LB - target otherwise.
+  double value_of_lb(double lb) const { return target_ > 0.0 ? gap(lb) : to_R(lb) - target_; }
+
   // --- breakpoints -----------------------------------------------------------------------------------
 
-  double next_after(double c) const {  // the first breakpoint > c (inf if none in the table)
+  double next_after(double c) {  // the first breakpoint > c (inf if none in the table)
     const auto& y = cyl_;
-    const long long nr = n_right(c), nl = n_left(c);
+    const auto [nr, nl] = counts(c);
     return std::min(nr + 1 <= y.right_.i_max ? y.breakpoint(nr + 1, true) : inf,
                     nl + 1 <= y.left_.i_max ? y.breakpoint(nl + 1, false) : inf);
   }
-  double last_at_or_below(double c) const {  // the last breakpoint <= c (c^r if none)
+  double last_at_or_below(double c) {  // the last breakpoint <= c (c^r if none)
     const auto& y = cyl_;
-    const long long nr = n_right(c), nl = n_left(c);
+    const auto [nr, nl] = counts(c);
     double b = y.cr_;
     if (nr >= 0) b = std::max(b, y.breakpoint(nr, true));  // at phase 0 the centre's is c^r itself
     if (nl >= 1) b = std::max(b, y.breakpoint(nl, false));
     return b;
   }
-  void counts_before(double e, long long& nr, long long& nl) const {  // the piece ending at e
+  void counts_before(double e, long long& nr, long long& nl) {  // the piece ending at e
     const auto& y = cyl_;
-    nr = n_right(e);
-    nl = n_left(e);
+    std::tie(nr, nl) = counts(e);
     while (nr >= 0 && y.breakpoint(nr, true) == e) --nr;
     while (nl >= 1 && y.breakpoint(nl, false) == e) --nl;
   }
 
   // --- sums --------------------------------------------------------------------------------------------
 
+  /// A buffer for a sample's forces: a spent one if there is one (a solve allocates a handful, not one per
+  /// sample).
+  std::vector<double> buffer() {
+    if (spare_.empty()) return {};
+    std::vector<double> b = std::move(spare_.back());
+    spare_.pop_back();
+    return b;
+  }
+  void recycle(Sample& s) { spare_.push_back(std::move(s.q)); }
+
   void sample(double c, long long nr, long long nl, Sample& out) {
     out.c = c;
+    if (out.q.capacity() == 0) out.q = buffer();
     out.q.resize(static_cast<std::size_t>(nr + 1 + nl));
+    calls_ += cyl_.qa_array(c, nr, nl, out.q.data(), nullptr);
     double sum = 0;
-    std::size_t k = 0;
-    calls_ += cyl_.for_each_qa(c, nr, nl, [&](long long, bool, double q, double) {
-      sum += (out.q[k++] = q);
-    });
+    for (double q : out.q) sum += q;  // for_each_interacting's order, as load_over_EstarR2 sums
     out.sum = sum;
   }
 
   /// The sum just above breakpoint m, from the one just below (nr, nl) plus the asperities entering at m.
   void extend(const Sample& below, long long nr, long long nl, long long nr2, long long nl2, Sample& w) {
     w.c = below.c;
-    w.q.clear();
-    w.q.reserve(static_cast<std::size_t>(nr2 + 1 + nl2));
-    std::size_t k = 0;
+    if (w.q.capacity() == 0) w.q = buffer();
+    w.q.resize(static_cast<std::size_t>(nr2 + 1 + nl2));
+    std::size_t k = 0, j = 0;
     cyl_.for_each_interacting(nr2, nl2, [&](long long i, bool on_approach) {
       const bool old = i <= (on_approach ? nr : nl);
-      w.q.push_back(old ? below.q[k++] : cyl_.state_at(below.c, i, on_approach).q_over_Estar_rho2);
+      w.q[j++] = old ? below.q[k++] : cyl_.state_at(below.c, i, on_approach).q_over_Estar_rho2;
     });
     calls_ += (nr2 - nr) + (nl2 - nl);
     w.sum = 0;
@@ -304,8 +348,7 @@ class LoadInverse {
   /// Over [u0, E): u0 starts the piece holding v_lo, E is the first breakpoint above c_hi (or c_max).
   void branch_and_bound(double v_lo, double c_hi) {
     Node root;
-    root.nra = n_right(v_lo);
-    root.nla = n_left(v_lo);
+    std::tie(root.nra, root.nla) = counts(v_lo);
     const double u0 = last_at_or_below(v_lo);
     sample(u0, root.nra, root.nla, root.a);
     if (u0 == cyl_.cr_) jump(cyl_.cr_, 0.0, to_R(root.a.sum));  // the jump at c^r from P = 0
@@ -313,17 +356,22 @@ class LoadInverse {
     counts_before(e0, root.nre, root.nle);
     sample(e0, root.nre, root.nle, root.e);
     std::vector<Node> stack;
+    stack.reserve(16);
     stack.push_back(std::move(root));
     while (!stack.empty()) {
       Node n = std::move(stack.back());
       stack.pop_back();
       if (n.nre == n.nra && n.nle == n.nla) {  // one piece: P is continuous and convex on it
         if (n.e.c > n.a.c) solve_piece(n.a, n.e, n.nra, n.nla);
+        recycle(n.a), recycle(n.e);
         continue;
       }
       double lo, hi;
       bounds(n, lo, hi);
-      if (to_R(lo) > target_ || to_R(hi) < target_) continue;
+      if (to_R(lo) > target_ || to_R(hi) < target_) {
+        recycle(n.a), recycle(n.e);
+        continue;
+      }
       split(std::move(n), stack);
     }
   }
@@ -338,7 +386,7 @@ class LoadInverse {
                                     format_double(n.e.c) + ")");
     long long nrm, nlm;
     counts_before(m, nrm, nlm);
-    const long long nrm2 = n_right(m), nlm2 = n_left(m);
+    const auto [nrm2, nlm2] = counts(m);
     Node left, right;
     sample(m, nrm, nlm, left.e);
     extend(left.e, nrm, nlm, nrm2, nlm2, right.a);
@@ -401,12 +449,22 @@ class LoadInverse {
     }
   }
 
+  struct Counted {
+    double c = std::numeric_limits<double>::quiet_NaN();
+    long long nr = 0, nl = 0;
+  };
+  static constexpr int kCounted = 8;
+
   const BasicCylinder<Model>& cyl_;
   const double target_;
+  Counted counted_[kCounted];
+  std::vector<double> tail_q_;  // tail()'s forces, kept to spare an allocation per call
+  std::vector<std::vector<double>> spare_;  // spent sample buffers
+  unsigned next_counted_ = 0;
   long long calls_ = 0;                   // model calls so far (LoadSolutions::asperity_evaluations)
   double lb_below_ = -inf;                // the largest c seen with LB(c) <= target
   double lb_above_ = inf;                 // the smallest c seen with LB(c) > target
-  double g_below_ = 0, g_above_ = 0;      // LB - target there
+  double g_below_ = 0, g_above_ = 0;      // value_of_lb there
   LoadSolutions res_;
 };
 
