@@ -30,6 +30,7 @@
 //     jump there is checked for a gap) down to single pieces.
 #pragma once
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <deque>
@@ -90,37 +91,54 @@ class LoadInverse {
 
   // --- the scan window -------------------------------------------------------------------------------
 
-  /// UB(c) and LB(c) (see the top), c >= c^r; remembers the tightest bracket of c_hi (LB(c) > target) seen.
-  Tail tail(double c) {
+  /// The full sample at c (the asperities interacting at c, which at a breakpoint include the entering
+  /// ones), with UB(c) and LB(c) (see the top) from it. The searches probe breakpoints, so that the window's
+  /// ends are the branch and bound's first node, samples included. The last few probes are kept.
+  struct Probe {
+    Sample s;
+    long long nr = 0, nl = 0;
     Tail t;
+  };
+
+  const Probe& probe(double c) {
+    for (std::size_t k = 0; k < n_probes_; ++k)
+      if (probes_[k].s.c == c) return probes_[k];
+    Probe& p = probes_[next_probe_];  // a ring: the oldest is overwritten, the others stay where they are
+    next_probe_ = (next_probe_ + 1) % kProbes;
+    n_probes_ = std::min(n_probes_ + 1, kProbes);
     const auto& y = cyl_;
-    const std::pair<long long, long long> n = counts(c);
-    const long long nr = n.first, nl = n.second;
+    std::tie(p.nr, p.nl) = counts(c);
+    sample(c, p.nr, p.nl, p.s);
     const double hr = std::max(y.cr_, y.cz_), hl = std::max(y.cl_, y.cz_);
-    const long long nhr = 1 + last_above(y.right_, c, hr, nr);  // approach side (with the centre) in c_i >= c0
-    const long long nhl = last_above(y.left_, c, hl, nl);
+    const long long nhr = 1 + last_above(y.right_, c, hr, p.nr);  // approach side (with the centre) in c_i >= c0
+    const long long nhl = last_above(y.left_, c, hl, p.nl);
     const double thr_r = std::max(0.0, y.landing_.q_over_Estar_rho2), thr_l = std::max(0.0, y.fold_.q_over_Estar_rho2);
+    const double* q = p.s.q.data();
     double pos = 0, ub = 0;
-    const long long m = nhr + nhl;
-    tail_q_.resize(static_cast<std::size_t>(std::max(m, 0LL)));
-    calls_ += y.qa_array(c, nhr - 1, nhl, tail_q_.data(), nullptr);
-    for (long long k = 0; k < m; ++k) {  // the approach side first (k < nhr), as for_each_interacting visits
-      const double q = tail_q_[static_cast<std::size_t>(k)];
-      pos += q;
-      ub += std::max(k < nhr ? thr_r : thr_l, q);
-    }
-    ub += thr_r * static_cast<double>(nr + 1 - nhr) + thr_l * static_cast<double>(nl - nhl);
-    t.ub = ub;
+    for (long long k = 0; k <= p.nr; ++k) ub += std::max(thr_r, q[k]);
+    for (long long k = 1; k <= p.nl; ++k) ub += std::max(thr_l, q[p.nr + k]);
+    for (long long k = 0; k < nhr; ++k) pos += q[k];  // as for_each_interacting visits them
+    for (long long k = 1; k <= nhl; ++k) pos += q[p.nr + k];
+    p.t.ub = ub;
     // band()'s i0 is the last index with c_i >= c0: when c0 is above the threshold (the only case in which
     // band() needs it) that is the count just taken with hr = c0 (or hl = c0).
-    t.lb = pos + y.q_po_lb_ * (band(y.right_, std::max(0LL, nhr - 1)) + band(y.left_, std::max(1LL, nhl)));
-    const double g = value_of_lb(t.lb);  // > 0 exactly when LB > target
+    p.t.lb = pos + y.q_po_lb_ * (band(y.right_, std::max(0LL, nhr - 1)) + band(y.left_, std::max(1LL, nhl)));
+    const double g = value_of_lb(p.t.lb);  // > 0 exactly when LB > target
     if (g > 0.0) {
       if (c < lb_above_) lb_above_ = c, g_above_ = g;
     } else if (c > lb_below_) {
       lb_below_ = c, g_below_ = g;
     }
-    return t;
+    return p;
+  }
+  Tail tail(double c) { return probe(c).t; }
+
+  /// A breakpoint in (a, b) near m (the last one at or below m, else the first above a), or b if there is
+  /// none inside. The window searches probe breakpoints only.
+  double snap(double m, double a, double b) {
+    double x = last_at_or_below(m);
+    if (!(x > a)) x = next_after(a);
+    return x < b ? x : b;
   }
 
   /// Nb: how many asperities of a side can ever sit in [thr, c0) at c' >= c, from the smallest index i0
@@ -174,7 +192,8 @@ class LoadInverse {
     while (between(a, b) > 1 && !narrow(a, b)) {
       const double w = b - a;
       double m = gb > ga ? a - ga * w / (gb - ga) : 0.5 * (a + b);
-      m = std::min(std::max(m, a + w / 32), b - w / 32);
+      m = snap(std::min(std::max(m, a + w / 32), b - w / 32), a, b);
+      if (!(m < b)) break;  // no breakpoint inside: at most one between a and b
       const double gm = g(m);
       if (on_a(gm)) {
         a = m, ga = gm;
@@ -204,13 +223,13 @@ class LoadInverse {
     if (!(ga < 0.0)) return true;
     // Out from c^r: each step extrapolates the two last values (at least doubling, at most 16 times the
     // last step), a quarter beyond the predicted crossing so as to bracket it.
-    double a = cr, b = std::min(cr + first_step(), c_max), gb = g(b);
+    double a = cr, b = snap(std::min(cr + first_step(), c_max), cr, c_max), gb = g(b);
     while (gb < 0.0) {
       if (b == c_max) return false;
       const double w = b - a, slope = (gb - ga) / w;
       const double step = slope > 0.0 ? 1.25 * (-gb / slope) : 16.0 * w;
       a = b, ga = gb;
-      b = std::min(b + std::min(std::max(step, w), 16.0 * w), c_max);
+      b = snap(std::min(b + std::min(std::max(step, w), 16.0 * w), c_max), a, c_max);
       gb = g(b);
     }
     shrink(a, ga, b, gb, g, [](double x) { return x < 0.0; });
@@ -229,7 +248,7 @@ class LoadInverse {
     if (!std::isfinite(b)) {  // expand upwards from a
       double h = std::max(first_step(), a - cyl_.cr_);
       for (;;) {
-        const double c = std::min(a + h, cyl_.c_max_);
+        const double c = snap(std::min(a + h, cyl_.c_max_), a, cyl_.c_max_);
         gb = g(c);
         if (gb > 0.0) {
           b = c;
@@ -346,15 +365,25 @@ class LoadInverse {
   // --- branch and bound ----------------------------------------------------------------------------------
 
   /// Over [u0, E): u0 starts the piece holding v_lo, E is the first breakpoint above c_hi (or c_max).
+  /// Over [v_lo, c_hi): both are probed breakpoints (c^r, c_max at the ends of the domain), so their samples
+  /// are the first node's; nothing at or above c_hi meets the target (LB), but the jump at c_hi may.
   void branch_and_bound(double v_lo, double c_hi) {
     Node root;
-    std::tie(root.nra, root.nla) = counts(v_lo);
-    const double u0 = last_at_or_below(v_lo);
-    sample(u0, root.nra, root.nla, root.a);
-    if (u0 == cyl_.cr_) jump(cyl_.cr_, 0.0, to_R(root.a.sum));  // the jump at c^r from P = 0
-    const double e0 = std::min(next_after(c_hi), cyl_.c_max_);
-    counts_before(e0, root.nre, root.nle);
-    sample(e0, root.nre, root.nle, root.e);
+    const Probe& lo = probe(v_lo);
+    root.nra = lo.nr, root.nla = lo.nl;
+    root.a = lo.s;
+    if (v_lo == cyl_.cr_) jump(cyl_.cr_, 0.0, to_R(root.a.sum));  // the jump at c^r from P = 0
+    if (!(c_hi > v_lo)) return;
+    const Probe& hi = probe(c_hi);
+    counts_before(c_hi, root.nre, root.nle);
+    // The sample just below c_hi: c_hi's, less the asperities that enter there.
+    root.e.c = c_hi;
+    root.e.q = buffer();
+    root.e.q.assign(hi.s.q.begin(), hi.s.q.begin() + (root.nre + 1));
+    root.e.q.insert(root.e.q.end(), hi.s.q.begin() + (hi.nr + 1), hi.s.q.begin() + (hi.nr + 1 + root.nle));
+    root.e.sum = 0;
+    for (double q : root.e.q) root.e.sum += q;  // for_each_interacting's order, as load_over_EstarR2 sums
+    jump(c_hi, to_R(root.e.sum), to_R(hi.s.sum));
     std::vector<Node> stack;
     stack.reserve(16);
     stack.push_back(std::move(root));
@@ -454,12 +483,14 @@ class LoadInverse {
     long long nr = 0, nl = 0;
   };
   static constexpr int kCounted = 8;
+  static constexpr std::size_t kProbes = 6;
 
   const BasicCylinder<Model>& cyl_;
   const double target_;
   Counted counted_[kCounted];
-  std::vector<double> tail_q_;  // tail()'s forces, kept to spare an allocation per call
   std::vector<std::vector<double>> spare_;  // spent sample buffers
+  std::array<Probe, kProbes> probes_;      // the last probes
+  std::size_t next_probe_ = 0, n_probes_ = 0;
   unsigned next_counted_ = 0;
   long long calls_ = 0;                   // model calls so far (LoadSolutions::asperity_evaluations)
   double lb_below_ = -inf;                // the largest c seen with LB(c) <= target
