@@ -38,6 +38,70 @@ constexpr double kSigmaOverR = 0.01;
 // default spec's fold_band = 1.1 around lambda_1 = 0.93795 (generator/spec.hpp).
 constexpr double kFoldBandLo = 0.853, kFoldBandHi = 1.032;
 
+// --- the lookup floor -----------------------------------------------------------------------------
+// The reference every hot-path figure is a ratio to: a bare cubic Hermite lookup. 700 nodes on a uniform
+// grid over [0, 1], each storing its value and its derivative times the node spacing h, interleaved;
+// queries uniform in [0, 1); one Hermite evaluation per query, no checks, no clamp.
+
+struct FloorTable {
+  static constexpr std::size_t kNodes = 700;
+  std::vector<double> value_and_slope;  // [kNodes][2]: f(x_j), f'(x_j) h
+  double inv_h = 0;
+  std::vector<double> x;                // kPoints queries
+};
+
+const FloorTable& floor_table() {
+  static const FloorTable t = [] {
+    FloorTable f;
+    const double h = 1.0 / static_cast<double>(FloorTable::kNodes - 1);
+    f.inv_h = 1.0 / h;
+    for (std::size_t j = 0; j < FloorTable::kNodes; ++j) {
+      const double xj = static_cast<double>(j) * h;  // any smooth function will do: sin(3x) + x^2
+      f.value_and_slope.push_back(std::sin(3.0 * xj) + xj * xj);
+      f.value_and_slope.push_back((3.0 * std::cos(3.0 * xj) + 2.0 * xj) * h);
+    }
+    Rng r(0xF1002F10);
+    for (std::size_t i = 0; i < kPoints; ++i) f.x.push_back(r.uniform());
+    return f;
+  }();
+  return t;
+}
+
+inline double floor_lookup(const double* vs, double inv_h, double x) {
+  const double s = x * inv_h;
+  const std::size_t j = static_cast<std::size_t>(s);
+  const double t = s - static_cast<double>(j);
+  const double* a = vs + 2 * j;
+  const double t2 = t * t, t3 = t2 * t;  // cubic Hermite basis on the cell
+  return (2 * t3 - 3 * t2 + 1) * a[0] + (t3 - 2 * t2 + t) * a[1] + (-2 * t3 + 3 * t2) * a[2] + (t3 - t2) * a[3];
+}
+
+void BM_Floor(benchmark::State& state) {
+  const FloorTable& f = floor_table();
+  const double* vs = f.value_and_slope.data();
+  std::size_t i = 0;
+  for (auto _ : state) {
+    double v = floor_lookup(vs, f.inv_h, f.x[i]);
+    benchmark::DoNotOptimize(v);
+    i = (i + 1) & kMask;
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_Floor);
+
+void BM_FloorBatch(benchmark::State& state) {
+  const FloorTable& f = floor_table();
+  const double* vs = f.value_and_slope.data();
+  std::vector<double> out(kPoints);
+  for (auto _ : state) {
+    for (std::size_t i = 0; i < kPoints; ++i) out[i] = floor_lookup(vs, f.inv_h, f.x[i]);
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(kPoints));
+}
+BENCHMARK(BM_FloorBatch);
+
 // --- asperity states --------------------------------------------------------------------------------
 
 struct AsperityInputs {
