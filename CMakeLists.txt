@@ -24,6 +24,9 @@ find_package(Boost REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(HDF5 REQUIRED COMPONENTS C HL)
 find_package(Threads REQUIRED)
+# xxHash (Debian libxxhash-dev): the table checksums and the spec hash.
+find_path(ADHROLL_XXHASH_INCLUDE_DIR xxhash.h REQUIRED)
+find_library(ADHROLL_XXHASH_LIBRARY NAMES xxhash REQUIRED)
 
 enable_testing()
 add_subdirectory(runtime)

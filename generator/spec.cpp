@@ -46,7 +46,7 @@ std::string Spec::canonical() const {
   return s.str();
 }
 
-std::string spec_hash(const std::string& text) { return detail::fnv1a64_hex(text); }
+std::string spec_hash(const std::string& text) { return detail::xxh3_64_hex(text); }
 
 Spec parse_spec(const std::string& text, const std::string& origin) {
   Spec s;

@@ -36,7 +36,7 @@ struct Spec {
 /// Parses a spec file's text; throws adhroll::Error naming the line on any unknown key or bad value.
 Spec parse_spec(const std::string& text, const std::string& origin);
 
-/// FNV-1a 64-bit hash of a text, as 16 hex digits.
+/// XXH3-64 hash of a text, as 16 hex digits.
 std::string spec_hash(const std::string& canonical_text);
 
 }  // namespace adhroll::gen

@@ -30,8 +30,9 @@ add_library(adhroll::adhroll ALIAS adhroll)
 target_include_directories(adhroll PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
-target_include_directories(adhroll PRIVATE ${HDF5_INCLUDE_DIRS})
-target_link_libraries(adhroll PRIVATE Boost::headers ${HDF5_HL_LIBRARIES} ${HDF5_LIBRARIES} $<BUILD_INTERFACE:adhroll_warnings>)
+target_include_directories(adhroll PRIVATE ${HDF5_INCLUDE_DIRS} ${ADHROLL_XXHASH_INCLUDE_DIR})
+target_link_libraries(adhroll PRIVATE Boost::headers ${HDF5_HL_LIBRARIES} ${HDF5_LIBRARIES} ${ADHROLL_XXHASH_LIBRARY}
+                      $<BUILD_INTERFACE:adhroll_warnings>)
 target_compile_features(adhroll PUBLIC cxx_std_17)
 
 # The CLI's commands as a library, so that tests and the fuzzer call them in-process.

@@ -4,7 +4,7 @@
 set -euo pipefail
 packages=(
   build-essential cmake
-  libeigen3-dev libboost-dev libhdf5-dev hdf5-tools libgsl-dev
+  libeigen3-dev libboost-dev libhdf5-dev hdf5-tools libgsl-dev libxxhash-dev
   libbenchmark-dev catch2
   gnuplot-nox
   clang libclang-rt-14-dev

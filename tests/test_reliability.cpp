@@ -24,6 +24,7 @@
 #include <vector>
 
 #include "adhroll/cylinder.hpp"
+#include "adhroll/detail/schema.hpp"
 #include "adhroll/error.hpp"
 #include "adhroll/exact.hpp"
 #include "adhroll/table.hpp"
@@ -410,7 +411,9 @@ hid_t h5_id(hid_t id, const std::string& what) {
   return id;
 }
 
-/// A writable HDF5 file for damaging a copy of a table.
+/// A writable HDF5 file for damaging a copy of a table. Every edit of a dataset's values rewrites its
+/// checksum (reseal), so that the loader's other checks are what reject it; the checksum itself is tested
+/// by the flipped-byte cases.
 struct H5Edit {
   hid_t f;
   explicit H5Edit(const std::string& path) {
@@ -445,6 +448,21 @@ struct H5Edit {
     H5Sclose(ms);
     H5Sclose(fs_);
     H5Dclose(d);
+    reseal(ds);
+  }
+  /// Rewrites the xxh3_64 attribute of a 64-bit float or integer dataset from its current values.
+  void reseal(const std::string& ds) {
+    const hid_t d = h5_id(H5Dopen2(f, ds.c_str(), H5P_DEFAULT), ds);
+    const hid_t t = H5Dget_type(d);
+    const bool is_float = H5Tget_class(t) == H5T_FLOAT;
+    const bool is_64 = H5Tget_size(t) == 8;
+    H5Tclose(t);
+    hsize_t n = 1;
+    for (hsize_t k : dims(ds)) n *= k;
+    std::vector<unsigned char> bytes(static_cast<std::size_t>(n) * 8);
+    if (is_64) h5_check(H5Dread(d, is_float ? H5T_NATIVE_DOUBLE : H5T_NATIVE_LLONG, H5S_ALL, H5S_ALL, H5P_DEFAULT, bytes.data()), "read " + ds);
+    H5Dclose(d);
+    if (is_64) string_attr(ds, detail::schema::attr_checksum, detail::schema::xxh3_64_hex(bytes.data(), bytes.size()));
   }
   void remove(const std::string& link) { h5_check(H5Ldelete(f, link.c_str(), H5P_DEFAULT), "delete " + link); }
   /// Replaces a dataset by one of another shape and type (filled with `fill`).
@@ -458,6 +476,7 @@ struct H5Edit {
     h5_check(H5Dwrite(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()), "write " + ds);
     H5Dclose(d);
     H5Sclose(s);
+    reseal(ds);
   }
   void remove_attr(const std::string& obj, const std::string& attr) {
     h5_check(H5Adelete_by_name(f, obj.c_str(), attr.c_str(), H5P_DEFAULT), "delete attribute " + attr);
@@ -502,6 +521,7 @@ struct H5Edit {
     H5Sclose(ms);
     H5Sclose(fs_);
     H5Dclose(d);
+    reseal(ds);
   }
 };
 
@@ -576,7 +596,9 @@ std::vector<Corruption> corruptions(const TableInfo& good) {
                copy_then([](H5Edit& e) { e.vlen_string_attr("/", "format", "adhroll-table"); }), {"'format'", "fixed-length string"}, {}});
   v.push_back({"format attribute as a number", copy_then([](H5Edit& e) { e.double_attr("/", "format", 1.0); }), {"'format'"}, {}});
   // Versions.
-  for (long long ver : {0LL, 2LL, -1LL, 1000000LL})
+  v.push_back({"format_version 1 (the old format)", copy_then([](H5Edit& e) { e.int_attr("/", "format_version", 1); }),
+               {"format_version 1 is not supported", "old format", "regenerate"}, {}});
+  for (long long ver : {0LL, 3LL, -1LL, 1000000LL})
     v.push_back({"format_version " + std::to_string(ver), copy_then([ver](H5Edit& e) { e.int_attr("/", "format_version", ver); }),
                  {"format_version " + std::to_string(ver) + " is not supported"}, {}});
   v.push_back({"format_version as a string", copy_then([](H5Edit& e) { e.string_attr("/", "format_version", "1"); }),
@@ -749,7 +771,7 @@ TEST_CASE("adhroll asperity --table with a corrupt file exits 2", "[reliability]
 }
 
 // A flipped byte in a dataset's payload keeps every value finite and the shapes intact: only a checksum
-// can see it. Every dataset is written with a Fletcher-32 checksum that HDF5 verifies on read.
+// can see it. Every dataset carries an XXH3-64 checksum of its values, verified at load.
 TEST_CASE("a flipped byte in the payload of /family/curves is detected", "[reliability][table][corrupt][checksum]") {
   TempDir tmp;
   std::vector<unsigned char> b = read_bytes(default_table);
@@ -759,6 +781,46 @@ TEST_CASE("a flipped byte in the payload of /family/curves is detected", "[relia
   write_bytes(p, b);
   CHECK_THROWS_AS(TableSet::open(p), adhroll::Error);
   CHECK_THROWS_AS(TableSet::from_image(b.data(), b.size(), "image:flipped"), adhroll::Error);
+}
+
+namespace {
+struct Payload {
+  std::string name;
+  haddr_t offset;
+  hsize_t bytes;
+};
+herr_t collect_payload(hid_t g, const char* name, const H5L_info_t*, void* out) {
+  const hid_t d = H5Dopen2(g, name, H5P_DEFAULT);
+  if (d < 0) return 0;  // a group
+  static_cast<std::vector<Payload>*>(out)->push_back({std::string("/") + name, H5Dget_offset(d), H5Dget_storage_size(d)});
+  H5Dclose(d);
+  return 0;
+}
+}  // namespace
+
+TEST_CASE("a flipped bit in any dataset's values is refused by that dataset's checksum", "[reliability][table][corrupt][checksum]") {
+  TempDir tmp;
+  std::vector<Payload> payloads;
+  {
+    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+    const hid_t f = h5_id(H5Fopen(default_table.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), "open");
+    h5_check(H5Lvisit(f, H5_INDEX_NAME, H5_ITER_NATIVE, collect_payload, &payloads), "visit");
+    H5Fclose(f);
+  }
+  REQUIRE(payloads.size() >= 10);
+  const std::vector<unsigned char> good = read_bytes(default_table);
+  for (const Payload& pl : payloads) {
+    INFO("dataset " << pl.name);
+    REQUIRE(pl.offset != HADDR_UNDEF);  // contiguous, unfiltered: the values sit at one offset
+    REQUIRE(pl.offset + pl.bytes <= good.size());
+    std::vector<unsigned char> b = good;
+    b[pl.offset + pl.bytes / 2] ^= 0x01;  // one bit of one value in the middle of the dataset
+    const std::string p = tmp / "flipped.h5";
+    write_bytes(p, b);
+    const std::vector<std::string> needles = {"'" + pl.name + "'", "fails its checksum"};
+    check_error([&] { (void)TableSet::open(p); }, ErrorKind::bad_table, needles);
+    check_error([&] { (void)TableSet::from_image(b.data(), b.size(), "image:flipped"); }, ErrorKind::bad_table, needles);
+  }
 }
 
 // =====================================================================================================

@@ -1,10 +1,12 @@
 #include "h5.hpp"
 
 #include <hdf5_hl.h>
+#include <xxhash.h>
 
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <cstdio>
 #include <mutex>
 
 #include "adhroll/detail/check.hpp"
@@ -22,6 +24,8 @@ void silence_hdf5() {
     silenced = true;
   }
 }
+// The checksums hash the values as little-endian bytes, which is the memory layout on this host.
+static_assert(__BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__, "adhroll's table checksums assume a little-endian host");
 }  // namespace
 
 void File::fail(const std::string& what) const {
@@ -98,6 +102,16 @@ Handle File::open_object(const std::string& path) const {
   return Handle(id, H5Oclose);
 }
 
+void File::verify_checksum(const std::string& name, const void* data, std::size_t bytes) const {
+  // XXH3-64 of the values read, against the dataset's `xxh3_64` attribute (written by write_dataset): a
+  // flipped bit anywhere in the data is an error, not a wrong number.
+  const std::string stored = read_string_attr(name, detail::schema::attr_checksum);
+  const std::string actual = detail::xxh3_64_hex(data, bytes);
+  if (stored != actual)
+    fail("dataset '" + name + "' fails its checksum (xxh3_64 stored " + stored + ", computed " + actual +
+         "): the file is corrupt");
+}
+
 Array File::read_doubles(const std::string& name) const {
   if (!exists(name)) fail("missing dataset '" + name + "'");
   Handle ds(H5Dopen2(file_.get(), name.c_str(), H5P_DEFAULT), H5Dclose);
@@ -129,7 +143,8 @@ Array File::read_doubles(const std::string& name) const {
          std::to_string(H5Dget_storage_size(ds.get())) + " bytes (corrupt or truncated file)");
   a.data.resize(static_cast<std::size_t>(n));
   if (H5Dread(ds.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, a.data.data()) < 0)
-    fail("cannot read dataset '" + name + "' (corrupt or truncated file, or its checksum does not match)");
+    fail("cannot read dataset '" + name + "' (corrupt or truncated file)");
+  verify_checksum(name, a.data.data(), a.data.size() * sizeof(double));
   return a;
 }
 
@@ -153,6 +168,7 @@ std::vector<long long> File::read_ints(const std::string& name, std::vector<hsiz
   std::vector<long long> v(static_cast<std::size_t>(n));
   if (H5Dread(ds.get(), H5T_NATIVE_LLONG, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()) < 0)
     fail("cannot read dataset '" + name + "'");
+  verify_checksum(name, v.data(), v.size() * sizeof(long long));
   return v;
 }
 
@@ -203,29 +219,34 @@ void File::create_group(const std::string& path) {
 }
 
 void File::write_dataset(const std::string& name, const std::vector<hsize_t>& dims, hid_t file_type, hid_t mem_type,
-                         const void* data, const std::string& units, const std::string& meaning) {
+                         const void* data, std::size_t bytes, const std::string& units, const std::string& meaning) {
+  // Contiguous and unfiltered, so that reading is a copy; integrity comes from the xxh3_64 attribute
+  // (XXH3 checks ~20 GB/s where HDF5's Fletcher-32 filter checked ~100-600 MB/s).
   Handle space(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr), H5Sclose);
-  // One chunk per dataset with a Fletcher-32 checksum, which HDF5 verifies on every read: a flipped bit
-  // in the data is an error, not a wrong number.
-  Handle dcpl(H5Pcreate(H5P_DATASET_CREATE), H5Pclose);
-  if (dcpl.get() < 0 || H5Pset_chunk(dcpl.get(), static_cast<int>(dims.size()), dims.data()) < 0 ||
-      H5Pset_fletcher32(dcpl.get()) < 0)
-    fail("cannot set up dataset '" + name + "'");
-  Handle ds(H5Dcreate2(file_.get(), name.c_str(), file_type, space.get(), H5P_DEFAULT, dcpl.get(), H5P_DEFAULT), H5Dclose);
+  Handle ds(H5Dcreate2(file_.get(), name.c_str(), file_type, space.get(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Dclose);
   if (space.get() < 0 || ds.get() < 0) fail("cannot create dataset '" + name + "'");
   if (H5Dwrite(ds.get(), mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) < 0) fail("cannot write dataset '" + name + "'");
   write_string_attr(name, detail::schema::attr_units, units);
   write_string_attr(name, detail::schema::attr_meaning, meaning);
+  write_string_attr(name, detail::schema::attr_checksum, detail::xxh3_64_hex(data, bytes));
 }
+
+namespace {
+std::size_t count(const std::vector<hsize_t>& dims) {
+  std::size_t n = 1;
+  for (hsize_t d : dims) n *= static_cast<std::size_t>(d);
+  return n;
+}
+}  // namespace
 
 void File::write_doubles(const std::string& name, const std::vector<hsize_t>& dims, const double* data,
                          const std::string& units, const std::string& meaning) {
-  write_dataset(name, dims, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, data, units, meaning);
+  write_dataset(name, dims, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, data, count(dims) * sizeof(double), units, meaning);
 }
 
 void File::write_ints(const std::string& name, const std::vector<hsize_t>& dims, const long long* data,
                       const std::string& units, const std::string& meaning) {
-  write_dataset(name, dims, H5T_STD_I64LE, H5T_NATIVE_LLONG, data, units, meaning);
+  write_dataset(name, dims, H5T_STD_I64LE, H5T_NATIVE_LLONG, data, count(dims) * sizeof(long long), units, meaning);
 }
 
 void File::write_string_attr(const std::string& object, const std::string& attr, const std::string& value) {
@@ -258,3 +279,13 @@ void File::flush() {
 }
 
 }  // namespace adhroll::h5
+
+namespace adhroll::detail::schema {
+
+std::string xxh3_64_hex(const void* data, std::size_t n) {
+  char b[17];
+  std::snprintf(b, sizeof b, "%016llx", static_cast<unsigned long long>(XXH3_64bits(data, n)));
+  return b;
+}
+
+}  // namespace adhroll::detail::schema

@@ -71,7 +71,8 @@ class File {
   template <class T>
   T read_scalar_attr(const std::string& object, const std::string& attr, int type_class, hid_t mem_type) const;
   void write_dataset(const std::string& name, const std::vector<hsize_t>& dims, hid_t file_type, hid_t mem_type,
-                     const void* data, const std::string& units, const std::string& meaning);
+                     const void* data, std::size_t bytes, const std::string& units, const std::string& meaning);
+  void verify_checksum(const std::string& name, const void* data, std::size_t bytes) const;
   Handle open_object(const std::string& path) const;
   std::string name_;
   Handle file_;

@@ -43,6 +43,10 @@ TableData load_table(const h5::File& f) {
   in.format = f.read_string_attr("/", sc::attr_format);
   if (in.format != sc::format_name) bad(f, "attribute 'format' is '" + in.format + "', not an adhroll table ('" + sc::format_name + "')");
   in.format_version = f.read_int_attr("/", sc::attr_format_version);
+  if (in.format_version == 1)
+    bad(f, "format_version 1 is not supported: it is the old format (Fletcher-32 filters, exact zone near lambda = "
+           "0.938); regenerate the table with this library's adhroll-generate (format_version " +
+               std::to_string(sc::format_version) + ")");
   if (in.format_version != sc::format_version)
     bad(f, "format_version " + std::to_string(in.format_version) + " is not supported (this library reads version " +
                std::to_string(sc::format_version) + ")");
@@ -51,8 +55,8 @@ TableData load_table(const h5::File& f) {
   in.spec = f.read_string_attr("/", sc::attr_spec);
   in.spec_hash = f.read_string_attr("/", sc::attr_spec_hash);
   in.created = f.read_string_attr("/", sc::attr_created);
-  if (fnv1a64_hex(in.spec) != in.spec_hash)
-    bad(f, "spec_hash " + in.spec_hash + " does not match the stored spec (hash " + fnv1a64_hex(in.spec) + ")");
+  if (xxh3_64_hex(in.spec) != in.spec_hash)
+    bad(f, "spec_hash " + in.spec_hash + " does not match the stored spec (hash " + xxh3_64_hex(in.spec) + ")");
 
   // The user's grid.
   t.gamma_bar = read_1d(f, sc::grid_gamma);
@@ -153,7 +157,7 @@ void write_table(h5::File& f, const CurveFamily& fam, const GridDatasets& g, con
   f.write_string_attr("/", sc::attr_model, sc::model_name);
   f.write_string_attr("/", sc::attr_library_version, ADHROLL_VERSION_STRING);
   f.write_string_attr("/", sc::attr_spec, spec);
-  f.write_string_attr("/", sc::attr_spec_hash, fnv1a64_hex(spec));
+  f.write_string_attr("/", sc::attr_spec_hash, xxh3_64_hex(spec));
   f.write_string_attr("/", sc::attr_created, created);
   f.write_double_attr("/", sc::attr_c_max, c_max_over_rho);
   f.create_group("/grid");

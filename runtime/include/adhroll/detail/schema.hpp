@@ -1,13 +1,14 @@
 // The HDF5 table schema: every dataset and attribute name, in one place (tables/README.md documents it).
 #pragma once
-#include <cstdint>
-#include <cstdio>
+#include <cstddef>
 #include <string>
 
 namespace adhroll::detail::schema {
 
 constexpr const char* format_name = "adhroll-table";
-constexpr int format_version = 1;
+/// Version 2: every dataset carries an XXH3-64 checksum of its values (attribute `xxh3_64`), verified at
+/// load; version 1 used HDF5's Fletcher-32 filter instead, and is refused.
+constexpr int format_version = 2;
 constexpr const char* model_name =
     "Maugis-Dugdale asperities on a rough rolling cylinder, after Goryacheva & Makhovskaya (2007), "
     "with the misprints of its eqs. (2.9), (2.11), (2.12) and (4.1) corrected";
@@ -23,6 +24,7 @@ constexpr const char* attr_created = "created";
 // Per-dataset attributes.
 constexpr const char* attr_units = "units";
 constexpr const char* attr_meaning = "meaning";
+constexpr const char* attr_checksum = "xxh3_64";  // XXH3-64 of the values as little-endian bytes, 16 hex digits
 
 // The user's grid, 2-D over [gamma_bar][p0_bar], rho units.
 constexpr const char* grid_gamma = "/grid/gamma_bar";
@@ -44,20 +46,12 @@ constexpr const char* attr_exact_zone_band = "exact_zone_band";
 constexpr const char* attr_exact_zone_x = "exact_zone_x";
 constexpr const char* attr_c_max = "c_max_over_rho";
 
-/// FNV-1a 64-bit hash as 16 lower-case hex digits (the spec hash).
-inline std::string fnv1a64_hex(const std::string& s) {
-  std::uint64_t h = 1469598103934665603ULL;
-  for (unsigned char c : s) {
-    h ^= c;
-    h *= 1099511628211ULL;
-  }
-  char b[17];
-  std::snprintf(b, sizeof b, "%016llx", static_cast<unsigned long long>(h));
-  return b;
-}
+/// XXH3-64 (seed 0) of n bytes, as 16 lower-case hex digits: the spec hash and the dataset checksums.
+std::string xxh3_64_hex(const void* data, std::size_t n);
+inline std::string xxh3_64_hex(const std::string& s) { return xxh3_64_hex(s.data(), s.size()); }
 
 }  // namespace adhroll::detail::schema
 
 namespace adhroll::detail {
-using schema::fnv1a64_hex;
+using schema::xxh3_64_hex;
 }
