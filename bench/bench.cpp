@@ -13,6 +13,7 @@
 
 #include "adhroll/asperity.hpp"
 #include "adhroll/cylinder.hpp"
+#include "adhroll/detail/family.hpp"
 #include "adhroll/exact.hpp"
 #include "adhroll/table.hpp"
 #include "build_info.hpp"
@@ -34,8 +35,8 @@ constexpr long long kN = 5000;
 constexpr double kPaperLoad_over_EstarR2 = 1.25e-4;
 constexpr double kSigmaOverR = 0.01;
 
-// Lambda band that binding leaves to the exact curve: lambda_1/fold_band .. lambda_1*fold_band with the
-// default spec's fold_band = 1.1 around lambda_1 = 0.93795 (generator/spec.hpp).
+// The band around the fold switch lambda_1 = 0.93795 (x/÷ 1.1) where format-1 tables bound each material's
+// own exact curve (~500 us); the table now interpolates there like everywhere else.
 constexpr double kFoldBandLo = 0.853, kFoldBandHi = 1.032;
 
 // --- the lookup floor -----------------------------------------------------------------------------
@@ -122,13 +123,11 @@ const AsperityInputs& paper_asperity() {
   return in;
 }
 
-// Share of the inputs that the table answers with the exact solve (Fig. 4's lambda = 1.13 lies in the exact
-// zone around the fold switch): they cost about as much as BM_AsperityExact's calls.
+// Share of the inputs that the table answers with the exact solve instead of a lookup (the counter is 0 for
+// every material of the default table's domain: it reaches c = 10 rho, and nothing near lambda_1 is solved).
 double exact_zone_share(const AsperityInputs& in) {
-  const std::string& spec = TableSet::embedded().info().spec;
-  const double band = std::stod(bench::spec_value(spec, "exact_zone_band")), x = std::stod(bench::spec_value(spec, "exact_zone_x"));
   double n = 0;
-  for (double c : in.c_over_rho) n += bench::in_exact_zone(in.exact, c, band, x) ? 1.0 : 0.0;
+  for (double c : in.c_over_rho) n += in.table.solved_exactly(c) ? 1.0 : 0.0;
   return n / static_cast<double>(in.c_over_rho.size());
 }
 
@@ -207,7 +206,7 @@ void bind_scenes(benchmark::State& state, BindSet set) {
     i = (i + 1) & kMask;
   }
   state.SetItemsProcessed(state.iterations());
-  // Share of the inputs whose lambda lies in the fold band (bound with the exact curve, ~100x slower).
+  // Share of the inputs whose lambda lies in the fold band.
   double band = 0;
   for (const auto& x : m) band += in_fold_band(x) ? 1.0 : 0.0;
   state.counters["fold_band_share"] = band / static_cast<double>(kPoints);
@@ -217,11 +216,11 @@ void bind_scenes(benchmark::State& state, BindSet set) {
 void BM_SceneBind(benchmark::State& state) { bind_scenes(state, BindSet::domain); }
 BENCHMARK(BM_SceneBind)->Unit(benchmark::kMicrosecond);
 
-// The same draw without the fold band: a material bound by interpolating the tabulated family.
+// The same draw without the fold band.
 void BM_SceneBindTabulated(benchmark::State& state) { bind_scenes(state, BindSet::tabulated); }
 BENCHMARK(BM_SceneBindTabulated)->Unit(benchmark::kMicrosecond);
 
-// lambda log-uniform in the fold band [0.853, 1.032]: binding solves the material's own exact curve.
+// lambda log-uniform in the fold band [0.853, 1.032].
 void BM_SceneBindFoldBand(benchmark::State& state) { bind_scenes(state, BindSet::fold_band); }
 BENCHMARK(BM_SceneBindFoldBand)->Unit(benchmark::kMicrosecond);
 
@@ -360,8 +359,11 @@ int main(int argc, char** argv) {
   benchmark::AddCustomContext("compiler", ADHROLL_BENCH_COMPILER);
   benchmark::AddCustomContext("cxx_flags", ADHROLL_BENCH_CXX_FLAGS);
   const TableInfo& info = TableSet::embedded().info();
-  benchmark::AddCustomContext("table", info.source + ": " + std::to_string(info.n_lambda) + " lambda x " +
-                                           std::to_string(info.n_x) + " nodes, " + std::to_string(info.bytes) + " bytes");
+  benchmark::AddCustomContext("table", info.source + ": " + std::to_string(info.n_lambda) + " lambda nodes x " +
+                                           std::to_string(info.n_octaves) + " octaves of degree " + std::to_string(info.octave_degree) +
+                                           ", " + std::to_string(info.bytes) + " bytes");
+  // The hot paths are multiversioned (detail/family.hpp): which clone this CPU runs.
+  benchmark::AddCustomContext("hot_path_isa", detail::hot_path_isa());
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
   return 0;

@@ -1,6 +1,9 @@
 #include "build.hpp"
 
 #include <algorithm>
+#include <array>
+#include <cstdint>
+#include <cstdio>
 #include <atomic>
 #include <cmath>
 #include <exception>
@@ -20,9 +23,8 @@ double log_spaced(double lo, double hi, int n, int i) {
   return std::exp(std::log(lo) + (std::log(hi) - std::log(lo)) * i / (n - 1));
 }
 
-std::string where(double lambda, double x) {
-  return "lambda = " + detail::format_double(lambda) + ", x = " + detail::format_double(x) + " (c/D - c_s/D = " +
-         detail::format_double(std::pow(x, 6)) + ")";
+std::string where(double lambda, double y) {
+  return "lambda = " + detail::format_double(lambda) + ", y = c/D - c_s/D = " + detail::format_double(y);
 }
 
 }  // namespace
@@ -54,40 +56,42 @@ void lambda_range(const Spec& s, double& lo, double& hi) {
   hi = maugis_lambda(s.gamma_bar_min, s.p0_bar_max);
 }
 
+namespace {
+
+// Nodes of one side of lambda_1: from s = gap to 4 steps beyond s_far (at least a full stencil).
+std::size_t side_count(const Spec& s, double xi_lo, double s_far) {
+  const double xi_far = s_far > s.lambda_switch_gap ? detail::xi_of_s(s_far) : xi_lo;
+  const std::size_t n = static_cast<std::size_t>(std::ceil((xi_far - xi_lo) / s.lambda_step)) + 1 + detail::kLambdaStencil / 2;
+  return std::max<std::size_t>(n, detail::kLambdaStencil);
+}
+
+}  // namespace
+
 detail::CurveFamily build_family(const Spec& s, int threads, const Progress& progress) {
   double lmin, lmax;
   lambda_range(s, lmin, lmax);
-  const double l2 = lambda_landing_switch(), l1 = lambda_fold_switch();
-  // Pieces: split at the landing switch; leave out the band around the fold switch (spec.hpp).
-  std::vector<std::pair<double, double>> spans = {{lmin, l2}, {l2, l1 / s.fold_band}, {l1 * s.fold_band, lmax}};
   detail::CurveFamily f;
-  f.fold_band = s.fold_band;
-  f.exact_zone_band = s.exact_zone_band;
-  f.exact_zone_x = s.exact_zone_x;
-  for (auto [lo, hi] : spans) {
-    lo = std::max(lo, lmin);
-    hi = std::min(hi, lmax);
-    if (!(hi > lo)) continue;
-    const double a = std::log(lo), b = std::log(hi);
-    const int n = std::max(detail::kLambdaStencil, static_cast<int>(std::ceil((b - a) / std::log(10.0) * s.lambda_nodes_per_decade)) + 1);
-    f.pieces.push_back({a, b, f.lambda.size(), static_cast<std::size_t>(n)});
-    for (int i = 0; i < n; ++i) f.lambda.push_back(i == 0 ? lo : i == n - 1 ? hi : std::exp(a + (b - a) * i / (n - 1)));
-  }
-  // x range: delta up to c_max/D_min, D smallest at the grid's smallest gamma and p0; delta_s >= -2/(pi lambda_min)
+  f.lambda_1 = lambda_fold_switch();
+  f.xi_lo = detail::xi_of_s(s.lambda_switch_gap);
+  f.xi_step = s.lambda_step;
+  f.degree = s.octave_degree;
+  f.below = {1, side_count(s, f.xi_lo, std::log(f.lambda_1 / lmin))};
+  f.above = {1 + f.below.count, side_count(s, f.xi_lo, std::log(lmax / f.lambda_1))};
+  f.lambda.push_back(f.lambda_1);
+  for (std::size_t j = 0; j < f.below.count; ++j) f.lambda.push_back(f.side_lambda(false, j));
+  for (std::size_t j = 0; j < f.above.count; ++j) f.lambda.push_back(f.side_lambda(true, j));
+  // y range: up to c_max/D at the grid's smallest D (smallest gamma and p0), above the lowest piece start.
   const Material corner(s.gamma_bar_min, s.p0_bar_min);
-  const double y_max = s.c_max_over_rho / corner.scales().D_over_rho + 2.0 / (3.141592653589793 * lmin);
-  f.n_x = static_cast<std::size_t>(s.curve_nodes);
-  f.x_step = std::pow(y_max, 1.0 / 6.0) / static_cast<double>(f.n_x - 1);
-  f.delta_max = std::pow(f.x_step * static_cast<double>(f.n_x - 1), 6);
-  f.nodes.assign(f.lambda.size() * f.n_x * detail::kComponents, 0.0);
+  f.octave_hi = detail::octave_of(detail::y_max_bound(s.c_max_over_rho / corner.scales().D_over_rho, lmin, lmax)) + 1;
+  f.coeffs.assign(static_cast<std::size_t>(f.n_octaves()) * f.n_nodes() * f.node_stride(), 0.0);
 
   std::atomic<std::size_t> done{0};
-  parallel_for(f.lambda.size(), threads, [&](std::size_t i) {
+  parallel_for(f.n_nodes(), threads, [&](std::size_t i) {
     const MaugisCurve c(f.lambda[i]);
     c.check_single_fold();
-    // Throws, naming lambda and x, if the stable branch's parameter is not monotone in c.
-    detail::exact_nodes(c, f.x_step, 0, f.n_x, f.nodes.data() + i * f.n_x * detail::kComponents);
-    if (progress) progress("curves", ++done, f.lambda.size());
+    // Throws, naming lambda and y, if the stable branch's parameter is not monotone in c.
+    detail::fit_curve(c, f.degree, f.octave_hi, f.at(detail::kOctaveLo, i), f.n_nodes() * f.node_stride());
+    if (progress) progress("curves", ++done, f.n_nodes());
   });
   return f;
 }
@@ -113,72 +117,93 @@ GridScalars build_grid(const Spec& s, int threads, const Progress& progress) {
 }
 
 VerifyReport verify_family(const detail::CurveFamily& f, int threads, double tol, const Progress& progress) {
-  const std::size_t nl = f.lambda.size();
-  std::vector<VerifyReport> per(nl);
+  // The lambdas checked: on each side, every node and the mid-point to the next one (in xi), and two points
+  // between lambda_1 and the side's first node.
+  std::vector<double> lambdas = {f.lambda_1};
+  for (const bool above : {false, true}) {
+    const detail::LambdaSide& side = above ? f.above : f.below;
+    const double sign = above ? 1.0 : -1.0;
+    const double s0 = std::fabs(std::log(f.lambda[side.first] / f.lambda_1));
+    for (double frac : {0.5, 1e-3}) lambdas.push_back(f.lambda_1 * std::exp(sign * s0 * frac));
+    // The last kLambdaStencil/2 nodes are beyond the table's domain (build_family): they are not checked.
+    for (std::size_t j = 0; j + detail::kLambdaStencil / 2 < side.count; ++j) {
+      lambdas.push_back(f.lambda[side.first + j]);
+      lambdas.push_back(f.lambda_1 * std::exp(sign * detail::s_of_xi(f.xi_lo + f.xi_step * (static_cast<double>(j) + 0.5))));
+    }
+  }
+  const detail::CellMap map = detail::make_cell_map(f.degree);
+  std::vector<VerifyReport> per(lambdas.size());
   std::atomic<std::size_t> done{0};
-  parallel_for(nl, threads, [&](std::size_t i) {
+  parallel_for(lambdas.size(), threads, [&](std::size_t i) {
     VerifyReport& r = per[i];
-    const double lambda = f.lambda[i];
-    // 1. Finite values; the contact radius never shrinks as c grows on the stable branch. (q itself need
-    //    not be monotone: near DMT onset dq/dc < 0. The stable branch's monotone parameter is checked
-    //    in build_family.)
-    for (std::size_t j = 0; j < f.n_x; ++j) {
-      const double* a = f.node(i, j);
-      for (std::size_t k = 0; k < detail::kComponents; ++k)
-        if (!std::isfinite(a[k])) detail::fail(ErrorKind::internal, "non-finite table value at " + where(lambda, f.x_step * j));
-      if (j > 0) {
-        const double x0 = f.x_step * (j - 1), x1 = f.x_step * j;
-        const double A0 = f.node(i, j - 1)[detail::kAt] * detail::hertz_scale_A(x0 * x0 * x0);
-        const double A1 = a[detail::kAt] * detail::hertz_scale_A(x1 * x1 * x1);
-        if (!(A1 >= A0))
-          detail::fail(ErrorKind::internal, "contact radius decreases with c at " + where(lambda, x1));
-      }
-    }
-    // 2. Mid-cell spot checks against the exact model: at this node's lambda (mid-x) and, for all but the
-    //    last node of a piece, at the mid-point in log(lambda) to the next node.
-    std::vector<double> curve(f.n_x * detail::kComponents);
-    const std::size_t p = detail::piece_of(f, std::log(lambda));
-    const bool last_in_piece = (i + 1 == f.pieces[p].first + f.pieces[p].count);
-    const int n_lambda_checks = last_in_piece ? 1 : 2;
-    for (int m = 0; m < n_lambda_checks; ++m) {
-      const double ll = m == 0 ? std::log(lambda) : 0.5 * (std::log(lambda) + std::log(f.lambda[i + 1]));
-      const double lam = std::exp(ll);
-      const detail::LambdaStencil st = detail::lambda_stencil(f, p, ll);
-      detail::interpolate_curve(f, st, curve.data());
-      const MaugisCurve c(lam);
-      if (m == 1) c.check_single_fold();
-      const double delta_s = detail::piece_start(c).delta_s;
-      // The runtime solves the exact model below this x for lambda near the fold switch (table.cpp).
-      const bool zone = std::fabs(ll - std::log(lambda_fold_switch())) < std::log(f.exact_zone_band);
-      const double x_exact = zone ? f.exact_zone_x : 0.0;
-      for (std::size_t j = 0; j + 1 < f.n_x; ++j) {
-        // mid-cell in x, plus a point near the cell's start (denser checks near the fold)
-        for (double frac : {0.5, 0.1}) {
-          const double x = f.x_step * (static_cast<double>(j) + frac);
-          if (x < x_exact) continue;
-          const double y = std::pow(x, 6);
-          const MaugisPoint ex = c.stable(delta_s + y);
-          const detail::PA v = detail::eval_curve(curve.data(), f.n_x, 1.0 / f.x_step, y);
-          const double eP = std::fabs(v.P - ex.P) / std::max(std::fabs(ex.P), 1.0);
-          const double eA = std::fabs(v.A - ex.A) / std::max(ex.A, 1.0);
-          if (!(eP <= tol) || !(eA <= tol))
-            detail::fail(ErrorKind::internal, "interpolation error " + detail::format_double(std::max(eP, eA)) +
-                                                  " above the tolerance " + detail::format_double(tol) + " at " + where(lam, x));
-          r.max_err_P = std::max(r.max_err_P, eP);
-          r.max_err_A = std::max(r.max_err_A, eA);
-          r.checks += 1;
+    const MaugisCurve c(lambdas[i]);
+    c.check_single_fold();
+    const detail::PieceStart ps = detail::piece_start(c);
+    const double delta_s = ps.delta_s;
+    const std::vector<double> cells = detail::bind_cells(f, map, detail::lambda_stencil(f, lambdas[i], c.fold_on_no_contact()),
+                                                         f.octave_hi, c.contact(ps.theta), 1.0, 1.0);
+    std::uint64_t seed = 0x9E3779B97F4A7C15ull * (i + 1);
+    const auto uniform = [&seed] {  // splitmix64: the same checks on every platform
+      std::uint64_t z = (seed += 0x9E3779B97F4A7C15ull);
+      z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+      z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+      return static_cast<double>((z ^ (z >> 31)) >> 11) * 0x1.0p-53;
+    };
+    const auto error = [&](double delta) {
+      const double y = std::max(delta - delta_s, detail::kYMin);
+      const detail::QA v = detail::eval_cells(cells.data(), y);
+      const MaugisPoint e = c.stable(delta);
+      return std::array<double, 2>{std::fabs(v.q - e.P) / std::max(std::fabs(e.P), 1.0), std::fabs(v.a - e.A) / std::max(e.A, 1.0)};
+    };
+    for (int e = -50; e < f.octave_hi; ++e)
+      for (int k = 0; k < 3; ++k) {
+        const double delta = delta_s + detail::y_at(e, 2.0 * uniform() - 1.0), y = delta - delta_s;
+        if (!(y > 0)) continue;
+        const std::array<double, 2> err = error(delta);
+        double allowed = tol;
+        if (y < 1e-10) {
+          // The fold floor: the state's sensitivity to 8 ulps of delta_s, the rounding of the fold's own
+          // position (and the exact solve's resolution there), which no table can beat.
+          const MaugisPoint p = c.stable(delta);
+          const double floor = detail::fold_floor(p, delta_s);
+          allowed += floor;
+          r.max_floor_excess = std::max(r.max_floor_excess, std::max(err[0], err[1]) - floor);
+        } else {
+          if (std::max(err[0], err[1]) > std::max(r.max_err_P, r.max_err_A)) {
+            r.worst_lambda = lambdas[i];
+            r.worst_y = y;
+          }
+          r.max_err_P = std::max(r.max_err_P, err[0]);
+          r.max_err_A = std::max(r.max_err_A, err[1]);
         }
+        if (!(err[0] <= allowed) || !(err[1] <= allowed))
+          detail::fail(ErrorKind::internal, "interpolation error " + detail::format_double(std::max(err[0], err[1])) + " above the tolerance " +
+                                                detail::format_double(allowed) + " at " + where(lambdas[i], y));
+        r.checks += 1;
       }
-    }
-    if (progress) progress("verify", ++done, nl);
+    if (progress) progress("verify", ++done, lambdas.size());
   });
   VerifyReport total;
   for (const auto& r : per) {
+    if (std::max(r.max_err_P, r.max_err_A) > std::max(total.max_err_P, total.max_err_A)) {
+      total.worst_lambda = r.worst_lambda;
+      total.worst_y = r.worst_y;
+    }
     total.max_err_P = std::max(total.max_err_P, r.max_err_P);
     total.max_err_A = std::max(total.max_err_A, r.max_err_A);
+    total.max_floor_excess = std::max(total.max_floor_excess, r.max_floor_excess);
     total.checks += r.checks;
   }
   return total;
+}
+
+std::string summary(const detail::CurveFamily& f, const VerifyReport& r) {
+  char b[400];
+  std::snprintf(b, sizeof b,
+                "%zu lambda nodes x %d octaves (degree %d); %ld spot checks, max error q %.2e, a %.2e (normalized, y >= 1e-10; "
+                "worst at lambda = %.6g, y = %.3g), below y = 1e-10 at most %.2e above the fold floor",
+                f.n_nodes(), f.n_octaves(), f.degree, r.checks, r.max_err_P, r.max_err_A, r.worst_lambda, r.worst_y, r.max_floor_excess);
+  return b;
 }
 
 }  // namespace adhroll::gen

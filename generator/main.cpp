@@ -99,8 +99,7 @@ int main(int argc, char** argv) {
     const gen::GridScalars grid = gen::build_grid(spec, threads, progress);
     const gen::VerifyReport rep = gen::verify_family(fam, threads, spec.verify_tolerance, progress);
     const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    std::fprintf(stderr, "adhroll-generate: %zu lambda nodes x %zu curve nodes; %ld spot checks, max error q %.2e, a %.2e (normalized); %.1f s on %d threads\n",
-                 fam.lambda.size(), fam.n_x, rep.checks, rep.max_err_P, rep.max_err_A, secs, threads);
+    std::fprintf(stderr, "adhroll-generate: %s; %.1f s on %d threads\n", gen::summary(fam, rep).c_str(), secs, threads);
 
     // Atomic write: temporary file beside --out, renamed when complete.
     const std::size_t slash = out.find_last_of('/');

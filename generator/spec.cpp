@@ -36,12 +36,10 @@ std::string Spec::canonical() const {
     << "p0_bar_min = " << num(p0_bar_min) << "\n"
     << "p0_bar_max = " << num(p0_bar_max) << "\n"
     << "p0_bar_count = " << p0_bar_count << "\n"
-    << "lambda_nodes_per_decade = " << num(lambda_nodes_per_decade) << "\n"
-    << "curve_nodes = " << curve_nodes << "\n"
     << "c_max_over_rho = " << num(c_max_over_rho) << "\n"
-    << "fold_band = " << num(fold_band) << "\n"
-    << "exact_zone_band = " << num(exact_zone_band) << "\n"
-    << "exact_zone_x = " << num(exact_zone_x) << "\n"
+    << "lambda_step = " << num(lambda_step) << "\n"
+    << "lambda_switch_gap = " << num(lambda_switch_gap) << "\n"
+    << "octave_degree = " << octave_degree << "\n"
     << "verify_tolerance = " << num(verify_tolerance) << "\n";
   return s.str();
 }
@@ -62,12 +60,10 @@ Spec parse_spec(const std::string& text, const std::string& origin) {
       {"p0_bar_min", {[&](double v) { s.p0_bar_min = v; }, 1e-12, 1e3, false}},
       {"p0_bar_max", {[&](double v) { s.p0_bar_max = v; }, 1e-12, 1e3, false}},
       {"p0_bar_count", {[&](double v) { s.p0_bar_count = static_cast<int>(v); }, 1, 10000, true}},
-      {"lambda_nodes_per_decade", {[&](double v) { s.lambda_nodes_per_decade = v; }, 2, 100000, false}},
-      {"curve_nodes", {[&](double v) { s.curve_nodes = static_cast<int>(v); }, 8, 1000000, true}},
       {"c_max_over_rho", {[&](double v) { s.c_max_over_rho = v; }, 1e-6, 10, false}},
-      {"fold_band", {[&](double v) { s.fold_band = v; }, 1, 2, false}},
-      {"exact_zone_band", {[&](double v) { s.exact_zone_band = v; }, 1, 4, false}},
-      {"exact_zone_x", {[&](double v) { s.exact_zone_x = v; }, 0, 2, false}},
+      {"lambda_step", {[&](double v) { s.lambda_step = v; }, 0.01, 2, false}},
+      {"lambda_switch_gap", {[&](double v) { s.lambda_switch_gap = v; }, 1e-12, 1e-2, false}},
+      {"octave_degree", {[&](double v) { s.octave_degree = static_cast<int>(v); }, 4, 20, true}},
       {"verify_tolerance", {[&](double v) { s.verify_tolerance = v; }, 1e-12, 1, false}},
   };
   std::istringstream in(text);

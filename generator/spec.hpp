@@ -12,22 +12,18 @@ struct Spec {
   int gamma_bar_count = 51;
   double p0_bar_min = 1e-3, p0_bar_max = 1.0;
   int p0_bar_count = 31;
-  // The lambda family: nodes per decade of lambda in each regime piece (uniform in log lambda).
-  double lambda_nodes_per_decade = 130;
-  // Curve resolution: nodes of x = (delta - delta_s)^(1/6) per curve.
-  int curve_nodes = 700;
   // The c range: from c^l up to c_max_over_rho for every material of the grid.
   double c_max_over_rho = 10.0;
-  // Near the fold switch lambda_1 = 0.93795 the fold and contact onset merge and the curve changes its
-  // local form on a scale that shrinks to zero at lambda_1 (family.hpp). The family leaves out
-  // lambda in [lambda_1/fold_band, lambda_1*fold_band]: a material there binds its own exact curve.
-  double fold_band = 1.1;
-  // Materials with lambda in [lambda_1/exact_zone_band, lambda_1*exact_zone_band] solve the exact model
-  // for states with x = (c/D - c_s/D)^(1/6) < exact_zone_x, next to the fold or onset.
-  double exact_zone_band = 1.15;
-  double exact_zone_x = 0.4;
-  // The generator refuses to write a table whose spot-check error exceeds this (normalized, Maugis units).
-  double verify_tolerance = 1e-7;
+  // The lambda family (runtime/include/adhroll/detail/family.hpp): nodes uniform in xi = ln s + s,
+  // s = |ln(lambda/lambda_1)|, lambda_step apart, from s = lambda_switch_gap on each side of the fold switch
+  // lambda_1 = 0.93795 (plus a node at lambda_1 itself), to 4 steps beyond the grid's lambda range.
+  double lambda_step = 0.12;
+  double lambda_switch_gap = 1e-8;
+  // Degree of the polynomial per octave of y = c/D - c_s/D and per function (q and a).
+  int octave_degree = 12;
+  // The generator refuses to write a table whose spot-check error exceeds this (normalized, Maugis units;
+  // below y = 1e-10, this plus the fold floor).
+  double verify_tolerance = 1e-9;
 
   /// The canonical text of the spec (what is hashed and stored in the file).
   std::string canonical() const;

@@ -510,19 +510,6 @@ struct H5Edit {
   void double_attr(const std::string& obj, const std::string& attr, double v) {
     put_attr(obj, attr, H5T_IEEE_F64LE, [&](hid_t a) { h5_check(H5Awrite(a, H5T_NATIVE_DOUBLE, &v), "write " + attr); });
   }
-  void int_dataset_row(const std::string& ds, hsize_t row, long long first, long long count) {
-    const hid_t d = h5_id(H5Dopen2(f, ds.c_str(), H5P_DEFAULT), ds);
-    const hid_t fs_ = H5Dget_space(d);
-    const hsize_t start[2] = {row, 0}, cnt[2] = {1, 2};
-    h5_check(H5Sselect_hyperslab(fs_, H5S_SELECT_SET, start, nullptr, cnt, nullptr), "hyperslab");
-    const hid_t ms = H5Screate_simple(2, cnt, nullptr);
-    const long long v[2] = {first, count};
-    h5_check(H5Dwrite(d, H5T_NATIVE_LLONG, ms, fs_, H5P_DEFAULT, v), "write row of " + ds);
-    H5Sclose(ms);
-    H5Sclose(fs_);
-    H5Dclose(d);
-    reseal(ds);
-  }
 };
 
 struct Corruption {
@@ -613,11 +600,12 @@ std::vector<Corruption> corruptions(const TableInfo& good) {
   v.push_back({"spec missing", copy_then([](H5Edit& e) { e.remove_attr("/", "spec"); }), {"missing attribute 'spec'"}, {}});
   // Missing datasets and groups.
   for (const std::string ds : {"/grid/gamma_bar", "/grid/p0_bar", "/grid/c_l", "/grid/pull_off", "/family/lambda",
-                               "/family/lambda_pieces", "/family/curves"})
+                               "/family/coefficients"})
     v.push_back({"missing " + ds, copy_then([ds](H5Edit& e) { e.remove(ds); }), {"missing dataset '" + ds + "'"}, {}});
   v.push_back({"missing group /family", copy_then([](H5Edit& e) { e.remove("/family"); }), {"missing dataset '/family/"}, {}});
   // Wrong shapes and types.
-  const hsize_t ng = good.n_gamma, np = good.n_p0, nl = good.n_lambda, nx = good.n_x;
+  const hsize_t ng = good.n_gamma, np = good.n_p0, nl = good.n_lambda, no = good.n_octaves,
+                nk = static_cast<hsize_t>(good.octave_degree) + 1;
   v.push_back({"/grid/dw with a wrong shape", copy_then([=](H5Edit& e) { e.replace("/grid/dw", {ng, np + 1}, 1.0); }),
                {"'/grid/dw'", "must have shape"}, {}});
   v.push_back({"/grid/c_r transposed", copy_then([=](H5Edit& e) { e.replace("/grid/c_r", {np, ng}, -0.01); }),
@@ -626,23 +614,37 @@ std::vector<Corruption> corruptions(const TableInfo& good) {
                {"'/grid/lambda'", "must have shape"}, {}});
   v.push_back({"/grid/p0_bar 2-D", copy_then([=](H5Edit& e) { e.replace("/grid/p0_bar", {np, 1}, 0.1); }),
                {"'/grid/p0_bar'", "must be 1-D"}, {}});
-  v.push_back({"/family/curves with 3 components", copy_then([=](H5Edit& e) { e.replace("/family/curves", {nl, nx, 3}, 0.0); }),
-               {"'/family/curves'", "must have shape"}, {}});
-  v.push_back({"/family/curves with one lambda too few", copy_then([=](H5Edit& e) { e.replace("/family/curves", {nl - 1, nx, 4}, 0.0); }),
-               {"'/family/curves'", "must have shape"}, {}});
+  v.push_back({"/family/coefficients with 3 functions", copy_then([=](H5Edit& e) { e.replace("/family/coefficients", {no, nl, 3, nk}, 0.0); }),
+               {"'/family/coefficients'", "must have shape"}, {}});
+  v.push_back({"/family/coefficients with one lambda too few",
+               copy_then([=](H5Edit& e) { e.replace("/family/coefficients", {no, nl - 1, 2, nk}, 0.0); }),
+               {"'/family/coefficients'", "must have shape"}, {}});
+  v.push_back({"/family/coefficients with one octave too few",
+               copy_then([=](H5Edit& e) { e.replace("/family/coefficients", {no - 1, nl, 2, nk}, 0.0); }),
+               {"'/family/coefficients'", "must have shape"}, {}});
+  v.push_back({"/family/coefficients of degree 30", copy_then([=](H5Edit& e) { e.replace("/family/coefficients", {no, nl, 2, 31}, 0.0); }),
+               {"'/family/coefficients'", "must have shape"}, {}});
   v.push_back({"/grid/lambda stored as integers", copy_then([=](H5Edit& e) { e.replace("/grid/lambda", {ng, np}, 1.0, H5T_STD_I32LE); }),
                {"'/grid/lambda'", "float"}, {}});
-  v.push_back({"/family/lambda_pieces with 3 columns", copy_then([](H5Edit& e) { e.replace("/family/lambda_pieces", {3, 3}, 1.0, H5T_STD_I64LE); }),
-               {"'/family/lambda_pieces'"}, {}});
-  v.push_back({"/family/lambda_pieces row out of range", copy_then([=](H5Edit& e) {
-                 e.int_dataset_row("/family/lambda_pieces", 0, 0, static_cast<long long>(nl) + 5);
-               }), {"'/family/lambda_pieces' row 0"}, {}});
+  v.push_back({"nodes_below one too many", copy_then([&good](H5Edit& e) {
+                 e.int_attr("/family", "nodes_below", static_cast<long long>(good.n_lambda));
+               }), {"'/family/lambda'", "nodes_below + nodes_above"}, {}});
+  v.push_back({"nodes_above below a stencil", copy_then([](H5Edit& e) { e.int_attr("/family", "nodes_above", 3); }),
+               {"'nodes_above'", "3", "[8, "}, {}});
+  v.push_back({"octave_hi out of range", copy_then([](H5Edit& e) { e.int_attr("/family", "octave_hi", 5000); }),
+               {"'octave_hi'", "5000"}, {}});
+  v.push_back({"octave_hi too low for c_max", copy_then([=](H5Edit& e) {
+                 e.int_attr("/family", "octave_hi", -60 + static_cast<long long>(no) - 3);
+                 e.replace("/family/coefficients", {no - 3, nl, 2, nk}, 0.0);
+               }), {"'/family/coefficients'", "does not reach c_max_over_rho"}, {}});
   // Non-finite values and broken axes.
-  v.push_back({"NaN in /family/curves", copy_then([](H5Edit& e) { e.set_element("/family/curves", 12345, std::nan("")); }),
-               {"'/family/curves' has a non-finite value at flat index 12345"}, {}});
-  v.push_back({"+inf in /family/curves (last element)", copy_then([=](H5Edit& e) {
-                 e.set_element("/family/curves", nl * nx * 4 - 1, HUGE_VAL);
-               }), {"'/family/curves' has a non-finite value at flat index " + std::to_string(nl * nx * 4 - 1)}, {}});
+  v.push_back({"NaN in /family/coefficients", copy_then([](H5Edit& e) { e.set_element("/family/coefficients", 12345, std::nan("")); }),
+               {"'/family/coefficients' has a non-finite value at flat index 12345"}, {}});
+  v.push_back({"+inf in /family/coefficients (last element)", copy_then([=](H5Edit& e) {
+                 e.set_element("/family/coefficients", no * nl * 2 * nk - 1, HUGE_VAL);
+               }), {"'/family/coefficients' has a non-finite value at flat index " + std::to_string(no * nl * 2 * nk - 1)}, {}});
+  v.push_back({"1e200 in /family/coefficients", copy_then([](H5Edit& e) { e.set_element("/family/coefficients", 777, 1e200); }),
+               {"'/family/coefficients'", "implausible value 9.99999", "flat index 777"}, {}});
   v.push_back({"NaN in /grid/c_l", copy_then([=](H5Edit& e) { e.set_element("/grid/c_l", 3 * np + 4, std::nan("")); }),
                {"'/grid/c_l' has a non-finite value at flat index " + std::to_string(3 * np + 4)}, {}});
   v.push_back({"-inf in /grid/dw", copy_then([](H5Edit& e) { e.set_element("/grid/dw", 0, -HUGE_VAL); }),
@@ -655,17 +657,23 @@ std::vector<Corruption> corruptions(const TableInfo& good) {
                {"'/grid/p0_bar' is not strictly increasing at index 1"}, {}});
   v.push_back({"/grid/gamma_bar negative", copy_then([](H5Edit& e) { e.set_element("/grid/gamma_bar", 0, -1.0); }),
                {"'/grid/gamma_bar' starts at -1"}, {}});
-  v.push_back({"/family/lambda not log-uniform", copy_then([](H5Edit& e) { e.set_element("/family/lambda", 3, 0.0); }),
-               {"'/family/lambda'"}, {}});
+  v.push_back({"/family/lambda node off its xi grid", copy_then([](H5Edit& e) { e.set_element("/family/lambda", 3, 0.5); }),
+               {"'/family/lambda' node 3 = 0.5", "is not at xi"}, {}});
+  v.push_back({"/family/lambda node 0 not lambda_1", copy_then([](H5Edit& e) { e.set_element("/family/lambda", 0, 0.9); }),
+               {"node 0 of '/family/lambda'", "fold switch"}, {}});
   // Attributes of the family and the domain.
-  v.push_back({"x_step negative", copy_then([](H5Edit& e) { e.double_attr("/family/curves", "x_step", -0.01); }),
-               {"'x_step'", "-0.01"}, {}});
-  v.push_back({"x_step NaN", copy_then([](H5Edit& e) { e.double_attr("/family/curves", "x_step", std::nan("")); }),
-               {"'x_step'", "nan"}, {}});
-  v.push_back({"x_step missing", copy_then([](H5Edit& e) { e.remove_attr("/family/curves", "x_step"); }),
-               {"missing attribute 'x_step' on '/family/curves'"}, {}});
-  v.push_back({"fold_band out of range", copy_then([](H5Edit& e) { e.double_attr("/family/curves", "fold_band", 7.0); }),
-               {"'fold_band'"}, {}});
+  v.push_back({"xi_step negative", copy_then([](H5Edit& e) { e.double_attr("/family", "xi_step", -0.01); }),
+               {"'xi_step'", "-0.01"}, {}});
+  v.push_back({"xi_step NaN", copy_then([](H5Edit& e) { e.double_attr("/family", "xi_step", std::nan("")); }),
+               {"'xi_step'", "nan"}, {}});
+  v.push_back({"xi_step changed", copy_then([](H5Edit& e) { e.double_attr("/family", "xi_step", 0.2); }),
+               {"'/family/lambda'", "is not at xi"}, {}});
+  v.push_back({"xi_step missing", copy_then([](H5Edit& e) { e.remove_attr("/family", "xi_step"); }),
+               {"missing attribute 'xi_step' on '/family'"}, {}});
+  v.push_back({"lambda_1 out of range", copy_then([](H5Edit& e) { e.double_attr("/family", "lambda_1", 70.0); }),
+               {"'lambda_1'", "70"}, {}});
+  v.push_back({"octave_lo changed", copy_then([](H5Edit& e) { e.int_attr("/family", "octave_lo", -50); }),
+               {"'octave_lo'", "-50", "[-60, -60]"}, {}});
   v.push_back({"c_max_over_rho above 10", copy_then([](H5Edit& e) { e.double_attr("/", "c_max_over_rho", 20.0); }),
                {"'c_max_over_rho'"}, {}});
   v.push_back({"c_max_over_rho NaN", copy_then([](H5Edit& e) { e.double_attr("/", "c_max_over_rho", std::nan("")); }),
@@ -741,8 +749,8 @@ TEST_CASE("corrupt-table messages name the dataset and the offending value", "[r
   const std::vector<Case> cases = {
       {"/grid/gamma_bar negative", [](H5Edit& e) { e.set_element("/grid/gamma_bar", 0, -1.0); }, {"'/grid/gamma_bar'", "-1"}},
       {"/grid/p0_bar zero", [](H5Edit& e) { e.set_element("/grid/p0_bar", 0, 0.0); }, {"'/grid/p0_bar'"}},
-      {"x_step negative", [](H5Edit& e) { e.double_attr("/family/curves", "x_step", -0.01); }, {"'x_step'", "-0.01"}},
-      {"fold_band 7", [](H5Edit& e) { e.double_attr("/family/curves", "fold_band", 7.0); }, {"'fold_band'", "7", "[1, 2]"}},
+      {"xi_step negative", [](H5Edit& e) { e.double_attr("/family", "xi_step", -0.01); }, {"'xi_step'", "-0.01"}},
+      {"xi_step 7", [](H5Edit& e) { e.double_attr("/family", "xi_step", 7.0); }, {"'xi_step'", "7", "(0, 2]"}},
       {"c_max_over_rho 20", [](H5Edit& e) { e.double_attr("/", "c_max_over_rho", 20.0); }, {"'c_max_over_rho'", "20"}},
   };
   int i = 0;
@@ -772,10 +780,10 @@ TEST_CASE("adhroll asperity --table with a corrupt file exits 2", "[reliability]
 
 // A flipped byte in a dataset's payload keeps every value finite and the shapes intact: only a checksum
 // can see it. Every dataset carries an XXH3-64 checksum of its values, verified at load.
-TEST_CASE("a flipped byte in the payload of /family/curves is detected", "[reliability][table][corrupt][checksum]") {
+TEST_CASE("a flipped byte in the payload of /family/coefficients is detected", "[reliability][table][corrupt][checksum]") {
   TempDir tmp;
   std::vector<unsigned char> b = read_bytes(default_table);
-  const std::size_t at = b.size() / 2;  // inside /family/curves, which holds ~99% of the file
+  const std::size_t at = b.size() / 2;  // inside /family/coefficients, which holds ~99% of the file
   b[at] ^= 0x01;                        // the lowest mantissa bit of some byte: a finite, plausible value
   const std::string p = tmp / "flipped.h5";
   write_bytes(p, b);

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "adhroll/asperity_eigen.hpp"
+#include "adhroll/detail/family.hpp"
 #include "adhroll/detail/schema.hpp"
 #include "adhroll/exact.hpp"
 #include "adhroll/table.hpp"
@@ -55,52 +56,138 @@ double gamma_for(double lambda, double p0) { return 9.0 * p0 * p0 / (2.0 * 3.141
 
 }  // namespace
 
-TEST_CASE("embedded default table matches the exact model over the whole domain (seeded sweep)", "[table][hard]") {
+namespace {
+
+// One state of the sweep against the exact model, with the bound that applies to it.
+struct Checked {
+  double err = 0, allowed = 0, y = 0;
+};
+
+// The table's state against the exact model's at c (rho units), both branches. Errors are normalized (q by
+// max(|q|, F), a by max(a, L)). The bound: 1e-9, plus, within y = c/D - c_s/D < 1e-10 of the piece start,
+// the fold floor (detail::fold_floor: the exact state's change over 8 ulps of delta_s, which rounds the fold's
+// own position and limits any method, the exact solve included).
+Checked check_state(const Asperity& a, const ExactAsperity& e, double c, bool approach) {
+  const AsperityState t = approach ? a.approach(c) : a.withdrawal(c), x = approach ? e.approach(c) : e.withdrawal(c);
+  // The same branch: none below the threshold, no_contact on the closed-form piece, contact on the tabulated one.
+  CHECK(static_cast<int>(t.branch) == static_cast<int>(x.branch));
+  const MaugisScales& s = e.material().scales();
+  Checked r;
+  r.err = std::max(std::fabs(t.q_over_Estar_rho2 - x.q_over_Estar_rho2) / std::max(std::fabs(x.q_over_Estar_rho2), s.F_over_Estar_rho2),
+                   std::fabs(t.a_over_rho - x.a_over_rho) / std::max(x.a_over_rho, s.L_over_rho));
+  r.allowed = 1e-9;
+  if (x.branch == Branch::contact) {
+    const double delta = std::fmax(c * (1.0 / s.D_over_rho), e.curve().delta_l());
+    const double delta_s = detail::piece_start(e.curve()).delta_s;
+    r.y = delta - delta_s;
+    if (r.y < 1e-10) r.allowed += detail::fold_floor(e.curve().stable(delta), delta_s);
+  } else {
+    r.y = HUGE_VAL;  // exact (closed form or zero): held to 1e-9 like the rest
+  }
+  return r;
+}
+
+}  // namespace
+
+TEST_CASE("embedded default table matches the exact model to 1e-9 over the whole domain (seeded sweep)", "[table][hard]") {
   const TableSet t = TableSet::embedded();
   const TableDomain& d = t.domain();
   std::mt19937_64 rng(20261214);
   std::uniform_real_distribution<double> u01(0.0, 1.0);
-  Errors err;
   const double l1 = lambda_fold_switch(), l2 = lambda_landing_switch();
-  const int materials = 1200, per_material = 90;  // 108000 points
+  double max_err = 0, max_floor_ratio = 0, worst_lambda = 0, worst_y = 0;
+  long states = 0, floor_states = 0;
+  const int materials = 1500, per_material = 80;
   for (int m = 0; m < materials; ++m) {
     double g, p;
     const int kind = m % 6;
-    if (kind < 3) {  // uniform over the rectangle (log)
+    if (kind < 2) {  // log-uniform over the rectangle
       g = log_uniform(rng, d.gamma_bar_min, d.gamma_bar_max);
       p = log_uniform(rng, d.p0_bar_min, d.p0_bar_max);
-    } else if (kind == 3) {  // corners
+    } else if (kind == 2) {  // the corners
       g = (m / 6) % 2 ? d.gamma_bar_min : d.gamma_bar_max;
       p = (m / 12) % 2 ? d.p0_bar_min : d.p0_bar_max;
-    } else {  // lambda next to the regime switches (and inside the fold band)
-      const double ls = kind == 4 ? l1 : l2;
-      const double lam = ls * std::exp(std::uniform_real_distribution<double>(-0.2, 0.2)(rng) * (u01(rng) < 0.5 ? 1.0 : 1e-3));
-      p = log_uniform(rng, 0.01, 1.0);
-      g = gamma_for(lam, p);
-      if (g < d.gamma_bar_min || g > d.gamma_bar_max) { g = log_uniform(rng, d.gamma_bar_min, d.gamma_bar_max); }
+    } else {  // the fold band: lambda within 1e-10..0.3 (relative) of lambda_1, both sides; and the landing switch
+      const double ls = kind == 5 ? l2 : l1;
+      const double lam = ls * std::exp((u01(rng) < 0.5 ? -1.0 : 1.0) * std::pow(10.0, -10.0 + 9.5 * u01(rng)));
+      do {
+        p = log_uniform(rng, d.p0_bar_min, d.p0_bar_max);
+        g = gamma_for(lam, p);
+      } while (g < d.gamma_bar_min || g > d.gamma_bar_max);
     }
     const Asperity a = t.asperity(g, p);
     const ExactAsperity e(Material(g, p));
     const double D = e.material().scales().D_over_rho;
     for (int k = 0; k < per_material; ++k) {
+      const auto near = [&](double c0) { return c0 + D * std::pow(10.0, -16.0 + 15.0 * u01(rng)) * (u01(rng) < 0.5 ? 1 : -1); };
       double c;
-      const int ck = k % 6;
-      if (ck == 0) c = e.c_l() + D * std::pow(10.0, std::uniform_real_distribution<double>(-12, -1)(rng));  // at the fold
-      else if (ck == 1) c = e.c_r() + D * std::pow(10.0, std::uniform_real_distribution<double>(-12, -1)(rng)) * (u01(rng) < 0.5 ? 1 : -1);
-      else if (ck == 2) c = e.c_contact() + D * std::pow(10.0, std::uniform_real_distribution<double>(-12, -1)(rng)) * (u01(rng) < 0.5 ? 1 : -1);
-      else if (ck == 3) c = e.c_l() + (1.0 - e.c_l()) * std::pow(u01(rng), 4.0);  // dense near the fold
-      else c = e.c_l() + (1.0 - e.c_l()) * u01(rng);
-      c = std::min(std::max(c, e.c_l()), 1.0);
-      err.add(e.material(), a.withdrawal(c), e.withdrawal(c));
-      err.add(e.material(), a.approach(c), e.approach(c));
+      switch (k % 8) {
+        case 0: c = e.c_l() + D * std::pow(10.0, -16.0 + 15.0 * u01(rng)); break;  // c -> c^l
+        case 1: c = near(e.c_r()); break;
+        case 2: c = near(e.c_contact()); break;
+        case 3: c = e.c_l() + (e.c_r() - e.c_l()) * u01(rng); break;  // the hysteresis band
+        case 4: c = e.c_r() + std::pow(10.0, std::log10(1e-6) + (1.0 - std::log10(1e-6)) * u01(rng)); break;  // up to 10 rho
+        case 5: c = Asperity::max_c_over_rho * (1.0 - 1e-3 * u01(rng)); break;  // the top of the range
+        case 6: c = std::nextafter(k % 16 < 8 ? e.c_l() : e.c_contact(), HUGE_VAL); break;
+        default: c = e.c_l() + (Asperity::max_c_over_rho - e.c_l()) * u01(rng); break;
+      }
+      c = std::min(c, Asperity::max_c_over_rho);
+      for (const bool approach : {false, true}) {
+        const Checked r = check_state(a, e, c, approach);
+        INFO("gamma/(p0 rho) = " << g << ", p0/E* = " << p << ", lambda = " << a.lambda() << ", c/rho = " << c << ", y = " << r.y);
+        CHECK(r.err <= r.allowed);
+        ++states;
+        if (r.y >= 1e-10 && r.err > max_err) {
+          max_err = r.err;
+          worst_lambda = a.lambda();
+          worst_y = r.y;
+        }
+        if (r.y < 1e-10) {
+          ++floor_states;
+          max_floor_ratio = std::max(max_floor_ratio, r.err / r.allowed);
+        }
+      }
     }
   }
-  const double max_q = *std::max_element(err.q.begin(), err.q.end()), max_a = *std::max_element(err.a.begin(), err.a.end());
-  WARN("table vs exact over " << err.q.size() << " states: q max " << max_q << " p99 " << Errors::quantile(err.q, 0.99)
-                              << "; a max " << max_a << " p99 " << Errors::quantile(err.a, 0.99));
-  // The runtime issue's accuracy bound: 1e-7 normalized on q and a.
-  CHECK(max_q <= 1e-7);
-  CHECK(max_a <= 1e-7);
+  WARN("table vs exact over " << states << " states: max " << max_err << " above the fold floor (at lambda = " << worst_lambda
+                              << ", y = " << worst_y << "); " << floor_states << " states within y < 1e-10 of the piece start, at most "
+                              << max_floor_ratio << " of their bound");
+  CHECK(max_err <= 1e-9);
+  CHECK(states == 2L * materials * per_material);
+}
+
+TEST_CASE("branch labels of table states are the exact model's at and next to every threshold", "[table]") {
+  const TableSet t = TableSet::embedded();
+  // lambda below lambda_1 (a closed-form no-contact piece before contact onset), at it, and above.
+  const double l1 = lambda_fold_switch();
+  for (const double lam : {0.05, 0.6, l1 * (1 - 1e-9), l1 * (1 + 1e-9), 1.127, 20.0}) {
+    const double p = lam < 0.1 ? 0.003 : lam > 10 ? 0.5 : 0.1, g = gamma_for(lam, p);
+    const Asperity a = t.asperity(g, p);
+    const ExactAsperity e(Material(g, p));
+    for (const double c0 : {e.c_l(), e.c_contact(), e.c_r()})
+      for (double c = c0, k = 0; k < 4; ++k, c = std::nextafter(c, HUGE_VAL)) {
+        for (const double x : {c, 2 * c0 - c}) {
+          INFO("lambda = " << lam << ", c/rho = " << x);
+          CHECK(static_cast<int>(a.withdrawal(x).branch) == static_cast<int>(e.withdrawal(x).branch));
+          CHECK(static_cast<int>(a.approach(x).branch) == static_cast<int>(e.approach(x).branch));
+        }
+      }
+  }
+}
+
+TEST_CASE("cells: index and position from a double's bits", "[table]") {
+  // y = 2^e (1 + (m + f)/8): cell (e - kOctaveLo) * 8 + m, t = 2 f - 1.
+  for (const int e : {detail::kOctaveLo, -30, -1, 0, 5, 20})
+    for (int m = 0; m < detail::kCellsPerOctave; ++m)
+      for (const double f : {0.0, 0.25, 0.5, 0.875}) {
+        const detail::CellPos pos = detail::cell_of(std::ldexp(1.0 + (m + f) / 8.0, e));
+        CHECK(pos.cell == static_cast<std::uint64_t>((e - detail::kOctaveLo) * 8 + m));
+        CHECK(pos.t == 2.0 * f - 1.0);  // exact: f has few bits
+      }
+  // The octave map the family is stored in: y = 2^e (1.5 + t/2).
+  CHECK(detail::y_at(-3, -1.0) == 0.125);
+  CHECK(detail::y_at(-3, 1.0) == 0.25);
+  CHECK(detail::octave_of(0.2) == -3);
 }
 
 TEST_CASE("bound scalars equal the exact model's (they are solved exactly at bind time)", "[table]") {
@@ -137,20 +224,41 @@ TEST_CASE("the grid datasets equal the exact model at the grid points", "[table]
 }
 
 TEST_CASE("batch calls give the scalar calls' results exactly", "[table]") {
-  const Asperity a = TableSet::embedded().asperity(0.01, 0.1);
-  std::vector<double> c;
-  for (int i = 0; i <= 400; ++i) c.push_back(-0.02 + 1.02 * std::pow(i / 400.0, 3));
-  std::vector<double> q(c.size()), r(c.size()), qr(c.size()), rr(c.size());
-  a.withdrawal(c.data(), c.size(), q.data(), r.data());
-  a.approach(c.data(), c.size(), qr.data(), rr.data());
-  for (std::size_t i = 0; i < c.size(); ++i) {
-    CHECK(q[i] == a.q_l(c[i]));
-    CHECK(r[i] == a.a_l(c[i]));
-    CHECK(qr[i] == a.q_r(c[i]));
-    CHECK(rr[i] == a.a_r(c[i]));
+  const TableSet t = TableSet::embedded();
+  for (const double g : {0.01, 0.5}) {  // lambda 1.13 (the paper's) and 0.14 (a no-contact piece)
+    const Asperity a = t.asperity(g, 0.1);
+    std::vector<double> c;
+    for (int i = 0; i <= 400; ++i) c.push_back(a.c_l() - 0.01 + (10.0 - a.c_l() + 0.01) * std::pow(i / 400.0, 3));
+    std::vector<double> q(c.size()), r(c.size()), qr(c.size()), rr(c.size());
+    a.withdrawal(c.data(), c.size(), q.data(), r.data());
+    a.approach(c.data(), c.size(), qr.data(), rr.data());
+    for (std::size_t i = 0; i < c.size(); ++i) {
+      CHECK(q[i] == a.q_l(c[i]));
+      CHECK(r[i] == a.a_l(c[i]));
+      CHECK(qr[i] == a.q_r(c[i]));
+      CHECK(rr[i] == a.a_r(c[i]));
+    }
+    // Either output may be null: the other is still written, and identical.
+    std::vector<double> q_only(c.size(), -1.0), a_only(c.size(), -1.0);
+    a.withdrawal(c.data(), c.size(), q_only.data(), nullptr);
+    a.withdrawal(c.data(), c.size(), nullptr, a_only.data());
+    a.withdrawal(c.data(), c.size(), nullptr, nullptr);  // nothing to write: still validates, writes nothing
+    CHECK(mismatches(q_only, q) == 0);
+    CHECK(mismatches(a_only, r) == 0);
   }
-  std::vector<double> bad = {0.0, std::nan("")};
+  const Asperity a = t.asperity(0.01, 0.1);
+  // n = 0 writes nothing and accepts null pointers.
+  std::vector<double> q(2, -7.0);
+  double c0 = 0.0;
+  a.withdrawal(&c0, 0, q.data(), q.data() + 1);
+  a.approach(nullptr, 0, nullptr, nullptr);
+  CHECK(q[0] == -7.0);
+  CHECK(q[1] == -7.0);
+  // A bad c anywhere: an error before anything is written; and c null with n > 0.
+  std::vector<double> bad = {0.0, 0.1, std::nan("")};
   REQUIRE_THROWS_AS(a.withdrawal(bad.data(), bad.size(), q.data(), nullptr), adhroll::Error);
+  CHECK(q[0] == -7.0);
+  REQUIRE_THROWS_WITH(a.approach(nullptr, 3, q.data(), nullptr), Catch::Contains("c is null"));
 }
 
 TEST_CASE("outside the domain: an error naming the domain, or the exact model on request", "[table]") {
@@ -192,14 +300,15 @@ TEST_CASE("regenerating the committed spec on one thread gives the committed dat
   const detail::CurveFamily fam = gen::build_family(spec, 1, nullptr);  // committed file: 2 threads
   const gen::GridScalars grid = gen::build_grid(spec, 1, nullptr);
   const h5::File f = h5::File::open_read(ADHROLL_DEFAULT_TABLE_PATH);
-  CHECK(mismatches(f.read_doubles(detail::schema::family_curves).data, fam.nodes) == 0);
+  CHECK(mismatches(f.read_doubles(detail::schema::family_coefficients).data, fam.coeffs) == 0);
   CHECK(mismatches(f.read_doubles(detail::schema::family_lambda).data, fam.lambda) == 0);
   CHECK(mismatches(f.read_doubles(detail::schema::grid_c_l).data, grid.c_l) == 0);
   CHECK(mismatches(f.read_doubles(detail::schema::grid_dw).data, grid.dw) == 0);
   CHECK(mismatches(f.read_doubles(detail::schema::grid_pull_off).data, grid.pull_off) == 0);
   CHECK(mismatches(f.read_doubles(detail::schema::grid_lambda).data, grid.lambda) == 0);
   CHECK(mismatches(f.read_doubles(detail::schema::grid_c_contact).data, grid.c_contact) == 0);
-  CHECK(f.read_double_attr(detail::schema::family_curves, detail::schema::attr_x_step) == fam.x_step);
+  CHECK(f.read_double_attr(detail::schema::family_group, detail::schema::attr_xi_step) == fam.xi_step);
+  CHECK(f.read_int_attr(detail::schema::family_group, detail::schema::attr_octave_hi) == fam.octave_hi);
 }
 
 TEST_CASE("Eigen batch overloads agree with the scalar calls and check sizes", "[table]") {

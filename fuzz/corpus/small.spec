@@ -1,5 +1,5 @@
 gamma_bar_count = 3
 p0_bar_count = 3
-lambda_nodes_per_decade = 8
-curve_nodes = 40
+lambda_step = 1
+octave_degree = 6
 verify_tolerance = 1

@@ -1,5 +1,7 @@
 #include "adhroll/asperity.hpp"
 
+#include <algorithm>
+#include <cfloat>
 #include <cmath>
 
 #include "adhroll/detail/check.hpp"
@@ -11,27 +13,31 @@ namespace {
 constexpr double half_pi = 1.570796326794896619231321691639751442;
 }
 
-Asperity::Asperity(const Material& m, std::shared_ptr<const std::vector<double>> nodes, std::size_t n_x,
-                   double x_step, double y_max, double y_exact)
-    : material_(m), curve_(m.lambda()), nodes_(std::move(nodes)), n_x_(n_x), y_max_(-1.0) {
+Asperity::Asperity(const Material& m) : material_(m), curve_(m.lambda()) {
   const MaugisScales& s = m.scales();
   D_ = s.D_over_rho;
   inv_D_ = 1.0 / s.D_over_rho;
   F_ = s.F_over_Estar_rho2;
   L_ = s.L_over_rho;
   delta_s_ = detail::piece_start(curve_).delta_s;
-  delta_onset_ = curve_.delta_onset();
   delta_l_ = curve_.delta_l();
   c_l_ = delta_l_ * D_;
   beta_star_ = curve_.beta_star();
-  half_pi_lambda_ = half_pi * curve_.lambda();
+  p_no_contact_ = -half_pi * curve_.lambda();
   no_contact_piece_ = curve_.fold_on_no_contact();
-  if (nodes_) {
-    node_data_ = nodes_->data();
-    inv_x_step_ = 1.0 / x_step;
-    y_max_ = y_max;
-    y_exact_ = y_exact;
-  }
+}
+
+void Asperity::bind(const detail::CurveFamily& f, const detail::CellMap& m) {
+  // The cells reach y = c/D - delta_s at c = max_c_over_rho (the top octave holding it), or the family's
+  // last octave if that is lower: beyond it, state() solves the exact model.
+  const double y_top = max_c_over_rho * inv_D_ - delta_s_;
+  const int octave_top = std::min(detail::octave_of(std::fmax(y_top, detail::kYMin)) + 1, f.octave_hi);
+  auto cells = std::make_shared<const std::vector<double>>(
+      detail::bind_cells(f, m, detail::lambda_stencil(f, curve_.lambda(), curve_.fold_on_no_contact()), octave_top,
+                         curve_.contact(detail::piece_start(curve_).theta), F_, L_));
+  cell_data_ = cells->data();
+  n_cells_ = cells->size() / detail::kCellStride;
+  cells_ = std::move(cells);
 }
 
 AsperityState Asperity::landing() const noexcept {
@@ -39,68 +45,80 @@ AsperityState Asperity::landing() const noexcept {
   return AsperityState{c_r(), p.P * F_, p.A * L_, p.B * L_, p.branch};
 }
 
-Asperity::PA Asperity::stable(double delta) const {
-  if (no_contact_piece_ && delta <= delta_onset_) {
+void Asperity::bad_c(double c) const {
+  detail::fail(ErrorKind::bad_argument, "c/rho = " + detail::format_double(c) + " is outside the supported range (-inf, " +
+                                            detail::format_double(max_c_over_rho) + "]");
+}
+
+namespace {
+/// Finite and <= max (NaN fails both comparisons).
+inline bool c_valid(double c) noexcept { return c <= Asperity::max_c_over_rho && c >= -DBL_MAX; }
+}  // namespace
+
+AsperityState Asperity::exact_state(double c, double delta) const {
+  const MaugisPoint p = curve_.stable(delta);
+  return AsperityState{c, p.P * F_, p.A * L_, 0.0, p.branch};
+}
+
+// Inlined into the multiversioned callers below.
+inline __attribute__((always_inline)) AsperityState Asperity::state(double c) const {
+  // delta of an interacting c: interaction is decided on c itself, and c/D may land an ulp below delta_l
+  // (clamped as the exact model does).
+  const double delta = std::fmax(c * inv_D_, delta_l_);
+  const double y = delta - delta_s_;
+  if (no_contact_piece_ && !(y > 0.0)) {
     // No-contact branch, closed form (GM2007 (2.10)): beta = beta* + sqrt(2 (delta - delta_l)), A = 0.
     const double b = beta_star_ + std::sqrt(2.0 * (delta - delta_l_));
-    return {-half_pi_lambda_ * b * b, 0.0};
+    return AsperityState{c, p_no_contact_ * b * b * F_, 0.0, 0.0, Branch::no_contact};
   }
-  const double y = delta - delta_s_;
-  if (y >= y_exact_ && y <= y_max_) {  // y_max_ < 0 without a table (exact fallback)
-    const detail::PA v = detail::eval_curve(node_data_, n_x_, inv_x_step_, y);
-    return {v.P, v.A};
-  }
-  const MaugisPoint p = curve_.stable(delta);  // exact fallback, or the exact zone near lambda_1
-  return {p.P, p.A};
+  // The cell from y's bits (detail/family.hpp); y below 2^-60 (the fold floor) is evaluated at 2^-60.
+  const detail::CellPos p = detail::cell_of(std::fmax(y, detail::kYMin));
+  if (p.cell >= n_cells_) return exact_state(c, delta);  // no cells (exact fallback), or beyond the table's c_max
+  const double* k = cell_data_ + p.cell * detail::kCellStride;
+  return AsperityState{c, detail::eval_cell(k, p.t), detail::eval_cell(k + detail::kCellCoeffs, p.t), 0.0, Branch::contact};
 }
 
-void Asperity::check_c(double c) const {
-  if (!std::isfinite(c) || c > max_c_over_rho)
-    detail::fail(ErrorKind::bad_argument, "c/rho = " + detail::format_double(c) + " is outside the supported range (-inf, " +
-                                              detail::format_double(max_c_over_rho) + "]");
+bool Asperity::solved_exactly(double c) const noexcept {
+  if (!cells_) return true;
+  const double y = std::fmax(c * inv_D_, delta_l_) - delta_s_;
+  return y > 0.0 && detail::cell_of(std::fmax(y, detail::kYMin)).cell >= n_cells_;
 }
 
-AsperityState Asperity::state(double c, double delta) const {
-  const PA v = stable(delta);
-  return AsperityState{c, v.P * F_, v.A * L_, 0.0, v.A > 0.0 ? Branch::contact : Branch::no_contact};
-}
-
-AsperityState Asperity::approach(double c) const {
-  check_c(c);
+ADHROLL_HOT_CLONES AsperityState Asperity::approach(double c) const {
+  if (!c_valid(c)) bad_c(c);
   if (c < c_r()) return AsperityState{c, 0, 0, 0, Branch::none};
-  return state(c, delta_of(c));
+  return state(c);
 }
 
-AsperityState Asperity::withdrawal(double c) const {
-  check_c(c);
+ADHROLL_HOT_CLONES AsperityState Asperity::withdrawal(double c) const {
+  if (!c_valid(c)) bad_c(c);
   if (c < c_l_) return AsperityState{c, 0, 0, 0, Branch::none};
-  return state(c, delta_of(c));
+  return state(c);
 }
 
 void Asperity::check_batch(const double* c, std::size_t n) const {
   if (n > 0 && c == nullptr) detail::fail(ErrorKind::bad_argument, "batch call: c is null with n > 0");
-  for (std::size_t i = 0; i < n; ++i) check_c(c[i]);
+  for (std::size_t i = 0; i < n; ++i)
+    if (!c_valid(c[i])) bad_c(c[i]);
+}
+
+ADHROLL_HOT_CLONES void Asperity::batch(const double* c, std::size_t n, double* q, double* a, double threshold) const {
+  for (std::size_t i = 0; i < n; ++i) {
+    AsperityState s{c[i], 0.0, 0.0, 0.0, Branch::none};
+    if (c[i] >= threshold) s = state(c[i]);
+    if (q) q[i] = s.q_over_Estar_rho2;
+    if (a) a[i] = s.a_over_rho;
+  }
 }
 
 void Asperity::approach(const double* c, std::size_t n, double* q, double* a) const {
   check_batch(c, n);
-  const double cr = c_r();
-  for (std::size_t i = 0; i < n; ++i) {
-    PA v{0.0, 0.0};
-    if (c[i] >= cr) v = stable(delta_of(c[i]));
-    if (q) q[i] = v.P * F_;
-    if (a) a[i] = v.A * L_;
-  }
+  batch(c, n, q, a, c_r());
 }
 
 void Asperity::withdrawal(const double* c, std::size_t n, double* q, double* a) const {
   check_batch(c, n);
-  for (std::size_t i = 0; i < n; ++i) {
-    PA v{0.0, 0.0};
-    if (c[i] >= c_l_) v = stable(delta_of(c[i]));
-    if (q) q[i] = v.P * F_;
-    if (a) a[i] = v.A * L_;
-  }
+  batch(c, n, q, a, c_l_);
 }
 
 }  // namespace adhroll

@@ -78,58 +78,65 @@ TableData load_table(const h5::File& f) {
   // The lambda family.
   CurveFamily& fam = t.family;
   fam.lambda = read_1d(f, sc::family_lambda);
-  if (!(fam.lambda.front() > 0)) bad(f, "dataset '/family/lambda' starts at " + format_double(fam.lambda.front()) + ": it must be > 0");
-  std::vector<hsize_t> pd;
-  const std::vector<long long> pieces = f.read_ints(sc::family_pieces, pd);
-  if (pd.size() != 2 || pd[1] != 2 || pd[0] < 1) bad(f, "dataset '/family/lambda_pieces' must have shape [n][2]");
-  std::size_t expect_first = 0;
-  for (std::size_t p = 0; p < pd[0]; ++p) {
-    const long long first = pieces[2 * p], count = pieces[2 * p + 1];
-    if (first != static_cast<long long>(expect_first) || count < detail::kLambdaStencil || first + count > static_cast<long long>(fam.lambda.size()))
-      bad(f, "dataset '/family/lambda_pieces' row " + std::to_string(p) + " is inconsistent with '/family/lambda'");
-    const auto fi = static_cast<std::size_t>(first), ci = static_cast<std::size_t>(count);
-    // Strictly increasing within a piece; a piece starts at or above the previous one's end (pieces
-    // meeting at the landing switch share that lambda; around the fold switch they leave a gap).
-    require_increasing(f, sc::family_lambda, std::vector<double>(fam.lambda.begin() + first, fam.lambda.begin() + first + count));
-    if (fi > 0 && !(fam.lambda[fi] >= fam.lambda[fi - 1]))
-      bad(f, "dataset '/family/lambda' decreases between pieces at index " + std::to_string(fi));
-    fam.pieces.push_back({std::log(fam.lambda[fi]), std::log(fam.lambda[fi + ci - 1]), fi, ci});
-    // Uniform in log(lambda), so that the index is computed, not searched.
-    const double du = (fam.pieces.back().log_lambda_hi - fam.pieces.back().log_lambda_lo) / static_cast<double>(ci - 1);
-    for (std::size_t i = 0; i < ci; ++i)
-      if (std::fabs(std::log(fam.lambda[fi + i]) - (fam.pieces.back().log_lambda_lo + du * static_cast<double>(i))) > 1e-9 * (1 + std::fabs(du * i)))
-        bad(f, "dataset '/family/lambda' is not uniform in log(lambda) within piece " + std::to_string(p));
-    expect_first += ci;
-  }
-  if (expect_first != fam.lambda.size()) bad(f, "dataset '/family/lambda_pieces' does not cover '/family/lambda'");
-  h5::Array curves = f.read_doubles(sc::family_curves);
-  if (curves.dims.size() != 3 || curves.dims[0] != fam.lambda.size() || curves.dims[2] != detail::kComponents || curves.dims[1] < 8)
-    bad(f, "dataset '/family/curves' must have shape [n_lambda][n_x][4] with n_x >= 8");
-  require_finite_all(f, sc::family_curves, curves.data);
-  // Scaled values are O(1) (they tend to constants in the Hertz tail); a bound far above that keeps
-  // every evaluation finite: Hermite, Lagrange weights and the Hertz scale (1 + w)^3 <= 1e12 cannot
-  // overflow from 1e100.
-  for (std::size_t i = 0; i < curves.data.size(); ++i)
-    if (!(std::fabs(curves.data[i]) <= 1e100))
-      bad(f, "dataset '/family/curves' has the implausible value " + format_double(curves.data[i]) + " at flat index " + std::to_string(i));
-  fam.n_x = static_cast<std::size_t>(curves.dims[1]);
-  fam.nodes = std::move(curves.data);
-  // A scalar attribute of /family/curves, checked against its valid range.
-  const auto curve_attr = [&](const char* name, double lo, double hi, bool open_lo) {
-    const double v = f.read_double_attr(sc::family_curves, name);
-    if (!(std::isfinite(v) && (open_lo ? v > lo : v >= lo) && v <= hi))
-      bad(f, std::string("attribute '") + name + "' on '/family/curves' = " + format_double(v) + " is outside " +
-                 (open_lo ? "(" : "[") + format_double(lo) + ", " + format_double(hi) + "]");
+  h5::Array co = f.read_doubles(sc::family_coefficients);
+  const std::string on = std::string("'") + sc::family_coefficients + "'";
+  const auto int_attr = [&](const char* name, long long lo, long long hi) {
+    const long long v = f.read_int_attr(sc::family_group, name);
+    if (v < lo || v > hi)
+      bad(f, std::string("attribute '") + name + "' on '/family' = " + std::to_string(v) + " is outside [" + std::to_string(lo) + ", " +
+                 std::to_string(hi) + "]");
     return v;
   };
-  fam.x_step = curve_attr(sc::attr_x_step, 0.0, 1.0, true);
-  fam.fold_band = curve_attr(sc::attr_fold_band, 1.0, 2.0, false);
-  fam.exact_zone_band = curve_attr(sc::attr_exact_zone_band, 1.0, 4.0, false);
-  fam.exact_zone_x = curve_attr(sc::attr_exact_zone_x, 0.0, 2.0, false);
-  fam.delta_max = std::pow(fam.x_step * static_cast<double>(fam.n_x - 1), 6);
+  const auto double_attr = [&](const char* name, double lo, double hi) {
+    const double v = f.read_double_attr(sc::family_group, name);
+    if (!(std::isfinite(v) && v > lo && v <= hi))
+      bad(f, std::string("attribute '") + name + "' on '/family' = " + format_double(v) + " is outside (" + format_double(lo) + ", " +
+                 format_double(hi) + "]");
+    return v;
+  };
+  fam.lambda_1 = double_attr(sc::attr_lambda_1, 0.0, 10.0);
+  static const double l1 = lambda_fold_switch();
+  if (std::fabs(fam.lambda_1 / l1 - 1.0) > 1e-14 || fam.lambda.front() != fam.lambda_1)
+    bad(f, "attribute 'lambda_1' = " + format_double(fam.lambda_1) + " (and node 0 of '/family/lambda') must be the fold switch lambda_1 = " +
+               format_double(l1));
+  fam.xi_lo = double_attr(sc::attr_xi_lo, -60.0, 0.0);
+  fam.xi_step = double_attr(sc::attr_xi_step, 0.0, 2.0);
+  fam.below = {1, static_cast<std::size_t>(int_attr(sc::attr_nodes_below, kLambdaStencil, 1 << 20))};
+  fam.above = {1 + fam.below.count, static_cast<std::size_t>(int_attr(sc::attr_nodes_above, kLambdaStencil, 1 << 20))};
+  if (1 + fam.below.count + fam.above.count != fam.lambda.size())
+    bad(f, "dataset '/family/lambda' has " + std::to_string(fam.lambda.size()) + " nodes, not 1 + nodes_below + nodes_above = " +
+               std::to_string(1 + fam.below.count + fam.above.count));
+  // Every side node where xi puts it: uniform in xi = ln s + s, so that the stencil is computed, not searched.
+  for (const bool above : {false, true}) {
+    const LambdaSide& side = above ? fam.above : fam.below;
+    for (std::size_t j = 0; j < side.count; ++j) {
+      const double lam = fam.lambda[side.first + j], s = std::log(lam / fam.lambda_1) * (above ? 1.0 : -1.0);
+      const double xi = fam.xi_lo + fam.xi_step * static_cast<double>(j);
+      if (!(s > 0) || !(std::fabs(xi_of_s(s) - xi) <= 1e-9 * (1.0 + std::fabs(xi))))
+        bad(f, "dataset '/family/lambda' node " + std::to_string(side.first + j) + " = " + format_double(lam) +
+                   " is not at xi = " + format_double(xi) + (above ? " above" : " below") + " lambda_1");
+    }
+  }
+  const long long olo = int_attr(sc::attr_octave_lo, kOctaveLo, kOctaveLo);
+  fam.octave_hi = static_cast<int>(int_attr(sc::attr_octave_hi, olo + 1, 1000));
+  if (co.dims.size() != 4 || co.dims[0] != static_cast<hsize_t>(fam.n_octaves()) || co.dims[1] != fam.lambda.size() ||
+      co.dims[2] != static_cast<hsize_t>(kFunctions) || co.dims[3] < 5 || co.dims[3] > static_cast<hsize_t>(kMaxOctaveDegree + 1))
+    bad(f, "dataset " + on + " must have shape [octave_hi - octave_lo = " + std::to_string(fam.n_octaves()) + "][n_lambda = " +
+               std::to_string(fam.lambda.size()) + "][2][degree + 1], degree in [4, " + std::to_string(kMaxOctaveDegree) + "]");
+  fam.degree = static_cast<int>(co.dims[3]) - 1;
+  require_finite_all(f, sc::family_coefficients, co.data);
+  // The octave polynomials are O(|q/F|) at most (about 1e10 at the top octave); a bound far above that keeps
+  // every evaluation finite: Lagrange weights, the cell map and the scales cannot overflow from 1e100.
+  for (std::size_t i = 0; i < co.data.size(); ++i)
+    if (!(std::fabs(co.data[i]) <= 1e100))
+      bad(f, "dataset " + on + " has the implausible value " + format_double(co.data[i]) + " at flat index " + std::to_string(i));
+  fam.coeffs = std::move(co.data);
+  t.cell_map = make_cell_map(fam.degree);
   in.n_lambda = fam.lambda.size();
-  in.n_x = fam.n_x;
-  in.bytes = fam.nodes.size() * sizeof(double);
+  in.n_octaves = static_cast<std::size_t>(fam.n_octaves());
+  in.octave_degree = fam.degree;
+  in.n_x = in.n_octaves * static_cast<std::size_t>(fam.degree + 1);
+  in.bytes = fam.coeffs.size() * sizeof(double);
 
   TableDomain& d = t.domain;
   d.gamma_bar_min = t.gamma_bar.front();
@@ -141,12 +148,19 @@ TableData load_table(const h5::File& f) {
   d.c_max_over_rho = f.read_double_attr("/", sc::attr_c_max);
   if (!(d.c_max_over_rho > 0 && d.c_max_over_rho <= ExactAsperity::max_c_over_rho))
     bad(f, "attribute 'c_max_over_rho' = " + format_double(d.c_max_over_rho) + " is outside (0, 10]");
-  // The family must cover the domain: lambda range, and c_max at the smallest D.
-  if (fam.lambda.front() > d.lambda_min * (1 + 1e-12) || fam.lambda.back() < d.lambda_max * (1 - 1e-12))
-    bad(f, "dataset '/family/lambda' does not cover the grid's lambda range");
+  // The family must cover the domain: the lambda range with a centred stencil on either side (4 nodes to
+  // spare), and c_max at the smallest D.
+  for (const double lam : {d.lambda_min, d.lambda_max}) {
+    const bool above = lam > fam.lambda_1;
+    const LambdaSide& side = above ? fam.above : fam.below;
+    const double s = std::fabs(std::log(lam / fam.lambda_1));
+    if (s > 0 && (xi_of_s(s) - fam.xi_lo) / fam.xi_step > static_cast<double>(side.count) - 1.0 - kLambdaStencil / 2)
+      bad(f, "dataset '/family/lambda' does not cover the grid's lambda range (lambda = " + format_double(lam) + ")");
+  }
   const Material corner(d.gamma_bar_min, d.p0_bar_min);
-  if (d.c_max_over_rho / corner.scales().D_over_rho > fam.delta_max)
-    bad(f, "dataset '/family/curves' does not reach c_max_over_rho at the grid's smallest scale D");
+  if (!(y_max_bound(d.c_max_over_rho / corner.scales().D_over_rho, d.lambda_min, d.lambda_max) < std::ldexp(1.0, fam.octave_hi)))
+    bad(f, "dataset " + on + " does not reach c_max_over_rho at the grid's smallest scale D (attribute 'octave_hi' = " +
+               std::to_string(fam.octave_hi) + ")");
   return t;
 }
 
@@ -171,20 +185,21 @@ void write_table(h5::File& f, const CurveFamily& fam, const GridDatasets& g, con
   f.write_doubles(sc::grid_dw, {ng, np}, g.dw.data(), "E* rho^3", "loss per approach-separation cycle dw/(E* rho^3)");
   f.write_doubles(sc::grid_pull_off, {ng, np}, g.pull_off.data(), "E* rho^2", "pull-off force: min of q/(E* rho^2) over the curve");
   f.write_doubles(sc::grid_c_contact, {ng, np}, g.c_contact.data(), "rho", "contact onset: lowest c/rho on the stable branch with a > 0");
-  f.write_doubles(sc::family_lambda, {fam.lambda.size()}, fam.lambda.data(), "1", "lambda nodes of the family; uniform in log(lambda) within each piece");
-  std::vector<long long> pieces;
-  for (const auto& p : fam.pieces) {
-    pieces.push_back(static_cast<long long>(p.first));
-    pieces.push_back(static_cast<long long>(p.count));
-  }
-  f.write_ints(sc::family_pieces, {fam.pieces.size(), 2}, pieces.data(), "1", "lambda pieces: [first node, node count]; split at lambda = 0.65519, with a gap around 0.93795");
-  f.write_doubles(sc::family_curves, {fam.lambda.size(), fam.n_x, detail::kComponents}, fam.nodes.data(), "Maugis units",
-                  "stable-branch curves [lambda][x][Pt, dPt/dx, At, dAt/dx], x = (c/D - c_s/D)^(1/6) = j x_step, "
-                  "Pt = (q/F)/(1+x^3)^3, At = (a/L)/(1+x^3); see tables/README.md");
-  f.write_double_attr(sc::family_curves, sc::attr_x_step, fam.x_step);
-  f.write_double_attr(sc::family_curves, sc::attr_fold_band, fam.fold_band);
-  f.write_double_attr(sc::family_curves, sc::attr_exact_zone_band, fam.exact_zone_band);
-  f.write_double_attr(sc::family_curves, sc::attr_exact_zone_x, fam.exact_zone_x);
+  f.write_doubles(sc::family_lambda, {fam.lambda.size()}, fam.lambda.data(), "1",
+                  "lambda nodes of the family: lambda_1, then nodes_below below it, then nodes_above above it, each side uniform in "
+                  "xi = ln s + s, s = |ln(lambda/lambda_1)|");
+  f.write_doubles(sc::family_coefficients,
+                  {static_cast<hsize_t>(fam.n_octaves()), fam.lambda.size(), static_cast<hsize_t>(kFunctions), static_cast<hsize_t>(fam.degree + 1)},
+                  fam.coeffs.data(), "Maugis units",
+                  "stable-branch curves [octave e][lambda][P = q/F, A = a/L][power k]: on the contact piece at y = c/D - c_s/D in "
+                  "[2^e, 2^(e+1)), P or A = sum_k coefficient t^k with t = 2 y / 2^e - 3; see tables/README.md");
+  f.write_double_attr(sc::family_group, sc::attr_lambda_1, fam.lambda_1);
+  f.write_double_attr(sc::family_group, sc::attr_xi_lo, fam.xi_lo);
+  f.write_double_attr(sc::family_group, sc::attr_xi_step, fam.xi_step);
+  f.write_int_attr(sc::family_group, sc::attr_nodes_below, static_cast<long long>(fam.below.count));
+  f.write_int_attr(sc::family_group, sc::attr_nodes_above, static_cast<long long>(fam.above.count));
+  f.write_int_attr(sc::family_group, sc::attr_octave_lo, kOctaveLo);
+  f.write_int_attr(sc::family_group, sc::attr_octave_hi, fam.octave_hi);
   f.flush();
 }
 
@@ -207,34 +222,16 @@ const TableDomain& TableSet::domain() const noexcept { return data_->domain; }
 Asperity TableSet::asperity(double g, double p, Fallback fallback) const {
   const Material m(g, p);
   const TableDomain& d = data_->domain;
-  const CurveFamily& fam = data_->family;
   const bool inside = g >= d.gamma_bar_min && g <= d.gamma_bar_max && p >= d.p0_bar_min && p <= d.p0_bar_max;
-  if (!inside) {
-    if (fallback == Fallback::exact) return Asperity(m, nullptr, 0, 0, 0, 0);
+  if (!inside && fallback != Fallback::exact)
     detail::fail(ErrorKind::out_of_domain,
                  "gamma/(p0 rho) = " + detail::format_double(g) + ", p0/E* = " + detail::format_double(p) +
                      " is outside the table's domain gamma/(p0 rho) in [" + detail::format_double(d.gamma_bar_min) + ", " +
                      detail::format_double(d.gamma_bar_max) + "], p0/E* in [" + detail::format_double(d.p0_bar_min) + ", " +
                      detail::format_double(d.p0_bar_max) + "] (pass Fallback::exact to use the exact model)");
-  }
-  const double lambda = m.lambda(), ll = std::log(lambda);
-  auto nodes = std::make_shared<std::vector<double>>(fam.n_x * detail::kComponents);
-  const std::size_t piece = detail::piece_of(fam, ll);
-  if (piece < fam.pieces.size()) {
-    detail::interpolate_curve(fam, detail::lambda_stencil(fam, piece, ll), nodes->data());
-  } else {
-    // The band around the fold switch is not tabulated: bind the material's own exact curve.
-    const MaugisCurve c(lambda);
-    detail::exact_nodes(c, fam.x_step, 0, fam.n_x, nodes->data());
-    for (std::size_t j = 0; j < fam.n_x; ++j) {
-      (*nodes)[j * detail::kComponents + detail::kdPt] *= fam.x_step;
-      (*nodes)[j * detail::kComponents + detail::kdAt] *= fam.x_step;
-    }
-  }
-  static const double l1 = lambda_fold_switch();
-  const bool zone = std::fabs(ll - std::log(l1)) < std::log(fam.exact_zone_band);
-  const double y_exact = zone ? std::pow(fam.exact_zone_x, 6) : 0.0;
-  return Asperity(m, std::move(nodes), fam.n_x, fam.x_step, fam.delta_max, y_exact);
+  Asperity a(m);  // the exact scalars: fold, landing, loss, pull-off
+  if (inside) a.bind(data_->family, data_->cell_map);
+  return a;
 }
 
 }  // namespace adhroll

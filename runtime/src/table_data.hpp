@@ -13,6 +13,7 @@ struct TableData {
   TableInfo info;
   TableDomain domain;
   CurveFamily family;
+  CellMap cell_map;                       // octave polynomial -> a bound material's cells (family's degree)
   std::vector<double> gamma_bar, p0_bar;  // the user's grid axes
 };
 

@@ -1,8 +1,9 @@
 // adhroll::Asperity: one material bound to a table ("a scene"), evaluated in nanoseconds.
-// Immutable; copies share the bound curve; every query is const, allocation-free and thread-safe.
+// Immutable; copies share the bound cells; every query is const, allocation-free and thread-safe.
 // Units: rho units (c/rho, q/(E* rho^2), a/rho, dw/(E* rho^3)), like ExactAsperity.
 #pragma once
 #include <cstddef>
+#include <cstdint>
 #include <memory>
 #include <vector>
 
@@ -11,6 +12,10 @@
 namespace adhroll {
 
 class TableSet;
+namespace detail {
+struct CurveFamily;
+struct CellMap;
+}  // namespace detail
 
 class Asperity {
  public:
@@ -19,7 +24,10 @@ class Asperity {
   const Material& material() const noexcept { return material_; }
   double lambda() const noexcept { return curve_.lambda(); }
   /// True when this scene evaluates the exact model (opt-in fallback outside the table's domain).
-  bool uses_exact_fallback() const noexcept { return !nodes_; }
+  bool uses_exact_fallback() const noexcept { return !cells_; }
+  /// True when the state at c/rho is solved exactly rather than looked up: the exact fallback, or a c above
+  /// the table's c_max_over_rho (never, for the default table: it reaches max_c_over_rho).
+  bool solved_exactly(double c_over_rho) const noexcept;
 
   // Scalars: solved exactly at bind time (Maugis-unit closed forms and root solves; not interpolated).
   double c_r() const noexcept { return -material_.gamma_bar(); }
@@ -41,32 +49,31 @@ class Asperity {
   double a_l(double c_over_rho) const { return withdrawal(c_over_rho).a_over_rho; }
 
   /// Batch calls: n states, written to q and a (either may be null). Validates every c first and
-  /// throws before writing anything if one is bad.
+  /// throws before writing anything if one is bad. The results are those of the scalar calls, bit for bit.
   void approach(const double* c_over_rho, std::size_t n, double* q, double* a) const;
   void withdrawal(const double* c_over_rho, std::size_t n, double* q, double* a) const;
 
  private:
   friend class TableSet;
-  struct PA { double P, A; };
-  Asperity(const Material& m, std::shared_ptr<const std::vector<double>> nodes, std::size_t n_x, double x_step,
-           double y_max, double y_exact);
-  void check_c(double c) const;
+  /// The exact scalars and scales; no cells (the exact fallback) until bind().
+  explicit Asperity(const Material& m);
+  /// Builds this material's cells from the family (detail/family.hpp).
+  void bind(const detail::CurveFamily& f, const detail::CellMap& m);
+  [[noreturn]] void bad_c(double c) const;
   void check_batch(const double* c, std::size_t n) const;
-  /// P, A (Maugis units) on the stable branch at delta >= delta_l.
-  PA stable(double delta) const;
-  AsperityState state(double c, double delta) const;
-  /// delta of an interacting c: interaction is decided on c itself, and the product may land an ulp
-  /// below delta_l.
-  double delta_of(double c) const noexcept { const double d = c * inv_D_; return d < delta_l_ ? delta_l_ : d; }
+  /// The stable state at c >= the branch's threshold (contact piece from the cells, no-contact piece in
+  /// closed form, the exact model without cells or beyond them).
+  AsperityState state(double c) const;
+  AsperityState exact_state(double c, double delta) const;
+  void batch(const double* c, std::size_t n, double* q, double* a, double threshold) const;
 
   Material material_;
   MaugisCurve curve_;
-  std::shared_ptr<const std::vector<double>> nodes_;  // [n_x][4], derivatives times x_step; null = exact
-  const double* node_data_ = nullptr;                 // nodes_->data(), kept alive by nodes_
-  std::size_t n_x_ = 0;
-  double inv_x_step_ = 0, y_max_ = 0, y_exact_ = 0;
+  std::shared_ptr<const std::vector<double>> cells_;  // [n_cells][q, a coefficients]; null = exact
+  const double* cell_data_ = nullptr;                 // cells_->data(), kept alive by cells_
+  std::uint64_t n_cells_ = 0;
   double D_, inv_D_, F_, L_, c_l_;
-  double delta_s_, delta_onset_, delta_l_, beta_star_, half_pi_lambda_;
+  double delta_s_, delta_l_, beta_star_, p_no_contact_;  // p_no_contact_ = -(pi/2) lambda
   bool no_contact_piece_;
 };
 

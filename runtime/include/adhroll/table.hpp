@@ -28,7 +28,10 @@ struct TableInfo {
   long long format_version = 0;
   std::string model, library_version, spec, spec_hash, created;
   std::size_t n_gamma = 0, n_p0 = 0;      ///< the user's grid
-  std::size_t n_lambda = 0, n_x = 0;      ///< the lambda family
+  std::size_t n_lambda = 0;               ///< lambda nodes of the family
+  std::size_t n_octaves = 0;              ///< octaves of y = c/D - c_s/D per curve
+  int octave_degree = 0;                  ///< polynomial degree per octave and function
+  std::size_t n_x = 0;                    ///< values per curve and function: n_octaves * (octave_degree + 1)
   std::size_t bytes = 0;                  ///< memory held by the tables
 };
 

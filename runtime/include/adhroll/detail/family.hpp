@@ -1,23 +1,31 @@
-// The tabulated lambda family of stable-branch curves, in Maugis units, and its interpolation.
-// Shared by the generator (which fills and verifies it) and the runtime (which evaluates it), so both
-// use the same maps and the same interpolant.
+// The tabulated lambda family of stable-branch curves, in Maugis units, and how a material is bound to it.
+// Shared by the generator (which fills and verifies it) and the runtime (which binds and evaluates it), so
+// both use the same maps and the same interpolants. tables/README.md describes the design and the
+// measurements behind it.
 //
-// The stable branch of the curve at one lambda (docs/model.md §4) has at most two pieces:
+// The stable branch at one lambda (docs/model.md §4) has at most two pieces:
 //   - a no-contact piece [delta_l, delta_onset] when the fold is on the no-contact branch
-//     (lambda < 0.93795); it has a closed form and is not tabulated;
-//   - a contact piece starting at delta_s (= delta_onset, or delta_l when the fold is on the contact
-//     branch) and running into the Hertz tail.
-// The contact piece is tabulated on a uniform grid in x = (delta - delta_s)^(1/6). This one map makes
-// every local behaviour at the piece's start polynomial in x: the fold, P - P_l ~ (delta - delta_l)^(1/2)
-// = x^3; contact onset, A ~ (delta - delta_onset)^(1/2) = x^3 (the kink in a); and their confluence at
-// lambda = 0.93795, where delta - delta_l ~ alpha^3, i.e. A ~ x^2. The stored values are scaled by the
-// Hertz growth, Pt = P/(1+w)^3 and At = A/(1+w) with w = x^3 = sqrt(delta - delta_s), so that they tend
-// to constants in the tail. Each node stores (Pt, dPt/dx, At, dAt/dx); derivatives come from the closed
-// forms by the chain rule (no finite differences). Interpolation: cubic Hermite in x, and
-// kLambdaStencil-point Lagrange in log(lambda) within each lambda piece. The lambda axis is split at the
-// landing switch 0.65519 and leaves a gap around the fold switch 0.93795 (there the fold and onset merge
-// on a scale no fixed grid resolves: a material in the gap binds its own exact curve); each piece is
-// uniform in log(lambda) with its end points as nodes.
+//     (lambda < lambda_1 = 0.93795); it has a closed form (GM2007 (2.10)) and is not tabulated;
+//   - a contact piece from delta_s (contact onset, or the fold when lambda > lambda_1) into the Hertz tail.
+//
+// The y axis. The contact piece is stored against y = delta - delta_s in octaves [2^e, 2^(e+1)), one
+// polynomial of degree D (12 by default) per octave and function (P = q/F, A = a/L), in t in [-1, 1)
+// (y = 2^e (1.5 + t/2)). The octaves are graded geometrically toward the piece start, so that every local
+// form there (P - P_s ~ y^(1/2) at the fold and at onset, ~ y^(1/3) where they merge at lambda_1) is
+// smooth in every octave: in octave e the singular point y = 0 sits at t = -3, whatever e.
+//
+// The lambda axis. With s = |ln(lambda/lambda_1)|, the curve at fixed y is analytic in lambda on each side
+// of lambda_1, with singularities at a distance ~ max(s, y^(1/3)) from the real axis: as y -> 0 they close
+// in on lambda_1 (the fold and onset merge there), and no grid uniform in lambda resolves them. The nodes
+// are uniform in xi = ln s + s instead, geometric in s near lambda_1 (spacing proportional to s) and
+// uniform in ln(lambda) far from it; node 0 is lambda_1 itself. A material interpolates the octave
+// coefficients with an 8-point Lagrange stencil in xi (in s next to lambda_1).
+//
+// A bound material. Binding turns the family into the material's own cells: 8 per octave (the top 3
+// mantissa bits of y), each a degree-5 polynomial in t for q/(E* rho^2) and a/rho (the scales folded in),
+// fitted to the interpolated octave polynomial at Chebyshev points. A query computes y, takes the cell from
+// y's exponent and top mantissa bits and t from the rest (no root, no division, no search) and evaluates
+// two degree-5 polynomials.
 #pragma once
 #include <array>
 #include <cmath>
@@ -28,144 +36,178 @@
 
 namespace adhroll {
 class MaugisCurve;
+struct MaugisPoint;
 }
+
+/// The hot paths (binding, scalar and batch queries) are compiled three times and the best for the CPU is
+/// picked at load time (GCC/Clang function multiversioning): x86-64-v4 (AVX-512), x86-64-v3 (AVX2, FMA) and
+/// the baseline. They use fused multiply-adds throughout (std::fma: libm's, correctly rounded, where the CPU
+/// has none), so that every clone gives the same bits.
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__)) && !defined(ADHROLL_NO_MULTIVERSIONING)
+#define ADHROLL_HOT_CLONES __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
+#else
+#define ADHROLL_HOT_CLONES
+#endif
 
 namespace adhroll::detail {
 
-/// Node layout: values of one node next to each other (docs/design.md: no search, contiguous nodes).
-enum NodeComponent : std::size_t { kPt = 0, kdPt = 1, kAt = 2, kdAt = 3, kComponents = 4 };
+/// Which clone of the hot paths this CPU runs: "x86-64-v4 (AVX-512F, FMA)", "x86-64-v3 (AVX2, FMA)" or
+/// "baseline (no FMA: libm fma)".
+const char* hot_path_isa() noexcept;
 
-struct LambdaPiece {
-  double log_lambda_lo, log_lambda_hi;  ///< ends, both nodes
-  std::size_t first;                    ///< index of the first node in the family
-  std::size_t count;                    ///< nodes in this piece (>= kLambdaStencil)
+// --- the y axis -----------------------------------------------------------------------------------------
+
+/// Lowest stored octave: [2^-60, 2^-59). Smaller y (including 0) are evaluated at y = 2^-60: y below
+/// about ulp(delta_s) carries no information (docs/model.md §11, the fold floor).
+constexpr int kOctaveLo = -60;
+constexpr double kYMin = 0x1p-60;
+constexpr int kFunctions = 2;  ///< P and A, in this order
+constexpr int kMaxOctaveDegree = 20;
+
+inline std::uint64_t bits_of(double x) noexcept {
+  std::uint64_t b;
+  std::memcpy(&b, &x, sizeof b);
+  return b;
+}
+inline double double_of(std::uint64_t b) noexcept {
+  double x;
+  std::memcpy(&x, &b, sizeof x);
+  return x;
+}
+/// Octave e of y >= kYMin (y = 2^e * 1.m).
+inline int octave_of(double y) noexcept { return static_cast<int>(bits_of(y) >> 52) - 1023; }
+/// y at position t in [-1, 1] of octave e.
+inline double y_at(int e, double t) noexcept { return std::ldexp(1.5 + 0.5 * t, e); }
+
+/// The fold floor of a state p (Maugis units) on a piece starting at delta_s: the normalized change of P and
+/// A over 8 ulps of delta_s, |d/d delta| * 8 ulp(delta_s). Next to the piece start (the fold, onset, or both
+/// at lambda_1) the curve's slope in delta diverges, and the rounded position of delta_s itself limits any
+/// method, the exact solve included, to about this; it is ~1e-8 at y = ulp for a square-root start.
+double fold_floor(const MaugisPoint& p, double delta_s);
+
+/// Monomial coefficients (ascending) of the polynomial through (t_k, f_k), k < n (distinct t_k, n <= 21),
+/// by Newton divided differences.
+void interpolate_monomial(int n, const double* t, const double* f, double* mono);
+
+/// n Chebyshev points of the first kind on [-1, 1], descending.
+inline double chebyshev_point(int n, int k) noexcept {
+  return std::cos(3.141592653589793238462643383279502884 * (k + 0.5) / n);
+}
+
+// --- a bound material's cells ---------------------------------------------------------------------------
+
+constexpr int kCellBits = 3;                     ///< 8 cells per octave
+constexpr int kCellsPerOctave = 1 << kCellBits;
+constexpr int kCellDegree = 5;
+constexpr int kCellCoeffs = kCellDegree + 1;
+constexpr int kCellStride = kFunctions * kCellCoeffs;  ///< q then a, ascending powers of t
+
+/// Cell index (relative to the cell of kYMin) and t in [-1, 1) of y >= kYMin, from its bits: the cell is the
+/// exponent and the top kCellBits mantissa bits, t the remaining mantissa bits.
+struct CellPos {
+  std::uint64_t cell;
+  double t;
+};
+inline CellPos cell_of(double y) noexcept {
+  const std::uint64_t b = bits_of(y);
+  constexpr std::uint64_t base = static_cast<std::uint64_t>(kOctaveLo + 1023) << kCellBits;
+  const double v = double_of(((b << (12 + kCellBits)) >> 12) | 0x3FF0000000000000ULL);  // 1.(low bits) in [1, 2)
+  return {(b >> (52 - kCellBits)) - base, 2.0 * v - 3.0};
+}
+
+/// The degree-5 polynomial of one function of one cell at t (fused multiply-adds, so that every build
+/// gives the same bits).
+inline double eval_cell(const double* c, double t) noexcept {
+  double s = c[5];
+  s = std::fma(s, t, c[4]);
+  s = std::fma(s, t, c[3]);
+  s = std::fma(s, t, c[2]);
+  s = std::fma(s, t, c[1]);
+  return std::fma(s, t, c[0]);
+}
+
+/// q and a at y >= kYMin on a bound material's cells (y within them: the caller checks).
+struct QA {
+  double q, a;
+};
+inline QA eval_cells(const double* cells, double y) noexcept {
+  const CellPos p = cell_of(y);
+  const double* c = cells + p.cell * kCellStride;
+  return {eval_cell(c, p.t), eval_cell(c + kCellCoeffs, p.t)};
+}
+
+// --- the lambda axis ------------------------------------------------------------------------------------
+
+constexpr int kLambdaStencil = 8;
+
+/// xi = ln s + s of s = |ln(lambda/lambda_1)| > 0, and its inverse (Newton; for the generator and the loader).
+inline double xi_of_s(double s) noexcept { return std::log(s) + s; }
+double s_of_xi(double xi);
+
+/// One side of lambda_1: nodes first .. first+count-1 of the family, at xi = xi_lo + j*xi_step, on the side
+/// where lambda < lambda_1 (below) or > lambda_1 (above).
+struct LambdaSide {
+  std::size_t first = 0, count = 0;
 };
 
 struct CurveFamily {
-  std::vector<double> lambda;            ///< [n_lambda] nodes, piece after piece, increasing in each
-  std::vector<LambdaPiece> pieces;       ///< split at lambda_2, with a gap around lambda_1
-  double x_step = 0;                     ///< uniform step of x = (delta - delta_s)^(1/6)
-  std::size_t n_x = 0;                   ///< nodes per curve, x_j = j * x_step
-  std::vector<double> nodes;             ///< [n_lambda][n_x][kComponents], row-major
-  double delta_max = 0;                  ///< largest delta - delta_s covered: (x_step (n_x-1))^6
-  double fold_band = 1;                  ///< lambda in [l1/band, l1*band] is not tabulated (exact curve)
-  double exact_zone_band = 1;            ///< lambda in [l1/band, l1*band] solves exactly for x < zone_x
-  double exact_zone_x = 0;
+  double lambda_1 = 0;         ///< node 0, the fold switch
+  double xi_lo = 0, xi_step = 0;
+  LambdaSide below, above;
+  std::vector<double> lambda;  ///< [n_nodes]: lambda_1, then below (s rising), then above (s rising)
+  int degree = 12;             ///< polynomial degree per octave
+  int octave_hi = 0;           ///< octaves kOctaveLo .. octave_hi - 1
+  /// [n_octaves][n_nodes][kFunctions][degree + 1]: monomial coefficients in t of P - P_s and A - A_s (the
+  /// curve relative to its start, which binding adds back exactly), Maugis units.
+  std::vector<double> coeffs;
 
-  const double* node(std::size_t i_lambda, std::size_t j) const {
-    return nodes.data() + (i_lambda * n_x + j) * kComponents;
+  std::size_t n_nodes() const noexcept { return lambda.size(); }
+  int n_octaves() const noexcept { return octave_hi - kOctaveLo; }
+  std::size_t node_stride() const noexcept { return static_cast<std::size_t>(kFunctions * (degree + 1)); }
+  const double* at(int octave, std::size_t node) const noexcept {
+    return coeffs.data() + (static_cast<std::size_t>(octave - kOctaveLo) * n_nodes() + node) * node_stride();
   }
+  double* at(int octave, std::size_t node) noexcept {
+    return coeffs.data() + (static_cast<std::size_t>(octave - kOctaveLo) * n_nodes() + node) * node_stride();
+  }
+  /// lambda of node j of a side (the generator's nodes; the loader checks the stored ones against it).
+  double side_lambda(bool above_side, std::size_t j) const;
 };
 
-/// w = x^3 = sqrt(delta - delta_s); the Hertz scalings of P and A.
-inline double hertz_scale_P(double w) { const double s = 1.0 + w; return s * s * s; }
-inline double hertz_scale_A(double w) { return 1.0 + w; }
-
-/// Cube root of w >= 0 for the hot path: a bit-level first guess (within ~3%) and two Halley steps
-/// (cubic convergence: 3e-2 -> 1e-5 -> 1e-15), max relative error 7e-15 (tested); twice as fast as
-/// std::cbrt. Tiny and zero w take std::cbrt (the guess needs a normal double).
-inline double fast_cbrt(double w) {
-  if (!(w > 1e-290)) return std::cbrt(w);
-  std::uint64_t b;
-  std::memcpy(&b, &w, sizeof b);
-  b = b / 3 + 0x2a9f7893782da1ceULL;  // exponent / 3, with the bias restored
-  double x;
-  std::memcpy(&x, &b, sizeof x);
-  for (int k = 0; k < 2; ++k) {
-    const double t = x * x * x;
-    x *= (t + 2.0 * w) / (2.0 * t + w);
-  }
-  return x;
-}
-
-/// x of a penetration on the contact piece: (delta - delta_s)^(1/6).
-inline double x_of(double y) { return fast_cbrt(std::sqrt(y)); }
-
-/// Converts (P, dP/dy, A, dA/dy) at y = delta - delta_s > 0 to a stored node (Pt, dPt/dx, At, dAt/dx).
-/// dy/dx = 6 x^5.
-inline std::array<double, kComponents> make_node(double x, double P, double dP_dy, double A, double dA_dy) {
-  const double w = x * x * x, dw_dx = 3.0 * x * x, dy_dx = 6.0 * x * x * x * x * x;
-  const double sP = hertz_scale_P(w), sA = hertz_scale_A(w);
-  const double dP_dx = dP_dy * dy_dx, dA_dx = dA_dy * dy_dx;
-  return {P / sP, (dP_dx - 3.0 * P * dw_dx / (1.0 + w)) / sP, A / sA, (dA_dx - A * dw_dx / (1.0 + w)) / sA};
-}
-
-/// Cubic Hermite on one cell: f0, f1 values; d0, d1 derivatives already multiplied by the cell width.
-inline double hermite(double t, double f0, double d0, double f1, double d1) {
-  const double t2 = t * t, t3 = t2 * t;
-  return (2 * t3 - 3 * t2 + 1) * f0 + (t3 - 2 * t2 + t) * d0 + (-2 * t3 + 3 * t2) * f1 + (t3 - t2) * d1;
-}
-
-/// Points of the Lagrange stencil in log(lambda).
-constexpr int kLambdaStencil = 6;
-
-/// The lambda-interpolation stencil: kLambdaStencil node indices in one piece and their weights.
+/// The interpolation stencil of one lambda: node indices and weights.
 struct LambdaStencil {
-  std::size_t first = 0, count = 0;
+  std::array<std::size_t, kLambdaStencil> node{};
   std::array<double, kLambdaStencil> weight{};
 };
 
-/// Index of the piece holding log_lambda, or pieces.size() if outside. At a switch (a shared end),
-/// the upper piece is chosen.
-inline std::size_t piece_of(const CurveFamily& f, double log_lambda) {
-  for (std::size_t p = f.pieces.size(); p-- > 0;)
-    if (log_lambda >= f.pieces[p].log_lambda_lo && log_lambda <= f.pieces[p].log_lambda_hi) return p;
-  return f.pieces.size();
+/// The stencil of lambda on the side given by fold_on_no_contact (the curve's own test, so that the side
+/// always matches the piece start). Lagrange in xi, shifted inwards at the side's far end; next to
+/// lambda_1 (s below the side's 4th node) Lagrange in s on lambda_1 and the side's first 7 nodes.
+LambdaStencil lambda_stencil(const CurveFamily& f, double lambda, bool fold_on_no_contact);
+
+/// The conversion of one octave polynomial (degree d) into its 8 cells: for each function, out = M v with
+/// M [kCellsPerOctave * kCellCoeffs][d + 1] stored column by column (t^k of the octave polynomial).
+struct CellMap {
+  int degree = -1;
+  std::vector<double> columns;  ///< [d + 1][kCellsPerOctave * kCellCoeffs]
+};
+CellMap make_cell_map(int degree);
+
+/// A bound material's cells for octaves kOctaveLo .. octave_top - 1: [n_octaves * 8][kCellStride]: the
+/// interpolated curve relative to its start plus the material's exact start (P, A of `start`), q scaled by
+/// q_scale and a by a_scale.
+std::vector<double> bind_cells(const CurveFamily& f, const CellMap& m, const LambdaStencil& st, int octave_top,
+                               const MaugisPoint& start, double q_scale, double a_scale);
+
+/// An upper bound of y = delta - delta_s over materials with c/D <= c_over_D_max and lambda in
+/// [lambda_min, lambda_max]: delta_s >= delta_l >= delta_r - beta*^2/2 = -2/(pi lambda) - (8 lambda/(3 pi))^2/2.
+inline double y_max_bound(double c_over_D_max, double lambda_min, double lambda_max) noexcept {
+  constexpr double pi = 3.141592653589793238462643383279502884;
+  const double b = 8.0 * lambda_max / (3.0 * pi);
+  return c_over_D_max + 2.0 / (pi * lambda_min) + 0.5 * b * b + 1.0;
 }
 
-/// Lagrange stencil of kLambdaStencil points in log(lambda) inside piece p, centred on the cell that
-/// holds log_lambda and shifted inwards at the piece's ends (uniform nodes, computed index, no search).
-inline LambdaStencil lambda_stencil(const CurveFamily& f, std::size_t p, double log_lambda) {
-  const LambdaPiece& pc = f.pieces[p];
-  const double du = (pc.log_lambda_hi - pc.log_lambda_lo) / static_cast<double>(pc.count - 1);
-  const double s = (log_lambda - pc.log_lambda_lo) / du;
-  constexpr long half = kLambdaStencil / 2;
-  long k = static_cast<long>(std::floor(s)) - (half - 1);
-  if (k < 0) k = 0;
-  if (k > static_cast<long>(pc.count) - kLambdaStencil) k = static_cast<long>(pc.count) - kLambdaStencil;
-  LambdaStencil st;
-  st.first = pc.first + static_cast<std::size_t>(k);
-  st.count = kLambdaStencil;
-  const double r = s - static_cast<double>(k);  // position in node units relative to node k
-  for (int i = 0; i < kLambdaStencil; ++i) {
-    double w = 1.0;
-    for (int j = 0; j < kLambdaStencil; ++j)
-      if (j != i) w *= (r - j) / static_cast<double>(i - j);
-    st.weight[static_cast<std::size_t>(i)] = w;
-  }
-  return st;
-}
-
-/// Fills `out` ([n_x][kComponents], derivatives pre-multiplied by x_step) with the curve at the
-/// stencil's lambda.
-inline void interpolate_curve(const CurveFamily& f, const LambdaStencil& st, double* out) {
-  const std::size_t n = f.n_x * kComponents;
-  for (std::size_t k = 0; k < n; ++k) out[k] = 0.0;
-  for (std::size_t i = 0; i < st.count; ++i) {
-    const double* src = f.nodes.data() + (st.first + i) * n;
-    const double w = st.weight[i];
-    for (std::size_t k = 0; k < n; ++k) out[k] += w * src[k];
-  }
-  for (std::size_t j = 0; j < f.n_x; ++j) {
-    out[j * kComponents + kdPt] *= f.x_step;
-    out[j * kComponents + kdAt] *= f.x_step;
-  }
-}
-
-/// P and A at y = delta - delta_s >= 0 on a curve filled by interpolate_curve (or a node row with
-/// derivatives pre-multiplied). y must satisfy y <= delta_max.
-struct PA { double P, A; };
-inline PA eval_curve(const double* curve, std::size_t n_x, double inv_x_step, double y) {
-  const double w = std::sqrt(y), x = fast_cbrt(w);
-  const double s = x * inv_x_step;
-  std::size_t j = static_cast<std::size_t>(s);
-  if (j > n_x - 2) j = n_x - 2;
-  const double t = s - static_cast<double>(j);
-  const double* a = curve + j * kComponents;
-  const double* b = a + kComponents;
-  return {hermite(t, a[kPt], a[kdPt], b[kPt], b[kdPt]) * hertz_scale_P(w),
-          hermite(t, a[kAt], a[kdAt], b[kAt], b[kdAt]) * hertz_scale_A(w)};
-}
+// --- the exact curve (the generator's nodes and the tests' reference) -----------------------------------
 
 /// Start of the tabulated contact piece of a curve: delta_s and the contact parameter theta there.
 struct PieceStart {
@@ -174,9 +216,12 @@ struct PieceStart {
 };
 PieceStart piece_start(const MaugisCurve& c);
 
-/// Exact nodes j in [j0, j1) of curve c on the grid x_j = j * x_step, written to out[(j-j0)*4 ...]
-/// (raw d/dx, not multiplied by x_step). Throws adhroll::Error naming lambda and x if the stable
-/// branch's parameter is not strictly monotone in c over the nodes.
-void exact_nodes(const MaugisCurve& c, double x_step, std::size_t j0, std::size_t j1, double* out);
+/// The octave coefficients of one curve (Maugis units, relative to its start), written to out + (e - kOctaveLo) * out_stride for
+/// e in [kOctaveLo, octave_hi), each kFunctions * (degree + 1) doubles. Exact values at Chebyshev points of
+/// every octave, interpolated at the positions y = (delta_s + y_k) - delta_s that the runtime will compute
+/// for them; below 2^-36, where that subtraction loses y's digits, the curve is followed in its parameter
+/// instead (y from a quadrature of d delta/d theta). Throws adhroll::Error naming lambda if the stable
+/// branch is not monotone.
+void fit_curve(const MaugisCurve& c, int degree, int octave_hi, double* out, std::size_t out_stride);
 
 }  // namespace adhroll::detail

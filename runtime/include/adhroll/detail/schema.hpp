@@ -36,14 +36,18 @@ constexpr const char* grid_dw = "/grid/dw";
 constexpr const char* grid_pull_off = "/grid/pull_off";
 constexpr const char* grid_c_contact = "/grid/c_contact";
 
-// The lambda family, Maugis units.
-constexpr const char* family_lambda = "/family/lambda";
-constexpr const char* family_pieces = "/family/lambda_pieces";  // [n_pieces][2]: first node, count
-constexpr const char* family_curves = "/family/curves";         // [n_lambda][n_x][4]
-constexpr const char* attr_x_step = "x_step";
-constexpr const char* attr_fold_band = "fold_band";
-constexpr const char* attr_exact_zone_band = "exact_zone_band";
-constexpr const char* attr_exact_zone_x = "exact_zone_x";
+// The lambda family, Maugis units (detail/family.hpp).
+constexpr const char* family_lambda = "/family/lambda";              // [n_nodes]: lambda_1, below, above
+constexpr const char* family_coefficients = "/family/coefficients";  // [n_octaves][n_nodes][2][degree + 1]
+// Attributes of the group /family.
+constexpr const char* family_group = "/family";
+constexpr const char* attr_lambda_1 = "lambda_1";
+constexpr const char* attr_xi_lo = "xi_lo";
+constexpr const char* attr_xi_step = "xi_step";
+constexpr const char* attr_nodes_below = "nodes_below";
+constexpr const char* attr_nodes_above = "nodes_above";
+constexpr const char* attr_octave_lo = "octave_lo";
+constexpr const char* attr_octave_hi = "octave_hi";
 constexpr const char* attr_c_max = "c_max_over_rho";
 
 /// XXH3-64 (seed 0) of n bytes, as 16 lower-case hex digits: the spec hash and the dataset checksums.
