@@ -37,6 +37,7 @@ void Asperity::bind(const detail::CurveFamily& f, const detail::CellMap& m) {
                          curve_.contact(detail::piece_start(curve_).theta), F_, L_));
   cell_data_ = cells->data();
   n_cells_ = cells->size() / detail::kCellStride;
+  max_c_cells_ = static_cast<std::uint64_t>(detail::octave_of(std::fmax(y_top, detail::kYMin)) + 1 - detail::kOctaveLo) * detail::kCellsPerOctave;
   cells_ = std::move(cells);
 }
 
@@ -51,6 +52,8 @@ void Asperity::bad_c(double c) const {
 }
 
 namespace {
+/// The larger of two numbers that are not NaN: one maxsd (std::fmax is a libm call, for NaN's sake).
+inline double larger(double a, double b) noexcept { return a > b ? a : b; }
 /// Finite and <= max (NaN fails both comparisons).
 inline bool c_valid(double c) noexcept { return c <= Asperity::max_c_over_rho && c >= -DBL_MAX; }
 }  // namespace
@@ -64,7 +67,7 @@ AsperityState Asperity::exact_state(double c, double delta) const {
 inline __attribute__((always_inline)) AsperityState Asperity::state(double c) const {
   // delta of an interacting c: interaction is decided on c itself, and c/D may land an ulp below delta_l
   // (clamped as the exact model does).
-  const double delta = std::fmax(c * inv_D_, delta_l_);
+  const double delta = larger(c * inv_D_, delta_l_);
   const double y = delta - delta_s_;
   if (no_contact_piece_ && !(y > 0.0)) {
     // No-contact branch, closed form (GM2007 (2.10)): beta = beta* + sqrt(2 (delta - delta_l)), A = 0.
@@ -72,16 +75,16 @@ inline __attribute__((always_inline)) AsperityState Asperity::state(double c) co
     return AsperityState{c, p_no_contact_ * b * b * F_, 0.0, 0.0, Branch::no_contact};
   }
   // The cell from y's bits (detail/family.hpp); y below 2^-60 (the fold floor) is evaluated at 2^-60.
-  const detail::CellPos p = detail::cell_of(std::fmax(y, detail::kYMin));
+  const detail::CellPos p = detail::cell_of(larger(y, detail::kYMin));
   if (p.cell >= n_cells_) return exact_state(c, delta);  // no cells (exact fallback), or beyond the table's c_max
-  const double* k = cell_data_ + p.cell * detail::kCellStride;
-  return AsperityState{c, detail::eval_cell(k, p.t), detail::eval_cell(k + detail::kCellCoeffs, p.t), 0.0, Branch::contact};
+  const detail::QA v = detail::eval_cell(cell_data_ + p.cell * detail::kCellStride, p.t);
+  return AsperityState{c, v.q, v.a, 0.0, Branch::contact};
 }
 
 bool Asperity::solved_exactly(double c) const noexcept {
   if (!cells_) return true;
-  const double y = std::fmax(c * inv_D_, delta_l_) - delta_s_;
-  return y > 0.0 && detail::cell_of(std::fmax(y, detail::kYMin)).cell >= n_cells_;
+  const double y = larger(c * inv_D_, delta_l_) - delta_s_;
+  return y > 0.0 && detail::cell_of(larger(y, detail::kYMin)).cell >= n_cells_;
 }
 
 ADHROLL_HOT_CLONES AsperityState Asperity::approach(double c) const {
@@ -96,13 +99,54 @@ ADHROLL_HOT_CLONES AsperityState Asperity::withdrawal(double c) const {
   return state(c);
 }
 
-void Asperity::check_batch(const double* c, std::size_t n) const {
+ADHROLL_HOT_CLONES void Asperity::check_batch(const double* c, std::size_t n) const {
   if (n > 0 && c == nullptr) detail::fail(ErrorKind::bad_argument, "batch call: c is null with n > 0");
+  // One vectorizable pass (a count, not a branch); only a failure looks for the first bad value.
+  std::size_t bad = 0;
+  for (std::size_t i = 0; i < n; ++i) bad += !(c[i] <= max_c_over_rho) | !(c[i] >= -DBL_MAX);
+  if (bad == 0) return;
   for (std::size_t i = 0; i < n; ++i)
     if (!c_valid(c[i])) bad_c(c[i]);
 }
 
+namespace {
+// The batch loop for a material whose cells reach max_c_over_rho: every c is looked up, without branches
+// (c below the threshold is looked up at y = 0 and replaced by 0). NoContact: lambda < lambda_1, with the
+// closed-form no-contact piece for y <= 0. The same arithmetic as Asperity::state, so the same bits.
+struct BatchMaterial {
+  const double* cells;
+  double inv_D, delta_l, delta_s, beta_star, p_no_contact, F;
+};
+template <bool NoContact>
+inline __attribute__((always_inline)) void batch_cells(const BatchMaterial& m, const double* c, std::size_t n, double* q, double* a,
+                                                       double threshold) {
+  for (std::size_t i = 0; i < n; ++i) {
+    const double delta = larger(c[i] * m.inv_D, m.delta_l);
+    const double y = delta - m.delta_s;
+    const detail::CellPos p = detail::cell_of(larger(y, detail::kYMin));
+    const detail::QA v = detail::eval_cell(m.cells + p.cell * detail::kCellStride, p.t);
+    double qi = v.q, ai = v.a;
+    if (NoContact && !(y > 0.0)) {
+      const double b = m.beta_star + std::sqrt(2.0 * (delta - m.delta_l));
+      qi = m.p_no_contact * b * b * m.F;
+      ai = 0.0;
+    }
+    const bool on = c[i] >= threshold;
+    q[i] = on ? qi : 0.0;
+    a[i] = on ? ai : 0.0;
+  }
+}
+}  // namespace
+
 ADHROLL_HOT_CLONES void Asperity::batch(const double* c, std::size_t n, double* q, double* a, double threshold) const {
+  if (q && a && cells_ && n_cells_ == max_c_cells_) {
+    const BatchMaterial m{cell_data_, inv_D_, delta_l_, delta_s_, beta_star_, p_no_contact_, F_};
+    if (no_contact_piece_)
+      batch_cells<true>(m, c, n, q, a, threshold);
+    else
+      batch_cells<false>(m, c, n, q, a, threshold);
+    return;
+  }
   for (std::size_t i = 0; i < n; ++i) {
     AsperityState s{c[i], 0.0, 0.0, 0.0, Branch::none};
     if (c[i] >= threshold) s = state(c[i]);

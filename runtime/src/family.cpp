@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 
 #include "adhroll/detail/check.hpp"
 #include "adhroll/exact.hpp"
@@ -25,7 +26,7 @@ const char* hot_path_isa() noexcept {
   if (__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma") && __builtin_cpu_supports("bmi2"))
     return "x86-64-v3 (AVX2, FMA)";
 #endif
-  return "baseline (no FMA: libm fma)";
+  return "baseline (SSE2)";
 }
 
 void interpolate_monomial(int n, const double* t, const double* f, double* mono) {
@@ -122,45 +123,63 @@ CellMap make_cell_map(int degree) {
 }
 
 namespace {
-// One octave of bind_cells: the interpolated octave polynomial (v, per function) into its 8 cells.
-// Multiversioned: the loops vectorize (AVX2/AVX-512); fused multiply-adds give the same bits in every build.
-ADHROLL_HOT_CLONES void bind_octaves(const CurveFamily& f, const CellMap& m, const LambdaStencil& st, int octave_top, double q_scale,
-                  double a_scale, const double* start, double* out) {
-  constexpr int rows = kCellsPerOctave * kCellCoeffs;
-  const int n = f.degree + 1;
-  const std::size_t stride = f.node_stride();
-  double v[kFunctions * (kMaxOctaveDegree + 1)];
-  double r[rows];
-  const double scale[kFunctions] = {q_scale, a_scale};
+
+constexpr int kRows = kCellsPerOctave * kCellCoeffs;  // cell coefficients of one function per octave
+
+// r = M v for one function of one octave: rows of M vectorized, the N = degree + 1 terms unrolled, so that
+// every row accumulates in a register (GCC keeps an array accumulated over an outer loop in memory).
+template <int N>
+inline __attribute__((always_inline)) void convert(const double* columns, const double* v, double* r) {
+  for (int q = 0; q < kRows; ++q) {
+    double acc = 0.0;
+#pragma GCC unroll 32
+    for (int k = 0; k < N; ++k) acc += columns[k * kRows + q] * v[k];
+    r[q] = acc;
+  }
+}
+
+// Binding, one octave at a time: the stencil's weighted sum of the octave polynomials (v), then each
+// function into its 8 cells. Multiversioned: the loops vectorize for AVX2/AVX-512 (the multiply-adds
+// contract into fused ones there, the same in both clones).
+template <int N>
+inline __attribute__((always_inline)) void bind_octaves_n(const CurveFamily& f, const CellMap& m, const LambdaStencil& st,
+                                                         int octave_top, const double* scale, const double* start, double* out) {
+  constexpr int stride = kFunctions * N;
+  double v[stride], r[kRows];
   for (int e = kOctaveLo; e < octave_top; ++e) {
-    for (std::size_t k = 0; k < stride; ++k) v[k] = 0.0;
-    for (int i = 0; i < kLambdaStencil; ++i) {
-      const double* src = f.at(e, st.node[static_cast<std::size_t>(i)]);
-      const double w = st.weight[static_cast<std::size_t>(i)];
-      for (std::size_t k = 0; k < stride; ++k) v[k] = std::fma(w, src[k], v[k]);
+    const double* src[kLambdaStencil];
+    for (int i = 0; i < kLambdaStencil; ++i) src[i] = f.at(e, st.node[static_cast<std::size_t>(i)]);
+    for (int k = 0; k < stride; ++k) {
+      double acc = 0.0;
+#pragma GCC unroll 8
+      for (int i = 0; i < kLambdaStencil; ++i) acc += st.weight[static_cast<std::size_t>(i)] * src[i][k];
+      v[k] = acc * scale[k / N];
     }
     double* cells = out + static_cast<std::size_t>(e - kOctaveLo) * kCellsPerOctave * kCellStride;
     for (int fn = 0; fn < kFunctions; ++fn) {
-      for (int q = 0; q < rows; ++q) r[q] = 0.0;
-      for (int k = 0; k < n; ++k) {
-        const double* col = m.columns.data() + k * rows;
-        const double vk = v[fn * n + k] * scale[fn];
-        for (int q = 0; q < rows; ++q) r[q] = std::fma(col[q], vk, r[q]);
-      }
-      for (int cell = 0; cell < kCellsPerOctave; ++cell) {
-        for (int j = 0; j < kCellCoeffs; ++j) cells[cell * kCellStride + fn * kCellCoeffs + j] = r[cell * kCellCoeffs + j];
-        cells[cell * kCellStride + fn * kCellCoeffs] += start[fn] * scale[fn];  // the exact piece start
-      }
+      convert<N>(m.columns.data(), v + fn * N, r);
+      for (int cell = 0; cell < kCellsPerOctave; ++cell)
+        for (int j = 0; j < kCellCoeffs; ++j) cells[cell * kCellStride + 2 * j + fn] = r[cell * kCellCoeffs + j];
+      for (int cell = 0; cell < kCellsPerOctave; ++cell) cells[cell * kCellStride + fn] += start[fn] * scale[fn];  // the exact piece start
     }
   }
 }
+
+template <int... N>
+ADHROLL_HOT_CLONES void bind_octaves(const CurveFamily& f, const CellMap& m, const LambdaStencil& st, int octave_top,
+                                     const double* scale, const double* start, double* out) {
+  // The table's degree picks the unrolled instance (the loader accepts degrees 4 .. kMaxOctaveDegree).
+  const bool found = ((f.degree + 1 == N ? (bind_octaves_n<N>(f, m, st, octave_top, scale, start, out), true) : false) || ...);
+  if (!found) fail(ErrorKind::internal, "octave degree " + std::to_string(f.degree) + " has no binding instance");
+}
+
 }  // namespace
 
 std::vector<double> bind_cells(const CurveFamily& f, const CellMap& m, const LambdaStencil& st, int octave_top,
                                const MaugisPoint& start, double q_scale, double a_scale) {
   std::vector<double> out(static_cast<std::size_t>(octave_top - kOctaveLo) * kCellsPerOctave * kCellStride);
-  const double pa[kFunctions] = {start.P, start.A};
-  bind_octaves(f, m, st, octave_top, q_scale, a_scale, pa, out.data());
+  const double pa[kFunctions] = {start.P, start.A}, scale[kFunctions] = {q_scale, a_scale};
+  bind_octaves<5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19, 20, 21>(f, m, st, octave_top, scale, pa, out.data());
   return out;
 }
 

@@ -72,6 +72,7 @@ class Asperity {
   std::shared_ptr<const std::vector<double>> cells_;  // [n_cells][q, a coefficients]; null = exact
   const double* cell_data_ = nullptr;                 // cells_->data(), kept alive by cells_
   std::uint64_t n_cells_ = 0;
+  std::uint64_t max_c_cells_ = 0;  // cells up to max_c_over_rho: == n_cells_ when the table reaches it
   double D_, inv_D_, F_, L_, c_l_;
   double delta_s_, delta_l_, beta_star_, p_no_contact_;  // p_no_contact_ = -(pi/2) lambda
   bool no_contact_piece_;

@@ -41,8 +41,9 @@ struct MaugisPoint;
 
 /// The hot paths (binding, scalar and batch queries) are compiled three times and the best for the CPU is
 /// picked at load time (GCC/Clang function multiversioning): x86-64-v4 (AVX-512), x86-64-v3 (AVX2, FMA) and
-/// the baseline. They use fused multiply-adds throughout (std::fma: libm's, correctly rounded, where the CPU
-/// has none), so that every clone gives the same bits.
+/// the baseline. The v3 and v4 clones use the same fused multiply-adds and give the same bits (every x86-64
+/// CPU since about 2013 runs one of them); the baseline clone multiplies and adds, and may differ from them
+/// in the last bits.
 #if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__)) && !defined(ADHROLL_NO_MULTIVERSIONING)
 #define ADHROLL_HOT_CLONES __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
 #else
@@ -52,7 +53,7 @@ struct MaugisPoint;
 namespace adhroll::detail {
 
 /// Which clone of the hot paths this CPU runs: "x86-64-v4 (AVX-512F, FMA)", "x86-64-v3 (AVX2, FMA)" or
-/// "baseline (no FMA: libm fma)".
+/// "baseline (SSE2)".
 const char* hot_path_isa() noexcept;
 
 // --- the y axis -----------------------------------------------------------------------------------------
@@ -100,7 +101,7 @@ constexpr int kCellBits = 3;                     ///< 8 cells per octave
 constexpr int kCellsPerOctave = 1 << kCellBits;
 constexpr int kCellDegree = 5;
 constexpr int kCellCoeffs = kCellDegree + 1;
-constexpr int kCellStride = kFunctions * kCellCoeffs;  ///< q then a, ascending powers of t
+constexpr int kCellStride = kFunctions * kCellCoeffs;  ///< (q_k, a_k) interleaved, ascending powers k of t
 
 /// Cell index (relative to the cell of kYMin) and t in [-1, 1) of y >= kYMin, from its bits: the cell is the
 /// exponent and the top kCellBits mantissa bits, t the remaining mantissa bits.
@@ -115,25 +116,38 @@ inline CellPos cell_of(double y) noexcept {
   return {(b >> (52 - kCellBits)) - base, 2.0 * v - 3.0};
 }
 
-/// The degree-5 polynomial of one function of one cell at t (fused multiply-adds, so that every build
-/// gives the same bits).
-inline double eval_cell(const double* c, double t) noexcept {
-  double s = c[5];
-  s = std::fma(s, t, c[4]);
-  s = std::fma(s, t, c[3]);
-  s = std::fma(s, t, c[2]);
-  s = std::fma(s, t, c[1]);
-  return std::fma(s, t, c[0]);
-}
-
-/// q and a at y >= kYMin on a bound material's cells (y within them: the caller checks).
+/// q and a of one cell at t: the two degree-5 polynomials side by side, one packed multiply-add per Horner
+/// step (interleaved coefficients). GCC and Clang contract it into packed fused multiply-adds where the CPU
+/// has them (the x86-64-v3 and v4 clones, which give the same bits); the baseline clone multiplies and adds.
 struct QA {
   double q, a;
 };
+#if defined(__GNUC__)
+typedef double Pair __attribute__((vector_size(16)));
+inline QA eval_cell(const double* c, double t) noexcept {
+  Pair s, k;
+  std::memcpy(&s, c + 2 * kCellDegree, sizeof s);
+  const Pair tt = {t, t};
+  for (int j = kCellDegree - 1; j >= 0; --j) {
+    std::memcpy(&k, c + 2 * j, sizeof k);
+    s = s * tt + k;
+  }
+  return {s[0], s[1]};
+}
+#else
+inline QA eval_cell(const double* c, double t) noexcept {
+  double q = c[2 * kCellDegree], a = c[2 * kCellDegree + 1];
+  for (int j = kCellDegree - 1; j >= 0; --j) {
+    q = q * t + c[2 * j];
+    a = a * t + c[2 * j + 1];
+  }
+  return {q, a};
+}
+#endif
+/// q and a at y >= kYMin on a bound material's cells (y within them: the caller checks).
 inline QA eval_cells(const double* cells, double y) noexcept {
   const CellPos p = cell_of(y);
-  const double* c = cells + p.cell * kCellStride;
-  return {eval_cell(c, p.t), eval_cell(c + kCellCoeffs, p.t)};
+  return eval_cell(cells + p.cell * kCellStride, p.t);
 }
 
 // --- the lambda axis ------------------------------------------------------------------------------------
