@@ -170,6 +170,55 @@ void BM_AsperityExact(benchmark::State& state) {
 }
 BENCHMARK(BM_AsperityExact);
 
+// --- states without binding ------------------------------------------------------------------------------
+
+// A polydisperse packing: the paper's material at the reference radius rho0, every contact with its own
+// asperity radius rho log-uniform in [rho0/2, 2 rho0] (so gammabar = 0.01 rho0/rho and its own lambda,
+// 0.89..1.42), and c drawn as for the bound benchmarks.
+struct UnboundInputs {
+  std::vector<bench::MaterialPoint> material;
+  std::vector<double> c_over_rho;
+};
+
+UnboundInputs unbound_inputs(bool whole_domain) {
+  UnboundInputs in;
+  Rng r(whole_domain ? 0xD0A11D0Aull : 0x9017D15Eull);
+  const bench::Domain d;
+  for (std::size_t i = 0; i < kPoints; ++i) {
+    const bench::MaterialPoint m = whole_domain ? bench::draw_material(r, d) : bench::MaterialPoint{kPaperGammaBar / r.log_uniform(0.5, 2.0), kPaperP0Bar};
+    const ExactAsperity e{Material(m.gamma_bar, m.p0_bar)};
+    in.material.push_back(m);
+    in.c_over_rho.push_back(bench::draw_c_mixed(r, e.c_l(), e.c_r(), 1.0));
+  }
+  return in;
+}
+
+void unbound(benchmark::State& state, const UnboundInputs& in) {
+  const TableSet table = TableSet::embedded();
+  std::size_t i = 0;
+  for (auto _ : state) {
+    AsperityState s = table.withdrawal(in.material[i].gamma_bar, in.material[i].p0_bar, in.c_over_rho[i]);
+    benchmark::DoNotOptimize(s);
+    i = (i + 1) & kMask;
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+
+// TableSet::withdrawal(gammabar, p0bar, c): one state of its own material, without binding (the polydisperse
+// packing above: the table's part it touches stays in cache, as it does in a simulation's contact loop).
+void BM_AsperityUnbound(benchmark::State& state) {
+  static const UnboundInputs in = unbound_inputs(false);
+  unbound(state, in);
+}
+BENCHMARK(BM_AsperityUnbound);
+
+// The same over the whole domain, every state a random material: most lookups miss the caches.
+void BM_AsperityUnboundDomain(benchmark::State& state) {
+  static const UnboundInputs in = unbound_inputs(true);
+  unbound(state, in);
+}
+BENCHMARK(BM_AsperityUnboundDomain);
+
 // --- binding a scene ----------------------------------------------------------------------------------
 
 enum class BindSet { domain, tabulated, fold_band };

@@ -58,6 +58,10 @@ void lambda_range(const Spec& s, double& lo, double& hi) {
 
 namespace {
 
+// The fold panels (detail::FoldPanels): 0.25 wide in xi, degree 8; measured: within 8 ulps of the exact
+// model's delta_l (about its own root-solve noise) and 2e-15 on P and A (tables/README.md).
+constexpr double kFoldPanelWidth = 0.25;
+
 // Nodes of one side of lambda_1: from s = gap to 4 steps beyond s_far (at least a full stencil).
 std::size_t side_count(const Spec& s, double xi_lo, double s_far) {
   const double xi_far = s_far > s.lambda_switch_gap ? detail::xi_of_s(s_far) : xi_lo;
@@ -72,8 +76,10 @@ detail::CurveFamily build_family(const Spec& s, int threads, const Progress& pro
   lambda_range(s, lmin, lmax);
   detail::CurveFamily f;
   f.lambda_1 = lambda_fold_switch();
+  f.log_lambda_1 = std::log(f.lambda_1);
   f.xi_lo = detail::xi_of_s(s.lambda_switch_gap);
   f.xi_step = s.lambda_step;
+  f.inv_xi_step = 1.0 / s.lambda_step;
   f.degree = s.octave_degree;
   f.below = {1, side_count(s, f.xi_lo, std::log(f.lambda_1 / lmin))};
   f.above = {1 + f.below.count, side_count(s, f.xi_lo, std::log(lmax / f.lambda_1))};
@@ -84,6 +90,30 @@ detail::CurveFamily build_family(const Spec& s, int threads, const Progress& pro
   const Material corner(s.gamma_bar_min, s.p0_bar_min);
   f.octave_hi = detail::octave_of(detail::y_max_bound(s.c_max_over_rho / corner.scales().D_over_rho, lmin, lmax)) + 1;
   f.coeffs.assign(static_cast<std::size_t>(f.n_octaves()) * f.n_nodes() * f.node_stride(), 0.0);
+
+  // The fold panels (for queries without binding): delta_l, P and A of the fold above lambda_1 at Chebyshev
+  // points of each panel in xi, up to the side's last node.
+  f.fold.xi_lo = f.xi_lo;
+  f.fold.width = kFoldPanelWidth;
+  f.fold.inv_width = 1.0 / kFoldPanelWidth;
+  f.fold.s_lo = s.lambda_switch_gap;
+  const double xi_last = f.xi_lo + f.xi_step * static_cast<double>(f.above.count - 1);
+  const std::size_t n_panels = static_cast<std::size_t>(std::ceil((xi_last - f.xi_lo) / kFoldPanelWidth));
+  const int np = detail::kFoldDegree + 1;
+  f.fold.coeffs.assign(n_panels * 3 * np, 0.0);
+  parallel_for(n_panels, threads, [&](std::size_t j) {
+    double t[detail::kMaxOctaveDegree + 1], v[3][detail::kMaxOctaveDegree + 1];
+    for (int k = 0; k < np; ++k) {
+      t[k] = detail::chebyshev_point(np, k);
+      const double xi = f.xi_lo + kFoldPanelWidth * (static_cast<double>(j) + 0.5 * (t[k] + 1.0));
+      const MaugisCurve c(f.lambda_1 * std::exp(detail::s_of_xi(xi)));
+      if (c.fold_on_no_contact()) detail::fail(ErrorKind::internal, "lambda = " + detail::format_double(c.lambda()) + ": the fold is not on the contact branch");
+      v[0][k] = c.delta_l();
+      v[1][k] = c.fold().P;
+      v[2][k] = c.fold().A;
+    }
+    for (int q = 0; q < 3; ++q) detail::interpolate_monomial(np, t, v[q], f.fold.coeffs.data() + (j * 3 + q) * np);
+  });
 
   std::atomic<std::size_t> done{0};
   parallel_for(f.n_nodes(), threads, [&](std::size_t i) {

@@ -8,6 +8,7 @@
 
 #include "adhroll/detail/check.hpp"
 #include "adhroll/exact.hpp"
+#include "adhroll/material.hpp"
 
 namespace adhroll::detail {
 
@@ -65,20 +66,29 @@ double CurveFamily::side_lambda(bool above_side, std::size_t j) const {
   return above_side ? lambda_1 * std::exp(s) : lambda_1 * std::exp(-s);
 }
 
-LambdaStencil lambda_stencil(const CurveFamily& f, double lambda, bool fold_on_no_contact) {
+namespace {
+
+inline __attribute__((always_inline)) LambdaPos pos_impl(const CurveFamily& f, double lambda) {
+  // s from ln(lambda) - ln(lambda_1): its absolute error (~1e-17) is far below the node spacing even at the
+  // first node (s = 1e-8).
+  const double s = std::fabs(std::log(lambda) - f.log_lambda_1);
+  return {s, s > 0 ? xi_of_s(s) : -HUGE_VAL};
+}
+
+inline __attribute__((always_inline)) LambdaStencil stencil_impl(const CurveFamily& f, const LambdaPos& pos, bool fold_on_no_contact) {
   const LambdaSide& side = fold_on_no_contact ? f.below : f.above;
-  const double s = std::fabs(std::log(lambda / f.lambda_1));
+  const double s = pos.s;
   LambdaStencil st;
-  const double r = s > 0 ? (xi_of_s(s) - f.xi_lo) / f.xi_step : -1.0;
+  const double r = s > 0 ? (pos.xi - f.xi_lo) * f.inv_xi_step : -1.0;
   if (r < 3.0) {
     // Next to lambda_1: Lagrange in s itself on lambda_1 (s = 0) and the side's first 7 nodes; the curve at
     // fixed y is analytic in s there, on a disc far wider than these nodes (detail/family.hpp).
     std::array<double, kLambdaStencil> sn;
     st.node[0] = 0;
     sn[0] = 0.0;
-    for (int i = 1; i < kLambdaStencil; ++i) {
-      st.node[static_cast<std::size_t>(i)] = side.first + static_cast<std::size_t>(i - 1);
-      sn[static_cast<std::size_t>(i)] = std::fabs(std::log(f.lambda[side.first + static_cast<std::size_t>(i - 1)] / f.lambda_1));
+    for (std::size_t i = 1; i < kLambdaStencil; ++i) {
+      st.node[i] = side.first + i - 1;
+      sn[i] = std::fabs(std::log(f.lambda[side.first + i - 1]) - f.log_lambda_1);
     }
     for (std::size_t i = 0; i < kLambdaStencil; ++i) {
       double w = 1.0;
@@ -89,18 +99,31 @@ LambdaStencil lambda_stencil(const CurveFamily& f, double lambda, bool fold_on_n
     return st;
   }
   // Lagrange in xi on 8 uniform nodes around r (the side extends 4 nodes beyond the table's domain, so that
-  // inside it the stencil is centred: the clamp only guards the array).
-  long k = static_cast<long>(std::floor(r)) - (kLambdaStencil / 2 - 1);
-  k = std::max(0L, std::min(k, static_cast<long>(side.count) - kLambdaStencil));
+  // inside it the stencil is centred: the clamp only guards the array). r >= 3: truncation is floor.
+  long k = static_cast<long>(r) - (kLambdaStencil / 2 - 1);
+  k = std::min(k, static_cast<long>(side.count) - kLambdaStencil);
+  // Weights w_i = prod_{j != i} (x - j) / prod_{j != i} (i - j) from prefix and suffix products (the
+  // denominators are constants).
+  static constexpr double inv_denominator[kLambdaStencil] = {-1.0 / 5040, 1.0 / 720, -1.0 / 240, 1.0 / 144,
+                                                             -1.0 / 144,  1.0 / 240, -1.0 / 720, 1.0 / 5040};
   const double x = r - static_cast<double>(k);
+  double prefix[kLambdaStencil], suffix[kLambdaStencil];
+  prefix[0] = suffix[kLambdaStencil - 1] = 1.0;
+  for (int i = 1; i < kLambdaStencil; ++i) prefix[i] = prefix[i - 1] * (x - (i - 1));
+  for (int i = kLambdaStencil - 2; i >= 0; --i) suffix[i] = suffix[i + 1] * (x - (i + 1));
   for (int i = 0; i < kLambdaStencil; ++i) {
-    double w = 1.0;
-    for (int j = 0; j < kLambdaStencil; ++j)
-      if (j != i) w *= (x - j) / static_cast<double>(i - j);
     st.node[static_cast<std::size_t>(i)] = side.first + static_cast<std::size_t>(k + i);
-    st.weight[static_cast<std::size_t>(i)] = w;
+    st.weight[static_cast<std::size_t>(i)] = prefix[i] * suffix[i] * inv_denominator[i];
   }
   return st;
+}
+
+}  // namespace
+
+LambdaPos lambda_pos(const CurveFamily& f, double lambda) { return pos_impl(f, lambda); }
+
+LambdaStencil lambda_stencil(const CurveFamily& f, const LambdaPos& pos, bool fold_on_no_contact) {
+  return stencil_impl(f, pos, fold_on_no_contact);
 }
 
 CellMap make_cell_map(int degree) {
@@ -181,6 +204,179 @@ std::vector<double> bind_cells(const CurveFamily& f, const CellMap& m, const Lam
   const double pa[kFunctions] = {start.P, start.A}, scale[kFunctions] = {q_scale, a_scale};
   bind_octaves<5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19, 20, 21>(f, m, st, octave_top, scale, pa, out.data());
   return out;
+}
+
+namespace {
+
+// M polynomials of degree d at t, c[m * stride + k], as M independent Horner chains (their latencies overlap).
+template <int M>
+inline __attribute__((always_inline)) void horner(const double* c, std::size_t stride, int d, double t, double* out) {
+  double acc[M];
+  for (int m = 0; m < M; ++m) acc[m] = c[m * stride + static_cast<std::size_t>(d)];
+  for (int k = d - 1; k >= 0; --k)
+    for (int m = 0; m < M; ++m) acc[m] = acc[m] * t + c[m * stride + static_cast<std::size_t>(k)];
+  for (int m = 0; m < M; ++m) out[m] = acc[m];
+}
+
+// t^K for a power of two K, by squaring.
+template <int K>
+inline __attribute__((always_inline)) double power2(double t) {
+  if constexpr (K == 1) return t;
+  else {
+    const double h = power2<K / 2>(t);
+    return h * h;
+  }
+}
+constexpr int lower_power_of_two(int n) {
+  int k = 1;
+  while (2 * k < n) k *= 2;
+  return k;
+}
+// The polynomial c[0] + c[1] t + ... + c[N-1] t^(N-1) by Estrin's scheme, p = lo + t^K hi with K the largest
+// power of two below N: the same work as Horner's, a dependency chain of log2(N) steps instead of N (for
+// one-off evaluations; the bound cells, evaluated in bulk, use Horner).
+template <int N>
+inline __attribute__((always_inline)) double estrin(const double* c, double t) {
+  if constexpr (N == 1) return c[0];
+  else if constexpr (N == 2) return c[0] + c[1] * t;
+  else {
+    constexpr int K = lower_power_of_two(N);
+    return estrin<K>(c, t) + power2<K>(t) * estrin<N - K>(c + K, t);
+  }
+}
+
+// The fold panels at xi: delta_l, P, A.
+inline __attribute__((always_inline)) void fold_at(const FoldPanels& fp, double xi, double* out) {
+  const double u = (xi - fp.xi_lo) * fp.inv_width;  // >= 0: xi >= xi_lo here
+  const long j = std::min(static_cast<long>(u), static_cast<long>(fp.n_panels()) - 1);
+  const double t = 2.0 * (u - static_cast<double>(j)) - 1.0;
+  const double* c = fp.coeffs.data() + static_cast<std::size_t>(j) * 3 * (kFoldDegree + 1);
+  for (int q = 0; q < 3; ++q) out[q] = estrin<kFoldDegree + 1>(c + q * (kFoldDegree + 1), t);
+}
+
+// Contact onset (alpha = 0, theta = pi/2) in corrected (2.9): delta = -(4/3) lambda B, P = -(pi/2) lambda B^2,
+// A = 0, with B = beta0, the stable root of (lambda/2)(pi/2) B^2 + (4/3) lambda^2 (pi/2 - 1) B = 1 (GM2007 (2.8)).
+// Out of line and not multiversioned: it rounds exactly as MaugisCurve's (exact.cpp).
+__attribute__((noinline)) void onset_at(double lambda, double& beta0, double* out) {
+  constexpr double pi = 3.141592653589793238462643383279502884;
+  const double a = 0.25 * pi * lambda, c = 4.0 / 3.0 * lambda * lambda * (half_pi - 1.0);
+  beta0 = 2.0 / (c + std::sqrt(c * c + 4.0 * a));
+  out[0] = -4.0 / 3.0 * lambda * beta0;
+  out[1] = -half_pi * lambda * beta0 * beta0;
+  out[2] = 0.0;
+}
+// The no-contact fold, GM2007 (2.10) at beta* = 8 lambda/(3 pi) (docs/model.md §4); as MaugisCurve rounds it.
+__attribute__((noinline)) double no_contact_fold(double lambda, double beta_star) {
+  constexpr double pi = 3.141592653589793238462643383279502884;
+  return 0.5 * beta_star * beta_star - beta_star * beta_star - 2.0 / (pi * lambda);
+}
+
+inline __attribute__((always_inline)) CurveStart curve_start_impl(const CurveFamily& f, double lambda, const LambdaPos& pos) {
+  constexpr double pi = 3.141592653589793238462643383279502884;
+  CurveStart r;
+  r.beta_star = 8.0 * lambda / (3.0 * pi);
+  double beta0, onset[3];
+  if (pos.s > 1e-12 && lambda > f.lambda_1) {
+    r.no_contact_piece = false;  // clearly above lambda_1 (MaugisCurve's beta* < beta0 can only differ within rounding of it)
+  } else {
+    onset_at(lambda, beta0, onset);
+    r.no_contact_piece = r.beta_star < beta0;
+  }
+  if (r.no_contact_piece) {
+    r.delta_l = no_contact_fold(lambda, r.beta_star);
+    r.delta_s = onset[0];
+    r.P_s = onset[1];
+    r.A_s = onset[2];
+    return r;
+  }
+  // The fold on the contact branch, from its panels. Closer to lambda_1 than the panels' start s_lo, the fold
+  // leaves onset as its local form says (docs/model.md §4: the fold is at u ~ s past onset, delta_l -
+  // delta_onset ~ s^3): P and A linearly, delta cubically in s/s_lo.
+  const double s = pos.s, s_lo = f.fold.s_lo;
+  double v[3];
+  if (s >= s_lo) {
+    fold_at(f.fold, pos.xi, v);
+  } else {
+    onset_at(lambda, beta0, onset);
+    double beta0_lo, onset_lo[3];
+    onset_at(f.lambda_1 * std::exp(s_lo), beta0_lo, onset_lo);
+    fold_at(f.fold, f.fold.xi_lo, v);
+    const double x = s / s_lo, pw[3] = {x * x * x, x, x};
+    for (int q = 0; q < 3; ++q) v[q] = onset[q] + (v[q] - onset_lo[q]) * pw[q];
+  }
+  r.delta_l = r.delta_s = v[0];
+  r.P_s = v[1];
+  r.A_s = v[2];
+  return r;
+}
+
+inline double larger(double a, double b) noexcept { return a > b ? a : b; }
+
+}  // namespace
+
+CurveStart curve_start(const CurveFamily& f, double lambda, const LambdaPos& pos) { return curve_start_impl(f, lambda, pos); }
+
+namespace {
+
+// The unbound state for octave polynomials of N = degree + 1 terms (unrolled, as binding is).
+template <int N>
+inline __attribute__((always_inline)) bool unbound_n(const CurveFamily& f, double g, double p, double c, bool approach,
+                                                    AsperityState& out) {
+  // The Maugis scales (docs/model.md §2): lambda = 2 (9 p0^2/(16 pi g))^(1/3), and lambda L = 3 p0/2, so one
+  // cube root; D = L^2, F = pi w with w = g p0 (rho units).
+  // ln(lambda) from ln(g) and ln(p0) (two independent logs: a short dependency chain to xi), lambda its exp;
+  // then one division: r = 1/(1.5 p0 lambda), L = (1.5 p0)^2 r, 1/D = 1/L^2 = (lambda^2 r)^2.
+  constexpr double pi = 3.141592653589793238462643383279502884;
+  constexpr double ln2 = 0.693147180559945309417232121458176568, ln_9_16pi = -1.720094030752962029021865;  // ln(9/(16 pi))
+  const double ln_lambda = ln2 + (2.0 * std::log(p) + ln_9_16pi - std::log(g)) * (1.0 / 3.0);
+  const double lambda = std::exp(ln_lambda), h = 1.5 * p, r = 1.0 / (h * lambda);
+  const double L = h * h * r, inv_L = lambda * lambda * r, inv_D = inv_L * inv_L, D = L * L, F = pi * g * p;
+  out = AsperityState{c, 0.0, 0.0, 0.0, Branch::none};
+  if (approach && c < -g) return true;  // c^r = -gammabar
+  // s = |ln lambda - ln lambda_1|: its absolute error (~1e-17) moves the fold panels' delta_l by
+  // (d delta_l/ds) 1e-17, far below an ulp, and the stencil not at all.
+  const double s = std::fabs(ln_lambda - f.log_lambda_1);
+  const LambdaPos pos{s, s > 0 ? xi_of_s(s) : -HUGE_VAL};
+  const CurveStart cs = curve_start_impl(f, lambda, pos);
+  if (!approach && c < cs.delta_l * D) return true;  // c^l
+  // As a bound Asperity::state: delta clamped to the fold, the no-contact piece in closed form (GM2007 (2.10)).
+  const double delta = larger(c * inv_D, cs.delta_l), y = delta - cs.delta_s;
+  if (cs.no_contact_piece && !(y > 0.0)) {
+    const double b = cs.beta_star + std::sqrt(2.0 * (delta - cs.delta_l));
+    out = AsperityState{c, -half_pi * lambda * b * b * F, 0.0, 0.0, Branch::no_contact};
+    return true;
+  }
+  const double yy = larger(y, kYMin);
+  const int e = octave_of(yy);
+  if (e >= f.octave_hi) return false;  // beyond a table that stops short of max_c_over_rho
+  // The stencil's weighted sum of the octave polynomials, then P and A at y's position in the octave.
+  const LambdaStencil st = stencil_impl(f, pos, cs.no_contact_piece);
+  const double t = 2.0 * double_of((bits_of(yy) & 0x000FFFFFFFFFFFFFULL) | 0x3FF0000000000000ULL) - 3.0;
+  const double* src[kLambdaStencil];
+  const double* octave = f.at(e, 0);
+  for (std::size_t i = 0; i < kLambdaStencil; ++i) src[i] = octave + st.node[i] * static_cast<std::size_t>(kFunctions * N);
+  double v[kFunctions * N];
+  for (int k = 0; k < kFunctions * N; ++k) {  // the 8-term sums as a tree (a short chain)
+    const double s01 = st.weight[0] * src[0][k] + st.weight[1] * src[1][k], s23 = st.weight[2] * src[2][k] + st.weight[3] * src[3][k];
+    const double s45 = st.weight[4] * src[4][k] + st.weight[5] * src[5][k], s67 = st.weight[6] * src[6][k] + st.weight[7] * src[7][k];
+    v[k] = (s01 + s23) + (s45 + s67);
+  }
+  out = AsperityState{c, (cs.P_s + estrin<N>(v, t)) * F, (cs.A_s + estrin<N>(v + N, t)) * L, 0.0, Branch::contact};
+  return true;
+}
+
+template <int... N>
+ADHROLL_HOT_CLONES bool unbound_dispatch(const CurveFamily& f, double g, double p, double c, bool approach, AsperityState& out) {
+  bool ok = false;
+  const bool found = ((f.degree + 1 == N ? (ok = unbound_n<N>(f, g, p, c, approach, out), true) : false) || ...);
+  if (!found) fail(ErrorKind::internal, "octave degree " + std::to_string(f.degree) + " has no query instance");
+  return ok;
+}
+
+}  // namespace
+
+bool unbound_state(const CurveFamily& f, double g, double p, double c, bool approach, AsperityState& out) {
+  return unbound_dispatch<5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19, 20, 21>(f, g, p, c, approach, out);
 }
 
 PieceStart piece_start(const MaugisCurve& c) {

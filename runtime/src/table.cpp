@@ -1,3 +1,5 @@
+#include <algorithm>
+#include <cfloat>
 #include <cmath>
 #include <mutex>
 
@@ -95,12 +97,14 @@ TableData load_table(const h5::File& f) {
     return v;
   };
   fam.lambda_1 = double_attr(sc::attr_lambda_1, 0.0, 10.0);
+  fam.log_lambda_1 = std::log(fam.lambda_1);
   static const double l1 = lambda_fold_switch();
   if (std::fabs(fam.lambda_1 / l1 - 1.0) > 1e-14 || fam.lambda.front() != fam.lambda_1)
     bad(f, "attribute 'lambda_1' = " + format_double(fam.lambda_1) + " (and node 0 of '/family/lambda') must be the fold switch lambda_1 = " +
                format_double(l1));
   fam.xi_lo = double_attr(sc::attr_xi_lo, -60.0, 0.0);
   fam.xi_step = double_attr(sc::attr_xi_step, 0.0, 2.0);
+  fam.inv_xi_step = 1.0 / fam.xi_step;
   fam.below = {1, static_cast<std::size_t>(int_attr(sc::attr_nodes_below, kLambdaStencil, 1 << 20))};
   fam.above = {1 + fam.below.count, static_cast<std::size_t>(int_attr(sc::attr_nodes_above, kLambdaStencil, 1 << 20))};
   if (1 + fam.below.count + fam.above.count != fam.lambda.size())
@@ -132,6 +136,23 @@ TableData load_table(const h5::File& f) {
       bad(f, "dataset " + on + " has the implausible value " + format_double(co.data[i]) + " at flat index " + std::to_string(i));
   fam.coeffs = std::move(co.data);
   t.cell_map = make_cell_map(fam.degree);
+  // The fold panels, from xi_lo to the last node above lambda_1.
+  h5::Array fo = f.read_doubles(sc::family_fold);
+  const std::string fn = std::string("'") + sc::family_fold + "'";
+  fam.fold.xi_lo = fam.xi_lo;
+  fam.fold.s_lo = s_of_xi(fam.xi_lo);
+  fam.fold.width = double_attr(sc::attr_fold_width, 0.0, 10.0);
+  fam.fold.inv_width = 1.0 / fam.fold.width;
+  const double xi_last = fam.xi_lo + fam.xi_step * static_cast<double>(fam.above.count - 1);
+  if (fo.dims.size() != 3 || fo.dims[1] != 3 || fo.dims[2] != static_cast<hsize_t>(kFoldDegree + 1) ||
+      !(static_cast<double>(fo.dims[0]) * fam.fold.width >= xi_last - fam.xi_lo))
+    bad(f, "dataset " + fn + " must have shape [n_panels][3][" + std::to_string(kFoldDegree + 1) +
+               "], its panels reaching the last node above lambda_1 (xi = " + format_double(xi_last) + ")");
+  require_finite_all(f, sc::family_fold, fo.data);
+  for (std::size_t i = 0; i < fo.data.size(); ++i)
+    if (!(std::fabs(fo.data[i]) <= 1e100))
+      bad(f, "dataset " + fn + " has the implausible value " + format_double(fo.data[i]) + " at flat index " + std::to_string(i));
+  fam.fold.coeffs = std::move(fo.data);
   in.n_lambda = fam.lambda.size();
   in.n_octaves = static_cast<std::size_t>(fam.n_octaves());
   in.octave_degree = fam.degree;
@@ -193,6 +214,11 @@ void write_table(h5::File& f, const CurveFamily& fam, const GridDatasets& g, con
                   fam.coeffs.data(), "Maugis units",
                   "stable-branch curves [octave e][lambda][P = q/F, A = a/L][power k]: on the contact piece at y = c/D - c_s/D in "
                   "[2^e, 2^(e+1)), P or A = sum_k coefficient t^k with t = 2 y / 2^e - 3; see tables/README.md");
+  f.write_doubles(sc::family_fold, {fam.fold.n_panels(), 3, static_cast<hsize_t>(kFoldDegree + 1)}, fam.fold.coeffs.data(),
+                  "Maugis units",
+                  "the fold above lambda_1 [panel j][delta_l, P, A][power k]: at xi in [xi_lo + j w, xi_lo + (j+1) w), w = "
+                  "fold_panel_width, value = sum_k coefficient t^k with t = 2 (xi - xi_lo)/w - 2 j - 1");
+  f.write_double_attr(sc::family_group, sc::attr_fold_width, fam.fold.width);
   f.write_double_attr(sc::family_group, sc::attr_lambda_1, fam.lambda_1);
   f.write_double_attr(sc::family_group, sc::attr_xi_lo, fam.xi_lo);
   f.write_double_attr(sc::family_group, sc::attr_xi_step, fam.xi_step);
@@ -232,6 +258,24 @@ Asperity TableSet::asperity(double g, double p, Fallback fallback) const {
   Asperity a(m);  // the exact scalars: fold, landing, loss, pull-off
   if (inside) a.bind(data_->family, data_->cell_map);
   return a;
+}
+
+AsperityState TableSet::approach(double g, double p, double c, Fallback fallback) const { return unbound(g, p, c, fallback, true); }
+AsperityState TableSet::withdrawal(double g, double p, double c, Fallback fallback) const { return unbound(g, p, c, fallback, false); }
+
+AsperityState TableSet::unbound(double g, double p, double c, Fallback fallback, bool approach) const {
+  const TableDomain& d = data_->domain;
+  const bool inside = g >= d.gamma_bar_min && g <= d.gamma_bar_max && p >= d.p0_bar_min && p <= d.p0_bar_max;
+  if (!inside || !(c <= Asperity::max_c_over_rho && c >= -DBL_MAX)) {
+    // Every error (and the exact fallback) through the bound path's checks and messages.
+    if (fallback == Fallback::exact) return approach ? asperity(g, p, fallback).approach(c) : asperity(g, p, fallback).withdrawal(c);
+    const Asperity a = asperity(g, p);
+    return approach ? a.approach(c) : a.withdrawal(c);
+  }
+  AsperityState out;
+  if (detail::unbound_state(data_->family, g, p, c, approach, out)) return out;
+  const ExactAsperity e{Material(g, p)};  // beyond a table that stops short of max_c_over_rho
+  return approach ? e.approach(c) : e.withdrawal(c);
 }
 
 }  // namespace adhroll

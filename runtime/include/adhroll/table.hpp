@@ -57,8 +57,17 @@ class TableSet {
   /// Throws adhroll::Error for bad parameters, or out_of_domain unless fallback == Fallback::exact.
   Asperity asperity(double gamma_over_p0rho, double p0_over_Estar, Fallback fallback = Fallback::none) const;
 
+  /// The approach (q^r) or withdrawal (q^l) state of a material at c/rho without binding it, for codes where
+  /// every contact has its own material and so its own lambda (polydisperse DEM): the same table and the
+  /// same accuracy as asperity(g, p).approach(c), at about 100 ns instead of a bind (~15 us) plus a lookup.
+  /// b is not tabulated (b_over_rho = 0). Throws adhroll::Error like asperity() for the material (or solves
+  /// the exact model with Fallback::exact) and like Asperity::approach() for c. Const and thread-safe.
+  AsperityState approach(double gamma_over_p0rho, double p0_over_Estar, double c_over_rho, Fallback fallback = Fallback::none) const;
+  AsperityState withdrawal(double gamma_over_p0rho, double p0_over_Estar, double c_over_rho, Fallback fallback = Fallback::none) const;
+
  private:
   explicit TableSet(std::shared_ptr<const detail::TableData> d) : data_(std::move(d)) {}
+  AsperityState unbound(double g, double p, double c, Fallback fallback, bool approach) const;
   std::shared_ptr<const detail::TableData> data_;
 };
 

@@ -37,6 +37,7 @@
 namespace adhroll {
 class MaugisCurve;
 struct MaugisPoint;
+struct AsperityState;
 }
 
 /// The hot paths (binding, scalar and batch queries) are compiled three times and the best for the CPU is
@@ -164,9 +165,22 @@ struct LambdaSide {
   std::size_t first = 0, count = 0;
 };
 
+/// The fold above lambda_1 (the contact piece's start there): delta_l, P and A as polynomials of degree d in
+/// xi, one per panel [xi_lo + j*width, xi_lo + (j+1)*width), in t in [-1, 1). For queries without binding
+/// (TableSet::approach/withdrawal of a material), which need the fold's position to an ulp or two: the slope
+/// of the curve in delta diverges there (below lambda_1 the start, contact onset, has a closed form).
+constexpr int kFoldDegree = 8;  ///< of the fold panels (the format's: the loader checks it)
+struct FoldPanels {
+  double xi_lo = 0, width = 0;
+  double s_lo = 0, inv_width = 0;  ///< s at xi_lo, 1/width
+  std::vector<double> coeffs;  ///< [n_panels][3][kFoldDegree + 1]: delta_l, P, A; monomial in t
+  std::size_t n_panels() const noexcept { return coeffs.size() / (3 * static_cast<std::size_t>(kFoldDegree + 1)); }
+};
+
 struct CurveFamily {
   double lambda_1 = 0;         ///< node 0, the fold switch
-  double xi_lo = 0, xi_step = 0;
+  double log_lambda_1 = 0;     ///< ln(lambda_1)
+  double xi_lo = 0, xi_step = 0, inv_xi_step = 0;
   LambdaSide below, above;
   std::vector<double> lambda;  ///< [n_nodes]: lambda_1, then below (s rising), then above (s rising)
   int degree = 12;             ///< polynomial degree per octave
@@ -184,20 +198,31 @@ struct CurveFamily {
   double* at(int octave, std::size_t node) noexcept {
     return coeffs.data() + (static_cast<std::size_t>(octave - kOctaveLo) * n_nodes() + node) * node_stride();
   }
+  FoldPanels fold;
+
   /// lambda of node j of a side (the generator's nodes; the loader checks the stored ones against it).
   double side_lambda(bool above_side, std::size_t j) const;
 };
 
 /// The interpolation stencil of one lambda: node indices and weights.
 struct LambdaStencil {
-  std::array<std::size_t, kLambdaStencil> node{};
-  std::array<double, kLambdaStencil> weight{};
+  std::array<std::size_t, kLambdaStencil> node;  // filled by lambda_stencil (no zeroing on the hot path)
+  std::array<double, kLambdaStencil> weight;
 };
+
+/// Where lambda sits on the family's axis: s = |ln(lambda/lambda_1)| and xi = ln s + s (-inf at lambda_1).
+struct LambdaPos {
+  double s, xi;
+};
+LambdaPos lambda_pos(const CurveFamily& f, double lambda);
 
 /// The stencil of lambda on the side given by fold_on_no_contact (the curve's own test, so that the side
 /// always matches the piece start). Lagrange in xi, shifted inwards at the side's far end; next to
 /// lambda_1 (s below the side's 4th node) Lagrange in s on lambda_1 and the side's first 7 nodes.
-LambdaStencil lambda_stencil(const CurveFamily& f, double lambda, bool fold_on_no_contact);
+LambdaStencil lambda_stencil(const CurveFamily& f, const LambdaPos& pos, bool fold_on_no_contact);
+inline LambdaStencil lambda_stencil(const CurveFamily& f, double lambda, bool fold_on_no_contact) {
+  return lambda_stencil(f, lambda_pos(f, lambda), fold_on_no_contact);
+}
 
 /// The conversion of one octave polynomial (degree d) into its 8 cells: for each function, out = M v with
 /// M [kCellsPerOctave * kCellCoeffs][d + 1] stored column by column (t^k of the octave polynomial).
@@ -220,6 +245,21 @@ inline double y_max_bound(double c_over_D_max, double lambda_min, double lambda_
   const double b = 8.0 * lambda_max / (3.0 * pi);
   return c_over_D_max + 2.0 / (pi * lambda_min) + 0.5 * b * b + 1.0;
 }
+
+// --- queries without binding -------------------------------------------------------------------------
+
+/// What a query needs of a material's curve, in Maugis units: the piece start (delta_s, P_s, A_s), the fold
+/// delta_l, and the no-contact piece's closed form below lambda_1 (GM2007 (2.10); docs/model.md §3-§4).
+struct CurveStart {
+  bool no_contact_piece;  ///< the fold is on the no-contact branch (beta* < beta0), as MaugisCurve decides
+  double delta_s, P_s, A_s, delta_l, beta_star;
+};
+CurveStart curve_start(const CurveFamily& f, double lambda, const LambdaPos& pos);
+
+/// The state of a material (gammabar, p0bar inside the table's domain, c valid) without binding: as a bound
+/// Asperity computes it, with the piece start from curve_start and the stencil's octave polynomials evaluated
+/// directly. Returns false if y lies beyond the family's last octave (the caller solves exactly).
+bool unbound_state(const CurveFamily& f, double g, double p, double c, bool approach, AsperityState& out);
 
 // --- the exact curve (the generator's nodes and the tests' reference) -----------------------------------
 

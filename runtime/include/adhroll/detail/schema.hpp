@@ -39,6 +39,7 @@ constexpr const char* grid_c_contact = "/grid/c_contact";
 // The lambda family, Maugis units (detail/family.hpp).
 constexpr const char* family_lambda = "/family/lambda";              // [n_nodes]: lambda_1, below, above
 constexpr const char* family_coefficients = "/family/coefficients";  // [n_octaves][n_nodes][2][degree + 1]
+constexpr const char* family_fold = "/family/fold";                  // [n_panels][3][kFoldDegree + 1]
 // Attributes of the group /family.
 constexpr const char* family_group = "/family";
 constexpr const char* attr_lambda_1 = "lambda_1";
@@ -48,6 +49,7 @@ constexpr const char* attr_nodes_below = "nodes_below";
 constexpr const char* attr_nodes_above = "nodes_above";
 constexpr const char* attr_octave_lo = "octave_lo";
 constexpr const char* attr_octave_hi = "octave_hi";
+constexpr const char* attr_fold_width = "fold_panel_width";
 constexpr const char* attr_c_max = "c_max_over_rho";
 
 /// XXH3-64 (seed 0) of n bytes, as 16 lower-case hex digits: the spec hash and the dataset checksums.
