@@ -172,6 +172,20 @@ VerifyReport verify_family(const detail::CurveFamily& f, int threads, double tol
     const double delta_s = ps.delta_s;
     const std::vector<double> cells = detail::bind_cells(f, map, detail::lambda_stencil(f, lambdas[i], c.fold_on_no_contact()),
                                                          f.octave_hi, c.contact(ps.theta), 1.0, 1.0);
+    // The piece start as queries without binding compute it (the fold panels above lambda_1, closed forms
+    // below) against the exact curve's: delta_s to 32 ulps (the exact fold's own root-solve noise is ~8),
+    // P and A to 1e-12.
+    {
+      const detail::CurveStart cs = detail::curve_start(f, lambdas[i], detail::lambda_pos(f, lambdas[i]));
+      const MaugisPoint start = c.contact(ps.theta);
+      const double ulp = std::nextafter(std::fabs(delta_s), HUGE_VAL) - std::fabs(delta_s);
+      const double ulps = std::fabs(cs.delta_s - delta_s) / ulp, dpa = std::max(std::fabs(cs.P_s - start.P), std::fabs(cs.A_s - start.A));
+      r.max_start_ulps = std::max(r.max_start_ulps, ulps);
+      if (cs.no_contact_piece != c.fold_on_no_contact() || !(ulps <= 32) || !(dpa <= 1e-12) ||
+          (cs.no_contact_piece && !(std::fabs(cs.delta_l - c.delta_l()) <= 32 * ulp)))
+        detail::fail(ErrorKind::internal, "lambda = " + detail::format_double(lambdas[i]) + ": the piece start without binding is " +
+                                              detail::format_double(ulps) + " ulps and " + detail::format_double(dpa) + " off the exact curve's");
+    }
     std::uint64_t seed = 0x9E3779B97F4A7C15ull * (i + 1);
     const auto uniform = [&seed] {  // splitmix64: the same checks on every platform
       std::uint64_t z = (seed += 0x9E3779B97F4A7C15ull);
@@ -222,17 +236,20 @@ VerifyReport verify_family(const detail::CurveFamily& f, int threads, double tol
     total.max_err_P = std::max(total.max_err_P, r.max_err_P);
     total.max_err_A = std::max(total.max_err_A, r.max_err_A);
     total.max_floor_excess = std::max(total.max_floor_excess, r.max_floor_excess);
+    total.max_start_ulps = std::max(total.max_start_ulps, r.max_start_ulps);
     total.checks += r.checks;
   }
   return total;
 }
 
 std::string summary(const detail::CurveFamily& f, const VerifyReport& r) {
-  char b[400];
+  char b[512];
   std::snprintf(b, sizeof b,
                 "%zu lambda nodes x %d octaves (degree %d); %ld spot checks, max error q %.2e, a %.2e (normalized, y >= 1e-10; "
-                "worst at lambda = %.6g, y = %.3g), below y = 1e-10 at most %.2e above the fold floor",
-                f.n_nodes(), f.n_octaves(), f.degree, r.checks, r.max_err_P, r.max_err_A, r.worst_lambda, r.worst_y, r.max_floor_excess);
+                "worst at lambda = %.6g, y = %.3g), below y = 1e-10 at most %.2e above the fold floor; unbound piece start "
+                "within %.0f ulps",
+                f.n_nodes(), f.n_octaves(), f.degree, r.checks, r.max_err_P, r.max_err_A, r.worst_lambda, r.worst_y, r.max_floor_excess,
+                r.max_start_ulps);
   return b;
 }
 

@@ -190,6 +190,91 @@ TEST_CASE("cells: index and position from a double's bits", "[table]") {
   CHECK(detail::octave_of(0.2) == -3);
 }
 
+TEST_CASE("states without binding equal the bound material's and the exact model's (seeded sweep)", "[table][unbound]") {
+  const TableSet t = TableSet::embedded();
+  const TableDomain& d = t.domain();
+  std::mt19937_64 rng(20261215);
+  std::uniform_real_distribution<double> u01(0.0, 1.0);
+  const double l1 = lambda_fold_switch();
+  double max_vs_bound = 0, max_vs_exact = 0;
+  for (int m = 0; m < 600; ++m) {
+    double g, p;
+    if (m % 2 == 0) {
+      g = log_uniform(rng, d.gamma_bar_min, d.gamma_bar_max);
+      p = log_uniform(rng, d.p0_bar_min, d.p0_bar_max);
+    } else {  // next to lambda_1, down to s = 1e-11 (below the first node, 1e-8)
+      const double lam = l1 * std::exp((u01(rng) < 0.5 ? -1.0 : 1.0) * std::pow(10.0, -11.0 + 10.5 * u01(rng)));
+      do {
+        p = log_uniform(rng, d.p0_bar_min, d.p0_bar_max);
+        g = gamma_for(lam, p);
+      } while (g < d.gamma_bar_min || g > d.gamma_bar_max);
+    }
+    const Asperity a = t.asperity(g, p);
+    const ExactAsperity e(Material(g, p));
+    const MaugisScales& sc = e.material().scales();
+    for (int k = 0; k < 40; ++k) {
+      double c = k % 4 == 0 ? e.c_l() + sc.D_over_rho * std::pow(10.0, -12.0 + 11.0 * u01(rng))
+                            : e.c_l() - 0.1 * (e.c_r() - e.c_l()) + (1.2 * (e.c_r() - e.c_l()) + std::pow(u01(rng), 3) * 10.0) * u01(rng);
+      c = std::min(c, Asperity::max_c_over_rho);
+      for (const bool approach : {false, true}) {
+        const AsperityState x = approach ? t.approach(g, p, c) : t.withdrawal(g, p, c);
+        const AsperityState b = approach ? a.approach(c) : a.withdrawal(c);
+        const Checked r = check_state(a, e, c, approach);  // bound vs exact, with the branch (its bound: r.allowed)
+        INFO("gamma/(p0 rho) = " << g << ", p0/E* = " << p << ", lambda = " << a.lambda() << ", c/rho = " << c << ", y = " << r.y);
+        // The thresholds c^l and contact onset may sit an ulp or two apart (the fold's panels, the scales'
+        // rounding): the branch must agree except within 16 ulps of them.
+        const auto near_threshold = [&](double c0) { return std::fabs(c - c0) <= 16 * (std::nextafter(std::fabs(c0), HUGE_VAL) - std::fabs(c0)); };
+        if (!near_threshold(e.c_l()) && !near_threshold(e.c_contact()) && !near_threshold(e.c_r()))
+          CHECK(static_cast<int>(x.branch) == static_cast<int>(b.branch));
+        const double F = sc.F_over_Estar_rho2, L = sc.L_over_rho;
+        const double vs_bound = std::max(std::fabs(x.q_over_Estar_rho2 - b.q_over_Estar_rho2) / std::max(std::fabs(b.q_over_Estar_rho2), F),
+                                         std::fabs(x.a_over_rho - b.a_over_rho) / std::max(b.a_over_rho, L));
+        const AsperityState ex = approach ? e.approach(c) : e.withdrawal(c);
+        const double vs_exact = std::max(std::fabs(x.q_over_Estar_rho2 - ex.q_over_Estar_rho2) / std::max(std::fabs(ex.q_over_Estar_rho2), F),
+                                         std::fabs(x.a_over_rho - ex.a_over_rho) / std::max(ex.a_over_rho, L));
+        if (x.branch != b.branch) continue;  // next to a threshold (above)
+        // 1e-9 plus the fold floor at twice the bound path's: the state's change over 16 ulps of delta_l.
+        // Unlike a bound material, which uses the exact model's own scales and fold, this path rounds D, lambda
+        // and the fold's position on its own, an ulp or a few apart, which the square-root (or cube-root)
+        // start amplifies next to it (on the no-contact piece too).
+        double allowed = 1e-9;
+        if (ex.branch != Branch::none) {
+          const double delta = std::fmax(c * (1.0 / sc.D_over_rho), e.curve().delta_l());
+          allowed += 2.0 * detail::fold_floor(e.curve().stable(delta), e.curve().delta_l());
+        }
+        CHECK(vs_exact <= allowed);
+        CHECK(vs_bound <= allowed + r.allowed);
+        if (r.y >= 1e-10) {
+          max_vs_bound = std::max(max_vs_bound, vs_bound);
+          max_vs_exact = std::max(max_vs_exact, vs_exact);
+        }
+      }
+    }
+  }
+  WARN("states without binding, above y = 1e-10: max " << max_vs_exact << " against the exact model, " << max_vs_bound
+                                                         << " against the bound material");
+}
+
+TEST_CASE("states without binding: errors and the exact fallback as for a bound material", "[table][unbound]") {
+  const TableSet t = TableSet::embedded();
+  REQUIRE_THROWS_WITH(t.withdrawal(0.1, 2.0, 0.0), Catch::Contains("outside the table's domain") && Catch::Contains("p0/E* in [0.001, 1]"));
+  REQUIRE_THROWS_AS(t.approach(std::nan(""), 0.1, 0.0), adhroll::Error);
+  REQUIRE_THROWS_AS(t.approach(0.01, -0.1, 0.0), adhroll::Error);
+  REQUIRE_THROWS_WITH(t.withdrawal(0.01, 0.1, 10.5), Catch::Contains("c/rho = 10.5") && Catch::Contains("(-inf, 10]"));
+  REQUIRE_THROWS_AS(t.withdrawal(0.01, 0.1, std::nan("")), adhroll::Error);
+  REQUIRE_THROWS_AS(t.withdrawal(0.01, 0.1, -HUGE_VAL), adhroll::Error);
+  // Outside the domain with Fallback::exact: the exact model's state itself.
+  const ExactAsperity e(Material(2.0, 0.1));
+  const AsperityState x = t.withdrawal(2.0, 0.1, 0.1, Fallback::exact), y = e.withdrawal(0.1);
+  CHECK(x.q_over_Estar_rho2 == y.q_over_Estar_rho2);
+  CHECK(x.a_over_rho == y.a_over_rho);
+  // Below the thresholds: no interaction.
+  const Asperity a = t.asperity(0.01, 0.1);
+  CHECK(t.approach(0.01, 0.1, -0.0101).branch == Branch::none);  // c < c^r = -0.01
+  CHECK(t.withdrawal(0.01, 0.1, a.c_l() * 1.001).branch == Branch::none);
+  CHECK(t.withdrawal(0.01, 0.1, a.c_l() * 1.001).q_over_Estar_rho2 == 0.0);
+}
+
 TEST_CASE("bound scalars equal the exact model's (they are solved exactly at bind time)", "[table]") {
   const TableSet t = TableSet::embedded();
   for (double g : {1e-5, 3e-4, 0.01, 0.2, 1.0})
@@ -301,6 +386,7 @@ TEST_CASE("regenerating the committed spec on one thread gives the committed dat
   const gen::GridScalars grid = gen::build_grid(spec, 1, nullptr);
   const h5::File f = h5::File::open_read(ADHROLL_DEFAULT_TABLE_PATH);
   CHECK(mismatches(f.read_doubles(detail::schema::family_coefficients).data, fam.coeffs) == 0);
+  CHECK(mismatches(f.read_doubles(detail::schema::family_fold).data, fam.fold.coeffs) == 0);
   CHECK(mismatches(f.read_doubles(detail::schema::family_lambda).data, fam.lambda) == 0);
   CHECK(mismatches(f.read_doubles(detail::schema::grid_c_l).data, grid.c_l) == 0);
   CHECK(mismatches(f.read_doubles(detail::schema::grid_dw).data, grid.dw) == 0);
@@ -309,6 +395,20 @@ TEST_CASE("regenerating the committed spec on one thread gives the committed dat
   CHECK(mismatches(f.read_doubles(detail::schema::grid_c_contact).data, grid.c_contact) == 0);
   CHECK(f.read_double_attr(detail::schema::family_group, detail::schema::attr_xi_step) == fam.xi_step);
   CHECK(f.read_int_attr(detail::schema::family_group, detail::schema::attr_octave_hi) == fam.octave_hi);
+}
+
+TEST_CASE("the generator's spot checks refuse a family coarser than its tolerance, and pass it at a looser one", "[table][generator]") {
+  // A small coarse family (few nodes, low degree): its errors are around 1e-4, far above 1e-9.
+  const gen::Spec spec = gen::parse_spec(
+      "gamma_bar_min = 0.001\ngamma_bar_max = 0.1\np0_bar_min = 0.01\np0_bar_max = 0.3\nc_max_over_rho = 0.001\n"
+      "lambda_step = 1\noctave_degree = 6\n", "test");
+  const detail::CurveFamily fam = gen::build_family(spec, 2, nullptr);
+  REQUIRE_THROWS_WITH(gen::verify_family(fam, 2, 1e-9, nullptr), Catch::Contains("above the tolerance 1"));
+  const gen::VerifyReport r = gen::verify_family(fam, 2, 1.0, nullptr);
+  CHECK(r.checks > 1000);
+  CHECK(std::max(r.max_err_P, r.max_err_A) > 1e-9);  // it is coarse
+  CHECK(std::max(r.max_err_P, r.max_err_A) < 1.0);
+  CHECK(r.max_start_ulps <= 32);  // the fold panels do not depend on the coarse grid
 }
 
 TEST_CASE("Eigen batch overloads agree with the scalar calls and check sizes", "[table]") {

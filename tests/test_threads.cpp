@@ -136,6 +136,31 @@ TEST_CASE("one shared scene evaluated from 8 threads, scalar and batch", "[threa
   CHECK(bad.load() == 0);
 }
 
+TEST_CASE("states without binding from 8 threads on one shared table match a single thread bit for bit", "[threads][table]") {
+  const std::vector<Mat> ms = materials();
+  const TableSet t = TableSet::embedded();
+  const auto unbound = [&](std::size_t i) {
+    std::vector<double> v;
+    for (const double c : penetrations(ms[i].g))
+      for (const AsperityState& s : {t.approach(ms[i].g, ms[i].p, c), t.withdrawal(ms[i].g, ms[i].p, c)}) {
+        v.push_back(s.q_over_Estar_rho2);
+        v.push_back(s.a_over_rho);
+      }
+    return v;
+  };
+  std::vector<std::vector<double>> ref(ms.size());
+  for (std::size_t i = 0; i < ms.size(); ++i) ref[i] = unbound(i);
+  std::atomic<int> bad{0};
+  run_together([&](int th) {
+    for (int rep = 0; rep < 3; ++rep)
+      for (std::size_t k = 0; k < ms.size(); ++k) {
+        const std::size_t i = (k + static_cast<std::size_t>(th)) % ms.size();
+        if (!same_bits(unbound(i), ref[i])) bad.fetch_add(1);
+      }
+  });
+  CHECK(bad.load() == 0);
+}
+
 TEST_CASE("the same table file opened from 8 threads at once loads identically", "[threads][table][hdf5]") {
   const std::string path = ADHROLL_DEFAULT_TABLE_PATH;
   const std::vector<Mat> ms = materials();
