@@ -1,6 +1,7 @@
 # bench/: adhroll-bench (Google Benchmark timings) and adhroll-report (speed against error, REPORT.md + PNG).
 # Both binaries land in the build directory's top, beside adhroll and adhroll-generate.
 find_package(benchmark REQUIRED)
+find_package(CLI11 2 CONFIG REQUIRED)
 
 # What the figures were built with: they are published next to the compiler and flags.
 # A configured header, not -D definitions, so that flags with spaces and brackets survive intact.
@@ -10,7 +11,7 @@ configure_file(build_info.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/build_info.hpp @ONL
 
 add_executable(adhroll-bench bench.cpp)
 set_target_properties(adhroll-bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
-target_link_libraries(adhroll-bench PRIVATE adhroll::adhroll benchmark::benchmark adhroll_warnings)
+target_link_libraries(adhroll-bench PRIVATE adhroll::adhroll Boost::headers benchmark::benchmark adhroll_warnings)
 target_include_directories(adhroll-bench PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
 # BM_TableLoad reads the shipped table itself (file and image paths).
 target_compile_definitions(adhroll-bench PRIVATE ADHROLL_DEFAULT_TABLE_PATH="${PROJECT_SOURCE_DIR}/tables/default.h5")
@@ -18,11 +19,25 @@ target_compile_definitions(adhroll-bench PRIVATE ADHROLL_DEFAULT_TABLE_PATH="${P
 # Runs every benchmark once, briefly: proves they still build and run, asserts nothing about speed.
 add_test(NAME bench_smoke COMMAND adhroll-bench --benchmark_min_time=0.01)
 
+# adhroll-bench-embed: the C API and the Python module beside the C++ calls, in one run (embeds Python).
+if(TARGET adhroll_python)
+  # Imported targets are per directory: find them again (the same cached interpreter as python/).
+  find_package(Python3 REQUIRED COMPONENTS Interpreter Development)
+  find_package(pybind11 CONFIG REQUIRED)
+  add_executable(adhroll-bench-embed bench_embed.cpp)
+  set_target_properties(adhroll-bench-embed PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+  target_link_libraries(adhroll-bench-embed PRIVATE adhroll::adhroll benchmark::benchmark pybind11::embed adhroll_warnings)
+  target_include_directories(adhroll-bench-embed PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
+  target_compile_definitions(adhroll-bench-embed PRIVATE ADHROLL_PYTHON_DIR="${PROJECT_BINARY_DIR}/python")
+  add_dependencies(adhroll-bench-embed adhroll_python)
+  add_test(NAME bench_embed_smoke COMMAND adhroll-bench-embed --benchmark_min_time=0.01)
+endif()
+
 # adhroll-report generates its coarse and fine tables with adhroll-generate (found beside itself).
 if(TARGET adhroll-generate)
   add_executable(adhroll-report report.cpp)
   set_target_properties(adhroll-report PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
-  target_link_libraries(adhroll-report PRIVATE adhroll::adhroll Boost::headers adhroll_warnings)
+  target_link_libraries(adhroll-report PRIVATE adhroll::adhroll adhroll_tools_common Boost::headers CLI11::CLI11 adhroll_warnings)
   target_include_directories(adhroll-report PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
   target_compile_definitions(adhroll-report PRIVATE ADHROLL_DEFAULT_TABLE_PATH="${PROJECT_SOURCE_DIR}/tables/default.h5")
   add_dependencies(adhroll-report adhroll-generate)

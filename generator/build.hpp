@@ -34,7 +34,8 @@ void lambda_range(const Spec& s, double& lambda_min, double& lambda_max);
 detail::CurveFamily build_family(const Spec& s, int threads, const Progress& progress);
 GridScalars build_grid(const Spec& s, int threads, const Progress& progress);
 
-/// Spot-checks bound materials against the exact model: lambda at every node, at the mid-point between
+/// Checks every node's stored curve (finite, a contact radius that never shrinks with c) and spot-checks
+/// bound materials against the exact model: lambda at every node, at the mid-point between
 /// nodes in xi, and next to lambda_1; y at seeded random points of every octave. Each check binds the
 /// material exactly as the runtime does (stencil, cells) and compares in Maugis units. Above y = 1e-10 the
 /// error must not exceed `tolerance`; below it, `tolerance` plus the fold floor: how much the exact model

@@ -24,31 +24,46 @@ add_library(adhroll
   src/embedded.cpp
   src/cylinder.cpp
   src/contact.cpp
+  src/any_model.cpp
+  src/si.cpp
+  src/c_api.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/embedded.S
 )
 add_library(adhroll::adhroll ALIAS adhroll)
+# version.hpp is generated from project(VERSION) into the build tree and installed with the other headers.
+configure_file(include/adhroll/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/include/adhroll/version.hpp @ONLY)
 target_include_directories(adhroll PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>
   $<INSTALL_INTERFACE:include>)
-target_include_directories(adhroll PRIVATE ${HDF5_INCLUDE_DIRS} ${ADHROLL_XXHASH_INCLUDE_DIR})
-target_link_libraries(adhroll PRIVATE Boost::headers ${HDF5_HL_LIBRARIES} ${HDF5_LIBRARIES} ${ADHROLL_XXHASH_LIBRARY}
-                      $<BUILD_INTERFACE:adhroll_warnings>)
+target_include_directories(adhroll PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/internal ${ADHROLL_XXHASH_INCLUDE_DIR})
+# Boost is header-only and private: consumers never see it. HDF5: the imported targets in the build tree;
+# the installed package names its libraries by path, which the exported target records, so the package
+# config needs no FindHDF5 (which would require the C language).
+set(adhroll_hdf5_installed "")
+foreach(lib ${HDF5_HL_LIBRARIES} ${HDF5_LIBRARIES})
+  list(APPEND adhroll_hdf5_installed "$<INSTALL_INTERFACE:${lib}>")
+endforeach()
+target_link_libraries(adhroll PRIVATE $<BUILD_INTERFACE:Boost::headers>
+  $<BUILD_INTERFACE:hdf5::hdf5_hl> $<BUILD_INTERFACE:hdf5::hdf5> ${adhroll_hdf5_installed}
+  ${ADHROLL_XXHASH_LIBRARY} $<BUILD_INTERFACE:adhroll_warnings>)
 target_compile_features(adhroll PUBLIC cxx_std_17)
 
-# The CLI's commands as a library, so that tests and the fuzzer call them in-process.
-add_library(adhroll_cli_commands STATIC cli/args.cpp cli/commands.cpp cli/figures.cpp)
-target_include_directories(adhroll_cli_commands PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cli)
-target_link_libraries(adhroll_cli_commands PUBLIC adhroll PRIVATE adhroll_warnings)
+# The library's internal interface (the table's reader and writer, the HDF5 layer), for the generator and
+# the tests that write or inspect table files. Never installed.
+add_library(adhroll_internal INTERFACE)
+target_include_directories(adhroll_internal INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/internal)
+target_link_libraries(adhroll_internal INTERFACE adhroll hdf5::hdf5)
 
-add_executable(adhroll_cli cli/main.cpp)
-set_target_properties(adhroll_cli PROPERTIES OUTPUT_NAME adhroll RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
-target_link_libraries(adhroll_cli PRIVATE adhroll_cli_commands adhroll_warnings)
+# The `adhroll` query tool.
+add_subdirectory(cli)
 
 # Installation: headers, the library (with its embedded table), the default table file, and an
 # exported package (find_package(adhroll CONFIG REQUIRED) -> adhroll::adhroll).
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
-install(DIRECTORY include/adhroll DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY include/adhroll DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.hpp" PATTERN "*.h")
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/include/adhroll/version.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/adhroll)
 install(TARGETS adhroll EXPORT adhrollTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
@@ -58,6 +73,11 @@ if(EXISTS "${ADHROLL_DEFAULT_TABLE}")
   install(FILES "${ADHROLL_DEFAULT_TABLE}" DESTINATION ${CMAKE_INSTALL_DATADIR}/adhroll)
 endif()
 install(EXPORT adhrollTargets NAMESPACE adhroll:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/adhroll)
+# The C++ runtime a C-only consumer must add when it links this static library with its C compiler: the
+# libraries the C++ compiler links implicitly beyond those of the C compiler (libstdc++ and libm with g++).
+set(ADHROLL_CXX_RUNTIME_LIBRARIES ${CMAKE_CXX_IMPLICIT_LINK_LIBRARIES})
+list(REMOVE_ITEM ADHROLL_CXX_RUNTIME_LIBRARIES ${CMAKE_C_IMPLICIT_LINK_LIBRARIES})
+list(REMOVE_DUPLICATES ADHROLL_CXX_RUNTIME_LIBRARIES)
 configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/adhrollConfig.cmake.in
   ${CMAKE_CURRENT_BINARY_DIR}/adhrollConfig.cmake INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/adhroll)
 write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/adhrollConfigVersion.cmake

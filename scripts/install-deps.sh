@@ -5,8 +5,11 @@ set -euo pipefail
 packages=(
   build-essential cmake
   libeigen3-dev libboost-dev libhdf5-dev hdf5-tools libgsl-dev libxxhash-dev
+  libcli11-dev nlohmann-json3-dev
   libbenchmark-dev catch2
   gnuplot-nox
+  python3-dev pybind11-dev python3-pybind11 python3-numpy python3-pytest python3-matplotlib
+  lammps liblammps-dev libfmt-dev openmpi-bin libcli11-dev
   clang libclang-rt-14-dev
 )
 missing=()

@@ -1,4 +1,7 @@
 find_package(Catch2 REQUIRED)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)  # asperity_eigen.hpp and the tests that use it
+find_package(Threads REQUIRED)
+find_package(nlohmann_json 3.2 CONFIG REQUIRED)
 include(Catch)
 
 add_library(adhroll_test_main OBJECT test_main.cpp)
@@ -7,31 +10,49 @@ target_link_libraries(adhroll_test_main PUBLIC Catch2::Catch2)
 # One executable per area; ctest sees every TEST_CASE through catch_discover_tests.
 function(adhroll_test name)
   add_executable(${name} ${ARGN} $<TARGET_OBJECTS:adhroll_test_main>)
-  target_link_libraries(${name} PRIVATE adhroll::adhroll Catch2::Catch2 Boost::headers Eigen3::Eigen adhroll_warnings)
+  target_link_libraries(${name} PRIVATE adhroll::adhroll Catch2::Catch2 Boost::headers adhroll_warnings)
   catch_discover_tests(${name})
 endfunction()
 
 adhroll_test(test_exact test_exact.cpp)
 adhroll_test(test_cylinder test_cylinder.cpp)
 adhroll_test(test_integral_equation test_integral_equation.cpp)
+adhroll_test(test_contact test_contact.cpp)
+adhroll_test(test_si test_si.cpp)
+# The C API from C++ (its thread test runs under the tsan preset too, hence the label on the whole binary).
+add_executable(test_c_api test_c_api.cpp $<TARGET_OBJECTS:adhroll_test_main>)
+target_link_libraries(test_c_api PRIVATE adhroll::adhroll Catch2::Catch2 Threads::Threads adhroll_warnings)
+catch_discover_tests(test_c_api PROPERTIES LABELS threads)
 
 # Peer-code reference values live in tests/data (tests/data/README.md gives their provenance).
 target_compile_definitions(test_exact PRIVATE ADHROLL_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 
 adhroll_test(test_table test_table.cpp)
-target_link_libraries(test_table PRIVATE adhroll_generator)
+target_link_libraries(test_table PRIVATE adhroll_generator Eigen3::Eigen)
 target_compile_definitions(test_table PRIVATE
   ADHROLL_DEFAULT_TABLE_PATH="${PROJECT_SOURCE_DIR}/tables/default.h5"
   ADHROLL_DEFAULT_SPEC_PATH="${PROJECT_SOURCE_DIR}/tables/default.spec")
 
-# The installed package works for a downstream project (find_package(adhroll CONFIG REQUIRED)).
-add_test(NAME consumer_find_package COMMAND ${CMAKE_COMMAND}
-  -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
-  "-DCXX_FLAGS=${CMAKE_CXX_FLAGS}"
-  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/consumer_work -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.cmake)
+# The installed package works for downstream projects (find_package(adhroll CONFIG REQUIRED)) that enable
+# only C++ or only C: each test installs into its own scratch prefix, builds the project and runs it.
+# adhroll_consumer_test(<name> <project dir> <C|CXX> [program]) is also used for examples/.
+function(adhroll_consumer_test name dir lang)
+  set(program consumer)
+  if(ARGC GREATER 3)
+    set(program ${ARGV3})
+  endif()
+  # The tree's sanitizer flags (asan preset) must reach the consumer's compile and link lines.
+  add_test(NAME ${name} COMMAND ${CMAKE_COMMAND}
+    -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${dir} -DLANG=${lang} -DPROGRAM=${program}
+    "-DFLAGS=${CMAKE_CXX_FLAGS}" -DWORK=${CMAKE_CURRENT_BINARY_DIR}/${name}_work
+    -P ${PROJECT_SOURCE_DIR}/tests/consumer/run.cmake)
+endfunction()
+adhroll_consumer_test(consumer_cxx ${CMAKE_CURRENT_SOURCE_DIR}/consumer/cxx CXX)
+adhroll_consumer_test(consumer_c ${CMAKE_CURRENT_SOURCE_DIR}/consumer/c C)
 
 # Each public header compiles on its own (one translation unit per header).
 file(GLOB adhroll_public_headers RELATIVE ${PROJECT_SOURCE_DIR}/runtime/include ${PROJECT_SOURCE_DIR}/runtime/include/adhroll/*.hpp)
+list(APPEND adhroll_public_headers adhroll/version.hpp)  # generated into the build tree
 set(header_sources "")
 foreach(h ${adhroll_public_headers})
   string(MAKE_C_IDENTIFIER ${h} id)
@@ -44,32 +65,53 @@ add_library(header_check OBJECT ${header_sources})
 target_link_libraries(header_check PRIVATE adhroll::adhroll Eigen3::Eigen adhroll_warnings)
 target_compile_options(header_check PRIVATE -std=c++17)
 
-# Reliability: bad input through the library and the CLI, corrupt tables, an interrupted
-# generator. It runs the built programs, and damages copies of the default table with the HDF5 C API.
-adhroll_test(test_reliability test_reliability.cpp)
-target_include_directories(test_reliability PRIVATE ${HDF5_INCLUDE_DIRS})
-target_link_libraries(test_reliability PRIVATE ${HDF5_HL_LIBRARIES} ${HDF5_LIBRARIES})
-target_compile_definitions(test_reliability PRIVATE
-  ADHROLL_CLI="$<TARGET_FILE:adhroll_cli>"
-  ADHROLL_DEFAULT_TABLE_PATH="${PROJECT_SOURCE_DIR}/tables/default.h5")
-add_dependencies(test_reliability adhroll_cli)
+# Reliability, one executable per area (they share reliability_util.hpp): bad input through the library
+# (test_input) and the command-line tools (test_cli), corrupt tables (test_corrupt_tables), the generator's
+# refusals and interruptions (test_generator), and the fuzzers' findings replayed through the fuzz targets'
+# entry points (test_fuzz_regressions). They run the built programs.
+set(adhroll_programs ADHROLL_CLI="$<TARGET_FILE:adhroll_cli>" ADHROLL_DEFAULT_TABLE_PATH="${PROJECT_SOURCE_DIR}/tables/default.h5")
 if(TARGET adhroll-generate)
-  target_compile_definitions(test_reliability PRIVATE ADHROLL_GENERATE="$<TARGET_FILE:adhroll-generate>")
-  add_dependencies(test_reliability adhroll-generate)
+  list(APPEND adhroll_programs ADHROLL_GENERATE="$<TARGET_FILE:adhroll-generate>")
 else()
-  target_compile_definitions(test_reliability PRIVATE ADHROLL_GENERATE="")
+  list(APPEND adhroll_programs ADHROLL_GENERATE="")
 endif()
+if(TARGET adhroll-report)
+  list(APPEND adhroll_programs ADHROLL_REPORT="$<TARGET_FILE:adhroll-report>")
+else()
+  list(APPEND adhroll_programs ADHROLL_REPORT="")
+endif()
+function(adhroll_reliability_test name)
+  adhroll_test(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE adhroll_tools_common)
+  target_compile_definitions(${name} PRIVATE ${adhroll_programs})
+  add_dependencies(${name} adhroll_cli)
+  foreach(t adhroll-generate adhroll-report)
+    if(TARGET ${t})
+      add_dependencies(${name} ${t})
+    endif()
+  endforeach()
+endfunction()
+
+adhroll_reliability_test(test_input)
+adhroll_reliability_test(test_cli)
+target_link_libraries(test_cli PRIVATE adhroll_cli_commands nlohmann_json::nlohmann_json)
+adhroll_reliability_test(test_corrupt_tables)
+target_link_libraries(test_corrupt_tables PRIVATE hdf5::hdf5)  # it damages copies of the default table
+if(TARGET adhroll_generator)
+  adhroll_reliability_test(test_generator)
+  target_link_libraries(test_generator PRIVATE adhroll_generator)
+endif()
+adhroll_reliability_test(test_fuzz_regressions)
+target_link_libraries(test_fuzz_regressions PRIVATE adhroll_cli_commands)
+target_include_directories(test_fuzz_regressions PRIVATE ${PROJECT_SOURCE_DIR}/fuzz)
+target_compile_definitions(test_fuzz_regressions PRIVATE ADHROLL_FUZZ_DIR="${PROJECT_SOURCE_DIR}/fuzz")
 
 # Thread safety (Catch2 tag [threads]; ctest label "threads", which the tsan test preset selects).
 add_executable(test_threads test_threads.cpp $<TARGET_OBJECTS:adhroll_test_main>)
-target_link_libraries(test_threads PRIVATE adhroll::adhroll Catch2::Catch2 Threads::Threads adhroll_warnings)
+target_link_libraries(test_threads PRIVATE adhroll::adhroll adhroll_tools_common Catch2::Catch2 Threads::Threads adhroll_warnings)
 target_compile_definitions(test_threads PRIVATE ADHROLL_DEFAULT_TABLE_PATH="${PROJECT_SOURCE_DIR}/tables/default.h5")
 catch_discover_tests(test_threads PROPERTIES LABELS threads)
 
-# The paper's figures (tag [paper]): the data functions and `adhroll figures` live in the CLI's command library.
+# The paper's figures (tag [paper]): the data and `adhroll figures` (paper/).
 adhroll_test(test_paper test_paper.cpp)
-target_link_libraries(test_paper PRIVATE adhroll_cli_commands)
-# test_reliability also replays the fuzz findings (fuzz/regressions/) through the fuzz targets' entry points.
-target_link_libraries(test_reliability PRIVATE adhroll_cli_commands)
-target_include_directories(test_reliability PRIVATE ${PROJECT_SOURCE_DIR}/fuzz)
-target_compile_definitions(test_reliability PRIVATE ADHROLL_FUZZ_DIR="${PROJECT_SOURCE_DIR}/fuzz")
+target_link_libraries(test_paper PRIVATE adhroll_paper nlohmann_json::nlohmann_json)
