@@ -42,6 +42,7 @@ using std::isnan;
 #include "adhroll/asperity.hpp"
 #include "adhroll/cylinder.hpp"
 #include "adhroll/exact.hpp"
+#include "adhroll/detail/family.hpp"
 #include "adhroll/table.hpp"
 #include "adhroll/version.hpp"
 #include "adhroll_tools/command_line.hpp"
@@ -146,21 +147,22 @@ std::string bytes_h(double b) {
 // ---------------------------------------------------------------------------------------------------
 // The query set: materials x penetrations, grouped by material (a scene answers many queries).
 
-enum class MaterialKind { bulk, landing_switch, fold_switch, band_edge, corner, count };
+enum class MaterialKind { bulk, landing_switch, fold_switch, next_to_switch, corner, count };
 const char* const kMaterialKindName[] = {
     "materials log-uniform over the domain", "lambda within 1e-6..5e-2 (log) of 0.65519 (landing switch)",
-    "lambda within 1e-6..0.45 (log) of 0.93795 (fold switch, its band and exact zone)",
-    "lambda within 1e-6..1e-2 (log) of the band edges 0.93795*1.1^+-1, *1.5^+-1", "the domain's four corners (on them or 1e-12..1e-3 inside)"};
+    "lambda within 1e-6..0.45 (log) of 0.93795 (fold switch, where the fold and onset merge)",
+    "lambda within 1e-11..1e-7 (log) of 0.93795 (closer than the family's first node, 1e-8)",
+    "the domain's four corners (on them or 1e-12..1e-3 inside)"};
 
 enum class PointKind { mixed, near_c_l, near_c_r, near_onset, near_top, uniform, count };
 const char* const kPointKindName[] = {
     "c half uniform over [c^l, c^r], half log-spread over the tail", "c = c^l + 1e-6..1e-2 D",
-    "c = c^r +- 1e-6..1e-2 D", "c = contact onset +- 1e-6..1e-2 D", "c within 1e-3 rho of 1 rho (and 1 rho itself)",
-    "c uniform over [c^l, 1 rho]"};
+    "c = c^r +- 1e-6..1e-2 D", "c = contact onset +- 1e-6..1e-2 D", "c within 1e-3 rho of 10 rho (and 10 rho itself)",
+    "c uniform over [c^l, 10 rho]"};
 // Per material, how many points of each kind (sums to the points per material).
 constexpr std::array<int, static_cast<int>(PointKind::count)> kPointsPerKind = {20, 8, 6, 6, 4, 6};
 constexpr int kPointsPerMaterial = 50;
-constexpr double kCTop_over_rho = 1.0;
+constexpr double kCTop_over_rho = 10.0;  // the supported range, c/rho <= 10
 
 struct QuerySet {
   std::vector<bench::MaterialPoint> material;
@@ -201,11 +203,8 @@ bench::MaterialPoint draw_material(bench::Rng& r, MaterialKind k, const bench::D
       return near(l2, 1e-6, 5e-2);
     case MaterialKind::fold_switch:
       return near(l1, 1e-6, 0.45);
-    case MaterialKind::band_edge: {
-      // fold_band = 1.1 and exact_zone_band = 1.5: the default spec's (generator/spec.hpp).
-      const double factors[] = {1.0 / 1.1, 1.1, 1.0 / 1.5, 1.5};
-      return near(l1 * factors[r.below(4)], 1e-6, 1e-2);
-    }
+    case MaterialKind::next_to_switch:
+      return near(l1, 1e-11, 1e-7);
     case MaterialKind::corner:
     default: {
       const auto edge = [&](double lo, double hi) {
@@ -463,22 +462,20 @@ AsperityMethod exact_method(const QuerySet& qs) {
 }
 
 struct TableCase {
-  std::string label;          // e.g. "130/dec × 700 (default)"
+  std::string label;          // e.g. "step 0.12, degree 12 (default)"
   std::string path;           // the HDF5 file
   bool shipped = false;       // tables/default.h5
-  double lambda_per_decade = 0;
-  int curve_nodes = 0;
+  double lambda_step = 0;     // spec keys lambda_step and octave_degree (tables/README.md)
+  int octave_degree = 0;
   std::string generator_note; // the generator's own spot-check line
   double generate_s = 0;
 };
 
-/// A table's label on the plot: "lambda nodes per decade/curve nodes", * for the shipped default.
+/// A table's label on the plot: "lambda step/octave degree", * for the shipped default.
 std::string plot_label_of(const TableCase& tc) {
-  std::string t = tc.label.substr(0, tc.label.find(" (default)"));  // "130/dec × 700 (default)" -> "130/700*"
-  const std::string per_decade = "/dec × ";
-  const std::size_t at = t.find(per_decade);
-  if (at != std::string::npos) t.replace(at, per_decade.size(), "/");
-  return t + (tc.shipped ? "*" : "");
+  std::ostringstream s;
+  s << tc.lambda_step << "/" << tc.octave_degree << (tc.shipped ? "*" : "");
+  return s.str();
 }
 
 /// adhroll's table: one bound scene per material of `materials` (shared by its query sets).
@@ -493,7 +490,9 @@ AsperityMethod table_method(const TableSet& ts, const TableCase& tc, const Query
   m.breakdown_name = "table " + tc.label;
   m.setup_us = std::chrono::duration<double, std::micro>(Clock::now() - t0).count() / static_cast<double>(materials.material.size());
   m.table_bytes = static_cast<double>(ts.info().bytes);
-  m.scene_bytes = static_cast<double>(ts.info().n_x * 4 * sizeof(double) + sizeof(Asperity));
+  double bytes = 0;
+  for (const Asperity& a : *scenes) bytes += static_cast<double>(a.memory_bytes());
+  m.scene_bytes = bytes / static_cast<double>(scenes->size());
   m.scalar = [scenes](const QuerySet& q, Outputs& o) {
     for (std::size_t k = 0; k + 1 < q.first.size(); ++k) {
       const Asperity& a = (*scenes)[k];
@@ -512,6 +511,55 @@ AsperityMethod table_method(const TableSet& ts, const TableCase& tc, const Query
   };
   return m;
 }
+
+/// adhroll's table without binding: TableSet::withdrawal(gammabar, p0bar, c), every call its own material.
+AsperityMethod unbound_method(const TableSet& ts, const TableCase& tc) {
+  AsperityMethod m;
+  m.method = "adhroll table, no binding";
+  m.resolution = tc.label;
+  m.plot_label = "no bind " + plot_label_of(tc);
+  m.breakdown_name = "no binding " + plot_label_of(tc);
+  m.note = "`TableSet::withdrawal(γ̄, p̄0, c)`: no scene, nothing set up";
+  m.setup_us = 0;
+  m.table_bytes = static_cast<double>(ts.info().bytes);
+  m.scene_bytes = 0;
+  m.scalar = [ts](const QuerySet& q, Outputs& o) {
+    for (std::size_t i = 0; i < q.size(); ++i) {
+      const bench::MaterialPoint& mp = q.material[q.owner[i]];
+      const AsperityState s = ts.withdrawal(mp.gamma_bar, mp.p0_bar, q.c_over_rho[i]);
+      o.q[i] = s.q_over_Estar_rho2;
+      o.a[i] = s.a_over_rho;
+    }
+  };
+  return m;
+}
+
+/// The reference every hot-path figure is a ratio to (adhroll-bench's BM_Floor/BM_FloorBatch): a bare cubic
+/// Hermite lookup, 700 nodes of value and derivative x h interleaved on a uniform grid over [0, 1], 4096
+/// queries uniform in [0, 1), in a plain loop.
+struct Floor {
+  std::vector<double> vs, x, out;
+  double inv_h = 699.0;
+  Floor() {
+    for (int j = 0; j < 700; ++j) {
+      const double xj = j / 699.0;
+      vs.push_back(std::sin(3.0 * xj) + xj * xj);
+      vs.push_back((3.0 * std::cos(3.0 * xj) + 2.0 * xj) / 699.0);
+    }
+    bench::Rng r(0xF1002F10);
+    for (int i = 0; i < 4096; ++i) x.push_back(r.uniform());
+    out.assign(x.size(), 0.0);
+  }
+  void run() {
+    for (std::size_t i = 0; i < x.size(); ++i) {
+      const double s = x[i] * inv_h;
+      const std::size_t j = static_cast<std::size_t>(s);
+      const double t = s - static_cast<double>(j), t2 = t * t, t3 = t2 * t;
+      const double* a = vs.data() + 2 * j;
+      out[i] = (2 * t3 - 3 * t2 + 1) * a[0] + (t3 - 2 * t2 + t) * a[1] + (-2 * t3 + 3 * t2) * a[2] + (t3 - t2) * a[3];
+    }
+  }
+};
 
 constexpr int kPchipNodes = 2000;
 
@@ -773,11 +821,12 @@ struct Row {
   double wall_batch() const { return batch ? batch->wall() : nan_v; }
 };
 
-std::string row_md(const Row& r) {
+std::string row_md(const Row& r, double floor_ns) {
   std::ostringstream s;
+  const auto ratio = [&](double ns) { return std::isnan(ns) ? std::string("—") : ns3(ns / floor_ns) + "×"; };
   s << "| " << r.group << " | " << r.method << " | " << r.resolution << " | " << sci(r.err.max) << " | " << sci(r.err.p99)
-    << " | " << ns3(r.ns_scalar()) << " | " << ns3(r.ns_batch()) << " | " << bytes_h(r.table_bytes) << " | "
-    << bytes_h(r.scene_bytes) << " | " << ns3(r.setup_us) << " |";
+    << " | " << ns3(r.ns_scalar()) << " (" << ratio(r.ns_scalar()) << ") | " << ns3(r.ns_batch()) << " (" << ratio(r.ns_batch())
+    << ") | " << bytes_h(r.table_bytes) << " | " << bytes_h(r.scene_bytes) << " | " << ns3(r.setup_us) << " |";
   return s.str();
 }
 
@@ -840,14 +889,14 @@ struct Tables {
 };
 
 /// Generates a table of the given resolution with adhroll-generate (every other key as in the default spec).
-TableCase generate_table(const Context& cx, const std::string& generator, double per_decade, int curve_nodes) {
+TableCase generate_table(const Context& cx, const std::string& generator, double lambda_step, int octave_degree) {
   TableCase tc;
-  const std::string stem = "t" + std::to_string(static_cast<int>(per_decade)) + "x" + std::to_string(curve_nodes);
+  const std::string stem = "t" + std::to_string(static_cast<int>(1000 * lambda_step)) + "x" + std::to_string(octave_degree);
   const fs::path spec = cx.work / (stem + ".spec"), out = cx.work / (stem + ".h5");
   // verify_tolerance = 1: the generator refuses a table whose spot checks exceed it, and the coarse tables are
-  // meant to be worse than the default's 1e-7; this report measures their error itself.
+  // meant to be worse than the default's 1e-9; this report measures their error itself.
   std::ostringstream s;
-  s << "lambda_nodes_per_decade = " << per_decade << "\ncurve_nodes = " << curve_nodes << "\nverify_tolerance = 1\n";
+  s << "lambda_step = " << lambda_step << "\noctave_degree = " << octave_degree << "\nverify_tolerance = 1\n";
   tools::write_text(spec.string(), s.str());
   cx.say("generating table " + stem);
   const auto t0 = Clock::now();
@@ -863,8 +912,9 @@ TableCase generate_table(const Context& cx, const std::string& generator, double
 }
 
 Tables make_tables(const Context& cx) {
-  const std::vector<std::pair<double, int>> res = cx.opt.quick ? std::vector<std::pair<double, int>>{{40, 300}}
-                                                               : std::vector<std::pair<double, int>>{{40, 300}, {80, 500}, {200, 900}};
+  // (lambda_step, octave_degree): coarser and finer than the default's (0.12, 12).
+  const std::vector<std::pair<double, int>> res = cx.opt.quick ? std::vector<std::pair<double, int>>{{0.5, 8}}
+                                                               : std::vector<std::pair<double, int>>{{0.3, 8}, {0.2, 10}, {0.09, 14}};
   const std::string generator = cx.opt.generator.empty() ? self_dir() + "/adhroll-generate" : cx.opt.generator;
   std::vector<TableCase> cases;
   for (const auto& r : res) cases.push_back(generate_table(cx, generator, r.first, r.second));
@@ -876,13 +926,13 @@ Tables make_tables(const Context& cx) {
   for (TableCase& tc : cases) {
     sets.push_back(TableSet::open(tc.path));
     const std::string& spec = sets.back().info().spec;
-    tc.lambda_per_decade = std::stod(spec_value(spec, "lambda_nodes_per_decade"));
-    tc.curve_nodes = std::stoi(spec_value(spec, "curve_nodes"));
-    tc.label = spec_value(spec, "lambda_nodes_per_decade") + "/dec × " + spec_value(spec, "curve_nodes") + (tc.shipped ? " (default)" : "");
+    tc.lambda_step = std::stod(spec_value(spec, "lambda_step"));
+    tc.octave_degree = std::stoi(spec_value(spec, "octave_degree"));
+    tc.label = "step " + spec_value(spec, "lambda_step") + ", degree " + spec_value(spec, "octave_degree") + (tc.shipped ? " (default)" : "");
   }
   std::vector<std::size_t> order(cases.size());  // coarse to fine
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return cases[a].curve_nodes < cases[b].curve_nodes; });
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return cases[a].lambda_step > cases[b].lambda_step; });
   Tables t;
   for (std::size_t k : order) {
     if (cases[k].shipped) t.default_index = t.cases.size();
@@ -911,6 +961,7 @@ std::vector<AsperityMethod> asperity_methods(const Context& cx, const Tables& t,
   std::vector<AsperityMethod> m{exact_method(q.all)};
   cx.say("binding scenes");
   for (std::size_t k = 0; k < t.cases.size(); ++k) m.push_back(table_method(t.sets[k], t.cases[k], q.all));
+  m.push_back(unbound_method(t.sets[t.default_index], t.cases[t.default_index]));
   cx.say("building pchip baselines (" + std::to_string(kPchipNodes) + " exact nodes per material)");
   m.push_back(pchip_method(q.all, kPchipNodes));
   return m;
@@ -948,11 +999,13 @@ struct Report {
   std::vector<Group> groups;  // all points, typical points, the slice
   CylinderSet cs;
   std::vector<std::unique_ptr<CylinderMethod>> cyl;  // [0]: the exact model
+  Floor floor;
+  Timed floor_t;  // ns per lookup of the floor, timed with the rest
   int reps = 0;
   double wall_over_cpu = 0;
   std::string load_before, load_after, plot_note;
   std::vector<Row> rows;
-  std::size_t typ_first_row = 0, slice_first_row = 0, cyl_first_row = 0, inv_first_row = 0;
+  std::size_t floor_row = 0, typ_first_row = 0, slice_first_row = 0, cyl_first_row = 0, inv_first_row = 0;
 };
 
 /// Every pass, round-robin; then the exact cylinder's answers become the reference.
@@ -967,6 +1020,9 @@ void time_all(const Context& cx, Report& rp) {
     tasks.push_back(&c->load);
     tasks.push_back(&c->inverse);
   }
+  Floor* fl = &rp.floor;
+  rp.floor_t = Timed("floor", [fl] { fl->run(); }, static_cast<double>(fl->x.size()));
+  tasks.push_back(&rp.floor_t);
   rp.reps = cx.opt.quick ? 3 : cx.opt.reps;
   cx.say("timing " + std::to_string(tasks.size()) + " passes x " + std::to_string(rp.reps) + " repetitions, round-robin");
   time_round_robin(tasks, rp.reps);
@@ -983,6 +1039,11 @@ void collect_rows(Report& rp) {
     for (const auto& r : g.runs) rp.rows.push_back(asperity_row(g, *r));
   };
   add_group(rp.groups[0]);
+  rp.floor_row = rp.rows.size();
+  rp.rows.push_back(Row{"reference", "bare cubic Hermite lookup (the floor, adhroll-bench's BM_Floor)", "700 nodes", "floor", {},
+                        &rp.floor_t, nullptr, nan_v, 700 * 2 * sizeof(double), nan_v,
+                        "the lookup every hot-path target is a ratio to; no error (it tabulates sin 3x + x^2)"});
+  rp.rows.back().err.max = rp.rows.back().err.p99 = nan_v;
   rp.typ_first_row = rp.rows.size();
   add_group(rp.groups[1]);
   rp.slice_first_row = rp.rows.size();
@@ -1007,8 +1068,8 @@ void write_plot_data(const fs::path& dat, const Report& rp) {
       f << std::max(r.err.max, kPlotErrorFloor) << ' ' << ns << " \"" << r.plot_label + suffix << "\" " << (nth++ % 2 ? 0.62 : 1.6) << "\n";
     }
   };
-  block("# index 0: asperity, all points, scalar\n", 0, rp.typ_first_row, false, "");
-  block("\n\n# index 1: asperity, all points, batch\n", 0, rp.typ_first_row, true, "");
+  block("# index 0: asperity, all points, scalar\n", 0, rp.floor_row, false, "");
+  block("\n\n# index 1: asperity, all points, batch\n", 0, rp.floor_row, true, "");
   block("\n\n# index 2: asperity, p0bar = 0.1 slice, scalar\n", rp.slice_first_row, rp.cyl_first_row, false, " slice");
   block("\n\n# index 3: asperity, typical points, scalar\n", rp.typ_first_row, rp.slice_first_row, false, "");
   block("\n\n# index 4: asperity, typical points, batch\n", rp.typ_first_row, rp.slice_first_row, true, "");
@@ -1018,11 +1079,11 @@ void write_plot_data(const fs::path& dat, const Report& rp) {
 }
 
 /// speed_vs_error.png through bench/speed_vs_error.gp; "" or why there is no PNG.
-std::string plot(const Context& cx, const fs::path& dat, const fs::path& png) {
+std::string plot(const Context& cx, const fs::path& dat, const fs::path& png, double floor_ns) {
   if (!cx.opt.plot) return "run with --no-plot: no PNG was written.";
   cx.say("plotting");
   tools::GnuplotVars vars;
-  vars.set("datafile", dat.string()).set("outfile", png.string());
+  vars.set("datafile", dat.string()).set("outfile", png.string()).set("floor_ns", floor_ns);
   const std::string script = std::string(ADHROLL_BENCH_SOURCE_DIR) + "/speed_vs_error.gp";
   try {
     const std::string failure = tools::run_gnuplot(vars, script, png.string());
@@ -1062,9 +1123,12 @@ void md_headline(std::ostream& md, const Report& rp) {
      << "ns: per state (asperity), per P(c) (cylinder), per solve (inverse). Setup: per material, the bind (table), "
         "construction (exact) or build (pchip); per cylinder for the cylinder rows. Bytes: the shared table, and what each "
         "bound scene holds.\n\n"
-     << "| query | method | resolution (λ nodes/decade × curve nodes) | max err | p99 err | ns scalar | ns batch | table bytes | "
-        "bytes per scene | setup µs |\n|---|---|---|---|---|---|---|---|---|---|\n";
-  for (const Row& r : rp.rows) md << row_md(r) << "\n";
+     << "ns (× floor): each figure also as a multiple of the floor, the bare cubic Hermite lookup timed in the same run ("
+     << ns3(rp.floor_t.ns()) << " ns; its row below). The hot paths run the " << detail::hot_path_isa()
+     << " clone on this CPU (function multiversioning; the baseline build has no -march).\n\n"
+     << "| query | method | resolution (λ step in ξ, octave degree) | max err | p99 err | ns scalar (× floor) | ns batch (× floor) | "
+        "table bytes | bytes per scene | setup µs |\n|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const Row& r : rp.rows) md << row_md(r, rp.floor_t.ns()) << "\n";
   md << "\n";
   bool any_note = false;
   for (const Row& r : rp.rows)
@@ -1085,17 +1149,19 @@ void md_headline(std::ostream& md, const Report& rp) {
 
 void md_query_sets(std::ostream& md, const Report& rp) {
   const QuerySet &qs = rp.q.all, &typ = rp.q.typical, &slice = rp.q.slice;
-  // Points the tables answer with the exact solve (sampling.hpp); the zone's keys from the default table's spec.
-  const std::string& dspec = rp.tables.sets[rp.tables.default_index].info().spec;
-  const double zone_band = std::stod(spec_value(dspec, "exact_zone_band")), zone_x = std::stod(spec_value(dspec, "exact_zone_x"));
-  const auto exact_zone_share = [&](const QuerySet& q) {
+  // Points the default table answers with the exact solve instead of a lookup (Asperity::solved_exactly).
+  const TableSet& dt = rp.tables.sets[rp.tables.default_index];
+  const auto exact_share = [&](const QuerySet& q) {
     std::size_t n = 0;
-    for (std::size_t i = 0; i < q.size(); ++i) n += bench::in_exact_zone(q.exact[q.owner[i]], q.c_over_rho[i], zone_band, zone_x) ? 1 : 0;
+    for (std::size_t m = 0; m + 1 < q.first.size(); ++m) {
+      const Asperity a = dt.asperity(q.material[m].gamma_bar, q.material[m].p0_bar);
+      for (std::size_t i = q.first[m]; i < q.first[m + 1]; ++i) n += a.solved_exactly(q.c_over_rho[i]) ? 1 : 0;
+    }
     return static_cast<double>(n) / static_cast<double>(q.size());
   };
   md << "## Query sets\n\n"
      << "- **Asperity:** " << qs.material.size() << " materials × " << kPointsPerMaterial << " penetrations = " << qs.size()
-     << " (γ̄, p̄0, c) points, c ∈ [c^l, 1 ρ] on the withdrawal branch (q^l, a^l), grouped by material (one bound scene answers "
+     << " (γ̄, p̄0, c) points, c ∈ [c^l, 10 ρ] on the withdrawal branch (q^l, a^l), grouped by material (one bound scene answers "
         "its material's points; the batch call takes them in one call), shuffled within each material. Materials:\n";
   std::array<int, static_cast<int>(MaterialKind::count)> nk{};
   for (MaterialKind k : qs.material_kind) ++nk[static_cast<std::size_t>(k)];
@@ -1104,13 +1170,11 @@ void md_query_sets(std::ostream& md, const Report& rp) {
   for (int k = 0; k < static_cast<int>(PointKind::count); ++k)
     md << (k ? ";" : "") << " " << kPointsPerKind[static_cast<std::size_t>(k)] << " × " << kPointKindName[k];
   md << ". D is the material's Maugis penetration scale.\n"
-     << "  " << fixed(100 * exact_zone_share(qs), 1) << " % of these points lie in the tables' exact zone (λ within ×" << zone_band
-     << " of 0.93795 and ((c − c_s)/D)^(1/6) < " << zone_x << ", c_s the start of the contact piece), where every table "
-        "answers with the exact solve: they set the table rows' mean ns on this set.\n"
+     << "  The default table answers " << fixed(100 * exact_share(qs), 1) << " % of these points with the exact solve (format 2 "
+        "tables have no exact zone: every state of the domain is a lookup).\n"
      << "- **Typical points:** the subset of the asperity set without the hard cases: the log-uniform materials' band-and-tail "
         "and uniform points, " << typ.size() << " points (the distribution of `adhroll-bench`'s BM_AsperityTable, over many "
-        "materials). Same scenes, same interpolants; only the timing and error differ. "
-     << fixed(100 * exact_zone_share(typ), 2) << " % of them lie in the exact zone.\n"
+        "materials). Same scenes, same interpolants; only the timing and error differ.\n"
      << "- **p̄0 = 0.1 slice:** the same construction with p̄0 pinned, " << slice.material.size() << " materials, " << slice.size()
      << " points: the naive bilinear table only exists for one p̄0.\n"
      << "- **Cylinder:** Fig. 4 (γ̄ = 0.01, p̄0 = 0.1, ρ/R = 0.01, N = 5000; λ = " << fixed(maugis_lambda(kPaperGammaBar, kPaperP0Bar), 4)
@@ -1126,10 +1190,13 @@ void md_methods(std::ostream& md, const Options& opt, const Report& rp) {
      << "- **exact:** `ExactAsperity::withdrawal`, the root solve of the Maugis–Dugdale curve (the reference; error 0 by "
         "definition).\n"
      << "- **adhroll table:** `TableSet::open(file).asperity(γ̄, p̄0)` then `withdrawal(c)` (scalar) and "
-        "`withdrawal(c, n, q, a)` (batch). The interpolation order is the library's only one (cubic Hermite in x = (δ − δ_s)^(1/6), "
-        "6-point Lagrange in log λ; runtime/include/adhroll/detail/family.hpp); the resolutions vary the node counts. The "
-        "generated tables keep every other key of the default spec and set verify_tolerance = 1 so that the generator writes the "
-        "coarse ones; the default row is the shipped tables/default.h5.\n";
+        "`withdrawal(c, n, q, a)` (batch): a bound material's own cells, 8 per octave of y = c/D − c_s/D, degree 5 in q and a, "
+        "the cell from y's exponent and top mantissa bits (runtime/include/adhroll/detail/family.hpp). The family: per λ node "
+        "and octave, degree-d polynomials; the λ nodes uniform in ξ = ln s + s, s = |ln(λ/λ₁)|, 8-point Lagrange. The "
+        "resolutions vary the λ step and d. The generated tables keep every other key of the default spec and set "
+        "verify_tolerance = 1 so that the generator writes the coarse ones; the default row is the shipped tables/default.h5.\n"
+     << "- **adhroll table, no binding:** `TableSet::withdrawal(γ̄, p̄0, c)` on the default table: each call its own material "
+        "(polydisperse DEM), the stencil's octave polynomials evaluated directly.\n";
   for (const TableCase& tc : rp.tables.cases)
     if (!tc.shipped)
       md << "  - " << tc.label << ": generated in " << fixed(tc.generate_s, 1) << " s; the generator's own check: " << tc.generator_note << "\n";
@@ -1212,11 +1279,11 @@ void md_reading(std::ostream& md, const Report& rp) {
      << "- pchip's nodes for the " << qs.material.size() << " materials take " << bytes_h(pchip_bytes * static_cast<double>(qs.material.size()))
      << ", beyond the caches: its binary searches (two per call, over " << kPchipNodes
      << " nodes) pay cache misses here that one hot material would not (its error does not depend on that).\n"
-     << "- Binding is not in the per-call figures; see the setup column (its mean includes the few materials in the fold band) "
-        "and `adhroll-bench`'s BM_SceneBind* (materials with λ in [0.853, 1.032] bind the exact curve and take about a "
-        "millisecond).\n"
-     << "- Fig. 4's material has λ = 1.13, inside the exact zone (λ within ×1.5 of 0.93795), so its states next to the fold "
-        "are solved exactly by every table; the cylinder rows show that cost too.\n";
+     << "- Binding is not in the per-call figures; see the setup column and `adhroll-bench`'s BM_SceneBind* (the same "
+        "everywhere in the domain, the fold band included).\n"
+     << "- Within y = (c − c_s)/D < 1e-10 of the piece start (the fold, onset, or both at λ₁ = 0.93795) the rounded position of "
+        "the fold itself limits every method, the exact solve included, to the fold floor, 8 ulp(δ_s)·|d(q, a)/dδ| (about "
+        "1e-8 at y ~ ulp for a square-root start, more where the fold and onset merge): the near c^l points sit there.\n";
 }
 
 void write_markdown(const fs::path& path, const Options& opt, const Report& rp, double total_s) {
@@ -1252,7 +1319,7 @@ int run(const Options& opt) {
   collect_rows(rp);
   const fs::path dat = fs::path(opt.out_dir) / "speed_vs_error.dat", png = fs::path(opt.out_dir) / "speed_vs_error.png";
   write_plot_data(dat, rp);
-  rp.plot_note = plot(cx, dat, png);
+  rp.plot_note = plot(cx, dat, png, rp.floor_t.ns());
   const fs::path report = fs::path(opt.out_dir) / "REPORT.md";
   write_markdown(report, opt, rp, cx.seconds());
   cx.say("wrote " + report.string() + (rp.plot_note.empty() ? " and " + png.string() : ""));

@@ -1,5 +1,6 @@
 # Draws adhroll-report's speed_vs_error.dat as speed_vs_error.png; adhroll-report runs it as
-#   gnuplot -e "datafile='DIR/speed_vs_error.dat'; outfile='DIR/speed_vs_error.png'" bench/speed_vs_error.gp
+#   gnuplot -e "datafile='DIR/speed_vs_error.dat'; outfile='DIR/speed_vs_error.png'; floor_ns=3.6" bench/speed_vs_error.gp
+# floor_ns: the bare cubic Hermite lookup timed in the same run, drawn as a reference line.
 # Blocks (index): 0/1 asperity, all points, scalar/batch; 2 p0bar = 0.1 slice, scalar; 3/4 asperity, typical
 # points, scalar/batch; 5 cylinder P(c); 6 cylinder inverse. Columns: max normalized error, ns per call,
 # label, a factor on y for the label (alternating, so that neighbours do not overlap). A zero error (the exact model's) is drawn at 1e-12.
@@ -9,7 +10,7 @@ if (strstrt(GPVAL_TERMINALS, "pngcairo") > 0) {
   set terminal png size 2100,750
 }
 set output outfile
-set multiplot layout 1,3 title "adhroll: ns per call against max normalized error (log-log). Tables labelled lambda nodes per decade/curve nodes, * = shipped default; the exact model is drawn at 1e-12 (its error is 0)."
+set multiplot layout 1,3 title "adhroll: ns per call against max normalized error (log-log). Tables labelled lambda step/octave degree, * = shipped default; the exact model is drawn at 1e-12 (its error is 0); dashed: the floor."
 set logscale xy
 set format x "%.0e"
 set format y "%g"
@@ -20,13 +21,16 @@ set key top right box opaque
 set xrange [1e-13:1e2]
 set offsets 0, 0, graph 0.15, graph 0.15
 
+floor_title = sprintf("floor: bare cubic Hermite lookup, %.2f ns", floor_ns)
 set title "asperity q^l, a^l: all points (hard cases over-represented)"
-plot datafile index 0 using 1:2 with points pt 7 ps 1.6 lc rgb "#1f77b4" title "scalar", \
+plot floor_ns with lines dt 2 lw 2 lc rgb "#555555" title floor_title, \
+     datafile index 0 using 1:2 with points pt 7 ps 1.6 lc rgb "#1f77b4" title "scalar", \
      datafile index 0 using 1:($2*$4):3 with labels center font ",9" notitle, \
      datafile index 1 using 1:2 with points pt 6 ps 1.8 lw 2 lc rgb "#d62728" title "batch"
 
 set title "asperity q^l, a^l: typical points; naive bilinear on the p0bar = 0.1 slice"
-plot datafile index 3 using 1:2 with points pt 7 ps 1.6 lc rgb "#1f77b4" title "scalar", \
+plot floor_ns with lines dt 2 lw 2 lc rgb "#555555" title floor_title, \
+     datafile index 3 using 1:2 with points pt 7 ps 1.6 lc rgb "#1f77b4" title "scalar", \
      datafile index 3 using 1:($2*$4):3 with labels center font ",9" notitle, \
      datafile index 4 using 1:2 with points pt 6 ps 1.8 lw 2 lc rgb "#d62728" title "batch", \
      datafile index 2 using 1:2 with points pt 5 ps 1.4 lc rgb "#2ca02c" title "p0bar = 0.1 slice, scalar", \

@@ -28,6 +28,8 @@ class Asperity {
   /// True when the state at c/rho is solved exactly rather than looked up: the exact fallback, or a c above
   /// the table's c_max_over_rho (never, for the default table: it reaches max_c_over_rho).
   bool solved_exactly(double c_over_rho) const noexcept;
+  /// Bytes this scene holds: its own cells (shared by its copies), or 0 for the exact fallback.
+  std::size_t memory_bytes() const noexcept { return cells_ ? cells_->size() * sizeof(double) : 0; }
 
   // Scalars: solved exactly at bind time (Maugis-unit closed forms and root solves; not interpolated).
   double c_r() const noexcept { return -material_.gamma_bar(); }
