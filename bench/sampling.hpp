@@ -1,7 +1,7 @@
 // Inputs shared by adhroll-bench and adhroll-report: seeded random materials inside a table's domain,
-// materials at a given lambda, penetrations on the withdrawal branch, and which of them a table answers
-// with the exact solve. The random draws are reproducible from the seed on any standard library (no
-// std::*_distribution, whose output is implementation-defined).
+// materials at a given lambda, and penetrations on the withdrawal branch. The random draws are
+// reproducible from the seed on any standard library (no std::*_distribution, whose output is
+// implementation-defined).
 #pragma once
 #include <cmath>
 #include <cstdint>
@@ -96,16 +96,6 @@ inline std::string spec_value(const std::string& spec, const std::string& key) {
     if (trim(line.substr(0, eq)) == key) return trim(line.substr(eq + 1));
   }
   return "";
-}
-
-/// True when a table built with (exact_zone_band, exact_zone_x) answers the withdrawal state at c/rho with the
-/// exact solve: lambda within x exact_zone_band of lambda_1 = 0.93795 and x = ((c - c_s)/D)^(1/6) < exact_zone_x,
-/// c_s the start of the tabulated contact piece (contact onset, or c^l when the fold is on the contact
-/// branch, i.e. c_contact()). generator/spec.hpp documents the zone; runtime/src/table.cpp applies it.
-inline bool in_exact_zone(const ExactAsperity& e, double c_over_rho, double exact_zone_band, double exact_zone_x) {
-  static const double l1 = lambda_fold_switch();
-  const double y = (c_over_rho - e.c_contact()) / e.material().scales().D_over_rho;
-  return std::fabs(std::log(e.lambda() / l1)) < std::log(exact_zone_band) && y >= 0 && y < std::pow(exact_zone_x, 6);
 }
 
 }  // namespace adhroll::bench

@@ -120,20 +120,34 @@ struct BatchMaterial {
 template <bool NoContact>
 inline __attribute__((always_inline)) void batch_cells(const BatchMaterial& m, const double* c, std::size_t n, double* q, double* a,
                                                        double threshold) {
-  for (std::size_t i = 0; i < n; ++i) {
-    const double delta = larger(c[i] * m.inv_D, m.delta_l);
-    const double y = delta - m.delta_s;
-    const detail::CellPos p = detail::cell_of(larger(y, detail::kYMin));
-    const detail::QA v = detail::eval_cell(m.cells + p.cell * detail::kCellStride, p.t);
-    double qi = v.q, ai = v.a;
-    if (NoContact && !(y > 0.0)) {
-      const double b = m.beta_star + std::sqrt(2.0 * (delta - m.delta_l));
-      qi = m.p_no_contact * b * b * m.F;
-      ai = 0.0;
+  // Blocks of 64: the cells and positions of a block first (a loop that vectorizes), then the cells'
+  // polynomials (indexed loads: one state at a time).
+  constexpr std::size_t kBlock = 64;
+  std::uint64_t cell[kBlock];
+  double t[kBlock];
+  for (std::size_t i0 = 0; i0 < n; i0 += kBlock) {
+    const std::size_t nb = std::min(kBlock, n - i0);
+    for (std::size_t j = 0; j < nb; ++j) {
+      const detail::CellPos p = detail::cell_of(larger(larger(c[i0 + j] * m.inv_D, m.delta_l) - m.delta_s, detail::kYMin));
+      cell[j] = p.cell * detail::kCellStride;
+      t[j] = p.t;
     }
-    const bool on = c[i] >= threshold;
-    q[i] = on ? qi : 0.0;
-    a[i] = on ? ai : 0.0;
+    for (std::size_t j = 0; j < nb; ++j) {
+      const std::size_t i = i0 + j;
+      const detail::QA v = detail::eval_cell(m.cells + cell[j], t[j]);
+      double qi = v.q, ai = v.a;
+      if (NoContact) {
+        const double delta = larger(c[i] * m.inv_D, m.delta_l);
+        if (!(delta - m.delta_s > 0.0)) {
+          const double b = m.beta_star + std::sqrt(2.0 * (delta - m.delta_l));
+          qi = m.p_no_contact * b * b * m.F;
+          ai = 0.0;
+        }
+      }
+      const bool on = c[i] >= threshold;
+      q[i] = on ? qi : 0.0;
+      a[i] = on ? ai : 0.0;
+    }
   }
 }
 }  // namespace

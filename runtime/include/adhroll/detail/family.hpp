@@ -26,6 +26,9 @@
 // fitted to the interpolated octave polynomial at Chebyshev points. A query computes y, takes the cell from
 // y's exponent and top mantissa bits and t from the rest (no root, no division, no search) and evaluates
 // two degree-5 polynomials.
+//
+// Without binding. A state of an arbitrary material evaluates the stencil's octave polynomials directly; the
+// piece start comes from closed forms below lambda_1 and from the fold panels above it (FoldPanels).
 #pragma once
 #include <array>
 #include <cmath>
