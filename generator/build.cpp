@@ -149,9 +149,9 @@ GridScalars build_grid(const Spec& s, int threads, const Progress& progress) {
 namespace {
 
 // The shape of node i's stored curve: finite coefficients, and a contact radius that never shrinks as c
-// grows (A - A_s at five points of every octave, in rising y). q itself need not be monotone (near DMT
+// grows beyond the tolerance (A - A_s at five points of every octave, in rising y). q itself need not be monotone (near DMT
 // onset dq/dc < 0); the stable branch's own monotone parameter is checked in fit_curve.
-void check_node(const detail::CurveFamily& f, std::size_t i) {
+void check_node(const detail::CurveFamily& f, std::size_t i, double tol) {
   const int n = f.degree + 1;
   double a_prev = -HUGE_VAL;
   for (int e = detail::kOctaveLo; e < f.octave_hi; ++e) {
@@ -163,8 +163,9 @@ void check_node(const detail::CurveFamily& f, std::size_t i) {
     for (const double t : {-1.0, -0.5, 0.0, 0.5, 1.0}) {
       double a = 0.0;
       for (int k = n - 1; k >= 0; --k) a = a * t + c[n + k];
-      // 1e-14: the fits' rounding where A - A_s is flat (it is ~y^(1/2) down to y = 2^-60)
-      if (!(a >= a_prev - 1e-14))
+      // A dip is allowed up to the fits' own error, the tolerance (the spot checks bound it), and their
+      // rounding (1e-14) where A - A_s is flat (it is ~y^(1/2) down to y = 2^-60).
+      if (!(a >= a_prev - tol - 1e-14))
         detail::fail(ErrorKind::internal, "contact radius decreases with c at " + where(f.lambda[i], detail::y_at(e, t)));
       a_prev = a;
     }
@@ -174,7 +175,7 @@ void check_node(const detail::CurveFamily& f, std::size_t i) {
 }  // namespace
 
 VerifyReport verify_family(const detail::CurveFamily& f, int threads, double tol, const Progress& progress) {
-  parallel_for(f.n_nodes(), threads, [&](std::size_t i) { check_node(f, i); });
+  parallel_for(f.n_nodes(), threads, [&](std::size_t i) { check_node(f, i, tol); });
   // The lambdas checked: on each side, every node and the mid-point to the next one (in xi), and two points
   // between lambda_1 and the side's first node.
   std::vector<double> lambdas = {f.lambda_1};
