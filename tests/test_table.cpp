@@ -1,10 +1,15 @@
 // The table runtime against the exact model; the committed default table's provenance. Tags [table].
 #include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <unistd.h>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <fstream>
 #include <random>
 #include <sstream>
+#include <tuple>
+#include <utility>
 #include <vector>
 
 #include "adhroll/asperity_eigen.hpp"
@@ -14,6 +19,7 @@
 #include "adhroll/table.hpp"
 #include "build.hpp"
 #include "h5.hpp"
+#include "table_data.hpp"
 #include "spec.hpp"
 
 using namespace adhroll;
@@ -58,6 +64,30 @@ double gamma_for(double lambda, double p0) { return 9.0 * p0 * p0 / (2.0 * 3.141
 
 namespace {
 
+// A scratch table file, removed at the end.
+struct TempTable {
+  std::string path = (std::filesystem::temp_directory_path() / ("adhroll-test-table-" + std::to_string(::getpid()) + ".h5")).string();
+  ~TempTable() { std::remove(path.c_str()); }
+};
+
+// max(e_q, e_a): q by max(|q|, F), a by max(a, L), against the reference x (rho units).
+double normalized_error(const MaugisScales& s, const AsperityState& t, const AsperityState& x) {
+  return std::max(std::fabs(t.q_over_Estar_rho2 - x.q_over_Estar_rho2) / std::max(std::fabs(x.q_over_Estar_rho2), s.F_over_Estar_rho2),
+                  std::fabs(t.a_over_rho - x.a_over_rho) / std::max(x.a_over_rho, s.L_over_rho));
+}
+
+// (gammabar, p0bar) inside the domain with lambda = lambda_s e^(+-s), log10 s uniform in [lo, hi], p0bar log-uniform.
+std::pair<double, double> material_near(std::mt19937_64& rng, const TableDomain& d, double lambda_s, double lo, double hi) {
+  std::uniform_real_distribution<double> u01(0.0, 1.0);
+  const double lam = lambda_s * std::exp((u01(rng) < 0.5 ? -1.0 : 1.0) * std::pow(10.0, lo + (hi - lo) * u01(rng)));
+  double g, p;
+  do {
+    p = log_uniform(rng, d.p0_bar_min, d.p0_bar_max);
+    g = gamma_for(lam, p);
+  } while (g < d.gamma_bar_min || g > d.gamma_bar_max);
+  return {g, p};
+}
+
 // One state of the sweep against the exact model, with the bound that applies to it.
 struct Checked {
   double err = 0, allowed = 0, y = 0;
@@ -73,8 +103,7 @@ Checked check_state(const Asperity& a, const ExactAsperity& e, double c, bool ap
   CHECK(static_cast<int>(t.branch) == static_cast<int>(x.branch));
   const MaugisScales& s = e.material().scales();
   Checked r;
-  r.err = std::max(std::fabs(t.q_over_Estar_rho2 - x.q_over_Estar_rho2) / std::max(std::fabs(x.q_over_Estar_rho2), s.F_over_Estar_rho2),
-                   std::fabs(t.a_over_rho - x.a_over_rho) / std::max(x.a_over_rho, s.L_over_rho));
+  r.err = normalized_error(s, t, x);
   r.allowed = 1e-9;
   if (x.branch == Branch::contact) {
     const double delta = std::fmax(c * (1.0 / s.D_over_rho), e.curve().delta_l());
@@ -108,12 +137,7 @@ TEST_CASE("embedded default table matches the exact model to 1e-9 over the whole
       g = (m / 6) % 2 ? d.gamma_bar_min : d.gamma_bar_max;
       p = (m / 12) % 2 ? d.p0_bar_min : d.p0_bar_max;
     } else {  // the fold band: lambda within 1e-10..0.3 (relative) of lambda_1, both sides; and the landing switch
-      const double ls = kind == 5 ? l2 : l1;
-      const double lam = ls * std::exp((u01(rng) < 0.5 ? -1.0 : 1.0) * std::pow(10.0, -10.0 + 9.5 * u01(rng)));
-      do {
-        p = log_uniform(rng, d.p0_bar_min, d.p0_bar_max);
-        g = gamma_for(lam, p);
-      } while (g < d.gamma_bar_min || g > d.gamma_bar_max);
+      std::tie(g, p) = material_near(rng, d, kind == 5 ? l2 : l1, -10.0, -0.5);
     }
     const Asperity a = t.asperity(g, p);
     const ExactAsperity e(Material(g, p));
@@ -203,11 +227,7 @@ TEST_CASE("states without binding equal the bound material's and the exact model
       g = log_uniform(rng, d.gamma_bar_min, d.gamma_bar_max);
       p = log_uniform(rng, d.p0_bar_min, d.p0_bar_max);
     } else {  // next to lambda_1, down to s = 1e-11 (below the first node, 1e-8)
-      const double lam = l1 * std::exp((u01(rng) < 0.5 ? -1.0 : 1.0) * std::pow(10.0, -11.0 + 10.5 * u01(rng)));
-      do {
-        p = log_uniform(rng, d.p0_bar_min, d.p0_bar_max);
-        g = gamma_for(lam, p);
-      } while (g < d.gamma_bar_min || g > d.gamma_bar_max);
+      std::tie(g, p) = material_near(rng, d, l1, -11.0, -0.5);
     }
     const Asperity a = t.asperity(g, p);
     const ExactAsperity e(Material(g, p));
@@ -226,12 +246,8 @@ TEST_CASE("states without binding equal the bound material's and the exact model
         const auto near_threshold = [&](double c0) { return std::fabs(c - c0) <= 16 * (std::nextafter(std::fabs(c0), HUGE_VAL) - std::fabs(c0)); };
         if (!near_threshold(e.c_l()) && !near_threshold(e.c_contact()) && !near_threshold(e.c_r()))
           CHECK(static_cast<int>(x.branch) == static_cast<int>(b.branch));
-        const double F = sc.F_over_Estar_rho2, L = sc.L_over_rho;
-        const double vs_bound = std::max(std::fabs(x.q_over_Estar_rho2 - b.q_over_Estar_rho2) / std::max(std::fabs(b.q_over_Estar_rho2), F),
-                                         std::fabs(x.a_over_rho - b.a_over_rho) / std::max(b.a_over_rho, L));
         const AsperityState ex = approach ? e.approach(c) : e.withdrawal(c);
-        const double vs_exact = std::max(std::fabs(x.q_over_Estar_rho2 - ex.q_over_Estar_rho2) / std::max(std::fabs(ex.q_over_Estar_rho2), F),
-                                         std::fabs(x.a_over_rho - ex.a_over_rho) / std::max(ex.a_over_rho, L));
+        const double vs_bound = normalized_error(sc, x, b), vs_exact = normalized_error(sc, x, ex);
         if (x.branch != b.branch) continue;  // next to a threshold (above)
         // 1e-9 plus the fold floor at twice the bound path's: the state's change over 16 ulps of delta_l.
         // Unlike a bound material, which uses the exact model's own scales and fold, this path rounds D, lambda
@@ -395,6 +411,34 @@ TEST_CASE("regenerating the committed spec on one thread gives the committed dat
   CHECK(mismatches(f.read_doubles(detail::schema::grid_c_contact).data, grid.c_contact) == 0);
   CHECK(f.read_double_attr(detail::schema::family_group, detail::schema::attr_xi_step) == fam.xi_step);
   CHECK(f.read_int_attr(detail::schema::family_group, detail::schema::attr_octave_hi) == fam.octave_hi);
+}
+
+TEST_CASE("a table that stops short of 10 rho solves above its c_max exactly, and says so", "[table][generator]") {
+  const gen::Spec spec = gen::parse_spec("gamma_bar_min = 0.001\ngamma_bar_max = 0.1\np0_bar_min = 0.01\np0_bar_max = 0.3\n"
+                                         "c_max_over_rho = 0.001\nlambda_step = 1\noctave_degree = 6\nverify_tolerance = 1\n",
+                                         "test");
+  const detail::CurveFamily fam = gen::build_family(spec, 2, nullptr);
+  const gen::GridScalars grid = gen::build_grid(spec, 2, nullptr);
+  TempTable tmp;
+  {
+    h5::File f = h5::File::create(tmp.path);
+    detail::write_table(f, fam, {grid.gamma_bar, grid.p0_bar, grid.lambda, grid.c_r, grid.c_l, grid.dw, grid.pull_off, grid.c_contact},
+                        spec.canonical(), "2026-01-01T00:00:00Z", spec.c_max_over_rho);
+  }
+  const TableSet t = TableSet::open(tmp.path);
+  const Asperity a = t.asperity(0.01, 0.1);
+  const ExactAsperity e(Material(0.01, 0.1));
+  CHECK_FALSE(a.uses_exact_fallback());
+  CHECK(a.memory_bytes() > 0);
+  CHECK_FALSE(a.solved_exactly(0.0005));  // inside the table's c range
+  CHECK(a.solved_exactly(5.0));           // far above it: the exact model's own state
+  CHECK(a.withdrawal(5.0).q_over_Estar_rho2 == e.withdrawal(5.0).q_over_Estar_rho2);
+  CHECK(t.withdrawal(0.01, 0.1, 5.0).q_over_Estar_rho2 == e.withdrawal(5.0).q_over_Estar_rho2);
+  // The default table reaches 10 rho for every material: nothing is solved exactly.
+  const Asperity d = TableSet::embedded().asperity(1e-5, 1e-3);  // the corner with the smallest D
+  for (const double c : {d.c_l(), 0.0, 1.0, 9.99, 10.0}) CHECK_FALSE(d.solved_exactly(c));
+  CHECK(TableSet::embedded().asperity(2.0, 0.1, Fallback::exact).solved_exactly(0.1));
+  CHECK(TableSet::embedded().asperity(2.0, 0.1, Fallback::exact).memory_bytes() == 0);
 }
 
 TEST_CASE("the generator's spot checks refuse a family coarser than its tolerance, and pass it at a looser one", "[table][generator]") {
