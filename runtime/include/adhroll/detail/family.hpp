@@ -48,6 +48,15 @@ struct AsperityState;
 /// the baseline. The v3 and v4 clones use the same fused multiply-adds and give the same bits (every x86-64
 /// CPU since about 2013 runs one of them); the baseline clone multiplies and adds, and may differ from them
 /// in the last bits.
+/// Not under ThreadSanitizer: the clones' resolvers (ifuncs) run while the dynamic loader relocates, before
+/// the sanitizer's runtime is up, and its instrumentation of them crashes there.
+#if defined(__SANITIZE_THREAD__)
+#define ADHROLL_NO_MULTIVERSIONING 1
+#elif defined(__has_feature)
+#if __has_feature(thread_sanitizer)
+#define ADHROLL_NO_MULTIVERSIONING 1
+#endif
+#endif
 #if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__)) && !defined(ADHROLL_NO_MULTIVERSIONING)
 #define ADHROLL_HOT_CLONES __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
 #else
