@@ -9,7 +9,7 @@ target=${1:?usage: fuzz/run.sh table_image|cli_args SECONDS [RUNS]}
 secs=${2:?usage: fuzz/run.sh table_image|cli_args SECONDS [RUNS]}
 runs=${3:--1}
 case "$target" in
-  table_image) seeds=build/fuzz/fuzz/corpus/table_image; max_len=65536 ;;  # the seed tables are 17 and 57 KB
+  table_image) seeds=build/fuzz/fuzz/corpus/table_image; max_len=600000 ;;  # the seed tables are 180 and 550 KB
   cli_args) seeds=fuzz/corpus/cli_args; max_len=1024 ;;
   *) echo "fuzz/run.sh: unknown target '$target'" >&2; exit 1 ;;
 esac

@@ -87,17 +87,16 @@ bool Asperity::solved_exactly(double c) const noexcept {
   return y > 0.0 && detail::cell_of(larger(y, detail::kYMin)).cell >= n_cells_;
 }
 
-ADHROLL_HOT_CLONES AsperityState Asperity::approach(double c) const {
+ADHROLL_HOT_CLONES AsperityState Asperity::lookup(double c, double threshold) const {
   if (!c_valid(c)) bad_c(c);
-  if (c < c_r()) return AsperityState{c, 0, 0, 0, Branch::none};
+  if (c < threshold) return AsperityState{c, 0, 0, 0, Branch::none};
   return state(c);
 }
 
-ADHROLL_HOT_CLONES AsperityState Asperity::withdrawal(double c) const {
-  if (!c_valid(c)) bad_c(c);
-  if (c < c_l_) return AsperityState{c, 0, 0, 0, Branch::none};
-  return state(c);
-}
+// Not multiversioned themselves: Clang clones only functions not used before their definition (the
+// header's q_r ... use these).
+AsperityState Asperity::approach(double c) const { return lookup(c, c_r()); }
+AsperityState Asperity::withdrawal(double c) const { return lookup(c, c_l_); }
 
 ADHROLL_HOT_CLONES void Asperity::check_batch(const double* c, std::size_t n) const {
   if (n > 0 && c == nullptr) detail::fail(ErrorKind::bad_argument, "batch call: c is null with n > 0");

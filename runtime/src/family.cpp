@@ -188,12 +188,18 @@ inline __attribute__((always_inline)) void bind_octaves_n(const CurveFamily& f, 
   }
 }
 
+// The table's degree picks the unrolled instance (the loader accepts degrees 4 .. kMaxOctaveDegree).
 template <int... N>
-ADHROLL_HOT_CLONES void bind_octaves(const CurveFamily& f, const CellMap& m, const LambdaStencil& st, int octave_top,
-                                     const double* scale, const double* start, double* out) {
-  // The table's degree picks the unrolled instance (the loader accepts degrees 4 .. kMaxOctaveDegree).
+inline __attribute__((always_inline)) void bind_dispatch(const CurveFamily& f, const CellMap& m, const LambdaStencil& st, int octave_top,
+                                                        const double* scale, const double* start, double* out) {
   const bool found = ((f.degree + 1 == N ? (bind_octaves_n<N>(f, m, st, octave_top, scale, start, out), true) : false) || ...);
   if (!found) fail(ErrorKind::internal, "octave degree " + std::to_string(f.degree) + " has no binding instance");
+}
+
+// Multiversioned (not a template: Clang does not clone those).
+ADHROLL_HOT_CLONES void bind_octaves(const CurveFamily& f, const CellMap& m, const LambdaStencil& st, int octave_top,
+                                     const double* scale, const double* start, double* out) {
+  bind_dispatch<5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19, 20, 21>(f, m, st, octave_top, scale, start, out);
 }
 
 }  // namespace
@@ -202,7 +208,7 @@ std::vector<double> bind_cells(const CurveFamily& f, const CellMap& m, const Lam
                                const MaugisPoint& start, double q_scale, double a_scale) {
   std::vector<double> out(static_cast<std::size_t>(octave_top - kOctaveLo) * kCellsPerOctave * kCellStride);
   const double pa[kFunctions] = {start.P, start.A}, scale[kFunctions] = {q_scale, a_scale};
-  bind_octaves<5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19, 20, 21>(f, m, st, octave_top, scale, pa, out.data());
+  bind_octaves(f, m, st, octave_top, scale, pa, out.data());
   return out;
 }
 
@@ -366,7 +372,8 @@ inline __attribute__((always_inline)) bool unbound_n(const CurveFamily& f, doubl
 }
 
 template <int... N>
-ADHROLL_HOT_CLONES bool unbound_dispatch(const CurveFamily& f, double g, double p, double c, bool approach, AsperityState& out) {
+inline __attribute__((always_inline)) bool unbound_dispatch(const CurveFamily& f, double g, double p, double c, bool approach,
+                                                           AsperityState& out) {
   bool ok = false;
   const bool found = ((f.degree + 1 == N ? (ok = unbound_n<N>(f, g, p, c, approach, out), true) : false) || ...);
   if (!found) fail(ErrorKind::internal, "octave degree " + std::to_string(f.degree) + " has no query instance");
@@ -375,7 +382,8 @@ ADHROLL_HOT_CLONES bool unbound_dispatch(const CurveFamily& f, double g, double 
 
 }  // namespace
 
-bool unbound_state(const CurveFamily& f, double g, double p, double c, bool approach, AsperityState& out) {
+// Multiversioned (not a template: Clang does not clone those).
+ADHROLL_HOT_CLONES bool unbound_state(const CurveFamily& f, double g, double p, double c, bool approach, AsperityState& out) {
   return unbound_dispatch<5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19, 20, 21>(f, g, p, c, approach, out);
 }
 

@@ -66,6 +66,8 @@ class Asperity {
   /// The stable state at c >= the branch's threshold (contact piece from the cells, no-contact piece in
   /// closed form, the exact model without cells or beyond them).
   AsperityState state(double c) const;
+  /// The checked scalar query: c validated, no interaction below the threshold (c^r or c^l), else state(c).
+  AsperityState lookup(double c, double threshold) const;
   AsperityState exact_state(double c, double delta) const;
   void batch(const double* c, std::size_t n, double* q, double* a, double threshold) const;
 
