@@ -275,7 +275,7 @@ std::vector<Corruption> corruptions(const TableInfo& good) {
                  e.set_element("/family/coefficients", no * nl * 2 * nk - 1, HUGE_VAL);
                }), {"'/family/coefficients' has a non-finite value at flat index " + std::to_string(no * nl * 2 * nk - 1)}, {}});
   v.push_back({"1e200 in /family/coefficients", copy_then([](H5Edit& e) { e.set_element("/family/coefficients", 777, 1e200); }),
-               {"'/family/coefficients'", "implausible value 9.99999", "flat index 777"}, {}});
+               {"'/family/coefficients'", "implausible value 1e+200", "flat index 777"}, {}});
   v.push_back({"NaN in /grid/c_l", copy_then([=](H5Edit& e) { e.set_element("/grid/c_l", 3 * np + 4, std::nan("")); }),
                {"'/grid/c_l' has a non-finite value at flat index " + std::to_string(3 * np + 4)}, {}});
   v.push_back({"-inf in /grid/dw", copy_then([](H5Edit& e) { e.set_element("/grid/dw", 0, -HUGE_VAL); }),
