@@ -38,6 +38,7 @@
 // Boost 1.74's pchip.hpp calls isnan unqualified; g++ 12 needs it in scope.
 using std::isnan;
 #include <boost/math/interpolators/pchip.hpp>
+#include <nlohmann/json.hpp>
 
 #include "adhroll/asperity.hpp"
 #include "adhroll/cylinder.hpp"
@@ -992,6 +993,65 @@ std::vector<std::unique_ptr<CylinderMethod>> cylinder_methods(const Context& cx,
 }
 
 /// Everything the report's files are written from.
+
+// ---- the embedding surfaces: the C API and the Python module beside the C++ batch call ------------------
+
+/// One adhroll-bench-embed row: a benchmark's median CPU time per call and per point.
+struct EmbedRow {
+  std::string name;        ///< e.g. BM_EmbedCBatch/4096
+  double ns_per_item = nan_v;  ///< CPU time per item processed: per point (batch calls) or per call (scalar loops)
+};
+
+/// Runs adhroll-bench-embed (beside this program; built with the Python module) once, so that C++, C and
+/// Python are timed side by side in one process, and returns its medians. Empty when it is not built.
+std::vector<EmbedRow> embed_rows(const Context& cx) {
+  const std::string exe = self_dir() + "/adhroll-bench-embed";
+  if (!fs::exists(exe)) return {};
+  cx.say("timing the C API and the Python module (adhroll-bench-embed)");
+  const std::vector<std::string> argv = {exe, "--benchmark_format=json", "--benchmark_repetitions=" + std::to_string(cx.opt.quick ? 2 : 5),
+                                         "--benchmark_report_aggregates_only=true",
+                                         std::string("--benchmark_min_time=") + (cx.opt.quick ? "0.01" : "0.2")};
+  const tools::ProcessResult r = tools::run_process(argv);
+  if (r.exit_code != 0) throw Error(ErrorKind::io, tools::command_line(argv) + " failed:\n" + r.err);
+  std::vector<EmbedRow> rows;
+  const nlohmann::json doc = nlohmann::json::parse(r.out);  // named: a range-for over a temporary's member dangles
+  for (const nlohmann::json& b : doc.at("benchmarks")) {
+    if (b.value("aggregate_name", "") != "median") continue;
+    // Every embed benchmark counts its items (points, or calls of a Python loop): time per item = 1/rate.
+    rows.push_back(EmbedRow{b.at("run_name").get<std::string>(), 1e9 / b.at("items_per_second").get<double>()});
+  }
+  return rows;
+}
+
+/// Time per item of the benchmark called `name`, or NaN when that row is missing.
+double embed_ns(const std::vector<EmbedRow>& rows, const std::string& name) {
+  for (const EmbedRow& e : rows)
+    if (e.name == name) return e.ns_per_item;
+  return nan_v;
+}
+
+void md_embedding(std::ostream& md, const std::vector<EmbedRow>& rows) {
+  if (rows.empty()) return;
+  md << "\n## Embedding surfaces\n\n"
+        "One asperity (γ̄ = 0.01, p̄0 = 0.1) from the default table, withdrawal branch, through the C++ batch call, the "
+        "C API's `adhroll_asperity_eval` and the Python module's `asp.q(array, \"withdrawal\")`, timed side by side in one "
+        "run of `adhroll-bench-embed` (CPU-time medians, ns per point; the ratio is to the C++ batch call of the same size).\n\n"
+        "| points per call | C++ batch | C batch | Python array | C / C++ | Python / C++ |\n|---|---|---|---|---|---|\n";
+  for (double n : {1.0, 64.0, 4096.0, 65536.0}) {
+    const std::string size = "/" + std::to_string(static_cast<long long>(n));
+    const double cxx = embed_ns(rows, "BM_EmbedCxxBatch" + size), c = embed_ns(rows, "BM_EmbedCBatch" + size),
+                 py = embed_ns(rows, "BM_EmbedPythonArray" + size);
+    if (!std::isfinite(cxx)) continue;
+    md << "| " << static_cast<long long>(n) << " | " << ns3(cxx) << " | " << ns3(c) << " | " << ns3(py) << " | "
+       << fixed(c / cxx, 2) << " | " << fixed(py / cxx, 2) << " |\n";
+  }
+  md << "\nScalar calls, ns per call:";
+  for (const EmbedRow& e : rows)
+    if (e.name.find('/') == std::string::npos) md << " `" << e.name << "` " << ns3(e.ns_per_item) << ";";
+  md << " `BM_EmbedPythonScalar` is a Python loop calling `asp.q(x, 'withdrawal')`, and `BM_EmbedPythonLoopBaseline` the "
+        "same loop calling `abs(x)`: the interpreter's own share.\n";
+}
+
 struct Report {
   Tables tables;
   Queries q;
@@ -1005,6 +1065,7 @@ struct Report {
   double wall_over_cpu = 0;
   std::string load_before, load_after, plot_note;
   std::vector<Row> rows;
+  std::vector<EmbedRow> embed;  // adhroll-bench-embed, when built
   std::size_t floor_row = 0, typ_first_row = 0, slice_first_row = 0, cyl_first_row = 0, inv_first_row = 0;
 };
 
@@ -1294,6 +1355,7 @@ void write_markdown(const fs::path& path, const Options& opt, const Report& rp, 
   md_methods(md, opt, rp);
   md_breakdown(md, rp);
   md_worst(md, rp);
+  md_embedding(md, rp.embed);
   md_reading(md, rp);
   tools::write_text(path.string(), md.str());
 }
@@ -1315,6 +1377,7 @@ int run(const Options& opt) {
   rp.cs = make_cylinder_set(opt.seed + 2, opt.quick);
   rp.cyl = cylinder_methods(cx, rp.tables, rp.cs);
   time_all(cx, rp);
+  rp.embed = embed_rows(cx);
   cx.say("errors");
   collect_rows(rp);
   const fs::path dat = fs::path(opt.out_dir) / "speed_vs_error.dat", png = fs::path(opt.out_dir) / "speed_vs_error.png";
