@@ -25,6 +25,9 @@ endif()
 # Threads, Eigen, Catch2, Google Benchmark).
 find_package(Boost REQUIRED)
 find_package(HDF5 REQUIRED COMPONENTS C HL)  # imported targets hdf5::hdf5, hdf5::hdf5_hl
+# xxHash (Debian libxxhash-dev): the table checksums and the spec hash.
+find_path(ADHROLL_XXHASH_INCLUDE_DIR xxhash.h REQUIRED)
+find_library(ADHROLL_XXHASH_LIBRARY NAMES xxhash REQUIRED)
 
 enable_testing()
 add_subdirectory(runtime)

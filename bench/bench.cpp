@@ -13,6 +13,7 @@
 
 #include "adhroll/asperity.hpp"
 #include "adhroll/cylinder.hpp"
+#include "adhroll/detail/family.hpp"
 #include "adhroll/exact.hpp"
 #include "adhroll/table.hpp"
 #include "build_info.hpp"
@@ -35,9 +36,73 @@ constexpr long long kN = 5000;
 constexpr double kPaperLoad_over_EstarR2 = 1.25e-4;
 constexpr double kSigmaOverR = 0.01;
 
-// Lambda band that binding leaves to the exact curve: lambda_1/fold_band .. lambda_1*fold_band with the
-// default spec's fold_band = 1.1 around lambda_1 = 0.93795 (generator/spec.hpp).
+// The band around the fold switch lambda_1 = 0.93795 (x/÷ 1.1) where format-1 tables bound each material's
+// own exact curve (~500 us); the table now interpolates there like everywhere else.
 constexpr double kFoldBandLo = 0.853, kFoldBandHi = 1.032;
+
+// --- the lookup floor -----------------------------------------------------------------------------
+// The reference every hot-path figure is a ratio to: a bare cubic Hermite lookup. 700 nodes on a uniform
+// grid over [0, 1], each storing its value and its derivative times the node spacing h, interleaved;
+// queries uniform in [0, 1); one Hermite evaluation per query, no checks, no clamp.
+
+struct FloorTable {
+  static constexpr std::size_t kNodes = 700;
+  std::vector<double> value_and_slope;  // [kNodes][2]: f(x_j), f'(x_j) h
+  double inv_h = 0;
+  std::vector<double> x;                // kPoints queries
+};
+
+const FloorTable& floor_table() {
+  static const FloorTable t = [] {
+    FloorTable f;
+    const double h = 1.0 / static_cast<double>(FloorTable::kNodes - 1);
+    f.inv_h = 1.0 / h;
+    for (std::size_t j = 0; j < FloorTable::kNodes; ++j) {
+      const double xj = static_cast<double>(j) * h;  // any smooth function will do: sin(3x) + x^2
+      f.value_and_slope.push_back(std::sin(3.0 * xj) + xj * xj);
+      f.value_and_slope.push_back((3.0 * std::cos(3.0 * xj) + 2.0 * xj) * h);
+    }
+    Rng r(0xF1002F10);
+    for (std::size_t i = 0; i < kPoints; ++i) f.x.push_back(r.uniform());
+    return f;
+  }();
+  return t;
+}
+
+inline double floor_lookup(const double* vs, double inv_h, double x) {
+  const double s = x * inv_h;
+  const std::size_t j = static_cast<std::size_t>(s);
+  const double t = s - static_cast<double>(j);
+  const double* a = vs + 2 * j;
+  const double t2 = t * t, t3 = t2 * t;  // cubic Hermite basis on the cell
+  return (2 * t3 - 3 * t2 + 1) * a[0] + (t3 - 2 * t2 + t) * a[1] + (-2 * t3 + 3 * t2) * a[2] + (t3 - t2) * a[3];
+}
+
+void BM_Floor(benchmark::State& state) {
+  const FloorTable& f = floor_table();
+  const double* vs = f.value_and_slope.data();
+  std::size_t i = 0;
+  for (auto _ : state) {
+    double v = floor_lookup(vs, f.inv_h, f.x[i]);
+    benchmark::DoNotOptimize(v);
+    i = (i + 1) & kMask;
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_Floor);
+
+void BM_FloorBatch(benchmark::State& state) {
+  const FloorTable& f = floor_table();
+  const double* vs = f.value_and_slope.data();
+  std::vector<double> out(kPoints);
+  for (auto _ : state) {
+    for (std::size_t i = 0; i < kPoints; ++i) out[i] = floor_lookup(vs, f.inv_h, f.x[i]);
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(kPoints));
+}
+BENCHMARK(BM_FloorBatch);
 
 // --- asperity states --------------------------------------------------------------------------------
 
@@ -59,13 +124,11 @@ const AsperityInputs& paper_asperity() {
   return in;
 }
 
-// Share of the inputs that the table answers with the exact solve (Fig. 4's lambda = 1.13 lies in the exact
-// zone around the fold switch): they cost about as much as BM_AsperityExact's calls.
+// Share of the inputs that the table answers with the exact solve instead of a lookup (the counter is 0 for
+// every material of the default table's domain: it reaches c = 10 rho, and nothing near lambda_1 is solved).
 double exact_zone_share(const AsperityInputs& in) {
-  const std::string& spec = TableSet::embedded().info().spec;
-  const double band = std::stod(bench::spec_value(spec, "exact_zone_band")), x = std::stod(bench::spec_value(spec, "exact_zone_x"));
   double n = 0;
-  for (double c : in.c_over_rho) n += bench::in_exact_zone(in.exact, c, band, x) ? 1.0 : 0.0;
+  for (double c : in.c_over_rho) n += in.table.solved_exactly(c) ? 1.0 : 0.0;
   return n / static_cast<double>(in.c_over_rho.size());
 }
 
@@ -108,6 +171,55 @@ void BM_AsperityExact(benchmark::State& state) {
 }
 BENCHMARK(BM_AsperityExact);
 
+// --- states without binding ------------------------------------------------------------------------------
+
+// A polydisperse packing: the paper's material at the reference radius rho0, every contact with its own
+// asperity radius rho log-uniform in [rho0/2, 2 rho0] (so gammabar = 0.01 rho0/rho and its own lambda,
+// 0.89..1.42), and c drawn as for the bound benchmarks.
+struct UnboundInputs {
+  std::vector<bench::MaterialPoint> material;
+  std::vector<double> c_over_rho;
+};
+
+UnboundInputs unbound_inputs(bool whole_domain) {
+  UnboundInputs in;
+  Rng r(whole_domain ? 0xD0A11D0Aull : 0x9017D15Eull);
+  const bench::Domain d;
+  for (std::size_t i = 0; i < kPoints; ++i) {
+    const bench::MaterialPoint m = whole_domain ? bench::draw_material(r, d) : bench::MaterialPoint{kPaperGammaBar / r.log_uniform(0.5, 2.0), kPaperP0Bar};
+    const ExactAsperity e{Material(m.gamma_bar, m.p0_bar)};
+    in.material.push_back(m);
+    in.c_over_rho.push_back(bench::draw_c_mixed(r, e.c_l(), e.c_r(), 1.0));
+  }
+  return in;
+}
+
+void unbound(benchmark::State& state, const UnboundInputs& in) {
+  const TableSet table = TableSet::embedded();
+  std::size_t i = 0;
+  for (auto _ : state) {
+    AsperityState s = table.withdrawal(in.material[i].gamma_bar, in.material[i].p0_bar, in.c_over_rho[i]);
+    benchmark::DoNotOptimize(s);
+    i = (i + 1) & kMask;
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+
+// TableSet::withdrawal(gammabar, p0bar, c): one state of its own material, without binding (the polydisperse
+// packing above: the table's part it touches stays in cache, as it does in a simulation's contact loop).
+void BM_AsperityUnbound(benchmark::State& state) {
+  static const UnboundInputs in = unbound_inputs(false);
+  unbound(state, in);
+}
+BENCHMARK(BM_AsperityUnbound);
+
+// The same over the whole domain, every state a random material: most lookups miss the caches.
+void BM_AsperityUnboundDomain(benchmark::State& state) {
+  static const UnboundInputs in = unbound_inputs(true);
+  unbound(state, in);
+}
+BENCHMARK(BM_AsperityUnboundDomain);
+
 // --- binding a scene ----------------------------------------------------------------------------------
 
 enum class BindSet { domain, tabulated, fold_band };
@@ -144,7 +256,7 @@ void bind_scenes(benchmark::State& state, BindSet set) {
     i = (i + 1) & kMask;
   }
   state.SetItemsProcessed(state.iterations());
-  // Share of the inputs whose lambda lies in the fold band (bound with the exact curve, ~100x slower).
+  // Share of the inputs whose lambda lies in the fold band.
   double band = 0;
   for (const auto& x : m) band += in_fold_band(x) ? 1.0 : 0.0;
   state.counters["fold_band_share"] = band / static_cast<double>(kPoints);
@@ -154,11 +266,11 @@ void bind_scenes(benchmark::State& state, BindSet set) {
 void BM_SceneBind(benchmark::State& state) { bind_scenes(state, BindSet::domain); }
 BENCHMARK(BM_SceneBind)->Unit(benchmark::kMicrosecond);
 
-// The same draw without the fold band: a material bound by interpolating the tabulated family.
+// The same draw without the fold band.
 void BM_SceneBindTabulated(benchmark::State& state) { bind_scenes(state, BindSet::tabulated); }
 BENCHMARK(BM_SceneBindTabulated)->Unit(benchmark::kMicrosecond);
 
-// lambda log-uniform in the fold band [0.853, 1.032]: binding solves the material's own exact curve.
+// lambda log-uniform in the fold band [0.853, 1.032].
 void BM_SceneBindFoldBand(benchmark::State& state) { bind_scenes(state, BindSet::fold_band); }
 BENCHMARK(BM_SceneBindFoldBand)->Unit(benchmark::kMicrosecond);
 
@@ -287,8 +399,11 @@ int main(int argc, char** argv) {
   benchmark::AddCustomContext("compiler", ADHROLL_BENCH_COMPILER);
   benchmark::AddCustomContext("cxx_flags", ADHROLL_BENCH_CXX_FLAGS);
   const TableInfo& info = TableSet::embedded().info();
-  benchmark::AddCustomContext("table", info.source + ": " + std::to_string(info.n_lambda) + " lambda x " +
-                                           std::to_string(info.n_x) + " nodes, " + std::to_string(info.bytes) + " bytes");
+  benchmark::AddCustomContext("table", info.source + ": " + std::to_string(info.n_lambda) + " lambda nodes x " +
+                                           std::to_string(info.n_octaves) + " octaves of degree " + std::to_string(info.octave_degree) +
+                                           ", " + std::to_string(info.bytes) + " bytes");
+  // The hot paths are multiversioned (detail/family.hpp): which clone this CPU runs.
+  benchmark::AddCustomContext("hot_path_isa", detail::hot_path_isa());
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
   return 0;

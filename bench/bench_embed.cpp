@@ -27,20 +27,17 @@ namespace {
 constexpr std::size_t kMaxPoints = 65536;
 
 // The paper's asperity (gamma/(p0 rho) = 0.01, p0/E* = 0.1). Its points are drawn as adhroll-bench's (half in the
-// hysteresis band, half on the tail) but outside the table's exact zone: every point is a table lookup, so the
-// surfaces' own costs are not hidden under root solves.
+// hysteresis band, half on the tail), every one a table lookup, so the surfaces' own costs are not hidden under
+// root solves.
 struct Inputs {
   Asperity table = TableSet::embedded().asperity(0.01, 0.1);
   std::vector<double> c;
   Inputs() {
     const ExactAsperity e(Material(0.01, 0.1));
-    const std::string& spec = TableSet::embedded().info().spec;
-    const double band = std::stod(bench::spec_value(spec, "exact_zone_band"));
-    const double x = std::stod(bench::spec_value(spec, "exact_zone_x"));
     bench::Rng r(0xE3BED);
     while (c.size() < kMaxPoints) {
       const double v = bench::draw_c_mixed(r, e.c_l(), e.c_r(), 1.0);
-      if (!bench::in_exact_zone(e, v, band, x)) c.push_back(v);
+      if (!table.solved_exactly(v)) c.push_back(v);  // every default-table state is a lookup
     }
   }
 };

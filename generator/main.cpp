@@ -120,8 +120,7 @@ int generate(const Options& o) {
   const gen::GridScalars grid = gen::build_grid(spec, o.threads, show_progress);
   const gen::VerifyReport rep = gen::verify_family(fam, o.threads, spec.verify_tolerance, show_progress);
   const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  std::fprintf(stderr, "adhroll-generate: %zu lambda nodes x %zu curve nodes; %ld spot checks, max error q %.2e, a %.2e (normalized); %.1f s on %d threads\n",
-               fam.lambda.size(), fam.n_x, rep.checks, rep.max_err_P, rep.max_err_A, secs, o.threads);
+  std::fprintf(stderr, "adhroll-generate: %s; %.1f s on %d threads\n", gen::summary(fam, rep).c_str(), secs, o.threads);
   write_atomically(o.out, spec, fam, grid);
   std::fprintf(stderr, "adhroll-generate: wrote %s\n", o.out.c_str());
   return 0;

@@ -36,7 +36,7 @@ target_include_directories(adhroll PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>
   $<INSTALL_INTERFACE:include>)
-target_include_directories(adhroll PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/internal)
+target_include_directories(adhroll PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/internal ${ADHROLL_XXHASH_INCLUDE_DIR})
 # Boost is header-only and private: consumers never see it. HDF5: the imported targets in the build tree;
 # the installed package names its libraries by path, which the exported target records, so the package
 # config needs no FindHDF5 (which would require the C language).
@@ -46,7 +46,7 @@ foreach(lib ${HDF5_HL_LIBRARIES} ${HDF5_LIBRARIES})
 endforeach()
 target_link_libraries(adhroll PRIVATE $<BUILD_INTERFACE:Boost::headers>
   $<BUILD_INTERFACE:hdf5::hdf5_hl> $<BUILD_INTERFACE:hdf5::hdf5> ${adhroll_hdf5_installed}
-  $<BUILD_INTERFACE:adhroll_warnings>)
+  ${ADHROLL_XXHASH_LIBRARY} $<BUILD_INTERFACE:adhroll_warnings>)
 target_compile_features(adhroll PUBLIC cxx_std_17)
 
 # The library's internal interface (the table's reader and writer, the HDF5 layer), for the generator and

@@ -33,9 +33,6 @@ target_compile_definitions(test_table PRIVATE
   ADHROLL_DEFAULT_TABLE_PATH="${PROJECT_SOURCE_DIR}/tables/default.h5"
   ADHROLL_DEFAULT_SPEC_PATH="${PROJECT_SOURCE_DIR}/tables/default.spec")
 
-# The table's fast cube root against its documented error bound.
-adhroll_test(test_fast_cbrt test_fast_cbrt.cpp)
-
 # The installed package works for downstream projects (find_package(adhroll CONFIG REQUIRED)) that enable
 # only C++ or only C: each test installs into its own scratch prefix, builds the project and runs it.
 # adhroll_consumer_test(<name> <project dir> <C|CXX> [program]) is also used for examples/.

@@ -1,5 +1,5 @@
 // Corrupt tables: every kind of damage to a copy of the default table (missing or reshaped datasets,
-// non-finite and implausible values, bad attributes, truncation, a flipped payload bit) is rejected as
+// non-finite and implausible values, bad attributes, truncation, a flipped bit in any dataset's values) is rejected as
 // bad_table by TableSet::open, TableSet::from_image and `adhroll info --table` (exit 2), with a message
 // naming the file and what is wrong; nothing is half-loaded. Tags [reliability][table][corrupt].
 //
@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "adhroll/detail/schema.hpp"
 #include "adhroll/error.hpp"
 #include "adhroll/table.hpp"
 #include "reliability_util.hpp"
@@ -41,7 +42,9 @@ hid_t h5_id(hid_t id, const std::string& what) {
   return id;
 }
 
-/// A writable HDF5 file for damaging a copy of a table.
+/// A writable HDF5 file for damaging a copy of a table. Every edit of a dataset's values rewrites its
+/// checksum (reseal), so that the loader's other checks are what reject it; the checksum itself is tested
+/// by the flipped-byte cases.
 struct H5Edit {
   hid_t f;
   explicit H5Edit(const std::string& path) {
@@ -76,6 +79,21 @@ struct H5Edit {
     H5Sclose(ms);
     H5Sclose(fs_);
     H5Dclose(d);
+    reseal(ds);
+  }
+  /// Rewrites the xxh3_64 attribute of a 64-bit float or integer dataset from its current values.
+  void reseal(const std::string& ds) {
+    const hid_t d = h5_id(H5Dopen2(f, ds.c_str(), H5P_DEFAULT), ds);
+    const hid_t t = H5Dget_type(d);
+    const bool is_float = H5Tget_class(t) == H5T_FLOAT;
+    const bool is_64 = H5Tget_size(t) == 8;
+    H5Tclose(t);
+    hsize_t n = 1;
+    for (hsize_t k : dims(ds)) n *= k;
+    std::vector<unsigned char> bytes(static_cast<std::size_t>(n) * 8);
+    if (is_64) h5_check(H5Dread(d, is_float ? H5T_NATIVE_DOUBLE : H5T_NATIVE_LLONG, H5S_ALL, H5S_ALL, H5P_DEFAULT, bytes.data()), "read " + ds);
+    H5Dclose(d);
+    if (is_64) string_attr(ds, detail::schema::attr_checksum, detail::schema::xxh3_64_hex(bytes.data(), bytes.size()));
   }
   void remove(const std::string& link) { h5_check(H5Ldelete(f, link.c_str(), H5P_DEFAULT), "delete " + link); }
   /// Replaces a dataset by one of another shape and type (filled with `fill`).
@@ -89,6 +107,7 @@ struct H5Edit {
     h5_check(H5Dwrite(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()), "write " + ds);
     H5Dclose(d);
     H5Sclose(s);
+    reseal(ds);
   }
   void remove_attr(const std::string& obj, const std::string& attr) {
     h5_check(H5Adelete_by_name(f, obj.c_str(), attr.c_str(), H5P_DEFAULT), "delete attribute " + attr);
@@ -121,18 +140,6 @@ struct H5Edit {
   }
   void double_attr(const std::string& obj, const std::string& attr, double v) {
     put_attr(obj, attr, H5T_IEEE_F64LE, [&](hid_t a) { h5_check(H5Awrite(a, H5T_NATIVE_DOUBLE, &v), "write " + attr); });
-  }
-  void int_dataset_row(const std::string& ds, hsize_t row, long long first, long long count) {
-    const hid_t d = h5_id(H5Dopen2(f, ds.c_str(), H5P_DEFAULT), ds);
-    const hid_t fs_ = H5Dget_space(d);
-    const hsize_t start[2] = {row, 0}, cnt[2] = {1, 2};
-    h5_check(H5Sselect_hyperslab(fs_, H5S_SELECT_SET, start, nullptr, cnt, nullptr), "hyperslab");
-    const hid_t ms = H5Screate_simple(2, cnt, nullptr);
-    const long long v[2] = {first, count};
-    h5_check(H5Dwrite(d, H5T_NATIVE_LLONG, ms, fs_, H5P_DEFAULT, v), "write row of " + ds);
-    H5Sclose(ms);
-    H5Sclose(fs_);
-    H5Dclose(d);
   }
 };
 
@@ -207,7 +214,9 @@ std::vector<Corruption> corruptions(const TableInfo& good) {
                copy_then([](H5Edit& e) { e.vlen_string_attr("/", "format", "adhroll-table"); }), {"'format'", "fixed-length string"}, {}});
   v.push_back({"format attribute as a number", copy_then([](H5Edit& e) { e.double_attr("/", "format", 1.0); }), {"'format'"}, {}});
   // Versions.
-  for (long long ver : {0LL, 2LL, -1LL, 1000000LL})
+  v.push_back({"format_version 1 (the old format)", copy_then([](H5Edit& e) { e.int_attr("/", "format_version", 1); }),
+               {"format_version 1 is not supported", "old format", "regenerate"}, {}});
+  for (long long ver : {0LL, 3LL, -1LL, 1000000LL})
     v.push_back({"format_version " + std::to_string(ver), copy_then([ver](H5Edit& e) { e.int_attr("/", "format_version", ver); }),
                  {"format_version " + std::to_string(ver) + " is not supported"}, {}});
   v.push_back({"format_version as a string", copy_then([](H5Edit& e) { e.string_attr("/", "format_version", "1"); }),
@@ -215,18 +224,19 @@ std::vector<Corruption> corruptions(const TableInfo& good) {
   v.push_back({"format_version missing", copy_then([](H5Edit& e) { e.remove_attr("/", "format_version"); }),
                {"missing attribute 'format_version'"}, {}});
   // Spec and its hash.
-  v.push_back({"spec modified", copy_then([&good](H5Edit& e) { e.string_attr("/", "spec", good.spec + "curve_nodes = 9\n"); }),
+  v.push_back({"spec modified", copy_then([&good](H5Edit& e) { e.string_attr("/", "spec", good.spec + "octave_degree = 9\n"); }),
                {"spec_hash " + good.spec_hash, "does not match"}, {}});
   v.push_back({"spec_hash modified", copy_then([](H5Edit& e) { e.string_attr("/", "spec_hash", "0123456789abcdef"); }),
                {"spec_hash 0123456789abcdef", "does not match"}, {}});
   v.push_back({"spec missing", copy_then([](H5Edit& e) { e.remove_attr("/", "spec"); }), {"missing attribute 'spec'"}, {}});
   // Missing datasets and groups.
   for (const std::string ds : {"/grid/gamma_bar", "/grid/p0_bar", "/grid/c_l", "/grid/pull_off", "/family/lambda",
-                               "/family/lambda_pieces", "/family/curves"})
+                               "/family/coefficients"})
     v.push_back({"missing " + ds, copy_then([ds](H5Edit& e) { e.remove(ds); }), {"missing dataset '" + ds + "'"}, {}});
   v.push_back({"missing group /family", copy_then([](H5Edit& e) { e.remove("/family"); }), {"missing dataset '/family/"}, {}});
   // Wrong shapes and types.
-  const hsize_t ng = good.n_gamma, np = good.n_p0, nl = good.n_lambda, nx = good.n_x;
+  const hsize_t ng = good.n_gamma, np = good.n_p0, nl = good.n_lambda, no = good.n_octaves,
+                nk = static_cast<hsize_t>(good.octave_degree) + 1;
   v.push_back({"/grid/dw with a wrong shape", copy_then([=](H5Edit& e) { e.replace("/grid/dw", {ng, np + 1}, 1.0); }),
                {"'/grid/dw'", "must have shape"}, {}});
   v.push_back({"/grid/c_r transposed", copy_then([=](H5Edit& e) { e.replace("/grid/c_r", {np, ng}, -0.01); }),
@@ -235,23 +245,37 @@ std::vector<Corruption> corruptions(const TableInfo& good) {
                {"'/grid/lambda'", "must have shape"}, {}});
   v.push_back({"/grid/p0_bar 2-D", copy_then([=](H5Edit& e) { e.replace("/grid/p0_bar", {np, 1}, 0.1); }),
                {"'/grid/p0_bar'", "must be 1-D"}, {}});
-  v.push_back({"/family/curves with 3 components", copy_then([=](H5Edit& e) { e.replace("/family/curves", {nl, nx, 3}, 0.0); }),
-               {"'/family/curves'", "must have shape"}, {}});
-  v.push_back({"/family/curves with one lambda too few", copy_then([=](H5Edit& e) { e.replace("/family/curves", {nl - 1, nx, 4}, 0.0); }),
-               {"'/family/curves'", "must have shape"}, {}});
+  v.push_back({"/family/coefficients with 3 functions", copy_then([=](H5Edit& e) { e.replace("/family/coefficients", {no, nl, 3, nk}, 0.0); }),
+               {"'/family/coefficients'", "must have shape"}, {}});
+  v.push_back({"/family/coefficients with one lambda too few",
+               copy_then([=](H5Edit& e) { e.replace("/family/coefficients", {no, nl - 1, 2, nk}, 0.0); }),
+               {"'/family/coefficients'", "must have shape"}, {}});
+  v.push_back({"/family/coefficients with one octave too few",
+               copy_then([=](H5Edit& e) { e.replace("/family/coefficients", {no - 1, nl, 2, nk}, 0.0); }),
+               {"'/family/coefficients'", "must have shape"}, {}});
+  v.push_back({"/family/coefficients of degree 30", copy_then([=](H5Edit& e) { e.replace("/family/coefficients", {no, nl, 2, 31}, 0.0); }),
+               {"'/family/coefficients'", "must have shape"}, {}});
   v.push_back({"/grid/lambda stored as integers", copy_then([=](H5Edit& e) { e.replace("/grid/lambda", {ng, np}, 1.0, H5T_STD_I32LE); }),
                {"'/grid/lambda'", "float"}, {}});
-  v.push_back({"/family/lambda_pieces with 3 columns", copy_then([](H5Edit& e) { e.replace("/family/lambda_pieces", {3, 3}, 1.0, H5T_STD_I64LE); }),
-               {"'/family/lambda_pieces'"}, {}});
-  v.push_back({"/family/lambda_pieces row out of range", copy_then([=](H5Edit& e) {
-                 e.int_dataset_row("/family/lambda_pieces", 0, 0, static_cast<long long>(nl) + 5);
-               }), {"'/family/lambda_pieces' row 0"}, {}});
+  v.push_back({"nodes_below one too many", copy_then([&good](H5Edit& e) {
+                 e.int_attr("/family", "nodes_below", static_cast<long long>(good.n_lambda));
+               }), {"'/family/lambda'", "nodes_below + nodes_above"}, {}});
+  v.push_back({"nodes_above below a stencil", copy_then([](H5Edit& e) { e.int_attr("/family", "nodes_above", 3); }),
+               {"'nodes_above'", "3", "[8, "}, {}});
+  v.push_back({"octave_hi out of range", copy_then([](H5Edit& e) { e.int_attr("/family", "octave_hi", 5000); }),
+               {"'octave_hi'", "5000"}, {}});
+  v.push_back({"octave_hi too low for c_max", copy_then([=](H5Edit& e) {
+                 e.int_attr("/family", "octave_hi", -60 + static_cast<long long>(no) - 3);
+                 e.replace("/family/coefficients", {no - 3, nl, 2, nk}, 0.0);
+               }), {"'/family/coefficients'", "does not reach c_max_over_rho"}, {}});
   // Non-finite values and broken axes.
-  v.push_back({"NaN in /family/curves", copy_then([](H5Edit& e) { e.set_element("/family/curves", 12345, std::nan("")); }),
-               {"'/family/curves' has a non-finite value at flat index 12345"}, {}});
-  v.push_back({"+inf in /family/curves (last element)", copy_then([=](H5Edit& e) {
-                 e.set_element("/family/curves", nl * nx * 4 - 1, HUGE_VAL);
-               }), {"'/family/curves' has a non-finite value at flat index " + std::to_string(nl * nx * 4 - 1)}, {}});
+  v.push_back({"NaN in /family/coefficients", copy_then([](H5Edit& e) { e.set_element("/family/coefficients", 12345, std::nan("")); }),
+               {"'/family/coefficients' has a non-finite value at flat index 12345"}, {}});
+  v.push_back({"+inf in /family/coefficients (last element)", copy_then([=](H5Edit& e) {
+                 e.set_element("/family/coefficients", no * nl * 2 * nk - 1, HUGE_VAL);
+               }), {"'/family/coefficients' has a non-finite value at flat index " + std::to_string(no * nl * 2 * nk - 1)}, {}});
+  v.push_back({"1e200 in /family/coefficients", copy_then([](H5Edit& e) { e.set_element("/family/coefficients", 777, 1e200); }),
+               {"'/family/coefficients'", "implausible value 1e+200", "flat index 777"}, {}});
   v.push_back({"NaN in /grid/c_l", copy_then([=](H5Edit& e) { e.set_element("/grid/c_l", 3 * np + 4, std::nan("")); }),
                {"'/grid/c_l' has a non-finite value at flat index " + std::to_string(3 * np + 4)}, {}});
   v.push_back({"-inf in /grid/dw", copy_then([](H5Edit& e) { e.set_element("/grid/dw", 0, -HUGE_VAL); }),
@@ -264,17 +288,23 @@ std::vector<Corruption> corruptions(const TableInfo& good) {
                {"'/grid/p0_bar' is not strictly increasing at index 1"}, {}});
   v.push_back({"/grid/gamma_bar negative", copy_then([](H5Edit& e) { e.set_element("/grid/gamma_bar", 0, -1.0); }),
                {"'/grid/gamma_bar' starts at -1"}, {}});
-  v.push_back({"/family/lambda not log-uniform", copy_then([](H5Edit& e) { e.set_element("/family/lambda", 3, 0.0); }),
-               {"'/family/lambda'"}, {}});
+  v.push_back({"/family/lambda node off its xi grid", copy_then([](H5Edit& e) { e.set_element("/family/lambda", 3, 0.5); }),
+               {"'/family/lambda' node 3 = 0.5", "is not at xi"}, {}});
+  v.push_back({"/family/lambda node 0 not lambda_1", copy_then([](H5Edit& e) { e.set_element("/family/lambda", 0, 0.9); }),
+               {"node 0 of '/family/lambda'", "fold switch"}, {}});
   // Attributes of the family and the domain.
-  v.push_back({"x_step negative", copy_then([](H5Edit& e) { e.double_attr("/family/curves", "x_step", -0.01); }),
-               {"'x_step'", "-0.01"}, {}});
-  v.push_back({"x_step NaN", copy_then([](H5Edit& e) { e.double_attr("/family/curves", "x_step", std::nan("")); }),
-               {"'x_step'", "nan"}, {}});
-  v.push_back({"x_step missing", copy_then([](H5Edit& e) { e.remove_attr("/family/curves", "x_step"); }),
-               {"missing attribute 'x_step' on '/family/curves'"}, {}});
-  v.push_back({"fold_band out of range", copy_then([](H5Edit& e) { e.double_attr("/family/curves", "fold_band", 7.0); }),
-               {"'fold_band'"}, {}});
+  v.push_back({"xi_step negative", copy_then([](H5Edit& e) { e.double_attr("/family", "xi_step", -0.01); }),
+               {"'xi_step'", "-0.01"}, {}});
+  v.push_back({"xi_step NaN", copy_then([](H5Edit& e) { e.double_attr("/family", "xi_step", std::nan("")); }),
+               {"'xi_step'", "nan"}, {}});
+  v.push_back({"xi_step changed", copy_then([](H5Edit& e) { e.double_attr("/family", "xi_step", 0.2); }),
+               {"'/family/lambda'", "is not at xi"}, {}});
+  v.push_back({"xi_step missing", copy_then([](H5Edit& e) { e.remove_attr("/family", "xi_step"); }),
+               {"missing attribute 'xi_step' on '/family'"}, {}});
+  v.push_back({"lambda_1 out of range", copy_then([](H5Edit& e) { e.double_attr("/family", "lambda_1", 70.0); }),
+               {"'lambda_1'", "70"}, {}});
+  v.push_back({"octave_lo changed", copy_then([](H5Edit& e) { e.int_attr("/family", "octave_lo", -50); }),
+               {"'octave_lo'", "-50", "[-60, -60]"}, {}});
   v.push_back({"c_max_over_rho above 10", copy_then([](H5Edit& e) { e.double_attr("/", "c_max_over_rho", 20.0); }),
                {"'c_max_over_rho'"}, {}});
   v.push_back({"c_max_over_rho NaN", copy_then([](H5Edit& e) { e.double_attr("/", "c_max_over_rho", std::nan("")); }),
@@ -350,8 +380,8 @@ TEST_CASE("corrupt-table messages name the dataset and the offending value", "[r
   const std::vector<Case> cases = {
       {"/grid/gamma_bar negative", [](H5Edit& e) { e.set_element("/grid/gamma_bar", 0, -1.0); }, {"'/grid/gamma_bar'", "-1"}},
       {"/grid/p0_bar zero", [](H5Edit& e) { e.set_element("/grid/p0_bar", 0, 0.0); }, {"'/grid/p0_bar'"}},
-      {"x_step negative", [](H5Edit& e) { e.double_attr("/family/curves", "x_step", -0.01); }, {"'x_step'", "-0.01"}},
-      {"fold_band 7", [](H5Edit& e) { e.double_attr("/family/curves", "fold_band", 7.0); }, {"'fold_band'", "7", "[1, 2]"}},
+      {"xi_step negative", [](H5Edit& e) { e.double_attr("/family", "xi_step", -0.01); }, {"'xi_step'", "-0.01"}},
+      {"xi_step 7", [](H5Edit& e) { e.double_attr("/family", "xi_step", 7.0); }, {"'xi_step'", "7", "(0, 2]"}},
       {"c_max_over_rho 20", [](H5Edit& e) { e.double_attr("/", "c_max_over_rho", 20.0); }, {"'c_max_over_rho'", "20"}},
   };
   int i = 0;
@@ -380,14 +410,54 @@ TEST_CASE("adhroll asperity --table with a corrupt file exits 2", "[reliability]
 }
 
 // A flipped byte in a dataset's payload keeps every value finite and the shapes intact: only a checksum
-// can see it. Every dataset is written with a Fletcher-32 checksum that HDF5 verifies on read.
-TEST_CASE("a flipped byte in the payload of /family/curves is detected", "[reliability][table][corrupt][checksum]") {
+// can see it. Every dataset carries an XXH3-64 checksum of its values, verified at load.
+TEST_CASE("a flipped byte in the payload of /family/coefficients is detected", "[reliability][table][corrupt][checksum]") {
   TempDir tmp;
   std::vector<unsigned char> b = read_bytes(default_table);
-  const std::size_t at = b.size() / 2;  // inside /family/curves, which holds ~99% of the file
+  const std::size_t at = b.size() / 2;  // inside /family/coefficients, which holds ~99% of the file
   b[at] ^= 0x01;                        // the lowest mantissa bit of some byte: a finite, plausible value
   const std::string p = tmp / "flipped.h5";
   write_bytes(p, b);
   CHECK_THROWS_AS(TableSet::open(p), adhroll::Error);
   CHECK_THROWS_AS(TableSet::from_image(b.data(), b.size(), "image:flipped"), adhroll::Error);
+}
+
+namespace {
+struct Payload {
+  std::string name;
+  haddr_t offset;
+  hsize_t bytes;
+};
+herr_t collect_payload(hid_t g, const char* name, const H5L_info_t*, void* out) {
+  const hid_t d = H5Dopen2(g, name, H5P_DEFAULT);
+  if (d < 0) return 0;  // a group
+  static_cast<std::vector<Payload>*>(out)->push_back({std::string("/") + name, H5Dget_offset(d), H5Dget_storage_size(d)});
+  H5Dclose(d);
+  return 0;
+}
+}  // namespace
+
+TEST_CASE("a flipped bit in any dataset's values is refused by that dataset's checksum", "[reliability][table][corrupt][checksum]") {
+  TempDir tmp;
+  std::vector<Payload> payloads;
+  {
+    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+    const hid_t f = h5_id(H5Fopen(default_table.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), "open");
+    h5_check(H5Lvisit(f, H5_INDEX_NAME, H5_ITER_NATIVE, collect_payload, &payloads), "visit");
+    H5Fclose(f);
+  }
+  REQUIRE(payloads.size() >= 10);
+  const std::vector<unsigned char> good = read_bytes(default_table);
+  for (const Payload& pl : payloads) {
+    INFO("dataset " << pl.name);
+    REQUIRE(pl.offset != HADDR_UNDEF);  // contiguous, unfiltered: the values sit at one offset
+    REQUIRE(pl.offset + pl.bytes <= good.size());
+    std::vector<unsigned char> b = good;
+    b[pl.offset + pl.bytes / 2] ^= 0x01;  // one bit of one value in the middle of the dataset
+    const std::string p = tmp / "flipped.h5";
+    write_bytes(p, b);
+    const std::vector<std::string> needles = {"'" + pl.name + "'", "fails its checksum"};
+    check_error([&] { (void)TableSet::open(p); }, ErrorKind::bad_table, needles);
+    check_error([&] { (void)TableSet::from_image(b.data(), b.size(), "image:flipped"); }, ErrorKind::bad_table, needles);
+  }
 }

@@ -39,7 +39,7 @@ const std::string default_table = ADHROLL_DEFAULT_TABLE_PATH;
 /// A spec small enough to build in milliseconds (a 2 x 2 grid, 4 lambda nodes per decade, 16 curve nodes).
 const std::string kSmallSpec =
     "gamma_bar_min = 0.001\ngamma_bar_max = 0.01\ngamma_bar_count = 2\np0_bar_min = 0.1\np0_bar_max = 0.2\n"
-    "p0_bar_count = 2\nlambda_nodes_per_decade = 4\ncurve_nodes = 16\nverify_tolerance = 1\n";
+    "p0_bar_count = 2\nlambda_step = 1\noctave_degree = 6\nverify_tolerance = 1\n";
 
 /// The generator's temporary files in `dir` (.adhroll-generate.PID.tmp).
 std::vector<std::string> temp_files(const std::string& dir) { return files_named(dir, ".adhroll-generate.", ".tmp"); }
@@ -71,16 +71,18 @@ TEST_CASE("adhroll-generate refuses a bad spec, naming the line, and writes noth
     std::vector<std::string> needles;
   };
   const std::vector<Case> cases = {
-      {"curve_nodes = 16\nbogus_key = 1\n", {"t.spec:2: unknown key 'bogus_key'"}},
-      {"curve_nodes 16\n", {"t.spec:1: expected 'key = value', got 'curve_nodes 16'"}},
-      {"curve_nodes = sixteen\n", {"t.spec:1: curve_nodes = 'sixteen' is not a finite number"}},
-      {"curve_nodes =\n", {"t.spec:1: curve_nodes = '' is not a finite number"}},
+      {"octave_degree = 8\nbogus_key = 1\n", {"t.spec:2: unknown key 'bogus_key'"}},
+      {"octave_degree 8\n", {"t.spec:1: expected 'key = value', got 'octave_degree 8'"}},
+      {"octave_degree = eight\n", {"t.spec:1: octave_degree = 'eight' is not a finite number"}},
+      {"octave_degree =\n", {"t.spec:1: octave_degree = '' is not a finite number"}},
       {"verify_tolerance = nan\n", {"t.spec:1: verify_tolerance = 'nan' is not a finite number"}},
       {"gamma_bar_max = inf\n", {"'inf' is not a finite number"}},
-      {"curve_nodes = 16.5\n", {"curve_nodes = 16.5 is outside the valid range [8, 1000000] (a whole number)"}},
-      {"curve_nodes = 4\n", {"curve_nodes = 4 is outside the valid range [8, 1000000]"}},
+      {"octave_degree = 8.5\n", {"octave_degree = 8.5 is outside the valid range [4, 20] (a whole number)"}},
+      {"octave_degree = 3\n", {"octave_degree = 3 is outside the valid range [4, 20]"}},
+      {"curve_nodes = 700\n", {"t.spec:1: unknown key 'curve_nodes'"}},  // a format-1 key
       {"c_max_over_rho = 11\n", {"c_max_over_rho = 11 is outside the valid range [1e-06, 10]"}},
-      {"fold_band = 0.5\n", {"fold_band = 0.5 is outside the valid range [1, 2]"}},
+      {"lambda_step = 5\n", {"lambda_step = 5 is outside the valid range [0.01, 2]"}},
+      {"lambda_switch_gap = 0.1\n", {"lambda_switch_gap = 0.1 is outside the valid range [1e-12, 0.01]"}},
       {"verify_tolerance = 0\n", {"verify_tolerance = 0 is outside the valid range [1e-12, 1]"}},
       {"gamma_bar_min = 0.5\ngamma_bar_max = 0.1\n", {"t.spec: gamma_bar_min > gamma_bar_max"}},
       {"p0_bar_min = 0.5\np0_bar_max = 0.1\n", {"t.spec: p0_bar_min > p0_bar_max"}},
@@ -127,20 +129,22 @@ TEST_CASE("the generator's checks refuse a non-finite node, a shrinking contact 
   const gen::Spec spec = gen::parse_spec(kSmallSpec, "small");
   const detail::CurveFamily good = gen::build_family(spec, 1, nullptr);
   REQUIRE_NOTHROW(gen::verify_family(good, 1, 1.0, nullptr));
-  // The first lambda node: its own checks run before any spot check whose stencil reaches it.
-  const std::size_t i = 0, j = good.n_x / 2;
-  const auto damaged = [&](std::size_t component, double value) {
+  // Node 1 (the first below lambda_1), octave -3 (y in [1/8, 1/4)): its own checks run before any spot
+  // check; the spot check at the node itself sees its values alone.
+  const std::size_t i = 1;
+  const int e = -3, n = good.degree + 1;
+  const auto damaged = [&](int function, int power, double value) {
     detail::CurveFamily f = good;
-    f.nodes[(i * f.n_x + j) * detail::kComponents + component] = value;
+    f.at(e, i)[function * n + power] = value;
     return f;
   };
   using testing::check_error;
-  check_error([&] { gen::verify_family(damaged(detail::kPt, std::nan("")), 1, 1.0, nullptr); }, ErrorKind::internal,
-              {"non-finite table value at lambda = "});
-  check_error([&] { gen::verify_family(damaged(detail::kAt, -1.0), 1, 1.0, nullptr); }, ErrorKind::internal,
+  check_error([&] { gen::verify_family(damaged(0, 0, std::nan("")), 1, 1.0, nullptr); }, ErrorKind::internal,
+              {"non-finite table value at lambda = ", "octave -3"});
+  check_error([&] { gen::verify_family(damaged(1, 0, -1.0), 1, 1.0, nullptr); }, ErrorKind::internal,
               {"contact radius decreases with c at lambda = "});
-  const double P = good.node(i, j)[detail::kPt];
-  check_error([&] { gen::verify_family(damaged(detail::kPt, P + 0.5 * (std::fabs(P) + 1.0)), 1, 1e-3, nullptr); },
+  const double P = good.at(e, i)[0];
+  check_error([&] { gen::verify_family(damaged(0, 0, P + 0.5), 1, 1e-3, nullptr); },
               ErrorKind::internal, {"interpolation error ", "above the tolerance 0.001"});
 }
 

@@ -1,45 +1,481 @@
-// Exact nodes of the tabulated contact piece (detail/family.hpp), shared by the generator and by the
-// runtime's bind-time refinement.
+// The lambda family (detail/family.hpp): the exact octave fits of one curve (the generator's nodes), the
+// lambda stencil, and binding a material's cells. Shared by the generator and the runtime.
 #include "adhroll/detail/family.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <string>
 
 #include "adhroll/detail/check.hpp"
 #include "adhroll/exact.hpp"
+#include "adhroll/material.hpp"
 
 namespace adhroll::detail {
 
+namespace {
+constexpr double half_pi = 1.570796326794896619231321691639751442;
+}
+
+const char* hot_path_isa() noexcept {
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__)) && !defined(ADHROLL_NO_MULTIVERSIONING)
+  __builtin_cpu_init();
+  // The features of the x86-64 micro-architecture levels that the clones are compiled for.
+  if (__builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512bw") && __builtin_cpu_supports("avx512cd") &&
+      __builtin_cpu_supports("avx512dq") && __builtin_cpu_supports("avx512vl") && __builtin_cpu_supports("avx2") &&
+      __builtin_cpu_supports("fma") && __builtin_cpu_supports("bmi2"))
+    return "x86-64-v4 (AVX-512F, FMA)";
+  if (__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma") && __builtin_cpu_supports("bmi2"))
+    return "x86-64-v3 (AVX2, FMA)";
+#endif
+  return "baseline (SSE2)";
+}
+
+void interpolate_monomial(int n, const double* t, const double* f, double* mono) {
+  // Newton form: divided differences in place, then expanded into monomials from the innermost term.
+  double dd[kMaxOctaveDegree + 1] = {};
+  for (int k = 0; k < n; ++k) dd[k] = f[k];
+  for (int j = 1; j < n; ++j)
+    for (int k = n - 1; k >= j; --k) dd[k] = (dd[k] - dd[k - 1]) / (t[k] - t[k - j]);
+  for (int k = 0; k < n; ++k) mono[k] = 0.0;
+  mono[0] = dd[n - 1];
+  for (int j = n - 2; j >= 0; --j) {  // p <- p (t - t_j) + dd_j
+    for (int k = n - 1 - j; k >= 1; --k) mono[k] = mono[k - 1] - t[j] * mono[k];
+    mono[0] = dd[j] - t[j] * mono[0];
+  }
+}
+
+double fold_floor(const MaugisPoint& p, double delta_s) {
+  const double ulps = 8.0 * (std::nextafter(std::fabs(delta_s), HUGE_VAL) - std::fabs(delta_s));
+  const double dP = std::fabs(p.dP / p.ddelta) / std::max(std::fabs(p.P), 1.0), dA = std::fabs(p.dA / p.ddelta) / std::max(p.A, 1.0);
+  return ulps * std::max(dP, dA);
+}
+
+double s_of_xi(double xi) {
+  // ln s + s = xi is increasing and concave in ln s; Newton in ln s from the larger of its two asymptotes.
+  double ls = xi > 1.0 ? std::log(xi) : xi;
+  for (int k = 0; k < 100; ++k) {
+    const double s = std::exp(ls), f = ls + s - xi, step = f / (1.0 + s);
+    ls -= step;
+    if (std::fabs(step) <= 1e-16 * (1.0 + std::fabs(ls))) break;
+  }
+  return std::exp(ls);
+}
+
+double CurveFamily::side_lambda(bool above_side, std::size_t j) const {
+  const double s = s_of_xi(xi_lo + xi_step * static_cast<double>(j));
+  return above_side ? lambda_1 * std::exp(s) : lambda_1 * std::exp(-s);
+}
+
+namespace {
+
+inline __attribute__((always_inline)) LambdaPos pos_impl(const CurveFamily& f, double lambda) {
+  // s from ln(lambda) - ln(lambda_1): its absolute error (~1e-17) is far below the node spacing even at the
+  // first node (s = 1e-8).
+  const double s = std::fabs(std::log(lambda) - f.log_lambda_1);
+  return {s, s > 0 ? xi_of_s(s) : -HUGE_VAL};
+}
+
+inline __attribute__((always_inline)) LambdaStencil stencil_impl(const CurveFamily& f, const LambdaPos& pos, bool fold_on_no_contact) {
+  const LambdaSide& side = fold_on_no_contact ? f.below : f.above;
+  const double s = pos.s;
+  LambdaStencil st;
+  const double r = s > 0 ? (pos.xi - f.xi_lo) * f.inv_xi_step : -1.0;
+  if (r < 3.0) {
+    // Next to lambda_1: Lagrange in s itself on lambda_1 (s = 0) and the side's first 7 nodes; the curve at
+    // fixed y is analytic in s there, on a disc far wider than these nodes (detail/family.hpp).
+    std::array<double, kLambdaStencil> sn;
+    st.node[0] = 0;
+    sn[0] = 0.0;
+    for (std::size_t i = 1; i < kLambdaStencil; ++i) {
+      st.node[i] = side.first + i - 1;
+      sn[i] = std::fabs(std::log(f.lambda[side.first + i - 1]) - f.log_lambda_1);
+    }
+    for (std::size_t i = 0; i < kLambdaStencil; ++i) {
+      double w = 1.0;
+      for (std::size_t j = 0; j < kLambdaStencil; ++j)
+        if (j != i) w *= (s - sn[j]) / (sn[i] - sn[j]);
+      st.weight[i] = w;
+    }
+    return st;
+  }
+  // Lagrange in xi on 8 uniform nodes around r (the side extends 4 nodes beyond the table's domain, so that
+  // inside it the stencil is centred: the clamp only guards the array). r >= 3: truncation is floor.
+  long k = static_cast<long>(r) - (kLambdaStencil / 2 - 1);
+  k = std::min(k, static_cast<long>(side.count) - kLambdaStencil);
+  // Weights w_i = prod_{j != i} (x - j) / prod_{j != i} (i - j) from prefix and suffix products (the
+  // denominators are constants).
+  static constexpr double inv_denominator[kLambdaStencil] = {-1.0 / 5040, 1.0 / 720, -1.0 / 240, 1.0 / 144,
+                                                             -1.0 / 144,  1.0 / 240, -1.0 / 720, 1.0 / 5040};
+  const double x = r - static_cast<double>(k);
+  double prefix[kLambdaStencil], suffix[kLambdaStencil];
+  prefix[0] = suffix[kLambdaStencil - 1] = 1.0;
+  for (int i = 1; i < kLambdaStencil; ++i) prefix[i] = prefix[i - 1] * (x - (i - 1));
+  for (int i = kLambdaStencil - 2; i >= 0; --i) suffix[i] = suffix[i + 1] * (x - (i + 1));
+  for (int i = 0; i < kLambdaStencil; ++i) {
+    st.node[static_cast<std::size_t>(i)] = side.first + static_cast<std::size_t>(k + i);
+    st.weight[static_cast<std::size_t>(i)] = prefix[i] * suffix[i] * inv_denominator[i];
+  }
+  return st;
+}
+
+}  // namespace
+
+LambdaPos lambda_pos(const CurveFamily& f, double lambda) { return pos_impl(f, lambda); }
+
+LambdaStencil lambda_stencil(const CurveFamily& f, const LambdaPos& pos, bool fold_on_no_contact) {
+  return stencil_impl(f, pos, fold_on_no_contact);
+}
+
+CellMap make_cell_map(int degree) {
+  // Cell m of the octave spans octave t in [-1 + m/4, -1 + (m+1)/4): octave t = -1 + (2m + 1 + t')/8 with the
+  // cell's own t' in [-1, 1). Its degree-5 polynomial interpolates the octave polynomial at 6 Chebyshev
+  // points of t'; column k holds the cell coefficients of the octave's t^k.
+  CellMap m;
+  m.degree = degree;
+  const int n = degree + 1, rows = kCellsPerOctave * kCellCoeffs;
+  m.columns.assign(static_cast<std::size_t>(n * rows), 0.0);
+  double tc[kCellCoeffs], f[kCellCoeffs], c[kCellCoeffs];
+  for (int j = 0; j < kCellCoeffs; ++j) tc[j] = chebyshev_point(kCellCoeffs, j);
+  for (int cell = 0; cell < kCellsPerOctave; ++cell)
+    for (int k = 0; k < n; ++k) {
+      for (int j = 0; j < kCellCoeffs; ++j) f[j] = std::pow(-1.0 + (2.0 * cell + 1.0 + tc[j]) / 8.0, k);
+      interpolate_monomial(kCellCoeffs, tc, f, c);
+      for (int j = 0; j < kCellCoeffs; ++j) m.columns[static_cast<std::size_t>(k * rows + cell * kCellCoeffs + j)] = c[j];
+    }
+  return m;
+}
+
+namespace {
+
+constexpr int kRows = kCellsPerOctave * kCellCoeffs;  // cell coefficients of one function per octave
+
+// r = M v for one function of one octave: rows of M vectorized, the N = degree + 1 terms unrolled, so that
+// every row accumulates in a register (GCC keeps an array accumulated over an outer loop in memory).
+template <int N>
+inline __attribute__((always_inline)) void convert(const double* columns, const double* v, double* r) {
+  for (int q = 0; q < kRows; ++q) {
+    double acc = 0.0;
+#pragma GCC unroll 32
+    for (int k = 0; k < N; ++k) acc += columns[k * kRows + q] * v[k];
+    r[q] = acc;
+  }
+}
+
+// Binding, one octave at a time: the stencil's weighted sum of the octave polynomials (v), then each
+// function into its 8 cells. Multiversioned: the loops vectorize for AVX2/AVX-512 (the multiply-adds
+// contract into fused ones there, the same in both clones).
+template <int N>
+inline __attribute__((always_inline)) void bind_octaves_n(const CurveFamily& f, const CellMap& m, const LambdaStencil& st,
+                                                         int octave_top, const double* scale, const double* start, double* out) {
+  constexpr int stride = kFunctions * N;
+  double v[stride], r[kRows];
+  for (int e = kOctaveLo; e < octave_top; ++e) {
+    const double* src[kLambdaStencil];
+    for (int i = 0; i < kLambdaStencil; ++i) src[i] = f.at(e, st.node[static_cast<std::size_t>(i)]);
+    for (int k = 0; k < stride; ++k) {
+      double acc = 0.0;
+#pragma GCC unroll 8
+      for (int i = 0; i < kLambdaStencil; ++i) acc += st.weight[static_cast<std::size_t>(i)] * src[i][k];
+      v[k] = acc * scale[k / N];
+    }
+    double* cells = out + static_cast<std::size_t>(e - kOctaveLo) * kCellsPerOctave * kCellStride;
+    for (int fn = 0; fn < kFunctions; ++fn) {
+      convert<N>(m.columns.data(), v + fn * N, r);
+      for (int cell = 0; cell < kCellsPerOctave; ++cell)
+        for (int j = 0; j < kCellCoeffs; ++j) cells[cell * kCellStride + 2 * j + fn] = r[cell * kCellCoeffs + j];
+      for (int cell = 0; cell < kCellsPerOctave; ++cell) cells[cell * kCellStride + fn] += start[fn] * scale[fn];  // the exact piece start
+    }
+  }
+}
+
+// The table's degree picks the unrolled instance (the loader accepts degrees 4 .. kMaxOctaveDegree).
+template <int... N>
+inline __attribute__((always_inline)) void bind_dispatch(const CurveFamily& f, const CellMap& m, const LambdaStencil& st, int octave_top,
+                                                        const double* scale, const double* start, double* out) {
+  const bool found = ((f.degree + 1 == N ? (bind_octaves_n<N>(f, m, st, octave_top, scale, start, out), true) : false) || ...);
+  if (!found) fail(ErrorKind::internal, "octave degree " + std::to_string(f.degree) + " has no binding instance");
+}
+
+// Multiversioned (not a template: Clang does not clone those).
+ADHROLL_HOT_CLONES void bind_octaves(const CurveFamily& f, const CellMap& m, const LambdaStencil& st, int octave_top,
+                                     const double* scale, const double* start, double* out) {
+  bind_dispatch<5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19, 20, 21>(f, m, st, octave_top, scale, start, out);
+}
+
+}  // namespace
+
+std::vector<double> bind_cells(const CurveFamily& f, const CellMap& m, const LambdaStencil& st, int octave_top,
+                               const MaugisPoint& start, double q_scale, double a_scale) {
+  std::vector<double> out(static_cast<std::size_t>(octave_top - kOctaveLo) * kCellsPerOctave * kCellStride);
+  const double pa[kFunctions] = {start.P, start.A}, scale[kFunctions] = {q_scale, a_scale};
+  bind_octaves(f, m, st, octave_top, scale, pa, out.data());
+  return out;
+}
+
+namespace {
+
+// M polynomials of degree d at t, c[m * stride + k], as M independent Horner chains (their latencies overlap).
+template <int M>
+inline __attribute__((always_inline)) void horner(const double* c, std::size_t stride, int d, double t, double* out) {
+  double acc[M];
+  for (int m = 0; m < M; ++m) acc[m] = c[m * stride + static_cast<std::size_t>(d)];
+  for (int k = d - 1; k >= 0; --k)
+    for (int m = 0; m < M; ++m) acc[m] = acc[m] * t + c[m * stride + static_cast<std::size_t>(k)];
+  for (int m = 0; m < M; ++m) out[m] = acc[m];
+}
+
+// t^K for a power of two K, by squaring.
+template <int K>
+inline __attribute__((always_inline)) double power2(double t) {
+  if constexpr (K == 1) return t;
+  else {
+    const double h = power2<K / 2>(t);
+    return h * h;
+  }
+}
+constexpr int lower_power_of_two(int n) {
+  int k = 1;
+  while (2 * k < n) k *= 2;
+  return k;
+}
+// The polynomial c[0] + c[1] t + ... + c[N-1] t^(N-1) by Estrin's scheme, p = lo + t^K hi with K the largest
+// power of two below N: the same work as Horner's, a dependency chain of log2(N) steps instead of N (for
+// one-off evaluations; the bound cells, evaluated in bulk, use Horner).
+template <int N>
+inline __attribute__((always_inline)) double estrin(const double* c, double t) {
+  if constexpr (N == 1) return c[0];
+  else if constexpr (N == 2) return c[0] + c[1] * t;
+  else {
+    constexpr int K = lower_power_of_two(N);
+    return estrin<K>(c, t) + power2<K>(t) * estrin<N - K>(c + K, t);
+  }
+}
+
+// The fold panels at xi: delta_l, P, A.
+inline __attribute__((always_inline)) void fold_at(const FoldPanels& fp, double xi, double* out) {
+  const double u = (xi - fp.xi_lo) * fp.inv_width;  // >= 0: xi >= xi_lo here
+  const long j = std::min(static_cast<long>(u), static_cast<long>(fp.n_panels()) - 1);
+  const double t = 2.0 * (u - static_cast<double>(j)) - 1.0;
+  const double* c = fp.coeffs.data() + static_cast<std::size_t>(j) * 3 * (kFoldDegree + 1);
+  for (int q = 0; q < 3; ++q) out[q] = estrin<kFoldDegree + 1>(c + q * (kFoldDegree + 1), t);
+}
+
+// Contact onset (alpha = 0, theta = pi/2) in corrected (2.9): delta = -(4/3) lambda B, P = -(pi/2) lambda B^2,
+// A = 0, with B = beta0, the stable root of (lambda/2)(pi/2) B^2 + (4/3) lambda^2 (pi/2 - 1) B = 1 (GM2007 (2.8)).
+// Out of line and not multiversioned: it rounds exactly as MaugisCurve's (exact.cpp).
+__attribute__((noinline)) void onset_at(double lambda, double& beta0, double* out) {
+  constexpr double pi = 3.141592653589793238462643383279502884;
+  const double a = 0.25 * pi * lambda, c = 4.0 / 3.0 * lambda * lambda * (half_pi - 1.0);
+  beta0 = 2.0 / (c + std::sqrt(c * c + 4.0 * a));
+  out[0] = -4.0 / 3.0 * lambda * beta0;
+  out[1] = -half_pi * lambda * beta0 * beta0;
+  out[2] = 0.0;
+}
+// The no-contact fold, GM2007 (2.10) at beta* = 8 lambda/(3 pi) (docs/model.md §4); as MaugisCurve rounds it.
+__attribute__((noinline)) double no_contact_fold(double lambda, double beta_star) {
+  constexpr double pi = 3.141592653589793238462643383279502884;
+  return 0.5 * beta_star * beta_star - beta_star * beta_star - 2.0 / (pi * lambda);
+}
+
+inline __attribute__((always_inline)) CurveStart curve_start_impl(const CurveFamily& f, double lambda, const LambdaPos& pos) {
+  constexpr double pi = 3.141592653589793238462643383279502884;
+  CurveStart r;
+  r.beta_star = 8.0 * lambda / (3.0 * pi);
+  double beta0, onset[3];
+  if (pos.s > 1e-12 && lambda > f.lambda_1) {
+    r.no_contact_piece = false;  // clearly above lambda_1 (MaugisCurve's beta* < beta0 can only differ within rounding of it)
+  } else {
+    onset_at(lambda, beta0, onset);
+    r.no_contact_piece = r.beta_star < beta0;
+  }
+  if (r.no_contact_piece) {
+    r.delta_l = no_contact_fold(lambda, r.beta_star);
+    r.delta_s = onset[0];
+    r.P_s = onset[1];
+    r.A_s = onset[2];
+    return r;
+  }
+  // The fold on the contact branch, from its panels. Closer to lambda_1 than the panels' start s_lo, the fold
+  // leaves onset as its local form says (docs/model.md §4: the fold is at u ~ s past onset, delta_l -
+  // delta_onset ~ s^3): P and A linearly, delta cubically in s/s_lo.
+  const double s = pos.s, s_lo = f.fold.s_lo;
+  double v[3];
+  if (s >= s_lo) {
+    fold_at(f.fold, pos.xi, v);
+  } else {
+    onset_at(lambda, beta0, onset);
+    double beta0_lo, onset_lo[3];
+    onset_at(f.lambda_1 * std::exp(s_lo), beta0_lo, onset_lo);
+    fold_at(f.fold, f.fold.xi_lo, v);
+    const double x = s / s_lo, pw[3] = {x * x * x, x, x};
+    for (int q = 0; q < 3; ++q) v[q] = onset[q] + (v[q] - onset_lo[q]) * pw[q];
+  }
+  r.delta_l = r.delta_s = v[0];
+  r.P_s = v[1];
+  r.A_s = v[2];
+  return r;
+}
+
+inline double larger(double a, double b) noexcept { return a > b ? a : b; }
+
+}  // namespace
+
+CurveStart curve_start(const CurveFamily& f, double lambda, const LambdaPos& pos) { return curve_start_impl(f, lambda, pos); }
+
+namespace {
+
+// The unbound state for octave polynomials of N = degree + 1 terms (unrolled, as binding is).
+template <int N>
+inline __attribute__((always_inline)) bool unbound_n(const CurveFamily& f, double g, double p, double c, bool approach,
+                                                    AsperityState& out) {
+  // The Maugis scales (docs/model.md §2): lambda = 2 (9 p0^2/(16 pi g))^(1/3), and lambda L = 3 p0/2, so one
+  // cube root; D = L^2, F = pi w with w = g p0 (rho units).
+  // ln(lambda) from ln(g) and ln(p0) (two independent logs: a short dependency chain to xi), lambda its exp;
+  // then one division: r = 1/(1.5 p0 lambda), L = (1.5 p0)^2 r, 1/D = 1/L^2 = (lambda^2 r)^2.
+  constexpr double pi = 3.141592653589793238462643383279502884;
+  constexpr double ln2 = 0.693147180559945309417232121458176568, ln_9_16pi = -1.720094030752962029021865;  // ln(9/(16 pi))
+  const double ln_lambda = ln2 + (2.0 * std::log(p) + ln_9_16pi - std::log(g)) * (1.0 / 3.0);
+  const double lambda = std::exp(ln_lambda), h = 1.5 * p, r = 1.0 / (h * lambda);
+  const double L = h * h * r, inv_L = lambda * lambda * r, inv_D = inv_L * inv_L, D = L * L, F = pi * g * p;
+  out = AsperityState{c, 0.0, 0.0, 0.0, Branch::none};
+  if (approach && c < -g) return true;  // c^r = -gammabar
+  // s = |ln lambda - ln lambda_1|: its absolute error (~1e-17) moves the fold panels' delta_l by
+  // (d delta_l/ds) 1e-17, far below an ulp, and the stencil not at all.
+  const double s = std::fabs(ln_lambda - f.log_lambda_1);
+  const LambdaPos pos{s, s > 0 ? xi_of_s(s) : -HUGE_VAL};
+  const CurveStart cs = curve_start_impl(f, lambda, pos);
+  if (!approach && c < cs.delta_l * D) return true;  // c^l
+  // As a bound Asperity::state: delta clamped to the fold, the no-contact piece in closed form (GM2007 (2.10)).
+  const double delta = larger(c * inv_D, cs.delta_l), y = delta - cs.delta_s;
+  if (cs.no_contact_piece && !(y > 0.0)) {
+    const double b = cs.beta_star + std::sqrt(2.0 * (delta - cs.delta_l));
+    out = AsperityState{c, -half_pi * lambda * b * b * F, 0.0, 0.0, Branch::no_contact};
+    return true;
+  }
+  const double yy = larger(y, kYMin);
+  const int e = octave_of(yy);
+  if (e >= f.octave_hi) return false;  // beyond a table that stops short of max_c_over_rho
+  // The stencil's weighted sum of the octave polynomials, then P and A at y's position in the octave.
+  const LambdaStencil st = stencil_impl(f, pos, cs.no_contact_piece);
+  const double t = 2.0 * double_of((bits_of(yy) & 0x000FFFFFFFFFFFFFULL) | 0x3FF0000000000000ULL) - 3.0;
+  const double* src[kLambdaStencil];
+  const double* octave = f.at(e, 0);
+  for (std::size_t i = 0; i < kLambdaStencil; ++i) src[i] = octave + st.node[i] * static_cast<std::size_t>(kFunctions * N);
+  double v[kFunctions * N];
+  for (int k = 0; k < kFunctions * N; ++k) {  // the 8-term sums as a tree (a short chain)
+    const double s01 = st.weight[0] * src[0][k] + st.weight[1] * src[1][k], s23 = st.weight[2] * src[2][k] + st.weight[3] * src[3][k];
+    const double s45 = st.weight[4] * src[4][k] + st.weight[5] * src[5][k], s67 = st.weight[6] * src[6][k] + st.weight[7] * src[7][k];
+    v[k] = (s01 + s23) + (s45 + s67);
+  }
+  out = AsperityState{c, (cs.P_s + estrin<N>(v, t)) * F, (cs.A_s + estrin<N>(v + N, t)) * L, 0.0, Branch::contact};
+  return true;
+}
+
+template <int... N>
+inline __attribute__((always_inline)) bool unbound_dispatch(const CurveFamily& f, double g, double p, double c, bool approach,
+                                                           AsperityState& out) {
+  bool ok = false;
+  const bool found = ((f.degree + 1 == N ? (ok = unbound_n<N>(f, g, p, c, approach, out), true) : false) || ...);
+  if (!found) fail(ErrorKind::internal, "octave degree " + std::to_string(f.degree) + " has no query instance");
+  return ok;
+}
+
+}  // namespace
+
+// Multiversioned (not a template: Clang does not clone those).
+ADHROLL_HOT_CLONES bool unbound_state(const CurveFamily& f, double g, double p, double c, bool approach, AsperityState& out) {
+  return unbound_dispatch<5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19, 20, 21>(f, g, p, c, approach, out);
+}
+
 PieceStart piece_start(const MaugisCurve& c) {
-  constexpr double half_pi = 1.570796326794896619231321691639751442;
   if (c.fold_on_no_contact()) return {c.delta_onset(), half_pi};
   return {c.delta_l(), c.fold().param};
 }
 
-void exact_nodes(const MaugisCurve& c, double x_step, std::size_t j0, std::size_t j1, double* out) {
-  const PieceStart ps = piece_start(c);
-  double theta_prev = 0.0;
-  MaugisPoint prev{};
-  for (std::size_t j = j0; j < j1; ++j, out += kComponents) {
-    const double x = x_step * static_cast<double>(j);
-    MaugisPoint p;
-    std::array<double, kComponents> nd;
-    if (j == 0) {
-      // At the piece start every component behaves like x^2 or higher (see above): derivatives 0.
-      p = c.contact(ps.theta);
-      nd = {p.P, 0.0, p.A, 0.0};
-    } else {
-      const double delta = ps.delta_s + std::pow(x, 6);
-      p = j > j0 ? c.stable_below(delta, prev) : c.stable(delta);
-      // d/dy = (d/dtheta)/(d delta/dtheta) on the contact branch, y = delta - delta_s.
-      nd = make_node(x, p.P, p.dP / p.ddelta, p.A, p.dA / p.ddelta);
+namespace {
+
+/// The contact piece followed in its parameter u = theta_s - theta >= 0 (theta falls along the stable
+/// branch): y(u) = delta(theta_s - u) - delta_s = integral_0^u g, g(v) = -d delta/d theta at theta_s - v,
+/// summed by Gauss-Legendre, so that y keeps its relative precision where delta - delta_s would lose it.
+class ParametricStart {
+ public:
+  ParametricStart(const MaugisCurve& c, double theta_s) : c_(c), theta_s_(theta_s) {}
+  double g(double v) const { return -c_.contact(theta_s_ - v).ddelta; }
+  double y(double u) const {
+    // 8-point Gauss-Legendre on [0, u]; g is a smooth (polynomial-like) function of v there.
+    static constexpr double x[4] = {0.1834346424956498, 0.5255324099163290, 0.7966664774136267, 0.9602898564975363};
+    static constexpr double w[4] = {0.3626837833783620, 0.3137066458778873, 0.2223810344533745, 0.1012285362903763};
+    double s = 0.0;
+    for (int i = 0; i < 4; ++i) s += w[i] * (g(0.5 * u * (1.0 - x[i])) + g(0.5 * u * (1.0 + x[i])));
+    return 0.5 * u * s;
+  }
+  /// u with y(u) = target, by Newton from an upper bound u_hi (y is convex near the start: Newton from above
+  /// descends monotonically).
+  double solve(double target, double u_hi) const {
+    double u = u_hi;
+    for (int k = 0; k < 60; ++k) {
+      const double step = (y(u) - target) / g(u);
+      u -= step;
+      if (!(u > 0)) fail(ErrorKind::internal, "lambda = " + format_double(c_.lambda()) + ": the curve's start cannot be followed near y = " + format_double(target));
+      if (std::fabs(step) <= 1e-15 * u) break;
     }
-    // The stable branch is monotone in c: its parameter s (falling theta) rises with every node.
-    if (j > j0 && !(p.param < theta_prev))
-      fail(ErrorKind::internal, "lambda = " + format_double(c.lambda()) + ", x = " + format_double(x) +
-                                    ": the stable branch is not monotone in c");
-    theta_prev = p.param;
-    prev = p;
-    for (std::size_t k = 0; k < kComponents; ++k) out[k] = nd[k];
+    return u;
+  }
+  /// An upper bound of u at y = target from the local form g(v) ~ 2 a2 v + 3 a3 v^2 (a2 >= 0, a3 > 0).
+  double first_guess(double target) const {
+    const double v1 = 1e-4, v2 = 2e-4, g1 = g(v1), g2 = g(v2);
+    const double a3 = std::max((g2 / v2 - g1 / v1) / (3.0 * (v2 - v1)), 1e-3), a2 = std::max(0.5 * (g1 / v1 - 3.0 * a3 * v1), 0.0);
+    const double u_sqrt = a2 > 0 ? std::sqrt(target / a2) : HUGE_VAL;
+    return 2.0 * std::min(u_sqrt, std::cbrt(target / a3));
+  }
+  MaugisPoint at(double u) const { return c_.contact(theta_s_ - u); }
+
+ private:
+  const MaugisCurve& c_;
+  double theta_s_;
+};
+
+constexpr int kParametricBelow = -10;  // octaves below 2^-10 follow the parameter (fit_curve)
+
+}  // namespace
+
+void fit_curve(const MaugisCurve& c, int degree, int octave_hi, double* out, std::size_t out_stride) {
+  const PieceStart ps = piece_start(c);
+  const MaugisPoint start = c.contact(ps.theta);
+  const ParametricStart par(c, ps.theta);
+  const int n = degree + 1;
+  double t[kMaxOctaveDegree + 1], P[kMaxOctaveDegree + 1], A[kMaxOctaveDegree + 1];
+  double u_prev = 0.0, y_prev = 0.0, theta_prev = ps.theta;
+  MaugisPoint prev{};
+  bool have_prev = false;
+  for (int e = kOctaveLo; e < octave_hi; ++e) {
+    for (int k = 0; k < n; ++k) {  // ascending t (and y): Chebyshev points are descending
+      const double tk = chebyshev_point(n, n - 1 - k), yk = y_at(e, tk);
+      MaugisPoint p;
+      if (e < kParametricBelow) {
+        const double u = par.solve(yk, u_prev > 0 ? u_prev * std::sqrt(yk / y_prev) : par.first_guess(yk));
+        p = par.at(u);
+        t[k] = tk;
+        u_prev = u;
+        y_prev = yk;
+      } else {
+        const double delta = ps.delta_s + yk;
+        p = have_prev ? c.stable_below(delta, prev) : c.stable(delta);
+        t[k] = 2.0 * std::ldexp(delta - ps.delta_s, -e) - 3.0;  // where the runtime will look this state up
+      }
+      // The stable branch is monotone in c: its parameter falls at every node.
+      if (!(p.param < theta_prev))
+        fail(ErrorKind::internal, "lambda = " + format_double(c.lambda()) + ", y = c/D - c_s/D = " + format_double(yk) +
+                                      ": the stable branch is not monotone in c");
+      theta_prev = p.param;
+      prev = p;
+      have_prev = true;
+      P[k] = p.P - start.P;  // relative to the piece start, which binding adds back exactly
+      A[k] = p.A - start.A;
+    }
+    double* o = out + static_cast<std::size_t>(e - kOctaveLo) * out_stride;
+    interpolate_monomial(n, t, P, o);
+    interpolate_monomial(n, t, A, o + n);
   }
 }
 

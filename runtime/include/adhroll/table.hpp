@@ -28,7 +28,10 @@ struct TableInfo {
   long long format_version = 0;
   std::string model, library_version, spec, spec_hash, created;
   std::size_t n_gamma = 0, n_p0 = 0;      ///< the user's grid
-  std::size_t n_lambda = 0, n_x = 0;      ///< the lambda family
+  std::size_t n_lambda = 0;               ///< lambda nodes of the family
+  std::size_t n_octaves = 0;              ///< octaves of y = c/D - c_s/D per curve
+  int octave_degree = 0;                  ///< polynomial degree per octave and function
+  std::size_t n_x = 0;                    ///< values per curve and function: n_octaves * (octave_degree + 1)
   std::size_t bytes = 0;                  ///< memory held by the tables
 };
 
@@ -54,8 +57,17 @@ class TableSet {
   /// Throws adhroll::Error for bad parameters, or out_of_domain unless fallback == Fallback::exact.
   Asperity asperity(double gamma_over_p0rho, double p0_over_Estar, Fallback fallback = Fallback::none) const;
 
+  /// The approach (q^r) or withdrawal (q^l) state of a material at c/rho without binding it, for codes where
+  /// every contact has its own material and so its own lambda (polydisperse DEM): the same table and the
+  /// same accuracy as asperity(g, p).approach(c), at about 100 ns instead of a bind (~15 us) plus a lookup.
+  /// b is not tabulated (b_over_rho = 0). Throws adhroll::Error like asperity() for the material (or solves
+  /// the exact model with Fallback::exact) and like Asperity::approach() for c. Const and thread-safe.
+  AsperityState approach(double gamma_over_p0rho, double p0_over_Estar, double c_over_rho, Fallback fallback = Fallback::none) const;
+  AsperityState withdrawal(double gamma_over_p0rho, double p0_over_Estar, double c_over_rho, Fallback fallback = Fallback::none) const;
+
  private:
   explicit TableSet(std::shared_ptr<const detail::TableData> d) : data_(std::move(d)) {}
+  AsperityState unbound(double g, double p, double c, Fallback fallback, bool approach) const;
   std::shared_ptr<const detail::TableData> data_;
 };
 
