@@ -266,7 +266,8 @@ class BasicCylinder {
   /// Every c in the domain with P(c) = target, every jump of P over the target, or nothing: the set is
   /// complete (per-asperity bounds prove that no piece left out can meet the target; the method is
   /// described in adhroll/detail/cylinder_inverse.hpp and docs/model.md §6). Roots are converged to about
-  /// 2e-15 relative in c. Cost: ~16 sums at Fig. 4, 20-55 sums for N from 5e3 to 1e6.
+  /// 2e-15 relative in c. Cost at Fig. 4: about 12 sums, 440 model calls (a leaving asperity reuses its
+  /// approaching twin's state).
   /// Throws adhroll::Error if the target is not finite.
   LoadSolutions solve_load(double load_over_EstarR2) const;
 
