@@ -52,7 +52,7 @@ constexpr const char* attr_octave_hi = "octave_hi";
 constexpr const char* attr_fold_width = "fold_panel_width";
 constexpr const char* attr_c_max = "c_max_over_rho";
 
-/// XXH3-64 (seed 0) of n bytes, as 16 lower-case hex digits: the spec hash and the dataset checksums.
+/// XXH3-64 (with a zero seed) of n bytes, as 16 lower-case hex digits: the spec hash and the dataset checksums.
 std::string xxh3_64_hex(const void* data, std::size_t n);
 inline std::string xxh3_64_hex(const std::string& s) { return xxh3_64_hex(s.data(), s.size()); }
 
