@@ -117,6 +117,11 @@ class RadiusCache {
   }
   std::size_t size() const { return entries_.size(); }
   std::size_t flushes() const { return flushes_; }
+  /// f(value) for every entry.
+  template <class F>
+  void for_each(F&& f) const {
+    for (const auto& e : entries_) f(e.second);
+  }
   void clear() {
     entries_.clear();
     index_.clear();

@@ -219,9 +219,10 @@ void FixAdhrollWall::restart(char* buf) { vector_.read_restart(lmp, buf); }
 
 double FixAdhrollWall::memory_usage() {
   double bytes = static_cast<double>(atom->nmax) * n_cols * sizeof(double);
-  // A table-bound material also holds its own curve: n_x nodes of 4 doubles (fallback ones hold none; counted).
-  const double curve = table_ ? static_cast<double>(table_->info().n_x) * 4.0 * sizeof(double) : 0.0;
-  bytes += static_cast<double>(table_cache_.size()) * (sizeof(adhroll::Asperity) + curve);
+  // A table-bound material also holds its own cells (Asperity::memory_bytes; none on the exact fallback).
+  table_cache_.for_each([&bytes](const adhroll::Asperity& a) {
+    bytes += static_cast<double>(sizeof(adhroll::Asperity) + a.memory_bytes());
+  });
   bytes += static_cast<double>(exact_cache_.size()) * sizeof(adhroll::ExactAsperity);
   return bytes;
 }
