@@ -342,6 +342,8 @@ TEST_CASE("Fig. 5 with Gaussian heights: single smooth curves, real counts, cont
   CHECK(std::fabs(g.P_min - d.adhesion.P_min) <= 0.05 * std::fabs(d.adhesion.P_min));
   // The quadrature error is far below the plotted scale.
   CHECK(g.max_load_error <= 1e-9 * d.P_max);
+  // docs/model.md §8 quotes the lowest expected load with contact as -2.62e-5 (half a unit of its last digit).
+  CHECK(std::fabs(g.P_min - (-2.62e-5)) <= 0.005e-5);
 }
 
 TEST_CASE("Fig. 8: the phase average is the sampled phases' mean, inside their band; the cylinder bobs", "[paper]") {
@@ -365,6 +367,16 @@ TEST_CASE("Fig. 8: the phase average is the sampled phases' mean, inside their b
   CHECK(d.bobbing.reached);
   CHECK(d.bobbing.c_min_over_R < d.average_root);
   CHECK(d.average_root < d.bobbing.c_max_over_R);
+  // The numbers README ("Fig. 8") and docs/model.md §8 quote, each to half a unit of its last quoted digit:
+  // c/R in [9.2540e-4, 9.2691e-4], the averaged load's root 9.2599e-4, a band at most 4.9e-7 wide.
+  CHECK(std::fabs(d.bobbing.c_min_over_R - 9.2540e-4) <= 0.00005e-4);
+  CHECK(std::fabs(d.bobbing.c_max_over_R - 9.2691e-4) <= 0.00005e-4);
+  CHECK(std::fabs(d.average_root - 9.2599e-4) <= 0.00005e-4);
+  double band = 0;
+  for (const auto* set : {&d.points, &d.zoom})
+    for (const paper::Fig8Point& p : *set) band = std::max(band, p.P_high - p.P_low);
+  CHECK(std::fabs(band - 4.9e-7) <= 0.05e-7);
+  CHECK(band < 0.004 * d.load);  // "under 0.4 % of the paper's load"
   WARN("Fig. 8: at P/(E* R^2) = " << d.load << " c/R bobs over [" << d.bobbing.c_min_over_R << ", " << d.bobbing.c_max_over_R
                                   << "]; the averaged load's root is " << d.average_root);
 }
