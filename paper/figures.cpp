@@ -1,4 +1,5 @@
-// The paper's figures 3-7: their data, from the library's public API only. See figures.hpp.
+// The paper's figures 3-7 and Fig. 8 (the phase average, docs/model.md §8): their data, from the library's
+// public API only. See figures.hpp.
 #include "figures.hpp"
 
 #include <algorithm>

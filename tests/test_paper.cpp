@@ -1,4 +1,4 @@
-// The paper's claims about its Figs. 3-7 (docs/model.md §6-§7), asserted on the numbers that
+// The paper's claims about its Figs. 3-7 (docs/model.md §6-§7), and Fig. 8 (§8), asserted on the numbers that
 // `adhroll figures` plots (paper/figures.hpp) and on the library directly. Tag [paper].
 #include <catch2/catch.hpp>
 
