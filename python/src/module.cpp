@@ -11,6 +11,7 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <cmath>
 #include <cstddef>
 #include <optional>
 #include <string>
@@ -18,6 +19,7 @@
 #include <vector>
 
 #include "adhroll/detail/any_model.hpp"
+#include "adhroll/detail/check.hpp"
 #include "adhroll/si.hpp"
 #include "adhroll/table.hpp"
 #include "adhroll/version.hpp"
@@ -201,31 +203,79 @@ py::object contact_step(PyContact& self, py::handle c) {
   return py::make_tuple(std::move(q), std::move(a));
 }
 
-/// adhroll.Cylinder. Its options live in one struct so that new keyword arguments (height distributions,
-/// the lattice phase) are added in one place; results are built by state_dict().
+/// adhroll.Cylinder's options: its geometry, fixed at construction, and the keywords of each call (heights,
+/// sigma_over_R, phase_average, as the command line's --heights, --sigma-over-R and --phase-average), in one
+/// struct so that a new option is added in one place; every state is built from them by state_dict().
 struct CylinderOptions {
   double rho_over_R = 0;
   long long N = 0;
+  double phase = 0;            ///< the lattice phase in [0, 1): asperities at angles (i + phase) 2 pi/N
+  bool gaussian = false;       ///< heights="gaussian": P, S_r, S_n, N_r, N_l are expectations over the heights
+  double sigma_over_R = 0;     ///< the heights' r.m.s.; with heights="single" only the moment uses it
+  bool phase_average = false;  ///< P, S_r, S_n, N_r, N_l averaged over the lattice phase
+  /// How the load, areas and counts are evaluated.
+  adhroll::detail::Averaging averaging() const { return {gaussian ? sigma_over_R : 0.0, phase_average}; }
 };
 
 struct PyCylinder {
   PyCylinder(const PyAsperity& a, const CylinderOptions& o)
-      : options(o), cylinder(a.model, adhroll::Geometry{o.rho_over_R, o.N}) {}
+      : options(o), cylinder(a.model, adhroll::Geometry{o.rho_over_R, o.N, o.phase}) {}
   CylinderOptions options;
   AnyCylinder cylinder;
 };
 
-py::dict state_dict(const PyCylinder& self, double c, double sigma) {
-  const adhroll::CylinderState s = self.cylinder.state(c);
+/// The cylinder's options with one call's keywords, all checked before anything is computed.
+CylinderOptions call_options(const PyCylinder& self, const std::string& heights, double sigma, bool phase_average) {
+  CylinderOptions o = self.options;
+  if (heights != "single" && heights != "gaussian")
+    bad_value("heights = '" + heights + "' is invalid: it must be 'single' or 'gaussian'");
+  o.gaussian = heights == "gaussian";
+  if (o.gaussian && !(std::isfinite(sigma) && sigma > 0.0))
+    bad_value("sigma_over_R = " + adhroll::detail::format_double(sigma) +
+              " is invalid with heights='gaussian': it must be finite and > 0");
+  o.sigma_over_R = sigma;
+  o.phase_average = phase_average;
+  self.cylinder.check({sigma, phase_average});  // sigma >= 0; the phase average only at phase 0
+  return o;
+}
+
+py::list messages(const std::vector<adhroll::Warning>& warnings) {
+  py::list out;
+  for (const adhroll::Warning& w : warnings) out.append(w.message);
+  return out;
+}
+
+/// {c, P, N_r, N_l, S_r, S_n, M} at c/R, as `adhroll cylinder --c` prints them: the counts are ints for
+/// single-level heights at one phase, floats for expectations or phase averages. (The command line's "warnings"
+/// are Cylinder.warnings(), so that a state keeps exactly these keys.)
+py::dict state_dict(const PyCylinder& self, double c, const CylinderOptions& o) {
+  const adhroll::detail::Averaging avg = o.averaging();
   py::dict d;
-  d["c"] = s.c_over_R;
-  d["P"] = s.load_over_EstarR2;
-  d["N_r"] = s.N_r;
-  d["N_l"] = s.N_l;
-  d["S_r"] = s.real_area_over_R2;
-  d["S_n"] = s.nominal_area_over_R2;
-  d["M"] = self.cylinder.moment_over_EstarR3(c, sigma);
+  if (avg.single()) {
+    const adhroll::CylinderState s = self.cylinder.state(c);
+    d["c"] = s.c_over_R;
+    d["P"] = s.load_over_EstarR2;
+    d["N_r"] = s.N_r;
+    d["N_l"] = s.N_l;
+    d["S_r"] = s.real_area_over_R2;
+    d["S_n"] = s.nominal_area_over_R2;
+  } else {
+    const adhroll::MeanCylinderState s = self.cylinder.mean_state(c, avg);
+    d["c"] = s.c_over_R;
+    d["P"] = s.load_over_EstarR2;
+    d["N_r"] = s.N_r;
+    d["N_l"] = s.N_l;
+    d["S_r"] = s.real_area_over_R2;
+    d["S_n"] = s.nominal_area_over_R2;
+  }
+  d["M"] = self.cylinder.moment_over_EstarR3(c, o.sigma_over_R);
   return d;
+}
+
+/// The roots (or gaps) of the load the options choose, solved without the GIL.
+adhroll::LoadSolutions solve(const PyCylinder& self, double P, const CylinderOptions& o) {
+  py::gil_scoped_release nogil;
+  return self.cylinder.solve_load(P, o.averaging());
 }
 
 py::dict si_state_dict(const adhroll::si::CylinderState& s) {
@@ -319,23 +369,38 @@ void bind_asperities(py::module_& m) {
 }
 
 void bind_cylinder(py::module_& m) {
+  // The keywords that choose how the load, areas and counts are evaluated (call_options()).
+  const auto heights = py::arg("heights") = "single";
+  const auto average = py::arg("phase_average") = false;
   py::class_<PyCylinder>(m, "Cylinder", "A rough cylinder of N asperities per cross-section (R units, per row).")
-      .def(py::init([](const PyAsperity& a, double rho_over_R, long long N) {
-             return new PyCylinder(a, CylinderOptions{rho_over_R, N});
+      .def(py::init([](const PyAsperity& a, double rho_over_R, long long N, double phase) {
+             return new PyCylinder(a, CylinderOptions{rho_over_R, N, phase});
            }),
-           py::arg("asperity"), py::arg("rho_over_R"), py::arg("N"))
+           py::arg("asperity"), py::arg("rho_over_R"), py::arg("N"), py::arg("phase") = 0.0,
+           "phase in [0, 1): the asperities sit at angles (i + phase) 2 pi/N from the bottom (0: one at the bottom).")
       .def_property_readonly("rho_over_R", [](const PyCylinder& c) { return c.options.rho_over_R; })
       .def_property_readonly("N", [](const PyCylinder& c) { return c.options.N; })
+      .def_property_readonly("phase", [](const PyCylinder& c) { return c.options.phase; })
       .def_property_readonly("c_r", [](const PyCylinder& c) { return c.cylinder.c_r_over_R(); })
       .def_property_readonly("c_l", [](const PyCylinder& c) { return c.cylinder.c_l_over_R(); })
       .def_property_readonly("max_c", [](const PyCylinder& c) { return c.cylinder.max_c_over_R(); })
       .def_property_readonly("dw", [](const PyCylinder& c) { return c.cylinder.dw_over_EstarR3(); })
+      .def_property_readonly("scene_warnings", [](const PyCylinder& c) { return messages(c.cylinder.scene_warnings()); },
+                             "The warnings that hold at every c (the geometry's own: a long adhesive range).")
       .def(
           "load",
-          [](const PyCylinder& self, py::handle c) {
-            return map_each(c, "c_over_R", [&](double x) { return self.cylinder.load_over_EstarR2(x); });
+          [](const PyCylinder& self, py::handle c, const std::string& h, double sigma, bool avg) {
+            const CylinderOptions o = call_options(self, h, sigma, avg);
+            if (!o.gaussian && sigma != 0.0)
+              bad_value("sigma_over_R = " + adhroll::detail::format_double(sigma) +
+                        " does not change the load with heights='single' (only the moment uses it): pass "
+                        "heights='gaussian' for the expected load");
+            const adhroll::detail::Averaging a = o.averaging();
+            return map_each(c, "c_over_R", [&](double x) { return self.cylinder.load_over_EstarR2(x, a); });
           },
-          py::arg("c_over_R"), "P/(E* R^2) at c/R.")
+          py::arg("c_over_R"), py::kw_only(), heights, py::arg("sigma_over_R") = 0.0, average,
+          "P/(E* R^2) at c/R: single-level, expected over Gaussian heights (heights='gaussian'), and/or averaged "
+          "over the lattice phase (phase_average=True).")
       .def(
           "moment",
           [](const PyCylinder& self, py::handle c, double sigma) {
@@ -343,23 +408,28 @@ void bind_cylinder(py::module_& m) {
           },
           py::arg("c_over_R"), py::arg("sigma_over_R") = 0.0,
           "M/(E* R^3) at c/R: single-level heights for sigma_over_R = 0, Gaussian for > 0.")
-      .def("state", &state_dict, py::arg("c_over_R"), py::arg("sigma_over_R") = 0.0,
-           "{c, P, N_r, N_l, S_r, S_n, M} at c/R.")
+      .def(
+          "state",
+          [](const PyCylinder& self, double c, double sigma, const std::string& h, bool avg) {
+            return state_dict(self, c, call_options(self, h, sigma, avg));
+          },
+          py::arg("c_over_R"), py::arg("sigma_over_R") = 0.0, py::kw_only(), heights, average,
+          "{c, P, N_r, N_l, S_r, S_n, M} at c/R (as adhroll cylinder --c; its warnings are warnings()).")
       .def(
           "solve_load",
-          [](const PyCylinder& self, double P, double sigma) {
-            const adhroll::LoadSolutions sol = self.cylinder.solve_load(P);
+          [](const PyCylinder& self, double P, double sigma, const std::string& h, bool avg) {
+            const CylinderOptions o = call_options(self, h, sigma, avg);
             py::list out;
-            for (double c : sol.c_over_R) out.append(state_dict(self, c, sigma));
+            for (double c : solve(self, P, o).c_over_R) out.append(state_dict(self, c, o));
             return out;
           },
-          py::arg("P"), py::arg("sigma_over_R") = 0.0,
+          py::arg("P"), py::arg("sigma_over_R") = 0.0, py::kw_only(), heights, average,
           "Every state with P(c) = P, ascending in c (an empty list: never reached; see load_gaps).")
       .def(
           "load_gaps",
-          [](const PyCylinder& self, double P) {
+          [](const PyCylinder& self, double P, const std::string& h, double sigma, bool avg) {
             py::list out;
-            for (const adhroll::LoadGap& g : self.cylinder.solve_load(P).gaps) {
+            for (const adhroll::LoadGap& g : solve(self, P, call_options(self, h, sigma, avg)).gaps) {
               py::dict d;
               d["c"] = g.c_over_R;
               d["P_below"] = g.load_below_over_EstarR2;
@@ -368,7 +438,36 @@ void bind_cylinder(py::module_& m) {
             }
             return out;
           },
-          py::arg("P"), "Every jump of P(c) over P: {c, P_below, P_above}.");
+          py::arg("P"), py::kw_only(), heights, py::arg("sigma_over_R") = 0.0, average,
+          "Every jump of P(c) over P: {c, P_below, P_above}.")
+      .def(
+          "warnings",
+          [](const PyCylinder& self, double c, double sigma, const std::string& h, bool avg) {
+            return messages(self.cylinder.warnings(c, call_options(self, h, sigma, avg).averaging().sigma_over_R));
+          },
+          py::arg("c_over_R"), py::arg("sigma_over_R") = 0.0, py::kw_only(), heights, average,
+          "The model assumptions stretched at c/R, as messages (the command line's \"warnings\" for the same arguments): empty when nothing is stretched.")
+      .def(
+          "phase_range",
+          [](const PyCylinder& self, double P) {
+            adhroll::PhaseRange r;
+            {
+              py::gil_scoped_release nogil;
+              r = self.cylinder.phase_range(P);
+            }
+            const auto value = [&](double v) { return r.reached ? py::object(py::float_(v)) : py::object(py::none()); };
+            py::dict d;
+            d["P"] = r.load_over_EstarR2;
+            d["reached"] = r.reached;
+            d["c_min"] = value(r.c_min_over_R);
+            d["c_max"] = value(r.c_max_over_R);
+            d["phase_at_min"] = value(r.phase_at_min);
+            d["phase_at_max"] = value(r.phase_at_max);
+            return d;
+          },
+          py::arg("P"),
+          "How much the cylinder bobs rolling under P: {P, reached, c_min, c_max, phase_at_min, phase_at_max}, the "
+          "lowest and highest single-level root over every lattice phase (None when no phase reaches P).");
 }
 
 void bind_si(py::module_& m) {
@@ -414,8 +513,10 @@ void bind_si(py::module_& m) {
 
   using adhroll::si::Cylinder;
   py::class_<Cylinder>(si, "Cylinder", "A rough cylinder in SI units; a ring is one row of N asperities.")
-      .def(py::init<const Sphere&, double, long long>(), py::arg("asperity"), py::arg("radius"), py::arg("N"))
+      .def(py::init<const Sphere&, double, long long, double>(), py::arg("asperity"), py::arg("radius"), py::arg("N"),
+           py::arg("phase") = 0.0, "phase in [0, 1): the asperities sit at angles (i + phase) 2 pi/N from the bottom.")
       .def_property_readonly("radius", &Cylinder::radius)
+      .def_property_readonly("phase", &Cylinder::phase)
       .def_property_readonly("N", &Cylinder::asperities_per_ring)
       .def_property_readonly("ring_length", &Cylinder::ring_length)
       .def_property_readonly("max_penetration", &Cylinder::max_penetration)
@@ -429,6 +530,30 @@ void bind_si(py::module_& m) {
           "The first equilibrium reached when lowered under load_per_length [N/m] (the smallest root).")
       .def("rolling_resistance", &Cylinder::rolling_resistance, py::arg("load_per_length"), py::arg("sigma") = 0.0,
            "mu_r = M/(P R) at a load per length [N/m].")
+      .def(
+          "warnings", [](const Cylinder& c, double pen) { return messages(c.warnings(pen)); }, py::arg("penetration"),
+          "The model assumptions stretched at a penetration [m], as messages: empty when nothing is stretched.")
+      .def(
+          "phase_range",
+          [](const Cylinder& c, double W) {
+            adhroll::si::PhaseRange r;
+            {
+              py::gil_scoped_release nogil;
+              r = c.phase_range(W);
+            }
+            const auto value = [&](double v) { return r.reached ? py::object(py::float_(v)) : py::object(py::none()); };
+            py::dict d;
+            d["load_per_length"] = r.load_per_length;
+            d["reached"] = r.reached;
+            d["penetration_min"] = value(r.penetration_min);
+            d["penetration_max"] = value(r.penetration_max);
+            d["phase_at_min"] = value(r.phase_at_min);
+            d["phase_at_max"] = value(r.phase_at_max);
+            return d;
+          },
+          py::arg("load_per_length"),
+          "How much the cylinder bobs rolling under a load per length [N/m]: {load_per_length, reached, "
+          "penetration_min, penetration_max, phase_at_min, phase_at_max} over every lattice phase (None: never reached).")
       .def(
           "load_per_length",
           [](const Cylinder& c, py::handle pen) {

@@ -73,6 +73,23 @@ AnyCylinder::Variant make_cylinder(const AnyAsperity& a, const Geometry& g) {
   if (const Asperity* t = std::get_if<Asperity>(&a.variant())) return BasicCylinder<Asperity>(*t, g);
   return BasicCylinder<ExactAsperity>(std::get<ExactAsperity>(a.variant()), g);
 }
+
+void check_sigma(double sigma_over_R) {
+  if (!(std::isfinite(sigma_over_R) && sigma_over_R >= 0.0))
+    fail(ErrorKind::bad_argument, "sigma/R = " + format_double(sigma_over_R) +
+                                      " is invalid: it must be finite and >= 0 (0: single-level heights)");
+}
+
+MeanCylinderState as_mean(const CylinderState& s) {
+  MeanCylinderState m;
+  m.c_over_R = s.c_over_R;
+  m.load_over_EstarR2 = s.load_over_EstarR2;
+  m.N_r = static_cast<double>(s.N_r);
+  m.N_l = static_cast<double>(s.N_l);
+  m.real_area_over_R2 = s.real_area_over_R2;
+  m.nominal_area_over_R2 = s.nominal_area_over_R2;
+  return m;
+}
 }  // namespace
 
 AnyCylinder::AnyCylinder(const AnyAsperity& a, const Geometry& g) : c_(make_cylinder(a, g)) {}
@@ -96,9 +113,7 @@ double AnyCylinder::load_over_EstarR2(double c_over_R) const {
   return std::visit([c_over_R](const auto& c) { return c.load_over_EstarR2(c_over_R); }, c_);
 }
 double AnyCylinder::moment_over_EstarR3(double c_over_R, double sigma_over_R) const {
-  if (!(std::isfinite(sigma_over_R) && sigma_over_R >= 0.0))
-    fail(ErrorKind::bad_argument, "sigma/R = " + format_double(sigma_over_R) +
-                                      " is invalid: it must be finite and >= 0 (0: single-level heights)");
+  check_sigma(sigma_over_R);
   return std::visit(
       [&](const auto& c) {
         return sigma_over_R == 0.0 ? c.moment_over_EstarR3(c_over_R)
@@ -108,6 +123,67 @@ double AnyCylinder::moment_over_EstarR3(double c_over_R, double sigma_over_R) co
 }
 LoadSolutions AnyCylinder::solve_load(double P) const {
   return std::visit([P](const auto& c) { return c.solve_load(P); }, c_);
+}
+
+void AnyCylinder::check(const Averaging& m) const {
+  check_sigma(m.sigma_over_R);
+  if (m.phase_average && geometry().phase != 0.0)
+    fail(ErrorKind::bad_argument, "the phase average is refused on a cylinder at lattice phase = " +
+                                      format_double(geometry().phase) +
+                                      ": it averages over every phase (make the cylinder at phase 0)");
+}
+
+MeanCylinderState AnyCylinder::mean_state(double c_over_R, const Averaging& m) const {
+  check(m);
+  if (m.single()) return as_mean(state(c_over_R));
+  return std::visit(
+      [&](const auto& c) {
+        const GaussianHeights h{m.sigma_over_R};
+        if (!m.phase_average) return c.state(c_over_R, h);
+        return m.sigma_over_R == 0.0 ? c.phase_average(c_over_R) : c.phase_average(c_over_R, h);
+      },
+      c_);
+}
+
+double AnyCylinder::load_over_EstarR2(double c_over_R, const Averaging& m) const {
+  check(m);
+  if (m.single()) return load_over_EstarR2(c_over_R);
+  return std::visit(
+      [&](const auto& c) {
+        const GaussianHeights h{m.sigma_over_R};
+        if (!m.phase_average) return c.load_over_EstarR2(c_over_R, h);
+        return m.sigma_over_R == 0.0 ? c.phase_average_load_over_EstarR2(c_over_R)
+                                     : c.phase_average(c_over_R, h).load_over_EstarR2;
+      },
+      c_);
+}
+
+LoadSolutions AnyCylinder::solve_load(double P, const Averaging& m) const {
+  check(m);
+  return std::visit(
+      [&](const auto& c) {
+        const GaussianHeights h{m.sigma_over_R};
+        if (m.phase_average) return m.sigma_over_R == 0.0 ? c.solve_load_phase_average(P) : c.solve_load_phase_average(P, h);
+        return m.sigma_over_R == 0.0 ? c.solve_load(P) : c.solve_load(P, h);
+      },
+      c_);
+}
+
+PhaseRange AnyCylinder::phase_range(double P) const {
+  return std::visit([P](const auto& c) { return c.phase_range(P); }, c_);
+}
+
+std::vector<Warning> AnyCylinder::warnings(double c_over_R, double sigma_over_R) const {
+  check_sigma(sigma_over_R);
+  return std::visit(
+      [&](const auto& c) {
+        return sigma_over_R == 0.0 ? c.warnings(c_over_R) : c.warnings(c_over_R, GaussianHeights{sigma_over_R});
+      },
+      c_);
+}
+
+std::vector<Warning> AnyCylinder::scene_warnings() const {
+  return std::visit([](const auto& c) { return c.scene_warnings(); }, c_);
 }
 
 }  // namespace adhroll::detail

@@ -4,6 +4,7 @@
 // (not even *out, which a caller initialises to NULL).
 #include "adhroll/adhroll.h"
 
+#include <algorithm>
 #include <cmath>
 #include <exception>
 #include <new>
@@ -90,6 +91,26 @@ adhroll::Direction direction_of(int branch) {
 template <class T>
 void put(T* out, T v) noexcept {
   if (out) *out = v;
+}
+
+/// The C API's phase_average flag: 0 or 1.
+bool phase_average_of(int phase_average) {
+  if (phase_average != 0 && phase_average != 1)
+    fail(ErrorKind::bad_argument, "phase_average = " + std::to_string(phase_average) + " is invalid: it must be 0 or 1");
+  return phase_average == 1;
+}
+
+/// The roots written as adhroll_cylinder_solve_load writes them (after every check passed).
+void write_roots(const adhroll::LoadSolutions& sol, std::size_t capacity, double* c_roots, std::size_t* n_roots) {
+  const std::size_t n = sol.c_over_R.size();
+  for (std::size_t i = 0; i < n && i < capacity; ++i) c_roots[i] = sol.c_over_R[i];
+  *n_roots = n;
+}
+
+void require_roots(std::size_t capacity, const double* c_roots, const std::size_t* n_roots) {
+  require_out(n_roots, "n_roots");
+  if (capacity > 0 && !c_roots)
+    fail(ErrorKind::bad_argument, "c_roots is NULL with capacity = " + std::to_string(capacity));
 }
 
 }  // namespace
@@ -198,13 +219,8 @@ int adhroll_cylinder_solve_load(const adhroll_cylinder* c, double P, size_t capa
                                 size_t* n_roots) {
   return guard("adhroll_cylinder_solve_load", [&] {
     require_handle(c, "cylinder");
-    require_out(n_roots, "n_roots");
-    if (capacity > 0 && !c_roots)
-      fail(ErrorKind::bad_argument, "c_roots is NULL with capacity = " + std::to_string(capacity));
-    const adhroll::LoadSolutions sol = c->cylinder.solve_load(P);
-    const size_t n = sol.c_over_R.size();
-    for (size_t i = 0; i < n && i < capacity; ++i) c_roots[i] = sol.c_over_R[i];
-    *n_roots = n;
+    require_roots(capacity, c_roots, n_roots);
+    write_roots(c->cylinder.solve_load(P), capacity, c_roots, n_roots);
   });
 }
 
@@ -222,6 +238,69 @@ int adhroll_cylinder_limits(const adhroll_cylinder* c, double* c_r, double* c_l,
     put(c_r, c->cylinder.c_r_over_R());
     put(c_l, c->cylinder.c_l_over_R());
     put(max_c, c->cylinder.max_c_over_R());
+  });
+}
+
+int adhroll_cylinder_new_phase(const adhroll_asperity* a, double rho_over_R, long long N, double phase,
+                               adhroll_cylinder** out) {
+  return guard("adhroll_cylinder_new_phase", [&] {
+    require_out(out, "out");
+    require_handle(a, "asperity");
+    *out = new adhroll_cylinder{adhroll::detail::AnyCylinder(a->model, adhroll::Geometry{rho_over_R, N, phase})};
+  });
+}
+
+int adhroll_cylinder_expected_state(const adhroll_cylinder* c, double c_over_R, double sigma_over_R, int phase_average,
+                                    double* P, double* N_r, double* N_l, double* S_r, double* S_n) {
+  return guard("adhroll_cylinder_expected_state", [&] {
+    require_handle(c, "cylinder");
+    const adhroll::MeanCylinderState s =
+        c->cylinder.mean_state(c_over_R, {sigma_over_R, phase_average_of(phase_average)});
+    put(P, s.load_over_EstarR2);
+    put(N_r, s.N_r);
+    put(N_l, s.N_l);
+    put(S_r, s.real_area_over_R2);
+    put(S_n, s.nominal_area_over_R2);
+  });
+}
+
+int adhroll_cylinder_solve_load_ex(const adhroll_cylinder* c, double P, double sigma_over_R, int phase_average,
+                                   size_t capacity, double* c_roots, size_t* n_roots) {
+  return guard("adhroll_cylinder_solve_load_ex", [&] {
+    require_handle(c, "cylinder");
+    require_roots(capacity, c_roots, n_roots);
+    write_roots(c->cylinder.solve_load(P, {sigma_over_R, phase_average_of(phase_average)}), capacity, c_roots, n_roots);
+  });
+}
+
+int adhroll_cylinder_phase_range(const adhroll_cylinder* c, double P, int* reached, double* c_min, double* c_max,
+                                 double* phase_at_min, double* phase_at_max) {
+  return guard("adhroll_cylinder_phase_range", [&] {
+    require_handle(c, "cylinder");
+    require_out(reached, "reached");
+    const adhroll::PhaseRange r = c->cylinder.phase_range(P);
+    *reached = r.reached ? 1 : 0;
+    if (!r.reached) return;
+    put(c_min, r.c_min_over_R);
+    put(c_max, r.c_max_over_R);
+    put(phase_at_min, r.phase_at_min);
+    put(phase_at_max, r.phase_at_max);
+  });
+}
+
+int adhroll_cylinder_warnings(const adhroll_cylinder* c, double c_over_R, double sigma_over_R, char* buf,
+                              size_t capacity, size_t* length) {
+  return guard("adhroll_cylinder_warnings", [&] {
+    require_handle(c, "cylinder");
+    if (capacity > 0 && !buf) fail(ErrorKind::bad_argument, "buf is NULL with capacity = " + std::to_string(capacity));
+    std::string text;
+    for (const adhroll::Warning& w : c->cylinder.warnings(c_over_R, sigma_over_R)) text += w.message + "\n";
+    if (capacity > 0) {
+      const std::size_t n = std::min(capacity - 1, text.size());
+      text.copy(buf, n);
+      buf[n] = '\0';
+    }
+    put(length, text.size());
   });
 }
 

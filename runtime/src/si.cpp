@@ -153,13 +153,14 @@ SphereState Sphere::step(ContactHistory& h, double pen) const {
 // Cylinder
 
 namespace {
-std::shared_ptr<const detail::AnyCylinder> bind_cylinder(const Sphere& s, double R, long long N) {
+std::shared_ptr<const detail::AnyCylinder> bind_cylinder(const Sphere& s, double R, long long N, double phase) {
   require_positive_si("si::Cylinder", "radius", R, "m");
   const std::string args = "si::Cylinder(radius = " + with_unit(R, "m") + ", N = " + std::to_string(N) +
+                           (phase != 0.0 ? ", phase = " + format_double(phase) : std::string()) +
                            ", asperity radius = " + with_unit(s.radius(), "m") + ")";
   checked_scale(args, "E* R^3 (the moment scale, N m)", s.elastic_modulus() * R * R * R);
   try {
-    return std::make_shared<const detail::AnyCylinder>(s.model(), Geometry{s.radius() / R, N});
+    return std::make_shared<const detail::AnyCylinder>(s.model(), Geometry{s.radius() / R, N, phase});
   } catch (const Error& e) {
     throw Error(e.kind(), args + ": " + e.what());
   }
@@ -171,20 +172,51 @@ void check_sigma(double sigma) {
 }
 }  // namespace
 
-Cylinder::Cylinder(const Sphere& asperity, double radius, long long N)
-    : sphere_(asperity), cyl_(bind_cylinder(asperity, radius, N)), R_(radius), Estar_(asperity.elastic_modulus()) {}
+Cylinder::Cylinder(const Sphere& asperity, double radius, long long N) : Cylinder(asperity, radius, N, 0.0) {}
+
+Cylinder::Cylinder(const Sphere& asperity, double radius, long long N, double phase)
+    : sphere_(asperity), cyl_(bind_cylinder(asperity, radius, N, phase)), R_(radius),
+      Estar_(asperity.elastic_modulus()) {}
 
 long long Cylinder::asperities_per_ring() const noexcept { return cyl_->geometry().N; }
 double Cylinder::ring_length() const noexcept { return 2.0 * pi * R_ / static_cast<double>(asperities_per_ring()); }
 double Cylinder::max_penetration() const noexcept { return largest_scaled(cyl_->max_c_over_R(), R_); }
+double Cylinder::phase() const noexcept { return cyl_->geometry().phase; }
+
+namespace {
+void check_cylinder_penetration(double pen, double max_pen) {
+  if (!std::isfinite(pen) || pen > max_pen)
+    detail::fail(ErrorKind::bad_argument, "si::Cylinder: penetration = " + with_unit(pen, "m") +
+                                              " is outside the supported range (-inf, " + with_unit(max_pen, "m") + "]");
+}
+}  // namespace
 
 CylinderState Cylinder::at_penetration(double pen, double sigma) const {
-  if (!std::isfinite(pen) || pen > max_penetration())
-    detail::fail(ErrorKind::bad_argument, "si::Cylinder: penetration = " + with_unit(pen, "m") +
-                                              " is outside the supported range (-inf, " +
-                                              with_unit(max_penetration(), "m") + "]");
+  check_cylinder_penetration(pen, max_penetration());
   check_sigma(sigma);
   return state_at(pen / R_, sigma);
+}
+
+std::vector<Warning> Cylinder::warnings(double pen) const {
+  check_cylinder_penetration(pen, max_penetration());
+  return cyl_->warnings(pen / R_, 0.0);
+}
+
+PhaseRange Cylinder::phase_range(double W) const {
+  if (!std::isfinite(W))
+    detail::fail(ErrorKind::bad_argument, "si::Cylinder: load_per_length = " + with_unit(W, "N/m") +
+                                              " is invalid: it must be finite");
+  const double l = ring_length(), scale = Estar_ * R_ * R_;
+  const adhroll::PhaseRange r = cyl_->phase_range(W * l / scale);  // P/(E* R^2) per ring
+  PhaseRange out;
+  out.load_per_length = W;
+  out.reached = r.reached;
+  if (!r.reached) return out;
+  out.penetration_min = r.c_min_over_R * R_;
+  out.penetration_max = r.c_max_over_R * R_;
+  out.phase_at_min = r.phase_at_min;
+  out.phase_at_max = r.phase_at_max;
+  return out;
 }
 
 CylinderState Cylinder::state_at(double c, double sigma) const {

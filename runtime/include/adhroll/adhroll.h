@@ -90,6 +90,46 @@ int  adhroll_asperity_is_exact(const adhroll_asperity* a, int* is_exact);
 /* The cylinder's jump-in c^r/R, jump-out c^l/R and largest supported c/R. Any output may be NULL. */
 int  adhroll_cylinder_limits(const adhroll_cylinder* c, double* c_r, double* c_l, double* max_c);
 
+/* --- Gaussian heights, the lattice phase and the validity warnings (docs/model.md §8-§9) ----------------
+ * As the command line's --heights gaussian --sigma-over-R S (here sigma_over_R > 0; 0 means single-level
+ * heights), --phase F and --phase-average (here phase_average = 1; it must be 0 or 1, and a cylinder at a
+ * phase other than 0 refuses it, as the command line refuses --phase beside --phase-average). */
+
+/* adhroll_cylinder_new with the lattice at phase 0 <= phase < 1: the asperities sit at angles
+   (i + phase) 2 pi/N from the bottom. Phase 0 is adhroll_cylinder_new's lattice, with one asperity at the
+   bottom; at any other phase none is there, N_r counts every approaching asperity and S_n = (l/R)^2
+   (N_r + N_l). The moment does not depend on the phase. */
+int  adhroll_cylinder_new_phase(const adhroll_asperity* a, double rho_over_R, long long N, double phase,
+                                adhroll_cylinder** out);
+/* Load, counts and areas at c/R as real numbers: with sigma_over_R > 0 the expectations over independent
+   Gaussian asperity heights of that r.m.s. (c/R + 8 sigma/R must not exceed the largest supported c/R),
+   with phase_average = 1 the averages over the lattice phase, with both the average of the expectations;
+   with sigma_over_R = 0 and phase_average = 0 adhroll_cylinder_state's values, bit for bit. The moment is
+   adhroll_cylinder_moment's (its sigma_over_R). Any output may be NULL. */
+int  adhroll_cylinder_expected_state(const adhroll_cylinder* c, double c_over_R, double sigma_over_R,
+                                     int phase_average, double* P, double* N_r, double* N_l, double* S_r,
+                                     double* S_n);
+/* Every c/R where that load (as adhroll_cylinder_expected_state computes it) equals P, ascending; written as
+   adhroll_cylinder_solve_load writes its roots (with sigma_over_R = 0 and phase_average = 0 it gives the same
+   roots). The expected load is smooth: no gaps. The phase-averaged one jumps at c^r. */
+int  adhroll_cylinder_solve_load_ex(const adhroll_cylinder* c, double P, double sigma_over_R, int phase_average,
+                                    size_t capacity, double* c_roots, size_t* n_roots);
+/* How much a cylinder rolling steadily under the load P bobs: the lowest and the highest single-level root of
+   P(c) = P over every lattice phase (c_min <= c_max, R units), and the phases in [0, 1) where they occur.
+   *reached is 1 if some phase has a root, else 0; then nothing else is written. reached must not be NULL; the
+   other outputs may be. Costs about 40 load solves. */
+int  adhroll_cylinder_phase_range(const adhroll_cylinder* c, double P, int* reached, double* c_min,
+                                  double* c_max, double* phase_at_min, double* phase_at_max);
+/* The model assumptions the state at c/R stretches (sigma_over_R = 0: single-level heights; > 0: the r.m.s.
+   spot over Gaussian heights, with c/R + 8 sigma/R in the domain), as text: one message per line, each ending
+   in '\n' ("" when nothing is stretched), in the order contact spots wider than half the pitch, a/rho > 0.2,
+   |c^l|/R > 0.01. Each message names its value and its limit. *length is the full text's length without the
+   terminating NUL, whatever capacity is. buf receives the first min(capacity - 1, *length) characters and a NUL
+   when capacity > 0 (so the text is whole when *length < capacity); buf may be NULL if capacity is 0, length
+   may be NULL. */
+int  adhroll_cylinder_warnings(const adhroll_cylinder* c, double c_over_R, double sigma_over_R, char* buf,
+                               size_t capacity, size_t* length);
+
 #ifdef __cplusplus
 }
 #endif

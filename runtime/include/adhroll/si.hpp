@@ -23,8 +23,10 @@
 #pragma once
 #include <cstddef>
 #include <memory>
+#include <vector>
 
 #include "adhroll/contact.hpp"
+#include "adhroll/cylinder.hpp"
 #include "adhroll/table.hpp"
 
 namespace adhroll {
@@ -111,17 +113,30 @@ struct CylinderState {
   double nominal_area_per_ring = 0;  ///< S_n, m^2
 };
 
+/// How much a cylinder rolling steadily under a load bobs (docs/model.md §8): the lowest and the highest
+/// penetration that carries the load over every phase of the asperity lattice.
+struct PhaseRange {
+  double load_per_length = 0;  ///< N/m
+  bool reached = false;        ///< some phase carries the load; the rest is meaningful only then
+  double penetration_min = 0, penetration_max = 0;  ///< m
+  double phase_at_min = 0, phase_at_max = 0;        ///< lattice phases in [0, 1) where they occur
+};
+
 class Cylinder {
  public:
   /// N copies of `asperity` around each cross-section of a cylinder of radius R [m]. Throws adhroll::Error
   /// naming the value unless R is finite and > asperity.radius() (rho/R in (0, 1)) and 1 <= N <= 1e7.
   Cylinder(const Sphere& asperity, double radius, long long N);
+  /// The same with the asperity lattice at phase 0 <= phase < 1: the asperities sit at angles (i + phase) 2 pi/N
+  /// from the bottom (0: one asperity at the bottom, as the paper and the constructor above have it).
+  Cylinder(const Sphere& asperity, double radius, long long N, double phase);
 
   const Sphere& asperity() const noexcept { return sphere_; }
   double radius() const noexcept { return R_; }          ///< R, m
   long long asperities_per_ring() const noexcept;         ///< N
   double ring_length() const noexcept;                    ///< l = 2 pi R/N, m
   double max_penetration() const noexcept;                ///< largest supported c, m
+  double phase() const noexcept;                          ///< the lattice phase, [0, 1)
 
   /// Load, counts, areas and moment at penetration c [m]. sigma [m] is the r.m.s. of Gaussian asperity
   /// heights for the moment (GM2007 (4.4)); 0 means single-level heights. Throws adhroll::Error naming
@@ -137,6 +152,14 @@ class Cylinder {
   CylinderState at_load(double load_per_length, double sigma = 0.0) const;
   /// Rolling-resistance coefficient mu_r = M/(P R) at that state (M of docs/model.md §7), dimensionless.
   double rolling_resistance(double load_per_length, double sigma = 0.0) const;
+
+  /// The model assumptions the state at penetration c [m] stretches (adhroll/cylinder.hpp's Warning, with
+  /// dimensionless values and limits: a/R against l/(2R), a/rho against 0.2, |c^l|/R against 0.01), for the
+  /// single-level heights at_penetration() uses for the load; empty when nothing is stretched. Throws
+  /// adhroll::Error naming the penetration as at_penetration() does.
+  std::vector<Warning> warnings(double penetration) const;
+  /// The range of the penetrations that carry a load per length [N/m] (finite) over every lattice phase.
+  PhaseRange phase_range(double load_per_length) const;
 
   /// The bound model in R units.
   const detail::AnyCylinder& model() const noexcept { return *cyl_; }

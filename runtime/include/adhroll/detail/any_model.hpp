@@ -7,6 +7,7 @@
 #pragma once
 #include <cstddef>
 #include <variant>
+#include <vector>
 
 #include "adhroll/asperity.hpp"
 #include "adhroll/contact.hpp"
@@ -59,6 +60,15 @@ class AnyAsperity {
   Variant m_;
 };
 
+/// How a cylinder's load, areas and counts are evaluated (docs/model.md §8), as the command line's --heights,
+/// --sigma-over-R and --phase-average choose it: at the cylinder's lattice phase with single-level heights (the
+/// default), as expectations over independent Gaussian heights, averaged over the lattice phase, or both.
+struct Averaging {
+  double sigma_over_R = 0;     ///< 0: single-level heights; > 0: Gaussian heights of that r.m.s.
+  bool phase_average = false;  ///< average over the lattice phase (refused on a cylinder at a phase other than 0)
+  bool single() const noexcept { return sigma_over_R == 0.0 && !phase_average; }
+};
+
 class AnyCylinder {
  public:
   using Variant = std::variant<BasicCylinder<Asperity>, BasicCylinder<ExactAsperity>>;
@@ -79,6 +89,23 @@ class AnyCylinder {
   /// Throws adhroll::Error naming sigma/R unless it is finite and >= 0.
   double moment_over_EstarR3(double c_over_R, double sigma_over_R) const;
   LoadSolutions solve_load(double load_over_EstarR2) const;
+
+  // --- Gaussian heights, the lattice phase and the warnings (docs/model.md §8-§9) ---------------------
+  /// Throws adhroll::Error (bad_argument) unless sigma/R is finite and >= 0, and phase_average is false or the
+  /// cylinder's phase is 0 (the average covers every phase; as the command line, it is refused beside another).
+  void check(const Averaging& m) const;
+  /// The state as real numbers: BasicCylinder::state(c, heights), phase_average(c[, heights]), or the
+  /// single-level state(c) converted (load_error_over_EstarR2 = 0) when m.single().
+  MeanCylinderState mean_state(double c_over_R, const Averaging& m) const;
+  /// Its load alone (for m.single(), load_over_EstarR2(c), bit for bit).
+  double load_over_EstarR2(double c_over_R, const Averaging& m) const;
+  /// Every root of that load: solve_load, solve_load(P, heights), solve_load_phase_average(P[, heights]).
+  LoadSolutions solve_load(double load_over_EstarR2, const Averaging& m) const;
+  /// BasicCylinder::phase_range: the range of the single-level roots over the lattice phase.
+  PhaseRange phase_range(double load_over_EstarR2) const;
+  /// BasicCylinder::warnings(c) for sigma/R = 0, warnings(c, GaussianHeights{sigma/R}) for sigma/R > 0.
+  std::vector<Warning> warnings(double c_over_R, double sigma_over_R) const;
+  std::vector<Warning> scene_warnings() const;
 
  private:
   Variant c_;
