@@ -31,5 +31,5 @@ if(ADHROLL_BUILD_TESTS)
   add_test(NAME python_pytest
            COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests)
   set_tests_properties(python_pytest PROPERTIES
-    ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;ADHROLL_TEST_DATA=${PROJECT_SOURCE_DIR}/tests/data;ADHROLL_DEFAULT_TABLE_PATH=${PROJECT_SOURCE_DIR}/tables/default.h5")
+    ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;ADHROLL_CLI=$<TARGET_FILE:adhroll_cli>;ADHROLL_TEST_DATA=${PROJECT_SOURCE_DIR}/tests/data;ADHROLL_DEFAULT_TABLE_PATH=${PROJECT_SOURCE_DIR}/tables/default.h5")
 endif()

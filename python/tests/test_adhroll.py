@@ -1,9 +1,12 @@
 """The Python module adhroll: its contract (types, shapes, errors) and its numbers against the C++ models it
 binds. Run by ctest (python_pytest) with PYTHONPATH pointing at build/<preset>/python."""
+import json
 import math
 import os
 import pathlib
 import re
+import statistics
+import subprocess
 import threading
 import time
 
@@ -387,3 +390,128 @@ def test_si_cylinder_errors_name_the_values():
         cyl.at_load(1e12)
     with pytest.raises(ValueError, match=r"sigma = -[0-9.e-]+ m is invalid"):
         cyl.rolling_resistance(1.0, sigma=-1e-6)
+
+
+# --- the rough cylinder's extensions: Gaussian heights, the lattice phase, warnings ------------------
+
+SIGMA = 1e-4  # sigma/R: a tenth of the penetration below, wide against the spacing of the jumps of P(c)
+
+
+def midpoint_normal_nodes(m):
+    """z_k = Phi^-1((k + 1/2)/m): the midpoint rule in u = Phi(z), whose error for E[f(Z)] is at most V(f)/(2m)
+    for f of bounded variation V (Koksma's inequality; the star discrepancy of the midpoints is 1/(2m))."""
+    nd = statistics.NormalDist()
+    return np.array([nd.inv_cdf((k + 0.5) / m) for k in range(m)])
+
+
+def test_gaussian_load_is_the_single_level_load_smoothed_by_the_heights(cyl):
+    # With independent heights every expectation is the single-level P(c) smoothed by the Gaussian,
+    # E[P(c + sigma Z)] (detail/cylinder_gaussian.hpp): checked against a plain average over Z.
+    c, m = 1e-3, 100000
+    z = midpoint_normal_nodes(m)
+    ref = float(np.mean(cyl.load(c + SIGMA * z)))
+    # V: the variation of P over c +- 8 sigma (a fine grid catches every jump in full).
+    V = float(np.sum(np.abs(np.diff(cyl.load(np.linspace(c - 8 * SIGMA, c + 8 * SIGMA, 400001))))))
+    P = cyl.load(c, heights="gaussian", sigma_over_R=SIGMA)
+    # Koksma's bound, plus the library's quadrature tolerance (1e-9 of the load) and its 8-sigma tail cut.
+    assert abs(P - ref) <= V / (2 * m) + 1e-9 * abs(ref)
+    assert P != cyl.load(c)  # the heights do change the load
+    s = cyl.state(c, SIGMA, heights="gaussian")
+    assert s["P"] == P and s["c"] == c and type(s["N_r"]) is float
+    assert s["M"] == cyl.moment(c, SIGMA)  # the moment is the Gaussian one, as before
+    assert set(s) == {"c", "P", "N_r", "N_l", "S_r", "S_n", "M"}
+
+
+def test_gaussian_state_equals_the_command_line(cyl):
+    cli = os.environ.get("ADHROLL_CLI")
+    if not cli:
+        pytest.skip("ADHROLL_CLI not set (ctest sets it)")
+    args = [cli, "cylinder", "--gamma", str(G), "--p0", str(P0), "--rho-over-R", "0.01", "--N", "5000",
+            "--c", "1e-3", "--heights", "gaussian", "--sigma-over-R", str(SIGMA)]
+    out = json.loads(subprocess.run(args, check=True, capture_output=True, text=True).stdout)
+    s = cyl.state(1e-3, SIGMA, heights="gaussian")
+    # The same C++ call behind both, and JSON prints doubles to round trip: equal to the bit.
+    assert {k: out[k] for k in s} == s
+    assert out["warnings"] == cyl.warnings(1e-3, SIGMA, heights="gaussian") and out["warnings"]
+    P = 1.25e-4
+    out = json.loads(subprocess.run(args[:-6] + ["--load", str(P), "--heights", "gaussian", "--sigma-over-R",
+                                                 str(SIGMA)], check=True, capture_output=True, text=True).stdout)
+    assert [x["c"] for x in out["solutions"]] == [x["c"] for x in cyl.solve_load(P, SIGMA, heights="gaussian")]
+
+
+def test_phase_average_is_the_mean_over_a_dense_phase_scan(asp, cyl):
+    c, m = 1e-3, 2000
+    states = [adhroll.Cylinder(asp, rho_over_R=0.01, N=5000, phase=(k + 0.5) / m).state(c) for k in range(m)]
+    avg = cyl.state(c, phase_average=True)
+    assert cyl.load(c, phase_average=True) == avg["P"] and type(avg["N_l"]) is float
+    for key in ("P", "S_r", "S_n", "N_r", "N_l"):
+        v = np.array([s[key] for s in states], dtype=float)
+        # Koksma's bound for the midpoint rule in the phase, V/(2m), with V the periodic variation of the
+        # samples; doubled for variation between samples the scan misses (jumps are caught in full).
+        V = float(np.sum(np.abs(np.diff(np.append(v, v[0])))))
+        assert abs(avg[key] - v.mean()) <= V / m, key
+
+
+def test_phase_range_brackets_every_root(asp, cyl):
+    P = 1.25e-4
+    r = cyl.phase_range(P)
+    assert r["reached"] and r["P"] == P
+    assert all(r["c_min"] <= s["c"] <= r["c_max"] for s in cyl.solve_load(P))  # phase 0's root
+    for key, end in (("phase_at_min", "c_min"), ("phase_at_max", "c_max")):
+        assert 0 <= r[key] < 1
+        at = adhroll.Cylinder(asp, rho_over_R=0.01, N=5000, phase=r[key])
+        assert at.phase == r[key] and r[end] in [s["c"] for s in at.solve_load(P)]  # a root there, to the bit
+    for j in range(32):  # the phases the search starts from: none has a root outside the range
+        roots = [s["c"] for s in adhroll.Cylinder(asp, rho_over_R=0.01, N=5000, phase=j / 32).solve_load(P)]
+        assert all(r["c_min"] <= x <= r["c_max"] for x in roots)
+    never = cyl.phase_range(1e3)
+    assert never == {"P": 1e3, "reached": False, "c_min": None, "c_max": None, "phase_at_min": None,
+                     "phase_at_max": None}
+
+
+def test_phase_zero_and_the_defaults_are_the_old_results(asp, cyl):
+    at0 = adhroll.Cylinder(asp, rho_over_R=0.01, N=5000, phase=0.0)
+    c = np.linspace(cyl.c_r, 2e-3, 11)
+    assert np.array_equal(at0.load(c), cyl.load(c))
+    assert np.array_equal(cyl.load(c, heights="single", phase_average=False), cyl.load(c))
+    assert cyl.state(1e-3) == cyl.state(1e-3, 0.0, heights="single") and type(cyl.state(1e-3)["N_r"]) is int
+    shifted = adhroll.Cylinder(asp, rho_over_R=0.01, N=5000, phase=0.5)
+    assert shifted.load(1e-3) != cyl.load(1e-3) and shifted.moment(1e-3) == cyl.moment(1e-3)
+
+
+def test_warnings_flag_the_papers_fig5_lattice_and_not_a_benign_one(asp):
+    fig5 = adhroll.Cylinder(asp, rho_over_R=0.01, N=10000)
+    w = fig5.warnings(1e-3)
+    # a = 3.7e-3 R against l/2 = pi/N = 3.1e-4 R, and a/rho = 0.37 > 0.2
+    assert len(w) == 2 and "l/(2R) = 0.0003142" in w[0] and "a/rho = 0.3663 > 0.2" in w[1]
+    assert fig5.warnings(1e-3, SIGMA, heights="gaussian")  # the r.m.s. spot is as large
+    assert fig5.scene_warnings == []  # |c^l|/R = 1.8e-4: a short adhesive range
+    benign = adhroll.Cylinder(asp, rho_over_R=0.01, N=1000)
+    assert benign.warnings(1e-4) == [] and benign.state(1e-4)["N_r"] > 0  # in contact, small spots
+
+
+@pytest.mark.parametrize("kw, text", [({"heights": "foo"}, "heights = 'foo'"),
+                                      ({"heights": "gaussian"}, "sigma_over_R = 0 is invalid with heights='gaussian'"),
+                                      ({"heights": "gaussian", "sigma_over_R": -1e-4}, "sigma_over_R = -1e-04"),
+                                      ({"heights": "gaussian", "sigma_over_R": math.nan}, "sigma_over_R = nan"),
+                                      ({"sigma_over_R": 1e-4}, "sigma_over_R = 1e-04 does not change the load")])
+def test_bad_height_keywords_raise_value_error_naming_the_value(cyl, kw, text):
+    with pytest.raises(ValueError, match=re.escape(text)):
+        cyl.load(1e-3, **kw)
+
+
+def test_bad_phases_raise_value_error_naming_the_value(asp, cyl):
+    for phase, text in ((1.0, "phase = 1"), (-0.25, "phase = -0.25"), (math.nan, "phase = nan")):
+        with pytest.raises(ValueError, match=re.escape(text)):
+            adhroll.Cylinder(asp, rho_over_R=0.01, N=5000, phase=phase)
+    shifted = adhroll.Cylinder(asp, rho_over_R=0.01, N=5000, phase=0.25)
+    for call in (lambda: shifted.load(1e-3, phase_average=True), lambda: shifted.solve_load(1e-4, phase_average=True),
+                 lambda: shifted.state(1e-3, phase_average=True)):
+        with pytest.raises(ValueError, match=re.escape("lattice phase = 0.25")):
+            call()
+    with pytest.raises(ValueError, match="nan"):
+        cyl.warnings(math.nan)
+    with pytest.raises(ValueError, match="nan"):
+        cyl.phase_range(math.nan)
+    with pytest.raises(ValueError, match="nan"):
+        cyl.load(math.nan, heights="gaussian", sigma_over_R=SIGMA)
