@@ -208,3 +208,153 @@ TEST_CASE("C API: messages are per thread and shared handles give the same bits 
   CHECK(mismatches == 0);
   CHECK(bad_messages == 0);
 }
+
+TEST_CASE("C API: Gaussian heights, the lattice phase, the phase range and the warnings equal the C++ calls",
+          "[c_api]") {
+  Handles h;
+  const Asperity a = TableSet::embedded().asperity(0.01, 0.1);
+  const BasicCylinder<Asperity> cyl(a, Geometry{0.01, 5000});
+  const GaussianHeights heights{1e-4};
+  double P, Nr, Nl, Sr, Sn;
+
+  // sigma 0, no average: adhroll_cylinder_state's values, bit for bit.
+  long long nr, nl;
+  double P1, Sr1, Sn1;
+  REQUIRE(adhroll_cylinder_state(h.cylinder, 9e-4, &P1, &nr, &nl, &Sr1, &Sn1) == ADHROLL_OK);
+  REQUIRE(adhroll_cylinder_expected_state(h.cylinder, 9e-4, 0.0, 0, &P, &Nr, &Nl, &Sr, &Sn) == ADHROLL_OK);
+  CHECK((P == P1 && Nr == static_cast<double>(nr) && Nl == static_cast<double>(nl) && Sr == Sr1 && Sn == Sn1));
+
+  const auto same = [&](const MeanCylinderState& s) {
+    return P == s.load_over_EstarR2 && Nr == s.N_r && Nl == s.N_l && Sr == s.real_area_over_R2 &&
+           Sn == s.nominal_area_over_R2;
+  };
+  REQUIRE(adhroll_cylinder_expected_state(h.cylinder, 9e-4, 1e-4, 0, &P, &Nr, &Nl, &Sr, &Sn) == ADHROLL_OK);
+  CHECK(same(cyl.state(9e-4, heights)));
+  CHECK(P != P1);
+  REQUIRE(adhroll_cylinder_expected_state(h.cylinder, 9e-4, 0.0, 1, &P, &Nr, &Nl, &Sr, &Sn) == ADHROLL_OK);
+  CHECK(same(cyl.phase_average(9e-4)));
+  REQUIRE(adhroll_cylinder_expected_state(h.cylinder, 9e-4, 1e-4, 1, &P, nullptr, nullptr, nullptr, nullptr) ==
+          ADHROLL_OK);
+  CHECK(P == cyl.phase_average(9e-4, heights).load_over_EstarR2);
+
+  // The roots of each load.
+  double roots[4];
+  std::size_t n = 0;
+  REQUIRE(adhroll_cylinder_solve_load_ex(h.cylinder, 1.25e-4, 0.0, 0, 4, roots, &n) == ADHROLL_OK);
+  CHECK(std::vector<double>(roots, roots + n) == cyl.solve_load(1.25e-4).c_over_R);
+  REQUIRE(adhroll_cylinder_solve_load_ex(h.cylinder, 1.25e-4, 1e-4, 0, 4, roots, &n) == ADHROLL_OK);
+  CHECK((n >= 1 && std::vector<double>(roots, roots + n) == cyl.solve_load(1.25e-4, heights).c_over_R));
+  REQUIRE(adhroll_cylinder_solve_load_ex(h.cylinder, 1.25e-4, 0.0, 1, 4, roots, &n) == ADHROLL_OK);
+  CHECK((n >= 1 && std::vector<double>(roots, roots + n) == cyl.solve_load_phase_average(1.25e-4).c_over_R));
+
+  // A cylinder at another phase; phase 0 is adhroll_cylinder_new's.
+  adhroll_cylinder *at0 = nullptr, *shifted = nullptr;
+  REQUIRE(adhroll_cylinder_new_phase(h.asperity, 0.01, 5000, 0.0, &at0) == ADHROLL_OK);
+  REQUIRE(adhroll_cylinder_new_phase(h.asperity, 0.01, 5000, 0.5, &shifted) == ADHROLL_OK);
+  REQUIRE(adhroll_cylinder_state(at0, 9e-4, &P, nullptr, nullptr, nullptr, nullptr) == ADHROLL_OK);
+  CHECK(P == P1);
+  REQUIRE(adhroll_cylinder_state(shifted, 9e-4, &P, &nr, &nl, nullptr, nullptr) == ADHROLL_OK);
+  const CylinderState half = cyl.with_phase(0.5).state(9e-4);
+  CHECK((P == half.load_over_EstarR2 && nr == half.N_r && nl == half.N_l && P != P1));
+
+  // How much it bobs: the C++ range, and phase 0's root inside it.
+  int reached = 7;
+  double lo, hi, phi_lo, phi_hi;
+  REQUIRE(adhroll_cylinder_phase_range(h.cylinder, 1.25e-4, &reached, &lo, &hi, &phi_lo, &phi_hi) == ADHROLL_OK);
+  const PhaseRange range = cyl.phase_range(1.25e-4);
+  CHECK((reached == 1 && lo == range.c_min_over_R && hi == range.c_max_over_R && phi_lo == range.phase_at_min &&
+         phi_hi == range.phase_at_max));
+  REQUIRE(adhroll_cylinder_solve_load(h.cylinder, 1.25e-4, 4, roots, &n) == ADHROLL_OK);
+  CHECK((n == 1 && lo <= roots[0] && roots[0] <= hi));
+  lo = 7.0;
+  REQUIRE(adhroll_cylinder_phase_range(h.cylinder, 1e3, &reached, &lo, nullptr, nullptr, nullptr) == ADHROLL_OK);
+  CHECK((reached == 0 && lo == 7.0));  // never reached: nothing else written
+
+  // The warnings: the C++ messages, one per line; truncated to the capacity with the full length reported.
+  std::string expected;
+  for (const Warning& w : cyl.warnings(9e-4)) expected += w.message + "\n";
+  REQUIRE(!expected.empty());  // a = 3.2e-3 R against l/2 = 6.3e-4 R: the spots overlap
+  std::vector<char> buf(expected.size() + 1, 'x');
+  std::size_t length = 0;
+  REQUIRE(adhroll_cylinder_warnings(h.cylinder, 9e-4, 0.0, buf.data(), buf.size(), &length) == ADHROLL_OK);
+  CHECK((length == expected.size() && std::string(buf.data()) == expected));
+  char small[8];
+  REQUIRE(adhroll_cylinder_warnings(h.cylinder, 9e-4, 0.0, small, sizeof small, &length) == ADHROLL_OK);
+  CHECK((length == expected.size() && std::string(small) == expected.substr(0, 7)));
+  REQUIRE(adhroll_cylinder_warnings(h.cylinder, 9e-4, 0.0, nullptr, 0, &length) == ADHROLL_OK);
+  CHECK(length == expected.size());
+  std::string gaussian;
+  for (const Warning& w : cyl.warnings(9e-4, heights)) gaussian += w.message + "\n";
+  REQUIRE(adhroll_cylinder_warnings(h.cylinder, 9e-4, 1e-4, buf.data(), buf.size(), &length) == ADHROLL_OK);
+  CHECK((length == gaussian.size() && length < buf.size() && std::string(buf.data()) == gaussian));
+  adhroll_cylinder* benign = nullptr;  // N = 1000 at c = 1e-4 R: small spots far apart
+  REQUIRE(adhroll_cylinder_new(h.asperity, 0.01, 1000, &benign) == ADHROLL_OK);
+  REQUIRE(adhroll_cylinder_warnings(benign, 1e-4, 0.0, buf.data(), buf.size(), &length) == ADHROLL_OK);
+  CHECK((length == 0 && buf[0] == '\0'));
+  adhroll_cylinder_free(benign);
+  adhroll_cylinder_free(shifted);
+  adhroll_cylinder_free(at0);
+}
+
+TEST_CASE("C API: the rough-cylinder extensions refuse bad input, name the value and write nothing", "[c_api]") {
+  Handles h;
+  double out = 7.0, roots[2] = {7.0, 7.0};
+  std::size_t n = 7;
+  int reached = 7;
+  char buf[4] = {'x', 'x', 'x', 'x'};
+  const auto untouched = [&] {
+    return out == 7.0 && roots[0] == 7.0 && roots[1] == 7.0 && n == 7 && reached == 7 && buf[0] == 'x';
+  };
+  const auto fails = [&](int rc, const char* function, const char* value) {
+    CHECK(rc == ADHROLL_BAD_ARGUMENT);
+    CHECK_THAT(last(), Contains(function) && Contains(value));
+  };
+  fails(adhroll_cylinder_expected_state(h.cylinder, kNaN, 1e-4, 0, &out, &out, &out, &out, &out),
+        "adhroll_cylinder_expected_state", "nan");
+  fails(adhroll_cylinder_expected_state(h.cylinder, 9e-4, -1e-4, 0, &out, nullptr, nullptr, nullptr, nullptr),
+        "adhroll_cylinder_expected_state", "sigma/R = -1e-04");
+  fails(adhroll_cylinder_expected_state(h.cylinder, 9e-4, kNaN, 0, &out, nullptr, nullptr, nullptr, nullptr),
+        "adhroll_cylinder_expected_state", "sigma/R = nan");
+  fails(adhroll_cylinder_expected_state(h.cylinder, 9e-4, 0.0, 2, &out, nullptr, nullptr, nullptr, nullptr),
+        "adhroll_cylinder_expected_state", "phase_average = 2");
+  fails(adhroll_cylinder_expected_state(nullptr, 9e-4, 0.0, 0, &out, nullptr, nullptr, nullptr, nullptr),
+        "adhroll_cylinder_expected_state", "cylinder is NULL");
+  fails(adhroll_cylinder_solve_load_ex(h.cylinder, kNaN, 1e-4, 0, 2, roots, &n), "adhroll_cylinder_solve_load_ex",
+        "nan");
+  fails(adhroll_cylinder_solve_load_ex(h.cylinder, 1e-4, 0.0, -1, 2, roots, &n), "adhroll_cylinder_solve_load_ex",
+        "phase_average = -1");
+  fails(adhroll_cylinder_solve_load_ex(h.cylinder, 1e-4, 0.0, 0, 2, nullptr, &n), "adhroll_cylinder_solve_load_ex",
+        "c_roots is NULL");
+  fails(adhroll_cylinder_solve_load_ex(h.cylinder, 1e-4, 0.0, 0, 2, roots, nullptr), "adhroll_cylinder_solve_load_ex",
+        "n_roots");
+  fails(adhroll_cylinder_phase_range(h.cylinder, kNaN, &reached, &out, &out, &out, &out),
+        "adhroll_cylinder_phase_range", "nan");
+  fails(adhroll_cylinder_phase_range(h.cylinder, 1e-4, nullptr, &out, &out, &out, &out),
+        "adhroll_cylinder_phase_range", "reached");
+  fails(adhroll_cylinder_phase_range(nullptr, 1e-4, &reached, &out, &out, &out, &out), "adhroll_cylinder_phase_range",
+        "cylinder is NULL");
+  fails(adhroll_cylinder_warnings(h.cylinder, kNaN, 0.0, buf, sizeof buf, &n), "adhroll_cylinder_warnings", "nan");
+  fails(adhroll_cylinder_warnings(h.cylinder, 9e-4, -1.0, buf, sizeof buf, &n), "adhroll_cylinder_warnings",
+        "sigma/R = -1");
+  fails(adhroll_cylinder_warnings(h.cylinder, 9e-4, 0.0, nullptr, 4, &n), "adhroll_cylinder_warnings",
+        "buf is NULL with capacity = 4");
+  fails(adhroll_cylinder_warnings(nullptr, 9e-4, 0.0, buf, sizeof buf, &n), "adhroll_cylinder_warnings",
+        "cylinder is NULL");
+  CHECK(untouched());
+
+  // A bad phase, and the phase average on a cylinder at another phase.
+  adhroll_cylinder* cy = nullptr;
+  fails(adhroll_cylinder_new_phase(h.asperity, 0.01, 5000, 1.0, &cy), "adhroll_cylinder_new_phase", "phase = 1");
+  fails(adhroll_cylinder_new_phase(h.asperity, 0.01, 5000, kNaN, &cy), "adhroll_cylinder_new_phase", "phase = nan");
+  fails(adhroll_cylinder_new_phase(h.asperity, 0.01, 5000, -0.5, &cy), "adhroll_cylinder_new_phase", "phase = -0.5");
+  fails(adhroll_cylinder_new_phase(nullptr, 0.01, 5000, 0.5, &cy), "adhroll_cylinder_new_phase", "asperity is NULL");
+  fails(adhroll_cylinder_new_phase(h.asperity, 0.01, 5000, 0.5, nullptr), "adhroll_cylinder_new_phase", "out");
+  CHECK(cy == nullptr);
+  REQUIRE(adhroll_cylinder_new_phase(h.asperity, 0.01, 5000, 0.25, &cy) == ADHROLL_OK);
+  fails(adhroll_cylinder_expected_state(cy, 9e-4, 0.0, 1, &out, nullptr, nullptr, nullptr, nullptr),
+        "adhroll_cylinder_expected_state", "lattice phase = 0.25");
+  fails(adhroll_cylinder_solve_load_ex(cy, 1e-4, 0.0, 1, 2, roots, &n), "adhroll_cylinder_solve_load_ex",
+        "lattice phase = 0.25");
+  CHECK(untouched());
+  adhroll_cylinder_free(cy);
+}
