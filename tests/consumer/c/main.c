@@ -169,6 +169,74 @@ static void cylinder(const adhroll_table* table) {
   adhroll_cylinder_free(c);
 }
 
+/* Gaussian heights, the lattice phase, how much the cylinder bobs, and the validity warnings. */
+static void rough_cylinder(const adhroll_table* table) {
+  adhroll_asperity* a = NULL;
+  adhroll_cylinder *c = NULL, *shifted = NULL, *none = NULL;
+  double P, Sr, Sn, E_P, E_Nr, E_Nl, E_Sr, E_Sn, roots[8], Pr, lo = 7.0, hi, phi_lo, phi_hi;
+  long long nr, nl;
+  size_t n = 0, i, length = 99;
+  int reached = 7;
+  char text[1024], small[8];
+  const double P_target = 1.25e-4, sigma = 1e-4;
+
+  CHECK(adhroll_asperity_bind(table, 0.01, 0.1, 0, &a) == ADHROLL_OK);
+  CHECK(adhroll_cylinder_new(a, 0.01, 5000, &c) == ADHROLL_OK);
+  CHECK(adhroll_cylinder_new_phase(a, 0.01, 5000, 0.5, &shifted) == ADHROLL_OK && shifted != NULL);
+
+  /* sigma 0 without the average: adhroll_cylinder_state's numbers, to the bit. */
+  CHECK(adhroll_cylinder_state(c, 9e-4, &P, &nr, &nl, &Sr, &Sn) == ADHROLL_OK);
+  CHECK(adhroll_cylinder_expected_state(c, 9e-4, 0.0, 0, &E_P, &E_Nr, &E_Nl, &E_Sr, &E_Sn) == ADHROLL_OK);
+  CHECK(E_P == P && E_Nr == (double)nr && E_Nl == (double)nl && E_Sr == Sr && E_Sn == Sn);
+  /* Gaussian heights: real counts, another load; the phase average too. */
+  CHECK(adhroll_cylinder_expected_state(c, 9e-4, sigma, 0, &E_P, &E_Nr, NULL, NULL, NULL) == ADHROLL_OK);
+  CHECK(E_P > 0.0 && E_P != P && E_Nr != floor(E_Nr));
+  CHECK(adhroll_cylinder_expected_state(c, 9e-4, 0.0, 1, &E_P, NULL, NULL, NULL, NULL) == ADHROLL_OK);
+  CHECK(E_P > 0.0 && E_P != P);
+  /* Every root of the expected load carries it (roots converge to about 2e-15 relative in c). */
+  CHECK(adhroll_cylinder_solve_load_ex(c, P_target, sigma, 0, 8, roots, &n) == ADHROLL_OK && n >= 1 && n <= 8);
+  for (i = 0; i < n && i < 8; ++i) {
+    CHECK(adhroll_cylinder_expected_state(c, roots[i], sigma, 0, &Pr, NULL, NULL, NULL, NULL) == ADHROLL_OK);
+    CHECK(close_rel(Pr, P_target, 1e-12));
+  }
+  /* Another phase moves the load. */
+  CHECK(adhroll_cylinder_state(shifted, 9e-4, &Pr, NULL, NULL, NULL, NULL) == ADHROLL_OK && Pr != P);
+
+  /* The phase range holds phase 0's roots. */
+  CHECK(adhroll_cylinder_phase_range(c, P_target, &reached, &lo, &hi, &phi_lo, &phi_hi) == ADHROLL_OK);
+  CHECK(reached == 1 && lo <= hi && phi_lo >= 0.0 && phi_lo < 1.0 && phi_hi >= 0.0 && phi_hi < 1.0);
+  CHECK(adhroll_cylinder_solve_load(c, P_target, 8, roots, &n) == ADHROLL_OK && n >= 1);
+  for (i = 0; i < n && i < 8; ++i) CHECK(lo <= roots[i] && roots[i] <= hi);
+
+  /* Warnings at the paper's Fig. 4 state: the spots (a ~ 3e-3 R) overlap at the pitch 2 pi/5000. */
+  CHECK(adhroll_cylinder_warnings(c, 9e-4, 0.0, text, sizeof text, &length) == ADHROLL_OK);
+  CHECK(length > 0 && length < sizeof text && strlen(text) == length && text[length - 1] == '\n');
+  CHECK(strstr(text, "contact spots wider than half the pitch") != NULL);
+  CHECK(adhroll_cylinder_warnings(c, 9e-4, 0.0, small, sizeof small, &length) == ADHROLL_OK);
+  CHECK(strlen(small) == sizeof small - 1 && strncmp(small, text, sizeof small - 1) == 0);
+
+  /* Failures write nothing. */
+  E_P = 7.0;
+  n = 99;
+  length = 99;
+  reached = 7;
+  expect_error(adhroll_cylinder_expected_state(c, NAN, sigma, 0, &E_P, NULL, NULL, NULL, NULL), ADHROLL_BAD_ARGUMENT,
+               "nan");
+  expect_error(adhroll_cylinder_expected_state(shifted, 9e-4, 0.0, 1, &E_P, NULL, NULL, NULL, NULL),
+               ADHROLL_BAD_ARGUMENT, "lattice phase = 0.5");
+  expect_error(adhroll_cylinder_solve_load_ex(c, P_target, -sigma, 0, 8, roots, &n), ADHROLL_BAD_ARGUMENT, "sigma/R");
+  expect_error(adhroll_cylinder_phase_range(c, NAN, &reached, &lo, NULL, NULL, NULL), ADHROLL_BAD_ARGUMENT, "nan");
+  expect_error(adhroll_cylinder_phase_range(NULL, P_target, &reached, NULL, NULL, NULL, NULL), ADHROLL_BAD_ARGUMENT,
+               "NULL");
+  expect_error(adhroll_cylinder_warnings(c, NAN, 0.0, text, sizeof text, &length), ADHROLL_BAD_ARGUMENT, "nan");
+  expect_error(adhroll_cylinder_new_phase(a, 0.01, 5000, 1.0, &none), ADHROLL_BAD_ARGUMENT, "phase = 1");
+  CHECK(E_P == 7.0 && n == 99 && length == 99 && reached == 7 && none == NULL);
+
+  adhroll_cylinder_free(shifted);
+  adhroll_cylinder_free(c);
+  adhroll_asperity_free(a);
+}
+
 int main(int argc, char** argv) {
   adhroll_table *embedded = NULL, *file = NULL, *none = NULL;
   printf("adhroll %s\n", adhroll_version());
@@ -185,6 +253,7 @@ int main(int argc, char** argv) {
   asperities(embedded);
   if (file) asperities(file);
   cylinder(embedded);
+  rough_cylinder(embedded);
   adhroll_table_free(embedded);
   adhroll_table_free(file);
   CHECK(adhroll_table_open(NULL, &embedded) == ADHROLL_OK);
