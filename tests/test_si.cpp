@@ -185,3 +185,68 @@ TEST_CASE("si::Cylinder: under a load, the smallest root unless P(c) first jumps
   CHECK_THAT(message_of([&] { si::Cylinder(s, R, 0); }), Contains("N = 0"));
   CHECK_THAT(message_of([&] { si::Cylinder(s, std::nan(""), 10); }), Contains("radius = nan m"));
 }
+
+TEST_CASE("si::Cylinder: the lattice phase, expected states, warnings and the phase range scale the R-unit calls",
+          "[si]") {
+  const double rho = 1e-6, R = 1e-4, E = 1e9, sigma = 1e-8;  // sigma/R = 1e-4
+  const si::Sphere s(rho, E, 1.0, 1e8);
+  const si::Cylinder cyl(s, R, 5000), shifted(s, R, 5000, 0.5);
+  const Asperity a = TableSet::embedded().asperity(s.gamma_over_p0rho(), s.p0_over_Estar());
+  const BasicCylinder<Asperity> ref(a, Geometry{rho / R, 5000});
+  const GaussianHeights h{sigma / R};
+  // Each SI value is an R-unit one times its scale: a few roundings (the same budget as the test above).
+  const double ulps = 8 * std::numeric_limits<double>::epsilon(), pen = 9e-8, c = pen / R;
+  CHECK((cyl.phase() == 0.0 && shifted.phase() == 0.5));
+
+  // sigma 0, no average: at_penetration's numbers, to the bit.
+  const si::CylinderState st = cyl.at_penetration(pen);
+  const si::ExpectedCylinderState e0 = cyl.expected_at_penetration(pen, 0.0);
+  CHECK((e0.load_per_ring == st.load_per_ring && e0.N_r == static_cast<double>(st.N_r) &&
+         e0.N_l == static_cast<double>(st.N_l) && e0.real_area_per_ring == st.real_area_per_ring &&
+         e0.nominal_area_per_ring == st.nominal_area_per_ring && e0.moment_per_ring == st.moment_per_ring));
+  const auto matches = [&](const si::ExpectedCylinderState& x, const MeanCylinderState& r) {
+    return close(x.load_per_ring, r.load_over_EstarR2 * E * R * R, ulps) &&
+           close(x.load_per_length, x.load_per_ring / cyl.ring_length(), ulps) && x.N_r == r.N_r && x.N_l == r.N_l &&
+           close(x.real_area_per_ring, r.real_area_over_R2 * R * R, ulps) &&
+           close(x.nominal_area_per_ring, r.nominal_area_over_R2 * R * R, ulps);
+  };
+  const si::ExpectedCylinderState g = cyl.expected_at_penetration(pen, sigma);
+  CHECK(matches(g, ref.state(c, h)));
+  CHECK(close(g.moment_per_ring, ref.moment_over_EstarR3(c, h) * E * R * R * R, ulps));
+  CHECK(matches(cyl.expected_at_penetration(pen, 0.0, true), ref.phase_average(c)));
+  CHECK(matches(cyl.expected_at_penetration(pen, sigma, true), ref.phase_average(c, h)));
+  CHECK(close(shifted.at_penetration(pen).load_per_ring, ref.with_phase(0.5).state(c).load_over_EstarR2 * E * R * R,
+              ulps));
+
+  // The warnings are the R-unit ones (dimensionless), single-level and Gaussian.
+  const auto same = [](const std::vector<Warning>& x, const std::vector<Warning>& y) {
+    if (x.size() != y.size()) return false;
+    for (std::size_t i = 0; i < x.size(); ++i)
+      if (x[i].message != y[i].message) return false;
+    return true;
+  };
+  CHECK((!cyl.warnings(pen).empty() && same(cyl.warnings(pen), ref.warnings(c))));
+  CHECK(same(cyl.warnings(pen, sigma), ref.warnings(c, h)));
+  CHECK(si::Cylinder(s, R, 1000).warnings(1e-8).empty());  // N = 1000, c = 1e-4 R: small spots, far apart
+
+  // The phase range: the R-unit range times R, under the same load per length.
+  const double W = 1e4, P = W * cyl.ring_length() / (E * R * R);
+  const si::PhaseRange r = cyl.phase_range(W);
+  const PhaseRange rr = ref.phase_range(P);
+  CHECK((r.reached && r.load_per_length == W && r.phase_at_min == rr.phase_at_min && r.phase_at_max == rr.phase_at_max));
+  CHECK((close(r.penetration_min, rr.c_min_over_R * R, ulps) && close(r.penetration_max, rr.c_max_over_R * R, ulps)));
+  CHECK((r.penetration_min <= cyl.at_load(W).penetration && cyl.at_load(W).penetration <= r.penetration_max));
+  CHECK(!cyl.phase_range(1e12).reached);
+
+  // Refusals name the SI value.
+  CHECK_THAT(message_of([&] { si::Cylinder(s, R, 5000, 1.0); }), Contains("lattice phase = 1"));
+  CHECK_THAT(message_of([&] { si::Cylinder(s, R, 5000, std::nan("")); }), Contains("phase = nan"));
+  CHECK_THAT(message_of([&] { cyl.expected_at_penetration(pen, -sigma); }), Contains("sigma = -1e-08 m"));
+  CHECK_THAT(message_of([&] { cyl.expected_at_penetration(std::nan(""), sigma); }), Contains("penetration = nan m"));
+  CHECK_THAT(message_of([&] { cyl.expected_at_penetration(9e-6, 1e-6); }),
+             Contains("penetration = 9e-06 m, sigma = 1e-06 m") && Contains("8 sigma/R"));
+  CHECK_THAT(message_of([&] { shifted.expected_at_penetration(pen, 0.0, true); }), Contains("lattice phase = 0.5"));
+  CHECK_THAT(message_of([&] { cyl.warnings(std::nan("")); }), Contains("penetration = nan m"));
+  CHECK_THAT(message_of([&] { cyl.warnings(pen, std::nan("")); }), Contains("sigma = nan m"));
+  CHECK_THAT(message_of([&] { cyl.phase_range(std::nan("")); }), Contains("load_per_length = nan N/m"));
+}

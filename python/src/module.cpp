@@ -278,7 +278,8 @@ adhroll::LoadSolutions solve(const PyCylinder& self, double P, const CylinderOpt
   return self.cylinder.solve_load(P, o.averaging());
 }
 
-py::dict si_state_dict(const adhroll::si::CylinderState& s) {
+template <class State>  // si::CylinderState, or ExpectedCylinderState (real counts)
+py::dict si_state_dict(const State& s) {
   py::dict d;
   d["penetration"] = s.penetration;
   d["load_per_ring"] = s.load_per_ring;
@@ -531,8 +532,18 @@ void bind_si(py::module_& m) {
       .def("rolling_resistance", &Cylinder::rolling_resistance, py::arg("load_per_length"), py::arg("sigma") = 0.0,
            "mu_r = M/(P R) at a load per length [N/m].")
       .def(
-          "warnings", [](const Cylinder& c, double pen) { return messages(c.warnings(pen)); }, py::arg("penetration"),
-          "The model assumptions stretched at a penetration [m], as messages: empty when nothing is stretched.")
+          "expected_at_penetration",
+          [](const Cylinder& c, double pen, double sigma, bool avg) {
+            return si_state_dict(c.expected_at_penetration(pen, sigma, avg));
+          },
+          py::arg("penetration"), py::arg("sigma"), py::arg("phase_average") = false,
+          "at_penetration's keys with load, counts (floats) and areas as expectations over Gaussian heights of "
+          "r.m.s. sigma [m] (> 0; 0: single level), averaged over the lattice phase with phase_average=True.")
+      .def(
+          "warnings", [](const Cylinder& c, double pen, double sigma) { return messages(c.warnings(pen, sigma)); },
+          py::arg("penetration"), py::arg("sigma") = 0.0,
+          "The model assumptions stretched at a penetration [m] (sigma [m] > 0: the r.m.s. spot over Gaussian "
+          "heights), as messages: empty when nothing is stretched.")
       .def(
           "phase_range",
           [](const Cylinder& c, double W) {

@@ -515,3 +515,35 @@ def test_bad_phases_raise_value_error_naming_the_value(asp, cyl):
         cyl.phase_range(math.nan)
     with pytest.raises(ValueError, match="nan"):
         cyl.load(math.nan, heights="gaussian", sigma_over_R=SIGMA)
+
+
+def test_si_cylinder_phase_expected_states_warnings_and_phase_range(asp, cyl):
+    # Fig. 4's cylinder in SI: rho = 1 um, R = 100 um, N = 5000 (the cyl fixture's material and geometry).
+    tip = adhroll.si.Sphere(radius=1e-6, elastic_modulus=1e9, work_of_adhesion=1.0, cohesive_stress=1e8)
+    R, E, pen, sigma = 1e-4, 1e9, 9e-8, 1e-8
+    si = adhroll.si.Cylinder(tip, radius=R, N=5000)
+    assert si.phase == 0.0 and adhroll.si.Cylinder(tip, radius=R, N=5000, phase=0.5).phase == 0.5
+    e = si.expected_at_penetration(pen, sigma)
+    ref = cyl.state(pen / R, sigma / R, heights="gaussian")
+    assert set(e) == set(si.at_penetration(pen)) and type(e["N_r"]) is float
+    # The R-unit value times E* R^2 (R^2): a few roundings.
+    assert e["load_per_ring"] == pytest.approx(ref["P"] * E * R ** 2, rel=1e-15)
+    assert e["real_area_per_ring"] == pytest.approx(ref["S_r"] * R ** 2, rel=1e-15)
+    assert (e["N_r"], e["N_l"]) == (ref["N_r"], ref["N_l"])
+    avg = si.expected_at_penetration(pen, 0.0, phase_average=True)
+    assert avg["load_per_ring"] == pytest.approx(cyl.load(pen / R, phase_average=True) * E * R ** 2, rel=1e-15)
+    single = si.expected_at_penetration(pen, 0.0)
+    assert single == {k: float(v) if k in ("N_r", "N_l") else v for k, v in si.at_penetration(pen).items()}
+    assert si.warnings(pen) == cyl.warnings(pen / R) != []
+    assert si.warnings(pen, sigma) == cyl.warnings(pen / R, sigma / R, heights="gaussian")
+    W = 1e4
+    r = si.phase_range(W)
+    assert r["reached"] and r["penetration_min"] <= si.at_load(W)["penetration"] <= r["penetration_max"]
+    with pytest.raises(ValueError, match=re.escape("sigma = -1e-08 m")):
+        si.expected_at_penetration(pen, -sigma)
+    with pytest.raises(ValueError, match="lattice phase = 0.5"):
+        adhroll.si.Cylinder(tip, radius=R, N=5000, phase=0.5).expected_at_penetration(pen, 0.0, phase_average=True)
+    with pytest.raises(ValueError, match="phase = 1"):
+        adhroll.si.Cylinder(tip, radius=R, N=5000, phase=1.0)
+    with pytest.raises(ValueError, match="penetration = nan m"):
+        si.warnings(math.nan)

@@ -197,9 +197,31 @@ CylinderState Cylinder::at_penetration(double pen, double sigma) const {
   return state_at(pen / R_, sigma);
 }
 
-std::vector<Warning> Cylinder::warnings(double pen) const {
+namespace {
+/// Runs f, an R-unit call at penetration pen with heights sigma, with its errors prefixed by the SI values.
+template <class F>
+auto in_si(double pen, double sigma, F&& f) {
+  try {
+    return f();
+  } catch (const Error& e) {
+    throw Error(e.kind(), "si::Cylinder: penetration = " + with_unit(pen, "m") + ", sigma = " + with_unit(sigma, "m") +
+                              ": " + e.what());
+  }
+}
+}  // namespace
+
+ExpectedCylinderState Cylinder::expected_at_penetration(double pen, double sigma, bool phase_average) const {
   check_cylinder_penetration(pen, max_penetration());
-  return cyl_->warnings(pen / R_, 0.0);
+  check_sigma(sigma);
+  const double c = pen / R_;
+  const MeanCylinderState s = in_si(pen, sigma, [&] { return cyl_->mean_state(c, {sigma / R_, phase_average}); });
+  return scaled<ExpectedCylinderState>(s, c, sigma);
+}
+
+std::vector<Warning> Cylinder::warnings(double pen, double sigma) const {
+  check_cylinder_penetration(pen, max_penetration());
+  check_sigma(sigma);
+  return in_si(pen, sigma, [&] { return cyl_->warnings(pen / R_, sigma / R_); });
 }
 
 PhaseRange Cylinder::phase_range(double W) const {
@@ -220,9 +242,14 @@ PhaseRange Cylinder::phase_range(double W) const {
 }
 
 CylinderState Cylinder::state_at(double c, double sigma) const {
-  const adhroll::CylinderState s = cyl_->state(c);
+  return scaled<CylinderState>(cyl_->state(c), c, sigma);
+}
+
+/// An R-unit state (CylinderState or MeanCylinderState) at c/R in SI units, with the moment for heights sigma [m].
+template <class Out, class In>
+Out Cylinder::scaled(const In& s, double c, double sigma) const {
   const double l = ring_length(), R2 = R_ * R_;
-  CylinderState out;
+  Out out;
   out.penetration = c * R_;
   out.load_per_ring = s.load_over_EstarR2 * Estar_ * R2;
   out.load_per_length = out.load_per_ring / l;

@@ -113,6 +113,19 @@ struct CylinderState {
   double nominal_area_per_ring = 0;  ///< S_n, m^2
 };
 
+/// A rough cylinder's state as expectations over Gaussian asperity heights, or averages over the lattice phase
+/// (docs/model.md §8), SI units: CylinderState with real counts.
+struct ExpectedCylinderState {
+  double penetration = 0;            ///< c of the central asperity (the heights' mean level), m
+  double load_per_ring = 0;          ///< expected P, N
+  double load_per_length = 0;        ///< P/l, N/m
+  double moment_per_ring = 0;        ///< M, N m
+  double moment_per_length = 0;      ///< M/l, N m/m
+  double N_r = 0, N_l = 0;           ///< expected interacting neighbours, approaching and leaving
+  double real_area_per_ring = 0;     ///< S_r, m^2
+  double nominal_area_per_ring = 0;  ///< S_n, m^2
+};
+
 /// How much a cylinder rolling steadily under a load bobs (docs/model.md §8): the lowest and the highest
 /// penetration that carries the load over every phase of the asperity lattice.
 struct PhaseRange {
@@ -153,12 +166,20 @@ class Cylinder {
   /// Rolling-resistance coefficient mu_r = M/(P R) at that state (M of docs/model.md §7), dimensionless.
   double rolling_resistance(double load_per_length, double sigma = 0.0) const;
 
+  /// Load, counts and areas at penetration c [m] as expectations over independent Gaussian asperity heights of
+  /// r.m.s. sigma [m] (sigma > 0; c + 8 sigma must not exceed max_penetration()), or single-level for sigma = 0;
+  /// with phase_average, averaged over the lattice phase (refused on a cylinder at a phase other than 0). The
+  /// moment is at_penetration(c, sigma)'s; with sigma = 0 and no average every value is at_penetration()'s.
+  /// Throws adhroll::Error naming the value.
+  ExpectedCylinderState expected_at_penetration(double penetration, double sigma, bool phase_average = false) const;
+
   /// The model assumptions the state at penetration c [m] stretches (adhroll/cylinder.hpp's Warning, with
-  /// dimensionless values and limits: a/R against l/(2R), a/rho against 0.2, |c^l|/R against 0.01), for the
-  /// single-level heights at_penetration() uses for the load; empty when nothing is stretched. Throws
-  /// adhroll::Error naming the penetration as at_penetration() does.
-  std::vector<Warning> warnings(double penetration) const;
-  /// The range of the penetrations that carry a load per length [N/m] (finite) over every lattice phase.
+  /// dimensionless values and limits: a/R against l/(2R), a/rho against 0.2, |c^l|/R against 0.01); empty when
+  /// nothing is stretched. sigma = 0: the single-level spots; sigma > 0 [m]: the r.m.s. spot over Gaussian
+  /// heights, as expected_at_penetration() has them. Throws adhroll::Error naming the value.
+  std::vector<Warning> warnings(double penetration, double sigma = 0.0) const;
+  /// The range of the single-level penetrations that carry a load per length [N/m] (finite) over every lattice
+  /// phase (about 40 load solves).
   PhaseRange phase_range(double load_per_length) const;
 
   /// The bound model in R units.
@@ -166,6 +187,8 @@ class Cylinder {
 
  private:
   CylinderState state_at(double c_over_R, double sigma) const;
+  template <class Out, class In>
+  Out scaled(const In& r_units, double c_over_R, double sigma) const;
   Sphere sphere_;
   std::shared_ptr<const detail::AnyCylinder> cyl_;
   double R_, Estar_;
