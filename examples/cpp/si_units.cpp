@@ -20,5 +20,10 @@ int main() {
               s.load_per_length, s.penetration, s.moment_per_length, s.N_r, s.N_l);
   std::printf("rolling-resistance coefficient mu_r = M/(P R) = %.4g (single-level), %.4g (sigma = 1 um)\n",
               roller.rolling_resistance(1e4), roller.rolling_resistance(1e4, /*sigma*/ 1e-6));
+  // Tip heights Gaussian (sigma = 10 nm) in the load too; how much the roller bobs; the stretched assumptions.
+  const si::ExpectedCylinderState g = roller.expected_at_penetration(s.penetration, /*sigma*/ 1e-8);
+  const si::PhaseRange bob = roller.phase_range(1e4);
+  std::printf("expected load %.4g N/m there; rolling, it bobs by %.3g m; %zu model assumptions stretched\n",
+              g.load_per_length, bob.penetration_max - bob.penetration_min, roller.warnings(s.penetration).size());
   return 0;
 }

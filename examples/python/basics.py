@@ -19,6 +19,13 @@ for x in (-0.012, -0.005, -0.015, -0.02):
 cyl = adhroll.Cylinder(asp, rho_over_R=0.01, N=5000)
 for s in cyl.solve_load(1.25e-4):             # every state with P(c) = P, in R units
     print(f"c/R = {s['c']:.5g}: N_r = {s['N_r']}, N_l = {s['N_l']}, M = {s['M']:.4g}")
+# Gaussian asperity heights (sigma/R = 1e-4) in the load, the lattice phase, and the model's validity limits.
+print("expected P(9e-4) =", cyl.load(9e-4, heights="gaussian", sigma_over_R=1e-4),
+      "phase-averaged:", cyl.load(9e-4, phase_average=True))
+r = cyl.phase_range(1.25e-4)                  # how much it bobs rolling under that load
+print(f"c/R between {r['c_min']:.6g} and {r['c_max']:.6g} over the lattice phase")
+for w in cyl.warnings(9e-4):                  # each assumption this state stretches ([] if none)
+    print("warning:", w)
 
 tip = adhroll.si.Sphere(radius=1e-6, elastic_modulus=1e9, work_of_adhesion=1.0, cohesive_stress=1e8)
 print(f"pull-off {tip.pull_off_force:.4g} N, loss per cycle {tip.loss_per_cycle:.4g} J,",
