@@ -248,34 +248,50 @@ py::list messages(const std::vector<adhroll::Warning>& warnings) {
 /// {c, P, N_r, N_l, S_r, S_n, M} at c/R, as `adhroll cylinder --c` prints them: the counts are ints for
 /// single-level heights at one phase, floats for expectations or phase averages. (The command line's "warnings"
 /// are Cylinder.warnings(), so that a state keeps exactly these keys.)
+template <class State>  // CylinderState (int counts) or MeanCylinderState (real counts)
+py::dict state_dict(const State& s, double M) {
+  py::dict d;
+  d["c"] = s.c_over_R;
+  d["P"] = s.load_over_EstarR2;
+  d["N_r"] = s.N_r;
+  d["N_l"] = s.N_l;
+  d["S_r"] = s.real_area_over_R2;
+  d["S_n"] = s.nominal_area_over_R2;
+  d["M"] = M;
+  return d;
+}
+
 py::dict state_dict(const PyCylinder& self, double c, const CylinderOptions& o) {
   const adhroll::detail::Averaging avg = o.averaging();
-  py::dict d;
-  if (avg.single()) {
-    const adhroll::CylinderState s = self.cylinder.state(c);
-    d["c"] = s.c_over_R;
-    d["P"] = s.load_over_EstarR2;
-    d["N_r"] = s.N_r;
-    d["N_l"] = s.N_l;
-    d["S_r"] = s.real_area_over_R2;
-    d["S_n"] = s.nominal_area_over_R2;
-  } else {
-    const adhroll::MeanCylinderState s = self.cylinder.mean_state(c, avg);
-    d["c"] = s.c_over_R;
-    d["P"] = s.load_over_EstarR2;
-    d["N_r"] = s.N_r;
-    d["N_l"] = s.N_l;
-    d["S_r"] = s.real_area_over_R2;
-    d["S_n"] = s.nominal_area_over_R2;
-  }
-  d["M"] = self.cylinder.moment_over_EstarR3(c, o.sigma_over_R);
-  return d;
+  const double M = self.cylinder.moment_over_EstarR3(c, o.sigma_over_R);
+  return avg.single() ? state_dict(self.cylinder.state(c), M) : state_dict(self.cylinder.mean_state(c, avg), M);
+}
+
+/// f() with the GIL released (f touches no Python object).
+template <class F>
+auto without_gil(F&& f) {
+  py::gil_scoped_release nogil;
+  return f();
 }
 
 /// The roots (or gaps) of the load the options choose, solved without the GIL.
 adhroll::LoadSolutions solve(const PyCylinder& self, double P, const CylinderOptions& o) {
-  py::gil_scoped_release nogil;
-  return self.cylinder.solve_load(P, o.averaging());
+  return without_gil([&] { return self.cylinder.solve_load(P, o.averaging()); });
+}
+
+/// A phase range as {load, reached, lowest, highest, phase_at_min, phase_at_max} under the given key names; the
+/// last four are None when no phase reaches the load.
+using Entry = std::pair<const char*, double>;
+py::dict range_dict(bool reached, Entry load, Entry lowest, Entry highest, double phase_at_min, double phase_at_max) {
+  const auto value = [&](double v) { return reached ? py::object(py::float_(v)) : py::object(py::none()); };
+  py::dict d;
+  d[load.first] = load.second;
+  d["reached"] = reached;
+  d[lowest.first] = value(lowest.second);
+  d[highest.first] = value(highest.second);
+  d["phase_at_min"] = value(phase_at_min);
+  d["phase_at_max"] = value(phase_at_max);
+  return d;
 }
 
 template <class State>  // si::CylinderState, or ExpectedCylinderState (real counts)
@@ -451,20 +467,9 @@ void bind_cylinder(py::module_& m) {
       .def(
           "phase_range",
           [](const PyCylinder& self, double P) {
-            adhroll::PhaseRange r;
-            {
-              py::gil_scoped_release nogil;
-              r = self.cylinder.phase_range(P);
-            }
-            const auto value = [&](double v) { return r.reached ? py::object(py::float_(v)) : py::object(py::none()); };
-            py::dict d;
-            d["P"] = r.load_over_EstarR2;
-            d["reached"] = r.reached;
-            d["c_min"] = value(r.c_min_over_R);
-            d["c_max"] = value(r.c_max_over_R);
-            d["phase_at_min"] = value(r.phase_at_min);
-            d["phase_at_max"] = value(r.phase_at_max);
-            return d;
+            const adhroll::PhaseRange r = without_gil([&] { return self.cylinder.phase_range(P); });
+            return range_dict(r.reached, {"P", r.load_over_EstarR2}, {"c_min", r.c_min_over_R}, {"c_max", r.c_max_over_R},
+                              r.phase_at_min, r.phase_at_max);
           },
           py::arg("P"),
           "How much the cylinder bobs rolling under P: {P, reached, c_min, c_max, phase_at_min, phase_at_max}, the "
@@ -547,20 +552,9 @@ void bind_si(py::module_& m) {
       .def(
           "phase_range",
           [](const Cylinder& c, double W) {
-            adhroll::si::PhaseRange r;
-            {
-              py::gil_scoped_release nogil;
-              r = c.phase_range(W);
-            }
-            const auto value = [&](double v) { return r.reached ? py::object(py::float_(v)) : py::object(py::none()); };
-            py::dict d;
-            d["load_per_length"] = r.load_per_length;
-            d["reached"] = r.reached;
-            d["penetration_min"] = value(r.penetration_min);
-            d["penetration_max"] = value(r.penetration_max);
-            d["phase_at_min"] = value(r.phase_at_min);
-            d["phase_at_max"] = value(r.phase_at_max);
-            return d;
+            const adhroll::si::PhaseRange r = without_gil([&] { return c.phase_range(W); });
+            return range_dict(r.reached, {"load_per_length", r.load_per_length}, {"penetration_min", r.penetration_min},
+                              {"penetration_max", r.penetration_max}, r.phase_at_min, r.phase_at_max);
           },
           py::arg("load_per_length"),
           "How much the cylinder bobs rolling under a load per length [N/m]: {load_per_length, reached, "
