@@ -11,6 +11,7 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <cmath>
 #include <cstddef>
 #include <optional>
 #include <string>
@@ -18,6 +19,7 @@
 #include <vector>
 
 #include "adhroll/detail/any_model.hpp"
+#include "adhroll/detail/check.hpp"
 #include "adhroll/si.hpp"
 #include "adhroll/table.hpp"
 #include "adhroll/version.hpp"
@@ -201,22 +203,53 @@ py::object contact_step(PyContact& self, py::handle c) {
   return py::make_tuple(std::move(q), std::move(a));
 }
 
-/// adhroll.Cylinder. Its options live in one struct so that new keyword arguments (height distributions,
-/// the lattice phase) are added in one place; results are built by state_dict().
+/// adhroll.Cylinder's options: its geometry, fixed at construction, and the keywords of each call (heights,
+/// sigma_over_R, phase_average, as the command line's --heights, --sigma-over-R and --phase-average), in one
+/// struct so that a new option is added in one place; every state is built from them by state_dict().
 struct CylinderOptions {
   double rho_over_R = 0;
   long long N = 0;
+  double phase = 0;            ///< the lattice phase in [0, 1): asperities at angles (i + phase) 2 pi/N
+  bool gaussian = false;       ///< heights="gaussian": P, S_r, S_n, N_r, N_l are expectations over the heights
+  double sigma_over_R = 0;     ///< the heights' r.m.s.; with heights="single" only the moment uses it
+  bool phase_average = false;  ///< P, S_r, S_n, N_r, N_l averaged over the lattice phase
+  /// How the load, areas and counts are evaluated.
+  adhroll::detail::Averaging averaging() const { return {gaussian ? sigma_over_R : 0.0, phase_average}; }
 };
 
 struct PyCylinder {
   PyCylinder(const PyAsperity& a, const CylinderOptions& o)
-      : options(o), cylinder(a.model, adhroll::Geometry{o.rho_over_R, o.N}) {}
+      : options(o), cylinder(a.model, adhroll::Geometry{o.rho_over_R, o.N, o.phase}) {}
   CylinderOptions options;
   AnyCylinder cylinder;
 };
 
-py::dict state_dict(const PyCylinder& self, double c, double sigma) {
-  const adhroll::CylinderState s = self.cylinder.state(c);
+/// The cylinder's options with one call's keywords, all checked before anything is computed.
+CylinderOptions call_options(const PyCylinder& self, const std::string& heights, double sigma, bool phase_average) {
+  CylinderOptions o = self.options;
+  if (heights != "single" && heights != "gaussian")
+    bad_value("heights = '" + heights + "' is invalid: it must be 'single' or 'gaussian'");
+  o.gaussian = heights == "gaussian";
+  if (o.gaussian && !(std::isfinite(sigma) && sigma > 0.0))
+    bad_value("sigma_over_R = " + adhroll::detail::format_double(sigma) +
+              " is invalid with heights='gaussian': it must be finite and > 0");
+  o.sigma_over_R = sigma;
+  o.phase_average = phase_average;
+  self.cylinder.check({sigma, phase_average});  // sigma >= 0; the phase average only at phase 0
+  return o;
+}
+
+py::list messages(const std::vector<adhroll::Warning>& warnings) {
+  py::list out;
+  for (const adhroll::Warning& w : warnings) out.append(w.message);
+  return out;
+}
+
+/// {c, P, N_r, N_l, S_r, S_n, M} at c/R, as `adhroll cylinder --c` prints them: the counts are ints for
+/// single-level heights at one phase, floats for expectations or phase averages. (The command line's "warnings"
+/// are Cylinder.warnings(), so that a state keeps exactly these keys.)
+template <class State>  // CylinderState (int counts) or MeanCylinderState (real counts)
+py::dict state_dict(const State& s, double M) {
   py::dict d;
   d["c"] = s.c_over_R;
   d["P"] = s.load_over_EstarR2;
@@ -224,11 +257,45 @@ py::dict state_dict(const PyCylinder& self, double c, double sigma) {
   d["N_l"] = s.N_l;
   d["S_r"] = s.real_area_over_R2;
   d["S_n"] = s.nominal_area_over_R2;
-  d["M"] = self.cylinder.moment_over_EstarR3(c, sigma);
+  d["M"] = M;
   return d;
 }
 
-py::dict si_state_dict(const adhroll::si::CylinderState& s) {
+py::dict state_dict(const PyCylinder& self, double c, const CylinderOptions& o) {
+  const adhroll::detail::Averaging avg = o.averaging();
+  const double M = self.cylinder.moment_over_EstarR3(c, o.sigma_over_R);
+  return avg.single() ? state_dict(self.cylinder.state(c), M) : state_dict(self.cylinder.mean_state(c, avg), M);
+}
+
+/// f() with the GIL released (f touches no Python object).
+template <class F>
+auto without_gil(F&& f) {
+  py::gil_scoped_release nogil;
+  return f();
+}
+
+/// The roots (or gaps) of the load the options choose, solved without the GIL.
+adhroll::LoadSolutions solve(const PyCylinder& self, double P, const CylinderOptions& o) {
+  return without_gil([&] { return self.cylinder.solve_load(P, o.averaging()); });
+}
+
+/// A phase range as {load, reached, lowest, highest, phase_at_min, phase_at_max} under the given key names; the
+/// last four are None when no phase reaches the load.
+using Entry = std::pair<const char*, double>;
+py::dict range_dict(bool reached, Entry load, Entry lowest, Entry highest, double phase_at_min, double phase_at_max) {
+  const auto value = [&](double v) { return reached ? py::object(py::float_(v)) : py::object(py::none()); };
+  py::dict d;
+  d[load.first] = load.second;
+  d["reached"] = reached;
+  d[lowest.first] = value(lowest.second);
+  d[highest.first] = value(highest.second);
+  d["phase_at_min"] = value(phase_at_min);
+  d["phase_at_max"] = value(phase_at_max);
+  return d;
+}
+
+template <class State>  // si::CylinderState, or ExpectedCylinderState (real counts)
+py::dict si_state_dict(const State& s) {
   py::dict d;
   d["penetration"] = s.penetration;
   d["load_per_ring"] = s.load_per_ring;
@@ -319,23 +386,38 @@ void bind_asperities(py::module_& m) {
 }
 
 void bind_cylinder(py::module_& m) {
+  // The keywords that choose how the load, areas and counts are evaluated (call_options()).
+  const auto heights = py::arg("heights") = "single";
+  const auto average = py::arg("phase_average") = false;
   py::class_<PyCylinder>(m, "Cylinder", "A rough cylinder of N asperities per cross-section (R units, per row).")
-      .def(py::init([](const PyAsperity& a, double rho_over_R, long long N) {
-             return new PyCylinder(a, CylinderOptions{rho_over_R, N});
+      .def(py::init([](const PyAsperity& a, double rho_over_R, long long N, double phase) {
+             return new PyCylinder(a, CylinderOptions{rho_over_R, N, phase});
            }),
-           py::arg("asperity"), py::arg("rho_over_R"), py::arg("N"))
+           py::arg("asperity"), py::arg("rho_over_R"), py::arg("N"), py::arg("phase") = 0.0,
+           "phase in [0, 1): the asperities sit at angles (i + phase) 2 pi/N from the bottom (0: one at the bottom).")
       .def_property_readonly("rho_over_R", [](const PyCylinder& c) { return c.options.rho_over_R; })
       .def_property_readonly("N", [](const PyCylinder& c) { return c.options.N; })
+      .def_property_readonly("phase", [](const PyCylinder& c) { return c.options.phase; })
       .def_property_readonly("c_r", [](const PyCylinder& c) { return c.cylinder.c_r_over_R(); })
       .def_property_readonly("c_l", [](const PyCylinder& c) { return c.cylinder.c_l_over_R(); })
       .def_property_readonly("max_c", [](const PyCylinder& c) { return c.cylinder.max_c_over_R(); })
       .def_property_readonly("dw", [](const PyCylinder& c) { return c.cylinder.dw_over_EstarR3(); })
+      .def_property_readonly("scene_warnings", [](const PyCylinder& c) { return messages(c.cylinder.scene_warnings()); },
+                             "The warnings that hold at every c (the geometry's own: a long adhesive range).")
       .def(
           "load",
-          [](const PyCylinder& self, py::handle c) {
-            return map_each(c, "c_over_R", [&](double x) { return self.cylinder.load_over_EstarR2(x); });
+          [](const PyCylinder& self, py::handle c, const std::string& h, double sigma, bool avg) {
+            const CylinderOptions o = call_options(self, h, sigma, avg);
+            if (!o.gaussian && sigma != 0.0)
+              bad_value("sigma_over_R = " + adhroll::detail::format_double(sigma) +
+                        " does not change the load with heights='single' (only the moment uses it): pass "
+                        "heights='gaussian' for the expected load");
+            const adhroll::detail::Averaging a = o.averaging();
+            return map_each(c, "c_over_R", [&](double x) { return self.cylinder.load_over_EstarR2(x, a); });
           },
-          py::arg("c_over_R"), "P/(E* R^2) at c/R.")
+          py::arg("c_over_R"), py::kw_only(), heights, py::arg("sigma_over_R") = 0.0, average,
+          "P/(E* R^2) at c/R: single-level, expected over Gaussian heights (heights='gaussian'), and/or averaged "
+          "over the lattice phase (phase_average=True).")
       .def(
           "moment",
           [](const PyCylinder& self, py::handle c, double sigma) {
@@ -343,23 +425,28 @@ void bind_cylinder(py::module_& m) {
           },
           py::arg("c_over_R"), py::arg("sigma_over_R") = 0.0,
           "M/(E* R^3) at c/R: single-level heights for sigma_over_R = 0, Gaussian for > 0.")
-      .def("state", &state_dict, py::arg("c_over_R"), py::arg("sigma_over_R") = 0.0,
-           "{c, P, N_r, N_l, S_r, S_n, M} at c/R.")
+      .def(
+          "state",
+          [](const PyCylinder& self, double c, double sigma, const std::string& h, bool avg) {
+            return state_dict(self, c, call_options(self, h, sigma, avg));
+          },
+          py::arg("c_over_R"), py::arg("sigma_over_R") = 0.0, py::kw_only(), heights, average,
+          "{c, P, N_r, N_l, S_r, S_n, M} at c/R (as adhroll cylinder --c; its warnings are warnings()).")
       .def(
           "solve_load",
-          [](const PyCylinder& self, double P, double sigma) {
-            const adhroll::LoadSolutions sol = self.cylinder.solve_load(P);
+          [](const PyCylinder& self, double P, double sigma, const std::string& h, bool avg) {
+            const CylinderOptions o = call_options(self, h, sigma, avg);
             py::list out;
-            for (double c : sol.c_over_R) out.append(state_dict(self, c, sigma));
+            for (double c : solve(self, P, o).c_over_R) out.append(state_dict(self, c, o));
             return out;
           },
-          py::arg("P"), py::arg("sigma_over_R") = 0.0,
+          py::arg("P"), py::arg("sigma_over_R") = 0.0, py::kw_only(), heights, average,
           "Every state with P(c) = P, ascending in c (an empty list: never reached; see load_gaps).")
       .def(
           "load_gaps",
-          [](const PyCylinder& self, double P) {
+          [](const PyCylinder& self, double P, const std::string& h, double sigma, bool avg) {
             py::list out;
-            for (const adhroll::LoadGap& g : self.cylinder.solve_load(P).gaps) {
+            for (const adhroll::LoadGap& g : solve(self, P, call_options(self, h, sigma, avg)).gaps) {
               py::dict d;
               d["c"] = g.c_over_R;
               d["P_below"] = g.load_below_over_EstarR2;
@@ -368,7 +455,25 @@ void bind_cylinder(py::module_& m) {
             }
             return out;
           },
-          py::arg("P"), "Every jump of P(c) over P: {c, P_below, P_above}.");
+          py::arg("P"), py::kw_only(), heights, py::arg("sigma_over_R") = 0.0, average,
+          "Every jump of P(c) over P: {c, P_below, P_above}.")
+      .def(
+          "warnings",
+          [](const PyCylinder& self, double c, double sigma, const std::string& h, bool avg) {
+            return messages(self.cylinder.warnings(c, call_options(self, h, sigma, avg).averaging().sigma_over_R));
+          },
+          py::arg("c_over_R"), py::arg("sigma_over_R") = 0.0, py::kw_only(), heights, average,
+          "The model assumptions stretched at c/R, as messages (the command line's \"warnings\" for the same arguments): empty when nothing is stretched.")
+      .def(
+          "phase_range",
+          [](const PyCylinder& self, double P) {
+            const adhroll::PhaseRange r = without_gil([&] { return self.cylinder.phase_range(P); });
+            return range_dict(r.reached, {"P", r.load_over_EstarR2}, {"c_min", r.c_min_over_R}, {"c_max", r.c_max_over_R},
+                              r.phase_at_min, r.phase_at_max);
+          },
+          py::arg("P"),
+          "How much the cylinder bobs rolling under P: {P, reached, c_min, c_max, phase_at_min, phase_at_max}, the "
+          "lowest and highest single-level root over every lattice phase (None when no phase reaches P).");
 }
 
 void bind_si(py::module_& m) {
@@ -414,8 +519,10 @@ void bind_si(py::module_& m) {
 
   using adhroll::si::Cylinder;
   py::class_<Cylinder>(si, "Cylinder", "A rough cylinder in SI units; a ring is one row of N asperities.")
-      .def(py::init<const Sphere&, double, long long>(), py::arg("asperity"), py::arg("radius"), py::arg("N"))
+      .def(py::init<const Sphere&, double, long long, double>(), py::arg("asperity"), py::arg("radius"), py::arg("N"),
+           py::arg("phase") = 0.0, "phase in [0, 1): the asperities sit at angles (i + phase) 2 pi/N from the bottom.")
       .def_property_readonly("radius", &Cylinder::radius)
+      .def_property_readonly("phase", &Cylinder::phase)
       .def_property_readonly("N", &Cylinder::asperities_per_ring)
       .def_property_readonly("ring_length", &Cylinder::ring_length)
       .def_property_readonly("max_penetration", &Cylinder::max_penetration)
@@ -429,6 +536,29 @@ void bind_si(py::module_& m) {
           "The first equilibrium reached when lowered under load_per_length [N/m] (the smallest root).")
       .def("rolling_resistance", &Cylinder::rolling_resistance, py::arg("load_per_length"), py::arg("sigma") = 0.0,
            "mu_r = M/(P R) at a load per length [N/m].")
+      .def(
+          "expected_at_penetration",
+          [](const Cylinder& c, double pen, double sigma, bool avg) {
+            return si_state_dict(c.expected_at_penetration(pen, sigma, avg));
+          },
+          py::arg("penetration"), py::arg("sigma"), py::arg("phase_average") = false,
+          "at_penetration's keys with load, counts (floats) and areas as expectations over Gaussian heights of "
+          "r.m.s. sigma [m] (> 0; 0: single level), averaged over the lattice phase with phase_average=True.")
+      .def(
+          "warnings", [](const Cylinder& c, double pen, double sigma) { return messages(c.warnings(pen, sigma)); },
+          py::arg("penetration"), py::arg("sigma") = 0.0,
+          "The model assumptions stretched at a penetration [m] (sigma [m] > 0: the r.m.s. spot over Gaussian "
+          "heights), as messages: empty when nothing is stretched.")
+      .def(
+          "phase_range",
+          [](const Cylinder& c, double W) {
+            const adhroll::si::PhaseRange r = without_gil([&] { return c.phase_range(W); });
+            return range_dict(r.reached, {"load_per_length", r.load_per_length}, {"penetration_min", r.penetration_min},
+                              {"penetration_max", r.penetration_max}, r.phase_at_min, r.phase_at_max);
+          },
+          py::arg("load_per_length"),
+          "How much the cylinder bobs rolling under a load per length [N/m]: {load_per_length, reached, "
+          "penetration_min, penetration_max, phase_at_min, phase_at_max} over every lattice phase (None: never reached).")
       .def(
           "load_per_length",
           [](const Cylinder& c, py::handle pen) {

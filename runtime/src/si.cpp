@@ -153,13 +153,14 @@ SphereState Sphere::step(ContactHistory& h, double pen) const {
 // Cylinder
 
 namespace {
-std::shared_ptr<const detail::AnyCylinder> bind_cylinder(const Sphere& s, double R, long long N) {
+std::shared_ptr<const detail::AnyCylinder> bind_cylinder(const Sphere& s, double R, long long N, double phase) {
   require_positive_si("si::Cylinder", "radius", R, "m");
   const std::string args = "si::Cylinder(radius = " + with_unit(R, "m") + ", N = " + std::to_string(N) +
+                           (phase != 0.0 ? ", phase = " + format_double(phase) : std::string()) +
                            ", asperity radius = " + with_unit(s.radius(), "m") + ")";
   checked_scale(args, "E* R^3 (the moment scale, N m)", s.elastic_modulus() * R * R * R);
   try {
-    return std::make_shared<const detail::AnyCylinder>(s.model(), Geometry{s.radius() / R, N});
+    return std::make_shared<const detail::AnyCylinder>(s.model(), Geometry{s.radius() / R, N, phase});
   } catch (const Error& e) {
     throw Error(e.kind(), args + ": " + e.what());
   }
@@ -171,26 +172,84 @@ void check_sigma(double sigma) {
 }
 }  // namespace
 
-Cylinder::Cylinder(const Sphere& asperity, double radius, long long N)
-    : sphere_(asperity), cyl_(bind_cylinder(asperity, radius, N)), R_(radius), Estar_(asperity.elastic_modulus()) {}
+Cylinder::Cylinder(const Sphere& asperity, double radius, long long N) : Cylinder(asperity, radius, N, 0.0) {}
+
+Cylinder::Cylinder(const Sphere& asperity, double radius, long long N, double phase)
+    : sphere_(asperity), cyl_(bind_cylinder(asperity, radius, N, phase)), R_(radius),
+      Estar_(asperity.elastic_modulus()) {}
 
 long long Cylinder::asperities_per_ring() const noexcept { return cyl_->geometry().N; }
 double Cylinder::ring_length() const noexcept { return 2.0 * pi * R_ / static_cast<double>(asperities_per_ring()); }
 double Cylinder::max_penetration() const noexcept { return largest_scaled(cyl_->max_c_over_R(), R_); }
+double Cylinder::phase() const noexcept { return cyl_->geometry().phase; }
+
+namespace {
+void check_cylinder_penetration(double pen, double max_pen) {
+  if (!std::isfinite(pen) || pen > max_pen)
+    detail::fail(ErrorKind::bad_argument, "si::Cylinder: penetration = " + with_unit(pen, "m") +
+                                              " is outside the supported range (-inf, " + with_unit(max_pen, "m") + "]");
+}
+}  // namespace
 
 CylinderState Cylinder::at_penetration(double pen, double sigma) const {
-  if (!std::isfinite(pen) || pen > max_penetration())
-    detail::fail(ErrorKind::bad_argument, "si::Cylinder: penetration = " + with_unit(pen, "m") +
-                                              " is outside the supported range (-inf, " +
-                                              with_unit(max_penetration(), "m") + "]");
+  check_cylinder_penetration(pen, max_penetration());
   check_sigma(sigma);
   return state_at(pen / R_, sigma);
 }
 
+namespace {
+/// Runs f, an R-unit call at penetration pen with heights sigma, with its errors prefixed by the SI values.
+template <class F>
+auto in_si(double pen, double sigma, F&& f) {
+  try {
+    return f();
+  } catch (const Error& e) {
+    throw Error(e.kind(), "si::Cylinder: penetration = " + with_unit(pen, "m") + ", sigma = " + with_unit(sigma, "m") +
+                              ": " + e.what());
+  }
+}
+}  // namespace
+
+ExpectedCylinderState Cylinder::expected_at_penetration(double pen, double sigma, bool phase_average) const {
+  check_cylinder_penetration(pen, max_penetration());
+  check_sigma(sigma);
+  const double c = pen / R_;
+  const MeanCylinderState s = in_si(pen, sigma, [&] { return cyl_->mean_state(c, {sigma / R_, phase_average}); });
+  return scaled<ExpectedCylinderState>(s, c, sigma);
+}
+
+std::vector<Warning> Cylinder::warnings(double pen, double sigma) const {
+  check_cylinder_penetration(pen, max_penetration());
+  check_sigma(sigma);
+  return in_si(pen, sigma, [&] { return cyl_->warnings(pen / R_, sigma / R_); });
+}
+
+PhaseRange Cylinder::phase_range(double W) const {
+  if (!std::isfinite(W))
+    detail::fail(ErrorKind::bad_argument, "si::Cylinder: load_per_length = " + with_unit(W, "N/m") +
+                                              " is invalid: it must be finite");
+  const double l = ring_length(), scale = Estar_ * R_ * R_;
+  const adhroll::PhaseRange r = cyl_->phase_range(W * l / scale);  // P/(E* R^2) per ring
+  PhaseRange out;
+  out.load_per_length = W;
+  out.reached = r.reached;
+  if (!r.reached) return out;
+  out.penetration_min = r.c_min_over_R * R_;
+  out.penetration_max = r.c_max_over_R * R_;
+  out.phase_at_min = r.phase_at_min;
+  out.phase_at_max = r.phase_at_max;
+  return out;
+}
+
 CylinderState Cylinder::state_at(double c, double sigma) const {
-  const adhroll::CylinderState s = cyl_->state(c);
+  return scaled<CylinderState>(cyl_->state(c), c, sigma);
+}
+
+/// An R-unit state (CylinderState or MeanCylinderState) at c/R in SI units, with the moment for heights sigma [m].
+template <class Out, class In>
+Out Cylinder::scaled(const In& s, double c, double sigma) const {
   const double l = ring_length(), R2 = R_ * R_;
-  CylinderState out;
+  Out out;
   out.penetration = c * R_;
   out.load_per_ring = s.load_over_EstarR2 * Estar_ * R2;
   out.load_per_length = out.load_per_ring / l;
