@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include <boost/math/constants/constants.hpp>
+
 #include "adhroll/cylinder.hpp"
 #include "adhroll/detail/any_model.hpp"
 #include "adhroll/si.hpp"
@@ -18,7 +20,7 @@ using Catch::Matchers::Contains;
 
 namespace {
 
-constexpr double pi = 3.141592653589793238462643383279502884;
+using boost::math::double_constants::pi;
 
 // rho = 2 um, E* = 2 GPa, w = 0.5 J/m^2, p0 = 250 MPa: gamma/(p0 rho) = 1e-3, p0/E* = 0.125.
 constexpr double kRho = 2e-6, kE = 2e9, kW = 0.5, kP0 = 2.5e8;

@@ -17,6 +17,8 @@
 #include <cstring>
 #include <exception>
 
+#include <boost/math/constants/constants.hpp>
+
 #include <adhroll/material.hpp>
 
 #include "rolling_rule.h"
@@ -27,7 +29,7 @@ using adhroll_lammps::num;
 
 namespace {
 const char* const kStyle = "adhroll/roll";
-constexpr double kPi = 3.141592653589793238462643383279502884;
+using boost::math::double_constants::pi;
 }  // namespace
 
 FixAdhrollRoll::FixAdhrollRoll(LAMMPS* lmp, int narg, char** arg) : Fix(lmp, narg, arg), opt_("yplane") {
@@ -97,7 +99,7 @@ void FixAdhrollRoll::init() {
 }
 
 double FixAdhrollRoll::rows_per_length(double R) const {
-  return rows_ > 0.0 ? rows_ : static_cast<double>(ring_) / (2.0 * kPi * R);
+  return rows_ > 0.0 ? rows_ : static_cast<double>(ring_) / (2.0 * pi * R);
 }
 
 template <class Model>

@@ -12,6 +12,8 @@
 #include <string>
 #include <vector>
 
+#include <boost/math/constants/constants.hpp>
+
 #include <adhroll/adhroll.hpp>
 
 #include "dump.hpp"
@@ -21,7 +23,7 @@ namespace {
 using adhroll_check::Frame;
 using adhroll_check::read_dump;
 constexpr double kEps = std::numeric_limits<double>::epsilon();
-constexpr double kPi = 3.141592653589793238462643383279502884;
+using boost::math::double_constants::pi;
 
 int failures = 0;
 
@@ -357,7 +359,7 @@ void roll(const RollOptions& o) {
   const std::size_t r0 = f0.row_of(o.id);
   const double R = f0.at(r0, "radius"), m = f0.at(r0, "mass"), I = o.inertia * m * R * R;
   const double c_over_R = (R - (f0.at(r0, "y") - o.ylo)) / R;
-  const double rows = o.rows > 0 ? o.rows : static_cast<double>(o.ring) / (2.0 * kPi * R);
+  const double rows = o.rows > 0 ? o.rows : static_cast<double>(o.ring) / (2.0 * pi * R);
   const double gb = o.mat.W / (o.mat.P0 * o.rho), pb = o.mat.P0 / o.mat.E;
   const adhroll::Asperity asp = o.mat.tables().asperity(gb, pb);
   const adhroll::BasicCylinder<adhroll::Asperity> cyl(asp, adhroll::Geometry{o.rho / R, o.ring});
@@ -369,7 +371,7 @@ void roll(const RollOptions& o) {
   // revolution (a fraction Phi((c - c^r)/sigma) of them with Gaussian heights), so 2 pi M = rows N Phi dw E* rho^3.
   const double phi =
       o.sigma > 0 ? 0.5 * std::erfc(-(c_over_R * R - asp.c_r() * o.rho) / (o.sigma * std::sqrt(2.0))) : 1.0;
-  const double M = rows * static_cast<double>(o.ring) * phi * asp.dw() * o.mat.E * std::pow(o.rho, 3) / (2.0 * kPi);
+  const double M = rows * static_cast<double>(o.ring) * phi * asp.dw() * o.mat.E * std::pow(o.rho, 3) / (2.0 * pi);
   // The dumped spin: theta by trapezoids (exact for the constant torque Verlet applies), KE = I omega^2 / 2.
   std::vector<double> w, theta, ke;
   for (const Frame& f : frames) {
@@ -390,13 +392,13 @@ void roll(const RollOptions& o) {
     const double t = (th - theta[k - 1]) / (theta[k] - theta[k - 1]);
     return ke[k - 1] + t * (ke[k] - ke[k - 1]);
   };
-  const int revs = static_cast<int>(std::floor(theta.back() / (2.0 * kPi)));
+  const int revs = static_cast<int>(std::floor(theta.back() / (2.0 * pi)));
   double worst = 0;
   for (int j = 1; j <= revs; ++j)
-    worst = std::max(worst, std::fabs((ke_at(2.0 * kPi * (j - 1)) - ke_at(2.0 * kPi * j)) / (2.0 * kPi * M) - 1.0));
+    worst = std::max(worst, std::fabs((ke_at(2.0 * pi * (j - 1)) - ke_at(2.0 * pi * j)) / (2.0 * pi * M) - 1.0));
   expect(revs >= 3, std::to_string(revs) + " full revolutions before the disk stopped (at least 3)");
   // Rounding only: theta sums ~1e4 trapezoids (relative n eps), and the KE differences cancel ~revs digits.
-  expect(worst <= 1e-9, "energy lost per revolution = 2 pi M = " + g(2.0 * kPi * M) + " to " + g(worst) +
+  expect(worst <= 1e-9, "energy lost per revolution = 2 pi M = " + g(2.0 * pi * M) + " to " + g(worst) +
                             " relative (<= 1e-9) over every revolution");
   // The stop: the spin falls by k M per step (k = dt/I) and stops at step w0/(k M), never reversing after.
   const double k = o.dt / I;

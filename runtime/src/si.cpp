@@ -7,13 +7,15 @@
 #include <limits>
 #include <string>
 
+#include <boost/math/constants/constants.hpp>
+
 #include "adhroll/detail/any_model.hpp"
 #include "adhroll/detail/check.hpp"
 
 namespace adhroll::si {
 namespace {
 
-constexpr double pi = 3.141592653589793238462643383279502884;
+using boost::math::double_constants::pi;
 
 using detail::format_double;
 
