@@ -69,4 +69,17 @@ void BM_CylinderLoadPhaseAverage(benchmark::State& state) {
 }
 BENCHMARK(BM_CylinderLoadPhaseAverage)->Unit(benchmark::kMicrosecond);
 
+// The bobbing range at the paper's load: the lowest and the highest root over the lattice phase (phase_range).
+void BM_CylinderPhaseRange(benchmark::State& state) {
+  const Inputs& in = inputs();
+  long long solves = 0;
+  for (auto _ : state) {
+    PhaseRange r = in.cylinder.phase_range(kLoad_over_EstarR2);
+    benchmark::DoNotOptimize(r);
+    solves = r.solves;
+  }
+  state.counters["solves"] = static_cast<double>(solves);
+}
+BENCHMARK(BM_CylinderPhaseRange)->Unit(benchmark::kMicrosecond);
+
 }  // namespace

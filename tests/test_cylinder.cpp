@@ -922,6 +922,61 @@ TEST_CASE("roots of the phase-averaged load, and the bobbing range over the phas
   CHECK_FALSE(cyl.phase_range(10.0).reached);
 }
 
+TEST_CASE("the bobbing range is the infimum and the supremum of the roots over every phase", "[cylinder][phase]") {
+  // Fig. 4's asperity on two lattices. At Fig. 4's load the highest root's piece ends (an asperity leaves it
+  // at its threshold) between grid phases: the supremum is that end, not a grid phase. On N = 1000 the
+  // extremes sit at grid phases 0 and 31/32, so the pieces are followed across the wrap from 1 to 0.
+  const Asperity table = TableSet::embedded().asperity(0.01, 0.1);
+  struct Scene {
+    long long N;
+    double P;
+  };
+  for (const Scene sc : {Scene{5000, 1.25e-4}, Scene{5000, -1e-6}, Scene{1000, 1.25e-4}, Scene{1000, 1e-6}}) {
+    INFO("N = " << sc.N << ", P/(E* R^2) = " << sc.P);
+    const BasicCylinder<Asperity> cyl(table, Geometry{0.01, sc.N});
+    const PhaseRange r = cyl.phase_range(sc.P);
+    REQUIRE(r.reached);
+    CHECK(r.load_over_EstarR2 == sc.P);
+    // The cost stays within the stated budget: 32 grid phases, two bisections and a Brent search per extreme.
+    CHECK(r.solves <= 32 + 2 * (2 * 64 + 60));
+    // Both are roots at the phase reported (the search keeps only roots it has solved for).
+    const auto has = [&](double phi, double c) {
+      const std::vector<double> roots = cyl.with_phase(phi).solve_load(sc.P).c_over_R;
+      return std::find(roots.begin(), roots.end(), c) != roots.end();
+    };
+    CHECK(has(r.phase_at_min, r.c_min_over_R));
+    CHECK(has(r.phase_at_max, r.c_max_over_R));
+    // No root at any phase lies outside the range: a dense scan of 4000 phases and a fine one (steps of
+    // 1e-9) within 2e-7 of each reported phase, where a piece's end is. solve_load converges each root to
+    // about 2e-15 relative, so the same root solved at another phase may land that far on either side: the
+    // tolerance is twice that.
+    const double tol_min = 4e-15 * std::fabs(r.c_min_over_R), tol_max = 4e-15 * std::fabs(r.c_max_over_R);
+    const auto roots_at = [&](double phi) { return cyl.with_phase(phi - std::floor(phi)).solve_load(sc.P).c_over_R; };
+    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+    const auto scan = [&](double phi) {
+      for (double c : roots_at(phi)) lo = std::min(lo, c), hi = std::max(hi, c);
+    };
+    for (int j = 0; j < 4000; ++j) scan((j + 0.5) / 4000);
+    for (int j = -200; j <= 200; ++j) {
+      scan(r.phase_at_min + j * 1e-9);
+      scan(r.phase_at_max + j * 1e-9);
+    }
+    CHECK(lo >= r.c_min_over_R - tol_min);
+    CHECK(hi <= r.c_max_over_R + tol_max);
+    // Roots at the phases 1e-9 on either side approach both ends (one side may be off the piece): near the
+    // reported phases the roots move by less than 1e-5 R per unit phase (measured: up to 3e-6), so by less
+    // than 1e-14 R, plus the solver's tolerance.
+    const auto nearest = [&](double phi, double c) {
+      double d = std::numeric_limits<double>::infinity();
+      for (double x : roots_at(phi - 1e-9)) d = std::min(d, std::fabs(x - c));
+      for (double x : roots_at(phi + 1e-9)) d = std::min(d, std::fabs(x - c));
+      return d;
+    };
+    CHECK(nearest(r.phase_at_min, r.c_min_over_R) <= 1e-14 + tol_min);
+    CHECK(nearest(r.phase_at_max, r.c_max_over_R) <= 1e-14 + tol_max);
+  }
+}
+
 // ---------------------------------------------------------------------------------------------------
 // Gaussian heights in the load, the areas and the counts (docs/model.md §8)
 // ---------------------------------------------------------------------------------------------------

@@ -108,6 +108,7 @@ struct PhaseRange {
   bool reached = false;          ///< some phase has a root; the rest is meaningful only then
   double c_min_over_R = 0, c_max_over_R = 0;  ///< the lowest and the highest root over all phases
   double phase_at_min = 0, phase_at_max = 0;  ///< where they occur
+  long long solves = 0;          ///< single-phase solve_load calls spent (a cost diagnostic)
 };
 
 /// An assumption of the model that a scene stretches (docs/model.md §9).

@@ -555,47 +555,7 @@ LoadSolutions BasicCylinder<Model>::solve_load_phase_average(double target) cons
 template <class Model>
 PhaseRange BasicCylinder<Model>::phase_range(double target) const {
   detail::require_finite("P/(E* R^2)", target);
-  PhaseRange r;
-  r.load_over_EstarR2 = target;
-  const double inf = std::numeric_limits<double>::infinity();
-  // The lowest and the highest root at phase phi (+inf and -inf when there is none).
-  const auto ends = [&](double phi) {
-    const LoadSolutions s = with_phase(phi - std::floor(phi)).solve_load(target);
-    return s.c_over_R.empty() ? std::pair<double, double>(inf, -inf)
-                              : std::pair<double, double>(s.c_over_R.front(), s.c_over_R.back());
-  };
-  const int K = 32;
-  std::vector<std::pair<double, double>> e(K);
-  int jmin = 0, jmax = 0;
-  for (int j = 0; j < K; ++j) {
-    e[j] = ends(static_cast<double>(j) / K);
-    if (e[j].first < e[jmin].first) jmin = j;
-    if (e[j].second > e[jmax].second) jmax = j;
-  }
-  if (!std::isfinite(e[jmin].first)) return r;
-  r.reached = true;
-  // Refine each extreme over the two neighbouring grid cells (the root moves continuously with phi between
-  // the phases where an asperity enters, where it jumps).
-  const auto refine = [&](int j, bool lowest, double& c_best, double& phi_best) {
-    c_best = lowest ? e[j].first : e[j].second;
-    phi_best = static_cast<double>(j) / K;
-    const auto f = [&](double phi) {
-      const std::pair<double, double> v = ends(phi);
-      const double c = lowest ? v.first : -v.second;
-      return std::isfinite(c) ? c : 1e300;
-    };
-    std::uintmax_t iters = 60;
-    const std::pair<double, double> m =
-        boost::math::tools::brent_find_minima(f, (j - 1.0) / K, (j + 1.0) / K, 27, iters);
-    const double c = lowest ? m.second : -m.second;
-    if (lowest ? c < c_best : c > c_best) {
-      c_best = c;
-      phi_best = m.first - std::floor(m.first);
-    }
-  };
-  refine(jmin, true, r.c_min_over_R, r.phase_at_min);
-  refine(jmax, false, r.c_max_over_R, r.phase_at_max);
-  return r;
+  return detail::PhaseRangeSearch<Model>(*this, target).run();
 }
 
 template <class Model>

@@ -11,7 +11,9 @@
 // leaving side, at the fold v = sqrt(c - c^l), where q ~ q(c^l) - k sqrt(c - c^l): there v = v_l - tau^2.
 #pragma once
 #include <algorithm>
+#include <boost/math/tools/minima.hpp>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <utility>
 #include <vector>
@@ -323,6 +325,119 @@ class PhaseAverageInverse {
   double err_ = 0;  // the largest quadrature error estimate of P seen, R units
   std::vector<double> tangencies_, kept_;  // leaves that touch the target without crossing it
   LoadSolutions res_;
+};
+
+/// The bobbing range (docs/model.md §8): the lowest and the highest root of P(c, phi) = target over the
+/// lattice phase phi. A root moves smoothly with phi along a piece on which the same asperities interact,
+/// and a piece ends where an asperity enters or leaves at its threshold (P jumps over the target) or where
+/// two roots merge; an extreme is either inside a piece or the limit at one of its ends. So: solve at kGrid
+/// phases; take the grid's extreme root and its piece, named by its number of interacting asperities (at
+/// one phase the counts rise with c, so that number tells its roots' pieces apart, and it does not change
+/// when phi wraps from 1 to 0); where the piece does not reach a neighbouring grid phase, bisect for its end
+/// down to adjacent doubles in phi (the end's value is then the root at the last phase on the piece); then
+/// Brent's method on the piece between those bounds. Every root met on the way counts, so the range
+/// reported is attained: a root at the phase reported.
+template <class Model>
+class PhaseRangeSearch {
+ public:
+  static constexpr int kGrid = 32;
+
+  PhaseRangeSearch(const BasicCylinder<Model>& cylinder, double target) : cyl_(cylinder) {
+    best_.load_over_EstarR2 = target;
+  }
+
+  PhaseRange run() {
+    std::vector<Roots> grid;
+    for (int j = 0; j < kGrid; ++j) grid.push_back(at(static_cast<double>(j) / kGrid));
+    if (!best_.reached) return best_;
+    // The grid's extremes, before any refinement moves best_ (its phases j/kGrid are exact).
+    const int jmin = static_cast<int>(best_.phase_at_min * kGrid), jmax = static_cast<int>(best_.phase_at_max * kGrid);
+    refine(grid, jmin, true);
+    refine(grid, jmax, false);
+    return best_;
+  }
+
+ private:
+  /// Every root at one phase, each with the number of asperities interacting there (its piece's name).
+  struct Roots {
+    std::vector<double> c;
+    std::vector<long long> n;
+  };
+
+  /// The lattice phase of u (any real): u - floor(u) in [0, 1).
+  static double wrap(double u) {
+    const double f = u - std::floor(u);
+    return f < 1.0 ? f : 0.0;  // u just below an integer rounds up to it
+  }
+
+  /// Solves at phase u and keeps every root's counts; every root updates the range.
+  Roots at(double u) {
+    const double phi = wrap(u);
+    const BasicCylinder<Model> cyl = cyl_.with_phase(phi);
+    const LoadSolutions s = cyl.solve_load(best_.load_over_EstarR2);
+    ++best_.solves;
+    Roots r;
+    for (double c : s.c_over_R) {
+      const Counts k = cyl.counts(c);
+      r.c.push_back(c);
+      r.n.push_back(k.N_r + k.N_l + (phi == 0.0 ? 1 : 0));  // at phase 0 the centre is in neither count
+      if (!best_.reached || c < best_.c_min_over_R) best_.c_min_over_R = c, best_.phase_at_min = phi;
+      if (!best_.reached || c > best_.c_max_over_R) best_.c_max_over_R = c, best_.phase_at_max = phi;
+      best_.reached = true;
+    }
+    return r;
+  }
+
+  /// The lowest (or highest) root on piece n (n < 0: any); NaN if there is none.
+  static double extreme(const Roots& r, bool lowest, long long n) {
+    double e = std::numeric_limits<double>::quiet_NaN();
+    for (std::size_t k = 0; k < r.c.size(); ++k)
+      if ((n < 0 || r.n[k] == n) && (std::isnan(e) || (lowest ? r.c[k] < e : r.c[k] > e))) e = r.c[k];
+    return e;
+  }
+
+  /// The extreme at grid phase j, on its piece: the piece's ends within the two neighbouring grid cells, then
+  /// Brent's method between them (about 25 solves to 1.5e-8 in phi; c is then within ~1e-16 of the extreme
+  /// since dc/dphi = 0 there).
+  void refine(const std::vector<Roots>& grid, int j, bool lowest) {
+    const long long n = piece(grid[j], lowest);
+    double ends[2];
+    for (int side = 0; side < 2; ++side) {
+      const int d = side == 0 ? -1 : 1;
+      const double u = static_cast<double>(j + d) / kGrid;  // the neighbour, in [-1/kGrid, 1]
+      const bool reaches = !std::isnan(extreme(grid[static_cast<std::size_t>((j + d + kGrid) % kGrid)], lowest, n));
+      ends[side] = reaches ? u : piece_end(static_cast<double>(j) / kGrid, u, n);
+    }
+    if (!(ends[0] < ends[1])) return;
+    const auto f = [&](double u) {
+      const double c = extreme(at(u), lowest, n);
+      return std::isnan(c) ? 1e300 : (lowest ? c : -c);  // off the piece: worse than any root
+    };
+    std::uintmax_t iters = 60;
+    boost::math::tools::brent_find_minima(f, ends[0], ends[1], 27, iters);
+  }
+
+  /// The piece of the grid phase's extreme root.
+  static long long piece(const Roots& r, bool lowest) {
+    const double e = extreme(r, lowest, -1);
+    for (std::size_t k = 0; k < r.c.size(); ++k)
+      if (r.c[k] == e) return r.n[k];
+    return -1;
+  }
+
+  /// The last phase on piece n, between u_in (on it) and u_out (not): bisection until no double phase lies
+  /// between them (at most 64 halvings of a grid cell, below an ulp of every phase >= 2^-16).
+  double piece_end(double u_in, double u_out, long long n) {
+    for (int k = 0; k < 64; ++k) {
+      const double m = 0.5 * (u_in + u_out);
+      if (wrap(m) == wrap(u_in) || wrap(m) == wrap(u_out)) break;
+      (std::isnan(extreme(at(m), true, n)) ? u_out : u_in) = m;
+    }
+    return u_in;
+  }
+
+  const BasicCylinder<Model>& cyl_;
+  PhaseRange best_;
 };
 
 }  // namespace adhroll::detail
