@@ -117,7 +117,10 @@ int  adhroll_cylinder_solve_load_ex(const adhroll_cylinder* c, double P, double 
 /* How much a cylinder rolling steadily under the load P bobs: the lowest and the highest single-level root of
    P(c) = P over every lattice phase (c_min <= c_max, R units), and the phases in [0, 1) where they occur.
    *reached is 1 if some phase has a root, else 0; then nothing else is written. reached must not be NULL; the
-   other outputs may be. Costs 32 load solves and two Brent searches over the phase. */
+   other outputs may be. Each extreme is a root at the phase reported; where the extreme root jumps away as
+   the phase moves on, it is the root at the last phase (to a double) before the jump. Costs 32 load solves,
+   then for each extreme up to two bisections and a Brent search over the phase: 185 solves on the README's
+   cylinder (docs/model.md §8). */
 int  adhroll_cylinder_phase_range(const adhroll_cylinder* c, double P, int* reached, double* c_min,
                                   double* c_max, double* phase_at_min, double* phase_at_max);
 /* The model assumptions the state at c/R stretches (sigma_over_R = 0: single-level heights; > 0: the r.m.s.

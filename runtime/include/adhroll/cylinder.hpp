@@ -252,8 +252,11 @@ class BasicCylinder {
   /// Both: the phase average smoothed over Gaussian heights, and its roots (as for solve_load with heights).
   MeanCylinderState phase_average(double c_over_R, const GaussianHeights& heights) const;
   LoadSolutions solve_load_phase_average(double load_over_EstarR2, const GaussianHeights& heights) const;
-  /// The range of the roots of P(c) = target over the lattice phase (32 phases, then Brent's method on the
-  /// extremes to 1e-8 in phi): how much a cylinder rolling under that load bobs.
+  /// The range of the roots of P(c) = target over the lattice phase: how much a cylinder rolling under that
+  /// load bobs. Each extreme is a root at the phase reported, inside a piece of roots (Brent's method) or the
+  /// limit at a piece's end (the last double phase on it). 32 phases, then per extreme a bisection for each
+  /// piece end within a grid cell of the grid's extreme and a Brent search: 185 solves at Fig. 4's load,
+  /// at most 32 + 2 (2 * 64 + 60). The method: detail/cylinder_phase.hpp and docs/model.md §8.
   PhaseRange phase_range(double load_over_EstarR2) const;
 
   /// The assumptions stretched at c/R (empty when none is), at any phase: the spot is the largest one an

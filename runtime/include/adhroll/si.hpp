@@ -179,7 +179,7 @@ class Cylinder {
   /// heights, as expected_at_penetration() has them. Throws adhroll::Error naming the value.
   std::vector<Warning> warnings(double penetration, double sigma = 0.0) const;
   /// The range of the single-level penetrations that carry a load per length [N/m] (finite) over every lattice
-  /// phase (32 load solves and two Brent searches over the phase).
+  /// phase (as adhroll::BasicCylinder::phase_range: about 185 load solves).
   PhaseRange phase_range(double load_per_length) const;
 
   /// The bound model in R units.
