@@ -351,7 +351,8 @@ class PhaseRangeSearch {
     for (int j = 0; j < kGrid; ++j) grid.push_back(at(static_cast<double>(j) / kGrid));
     if (!best_.reached) return best_;
     // The grid's extremes, before any refinement moves best_ (its phases j/kGrid are exact).
-    const int jmin = static_cast<int>(best_.phase_at_min * kGrid), jmax = static_cast<int>(best_.phase_at_max * kGrid);
+    const int jmin = static_cast<int>(best_.phase_at_min * kGrid);
+    const int jmax = static_cast<int>(best_.phase_at_max * kGrid);
     refine(grid, jmin, true);
     refine(grid, jmax, false);
     return best_;
@@ -397,8 +398,8 @@ class PhaseRangeSearch {
   }
 
   /// The extreme at grid phase j, on its piece: the piece's ends within the two neighbouring grid cells, then
-  /// Brent's method between them (about 25 solves to 1.5e-8 in phi; c is then within ~1e-16 of the extreme
-  /// since dc/dphi = 0 there).
+  /// Brent's method between them (about 25 solves to 1.5e-8 in phi: at an inner extreme dc/dphi = 0, so c
+  /// is then off by about c'' 1e-16 / 2, far below its rounding).
   void refine(const std::vector<Roots>& grid, int j, bool lowest) {
     const long long n = piece(grid[j], lowest);
     double ends[2];
