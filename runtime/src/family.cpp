@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <string>
 
 #include "adhroll/detail/check.hpp"
@@ -75,6 +76,10 @@ inline __attribute__((always_inline)) LambdaPos pos_impl(const CurveFamily& f, d
   return {s, s > 0 ? xi_of_s(s) : -HUGE_VAL};
 }
 
+// 1/prod_{j != i} (i - j) of the uniform 8-point stencil.
+constexpr double kInvDenominator[kLambdaStencil] = {-1.0 / 5040, 1.0 / 720, -1.0 / 240, 1.0 / 144,
+                                                    -1.0 / 144,  1.0 / 240, -1.0 / 720, 1.0 / 5040};
+
 inline __attribute__((always_inline)) LambdaStencil stencil_impl(const CurveFamily& f, const LambdaPos& pos, bool fold_on_no_contact) {
   const LambdaSide& side = fold_on_no_contact ? f.below : f.above;
   const double s = pos.s;
@@ -104,8 +109,6 @@ inline __attribute__((always_inline)) LambdaStencil stencil_impl(const CurveFami
   k = std::min(k, static_cast<long>(side.count) - kLambdaStencil);
   // Weights w_i = prod_{j != i} (x - j) / prod_{j != i} (i - j) from prefix and suffix products (the
   // denominators are constants).
-  static constexpr double inv_denominator[kLambdaStencil] = {-1.0 / 5040, 1.0 / 720, -1.0 / 240, 1.0 / 144,
-                                                             -1.0 / 144,  1.0 / 240, -1.0 / 720, 1.0 / 5040};
   const double x = r - static_cast<double>(k);
   double prefix[kLambdaStencil], suffix[kLambdaStencil];
   prefix[0] = suffix[kLambdaStencil - 1] = 1.0;
@@ -113,7 +116,7 @@ inline __attribute__((always_inline)) LambdaStencil stencil_impl(const CurveFami
   for (int i = kLambdaStencil - 2; i >= 0; --i) suffix[i] = suffix[i + 1] * (x - (i + 1));
   for (int i = 0; i < kLambdaStencil; ++i) {
     st.node[static_cast<std::size_t>(i)] = side.first + static_cast<std::size_t>(k + i);
-    st.weight[static_cast<std::size_t>(i)] = prefix[i] * suffix[i] * inv_denominator[i];
+    st.weight[static_cast<std::size_t>(i)] = prefix[i] * suffix[i] * kInvDenominator[i];
   }
   return st;
 }
@@ -324,25 +327,177 @@ CurveStart curve_start(const CurveFamily& f, double lambda, const LambdaPos& pos
 
 namespace {
 
+// ln 2 = kLn2Hi + kLn2Lo (to 1e-26), kLn2Hi with 21 trailing zero bits: k kLn2Hi is exact for |k| < 2^21.
+constexpr double kLn2Hi = 0x1.62e42fee00000p-1, kLn2Lo = 0x1.a39ef35793c76p-33;
+
+// The logarithm and exponential of a query without binding, inline. Three libm calls in a chain (ln lambda, its
+// exponential, ln s) cost the query about 50 ns: their latency, and the vector registers spilled around each call.
+// ln x for a positive normal x: x = 2^e m, m in [1, 2), m = c_j (1 + r) with c_j from m's top 7 bits, |r| < 2^-8;
+// ln x = e ln 2 + ln c_j + ln(1 + r), the last by its series to r^6 (truncation |r|^7/7 < 3e-18). Within about 1e-16
+// of ln x plus half an ulp of it (absolute accuracy is what s and xi need; tests/test_table.cpp measures it).
+inline __attribute__((always_inline)) double table_log(const UnboundLayout& u, double x) {
+  const std::uint64_t b = bits_of(x);
+  const double e = static_cast<double>(static_cast<int>(b >> 52) - 1023);
+  const std::size_t j = (b >> 45) & 127;
+  const double m = double_of((b & 0x000FFFFFFFFFFFFFULL) | 0x3FF0000000000000ULL);
+  const double r = m * u.inv_c[j] - 1.0, r2 = r * r;
+  const double log1p_r = r + r2 * ((-0.5 + r * (1.0 / 3)) + r2 * ((-0.25 + r * 0.2) + r2 * (-1.0 / 6)));
+  return (e * kLn2Hi + u.log_c[j]) + (log1p_r + e * kLn2Lo);
+}
+
+// e^x for |x| < 700: x = (k/64) ln 2 + r, |r| <= ln 2/128, e^x = 2^(k>>6) 2^((k&63)/64) e^r, e^r - 1 by its series
+// to r^6 (truncation r^7/7! < 2e-20). Within about 2 ulps.
+inline __attribute__((always_inline)) double table_exp(const UnboundLayout& u, double x) {
+  constexpr double k_per_x = 0x1.71547652b82fep+6, shift = 0x1.8p52;  // 64/ln 2; 1.5 2^52 rounds to integers
+  const double shifted = x * k_per_x + shift, kd = shifted - shift;
+  const std::int64_t k = static_cast<std::int64_t>(bits_of(shifted) - bits_of(shift));
+  const double r = (x - kd * (kLn2Hi / 64)) - kd * (kLn2Lo / 64), r2 = r * r;
+  const double expm1_r = r + r2 * ((0.5 + r * (1.0 / 6)) + r2 * ((1.0 / 24 + r * (1.0 / 120)) + r2 * (1.0 / 720)));
+  const double scale = double_of(bits_of(u.exp2_j[static_cast<std::size_t>(k & 63)]) + (static_cast<std::uint64_t>(k >> 6) << 52));
+  return scale + scale * expm1_r;
+}
+
+// The stencil in the order of UnboundLayout::lanes: 8 adjacent positions from p0. Node n is at position B - n below
+// lambda_1 (B = nodes below: the side reversed), B for lambda_1 itself, n above.
+inline __attribute__((always_inline)) std::size_t lane_p0(const CurveFamily& f, const LambdaStencil& st, bool below) {
+  if (below) return f.below.count - st.node[kLambdaStencil - 1];  // the stencil's nodes rise in s, their positions fall
+  return st.node[0] == 0 ? f.below.count : st.node[0];
+}
+
+#if defined(__clang__) || (defined(__GNUC__) && __GNUC__ >= 12)
+#if !defined(__clang__)
+// The vector helpers below are always inlined: no call passes or returns a vector, whatever the clone's ABI. (GCC
+// reports this at the end of the file, so the pragma holds to there.)
+#pragma GCC diagnostic ignored "-Wpsabi"
+#endif
+// The stencil's 8 nodes side by side: one lane each, in the positions' order.
+typedef double Lanes __attribute__((vector_size(kLambdaStencil * sizeof(double))));
+inline Lanes load_lanes(const double* c) noexcept {
+  Lanes v;
+  std::memcpy(&v, c, sizeof v);
+  return v;
+}
+constexpr Lanes kOnes = {1, 1, 1, 1, 1, 1, 1, 1};
+// Inclusive products over the lanes, upwards (lane l: prod_{m <= l}) and downwards (prod_{m >= l}).
+inline __attribute__((always_inline)) Lanes scan_up(Lanes a) {
+  a *= __builtin_shufflevector(a, kOnes, 8, 0, 1, 2, 3, 4, 5, 6);
+  a *= __builtin_shufflevector(a, kOnes, 8, 8, 0, 1, 2, 3, 4, 5);
+  return a * __builtin_shufflevector(a, kOnes, 8, 8, 8, 8, 0, 1, 2, 3);
+}
+inline __attribute__((always_inline)) Lanes scan_down(Lanes a) {
+  a *= __builtin_shufflevector(a, kOnes, 1, 2, 3, 4, 5, 6, 7, 8);
+  a *= __builtin_shufflevector(a, kOnes, 2, 3, 4, 5, 6, 7, 8, 8);
+  return a * __builtin_shufflevector(a, kOnes, 4, 5, 6, 7, 8, 8, 8, 8);
+}
+
+struct LaneStencil {
+  std::size_t p0;
+  Lanes w;  ///< lane l's weight
+};
+// The stencil of stencil_impl in the lanes' order. Its uniform case in registers: a weight stored as 8 scalars and
+// loaded as one vector would wait for the stores to retire (they cannot be forwarded), on the query's critical path.
+inline __attribute__((always_inline)) LaneStencil lane_stencil(const CurveFamily& f, const LambdaPos& pos, bool below) {
+  const LambdaSide& side = below ? f.below : f.above;
+  const double r = pos.s > 0 ? (pos.xi - f.xi_lo) * f.inv_xi_step : -1.0;
+  LaneStencil ls;
+  if (r < 3.0) {  // next to lambda_1: stencil_impl's stencil in s, reordered
+    const LambdaStencil st = stencil_impl(f, pos, below);
+    ls.p0 = lane_p0(f, st, below);
+    for (std::size_t l = 0; l < kLambdaStencil; ++l) ls.w[l] = st.weight[below ? kLambdaStencil - 1 - l : l];
+    return ls;
+  }
+  // As stencil_impl: Lagrange in xi on the 8 nodes side.first + k + i, i < 8, at x = r - k; lane l holds node i = l
+  // above lambda_1, i = 7 - l below. w_i = prod_{j != i} (x - j) / prod_{j != i} (i - j), the products over the
+  // other lanes from an upward and a downward scan of d = x - i.
+  long k = static_cast<long>(r) - (kLambdaStencil / 2 - 1);
+  k = std::min(k, static_cast<long>(side.count) - kLambdaStencil);
+  const double x = r - static_cast<double>(k);
+  constexpr Lanes up_i = {0, 1, 2, 3, 4, 5, 6, 7}, down_i = {7, 6, 5, 4, 3, 2, 1, 0};
+  constexpr Lanes inv_up = {kInvDenominator[0], kInvDenominator[1], kInvDenominator[2], kInvDenominator[3],
+                            kInvDenominator[4], kInvDenominator[5], kInvDenominator[6], kInvDenominator[7]};
+  constexpr Lanes inv_down = {kInvDenominator[7], kInvDenominator[6], kInvDenominator[5], kInvDenominator[4],
+                              kInvDenominator[3], kInvDenominator[2], kInvDenominator[1], kInvDenominator[0]};
+  const Lanes d = x - (below ? down_i : up_i);
+  const Lanes before = scan_up(__builtin_shufflevector(d, kOnes, 8, 0, 1, 2, 3, 4, 5, 6));
+  const Lanes after = scan_down(__builtin_shufflevector(d, kOnes, 1, 2, 3, 4, 5, 6, 7, 8));
+  ls.w = before * after * (below ? inv_down : inv_up);
+  ls.p0 = below ? f.below.count - static_cast<std::size_t>(k) - kLambdaStencil : side.first + static_cast<std::size_t>(k);
+  return ls;
+}
+
+template <int K>
+inline __attribute__((always_inline)) Lanes power2_lanes(Lanes t) {
+  if constexpr (K == 1) return t;
+  else {
+    const Lanes h = power2_lanes<K / 2>(t);
+    return h * h;
+  }
+}
+// The 8 polynomials sum_k c[k stride + l] t^k (l < 8, N terms) side by side, by Estrin's scheme (as estrin below).
+template <int N>
+inline __attribute__((always_inline)) Lanes estrin_lanes(const double* c, std::size_t stride, Lanes t) {
+  if constexpr (N == 1) return load_lanes(c);
+  else if constexpr (N == 2) return load_lanes(c) + load_lanes(c + stride) * t;
+  else {
+    constexpr int K = lower_power_of_two(N);
+    return estrin_lanes<K>(c, stride, t) + power2_lanes<K>(t) * estrin_lanes<N - K>(c + K * stride, stride, t);
+  }
+}
+// sum_l w_l P_l(t) and sum_l w_l A_l(t): the stencil's weighted sum of its nodes' P and A at t.
+template <int N>
+inline __attribute__((always_inline)) void stencil_sum(const double* P, const double* A, std::size_t stride, const LaneStencil& ls,
+                                                       double t, double* out) {
+  const Lanes tt = {t, t, t, t, t, t, t, t};
+  const Lanes p = estrin_lanes<N>(P, stride, tt) * ls.w, a = estrin_lanes<N>(A, stride, tt) * ls.w;
+  out[0] = ((p[0] + p[1]) + (p[2] + p[3])) + ((p[4] + p[5]) + (p[6] + p[7]));
+  out[1] = ((a[0] + a[1]) + (a[2] + a[3])) + ((a[4] + a[5]) + (a[6] + a[7]));
+}
+#else
+struct LaneStencil {
+  std::size_t p0;
+  std::array<double, kLambdaStencil> w;
+};
+inline LaneStencil lane_stencil(const CurveFamily& f, const LambdaPos& pos, bool below) {
+  const LambdaStencil st = stencil_impl(f, pos, below);
+  LaneStencil ls;
+  ls.p0 = lane_p0(f, st, below);
+  for (std::size_t l = 0; l < kLambdaStencil; ++l) ls.w[l] = st.weight[below ? kLambdaStencil - 1 - l : l];
+  return ls;
+}
+template <int N>
+inline void stencil_sum(const double* P, const double* A, std::size_t stride, const LaneStencil& ls, double t, double* out) {
+  out[0] = out[1] = 0.0;
+  for (std::size_t l = 0; l < kLambdaStencil; ++l) {
+    double p = P[(N - 1) * stride + l], a = A[(N - 1) * stride + l];
+    for (int k = N - 2; k >= 0; --k) {
+      p = p * t + P[k * stride + l];
+      a = a * t + A[k * stride + l];
+    }
+    out[0] += ls.w[l] * p;
+    out[1] += ls.w[l] * a;
+  }
+}
+#endif
+
 // The unbound state for octave polynomials of N = degree + 1 terms (unrolled, as binding is).
 template <int N>
 inline __attribute__((always_inline)) bool unbound_n(const CurveFamily& f, double g, double p, double c, bool approach,
                                                     AsperityState& out) {
-  // The Maugis scales (docs/model.md §2): lambda = 2 (9 p0^2/(16 pi g))^(1/3), and lambda L = 3 p0/2, so one
-  // cube root; D = L^2, F = pi w with w = g p0 (rho units).
-  // ln(lambda) from ln(g) and ln(p0) (two independent logs: a short dependency chain to xi), lambda its exp;
-  // then one division: r = 1/(1.5 p0 lambda), L = (1.5 p0)^2 r, 1/D = 1/L^2 = (lambda^2 r)^2.
+  // The Maugis scales (docs/model.md §2): lambda^3 = 9 p0^2/(2 pi g) and lambda L = 3 p0/2; D = L^2, F = pi w with
+  // w = g p0 (rho units). ln(lambda/lambda_1) from rho = (lambda/lambda_1)^3, lambda and 1/lambda from its
+  // exponentials (independent: a short chain), 1/(1.5 p0) off the chain.
   constexpr double pi = 3.141592653589793238462643383279502884;
-  constexpr double ln2 = 0.693147180559945309417232121458176568, ln_9_16pi = -1.720094030752962029021865;  // ln(9/(16 pi))
-  const double ln_lambda = ln2 + (2.0 * std::log(p) + ln_9_16pi - std::log(g)) * (1.0 / 3.0);
-  const double lambda = std::exp(ln_lambda), h = 1.5 * p, r = 1.0 / (h * lambda);
-  const double L = h * h * r, inv_L = lambda * lambda * r, inv_D = inv_L * inv_L, D = L * L, F = pi * g * p;
+  const UnboundLayout& u = f.unbound;
+  const double ln_ratio = table_log(u, p * p * u.rho_scale / g) * (1.0 / 3.0);
+  const double lambda = f.lambda_1 * table_exp(u, ln_ratio), inv_lambda = table_exp(u, -ln_ratio) / f.lambda_1;
+  const double h = 1.5 * p, inv_h = 1.0 / h;
+  const double L = h * inv_lambda, inv_L = lambda * inv_h, inv_D = inv_L * inv_L, D = L * L, F = pi * g * p;
   out = AsperityState{c, 0.0, 0.0, 0.0, Branch::none};
   if (approach && c < -g) return true;  // c^r = -gammabar
-  // s = |ln lambda - ln lambda_1|: its absolute error (~1e-17) moves the fold panels' delta_l by
-  // (d delta_l/ds) 1e-17, far below an ulp, and the stencil not at all.
-  const double s = std::fabs(ln_lambda - f.log_lambda_1);
-  const LambdaPos pos{s, s > 0 ? xi_of_s(s) : -HUGE_VAL};
+  // s = |ln lambda - ln lambda_1|: its absolute error (~1e-16) moves the fold panels' delta_l by
+  // (d delta_l/ds) 1e-16, about an ulp, and the stencil not at all.
+  const double s = std::fabs(ln_ratio);
+  const LambdaPos pos{s, s > 0 ? table_log(u, s) + s : -HUGE_VAL};
   const CurveStart cs = curve_start_impl(f, lambda, pos);
   if (!approach && c < cs.delta_l * D) return true;  // c^l
   // As a bound Asperity::state: delta clamped to the fold, the no-contact piece in closed form (GM2007 (2.10)).
@@ -355,19 +510,14 @@ inline __attribute__((always_inline)) bool unbound_n(const CurveFamily& f, doubl
   const double yy = larger(y, kYMin);
   const int e = octave_of(yy);
   if (e >= f.octave_hi) return false;  // beyond a table that stops short of max_c_over_rho
-  // The stencil's weighted sum of the octave polynomials, then P and A at y's position in the octave.
-  const LambdaStencil st = stencil_impl(f, pos, cs.no_contact_piece);
+  // The stencil's 8 nodes' P and A at y's position in the octave, side by side, then their weighted sum.
+  const LaneStencil ls = lane_stencil(f, pos, cs.no_contact_piece);
   const double t = 2.0 * double_of((bits_of(yy) & 0x000FFFFFFFFFFFFFULL) | 0x3FF0000000000000ULL) - 3.0;
-  const double* src[kLambdaStencil];
-  const double* octave = f.at(e, 0);
-  for (std::size_t i = 0; i < kLambdaStencil; ++i) src[i] = octave + st.node[i] * static_cast<std::size_t>(kFunctions * N);
-  double v[kFunctions * N];
-  for (int k = 0; k < kFunctions * N; ++k) {  // the 8-term sums as a tree (a short chain)
-    const double s01 = st.weight[0] * src[0][k] + st.weight[1] * src[1][k], s23 = st.weight[2] * src[2][k] + st.weight[3] * src[3][k];
-    const double s45 = st.weight[4] * src[4][k] + st.weight[5] * src[5][k], s67 = st.weight[6] * src[6][k] + st.weight[7] * src[7][k];
-    v[k] = (s01 + s23) + (s45 + s67);
-  }
-  out = AsperityState{c, (cs.P_s + estrin<N>(v, t)) * F, (cs.A_s + estrin<N>(v + N, t)) * L, 0.0, Branch::contact};
+  const std::size_t stride = u.n_positions;
+  const double* P = u.lanes.data() + static_cast<std::size_t>(e - kOctaveLo) * (kFunctions * N) * stride + ls.p0;
+  double pa[kFunctions];
+  stencil_sum<N>(P, P + N * stride, stride, ls, t, pa);
+  out = AsperityState{c, (cs.P_s + pa[0]) * F, (cs.A_s + pa[1]) * L, 0.0, Branch::contact};
   return true;
 }
 
@@ -385,6 +535,28 @@ inline __attribute__((always_inline)) bool unbound_dispatch(const CurveFamily& f
 // Multiversioned (not a template: Clang does not clone those).
 ADHROLL_HOT_CLONES bool unbound_state(const CurveFamily& f, double g, double p, double c, bool approach, AsperityState& out) {
   return unbound_dispatch<5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19, 20, 21>(f, g, p, c, approach, out);
+}
+
+void prepare_unbound(CurveFamily& f) {
+  UnboundLayout& u = f.unbound;
+  const std::size_t n = static_cast<std::size_t>(f.degree + 1), nodes = f.n_nodes(), B = f.below.count;
+  u.n_positions = nodes;
+  u.lanes.assign(f.coeffs.size(), 0.0);
+  for (int e = kOctaveLo; e < f.octave_hi; ++e)
+    for (std::size_t node = 0; node < nodes; ++node) {
+      const std::size_t position = node == 0 ? B : node <= B ? B - node : node;
+      const double* src = f.at(e, node);
+      double* dst = u.lanes.data() + static_cast<std::size_t>(e - kOctaveLo) * kFunctions * n * nodes + position;
+      for (std::size_t k = 0; k < kFunctions * n; ++k) dst[k * nodes] = src[k];
+    }
+  constexpr double pi = 3.141592653589793238462643383279502884;
+  u.rho_scale = 9.0 / (2.0 * pi * f.lambda_1 * f.lambda_1 * f.lambda_1);
+  // The tables in long double (64-bit mantissa on x86), each entry rounded once.
+  for (std::size_t j = 0; j < u.inv_c.size(); ++j) {
+    u.inv_c[j] = static_cast<double>(1.0L / (1.0L + (static_cast<long double>(j) + 0.5L) / 128.0L));
+    u.log_c[j] = static_cast<double>(-std::log(static_cast<long double>(u.inv_c[j])));
+  }
+  for (std::size_t j = 0; j < u.exp2_j.size(); ++j) u.exp2_j[j] = static_cast<double>(std::exp2(static_cast<long double>(j) / 64.0L));
 }
 
 PieceStart piece_start(const MaugisCurve& c) {

@@ -153,6 +153,7 @@ TableData load_table(const h5::File& f) {
     if (!(std::fabs(fo.data[i]) <= 1e100))
       bad(f, "dataset " + fn + " has the implausible value " + format_double(fo.data[i]) + " at flat index " + std::to_string(i));
   fam.fold.coeffs = std::move(fo.data);
+  prepare_unbound(fam);
   in.n_lambda = fam.lambda.size();
   in.n_octaves = static_cast<std::size_t>(fam.n_octaves());
   in.octave_degree = fam.degree;

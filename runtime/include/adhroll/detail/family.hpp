@@ -189,6 +189,20 @@ struct FoldPanels {
   std::size_t n_panels() const noexcept { return coeffs.size() / (3 * static_cast<std::size_t>(kFoldDegree + 1)); }
 };
 
+/// What queries without binding read besides the family, derived from it at load (prepare_unbound): the octave
+/// coefficients again, ordered so that a stencil's 8 nodes are 8 adjacent doubles for every coefficient, and the
+/// tables of the queries' inline logarithm and exponential (detail/family.cpp).
+struct UnboundLayout {
+  /// [n_octaves][kFunctions][degree + 1][n_nodes]: coefficient k of function fn in octave e at node position j, the
+  /// positions ordered by lambda: the below side reversed (s falling), lambda_1, the above side (s rising).
+  std::vector<double> lanes;
+  std::size_t n_positions = 0;
+  double rho_scale = 0;              ///< 9/(2 pi lambda_1^3): (lambda/lambda_1)^3 = rho_scale p0bar^2/gammabar
+  std::array<double, 128> inv_c{};   ///< ln: 1/c_j, c_j = 1 + (j + 1/2)/128 rounded
+  std::array<double, 128> log_c{};   ///< ln: -ln(inv_c_j)
+  std::array<double, 64> exp2_j{};   ///< exp: 2^(j/64)
+};
+
 struct CurveFamily {
   double lambda_1 = 0;         ///< node 0, the fold switch
   double log_lambda_1 = 0;     ///< ln(lambda_1)
@@ -211,6 +225,7 @@ struct CurveFamily {
     return coeffs.data() + (static_cast<std::size_t>(octave - kOctaveLo) * n_nodes() + node) * node_stride();
   }
   FoldPanels fold;
+  UnboundLayout unbound;       ///< filled by prepare_unbound (the loader); empty in the generator
 
   /// lambda of node j of a side (the generator's nodes; the loader checks the stored ones against it).
   double side_lambda(bool above_side, std::size_t j) const;
@@ -272,6 +287,8 @@ CurveStart curve_start(const CurveFamily& f, double lambda, const LambdaPos& pos
 /// Asperity computes it, with the piece start from curve_start and the stencil's octave polynomials evaluated
 /// directly. Returns false if y lies beyond the family's last octave (the caller solves exactly).
 bool unbound_state(const CurveFamily& f, double g, double p, double c, bool approach, AsperityState& out);
+/// Fills f.unbound from the family (once, after loading: unbound_state reads it).
+void prepare_unbound(CurveFamily& f);
 
 // --- the exact curve (the generator's nodes and the tests' reference) -----------------------------------
 
