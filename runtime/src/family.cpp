@@ -449,8 +449,12 @@ inline __attribute__((always_inline)) void stencil_sum(const double* P, const do
                                                        double t, double* out) {
   const Lanes tt = {t, t, t, t, t, t, t, t};
   const Lanes p = estrin_lanes<N>(P, stride, tt) * ls.w, a = estrin_lanes<N>(A, stride, tt) * ls.w;
-  out[0] = ((p[0] + p[1]) + (p[2] + p[3])) + ((p[4] + p[5]) + (p[6] + p[7]));
-  out[1] = ((a[0] + a[1]) + (a[2] + a[3])) + ((a[4] + a[5]) + (a[6] + a[7]));
+  // Both sums at once, halving the lanes three times: p's in lanes 0-3, a's in 4-7, then pairs, then one each.
+  const Lanes h = __builtin_shufflevector(p, a, 0, 1, 2, 3, 8, 9, 10, 11) + __builtin_shufflevector(p, a, 4, 5, 6, 7, 12, 13, 14, 15);
+  const Lanes q = h + __builtin_shufflevector(h, h, 2, 3, 0, 1, 6, 7, 4, 5);
+  const Lanes r = q + __builtin_shufflevector(q, q, 1, 0, 3, 2, 5, 4, 7, 6);
+  out[0] = r[0];
+  out[1] = r[4];
 }
 #else
 struct LaneStencil {
@@ -489,7 +493,7 @@ inline __attribute__((always_inline)) bool unbound_n(const CurveFamily& f, doubl
   constexpr double pi = 3.141592653589793238462643383279502884;
   const UnboundLayout& u = f.unbound;
   const double ln_ratio = table_log(u, p * p * u.rho_scale / g) * (1.0 / 3.0);
-  const double lambda = f.lambda_1 * table_exp(u, ln_ratio), inv_lambda = table_exp(u, -ln_ratio) / f.lambda_1;
+  const double lambda = f.lambda_1 * table_exp(u, ln_ratio), inv_lambda = u.inv_lambda_1 * table_exp(u, -ln_ratio);
   const double h = 1.5 * p, inv_h = 1.0 / h;
   const double L = h * inv_lambda, inv_L = lambda * inv_h, inv_D = inv_L * inv_L, D = L * L, F = pi * g * p;
   out = AsperityState{c, 0.0, 0.0, 0.0, Branch::none};
@@ -551,6 +555,7 @@ void prepare_unbound(CurveFamily& f) {
     }
   constexpr double pi = 3.141592653589793238462643383279502884;
   u.rho_scale = 9.0 / (2.0 * pi * f.lambda_1 * f.lambda_1 * f.lambda_1);
+  u.inv_lambda_1 = 1.0 / f.lambda_1;
   // The tables in long double (64-bit mantissa on x86), each entry rounded once.
   for (std::size_t j = 0; j < u.inv_c.size(); ++j) {
     u.inv_c[j] = static_cast<double>(1.0L / (1.0L + (static_cast<long double>(j) + 0.5L) / 128.0L));

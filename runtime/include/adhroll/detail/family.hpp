@@ -198,6 +198,7 @@ struct UnboundLayout {
   std::vector<double> lanes;
   std::size_t n_positions = 0;
   double rho_scale = 0;              ///< 9/(2 pi lambda_1^3): (lambda/lambda_1)^3 = rho_scale p0bar^2/gammabar
+  double inv_lambda_1 = 0;           ///< 1/lambda_1
   std::array<double, 128> inv_c{};   ///< ln: 1/c_j, c_j = 1 + (j + 1/2)/128 rounded
   std::array<double, 128> log_c{};   ///< ln: -ln(inv_c_j)
   std::array<double, 64> exp2_j{};   ///< exp: 2^(j/64)
