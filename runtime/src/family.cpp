@@ -333,26 +333,28 @@ constexpr double kLn2Hi = 0x1.62e42fee00000p-1, kLn2Lo = 0x1.a39ef35793c76p-33;
 // The logarithm and exponential of a query without binding, inline. Three libm calls in a chain (ln lambda, its
 // exponential, ln s) cost the query about 50 ns: their latency, and the vector registers spilled around each call.
 // ln x for a positive normal x: x = 2^e m, m in [1, 2), m = c_j (1 + r) with c_j from m's top 7 bits, |r| < 2^-8;
-// ln x = e ln 2 + ln c_j + ln(1 + r), the last by its series to r^6 (truncation |r|^7/7 < 3e-18). Within about 1e-16
-// of ln x plus half an ulp of it (absolute accuracy is what s and xi need; tests/test_table.cpp measures it).
+// ln x = e ln 2 + ln c_j + ln(1 + r), the last by its series to r^6 (truncation |r|^7/7 < 3e-18). Against a long
+// double log over 2e7 points: within 1.2e-16 for x in [1/2, 2], 2.1 ulps elsewhere (absolute accuracy is what s and
+// xi need; tests/test_table.cpp measures the states).
 inline __attribute__((always_inline)) double table_log(const UnboundLayout& u, double x) {
   const std::uint64_t b = bits_of(x);
   const double e = static_cast<double>(static_cast<int>(b >> 52) - 1023);
   const std::size_t j = (b >> 45) & 127;
   const double m = double_of((b & 0x000FFFFFFFFFFFFFULL) | 0x3FF0000000000000ULL);
-  const double r = m * u.inv_c[j] - 1.0, r2 = r * r;
-  const double log1p_r = r + r2 * ((-0.5 + r * (1.0 / 3)) + r2 * ((-0.25 + r * 0.2) + r2 * (-1.0 / 6)));
-  return (e * kLn2Hi + u.log_c[j]) + (log1p_r + e * kLn2Lo);
+  const double r = m * u.inv_c[j] - 1.0, r2 = r * r, r4 = r2 * r2;
+  const double e_ln2_c = (e * kLn2Hi + u.log_c[j]) + e * kLn2Lo;  // ready before r
+  // ln(1 + r) = r + r^2 (-1/2 + r/3) + r^4 ((-1/4 + r/5) - r^2/6), by Estrin's scheme (a short chain).
+  return e_ln2_c + ((r + r2 * (-0.5 + r * (1.0 / 3))) + r4 * ((-0.25 + r * 0.2) + r2 * (-1.0 / 6)));
 }
 
 // e^x for |x| < 700: x = (k/64) ln 2 + r, |r| <= ln 2/128, e^x = 2^(k>>6) 2^((k&63)/64) e^r, e^r - 1 by its series
-// to r^6 (truncation r^7/7! < 2e-20). Within about 2 ulps.
+// to r^6 (truncation r^7/7! < 2e-20). Within 1.01 ulps (against a long double exp over [-12, 12]).
 inline __attribute__((always_inline)) double table_exp(const UnboundLayout& u, double x) {
   constexpr double k_per_x = 0x1.71547652b82fep+6, shift = 0x1.8p52;  // 64/ln 2; 1.5 2^52 rounds to integers
   const double shifted = x * k_per_x + shift, kd = shifted - shift;
   const std::int64_t k = static_cast<std::int64_t>(bits_of(shifted) - bits_of(shift));
-  const double r = (x - kd * (kLn2Hi / 64)) - kd * (kLn2Lo / 64), r2 = r * r;
-  const double expm1_r = r + r2 * ((0.5 + r * (1.0 / 6)) + r2 * ((1.0 / 24 + r * (1.0 / 120)) + r2 * (1.0 / 720)));
+  const double r = (x - kd * (kLn2Hi / 64)) - kd * (kLn2Lo / 64), r2 = r * r, r4 = r2 * r2;
+  const double expm1_r = (r + r2 * (0.5 + r * (1.0 / 6))) + r4 * ((1.0 / 24 + r * (1.0 / 120)) + r2 * (1.0 / 720));
   const double scale = double_of(bits_of(u.exp2_j[static_cast<std::size_t>(k & 63)]) + (static_cast<std::uint64_t>(k >> 6) << 52));
   return scale + scale * expm1_r;
 }
@@ -521,7 +523,7 @@ inline __attribute__((always_inline)) bool unbound_n(const CurveFamily& f, doubl
   const double* P = u.lanes.data() + static_cast<std::size_t>(e - kOctaveLo) * (kFunctions * N) * stride + ls.p0;
   double pa[kFunctions];
   stencil_sum<N>(P, P + N * stride, stride, ls, t, pa);
-  out = AsperityState{c, (cs.P_s + pa[0]) * F, (cs.A_s + pa[1]) * L, 0.0, Branch::contact};
+  out = AsperityState{c, cs.P_s * F + pa[0] * F, cs.A_s * L + pa[1] * L, 0.0, Branch::contact};  // a multiply-add each
   return true;
 }
 

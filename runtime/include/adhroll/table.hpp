@@ -59,7 +59,7 @@ class TableSet {
 
   /// The approach (q^r) or withdrawal (q^l) state of a material at c/rho without binding it, for codes where
   /// every contact has its own material and so its own lambda (polydisperse DEM): the same table and the
-  /// same accuracy as asperity(g, p).approach(c), at about 100 ns instead of a bind (~15 us) plus a lookup.
+  /// same accuracy as asperity(g, p).approach(c), at about 85 ns instead of a bind (~15 us) plus a lookup.
   /// b is not tabulated (b_over_rho = 0). Throws adhroll::Error like asperity() for the material (or solves
   /// the exact model with Fallback::exact) and like Asperity::approach() for c. Const and thread-safe.
   AsperityState approach(double gamma_over_p0rho, double p0_over_Estar, double c_over_rho, Fallback fallback = Fallback::none) const;
