@@ -267,16 +267,18 @@ AsperityState TableSet::withdrawal(double g, double p, double c, Fallback fallba
 AsperityState TableSet::unbound(double g, double p, double c, Fallback fallback, bool approach) const {
   const TableDomain& d = data_->domain;
   const bool inside = g >= d.gamma_bar_min && g <= d.gamma_bar_max && p >= d.p0_bar_min && p <= d.p0_bar_max;
+  // One named result, returned from every path: unbound_state writes the caller's object itself (a copy of a
+  // just-written state would wait for its stores, on the query's critical path).
+  AsperityState out;
   if (!inside || !(c <= Asperity::max_c_over_rho && c >= -DBL_MAX)) {
     // Every error (and the exact fallback) through the bound path's checks and messages.
-    if (fallback == Fallback::exact) return approach ? asperity(g, p, fallback).approach(c) : asperity(g, p, fallback).withdrawal(c);
-    const Asperity a = asperity(g, p);
-    return approach ? a.approach(c) : a.withdrawal(c);
+    const Asperity a = asperity(g, p, fallback);
+    out = approach ? a.approach(c) : a.withdrawal(c);
+  } else if (!detail::unbound_state(data_->family, g, p, c, approach, out)) {
+    const ExactAsperity e{Material(g, p)};  // beyond a table that stops short of max_c_over_rho
+    out = approach ? e.approach(c) : e.withdrawal(c);
   }
-  AsperityState out;
-  if (detail::unbound_state(data_->family, g, p, c, approach, out)) return out;
-  const ExactAsperity e{Material(g, p)};  // beyond a table that stops short of max_c_over_rho
-  return approach ? e.approach(c) : e.withdrawal(c);
+  return out;
 }
 
 }  // namespace adhroll
