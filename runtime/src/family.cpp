@@ -548,13 +548,14 @@ void prepare_unbound(CurveFamily& f) {
   const std::size_t n = static_cast<std::size_t>(f.degree + 1), nodes = f.n_nodes(), B = f.below.count;
   u.n_positions = nodes;
   u.lanes.assign(f.coeffs.size(), 0.0);
-  for (int e = kOctaveLo; e < f.octave_hi; ++e)
-    for (std::size_t node = 0; node < nodes; ++node) {
-      const std::size_t position = node == 0 ? B : node <= B ? B - node : node;
-      const double* src = f.at(e, node);
-      double* dst = u.lanes.data() + static_cast<std::size_t>(e - kOctaveLo) * kFunctions * n * nodes + position;
-      for (std::size_t k = 0; k < kFunctions * n; ++k) dst[k * nodes] = src[k];
-    }
+  for (int e = kOctaveLo; e < f.octave_hi; ++e) {
+    double* dst = u.lanes.data() + static_cast<std::size_t>(e - kOctaveLo) * kFunctions * n * nodes;
+    for (std::size_t k = 0; k < kFunctions * n; ++k, dst += nodes)  // written in order, read with a stride
+      for (std::size_t position = 0; position < nodes; ++position) {
+        const std::size_t node = position < B ? B - position : position == B ? 0 : position;
+        dst[position] = f.at(e, node)[k];
+      }
+  }
   constexpr double pi = 3.141592653589793238462643383279502884;
   u.rho_scale = 9.0 / (2.0 * pi * f.lambda_1 * f.lambda_1 * f.lambda_1);
   u.inv_lambda_1 = 1.0 / f.lambda_1;
