@@ -214,7 +214,8 @@ void write_table(h5::File& f, const CurveFamily& fam, const GridDatasets& g, con
                   {static_cast<hsize_t>(fam.n_octaves()), fam.lambda.size(), static_cast<hsize_t>(kFunctions), static_cast<hsize_t>(fam.degree + 1)},
                   fam.coeffs.data(), "Maugis units",
                   "stable-branch curves [octave e][lambda][P = q/F, A = a/L][power k]: on the contact piece at y = c/D - c_s/D in "
-                  "[2^e, 2^(e+1)), P or A = sum_k coefficient t^k with t = 2 y / 2^e - 3; see tables/README.md");
+                  "[2^e, 2^(e+1)), P - P_s or A - A_s (relative to the exact values P_s, A_s at the piece start c_s) = sum_k "
+                  "coefficient t^k with t = 2 y / 2^e - 3; see tables/README.md");
   f.write_doubles(sc::family_fold, {fam.fold.n_panels(), 3, static_cast<hsize_t>(kFoldDegree + 1)}, fam.fold.coeffs.data(),
                   "Maugis units",
                   "the fold above lambda_1 [panel j][delta_l, P, A][power k]: at xi in [xi_lo + j w, xi_lo + (j+1) w), w = "
