@@ -112,11 +112,12 @@ namespace {
 // The batch loop for a material whose cells reach max_c_over_rho: every c is looked up, without branches
 // (c below the threshold is looked up at y = 0 and replaced by 0). NoContact: lambda < lambda_1, with the
 // closed-form no-contact piece for y <= 0. The same arithmetic as Asperity::state, so the same bits.
+// Areas: a is written (else only q).
 struct BatchMaterial {
   const double* cells;
   double inv_D, delta_l, delta_s, beta_star, p_no_contact, F;
 };
-template <bool NoContact>
+template <bool NoContact, bool Areas>
 inline __attribute__((always_inline)) void batch_cells(const BatchMaterial& m, const double* c, std::size_t n, double* q, double* a,
                                                        double threshold) {
   // Blocks of 64: the cells and positions of a block first (a loop that vectorizes), then the cells'
@@ -145,19 +146,19 @@ inline __attribute__((always_inline)) void batch_cells(const BatchMaterial& m, c
       }
       const bool on = c[i] >= threshold;
       q[i] = on ? qi : 0.0;
-      a[i] = on ? ai : 0.0;
+      if (Areas) a[i] = on ? ai : 0.0;
     }
   }
 }
 }  // namespace
 
 ADHROLL_HOT_CLONES void Asperity::batch(const double* c, std::size_t n, double* q, double* a, double threshold) const {
-  if (q && a && cells_ && n_cells_ == max_c_cells_) {
+  if (q && cells_ && n_cells_ == max_c_cells_) {
     const BatchMaterial m{cell_data_, inv_D_, delta_l_, delta_s_, beta_star_, p_no_contact_, F_};
-    if (no_contact_piece_)
-      batch_cells<true>(m, c, n, q, a, threshold);
+    if (a)
+      no_contact_piece_ ? batch_cells<true, true>(m, c, n, q, a, threshold) : batch_cells<false, true>(m, c, n, q, a, threshold);
     else
-      batch_cells<false>(m, c, n, q, a, threshold);
+      no_contact_piece_ ? batch_cells<true, false>(m, c, n, q, a, threshold) : batch_cells<false, false>(m, c, n, q, a, threshold);
     return;
   }
   for (std::size_t i = 0; i < n; ++i) {

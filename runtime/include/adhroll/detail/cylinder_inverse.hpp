@@ -33,7 +33,6 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
-#include <deque>
 #include <limits>
 #include <tuple>
 #include <utility>
@@ -376,13 +375,7 @@ class LoadInverse {
     if (!(c_hi > v_lo)) return;
     const Probe& hi = probe(c_hi);
     counts_before(c_hi, root.nre, root.nle);
-    // The sample just below c_hi: c_hi's, less the asperities that enter there.
-    root.e.c = c_hi;
-    root.e.q = buffer();
-    root.e.q.assign(hi.s.q.begin(), hi.s.q.begin() + (root.nre + 1));
-    root.e.q.insert(root.e.q.end(), hi.s.q.begin() + (hi.nr + 1), hi.s.q.begin() + (hi.nr + 1 + root.nle));
-    root.e.sum = 0;
-    for (double q : root.e.q) root.e.sum += q;  // for_each_interacting's order, as load_over_EstarR2 sums
+    below(hi, root.nre, root.nle, root.e);
     jump(c_hi, to_R(root.e.sum), to_R(hi.s.sum));
     std::vector<Node> stack;
     stack.reserve(16);
@@ -405,10 +398,35 @@ class LoadInverse {
     }
   }
 
-  /// Splits a node at a breakpoint near the middle of (a, e), checking the jump there for a gap.
+  /// The sample just below the probed breakpoint p.s.c (the piece (nr, nl) ending there): p's, less the
+  /// asperities that enter at it (the same values: each asperity's state depends on c alone).
+  void below(const Probe& p, long long nr, long long nl, Sample& out) {
+    out.c = p.s.c;
+    if (out.q.capacity() == 0) out.q = buffer();
+    out.q.assign(p.s.q.begin(), p.s.q.begin() + (nr + 1));
+    out.q.insert(out.q.end(), p.s.q.begin() + (p.nr + 1), p.s.q.begin() + (p.nr + 1 + nl));
+    out.sum = 0;
+    for (double q : out.q) out.sum += q;  // for_each_interacting's order, as load_over_EstarR2 sums
+  }
+
+  /// The probed breakpoint in (a, e) nearest the middle (the window searches leave several there), or null.
+  const Probe* probe_inside(double a, double e) const {
+    const Probe* best = nullptr;
+    const double mid = 0.5 * (a + e);
+    for (std::size_t k = 0; k < n_probes_; ++k) {
+      const Probe& p = probes_[k];
+      if (p.s.c > a && p.s.c < e && (p.nr > -1 || p.nl > 0) && (!best || std::fabs(p.s.c - mid) < std::fabs(best->s.c - mid)))
+        best = &p;
+    }
+    return best;
+  }
+
+  /// Splits a node at a breakpoint near the middle of (a, e), checking the jump there for a gap: at a probed
+  /// one if there is one inside (its sample gives both sides without a model call).
   void split(Node n, std::vector<Node>& stack) {
+    const Probe* p = probe_inside(n.a.c, n.e.c);
     const double mid = 0.5 * (n.a.c + n.e.c);
-    double m = next_after(mid);
+    double m = p ? p->s.c : next_after(mid);
     if (!(m < n.e.c)) m = last_at_or_below(mid);
     if (!(m > n.a.c && m < n.e.c))
       fail(ErrorKind::internal, "solve_load: no breakpoint inside [" + format_double(n.a.c) + ", " +
@@ -417,8 +435,16 @@ class LoadInverse {
     counts_before(m, nrm, nlm);
     const auto [nrm2, nlm2] = counts(m);
     Node left, right;
-    sample(m, nrm, nlm, left.e);
-    extend(left.e, nrm, nlm, nrm2, nlm2, right.a);
+    if (p) {
+      below(*p, nrm, nlm, left.e);
+      right.a.c = m;
+      if (right.a.q.capacity() == 0) right.a.q = buffer();
+      right.a.q = p->s.q;
+      right.a.sum = p->s.sum;
+    } else {
+      sample(m, nrm, nlm, left.e);
+      extend(left.e, nrm, nlm, nrm2, nlm2, right.a);
+    }
     jump(m, to_R(left.e.sum), to_R(right.a.sum));
     left.a = std::move(n.a);
     left.nra = n.nra;
@@ -454,13 +480,16 @@ class LoadInverse {
     const double abs_tol = 1e-16 * cyl_.rho_;
     const double v_in = std::nextafter(v.c, -inf);  // v belongs to the next piece
     const auto g = [&](double c) { return to_R(cyl_.sum_q(c, nr, nl, &calls_)) - target_; };
-    // Intervals by their end samples: u and v themselves, and midpoints kept in a deque (stable addresses).
-    std::deque<Sample> mids;
-    std::vector<std::pair<const Sample*, const Sample*>> stack{{&u, &v}};
+    // Intervals by the indices of their end samples: u (0), v (1) and the midpoints (2, ...).
+    std::vector<Sample> mids;  // allocates only when a piece needs bisecting
+    const auto at = [&](std::size_t k) -> const Sample& { return k == 0 ? u : (k == 1 ? v : mids[k - 2]); };
+    std::vector<std::pair<std::size_t, std::size_t>>& stack = piece_stack_;
+    stack.assign(1, {0, 1});
     while (!stack.empty()) {
-      const Sample& x = *stack.back().first;
-      const Sample& y = *stack.back().second;
+      const auto [ix, iy] = stack.back();
       stack.pop_back();
+      const Sample& x = at(ix);
+      const Sample& y = at(iy);
       const double gx = to_R(x.sum) - target_, gy = to_R(y.sum) - target_;
       if ((gx < 0.0) != (gy < 0.0)) {  // convex: exactly one crossing in between
         const double r = bracketed_root(g, x.c, y.c, gx, gy, RelAbsTolerance{2e-15, abs_tol}, RootPick::smaller_residual);
@@ -470,11 +499,13 @@ class LoadInverse {
       if (gx < 0.0) continue;  // convex and below the target at both ends: below it throughout
       if (to_R(lower(x, y, nr, nl)) > target_) continue;
       if (y.c - x.c <= 4.0 * eps * std::max(std::fabs(x.c), std::fabs(y.c)) + abs_tol) continue;  // a tangency
-      Sample& m = mids.emplace_back();
+      Sample m;
       sample(0.5 * (x.c + y.c), nr, nl, m);
       if (to_R(m.sum) - target_ == 0.0) res_.c_over_R.push_back(m.c);
-      stack.emplace_back(&m, &y);
-      stack.emplace_back(&x, &m);
+      mids.push_back(std::move(m));  // x and y may move: they are not used below
+      const std::size_t im = mids.size() + 1;
+      stack.emplace_back(im, iy);
+      stack.emplace_back(ix, im);
     }
   }
 
@@ -489,6 +520,7 @@ class LoadInverse {
   const double target_;
   Counted counted_[kCounted];
   std::vector<std::vector<double>> spare_;  // spent sample buffers
+  std::vector<std::pair<std::size_t, std::size_t>> piece_stack_;  // solve_piece's intervals
   std::array<Probe, kProbes> probes_;      // the last probes
   std::size_t next_probe_ = 0, n_probes_ = 0;
   unsigned next_counted_ = 0;
