@@ -638,7 +638,43 @@ struct WrappedExact {
   AsperityState landing() const { return e.landing(); }
 };
 
+// The table behind a wrapper with its batch call but without withdrawal_slope: solve_load's pieces then use
+// TOMS 748 instead of Newton steps on the slopes, on the same sums bit for bit.
+struct TableWithoutSlope {
+  static constexpr double max_c_over_rho = Asperity::max_c_over_rho;
+  Asperity t;
+  AsperityState approach(double c) const { return t.approach(c); }
+  AsperityState withdrawal(double c) const { return t.withdrawal(c); }
+  void withdrawal(const double* c, std::size_t n, double* q, double* a) const { t.withdrawal(c, n, q, a); }
+  double c_r() const { return t.c_r(); }
+  double c_l() const { return t.c_l(); }
+  double dw() const { return t.dw(); }
+  AsperityState landing() const { return t.landing(); }
+};
+
 }  // namespace
+
+TEST_CASE("Newton steps on the table's slopes find TOMS 748's roots", "[cylinder][table]") {
+  const double rho = 0.01;
+  const Asperity table = TableSet::embedded().asperity(0.01, 0.1);
+  const Geometry g{rho, 5000};
+  const BasicCylinder<Asperity> newton(table, g);
+  const BasicCylinder<TableWithoutSlope> toms(TableWithoutSlope{table}, g);
+  int roots = 0;
+  for (double T : {1.25e-4, 8e-5, 2e-4, 1e-5, 1e-7, -1e-6, -1e-5, -2e-5}) {
+    const LoadSolutions a = newton.solve_load(T), b = toms.solve_load(T);
+    INFO("P = " << T);
+    REQUIRE(a.c_over_R.size() == b.c_over_R.size());
+    CHECK(a.gaps.size() == b.gaps.size());
+    // Both stop within 2e-15 |c| + 1e-16 rho of the root of the same sums (TOMS 748 by its bracket, Newton by
+    // its last step, the error after which is far smaller): twice that apart at most.
+    for (std::size_t i = 0; i < a.c_over_R.size(); ++i, ++roots)
+      CHECK(std::fabs(a.c_over_R[i] - b.c_over_R[i]) <= 2.0 * (2e-15 * std::fabs(b.c_over_R[i]) + 1e-16 * rho));
+  }
+  CHECK(roots >= 8);
+  // At the paper's load Newton needs fewer sums (a cost diagnostic: two or three per root against five).
+  CHECK(newton.solve_load(1.25e-4).asperity_evaluations < toms.solve_load(1.25e-4).asperity_evaluations);
+}
 
 TEST_CASE("a custom model binds through the implementation header: parabola asperities, solved in closed form", "[cylinder]") {
   const ParabolaAsperity m;

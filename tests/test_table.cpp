@@ -362,6 +362,49 @@ TEST_CASE("batch calls give the scalar calls' results exactly", "[table]") {
   REQUIRE_THROWS_WITH(a.approach(nullptr, 3, q.data(), nullptr), Catch::Contains("c is null"));
 }
 
+TEST_CASE("withdrawal_slope: withdrawal's q bit for bit, and the slope of the interpolant", "[table]") {
+  const TableSet t = TableSet::embedded();
+  for (const double g : {1e-4, 0.01, 0.5}) {  // lambda 1.13 (the paper's), and 0.14 with a no-contact piece
+    const Asperity a = t.asperity(g, 0.1);
+    std::vector<double> c;
+    for (int i = 0; i <= 400; ++i) c.push_back(a.c_l() - 0.01 + (10.0 - a.c_l() + 0.01) * std::pow(i / 400.0, 3));
+    std::vector<double> q(c.size()), d(c.size()), q_ref(c.size());
+    a.withdrawal_slope(c.data(), c.size(), q.data(), d.data());
+    a.withdrawal(c.data(), c.size(), q_ref.data(), nullptr);
+    CHECK(mismatches(q, q_ref) == 0);
+    int compared = 0;
+    for (std::size_t i = 0; i < c.size(); ++i) {
+      if (c[i] < a.c_l()) {
+        CHECK(d[i] == 0.0);
+        continue;
+      }
+      // Central differences of the scalar calls, h = 1e-5 of the distance to the nearest kink or square-root
+      // end (c_l, contact onset) or to the table's end: truncation ~(h/dist)^2 ~ 1e-10 of the scale q/dist,
+      // rounding ~eps q/h ~ 2e-11 of it; a wrong cell scale or chain-rule factor is off by O(1).
+      const double dist = std::min({std::fabs(c[i] - a.c_l()), std::fabs(c[i] - a.c_contact()), 10.0 - c[i]});
+      if (!(dist > 1e-3)) continue;
+      const double h = 1e-5 * dist;
+      const double fd = (a.q_l(c[i] + h) - a.q_l(c[i] - h)) / (2.0 * h);
+      CHECK(std::fabs(fd - d[i]) <= 1e-7 * std::max(std::fabs(d[i]), std::fabs(q[i]) / dist));
+      ++compared;
+    }
+    CHECK(compared > 300);
+  }
+  // No interpolant (the exact fallback): NaN where the model interacts, 0 below c_l; bad c throws first.
+  const Asperity x = t.asperity(2.0, 0.1, Fallback::exact);
+  const double cx[2] = {x.c_l() - 0.1, 0.1};
+  double qx[2], dx[2];
+  x.withdrawal_slope(cx, 2, qx, dx);
+  CHECK(dx[0] == 0.0);
+  CHECK(std::isnan(dx[1]));
+  CHECK(qx[1] == x.q_l(0.1));
+  const double bad[2] = {0.1, 10.5};
+  double qb[2] = {-7.0, -7.0}, db[2] = {-7.0, -7.0};
+  REQUIRE_THROWS_AS(t.asperity(0.01, 0.1).withdrawal_slope(bad, 2, qb, db), adhroll::Error);
+  CHECK(qb[0] == -7.0);
+  CHECK(db[0] == -7.0);
+}
+
 TEST_CASE("outside the domain: an error naming the domain, or the exact model on request", "[table]") {
   const TableSet t = TableSet::embedded();
   REQUIRE_THROWS_AS(t.asperity(2.0, 0.1), adhroll::Error);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cfloat>
 #include <cmath>
+#include <limits>
 
 #include "adhroll/detail/check.hpp"
 #include "adhroll/detail/family.hpp"
@@ -112,41 +113,62 @@ namespace {
 // The batch loop for a material whose cells reach max_c_over_rho: every c is looked up, without branches
 // (c below the threshold is looked up at y = 0 and replaced by 0). NoContact: lambda < lambda_1, with the
 // closed-form no-contact piece for y <= 0. The same arithmetic as Asperity::state, so the same bits.
-// Areas: a is written (else only q).
+// Second: what goes into the second array beside q (nothing, the contact radius a, or the slope dq/dc).
 struct BatchMaterial {
   const double* cells;
   double inv_D, delta_l, delta_s, beta_star, p_no_contact, F;
 };
-template <bool NoContact, bool Areas>
+enum class Second { none, area, slope };
+template <bool NoContact, Second Out>
 inline __attribute__((always_inline)) void batch_cells(const BatchMaterial& m, const double* c, std::size_t n, double* q, double* a,
                                                        double threshold) {
   // Blocks of 64: the cells and positions of a block first (a loop that vectorizes), then the cells'
   // polynomials (indexed loads: one state at a time).
   constexpr std::size_t kBlock = 64;
   std::uint64_t cell[kBlock];
-  double t[kBlock];
+  double t[kBlock], dt_dc[kBlock];
   for (std::size_t i0 = 0; i0 < n; i0 += kBlock) {
     const std::size_t nb = std::min(kBlock, n - i0);
     for (std::size_t j = 0; j < nb; ++j) {
-      const detail::CellPos p = detail::cell_of(larger(larger(c[i0 + j] * m.inv_D, m.delta_l) - m.delta_s, detail::kYMin));
+      const double y = larger(c[i0 + j] * m.inv_D, m.delta_l) - m.delta_s;
+      const double yc = larger(y, detail::kYMin);
+      const detail::CellPos p = detail::cell_of(yc);
       cell[j] = p.cell * detail::kCellStride;
       t[j] = p.t;
+      if (Out == Second::slope) {
+        // On cell j of octave e, y = 2^e (1 + (j + (t + 1)/2) 2^-kCellBits): dt/dy = 2^(kCellBits + 1 - e),
+        // from y's exponent bits; dy/dc = 1/D where neither clamp acts.
+        const std::uint64_t two_pow = (2 * 1023 + detail::kCellBits + 1 - (detail::bits_of(yc) >> 52)) << 52;
+        const bool moves = c[i0 + j] * m.inv_D > m.delta_l && y > detail::kYMin;
+        dt_dc[j] = moves ? detail::double_of(two_pow) * m.inv_D : 0.0;
+      }
     }
     for (std::size_t j = 0; j < nb; ++j) {
       const std::size_t i = i0 + j;
-      const detail::QA v = detail::eval_cell(m.cells + cell[j], t[j]);
+      const double* k = m.cells + cell[j];
+      const detail::QA v = detail::eval_cell(k, t[j]);
       double qi = v.q, ai = v.a;
+      if (Out == Second::slope) {  // dq/dt by Horner beside eval_cell's q (ascending q_k at k[2 k])
+        double s = k[2 * detail::kCellDegree], d = 0.0;
+        for (int r = detail::kCellDegree - 1; r >= 0; --r) {
+          d = d * t[j] + s;
+          s = s * t[j] + k[2 * r];
+        }
+        ai = d * dt_dc[j];
+      }
       if (NoContact) {
         const double delta = larger(c[i] * m.inv_D, m.delta_l);
         if (!(delta - m.delta_s > 0.0)) {
-          const double b = m.beta_star + std::sqrt(2.0 * (delta - m.delta_l));
+          const double r = std::sqrt(2.0 * (delta - m.delta_l));
+          const double b = m.beta_star + r;
           qi = m.p_no_contact * b * b * m.F;
-          ai = 0.0;
+          // GM2007 (2.10): q = p b^2 F, b = beta* + r, r = sqrt(2 (delta - delta_l)): dq/d delta = 2 p b F/r.
+          ai = Out == Second::slope ? (c[i] * m.inv_D > m.delta_l ? 2.0 * m.p_no_contact * b * m.F / r * m.inv_D : 0.0) : 0.0;
         }
       }
       const bool on = c[i] >= threshold;
       q[i] = on ? qi : 0.0;
-      if (Areas) a[i] = on ? ai : 0.0;
+      if (Out != Second::none) a[i] = on ? ai : 0.0;
     }
   }
 }
@@ -156,9 +178,11 @@ ADHROLL_HOT_CLONES void Asperity::batch(const double* c, std::size_t n, double* 
   if (q && cells_ && n_cells_ == max_c_cells_) {
     const BatchMaterial m{cell_data_, inv_D_, delta_l_, delta_s_, beta_star_, p_no_contact_, F_};
     if (a)
-      no_contact_piece_ ? batch_cells<true, true>(m, c, n, q, a, threshold) : batch_cells<false, true>(m, c, n, q, a, threshold);
+      no_contact_piece_ ? batch_cells<true, Second::area>(m, c, n, q, a, threshold)
+                        : batch_cells<false, Second::area>(m, c, n, q, a, threshold);
     else
-      no_contact_piece_ ? batch_cells<true, false>(m, c, n, q, a, threshold) : batch_cells<false, false>(m, c, n, q, a, threshold);
+      no_contact_piece_ ? batch_cells<true, Second::none>(m, c, n, q, a, threshold)
+                        : batch_cells<false, Second::none>(m, c, n, q, a, threshold);
     return;
   }
   for (std::size_t i = 0; i < n; ++i) {
@@ -167,6 +191,19 @@ ADHROLL_HOT_CLONES void Asperity::batch(const double* c, std::size_t n, double* 
     if (q) q[i] = s.q_over_Estar_rho2;
     if (a) a[i] = s.a_over_rho;
   }
+}
+
+ADHROLL_HOT_CLONES void Asperity::withdrawal_slope(const double* c, std::size_t n, double* q, double* dq_dc) const {
+  check_batch(c, n);
+  if (cells_ && n_cells_ == max_c_cells_) {
+    const BatchMaterial m{cell_data_, inv_D_, delta_l_, delta_s_, beta_star_, p_no_contact_, F_};
+    no_contact_piece_ ? batch_cells<true, Second::slope>(m, c, n, q, dq_dc, c_l_)
+                      : batch_cells<false, Second::slope>(m, c, n, q, dq_dc, c_l_);
+    return;
+  }
+  // Without cells reaching max_c_over_rho (the exact fallback): the states, and no interpolant to differentiate.
+  batch(c, n, q, nullptr, c_l_);
+  for (std::size_t i = 0; i < n; ++i) dq_dc[i] = c[i] >= c_l_ ? std::numeric_limits<double>::quiet_NaN() : 0.0;
 }
 
 void Asperity::approach(const double* c, std::size_t n, double* q, double* a) const {

@@ -266,8 +266,9 @@ class BasicCylinder {
   /// Every c in the domain with P(c) = target, every jump of P over the target, or nothing: the set is
   /// complete (per-asperity bounds prove that no piece left out can meet the target; the method is
   /// described in adhroll/detail/cylinder_inverse.hpp and docs/model.md §6). Roots are converged to about
-  /// 2e-15 relative in c. Cost at Fig. 4: about 12 sums, 440 model calls (a leaving asperity reuses its
-  /// approaching twin's state).
+  /// 2e-15 relative in c. Cost at Fig. 4 on the table: about 9 sums, 330 model calls (a leaving asperity
+  /// reuses its approaching twin's state; Newton steps on the table's slopes take 2-3 sums per root, TOMS 748
+  /// about 5 for a model without withdrawal_slope).
   /// Throws adhroll::Error if the target is not finite.
   LoadSolutions solve_load(double load_over_EstarR2) const;
 
@@ -331,6 +332,12 @@ class BasicCylinder {
   /// order, q[0..nr + nl]: q[i] for the approach side, q[nr + i] for the leaving side. Sums over the array
   /// then keep their accumulators in registers. Returns the number of model calls made.
   long long qa_array(double c, long long nr, long long nl, double* q, double* a) const;
+  /// qa_array's batch path (nr, nl < detail::kTwins) with the model's batch call call(x, n, q, second).
+  template <class Batch>
+  long long batch_array(double c, long long nr, long long nl, double* q, double* second, Batch call) const;
+  /// With a model that has withdrawal_slope (the table): the sum of q and of dq/dc over the fixed set (rho
+  /// units; q bit for bit sum_q's), true; false (nothing written) without one or for sides of kTwins or more.
+  bool sum_q_slope(double c, long long nr, long long nl, double& q, double& dq_dc, long long* calls) const;
   /// Sums of q and a^2 (rho units) over a fixed set of asperities, in for_each_interacting's order.
   /// Both return the number of model calls made.
   template <bool Areas>

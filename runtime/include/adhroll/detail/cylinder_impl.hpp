@@ -336,23 +336,10 @@ template <class Model>
 long long BasicCylinder<Model>::qa_array(double c, long long nr, long long nl, double* q, double* a) const {
   if constexpr (detail::has_batch_withdrawal<Model>::value) {
     constexpr long long kBuf = detail::kTwins;
-    if (nr < kBuf && nl < kBuf) {  // as for_each_qa's batch path, writing straight into the caller's arrays
-      double x[kBuf];
-      for (long long k = 0; k <= nr; ++k) x[k] = (c - right_.s[k]) / rho_;
-      long long k_twin = nr;
-      while (k_twin >= 0 && !(x[k_twin] >= cr_rho_)) --k_twin;
-      for (long long k = 0; k <= nr; ++k) x[k] = std::max(x[k], cr_rho_);
-      if (nr >= 0) model_.withdrawal(x, static_cast<std::size_t>(nr + 1), q, a);
-      const long long l0 = geom_.phase == 0.0 ? std::min(std::max(k_twin, 0LL), nl) + 1 : 1;
-      const long long nown = nl + 1 - l0;
-      for (long long i = 1; i < l0; ++i) {
-        q[nr + i] = q[i];
-        if (a) a[nr + i] = a[i];
-      }
-      for (long long j = 0; j < nown; ++j) x[j] = std::max((c - left_.s[l0 + j]) / rho_, cl_rho_);
-      if (nown > 0) model_.withdrawal(x, static_cast<std::size_t>(nown), q + nr + l0, a ? a + nr + l0 : nullptr);
-      return nr + 1 + std::max(nown, 0LL);
-    }
+    if (nr < kBuf && nl < kBuf)  // as for_each_qa's batch path, writing straight into the caller's arrays
+      return batch_array(c, nr, nl, q, a, [this](const double* x, std::size_t n, double* qo, double* ao) {
+        model_.withdrawal(x, n, qo, ao);
+      });
   }
   long long k = 0;
   return for_each_qa(c, nr, nl, [&](long long, bool, double qi, double ai) {
@@ -360,6 +347,52 @@ long long BasicCylinder<Model>::qa_array(double c, long long nr, long long nl, d
     if (a) a[k] = ai;
     ++k;
   });
+}
+
+template <class Model>
+template <class Batch>
+long long BasicCylinder<Model>::batch_array(double c, long long nr, long long nl, double* q, double* a, Batch call) const {
+  // nr, nl < kTwins. The second output a (if not null) is whatever call writes beside q.
+  constexpr long long kBuf = detail::kTwins;
+  double x[kBuf];
+  for (long long k = 0; k <= nr; ++k) x[k] = (c - right_.s[k]) / rho_;
+  long long k_twin = nr;
+  while (k_twin >= 0 && !(x[k_twin] >= cr_rho_)) --k_twin;
+  for (long long k = 0; k <= nr; ++k) x[k] = std::max(x[k], cr_rho_);
+  if (nr >= 0) call(x, static_cast<std::size_t>(nr + 1), q, a);
+  const long long l0 = geom_.phase == 0.0 ? std::min(std::max(k_twin, 0LL), nl) + 1 : 1;
+  const long long nown = nl + 1 - l0;
+  for (long long i = 1; i < l0; ++i) {
+    q[nr + i] = q[i];
+    if (a) a[nr + i] = a[i];
+  }
+  for (long long j = 0; j < nown; ++j) x[j] = std::max((c - left_.s[l0 + j]) / rho_, cl_rho_);
+  if (nown > 0) call(x, static_cast<std::size_t>(nown), q + nr + l0, a ? a + nr + l0 : nullptr);
+  return nr + 1 + std::max(nown, 0LL);
+}
+
+template <class Model>
+bool BasicCylinder<Model>::sum_q_slope(double c, long long nr, long long nl, double& q, double& dq, long long* calls) const {
+  if constexpr (detail::has_batch_slope<Model>::value) {
+    constexpr long long kBuf = detail::kTwins;
+    if (nr < kBuf && nl < kBuf) {
+      double qs[2 * kBuf], ds[2 * kBuf];
+      const long long n = batch_array(c, nr, nl, qs, ds, [this](const double* x, std::size_t m, double* qo, double* dqo) {
+        model_.withdrawal_slope(x, m, qo, dqo);
+      });
+      if (calls) *calls += n;
+      double sq = 0, sd = 0;  // for_each_interacting's order, as sum_q sums
+      for (long long k = 0; k < nr + 1 + nl; ++k) {
+        sq += qs[k];
+        sd += ds[k];
+      }
+      q = sq;
+      dq = sd;
+      return true;
+    }
+  }
+  (void)c, (void)nr, (void)nl, (void)q, (void)dq, (void)calls;
+  return false;
 }
 
 template <class Model>

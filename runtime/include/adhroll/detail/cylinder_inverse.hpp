@@ -7,7 +7,8 @@
 // (or the landing) to the pull-off and rises after it, so P can fall inside a piece (steeply, like -sqrt,
 // just after a left asperity enters). f is unimodal and convex (checked in tests over lambda), so P is convex
 // on each piece: a piece holds 0, 1 or 2 roots. A piece whose ends straddle the target holds exactly one
-// (TOMS 748); a piece whose ends both lie above it is refined by bisection until a point below the target is
+// (Newton steps on the summed slopes when the model has them, the table's withdrawal_slope; else TOMS 748);
+// a piece whose ends both lie above it is refined by bisection until a point below the target is
 // found or per-asperity bounds exclude a root (on [x, y] each term is bounded below by f at one end, or by
 // the pull-off if it may pass it).
 //
@@ -27,7 +28,8 @@
 //     e-, each asperity is bounded on the interval (old ones by their two end values and, if they may pass
 //     it, the pull-off; ones entering inside by 0, their threshold state and their value at e-); intervals
 //     whose bounds exclude the target are dropped, the others split at a breakpoint near the middle (the
-//     jump there is checked for a gap) down to single pieces.
+//     jump there is checked for a gap) down to single pieces; at a probed breakpoint if the window searches
+//     left one inside, whose sum then serves both sides.
 #pragma once
 #include <algorithm>
 #include <array>
@@ -474,6 +476,32 @@ class LoadInverse {
     return lo;
   }
 
+  /// The root of g (P - target on one piece) in [a, b], g(a) = ga and g(b) = gb of opposite signs. With a
+  /// model that has slopes (the table), Newton steps on the sum of the tabulated slopes from the secant point,
+  /// each kept inside the bracket that the values shrink, until a step is within tol (P is smooth on a
+  /// piece: 2-3 sums from a piece's ends); TOMS 748 on what is left of the bracket otherwise, or if a step
+  /// leaves it or a slope is not finite (the exact model, states solved exactly).
+  template <class G>
+  double piece_root(const G& g, double a, double b, double ga, double gb, long long nr, long long nl,
+                    RelAbsTolerance tol) {
+    if (ga == 0.0) return a;
+    if (gb == 0.0) return b;
+    double x = a - ga * (b - a) / (gb - ga);  // secant
+    for (int step = 0; step < 8 && x > a && x < b; ++step) {
+      double q = 0, dq = 0;
+      if (!cyl_.sum_q_slope(x, nr, nl, q, dq, &calls_)) break;
+      const double gx = to_R(q) - target_;
+      if (gx == 0.0) return x;
+      ((gx < 0.0) == (ga < 0.0) ? a : b) = x;
+      ((gx < 0.0) == (ga < 0.0) ? ga : gb) = gx;
+      const double next = x - gx / (dq * cyl_.rho_);  // dP/dc = rho^2 sum dq/dx / rho (x = c_i/rho)
+      if (!(next >= a && next <= b)) break;
+      if (tol(x, next)) return next;
+      x = next;
+    }
+    return bracketed_root(g, a, b, ga, gb, tol, RootPick::smaller_residual);
+  }
+
   /// Every root in the piece [u, v) (fixed asperities nr, nl; P convex on it: see the top).
   void solve_piece(const Sample& u, const Sample& v, long long nr, long long nl) {
     const double eps = std::numeric_limits<double>::epsilon();
@@ -492,7 +520,7 @@ class LoadInverse {
       const Sample& y = at(iy);
       const double gx = to_R(x.sum) - target_, gy = to_R(y.sum) - target_;
       if ((gx < 0.0) != (gy < 0.0)) {  // convex: exactly one crossing in between
-        const double r = bracketed_root(g, x.c, y.c, gx, gy, RelAbsTolerance{2e-15, abs_tol}, RootPick::smaller_residual);
+        const double r = piece_root(g, x.c, y.c, gx, gy, nr, nl, RelAbsTolerance{2e-15, abs_tol});
         res_.c_over_R.push_back(std::min(std::max(r, u.c), v_in));
         continue;
       }
