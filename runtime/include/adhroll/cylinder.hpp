@@ -266,7 +266,7 @@ class BasicCylinder {
   /// Every c in the domain with P(c) = target, every jump of P over the target, or nothing: the set is
   /// complete (per-asperity bounds prove that no piece left out can meet the target; the method is
   /// described in adhroll/detail/cylinder_inverse.hpp and docs/model.md §6). Roots are converged to about
-  /// 2e-15 relative in c. Cost at Fig. 4 on the table: about 9 sums, 330 model calls (a leaving asperity
+  /// 2e-15 relative in c. Cost at Fig. 4 on the table: about 8 sums, 320 model calls (a leaving asperity
   /// reuses its approaching twin's state; Newton steps on the table's slopes take 2-3 sums per root, TOMS 748
   /// about 5 for a model without withdrawal_slope).
   /// Throws adhroll::Error if the target is not finite.

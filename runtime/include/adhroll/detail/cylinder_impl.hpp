@@ -352,23 +352,29 @@ long long BasicCylinder<Model>::qa_array(double c, long long nr, long long nl, d
 template <class Model>
 template <class Batch>
 long long BasicCylinder<Model>::batch_array(double c, long long nr, long long nl, double* q, double* a, Batch call) const {
-  // nr, nl < kTwins. The second output a (if not null) is whatever call writes beside q.
-  constexpr long long kBuf = detail::kTwins;
+  // nr, nl < kTwins. The second output a (if not null) is whatever call writes beside q. One model call for
+  // both sides: x holds the approach side, then the leaving asperities without a twin.
+  constexpr long long kBuf = 2 * detail::kTwins;
   double x[kBuf];
   for (long long k = 0; k <= nr; ++k) x[k] = (c - right_.s[k]) / rho_;
   long long k_twin = nr;
   while (k_twin >= 0 && !(x[k_twin] >= cr_rho_)) --k_twin;
   for (long long k = 0; k <= nr; ++k) x[k] = std::max(x[k], cr_rho_);
-  if (nr >= 0) call(x, static_cast<std::size_t>(nr + 1), q, a);
   const long long l0 = geom_.phase == 0.0 ? std::min(std::max(k_twin, 0LL), nl) + 1 : 1;
-  const long long nown = nl + 1 - l0;
+  const long long nown = std::max(nl + 1 - l0, 0LL);
+  for (long long j = 0; j < nown; ++j) x[nr + 1 + j] = std::max((c - left_.s[l0 + j]) / rho_, cl_rho_);
+  if (nr + 1 + nown > 0) call(x, static_cast<std::size_t>(nr + 1 + nown), q, a);
+  // The leaving ones move from nr + 1 + j to their slots nr + l0 + j (l0 >= 1: upwards, last first), then
+  // the twins fill nr + 1 .. nr + l0 - 1.
+  for (long long j = nown - 1; j >= 0 && l0 > 1; --j) {
+    q[nr + l0 + j] = q[nr + 1 + j];
+    if (a) a[nr + l0 + j] = a[nr + 1 + j];
+  }
   for (long long i = 1; i < l0; ++i) {
     q[nr + i] = q[i];
     if (a) a[nr + i] = a[i];
   }
-  for (long long j = 0; j < nown; ++j) x[j] = std::max((c - left_.s[l0 + j]) / rho_, cl_rho_);
-  if (nown > 0) call(x, static_cast<std::size_t>(nown), q + nr + l0, a ? a + nr + l0 : nullptr);
-  return nr + 1 + std::max(nown, 0LL);
+  return nr + 1 + nown;
 }
 
 template <class Model>

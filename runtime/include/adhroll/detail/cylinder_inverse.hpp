@@ -185,7 +185,8 @@ class LoadInverse {
   }
 
   /// Shrinks [a, b] around the crossing of an increasing bound g (g(a) on the "a" side, g(b) not) until
-  /// it holds at most one breakpoint: false position, Illinois-weighted, kept 1/32 of the width from the ends.
+  /// it holds at most one breakpoint: false position, Illinois-weighted, kept 1/32 of the width from the ends,
+  /// probed at the next breakpoint up.
   /// on_a(g) says which side a value is on.
   template <class G, class OnA>
   void shrink(double& a, double ga, double& b, double gb, G g, OnA on_a) {
@@ -193,7 +194,11 @@ class LoadInverse {
     while (between(a, b) > 1 && !narrow(a, b)) {
       const double w = b - a;
       double m = gb > ga ? a - ga * w / (gb - ga) : 0.5 * (a + b);
-      m = snap(std::min(std::max(m, a + w / 32), b - w / 32), a, b);
+      // The first breakpoint above the interpolated point (the last below it if there is none inside): from
+      // below, false position on these bounds tends to fall short of the crossing.
+      m = std::min(std::max(m, a + w / 32), b - w / 32);
+      const double up = next_after(m);
+      m = up < b ? up : snap(m, a, b);
       if (!(m < b)) break;  // no breakpoint inside: at most one between a and b
       const double gm = g(m);
       if (on_a(gm)) {
