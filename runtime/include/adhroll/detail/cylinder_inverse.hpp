@@ -7,7 +7,8 @@
 // (or the landing) to the pull-off and rises after it, so P can fall inside a piece (steeply, like -sqrt,
 // just after a left asperity enters). f is unimodal and convex (checked in tests over lambda), so P is convex
 // on each piece: a piece holds 0, 1 or 2 roots. A piece whose ends straddle the target holds exactly one
-// (TOMS 748); a piece whose ends both lie above it is refined by bisection until a point below the target is
+// (Newton steps on the summed slopes when the model has them, the table's withdrawal_slope; else TOMS 748);
+// a piece whose ends both lie above it is refined by bisection until a point below the target is
 // found or per-asperity bounds exclude a root (on [x, y] each term is bounded below by f at one end, or by
 // the pull-off if it may pass it).
 //
@@ -27,13 +28,13 @@
 //     e-, each asperity is bounded on the interval (old ones by their two end values and, if they may pass
 //     it, the pull-off; ones entering inside by 0, their threshold state and their value at e-); intervals
 //     whose bounds exclude the target are dropped, the others split at a breakpoint near the middle (the
-//     jump there is checked for a gap) down to single pieces.
+//     jump there is checked for a gap) down to single pieces; at a probed breakpoint if the window searches
+//     left one inside, whose sum then serves both sides.
 #pragma once
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstddef>
-#include <deque>
 #include <limits>
 #include <tuple>
 #include <utility>
@@ -184,7 +185,8 @@ class LoadInverse {
   }
 
   /// Shrinks [a, b] around the crossing of an increasing bound g (g(a) on the "a" side, g(b) not) until
-  /// it holds at most one breakpoint: false position, Illinois-weighted, kept 1/32 of the width from the ends.
+  /// it holds at most one breakpoint: false position, Illinois-weighted, kept 1/32 of the width from the ends,
+  /// probed at the next breakpoint up.
   /// on_a(g) says which side a value is on.
   template <class G, class OnA>
   void shrink(double& a, double ga, double& b, double gb, G g, OnA on_a) {
@@ -192,7 +194,11 @@ class LoadInverse {
     while (between(a, b) > 1 && !narrow(a, b)) {
       const double w = b - a;
       double m = gb > ga ? a - ga * w / (gb - ga) : 0.5 * (a + b);
-      m = snap(std::min(std::max(m, a + w / 32), b - w / 32), a, b);
+      // The first breakpoint above the interpolated point (the last below it if there is none inside): from
+      // below, false position on these bounds tends to fall short of the crossing.
+      m = std::min(std::max(m, a + w / 32), b - w / 32);
+      const double up = next_after(m);
+      m = up < b ? up : snap(m, a, b);
       if (!(m < b)) break;  // no breakpoint inside: at most one between a and b
       const double gm = g(m);
       if (on_a(gm)) {
@@ -376,13 +382,7 @@ class LoadInverse {
     if (!(c_hi > v_lo)) return;
     const Probe& hi = probe(c_hi);
     counts_before(c_hi, root.nre, root.nle);
-    // The sample just below c_hi: c_hi's, less the asperities that enter there.
-    root.e.c = c_hi;
-    root.e.q = buffer();
-    root.e.q.assign(hi.s.q.begin(), hi.s.q.begin() + (root.nre + 1));
-    root.e.q.insert(root.e.q.end(), hi.s.q.begin() + (hi.nr + 1), hi.s.q.begin() + (hi.nr + 1 + root.nle));
-    root.e.sum = 0;
-    for (double q : root.e.q) root.e.sum += q;  // for_each_interacting's order, as load_over_EstarR2 sums
+    below(hi, root.nre, root.nle, root.e);
     jump(c_hi, to_R(root.e.sum), to_R(hi.s.sum));
     std::vector<Node> stack;
     stack.reserve(16);
@@ -405,10 +405,35 @@ class LoadInverse {
     }
   }
 
-  /// Splits a node at a breakpoint near the middle of (a, e), checking the jump there for a gap.
+  /// The sample just below the probed breakpoint p.s.c (the piece (nr, nl) ending there): p's, less the
+  /// asperities that enter at it (the same values: each asperity's state depends on c alone).
+  void below(const Probe& p, long long nr, long long nl, Sample& out) {
+    out.c = p.s.c;
+    if (out.q.capacity() == 0) out.q = buffer();
+    out.q.assign(p.s.q.begin(), p.s.q.begin() + (nr + 1));
+    out.q.insert(out.q.end(), p.s.q.begin() + (p.nr + 1), p.s.q.begin() + (p.nr + 1 + nl));
+    out.sum = 0;
+    for (double q : out.q) out.sum += q;  // for_each_interacting's order, as load_over_EstarR2 sums
+  }
+
+  /// The probed breakpoint in (a, e) nearest the middle (the window searches leave several there), or null.
+  const Probe* probe_inside(double a, double e) const {
+    const Probe* best = nullptr;
+    const double mid = 0.5 * (a + e);
+    for (std::size_t k = 0; k < n_probes_; ++k) {
+      const Probe& p = probes_[k];
+      if (p.s.c > a && p.s.c < e && (p.nr > -1 || p.nl > 0) && (!best || std::fabs(p.s.c - mid) < std::fabs(best->s.c - mid)))
+        best = &p;
+    }
+    return best;
+  }
+
+  /// Splits a node at a breakpoint near the middle of (a, e), checking the jump there for a gap: at a probed
+  /// one if there is one inside (its sample gives both sides without a model call).
   void split(Node n, std::vector<Node>& stack) {
+    const Probe* p = probe_inside(n.a.c, n.e.c);
     const double mid = 0.5 * (n.a.c + n.e.c);
-    double m = next_after(mid);
+    double m = p ? p->s.c : next_after(mid);
     if (!(m < n.e.c)) m = last_at_or_below(mid);
     if (!(m > n.a.c && m < n.e.c))
       fail(ErrorKind::internal, "solve_load: no breakpoint inside [" + format_double(n.a.c) + ", " +
@@ -417,8 +442,16 @@ class LoadInverse {
     counts_before(m, nrm, nlm);
     const auto [nrm2, nlm2] = counts(m);
     Node left, right;
-    sample(m, nrm, nlm, left.e);
-    extend(left.e, nrm, nlm, nrm2, nlm2, right.a);
+    if (p) {
+      below(*p, nrm, nlm, left.e);
+      right.a.c = m;
+      if (right.a.q.capacity() == 0) right.a.q = buffer();
+      right.a.q = p->s.q;
+      right.a.sum = p->s.sum;
+    } else {
+      sample(m, nrm, nlm, left.e);
+      extend(left.e, nrm, nlm, nrm2, nlm2, right.a);
+    }
     jump(m, to_R(left.e.sum), to_R(right.a.sum));
     left.a = std::move(n.a);
     left.nra = n.nra;
@@ -448,33 +481,64 @@ class LoadInverse {
     return lo;
   }
 
+  /// The root of g (P - target on one piece) in [a, b], g(a) = ga and g(b) = gb of opposite signs. With a
+  /// model that has slopes (the table), Newton steps on the sum of the tabulated slopes from the secant point,
+  /// each kept inside the bracket that the values shrink, until a step is within tol (P is smooth on a
+  /// piece: 2-3 sums from a piece's ends); TOMS 748 on what is left of the bracket otherwise, or if a step
+  /// leaves it or a slope is not finite (the exact model, states solved exactly).
+  template <class G>
+  double piece_root(const G& g, double a, double b, double ga, double gb, long long nr, long long nl,
+                    RelAbsTolerance tol) {
+    if (ga == 0.0) return a;
+    if (gb == 0.0) return b;
+    double x = a - ga * (b - a) / (gb - ga);  // secant
+    for (int step = 0; step < 8 && x > a && x < b; ++step) {
+      double q = 0, dq = 0;
+      if (!cyl_.sum_q_slope(x, nr, nl, q, dq, &calls_)) break;
+      const double gx = to_R(q) - target_;
+      if (gx == 0.0) return x;
+      ((gx < 0.0) == (ga < 0.0) ? a : b) = x;
+      ((gx < 0.0) == (ga < 0.0) ? ga : gb) = gx;
+      const double next = x - gx / (dq * cyl_.rho_);  // dP/dc = rho^2 sum dq/dx / rho (x = c_i/rho)
+      if (!(next >= a && next <= b)) break;
+      if (tol(x, next)) return next;
+      x = next;
+    }
+    return bracketed_root(g, a, b, ga, gb, tol, RootPick::smaller_residual);
+  }
+
   /// Every root in the piece [u, v) (fixed asperities nr, nl; P convex on it: see the top).
   void solve_piece(const Sample& u, const Sample& v, long long nr, long long nl) {
     const double eps = std::numeric_limits<double>::epsilon();
     const double abs_tol = 1e-16 * cyl_.rho_;
     const double v_in = std::nextafter(v.c, -inf);  // v belongs to the next piece
     const auto g = [&](double c) { return to_R(cyl_.sum_q(c, nr, nl, &calls_)) - target_; };
-    // Intervals by their end samples: u and v themselves, and midpoints kept in a deque (stable addresses).
-    std::deque<Sample> mids;
-    std::vector<std::pair<const Sample*, const Sample*>> stack{{&u, &v}};
+    // Intervals by the indices of their end samples: u (0), v (1) and the midpoints (2, ...).
+    std::vector<Sample> mids;  // allocates only when a piece needs bisecting
+    const auto at = [&](std::size_t k) -> const Sample& { return k == 0 ? u : (k == 1 ? v : mids[k - 2]); };
+    std::vector<std::pair<std::size_t, std::size_t>>& stack = piece_stack_;
+    stack.assign(1, {0, 1});
     while (!stack.empty()) {
-      const Sample& x = *stack.back().first;
-      const Sample& y = *stack.back().second;
+      const auto [ix, iy] = stack.back();
       stack.pop_back();
+      const Sample& x = at(ix);
+      const Sample& y = at(iy);
       const double gx = to_R(x.sum) - target_, gy = to_R(y.sum) - target_;
       if ((gx < 0.0) != (gy < 0.0)) {  // convex: exactly one crossing in between
-        const double r = bracketed_root(g, x.c, y.c, gx, gy, RelAbsTolerance{2e-15, abs_tol}, RootPick::smaller_residual);
+        const double r = piece_root(g, x.c, y.c, gx, gy, nr, nl, RelAbsTolerance{2e-15, abs_tol});
         res_.c_over_R.push_back(std::min(std::max(r, u.c), v_in));
         continue;
       }
       if (gx < 0.0) continue;  // convex and below the target at both ends: below it throughout
       if (to_R(lower(x, y, nr, nl)) > target_) continue;
       if (y.c - x.c <= 4.0 * eps * std::max(std::fabs(x.c), std::fabs(y.c)) + abs_tol) continue;  // a tangency
-      Sample& m = mids.emplace_back();
+      Sample m;
       sample(0.5 * (x.c + y.c), nr, nl, m);
       if (to_R(m.sum) - target_ == 0.0) res_.c_over_R.push_back(m.c);
-      stack.emplace_back(&m, &y);
-      stack.emplace_back(&x, &m);
+      mids.push_back(std::move(m));  // x and y may move: they are not used below
+      const std::size_t im = mids.size() + 1;
+      stack.emplace_back(im, iy);
+      stack.emplace_back(ix, im);
     }
   }
 
@@ -489,6 +553,7 @@ class LoadInverse {
   const double target_;
   Counted counted_[kCounted];
   std::vector<std::vector<double>> spare_;  // spent sample buffers
+  std::vector<std::pair<std::size_t, std::size_t>> piece_stack_;  // solve_piece's intervals
   std::array<Probe, kProbes> probes_;      // the last probes
   std::size_t next_probe_ = 0, n_probes_ = 0;
   unsigned next_counted_ = 0;
