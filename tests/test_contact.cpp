@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include <boost/math/constants/constants.hpp>
+
 #include "adhroll/contact.hpp"
 #include "adhroll/exact.hpp"
 #include "adhroll/table.hpp"
@@ -25,7 +27,7 @@ struct Case {
 };
 // lambda = 1.13 (the paper's: the fold on the contact branch), 0.52 (the loop on the no-contact branch, the
 // stable branch has a contact onset inside the path's range), 0.95 (the table's exact zone by the fold switch).
-const Case kCases[] = {{0.01, 0.1}, {0.1, 0.1}, {9.0 * 0.01 / (2.0 * 3.141592653589793 * 0.95 * 0.95 * 0.95), 0.1}};
+const Case kCases[] = {{0.01, 0.1}, {0.1, 0.1}, {9.0 * 0.01 / (2.0 * boost::math::double_constants::pi * 0.95 * 0.95 * 0.95), 0.1}};
 
 /// What one integration along a path found.
 struct PathResult {

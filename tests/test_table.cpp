@@ -12,6 +12,8 @@
 #include <utility>
 #include <vector>
 
+#include <boost/math/constants/constants.hpp>
+
 #include "adhroll/asperity_eigen.hpp"
 #include "adhroll/detail/family.hpp"
 #include "adhroll/detail/schema.hpp"
@@ -58,7 +60,7 @@ double log_uniform(std::mt19937_64& rng, double lo, double hi) {
 }
 
 // gamma_bar giving lambda at fixed p0_bar (lambda^3 = 8 p0^2 9/(16 pi g)).
-double gamma_for(double lambda, double p0) { return 9.0 * p0 * p0 / (2.0 * 3.141592653589793 * lambda * lambda * lambda); }
+double gamma_for(double lambda, double p0) { return 9.0 * p0 * p0 / (2.0 * boost::math::double_constants::pi * lambda * lambda * lambda); }
 
 }  // namespace
 

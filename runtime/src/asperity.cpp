@@ -5,13 +5,15 @@
 #include <cmath>
 #include <limits>
 
+#include <boost/math/constants/constants.hpp>
+
 #include "adhroll/detail/check.hpp"
 #include "adhroll/detail/family.hpp"
 
 namespace adhroll {
 
 namespace {
-constexpr double half_pi = 1.570796326794896619231321691639751442;
+using boost::math::double_constants::half_pi;
 }
 
 Asperity::Asperity(const Material& m) : material_(m), curve_(m.lambda()) {

@@ -7,6 +7,8 @@
 #include <cstring>
 #include <string>
 
+#include <boost/math/constants/constants.hpp>
+
 #include "adhroll/detail/check.hpp"
 #include "adhroll/exact.hpp"
 #include "adhroll/material.hpp"
@@ -14,7 +16,7 @@
 namespace adhroll::detail {
 
 namespace {
-constexpr double half_pi = 1.570796326794896619231321691639751442;
+using boost::math::double_constants::half_pi;
 }
 
 const char* hot_path_isa() noexcept {
@@ -267,7 +269,7 @@ inline __attribute__((always_inline)) void fold_at(const FoldPanels& fp, double 
 // A = 0, with B = beta0, the stable root of (lambda/2)(pi/2) B^2 + (4/3) lambda^2 (pi/2 - 1) B = 1 (GM2007 (2.8)).
 // Out of line and not multiversioned: it rounds exactly as MaugisCurve's (exact.cpp).
 __attribute__((noinline)) void onset_at(double lambda, double& beta0, double* out) {
-  constexpr double pi = 3.141592653589793238462643383279502884;
+  using boost::math::double_constants::pi;
   const double a = 0.25 * pi * lambda, c = 4.0 / 3.0 * lambda * lambda * (half_pi - 1.0);
   beta0 = 2.0 / (c + std::sqrt(c * c + 4.0 * a));
   out[0] = -4.0 / 3.0 * lambda * beta0;
@@ -276,12 +278,12 @@ __attribute__((noinline)) void onset_at(double lambda, double& beta0, double* ou
 }
 // The no-contact fold, GM2007 (2.10) at beta* = 8 lambda/(3 pi) (docs/model.md §4); as MaugisCurve rounds it.
 __attribute__((noinline)) double no_contact_fold(double lambda, double beta_star) {
-  constexpr double pi = 3.141592653589793238462643383279502884;
+  using boost::math::double_constants::pi;
   return 0.5 * beta_star * beta_star - beta_star * beta_star - 2.0 / (pi * lambda);
 }
 
 inline __attribute__((always_inline)) CurveStart curve_start_impl(const CurveFamily& f, double lambda, const LambdaPos& pos) {
-  constexpr double pi = 3.141592653589793238462643383279502884;
+  using boost::math::double_constants::pi;
   CurveStart r;
   r.beta_star = 8.0 * lambda / (3.0 * pi);
   double beta0, onset[3];
@@ -492,7 +494,7 @@ inline __attribute__((always_inline)) bool unbound_n(const CurveFamily& f, doubl
   // The Maugis scales (docs/model.md §2): lambda^3 = 9 p0^2/(2 pi g) and lambda L = 3 p0/2; D = L^2, F = pi w with
   // w = g p0 (rho units). ln(lambda/lambda_1) from rho = (lambda/lambda_1)^3, lambda and 1/lambda from its
   // exponentials (independent: a short chain), 1/(1.5 p0) off the chain.
-  constexpr double pi = 3.141592653589793238462643383279502884;
+  using boost::math::double_constants::pi;
   const UnboundLayout& u = f.unbound;
   const double ln_ratio = table_log(u, p * p * u.rho_scale / g) * (1.0 / 3.0);
   const double lambda = f.lambda_1 * table_exp(u, ln_ratio), inv_lambda = u.inv_lambda_1 * table_exp(u, -ln_ratio);
@@ -556,7 +558,7 @@ void prepare_unbound(CurveFamily& f) {
         dst[position] = f.at(e, node)[k];
       }
   }
-  constexpr double pi = 3.141592653589793238462643383279502884;
+  using boost::math::double_constants::pi;
   u.rho_scale = 9.0 / (2.0 * pi * f.lambda_1 * f.lambda_1 * f.lambda_1);
   u.inv_lambda_1 = 1.0 / f.lambda_1;
   // The tables in long double (64-bit mantissa on x86), each entry rounded once.

@@ -37,6 +37,8 @@
 #include <cstring>
 #include <vector>
 
+#include <boost/math/constants/constants.hpp>
+
 namespace adhroll {
 class MaugisCurve;
 struct MaugisPoint;
@@ -105,7 +107,7 @@ void interpolate_monomial(int n, const double* t, const double* f, double* mono)
 
 /// n Chebyshev points of the first kind on [-1, 1], descending.
 inline double chebyshev_point(int n, int k) noexcept {
-  return std::cos(3.141592653589793238462643383279502884 * (k + 0.5) / n);
+  return std::cos(boost::math::double_constants::pi * (k + 0.5) / n);
 }
 
 // --- a bound material's cells ---------------------------------------------------------------------------
@@ -269,7 +271,7 @@ std::vector<double> bind_cells(const CurveFamily& f, const CellMap& m, const Lam
 /// An upper bound of y = delta - delta_s over materials with c/D <= c_over_D_max and lambda in
 /// [lambda_min, lambda_max]: delta_s >= delta_l >= delta_r - beta*^2/2 = -2/(pi lambda) - (8 lambda/(3 pi))^2/2.
 inline double y_max_bound(double c_over_D_max, double lambda_min, double lambda_max) noexcept {
-  constexpr double pi = 3.141592653589793238462643383279502884;
+  using boost::math::double_constants::pi;
   const double b = 8.0 * lambda_max / (3.0 * pi);
   return c_over_D_max + 2.0 / (pi * lambda_min) + 0.5 * b * b + 1.0;
 }
