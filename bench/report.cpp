@@ -52,6 +52,7 @@ using std::isnan;
 #include "adhroll_tools/process.hpp"
 #include "adhroll_tools/time.hpp"
 #include "build_info.hpp"
+#include "machine.hpp"
 #include "sampling.hpp"
 
 namespace {
@@ -83,16 +84,6 @@ std::string proc_text(const std::string& path) {
   } catch (const Error&) {
     return "";
   }
-}
-
-std::string cpu_model() {
-  std::istringstream in(proc_text("/proc/cpuinfo"));
-  for (std::string line; std::getline(in, line);)
-    if (line.rfind("model name", 0) == 0) {
-      const std::size_t colon = line.find(':');
-      if (colon != std::string::npos) return line.substr(line.find_first_not_of(" \t", colon + 1));
-    }
-  return "unknown";
 }
 
 std::string load_average() {
@@ -1145,6 +1136,7 @@ std::string plot(const Context& cx, const fs::path& dat, const fs::path& png, do
   cx.say("plotting");
   tools::GnuplotVars vars;
   vars.set("datafile", dat.string()).set("outfile", png.string()).set("floor_ns", floor_ns);
+  vars.set("machine", bench::cpu_model() + "; hot paths: the " + detail::hot_path_isa() + " clone");
   const std::string script = std::string(ADHROLL_BENCH_SOURCE_DIR) + "/speed_vs_error.gp";
   try {
     const std::string failure = tools::run_gnuplot(vars, script, png.string());
@@ -1162,7 +1154,7 @@ void md_header(std::ostream& md, const Options& opt, const Report& rp, double to
      << "Written by `adhroll-report" << (opt.quick ? " --quick" : "") << " --out " << opt.out_dir << "` (bench/README.md) on "
      << tools::utc_now() << " in " << fixed(total_s, 0) << " s.\n\n"
      << "| | |\n|---|---|\n"
-     << "| CPU | " << cpu_model() << " (" << ::sysconf(_SC_NPROCESSORS_ONLN) << " logical cores, shared with other builds) |\n"
+     << "| CPU | " << bench::cpu_model() << " (" << ::sysconf(_SC_NPROCESSORS_ONLN) << " logical cores, shared with other builds) |\n"
      << "| load average (1, 5, 15 min) | before " << rp.load_before << ", after " << rp.load_after << " |\n"
      << "| compiler | " << ADHROLL_BENCH_COMPILER << " |\n"
      << "| flags | `" << ADHROLL_BENCH_CXX_FLAGS << "` |\n"
