@@ -50,8 +50,8 @@ inline double normal_pdf(double z) noexcept {
   return boost::math::double_constants::one_div_root_two_pi * std::exp(-0.5 * z * z);
 }
 
-/// The relative tolerance of every cylinder integral, against the L1 norm of its integrand: far below the
-/// default table's own error (4e-8 of the force scale).
+/// The relative tolerance of every cylinder integral, against the L1 norm of its integrand: the order of the
+/// default table's own error (max 9.8e-11 of the force scale, tables/README.md).
 constexpr double kQuadratureTolerance = 1e-10;
 
 /// K15 on [a, b]; L1 receives the rule's estimate of int |g|. g may return double or std::complex<double>
