@@ -229,12 +229,12 @@ inline __attribute__((always_inline)) void horner(const double* c, std::size_t s
   for (int m = 0; m < M; ++m) out[m] = acc[m];
 }
 
-// t^K for a power of two K, by squaring.
-template <int K>
-inline __attribute__((always_inline)) double power2(double t) {
+// t^K for a power of two K, by squaring (a double, or Lanes of them).
+template <int K, class T>
+inline __attribute__((always_inline)) T power2(T t) {
   if constexpr (K == 1) return t;
   else {
-    const double h = power2<K / 2>(t);
+    const T h = power2<K / 2>(t);
     return h * h;
   }
 }
@@ -429,14 +429,6 @@ inline __attribute__((always_inline)) LaneStencil lane_stencil(const CurveFamily
   return ls;
 }
 
-template <int K>
-inline __attribute__((always_inline)) Lanes power2_lanes(Lanes t) {
-  if constexpr (K == 1) return t;
-  else {
-    const Lanes h = power2_lanes<K / 2>(t);
-    return h * h;
-  }
-}
 // The 8 polynomials sum_k c[k stride + l] t^k (l < 8, N terms) side by side, by Estrin's scheme (as estrin below).
 template <int N>
 inline __attribute__((always_inline)) Lanes estrin_lanes(const double* c, std::size_t stride, Lanes t) {
@@ -444,7 +436,7 @@ inline __attribute__((always_inline)) Lanes estrin_lanes(const double* c, std::s
   else if constexpr (N == 2) return load_lanes(c) + load_lanes(c + stride) * t;
   else {
     constexpr int K = lower_power_of_two(N);
-    return estrin_lanes<K>(c, stride, t) + power2_lanes<K>(t) * estrin_lanes<N - K>(c + K * stride, stride, t);
+    return estrin_lanes<K>(c, stride, t) + power2<K>(t) * estrin_lanes<N - K>(c + K * stride, stride, t);
   }
 }
 // sum_l w_l P_l(t) and sum_l w_l A_l(t): the stencil's weighted sum of its nodes' P and A at t.
