@@ -26,7 +26,8 @@ struct Case {
   double gamma_bar, p0_bar;
 };
 // lambda = 1.13 (the paper's: the fold on the contact branch), 0.52 (the loop on the no-contact branch, the
-// stable branch has a contact onset inside the path's range), 0.95 (just above the fold switch lambda_1 = 0.938, where the fold and contact onset nearly merge).
+// stable branch has a contact onset inside the path's range), 0.95 (just above the fold switch lambda_1 =
+// 0.938, where the fold and the contact onset nearly merge).
 const Case kCases[] = {{0.01, 0.1}, {0.1, 0.1}, {9.0 * 0.01 / (2.0 * boost::math::double_constants::pi * 0.95 * 0.95 * 0.95), 0.1}};
 
 /// What one integration along a path found.
