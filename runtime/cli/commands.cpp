@@ -107,9 +107,12 @@ CylinderMode cylinder_mode(const Args& a) {
   m.gaussian = heights == "gaussian";
   m.average = a.on("phase-average");
   m.sigma = a.has("sigma-over-R");
-  if (m.gaussian && !m.sigma) usage_error(a.command(), "--heights gaussian needs --sigma-over-R");
+  if (m.gaussian && !m.sigma) usage_error(a.command(), "--heights gaussian needs --sigma-over-R S (the heights' r.m.s. over R, > 0)");
   if (a.on("paper-gaussian") && !m.sigma) usage_error(a.command(), "--paper-gaussian needs --sigma-over-R");
-  if (m.average && a.has("phase")) usage_error(a.command(), "--phase is meaningless with --phase-average");
+  if (m.average && a.has("phase"))
+    usage_error(a.command(), "--phase " + a.get("phase") +
+                                 " cannot be combined with --phase-average, which averages over every phase in [0, 1): "
+                                 "pass one of them");
   if (a.on("profile") && (m.gaussian || m.average))
     usage_error(a.command(), "--profile lists single-level asperities at one phase: it is meaningless with "
                              "--heights gaussian or --phase-average");
