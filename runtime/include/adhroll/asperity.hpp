@@ -57,7 +57,8 @@ class Asperity {
   /// Batch withdrawal forces q (withdrawal()'s, bit for bit) with their slopes dq/dc (both rho units, both
   /// arrays required): the derivative of the interpolant on the cells, of the closed form on the no-contact
   /// piece (infinite at c_l when the fold lies there), 0 below c_l; NaN everywhere for a material whose cells
-  /// do not reach max_c_over_rho (the exact fallback, or a table that stops short). Validates c as withdrawal() does. For Newton steps (BasicCylinder::solve_load).
+  /// do not reach max_c_over_rho (the exact fallback, or a table that stops short). Validates c as
+  /// withdrawal() does. For Newton steps (BasicCylinder::solve_load).
   void withdrawal_slope(const double* c_over_rho, std::size_t n, double* q, double* dq_dc) const;
 
  private:
