@@ -76,6 +76,29 @@ Direction parse_branch(const std::string& b) {
 
 // --- numbers and arrays ----------------------------------------------------------------------------
 
+/// A count such as N: an integer (Python's or NumPy's) or a float with an integral value (N=1e4), as
+/// long long; a bool, a fractional or non-finite float, or a non-number is refused naming the value. The
+/// range is the model's to check.
+long long count_arg(py::handle v, const char* name) {
+  const auto refuse = [&] {
+    bad_value(std::string(name) + " = " + short_repr(v) + " is invalid: it must be a whole number (an int, or an "
+              "integral float such as 1e4) within the 64-bit integer range");
+  };
+  if (PyBool_Check(v.ptr())) refuse();
+  if (PyIndex_Check(v.ptr())) {
+    long long n = PyLong_AsLongLong(py::reinterpret_steal<py::object>(PyNumber_Index(v.ptr())).ptr());
+    if (n == -1 && PyErr_Occurred()) {
+      PyErr_Clear();
+      refuse();
+    }
+    return n;
+  }
+  if (!PyFloat_Check(v.ptr()) && !py::hasattr(v, "__float__")) refuse();
+  const double x = py::cast<double>(v);
+  if (!std::isfinite(x) || x != std::floor(x) || std::fabs(x) > 9.0e18) refuse();
+  return static_cast<long long>(x);
+}
+
 using Array = py::array_t<double, py::array::c_style | py::array::forcecast>;
 
 /// A c argument: a number, or a contiguous float64 array (`shape` kept for the result).
@@ -390,8 +413,8 @@ void bind_cylinder(py::module_& m) {
   const auto heights = py::arg("heights") = "single";
   const auto average = py::arg("phase_average") = false;
   py::class_<PyCylinder>(m, "Cylinder", "A rough cylinder of N asperities per cross-section (R units, per row).")
-      .def(py::init([](const PyAsperity& a, double rho_over_R, long long N, double phase) {
-             return new PyCylinder(a, CylinderOptions{rho_over_R, N, phase});
+      .def(py::init([](const PyAsperity& a, double rho_over_R, py::handle N, double phase) {
+             return new PyCylinder(a, CylinderOptions{rho_over_R, count_arg(N, "N"), phase});
            }),
            py::arg("asperity"), py::arg("rho_over_R"), py::arg("N"), py::arg("phase") = 0.0,
            "phase in [0, 1): the asperities sit at angles (i + phase) 2 pi/N from the bottom (0: one at the bottom).")
@@ -519,7 +542,10 @@ void bind_si(py::module_& m) {
 
   using adhroll::si::Cylinder;
   py::class_<Cylinder>(si, "Cylinder", "A rough cylinder in SI units; a ring is one row of N asperities.")
-      .def(py::init<const Sphere&, double, long long, double>(), py::arg("asperity"), py::arg("radius"), py::arg("N"),
+      .def(py::init([](const Sphere& a, double radius, py::handle N, double phase) {
+             return new Cylinder(a, radius, count_arg(N, "N"), phase);
+           }),
+           py::arg("asperity"), py::arg("radius"), py::arg("N"),
            py::arg("phase") = 0.0, "phase in [0, 1): the asperities sit at angles (i + phase) 2 pi/N from the bottom.")
       .def_property_readonly("radius", &Cylinder::radius)
       .def_property_readonly("phase", &Cylinder::phase)

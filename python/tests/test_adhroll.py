@@ -294,6 +294,26 @@ def test_bad_cylinder_geometry_raises_value_error(asp, kw, text):
         adhroll.Cylinder(asp, **kw)
 
 
+def test_the_asperity_count_takes_integral_floats_and_numpy_integers(asp):
+    # N=1e4 is how a count is often written; the cylinder is then the one of the int, bit for bit.
+    c = np.array([5e-4, 9.27e-4])
+    ref = adhroll.Cylinder(asp, rho_over_R=0.01, N=5000)
+    for N in (5e3, np.int64(5000), np.float64(5000.0)):
+        cyl = adhroll.Cylinder(asp, rho_over_R=0.01, N=N)
+        assert cyl.N == 5000 and isinstance(cyl.N, int)
+        assert np.array_equal(cyl.load(c), ref.load(c))
+
+
+@pytest.mark.parametrize("N, text", [(5000.5, "5000.5"), (True, "True"), (math.inf, "inf"), ("5000", "'5000'"),
+                                     (None, "None"), (10 ** 30, "1000000000000000000000000000000")])
+def test_a_count_that_is_not_a_whole_number_raises_value_error_naming_it(asp, N, text):
+    with pytest.raises(ValueError, match=text):
+        adhroll.Cylinder(asp, rho_over_R=0.01, N=N)
+    sphere = adhroll.si.Sphere(radius=1e-6, elastic_modulus=1e9, work_of_adhesion=0.05, cohesive_stress=1e8)
+    with pytest.raises(ValueError, match=text):
+        adhroll.si.Cylinder(sphere, radius=1e-4, N=N)
+
+
 def test_bad_cylinder_queries_raise_value_error(cyl):
     with pytest.raises(ValueError, match="nan"):
         cyl.load(np.array([1e-3, math.nan]))
