@@ -30,9 +30,9 @@ add_library(adhroll
   ${CMAKE_CURRENT_BINARY_DIR}/embedded.S
 )
 add_library(adhroll::adhroll ALIAS adhroll)
-# family.cpp passes 8-double vectors between always-inline functions of its own; g++ notes that their
-# by-value ABI changed in GCC 4.6 (-Wpsabi), which cannot matter for functions that are never called.
-set_source_files_properties(src/family.cpp PROPERTIES COMPILE_OPTIONS "$<$<CXX_COMPILER_ID:GNU>:-Wno-psabi>")
+# family.cpp passes 8-double vectors between always-inline functions of its own; g++ and clang warn that
+# their by-value ABI depends on AVX-512 (-Wpsabi), which cannot matter for functions that are never called.
+set_source_files_properties(src/family.cpp PROPERTIES COMPILE_OPTIONS "$<$<CXX_COMPILER_ID:GNU,Clang>:-Wno-psabi>")
 # version.hpp is generated from project(VERSION) into the build tree and installed with the other headers.
 configure_file(include/adhroll/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/include/adhroll/version.hpp @ONLY)
 target_include_directories(adhroll PUBLIC

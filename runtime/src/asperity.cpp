@@ -195,8 +195,7 @@ ADHROLL_HOT_CLONES void Asperity::batch(const double* c, std::size_t n, double* 
   }
 }
 
-ADHROLL_HOT_CLONES void Asperity::withdrawal_slope(const double* c, std::size_t n, double* q, double* dq_dc) const {
-  check_batch(c, n);
+ADHROLL_HOT_CLONES void Asperity::slope_batch(const double* c, std::size_t n, double* q, double* dq_dc) const {
   if (cells_ && n_cells_ == max_c_cells_) {
     const BatchMaterial m{cell_data_, inv_D_, delta_l_, delta_s_, beta_star_, p_no_contact_, F_};
     no_contact_piece_ ? batch_cells<true, Second::slope>(m, c, n, q, dq_dc, c_l_)
@@ -206,6 +205,11 @@ ADHROLL_HOT_CLONES void Asperity::withdrawal_slope(const double* c, std::size_t 
   // Without cells reaching max_c_over_rho (the exact fallback): the states, and no interpolant to differentiate.
   batch(c, n, q, nullptr, c_l_);
   for (std::size_t i = 0; i < n; ++i) dq_dc[i] = c[i] >= c_l_ ? std::numeric_limits<double>::quiet_NaN() : 0.0;
+}
+
+void Asperity::withdrawal_slope(const double* c, std::size_t n, double* q, double* dq_dc) const {
+  check_batch(c, n);
+  slope_batch(c, n, q, dq_dc);
 }
 
 void Asperity::approach(const double* c, std::size_t n, double* q, double* a) const {

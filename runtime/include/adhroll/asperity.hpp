@@ -76,6 +76,9 @@ class Asperity {
   AsperityState lookup(double c, double threshold) const;
   AsperityState exact_state(double c, double delta) const;
   void batch(const double* c, std::size_t n, double* q, double* a, double threshold) const;
+  /// withdrawal_slope() after its checks (multiversioned, like batch(): a clone must be called from its own
+  /// translation unit for clang to emit it).
+  void slope_batch(const double* c, std::size_t n, double* q, double* dq_dc) const;
 
   Material material_;
   MaugisCurve curve_;
