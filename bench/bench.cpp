@@ -49,7 +49,7 @@ struct FloorTable {
   static constexpr std::size_t kNodes = 700;
   std::vector<double> value_and_slope;  // [kNodes][2]: f(x_j), f'(x_j) h
   double inv_h = 0;
-  std::vector<double> x;                // kPoints queries
+  std::vector<double> x;  // kPoints queries
 };
 
 const FloorTable& floor_table() {
@@ -186,7 +186,9 @@ UnboundInputs unbound_inputs(bool whole_domain) {
   Rng r(whole_domain ? 0xD0A11D0Aull : 0x9017D15Eull);
   const bench::Domain d;
   for (std::size_t i = 0; i < kPoints; ++i) {
-    const bench::MaterialPoint m = whole_domain ? bench::draw_material(r, d) : bench::MaterialPoint{kPaperGammaBar / r.log_uniform(0.5, 2.0), kPaperP0Bar};
+    const bench::MaterialPoint m = whole_domain
+                                       ? bench::draw_material(r, d)
+                                       : bench::MaterialPoint{kPaperGammaBar / r.log_uniform(0.5, 2.0), kPaperP0Bar};
     const ExactAsperity e{Material(m.gamma_bar, m.p0_bar)};
     in.material.push_back(m);
     in.c_over_rho.push_back(bench::draw_c_mixed(r, e.c_l(), e.c_r(), 1.0));
@@ -278,22 +280,24 @@ BENCHMARK(BM_SceneBindFoldBand)->Unit(benchmark::kMicrosecond);
 
 struct CylinderInputs {
   BasicCylinder<Asperity> cylinder;
-  double c0_over_R;                  // P(c0) = 1.25e-4
-  std::vector<double> c_over_R;      // c0 +- 30 %
-  std::vector<double> loads;         // 1.25e-4 +- 30 %, one in eight negative
+  double c0_over_R;              // P(c0) = 1.25e-4
+  std::vector<double> c_over_R;  // c0 +- 30 %
+  std::vector<double> loads;     // 1.25e-4 +- 30 %, one in eight negative
 };
 
 const CylinderInputs& paper_cylinder() {
   static const CylinderInputs in = [] {
     BasicCylinder<Asperity> cyl(TableSet::embedded().asperity(kPaperGammaBar, kPaperP0Bar), Geometry{kRhoOverR, kN});
     const LoadSolutions op = cyl.solve_load(kPaperLoad_over_EstarR2);
-    if (op.c_over_R.empty()) throw Error(ErrorKind::internal, "adhroll-bench: P = 1.25e-4 has no solution on Fig. 4's cylinder");
+    if (op.c_over_R.empty())
+      throw Error(ErrorKind::internal, "adhroll-bench: P = 1.25e-4 has no solution on Fig. 4's cylinder");
     const double c0 = op.c_over_R.front();
     Rng r(0xC711DE75);
     std::vector<double> c(kPoints), p(kPoints);
     for (double& x : c) x = c0 * r.uniform(0.7, 1.3);
     // Negative loads: a few times smaller than the operating load, where P(c) has several roots or none.
-    for (double& x : p) x = r.uniform() < 0.125 ? -r.log_uniform(1e-7, 1e-5) : kPaperLoad_over_EstarR2 * r.uniform(0.7, 1.3);
+    for (double& x : p)
+      x = r.uniform() < 0.125 ? -r.log_uniform(1e-7, 1e-5) : kPaperLoad_over_EstarR2 * r.uniform(0.7, 1.3);
     return CylinderInputs{std::move(cyl), c0, std::move(c), std::move(p)};
   }();
   return in;
@@ -400,8 +404,9 @@ int main(int argc, char** argv) {
   benchmark::AddCustomContext("cxx_flags", ADHROLL_BENCH_CXX_FLAGS);
   const TableInfo& info = TableSet::embedded().info();
   benchmark::AddCustomContext("table", info.source + ": " + std::to_string(info.n_lambda) + " lambda nodes x " +
-                                           std::to_string(info.n_octaves) + " octaves of degree " + std::to_string(info.octave_degree) +
-                                           ", " + std::to_string(info.bytes) + " bytes");
+                                           std::to_string(info.n_octaves) + " octaves of degree " +
+                                           std::to_string(info.octave_degree) + ", " + std::to_string(info.bytes) +
+                                           " bytes");
   // The hot paths are multiversioned (detail/family.hpp): which clone this CPU runs.
   benchmark::AddCustomContext("hot_path_isa", detail::hot_path_isa());
   benchmark::RunSpecifiedBenchmarks();

@@ -16,6 +16,8 @@
 //
 // The stages (run()): make_tables, make_query_sets, asperity_methods / cylinder_methods, time_all,
 // the rows, then write_plot_data, plot and write_markdown.
+#include <time.h>
+#include <unistd.h>
 #include <algorithm>
 #include <array>
 #include <chrono>
@@ -31,8 +33,6 @@
 #include <sstream>
 #include <string>
 #include <vector>
-#include <time.h>
-#include <unistd.h>
 
 #include <boost/math/constants/constants.hpp>
 // Boost 1.74's pchip.hpp calls isnan unqualified; g++ 12 needs it in scope.
@@ -42,8 +42,8 @@ using std::isnan;
 
 #include "adhroll/asperity.hpp"
 #include "adhroll/cylinder.hpp"
-#include "adhroll/exact.hpp"
 #include "adhroll/detail/family.hpp"
+#include "adhroll/exact.hpp"
 #include "adhroll/table.hpp"
 #include "adhroll/version.hpp"
 #include "adhroll_tools/command_line.hpp"
@@ -121,18 +121,24 @@ std::string fixed(double x, int decimals) {
 std::string ns3(double x) {
   if (std::isnan(x)) return "—";
   char b[32];
-  if (x < 10) std::snprintf(b, sizeof b, "%.2f", x);
-  else if (x < 100) std::snprintf(b, sizeof b, "%.1f", x);
-  else std::snprintf(b, sizeof b, "%.0f", x);
+  if (x < 10)
+    std::snprintf(b, sizeof b, "%.2f", x);
+  else if (x < 100)
+    std::snprintf(b, sizeof b, "%.1f", x);
+  else
+    std::snprintf(b, sizeof b, "%.0f", x);
   return b;
 }
 
 std::string bytes_h(double b) {
   if (std::isnan(b)) return "—";
   char s[32];
-  if (b < 1e3) std::snprintf(s, sizeof s, "%.0f B", b);
-  else if (b < 1e6) std::snprintf(s, sizeof s, "%.1f kB", b / 1e3);
-  else std::snprintf(s, sizeof s, "%.1f MB", b / 1e6);
+  if (b < 1e3)
+    std::snprintf(s, sizeof s, "%.0f B", b);
+  else if (b < 1e6)
+    std::snprintf(s, sizeof s, "%.1f kB", b / 1e3);
+  else
+    std::snprintf(s, sizeof s, "%.1f MB", b / 1e6);
   return s;
 }
 
@@ -147,10 +153,12 @@ const char* const kMaterialKindName[] = {
     "the domain's four corners (on them or 1e-12..1e-3 inside)"};
 
 enum class PointKind { mixed, near_c_l, near_c_r, near_onset, near_top, uniform, count };
-const char* const kPointKindName[] = {
-    "c half uniform over [c^l, c^r], half log-spread over the tail", "c = c^l + 1e-6..1e-2 D",
-    "c = c^r +- 1e-6..1e-2 D", "c = contact onset +- 1e-6..1e-2 D", "c within 1e-3 rho of 10 rho (and 10 rho itself)",
-    "c uniform over [c^l, 10 rho]"};
+const char* const kPointKindName[] = {"c half uniform over [c^l, c^r], half log-spread over the tail",
+                                      "c = c^l + 1e-6..1e-2 D",
+                                      "c = c^r +- 1e-6..1e-2 D",
+                                      "c = contact onset +- 1e-6..1e-2 D",
+                                      "c within 1e-3 rho of 10 rho (and 10 rho itself)",
+                                      "c uniform over [c^l, 10 rho]"};
 // Per material, how many points of each kind (sums to the points per material).
 constexpr std::array<int, static_cast<int>(PointKind::count)> kPointsPerKind = {20, 8, 6, 6, 4, 6};
 constexpr int kPointsPerMaterial = 50;
@@ -162,7 +170,7 @@ struct QuerySet {
   std::vector<std::size_t> first;  // queries of material m are [first[m], first[m+1])
   std::vector<double> c_over_rho;
   std::vector<PointKind> kind;
-  std::vector<std::size_t> owner;  // material of each query
+  std::vector<std::size_t> owner;    // material of each query
   std::vector<ExactAsperity> exact;  // one per material
   std::vector<double> q_ref, a_ref;  // the exact model, rho units
   std::vector<double> F, L;          // per material: pi gammabar p0bar and (3 pi gammabar p0bar/4)^(1/3)
@@ -189,14 +197,10 @@ bench::MaterialPoint draw_material(bench::Rng& r, MaterialKind k, const bench::D
     return at_lambda(lambda, lambda);
   };
   switch (k) {
-    case MaterialKind::bulk:
-      return {r.log_uniform(d.gamma_bar_min, d.gamma_bar_max), p0()};
-    case MaterialKind::landing_switch:
-      return near(l2, 1e-6, 5e-2);
-    case MaterialKind::fold_switch:
-      return near(l1, 1e-6, 0.45);
-    case MaterialKind::next_to_switch:
-      return near(l1, 1e-11, 1e-7);
+    case MaterialKind::bulk: return {r.log_uniform(d.gamma_bar_min, d.gamma_bar_max), p0()};
+    case MaterialKind::landing_switch: return near(l2, 1e-6, 5e-2);
+    case MaterialKind::fold_switch: return near(l1, 1e-6, 0.45);
+    case MaterialKind::next_to_switch: return near(l1, 1e-11, 1e-7);
     case MaterialKind::corner:
     default: {
       const auto edge = [&](double lo, double hi) {
@@ -228,7 +232,8 @@ QuerySet make_queries(std::size_t n_materials, std::uint64_t seed, double p0_fix
   }
   const auto t0 = Clock::now();
   for (const auto& mp : qs.material) qs.exact.emplace_back(Material(mp.gamma_bar, mp.p0_bar));
-  qs.exact_construct_us = std::chrono::duration<double, std::micro>(Clock::now() - t0).count() / static_cast<double>(n_materials);
+  qs.exact_construct_us =
+      std::chrono::duration<double, std::micro>(Clock::now() - t0).count() / static_cast<double>(n_materials);
 
   for (std::size_t m = 0; m < n_materials; ++m) {
     const ExactAsperity& e = qs.exact[m];
@@ -325,7 +330,10 @@ ErrorStats stats_of(const std::vector<double>& e, const std::vector<double>* e_q
   ErrorStats s;
   for (std::size_t i = 0; i < e.size(); ++i) {
     if (!std::isfinite(e[i])) ++s.non_finite;
-    if (e[i] > s.max || i == 0) { s.max = e[i]; s.worst = i; }
+    if (e[i] > s.max || i == 0) {
+      s.max = e[i];
+      s.worst = i;
+    }
     if (e_q) s.max_q = std::max(s.max_q, (*e_q)[i]);
     if (e_a) s.max_a = std::max(s.max_a, (*e_a)[i]);
   }
@@ -361,8 +369,8 @@ struct Timed {
   Timed(std::string k, std::function<void()> f, double n) : key(std::move(k)), run(std::move(f)), calls(n) {}
   std::string key;
   std::function<void()> run;
-  double calls = 1;  // model calls per run(), for ns per call
-  int inner = 1;     // run() repeats per sample, so that a sample lasts >= kMinSample
+  double calls = 1;                     // model calls per run(), for ns per call
+  int inner = 1;                        // run() repeats per sample, so that a sample lasts >= kMinSample
   std::vector<double> cpu_ns, wall_ns;  // per call, one entry per repetition
   double ns() const { return median(cpu_ns); }
   double wall() const { return median(wall_ns); }
@@ -370,7 +378,7 @@ struct Timed {
 
 void time_round_robin(std::vector<Timed*>& tasks, int reps) {
   constexpr double kMinSample_s = 0.02;  // well above the clock's resolution and a scheduler tick
-  for (Timed* t : tasks) {  // warm-up pass: fills the outputs, the caches, and calibrates
+  for (Timed* t : tasks) {               // warm-up pass: fills the outputs, the caches, and calibrates
     const auto t0 = ThreadCpuClock::now();
     t->run();
     const double s = std::chrono::duration<double>(ThreadCpuClock::now() - t0).count();
@@ -454,12 +462,12 @@ AsperityMethod exact_method(const QuerySet& qs) {
 }
 
 struct TableCase {
-  std::string label;          // e.g. "step 0.12, degree 12 (default)"
-  std::string path;           // the HDF5 file
-  bool shipped = false;       // tables/default.h5
-  double lambda_step = 0;     // spec keys lambda_step and octave_degree (tables/README.md)
+  std::string label;       // e.g. "step 0.12, degree 12 (default)"
+  std::string path;        // the HDF5 file
+  bool shipped = false;    // tables/default.h5
+  double lambda_step = 0;  // spec keys lambda_step and octave_degree (tables/README.md)
   int octave_degree = 0;
-  std::string generator_note; // the generator's own spot-check line
+  std::string generator_note;  // the generator's own spot-check line
   double generate_s = 0;
 };
 
@@ -480,7 +488,8 @@ AsperityMethod table_method(const TableSet& ts, const TableCase& tc, const Query
   m.resolution = tc.label;
   m.plot_label = plot_label_of(tc);
   m.breakdown_name = "table " + tc.label;
-  m.setup_us = std::chrono::duration<double, std::micro>(Clock::now() - t0).count() / static_cast<double>(materials.material.size());
+  m.setup_us = std::chrono::duration<double, std::micro>(Clock::now() - t0).count() /
+               static_cast<double>(materials.material.size());
   m.table_bytes = static_cast<double>(ts.info().bytes);
   double bytes = 0;
   for (const Asperity& a : *scenes) bytes += static_cast<double>(a.memory_bytes());
@@ -589,7 +598,8 @@ AsperityMethod pchip_method(const QuerySet& qs, int nodes) {
   m.plot_label = "pchip " + m.resolution;
   m.breakdown_name = "pchip";
   m.note = "no batch call; its binary search is included";
-  m.setup_us = std::chrono::duration<double, std::micro>(Clock::now() - t0).count() / static_cast<double>(qs.exact.size());
+  m.setup_us =
+      std::chrono::duration<double, std::micro>(Clock::now() - t0).count() / static_cast<double>(qs.exact.size());
   m.table_bytes = 0;
   m.scene_bytes = 2.0 * 3.0 * nodes * sizeof(double);  // x, y, dy/dx for q and for a
   m.scalar = [pr](const QuerySet& q, Outputs& o) {
@@ -664,7 +674,8 @@ AsperityMethod bilinear_method(double p0_bar, std::size_t n_gamma, std::size_t n
   m.table_bytes = static_cast<double>(br->node.size() * sizeof(double));
   m.scene_bytes = 0;
   m.scalar = [br](const QuerySet& q, Outputs& o) {
-    for (std::size_t i = 0; i < q.size(); ++i) br->eval(q.material[q.owner[i]].gamma_bar, q.c_over_rho[i], o.q[i], o.a[i]);
+    for (std::size_t i = 0; i < q.size(); ++i)
+      br->eval(q.material[q.owner[i]].gamma_bar, q.c_over_rho[i], o.q[i], o.a[i]);
   };
   return m;
 }
@@ -684,7 +695,8 @@ struct Group {
   std::vector<std::unique_ptr<MethodRun>> runs;
 };
 
-Group make_group(const std::string& name, const QuerySet& q, const std::vector<AsperityMethod>& methods, bool whole_set) {
+Group make_group(const std::string& name, const QuerySet& q, const std::vector<AsperityMethod>& methods,
+                 bool whole_set) {
   Group g{name, &q, whole_set, {}};
   const double n = static_cast<double>(q.size());
   for (const AsperityMethod& m : methods) {
@@ -692,10 +704,12 @@ Group make_group(const std::string& name, const QuerySet& q, const std::vector<A
     MethodRun* p = r.get();
     p->method = &m;
     p->scalar_out.resize(q.size());
-    p->scalar = Timed(name + "/" + m.method + "/scalar", [p, &q] { p->method->scalar(q, p->scalar_out); }, n);
+    p->scalar = Timed(
+        name + "/" + m.method + "/scalar", [p, &q] { p->method->scalar(q, p->scalar_out); }, n);
     if (m.batch) {
       p->batch_out.resize(q.size());
-      p->batch = Timed(name + "/" + m.method + "/batch", [p, &q] { p->method->batch(q, p->batch_out); }, n);
+      p->batch = Timed(
+          name + "/" + m.method + "/batch", [p, &q] { p->method->batch(q, p->batch_out); }, n);
     }
     g.runs.push_back(std::move(r));
   }
@@ -710,9 +724,9 @@ constexpr long long kN = 5000;
 
 struct CylinderSet {
   std::vector<double> c_over_R, loads;
-  std::vector<double> P_ref;                  // exact P(c)
-  std::vector<std::vector<double>> roots_ref; // exact roots per load
-  double F_R = 0, D_R = 0;                    // force and penetration scales in R units
+  std::vector<double> P_ref;                   // exact P(c)
+  std::vector<std::vector<double>> roots_ref;  // exact roots per load
+  double F_R = 0, D_R = 0;                     // force and penetration scales in R units
   double c0_over_R = 0;
 };
 
@@ -724,12 +738,14 @@ CylinderSet make_cylinder_set(std::uint64_t seed, bool quick) {
   cs.D_R = e.material().scales().D_over_rho * kRhoOverR;
   const ExactCylinder ref(e, Geometry{kRhoOverR, kN});
   const LoadSolutions op = ref.solve_load(kPaperLoad);
-  if (op.c_over_R.empty()) throw Error(ErrorKind::internal, "adhroll-report: P = 1.25e-4 has no solution on Fig. 4's cylinder");
+  if (op.c_over_R.empty())
+    throw Error(ErrorKind::internal, "adhroll-report: P = 1.25e-4 has no solution on Fig. 4's cylinder");
   cs.c0_over_R = op.c_over_R.front();
   bench::Rng r(seed);
   const std::size_t n_c = quick ? 50 : 400, n_p = quick ? 16 : 100;
   for (std::size_t i = 0; i < n_c; ++i) cs.c_over_R.push_back(cs.c0_over_R * r.uniform(0.7, 1.3));
-  for (std::size_t i = 0; i < n_p; ++i) cs.loads.push_back(i % 8 == 7 ? -r.log_uniform(1e-7, 1e-5) : kPaperLoad * r.uniform(0.7, 1.3));
+  for (std::size_t i = 0; i < n_p; ++i)
+    cs.loads.push_back(i % 8 == 7 ? -r.log_uniform(1e-7, 1e-5) : kPaperLoad * r.uniform(0.7, 1.3));
   return cs;
 }
 
@@ -759,12 +775,18 @@ std::unique_ptr<CylinderMethod> cylinder_method(Model model, const CylinderSet& 
   m->roots.assign(cs.loads.size(), {});
   CylinderMethod* p = m.get();
   const CylinderSet* s = &cs;
-  m->load = Timed{"cyl/" + resolution + "/load", [p, s, cyl] {
-                    for (std::size_t i = 0; i < s->c_over_R.size(); ++i) p->P[i] = cyl->load_over_EstarR2(s->c_over_R[i]);
-                  }, static_cast<double>(cs.c_over_R.size())};
-  m->inverse = Timed{"cyl/" + resolution + "/inverse", [p, s, cyl] {
-                       for (std::size_t i = 0; i < s->loads.size(); ++i) p->roots[i] = cyl->solve_load(s->loads[i]).c_over_R;
-                     }, static_cast<double>(cs.loads.size())};
+  m->load = Timed{"cyl/" + resolution + "/load",
+                  [p, s, cyl] {
+                    for (std::size_t i = 0; i < s->c_over_R.size(); ++i)
+                      p->P[i] = cyl->load_over_EstarR2(s->c_over_R[i]);
+                  },
+                  static_cast<double>(cs.c_over_R.size())};
+  m->inverse = Timed{"cyl/" + resolution + "/inverse",
+                     [p, s, cyl] {
+                       for (std::size_t i = 0; i < s->loads.size(); ++i)
+                         p->roots[i] = cyl->solve_load(s->loads[i]).c_over_R;
+                     },
+                     static_cast<double>(cs.loads.size())};
   return m;
 }
 
@@ -781,7 +803,8 @@ RootErrors root_errors(const CylinderSet& cs, const std::vector<std::vector<doub
       continue;
     }
     double e = 0;
-    for (std::size_t k = 0; k < roots[i].size(); ++k) e = std::max(e, std::fabs(roots[i][k] - cs.roots_ref[i][k]) / cs.D_R);
+    for (std::size_t k = 0; k < roots[i].size(); ++k)
+      e = std::max(e, std::fabs(roots[i][k] - cs.roots_ref[i][k]) / cs.D_R);
     re.e.push_back(e);
   }
   return re;
@@ -804,7 +827,7 @@ struct Row {
   ErrorStats err;
   const Timed* scalar = nullptr;  // null: no such call
   const Timed* batch = nullptr;
-  double setup_us = nan_v;                   // per material (or per cylinder)
+  double setup_us = nan_v;  // per material (or per cylinder)
   double table_bytes = nan_v, scene_bytes = nan_v;
   std::string note;
   double ns_scalar() const { return scalar ? scalar->ns() : nan_v; }
@@ -816,16 +839,26 @@ struct Row {
 std::string row_md(const Row& r, double floor_ns) {
   std::ostringstream s;
   const auto ratio = [&](double ns) { return std::isnan(ns) ? std::string("—") : ns3(ns / floor_ns) + "×"; };
-  s << "| " << r.group << " | " << r.method << " | " << r.resolution << " | " << sci(r.err.max) << " | " << sci(r.err.p99)
-    << " | " << ns3(r.ns_scalar()) << " (" << ratio(r.ns_scalar()) << ") | " << ns3(r.ns_batch()) << " (" << ratio(r.ns_batch())
-    << ") | " << bytes_h(r.table_bytes) << " | " << bytes_h(r.scene_bytes) << " | " << ns3(r.setup_us) << " |";
+  s << "| " << r.group << " | " << r.method << " | " << r.resolution << " | " << sci(r.err.max) << " | "
+    << sci(r.err.p99) << " | " << ns3(r.ns_scalar()) << " (" << ratio(r.ns_scalar()) << ") | " << ns3(r.ns_batch())
+    << " (" << ratio(r.ns_batch()) << ") | " << bytes_h(r.table_bytes) << " | " << bytes_h(r.scene_bytes) << " | "
+    << ns3(r.setup_us) << " |";
   return s.str();
 }
 
 Row asperity_row(const Group& g, const MethodRun& run) {
   const AsperityMethod& m = *run.method;
-  Row r{g.name, m.method, m.resolution, m.plot_label, {}, &run.scalar, m.batch ? &run.batch : nullptr, m.setup_us, m.table_bytes,
-        m.scene_bytes, m.reference || g.whole_set ? m.note : ""};
+  Row r{g.name,
+        m.method,
+        m.resolution,
+        m.plot_label,
+        {},
+        &run.scalar,
+        m.batch ? &run.batch : nullptr,
+        m.setup_us,
+        m.table_bytes,
+        m.scene_bytes,
+        m.reference || g.whole_set ? m.note : ""};
   const PointErrors pe = asperity_errors(*g.q, run.scalar_out);
   r.err = stats_of(pe.e, &pe.e_q, &pe.e_a);
   if (m.batch) {
@@ -838,16 +871,17 @@ Row asperity_row(const Group& g, const MethodRun& run) {
 std::vector<Row> cylinder_rows(const CylinderSet& cs, const std::vector<std::unique_ptr<CylinderMethod>>& cyl) {
   std::vector<Row> rows;
   for (const auto& c : cyl)
-    rows.push_back(Row{"cylinder P(c)", c->method, c->resolution, c->plot_label, stats_of(load_errors(cs, c->P)), &c->load, nullptr,
-                       c->setup_us, c->table_bytes, nan_v, c->reference ? "the reference" : ""});
+    rows.push_back(Row{"cylinder P(c)", c->method, c->resolution, c->plot_label, stats_of(load_errors(cs, c->P)),
+                       &c->load, nullptr, c->setup_us, c->table_bytes, nan_v, c->reference ? "the reference" : ""});
   for (const auto& c : cyl) {
     const RootErrors re = root_errors(cs, c->roots);
     const std::string n = std::to_string(cs.loads.size());
-    const std::string note = c->reference ? "the reference"
-                             : re.mismatched ? std::to_string(re.mismatched) + " of " + n + " loads with a different number of roots than the exact model"
+    const std::string note = c->reference    ? "the reference"
+                             : re.mismatched ? std::to_string(re.mismatched) + " of " + n +
+                                                   " loads with a different number of roots than the exact model"
                                              : "the number of roots matches the exact model's on all " + n + " loads";
-    rows.push_back(Row{"cylinder inverse", c->method, c->resolution, c->plot_label, stats_of(re.e), &c->inverse, nullptr, c->setup_us,
-                       c->table_bytes, nan_v, note});
+    rows.push_back(Row{"cylinder inverse", c->method, c->resolution, c->plot_label, stats_of(re.e), &c->inverse,
+                       nullptr, c->setup_us, c->table_bytes, nan_v, note});
   }
   return rows;
 }
@@ -883,7 +917,8 @@ struct Tables {
 /// Generates a table of the given resolution with adhroll-generate (every other key as in the default spec).
 TableCase generate_table(const Context& cx, const std::string& generator, double lambda_step, int octave_degree) {
   TableCase tc;
-  const std::string stem = "t" + std::to_string(static_cast<int>(1000 * lambda_step)) + "x" + std::to_string(octave_degree);
+  const std::string stem =
+      "t" + std::to_string(static_cast<int>(1000 * lambda_step)) + "x" + std::to_string(octave_degree);
   const fs::path spec = cx.work / (stem + ".spec"), out = cx.work / (stem + ".h5");
   // verify_tolerance = 1: the generator refuses a table whose spot checks exceed it, and the coarse tables are
   // meant to be worse than the default's 1e-9; this report measures their error itself.
@@ -905,8 +940,9 @@ TableCase generate_table(const Context& cx, const std::string& generator, double
 
 Tables make_tables(const Context& cx) {
   // (lambda_step, octave_degree): coarser and finer than the default's (0.12, 12).
-  const std::vector<std::pair<double, int>> res = cx.opt.quick ? std::vector<std::pair<double, int>>{{0.5, 8}}
-                                                               : std::vector<std::pair<double, int>>{{0.3, 8}, {0.2, 10}, {0.09, 14}};
+  const std::vector<std::pair<double, int>> res =
+      cx.opt.quick ? std::vector<std::pair<double, int>>{{0.5, 8}}
+                   : std::vector<std::pair<double, int>>{{0.3, 8}, {0.2, 10}, {0.09, 14}};
   const std::string generator = cx.opt.generator.empty() ? self_dir() + "/adhroll-generate" : cx.opt.generator;
   std::vector<TableCase> cases;
   for (const auto& r : res) cases.push_back(generate_table(cx, generator, r.first, r.second));
@@ -920,11 +956,13 @@ Tables make_tables(const Context& cx) {
     const std::string& spec = sets.back().info().spec;
     tc.lambda_step = std::stod(spec_value(spec, "lambda_step"));
     tc.octave_degree = std::stoi(spec_value(spec, "octave_degree"));
-    tc.label = "step " + spec_value(spec, "lambda_step") + ", degree " + spec_value(spec, "octave_degree") + (tc.shipped ? " (default)" : "");
+    tc.label = "step " + spec_value(spec, "lambda_step") + ", degree " + spec_value(spec, "octave_degree") +
+               (tc.shipped ? " (default)" : "");
   }
   std::vector<std::size_t> order(cases.size());  // coarse to fine
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return cases[a].lambda_step > cases[b].lambda_step; });
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return cases[a].lambda_step > cases[b].lambda_step; });
   Tables t;
   for (std::size_t k : order) {
     if (cases[k].shipped) t.default_index = t.cases.size();
@@ -940,7 +978,8 @@ struct Queries {
 
 Queries make_query_sets(const Context& cx) {
   const std::size_t n_materials = cx.opt.quick ? 40 : 400, n_slice = cx.opt.quick ? 20 : 100;
-  cx.say("query set: " + std::to_string(n_materials) + " materials x " + std::to_string(kPointsPerMaterial) + " points, exact reference");
+  cx.say("query set: " + std::to_string(n_materials) + " materials x " + std::to_string(kPointsPerMaterial) +
+         " points, exact reference");
   Queries q;
   q.all = make_queries(n_materials, cx.opt.seed, 0.0);
   q.slice = make_queries(n_slice, cx.opt.seed + 1, 0.1);
@@ -961,21 +1000,26 @@ std::vector<AsperityMethod> asperity_methods(const Context& cx, const Tables& t,
 
 /// The methods on the p0bar = 0.1 slice: the default table and the naive bilinear table.
 /// The naive bilinear table's nodes: gammabar x c.
-std::pair<std::size_t, std::size_t> bilinear_nodes(bool quick) { return quick ? std::make_pair(64, 1024) : std::make_pair(256, 4096); }
+std::pair<std::size_t, std::size_t> bilinear_nodes(bool quick) {
+  return quick ? std::make_pair(64, 1024) : std::make_pair(256, 4096);
+}
 
 std::vector<AsperityMethod> slice_methods(const Context& cx, const Tables& t, const Queries& q) {
   const auto [n_gamma, n_c] = bilinear_nodes(cx.opt.quick);
-  cx.say("building the naive bilinear table (" + std::to_string(n_gamma) + " x " + std::to_string(n_c) + " exact nodes)");
+  cx.say("building the naive bilinear table (" + std::to_string(n_gamma) + " x " + std::to_string(n_c) +
+         " exact nodes)");
   std::vector<AsperityMethod> m{bilinear_method(0.1, n_gamma, n_c)};
   m.insert(m.begin(), table_method(t.sets[t.default_index], t.cases[t.default_index], q.slice));
   return m;
 }
 
 /// Fig. 4's cylinder on the exact model (the reference, first) and on each table.
-std::vector<std::unique_ptr<CylinderMethod>> cylinder_methods(const Context& cx, const Tables& t, const CylinderSet& cs) {
+std::vector<std::unique_ptr<CylinderMethod>> cylinder_methods(const Context& cx, const Tables& t,
+                                                              const CylinderSet& cs) {
   cx.say("cylinder: exact reference");
   std::vector<std::unique_ptr<CylinderMethod>> m;
-  m.push_back(cylinder_method(ExactAsperity(Material(kPaperGammaBar, kPaperP0Bar)), cs, "exact model", "—", "exact (error 0)", 0));
+  m.push_back(cylinder_method(ExactAsperity(Material(kPaperGammaBar, kPaperP0Bar)), cs, "exact model", "—",
+                              "exact (error 0)", 0));
   m.back()->reference = true;
   for (std::size_t k = 0; k < t.cases.size(); ++k)
     m.push_back(cylinder_method(t.sets[k].asperity(kPaperGammaBar, kPaperP0Bar), cs, "adhroll table", t.cases[k].label,
@@ -989,7 +1033,7 @@ std::vector<std::unique_ptr<CylinderMethod>> cylinder_methods(const Context& cx,
 
 /// One adhroll-bench-embed row: a benchmark's median CPU time per call and per point.
 struct EmbedRow {
-  std::string name;        ///< e.g. BM_EmbedCBatch/4096
+  std::string name;            ///< e.g. BM_EmbedCBatch/4096
   double ns_per_item = nan_v;  ///< CPU time per item processed: per point (batch calls) or per call (scalar loops)
 };
 
@@ -999,7 +1043,8 @@ std::vector<EmbedRow> embed_rows(const Context& cx) {
   const std::string exe = self_dir() + "/adhroll-bench-embed";
   if (!fs::exists(exe)) return {};
   cx.say("timing the C API and the Python module (adhroll-bench-embed)");
-  const std::vector<std::string> argv = {exe, "--benchmark_format=json", "--benchmark_repetitions=" + std::to_string(cx.opt.quick ? 2 : 5),
+  const std::vector<std::string> argv = {exe, "--benchmark_format=json",
+                                         "--benchmark_repetitions=" + std::to_string(cx.opt.quick ? 2 : 5),
                                          "--benchmark_report_aggregates_only=true",
                                          std::string("--benchmark_min_time=") + (cx.opt.quick ? "0.01" : "0.2")};
   const tools::ProcessResult r = tools::run_process(argv);
@@ -1025,9 +1070,12 @@ void md_embedding(std::ostream& md, const std::vector<EmbedRow>& rows) {
   if (rows.empty()) return;
   md << "\n## Embedding surfaces\n\n"
         "One asperity (γ̄ = 0.01, p̄0 = 0.1) from the default table, withdrawal branch, through the C++ batch call, the "
-        "C API's `adhroll_asperity_eval` and the Python module's `asp.q(array, \"withdrawal\")`, timed side by side in one "
-        "run of `adhroll-bench-embed` (CPU-time medians, ns per point; the ratio is to the C++ batch call of the same size).\n\n"
-        "| points per call | C++ batch | C batch | Python array | C / C++ | Python / C++ |\n|---|---|---|---|---|---|\n";
+        "C API's `adhroll_asperity_eval` and the Python module's `asp.q(array, \"withdrawal\")`, timed side by side in "
+        "one "
+        "run of `adhroll-bench-embed` (CPU-time medians, ns per point; the ratio is to the C++ batch call of the same "
+        "size).\n\n"
+        "| points per call | C++ batch | C batch | Python array | C / C++ | Python / C++ "
+        "|\n|---|---|---|---|---|---|\n";
   for (double n : {1.0, 64.0, 4096.0, 65536.0}) {
     const std::string size = "/" + std::to_string(static_cast<long long>(n));
     const double cxx = embed_ns(rows, "BM_EmbedCxxBatch" + size), c = embed_ns(rows, "BM_EmbedCBatch" + size),
@@ -1039,7 +1087,8 @@ void md_embedding(std::ostream& md, const std::vector<EmbedRow>& rows) {
   md << "\nScalar calls, ns per call:";
   for (const EmbedRow& e : rows)
     if (e.name.find('/') == std::string::npos) md << " `" << e.name << "` " << ns3(e.ns_per_item) << ";";
-  md << " `BM_EmbedPythonScalar` is a Python loop calling `asp.q(x, 'withdrawal')`, and `BM_EmbedPythonLoopBaseline` the "
+  md << " `BM_EmbedPythonScalar` is a Python loop calling `asp.q(x, 'withdrawal')`, and `BM_EmbedPythonLoopBaseline` "
+        "the "
         "same loop calling `abs(x)`: the interpreter's own share.\n";
 }
 
@@ -1073,10 +1122,12 @@ void time_all(const Context& cx, Report& rp) {
     tasks.push_back(&c->inverse);
   }
   Floor* fl = &rp.floor;
-  rp.floor_t = Timed("floor", [fl] { fl->run(); }, static_cast<double>(fl->x.size()));
+  rp.floor_t = Timed(
+      "floor", [fl] { fl->run(); }, static_cast<double>(fl->x.size()));
   tasks.push_back(&rp.floor_t);
   rp.reps = cx.opt.quick ? 3 : cx.opt.reps;
-  cx.say("timing " + std::to_string(tasks.size()) + " passes x " + std::to_string(rp.reps) + " repetitions, round-robin");
+  cx.say("timing " + std::to_string(tasks.size()) + " passes x " + std::to_string(rp.reps) +
+         " repetitions, round-robin");
   time_round_robin(tasks, rp.reps);
   rp.cs.P_ref = rp.cyl.front()->P;
   rp.cs.roots_ref = rp.cyl.front()->roots;
@@ -1092,8 +1143,16 @@ void collect_rows(Report& rp) {
   };
   add_group(rp.groups[0]);
   rp.floor_row = rp.rows.size();
-  rp.rows.push_back(Row{"reference", "bare cubic Hermite lookup (the floor, adhroll-bench's BM_Floor)", "700 nodes", "floor", {},
-                        &rp.floor_t, nullptr, nan_v, 700 * 2 * sizeof(double), nan_v,
+  rp.rows.push_back(Row{"reference",
+                        "bare cubic Hermite lookup (the floor, adhroll-bench's BM_Floor)",
+                        "700 nodes",
+                        "floor",
+                        {},
+                        &rp.floor_t,
+                        nullptr,
+                        nan_v,
+                        700 * 2 * sizeof(double),
+                        nan_v,
                         "the lookup every hot-path target is a ratio to; no error (it tabulates sin 3x + x^2)"});
   rp.rows.back().err.max = rp.rows.back().err.p99 = nan_v;
   rp.typ_first_row = rp.rows.size();
@@ -1109,7 +1168,8 @@ void collect_rows(Report& rp) {
 /// speed_vs_error.dat: one block (gnuplot index) per plot series, as bench/speed_vs_error.gp reads them.
 void write_plot_data(const fs::path& dat, const Report& rp) {
   std::ostringstream f;
-  f << "# adhroll-report: max normalized error (0 drawn at " << kPlotErrorFloor << "), ns per call, label, label's y factor\n";
+  f << "# adhroll-report: max normalized error (0 drawn at " << kPlotErrorFloor
+    << "), ns per call, label, label's y factor\n";
   int nth = 0;  // alternates the labels above and below their points, so that neighbours do not overlap
   const auto block = [&](const char* title, std::size_t from, std::size_t to, bool batch, const std::string& suffix) {
     f << title;
@@ -1117,7 +1177,8 @@ void write_plot_data(const fs::path& dat, const Report& rp) {
       const Row& r = rp.rows[i];
       const double ns = batch ? r.ns_batch() : r.ns_scalar();
       if (std::isnan(ns)) continue;
-      f << std::max(r.err.max, kPlotErrorFloor) << ' ' << ns << " \"" << r.plot_label + suffix << "\" " << (nth++ % 2 ? 0.62 : 1.6) << "\n";
+      f << std::max(r.err.max, kPlotErrorFloor) << ' ' << ns << " \"" << r.plot_label + suffix << "\" "
+        << (nth++ % 2 ? 0.62 : 1.6) << "\n";
     }
   };
   block("# index 0: asperity, all points, scalar\n", 0, rp.floor_row, false, "");
@@ -1151,18 +1212,21 @@ std::string plot(const Context& cx, const fs::path& dat, const fs::path& png, do
 
 void md_header(std::ostream& md, const Options& opt, const Report& rp, double total_s) {
   md << "# adhroll: speed against error\n\n"
-     << "Written by `adhroll-report" << (opt.quick ? " --quick" : "") << " --out " << opt.out_dir << "` (bench/README.md) on "
-     << tools::utc_now() << " in " << fixed(total_s, 0) << " s.\n\n"
+     << "Written by `adhroll-report" << (opt.quick ? " --quick" : "") << " --out " << opt.out_dir
+     << "` (bench/README.md) on " << tools::utc_now() << " in " << fixed(total_s, 0) << " s.\n\n"
      << "| | |\n|---|---|\n"
-     << "| CPU | " << bench::cpu_model() << " (" << ::sysconf(_SC_NPROCESSORS_ONLN) << " logical cores, shared with other builds) |\n"
+     << "| CPU | " << bench::cpu_model() << " (" << ::sysconf(_SC_NPROCESSORS_ONLN)
+     << " logical cores, shared with other builds) |\n"
      << "| load average (1, 5, 15 min) | before " << rp.load_before << ", after " << rp.load_after << " |\n"
      << "| compiler | " << ADHROLL_BENCH_COMPILER << " |\n"
      << "| flags | `" << ADHROLL_BENCH_CXX_FLAGS << "` |\n"
      << "| adhroll | " << ADHROLL_VERSION_STRING << " |\n"
      << "| seed | " << opt.seed << " |\n"
      << "| timing | std::chrono over the whole query set, " << rp.reps
-     << " repetitions round-robin over all methods, median; every sample >= 20 ms. The ns columns are this thread's CPU time "
-        "(a std::chrono clock over CLOCK_THREAD_CPUTIME_ID), because other builds share the cores; wall-clock medians are "
+     << " repetitions round-robin over all methods, median; every sample >= 20 ms. The ns columns are this thread's "
+        "CPU time "
+        "(a std::chrono clock over CLOCK_THREAD_CPUTIME_ID), because other builds share the cores; wall-clock medians "
+        "are "
         "listed below (median wall/CPU ratio over all passes: "
      << fixed(rp.wall_over_cpu, 2) << ") |\n\n";
 }
@@ -1170,16 +1234,20 @@ void md_header(std::ostream& md, const Options& opt, const Report& rp, double to
 void md_headline(std::ostream& md, const Report& rp) {
   md << "## Headline\n\n"
      << "Error: per point max(e_q, e_a), e_q = |Δq| / max(|q_exact|, F), e_a = |Δa| / max(a_exact, L), F = π γ̄ p̄0 and "
-        "L = (3π γ̄ p̄0/4)^(1/3) (ρ units). Cylinder P(c): |ΔP| / max(|P_exact|, F ρ²/R²). Cylinder inverse: max |Δc| / D "
+        "L = (3π γ̄ p̄0/4)^(1/3) (ρ units). Cylinder P(c): |ΔP| / max(|P_exact|, F ρ²/R²). Cylinder inverse: max |Δc| / "
+        "D "
         "over the roots of each load (D the asperity's penetration scale, "
      << sci(rp.cs.D_R, 3) << " R), loads with a different number of roots are counted in the notes.\n\n"
      << "ns: per state (asperity), per P(c) (cylinder), per solve (inverse). Setup: per material, the bind (table), "
-        "construction (exact) or build (pchip); per cylinder for the cylinder rows. Bytes: the shared table, and what each "
+        "construction (exact) or build (pchip); per cylinder for the cylinder rows. Bytes: the shared table, and what "
+        "each "
         "bound scene holds.\n\n"
-     << "ns (× floor): each figure also as a multiple of the floor, the bare cubic Hermite lookup timed in the same run ("
+     << "ns (× floor): each figure also as a multiple of the floor, the bare cubic Hermite lookup timed in the same "
+        "run ("
      << ns3(rp.floor_t.ns()) << " ns; its row below). The hot paths run the " << detail::hot_path_isa()
      << " clone on this CPU (function multiversioning; the baseline build has no -march).\n\n"
-     << "| query | method | resolution (λ step in ξ, octave degree) | max err | p99 err | ns scalar (× floor) | ns batch (× floor) | "
+     << "| query | method | resolution (λ step in ξ, octave degree) | max err | p99 err | ns scalar (× floor) | ns "
+        "batch (× floor) | "
         "table bytes | bytes per scene | setup µs |\n|---|---|---|---|---|---|---|---|---|---|\n";
   for (const Row& r : rp.rows) md << row_md(r, rp.floor_t.ns()) << "\n";
   md << "\n";
@@ -1191,12 +1259,15 @@ void md_headline(std::ostream& md, const Report& rp) {
       md << "- " << r.group << ", " << r.method << " " << r.resolution << ": " << r.note << "\n";
     }
   if (any_note) md << "\n";
-  if (rp.plot_note.empty()) md << "![ns per call against max error](speed_vs_error.png)\n\n";
-  else md << "**Plot:** " << rp.plot_note << "\n\n";
-  md << "## Wall clock (medians, ns per call)\n\n| query | method | resolution | wall scalar | wall batch |\n|---|---|---|---|---|\n";
+  if (rp.plot_note.empty())
+    md << "![ns per call against max error](speed_vs_error.png)\n\n";
+  else
+    md << "**Plot:** " << rp.plot_note << "\n\n";
+  md << "## Wall clock (medians, ns per call)\n\n| query | method | resolution | wall scalar | wall batch "
+        "|\n|---|---|---|---|---|\n";
   for (const Row& r : rp.rows)
-    md << "| " << r.group << " | " << r.method << " | " << r.resolution << " | " << ns3(r.wall_scalar()) << " | " << ns3(r.wall_batch())
-       << " |\n";
+    md << "| " << r.group << " | " << r.method << " | " << r.resolution << " | " << ns3(r.wall_scalar()) << " | "
+       << ns3(r.wall_batch()) << " |\n";
   md << "\n";
 }
 
@@ -1213,25 +1284,33 @@ void md_query_sets(std::ostream& md, const Report& rp) {
     return static_cast<double>(n) / static_cast<double>(q.size());
   };
   md << "## Query sets\n\n"
-     << "- **Asperity:** " << qs.material.size() << " materials × " << kPointsPerMaterial << " penetrations = " << qs.size()
-     << " (γ̄, p̄0, c) points, c ∈ [c^l, 10 ρ] on the withdrawal branch (q^l, a^l), grouped by material (one bound scene answers "
+     << "- **Asperity:** " << qs.material.size() << " materials × " << kPointsPerMaterial
+     << " penetrations = " << qs.size()
+     << " (γ̄, p̄0, c) points, c ∈ [c^l, 10 ρ] on the withdrawal branch (q^l, a^l), grouped by material (one bound scene "
+        "answers "
         "its material's points; the batch call takes them in one call), shuffled within each material. Materials:\n";
   std::array<int, static_cast<int>(MaterialKind::count)> nk{};
   for (MaterialKind k : qs.material_kind) ++nk[static_cast<std::size_t>(k)];
-  for (int k = 0; k < static_cast<int>(MaterialKind::count); ++k) md << "  - " << nk[static_cast<std::size_t>(k)] << " " << kMaterialKindName[k] << "\n";
+  for (int k = 0; k < static_cast<int>(MaterialKind::count); ++k)
+    md << "  - " << nk[static_cast<std::size_t>(k)] << " " << kMaterialKindName[k] << "\n";
   md << "  Per material:";
   for (int k = 0; k < static_cast<int>(PointKind::count); ++k)
     md << (k ? ";" : "") << " " << kPointsPerKind[static_cast<std::size_t>(k)] << " × " << kPointKindName[k];
   md << ". D is the material's Maugis penetration scale.\n"
-     << "  The default table answers " << fixed(100 * exact_share(qs), 1) << " % of these points with the exact solve (format 2 "
+     << "  The default table answers " << fixed(100 * exact_share(qs), 1)
+     << " % of these points with the exact solve (format 2 "
         "tables have no exact zone: every state of the domain is a lookup).\n"
-     << "- **Typical points:** the subset of the asperity set without the hard cases: the log-uniform materials' band-and-tail "
-        "and uniform points, " << typ.size() << " points (the distribution of `adhroll-bench`'s BM_AsperityTable, over many "
+     << "- **Typical points:** the subset of the asperity set without the hard cases: the log-uniform materials' "
+        "band-and-tail "
+        "and uniform points, "
+     << typ.size()
+     << " points (the distribution of `adhroll-bench`'s BM_AsperityTable, over many "
         "materials). Same scenes, same interpolants; only the timing and error differ.\n"
-     << "- **p̄0 = 0.1 slice:** the same construction with p̄0 pinned, " << slice.material.size() << " materials, " << slice.size()
-     << " points: the naive bilinear table only exists for one p̄0.\n"
-     << "- **Cylinder:** Fig. 4 (γ̄ = 0.01, p̄0 = 0.1, ρ/R = 0.01, N = 5000; λ = " << fixed(maugis_lambda(kPaperGammaBar, kPaperP0Bar), 4)
-     << "). P(c) at " << rp.cs.c_over_R.size() << " c/R uniform in ±30 % around c0/R = " << sci(rp.cs.c0_over_R, 6)
+     << "- **p̄0 = 0.1 slice:** the same construction with p̄0 pinned, " << slice.material.size() << " materials, "
+     << slice.size() << " points: the naive bilinear table only exists for one p̄0.\n"
+     << "- **Cylinder:** Fig. 4 (γ̄ = 0.01, p̄0 = 0.1, ρ/R = 0.01, N = 5000; λ = "
+     << fixed(maugis_lambda(kPaperGammaBar, kPaperP0Bar), 4) << "). P(c) at " << rp.cs.c_over_R.size()
+     << " c/R uniform in ±30 % around c0/R = " << sci(rp.cs.c0_over_R, 6)
      << " (P(c0) = 1.25e-4 on the exact model); the inverse for " << rp.cs.loads.size()
      << " loads, uniform in 1.25e-4 ± 30 %, every eighth negative (−1e-7..−1e-5, log-spread). "
         "Both the exact and the table cylinders use `BasicCylinder<Model>`.\n\n";
@@ -1240,24 +1319,32 @@ void md_query_sets(std::ostream& md, const Report& rp) {
 void md_methods(std::ostream& md, const Options& opt, const Report& rp) {
   const auto [bl_gamma, bl_c] = bilinear_nodes(opt.quick);
   md << "## Methods\n\n"
-     << "- **exact:** `ExactAsperity::withdrawal`, the root solve of the Maugis–Dugdale curve (the reference; error 0 by "
+     << "- **exact:** `ExactAsperity::withdrawal`, the root solve of the Maugis–Dugdale curve (the reference; error 0 "
+        "by "
         "definition).\n"
      << "- **adhroll table:** `TableSet::open(file).asperity(γ̄, p̄0)` then `withdrawal(c)` (scalar) and "
-        "`withdrawal(c, n, q, a)` (batch): a bound material's own cells, 8 per octave of y = c/D − c_s/D, degree 5 in q and a, "
-        "the cell from y's exponent and top mantissa bits (runtime/include/adhroll/detail/family.hpp). The family: per λ node "
+        "`withdrawal(c, n, q, a)` (batch): a bound material's own cells, 8 per octave of y = c/D − c_s/D, degree 5 in "
+        "q and a, "
+        "the cell from y's exponent and top mantissa bits (runtime/include/adhroll/detail/family.hpp). The family: per "
+        "λ node "
         "and octave, degree-d polynomials; the λ nodes uniform in ξ = ln s + s, s = |ln(λ/λ₁)|, 8-point Lagrange. The "
         "resolutions vary the λ step and d. The generated tables keep every other key of the default spec and set "
-        "verify_tolerance = 1 so that the generator writes the coarse ones; the default row is the shipped tables/default.h5.\n"
-     << "- **adhroll table, no binding:** `TableSet::withdrawal(γ̄, p̄0, c)` on the default table: each call its own material "
+        "verify_tolerance = 1 so that the generator writes the coarse ones; the default row is the shipped "
+        "tables/default.h5.\n"
+     << "- **adhroll table, no binding:** `TableSet::withdrawal(γ̄, p̄0, c)` on the default table: each call its own "
+        "material "
         "(polydisperse DEM), the stencil's octave polynomials evaluated directly.\n";
   for (const TableCase& tc : rp.tables.cases)
     if (!tc.shipped)
-      md << "  - " << tc.label << ": generated in " << fixed(tc.generate_s, 1) << " s; the generator's own check: " << tc.generator_note << "\n";
+      md << "  - " << tc.label << ": generated in " << fixed(tc.generate_s, 1)
+         << " s; the generator's own check: " << tc.generator_note << "\n";
   md << "- **Boost.Math pchip:** `boost::math::interpolators::pchip` over " << kPchipNodes
-     << " exact nodes per material (c^l, then c − c^l log-spaced from 1e-9 (1 ρ − c^l) to 1 ρ − c^l), one interpolant for q "
+     << " exact nodes per material (c^l, then c − c^l log-spaced from 1e-9 (1 ρ − c^l) to 1 ρ − c^l), one interpolant "
+        "for q "
         "and one for a, so a call is two binary searches. What a user gets by sampling the exact model per material.\n"
      << "- **naive bilinear:** one rectangular grid over (log γ̄, c/ρ) at p̄0 = 0.1, " << bl_gamma << " γ̄ × " << bl_c
-     << " c nodes (c uniform from the smallest c^l to 1 ρ, the state 0 below each node's c^l), computed index. It interpolates "
+     << " c nodes (c uniform from the smallest c^l to 1 ρ, the state 0 below each node's c^l), computed index. It "
+        "interpolates "
         "across the fold's jump and over the Hertz tail's curvature, which the table's design avoids.\n\n";
 }
 
@@ -1294,12 +1381,14 @@ void md_breakdown(std::ostream& md, const Report& rp) {
   for (int k = 0; k < static_cast<int>(PointKind::count); ++k)
     class_row(kPointKindName[k], [&](std::size_t i) { return qs.kind[i] == static_cast<PointKind>(k); });
   for (int k = 0; k < static_cast<int>(MaterialKind::count); ++k)
-    class_row(kMaterialKindName[k], [&](std::size_t i) { return qs.material_kind[qs.owner[i]] == static_cast<MaterialKind>(k); });
+    class_row(kMaterialKindName[k],
+              [&](std::size_t i) { return qs.material_kind[qs.owner[i]] == static_cast<MaterialKind>(k); });
   class_row("all", [](std::size_t) { return true; });
   md << "\nThe same, split into q and a (max e_q / max e_a):";
   for (std::size_t i = 0; i < runs.size(); ++i)
-    md << (i ? ";" : "") << " " << runs[i]->method->breakdown_name << " " << sci(*std::max_element(pe[i].e_q.begin(), pe[i].e_q.end()))
-       << " / " << sci(*std::max_element(pe[i].e_a.begin(), pe[i].e_a.end()));
+    md << (i ? ";" : "") << " " << runs[i]->method->breakdown_name << " "
+       << sci(*std::max_element(pe[i].e_q.begin(), pe[i].e_q.end())) << " / "
+       << sci(*std::max_element(pe[i].e_a.begin(), pe[i].e_a.end()));
   md << ".\n\n";
 }
 
@@ -1312,11 +1401,12 @@ void md_worst(std::ostream& md, const Report& rp) {
     const std::size_t i = static_cast<std::size_t>(std::max_element(pe.e.begin(), pe.e.end()) - pe.e.begin());
     const std::size_t m = qs.owner[i];
     const ExactAsperity& e = qs.exact[m];
-    md << "| " << r->method->breakdown_name << " | " << sci(qs.material[m].gamma_bar, 6) << " | " << sci(qs.material[m].p0_bar, 6)
-       << " | " << fixed(e.lambda(), 6) << " | " << sci(qs.c_over_rho[i], 10) << " | "
+    md << "| " << r->method->breakdown_name << " | " << sci(qs.material[m].gamma_bar, 6) << " | "
+       << sci(qs.material[m].p0_bar, 6) << " | " << fixed(e.lambda(), 6) << " | " << sci(qs.c_over_rho[i], 10) << " | "
        << sci((qs.c_over_rho[i] - e.c_l()) / e.material().scales().D_over_rho, 3) << " | "
-       << kPointKindName[static_cast<int>(qs.kind[i])] << " | " << sci(qs.q_ref[i], 8) << " | " << sci(r->scalar_out.q[i], 8) << " | "
-       << sci(qs.a_ref[i], 8) << " | " << sci(r->scalar_out.a[i], 8) << " | " << sci(pe.e[i]) << " |\n";
+       << kPointKindName[static_cast<int>(qs.kind[i])] << " | " << sci(qs.q_ref[i], 8) << " | "
+       << sci(r->scalar_out.q[i], 8) << " | " << sci(qs.a_ref[i], 8) << " | " << sci(r->scalar_out.a[i], 8) << " | "
+       << sci(pe.e[i]) << " |\n";
   }
 }
 
@@ -1324,19 +1414,27 @@ void md_reading(std::ostream& md, const Report& rp) {
   const QuerySet& qs = rp.q.all;
   const double pchip_bytes = rp.methods.back().scene_bytes;
   md << "\n## Reading it\n\n"
-     << "- Times are medians on a shared 2-core machine; the load average above says how busy it was. Ratios between rows "
+     << "- Times are medians on a shared 2-core machine; the load average above says how busy it was. Ratios between "
+        "rows "
         "(measured side by side) are more robust than the absolute figures.\n"
-     << "- The scalar figures on many materials are higher than `adhroll-bench`'s BM_AsperityTable (one scene, whose curve "
-        "stays in L1): here " << qs.material.size() << " scenes of tens of kB each take turns, and a scene's first states miss the "
+     << "- The scalar figures on many materials are higher than `adhroll-bench`'s BM_AsperityTable (one scene, whose "
+        "curve "
+        "stays in L1): here "
+     << qs.material.size()
+     << " scenes of tens of kB each take turns, and a scene's first states miss the "
         "cache.\n"
-     << "- pchip's nodes for the " << qs.material.size() << " materials take " << bytes_h(pchip_bytes * static_cast<double>(qs.material.size()))
+     << "- pchip's nodes for the " << qs.material.size() << " materials take "
+     << bytes_h(pchip_bytes * static_cast<double>(qs.material.size()))
      << ", beyond the caches: its binary searches (two per call, over " << kPchipNodes
      << " nodes) pay cache misses here that one hot material would not (its error does not depend on that).\n"
      << "- Binding is not in the per-call figures; see the setup column and `adhroll-bench`'s BM_SceneBind* (the same "
         "everywhere in the domain, the fold band included).\n"
-     << "- Within y = (c − c_s)/D < 1e-10 of the piece start (the fold, onset, or both at λ₁ = 0.93795) the rounded position of "
-        "the fold itself limits every method, the exact solve included, to the fold floor, 8 ulp(δ_s)·|d(q, a)/dδ| (about "
-        "1e-8 at y ~ ulp for a square-root start, more where the fold and onset merge): the near c^l points sit there.\n";
+     << "- Within y = (c − c_s)/D < 1e-10 of the piece start (the fold, onset, or both at λ₁ = 0.93795) the rounded "
+        "position of "
+        "the fold itself limits every method, the exact solve included, to the fold floor, 8 ulp(δ_s)·|d(q, a)/dδ| "
+        "(about "
+        "1e-8 at y ~ ulp for a square-root start, more where the fold and onset merge): the near c^l points sit "
+        "there.\n";
 }
 
 void write_markdown(const fs::path& path, const Options& opt, const Report& rp, double total_s) {
@@ -1382,7 +1480,8 @@ int run(const Options& opt) {
 }
 
 const char* const kDescription =
-    "adhroll-report " ADHROLL_VERSION_STRING ": the speed-versus-error report. Sets every method (the exact model, "
+    "adhroll-report " ADHROLL_VERSION_STRING
+    ": the speed-versus-error report. Sets every method (the exact model, "
     "adhroll's table at several resolutions, Boost.Math pchip, a naive bilinear table, and Fig. 4's cylinder) against "
     "the exact model over one seeded random query set, and writes DIR/REPORT.md, DIR/speed_vs_error.dat and "
     "DIR/speed_vs_error.png (gnuplot, bench/speed_vs_error.gp). Errors are normalized (q by max(|q|, F), a by "
@@ -1400,15 +1499,18 @@ bool parse(int argc, char** argv, Options& o) {
   tools::add_help_and_version(app, ADHROLL_VERSION_STRING);
   app.footer(kFooter);
   app.add_option("--out", o.out_dir, "the directory to write into (created if missing)")->type_name("DIR")->required();
-  app.add_flag("--quick", o.quick, "a small run (one generated table, 40 materials, 3 repetitions): the ctest smoke test");
+  app.add_flag("--quick", o.quick,
+               "a small run (one generated table, 40 materials, 3 repetitions): the ctest smoke test");
   bool no_plot = false;
   app.add_flag("--no-plot", no_plot, "write no PNG (gnuplot is not run)");
   app.add_option("--seed", o.seed, "the query sets' random seed (default: 5)")->type_name("N");
   app.add_option("--reps", o.reps, "timing repetitions per pass, in [1, 100] (default: 7; --quick: 3)")
       ->check(CLI::Range(1, 100))
       ->type_name("N");
-  app.add_option("--generator", o.generator, "the adhroll-generate to make the tables with (default: the one beside "
-                                             "this program)")->type_name("PATH");
+  app.add_option("--generator", o.generator,
+                 "the adhroll-generate to make the tables with (default: the one beside "
+                 "this program)")
+      ->type_name("PATH");
   if (!tools::parse_command_line(app, argc, argv)) return false;
   o.plot = !no_plot;
   return true;
@@ -1418,5 +1520,6 @@ bool parse(int argc, char** argv, Options& o) {
 
 int main(int argc, char** argv) {
   Options opt;
-  return tools::tool_main("adhroll-report", [&] { return parse(argc, argv, opt); }, [&] { return run(opt); });
+  return tools::tool_main(
+      "adhroll-report", [&] { return parse(argc, argv, opt); }, [&] { return run(opt); });
 }

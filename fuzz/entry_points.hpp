@@ -16,11 +16,11 @@ namespace adhroll::fuzz {
 
 /// The outcome of loading one table image.
 struct TableOutcome {
-  bool loaded = false;        ///< from_image accepted it
-  ErrorKind kind{};           ///< if not loaded: the error's kind
-  bool non_finite = false;    ///< loaded, and an evaluation gave a non-finite number (a bug)
-  double value = 0;           ///< that number
-  std::string where;          ///< which call gave it
+  bool loaded = false;      ///< from_image accepted it
+  ErrorKind kind{};         ///< if not loaded: the error's kind
+  bool non_finite = false;  ///< loaded, and an evaluation gave a non-finite number (a bug)
+  double value = 0;         ///< that number
+  std::string where;        ///< which call gave it
 };
 
 /// TableSet::from_image on the bytes; if the table loads, binds materials at the corners and the centre
@@ -75,7 +75,8 @@ inline void make_cli_sandbox(const std::string& dir, const std::string& small_ta
 /// a '/' (no paths outside the sandbox). (`adhroll figures`, which writes files and runs gnuplot, is not
 /// among the commands run() is given here: it answers "unknown command".)
 /// The value after --table (or of --table=) is prefixed with the sandbox directory.
-inline bool cli_args(const std::uint8_t* data, std::size_t size, const std::string& sandbox, std::vector<std::string>& args) {
+inline bool cli_args(const std::uint8_t* data, std::size_t size, const std::string& sandbox,
+                     std::vector<std::string>& args) {
   args.assign(1, "adhroll");
   std::string cur;
   for (std::size_t i = 0; i < size; ++i) {
@@ -92,8 +93,10 @@ inline bool cli_args(const std::uint8_t* data, std::size_t size, const std::stri
   for (std::size_t i = 1; i < args.size(); ++i)
     if (args[i].find('/') != std::string::npos) return false;
   for (std::size_t i = 1; i < args.size(); ++i) {
-    if (args[i] == "--table" && i + 1 < args.size()) args[i + 1] = sandbox + "/" + args[i + 1];
-    else if (args[i].rfind("--table=", 0) == 0) args[i] = "--table=" + sandbox + "/" + args[i].substr(8);
+    if (args[i] == "--table" && i + 1 < args.size())
+      args[i + 1] = sandbox + "/" + args[i + 1];
+    else if (args[i].rfind("--table=", 0) == 0)
+      args[i] = "--table=" + sandbox + "/" + args[i].substr(8);
   }
   return true;
 }

@@ -2,8 +2,8 @@
 // main() calls; one parser is kept for the whole run). The input is split on '\n' and '\0' into argv[1..]
 // (entry_points.hpp, shared with the Catch2 replay of saved findings).
 //
-// Expected: a JSON object (help text for --help, help and --version), or adhroll::Error. A bug: any other exception (uncaught, so libFuzzer
-// reports it), a crash or sanitizer report, or output that is not a JSON object.
+// Expected: a JSON object (help text for --help, help and --version), or adhroll::Error. A bug: any other exception
+// (uncaught, so libFuzzer reports it), a crash or sanitizer report, or output that is not a JSON object.
 //
 // Sandbox: --table only ever reaches a temporary directory holding a small valid table (t.h5), junk
 // (junk.h5) and a directory (dir.h5). The fuzzed command set is the query commands' (no `figures`: it is
@@ -46,7 +46,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     static adhroll::cli::Tool tool;  // the query commands; its parser is built once
     const adhroll::cli::Output out = tool.run(static_cast<int>(args.size()), argv.data());
     if (!adhroll::fuzz::is_valid_output(out.text, out.json)) {
-      std::fprintf(stderr, "fuzz_cli_args: BUG: output is not a JSON object (or help text): %.200s\n", out.text.c_str());
+      std::fprintf(stderr, "fuzz_cli_args: BUG: output is not a JSON object (or help text): %.200s\n",
+                   out.text.c_str());
       std::abort();
     }
   } catch (const adhroll::Error&) {

@@ -26,16 +26,19 @@ long g_nonfinite = 0;
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const adhroll::fuzz::TableOutcome o = adhroll::fuzz::load_and_evaluate(data, size);
   if (!o.loaded && o.kind != adhroll::ErrorKind::bad_table) {
-    std::fprintf(stderr, "fuzz_table_image: BUG: a rejected image raised ErrorKind %d, not bad_table\n", static_cast<int>(o.kind));
+    std::fprintf(stderr, "fuzz_table_image: BUG: a rejected image raised ErrorKind %d, not bad_table\n",
+                 static_cast<int>(o.kind));
     std::abort();
   }
   if (o.non_finite) {
     if (!g_known_nonfinite) {
-      std::fprintf(stderr, "fuzz_table_image: BUG: a loaded table evaluated to %.17g at %s\n", o.value, o.where.c_str());
+      std::fprintf(stderr, "fuzz_table_image: BUG: a loaded table evaluated to %.17g at %s\n", o.value,
+                   o.where.c_str());
       std::abort();
     }
     if (++g_nonfinite == 1 || g_nonfinite % 1000 == 0)
-      std::fprintf(stderr, "fuzz_table_image: known finding: a loaded table evaluated to %g (%ld so far)\n", o.value, g_nonfinite);
+      std::fprintf(stderr, "fuzz_table_image: known finding: a loaded table evaluated to %g (%ld so far)\n", o.value,
+                   g_nonfinite);
   }
   return 0;
 }

@@ -2,10 +2,10 @@
 
 #include <algorithm>
 #include <array>
-#include <cstdint>
-#include <cstdio>
 #include <atomic>
 #include <cmath>
+#include <cstdint>
+#include <cstdio>
 #include <exception>
 #include <mutex>
 #include <thread>
@@ -65,7 +65,8 @@ constexpr double kFoldPanelWidth = 0.25;
 // Nodes of one side of lambda_1: from s = gap to 4 steps beyond s_far (at least a full stencil).
 std::size_t side_count(const Spec& s, double xi_lo, double s_far) {
   const double xi_far = s_far > s.lambda_switch_gap ? detail::xi_of_s(s_far) : xi_lo;
-  const std::size_t n = static_cast<std::size_t>(std::ceil((xi_far - xi_lo) / s.lambda_step)) + 1 + detail::kLambdaStencil / 2;
+  const std::size_t n =
+      static_cast<std::size_t>(std::ceil((xi_far - xi_lo) / s.lambda_step)) + 1 + detail::kLambdaStencil / 2;
   return std::max<std::size_t>(n, detail::kLambdaStencil);
 }
 
@@ -107,7 +108,9 @@ detail::CurveFamily build_family(const Spec& s, int threads, const Progress& pro
       t[k] = detail::chebyshev_point(np, k);
       const double xi = f.xi_lo + kFoldPanelWidth * (static_cast<double>(j) + 0.5 * (t[k] + 1.0));
       const MaugisCurve c(f.lambda_1 * std::exp(detail::s_of_xi(xi)));
-      if (c.fold_on_no_contact()) detail::fail(ErrorKind::internal, "lambda = " + detail::format_double(c.lambda()) + ": the fold is not on the contact branch");
+      if (c.fold_on_no_contact())
+        detail::fail(ErrorKind::internal,
+                     "lambda = " + detail::format_double(c.lambda()) + ": the fold is not on the contact branch");
       v[0][k] = c.delta_l();
       v[1][k] = c.fold().P;
       v[2][k] = c.fold().A;
@@ -128,8 +131,10 @@ detail::CurveFamily build_family(const Spec& s, int threads, const Progress& pro
 
 GridScalars build_grid(const Spec& s, int threads, const Progress& progress) {
   GridScalars g;
-  for (int i = 0; i < s.gamma_bar_count; ++i) g.gamma_bar.push_back(log_spaced(s.gamma_bar_min, s.gamma_bar_max, s.gamma_bar_count, i));
-  for (int i = 0; i < s.p0_bar_count; ++i) g.p0_bar.push_back(log_spaced(s.p0_bar_min, s.p0_bar_max, s.p0_bar_count, i));
+  for (int i = 0; i < s.gamma_bar_count; ++i)
+    g.gamma_bar.push_back(log_spaced(s.gamma_bar_min, s.gamma_bar_max, s.gamma_bar_count, i));
+  for (int i = 0; i < s.p0_bar_count; ++i)
+    g.p0_bar.push_back(log_spaced(s.p0_bar_min, s.p0_bar_max, s.p0_bar_count, i));
   const std::size_t n = g.gamma_bar.size() * g.p0_bar.size();
   for (auto* v : {&g.lambda, &g.c_r, &g.c_l, &g.dw, &g.pull_off, &g.c_contact}) v->assign(n, 0.0);
   std::atomic<std::size_t> done{0};
@@ -149,8 +154,8 @@ GridScalars build_grid(const Spec& s, int threads, const Progress& progress) {
 namespace {
 
 // The shape of node i's stored curve: finite coefficients, and a contact radius that never shrinks as c
-// grows beyond the tolerance (A - A_s at five points of every octave, in rising y). q itself need not be monotone (near DMT
-// onset dq/dc < 0); the stable branch's own monotone parameter is checked in fit_curve.
+// grows beyond the tolerance (A - A_s at five points of every octave, in rising y). q itself need not be monotone (near
+// DMT onset dq/dc < 0); the stable branch's own monotone parameter is checked in fit_curve.
 void check_node(const detail::CurveFamily& f, std::size_t i, double tol) {
   const int n = f.degree + 1;
   double a_prev = -HUGE_VAL;
@@ -158,15 +163,16 @@ void check_node(const detail::CurveFamily& f, std::size_t i, double tol) {
     const double* c = f.at(e, i);
     for (int k = 0; k < detail::kFunctions * n; ++k)
       if (!std::isfinite(c[k]))
-        detail::fail(ErrorKind::internal, "non-finite table value at lambda = " + detail::format_double(f.lambda[i]) + ", octave " +
-                                              std::to_string(e) + " of y = c/D - c_s/D");
+        detail::fail(ErrorKind::internal, "non-finite table value at lambda = " + detail::format_double(f.lambda[i]) +
+                                              ", octave " + std::to_string(e) + " of y = c/D - c_s/D");
     for (const double t : {-1.0, -0.5, 0.0, 0.5, 1.0}) {
       double a = 0.0;
       for (int k = n - 1; k >= 0; --k) a = a * t + c[n + k];
       // A dip is allowed up to the fits' own error, the tolerance (the spot checks bound it), and their
       // rounding (1e-14) where A - A_s is flat (it is ~y^(1/2) down to y = 2^-60).
       if (!(a >= a_prev - tol - 1e-14))
-        detail::fail(ErrorKind::internal, "contact radius decreases with c at " + where(f.lambda[i], detail::y_at(e, t)));
+        detail::fail(ErrorKind::internal,
+                     "contact radius decreases with c at " + where(f.lambda[i], detail::y_at(e, t)));
       a_prev = a;
     }
   }
@@ -187,7 +193,8 @@ VerifyReport verify_family(const detail::CurveFamily& f, int threads, double tol
     // The last kLambdaStencil/2 nodes are beyond the table's domain (build_family): they are not checked.
     for (std::size_t j = 0; j + detail::kLambdaStencil / 2 < side.count; ++j) {
       lambdas.push_back(f.lambda[side.first + j]);
-      lambdas.push_back(f.lambda_1 * std::exp(sign * detail::s_of_xi(f.xi_lo + f.xi_step * (static_cast<double>(j) + 0.5))));
+      lambdas.push_back(f.lambda_1 *
+                        std::exp(sign * detail::s_of_xi(f.xi_lo + f.xi_step * (static_cast<double>(j) + 0.5))));
     }
   }
   const detail::CellMap map = detail::make_cell_map(f.degree);
@@ -199,8 +206,9 @@ VerifyReport verify_family(const detail::CurveFamily& f, int threads, double tol
     c.check_single_fold();
     const detail::PieceStart ps = detail::piece_start(c);
     const double delta_s = ps.delta_s;
-    const std::vector<double> cells = detail::bind_cells(f, map, detail::lambda_stencil(f, lambdas[i], c.fold_on_no_contact()),
-                                                         f.octave_hi, c.contact(ps.theta), 1.0, 1.0);
+    const std::vector<double> cells =
+        detail::bind_cells(f, map, detail::lambda_stencil(f, lambdas[i], c.fold_on_no_contact()), f.octave_hi,
+                           c.contact(ps.theta), 1.0, 1.0);
     // The piece start as queries without binding compute it (the fold panels above lambda_1, closed forms
     // below) against the exact curve's: delta_s to 32 ulps (the exact fold's own root-solve noise is ~8),
     // P and A to 1e-12.
@@ -208,12 +216,14 @@ VerifyReport verify_family(const detail::CurveFamily& f, int threads, double tol
       const detail::CurveStart cs = detail::curve_start(f, lambdas[i], detail::lambda_pos(f, lambdas[i]));
       const MaugisPoint start = c.contact(ps.theta);
       const double ulp = std::nextafter(std::fabs(delta_s), HUGE_VAL) - std::fabs(delta_s);
-      const double ulps = std::fabs(cs.delta_s - delta_s) / ulp, dpa = std::max(std::fabs(cs.P_s - start.P), std::fabs(cs.A_s - start.A));
+      const double ulps = std::fabs(cs.delta_s - delta_s) / ulp,
+                   dpa = std::max(std::fabs(cs.P_s - start.P), std::fabs(cs.A_s - start.A));
       r.max_start_ulps = std::max(r.max_start_ulps, ulps);
       if (cs.no_contact_piece != c.fold_on_no_contact() || !(ulps <= 32) || !(dpa <= 1e-12) ||
           (cs.no_contact_piece && !(std::fabs(cs.delta_l - c.delta_l()) <= 32 * ulp)))
-        detail::fail(ErrorKind::internal, "lambda = " + detail::format_double(lambdas[i]) + ": the piece start without binding is " +
-                                              detail::format_double(ulps) + " ulps and " + detail::format_double(dpa) + " off the exact curve's");
+        detail::fail(ErrorKind::internal, "lambda = " + detail::format_double(lambdas[i]) +
+                                              ": the piece start without binding is " + detail::format_double(ulps) +
+                                              " ulps and " + detail::format_double(dpa) + " off the exact curve's");
     }
     std::uint64_t seed = 0x9E3779B97F4A7C15ull * (i + 1);
     const auto uniform = [&seed] {  // splitmix64: the same checks on every platform
@@ -226,7 +236,8 @@ VerifyReport verify_family(const detail::CurveFamily& f, int threads, double tol
       const double y = std::max(delta - delta_s, detail::kYMin);
       const detail::QA v = detail::eval_cells(cells.data(), y);
       const MaugisPoint e = c.stable(delta);
-      return std::array<double, 2>{std::fabs(v.q - e.P) / std::max(std::fabs(e.P), 1.0), std::fabs(v.a - e.A) / std::max(e.A, 1.0)};
+      return std::array<double, 2>{std::fabs(v.q - e.P) / std::max(std::fabs(e.P), 1.0),
+                                   std::fabs(v.a - e.A) / std::max(e.A, 1.0)};
     };
     for (int e = -50; e < f.octave_hi; ++e)
       for (int k = 0; k < 3; ++k) {
@@ -250,8 +261,9 @@ VerifyReport verify_family(const detail::CurveFamily& f, int threads, double tol
           r.max_err_A = std::max(r.max_err_A, err[1]);
         }
         if (!(err[0] <= allowed) || !(err[1] <= allowed))
-          detail::fail(ErrorKind::internal, "interpolation error " + detail::format_double(std::max(err[0], err[1])) + " above the tolerance " +
-                                                detail::format_double(allowed) + " at " + where(lambdas[i], y));
+          detail::fail(ErrorKind::internal, "interpolation error " + detail::format_double(std::max(err[0], err[1])) +
+                                                " above the tolerance " + detail::format_double(allowed) + " at " +
+                                                where(lambdas[i], y));
         r.checks += 1;
       }
     if (progress) progress("verify", ++done, lambdas.size());
@@ -273,12 +285,13 @@ VerifyReport verify_family(const detail::CurveFamily& f, int threads, double tol
 
 std::string summary(const detail::CurveFamily& f, const VerifyReport& r) {
   char b[512];
-  std::snprintf(b, sizeof b,
-                "%zu lambda nodes x %d octaves (degree %d); %ld spot checks, max error q %.2e, a %.2e (normalized, y >= 1e-10; "
-                "worst at lambda = %.6g, y = %.3g), below y = 1e-10 at most %.2e above the fold floor; unbound piece start "
-                "within %.0f ulps",
-                f.n_nodes(), f.n_octaves(), f.degree, r.checks, r.max_err_P, r.max_err_A, r.worst_lambda, r.worst_y, r.max_floor_excess,
-                r.max_start_ulps);
+  std::snprintf(
+      b, sizeof b,
+      "%zu lambda nodes x %d octaves (degree %d); %ld spot checks, max error q %.2e, a %.2e (normalized, y >= 1e-10; "
+      "worst at lambda = %.6g, y = %.3g), below y = 1e-10 at most %.2e above the fold floor; unbound piece start "
+      "within %.0f ulps",
+      f.n_nodes(), f.n_octaves(), f.degree, r.checks, r.max_err_P, r.max_err_A, r.worst_lambda, r.worst_y,
+      r.max_floor_excess, r.max_start_ulps);
   return b;
 }
 

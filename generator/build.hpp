@@ -16,7 +16,7 @@ struct GridScalars {
 };
 
 struct VerifyReport {
-  double max_err_P = 0, max_err_A = 0;  ///< normalized: |dP|/max(|P|,1), |dA|/max(A,1), Maugis units, y >= 1e-10
+  double max_err_P = 0, max_err_A = 0;   ///< normalized: |dP|/max(|P|,1), |dA|/max(A,1), Maugis units, y >= 1e-10
   double worst_lambda = 0, worst_y = 0;  ///< where the larger of the two is
   double max_floor_excess = 0;           ///< below y = 1e-10: max of (error - the fold floor), see verify_family
   double max_start_ulps = 0;             ///< the piece start without binding (detail::curve_start) vs exact, in ulps

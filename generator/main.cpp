@@ -1,6 +1,7 @@
 // adhroll-generate: builds the asperity tables from the exact model, verifies them, and writes them
 // atomically: a temporary file in the target directory, renamed over --out only when complete and
 // re-read. `adhroll-generate --help` lists the flags; tables/README.md documents specs and the schema.
+#include <unistd.h>
 #include <algorithm>
 #include <chrono>
 #include <csignal>
@@ -9,7 +10,6 @@
 #include <mutex>
 #include <string>
 #include <thread>
-#include <unistd.h>
 
 #include "adhroll/version.hpp"
 #include "adhroll_tools/command_line.hpp"
@@ -37,7 +37,8 @@ struct Options {
 };
 
 const char* const kDescription =
-    "adhroll-generate " ADHROLL_VERSION_STRING ": builds an asperity table (HDF5) from the exact Maugis-Dugdale "
+    "adhroll-generate " ADHROLL_VERSION_STRING
+    ": builds an asperity table (HDF5) from the exact Maugis-Dugdale "
     "model, spot-checks it against the model, and writes it atomically (a temporary file beside --out, renamed "
     "into place when complete and re-read). Progress goes to stderr. A table that fails a check is never written.";
 
@@ -59,12 +60,14 @@ bool parse(int argc, char** argv, Options& o) {
                  "defaults; --print-spec without --spec prints the defaults); default: the default table's spec")
       ->type_name("FILE");
   app.add_option("--out", o.out, "the table file to write (required unless --print-spec)")->type_name("FILE");
-  app.add_option("--threads", o.threads, "worker threads, in [1, 256] (default: the hardware's, here " +
-                                             std::to_string(o.threads) + "); the table does not depend on it")
+  app.add_option("--threads", o.threads,
+                 "worker threads, in [1, 256] (default: the hardware's, here " + std::to_string(o.threads) +
+                     "); the table does not depend on it")
       ->check(CLI::Range(1, 256))
       ->type_name("N");
-  app.add_flag("--print-spec", o.print_spec, "print the canonical text of the spec that would be "
-                                             "used (the default, or --spec's) and exit");
+  app.add_flag("--print-spec", o.print_spec,
+               "print the canonical text of the spec that would be "
+               "used (the default, or --spec's) and exit");
   if (!tools::parse_command_line(app, argc, argv)) return false;
   if (!o.print_spec && o.out.empty()) throw Error(ErrorKind::bad_argument, "missing --out FILE");
   return true;
@@ -86,7 +89,8 @@ void show_progress(const std::string& stage, std::size_t done, std::size_t total
   static std::mutex m;
   std::lock_guard<std::mutex> lock(m);
   const std::size_t step = std::max<std::size_t>(1, total / 10);
-  if (done % step == 0 || done == total) std::fprintf(stderr, "adhroll-generate: %-7s %zu/%zu\n", stage.c_str(), done, total);
+  if (done % step == 0 || done == total)
+    std::fprintf(stderr, "adhroll-generate: %-7s %zu/%zu\n", stage.c_str(), done, total);
 }
 
 /// Writes the table into a temporary file beside `out`, re-reads and validates it as the runtime will, then
@@ -100,7 +104,8 @@ void write_atomically(const std::string& out, const gen::Spec& spec, const detai
   std::signal(SIGTERM, on_signal);
   {
     h5::File f = h5::File::create(g_tmp);
-    detail::GridDatasets g{grid.gamma_bar, grid.p0_bar, grid.lambda, grid.c_r, grid.c_l, grid.dw, grid.pull_off, grid.c_contact};
+    detail::GridDatasets g{grid.gamma_bar, grid.p0_bar, grid.lambda,   grid.c_r,
+                           grid.c_l,       grid.dw,     grid.pull_off, grid.c_contact};
     detail::write_table(f, fam, g, spec.canonical(), tools::utc_now(), spec.c_max_over_rho);
   }
   (void)detail::load_table(h5::File::open_read(g_tmp));
@@ -130,12 +135,14 @@ int generate(const Options& o) {
 
 int main(int argc, char** argv) {
   Options o;
-  return tools::tool_main("adhroll-generate", [&] { return parse(argc, argv, o); }, [&] {
-    try {
-      return generate(o);
-    } catch (...) {
-      if (!g_tmp.empty()) ::unlink(g_tmp.c_str());
-      throw;
-    }
-  });
+  return tools::tool_main(
+      "adhroll-generate", [&] { return parse(argc, argv, o); },
+      [&] {
+        try {
+          return generate(o);
+        } catch (...) {
+          if (!g_tmp.empty()) ::unlink(g_tmp.c_str());
+          throw;
+        }
+      });
 }

@@ -1,8 +1,8 @@
 #include "spec.hpp"
 
 #include <cmath>
-#include <cstdlib>
 #include <cstdio>
+#include <cstdlib>
 #include <functional>
 #include <map>
 #include <sstream>
@@ -76,7 +76,8 @@ Spec parse_spec(const std::string& text, const std::string& origin) {
     const auto first = line.find_first_not_of(" \t\r");
     if (first == std::string::npos) continue;
     const auto eq = line.find('=');
-    if (eq == std::string::npos) detail::fail(ErrorKind::bad_argument, at + "expected 'key = value', got '" + line + "'");
+    if (eq == std::string::npos)
+      detail::fail(ErrorKind::bad_argument, at + "expected 'key = value', got '" + line + "'");
     auto trim = [](std::string t) {
       const auto a = t.find_first_not_of(" \t\r"), b = t.find_last_not_of(" \t\r");
       return a == std::string::npos ? std::string() : t.substr(a, b - a + 1);
@@ -94,7 +95,8 @@ Spec parse_spec(const std::string& text, const std::string& origin) {
                                                 (it->second.integer ? " (a whole number)" : ""));
     it->second.set(v);
   }
-  if (!(s.gamma_bar_min <= s.gamma_bar_max)) detail::fail(ErrorKind::bad_argument, origin + ": gamma_bar_min > gamma_bar_max");
+  if (!(s.gamma_bar_min <= s.gamma_bar_max))
+    detail::fail(ErrorKind::bad_argument, origin + ": gamma_bar_min > gamma_bar_max");
   if (!(s.p0_bar_min <= s.p0_bar_max)) detail::fail(ErrorKind::bad_argument, origin + ": p0_bar_min > p0_bar_max");
   return s;
 }

@@ -96,8 +96,8 @@ Fig4Case fig4_case(double g, double p0, const Geometry& geo, double load) {
   const LoadSolutions sol = cyl.solve_load(load);
   k.roots = sol.c_over_R;
   if (k.roots.empty())
-    throw Error(ErrorKind::internal, "figure 4: P/(E* R^2) = " + std::to_string(load) + " has no solution for gamma/(p0 rho) = " +
-                                         std::to_string(g));
+    throw Error(ErrorKind::internal, "figure 4: P/(E* R^2) = " + std::to_string(load) +
+                                         " has no solution for gamma/(p0 rho) = " + std::to_string(g));
   const double c = k.roots.front();
   k.state = cyl.state(c);
   k.moment = cyl.moment_over_EstarR3(c);
@@ -119,8 +119,8 @@ Fig5Curve fig5_curve(double g, double p0, const Geometry& geo, double P_max) {
   // entering left asperity makes P move like sqrt(c - c_break), and up to the double below its end.
   const auto push = [&](double c, long long piece) {
     const CylinderState st = cyl.state(c);
-    f.points.push_back(Fig5Point{c, st.load_over_EstarR2, st.nominal_area_over_R2, st.real_area_over_R2, st.N_r,
-                                 st.N_l, piece});
+    f.points.push_back(
+        Fig5Point{c, st.load_over_EstarR2, st.nominal_area_over_R2, st.real_area_over_R2, st.N_r, st.N_l, piece});
   };
   push(below(f.c_r), 0);  // just below c^r: no contact, P = S = 0
   long long ir = 1, il = 1;
@@ -225,7 +225,8 @@ Fig5Gaussian fig5_gaussian_data() {
   f.P_min = inf;
   for (double c = cyl.c_r_over_R() - 8.0 * f.sigma_over_R;; c += 0.25 * f.sigma_over_R) {
     const MeanCylinderState st = cyl.state(c, h);
-    f.points.push_back(Fig5GaussPoint{c, st.load_over_EstarR2, st.nominal_area_over_R2, st.real_area_over_R2, st.N_r, st.N_l});
+    f.points.push_back(
+        Fig5GaussPoint{c, st.load_over_EstarR2, st.nominal_area_over_R2, st.real_area_over_R2, st.N_r, st.N_l});
     f.max_load_error = std::max(f.max_load_error, st.load_error_over_EstarR2);
     if (st.real_area_over_R2 > 0.0) f.P_min = std::min(f.P_min, st.load_over_EstarR2);
     if (st.load_over_EstarR2 > P_max) break;

@@ -1,6 +1,6 @@
-// The paper's figures 3-7 (and two beyond it: Fig. 5 with Gaussian heights, Fig. 8 the phase average) (Goryacheva & Makhovskaya 2007; docs/model.md §6-§7): their data, computed
-// with the library's public API. output.hpp writes them (`adhroll figures --out DIR`: CSV, and PNG through
-// the gnuplot scripts paper/fig3.gp..fig7.gp).
+// The paper's figures 3-7 (and two beyond it: Fig. 5 with Gaussian heights, Fig. 8 the phase average) (Goryacheva &
+// Makhovskaya 2007; docs/model.md §6-§7): their data, computed with the library's public API. output.hpp writes them
+// (`adhroll figures --out DIR`: CSV, and PNG through the gnuplot scripts paper/fig3.gp..fig7.gp).
 //
 // Units as in the paper: one asperity in rho units (c/rho, q/(E* rho^2)); the cylinder in R units per row
 // (x/R, c/R, P/(E* R^2), S/R^2, M/(E* R^3)). The data functions are exposed so that the tests assert the
@@ -28,11 +28,11 @@ struct Fig3Panel {
   double gamma_bar = 0, p0_bar = 0, lambda = 0;
   double c_r = 0, c_l = 0, c_contact = 0, dw = 0, pull_off = 0;  ///< rho units (exact model)
   AsperityState landing, fold, onset;  ///< after the jump-in; at the jump-out; where a > 0 begins (alpha = 0)
-  double c_min = 0, c_max = 0;                                    ///< plotted range of c/rho
-  std::vector<CurvePoint> curve;    ///< the whole equilibrium curve (exact), in the order of its parameter s
-  std::vector<double> c;            ///< grid for the branches (contains c^l, c^r and the double below c^r)
-  std::vector<double> q_r, q_l;     ///< approach / withdrawal branches on the grid (table model)
-  double dw_quadrature = 0;         ///< -integral of the plotted q^l over [c^l, c^r] (trapezoids)
+  double c_min = 0, c_max = 0;         ///< plotted range of c/rho
+  std::vector<CurvePoint> curve;       ///< the whole equilibrium curve (exact), in the order of its parameter s
+  std::vector<double> c;               ///< grid for the branches (contains c^l, c^r and the double below c^r)
+  std::vector<double> q_r, q_l;        ///< approach / withdrawal branches on the grid (table model)
+  double dw_quadrature = 0;            ///< -integral of the plotted q^l over [c^l, c^r] (trapezoids)
 };
 /// Panel (a): the paper's gammabar = 0.01, p0bar = 0.1 (lambda = 1.13: fold and landing on the contact
 /// branch, so the no-contact part is all unstable). Panel (b): gammabar = 0.1, p0bar = 0.1 (Fig. 6's case,
@@ -42,11 +42,11 @@ std::vector<Fig3Panel> fig3_data();
 // ---- Fig. 4: mean pressure per asperity -------------------------------------------------------------
 struct Fig4Case {
   double gamma_bar = 0, p0_bar = 0;
-  std::vector<double> roots;         ///< every c/R with P(c) = target (solve_load); the first is plotted
-  CylinderState state;               ///< at roots.front()
-  double moment = 0;                 ///< single-level M/(E* R^3) at roots.front()
-  std::vector<ProfilePoint> profile; ///< by increasing x
-  bool exact_model = false;          ///< bound with Fallback::exact (outside the table's domain)
+  std::vector<double> roots;          ///< every c/R with P(c) = target (solve_load); the first is plotted
+  CylinderState state;                ///< at roots.front()
+  double moment = 0;                  ///< single-level M/(E* R^3) at roots.front()
+  std::vector<ProfilePoint> profile;  ///< by increasing x
+  bool exact_model = false;           ///< bound with Fallback::exact (outside the table's domain)
 };
 struct Fig4Data {
   double rho_over_R = 0, load = 0, pitch = 0;  ///< pitch = l/R = 2 pi/N
@@ -103,7 +103,7 @@ Fig6Data fig6_data();
 
 // ---- Fig. 7: moment against the work of adhesion ----------------------------------------------------
 struct Fig7Point {
-  double x = 0;  ///< gamma/(p0 R)
+  double x = 0;                                     ///< gamma/(p0 R)
   double gamma_bar = 0, lambda = 0, dw = 0, M = 0;  ///< dw in rho units, M/(E* R^3)
 };
 struct Fig7Curve {
@@ -115,27 +115,27 @@ struct Fig7Curve {
 struct Fig7Data {
   double p0_bar = 0, c_over_R = 0;  ///< penetration used (>= c^r for every point)
   long long N = 0;
-  std::vector<Fig7Curve> curves;    ///< rho/R = 0.01 and 0.012
+  std::vector<Fig7Curve> curves;  ///< rho/R = 0.01 and 0.012
 };
 Fig7Data fig7_data();
 
 // ---- Fig. 8 (beyond the paper): the load averaged over the lattice phase --------------------------------
 struct Fig8Point {
   double c = 0;
-  double P_average = 0;    ///< the continuum integral over the contact arc (BasicCylinder::phase_average)
+  double P_average = 0;          ///< the continuum integral over the contact arc (BasicCylinder::phase_average)
   double P_low = 0, P_high = 0;  ///< the least and the largest P(c, phi) over the sampled phases
-  double P_phase0 = 0;     ///< the paper's lattice (phi = 0)
-  double P_sampled_mean = 0;  ///< the mean over the sampled phases (a check on the integral)
+  double P_phase0 = 0;           ///< the paper's lattice (phi = 0)
+  double P_sampled_mean = 0;     ///< the mean over the sampled phases (a check on the integral)
 };
 struct Fig8Data {
   double gamma_bar = 0, p0_bar = 0, rho_over_R = 0, c_r = 0;
   long long N = 0;
-  int phases = 0;                  ///< phi = j/phases, j = 0..phases-1
-  std::vector<Fig8Point> points;   ///< ascending c, from c^r
-  std::vector<Fig8Point> zoom;     ///< ascending c, 1e-4 R either side of average_root, dense
-  double load = 0;                 ///< the paper's load, where the cylinder's bobbing is reported
-  PhaseRange bobbing;              ///< the range of the roots of P(c) = load over the phase
-  double average_root = 0;         ///< the root of the averaged P(c) = load
+  int phases = 0;                 ///< phi = j/phases, j = 0..phases-1
+  std::vector<Fig8Point> points;  ///< ascending c, from c^r
+  std::vector<Fig8Point> zoom;    ///< ascending c, 1e-4 R either side of average_root, dense
+  double load = 0;                ///< the paper's load, where the cylinder's bobbing is reported
+  PhaseRange bobbing;             ///< the range of the roots of P(c) = load over the phase
+  double average_root = 0;        ///< the root of the averaged P(c) = load
 };
 /// Fig. 4's cylinder (gammabar = 0.01, p0bar = 0.1, rho/R = 0.01, N = 5000): P averaged over the lattice
 /// phase, with the band between its least and largest value over 64 phases (sampled: the band's edges are

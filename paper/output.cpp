@@ -91,21 +91,36 @@ Plot fig3(const fs::path& dir, const std::vector<Fig3Panel>& panels, Json& j) {
 
   Json& out = j["fig3"] = Json::array();
   for (const Fig3Panel& f : panels)
-    out.push_back(Json{{"gamma_over_p0rho", f.gamma_bar}, {"p0_over_Estar", f.p0_bar}, {"lambda", f.lambda},
-                       {"c_r_over_rho", f.c_r}, {"c_l_over_rho", f.c_l}, {"c_contact_over_rho", f.c_contact},
-                       {"dw_over_Estar_rho3", f.dw}, {"dw_quadrature", f.dw_quadrature}, {"pull_off", f.pull_off},
-                       {"landing_q", f.landing.q_over_Estar_rho2}, {"landing_a", f.landing.a_over_rho},
-                       {"landing_branch", to_string(f.landing.branch)}, {"fold_q", f.fold.q_over_Estar_rho2},
+    out.push_back(Json{{"gamma_over_p0rho", f.gamma_bar},
+                       {"p0_over_Estar", f.p0_bar},
+                       {"lambda", f.lambda},
+                       {"c_r_over_rho", f.c_r},
+                       {"c_l_over_rho", f.c_l},
+                       {"c_contact_over_rho", f.c_contact},
+                       {"dw_over_Estar_rho3", f.dw},
+                       {"dw_quadrature", f.dw_quadrature},
+                       {"pull_off", f.pull_off},
+                       {"landing_q", f.landing.q_over_Estar_rho2},
+                       {"landing_a", f.landing.a_over_rho},
+                       {"landing_branch", to_string(f.landing.branch)},
+                       {"fold_q", f.fold.q_over_Estar_rho2},
                        {"fold_branch", to_string(f.fold.branch)}});
   return plot;
 }
 
 // ---- Fig. 4 ----
 Json fig4_case(const Fig4Case& k) {
-  return Json{{"gamma_over_p0rho", k.gamma_bar}, {"exact_model", k.exact_model}, {"roots", k.roots},
-              {"n_roots", static_cast<long long>(k.roots.size())}, {"c_over_R", k.state.c_over_R},
-              {"P", k.state.load_over_EstarR2}, {"N_r", k.state.N_r}, {"N_l", k.state.N_l},
-              {"S_n", k.state.nominal_area_over_R2}, {"S_r", k.state.real_area_over_R2}, {"M", k.moment}};
+  return Json{{"gamma_over_p0rho", k.gamma_bar},
+              {"exact_model", k.exact_model},
+              {"roots", k.roots},
+              {"n_roots", static_cast<long long>(k.roots.size())},
+              {"c_over_R", k.state.c_over_R},
+              {"P", k.state.load_over_EstarR2},
+              {"N_r", k.state.N_r},
+              {"N_l", k.state.N_l},
+              {"S_n", k.state.nominal_area_over_R2},
+              {"S_r", k.state.real_area_over_R2},
+              {"M", k.moment}};
 }
 
 Plot fig4(const fs::path& dir, const Fig4Data& d, Json& j) {
@@ -123,10 +138,16 @@ Plot fig4(const fs::path& dir, const Fig4Data& d, Json& j) {
   plot.vars.set("load", d.load).set("rho", d.rho_over_R).set("N", static_cast<double>(d.N));
   plot.vars.set("A_c", d.adhesion.state.c_over_R).set("A_Nr", static_cast<double>(d.adhesion.state.N_r));
   plot.vars.set("A_Nl", static_cast<double>(d.adhesion.state.N_l)).set("B_c", d.no_adhesion.state.c_over_R);
-  plot.vars.set("B_Nr", static_cast<double>(d.no_adhesion.state.N_r)).set("B_Nl", static_cast<double>(d.no_adhesion.state.N_l));
+  plot.vars.set("B_Nr", static_cast<double>(d.no_adhesion.state.N_r))
+      .set("B_Nl", static_cast<double>(d.no_adhesion.state.N_l));
 
-  j["fig4"] = Json{{"load", d.load}, {"rho_over_R", d.rho_over_R}, {"N", d.N}, {"paper_N_r", 46}, {"paper_N_l", 53},
-                   {"adhesion", fig4_case(d.adhesion)}, {"no_adhesion", fig4_case(d.no_adhesion)}};
+  j["fig4"] = Json{{"load", d.load},
+                   {"rho_over_R", d.rho_over_R},
+                   {"N", d.N},
+                   {"paper_N_r", 46},
+                   {"paper_N_l", 53},
+                   {"adhesion", fig4_case(d.adhesion)},
+                   {"no_adhesion", fig4_case(d.no_adhesion)}};
   return plot;
 }
 
@@ -134,9 +155,14 @@ Plot fig4(const fs::path& dir, const Fig4Data& d, Json& j) {
 Json fig5_curve(const Fig5Curve& k) {
   long long pieces = 0;
   for (const Fig5Point& p : k.points) pieces = std::max(pieces, p.piece);
-  return Json{{"gamma_over_p0rho", k.gamma_bar}, {"exact_model", k.exact_model}, {"c_r_over_R", k.c_r},
-              {"c_l_over_R", k.c_l}, {"c_max_over_R", k.points.back().c}, {"pieces", pieces},
-              {"samples", static_cast<long long>(k.points.size())}, {"P_min_with_contact", k.P_min}};
+  return Json{{"gamma_over_p0rho", k.gamma_bar},
+              {"exact_model", k.exact_model},
+              {"c_r_over_R", k.c_r},
+              {"c_l_over_R", k.c_l},
+              {"c_max_over_R", k.points.back().c},
+              {"pieces", pieces},
+              {"samples", static_cast<long long>(k.points.size())},
+              {"P_min_with_contact", k.P_min}};
 }
 
 Plot fig5(const fs::path& dir, const Fig5Data& d, const Fig5Gaussian& g, Json& j) {
@@ -152,7 +178,8 @@ Plot fig5(const fs::path& dir, const Fig5Data& d, const Fig5Gaussian& g, Json& j
   std::ostringstream gcsv;
   gcsv << "c_over_R,P_over_EstarR2,S_n_over_R2,S_r_over_R2,N_r,N_l\n";
   for (const Fig5GaussPoint& p : g.points)
-    gcsv << num(p.c) << "," << num(p.P) << "," << num(p.S_n) << "," << num(p.S_r) << "," << num(p.N_r) << "," << num(p.N_l) << "\n";
+    gcsv << num(p.c) << "," << num(p.P) << "," << num(p.S_n) << "," << num(p.S_r) << "," << num(p.N_r) << ","
+         << num(p.N_l) << "\n";
   const fs::path gauss_csv = dir / "fig5_gaussian.csv";
   tools::write_text(gauss_csv.string(), gcsv.str());
 
@@ -168,14 +195,22 @@ Plot fig5(const fs::path& dir, const Fig5Data& d, const Fig5Gaussian& g, Json& j
   for (const Fig5GaussPoint& p : g.points)
     if (p.P <= d.P_max) sn_max = std::max(sn_max, p.S_n), sr_max = std::max(sr_max, p.S_r);
   Plot plot{"fig5", adhroll_paper_fig5_gp, {}};
-  plot.vars.set("rho", d.rho_over_R).set("N", static_cast<double>(d.N)).set("P_max", d.P_max).set("P_min", d.adhesion.P_min);
+  plot.vars.set("rho", d.rho_over_R)
+      .set("N", static_cast<double>(d.N))
+      .set("P_max", d.P_max)
+      .set("P_min", d.adhesion.P_min);
   plot.vars.set_array("S_max", {sn_max, sr_max}).set_array("S_zoom", {zoom_sn, zoom_sr});
   plot.vars.set("csv_gauss", gauss_csv.string()).set("sigma", g.sigma_over_R);
 
-  j["fig5"] = Json{{"rho_over_R", d.rho_over_R}, {"N", d.N}, {"P_max", d.P_max},
-                   {"adhesion", fig5_curve(d.adhesion)}, {"no_adhesion", fig5_curve(d.no_adhesion)}};
-  j["fig5_gaussian"] = Json{{"gamma_over_p0rho", g.gamma_bar}, {"sigma_over_R", g.sigma_over_R},
-                            {"samples", static_cast<long long>(g.points.size())}, {"P_min_with_contact", g.P_min},
+  j["fig5"] = Json{{"rho_over_R", d.rho_over_R},
+                   {"N", d.N},
+                   {"P_max", d.P_max},
+                   {"adhesion", fig5_curve(d.adhesion)},
+                   {"no_adhesion", fig5_curve(d.no_adhesion)}};
+  j["fig5_gaussian"] = Json{{"gamma_over_p0rho", g.gamma_bar},
+                            {"sigma_over_R", g.sigma_over_R},
+                            {"samples", static_cast<long long>(g.points.size())},
+                            {"P_min_with_contact", g.P_min},
                             {"max_load_error", g.max_load_error}};
   return plot;
 }
@@ -187,8 +222,8 @@ Plot fig8(const fs::path& dir, const Fig8Data& d, Json& j) {
   double band = 0;
   for (const auto* set : {&d.points, &d.zoom})
     for (const Fig8Point& p : *set) {
-      csv << (set == &d.points ? "sweep," : "zoom,") << num(p.c) << "," << num(p.P_average) << "," << num(p.P_low) << ","
-          << num(p.P_high) << "," << num(p.P_phase0) << "," << num(p.P_sampled_mean) << "\n";
+      csv << (set == &d.points ? "sweep," : "zoom,") << num(p.c) << "," << num(p.P_average) << "," << num(p.P_low)
+          << "," << num(p.P_high) << "," << num(p.P_phase0) << "," << num(p.P_sampled_mean) << "\n";
       band = std::max(band, p.P_high - p.P_low);
     }
   tools::write_text((dir / "fig8.csv").string(), csv.str());
@@ -197,10 +232,17 @@ Plot fig8(const fs::path& dir, const Fig8Data& d, Json& j) {
   plot.vars.set("c_r", d.c_r).set("c_top", d.points.back().c).set("P_top", d.points.back().P_high).set("band", band);
   plot.vars.set("load", d.load).set("c_bob_lo", d.bobbing.c_min_over_R).set("c_bob_hi", d.bobbing.c_max_over_R);
   plot.vars.set("c_avg_root", d.average_root).set("zoom_lo", d.zoom.front().c).set("zoom_hi", d.zoom.back().c);
-  j["fig8"] = Json{{"gamma_over_p0rho", d.gamma_bar}, {"rho_over_R", d.rho_over_R}, {"N", d.N}, {"phases", d.phases},
-                   {"largest_band", band}, {"load", d.load}, {"root_of_average", d.average_root},
-                   {"bobbing", Json{{"c_min_over_R", d.bobbing.c_min_over_R}, {"c_max_over_R", d.bobbing.c_max_over_R},
-                                    {"phase_at_min", d.bobbing.phase_at_min}, {"phase_at_max", d.bobbing.phase_at_max}}}};
+  j["fig8"] = Json{{"gamma_over_p0rho", d.gamma_bar},
+                   {"rho_over_R", d.rho_over_R},
+                   {"N", d.N},
+                   {"phases", d.phases},
+                   {"largest_band", band},
+                   {"load", d.load},
+                   {"root_of_average", d.average_root},
+                   {"bobbing", Json{{"c_min_over_R", d.bobbing.c_min_over_R},
+                                    {"c_max_over_R", d.bobbing.c_max_over_R},
+                                    {"phase_at_min", d.bobbing.phase_at_min},
+                                    {"phase_at_max", d.bobbing.phase_at_max}}}};
   return plot;
 }
 
@@ -217,10 +259,17 @@ Plot fig6(const fs::path& dir, const Fig6Data& d, Json& j) {
   plot.vars.set("sigma", d.sigma_over_R).set("c_r", d.c_r).set("M_sat", d.M_saturation);
   plot.vars.set("d_min", d.points.front().d).set("d_max", d.points.back().d);
 
-  j["fig6"] = Json{{"gamma_over_p0rho", d.gamma_bar}, {"p0_over_Estar", d.p0_bar}, {"rho_over_R", d.rho_over_R},
-                   {"sigma_over_R", d.sigma_over_R}, {"N", d.N}, {"c_r_over_R", d.c_r}, {"M_saturation", d.M_saturation},
-                   {"d_min_over_R", d.points.front().d}, {"M_gauss_at_d_min", d.points.front().M_gauss},
-                   {"d_max_over_R", d.points.back().d}, {"M_gauss_at_d_max", d.points.back().M_gauss}};
+  j["fig6"] = Json{{"gamma_over_p0rho", d.gamma_bar},
+                   {"p0_over_Estar", d.p0_bar},
+                   {"rho_over_R", d.rho_over_R},
+                   {"sigma_over_R", d.sigma_over_R},
+                   {"N", d.N},
+                   {"c_r_over_R", d.c_r},
+                   {"M_saturation", d.M_saturation},
+                   {"d_min_over_R", d.points.front().d},
+                   {"M_gauss_at_d_min", d.points.front().M_gauss},
+                   {"d_max_over_R", d.points.back().d},
+                   {"M_gauss_at_d_max", d.points.back().M_gauss}};
   return plot;
 }
 
@@ -230,8 +279,8 @@ Plot fig7(const fs::path& dir, const Fig7Data& d, Json& j) {
   csv << "rho_over_R,gamma_over_p0R,gamma_over_p0rho,lambda,dw_over_Estar_rho3,M_over_EstarR3\n";
   for (const Fig7Curve& k : d.curves)
     for (const Fig7Point& p : k.points)
-      csv << num(k.rho_over_R) << "," << num(p.x) << "," << num(p.gamma_bar) << "," << num(p.lambda) << ","
-          << num(p.dw) << "," << num(p.M) << "\n";
+      csv << num(k.rho_over_R) << "," << num(p.x) << "," << num(p.gamma_bar) << "," << num(p.lambda) << "," << num(p.dw)
+          << "," << num(p.M) << "\n";
   tools::write_text((dir / "fig7.csv").string(), csv.str());
 
   std::vector<double> rho, x_sat;
@@ -248,8 +297,10 @@ Plot fig7(const fs::path& dir, const Fig7Data& d, Json& j) {
 
   Json curves = Json::array();
   for (const Fig7Curve& k : d.curves)
-    curves.push_back(Json{{"rho_over_R", k.rho_over_R}, {"x_saturation", k.x_saturation},
-                          {"M_saturation_closed_form", k.M_saturation}, {"M_at_x_max", k.points.back().M},
+    curves.push_back(Json{{"rho_over_R", k.rho_over_R},
+                          {"x_saturation", k.x_saturation},
+                          {"M_saturation_closed_form", k.M_saturation},
+                          {"M_at_x_max", k.points.back().M},
                           {"M_at_x_min", k.points.front().M}});
   j["fig7"] = Json{{"p0_over_Estar", d.p0_bar}, {"N", d.N}, {"c_over_R", d.c_over_R}, {"curves", curves}};
   return plot;
@@ -263,13 +314,17 @@ std::string png_terminal() {
   try {
     r = tools::run_process({"gnuplot", "-e", "print GPVAL_TERMINALS"});
   } catch (const Error&) {
-    throw Error(ErrorKind::io, "adhroll figures needs gnuplot on PATH (Debian: apt-get install gnuplot-nox; see scripts/install-deps.sh)");
+    throw Error(
+        ErrorKind::io,
+        "adhroll figures needs gnuplot on PATH (Debian: apt-get install gnuplot-nox; see scripts/install-deps.sh)");
   }
-  if (r.exit_code != 0) throw Error(ErrorKind::io, "adhroll figures: gnuplot -e 'print GPVAL_TERMINALS' failed: " + r.err);
+  if (r.exit_code != 0)
+    throw Error(ErrorKind::io, "adhroll figures: gnuplot -e 'print GPVAL_TERMINALS' failed: " + r.err);
   std::istringstream words(r.err + " " + r.out);  // gnuplot prints to stderr
   bool cairo = false, gd = false;
   for (std::string w; words >> w;) cairo = cairo || w == "pngcairo", gd = gd || w == "png";
-  if (!cairo && !gd) throw Error(ErrorKind::io, "adhroll figures: this gnuplot has neither the pngcairo nor the png terminal");
+  if (!cairo && !gd)
+    throw Error(ErrorKind::io, "adhroll figures: this gnuplot has neither the pngcairo nor the png terminal");
   return cairo ? "pngcairo" : "png";
 }
 
@@ -305,7 +360,8 @@ std::string write_figures(const std::string& out_dir) {
   std::error_code ec;
   fs::create_directories(dir, ec);
   if (ec || !fs::is_directory(dir))
-    throw Error(ErrorKind::io, "adhroll figures: cannot create the directory " + dir.string() + (ec ? ": " + ec.message() : ""));
+    throw Error(ErrorKind::io,
+                "adhroll figures: cannot create the directory " + dir.string() + (ec ? ": " + ec.message() : ""));
   const std::string terminal = png_terminal();
   Json j = {{"out", dir.string()}, {"terminal", terminal}};
   std::vector<Plot> plots;

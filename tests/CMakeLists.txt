@@ -115,3 +115,13 @@ catch_discover_tests(test_threads PROPERTIES LABELS threads)
 # The paper's figures (tag [paper]): the data and `adhroll figures` (paper/).
 adhroll_test(test_paper test_paper.cpp)
 target_link_libraries(test_paper PRIVATE adhroll_paper nlohmann_json::nlohmann_json)
+
+# Recorded outputs (tests/recorded/recorded.py): the command line's and the Python module's results for a
+# fixed set of queries, recorded before a refactor, must come back identical as parsed doubles.
+set(adhroll_recorded_args check --cli $<TARGET_FILE:adhroll_cli> --data ${CMAKE_CURRENT_SOURCE_DIR}/data/recorded_outputs.json)
+if(ADHROLL_BUILD_PYTHON)
+  add_test(NAME recorded_outputs COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/recorded/recorded.py ${adhroll_recorded_args})
+  set_tests_properties(recorded_outputs PROPERTIES ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python")
+else()
+  add_test(NAME recorded_outputs COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/recorded/recorded.py ${adhroll_recorded_args} --cli-only)
+endif()

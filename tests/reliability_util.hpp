@@ -93,7 +93,8 @@ inline void check_error(const std::function<void()>& call, ErrorKind kind, const
 }
 
 /// The files of a directory whose names start with `prefix` and end with `suffix`.
-inline std::vector<std::string> files_named(const std::string& dir, const std::string& prefix, const std::string& suffix) {
+inline std::vector<std::string> files_named(const std::string& dir, const std::string& prefix,
+                                            const std::string& suffix) {
   std::vector<std::string> v;
   for (const auto& e : fs::directory_iterator(dir)) {
     const std::string n = e.path().filename().string();

@@ -171,8 +171,7 @@ TEST_CASE("C API: every failure returns its code, names the value and writes not
   CHECK((lim == 7.0 && ex == 7));
 }
 
-TEST_CASE("C API: messages are per thread and shared handles give the same bits on every thread",
-          "[c_api][threads]") {
+TEST_CASE("C API: messages are per thread and shared handles give the same bits on every thread", "[c_api][threads]") {
   Handles h;
   const std::vector<double> c = c_values();
   std::vector<double> ref(c.size());
@@ -194,11 +193,13 @@ TEST_CASE("C API: messages are per thread and shared handles give the same bits 
         }
         adhroll_contact k{{0.0, 0.0}};
         double qs;
-        if (adhroll_asperity_eval(h.asperity, ADHROLL_WITHDRAWAL, c.size(), c.data(), q.data(), nullptr) != ADHROLL_OK ||
+        if (adhroll_asperity_eval(h.asperity, ADHROLL_WITHDRAWAL, c.size(), c.data(), q.data(), nullptr) !=
+                ADHROLL_OK ||
             q != ref)
           ++mismatches;
         double P;
-        if (adhroll_cylinder_state(h.cylinder, 9e-4, &P, nullptr, nullptr, nullptr, nullptr) != ADHROLL_OK || P != P_ref)
+        if (adhroll_cylinder_state(h.cylinder, 9e-4, &P, nullptr, nullptr, nullptr, nullptr) != ADHROLL_OK ||
+            P != P_ref)
           ++mismatches;
         if (adhroll_contact_step(h.asperity, &k, 0.0, &qs, nullptr) != ADHROLL_OK) ++mismatches;
         if (std::strcmp(adhroll_last_error(), "") != 0) ++bad_messages;  // never another thread's failure
@@ -329,8 +330,8 @@ TEST_CASE("C API: the rough-cylinder extensions refuse bad input, name the value
         "n_roots");
   fails(adhroll_cylinder_phase_range(h.cylinder, kNaN, &reached, &out, &out, &out, &out),
         "adhroll_cylinder_phase_range", "nan");
-  fails(adhroll_cylinder_phase_range(h.cylinder, 1e-4, nullptr, &out, &out, &out, &out),
-        "adhroll_cylinder_phase_range", "reached");
+  fails(adhroll_cylinder_phase_range(h.cylinder, 1e-4, nullptr, &out, &out, &out, &out), "adhroll_cylinder_phase_range",
+        "reached");
   fails(adhroll_cylinder_phase_range(nullptr, 1e-4, &reached, &out, &out, &out, &out), "adhroll_cylinder_phase_range",
         "cylinder is NULL");
   fails(adhroll_cylinder_warnings(h.cylinder, kNaN, 0.0, buf, sizeof buf, &n), "adhroll_cylinder_warnings", "nan");

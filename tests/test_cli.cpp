@@ -126,13 +126,27 @@ TEST_CASE("adhroll: bad input exits 1, a bad table path exits 2, stderr only", "
   cases.push_back({"missing --gamma", without(asp, "--gamma"), 1, {"--gamma is required"}});
   cases.push_back({"missing --p0", without(asp, "--p0"), 1, {"--p0 is required"}});
   cases.push_back({"missing --c", without(asp, "--c"), 1, {"--c is required"}});
-  cases.push_back({"missing value at the end", {"asperity", "--gamma", "0.01", "--p0", "0.1", "--c"}, 1, {"--c: 1 required C1[,C2,...] missing"}});
-  cases.push_back({"unknown flag", with(asp, "--bogus", "1"), 1, {"unexpected arguments (an unknown flag, or a value without its flag): '--bogus' '1'"}});
-  cases.push_back({"unknown switch", {"asperity", "--gamma", "0.01", "--p0", "0.1", "--c", "0.5", "--profile"}, 1, {"'--profile'"}});
-  cases.push_back({"a single-dash flag", {"asperity", "-gamma", "0.01", "--p0", "0.1", "--c", "0.5"}, 1, {"--gamma is required"}});
+  cases.push_back({"missing value at the end",
+                   {"asperity", "--gamma", "0.01", "--p0", "0.1", "--c"},
+                   1,
+                   {"--c: 1 required C1[,C2,...] missing"}});
+  cases.push_back({"unknown flag",
+                   with(asp, "--bogus", "1"),
+                   1,
+                   {"unexpected arguments (an unknown flag, or a value without its flag): '--bogus' '1'"}});
+  cases.push_back({"unknown switch",
+                   {"asperity", "--gamma", "0.01", "--p0", "0.1", "--c", "0.5", "--profile"},
+                   1,
+                   {"'--profile'"}});
+  cases.push_back(
+      {"a single-dash flag", {"asperity", "-gamma", "0.01", "--p0", "0.1", "--c", "0.5"}, 1, {"--gamma is required"}});
   cases.push_back({"a single-dash extra", with(asp, "-x", "1"), 1, {"'-x' '1'"}});
-  cases.push_back({"a stray positional", {"asperity", "stray", "--gamma", "0.01", "--p0", "0.1", "--c", "0.5"}, 1, {"'stray'"}});
-  cases.push_back({"a repeated flag", {"asperity", "--gamma", "0.01", "--gamma", "0.02", "--p0", "0.1", "--c", "0.5"}, 1, {"--gamma: At Most 1 required but received 2"}});
+  cases.push_back(
+      {"a stray positional", {"asperity", "stray", "--gamma", "0.01", "--p0", "0.1", "--c", "0.5"}, 1, {"'stray'"}});
+  cases.push_back({"a repeated flag",
+                   {"asperity", "--gamma", "0.01", "--gamma", "0.02", "--p0", "0.1", "--c", "0.5"},
+                   1,
+                   {"--gamma: At Most 1 required but received 2"}});
   cases.push_back({"--source bogus", with(asp, "--source", "bogus"), 1, {"'bogus'"}});
   cases.push_back({"--table with --source exact", with(asp_exact, "--table", default_table), 1, {"--table"}});
   cases.push_back({"unknown command", {"frobnicate"}, 1, {"unknown command 'frobnicate'"}});
@@ -145,7 +159,8 @@ TEST_CASE("adhroll: bad input exits 1, a bad table path exits 2, stderr only", "
   fs::create_directory(tmp / "a-directory.h5");
   cases.push_back({"info --table missing", {"info", "--table", missing}, 2, {missing, "does not exist"}});
   cases.push_back({"asperity --table missing", with(asp, "--table", missing), 2, {missing, "does not exist"}});
-  cases.push_back({"info --table directory", {"info", "--table", tmp / "a-directory.h5"}, 2, {"a-directory.h5", "is a directory"}});
+  cases.push_back(
+      {"info --table directory", {"info", "--table", tmp / "a-directory.h5"}, 2, {"a-directory.h5", "is a directory"}});
   cases.push_back({"asperity --table directory", with(asp, "--table", tmp / "a-directory.h5"), 2, {"is a directory"}});
   cases.push_back({"info --table empty path", {"info", "--table", ""}, 2, {"does not exist"}});
   REQUIRE(cases.size() >= 50);
@@ -158,8 +173,10 @@ TEST_CASE("adhroll: bad input exits 1, a bad table path exits 2, stderr only", "
   CHECK_THAT(ok.out, Catch::Matchers::StartsWith("{\"lambda\""));  // its values: "... same values as the library"
 }
 
-TEST_CASE("adhroll cylinder: bad input exits 1, an unreachable load is no solution", "[reliability][input][cli][cylinder]") {
-  const std::vector<std::string> cyl = {"cylinder", "--gamma", "0.01", "--p0", "0.1", "--rho-over-R", "0.01", "--N", "1000", "--c", "0.001"};
+TEST_CASE("adhroll cylinder: bad input exits 1, an unreachable load is no solution",
+          "[reliability][input][cli][cylinder]") {
+  const std::vector<std::string> cyl = {"cylinder", "--gamma", "0.01", "--p0", "0.1",  "--rho-over-R",
+                                        "0.01",     "--N",     "1000", "--c",  "0.001"};
   const std::vector<std::string> cyl_load = with(without(cyl, "--c"), "--load", "0.001");
   std::vector<CliCase> cases;
   for (const std::string v : {"nan", "inf", "-inf", "abc", ""}) {
@@ -180,7 +197,8 @@ TEST_CASE("adhroll cylinder: bad input exits 1, an unreachable load is no soluti
   cases.push_back({"--p0 -1", with(cyl, "--p0", "-1"), 1, {"= -1"}});
   // c above the supported max: 10 rho = 0.1 R here.
   cases.push_back({"--c above 10 rho", with(cyl, "--c", "0.5"), 1, {"0.5"}});
-  cases.push_back({"--c with --source exact above 10 rho", with(with(cyl, "--source", "exact"), "--c", "0.5"), 1, {"0.5"}});
+  cases.push_back(
+      {"--c with --source exact above 10 rho", with(with(cyl, "--source", "exact"), "--c", "0.5"), 1, {"0.5"}});
   // Usage.
   cases.push_back({"both --c and --load", with(cyl, "--load", "0.001"), 1, {"--load"}});
   cases.push_back({"neither --c nor --load", without(cyl, "--c"), 1, {"--c"}});
@@ -188,9 +206,23 @@ TEST_CASE("adhroll cylinder: bad input exits 1, an unreachable load is no soluti
   cases.push_back({"missing --rho-over-R", without(cyl, "--rho-over-R"), 1, {"--rho-over-R"}});
   cases.push_back({"missing --gamma", without(cyl, "--gamma"), 1, {"--gamma"}});
   cases.push_back({"unknown flag", with(cyl, "--bogus", "1"), 1, {"--bogus"}});
-  cases.push_back({"--profile with a value", [&] { auto v = cyl; v.push_back("--profile=yes"); return v; }(), 1, {"profile"}});
+  cases.push_back({"--profile with a value",
+                   [&] {
+                     auto v = cyl;
+                     v.push_back("--profile=yes");
+                     return v;
+                   }(),
+                   1,
+                   {"profile"}});
   cases.push_back({"--source bogus", with(cyl, "--source", "bogus"), 1, {"bogus"}});
-  cases.push_back({"--N without a value", [&] { auto v = without(cyl, "--N"); v.push_back("--N"); return v; }(), 1, {"--N"}});
+  cases.push_back({"--N without a value",
+                   [&] {
+                     auto v = without(cyl, "--N");
+                     v.push_back("--N");
+                     return v;
+                   }(),
+                   1,
+                   {"--N"}});
   cases.push_back({"--table missing", with(cyl, "--table", "/nonexistent/t.h5"), 2, {"/nonexistent/t.h5"}});
   run_cli_cases(cases);
 
@@ -240,8 +272,10 @@ ChildResult unprivileged(const std::function<int()>& body) {
   ChildResult r;
   char buf[4096];
   for (ssize_t n; (n = ::read(fds[0], buf, sizeof buf)) != 0;)
-    if (n > 0) r.output.append(buf, static_cast<std::size_t>(n));
-    else if (errno != EINTR) break;
+    if (n > 0)
+      r.output.append(buf, static_cast<std::size_t>(n));
+    else if (errno != EINTR)
+      break;
   ::close(fds[0]);
   int status = 0;
   while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
@@ -284,7 +318,8 @@ TEST_CASE("adhroll: an unreadable table exits 2, and the library raises bad_tabl
   });
   INFO("adhroll info --table: " << cli.output);
   CHECK(cli.exit_code == 2);
-  CHECK_THAT(cli.output, Catch::Matchers::StartsWith("adhroll: error: ") && Catch::Matchers::Contains("is not readable"));
+  CHECK_THAT(cli.output,
+             Catch::Matchers::StartsWith("adhroll: error: ") && Catch::Matchers::Contains("is not readable"));
 }
 
 // =====================================================================================================
@@ -321,13 +356,17 @@ void check_numbers(const Json& j, const std::vector<std::pair<std::string, doubl
 
 template <class Model>
 void check_asperity_json(const Json& j, const Model& m, const std::vector<double>& cs) {
-  check_numbers(j, {{"lambda", m.lambda()}, {"c_r", m.c_r()}, {"c_l", m.c_l()}, {"dw", m.dw()}, {"pull_off", m.pull_off()}},
-                {"points"});
+  check_numbers(
+      j, {{"lambda", m.lambda()}, {"c_r", m.c_r()}, {"c_l", m.c_l()}, {"dw", m.dw()}, {"pull_off", m.pull_off()}},
+      {"points"});
   REQUIRE(j["points"].size() == cs.size());
   for (std::size_t i = 0; i < cs.size(); ++i) {
     const AsperityState r = m.approach(cs[i]), l = m.withdrawal(cs[i]);
-    check_numbers(j["points"][i], {{"c", cs[i]}, {"q_r", r.q_over_Estar_rho2}, {"a_r", r.a_over_rho},
-                                   {"q_l", l.q_over_Estar_rho2}, {"a_l", l.a_over_rho}});
+    check_numbers(j["points"][i], {{"c", cs[i]},
+                                   {"q_r", r.q_over_Estar_rho2},
+                                   {"a_r", r.a_over_rho},
+                                   {"q_l", l.q_over_Estar_rho2},
+                                   {"a_l", l.a_over_rho}});
   }
 }
 
@@ -339,11 +378,18 @@ void check_warnings(const Json& j, const std::vector<Warning>& w) {
 }
 
 template <class Model>
-void check_cylinder_state(const Json& j, const BasicCylinder<Model>& cyl, double c, const GaussianHeights* h, bool profile) {
+void check_cylinder_state(const Json& j, const BasicCylinder<Model>& cyl, double c, const GaussianHeights* h,
+                          bool profile) {
   const CylinderState st = cyl.state(c);
   const double M = h ? cyl.moment_over_EstarR3(c, *h) : cyl.moment_over_EstarR3(c);
-  check_numbers(j, {{"c", c}, {"P", st.load_over_EstarR2}, {"N_r", static_cast<double>(st.N_r)}, {"N_l", static_cast<double>(st.N_l)},
-                    {"S_r", st.real_area_over_R2}, {"S_n", st.nominal_area_over_R2}, {"M", M}},
+  check_numbers(j,
+                {{"c", c},
+                 {"P", st.load_over_EstarR2},
+                 {"N_r", static_cast<double>(st.N_r)},
+                 {"N_l", static_cast<double>(st.N_l)},
+                 {"S_r", st.real_area_over_R2},
+                 {"S_n", st.nominal_area_over_R2},
+                 {"M", M}},
                 profile ? std::set<std::string>{"asperities", "warnings"} : std::set<std::string>{"warnings"});
   check_warnings(j["warnings"], cyl.warnings(c));
   if (!profile) return;
@@ -360,8 +406,14 @@ void check_cylinder_state(const Json& j, const BasicCylinder<Model>& cyl, double
 
 /// The expected (Gaussian heights) or phase-averaged state: the counts are real numbers.
 void check_mean_state(const Json& j, const MeanCylinderState& st, double M, const std::vector<Warning>& w) {
-  check_numbers(j, {{"c", st.c_over_R}, {"P", st.load_over_EstarR2}, {"N_r", st.N_r}, {"N_l", st.N_l},
-                    {"S_r", st.real_area_over_R2}, {"S_n", st.nominal_area_over_R2}, {"M", M}},
+  check_numbers(j,
+                {{"c", st.c_over_R},
+                 {"P", st.load_over_EstarR2},
+                 {"N_r", st.N_r},
+                 {"N_l", st.N_l},
+                 {"S_r", st.real_area_over_R2},
+                 {"S_n", st.nominal_area_over_R2},
+                 {"M", M}},
                 {"warnings"});
   check_warnings(j["warnings"], w);
 }
@@ -371,10 +423,12 @@ void check_load_json(const Json& j, const BasicCylinder<Model>& cyl, double load
   const LoadSolutions sol = cyl.solve_load(load);
   check_numbers(j, {{"load", sol.load_over_EstarR2}}, {"solutions", "gaps", "zero_without_contact", "warnings"});
   REQUIRE(j["solutions"].size() == sol.c_over_R.size());
-  for (std::size_t i = 0; i < sol.c_over_R.size(); ++i) check_cylinder_state(j["solutions"][i], cyl, sol.c_over_R[i], nullptr, profile);
+  for (std::size_t i = 0; i < sol.c_over_R.size(); ++i)
+    check_cylinder_state(j["solutions"][i], cyl, sol.c_over_R[i], nullptr, profile);
   REQUIRE(j["gaps"].size() == sol.gaps.size());
   for (std::size_t i = 0; i < sol.gaps.size(); ++i)
-    check_numbers(j["gaps"][i], {{"c", sol.gaps[i].c_over_R}, {"P_below", sol.gaps[i].load_below_over_EstarR2},
+    check_numbers(j["gaps"][i], {{"c", sol.gaps[i].c_over_R},
+                                 {"P_below", sol.gaps[i].load_below_over_EstarR2},
                                  {"P_above", sol.gaps[i].load_above_over_EstarR2}});
   CHECK(j["zero_without_contact"] == sol.zero_without_contact);
 }
@@ -383,7 +437,8 @@ void check_load_json(const Json& j, const BasicCylinder<Model>& cyl, double load
 
 TEST_CASE("adhroll asperity prints the library's values, table and exact", "[reliability][cli]") {
   const std::vector<double> cs = {-0.017, -0.015, -0.01, -0.005, 0, 0.01, 0.05, 0.1};
-  const std::vector<std::string> args = {"asperity", "--gamma", "0.01", "--p0", "0.1", "--c=-0.017,-0.015,-0.01,-0.005,0,0.01,0.05,0.1"};
+  const std::vector<std::string> args = {"asperity", "--gamma", "0.01",
+                                         "--p0",     "0.1",     "--c=-0.017,-0.015,-0.01,-0.005,0,0.01,0.05,0.1"};
   check_asperity_json(cli_json(args), TableSet::embedded().asperity(0.01, 0.1), cs);
   std::vector<std::string> exact = args;
   exact.insert(exact.end(), {"--source", "exact"});
@@ -392,8 +447,9 @@ TEST_CASE("adhroll asperity prints the library's values, table and exact", "[rel
   check_asperity_json(cli_json({"asperity", "--gamma", "0.01", "--p0", "0.1", "--c", "1e-320,-4.9e-324"}),
                       TableSet::embedded().asperity(0.01, 0.1), {1e-320, -4.9e-324});
   // A value that starts with '-', given as the next argument; and an explicit --table.
-  check_asperity_json(cli_json({"asperity", "--gamma", "0.1", "--p0", "0.1", "--c", "-0.105", "--table", default_table}),
-                      TableSet::open(default_table).asperity(0.1, 0.1), {-0.105});
+  check_asperity_json(
+      cli_json({"asperity", "--gamma", "0.1", "--p0", "0.1", "--c", "-0.105", "--table", default_table}),
+      TableSet::open(default_table).asperity(0.1, 0.1), {-0.105});
 }
 
 TEST_CASE("adhroll cylinder prints the library's values: a penetration, a load, a profile, Gaussian heights",
@@ -414,7 +470,8 @@ TEST_CASE("adhroll cylinder prints the library's values: a penetration, a load, 
   h.sigma_over_R = 0.01;
   check_cylinder_state(cli_json(with({"--c", "9e-4", "--sigma-over-R", "0.01"})), table, 9e-4, &h, false);
   h.n1 = GaussianN1::paper;
-  check_cylinder_state(cli_json(with({"--c", "9e-4", "--sigma-over-R", "0.01", "--paper-gaussian"})), table, 9e-4, &h, false);
+  check_cylinder_state(cli_json(with({"--c", "9e-4", "--sigma-over-R", "0.01", "--paper-gaussian"})), table, 9e-4, &h,
+                       false);
   check_load_json(cli_json(with({"--load", "1.25e-4"})), table, 1.25e-4, false);
   check_load_json(cli_json(with({"--load", "1.25e-4", "--profile"})), table, 1.25e-4, true);
   check_load_json(cli_json(with({"--load", "1.25e-4", "--source", "exact"})), exact, 1.25e-4, false);
@@ -432,14 +489,15 @@ TEST_CASE("adhroll cylinder: Gaussian heights, the lattice phase, the phase aver
   const GaussianHeights h{1e-5};
   // --heights gaussian: expectations over the heights; M uses them too.
   check_mean_state(cli_json(with("5000", {"--c", "9e-4", "--heights", "gaussian", "--sigma-over-R", "1e-5"})),
-                             table.state(9e-4, h), table.moment_over_EstarR3(9e-4, h), table.warnings(9e-4, h));
+                   table.state(9e-4, h), table.moment_over_EstarR3(9e-4, h), table.warnings(9e-4, h));
   // --phase: the shifted lattice, integer counts.
   const BasicCylinder<Asperity> shifted = table.with_phase(0.25);
   check_cylinder_state(cli_json(with("5000", {"--c", "9e-4", "--phase", "0.25"})), shifted, 9e-4, nullptr, false);
-  check_cylinder_state(cli_json(with("5000", {"--c", "9e-4", "--phase", "0.25", "--profile"})), shifted, 9e-4, nullptr, true);
+  check_cylinder_state(cli_json(with("5000", {"--c", "9e-4", "--phase", "0.25", "--profile"})), shifted, 9e-4, nullptr,
+                       true);
   // --phase-average, alone and with heights.
   check_mean_state(cli_json(with("5000", {"--c", "9e-4", "--phase-average"})), table.phase_average(9e-4),
-                             table.moment_over_EstarR3(9e-4), table.warnings(9e-4));
+                   table.moment_over_EstarR3(9e-4), table.warnings(9e-4));
   check_mean_state(
       cli_json(with("5000", {"--c", "9e-4", "--phase-average", "--heights", "gaussian", "--sigma-over-R", "1e-5"})),
       table.phase_average(9e-4, h), table.moment_over_EstarR3(9e-4, h), table.warnings(9e-4, h));
@@ -464,13 +522,13 @@ TEST_CASE("adhroll cylinder: Gaussian heights, the lattice phase, the phase aver
   REQUIRE(quiet["warnings"].is_array());
   CHECK(quiet["warnings"].empty());
   // Bad combinations and values are usage errors or bad input (exit 1), with a message.
-  for (const std::vector<std::string>& bad : {with("500", {"--c", "1e-5", "--heights", "gaussian"}),
-                                             with("500", {"--c", "1e-5", "--heights", "tall", "--sigma-over-R", "1e-5"}),
-                                             with("500", {"--c", "1e-5", "--phase", "1"}),
-                                             with("500", {"--c", "1e-5", "--phase", "-0.1"}),
-                                             with("500", {"--c", "1e-5", "--phase", "0.5", "--phase-average"}),
-                                             with("500", {"--c", "1e-5", "--phase-average", "--profile"}),
-                                             with("500", {"--c", "0.095", "--heights", "gaussian", "--sigma-over-R", "1e-3"})}) {
+  for (const std::vector<std::string>& bad :
+       {with("500", {"--c", "1e-5", "--heights", "gaussian"}),
+        with("500", {"--c", "1e-5", "--heights", "tall", "--sigma-over-R", "1e-5"}),
+        with("500", {"--c", "1e-5", "--phase", "1"}), with("500", {"--c", "1e-5", "--phase", "-0.1"}),
+        with("500", {"--c", "1e-5", "--phase", "0.5", "--phase-average"}),
+        with("500", {"--c", "1e-5", "--phase-average", "--profile"}),
+        with("500", {"--c", "0.095", "--heights", "gaussian", "--sigma-over-R", "1e-3"})}) {
     const RunResult r = run_program(cli_exe, bad);
     INFO("stderr: " << r.err);
     CHECK(r.exit_code == 1);
@@ -484,17 +542,28 @@ TEST_CASE("adhroll info prints the table's metadata and domain", "[reliability][
   const TableSet t = TableSet::open(default_table);
   const TableInfo& i = t.info();
   const TableDomain& d = t.domain();
-  check_numbers(j, {{"format_version", static_cast<double>(i.format_version)}},
-                {"source", "format", "model", "library_version", "created", "spec_hash", "spec", "grid", "family", "domain"});
-  for (const auto& [key, value] : std::vector<std::pair<std::string, std::string>>{
-           {"source", i.source}, {"format", i.format}, {"model", i.model}, {"library_version", i.library_version},
-           {"created", i.created}, {"spec_hash", i.spec_hash}, {"spec", i.spec}})
+  check_numbers(
+      j, {{"format_version", static_cast<double>(i.format_version)}},
+      {"source", "format", "model", "library_version", "created", "spec_hash", "spec", "grid", "family", "domain"});
+  for (const auto& [key, value] :
+       std::vector<std::pair<std::string, std::string>>{{"source", i.source},
+                                                        {"format", i.format},
+                                                        {"model", i.model},
+                                                        {"library_version", i.library_version},
+                                                        {"created", i.created},
+                                                        {"spec_hash", i.spec_hash},
+                                                        {"spec", i.spec}})
     CHECK(j[key] == value);
   check_numbers(j["grid"], {{"n_gamma", static_cast<double>(i.n_gamma)}, {"n_p0", static_cast<double>(i.n_p0)}});
-  check_numbers(j["family"], {{"n_lambda", static_cast<double>(i.n_lambda)}, {"n_x", static_cast<double>(i.n_x)},
+  check_numbers(j["family"], {{"n_lambda", static_cast<double>(i.n_lambda)},
+                              {"n_x", static_cast<double>(i.n_x)},
                               {"bytes", static_cast<double>(i.bytes)}});
-  check_numbers(j["domain"], {{"gamma_min", d.gamma_bar_min}, {"gamma_max", d.gamma_bar_max}, {"p0_min", d.p0_bar_min},
-                              {"p0_max", d.p0_bar_max}, {"lambda_min", d.lambda_min}, {"lambda_max", d.lambda_max},
+  check_numbers(j["domain"], {{"gamma_min", d.gamma_bar_min},
+                              {"gamma_max", d.gamma_bar_max},
+                              {"p0_min", d.p0_bar_min},
+                              {"p0_max", d.p0_bar_max},
+                              {"lambda_min", d.lambda_min},
+                              {"lambda_max", d.lambda_max},
                               {"c_max", d.c_max_over_rho}});
 }
 
@@ -503,8 +572,10 @@ TEST_CASE("one adhroll::cli::Tool runs many argument vectors, each as a fresh on
   const auto run = [&](std::vector<const char*> argv) { return tool.run(static_cast<int>(argv.size()), argv.data()); };
   const auto fresh = [](std::vector<const char*> argv) { return cli::run(static_cast<int>(argv.size()), argv.data()); };
   const std::vector<const char*> ok = {"adhroll", "asperity", "--gamma", "0.01", "--p0", "0.1", "--c", "0.05"};
-  const std::vector<const char*> exact = {"adhroll", "asperity", "--gamma", "0.01", "--p0", "0.1", "--c", "0.05", "--source", "exact"};
-  const std::vector<const char*> repeated = {"adhroll", "asperity", "--gamma", "0.01", "--gamma", "0.1", "--p0", "0.1", "--c", "0"};
+  const std::vector<const char*> exact = {"adhroll", "asperity", "--gamma", "0.01",     "--p0",
+                                          "0.1",     "--c",      "0.05",    "--source", "exact"};
+  const std::vector<const char*> repeated = {"adhroll", "asperity", "--gamma", "0.01", "--gamma",
+                                             "0.1",     "--p0",     "0.1",     "--c",  "0"};
   const std::vector<const char*> help_one = {"adhroll", "help", "info"}, help_all = {"adhroll", "help"};
   for (int pass = 0; pass < 2; ++pass) {
     CHECK(run(exact).text == fresh(exact).text);
@@ -517,7 +588,8 @@ TEST_CASE("one adhroll::cli::Tool runs many argument vectors, each as a fresh on
 }
 
 TEST_CASE("adhroll::cli::run in-process prints what the tool prints", "[reliability][cli]") {
-  const std::vector<std::string> args = {"adhroll", "asperity", "--gamma", "0.01", "--p0", "0.1", "--c", "-0.015,0,0.05"};
+  const std::vector<std::string> args = {"adhroll", "asperity", "--gamma", "0.01",
+                                         "--p0",    "0.1",      "--c",     "-0.015,0,0.05"};
   std::vector<const char*> argv;
   for (const std::string& a : args) argv.push_back(a.c_str());
   const cli::Output out = cli::run(static_cast<int>(argv.size()), argv.data());
@@ -534,8 +606,9 @@ namespace {
 /// The contract's commands and their flags (docs/design.md, "The adhroll command line").
 const std::vector<std::pair<std::string, std::vector<std::string>>> kCommands = {
     {"asperity", {"--gamma", "--p0", "--c", "--source", "--table"}},
-    {"cylinder", {"--gamma", "--p0", "--rho-over-R", "--N", "--c", "--load", "--sigma-over-R", "--heights", "--phase",
-                  "--phase-average", "--paper-gaussian", "--profile", "--source", "--table"}},
+    {"cylinder",
+     {"--gamma", "--p0", "--rho-over-R", "--N", "--c", "--load", "--sigma-over-R", "--heights", "--phase",
+      "--phase-average", "--paper-gaussian", "--profile", "--source", "--table"}},
     {"info", {"--table"}},
     {"figures", {"--out"}},
 };
@@ -558,7 +631,8 @@ void check_lists(const std::string& text, const std::vector<std::string>& words)
 
 }  // namespace
 
-TEST_CASE("adhroll --help, help, help CMD, CMD --help and --version answer on stdout with exit 0", "[reliability][cli]") {
+TEST_CASE("adhroll --help, help, help CMD, CMD --help and --version answer on stdout with exit 0",
+          "[reliability][cli]") {
   const std::string all = help_of(cli_exe, {"--help"});
   CHECK(help_of(cli_exe, {"help"}) == all);
   CHECK(help_of(cli_exe, {"-h"}) == all);
@@ -575,7 +649,8 @@ TEST_CASE("adhroll --help, help, help CMD, CMD --help and --version answer on st
   }
   // Defaults and units are stated.
   const std::string cyl = help_of(cli_exe, {"cylinder", "--help"});
-  check_lists(cyl, {"table (default)", "default: the default table", "default: single-level", "P/(E* R^2)", "c/R", "M/(E* R^3)"});
+  check_lists(cyl, {"table (default)", "default: the default table", "default: single-level", "P/(E* R^2)", "c/R",
+                    "M/(E* R^3)"});
   check_lists(help_of(cli_exe, {"asperity", "--help"}), {"c/rho", "q/(E* rho^2)", "gamma/(p0 rho)", "p0/E*"});
   CHECK(help_of(cli_exe, {"--version"}) == "adhroll " ADHROLL_VERSION_STRING "\n");
   // In-process (the tests', the fuzzer's), help is text, not JSON, and lists the query commands alone:
@@ -614,9 +689,11 @@ TEST_CASE("adhroll: a usage error ends with the hint to --help", "[reliability][
 TEST_CASE("adhroll-generate and adhroll-report: --help and --version answer; a usage error ends with the hint",
           "[reliability][cli]") {
   const std::vector<std::pair<std::string, std::vector<std::string>>> tools = {
-      {ADHROLL_GENERATE, {"--spec", "--out", "--threads", "--print-spec", "--version", "--help", "Examples:", "default"}},
-      {ADHROLL_REPORT, {"--out", "--quick", "--no-plot", "--seed", "--reps", "--generator", "--version", "--help", "Examples:",
-                        "default"}},
+      {ADHROLL_GENERATE,
+       {"--spec", "--out", "--threads", "--print-spec", "--version", "--help", "Examples:", "default"}},
+      {ADHROLL_REPORT,
+       {"--out", "--quick", "--no-plot", "--seed", "--reps", "--generator", "--version", "--help",
+        "Examples:", "default"}},
   };
   for (const auto& [exe, words] : tools) {
     if (exe.empty()) continue;  // not built in this configuration
@@ -627,8 +704,8 @@ TEST_CASE("adhroll-generate and adhroll-report: --help and --version answer; a u
     check_lists(help, {"Usage: " + name, "\n  " + name + " --"});
     CHECK(help_of(exe, {"-h"}) == help);
     CHECK(help_of(exe, {"--version"}) == name + " " ADHROLL_VERSION_STRING "\n");
-    for (const std::vector<std::string>& bad : {std::vector<std::string>{"--bogus"}, std::vector<std::string>{"--out"},
-                                                std::vector<std::string>{}}) {
+    for (const std::vector<std::string>& bad :
+         {std::vector<std::string>{"--bogus"}, std::vector<std::string>{"--out"}, std::vector<std::string>{}}) {
       const RunResult r = run_program(exe, bad);
       INFO("stderr: " << r.err);
       CHECK(r.exit_code == 1);

@@ -28,15 +28,16 @@ struct Case {
 // lambda = 1.13 (the paper's: the fold on the contact branch), 0.52 (the loop on the no-contact branch, the
 // stable branch has a contact onset inside the path's range), 0.95 (just above the fold switch lambda_1 =
 // 0.938, where the fold and the contact onset nearly merge).
-const Case kCases[] = {{0.01, 0.1}, {0.1, 0.1}, {9.0 * 0.01 / (2.0 * boost::math::double_constants::pi * 0.95 * 0.95 * 0.95), 0.1}};
+const Case kCases[] = {
+    {0.01, 0.1}, {0.1, 0.1}, {9.0 * 0.01 / (2.0 * boost::math::double_constants::pi * 0.95 * 0.95 * 0.95), 0.1}};
 
 /// What one integration along a path found.
 struct PathResult {
-  double work = 0;             // integral of q dc along the path, rho units (E* rho^3)
-  double abs_work = 0;         // integral of |q| |dc|: the work moved back and forth
-  double detachments = 0;      // the history's count at the end
-  int band_turns_attached = 0; // turnarounds inside [c^l, c^r) while attached
-  int turns_above = 0;         // turnarounds above c^r
+  double work = 0;              // integral of q dc along the path, rho units (E* rho^3)
+  double abs_work = 0;          // integral of |q| |dc|: the work moved back and forth
+  double detachments = 0;       // the history's count at the end
+  int band_turns_attached = 0;  // turnarounds inside [c^l, c^r) while attached
+  int turns_above = 0;          // turnarounds above c^r
 };
 
 /// Integrates q dc along the piecewise-linear path through `waypoints`, calling step() at every node in path
@@ -90,7 +91,7 @@ PathResult integrate_path(const Model& m, const std::vector<double>& waypoints, 
         }
     } else {
       for (auto it = thresholds.rbegin(); it != thresholds.rend(); ++it)
-        if (*it < u && *it > v) {
+        if (*it<u&& * it> v) {
           piece(a, *it);
           a = std::nextafter(*it, -inf);
         }
@@ -111,10 +112,14 @@ std::vector<double> random_path(std::mt19937_64& rng, double cl, double cr, int 
   for (int i = 0; i < n; ++i) {
     const double z = u01(rng), x = u01(rng);
     double c;
-    if (z < 0.2) c = cl - w * x;
-    else if (z < 0.6) c = cl + w * x;
-    else if (z < 0.95) c = cr + 3.0 * w * x;
-    else c = cr + 0.3 * x;
+    if (z < 0.2)
+      c = cl - w * x;
+    else if (z < 0.6)
+      c = cl + w * x;
+    else if (z < 0.95)
+      c = cr + 3.0 * w * x;
+    else
+      c = cr + 0.3 * x;
     if (c != p.back()) p.push_back(c);
   }
   p.push_back(cl - 0.5 * w * u01(rng) - 1e-3 * w);
@@ -191,7 +196,7 @@ void check_history_rules(const Model& m) {
   CHECK(step(m, h, mid).q_over_Estar_rho2 == 0.0);  // from below, the band carries nothing again
 
   // Invalid histories and c are refused, and nothing changes.
-  const ContactHistory bad[] = {{0.5, 0.0}, {-1.0, 0.0}, {std::nan(""), 0.0}, {2.0, 0.0},
+  const ContactHistory bad[] = {{0.5, 0.0},  {-1.0, 0.0},         {std::nan(""), 0.0}, {2.0, 0.0},
                                 {0.0, -1.0}, {1.0, std::nan("")}, {0.0, inf}};
   for (ContactHistory b : bad) {
     const ContactHistory before = b;

@@ -91,7 +91,9 @@ struct H5Edit {
     hsize_t n = 1;
     for (hsize_t k : dims(ds)) n *= k;
     std::vector<unsigned char> bytes(static_cast<std::size_t>(n) * 8);
-    if (is_64) h5_check(H5Dread(d, is_float ? H5T_NATIVE_DOUBLE : H5T_NATIVE_LLONG, H5S_ALL, H5S_ALL, H5P_DEFAULT, bytes.data()), "read " + ds);
+    if (is_64)
+      h5_check(H5Dread(d, is_float ? H5T_NATIVE_DOUBLE : H5T_NATIVE_LLONG, H5S_ALL, H5S_ALL, H5P_DEFAULT, bytes.data()),
+               "read " + ds);
     H5Dclose(d);
     if (is_64) string_attr(ds, detail::schema::attr_checksum, detail::schema::xxh3_64_hex(bytes.data(), bytes.size()));
   }
@@ -103,7 +105,8 @@ struct H5Edit {
     for (hsize_t d : dm) n *= d;
     std::vector<double> v(static_cast<std::size_t>(n), fill);
     const hid_t s = H5Screate_simple(static_cast<int>(dm.size()), dm.data(), nullptr);
-    const hid_t d = h5_id(H5Dcreate2(f, ds.c_str(), file_type, s, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), "create " + ds);
+    const hid_t d =
+        h5_id(H5Dcreate2(f, ds.c_str(), file_type, s, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), "create " + ds);
     h5_check(H5Dwrite(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()), "write " + ds);
     H5Dclose(d);
     H5Sclose(s);
@@ -116,7 +119,9 @@ struct H5Edit {
   void put_attr(const std::string& obj, const std::string& attr, hid_t type, Write&& write) {
     if (H5Aexists_by_name(f, obj.c_str(), attr.c_str(), H5P_DEFAULT) > 0) remove_attr(obj, attr);
     const hid_t s = H5Screate(H5S_SCALAR);
-    const hid_t a = h5_id(H5Acreate_by_name(f, obj.c_str(), attr.c_str(), type, s, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), "create attribute " + attr);
+    const hid_t a =
+        h5_id(H5Acreate_by_name(f, obj.c_str(), attr.c_str(), type, s, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+              "create attribute " + attr);
     write(a);
     H5Aclose(a);
     H5Sclose(s);
@@ -139,7 +144,8 @@ struct H5Edit {
     put_attr(obj, attr, H5T_STD_I64LE, [&](hid_t a) { h5_check(H5Awrite(a, H5T_NATIVE_LLONG, &v), "write " + attr); });
   }
   void double_attr(const std::string& obj, const std::string& attr, double v) {
-    put_attr(obj, attr, H5T_IEEE_F64LE, [&](hid_t a) { h5_check(H5Awrite(a, H5T_NATIVE_DOUBLE, &v), "write " + attr); });
+    put_attr(obj, attr, H5T_IEEE_F64LE,
+             [&](hid_t a) { h5_check(H5Awrite(a, H5T_NATIVE_DOUBLE, &v), "write " + attr); });
   }
 };
 
@@ -163,152 +169,267 @@ std::vector<Corruption> corruptions(const TableInfo& good) {
                                              "empty file image"};
   // Random bytes, with and without the HDF5 signature in front.
   for (std::size_t n : {1u, 512u, 4096u, 100000u}) {
-    v.push_back({"random bytes (" + std::to_string(n) + ")", [n](const std::string& p) {
+    v.push_back({"random bytes (" + std::to_string(n) + ")",
+                 [n](const std::string& p) {
                    std::mt19937 rng(static_cast<unsigned>(n));
                    std::vector<unsigned char> b(n);
                    for (auto& x : b) x = static_cast<unsigned char>(rng());
                    write_bytes(p, b);
-                 }, {}, not_hdf5});
+                 },
+                 {},
+                 not_hdf5});
   }
-  v.push_back({"HDF5 signature then random bytes", [](const std::string& p) {
+  v.push_back({"HDF5 signature then random bytes",
+               [](const std::string& p) {
                  std::mt19937 rng(7);
                  std::vector<unsigned char> b = {0x89, 'H', 'D', 'F', '\r', '\n', 0x1a, '\n'};
                  for (int i = 0; i < 4000; ++i) b.push_back(static_cast<unsigned char>(rng()));
                  write_bytes(p, b);
-               }, {}, not_hdf5});
-  v.push_back({"a text file", [](const std::string& p) {
+               },
+               {},
+               not_hdf5});
+  v.push_back({"a text file",
+               [](const std::string& p) {
                  const std::string t = "gamma_bar_min = 1e-05\n";
                  write_bytes(p, reinterpret_cast<const unsigned char*>(t.data()), t.size());
-               }, {}, not_hdf5});
+               },
+               {},
+               not_hdf5});
   // Truncations.
   const std::size_t size = static_cast<std::size_t>(fs::file_size(default_table));
-  for (std::size_t cut : {std::size_t(0), std::size_t(8), std::size_t(100), std::size_t(1000), std::size_t(4096), size / 2,
-                          size - 4096, size - 1}) {
-    v.push_back({"truncated to " + std::to_string(cut) + " bytes", [cut](const std::string& p) {
+  for (std::size_t cut : {std::size_t(0), std::size_t(8), std::size_t(100), std::size_t(1000), std::size_t(4096),
+                          size / 2, size - 4096, size - 1}) {
+    v.push_back({"truncated to " + std::to_string(cut) + " bytes",
+                 [cut](const std::string& p) {
                    std::vector<unsigned char> b = read_bytes(default_table);
                    b.resize(cut);
                    write_bytes(p, b);
-                 }, {}, not_hdf5});
+                 },
+                 {},
+                 not_hdf5});
   }
   // A valid HDF5 file that is not an adhroll table.
   // A foreign HDF5 file in the old format (superblock 0, HDF5's default) and in the 1.8+ format.
   for (const bool modern : {false, true})
-  v.push_back({modern ? "an HDF5 1.8-format file with no adhroll attributes" : "an HDF5 file with no adhroll attributes", [modern](const std::string& p) {
-                 H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
-                 const hid_t fapl = H5Pcreate(H5P_FILE_ACCESS);
-                 if (modern) H5Pset_libver_bounds(fapl, H5F_LIBVER_V18, H5F_LIBVER_LATEST);
-                 const hid_t f = h5_id(H5Fcreate(p.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl), "create");
-                 H5Pclose(fapl);
-                 const hsize_t n = 10;
-                 const hid_t s = H5Screate_simple(1, &n, nullptr);
-                 const hid_t d = H5Dcreate2(f, "/temperature", H5T_IEEE_F64LE, s, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-                 const std::vector<double> x(10, 300.0);
-                 H5Dwrite(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, x.data());
-                 H5Dclose(d);
-                 H5Sclose(s);
-                 H5Fclose(f);
-               }, {modern ? "missing attribute 'format'" : "superblock version 0"}, {}});
-  v.push_back({"format attribute of another format", copy_then([](H5Edit& e) { e.string_attr("/", "format", "netcdf4"); }),
-               {"'netcdf4'", "not an adhroll table"}, {}});
+    v.push_back(
+        {modern ? "an HDF5 1.8-format file with no adhroll attributes" : "an HDF5 file with no adhroll attributes",
+         [modern](const std::string& p) {
+           H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+           const hid_t fapl = H5Pcreate(H5P_FILE_ACCESS);
+           if (modern) H5Pset_libver_bounds(fapl, H5F_LIBVER_V18, H5F_LIBVER_LATEST);
+           const hid_t f = h5_id(H5Fcreate(p.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl), "create");
+           H5Pclose(fapl);
+           const hsize_t n = 10;
+           const hid_t s = H5Screate_simple(1, &n, nullptr);
+           const hid_t d = H5Dcreate2(f, "/temperature", H5T_IEEE_F64LE, s, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+           const std::vector<double> x(10, 300.0);
+           H5Dwrite(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, x.data());
+           H5Dclose(d);
+           H5Sclose(s);
+           H5Fclose(f);
+         },
+         {modern ? "missing attribute 'format'" : "superblock version 0"},
+         {}});
+  v.push_back({"format attribute of another format",
+               copy_then([](H5Edit& e) { e.string_attr("/", "format", "netcdf4"); }),
+               {"'netcdf4'", "not an adhroll table"},
+               {}});
   v.push_back({"format attribute as a variable-length string",
-               copy_then([](H5Edit& e) { e.vlen_string_attr("/", "format", "adhroll-table"); }), {"'format'", "fixed-length string"}, {}});
-  v.push_back({"format attribute as a number", copy_then([](H5Edit& e) { e.double_attr("/", "format", 1.0); }), {"'format'"}, {}});
+               copy_then([](H5Edit& e) { e.vlen_string_attr("/", "format", "adhroll-table"); }),
+               {"'format'", "fixed-length string"},
+               {}});
+  v.push_back({"format attribute as a number",
+               copy_then([](H5Edit& e) { e.double_attr("/", "format", 1.0); }),
+               {"'format'"},
+               {}});
   // Versions.
-  v.push_back({"format_version 1 (the old format)", copy_then([](H5Edit& e) { e.int_attr("/", "format_version", 1); }),
-               {"format_version 1 is not supported", "old format", "regenerate"}, {}});
+  v.push_back({"format_version 1 (the old format)",
+               copy_then([](H5Edit& e) { e.int_attr("/", "format_version", 1); }),
+               {"format_version 1 is not supported", "old format", "regenerate"},
+               {}});
   for (long long ver : {0LL, 3LL, -1LL, 1000000LL})
-    v.push_back({"format_version " + std::to_string(ver), copy_then([ver](H5Edit& e) { e.int_attr("/", "format_version", ver); }),
-                 {"format_version " + std::to_string(ver) + " is not supported"}, {}});
-  v.push_back({"format_version as a string", copy_then([](H5Edit& e) { e.string_attr("/", "format_version", "1"); }),
-               {"'format_version'", "not a scalar"}, {}});
-  v.push_back({"format_version missing", copy_then([](H5Edit& e) { e.remove_attr("/", "format_version"); }),
-               {"missing attribute 'format_version'"}, {}});
+    v.push_back({"format_version " + std::to_string(ver),
+                 copy_then([ver](H5Edit& e) { e.int_attr("/", "format_version", ver); }),
+                 {"format_version " + std::to_string(ver) + " is not supported"},
+                 {}});
+  v.push_back({"format_version as a string",
+               copy_then([](H5Edit& e) { e.string_attr("/", "format_version", "1"); }),
+               {"'format_version'", "not a scalar"},
+               {}});
+  v.push_back({"format_version missing",
+               copy_then([](H5Edit& e) { e.remove_attr("/", "format_version"); }),
+               {"missing attribute 'format_version'"},
+               {}});
   // Spec and its hash.
-  v.push_back({"spec modified", copy_then([&good](H5Edit& e) { e.string_attr("/", "spec", good.spec + "octave_degree = 9\n"); }),
-               {"spec_hash " + good.spec_hash, "does not match"}, {}});
-  v.push_back({"spec_hash modified", copy_then([](H5Edit& e) { e.string_attr("/", "spec_hash", "0123456789abcdef"); }),
-               {"spec_hash 0123456789abcdef", "does not match"}, {}});
-  v.push_back({"spec missing", copy_then([](H5Edit& e) { e.remove_attr("/", "spec"); }), {"missing attribute 'spec'"}, {}});
+  v.push_back({"spec modified",
+               copy_then([&good](H5Edit& e) { e.string_attr("/", "spec", good.spec + "octave_degree = 9\n"); }),
+               {"spec_hash " + good.spec_hash, "does not match"},
+               {}});
+  v.push_back({"spec_hash modified",
+               copy_then([](H5Edit& e) { e.string_attr("/", "spec_hash", "0123456789abcdef"); }),
+               {"spec_hash 0123456789abcdef", "does not match"},
+               {}});
+  v.push_back(
+      {"spec missing", copy_then([](H5Edit& e) { e.remove_attr("/", "spec"); }), {"missing attribute 'spec'"}, {}});
   // Missing datasets and groups.
-  for (const std::string ds : {"/grid/gamma_bar", "/grid/p0_bar", "/grid/c_l", "/grid/pull_off", "/family/lambda",
-                               "/family/coefficients"})
+  for (const std::string ds :
+       {"/grid/gamma_bar", "/grid/p0_bar", "/grid/c_l", "/grid/pull_off", "/family/lambda", "/family/coefficients"})
     v.push_back({"missing " + ds, copy_then([ds](H5Edit& e) { e.remove(ds); }), {"missing dataset '" + ds + "'"}, {}});
-  v.push_back({"missing group /family", copy_then([](H5Edit& e) { e.remove("/family"); }), {"missing dataset '/family/"}, {}});
+  v.push_back(
+      {"missing group /family", copy_then([](H5Edit& e) { e.remove("/family"); }), {"missing dataset '/family/"}, {}});
   // Wrong shapes and types.
   const hsize_t ng = good.n_gamma, np = good.n_p0, nl = good.n_lambda, no = good.n_octaves,
                 nk = static_cast<hsize_t>(good.octave_degree) + 1;
-  v.push_back({"/grid/dw with a wrong shape", copy_then([=](H5Edit& e) { e.replace("/grid/dw", {ng, np + 1}, 1.0); }),
-               {"'/grid/dw'", "must have shape"}, {}});
-  v.push_back({"/grid/c_r transposed", copy_then([=](H5Edit& e) { e.replace("/grid/c_r", {np, ng}, -0.01); }),
-               {"'/grid/c_r'", "must have shape"}, {}});
-  v.push_back({"/grid/lambda 1-D", copy_then([=](H5Edit& e) { e.replace("/grid/lambda", {ng * np}, 1.0); }),
-               {"'/grid/lambda'", "must have shape"}, {}});
-  v.push_back({"/grid/p0_bar 2-D", copy_then([=](H5Edit& e) { e.replace("/grid/p0_bar", {np, 1}, 0.1); }),
-               {"'/grid/p0_bar'", "must be 1-D"}, {}});
-  v.push_back({"/family/coefficients with 3 functions", copy_then([=](H5Edit& e) { e.replace("/family/coefficients", {no, nl, 3, nk}, 0.0); }),
-               {"'/family/coefficients'", "must have shape"}, {}});
+  v.push_back({"/grid/dw with a wrong shape",
+               copy_then([=](H5Edit& e) {
+                 e.replace("/grid/dw", {ng, np + 1}, 1.0);
+               }),
+               {"'/grid/dw'", "must have shape"},
+               {}});
+  v.push_back({"/grid/c_r transposed",
+               copy_then([=](H5Edit& e) {
+                 e.replace("/grid/c_r", {np, ng}, -0.01);
+               }),
+               {"'/grid/c_r'", "must have shape"},
+               {}});
+  v.push_back({"/grid/lambda 1-D",
+               copy_then([=](H5Edit& e) { e.replace("/grid/lambda", {ng * np}, 1.0); }),
+               {"'/grid/lambda'", "must have shape"},
+               {}});
+  v.push_back({"/grid/p0_bar 2-D",
+               copy_then([=](H5Edit& e) {
+                 e.replace("/grid/p0_bar", {np, 1}, 0.1);
+               }),
+               {"'/grid/p0_bar'", "must be 1-D"},
+               {}});
+  v.push_back({"/family/coefficients with 3 functions",
+               copy_then([=](H5Edit& e) {
+                 e.replace("/family/coefficients", {no, nl, 3, nk}, 0.0);
+               }),
+               {"'/family/coefficients'", "must have shape"},
+               {}});
   v.push_back({"/family/coefficients with one lambda too few",
-               copy_then([=](H5Edit& e) { e.replace("/family/coefficients", {no, nl - 1, 2, nk}, 0.0); }),
-               {"'/family/coefficients'", "must have shape"}, {}});
+               copy_then([=](H5Edit& e) {
+                 e.replace("/family/coefficients", {no, nl - 1, 2, nk}, 0.0);
+               }),
+               {"'/family/coefficients'", "must have shape"},
+               {}});
   v.push_back({"/family/coefficients with one octave too few",
-               copy_then([=](H5Edit& e) { e.replace("/family/coefficients", {no - 1, nl, 2, nk}, 0.0); }),
-               {"'/family/coefficients'", "must have shape"}, {}});
-  v.push_back({"/family/coefficients of degree 30", copy_then([=](H5Edit& e) { e.replace("/family/coefficients", {no, nl, 2, 31}, 0.0); }),
-               {"'/family/coefficients'", "must have shape"}, {}});
-  v.push_back({"/grid/lambda stored as integers", copy_then([=](H5Edit& e) { e.replace("/grid/lambda", {ng, np}, 1.0, H5T_STD_I32LE); }),
-               {"'/grid/lambda'", "float"}, {}});
-  v.push_back({"nodes_below one too many", copy_then([&good](H5Edit& e) {
-                 e.int_attr("/family", "nodes_below", static_cast<long long>(good.n_lambda));
-               }), {"'/family/lambda'", "nodes_below + nodes_above"}, {}});
-  v.push_back({"nodes_above below a stencil", copy_then([](H5Edit& e) { e.int_attr("/family", "nodes_above", 3); }),
-               {"'nodes_above'", "3", "[8, "}, {}});
-  v.push_back({"octave_hi out of range", copy_then([](H5Edit& e) { e.int_attr("/family", "octave_hi", 5000); }),
-               {"'octave_hi'", "5000"}, {}});
-  v.push_back({"octave_hi too low for c_max", copy_then([=](H5Edit& e) {
+               copy_then([=](H5Edit& e) {
+                 e.replace("/family/coefficients", {no - 1, nl, 2, nk}, 0.0);
+               }),
+               {"'/family/coefficients'", "must have shape"},
+               {}});
+  v.push_back({"/family/coefficients of degree 30",
+               copy_then([=](H5Edit& e) {
+                 e.replace("/family/coefficients", {no, nl, 2, 31}, 0.0);
+               }),
+               {"'/family/coefficients'", "must have shape"},
+               {}});
+  v.push_back({"/grid/lambda stored as integers",
+               copy_then([=](H5Edit& e) {
+                 e.replace("/grid/lambda", {ng, np}, 1.0, H5T_STD_I32LE);
+               }),
+               {"'/grid/lambda'", "float"},
+               {}});
+  v.push_back(
+      {"nodes_below one too many",
+       copy_then([&good](H5Edit& e) { e.int_attr("/family", "nodes_below", static_cast<long long>(good.n_lambda)); }),
+       {"'/family/lambda'", "nodes_below + nodes_above"},
+       {}});
+  v.push_back({"nodes_above below a stencil",
+               copy_then([](H5Edit& e) { e.int_attr("/family", "nodes_above", 3); }),
+               {"'nodes_above'", "3", "[8, "},
+               {}});
+  v.push_back({"octave_hi out of range",
+               copy_then([](H5Edit& e) { e.int_attr("/family", "octave_hi", 5000); }),
+               {"'octave_hi'", "5000"},
+               {}});
+  v.push_back({"octave_hi too low for c_max",
+               copy_then([=](H5Edit& e) {
                  e.int_attr("/family", "octave_hi", -60 + static_cast<long long>(no) - 3);
                  e.replace("/family/coefficients", {no - 3, nl, 2, nk}, 0.0);
-               }), {"'/family/coefficients'", "does not reach c_max_over_rho"}, {}});
+               }),
+               {"'/family/coefficients'", "does not reach c_max_over_rho"},
+               {}});
   // Non-finite values and broken axes.
-  v.push_back({"NaN in /family/coefficients", copy_then([](H5Edit& e) { e.set_element("/family/coefficients", 12345, std::nan("")); }),
-               {"'/family/coefficients' has a non-finite value at flat index 12345"}, {}});
-  v.push_back({"+inf in /family/coefficients (last element)", copy_then([=](H5Edit& e) {
-                 e.set_element("/family/coefficients", no * nl * 2 * nk - 1, HUGE_VAL);
-               }), {"'/family/coefficients' has a non-finite value at flat index " + std::to_string(no * nl * 2 * nk - 1)}, {}});
-  v.push_back({"1e200 in /family/coefficients", copy_then([](H5Edit& e) { e.set_element("/family/coefficients", 777, 1e200); }),
-               {"'/family/coefficients'", "implausible value 1e+200", "flat index 777"}, {}});
-  v.push_back({"NaN in /grid/c_l", copy_then([=](H5Edit& e) { e.set_element("/grid/c_l", 3 * np + 4, std::nan("")); }),
-               {"'/grid/c_l' has a non-finite value at flat index " + std::to_string(3 * np + 4)}, {}});
-  v.push_back({"-inf in /grid/dw", copy_then([](H5Edit& e) { e.set_element("/grid/dw", 0, -HUGE_VAL); }),
-               {"'/grid/dw' has a non-finite value at flat index 0"}, {}});
-  v.push_back({"NaN in /grid/gamma_bar", copy_then([](H5Edit& e) { e.set_element("/grid/gamma_bar", 1, std::nan("")); }),
-               {"'/grid/gamma_bar' has a non-finite value at flat index 1"}, {}});
-  v.push_back({"NaN in /family/lambda", copy_then([](H5Edit& e) { e.set_element("/family/lambda", 2, std::nan("")); }),
-               {"'/family/lambda' has a non-finite value at flat index 2"}, {}});
-  v.push_back({"/grid/p0_bar not increasing", copy_then([](H5Edit& e) { e.set_element("/grid/p0_bar", 1, 1e-9); }),
-               {"'/grid/p0_bar' is not strictly increasing at index 1"}, {}});
-  v.push_back({"/grid/gamma_bar negative", copy_then([](H5Edit& e) { e.set_element("/grid/gamma_bar", 0, -1.0); }),
-               {"'/grid/gamma_bar' starts at -1"}, {}});
-  v.push_back({"/family/lambda node off its xi grid", copy_then([](H5Edit& e) { e.set_element("/family/lambda", 3, 0.5); }),
-               {"'/family/lambda' node 3 = 0.5", "is not at xi"}, {}});
-  v.push_back({"/family/lambda node 0 not lambda_1", copy_then([](H5Edit& e) { e.set_element("/family/lambda", 0, 0.9); }),
-               {"node 0 of '/family/lambda'", "fold switch"}, {}});
+  v.push_back({"NaN in /family/coefficients",
+               copy_then([](H5Edit& e) { e.set_element("/family/coefficients", 12345, std::nan("")); }),
+               {"'/family/coefficients' has a non-finite value at flat index 12345"},
+               {}});
+  v.push_back({"+inf in /family/coefficients (last element)",
+               copy_then([=](H5Edit& e) { e.set_element("/family/coefficients", no * nl * 2 * nk - 1, HUGE_VAL); }),
+               {"'/family/coefficients' has a non-finite value at flat index " + std::to_string(no * nl * 2 * nk - 1)},
+               {}});
+  v.push_back({"1e200 in /family/coefficients",
+               copy_then([](H5Edit& e) { e.set_element("/family/coefficients", 777, 1e200); }),
+               {"'/family/coefficients'", "implausible value 1e+200", "flat index 777"},
+               {}});
+  v.push_back({"NaN in /grid/c_l",
+               copy_then([=](H5Edit& e) { e.set_element("/grid/c_l", 3 * np + 4, std::nan("")); }),
+               {"'/grid/c_l' has a non-finite value at flat index " + std::to_string(3 * np + 4)},
+               {}});
+  v.push_back({"-inf in /grid/dw",
+               copy_then([](H5Edit& e) { e.set_element("/grid/dw", 0, -HUGE_VAL); }),
+               {"'/grid/dw' has a non-finite value at flat index 0"},
+               {}});
+  v.push_back({"NaN in /grid/gamma_bar",
+               copy_then([](H5Edit& e) { e.set_element("/grid/gamma_bar", 1, std::nan("")); }),
+               {"'/grid/gamma_bar' has a non-finite value at flat index 1"},
+               {}});
+  v.push_back({"NaN in /family/lambda",
+               copy_then([](H5Edit& e) { e.set_element("/family/lambda", 2, std::nan("")); }),
+               {"'/family/lambda' has a non-finite value at flat index 2"},
+               {}});
+  v.push_back({"/grid/p0_bar not increasing",
+               copy_then([](H5Edit& e) { e.set_element("/grid/p0_bar", 1, 1e-9); }),
+               {"'/grid/p0_bar' is not strictly increasing at index 1"},
+               {}});
+  v.push_back({"/grid/gamma_bar negative",
+               copy_then([](H5Edit& e) { e.set_element("/grid/gamma_bar", 0, -1.0); }),
+               {"'/grid/gamma_bar' starts at -1"},
+               {}});
+  v.push_back({"/family/lambda node off its xi grid",
+               copy_then([](H5Edit& e) { e.set_element("/family/lambda", 3, 0.5); }),
+               {"'/family/lambda' node 3 = 0.5", "is not at xi"},
+               {}});
+  v.push_back({"/family/lambda node 0 not lambda_1",
+               copy_then([](H5Edit& e) { e.set_element("/family/lambda", 0, 0.9); }),
+               {"node 0 of '/family/lambda'", "fold switch"},
+               {}});
   // Attributes of the family and the domain.
-  v.push_back({"xi_step negative", copy_then([](H5Edit& e) { e.double_attr("/family", "xi_step", -0.01); }),
-               {"'xi_step'", "-0.01"}, {}});
-  v.push_back({"xi_step NaN", copy_then([](H5Edit& e) { e.double_attr("/family", "xi_step", std::nan("")); }),
-               {"'xi_step'", "nan"}, {}});
-  v.push_back({"xi_step changed", copy_then([](H5Edit& e) { e.double_attr("/family", "xi_step", 0.2); }),
-               {"'/family/lambda'", "is not at xi"}, {}});
-  v.push_back({"xi_step missing", copy_then([](H5Edit& e) { e.remove_attr("/family", "xi_step"); }),
-               {"missing attribute 'xi_step' on '/family'"}, {}});
-  v.push_back({"lambda_1 out of range", copy_then([](H5Edit& e) { e.double_attr("/family", "lambda_1", 70.0); }),
-               {"'lambda_1'", "70"}, {}});
-  v.push_back({"octave_lo changed", copy_then([](H5Edit& e) { e.int_attr("/family", "octave_lo", -50); }),
-               {"'octave_lo'", "-50", "[-60, -60]"}, {}});
-  v.push_back({"c_max_over_rho above 10", copy_then([](H5Edit& e) { e.double_attr("/", "c_max_over_rho", 20.0); }),
-               {"'c_max_over_rho'"}, {}});
-  v.push_back({"c_max_over_rho NaN", copy_then([](H5Edit& e) { e.double_attr("/", "c_max_over_rho", std::nan("")); }),
-               {"'c_max_over_rho'"}, {}});
+  v.push_back({"xi_step negative",
+               copy_then([](H5Edit& e) { e.double_attr("/family", "xi_step", -0.01); }),
+               {"'xi_step'", "-0.01"},
+               {}});
+  v.push_back({"xi_step NaN",
+               copy_then([](H5Edit& e) { e.double_attr("/family", "xi_step", std::nan("")); }),
+               {"'xi_step'", "nan"},
+               {}});
+  v.push_back({"xi_step changed",
+               copy_then([](H5Edit& e) { e.double_attr("/family", "xi_step", 0.2); }),
+               {"'/family/lambda'", "is not at xi"},
+               {}});
+  v.push_back({"xi_step missing",
+               copy_then([](H5Edit& e) { e.remove_attr("/family", "xi_step"); }),
+               {"missing attribute 'xi_step' on '/family'"},
+               {}});
+  v.push_back({"lambda_1 out of range",
+               copy_then([](H5Edit& e) { e.double_attr("/family", "lambda_1", 70.0); }),
+               {"'lambda_1'", "70"},
+               {}});
+  v.push_back({"octave_lo changed",
+               copy_then([](H5Edit& e) { e.int_attr("/family", "octave_lo", -50); }),
+               {"'octave_lo'", "-50", "[-60, -60]"},
+               {}});
+  v.push_back({"c_max_over_rho above 10",
+               copy_then([](H5Edit& e) { e.double_attr("/", "c_max_over_rho", 20.0); }),
+               {"'c_max_over_rho'"},
+               {}});
+  v.push_back({"c_max_over_rho NaN",
+               copy_then([](H5Edit& e) { e.double_attr("/", "c_max_over_rho", std::nan("")); }),
+               {"'c_max_over_rho'"},
+               {}});
   return v;
 }
 
@@ -378,7 +499,9 @@ TEST_CASE("corrupt-table messages name the dataset and the offending value", "[r
     std::vector<std::string> needles;
   };
   const std::vector<Case> cases = {
-      {"/grid/gamma_bar negative", [](H5Edit& e) { e.set_element("/grid/gamma_bar", 0, -1.0); }, {"'/grid/gamma_bar'", "-1"}},
+      {"/grid/gamma_bar negative",
+       [](H5Edit& e) { e.set_element("/grid/gamma_bar", 0, -1.0); },
+       {"'/grid/gamma_bar'", "-1"}},
       {"/grid/p0_bar zero", [](H5Edit& e) { e.set_element("/grid/p0_bar", 0, 0.0); }, {"'/grid/p0_bar'"}},
       {"xi_step negative", [](H5Edit& e) { e.double_attr("/family", "xi_step", -0.01); }, {"'xi_step'", "-0.01"}},
       {"xi_step 7", [](H5Edit& e) { e.double_attr("/family", "xi_step", 7.0); }, {"'xi_step'", "7", "(0, 2]"}},
@@ -411,7 +534,8 @@ TEST_CASE("adhroll asperity --table with a corrupt file exits 2", "[reliability]
 
 // A flipped byte in a dataset's payload keeps every value finite and the shapes intact: only a checksum
 // can see it. Every dataset carries an XXH3-64 checksum of its values, verified at load.
-TEST_CASE("a flipped byte in the payload of /family/coefficients is detected", "[reliability][table][corrupt][checksum]") {
+TEST_CASE("a flipped byte in the payload of /family/coefficients is detected",
+          "[reliability][table][corrupt][checksum]") {
   TempDir tmp;
   std::vector<unsigned char> b = read_bytes(default_table);
   const std::size_t at = b.size() / 2;  // inside /family/coefficients, which holds ~99% of the file
@@ -431,13 +555,15 @@ struct Payload {
 herr_t collect_payload(hid_t g, const char* name, const H5L_info_t*, void* out) {
   const hid_t d = H5Dopen2(g, name, H5P_DEFAULT);
   if (d < 0) return 0;  // a group
-  static_cast<std::vector<Payload>*>(out)->push_back({std::string("/") + name, H5Dget_offset(d), H5Dget_storage_size(d)});
+  static_cast<std::vector<Payload>*>(out)->push_back(
+      {std::string("/") + name, H5Dget_offset(d), H5Dget_storage_size(d)});
   H5Dclose(d);
   return 0;
 }
 }  // namespace
 
-TEST_CASE("a flipped bit in any dataset's values is refused by that dataset's checksum", "[reliability][table][corrupt][checksum]") {
+TEST_CASE("a flipped bit in any dataset's values is refused by that dataset's checksum",
+          "[reliability][table][corrupt][checksum]") {
   TempDir tmp;
   std::vector<Payload> payloads;
   {
@@ -458,6 +584,7 @@ TEST_CASE("a flipped bit in any dataset's values is refused by that dataset's ch
     write_bytes(p, b);
     const std::vector<std::string> needles = {"'" + pl.name + "'", "fails its checksum"};
     check_error([&] { (void)TableSet::open(p); }, ErrorKind::bad_table, needles);
-    check_error([&] { (void)TableSet::from_image(b.data(), b.size(), "image:flipped"); }, ErrorKind::bad_table, needles);
+    check_error([&] { (void)TableSet::from_image(b.data(), b.size(), "image:flipped"); }, ErrorKind::bad_table,
+                needles);
   }
 }

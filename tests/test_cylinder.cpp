@@ -5,8 +5,8 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
-#include <map>
 #include <limits>
+#include <map>
 #include <random>
 #include <thread>
 #include <vector>
@@ -45,8 +45,14 @@ Direct direct_sum(const ExactAsperity& e, double rho, long long N, double c) {
   for (long long i = 1; i <= N / 2; ++i) {
     const double ci = (c - s_of(i, N)) / rho;
     const AsperityState r = e.approach(ci), l = e.withdrawal(ci);
-    if (r.branch != Branch::none) { ++d.nr; add(r); }
-    if (l.branch != Branch::none) { ++d.nl; add(l); }
+    if (r.branch != Branch::none) {
+      ++d.nr;
+      add(r);
+    }
+    if (l.branch != Branch::none) {
+      ++d.nl;
+      add(l);
+    }
   }
   return d;
 }
@@ -72,8 +78,8 @@ std::vector<double> breakpoints(double cr, double cl, long long N, double c_top,
 // A dense brute-force picture of P(c) on [c^r, c_top]: K + 1 samples per piece, clustered towards the piece
 // start (where a newly entered left asperity makes P fall like -sqrt), nudged 1e-9 of the piece inside it.
 struct Scan {
-  std::vector<double> bp;                        // piece starts
-  std::vector<std::vector<double>> c, P;         // per piece
+  std::vector<double> bp;                 // piece starts
+  std::vector<std::vector<double>> c, P;  // per piece
 };
 template <class Cylinder>
 Scan dense_scan(const Cylinder& cyl, double c_top, int K) {
@@ -149,9 +155,12 @@ struct Targets {
 Targets targets_from(const Scan& s) {
   double lo = std::numeric_limits<double>::infinity(), hi = -lo;
   for (const auto& p : s.P)
-    for (double v : p) { lo = std::min(lo, v); hi = std::max(hi, v); }
-  std::vector<double> t{0.0, 0.5 * s.P[0][0], 0.999 * lo + 0.001 * hi, 0.9 * lo + 0.1 * hi,
-                        0.5 * (lo + hi), 0.99 * hi + 0.01 * lo};
+    for (double v : p) {
+      lo = std::min(lo, v);
+      hi = std::max(hi, v);
+    }
+  std::vector<double> t{
+      0.0, 0.5 * s.P[0][0], 0.999 * lo + 0.001 * hi, 0.9 * lo + 0.1 * hi, 0.5 * (lo + hi), 0.99 * hi + 0.01 * lo};
   int dips = 0;
   for (std::size_t k = 0; k < s.P.size() && dips < 3; ++k) {
     const auto& p = s.P[k];
@@ -168,7 +177,10 @@ Targets targets_from(const Scan& s) {
 }  // namespace
 
 TEST_CASE("P(c), counts and S_r equal a direct sum over all asperities", "[cylinder]") {
-  struct Case { double gamma, p0, rho; long long N; };
+  struct Case {
+    double gamma, p0, rho;
+    long long N;
+  };
   // Fig. 4's material (lambda 1.13), a small lambda (fold and landing on the no-contact branch), lambda ~ 5.
   for (const Case k : {Case{0.01, 0.1, 0.01, 5000}, Case{1.0, 0.1, 0.01, 500}, Case{1e-4, 0.1, 0.02, 2000}}) {
     const ExactAsperity e(Material(k.gamma, k.p0));
@@ -445,7 +457,8 @@ TEST_CASE("solve_load at Fig. 4's geometry against a dense scan, positive and ne
   CHECK(sol.asperity_evaluations < 40 * (1 + n.N_r + n.N_l));
 }
 
-TEST_CASE("the same code serves the table model: loads, and every root against a dense scan", "[cylinder][table][hard]") {
+TEST_CASE("the same code serves the table model: loads, and every root against a dense scan",
+          "[cylinder][table][hard]") {
   const double rho = 0.01;
   const long long N = 5000;
   const Asperity table = TableSet::embedded().asperity(0.01, 0.1);
@@ -483,7 +496,7 @@ TEST_CASE("the moment: single level jumps at c^r, Gaussian rises smoothly and sa
   const double cr = cyl.c_r_over_R();
   const double M_sat = N * e.dw() * rho * rho * rho / (2 * pi);  // GM2007 (4.2), dw converted to R units
   CHECK(cyl.moment_over_EstarR3(std::nextafter(cr, -1.0)) == 0.0);
-  CHECK(cyl.moment_over_EstarR3(cr) == Approx(M_sat).epsilon(1e-15));  // the same products, reordered
+  CHECK(cyl.moment_over_EstarR3(cr) == Approx(M_sat).epsilon(1e-15));    // the same products, reordered
   CHECK(cyl.moment_over_EstarR3(0.05) == Approx(M_sat).epsilon(1e-15));  // the same: flat above c^r
 
   const GaussianHeights g{sigma};
@@ -493,7 +506,7 @@ TEST_CASE("the moment: single level jumps at c^r, Gaussian rises smoothly and sa
     const double c = cr - 8 * sigma + (cyl.max_c_over_R() - cr + 8 * sigma) * j / 2000.0;
     const double M = cyl.moment_over_EstarR3(c, g);
     const double dc = (cyl.max_c_over_R() - cr + 8 * sigma) / 2000.0;
-    CHECK(M >= prev);                                   // monotone
+    CHECK(M >= prev);                                            // monotone
     if (j > 0) CHECK(M - prev <= slope_max * dc * (1 + 1e-12));  // continuous: no step above the max slope
     prev = M;
   }
@@ -505,7 +518,8 @@ TEST_CASE("the moment: single level jumps at c^r, Gaussian rises smoothly and sa
   const GaussianHeights gp{sigma, GaussianN1::paper};
   for (double c : {-0.03, -0.01, -1e-3, 0.0, 0.005, 0.02}) {
     const double phi = 0.5 * (1.0 + std::erf(c / (sigma * std::sqrt(2.0))));
-    CHECK(cyl.moment_over_EstarR3(c, gp) == Approx(N * phi * e.dw() * std::pow(rho, 3) / (2 * pi)).epsilon(1e-13).margin(1e-30));
+    CHECK(cyl.moment_over_EstarR3(c, gp) ==
+          Approx(N * phi * e.dw() * std::pow(rho, 3) / (2 * pi)).epsilon(1e-13).margin(1e-30));
     // The shift identity N Phi(c/sigma) = N Phi(((c + c^r) - c^r)/sigma): c + c^r - c^r rounds by ~1e-19,
     // times Phi' / sigma: far below 1e-13 relative.
     CHECK(cyl.moment_over_EstarR3(c, gp) == Approx(cyl.moment_over_EstarR3(c + cr, g)).epsilon(1e-13).margin(1e-30));
@@ -537,8 +551,7 @@ TEST_CASE("every entry point rejects bad input with adhroll::Error", "[cylinder]
     REQUIRE_THROWS_AS(cyl.moment_over_EstarR3(c, g), Error);
   }
   CHECK_NOTHROW(cyl.load_over_EstarR2(cyl.max_c_over_R()));
-  for (double sg : {0.0, -0.01, nan, inf})
-    REQUIRE_THROWS_AS(cyl.moment_over_EstarR3(0.0, GaussianHeights{sg}), Error);
+  for (double sg : {0.0, -0.01, nan, inf}) REQUIRE_THROWS_AS(cyl.moment_over_EstarR3(0.0, GaussianHeights{sg}), Error);
   for (double T : {nan, inf, -inf}) REQUIRE_THROWS_AS(cyl.solve_load(T), Error);
   // The message names the value and the range.
   try {
@@ -576,11 +589,12 @@ TEST_CASE("two threads evaluating one cylinder get identical results", "[cylinde
   t2.join();
   work(serial);
   REQUIRE(a.v.size() == serial.v.size());
-  CHECK(a.v == b.v);       // bitwise: evaluation is deterministic and shares no mutable state
+  CHECK(a.v == b.v);  // bitwise: evaluation is deterministic and shares no mutable state
   CHECK(a.v == serial.v);
 }
 
-TEST_CASE("the README's quoted numbers: Fig. 4's solution and counts, Fig. 5's lowest load with contact", "[cylinder]") {
+TEST_CASE("the README's quoted numbers: Fig. 4's solution and counts, Fig. 5's lowest load with contact",
+          "[cylinder]") {
   // README, "The paper's figures": at P/(E* R^2) = 1.25e-4 (gammabar 0.01, p0bar 0.1, rho/R 0.01, N 5000)
   // c/R = 9.27e-4 with N^r = 36, N^l = 37 and one solution; at N = 1e4 there is contact down to
   // P/(E* R^2) = -2.66e-5. Each is asserted to its quoted digits, for the table (which the figures use) and
@@ -676,7 +690,8 @@ TEST_CASE("Newton steps on the table's slopes find TOMS 748's roots", "[cylinder
   CHECK(newton.solve_load(1.25e-4).asperity_evaluations < toms.solve_load(1.25e-4).asperity_evaluations);
 }
 
-TEST_CASE("a custom model binds through the implementation header: parabola asperities, solved in closed form", "[cylinder]") {
+TEST_CASE("a custom model binds through the implementation header: parabola asperities, solved in closed form",
+          "[cylinder]") {
   const ParabolaAsperity m;
   const double rho = 0.01;
   const long long N = 2000;
@@ -879,8 +894,12 @@ TEST_CASE("the phase average is the continuum integral: a dense phase scan agree
   // P(c, phi) is smooth in phi except where an asperity enters: once per side per period, by the threshold
   // force (landing or fold). The midpoint rule's error at a jump J is at most |J|/(2M), plus O(1/M^2) for the
   // smooth rest: the tolerance is twice the jumps' share. The counts jump by 1 there: 2/M.
-  const double jumps = (std::fabs(table.landing().q_over_Estar_rho2) + std::fabs(table.withdrawal(table.c_l()).q_over_Estar_rho2)) * rho * rho;
-  const double jumps_a = (std::pow(table.landing().a_over_rho, 2) + std::pow(table.withdrawal(table.c_l()).a_over_rho, 2)) * pi * rho * rho;
+  const double jumps =
+      (std::fabs(table.landing().q_over_Estar_rho2) + std::fabs(table.withdrawal(table.c_l()).q_over_Estar_rho2)) *
+      rho * rho;
+  const double jumps_a =
+      (std::pow(table.landing().a_over_rho, 2) + std::pow(table.withdrawal(table.c_l()).a_over_rho, 2)) * pi * rho *
+      rho;
   for (double c : {cyl.c_r_over_R() * (1 - 1e-9), -5e-5, 0.0, 5e-4, 9.27e-4, 2e-3}) {
     INFO("c/R = " << c);
     double P = 0, S = 0, Nr = 0, Nl = 0;
@@ -1045,7 +1064,8 @@ namespace {
 struct MonteCarlo {
   double P = 0, P_se = 0, S = 0, S_se = 0, Nr = 0, Nr_se = 0, Nl = 0, Nl_se = 0;
 };
-MonteCarlo monte_carlo(const Asperity& m, double rho, long long N, double c, double sigma, int samples, std::uint64_t seed) {
+MonteCarlo monte_carlo(const Asperity& m, double rho, long long N, double c, double sigma, int samples,
+                       std::uint64_t seed) {
   std::mt19937_64 rng(seed);
   std::normal_distribution<double> z(0.0, sigma);
   const double cr = m.c_r() * rho, cl = m.c_l() * rho;
@@ -1086,7 +1106,8 @@ MonteCarlo monte_carlo(const Asperity& m, double rho, long long N, double c, dou
 
 }  // namespace
 
-TEST_CASE("Gaussian heights: seeded Monte Carlo agrees with the quadrature within 4 standard errors", "[cylinder][gaussian]") {
+TEST_CASE("Gaussian heights: seeded Monte Carlo agrees with the quadrature within 4 standard errors",
+          "[cylinder][gaussian]") {
   const Asperity table = TableSet::embedded().asperity(0.01, 0.1);
   const double rho = 0.01;
   const long long N = 5000;
@@ -1097,7 +1118,8 @@ TEST_CASE("Gaussian heights: seeded Monte Carlo agrees with the quadrature withi
     for (double c : {-1.5e-4, -5e-5, 0.0, 5e-4, 9.27e-4}) {
       INFO("sigma/R = " << sigma << ", c/R = " << c);
       const MeanCylinderState e = cyl.state(c, h);
-      const MonteCarlo mc = monte_carlo(table, rho, N, c, sigma, 4000, 0x5eed0000 + static_cast<std::uint64_t>(c * 1e7 + 1e4));
+      const MonteCarlo mc =
+          monte_carlo(table, rho, N, c, sigma, 4000, 0x5eed0000 + static_cast<std::uint64_t>(c * 1e7 + 1e4));
       const auto within = [&](double x, double mean, double se) {
         worst = std::max(worst, std::fabs(x - mean) / se);
         return std::fabs(x - mean) <= 4.0 * se;
@@ -1145,7 +1167,8 @@ TEST_CASE("Gaussian heights tend to single level as sigma -> 0", "[cylinder][gau
   CHECK(none.N_l == 0.0);
 }
 
-TEST_CASE("Gaussian roots of P(c) = P satisfy it, and no sign change of the expected load is missed", "[cylinder][gaussian]") {
+TEST_CASE("Gaussian roots of P(c) = P satisfy it, and no sign change of the expected load is missed",
+          "[cylinder][gaussian]") {
   const Asperity table = TableSet::embedded().asperity(0.01, 0.1);
   const BasicCylinder<Asperity> cyl(table, Geometry{0.01, 5000});
   for (double sigma : {1e-4, 1e-5}) {
@@ -1169,7 +1192,8 @@ TEST_CASE("Gaussian roots of P(c) = P satisfy it, and no sign change of the expe
         if (c > c0 && c < c1) ++inside;
         const MeanCylinderState m = cyl.state(c, h);
         // TOMS 748 stops at 2e-15 of c; P's slope is at most ~1e2 of the load scale per unit c/R.
-        CHECK(std::fabs(m.load_over_EstarR2 - T) <= 1e-12 * std::max(std::fabs(T), 1e-4) + 2 * m.load_error_over_EstarR2);
+        CHECK(std::fabs(m.load_over_EstarR2 - T) <=
+              1e-12 * std::max(std::fabs(T), 1e-4) + 2 * m.load_error_over_EstarR2);
       }
       CHECK(inside == static_cast<std::size_t>(changes));
     }
@@ -1237,7 +1261,8 @@ TEST_CASE("validity warnings appear and disappear where they should", "[cylinder
     CHECK(w[0].limit == Approx(pi / 5000).epsilon(1e-15));
     CHECK(w[1].value == Approx(a / 0.01).epsilon(1e-15));
     CHECK(w[1].limit == 0.2);
-    CHECK_THAT(w[0].message, Catch::Contains("half the pitch") && Catch::Contains("0.003557") && Catch::Contains("0.0006283"));
+    CHECK_THAT(w[0].message,
+               Catch::Contains("half the pitch") && Catch::Contains("0.003557") && Catch::Contains("0.0006283"));
     CHECK_THAT(w[1].message, Catch::Contains("a/rho = 0.3557") && Catch::Contains("> 0.2"));
   }
   SECTION("a sparse lattice under a light load stretches nothing") {
@@ -1289,7 +1314,8 @@ TEST_CASE("validity warnings appear and disappear where they should", "[cylinder
   }
 }
 
-TEST_CASE("Gaussian heights on parabola asperities equal the truncated-normal moments in closed form", "[cylinder][gaussian]") {
+TEST_CASE("Gaussian heights on parabola asperities equal the truncated-normal moments in closed form",
+          "[cylinder][gaussian]") {
   // For f(u) = k (u - c_m)^2 + q_min and u = x + sigma Z counted for Z >= beta = (L - x)/sigma:
   //   E[f 1] = k (d^2 P + 2 d sigma phi(beta) + sigma^2 (P + beta phi(beta))) + q_min P,  d = x - c_m,
   //   P = 1 - Phi(beta), and a^2 = u - c_l gives E[a^2 1] = (x - c_l) P + sigma phi(beta)
@@ -1307,7 +1333,8 @@ TEST_CASE("Gaussian heights on parabola asperities equal the truncated-normal mo
       const auto add = [&](double x, double L, bool right, long long i) {
         const double beta = (L - x) / sigma_rho, pr = 0.5 * std::erfc(beta / std::sqrt(2.0));
         const double ph = std::exp(-0.5 * beta * beta) / std::sqrt(2 * pi), d = x - m.c_m;
-        const double q = m.k * (d * d * pr + 2 * d * sigma_rho * ph + sigma_rho * sigma_rho * (pr + beta * ph)) + m.q_min * pr;
+        const double q =
+            m.k * (d * d * pr + 2 * d * sigma_rho * ph + sigma_rho * sigma_rho * (pr + beta * ph)) + m.q_min * pr;
         P += q * rho * rho;
         scale += std::fabs(q) * rho * rho;
         S += pi * ((x - cl) * pr + sigma_rho * ph) * rho * rho;

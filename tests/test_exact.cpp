@@ -141,8 +141,8 @@ TEST_CASE("the contact and no-contact branches meet at alpha = 0 (theta = pi/2) 
   for (double l : log_space(0.01, 100.0, 41)) {
     const MaugisCurve m(l);
     const MaugisPoint nc = m.no_contact(m.beta0()), ct = m.contact(half_pi);
-    INFO("lambda = " << l << ": no-contact (delta, P) = (" << full(nc.delta) << ", " << full(nc.P)
-                     << "), contact = (" << full(ct.delta) << ", " << full(ct.P) << ")");
+    INFO("lambda = " << l << ": no-contact (delta, P) = (" << full(nc.delta) << ", " << full(nc.P) << "), contact = ("
+                     << full(ct.delta) << ", " << full(ct.P) << ")");
     // (2.10) gives delta = beta^2/2 - beta* beta + delta_r, a sum of terms up to |delta_r| = 2/(pi lambda)
     // (64 at lambda = 0.01) and beta0^2/2: their rounding, not |delta|, sets the scale (ULP budget 1e-14 of it).
     const double dscale = std::max({1.0, std::fabs(m.delta_r()), 0.5 * m.beta0() * m.beta0()});
@@ -446,8 +446,8 @@ TEST_CASE("the library's branches, scaled by D, F and L, equal docs/model.md's r
     for (double f : {0.0, 0.3, 0.7, 1.0}) {
       const long double b = f * b0;
       const long double c = b * b / 2 - 4 * p0 * b / pi - g, q = -pi * p0 * b * b;
-      const AsperityState s = ex.to_rho_units(ex.curve().no_contact(static_cast<double>(b) /
-                                                                    ex.material().scales().L_over_rho));
+      const AsperityState s =
+          ex.to_rho_units(ex.curve().no_contact(static_cast<double>(b) / ex.material().scales().L_over_rho));
       INFO("no-contact, b/b0 = " << f);
       check("c", s.c_over_rho, c, std::max({std::fabs(c), b * b / 2, static_cast<long double>(g)}));
       check("q", s.q_over_Estar_rho2, q, std::max(std::fabs(q), static_cast<long double>(p0 * b0 * b0)));

@@ -39,7 +39,8 @@ std::vector<std::string> files_in(const std::string& dir) {
 }
 }  // namespace
 
-TEST_CASE("fuzz findings: table images are rejected, or load and evaluate to finite numbers", "[reliability][fuzz][table]") {
+TEST_CASE("fuzz findings: table images are rejected, or load and evaluate to finite numbers",
+          "[reliability][fuzz][table]") {
   std::vector<std::string> files = files_in(std::string(ADHROLL_FUZZ_DIR) + "/regressions/table_image");
   REQUIRE_FALSE(files.empty());
   // HDF5's own out-of-bounds reads (fuzz/findings/hdf5/): safe to replay now that the loader refuses
@@ -57,7 +58,8 @@ TEST_CASE("fuzz findings: table images are rejected, or load and evaluate to fin
   }
 }
 
-TEST_CASE("fuzz findings and seeds: argument vectors give JSON (or help) or adhroll::Error", "[reliability][fuzz][cli]") {
+TEST_CASE("fuzz findings and seeds: argument vectors give JSON (or help) or adhroll::Error",
+          "[reliability][fuzz][cli]") {
   TempDir sandbox;
   adhroll::fuzz::make_cli_sandbox(sandbox.path(), ADHROLL_DEFAULT_TABLE_PATH);
   std::vector<std::string> files = files_in(std::string(ADHROLL_FUZZ_DIR) + "/regressions/cli_args");

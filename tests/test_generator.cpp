@@ -98,7 +98,8 @@ TEST_CASE("adhroll-generate refuses a bad spec, naming the line, and writes noth
 
 // The spot checks compare the interpolant with the exact model at mid-cell points; 16 curve nodes give
 // errors near 1e-4, far above the tightest tolerance the spec allows (1e-12).
-TEST_CASE("adhroll-generate refuses a table that fails its spot checks, and writes nothing", "[reliability][generator]") {
+TEST_CASE("adhroll-generate refuses a table that fails its spot checks, and writes nothing",
+          "[reliability][generator]") {
   if (generator.empty()) {
     WARN("SKIPPED: this build has no adhroll-generate (ADHROLL_BUILD_GENERATOR=OFF)");
     return;
@@ -144,15 +145,16 @@ TEST_CASE("the generator's checks refuse a non-finite node, a shrinking contact 
   check_error([&] { gen::verify_family(damaged(1, 0, -1.0), 1, 1.0, nullptr); }, ErrorKind::internal,
               {"contact radius decreases with c at lambda = "});
   const double P = good.at(e, i)[0];
-  check_error([&] { gen::verify_family(damaged(0, 0, P + 0.5), 1, 1e-3, nullptr); },
-              ErrorKind::internal, {"interpolation error ", "above the tolerance 0.001"});
+  check_error([&] { gen::verify_family(damaged(0, 0, P + 0.5), 1, 1e-3, nullptr); }, ErrorKind::internal,
+              {"interpolation error ", "above the tolerance 0.001"});
 }
 
 // A second fold is not reachable through a spec: the exact curve has exactly one fold at every lambda
 // (test_exact sweeps it), so the generator's check_single_fold never refuses a real curve. Its refusal is
 // exercised here on the one case the library can construct that fails: a check that samples nothing (no
 // sign change of d delta/ds seen: 0 folds).
-TEST_CASE("check_single_fold refuses a curve with other than one fold, naming lambda and the count", "[reliability][generator]") {
+TEST_CASE("check_single_fold refuses a curve with other than one fold, naming lambda and the count",
+          "[reliability][generator]") {
   const MaugisCurve c(1.1);
   CHECK_NOTHROW(c.check_single_fold());
   testing::check_error([&] { c.check_single_fold(0); }, ErrorKind::internal,
@@ -163,8 +165,9 @@ namespace {
 
 /// Runs the default generation into `out`; once a stderr line contains `marker`, waits for `ready()` (up to
 /// 20 s) and sends `sig`. Returns what the generator did.
-RunResult interrupt_generator(const std::string& out, const std::string& marker, int sig,
-                              const std::function<bool()>& ready = [] { return true; }) {
+RunResult interrupt_generator(
+    const std::string& out, const std::string& marker, int sig,
+    const std::function<bool()>& ready = [] { return true; }) {
   bool sent = false;
   tools::RunOptions o;
   o.timeout_s = 600;  // a hung generator fails the test instead of stalling the suite
@@ -191,7 +194,8 @@ TEST_CASE("a generator killed mid-run leaves no table and keeps the previous one
   }
   for (int sig : {SIGINT, SIGKILL}) {
     for (bool previous : {false, true}) {
-      INFO((sig == SIGINT ? "SIGINT" : "SIGKILL") << (previous ? ", with a previous good table at --out" : ", no previous file"));
+      INFO((sig == SIGINT ? "SIGINT" : "SIGKILL")
+           << (previous ? ", with a previous good table at --out" : ", no previous file"));
       TempDir dir;
       const std::string out = dir / "table.h5";
       std::vector<unsigned char> before;

@@ -49,78 +49,153 @@ TEST_CASE("every bad parameter raises adhroll::Error naming the value", "[reliab
   for (const auto& [v, text] : not_positive) {
     cases.push_back({"Material gamma = " + text, [v = v] { Material(v, 0.1); }, arg, {"gamma/(p0 rho) = " + text}});
     cases.push_back({"Material p0 = " + text, [v = v] { Material(0.01, v); }, arg, {"p0/E* = " + text}});
-    cases.push_back({"ExactAsperity gamma = " + text, [v = v] { ExactAsperity(Material(v, 0.1)); }, arg, {"gamma/(p0 rho) = " + text}});
-    cases.push_back({"TableSet::asperity gamma = " + text, [v = v] { (void)TableSet::embedded().asperity(v, 0.1); }, arg,
+    cases.push_back({"ExactAsperity gamma = " + text,
+                     [v = v] { ExactAsperity(Material(v, 0.1)); },
+                     arg,
                      {"gamma/(p0 rho) = " + text}});
-    cases.push_back({"TableSet::asperity p0 = " + text, [v = v] { (void)TableSet::embedded().asperity(0.01, v); }, arg,
+    cases.push_back({"TableSet::asperity gamma = " + text,
+                     [v = v] { (void)TableSet::embedded().asperity(v, 0.1); },
+                     arg,
+                     {"gamma/(p0 rho) = " + text}});
+    cases.push_back({"TableSet::asperity p0 = " + text,
+                     [v = v] { (void)TableSet::embedded().asperity(0.01, v); },
+                     arg,
                      {"p0/E* = " + text}});
     cases.push_back({"TableSet::asperity (exact fallback) p0 = " + text,
-                     [v = v] { (void)TableSet::embedded().asperity(0.01, v, Fallback::exact); }, arg, {"p0/E* = " + text}});
+                     [v = v] { (void)TableSet::embedded().asperity(0.01, v, Fallback::exact); },
+                     arg,
+                     {"p0/E* = " + text}});
     cases.push_back({"Gaussian sigma/R = " + text,
-                     [&ecyl, v = v] { (void)ecyl.moment_over_EstarR3(0.0, GaussianHeights{v}); }, arg, {"sigma/R = " + text}});
+                     [&ecyl, v = v] { (void)ecyl.moment_over_EstarR3(0.0, GaussianHeights{v}); },
+                     arg,
+                     {"sigma/R = " + text}});
     cases.push_back({"MaugisCurve lambda = " + text, [v = v] { MaugisCurve c(v); }, arg, {"lambda = " + text}});
   }
-  cases.push_back({"Material overflowing lambda", [] { Material(1e-300, 1e300); }, arg, {"e-300", "outside double range"}});
+  cases.push_back(
+      {"Material overflowing lambda", [] { Material(1e-300, 1e300); }, arg, {"e-300", "outside double range"}});
   // Outside the table's domain (no fallback): out_of_domain, naming the value and the domain.
-  cases.push_back({"table gamma below the domain", [] { (void)TableSet::embedded().asperity(1e-9, 0.1); },
-                   ErrorKind::out_of_domain, {"gamma/(p0 rho) = 1e-09,", "outside the table's domain"}});
-  cases.push_back({"table p0 above the domain", [] { (void)TableSet::embedded().asperity(0.01, 2.0); },
-                   ErrorKind::out_of_domain, {"p0/E* = 2", "outside the table's domain"}});
+  cases.push_back({"table gamma below the domain",
+                   [] { (void)TableSet::embedded().asperity(1e-9, 0.1); },
+                   ErrorKind::out_of_domain,
+                   {"gamma/(p0 rho) = 1e-09,", "outside the table's domain"}});
+  cases.push_back({"table p0 above the domain",
+                   [] { (void)TableSet::embedded().asperity(0.01, 2.0); },
+                   ErrorKind::out_of_domain,
+                   {"p0/E* = 2", "outside the table's domain"}});
   // Penetrations: finite and <= 10 rho (the supported max).
   const std::vector<std::pair<double, std::string>> bad_c = {
       {nan_, "nan"}, {inf_, "inf"}, {-inf_, "-inf"}, {10.5, "10.5"}, {1e300, "1e+300"}};
   for (const auto& [v, text] : bad_c) {
-    cases.push_back({"ExactAsperity::approach c = " + text, [&ex, v = v] { (void)ex.approach(v); }, arg, {"c/rho = " + text, "10]"}});
-    cases.push_back({"ExactAsperity::withdrawal c = " + text, [&ex, v = v] { (void)ex.withdrawal(v); }, arg, {"c/rho = " + text}});
-    cases.push_back({"Asperity::approach c = " + text, [&tab, v = v] { (void)tab.approach(v); }, arg, {"c/rho = " + text, "10]"}});
-    cases.push_back({"Asperity::withdrawal c = " + text, [&tab, v = v] { (void)tab.withdrawal(v); }, arg, {"c/rho = " + text}});
+    cases.push_back({"ExactAsperity::approach c = " + text,
+                     [&ex, v = v] { (void)ex.approach(v); },
+                     arg,
+                     {"c/rho = " + text, "10]"}});
+    cases.push_back(
+        {"ExactAsperity::withdrawal c = " + text, [&ex, v = v] { (void)ex.withdrawal(v); }, arg, {"c/rho = " + text}});
+    cases.push_back(
+        {"Asperity::approach c = " + text, [&tab, v = v] { (void)tab.approach(v); }, arg, {"c/rho = " + text, "10]"}});
+    cases.push_back(
+        {"Asperity::withdrawal c = " + text, [&tab, v = v] { (void)tab.withdrawal(v); }, arg, {"c/rho = " + text}});
     cases.push_back({"Asperity::q_l c = " + text, [&tab, v = v] { (void)tab.q_l(v); }, arg, {"c/rho = " + text}});
   }
-  cases.push_back({"Asperity just above 10 rho", [&tab] { (void)tab.approach(std::nextafter(10.0, 11.0)); }, arg, {"c/rho = 10.000000000000002"}});
-  cases.push_back({"ExactAsperity::pressure r = nan", [&ex] { (void)ex.pressure(ex.approach(0.1), nan_); }, arg, {"r/rho = nan"}});
+  cases.push_back({"Asperity just above 10 rho",
+                   [&tab] { (void)tab.approach(std::nextafter(10.0, 11.0)); },
+                   arg,
+                   {"c/rho = 10.000000000000002"}});
+  cases.push_back(
+      {"ExactAsperity::pressure r = nan", [&ex] { (void)ex.pressure(ex.approach(0.1), nan_); }, arg, {"r/rho = nan"}});
   cases.push_back({"MaugisCurve::stable delta = nan", [&curve] { (void)curve.stable(nan_); }, arg, {"c/D = nan"}});
-  cases.push_back({"MaugisCurve::stable below the fold", [&curve] { (void)curve.stable(curve.delta_l() - 1.0); }, arg, {"below the jump-out"}});
-  cases.push_back({"Asperity batch with a nan", [&tab] {
+  cases.push_back({"MaugisCurve::stable below the fold",
+                   [&curve] { (void)curve.stable(curve.delta_l() - 1.0); },
+                   arg,
+                   {"below the jump-out"}});
+  cases.push_back({"Asperity batch with a nan",
+                   [&tab] {
                      const double c[4] = {0.1, 0.2, nan_, 0.3};
                      double q[4], a[4];
                      tab.approach(c, 4, q, a);
-                   }, arg, {"c/rho = nan"}});
-  cases.push_back({"Asperity batch with a null input", [&tab] {
+                   },
+                   arg,
+                   {"c/rho = nan"}});
+  cases.push_back({"Asperity batch with a null input",
+                   [&tab] {
                      double q[3];
                      tab.withdrawal(nullptr, 3, q, nullptr);
-                   }, arg, {"null"}});
+                   },
+                   arg,
+                   {"null"}});
   // Geometry: 0 < rho/R < 1, 1 <= N <= max_N.
   const std::vector<std::pair<double, std::string>> bad_rho = {
-      {nan_, "nan"}, {inf_, "inf"}, {-inf_, "-inf"}, {0.0, "0 is outside"}, {-0.01, "-0.01"}, {1.0, "1 is outside"}, {1.5, "1.5"}};
+      {nan_, "nan"},    {inf_, "inf"},         {-inf_, "-inf"}, {0.0, "0 is outside"},
+      {-0.01, "-0.01"}, {1.0, "1 is outside"}, {1.5, "1.5"}};
   for (const auto& [v, text] : bad_rho) {
-    cases.push_back({"Geometry rho/R = " + text, [v = v] { validate(Geometry{v, 100}); }, arg, {"rho/R = " + text, "(0, 1)"}});
-    cases.push_back({"ExactCylinder rho/R = " + text, [&ex, v = v] { ExactCylinder c(ex, Geometry{v, 100}); }, arg, {"rho/R = " + text}});
+    cases.push_back({"Geometry rho/R = " + text,
+                     [v = v] {
+                       validate(Geometry{v, 100});
+                     },
+                     arg,
+                     {"rho/R = " + text, "(0, 1)"}});
+    cases.push_back({"ExactCylinder rho/R = " + text,
+                     [&ex, v = v] {
+                       ExactCylinder c(ex, Geometry{v, 100});
+                     },
+                     arg,
+                     {"rho/R = " + text}});
   }
   for (long long n : {0LL, -5LL, Geometry::max_N + 1}) {
     const std::string text = std::to_string(n);
-    cases.push_back({"Geometry N = " + text, [n] { validate(Geometry{0.01, n}); }, arg, {"N = " + text, "[1, 10000000]"}});
-    cases.push_back({"table cylinder N = " + text, [&tab, n] { BasicCylinder<Asperity> c(tab, Geometry{0.01, n}); }, arg, {"N = " + text}});
+    cases.push_back({"Geometry N = " + text,
+                     [n] {
+                       validate(Geometry{0.01, n});
+                     },
+                     arg,
+                     {"N = " + text, "[1, 10000000]"}});
+    cases.push_back({"table cylinder N = " + text,
+                     [&tab, n] {
+                       BasicCylinder<Asperity> c(tab, Geometry{0.01, n});
+                     },
+                     arg,
+                     {"N = " + text}});
   }
   // Cylinder queries: c/R finite and <= max_c_over_R; loads finite.
   const std::vector<std::pair<double, std::string>> bad_cR = {
       {nan_, "nan"}, {inf_, "inf"}, {-inf_, "-inf"}, {2.0 * c_max, detail::format_double(2.0 * c_max)}};
   for (const auto& [v, text] : bad_cR) {
-    cases.push_back({"ExactCylinder::load c/R = " + text, [&ecyl, v = v] { (void)ecyl.load_over_EstarR2(v); }, arg, {"c/R = " + text}});
-    cases.push_back({"table cylinder state c/R = " + text, [&tcyl, v = v] { (void)tcyl.state(v); }, arg, {"c/R = " + text}});
-    cases.push_back({"ExactCylinder::moment c/R = " + text, [&ecyl, v = v] { (void)ecyl.moment_over_EstarR3(v); }, arg, {"c/R = " + text}});
+    cases.push_back({"ExactCylinder::load c/R = " + text,
+                     [&ecyl, v = v] { (void)ecyl.load_over_EstarR2(v); },
+                     arg,
+                     {"c/R = " + text}});
+    cases.push_back(
+        {"table cylinder state c/R = " + text, [&tcyl, v = v] { (void)tcyl.state(v); }, arg, {"c/R = " + text}});
+    cases.push_back({"ExactCylinder::moment c/R = " + text,
+                     [&ecyl, v = v] { (void)ecyl.moment_over_EstarR3(v); },
+                     arg,
+                     {"c/R = " + text}});
   }
   cases.push_back({"table cylinder profile c/R = nan", [&tcyl] { (void)tcyl.profile(nan_); }, arg, {"c/R = nan"}});
   cases.push_back({"table cylinder counts c/R = inf", [&tcyl] { (void)tcyl.counts(inf_); }, arg, {"c/R = inf"}});
-  for (const auto& [v, text] : std::vector<std::pair<double, std::string>>{{nan_, "nan"}, {inf_, "inf"}, {-inf_, "-inf"}}) {
-    cases.push_back({"ExactCylinder::solve_load P = " + text, [&ecyl, v = v] { (void)ecyl.solve_load(v); }, arg, {"P/(E* R^2) = " + text}});
-    cases.push_back({"table cylinder solve_load P = " + text, [&tcyl, v = v] { (void)tcyl.solve_load(v); }, arg, {"P/(E* R^2) = " + text}});
+  for (const auto& [v, text] :
+       std::vector<std::pair<double, std::string>>{{nan_, "nan"}, {inf_, "inf"}, {-inf_, "-inf"}}) {
+    cases.push_back({"ExactCylinder::solve_load P = " + text,
+                     [&ecyl, v = v] { (void)ecyl.solve_load(v); },
+                     arg,
+                     {"P/(E* R^2) = " + text}});
+    cases.push_back({"table cylinder solve_load P = " + text,
+                     [&tcyl, v = v] { (void)tcyl.solve_load(v); },
+                     arg,
+                     {"P/(E* R^2) = " + text}});
   }
   // Files.
-  cases.push_back({"TableSet::open of a missing file", [] { (void)TableSet::open("/nonexistent/adhroll/table.h5"); },
-                   ErrorKind::bad_table, {"/nonexistent/adhroll/table.h5", "does not exist"}});
-  cases.push_back({"TableSet::open of a directory", [] { (void)TableSet::open("/"); }, ErrorKind::bad_table, {"is a directory"}});
-  cases.push_back({"TableSet::from_image of nothing", [] { (void)TableSet::from_image(nullptr, 0, "img:empty"); },
-                   ErrorKind::bad_table, {"img:empty", "empty file image"}});
+  cases.push_back({"TableSet::open of a missing file",
+                   [] { (void)TableSet::open("/nonexistent/adhroll/table.h5"); },
+                   ErrorKind::bad_table,
+                   {"/nonexistent/adhroll/table.h5", "does not exist"}});
+  cases.push_back(
+      {"TableSet::open of a directory", [] { (void)TableSet::open("/"); }, ErrorKind::bad_table, {"is a directory"}});
+  cases.push_back({"TableSet::from_image of nothing",
+                   [] { (void)TableSet::from_image(nullptr, 0, "img:empty"); },
+                   ErrorKind::bad_table,
+                   {"img:empty", "empty file image"}});
 
   REQUIRE(cases.size() >= 50);
   for (const Case& c : cases) {

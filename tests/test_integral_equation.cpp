@@ -75,9 +75,9 @@ double displacement(const Pressure& p, double r, double a, double b) {
         [&](double s, double d, int from_right) -> double {
           const double end = from_right ? x1 : x0;
           const double dist = (end == r) ? d : std::fabs(r - s);
-          if (r == 0.0) return p(s) * (0.5 * pi);               // K(0) = pi/2
+          if (r == 0.0) return p(s) * (0.5 * pi);                    // K(0) = pi/2
           if (s < r) return p(s) * K_of(s / r, dist / r) * (s / r);  // Landen, s < r
-          return p(s) * K_of(r / s, dist / s);                      // Landen, s > r
+          return p(s) * K_of(r / s, dist / s);                       // Landen, s > r
         },
         x0, x1);
   }
@@ -133,8 +133,8 @@ TEST_CASE("the (2.4) quadrature reproduces the Hertz displacement (checks the te
   double max_err = 0.0;
   for (double f : {0.0, 0.3, 0.9, 0.999999, 1.0, 1.000001, 1.5, 4.0}) {
     const double r = f * a;
-    const double exact = r <= a ? a * a - 0.5 * r * r
-                                : ((2.0 * a * a - r * r) * std::asin(a / r) + a * std::sqrt(r * r - a * a)) / pi;
+    const double exact =
+        r <= a ? a * a - 0.5 * r * r : ((2.0 * a * a - r * r) * std::asin(a / r) + a * std::sqrt(r * r - a * a)) / pi;
     const double u = displacement(pH, r, a, a);
     const double err = std::fabs(u - exact) / (a * a);
     max_err = std::max(max_err, err);
@@ -215,8 +215,8 @@ TEST_CASE("the gap at the edge of the adhesive zone equals h0: h(b) = u(b) + b^2
     const ExactAsperity ex(Material(gamma_for_lambda(lambda, 0.1), 0.1));
     for (double f : {0.2, 0.6, 1.0}) check_gap(ex, ex.to_rho_units(ex.curve().no_contact(f * ex.curve().beta0())));
   }
-  WARN("gap at b: max |h(b) - gammabar| / gammabar = " << max_err << " (alpha <= 0.99 and no-contact), "
-                                                       << max_err_ill << " (alpha = 0.999999, rounding floor)");
+  WARN("gap at b: max |h(b) - gammabar| / gammabar = " << max_err << " (alpha <= 0.99 and no-contact), " << max_err_ill
+                                                       << " (alpha = 0.999999, rounding floor)");
 }
 
 TEST_CASE("the contact pressure tends to -p0 at the contact edge, with the square-root rate", "[exact]") {
@@ -256,7 +256,8 @@ TEST_CASE("the pressure integrates to the force: 2 pi int_0^b r p dr = q", "[exa
     const double scale = disc_integral([&](double r) { return std::fabs(p(r)); }, a, b);
     const double err = std::fabs(force - q) / scale;
     max_err = std::max(max_err, err);
-    INFO("lambda = " << k.lambda << ", 1 - alpha = " << k.one_minus_alpha << ", q = " << q << ", 2pi int r p = " << force);
+    INFO("lambda = " << k.lambda << ", 1 - alpha = " << k.one_minus_alpha << ", q = " << q
+                     << ", 2pi int r p = " << force);
     // Issue bound ~1e-10; observed ~1e-15 (rounding).
     CHECK(err <= 1e-10);
   }

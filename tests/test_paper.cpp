@@ -11,8 +11,8 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
-#include <functional>
 #include <fstream>
+#include <functional>
 #include <limits>
 #include <string>
 #include <vector>
@@ -25,7 +25,6 @@
 #include "output.hpp"   // paper/
 
 using namespace adhroll;
-
 
 namespace {
 
@@ -77,10 +76,10 @@ TEST_CASE("Fig. 3: the shaded area is the loss, the branches jump where docs/mod
     CHECK(rel(f.dw_quadrature, f.dw) < 1e-5);
     for (std::size_t i = 0; i < f.c.size(); ++i) {
       const double c = f.c[i];
-      if (c < f.c_r) CHECK(f.q_r[i] == 0.0);                  // no interaction before the jump-in
-      if (c < f.c_l) CHECK(f.q_l[i] == 0.0);                  // none after the jump-out
-      if (c >= f.c_r) CHECK(f.q_l[i] == f.q_r[i]);            // one state above c^r: both branches coincide
-      if (c >= f.c_l && c < f.c_r) CHECK(f.q_l[i] < 0.0);     // the loop: q^l < 0 = q^r
+      if (c < f.c_r) CHECK(f.q_r[i] == 0.0);               // no interaction before the jump-in
+      if (c < f.c_l) CHECK(f.q_l[i] == 0.0);               // none after the jump-out
+      if (c >= f.c_r) CHECK(f.q_l[i] == f.q_r[i]);         // one state above c^r: both branches coincide
+      if (c >= f.c_l && c < f.c_r) CHECK(f.q_l[i] < 0.0);  // the loop: q^l < 0 = q^r
     }
   }
   // (a) The paper's gammabar = 0.01: lambda = 1.13 > 0.938, so the fold and the landing lie on the contact branch.
@@ -109,15 +108,15 @@ TEST_CASE("Fig. 4: adhesive pressure is positive in the middle, negative at both
   REQUIRE(centre != pr.end());
   CHECK(centre->q_over_EstarR2 > 0.0);
   CHECK(pr.front().side == Side::left);
-  CHECK(pr.front().q_over_EstarR2 < 0.0);   // leaving edge: withdrawal branch, held by adhesion
+  CHECK(pr.front().q_over_EstarR2 < 0.0);  // leaving edge: withdrawal branch, held by adhesion
   CHECK(pr.back().side == Side::right);
-  CHECK(pr.back().q_over_EstarR2 < 0.0);    // approaching edge: just jumped in, still pulled
-  CHECK(k.state.N_l > k.state.N_r);         // c^l < c^r: more asperities stick on the leaving side
+  CHECK(pr.back().q_over_EstarR2 < 0.0);  // approaching edge: just jumped in, still pulled
+  CHECK(k.state.N_l > k.state.N_r);       // c^l < c^r: more asperities stick on the leaving side
   CHECK(k.moment > 0.0);
   // The model's counts for the paper's case, for the record: the paper prints N^r = 46, N^l = 53 (docs/model.md
   // §6 says the corrected model does not reproduce them; nothing is tuned to).
   WARN("Fig. 4 (adhesion): c/R = " << k.state.c_over_R << ", N^r = " << k.state.N_r << ", N^l = " << k.state.N_l
-                                    << ", roots = " << k.roots.size());
+                                   << ", roots = " << k.roots.size());
 }
 
 TEST_CASE("Fig. 4: without adhesion the pressure is symmetric and positive, and M vanishes", "[paper]") {
@@ -145,7 +144,8 @@ TEST_CASE("Fig. 4: without adhesion the pressure is symmetric and positive, and 
   // is ~ sqrt(6 pi w a^3 K)/q_H ~ sqrt(gammabar p0bar / (c/rho)) ~ 1e-4 at c/rho = 0.084 (gammabar p0bar = 1e-10);
   // 1e-3 keeps a margin.
   const double rho = d.rho_over_R, c0 = n.state.c_over_R / rho;
-  const auto centre = std::find_if(n.profile.begin(), n.profile.end(), [](const ProfilePoint& p) { return p.side == Side::center; });
+  const auto centre =
+      std::find_if(n.profile.begin(), n.profile.end(), [](const ProfilePoint& p) { return p.side == Side::center; });
   CHECK(rel(centre->q_over_EstarR2, 4.0 / 3.0 * std::pow(c0, 1.5) * rho * rho) < 1e-3);
   // No rolling resistance: M = N dw/(2 pi) with dw -> 0 as gammabar -> 0. At large lambda dw/(F D) -> 1.27 with
   // F D ~ gammabar^(5/3), so against gammabar = 0.01 the ratio is ~ (1e-7)^(5/3) ~ 2e-12; 1e-10 bounds it.
@@ -156,7 +156,8 @@ TEST_CASE("Fig. 4: without adhesion the pressure is symmetric and positive, and 
 TEST_CASE("Fig. 5: with adhesion the areas are non-unique in P, and contact persists at negative P", "[paper]") {
   const paper::Fig5Data& d = fig5();
   const BasicCylinder<Asperity> adh(TableSet::embedded().asperity(0.01, 0.1), Geometry{d.rho_over_R, d.N});
-  const BasicCylinder<Asperity> dry(TableSet::embedded().asperity(1e-9, 0.1, Fallback::exact), Geometry{d.rho_over_R, d.N});
+  const BasicCylinder<Asperity> dry(TableSet::embedded().asperity(1e-9, 0.1, Fallback::exact),
+                                    Geometry{d.rho_over_R, d.N});
 
   // Non-unique: over loads across the plotted range, some P is reached at two c with different areas.
   int multi = 0;
@@ -377,15 +378,16 @@ TEST_CASE("Fig. 8: the phase average is the sampled phases' mean, inside their b
     for (const paper::Fig8Point& p : *set) band = std::max(band, p.P_high - p.P_low);
   CHECK(std::fabs(band - 4.9e-7) <= 0.05e-7);
   CHECK(band < 0.004 * d.load);  // "under 0.4 % of the paper's load"
-  WARN("Fig. 8: at P/(E* R^2) = " << d.load << " c/R bobs over [" << d.bobbing.c_min_over_R << ", " << d.bobbing.c_max_over_R
-                                  << "]; the averaged load's root is " << d.average_root);
+  WARN("Fig. 8: at P/(E* R^2) = " << d.load << " c/R bobs over [" << d.bobbing.c_min_over_R << ", "
+                                  << d.bobbing.c_max_over_R << "]; the averaged load's root is " << d.average_root);
 }
 
 TEST_CASE("adhroll figures writes the PNGs and CSVs of Figs. 3-8 and sums them up in JSON", "[paper]") {
   REQUIRE(std::system("command -v gnuplot >/dev/null 2>&1") == 0);  // scripts/install-deps.sh installs gnuplot-nox
   namespace fs = std::filesystem;
-  const fs::path dir = fs::temp_directory_path() /
-                       ("adhroll-test-figures-" + std::to_string(std::chrono::steady_clock::now().time_since_epoch().count()));
+  const fs::path dir =
+      fs::temp_directory_path() /
+      ("adhroll-test-figures-" + std::to_string(std::chrono::steady_clock::now().time_since_epoch().count()));
   const nlohmann::json j = nlohmann::json::parse(paper::write_figures((dir / "sub").string()));  // creates parents too
   std::vector<std::string> files;
   for (int k = 3; k <= 8; ++k)
@@ -416,7 +418,8 @@ TEST_CASE("adhroll figures writes the PNGs and CSVs of Figs. 3-8 and sums them u
 
   // Failures are errors of their kind: an empty --out is bad input; a directory that cannot be created and
   // a missing gnuplot are I/O failures (exit 1 in the tool, like bad input; never bad_table's 2).
-  CHECK_THAT(error_of([] { paper::write_figures(""); }, ErrorKind::bad_argument), Catch::Matchers::Contains("--out DIR is empty"));
+  CHECK_THAT(error_of([] { paper::write_figures(""); }, ErrorKind::bad_argument),
+             Catch::Matchers::Contains("--out DIR is empty"));
   std::ofstream(dir / "plain-file") << "x";
   CHECK_THAT(error_of([&] { paper::write_figures((dir / "plain-file" / "out").string()); }, ErrorKind::io),
              Catch::Matchers::Contains("cannot create the directory"));

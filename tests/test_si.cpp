@@ -129,7 +129,8 @@ TEST_CASE("si::Cylinder: the R-unit cylinder per ring and per length", "[si]") {
   const BasicCylinder<Asperity> ref(a, Geometry{rho / R, 5000});
   const double l = 2 * pi * R / 5000, ulps = 8 * std::numeric_limits<double>::epsilon();
   CHECK(close(cyl.ring_length(), l, ulps));
-  for (double c_over_R : {-0.9e-4, 5e-4, 9e-4, 2e-3}) {  // not at a threshold (c^r/R = -1e-4), where SI rounding decides
+  for (double c_over_R :
+       {-0.9e-4, 5e-4, 9e-4, 2e-3}) {  // not at a threshold (c^r/R = -1e-4), where SI rounding decides
     const si::CylinderState st = cyl.at_penetration(c_over_R * R, 1e-6);
     const CylinderState r = ref.state(c_over_R);
     INFO("c/R = " << c_over_R);
@@ -137,7 +138,8 @@ TEST_CASE("si::Cylinder: the R-unit cylinder per ring and per length", "[si]") {
     CHECK(st.N_l == r.N_l);
     CHECK(close(st.load_per_ring, r.load_over_EstarR2 * E * R * R, ulps));
     CHECK(close(st.load_per_length, st.load_per_ring / l, ulps));
-    CHECK(close(st.moment_per_ring, ref.moment_over_EstarR3(c_over_R, GaussianHeights{1e-6 / R}) * E * R * R * R, ulps));
+    CHECK(
+        close(st.moment_per_ring, ref.moment_over_EstarR3(c_over_R, GaussianHeights{1e-6 / R}) * E * R * R * R, ulps));
     CHECK(close(st.real_area_per_ring, r.real_area_over_R2 * R * R, ulps));
     CHECK(close(st.nominal_area_per_ring, r.nominal_area_over_R2 * R * R, ulps));
   }
@@ -235,7 +237,8 @@ TEST_CASE("si::Cylinder: the lattice phase, expected states, warnings and the ph
   const double W = 1e4, P = W * cyl.ring_length() / (E * R * R);
   const si::PhaseRange r = cyl.phase_range(W);
   const PhaseRange rr = ref.phase_range(P);
-  CHECK((r.reached && r.load_per_length == W && r.phase_at_min == rr.phase_at_min && r.phase_at_max == rr.phase_at_max));
+  CHECK(
+      (r.reached && r.load_per_length == W && r.phase_at_min == rr.phase_at_min && r.phase_at_max == rr.phase_at_max));
   CHECK((close(r.penetration_min, rr.c_min_over_R * R, ulps) && close(r.penetration_max, rr.c_max_over_R * R, ulps)));
   CHECK((r.penetration_min <= cyl.at_load(W).penetration && cyl.at_load(W).penetration <= r.penetration_max));
   CHECK(!cyl.phase_range(1e12).reached);

@@ -1,10 +1,10 @@
 // The table runtime against the exact model; the committed default table's provenance. Tags [table].
-#include <algorithm>
-#include <cstdio>
-#include <filesystem>
 #include <unistd.h>
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <random>
 #include <sstream>
@@ -21,8 +21,8 @@
 #include "adhroll/table.hpp"
 #include "build.hpp"
 #include "h5.hpp"
-#include "table_data.hpp"
 #include "spec.hpp"
+#include "table_data.hpp"
 
 using namespace adhroll;
 
@@ -37,7 +37,8 @@ struct Errors {
   std::vector<double> q, a;
   void add(const Material& m, const AsperityState& t, const AsperityState& e) {
     const MaugisScales& s = m.scales();
-    q.push_back(std::fabs(t.q_over_Estar_rho2 - e.q_over_Estar_rho2) / std::max(std::fabs(e.q_over_Estar_rho2), s.F_over_Estar_rho2));
+    q.push_back(std::fabs(t.q_over_Estar_rho2 - e.q_over_Estar_rho2) /
+                std::max(std::fabs(e.q_over_Estar_rho2), s.F_over_Estar_rho2));
     a.push_back(std::fabs(t.a_over_rho - e.a_over_rho) / std::max(e.a_over_rho, s.L_over_rho));
   }
   static double quantile(std::vector<double> v, double f) {
@@ -60,7 +61,9 @@ double log_uniform(std::mt19937_64& rng, double lo, double hi) {
 }
 
 // gamma_bar giving lambda at fixed p0_bar (lambda^3 = 8 p0^2 9/(16 pi g)).
-double gamma_for(double lambda, double p0) { return 9.0 * p0 * p0 / (2.0 * boost::math::double_constants::pi * lambda * lambda * lambda); }
+double gamma_for(double lambda, double p0) {
+  return 9.0 * p0 * p0 / (2.0 * boost::math::double_constants::pi * lambda * lambda * lambda);
+}
 
 }  // namespace
 
@@ -68,18 +71,21 @@ namespace {
 
 // A scratch table file, removed at the end.
 struct TempTable {
-  std::string path = (std::filesystem::temp_directory_path() / ("adhroll-test-table-" + std::to_string(::getpid()) + ".h5")).string();
+  std::string path =
+      (std::filesystem::temp_directory_path() / ("adhroll-test-table-" + std::to_string(::getpid()) + ".h5")).string();
   ~TempTable() { std::remove(path.c_str()); }
 };
 
 // max(e_q, e_a): q by max(|q|, F), a by max(a, L), against the reference x (rho units).
 double normalized_error(const MaugisScales& s, const AsperityState& t, const AsperityState& x) {
-  return std::max(std::fabs(t.q_over_Estar_rho2 - x.q_over_Estar_rho2) / std::max(std::fabs(x.q_over_Estar_rho2), s.F_over_Estar_rho2),
+  return std::max(std::fabs(t.q_over_Estar_rho2 - x.q_over_Estar_rho2) /
+                      std::max(std::fabs(x.q_over_Estar_rho2), s.F_over_Estar_rho2),
                   std::fabs(t.a_over_rho - x.a_over_rho) / std::max(x.a_over_rho, s.L_over_rho));
 }
 
 // (gammabar, p0bar) inside the domain with lambda = lambda_s e^(+-s), log10 s uniform in [lo, hi], p0bar log-uniform.
-std::pair<double, double> material_near(std::mt19937_64& rng, const TableDomain& d, double lambda_s, double lo, double hi) {
+std::pair<double, double> material_near(std::mt19937_64& rng, const TableDomain& d, double lambda_s, double lo,
+                                        double hi) {
   std::uniform_real_distribution<double> u01(0.0, 1.0);
   const double lam = lambda_s * std::exp((u01(rng) < 0.5 ? -1.0 : 1.0) * std::pow(10.0, lo + (hi - lo) * u01(rng)));
   double g, p;
@@ -120,7 +126,8 @@ Checked check_state(const Asperity& a, const ExactAsperity& e, double c, bool ap
 
 }  // namespace
 
-TEST_CASE("embedded default table matches the exact model to 1e-9 over the whole domain (seeded sweep)", "[table][hard]") {
+TEST_CASE("embedded default table matches the exact model to 1e-9 over the whole domain (seeded sweep)",
+          "[table][hard]") {
   const TableSet t = TableSet::embedded();
   const TableDomain& d = t.domain();
   std::mt19937_64 rng(20261214);
@@ -145,14 +152,18 @@ TEST_CASE("embedded default table matches the exact model to 1e-9 over the whole
     const ExactAsperity e(Material(g, p));
     const double D = e.material().scales().D_over_rho;
     for (int k = 0; k < per_material; ++k) {
-      const auto near = [&](double c0) { return c0 + D * std::pow(10.0, -16.0 + 15.0 * u01(rng)) * (u01(rng) < 0.5 ? 1 : -1); };
+      const auto near = [&](double c0) {
+        return c0 + D * std::pow(10.0, -16.0 + 15.0 * u01(rng)) * (u01(rng) < 0.5 ? 1 : -1);
+      };
       double c;
       switch (k % 8) {
         case 0: c = e.c_l() + D * std::pow(10.0, -16.0 + 15.0 * u01(rng)); break;  // c -> c^l
         case 1: c = near(e.c_r()); break;
         case 2: c = near(e.c_contact()); break;
         case 3: c = e.c_l() + (e.c_r() - e.c_l()) * u01(rng); break;  // the hysteresis band
-        case 4: c = e.c_r() + std::pow(10.0, std::log10(1e-6) + (1.0 - std::log10(1e-6)) * u01(rng)); break;  // up to 10 rho
+        case 4:
+          c = e.c_r() + std::pow(10.0, std::log10(1e-6) + (1.0 - std::log10(1e-6)) * u01(rng));
+          break;                                                                // up to 10 rho
         case 5: c = Asperity::max_c_over_rho * (1.0 - 1e-3 * u01(rng)); break;  // the top of the range
         case 6: c = std::nextafter(k % 16 < 8 ? e.c_l() : e.c_contact(), HUGE_VAL); break;
         default: c = e.c_l() + (Asperity::max_c_over_rho - e.c_l()) * u01(rng); break;
@@ -160,7 +171,8 @@ TEST_CASE("embedded default table matches the exact model to 1e-9 over the whole
       c = std::min(c, Asperity::max_c_over_rho);
       for (const bool approach : {false, true}) {
         const Checked r = check_state(a, e, c, approach);
-        INFO("gamma/(p0 rho) = " << g << ", p0/E* = " << p << ", lambda = " << a.lambda() << ", c/rho = " << c << ", y = " << r.y);
+        INFO("gamma/(p0 rho) = " << g << ", p0/E* = " << p << ", lambda = " << a.lambda() << ", c/rho = " << c
+                                 << ", y = " << r.y);
         CHECK(r.err <= r.allowed);
         ++states;
         if (r.y >= 1e-10 && r.err > max_err) {
@@ -175,8 +187,9 @@ TEST_CASE("embedded default table matches the exact model to 1e-9 over the whole
       }
     }
   }
-  WARN("table vs exact over " << states << " states: max " << max_err << " above the fold floor (at lambda = " << worst_lambda
-                              << ", y = " << worst_y << "); " << floor_states << " states within y < 1e-10 of the piece start, at most "
+  WARN("table vs exact over " << states << " states: max " << max_err
+                              << " above the fold floor (at lambda = " << worst_lambda << ", y = " << worst_y << "); "
+                              << floor_states << " states within y < 1e-10 of the piece start, at most "
                               << max_floor_ratio << " of their bound");
   CHECK(max_err <= 1e-9);
   CHECK(states == 2L * materials * per_material);
@@ -216,7 +229,8 @@ TEST_CASE("cells: index and position from a double's bits", "[table]") {
   CHECK(detail::octave_of(0.2) == -3);
 }
 
-TEST_CASE("states without binding equal the bound material's and the exact model's (seeded sweep)", "[table][unbound]") {
+TEST_CASE("states without binding equal the bound material's and the exact model's (seeded sweep)",
+          "[table][unbound]") {
   const TableSet t = TableSet::embedded();
   const TableDomain& d = t.domain();
   std::mt19937_64 rng(20261215);
@@ -236,16 +250,20 @@ TEST_CASE("states without binding equal the bound material's and the exact model
     const MaugisScales& sc = e.material().scales();
     for (int k = 0; k < 40; ++k) {
       double c = k % 4 == 0 ? e.c_l() + sc.D_over_rho * std::pow(10.0, -12.0 + 11.0 * u01(rng))
-                            : e.c_l() - 0.1 * (e.c_r() - e.c_l()) + (1.2 * (e.c_r() - e.c_l()) + std::pow(u01(rng), 3) * 10.0) * u01(rng);
+                            : e.c_l() - 0.1 * (e.c_r() - e.c_l()) +
+                                  (1.2 * (e.c_r() - e.c_l()) + std::pow(u01(rng), 3) * 10.0) * u01(rng);
       c = std::min(c, Asperity::max_c_over_rho);
       for (const bool approach : {false, true}) {
         const AsperityState x = approach ? t.approach(g, p, c) : t.withdrawal(g, p, c);
         const AsperityState b = approach ? a.approach(c) : a.withdrawal(c);
         const Checked r = check_state(a, e, c, approach);  // bound vs exact, with the branch (its bound: r.allowed)
-        INFO("gamma/(p0 rho) = " << g << ", p0/E* = " << p << ", lambda = " << a.lambda() << ", c/rho = " << c << ", y = " << r.y);
+        INFO("gamma/(p0 rho) = " << g << ", p0/E* = " << p << ", lambda = " << a.lambda() << ", c/rho = " << c
+                                 << ", y = " << r.y);
         // The thresholds c^l and contact onset may sit an ulp or two apart (the fold's panels, the scales'
         // rounding): the branch must agree except within 16 ulps of them.
-        const auto near_threshold = [&](double c0) { return std::fabs(c - c0) <= 16 * (std::nextafter(std::fabs(c0), HUGE_VAL) - std::fabs(c0)); };
+        const auto near_threshold = [&](double c0) {
+          return std::fabs(c - c0) <= 16 * (std::nextafter(std::fabs(c0), HUGE_VAL) - std::fabs(c0));
+        };
         if (!near_threshold(e.c_l()) && !near_threshold(e.c_contact()) && !near_threshold(e.c_r()))
           CHECK(static_cast<int>(x.branch) == static_cast<int>(b.branch));
         const AsperityState ex = approach ? e.approach(c) : e.withdrawal(c);
@@ -270,12 +288,13 @@ TEST_CASE("states without binding equal the bound material's and the exact model
     }
   }
   WARN("states without binding, above y = 1e-10: max " << max_vs_exact << " against the exact model, " << max_vs_bound
-                                                         << " against the bound material");
+                                                       << " against the bound material");
 }
 
 TEST_CASE("states without binding: errors and the exact fallback as for a bound material", "[table][unbound]") {
   const TableSet t = TableSet::embedded();
-  REQUIRE_THROWS_WITH(t.withdrawal(0.1, 2.0, 0.0), Catch::Contains("outside the table's domain") && Catch::Contains("p0/E* in [0.001, 1]"));
+  REQUIRE_THROWS_WITH(t.withdrawal(0.1, 2.0, 0.0),
+                      Catch::Contains("outside the table's domain") && Catch::Contains("p0/E* in [0.001, 1]"));
   REQUIRE_THROWS_AS(t.approach(std::nan(""), 0.1, 0.0), adhroll::Error);
   REQUIRE_THROWS_AS(t.approach(0.01, -0.1, 0.0), adhroll::Error);
   REQUIRE_THROWS_WITH(t.withdrawal(0.01, 0.1, 10.5), Catch::Contains("c/rho = 10.5") && Catch::Contains("(-inf, 10]"));
@@ -313,7 +332,8 @@ TEST_CASE("the grid datasets equal the exact model at the grid points", "[table]
   const h5::File f = h5::File::open_read(ADHROLL_DEFAULT_TABLE_PATH);
   const auto gam = f.read_doubles(detail::schema::grid_gamma).data, p0 = f.read_doubles(detail::schema::grid_p0).data;
   const auto cl = f.read_doubles(detail::schema::grid_c_l).data, dw = f.read_doubles(detail::schema::grid_dw).data;
-  const auto po = f.read_doubles(detail::schema::grid_pull_off).data, cr = f.read_doubles(detail::schema::grid_c_r).data;
+  const auto po = f.read_doubles(detail::schema::grid_pull_off).data,
+             cr = f.read_doubles(detail::schema::grid_c_r).data;
   for (std::size_t i = 0; i < gam.size(); i += 7)
     for (std::size_t j = 0; j < p0.size(); j += 5) {
       const ExactAsperity e(Material(gam[i], p0[j]));
@@ -410,7 +430,8 @@ TEST_CASE("withdrawal_slope: withdrawal's q bit for bit, and the slope of the in
 TEST_CASE("outside the domain: an error naming the domain, or the exact model on request", "[table]") {
   const TableSet t = TableSet::embedded();
   REQUIRE_THROWS_AS(t.asperity(2.0, 0.1), adhroll::Error);
-  REQUIRE_THROWS_WITH(t.asperity(0.1, 2.0), Catch::Contains("outside the table's domain") && Catch::Contains("p0/E* in [0.001, 1]"));
+  REQUIRE_THROWS_WITH(t.asperity(0.1, 2.0),
+                      Catch::Contains("outside the table's domain") && Catch::Contains("p0/E* in [0.001, 1]"));
   try {
     (void)t.asperity(1e-7, 0.1);
     FAIL("expected an error");
@@ -438,7 +459,8 @@ TEST_CASE("the committed spec's hash is the committed table's spec hash", "[tabl
   CHECK(TableSet::embedded().info().spec_hash == t.info().spec_hash);
 }
 
-TEST_CASE("regenerating the committed spec on one thread gives the committed data bit for bit", "[table][generator][slow]") {
+TEST_CASE("regenerating the committed spec on one thread gives the committed data bit for bit",
+          "[table][generator][slow]") {
   std::ifstream in(ADHROLL_DEFAULT_SPEC_PATH);
   std::stringstream s;
   s << in.rdbuf();
@@ -459,16 +481,18 @@ TEST_CASE("regenerating the committed spec on one thread gives the committed dat
 }
 
 TEST_CASE("a table that stops short of 10 rho solves above its c_max exactly, and says so", "[table][generator]") {
-  const gen::Spec spec = gen::parse_spec("gamma_bar_min = 0.001\ngamma_bar_max = 0.1\np0_bar_min = 0.01\np0_bar_max = 0.3\n"
-                                         "c_max_over_rho = 0.001\nlambda_step = 1\noctave_degree = 6\nverify_tolerance = 1\n",
-                                         "test");
+  const gen::Spec spec = gen::parse_spec(
+      "gamma_bar_min = 0.001\ngamma_bar_max = 0.1\np0_bar_min = 0.01\np0_bar_max = 0.3\n"
+      "c_max_over_rho = 0.001\nlambda_step = 1\noctave_degree = 6\nverify_tolerance = 1\n",
+      "test");
   const detail::CurveFamily fam = gen::build_family(spec, 2, nullptr);
   const gen::GridScalars grid = gen::build_grid(spec, 2, nullptr);
   TempTable tmp;
   {
     h5::File f = h5::File::create(tmp.path);
-    detail::write_table(f, fam, {grid.gamma_bar, grid.p0_bar, grid.lambda, grid.c_r, grid.c_l, grid.dw, grid.pull_off, grid.c_contact},
-                        spec.canonical(), "2026-01-01T00:00:00Z", spec.c_max_over_rho);
+    detail::write_table(
+        f, fam, {grid.gamma_bar, grid.p0_bar, grid.lambda, grid.c_r, grid.c_l, grid.dw, grid.pull_off, grid.c_contact},
+        spec.canonical(), "2026-01-01T00:00:00Z", spec.c_max_over_rho);
   }
   const TableSet t = TableSet::open(tmp.path);
   const Asperity a = t.asperity(0.01, 0.1);
@@ -486,11 +510,13 @@ TEST_CASE("a table that stops short of 10 rho solves above its c_max exactly, an
   CHECK(TableSet::embedded().asperity(2.0, 0.1, Fallback::exact).memory_bytes() == 0);
 }
 
-TEST_CASE("the generator's spot checks refuse a family coarser than its tolerance, and pass it at a looser one", "[table][generator]") {
+TEST_CASE("the generator's spot checks refuse a family coarser than its tolerance, and pass it at a looser one",
+          "[table][generator]") {
   // A small coarse family (few nodes, low degree): its errors are around 1e-4, far above 1e-9.
   const gen::Spec spec = gen::parse_spec(
       "gamma_bar_min = 0.001\ngamma_bar_max = 0.1\np0_bar_min = 0.01\np0_bar_max = 0.3\nc_max_over_rho = 0.001\n"
-      "lambda_step = 1\noctave_degree = 6\n", "test");
+      "lambda_step = 1\noctave_degree = 6\n",
+      "test");
   const detail::CurveFamily fam = gen::build_family(spec, 2, nullptr);
   REQUIRE_THROWS_WITH(gen::verify_family(fam, 2, 1e-9, nullptr), Catch::Contains("above the tolerance 1"));
   const gen::VerifyReport r = gen::verify_family(fam, 2, 1.0, nullptr);

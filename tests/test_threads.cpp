@@ -136,7 +136,8 @@ TEST_CASE("one shared scene evaluated from 8 threads, scalar and batch", "[threa
   CHECK(bad.load() == 0);
 }
 
-TEST_CASE("states without binding from 8 threads on one shared table match a single thread bit for bit", "[threads][table]") {
+TEST_CASE("states without binding from 8 threads on one shared table match a single thread bit for bit",
+          "[threads][table]") {
   const std::vector<Mat> ms = materials();
   const TableSet t = TableSet::embedded();
   const auto unbound = [&](std::size_t i) {
@@ -174,7 +175,8 @@ TEST_CASE("the same table file opened from 8 threads at once loads identically",
         const TableSet ts = TableSet::open(path);
         hashes[t] = ts.info().spec_hash;
         n_lambda[t] = ts.info().n_lambda;
-        for (std::size_t i = 0; i < ms.size(); ++i) got[t][i] = evaluate(ts.asperity(ms[i].g, ms[i].p), penetrations(ms[i].g));
+        for (std::size_t i = 0; i < ms.size(); ++i)
+          got[t][i] = evaluate(ts.asperity(ms[i].g, ms[i].p), penetrations(ms[i].g));
       }
     } catch (...) {
       errors.fetch_add(1);
@@ -222,7 +224,8 @@ TEST_CASE("ExactAsperity from 8 threads, shared and per thread, matches a single
 TEST_CASE("a shared table cylinder answers loads and inverses from 8 threads like one thread", "[threads][cylinder]") {
   const BasicCylinder<Asperity> cyl(TableSet::embedded().asperity(0.01, 0.1), Geometry{0.01, 1000});
   std::vector<double> cs;
-  for (int k = 0; k < 60; ++k) cs.push_back(cyl.c_l_over_R() + (0.5 * cyl.max_c_over_R() - cyl.c_l_over_R()) * k / 59.0);
+  for (int k = 0; k < 60; ++k)
+    cs.push_back(cyl.c_l_over_R() + (0.5 * cyl.max_c_over_R() - cyl.c_l_over_R()) * k / 59.0);
   const auto run = [&](std::vector<double>& out) {
     for (double c : cs) {
       const CylinderState s = cyl.state(c);

@@ -10,8 +10,8 @@ int main(void) {
   adhroll_contact contact = {{0.0, 0.0}}; /* all zero: never touched */
   double c_r, c_l, dw, c, q, q_prev = 0.0, c_prev, work = 0.0;
   int i;
-  if (adhroll_table_open(NULL, &table) != ADHROLL_OK ||                   /* the embedded table */
-      adhroll_asperity_bind(table, 0.01, 0.1, 0, &asp) != ADHROLL_OK ||  /* gamma/(p0 rho), p0/E* */
+  if (adhroll_table_open(NULL, &table) != ADHROLL_OK ||                 /* the embedded table */
+      adhroll_asperity_bind(table, 0.01, 0.1, 0, &asp) != ADHROLL_OK || /* gamma/(p0 rho), p0/E* */
       adhroll_asperity_scalars(asp, NULL, &c_r, &c_l, &dw, NULL) != ADHROLL_OK) {
     fprintf(stderr, "adhroll: %s\n", adhroll_last_error());
     return 1;

@@ -16,8 +16,8 @@ int main() {
   // A cylinder of radius 100 um with 5000 such tips around it, rolling under 10 kN per metre of length.
   const si::Cylinder roller(tip, /*radius*/ 1e-4, /*N*/ 5000);
   const si::CylinderState s = roller.at_load(/*load_per_length*/ 1e4);  // the smallest root: see si.hpp
-  std::printf("under %.4g N/m: penetration %.4g m, moment %.4g N m/m, %lld + %lld tips in contact\n",
-              s.load_per_length, s.penetration, s.moment_per_length, s.N_r, s.N_l);
+  std::printf("under %.4g N/m: penetration %.4g m, moment %.4g N m/m, %lld + %lld tips in contact\n", s.load_per_length,
+              s.penetration, s.moment_per_length, s.N_r, s.N_l);
   std::printf("rolling-resistance coefficient mu_r = M/(P R) = %.4g (single-level), %.4g (sigma = 1 um)\n",
               roller.rolling_resistance(1e4), roller.rolling_resistance(1e4, /*sigma*/ 1e-6));
   // Tip heights Gaussian (sigma = 10 nm) in the load too; how much the roller bobs; the stretched assumptions.

@@ -3,10 +3,10 @@
 #pragma once
 #include <cstddef>
 #include <cstdio>
-#include <utility>
 #include <memory>
 #include <string>
 #include <unordered_map>
+#include <utility>
 #include <vector>
 
 #include <adhroll/asperity.hpp>

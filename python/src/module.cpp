@@ -33,8 +33,8 @@ namespace {
 
 // --- errors ----------------------------------------------------------------------------------------
 
-PyObject* domain_error = nullptr;     // adhroll.DomainError(ValueError)
-PyObject* table_error = nullptr;      // adhroll.TableError(RuntimeError)
+PyObject* domain_error = nullptr;         // adhroll.DomainError(ValueError)
+PyObject* table_error = nullptr;          // adhroll.TableError(RuntimeError)
 PyObject* argument_type_error = nullptr;  // adhroll.ArgumentTypeError(TypeError, ValueError)
 
 /// Raised for an argument of the wrong type (an object or string array, a bool): TypeError and ValueError.
@@ -81,7 +81,8 @@ Direction parse_branch(const std::string& b) {
 /// range is the model's to check.
 long long count_arg(py::handle v, const char* name) {
   const auto refuse = [&] {
-    bad_value(std::string(name) + " = " + short_repr(v) + " is invalid: it must be a whole number (an int, or an "
+    bad_value(std::string(name) + " = " + short_repr(v) +
+              " is invalid: it must be a whole number (an int, or an "
               "integral float such as 1e4) within the 64-bit integer range");
   };
   if (PyBool_Check(v.ptr())) refuse();
@@ -124,7 +125,8 @@ Input to_input(py::handle obj, const char* name) {
     in.scalar = v;
     return in;
   }
-  static PyObject* const numpy_generic = py::object(py::module_::import("numpy").attr("generic")).release().ptr();  // kept
+  static PyObject* const numpy_generic =
+      py::object(py::module_::import("numpy").attr("generic")).release().ptr();  // kept
   const bool numpy_scalar = PyObject_IsInstance(obj.ptr(), numpy_generic) == 1;
   py::array a = py::array::ensure(obj);  // numpy.asarray: lists, tuples, scalars, arrays (no copy)
   if (!a) {
@@ -383,8 +385,9 @@ void bind_asperities(py::module_& m) {
       .def_property_readonly("pull_off", [](const PyAsperity& a) { return a.model.pull_off(); })
       .def_property_readonly("gamma_bar", [](const PyAsperity& a) { return a.model.material().gamma_bar(); })
       .def_property_readonly("p0_bar", [](const PyAsperity& a) { return a.model.material().p0_bar(); })
-      .def_property_readonly("exact", [](const PyAsperity& a) { return a.model.evaluates_exactly(); },
-                             "True when states are root solves (the exact model or the table's exact fallback)")
+      .def_property_readonly(
+          "exact", [](const PyAsperity& a) { return a.model.evaluates_exactly(); },
+          "True when states are root solves (the exact model or the table's exact fallback)")
       .def(
           "q", [](const PyAsperity& a, py::handle c, const std::string& b) { return asperity_eval(a, c, b, true); },
           py::arg("c"), py::arg("branch") = "approach", "Force q/(E* rho^2) at c/rho on one branch.")
@@ -400,12 +403,17 @@ void bind_asperities(py::module_& m) {
       .def(py::init<double, double>(), py::arg("gamma_bar"), py::arg("p0_bar"));
 
   py::class_<PyContact>(m, "Contact", "Per-contact hysteresis on one asperity: starts never touched.")
-      .def(py::init([](const PyAsperity& a) { return PyContact{a.model, {}}; }), py::arg("asperity"))
+      .def(py::init([](const PyAsperity& a) {
+             return PyContact{a.model, {}};
+           }),
+           py::arg("asperity"))
       .def("step", &contact_step, py::arg("c"),
            "Advances to c/rho (a number, or an array stepped in order) and returns (q, a) there.")
       .def_property_readonly("attached", [](const PyContact& c) { return adhroll::attached(c.history); })
-      .def_property_readonly("detachments", [](const PyContact& c) { return static_cast<long long>(c.history.detachments); })
-      .def("reset", [](PyContact& c) { c.history = {}; }, "Back to never touched.");
+      .def_property_readonly("detachments",
+                             [](const PyContact& c) { return static_cast<long long>(c.history.detachments); })
+      .def(
+          "reset", [](PyContact& c) { c.history = {}; }, "Back to never touched.");
 }
 
 void bind_cylinder(py::module_& m) {
@@ -425,8 +433,9 @@ void bind_cylinder(py::module_& m) {
       .def_property_readonly("c_l", [](const PyCylinder& c) { return c.cylinder.c_l_over_R(); })
       .def_property_readonly("max_c", [](const PyCylinder& c) { return c.cylinder.max_c_over_R(); })
       .def_property_readonly("dw", [](const PyCylinder& c) { return c.cylinder.dw_over_EstarR3(); })
-      .def_property_readonly("scene_warnings", [](const PyCylinder& c) { return messages(c.cylinder.scene_warnings()); },
-                             "The warnings that hold at every c (the geometry's own: a long adhesive range).")
+      .def_property_readonly(
+          "scene_warnings", [](const PyCylinder& c) { return messages(c.cylinder.scene_warnings()); },
+          "The warnings that hold at every c (the geometry's own: a long adhesive range).")
       .def(
           "load",
           [](const PyCylinder& self, py::handle c, const std::string& h, double sigma, bool avg) {
@@ -486,13 +495,14 @@ void bind_cylinder(py::module_& m) {
             return messages(self.cylinder.warnings(c, call_options(self, h, sigma, avg).averaging().sigma_over_R));
           },
           py::arg("c_over_R"), py::arg("sigma_over_R") = 0.0, py::kw_only(), heights, average,
-          "The model assumptions stretched at c/R, as messages (the command line's \"warnings\" for the same arguments): empty when nothing is stretched.")
+          "The model assumptions stretched at c/R, as messages (the command line's \"warnings\" for the same "
+          "arguments): empty when nothing is stretched.")
       .def(
           "phase_range",
           [](const PyCylinder& self, double P) {
             const adhroll::PhaseRange r = without_gil([&] { return self.cylinder.phase_range(P); });
-            return range_dict(r.reached, {"P", r.load_over_EstarR2}, {"c_min", r.c_min_over_R}, {"c_max", r.c_max_over_R},
-                              r.phase_at_min, r.phase_at_max);
+            return range_dict(r.reached, {"P", r.load_over_EstarR2}, {"c_min", r.c_min_over_R},
+                              {"c_max", r.c_max_over_R}, r.phase_at_min, r.phase_at_max);
           },
           py::arg("P"),
           "How much the cylinder bobs rolling under P: {P, reached, c_min, c_max, phase_at_min, phase_at_max}, the "
@@ -503,8 +513,7 @@ void bind_si(py::module_& m) {
   py::module_ si = m.def_submodule("si", "SI units: metres, newtons, pascals, joules.");
   using adhroll::si::Sphere;
   py::class_<Sphere>(si, "Sphere", "A Maugis-Dugdale sphere in SI units.")
-      .def(py::init([](double r, double E, double w, double p0, const std::string& source,
-                       const PyTable* table) {
+      .def(py::init([](double r, double E, double w, double p0, const std::string& source, const PyTable* table) {
              const adhroll::si::Source s = parse_source(source);
              return table ? Sphere(table->table, r, E, w, p0, s) : Sphere(r, E, w, p0, s);
            }),
@@ -545,8 +554,8 @@ void bind_si(py::module_& m) {
       .def(py::init([](const Sphere& a, double radius, py::handle N, double phase) {
              return new Cylinder(a, radius, count_arg(N, "N"), phase);
            }),
-           py::arg("asperity"), py::arg("radius"), py::arg("N"),
-           py::arg("phase") = 0.0, "phase in [0, 1): the asperities sit at angles (i + phase) 2 pi/N from the bottom.")
+           py::arg("asperity"), py::arg("radius"), py::arg("N"), py::arg("phase") = 0.0,
+           "phase in [0, 1): the asperities sit at angles (i + phase) 2 pi/N from the bottom.")
       .def_property_readonly("radius", &Cylinder::radius)
       .def_property_readonly("phase", &Cylinder::phase)
       .def_property_readonly("N", &Cylinder::asperities_per_ring)
@@ -584,7 +593,8 @@ void bind_si(py::module_& m) {
           },
           py::arg("load_per_length"),
           "How much the cylinder bobs rolling under a load per length [N/m]: {load_per_length, reached, "
-          "penetration_min, penetration_max, phase_at_min, phase_at_max} over every lattice phase (None: never reached).")
+          "penetration_min, penetration_max, phase_at_min, phase_at_max} over every lattice phase (None: never "
+          "reached).")
       .def(
           "load_per_length",
           [](const Cylinder& c, py::handle pen) {

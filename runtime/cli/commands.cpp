@@ -22,10 +22,14 @@ std::string text(const Json& j) { return j.dump(-1, ' ', false, Json::error_hand
 // ---- the flags the query commands share ----------------------------------------------------------------
 
 void add_material_flags(CLI::App& c) {
-  add_value(c, "gamma", "G", "gamma/(p0 rho) = h0/rho: the adhesive range over the asperity radius, > 0 "
-                             "(the default table covers [1e-5, 1])", true);
-  add_value(c, "p0", "P0", "p0/E*: the Maugis-Dugdale adhesive stress over the contact modulus, > 0 "
-                           "(the default table covers [1e-3, 1])", true);
+  add_value(c, "gamma", "G",
+            "gamma/(p0 rho) = h0/rho: the adhesive range over the asperity radius, > 0 "
+            "(the default table covers [1e-5, 1])",
+            true);
+  add_value(c, "p0", "P0",
+            "p0/E*: the Maugis-Dugdale adhesive stress over the contact modulus, > 0 "
+            "(the default table covers [1e-3, 1])",
+            true);
 }
 
 void add_source_flags(CLI::App& c) {
@@ -38,7 +42,8 @@ TableSet table_of(const Args& a) { return a.has("table") ? TableSet::open(a.get(
 /// --source: "table" (default) or "exact".
 bool use_exact(const Args& a) {
   const std::string source = a.has("source") ? a.get("source") : "table";
-  if (source != "exact" && source != "table") usage_error(a.command(), "--source = '" + source + "' is invalid: use table or exact");
+  if (source != "exact" && source != "table")
+    usage_error(a.command(), "--source = '" + source + "' is invalid: use table or exact");
   if (source == "exact" && a.has("table")) usage_error(a.command(), "--table is meaningless with --source exact");
   return source == "exact";
 }
@@ -61,11 +66,18 @@ std::string asperity_json(const Model& e, const std::vector<double>& cs) {
   Json points = Json::array();
   for (double c : cs) {
     const AsperityState r = e.approach(c), l = e.withdrawal(c);
-    points.push_back(Json{{"c", c}, {"q_r", r.q_over_Estar_rho2}, {"a_r", r.a_over_rho}, {"q_l", l.q_over_Estar_rho2},
+    points.push_back(Json{{"c", c},
+                          {"q_r", r.q_over_Estar_rho2},
+                          {"a_r", r.a_over_rho},
+                          {"q_l", l.q_over_Estar_rho2},
                           {"a_l", l.a_over_rho}});
   }
-  return text(Json{{"lambda", e.lambda()}, {"c_r", e.c_r()}, {"c_l", e.c_l()}, {"dw", e.dw()},
-                   {"pull_off", e.pull_off()}, {"points", points}});
+  return text(Json{{"lambda", e.lambda()},
+                   {"c_r", e.c_r()},
+                   {"c_l", e.c_l()},
+                   {"dw", e.dw()},
+                   {"pull_off", e.pull_off()},
+                   {"points", points}});
 }
 
 Command asperity_command() {
@@ -74,13 +86,16 @@ Command asperity_command() {
   c.summary =
       "One asperity: its approach (q^r, a^r) and withdrawal (q^l, a^l) states at each penetration c, with the "
       "material's lambda, jump-in c^r, jump-out c^l, loss per cycle dw and pull-off force.\n"
-      "Prints {\"lambda\",\"c_r\",\"c_l\",\"dw\",\"pull_off\",\"points\":[{\"c\",\"q_r\",\"a_r\",\"q_l\",\"a_l\"}]} in rho "
+      "Prints {\"lambda\",\"c_r\",\"c_l\",\"dw\",\"pull_off\",\"points\":[{\"c\",\"q_r\",\"a_r\",\"q_l\",\"a_l\"}]} in "
+      "rho "
       "units: c/rho, q/(E* rho^2), a/rho, dw/(E* rho^3); c > 0 is pressed in, q > 0 compressive.";
   c.example = "adhroll asperity --gamma 0.01 --p0 0.1 --c=-0.017,-0.015,0,0.05";
   c.add_flags = [](CLI::App& s) {
     add_material_flags(s);
-    add_value(s, "c", "C1[,C2,...]", "penetrations c/rho, comma-separated, each <= 10 (write a list that starts with "
-                                      "'-' as --c -0.015,0 or --c=-0.015,0)", true);
+    add_value(s, "c", "C1[,C2,...]",
+              "penetrations c/rho, comma-separated, each <= 10 (write a list that starts with "
+              "'-' as --c -0.015,0 or --c=-0.015,0)",
+              true);
     add_source_flags(s);
   };
   c.run = [](const Args& a) {
@@ -107,15 +122,17 @@ CylinderMode cylinder_mode(const Args& a) {
   m.gaussian = heights == "gaussian";
   m.average = a.on("phase-average");
   m.sigma = a.has("sigma-over-R");
-  if (m.gaussian && !m.sigma) usage_error(a.command(), "--heights gaussian needs --sigma-over-R S (the heights' r.m.s. over R, > 0)");
+  if (m.gaussian && !m.sigma)
+    usage_error(a.command(), "--heights gaussian needs --sigma-over-R S (the heights' r.m.s. over R, > 0)");
   if (a.on("paper-gaussian") && !m.sigma) usage_error(a.command(), "--paper-gaussian needs --sigma-over-R");
   if (m.average && a.has("phase"))
     usage_error(a.command(), "--phase " + a.get("phase") +
                                  " cannot be combined with --phase-average, which averages over every phase in [0, 1): "
                                  "pass one of them");
   if (a.on("profile") && (m.gaussian || m.average))
-    usage_error(a.command(), "--profile lists single-level asperities at one phase: it is meaningless with "
-                             "--heights gaussian or --phase-average");
+    usage_error(a.command(),
+                "--profile lists single-level asperities at one phase: it is meaningless with "
+                "--heights gaussian or --phase-average");
   if (m.sigma) {
     m.heights.sigma_over_R = a.number("sigma-over-R");
     m.heights.n1 = a.on("paper-gaussian") ? GaussianN1::paper : GaussianN1::shifted_by_c_r;
@@ -139,20 +156,27 @@ Json cylinder_state(const BasicCylinder<Model>& cyl, double c, const Args& a, co
   const double M = m.sigma ? cyl.moment_over_EstarR3(c, m.heights) : cyl.moment_over_EstarR3(c);
   Json j;
   if (m.gaussian || m.average) {  // the counts are real numbers
-    const MeanCylinderState st = m.average ? (m.gaussian ? cyl.phase_average(c, m.heights) : cyl.phase_average(c))
-                                           : cyl.state(c, m.heights);
-    j = Json{{"c", c}, {"P", st.load_over_EstarR2}, {"N_r", st.N_r}, {"N_l", st.N_l}, {"S_r", st.real_area_over_R2},
-             {"S_n", st.nominal_area_over_R2}, {"M", M}};
+    const MeanCylinderState st =
+        m.average ? (m.gaussian ? cyl.phase_average(c, m.heights) : cyl.phase_average(c)) : cyl.state(c, m.heights);
+    j = Json{{"c", c},        {"P", st.load_over_EstarR2},   {"N_r", st.N_r},
+             {"N_l", st.N_l}, {"S_r", st.real_area_over_R2}, {"S_n", st.nominal_area_over_R2},
+             {"M", M}};
   } else {
     const CylinderState st = cyl.state(c);
-    j = Json{{"c", c}, {"P", st.load_over_EstarR2}, {"N_r", st.N_r}, {"N_l", st.N_l}, {"S_r", st.real_area_over_R2},
-             {"S_n", st.nominal_area_over_R2}, {"M", M}};
+    j = Json{{"c", c},        {"P", st.load_over_EstarR2},   {"N_r", st.N_r},
+             {"N_l", st.N_l}, {"S_r", st.real_area_over_R2}, {"S_n", st.nominal_area_over_R2},
+             {"M", M}};
   }
   if (a.on("profile")) {
     Json& list = j["asperities"] = Json::array();
     for (const ProfilePoint& p : cyl.profile(c))
-      list.push_back(Json{{"x", p.x_over_R}, {"c", p.c_over_R}, {"q", p.q_over_EstarR2}, {"a", p.a_over_R},
-                          {"branch", p.side == Side::right ? "approach" : p.side == Side::left ? "withdrawal" : "center"},
+      list.push_back(Json{{"x", p.x_over_R},
+                          {"c", p.c_over_R},
+                          {"q", p.q_over_EstarR2},
+                          {"a", p.a_over_R},
+                          {"branch", p.side == Side::right  ? "approach"
+                                     : p.side == Side::left ? "withdrawal"
+                                                            : "center"},
                           {"state", to_string(p.branch)}});
   }
   j["warnings"] = messages(cylinder_warnings(cyl, c, m));
@@ -183,14 +207,20 @@ std::string cylinder_json(const Model& model, const Args& a) {
     solutions.push_back(cylinder_state(cyl, c, a, m));
     for (const Warning& w : cylinder_warnings(cyl, c, m)) {
       const auto same = std::find_if(worst.begin(), worst.end(), [&](const Warning& x) { return x.kind == w.kind; });
-      if (same == worst.end()) worst.push_back(w);
-      else if (w.value > same->value) *same = w;
+      if (same == worst.end())
+        worst.push_back(w);
+      else if (w.value > same->value)
+        *same = w;
     }
   }
   for (const LoadGap& gp : sol.gaps)
-    gaps.push_back(Json{{"c", gp.c_over_R}, {"P_below", gp.load_below_over_EstarR2}, {"P_above", gp.load_above_over_EstarR2}});
-  return text(Json{{"load", sol.load_over_EstarR2}, {"solutions", solutions}, {"gaps", gaps},
-                   {"zero_without_contact", sol.zero_without_contact}, {"warnings", messages(worst)}});
+    gaps.push_back(
+        Json{{"c", gp.c_over_R}, {"P_below", gp.load_below_over_EstarR2}, {"P_above", gp.load_above_over_EstarR2}});
+  return text(Json{{"load", sol.load_over_EstarR2},
+                   {"solutions", solutions},
+                   {"gaps", gaps},
+                   {"zero_without_contact", sol.zero_without_contact},
+                   {"warnings", messages(worst)}});
 }
 
 Command cylinder_command() {
@@ -202,7 +232,8 @@ Command cylinder_command() {
       "nominal contact areas and the rolling-resistance moment. With --load: every penetration that carries the load, "
       "and the jumps of P(c) over it.\n"
       "Prints {\"c\",\"P\",\"N_r\",\"N_l\",\"S_r\",\"S_n\",\"M\",\"warnings\"} with --c, and {\"load\",\"solutions\":"
-      "[{...the same...}],\"gaps\":[{\"c\",\"P_below\",\"P_above\"}],\"zero_without_contact\",\"warnings\"} with --load, in "
+      "[{...the same...}],\"gaps\":[{\"c\",\"P_below\",\"P_above\"}],\"zero_without_contact\",\"warnings\"} with "
+      "--load, in "
       "R units: c/R, P/(E* R^2), S/R^2, M/(E* R^3), per row. \"warnings\" lists each model assumption the scene "
       "stretches, with its values (empty when none): contact spots wider than half the pitch, a/rho > 0.2, "
       "|c^l|/R > 0.01. With --heights gaussian or --phase-average the counts are real numbers.";
@@ -210,24 +241,31 @@ Command cylinder_command() {
   c.add_flags = [](CLI::App& s) {
     add_material_flags(s);
     add_value(s, "rho-over-R", "X", "rho/R: the asperity radius over the cylinder radius, 0 < X < 1", true);
-    add_value(s, "N", "N", "asperities around the circumference, a whole number in [1, 1e7] (pitch l = 2 pi R/N)", true);
+    add_value(s, "N", "N", "asperities around the circumference, a whole number in [1, 1e7] (pitch l = 2 pi R/N)",
+              true);
     add_value(s, "c", "C", "the cylinder's penetration c/R (give exactly one of --c and --load)");
     add_value(s, "load", "P", "the load P/(E* R^2) per row: prints every c/R that carries it");
-    add_value(s, "sigma-over-R", "S", "sigma/R > 0: r.m.s. of Gaussian asperity heights. With --heights single "
-                                      "(default) only the moment M uses them; with --heights gaussian everything does");
-    add_value(s, "heights", "single|gaussian", "single (default: single-level heights): every asperity at one level, as "
-                                               "the paper computes P, S and N; "
-                                               "gaussian: P, S_r, S_n, N_r, N_l are expectations over independent "
-                                               "Gaussian heights of r.m.s. --sigma-over-R (needs it; c/R + 8 sigma/R "
-                                               "must stay in the domain)");
-    add_value(s, "phase", "F", "lattice phase 0 <= F < 1 (default 0): the asperities sit at angles (i + F) 2 pi/N "
-                               "from the bottom; 0 puts one at the bottom, as the paper does");
-    add_switch(s, "phase-average", "P, S_r, S_n, N_r, N_l averaged over the lattice phase (the continuum integral "
-                                   "over the contact arc); with --load, every c/R where the averaged P meets it");
-    add_switch(s, "paper-gaussian", "with --sigma-over-R: N1 = N Phi(c/sigma), as the paper prints it (default: "
-                                    "N Phi((c - c^r)/sigma))");
-    add_switch(s, "profile", "adds \"asperities\":[{\"x\",\"c\",\"q\",\"a\",\"branch\",\"state\"}], one per interacting "
-                             "asperity (R units)");
+    add_value(s, "sigma-over-R", "S",
+              "sigma/R > 0: r.m.s. of Gaussian asperity heights. With --heights single "
+              "(default) only the moment M uses them; with --heights gaussian everything does");
+    add_value(s, "heights", "single|gaussian",
+              "single (default: single-level heights): every asperity at one level, as "
+              "the paper computes P, S and N; "
+              "gaussian: P, S_r, S_n, N_r, N_l are expectations over independent "
+              "Gaussian heights of r.m.s. --sigma-over-R (needs it; c/R + 8 sigma/R "
+              "must stay in the domain)");
+    add_value(s, "phase", "F",
+              "lattice phase 0 <= F < 1 (default 0): the asperities sit at angles (i + F) 2 pi/N "
+              "from the bottom; 0 puts one at the bottom, as the paper does");
+    add_switch(s, "phase-average",
+               "P, S_r, S_n, N_r, N_l averaged over the lattice phase (the continuum integral "
+               "over the contact arc); with --load, every c/R where the averaged P meets it");
+    add_switch(s, "paper-gaussian",
+               "with --sigma-over-R: N1 = N Phi(c/sigma), as the paper prints it (default: "
+               "N Phi((c - c^r)/sigma))");
+    add_switch(s, "profile",
+               "adds \"asperities\":[{\"x\",\"c\",\"q\",\"a\",\"branch\",\"state\"}], one per interacting "
+               "asperity (R units)");
     add_source_flags(s);
   };
   c.run = [](const Args& a) { return with_model(a, [&](const auto& model) { return cylinder_json(model, a); }); };
@@ -241,12 +279,22 @@ std::string info_json(const Args& a) {
   const TableInfo& i = t.info();
   const TableDomain& d = t.domain();
   const auto size = [](std::size_t n) { return static_cast<long long>(n); };
-  return text(Json{{"source", i.source}, {"format", i.format}, {"format_version", i.format_version}, {"model", i.model},
-                   {"library_version", i.library_version}, {"created", i.created}, {"spec_hash", i.spec_hash},
-                   {"spec", i.spec}, {"grid", Json{{"n_gamma", size(i.n_gamma)}, {"n_p0", size(i.n_p0)}}},
+  return text(Json{{"source", i.source},
+                   {"format", i.format},
+                   {"format_version", i.format_version},
+                   {"model", i.model},
+                   {"library_version", i.library_version},
+                   {"created", i.created},
+                   {"spec_hash", i.spec_hash},
+                   {"spec", i.spec},
+                   {"grid", Json{{"n_gamma", size(i.n_gamma)}, {"n_p0", size(i.n_p0)}}},
                    {"family", Json{{"n_lambda", size(i.n_lambda)}, {"n_x", size(i.n_x)}, {"bytes", size(i.bytes)}}},
-                   {"domain", Json{{"gamma_min", d.gamma_bar_min}, {"gamma_max", d.gamma_bar_max}, {"p0_min", d.p0_bar_min},
-                                   {"p0_max", d.p0_bar_max}, {"lambda_min", d.lambda_min}, {"lambda_max", d.lambda_max},
+                   {"domain", Json{{"gamma_min", d.gamma_bar_min},
+                                   {"gamma_max", d.gamma_bar_max},
+                                   {"p0_min", d.p0_bar_min},
+                                   {"p0_max", d.p0_bar_max},
+                                   {"lambda_min", d.lambda_min},
+                                   {"lambda_max", d.lambda_max},
                                    {"c_max", d.c_max_over_rho}}}});
 }
 
@@ -267,7 +315,8 @@ Command info_command() {
 // ---- the tool: help, version, dispatch --------------------------------------------------------------------
 
 const char* const kDescription =
-    "adhroll " ADHROLL_VERSION_STRING ": the adhesive rolling resistance of a rigid rough cylinder on an elastic "
+    "adhroll " ADHROLL_VERSION_STRING
+    ": the adhesive rolling resistance of a rigid rough cylinder on an elastic "
     "half-space (Goryacheva & Makhovskaya 2007), from the exact Maugis-Dugdale asperity model or its HDF5 table.\n"
     "Every command prints one JSON object on stdout. Errors go to stderr, with exit code 1 for a usage error or "
     "bad input and 2 for a bad table file.";
@@ -365,7 +414,8 @@ struct Tool::Parser {
 
 std::vector<Command> query_commands() { return {asperity_command(), cylinder_command(), info_command()}; }
 
-Tool::Tool(std::vector<Command> commands) : commands_(std::move(commands)), parser_(std::make_unique<Parser>(commands_)) {}
+Tool::Tool(std::vector<Command> commands)
+    : commands_(std::move(commands)), parser_(std::make_unique<Parser>(commands_)) {}
 
 Tool::~Tool() = default;
 
@@ -377,6 +427,8 @@ Output Tool::run(int argc, const char* const* argv) {
   usage_error("", "no command given; commands: " + parser_->names);
 }
 
-Output run(int argc, const char* const* argv, const std::vector<Command>& commands) { return Tool(commands).run(argc, argv); }
+Output run(int argc, const char* const* argv, const std::vector<Command>& commands) {
+  return Tool(commands).run(argc, argv);
+}
 
 }  // namespace adhroll::cli

@@ -17,10 +17,10 @@ class Args;
 /// One command of the tool.
 struct Command {
   std::string name;
-  std::string summary;  ///< what it does and prints, units included (its help's first lines)
-  std::string example;  ///< one complete call (its help's last line)
-  std::function<void(CLI::App&)> add_flags;       ///< declares its flags (options.hpp)
-  std::function<std::string(const Args&)> run;    ///< its JSON; throws adhroll::Error
+  std::string summary;                          ///< what it does and prints, units included (its help's first lines)
+  std::string example;                          ///< one complete call (its help's last line)
+  std::function<void(CLI::App&)> add_flags;     ///< declares its flags (options.hpp)
+  std::function<std::string(const Args&)> run;  ///< its JSON; throws adhroll::Error
 };
 
 /// The query commands: asperity, cylinder, info. (`adhroll` itself adds figures: figures_command.hpp.)

@@ -51,8 +51,8 @@ std::vector<double> Args::numbers(const std::string& flag) const {
   std::vector<double> out;
   for (std::size_t start = 0;;) {
     const std::size_t comma = s.find(',', start);
-    out.push_back(parse_double(command_, s.substr(start, comma == std::string::npos ? std::string::npos : comma - start),
-                               "--" + flag));
+    out.push_back(parse_double(
+        command_, s.substr(start, comma == std::string::npos ? std::string::npos : comma - start), "--" + flag));
     if (comma == std::string::npos) break;
     start = comma + 1;
   }
@@ -62,7 +62,8 @@ std::vector<double> Args::numbers(const std::string& flag) const {
 long long Args::count(const std::string& flag, long long max) const {
   const double v = number(flag);
   if (!(v >= 1.0 && v <= static_cast<double>(max) && std::floor(v) == v))
-    usage_error(command_, "--" + flag + " = " + get(flag) + " must be a whole number in [1, " + std::to_string(max) + "]");
+    usage_error(command_,
+                "--" + flag + " = " + get(flag) + " must be a whole number in [1, " + std::to_string(max) + "]");
   return static_cast<long long>(v);
 }
 

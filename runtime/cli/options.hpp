@@ -26,7 +26,7 @@ class Args {
   Args(std::string command, const CLI::App& app) : command_(std::move(command)), app_(&app) {}
   const std::string& command() const { return command_; }
 
-  bool has(const std::string& flag) const;  ///< a flag with a value was given
+  bool has(const std::string& flag) const;                      ///< a flag with a value was given
   bool on(const std::string& flag) const { return has(flag); }  ///< a switch was given
   /// The flag's value; a usage error if it was not given.
   const std::string& get(const std::string& flag) const;

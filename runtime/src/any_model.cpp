@@ -19,7 +19,10 @@ AnyAsperity AnyAsperity::bind(const TableSet* table, double g, double p, Fallbac
     const std::string cxx = "(pass Fallback::exact to use the exact model)";
     const std::string own = std::string("(pass ") + hint + " to use the exact model)";
     const std::size_t at = what.find(cxx);
-    if (at == std::string::npos) what += " " + own; else what.replace(at, cxx.size(), own);
+    if (at == std::string::npos)
+      what += " " + own;
+    else
+      what.replace(at, cxx.size(), own);
     throw Error(e.kind(), what);
   }
 }
@@ -31,11 +34,21 @@ bool AnyAsperity::evaluates_exactly() const noexcept {
 const Material& AnyAsperity::material() const noexcept {
   return std::visit([](const auto& m) -> const Material& { return m.material(); }, m_);
 }
-double AnyAsperity::lambda() const noexcept { return std::visit([](const auto& m) { return m.lambda(); }, m_); }
-double AnyAsperity::c_r() const noexcept { return std::visit([](const auto& m) { return m.c_r(); }, m_); }
-double AnyAsperity::c_l() const noexcept { return std::visit([](const auto& m) { return m.c_l(); }, m_); }
-double AnyAsperity::dw() const noexcept { return std::visit([](const auto& m) { return m.dw(); }, m_); }
-double AnyAsperity::pull_off() const noexcept { return std::visit([](const auto& m) { return m.pull_off(); }, m_); }
+double AnyAsperity::lambda() const noexcept {
+  return std::visit([](const auto& m) { return m.lambda(); }, m_);
+}
+double AnyAsperity::c_r() const noexcept {
+  return std::visit([](const auto& m) { return m.c_r(); }, m_);
+}
+double AnyAsperity::c_l() const noexcept {
+  return std::visit([](const auto& m) { return m.c_l(); }, m_);
+}
+double AnyAsperity::dw() const noexcept {
+  return std::visit([](const auto& m) { return m.dw(); }, m_);
+}
+double AnyAsperity::pull_off() const noexcept {
+  return std::visit([](const auto& m) { return m.pull_off(); }, m_);
+}
 AsperityState AnyAsperity::landing() const noexcept {
   return std::visit([](const auto& m) { return m.landing(); }, m_);
 }
@@ -49,7 +62,10 @@ AsperityState AnyAsperity::withdrawal(double c) const {
 
 void AnyAsperity::evaluate(Direction d, const double* c, std::size_t n, double* q, double* a) const {
   if (const Asperity* t = std::get_if<Asperity>(&m_)) {
-    if (d == Direction::approach) t->approach(c, n, q, a); else t->withdrawal(c, n, q, a);
+    if (d == Direction::approach)
+      t->approach(c, n, q, a);
+    else
+      t->withdrawal(c, n, q, a);
     return;
   }
   // The exact model has scalar calls only: validate everything first (its messages), then evaluate.
@@ -97,8 +113,12 @@ AnyCylinder::AnyCylinder(const AnyAsperity& a, const Geometry& g) : c_(make_cyli
 const Geometry& AnyCylinder::geometry() const noexcept {
   return std::visit([](const auto& c) -> const Geometry& { return c.geometry(); }, c_);
 }
-double AnyCylinder::c_r_over_R() const noexcept { return std::visit([](const auto& c) { return c.c_r_over_R(); }, c_); }
-double AnyCylinder::c_l_over_R() const noexcept { return std::visit([](const auto& c) { return c.c_l_over_R(); }, c_); }
+double AnyCylinder::c_r_over_R() const noexcept {
+  return std::visit([](const auto& c) { return c.c_r_over_R(); }, c_);
+}
+double AnyCylinder::c_l_over_R() const noexcept {
+  return std::visit([](const auto& c) { return c.c_l_over_R(); }, c_);
+}
 double AnyCylinder::max_c_over_R() const noexcept {
   return std::visit([](const auto& c) { return c.max_c_over_R(); }, c_);
 }
@@ -128,9 +148,9 @@ LoadSolutions AnyCylinder::solve_load(double P) const {
 void AnyCylinder::check(const Averaging& m) const {
   check_sigma(m.sigma_over_R);
   if (m.phase_average && geometry().phase != 0.0)
-    fail(ErrorKind::bad_argument, "the phase average is refused on a cylinder at lattice phase = " +
-                                      format_double(geometry().phase) +
-                                      ": it averages over every phase (make the cylinder at phase 0)");
+    fail(ErrorKind::bad_argument,
+         "the phase average is refused on a cylinder at lattice phase = " + format_double(geometry().phase) +
+             ": it averages over every phase (make the cylinder at phase 0)");
 }
 
 MeanCylinderState AnyCylinder::mean_state(double c_over_R, const Averaging& m) const {
@@ -163,7 +183,8 @@ LoadSolutions AnyCylinder::solve_load(double P, const Averaging& m) const {
   return std::visit(
       [&](const auto& c) {
         const GaussianHeights h{m.sigma_over_R};
-        if (m.phase_average) return m.sigma_over_R == 0.0 ? c.solve_load_phase_average(P) : c.solve_load_phase_average(P, h);
+        if (m.phase_average)
+          return m.sigma_over_R == 0.0 ? c.solve_load_phase_average(P) : c.solve_load_phase_average(P, h);
         return m.sigma_over_R == 0.0 ? c.solve_load(P) : c.solve_load(P, h);
       },
       c_);

@@ -40,7 +40,9 @@ void Asperity::bind(const detail::CurveFamily& f, const detail::CellMap& m) {
                          curve_.contact(detail::piece_start(curve_).theta), F_, L_));
   cell_data_ = cells->data();
   n_cells_ = cells->size() / detail::kCellStride;
-  max_c_cells_ = static_cast<std::uint64_t>(detail::octave_of(std::fmax(y_top, detail::kYMin)) + 1 - detail::kOctaveLo) * detail::kCellsPerOctave;
+  max_c_cells_ =
+      static_cast<std::uint64_t>(detail::octave_of(std::fmax(y_top, detail::kYMin)) + 1 - detail::kOctaveLo) *
+      detail::kCellsPerOctave;
   cells_ = std::move(cells);
 }
 
@@ -50,7 +52,8 @@ AsperityState Asperity::landing() const noexcept {
 }
 
 void Asperity::bad_c(double c) const {
-  detail::fail(ErrorKind::bad_argument, "c/rho = " + detail::format_double(c) + " is outside the supported range (-inf, " +
+  detail::fail(ErrorKind::bad_argument, "c/rho = " + detail::format_double(c) +
+                                            " is outside the supported range (-inf, " +
                                             detail::format_double(max_c_over_rho) + "]");
 }
 
@@ -122,8 +125,8 @@ struct BatchMaterial {
 };
 enum class Second { none, area, slope };
 template <bool NoContact, Second Out>
-inline __attribute__((always_inline)) void batch_cells(const BatchMaterial& m, const double* c, std::size_t n, double* q, double* a,
-                                                       double threshold) {
+inline __attribute__((always_inline)) void batch_cells(const BatchMaterial& m, const double* c, std::size_t n,
+                                                       double* q, double* a, double threshold) {
   // Blocks of 64: the cells and positions of a block first (a loop that vectorizes), then the cells'
   // polynomials (indexed loads: one state at a time).
   constexpr std::size_t kBlock = 64;
@@ -165,7 +168,8 @@ inline __attribute__((always_inline)) void batch_cells(const BatchMaterial& m, c
           const double b = m.beta_star + r;
           qi = m.p_no_contact * b * b * m.F;
           // GM2007 (2.10): q = p b^2 F, b = beta* + r, r = sqrt(2 (delta - delta_l)): dq/d delta = 2 p b F/r.
-          ai = Out == Second::slope ? (c[i] * m.inv_D > m.delta_l ? 2.0 * m.p_no_contact * b * m.F / r * m.inv_D : 0.0) : 0.0;
+          ai = Out == Second::slope ? (c[i] * m.inv_D > m.delta_l ? 2.0 * m.p_no_contact * b * m.F / r * m.inv_D : 0.0)
+                                    : 0.0;
         }
       }
       const bool on = c[i] >= threshold;

@@ -74,7 +74,9 @@ int guard(const char* function, Body&& body) noexcept {
 // The checks build their messages only when they fail: a successful call allocates nothing for them.
 template <class T>
 void require_handle(const T* p, const char* name) {
-  if (!p) fail(ErrorKind::bad_argument, std::string(name) + " is NULL: pass a handle made by its adhroll_*_new/open/bind call");
+  if (!p)
+    fail(ErrorKind::bad_argument,
+         std::string(name) + " is NULL: pass a handle made by its adhroll_*_new/open/bind call");
 }
 
 void require_out(const void* p, const char* name) {
@@ -84,8 +86,8 @@ void require_out(const void* p, const char* name) {
 adhroll::Direction direction_of(int branch) {
   if (branch == ADHROLL_APPROACH) return adhroll::Direction::approach;
   if (branch == ADHROLL_WITHDRAWAL) return adhroll::Direction::withdrawal;
-  fail(ErrorKind::bad_argument, "branch = " + std::to_string(branch) +
-                                    " is invalid: it must be ADHROLL_APPROACH (0) or ADHROLL_WITHDRAWAL (1)");
+  fail(ErrorKind::bad_argument,
+       "branch = " + std::to_string(branch) + " is invalid: it must be ADHROLL_APPROACH (0) or ADHROLL_WITHDRAWAL (1)");
 }
 
 template <class T>
@@ -96,7 +98,8 @@ void put(T* out, T v) noexcept {
 /// The C API's phase_average flag: 0 or 1.
 bool phase_average_of(int phase_average) {
   if (phase_average != 0 && phase_average != 1)
-    fail(ErrorKind::bad_argument, "phase_average = " + std::to_string(phase_average) + " is invalid: it must be 0 or 1");
+    fail(ErrorKind::bad_argument,
+         "phase_average = " + std::to_string(phase_average) + " is invalid: it must be 0 or 1");
   return phase_average == 1;
 }
 
@@ -138,11 +141,11 @@ int adhroll_asperity_bind(const adhroll_table* t, double gamma_over_p0rho, doubl
   return guard("adhroll_asperity_bind", [&] {
     require_out(out, "out");
     if (exact_fallback != 0 && exact_fallback != 1)
-      fail(ErrorKind::bad_argument, "exact_fallback = " + std::to_string(exact_fallback) + " is invalid: it must be 0 or 1");
+      fail(ErrorKind::bad_argument,
+           "exact_fallback = " + std::to_string(exact_fallback) + " is invalid: it must be 0 or 1");
     const adhroll::Fallback fb = exact_fallback ? adhroll::Fallback::exact : adhroll::Fallback::none;
-    *out = new adhroll_asperity{
-        adhroll::detail::AnyAsperity::bind(t ? &t->table : nullptr, gamma_over_p0rho, p0_over_Estar, fb,
-                                                          "exact_fallback = 1")};
+    *out = new adhroll_asperity{adhroll::detail::AnyAsperity::bind(t ? &t->table : nullptr, gamma_over_p0rho,
+                                                                   p0_over_Estar, fb, "exact_fallback = 1")};
   });
 }
 

@@ -29,7 +29,7 @@ AsperityState step_impl(const Model& m, ContactHistory& h, double c) {
   }
   if (attached(h)) {
     if (c >= m.c_l()) return m.withdrawal(c);  // the hysteresis band [c^l, c^r): still attached
-    h.attached = 0.0;                           // jump-out below c^l: one loop completed
+    h.attached = 0.0;                          // jump-out below c^l: one loop completed
     h.detachments += 1.0;
   }
   AsperityState none;

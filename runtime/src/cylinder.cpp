@@ -11,14 +11,14 @@ namespace adhroll {
 
 void validate(const Geometry& g) {
   if (!(std::isfinite(g.rho_over_R) && g.rho_over_R > 0.0 && g.rho_over_R < 1.0))
-    detail::fail(ErrorKind::bad_argument, "rho/R = " + detail::format_double(g.rho_over_R) +
-                                              " is outside the valid range (0, 1)");
+    detail::fail(ErrorKind::bad_argument,
+                 "rho/R = " + detail::format_double(g.rho_over_R) + " is outside the valid range (0, 1)");
   if (!(g.N >= 1 && g.N <= Geometry::max_N))
     detail::fail(ErrorKind::bad_argument, "N = " + std::to_string(g.N) + " is outside the valid range [1, " +
                                               std::to_string(Geometry::max_N) + "]");
   if (!(std::isfinite(g.phase) && g.phase >= 0.0 && g.phase < 1.0))
-    detail::fail(ErrorKind::bad_argument, "lattice phase = " + detail::format_double(g.phase) +
-                                              " is outside the valid range [0, 1)");
+    detail::fail(ErrorKind::bad_argument,
+                 "lattice phase = " + detail::format_double(g.phase) + " is outside the valid range [0, 1)");
 }
 
 const char* to_string(Side s) noexcept {
@@ -51,11 +51,16 @@ NormalRule make_normal_rule(int n) {
   std::vector<double> t(static_cast<std::size_t>(n)), w(static_cast<std::size_t>(n));
   double z = 0;
   for (int i = 0; i < (n + 1) / 2; ++i) {
-    if (i == 0) z = std::sqrt(2.0 * n + 1) - 1.85575 * std::pow(2.0 * n + 1, -0.16667);
-    else if (i == 1) z -= 1.14 * std::pow(static_cast<double>(n), 0.426) / z;
-    else if (i == 2) z = 1.86 * z - 0.86 * t[0];
-    else if (i == 3) z = 1.91 * z - 0.91 * t[1];
-    else z = 2.0 * z - t[static_cast<std::size_t>(i - 2)];
+    if (i == 0)
+      z = std::sqrt(2.0 * n + 1) - 1.85575 * std::pow(2.0 * n + 1, -0.16667);
+    else if (i == 1)
+      z -= 1.14 * std::pow(static_cast<double>(n), 0.426) / z;
+    else if (i == 2)
+      z = 1.86 * z - 0.86 * t[0];
+    else if (i == 3)
+      z = 1.91 * z - 0.91 * t[1];
+    else
+      z = 2.0 * z - t[static_cast<std::size_t>(i - 2)];
     double pp = 0;
     for (int it = 0; it < 100; ++it) {
       double p1 = pim4, p2 = 0;

@@ -3,8 +3,8 @@
 #include <cstddef>
 #include <mutex>
 
-#include "adhroll/table.hpp"
 #include "adhroll/detail/check.hpp"
+#include "adhroll/table.hpp"
 
 extern "C" {
 extern const unsigned char adhroll_default_table_begin[];
@@ -18,7 +18,8 @@ TableSet TableSet::embedded() {
   static const TableSet table = [] {
     const std::size_t n = static_cast<std::size_t>(adhroll_default_table_end - adhroll_default_table_begin);
     if (n == 0)
-      detail::fail(ErrorKind::bad_table, "embedded:default: this build embeds no table (tables/default.h5 was missing at configure time)");
+      detail::fail(ErrorKind::bad_table,
+                   "embedded:default: this build embeds no table (tables/default.h5 was missing at configure time)");
     return TableSet::from_image(adhroll_default_table_begin, n, "embedded:default");
   }();
   return table;

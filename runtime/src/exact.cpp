@@ -1,4 +1,5 @@
-// The exact Maugis-Dugdale curve. Every formula cites GM2007 (as corrected in docs/model.md), docs/model.md or Maugis (1992).
+// The exact Maugis-Dugdale curve. Every formula cites GM2007 (as corrected in docs/model.md), docs/model.md or Maugis
+// (1992).
 #include "adhroll/exact.hpp"
 
 #include <boost/math/constants/constants.hpp>
@@ -191,8 +192,8 @@ MaugisCurve::MaugisCurve(double lambda) : lambda_(lambda) {
       return p.P * p.ddelta;
     };
     double err = 0.0;
-    const double quad = boost::math::quadrature::gauss_kronrod<double, 31>::integrate(
-        f, landing_.param, t_top, 10, 1e-13, &err);
+    const double quad =
+        boost::math::quadrature::gauss_kronrod<double, 31>::integrate(f, landing_.param, t_top, 10, 1e-13, &err);
     dw_ = nc + quad;
   }
 }
@@ -214,7 +215,8 @@ double MaugisCurve::solve_contact_from(double delta, double theta_hi, double del
   while (plo.delta <= delta) {
     lo *= 0.25;
     plo = contact(lo);
-    if (lo < 1e-100) detail::fail(ErrorKind::internal, "contact solve: no bracket for delta = " + detail::format_double(delta));
+    if (lo < 1e-100)
+      detail::fail(ErrorKind::internal, "contact solve: no bracket for delta = " + detail::format_double(delta));
   }
   return detail::bracketed_newton(
       [this, delta](double t) {
@@ -269,15 +271,13 @@ ExactAsperity::ExactAsperity(const Material& m) : material_(m), curve_(m.lambda(
 
 AsperityState ExactAsperity::to_rho_units(const MaugisPoint& p) const noexcept {
   const MaugisScales& s = material_.scales();
-  return AsperityState{p.delta * s.D_over_rho, p.P * s.F_over_Estar_rho2, p.A * s.L_over_rho,
-                       p.B * s.L_over_rho, p.branch};
+  return AsperityState{p.delta * s.D_over_rho, p.P * s.F_over_Estar_rho2, p.A * s.L_over_rho, p.B * s.L_over_rho,
+                       p.branch};
 }
 
 double ExactAsperity::c_r() const noexcept { return -material_.gamma_bar(); }
 double ExactAsperity::c_l() const noexcept { return curve_.delta_l() * material_.scales().D_over_rho; }
-double ExactAsperity::c_contact() const noexcept {
-  return curve_.delta_contact() * material_.scales().D_over_rho;
-}
+double ExactAsperity::c_contact() const noexcept { return curve_.delta_contact() * material_.scales().D_over_rho; }
 double ExactAsperity::dw() const noexcept { return curve_.dw() * material_.scales().energy_over_Estar_rho3(); }
 double ExactAsperity::pull_off() const noexcept { return curve_.pull_off() * material_.scales().F_over_Estar_rho2; }
 AsperityState ExactAsperity::landing() const noexcept {

@@ -49,7 +49,8 @@ void interpolate_monomial(int n, const double* t, const double* f, double* mono)
 
 double fold_floor(const MaugisPoint& p, double delta_s) {
   const double ulps = 8.0 * (std::nextafter(std::fabs(delta_s), HUGE_VAL) - std::fabs(delta_s));
-  const double dP = std::fabs(p.dP / p.ddelta) / std::max(std::fabs(p.P), 1.0), dA = std::fabs(p.dA / p.ddelta) / std::max(p.A, 1.0);
+  const double dP = std::fabs(p.dP / p.ddelta) / std::max(std::fabs(p.P), 1.0),
+               dA = std::fabs(p.dA / p.ddelta) / std::max(p.A, 1.0);
   return ulps * std::max(dP, dA);
 }
 
@@ -82,7 +83,8 @@ inline __attribute__((always_inline)) LambdaPos pos_impl(const CurveFamily& f, d
 constexpr double kInvDenominator[kLambdaStencil] = {-1.0 / 5040, 1.0 / 720, -1.0 / 240, 1.0 / 144,
                                                     -1.0 / 144,  1.0 / 240, -1.0 / 720, 1.0 / 5040};
 
-inline __attribute__((always_inline)) LambdaStencil stencil_impl(const CurveFamily& f, const LambdaPos& pos, bool fold_on_no_contact) {
+inline __attribute__((always_inline)) LambdaStencil stencil_impl(const CurveFamily& f, const LambdaPos& pos,
+                                                                 bool fold_on_no_contact) {
   const LambdaSide& side = fold_on_no_contact ? f.below : f.above;
   const double s = pos.s;
   LambdaStencil st;
@@ -145,7 +147,8 @@ CellMap make_cell_map(int degree) {
     for (int k = 0; k < n; ++k) {
       for (int j = 0; j < kCellCoeffs; ++j) f[j] = std::pow(-1.0 + (2.0 * cell + 1.0 + tc[j]) / 8.0, k);
       interpolate_monomial(kCellCoeffs, tc, f, c);
-      for (int j = 0; j < kCellCoeffs; ++j) m.columns[static_cast<std::size_t>(k * rows + cell * kCellCoeffs + j)] = c[j];
+      for (int j = 0; j < kCellCoeffs; ++j)
+        m.columns[static_cast<std::size_t>(k * rows + cell * kCellCoeffs + j)] = c[j];
     }
   return m;
 }
@@ -170,8 +173,9 @@ inline __attribute__((always_inline)) void convert(const double* columns, const 
 // function into its 8 cells. Multiversioned: the loops vectorize for AVX2/AVX-512 (the multiply-adds
 // contract into fused ones there, the same in both clones).
 template <int N>
-inline __attribute__((always_inline)) void bind_octaves_n(const CurveFamily& f, const CellMap& m, const LambdaStencil& st,
-                                                         int octave_top, const double* scale, const double* start, double* out) {
+inline __attribute__((always_inline)) void bind_octaves_n(const CurveFamily& f, const CellMap& m,
+                                                          const LambdaStencil& st, int octave_top, const double* scale,
+                                                          const double* start, double* out) {
   constexpr int stride = kFunctions * N;
   double v[stride], r[kRows];
   for (int e = kOctaveLo; e < octave_top; ++e) {
@@ -188,16 +192,19 @@ inline __attribute__((always_inline)) void bind_octaves_n(const CurveFamily& f, 
       convert<N>(m.columns.data(), v + fn * N, r);
       for (int cell = 0; cell < kCellsPerOctave; ++cell)
         for (int j = 0; j < kCellCoeffs; ++j) cells[cell * kCellStride + 2 * j + fn] = r[cell * kCellCoeffs + j];
-      for (int cell = 0; cell < kCellsPerOctave; ++cell) cells[cell * kCellStride + fn] += start[fn] * scale[fn];  // the exact piece start
+      for (int cell = 0; cell < kCellsPerOctave; ++cell)
+        cells[cell * kCellStride + fn] += start[fn] * scale[fn];  // the exact piece start
     }
   }
 }
 
 // The table's degree picks the unrolled instance (the loader accepts degrees 4 .. kMaxOctaveDegree).
 template <int... N>
-inline __attribute__((always_inline)) void bind_dispatch(const CurveFamily& f, const CellMap& m, const LambdaStencil& st, int octave_top,
-                                                        const double* scale, const double* start, double* out) {
-  const bool found = ((f.degree + 1 == N ? (bind_octaves_n<N>(f, m, st, octave_top, scale, start, out), true) : false) || ...);
+inline __attribute__((always_inline)) void bind_dispatch(const CurveFamily& f, const CellMap& m,
+                                                         const LambdaStencil& st, int octave_top, const double* scale,
+                                                         const double* start, double* out) {
+  const bool found =
+      ((f.degree + 1 == N ? (bind_octaves_n<N>(f, m, st, octave_top, scale, start, out), true) : false) || ...);
   if (!found) fail(ErrorKind::internal, "octave degree " + std::to_string(f.degree) + " has no binding instance");
 }
 
@@ -232,7 +239,8 @@ inline __attribute__((always_inline)) void horner(const double* c, std::size_t s
 // t^K for a power of two K, by squaring (a double, or Lanes of them).
 template <int K, class T>
 inline __attribute__((always_inline)) T power2(T t) {
-  if constexpr (K == 1) return t;
+  if constexpr (K == 1)
+    return t;
   else {
     const T h = power2<K / 2>(t);
     return h * h;
@@ -248,8 +256,10 @@ constexpr int lower_power_of_two(int n) {
 // one-off evaluations; the bound cells, evaluated in bulk, use Horner).
 template <int N>
 inline __attribute__((always_inline)) double estrin(const double* c, double t) {
-  if constexpr (N == 1) return c[0];
-  else if constexpr (N == 2) return c[0] + c[1] * t;
+  if constexpr (N == 1)
+    return c[0];
+  else if constexpr (N == 2)
+    return c[0] + c[1] * t;
   else {
     constexpr int K = lower_power_of_two(N);
     return estrin<K>(c, t) + power2<K>(t) * estrin<N - K>(c + K, t);
@@ -282,13 +292,15 @@ __attribute__((noinline)) double no_contact_fold(double lambda, double beta_star
   return 0.5 * beta_star * beta_star - beta_star * beta_star - 2.0 / (pi * lambda);
 }
 
-inline __attribute__((always_inline)) CurveStart curve_start_impl(const CurveFamily& f, double lambda, const LambdaPos& pos) {
+inline __attribute__((always_inline)) CurveStart curve_start_impl(const CurveFamily& f, double lambda,
+                                                                  const LambdaPos& pos) {
   using boost::math::double_constants::pi;
   CurveStart r;
   r.beta_star = 8.0 * lambda / (3.0 * pi);
   double beta0, onset[3];
   if (pos.s > 1e-12 && lambda > f.lambda_1) {
-    r.no_contact_piece = false;  // clearly above lambda_1 (MaugisCurve's beta* < beta0 can only differ within rounding of it)
+    r.no_contact_piece =
+        false;  // clearly above lambda_1 (MaugisCurve's beta* < beta0 can only differ within rounding of it)
   } else {
     onset_at(lambda, beta0, onset);
     r.no_contact_piece = r.beta_star < beta0;
@@ -325,7 +337,9 @@ inline double larger(double a, double b) noexcept { return a > b ? a : b; }
 
 }  // namespace
 
-CurveStart curve_start(const CurveFamily& f, double lambda, const LambdaPos& pos) { return curve_start_impl(f, lambda, pos); }
+CurveStart curve_start(const CurveFamily& f, double lambda, const LambdaPos& pos) {
+  return curve_start_impl(f, lambda, pos);
+}
 
 namespace {
 
@@ -357,7 +371,8 @@ inline __attribute__((always_inline)) double table_exp(const UnboundLayout& u, d
   const std::int64_t k = static_cast<std::int64_t>(bits_of(shifted) - bits_of(shift));
   const double r = (x - kd * (kLn2Hi / 64)) - kd * (kLn2Lo / 64), r2 = r * r, r4 = r2 * r2;
   const double expm1_r = (r + r2 * (0.5 + r * (1.0 / 6))) + r4 * ((1.0 / 24 + r * (1.0 / 120)) + r2 * (1.0 / 720));
-  const double scale = double_of(bits_of(u.exp2_j[static_cast<std::size_t>(k & 63)]) + (static_cast<std::uint64_t>(k >> 6) << 52));
+  const double scale =
+      double_of(bits_of(u.exp2_j[static_cast<std::size_t>(k & 63)]) + (static_cast<std::uint64_t>(k >> 6) << 52));
   return scale + scale * expm1_r;
 }
 
@@ -425,15 +440,18 @@ inline __attribute__((always_inline)) LaneStencil lane_stencil(const CurveFamily
   const Lanes before = scan_up(__builtin_shufflevector(d, kOnes, 8, 0, 1, 2, 3, 4, 5, 6));
   const Lanes after = scan_down(__builtin_shufflevector(d, kOnes, 1, 2, 3, 4, 5, 6, 7, 8));
   ls.w = before * after * (below ? inv_down : inv_up);
-  ls.p0 = below ? f.below.count - static_cast<std::size_t>(k) - kLambdaStencil : side.first + static_cast<std::size_t>(k);
+  ls.p0 =
+      below ? f.below.count - static_cast<std::size_t>(k) - kLambdaStencil : side.first + static_cast<std::size_t>(k);
   return ls;
 }
 
 // The 8 polynomials sum_k c[k stride + l] t^k (l < 8, N terms) side by side, by Estrin's scheme (as estrin below).
 template <int N>
 inline __attribute__((always_inline)) Lanes estrin_lanes(const double* c, std::size_t stride, Lanes t) {
-  if constexpr (N == 1) return load_lanes(c);
-  else if constexpr (N == 2) return load_lanes(c) + load_lanes(c + stride) * t;
+  if constexpr (N == 1)
+    return load_lanes(c);
+  else if constexpr (N == 2)
+    return load_lanes(c) + load_lanes(c + stride) * t;
   else {
     constexpr int K = lower_power_of_two(N);
     return estrin_lanes<K>(c, stride, t) + power2<K>(t) * estrin_lanes<N - K>(c + K * stride, stride, t);
@@ -441,12 +459,13 @@ inline __attribute__((always_inline)) Lanes estrin_lanes(const double* c, std::s
 }
 // sum_l w_l P_l(t) and sum_l w_l A_l(t): the stencil's weighted sum of its nodes' P and A at t.
 template <int N>
-inline __attribute__((always_inline)) void stencil_sum(const double* P, const double* A, std::size_t stride, const LaneStencil& ls,
-                                                       double t, double* out) {
+inline __attribute__((always_inline)) void stencil_sum(const double* P, const double* A, std::size_t stride,
+                                                       const LaneStencil& ls, double t, double* out) {
   const Lanes tt = {t, t, t, t, t, t, t, t};
   const Lanes p = estrin_lanes<N>(P, stride, tt) * ls.w, a = estrin_lanes<N>(A, stride, tt) * ls.w;
   // Both sums at once, halving the lanes three times: p's in lanes 0-3, a's in 4-7, then pairs, then one each.
-  const Lanes h = __builtin_shufflevector(p, a, 0, 1, 2, 3, 8, 9, 10, 11) + __builtin_shufflevector(p, a, 4, 5, 6, 7, 12, 13, 14, 15);
+  const Lanes h = __builtin_shufflevector(p, a, 0, 1, 2, 3, 8, 9, 10, 11) +
+                  __builtin_shufflevector(p, a, 4, 5, 6, 7, 12, 13, 14, 15);
   const Lanes q = h + __builtin_shufflevector(h, h, 2, 3, 0, 1, 6, 7, 4, 5);
   const Lanes r = q + __builtin_shufflevector(q, q, 1, 0, 3, 2, 5, 4, 7, 6);
   out[0] = r[0];
@@ -465,7 +484,8 @@ inline LaneStencil lane_stencil(const CurveFamily& f, const LambdaPos& pos, bool
   return ls;
 }
 template <int N>
-inline void stencil_sum(const double* P, const double* A, std::size_t stride, const LaneStencil& ls, double t, double* out) {
+inline void stencil_sum(const double* P, const double* A, std::size_t stride, const LaneStencil& ls, double t,
+                        double* out) {
   out[0] = out[1] = 0.0;
   for (std::size_t l = 0; l < kLambdaStencil; ++l) {
     double p = P[(N - 1) * stride + l], a = A[(N - 1) * stride + l];
@@ -482,7 +502,7 @@ inline void stencil_sum(const double* P, const double* A, std::size_t stride, co
 // The unbound state for octave polynomials of N = degree + 1 terms (unrolled, as binding is).
 template <int N>
 inline __attribute__((always_inline)) bool unbound_n(const CurveFamily& f, double g, double p, double c, bool approach,
-                                                    AsperityState& out) {
+                                                     AsperityState& out) {
   // The Maugis scales (docs/model.md §2): lambda^3 = 9 p0^2/(2 pi g) and lambda L = 3 p0/2; D = L^2, F = pi w with
   // w = g p0 (rho units). ln(lambda/lambda_1) from rho = (lambda/lambda_1)^3, lambda and 1/lambda from its
   // exponentials (independent: a short chain), 1/(1.5 p0) off the chain.
@@ -522,8 +542,8 @@ inline __attribute__((always_inline)) bool unbound_n(const CurveFamily& f, doubl
 }
 
 template <int... N>
-inline __attribute__((always_inline)) bool unbound_dispatch(const CurveFamily& f, double g, double p, double c, bool approach,
-                                                           AsperityState& out) {
+inline __attribute__((always_inline)) bool unbound_dispatch(const CurveFamily& f, double g, double p, double c,
+                                                            bool approach, AsperityState& out) {
   bool ok = false;
   const bool found = ((f.degree + 1 == N ? (ok = unbound_n<N>(f, g, p, c, approach, out), true) : false) || ...);
   if (!found) fail(ErrorKind::internal, "octave degree " + std::to_string(f.degree) + " has no query instance");
@@ -533,7 +553,8 @@ inline __attribute__((always_inline)) bool unbound_dispatch(const CurveFamily& f
 }  // namespace
 
 // Multiversioned (not a template: Clang does not clone those).
-ADHROLL_HOT_CLONES bool unbound_state(const CurveFamily& f, double g, double p, double c, bool approach, AsperityState& out) {
+ADHROLL_HOT_CLONES bool unbound_state(const CurveFamily& f, double g, double p, double c, bool approach,
+                                      AsperityState& out) {
   return unbound_dispatch<5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19, 20, 21>(f, g, p, c, approach, out);
 }
 
@@ -558,7 +579,8 @@ void prepare_unbound(CurveFamily& f) {
     u.inv_c[j] = static_cast<double>(1.0L / (1.0L + (static_cast<long double>(j) + 0.5L) / 128.0L));
     u.log_c[j] = static_cast<double>(-std::log(static_cast<long double>(u.inv_c[j])));
   }
-  for (std::size_t j = 0; j < u.exp2_j.size(); ++j) u.exp2_j[j] = static_cast<double>(std::exp2(static_cast<long double>(j) / 64.0L));
+  for (std::size_t j = 0; j < u.exp2_j.size(); ++j)
+    u.exp2_j[j] = static_cast<double>(std::exp2(static_cast<long double>(j) / 64.0L));
 }
 
 PieceStart piece_start(const MaugisCurve& c) {
@@ -590,7 +612,9 @@ class ParametricStart {
     for (int k = 0; k < 60; ++k) {
       const double step = (y(u) - target) / g(u);
       u -= step;
-      if (!(u > 0)) fail(ErrorKind::internal, "lambda = " + format_double(c_.lambda()) + ": the curve's start cannot be followed near y = " + format_double(target));
+      if (!(u > 0))
+        fail(ErrorKind::internal, "lambda = " + format_double(c_.lambda()) +
+                                      ": the curve's start cannot be followed near y = " + format_double(target));
       if (std::fabs(step) <= 1e-15 * u) break;
     }
     return u;
@@ -598,7 +622,8 @@ class ParametricStart {
   /// An upper bound of u at y = target from the local form g(v) ~ 2 a2 v + 3 a3 v^2 (a2 >= 0, a3 > 0).
   double first_guess(double target) const {
     const double v1 = 1e-4, v2 = 2e-4, g1 = g(v1), g2 = g(v2);
-    const double a3 = std::max((g2 / v2 - g1 / v1) / (3.0 * (v2 - v1)), 1e-3), a2 = std::max(0.5 * (g1 / v1 - 3.0 * a3 * v1), 0.0);
+    const double a3 = std::max((g2 / v2 - g1 / v1) / (3.0 * (v2 - v1)), 1e-3),
+                 a2 = std::max(0.5 * (g1 / v1 - 3.0 * a3 * v1), 0.0);
     const double u_sqrt = a2 > 0 ? std::sqrt(target / a2) : HUGE_VAL;
     return 2.0 * std::min(u_sqrt, std::cbrt(target / a3));
   }

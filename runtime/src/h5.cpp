@@ -223,9 +223,11 @@ void File::write_dataset(const std::string& name, const std::vector<hsize_t>& di
   // Contiguous and unfiltered, so that reading is a copy; integrity comes from the xxh3_64 attribute
   // (XXH3 checks ~20 GB/s where HDF5's Fletcher-32 filter checked ~100-600 MB/s).
   Handle space(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr), H5Sclose);
-  Handle ds(H5Dcreate2(file_.get(), name.c_str(), file_type, space.get(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Dclose);
+  Handle ds(H5Dcreate2(file_.get(), name.c_str(), file_type, space.get(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+            H5Dclose);
   if (space.get() < 0 || ds.get() < 0) fail("cannot create dataset '" + name + "'");
-  if (H5Dwrite(ds.get(), mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) < 0) fail("cannot write dataset '" + name + "'");
+  if (H5Dwrite(ds.get(), mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) < 0)
+    fail("cannot write dataset '" + name + "'");
   write_string_attr(name, detail::schema::attr_units, units);
   write_string_attr(name, detail::schema::attr_meaning, meaning);
   write_string_attr(name, detail::schema::attr_checksum, detail::xxh3_64_hex(data, bytes));
@@ -257,21 +259,24 @@ void File::write_string_attr(const std::string& object, const std::string& attr,
   Handle space(H5Screate(H5S_SCALAR), H5Sclose);
   Handle a(H5Acreate2(obj.get(), attr.c_str(), type.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose);
   const std::string v = value.empty() ? std::string(1, '\0') : value;
-  if (a.get() < 0 || H5Awrite(a.get(), type.get(), v.data()) < 0) fail("cannot write attribute '" + attr + "' on '" + object + "'");
+  if (a.get() < 0 || H5Awrite(a.get(), type.get(), v.data()) < 0)
+    fail("cannot write attribute '" + attr + "' on '" + object + "'");
 }
 
 void File::write_int_attr(const std::string& object, const std::string& attr, long long value) {
   Handle obj = open_object(object);
   Handle space(H5Screate(H5S_SCALAR), H5Sclose);
   Handle a(H5Acreate2(obj.get(), attr.c_str(), H5T_STD_I64LE, space.get(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose);
-  if (a.get() < 0 || H5Awrite(a.get(), H5T_NATIVE_LLONG, &value) < 0) fail("cannot write attribute '" + attr + "' on '" + object + "'");
+  if (a.get() < 0 || H5Awrite(a.get(), H5T_NATIVE_LLONG, &value) < 0)
+    fail("cannot write attribute '" + attr + "' on '" + object + "'");
 }
 
 void File::write_double_attr(const std::string& object, const std::string& attr, double value) {
   Handle obj = open_object(object);
   Handle space(H5Screate(H5S_SCALAR), H5Sclose);
   Handle a(H5Acreate2(obj.get(), attr.c_str(), H5T_IEEE_F64LE, space.get(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose);
-  if (a.get() < 0 || H5Awrite(a.get(), H5T_NATIVE_DOUBLE, &value) < 0) fail("cannot write attribute '" + attr + "' on '" + object + "'");
+  if (a.get() < 0 || H5Awrite(a.get(), H5T_NATIVE_DOUBLE, &value) < 0)
+    fail("cannot write attribute '" + attr + "' on '" + object + "'");
 }
 
 void File::flush() {

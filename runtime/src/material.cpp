@@ -26,8 +26,8 @@ Material::Material(double g, double p) : gamma_bar_(g), p0_bar_(p) {
   const double L = std::cbrt(pi * w / K);  // Maugis 1992: L = (pi w rho^2/K)^(1/3)
   scales_ = MaugisScales{maugis_lambda(g, p), L, L * L, pi * w};
   if (!(std::isfinite(scales_.lambda) && scales_.lambda > 0.0 && L > 0.0 && std::isfinite(L)))
-    detail::fail(ErrorKind::bad_argument, "gamma/(p0 rho) = " + detail::format_double(g) + ", p0/E* = " +
-                                              detail::format_double(p) +
+    detail::fail(ErrorKind::bad_argument, "gamma/(p0 rho) = " + detail::format_double(g) +
+                                              ", p0/E* = " + detail::format_double(p) +
                                               " give a Maugis lambda or length scale outside double range");
 }
 

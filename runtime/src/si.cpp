@@ -90,11 +90,17 @@ const char* to_string(Source s) noexcept {
 
 Sphere::Sphere(double radius, double E, double w, double p0, Source source)
     : model_(std::make_shared<const detail::AnyAsperity>(bind_sphere(nullptr, radius, E, w, p0, source))),
-      rho_(radius), Estar_(E), w_(w), p0_(p0) {}
+      rho_(radius),
+      Estar_(E),
+      w_(w),
+      p0_(p0) {}
 
 Sphere::Sphere(const TableSet& table, double radius, double E, double w, double p0, Source source)
     : model_(std::make_shared<const detail::AnyAsperity>(bind_sphere(&table, radius, E, w, p0, source))),
-      rho_(radius), Estar_(E), w_(w), p0_(p0) {}
+      rho_(radius),
+      Estar_(E),
+      w_(w),
+      p0_(p0) {}
 
 double Sphere::gamma_over_p0rho() const noexcept { return model_->material().gamma_bar(); }
 double Sphere::p0_over_Estar() const noexcept { return model_->material().p0_bar(); }
@@ -105,9 +111,7 @@ double Sphere::jump_in_penetration() const noexcept { return model_->c_r() * rho
 double Sphere::jump_out_penetration() const noexcept { return model_->c_l() * rho_; }
 double Sphere::pull_off_force() const noexcept { return model_->pull_off() * force_scale(); }
 double Sphere::loss_per_cycle() const noexcept { return model_->dw() * Estar_ * rho_ * rho_ * rho_; }
-double Sphere::max_penetration() const noexcept {
-  return largest_scaled(detail::AnyAsperity::max_c_over_rho, rho_);
-}
+double Sphere::max_penetration() const noexcept { return largest_scaled(detail::AnyAsperity::max_c_over_rho, rho_); }
 
 namespace {
 void check_penetration(double pen, double max_pen) {
@@ -127,7 +131,8 @@ double Sphere::force(double pen, Direction d) const { return state(pen, d).force
 double Sphere::contact_radius(double pen, Direction d) const { return state(pen, d).contact_radius; }
 
 void Sphere::evaluate(Direction d, const double* pen, std::size_t n, double* force, double* radius) const {
-  if (n > 0 && pen == nullptr) detail::fail(ErrorKind::bad_argument, "si::Sphere batch call: penetration is null with n > 0");
+  if (n > 0 && pen == nullptr)
+    detail::fail(ErrorKind::bad_argument, "si::Sphere batch call: penetration is null with n > 0");
   const double max_pen = max_penetration();
   for (std::size_t i = 0; i < n; ++i) check_penetration(pen[i], max_pen);
   // Chunks on the stack: rho units in, SI out, no allocation.
@@ -177,7 +182,9 @@ void check_sigma(double sigma) {
 Cylinder::Cylinder(const Sphere& asperity, double radius, long long N) : Cylinder(asperity, radius, N, 0.0) {}
 
 Cylinder::Cylinder(const Sphere& asperity, double radius, long long N, double phase)
-    : sphere_(asperity), cyl_(bind_cylinder(asperity, radius, N, phase)), R_(radius),
+    : sphere_(asperity),
+      cyl_(bind_cylinder(asperity, radius, N, phase)),
+      R_(radius),
       Estar_(asperity.elastic_modulus()) {}
 
 long long Cylinder::asperities_per_ring() const noexcept { return cyl_->geometry().N; }
@@ -189,7 +196,8 @@ namespace {
 void check_cylinder_penetration(double pen, double max_pen) {
   if (!std::isfinite(pen) || pen > max_pen)
     detail::fail(ErrorKind::bad_argument, "si::Cylinder: penetration = " + with_unit(pen, "m") +
-                                              " is outside the supported range (-inf, " + with_unit(max_pen, "m") + "]");
+                                              " is outside the supported range (-inf, " + with_unit(max_pen, "m") +
+                                              "]");
 }
 }  // namespace
 
@@ -228,8 +236,8 @@ std::vector<Warning> Cylinder::warnings(double pen, double sigma) const {
 
 PhaseRange Cylinder::phase_range(double W) const {
   if (!std::isfinite(W))
-    detail::fail(ErrorKind::bad_argument, "si::Cylinder: load_per_length = " + with_unit(W, "N/m") +
-                                              " is invalid: it must be finite");
+    detail::fail(ErrorKind::bad_argument,
+                 "si::Cylinder: load_per_length = " + with_unit(W, "N/m") + " is invalid: it must be finite");
   const double l = ring_length(), scale = Estar_ * R_ * R_;
   const adhroll::PhaseRange r = cyl_->phase_range(W * l / scale);  // P/(E* R^2) per ring
   PhaseRange out;
@@ -265,7 +273,9 @@ Out Cylinder::scaled(const In& s, double c, double sigma) const {
 }
 
 double Cylinder::load_per_length(double pen) const { return at_penetration(pen).load_per_length; }
-double Cylinder::moment_per_length(double pen, double sigma) const { return at_penetration(pen, sigma).moment_per_length; }
+double Cylinder::moment_per_length(double pen, double sigma) const {
+  return at_penetration(pen, sigma).moment_per_length;
+}
 
 CylinderState Cylinder::at_load(double W, double sigma) const {
   if (!(std::isfinite(W) && W > 0.0))
@@ -286,22 +296,25 @@ CylinderState Cylinder::at_load(double W, double sigma) const {
     return s;
   };
   if (sol.c_over_R.empty())
-    detail::fail(ErrorKind::bad_argument,
-                 "si::Cylinder: " + load + " is never reached up to the largest supported penetration " +
-                     with_unit(max_penetration(), "m") +
-                     (sol.gaps.empty() ? std::string(": P(c) stays below it") : ": it falls in a jump of P(c): " + jumps()));
+    detail::fail(
+        ErrorKind::bad_argument,
+        "si::Cylinder: " + load + " is never reached up to the largest supported penetration " +
+            with_unit(max_penetration(), "m") +
+            (sol.gaps.empty() ? std::string(": P(c) stays below it") : ": it falls in a jump of P(c): " + jumps()));
   const double c = sol.c_over_R.front();
   if (!sol.gaps.empty() && sol.gaps.front().c_over_R < c)
     detail::fail(ErrorKind::bad_argument,
-                 "si::Cylinder: " + load + " is first met where P(c) jumps over it, so no equilibrium is reached when "
-                 "the cylinder is lowered under it (" + jumps() + "; the smallest equilibrium above is c = " +
-                     with_unit(c * R_, "m") + ")");
+                 "si::Cylinder: " + load +
+                     " is first met where P(c) jumps over it, so no equilibrium is reached when "
+                     "the cylinder is lowered under it (" +
+                     jumps() + "; the smallest equilibrium above is c = " + with_unit(c * R_, "m") + ")");
   return state_at(c, sigma);
 }
 
 double Cylinder::rolling_resistance(double W, double sigma) const {
   const CylinderState s = at_load(W, sigma);
-  return s.moment_per_ring / (s.load_per_ring * R_);  // mu_r = M/(P R): the moment of docs/model.md §7 per unit load and radius
+  return s.moment_per_ring /
+         (s.load_per_ring * R_);  // mu_r = M/(P R): the moment of docs/model.md §7 per unit load and radius
 }
 
 }  // namespace adhroll::si

@@ -18,11 +18,14 @@ using detail::TableData;
 namespace detail {
 
 namespace {
-[[noreturn]] void bad(const h5::File& f, const std::string& what) { fail(ErrorKind::bad_table, f.name() + ": " + what); }
+[[noreturn]] void bad(const h5::File& f, const std::string& what) {
+  fail(ErrorKind::bad_table, f.name() + ": " + what);
+}
 
 void require_finite_all(const h5::File& f, const std::string& name, const std::vector<double>& v) {
   for (std::size_t i = 0; i < v.size(); ++i)
-    if (!std::isfinite(v[i])) bad(f, "dataset '" + name + "' has a non-finite value at flat index " + std::to_string(i));
+    if (!std::isfinite(v[i]))
+      bad(f, "dataset '" + name + "' has a non-finite value at flat index " + std::to_string(i));
 }
 
 void require_increasing(const h5::File& f, const std::string& name, const std::vector<double>& v) {
@@ -43,12 +46,14 @@ TableData load_table(const h5::File& f) {
   TableInfo& in = t.info;
   in.source = f.name();
   in.format = f.read_string_attr("/", sc::attr_format);
-  if (in.format != sc::format_name) bad(f, "attribute 'format' is '" + in.format + "', not an adhroll table ('" + sc::format_name + "')");
+  if (in.format != sc::format_name)
+    bad(f, "attribute 'format' is '" + in.format + "', not an adhroll table ('" + sc::format_name + "')");
   in.format_version = f.read_int_attr("/", sc::attr_format_version);
   if (in.format_version == 1)
-    bad(f, "format_version 1 is not supported: it is the old format (Fletcher-32 filters, exact zone near lambda = "
-           "0.938); regenerate the table with this library's adhroll-generate (format_version " +
-               std::to_string(sc::format_version) + ")");
+    bad(f,
+        "format_version 1 is not supported: it is the old format (Fletcher-32 filters, exact zone near lambda = "
+        "0.938); regenerate the table with this library's adhroll-generate (format_version " +
+            std::to_string(sc::format_version) + ")");
   if (in.format_version != sc::format_version)
     bad(f, "format_version " + std::to_string(in.format_version) + " is not supported (this library reads version " +
                std::to_string(sc::format_version) + ")");
@@ -65,15 +70,19 @@ TableData load_table(const h5::File& f) {
   t.p0_bar = read_1d(f, sc::grid_p0);
   require_increasing(f, sc::grid_gamma, t.gamma_bar);
   require_increasing(f, sc::grid_p0, t.p0_bar);
-  for (const auto& [name, axis] : {std::pair<const char*, const std::vector<double>*>{sc::grid_gamma, &t.gamma_bar}, {sc::grid_p0, &t.p0_bar}})
+  for (const auto& [name, axis] :
+       {std::pair<const char*, const std::vector<double>*>{sc::grid_gamma, &t.gamma_bar}, {sc::grid_p0, &t.p0_bar}})
     if (!(axis->front() > 0))
-      bad(f, std::string("dataset '") + name + "' starts at " + format_double(axis->front()) + ": grid axes must be > 0");
+      bad(f,
+          std::string("dataset '") + name + "' starts at " + format_double(axis->front()) + ": grid axes must be > 0");
   in.n_gamma = t.gamma_bar.size();
   in.n_p0 = t.p0_bar.size();
-  for (const char* name : {sc::grid_lambda, sc::grid_c_r, sc::grid_c_l, sc::grid_dw, sc::grid_pull_off, sc::grid_c_contact}) {
+  for (const char* name :
+       {sc::grid_lambda, sc::grid_c_r, sc::grid_c_l, sc::grid_dw, sc::grid_pull_off, sc::grid_c_contact}) {
     h5::Array a = f.read_doubles(name);
     if (a.dims.size() != 2 || a.dims[0] != in.n_gamma || a.dims[1] != in.n_p0)
-      bad(f, std::string("dataset '") + name + "' must have shape [" + std::to_string(in.n_gamma) + "][" + std::to_string(in.n_p0) + "]");
+      bad(f, std::string("dataset '") + name + "' must have shape [" + std::to_string(in.n_gamma) + "][" +
+                 std::to_string(in.n_p0) + "]");
     require_finite_all(f, name, a.data);
   }
 
@@ -85,31 +94,31 @@ TableData load_table(const h5::File& f) {
   const auto int_attr = [&](const char* name, long long lo, long long hi) {
     const long long v = f.read_int_attr(sc::family_group, name);
     if (v < lo || v > hi)
-      bad(f, std::string("attribute '") + name + "' on '/family' = " + std::to_string(v) + " is outside [" + std::to_string(lo) + ", " +
-                 std::to_string(hi) + "]");
+      bad(f, std::string("attribute '") + name + "' on '/family' = " + std::to_string(v) + " is outside [" +
+                 std::to_string(lo) + ", " + std::to_string(hi) + "]");
     return v;
   };
   const auto double_attr = [&](const char* name, double lo, double hi) {
     const double v = f.read_double_attr(sc::family_group, name);
     if (!(std::isfinite(v) && v > lo && v <= hi))
-      bad(f, std::string("attribute '") + name + "' on '/family' = " + format_double(v) + " is outside (" + format_double(lo) + ", " +
-                 format_double(hi) + "]");
+      bad(f, std::string("attribute '") + name + "' on '/family' = " + format_double(v) + " is outside (" +
+                 format_double(lo) + ", " + format_double(hi) + "]");
     return v;
   };
   fam.lambda_1 = double_attr(sc::attr_lambda_1, 0.0, 10.0);
   fam.log_lambda_1 = std::log(fam.lambda_1);
   static const double l1 = lambda_fold_switch();
   if (std::fabs(fam.lambda_1 / l1 - 1.0) > 1e-14 || fam.lambda.front() != fam.lambda_1)
-    bad(f, "attribute 'lambda_1' = " + format_double(fam.lambda_1) + " (and node 0 of '/family/lambda') must be the fold switch lambda_1 = " +
-               format_double(l1));
+    bad(f, "attribute 'lambda_1' = " + format_double(fam.lambda_1) +
+               " (and node 0 of '/family/lambda') must be the fold switch lambda_1 = " + format_double(l1));
   fam.xi_lo = double_attr(sc::attr_xi_lo, -60.0, 0.0);
   fam.xi_step = double_attr(sc::attr_xi_step, 0.0, 2.0);
   fam.inv_xi_step = 1.0 / fam.xi_step;
   fam.below = {1, static_cast<std::size_t>(int_attr(sc::attr_nodes_below, kLambdaStencil, 1 << 20))};
   fam.above = {1 + fam.below.count, static_cast<std::size_t>(int_attr(sc::attr_nodes_above, kLambdaStencil, 1 << 20))};
   if (1 + fam.below.count + fam.above.count != fam.lambda.size())
-    bad(f, "dataset '/family/lambda' has " + std::to_string(fam.lambda.size()) + " nodes, not 1 + nodes_below + nodes_above = " +
-               std::to_string(1 + fam.below.count + fam.above.count));
+    bad(f, "dataset '/family/lambda' has " + std::to_string(fam.lambda.size()) +
+               " nodes, not 1 + nodes_below + nodes_above = " + std::to_string(1 + fam.below.count + fam.above.count));
   // Every side node where xi puts it: uniform in xi = ln s + s, so that the stencil is computed, not searched.
   for (const bool above : {false, true}) {
     const LambdaSide& side = above ? fam.above : fam.below;
@@ -124,16 +133,19 @@ TableData load_table(const h5::File& f) {
   const long long olo = int_attr(sc::attr_octave_lo, kOctaveLo, kOctaveLo);
   fam.octave_hi = static_cast<int>(int_attr(sc::attr_octave_hi, olo + 1, 1000));
   if (co.dims.size() != 4 || co.dims[0] != static_cast<hsize_t>(fam.n_octaves()) || co.dims[1] != fam.lambda.size() ||
-      co.dims[2] != static_cast<hsize_t>(kFunctions) || co.dims[3] < 5 || co.dims[3] > static_cast<hsize_t>(kMaxOctaveDegree + 1))
-    bad(f, "dataset " + on + " must have shape [octave_hi - octave_lo = " + std::to_string(fam.n_octaves()) + "][n_lambda = " +
-               std::to_string(fam.lambda.size()) + "][2][degree + 1], degree in [4, " + std::to_string(kMaxOctaveDegree) + "]");
+      co.dims[2] != static_cast<hsize_t>(kFunctions) || co.dims[3] < 5 ||
+      co.dims[3] > static_cast<hsize_t>(kMaxOctaveDegree + 1))
+    bad(f, "dataset " + on + " must have shape [octave_hi - octave_lo = " + std::to_string(fam.n_octaves()) +
+               "][n_lambda = " + std::to_string(fam.lambda.size()) + "][2][degree + 1], degree in [4, " +
+               std::to_string(kMaxOctaveDegree) + "]");
   fam.degree = static_cast<int>(co.dims[3]) - 1;
   require_finite_all(f, sc::family_coefficients, co.data);
   // The octave polynomials are O(|q/F|) at most (about 1e10 at the top octave); a bound far above that keeps
   // every evaluation finite: Lagrange weights, the cell map and the scales cannot overflow from 1e100.
   for (std::size_t i = 0; i < co.data.size(); ++i)
     if (!(std::fabs(co.data[i]) <= 1e100))
-      bad(f, "dataset " + on + " has the implausible value " + format_double(co.data[i]) + " at flat index " + std::to_string(i));
+      bad(f, "dataset " + on + " has the implausible value " + format_double(co.data[i]) + " at flat index " +
+                 std::to_string(i));
   fam.coeffs = std::move(co.data);
   t.cell_map = make_cell_map(fam.degree);
   // The fold panels, from xi_lo to the last node above lambda_1.
@@ -151,7 +163,8 @@ TableData load_table(const h5::File& f) {
   require_finite_all(f, sc::family_fold, fo.data);
   for (std::size_t i = 0; i < fo.data.size(); ++i)
     if (!(std::fabs(fo.data[i]) <= 1e100))
-      bad(f, "dataset " + fn + " has the implausible value " + format_double(fo.data[i]) + " at flat index " + std::to_string(i));
+      bad(f, "dataset " + fn + " has the implausible value " + format_double(fo.data[i]) + " at flat index " +
+                 std::to_string(i));
   fam.fold.coeffs = std::move(fo.data);
   prepare_unbound(fam);
   in.n_lambda = fam.lambda.size();
@@ -180,7 +193,8 @@ TableData load_table(const h5::File& f) {
       bad(f, "dataset '/family/lambda' does not cover the grid's lambda range (lambda = " + format_double(lam) + ")");
   }
   const Material corner(d.gamma_bar_min, d.p0_bar_min);
-  if (!(y_max_bound(d.c_max_over_rho / corner.scales().D_over_rho, d.lambda_min, d.lambda_max) < std::ldexp(1.0, fam.octave_hi)))
+  if (!(y_max_bound(d.c_max_over_rho / corner.scales().D_over_rho, d.lambda_min, d.lambda_max) <
+        std::ldexp(1.0, fam.octave_hi)))
     bad(f, "dataset " + on + " does not reach c_max_over_rho at the grid's smallest scale D (attribute 'octave_hi' = " +
                std::to_string(fam.octave_hi) + ")");
   return t;
@@ -199,27 +213,36 @@ void write_table(h5::File& f, const CurveFamily& fam, const GridDatasets& g, con
   f.create_group("/grid");
   f.create_group("/family");
   const hsize_t ng = g.gamma_bar.size(), np = g.p0_bar.size();
-  f.write_doubles(sc::grid_gamma, {ng}, g.gamma_bar.data(), "1", "axis 0 of the grid: gamma/(p0 rho) = h0/rho, log-spaced");
+  f.write_doubles(sc::grid_gamma, {ng}, g.gamma_bar.data(), "1",
+                  "axis 0 of the grid: gamma/(p0 rho) = h0/rho, log-spaced");
   f.write_doubles(sc::grid_p0, {np}, g.p0_bar.data(), "1", "axis 1 of the grid: p0/E*, log-spaced");
-  f.write_doubles(sc::grid_lambda, {ng, np}, g.lambda.data(), "1", "Maugis parameter lambda = 2 p0bar^(2/3) (9/(16 pi gammabar))^(1/3)");
+  f.write_doubles(sc::grid_lambda, {ng, np}, g.lambda.data(), "1",
+                  "Maugis parameter lambda = 2 p0bar^(2/3) (9/(16 pi gammabar))^(1/3)");
   f.write_doubles(sc::grid_c_r, {ng, np}, g.c_r.data(), "rho", "jump-in penetration c^r/rho = -gamma/(p0 rho)");
-  f.write_doubles(sc::grid_c_l, {ng, np}, g.c_l.data(), "rho", "jump-out penetration c^l/rho (the fold, min of c over the curve)");
+  f.write_doubles(sc::grid_c_l, {ng, np}, g.c_l.data(), "rho",
+                  "jump-out penetration c^l/rho (the fold, min of c over the curve)");
   f.write_doubles(sc::grid_dw, {ng, np}, g.dw.data(), "E* rho^3", "loss per approach-separation cycle dw/(E* rho^3)");
-  f.write_doubles(sc::grid_pull_off, {ng, np}, g.pull_off.data(), "E* rho^2", "pull-off force: min of q/(E* rho^2) over the curve");
-  f.write_doubles(sc::grid_c_contact, {ng, np}, g.c_contact.data(), "rho", "contact onset: lowest c/rho on the stable branch with a > 0");
+  f.write_doubles(sc::grid_pull_off, {ng, np}, g.pull_off.data(), "E* rho^2",
+                  "pull-off force: min of q/(E* rho^2) over the curve");
+  f.write_doubles(sc::grid_c_contact, {ng, np}, g.c_contact.data(), "rho",
+                  "contact onset: lowest c/rho on the stable branch with a > 0");
   f.write_doubles(sc::family_lambda, {fam.lambda.size()}, fam.lambda.data(), "1",
-                  "lambda nodes of the family: lambda_1, then nodes_below below it, then nodes_above above it, each side uniform in "
+                  "lambda nodes of the family: lambda_1, then nodes_below below it, then nodes_above above it, each "
+                  "side uniform in "
                   "xi = ln s + s, s = |ln(lambda/lambda_1)|");
-  f.write_doubles(sc::family_coefficients,
-                  {static_cast<hsize_t>(fam.n_octaves()), fam.lambda.size(), static_cast<hsize_t>(kFunctions), static_cast<hsize_t>(fam.degree + 1)},
-                  fam.coeffs.data(), "Maugis units",
-                  "stable-branch curves [octave e][lambda][P = q/F, A = a/L][power k]: on the contact piece at y = c/D - c_s/D in "
-                  "[2^e, 2^(e+1)), P - P_s or A - A_s (relative to the exact values P_s, A_s at the piece start c_s) = sum_k "
-                  "coefficient t^k with t = 2 y / 2^e - 3; see tables/README.md");
-  f.write_doubles(sc::family_fold, {fam.fold.n_panels(), 3, static_cast<hsize_t>(kFoldDegree + 1)}, fam.fold.coeffs.data(),
-                  "Maugis units",
-                  "the fold above lambda_1 [panel j][delta_l, P, A][power k]: at xi in [xi_lo + j w, xi_lo + (j+1) w), w = "
-                  "fold_panel_width, value = sum_k coefficient t^k with t = 2 (xi - xi_lo)/w - 2 j - 1");
+  f.write_doubles(
+      sc::family_coefficients,
+      {static_cast<hsize_t>(fam.n_octaves()), fam.lambda.size(), static_cast<hsize_t>(kFunctions),
+       static_cast<hsize_t>(fam.degree + 1)},
+      fam.coeffs.data(), "Maugis units",
+      "stable-branch curves [octave e][lambda][P = q/F, A = a/L][power k]: on the contact piece at y = c/D - c_s/D in "
+      "[2^e, 2^(e+1)), P - P_s or A - A_s (relative to the exact values P_s, A_s at the piece start c_s) = sum_k "
+      "coefficient t^k with t = 2 y / 2^e - 3; see tables/README.md");
+  f.write_doubles(
+      sc::family_fold, {fam.fold.n_panels(), 3, static_cast<hsize_t>(kFoldDegree + 1)}, fam.fold.coeffs.data(),
+      "Maugis units",
+      "the fold above lambda_1 [panel j][delta_l, P, A][power k]: at xi in [xi_lo + j w, xi_lo + (j+1) w), w = "
+      "fold_panel_width, value = sum_k coefficient t^k with t = 2 (xi - xi_lo)/w - 2 j - 1");
   f.write_double_attr(sc::family_group, sc::attr_fold_width, fam.fold.width);
   f.write_double_attr(sc::family_group, sc::attr_lambda_1, fam.lambda_1);
   f.write_double_attr(sc::family_group, sc::attr_xi_lo, fam.xi_lo);
@@ -254,16 +277,21 @@ Asperity TableSet::asperity(double g, double p, Fallback fallback) const {
   if (!inside && fallback != Fallback::exact)
     detail::fail(ErrorKind::out_of_domain,
                  "gamma/(p0 rho) = " + detail::format_double(g) + ", p0/E* = " + detail::format_double(p) +
-                     " is outside the table's domain gamma/(p0 rho) in [" + detail::format_double(d.gamma_bar_min) + ", " +
-                     detail::format_double(d.gamma_bar_max) + "], p0/E* in [" + detail::format_double(d.p0_bar_min) + ", " +
-                     detail::format_double(d.p0_bar_max) + "] (pass Fallback::exact to use the exact model)");
+                     " is outside the table's domain gamma/(p0 rho) in [" + detail::format_double(d.gamma_bar_min) +
+                     ", " + detail::format_double(d.gamma_bar_max) + "], p0/E* in [" +
+                     detail::format_double(d.p0_bar_min) + ", " + detail::format_double(d.p0_bar_max) +
+                     "] (pass Fallback::exact to use the exact model)");
   Asperity a(m);  // the exact scalars: fold, landing, loss, pull-off
   if (inside) a.bind(data_->family, data_->cell_map);
   return a;
 }
 
-AsperityState TableSet::approach(double g, double p, double c, Fallback fallback) const { return unbound(g, p, c, fallback, true); }
-AsperityState TableSet::withdrawal(double g, double p, double c, Fallback fallback) const { return unbound(g, p, c, fallback, false); }
+AsperityState TableSet::approach(double g, double p, double c, Fallback fallback) const {
+  return unbound(g, p, c, fallback, true);
+}
+AsperityState TableSet::withdrawal(double g, double p, double c, Fallback fallback) const {
+  return unbound(g, p, c, fallback, false);
+}
 
 AsperityState TableSet::unbound(double g, double p, double c, Fallback fallback, bool approach) const {
   const TableDomain& d = data_->domain;

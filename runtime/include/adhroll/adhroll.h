@@ -24,71 +24,77 @@
 extern "C" {
 #endif
 
-enum { ADHROLL_OK = 0, ADHROLL_BAD_ARGUMENT = 1, ADHROLL_BAD_TABLE = 2, ADHROLL_OUT_OF_DOMAIN = 3,
-       ADHROLL_INTERNAL = 4 };
+enum {
+  ADHROLL_OK = 0,
+  ADHROLL_BAD_ARGUMENT = 1,
+  ADHROLL_BAD_TABLE = 2,
+  ADHROLL_OUT_OF_DOMAIN = 3,
+  ADHROLL_INTERNAL = 4
+};
 enum { ADHROLL_APPROACH = 0, ADHROLL_WITHDRAWAL = 1 };
-typedef struct adhroll_table adhroll_table;        /* opaque */
-typedef struct adhroll_asperity adhroll_asperity;  /* opaque: a bound material (table or exact) */
-typedef struct adhroll_cylinder adhroll_cylinder;  /* opaque */
+typedef struct adhroll_table adhroll_table;       /* opaque */
+typedef struct adhroll_asperity adhroll_asperity; /* opaque: a bound material (table or exact) */
+typedef struct adhroll_cylinder adhroll_cylinder; /* opaque */
 /* Per-contact hysteresis: state[0] is 1 while attached, else 0; state[1] counts the completed
    attach-detach loops (each lost dw). All zero: never touched. Other values are refused. */
-typedef struct adhroll_contact { double state[2]; } adhroll_contact;  /* all zero: never touched */
+typedef struct adhroll_contact {
+  double state[2];
+} adhroll_contact; /* all zero: never touched */
 
 /* The library's version, "major.minor.patch". */
 const char* adhroll_version(void);
 /* This thread's last failure; "" after a successful call. Valid until this thread's next call. */
-const char* adhroll_last_error(void);  /* this thread's last failure; "" after a successful call */
+const char* adhroll_last_error(void); /* this thread's last failure; "" after a successful call */
 
 /* Opens and validates a table file (ADHROLL_BAD_TABLE if it is missing or bad). */
-int  adhroll_table_open(const char* path, adhroll_table** out);   /* path NULL: embedded default */
-void adhroll_table_free(adhroll_table* t);                          /* free(NULL) is a no-op */
+int adhroll_table_open(const char* path, adhroll_table** out); /* path NULL: embedded default */
+void adhroll_table_free(adhroll_table* t);                     /* free(NULL) is a no-op */
 
 /* Binds a material. On a table: ADHROLL_OUT_OF_DOMAIN outside the table's domain unless exact_fallback
    is 1 (then the exact model serves it); exact_fallback must be 0 or 1. t NULL: the exact model, for
    any finite gamma_over_p0rho > 0 and p0_over_Estar > 0. */
-int  adhroll_asperity_bind(const adhroll_table* t, double gamma_over_p0rho, double p0_over_Estar,
-                           int exact_fallback, adhroll_asperity** out);  /* t NULL: exact model */
+int adhroll_asperity_bind(const adhroll_table* t, double gamma_over_p0rho, double p0_over_Estar, int exact_fallback,
+                          adhroll_asperity** out); /* t NULL: exact model */
 void adhroll_asperity_free(adhroll_asperity* a);
 /* Maugis' lambda, jump-in c^r/rho, jump-out c^l/rho, loss per cycle dw/(E* rho^3) and pull-off
    min q/(E* rho^2). */
-int  adhroll_asperity_scalars(const adhroll_asperity* a, double* lambda, double* c_r, double* c_l,
-                              double* dw, double* pull_off);         /* any output may be NULL */
+int adhroll_asperity_scalars(const adhroll_asperity* a, double* lambda, double* c_r, double* c_l, double* dw,
+                             double* pull_off); /* any output may be NULL */
 /* n states on one branch (ADHROLL_APPROACH: q^r, ADHROLL_WITHDRAWAL: q^l): q/(E* rho^2) and a/rho at
    each c/rho <= 10. Every c is checked before anything is written; q may be the same array as
    c_over_rho. */
-int  adhroll_asperity_eval(const adhroll_asperity* a, int branch, size_t n, const double* c_over_rho,
-                           double* q, double* a_over_rho);           /* q or a_over_rho may be NULL */
+int adhroll_asperity_eval(const adhroll_asperity* a, int branch, size_t n, const double* c_over_rho, double* q,
+                          double* a_over_rho); /* q or a_over_rho may be NULL */
 /* Advances the contact to c/rho and returns its state: from all zero, q = 0 until c >= c^r (jump-in),
    then the stable branch until c < c^l (jump-out), then q = 0 until c >= c^r again. On failure *h is
    unchanged. q or a_over_rho may be NULL. */
-int  adhroll_contact_step(const adhroll_asperity* a, adhroll_contact* h, double c_over_rho,
-                          double* q, double* a_over_rho);            /* hysteresis kept in *h */
+int adhroll_contact_step(const adhroll_asperity* a, adhroll_contact* h, double c_over_rho, double* q,
+                         double* a_over_rho); /* hysteresis kept in *h */
 
 /* N asperities of radius rho around the cylinder's cross-section: 0 < rho_over_R < 1, 1 <= N <= 1e7. */
-int  adhroll_cylinder_new(const adhroll_asperity* a, double rho_over_R, long long N,
-                          adhroll_cylinder** out);
+int adhroll_cylinder_new(const adhroll_asperity* a, double rho_over_R, long long N, adhroll_cylinder** out);
 void adhroll_cylinder_free(adhroll_cylinder* c);
 /* Load, interacting neighbours (approaching N_r, leaving N_l), real and nominal areas at central
    penetration c/R. Any output may be NULL. */
-int  adhroll_cylinder_state(const adhroll_cylinder* c, double c_over_R, double* P, long long* N_r,
-                            long long* N_l, double* S_r, double* S_n);  /* R units, as the CLI */
+int adhroll_cylinder_state(const adhroll_cylinder* c, double c_over_R, double* P, long long* N_r, long long* N_l,
+                           double* S_r, double* S_n); /* R units, as the CLI */
 /* Rolling-resistance moment M/(E* R^3) per row. */
-int  adhroll_cylinder_moment(const adhroll_cylinder* c, double c_over_R, double sigma_over_R,
-                             double* M);                 /* sigma 0: single level; > 0: Gaussian */
+int adhroll_cylinder_moment(const adhroll_cylinder* c, double c_over_R, double sigma_over_R,
+                            double* M); /* sigma 0: single level; > 0: Gaussian */
 /* Every c/R with P(c) = P, ascending; *n_roots is their number, of which the first
    min(capacity, *n_roots) are written (c_roots may be NULL if capacity is 0). No root is not an error:
    the load is then never reached, or P(c) jumps over it. */
-int  adhroll_cylinder_solve_load(const adhroll_cylinder* c, double P, size_t capacity,
-                                 double* c_roots, size_t* n_roots);  /* n_roots: all; writes
-                                                                        min(capacity, n_roots) */
+int adhroll_cylinder_solve_load(const adhroll_cylinder* c, double P, size_t capacity, double* c_roots,
+                                size_t* n_roots); /* n_roots: all; writes
+                                                     min(capacity, n_roots) */
 
 /* --- Additions ------------------------------------------------------------------------------------ */
 
 /* 1 if the asperity computes its states by root solves (the exact model, or a table's exact fallback),
    0 if it interpolates the table. */
-int  adhroll_asperity_is_exact(const adhroll_asperity* a, int* is_exact);
+int adhroll_asperity_is_exact(const adhroll_asperity* a, int* is_exact);
 /* The cylinder's jump-in c^r/R, jump-out c^l/R and largest supported c/R. Any output may be NULL. */
-int  adhroll_cylinder_limits(const adhroll_cylinder* c, double* c_r, double* c_l, double* max_c);
+int adhroll_cylinder_limits(const adhroll_cylinder* c, double* c_r, double* c_l, double* max_c);
 
 /* --- Gaussian heights, the lattice phase and the validity warnings (docs/model.md §8-§9) ----------------
  * As the command line's --heights gaussian --sigma-over-R S (here sigma_over_R > 0; 0 means single-level
@@ -99,21 +105,20 @@ int  adhroll_cylinder_limits(const adhroll_cylinder* c, double* c_r, double* c_l
    (i + phase) 2 pi/N from the bottom. Phase 0 is adhroll_cylinder_new's lattice, with one asperity at the
    bottom; at any other phase none is there, N_r counts every approaching asperity and S_n = (l/R)^2
    (N_r + N_l). The moment does not depend on the phase. */
-int  adhroll_cylinder_new_phase(const adhroll_asperity* a, double rho_over_R, long long N, double phase,
-                                adhroll_cylinder** out);
+int adhroll_cylinder_new_phase(const adhroll_asperity* a, double rho_over_R, long long N, double phase,
+                               adhroll_cylinder** out);
 /* Load, counts and areas at c/R as real numbers: with sigma_over_R > 0 the expectations over independent
    Gaussian asperity heights of that r.m.s. (c/R + 8 sigma/R must not exceed the largest supported c/R),
    with phase_average = 1 the averages over the lattice phase, with both the average of the expectations;
    with sigma_over_R = 0 and phase_average = 0 adhroll_cylinder_state's values, bit for bit. The moment is
    adhroll_cylinder_moment's (its sigma_over_R). Any output may be NULL. */
-int  adhroll_cylinder_expected_state(const adhroll_cylinder* c, double c_over_R, double sigma_over_R,
-                                     int phase_average, double* P, double* N_r, double* N_l, double* S_r,
-                                     double* S_n);
+int adhroll_cylinder_expected_state(const adhroll_cylinder* c, double c_over_R, double sigma_over_R, int phase_average,
+                                    double* P, double* N_r, double* N_l, double* S_r, double* S_n);
 /* Every c/R where that load (as adhroll_cylinder_expected_state computes it) equals P, ascending; written as
    adhroll_cylinder_solve_load writes its roots (with sigma_over_R = 0 and phase_average = 0 it gives the same
    roots). The expected load is smooth: no gaps. The phase-averaged one jumps at c^r. */
-int  adhroll_cylinder_solve_load_ex(const adhroll_cylinder* c, double P, double sigma_over_R, int phase_average,
-                                    size_t capacity, double* c_roots, size_t* n_roots);
+int adhroll_cylinder_solve_load_ex(const adhroll_cylinder* c, double P, double sigma_over_R, int phase_average,
+                                   size_t capacity, double* c_roots, size_t* n_roots);
 /* How much a cylinder rolling steadily under the load P bobs: the lowest and the highest single-level root of
    P(c) = P over every lattice phase (c_min <= c_max, R units), and the phases in [0, 1) where they occur.
    *reached is 1 if some phase has a root, else 0; then nothing else is written. reached must not be NULL; the
@@ -121,8 +126,8 @@ int  adhroll_cylinder_solve_load_ex(const adhroll_cylinder* c, double P, double 
    the phase moves on, it is the root at the last phase (to a double) before the jump. Costs 32 load solves,
    then for each extreme up to two bisections and a Brent search over the phase: 185 solves on the README's
    cylinder (docs/model.md §8). */
-int  adhroll_cylinder_phase_range(const adhroll_cylinder* c, double P, int* reached, double* c_min,
-                                  double* c_max, double* phase_at_min, double* phase_at_max);
+int adhroll_cylinder_phase_range(const adhroll_cylinder* c, double P, int* reached, double* c_min, double* c_max,
+                                 double* phase_at_min, double* phase_at_max);
 /* The model assumptions the state at c/R stretches (sigma_over_R = 0: single-level heights; > 0: the r.m.s.
    spot over Gaussian heights, with c/R + 8 sigma/R in the domain), as text: one message per line, each ending
    in '\n' ("" when nothing is stretched), in the order contact spots wider than half the pitch, a/rho > 0.2,
@@ -130,8 +135,8 @@ int  adhroll_cylinder_phase_range(const adhroll_cylinder* c, double P, int* reac
    terminating NUL, whatever capacity is. buf receives the first min(capacity - 1, *length) characters and a NUL
    when capacity > 0 (so the text is whole when *length < capacity); buf may be NULL if capacity is 0, length
    may be NULL. */
-int  adhroll_cylinder_warnings(const adhroll_cylinder* c, double c_over_R, double sigma_over_R, char* buf,
-                               size_t capacity, size_t* length);
+int adhroll_cylinder_warnings(const adhroll_cylinder* c, double c_over_R, double sigma_over_R, char* buf,
+                              size_t capacity, size_t* length);
 
 #ifdef __cplusplus
 }

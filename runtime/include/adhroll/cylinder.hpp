@@ -82,12 +82,12 @@ struct CylinderState {
 
 /// One interacting asperity of the profile.
 struct ProfilePoint {
-  long long index = 0;          ///< i >= 0 from the central asperity
+  long long index = 0;  ///< i >= 0 from the central asperity
   Side side = Side::center;
-  double x_over_R = 0;          ///< +i l/R on the right (approaching), -i l/R on the left
-  double c_over_R = 0;          ///< c_i/R, GM2007 (2.1)
-  double q_over_EstarR2 = 0;    ///< force, > 0 compressive
-  double a_over_R = 0;          ///< contact radius
+  double x_over_R = 0;        ///< +i l/R on the right (approaching), -i l/R on the left
+  double c_over_R = 0;        ///< c_i/R, GM2007 (2.1)
+  double q_over_EstarR2 = 0;  ///< force, > 0 compressive
+  double a_over_R = 0;        ///< contact radius
   Branch branch = Branch::none;
 };
 
@@ -95,20 +95,20 @@ struct ProfilePoint {
 /// the counts are real numbers.
 struct MeanCylinderState {
   double c_over_R = 0;
-  double load_over_EstarR2 = 0;      ///< expected or averaged P/(E* R^2)
-  double N_r = 0, N_l = 0;           ///< expected or averaged counts (at phase 0 N_r leaves out the centre)
-  double real_area_over_R2 = 0;      ///< S_r/R^2 = pi sum E[a_i^2]
-  double nominal_area_over_R2 = 0;   ///< S_n/R^2 = (l/R)^2 E[number of interacting asperities]
+  double load_over_EstarR2 = 0;        ///< expected or averaged P/(E* R^2)
+  double N_r = 0, N_l = 0;             ///< expected or averaged counts (at phase 0 N_r leaves out the centre)
+  double real_area_over_R2 = 0;        ///< S_r/R^2 = pi sum E[a_i^2]
+  double nominal_area_over_R2 = 0;     ///< S_n/R^2 = (l/R)^2 E[number of interacting asperities]
   double load_error_over_EstarR2 = 0;  ///< estimate of the quadrature and tail-cut error of the load
 };
 
 /// How c/R moves over the lattice phase at a fixed load: how much a steadily rolling cylinder bobs.
 struct PhaseRange {
-  double load_over_EstarR2 = 0;  ///< the load
-  bool reached = false;          ///< some phase has a root; the rest is meaningful only then
+  double load_over_EstarR2 = 0;               ///< the load
+  bool reached = false;                       ///< some phase has a root; the rest is meaningful only then
   double c_min_over_R = 0, c_max_over_R = 0;  ///< the lowest and the highest root over all phases
   double phase_at_min = 0, phase_at_max = 0;  ///< where they occur
-  long long solves = 0;          ///< single-phase solve_load calls spent (a cost diagnostic)
+  long long solves = 0;                       ///< single-phase solve_load calls spent (a cost diagnostic)
 };
 
 /// An assumption of the model that a scene stretches (docs/model.md §9).
@@ -159,9 +159,9 @@ struct LoadGap {
 
 /// Every solution of P(c) = target within the supported domain.
 struct LoadSolutions {
-  double load_over_EstarR2 = 0;   ///< the target
-  std::vector<double> c_over_R;   ///< every root, ascending (empty: the target is never reached)
-  std::vector<LoadGap> gaps;      ///< every jump over the target, ascending
+  double load_over_EstarR2 = 0;  ///< the target
+  std::vector<double> c_over_R;  ///< every root, ascending (empty: the target is never reached)
+  std::vector<LoadGap> gaps;     ///< every jump over the target, ascending
   /// The target is 0: besides the roots above, every c < c^r (nothing interacts) also gives P = 0.
   bool zero_without_contact = false;
   long long asperity_evaluations = 0;  ///< model calls spent by the solve (a cost diagnostic)
@@ -350,18 +350,18 @@ class BasicCylinder {
 
   Model model_;
   Geometry geom_;
-  double rho_, rho2_;           // rho/R and (rho/R)^2
-  double pitch_;                // l/R
-  double cr_rho_, cl_rho_;      // thresholds, rho units
-  double cr_, cl_;              // thresholds, R units
-  double c_max_;                // R units
-  double dw_;                   // R units
+  double rho_, rho2_;             // rho/R and (rho/R)^2
+  double pitch_;                  // l/R
+  double cr_rho_, cl_rho_;        // thresholds, rho units
+  double cr_, cl_;                // thresholds, R units
+  double c_max_;                  // R units
+  double dw_;                     // R units
   AsperityState landing_, fold_;  // states at the thresholds, rho units
-  double cz_;                   // R units: f >= 0 and increasing for c_i >= cz_ (+inf if never)
-  double po_lo_, po_hi_;        // R units: the minimum of f lies in [po_lo_, po_hi_]
-  double q_po_lb_;              // rho units: a lower bound of f on the stable branch (< 0)
-  double c_on_;                 // R units: contact onset on the stable branch (c^l when the fold has contact)
-  LatticeSide right_, left_;    // the approach and the leaving side of the lattice
+  double cz_;                     // R units: f >= 0 and increasing for c_i >= cz_ (+inf if never)
+  double po_lo_, po_hi_;          // R units: the minimum of f lies in [po_lo_, po_hi_]
+  double q_po_lb_;                // rho units: a lower bound of f on the stable branch (< 0)
+  double c_on_;                   // R units: contact onset on the stable branch (c^l when the fold has contact)
+  LatticeSide right_, left_;      // the approach and the leaving side of the lattice
 };
 
 using ExactCylinder = BasicCylinder<ExactAsperity>;
@@ -372,4 +372,3 @@ extern template class BasicCylinder<ExactAsperity>;
 extern template class BasicCylinder<Asperity>;
 
 }  // namespace adhroll
-

@@ -110,10 +110,10 @@ double lambda_landing_switch();
 
 /// One asperity state in rho units.
 struct AsperityState {
-  double c_over_rho = 0;          ///< penetration c/rho
-  double q_over_Estar_rho2 = 0;   ///< force q/(E* rho^2), > 0 compressive
-  double a_over_rho = 0;          ///< contact radius a/rho
-  double b_over_rho = 0;          ///< outer radius of the adhesive zone b/rho
+  double c_over_rho = 0;         ///< penetration c/rho
+  double q_over_Estar_rho2 = 0;  ///< force q/(E* rho^2), > 0 compressive
+  double a_over_rho = 0;         ///< contact radius a/rho
+  double b_over_rho = 0;         ///< outer radius of the adhesive zone b/rho
   Branch branch = Branch::none;
 };
 
@@ -129,11 +129,11 @@ class ExactAsperity {
   const MaugisCurve& curve() const noexcept { return curve_; }
   double lambda() const noexcept { return curve_.lambda(); }
 
-  double c_r() const noexcept;        ///< jump-in c^r/rho = -gammabar (exactly)
-  double c_l() const noexcept;        ///< jump-out c^l/rho
-  double c_contact() const noexcept;  ///< lowest c/rho on the stable branch with a > 0
-  double dw() const noexcept;         ///< loss per cycle dw/(E* rho^3)
-  double pull_off() const noexcept;   ///< min q/(E* rho^2) over the curve (< 0)
+  double c_r() const noexcept;             ///< jump-in c^r/rho = -gammabar (exactly)
+  double c_l() const noexcept;             ///< jump-out c^l/rho
+  double c_contact() const noexcept;       ///< lowest c/rho on the stable branch with a > 0
+  double dw() const noexcept;              ///< loss per cycle dw/(E* rho^3)
+  double pull_off() const noexcept;        ///< min q/(E* rho^2) over the curve (< 0)
   AsperityState landing() const noexcept;  ///< the state right after the jump-in at c^r
 
   /// Approach branch q^r: no interaction below c^r, else the stable state (docs/model.md §4).

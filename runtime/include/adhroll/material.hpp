@@ -7,9 +7,9 @@ namespace adhroll {
 /// The Maugis scales in rho units (rho = 1, E* = 1). K = 4E*/3, w = gamma.
 ///   L = (pi w rho^2 / K)^(1/3), D = L^2/rho, F = pi w rho, energy = F D   (docs/model.md §2)
 struct MaugisScales {
-  double lambda;        ///< Maugis parameter, lambda = 2 p0bar^(2/3) (9/(16 pi gammabar))^(1/3)
-  double L_over_rho;    ///< radius scale L/rho
-  double D_over_rho;    ///< penetration scale D/rho
+  double lambda;             ///< Maugis parameter, lambda = 2 p0bar^(2/3) (9/(16 pi gammabar))^(1/3)
+  double L_over_rho;         ///< radius scale L/rho
+  double D_over_rho;         ///< penetration scale D/rho
   double F_over_Estar_rho2;  ///< force scale F/(E* rho^2)
   double energy_over_Estar_rho3() const noexcept { return F_over_Estar_rho2 * D_over_rho; }
 };

@@ -61,16 +61,16 @@ class Sphere {
   Sphere(double radius, double elastic_modulus, double work_of_adhesion, double cohesive_stress,
          Source source = Source::automatic);
   /// The same on a given table (ignored with Source::exact).
-  Sphere(const TableSet& table, double radius, double elastic_modulus, double work_of_adhesion,
-         double cohesive_stress, Source source = Source::automatic);
+  Sphere(const TableSet& table, double radius, double elastic_modulus, double work_of_adhesion, double cohesive_stress,
+         Source source = Source::automatic);
 
-  double radius() const noexcept { return rho_; }                    ///< m
-  double elastic_modulus() const noexcept { return Estar_; }         ///< E*, Pa
-  double work_of_adhesion() const noexcept { return w_; }            ///< J/m^2
-  double cohesive_stress() const noexcept { return p0_; }            ///< Pa
-  double gamma_over_p0rho() const noexcept;                          ///< w/(p0 rho)
-  double p0_over_Estar() const noexcept;                             ///< p0/E*
-  double lambda() const noexcept;                                    ///< Maugis' parameter
+  double radius() const noexcept { return rho_; }             ///< m
+  double elastic_modulus() const noexcept { return Estar_; }  ///< E*, Pa
+  double work_of_adhesion() const noexcept { return w_; }     ///< J/m^2
+  double cohesive_stress() const noexcept { return p0_; }     ///< Pa
+  double gamma_over_p0rho() const noexcept;                   ///< w/(p0 rho)
+  double p0_over_Estar() const noexcept;                      ///< p0/E*
+  double lambda() const noexcept;                             ///< Maugis' parameter
   /// True when the states come from root solves (Source::exact, or outside the table with automatic).
   bool evaluates_exactly() const noexcept;
 
@@ -129,8 +129,8 @@ struct ExpectedCylinderState {
 /// How much a cylinder rolling steadily under a load bobs (docs/model.md §8): the lowest and the highest
 /// penetration that carries the load over every phase of the asperity lattice.
 struct PhaseRange {
-  double load_per_length = 0;  ///< N/m
-  bool reached = false;        ///< some phase carries the load; the rest is meaningful only then
+  double load_per_length = 0;                       ///< N/m
+  bool reached = false;                             ///< some phase carries the load; the rest is meaningful only then
   double penetration_min = 0, penetration_max = 0;  ///< m
   double phase_at_min = 0, phase_at_max = 0;        ///< lattice phases in [0, 1) where they occur
 };
@@ -145,11 +145,11 @@ class Cylinder {
   Cylinder(const Sphere& asperity, double radius, long long N, double phase);
 
   const Sphere& asperity() const noexcept { return sphere_; }
-  double radius() const noexcept { return R_; }          ///< R, m
-  long long asperities_per_ring() const noexcept;         ///< N
-  double ring_length() const noexcept;                    ///< l = 2 pi R/N, m
-  double max_penetration() const noexcept;                ///< largest supported c, m
-  double phase() const noexcept;                          ///< the lattice phase, [0, 1)
+  double radius() const noexcept { return R_; }    ///< R, m
+  long long asperities_per_ring() const noexcept;  ///< N
+  double ring_length() const noexcept;             ///< l = 2 pi R/N, m
+  double max_penetration() const noexcept;         ///< largest supported c, m
+  double phase() const noexcept;                   ///< the lattice phase, [0, 1)
 
   /// Load, counts, areas and moment at penetration c [m]. sigma [m] is the r.m.s. of Gaussian asperity
   /// heights for the moment (GM2007 (4.4)); 0 means single-level heights. Throws adhroll::Error naming

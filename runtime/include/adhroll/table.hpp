@@ -23,16 +23,16 @@ struct TableDomain {
 
 /// What the table file says of itself (root attributes).
 struct TableInfo {
-  std::string source;           ///< file path, or "embedded:default"
-  std::string format;           ///< "adhroll-table"
+  std::string source;  ///< file path, or "embedded:default"
+  std::string format;  ///< "adhroll-table"
   long long format_version = 0;
   std::string model, library_version, spec, spec_hash, created;
-  std::size_t n_gamma = 0, n_p0 = 0;      ///< the user's grid
-  std::size_t n_lambda = 0;               ///< lambda nodes of the family
-  std::size_t n_octaves = 0;              ///< octaves of y = c/D - c_s/D per curve
-  int octave_degree = 0;                  ///< polynomial degree per octave and function
-  std::size_t n_x = 0;                    ///< values per curve and function: n_octaves * (octave_degree + 1)
-  std::size_t bytes = 0;                  ///< memory held by the tables
+  std::size_t n_gamma = 0, n_p0 = 0;  ///< the user's grid
+  std::size_t n_lambda = 0;           ///< lambda nodes of the family
+  std::size_t n_octaves = 0;          ///< octaves of y = c/D - c_s/D per curve
+  int octave_degree = 0;              ///< polynomial degree per octave and function
+  std::size_t n_x = 0;                ///< values per curve and function: n_octaves * (octave_degree + 1)
+  std::size_t bytes = 0;              ///< memory held by the tables
 };
 
 /// What to do when a material lies outside the table's domain.
@@ -62,8 +62,10 @@ class TableSet {
   /// same accuracy as asperity(g, p).approach(c), at about 85 ns instead of a bind (~15 us) plus a lookup.
   /// b is not tabulated (b_over_rho = 0). Throws adhroll::Error like asperity() for the material (or solves
   /// the exact model with Fallback::exact) and like Asperity::approach() for c. Const and thread-safe.
-  AsperityState approach(double gamma_over_p0rho, double p0_over_Estar, double c_over_rho, Fallback fallback = Fallback::none) const;
-  AsperityState withdrawal(double gamma_over_p0rho, double p0_over_Estar, double c_over_rho, Fallback fallback = Fallback::none) const;
+  AsperityState approach(double gamma_over_p0rho, double p0_over_Estar, double c_over_rho,
+                         Fallback fallback = Fallback::none) const;
+  AsperityState withdrawal(double gamma_over_p0rho, double p0_over_Estar, double c_over_rho,
+                           Fallback fallback = Fallback::none) const;
 
  private:
   explicit TableSet(std::shared_ptr<const detail::TableData> d) : data_(std::move(d)) {}

@@ -10,12 +10,12 @@
 
 static int failures = 0;
 
-#define CHECK(cond)                                                 \
-  do {                                                              \
-    if (!(cond)) {                                                  \
-      ++failures;                                                   \
+#define CHECK(cond)                                                   \
+  do {                                                                \
+    if (!(cond)) {                                                    \
+      ++failures;                                                     \
       printf("%s:%d: CHECK failed: %s\n", __FILE__, __LINE__, #cond); \
-    }                                                               \
+    }                                                                 \
   } while (0)
 
 /* The call failed with `code`, its message contains `needle`, and the next successful call clears it. */
@@ -260,7 +260,9 @@ int main(int argc, char** argv) {
   CHECK(strcmp(adhroll_last_error(), "") == 0);
   adhroll_table_free(embedded);
 
-  if (failures) printf("%d check(s) failed\n", failures);
-  else printf("all C API checks passed\n");
+  if (failures)
+    printf("%d check(s) failed\n", failures);
+  else
+    printf("all C API checks passed\n");
   return failures ? 1 : 0;
 }

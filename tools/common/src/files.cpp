@@ -12,7 +12,8 @@ namespace adhroll::tools {
 
 std::string read_text(const std::string& path) {
   std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) throw Error(ErrorKind::io, path + ": cannot be read (it is a directory)");
+  if (std::filesystem::is_directory(path, ec))
+    throw Error(ErrorKind::io, path + ": cannot be read (it is a directory)");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw Error(ErrorKind::io, path + ": cannot be read (" + std::strerror(errno) + ")");
   std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};

@@ -53,11 +53,14 @@ std::string run_gnuplot(const GnuplotVars& vars, const std::string& script, cons
   try {
     r = run_process(argv, opt);
   } catch (const Error&) {
-    throw Error(ErrorKind::io, "gnuplot is not on PATH (Debian: apt-get install gnuplot-nox; see scripts/install-deps.sh)");
+    throw Error(ErrorKind::io,
+                "gnuplot is not on PATH (Debian: apt-get install gnuplot-nox; see scripts/install-deps.sh)");
   }
   const std::string where = script + " (" + command_line(argv) + ")";
-  if (r.exit_code != 0) return "gnuplot failed on " + where + ", status " + std::to_string(r.exit_code) + ": " + r.err + r.out;
-  if (!fs::exists(output, ec) || fs::file_size(output, ec) == 0) return "gnuplot did not write " + output + " from " + where + ": " + r.err;
+  if (r.exit_code != 0)
+    return "gnuplot failed on " + where + ", status " + std::to_string(r.exit_code) + ": " + r.err + r.out;
+  if (!fs::exists(output, ec) || fs::file_size(output, ec) == 0)
+    return "gnuplot did not write " + output + " from " + where + ": " + r.err;
   return "";
 }
 

@@ -63,8 +63,10 @@ class SigpipeGuard {
 pid_t spawn(const std::vector<std::string>& argv, int in_fd, int out_fd, int err_fd) {
   posix_spawn_file_actions_t fa;
   posix_spawn_file_actions_init(&fa);
-  if (in_fd >= 0) posix_spawn_file_actions_adddup2(&fa, in_fd, 0);
-  else posix_spawn_file_actions_addopen(&fa, 0, "/dev/null", O_RDONLY, 0);
+  if (in_fd >= 0)
+    posix_spawn_file_actions_adddup2(&fa, in_fd, 0);
+  else
+    posix_spawn_file_actions_addopen(&fa, 0, "/dev/null", O_RDONLY, 0);
   posix_spawn_file_actions_adddup2(&fa, out_fd, 1);
   posix_spawn_file_actions_adddup2(&fa, err_fd, 2);
   std::vector<char*> args;
@@ -101,8 +103,10 @@ ProcessResult run_process(const std::vector<std::string>& argv, const RunOptions
   out.close(1);
   err.close(1);
   in.close(0);
-  if (opt.input.empty()) in.close(1);
-  else ::fcntl(in.fd[1], F_SETFL, O_NONBLOCK);  // a full pipe must not block reading the program's output
+  if (opt.input.empty())
+    in.close(1);
+  else
+    ::fcntl(in.fd[1], F_SETFL, O_NONBLOCK);  // a full pipe must not block reading the program's output
 
   ProcessResult r;
   std::size_t written = 0, line_start = 0;
@@ -135,7 +139,8 @@ ProcessResult run_process(const std::vector<std::string>& argv, const RunOptions
         if (!drain(out.fd[0], r.out)) out.close(0);
       } else {
         if (!drain(err.fd[0], r.err)) err.close(0);
-        for (std::size_t nl; opt.on_stderr_line && (nl = r.err.find('\n', line_start)) != std::string::npos; line_start = nl + 1)
+        for (std::size_t nl; opt.on_stderr_line && (nl = r.err.find('\n', line_start)) != std::string::npos;
+             line_start = nl + 1)
           if (const int sig = opt.on_stderr_line(r.err.substr(line_start, nl - line_start))) ::kill(pid, sig);
       }
     }
@@ -151,8 +156,9 @@ ProcessResult run_process(const std::vector<std::string>& argv, const RunOptions
 }
 
 std::string shell_quote(const std::string& word) {
-  const bool plain = !word.empty() && word.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
-                                                             "0123456789_-+=/.,:@%") == std::string::npos;
+  const bool plain = !word.empty() && word.find_first_not_of(
+                                          "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
+                                          "0123456789_-+=/.,:@%") == std::string::npos;
   if (plain) return word;
   std::string r = "'";
   for (char ch : word) r += ch == '\'' ? std::string("'\\''") : std::string(1, ch);

@@ -20,8 +20,8 @@ inline std::string format_double(double v) {
 /// name must be finite and > 0.
 inline void require_positive(const char* name, double v) {
   if (!(std::isfinite(v) && v > 0.0))
-    fail(ErrorKind::bad_argument, std::string(name) + " = " + format_double(v) +
-                                      " is invalid: it must be finite and > 0");
+    fail(ErrorKind::bad_argument,
+         std::string(name) + " = " + format_double(v) + " is invalid: it must be finite and > 0");
 }
 
 /// name must be finite.

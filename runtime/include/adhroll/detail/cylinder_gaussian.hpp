@@ -70,10 +70,10 @@ class GaussianSums {
   GaussianSums(const BasicCylinder<Model>& cylinder, double sigma_over_R) : cyl_(cylinder), sigma_(sigma_over_R) {}
 
   struct Sums {
-    double q = 0, a2 = 0;    // sum of E[q_i], E[a_i^2]
+    double q = 0, a2 = 0;     // sum of E[q_i], E[a_i^2]
     double n_r = 0, n_l = 0;  // expected counts (at phase 0 n_r leaves out the centre)
-    double n_all = 0;        // expected number of interacting asperities
-    double err = 0;          // error estimate of q
+    double n_all = 0;         // expected number of interacting asperities
+    double err = 0;           // error estimate of q
   };
 
   Sums at(double c) const {
@@ -184,8 +184,8 @@ class GaussianSums {
 /// sign change refined by Brent's method, to catch pairs of close roots). g(c) returns G(c) - target.
 /// Returns whether the set is proven complete (as many roots as changes).
 template <class Gfun>
-bool smoothed_roots(Gfun&& g, const std::vector<double>& changes, double sigma, double lo, double hi,
-                    double abs_tol, std::vector<double>& roots) {
+bool smoothed_roots(Gfun&& g, const std::vector<double>& changes, double sigma, double lo, double hi, double abs_tol,
+                    std::vector<double>& roots) {
   const double K = kGaussianCut * sigma;
   std::size_t found = 0, j = 0;
   const auto root_in = [&](double a, double b, double ga, double gb) {
@@ -217,7 +217,8 @@ bool smoothed_roots(Gfun&& g, const std::vector<double>& changes, double sigma, 
       // A local extremum of |g| without a sign change: does g cross zero there?
       const double sgn = gs[k] < 0.0 ? -1.0 : 1.0;
       std::uintmax_t iters = 60;
-      const auto best = boost::math::tools::brent_find_minima([&](double c) { return sgn * g(c); }, cs[k - 1], cs[k + 1], 40, iters);
+      const auto best =
+          boost::math::tools::brent_find_minima([&](double c) { return sgn * g(c); }, cs[k - 1], cs[k + 1], 40, iters);
       if (!(best.second < 0.0)) continue;
       const double gm = sgn * best.second;
       root_in(cs[k - 1], best.first, gs[k - 1], gm);

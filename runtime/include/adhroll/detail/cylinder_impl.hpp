@@ -36,8 +36,7 @@ inline double largest_c_over_R(double max_c_over_rho, double rho_over_R) noexcep
 }  // namespace detail
 
 template <class Model>
-BasicCylinder<Model>::BasicCylinder(Model model, const Geometry& geometry)
-    : model_(std::move(model)), geom_(geometry) {
+BasicCylinder<Model>::BasicCylinder(Model model, const Geometry& geometry) : model_(std::move(model)), geom_(geometry) {
   using boost::math::double_constants::pi;
   validate(geom_);
   rho_ = geom_.rho_over_R;
@@ -62,9 +61,9 @@ BasicCylinder<Model>::BasicCylinder(Model model, const Geometry& geometry)
   c_max_ = std::min(detail::largest_c_over_R(Model::max_c_over_rho, rho_), 1.0 + cl_);
   if (!(c_max_ > cr_))
     detail::fail(ErrorKind::bad_argument,
-                 "c^r/R = " + detail::format_double(cr_) + " is not below the largest supported c/R = " +
-                     detail::format_double(c_max_) + " (min(" + detail::format_double(Model::max_c_over_rho) +
-                     " rho/R, 1 + c^l/R)): nothing could ever interact");
+                 "c^r/R = " + detail::format_double(cr_) +
+                     " is not below the largest supported c/R = " + detail::format_double(c_max_) + " (min(" +
+                     detail::format_double(Model::max_c_over_rho) + " rho/R, 1 + c^l/R)): nothing could ever interact");
 
   tabulate(right_, geom_.phase, 0, cr_);
   tabulate(left_, -geom_.phase, 1, cl_);
@@ -116,7 +115,8 @@ void BasicCylinder<Model>::init_fold() {
     fold_ = model_.withdrawal(x);
   }
   if (fold_.branch == Branch::none)
-    detail::fail(ErrorKind::internal, "cylinder: the model has no state at its own c_l = " + detail::format_double(cl_rho_));
+    detail::fail(ErrorKind::internal,
+                 "cylinder: the model has no state at its own c_l = " + detail::format_double(cl_rho_));
   fold_.c_over_rho = cl_rho_;
 }
 
@@ -219,7 +219,10 @@ double BasicCylinder<Model>::breakpoint(long long i, bool on_approach) const noe
   while (!(b - si >= thr)) b = std::nextafter(b, inf);
   for (;;) {
     const double p = std::nextafter(b, -inf);
-    if (p - si >= thr) b = p; else break;
+    if (p - si >= thr)
+      b = p;
+    else
+      break;
   }
   return b;
 }
@@ -232,7 +235,8 @@ AsperityState BasicCylinder<Model>::right_state(double ci, bool* from_model) con
   if (from_model) *from_model = s.branch != Branch::none;
   if (s.branch == Branch::none) {
     if (!(x <= cr_rho_ + 1e-12 * (1.0 + std::fabs(cr_rho_))))
-      detail::fail(ErrorKind::internal, "cylinder: the model's approach branch is empty at c/rho = " + detail::format_double(x));
+      detail::fail(ErrorKind::internal,
+                   "cylinder: the model's approach branch is empty at c/rho = " + detail::format_double(x));
     s = landing_;
     s.c_over_rho = x;
   }
@@ -246,7 +250,8 @@ AsperityState BasicCylinder<Model>::left_state(double ci) const {
   if (s.branch == Branch::none) {
     // The model's own threshold test can reject c_l() by an ulp; the state there is the fold.
     if (!(x <= cl_rho_ + 1e-12 * (1.0 + std::fabs(cl_rho_))))
-      detail::fail(ErrorKind::internal, "cylinder: the model's withdrawal branch is empty at c/rho = " + detail::format_double(x));
+      detail::fail(ErrorKind::internal,
+                   "cylinder: the model's withdrawal branch is empty at c/rho = " + detail::format_double(x));
     s = fold_;
     s.c_over_rho = x;
   }
@@ -351,7 +356,8 @@ long long BasicCylinder<Model>::qa_array(double c, long long nr, long long nl, d
 
 template <class Model>
 template <class Batch>
-long long BasicCylinder<Model>::batch_array(double c, long long nr, long long nl, double* q, double* a, Batch call) const {
+long long BasicCylinder<Model>::batch_array(double c, long long nr, long long nl, double* q, double* a,
+                                            Batch call) const {
   // nr, nl < kTwins. The second output a (if not null) is whatever call writes beside q. One model call for
   // both sides: x holds the approach side, then the leaving asperities without a twin.
   constexpr long long kBuf = 2 * detail::kTwins;
@@ -378,14 +384,15 @@ long long BasicCylinder<Model>::batch_array(double c, long long nr, long long nl
 }
 
 template <class Model>
-bool BasicCylinder<Model>::sum_q_slope(double c, long long nr, long long nl, double& q, double& dq, long long* calls) const {
+bool BasicCylinder<Model>::sum_q_slope(double c, long long nr, long long nl, double& q, double& dq,
+                                       long long* calls) const {
   if constexpr (detail::has_batch_slope<Model>::value) {
     constexpr long long kBuf = detail::kTwins;
     if (nr < kBuf && nl < kBuf) {
       double qs[2 * kBuf], ds[2 * kBuf];
-      const long long n = batch_array(c, nr, nl, qs, ds, [this](const double* x, std::size_t m, double* qo, double* dqo) {
-        model_.withdrawal_slope(x, m, qo, dqo);
-      });
+      const long long n = batch_array(
+          c, nr, nl, qs, ds,
+          [this](const double* x, std::size_t m, double* qo, double* dqo) { model_.withdrawal_slope(x, m, qo, dqo); });
       if (calls) *calls += n;
       double sq = 0, sd = 0;  // for_each_interacting's order, as sum_q sums
       for (long long k = 0; k < nr + 1 + nl; ++k) {
@@ -538,9 +545,8 @@ std::vector<ProfilePoint> BasicCylinder<Model>::profile(double c) const {
   for_each_state(c, nr, nl, [&](long long i, bool on_approach, const AsperityState& st) {
     const Side where = i == 0 && phi == 0.0 ? Side::center : (on_approach ? Side::right : Side::left);
     const double x = on_approach ? (static_cast<double>(i) + phi) * pitch_ : -((static_cast<double>(i) - phi) * pitch_);
-    out[static_cast<std::size_t>(on_approach ? nl + i : nl - i)] =
-        ProfilePoint{i, where, x, c - side(on_approach).s[i], st.q_over_Estar_rho2 * rho2_,
-                     st.a_over_rho * rho_, st.branch};
+    out[static_cast<std::size_t>(on_approach ? nl + i : nl - i)] = ProfilePoint{
+        i, where, x, c - side(on_approach).s[i], st.q_over_Estar_rho2 * rho2_, st.a_over_rho * rho_, st.branch};
   });
   return out;
 }
@@ -614,7 +620,8 @@ void BasicCylinder<Model>::check_gaussian(double c, const GaussianHeights& h) co
   if (!std::isfinite(c) || c > hi)
     detail::fail(ErrorKind::bad_argument,
                  "c/R = " + detail::format_double(c) + " is outside the supported range with Gaussian heights (-inf, " +
-                     detail::format_double(hi) + "]: c/R + 8 sigma/R (sigma/R = " + detail::format_double(h.sigma_over_R) +
+                     detail::format_double(hi) +
+                     "]: c/R + 8 sigma/R (sigma/R = " + detail::format_double(h.sigma_over_R) +
                      ") must not exceed the largest supported c/R = " + detail::format_double(c_max_));
 }
 
@@ -639,16 +646,15 @@ double BasicCylinder<Model>::load_over_EstarR2(double c, const GaussianHeights& 
   return detail::GaussianSums<Model>(*this, h.sigma_over_R).at(c).q * rho2_;
 }
 
-
 template <class Model>
 LoadSolutions BasicCylinder<Model>::solve_load(double target, const GaussianHeights& h) const {
   detail::require_finite("P/(E* R^2)", target);
   detail::require_positive("sigma/R", h.sigma_over_R);
   const LoadSolutions single = solve_load(target);
   const detail::GaussianSums<Model> sums(*this, h.sigma_over_R);
-  LoadSolutions res = detail::smoothed_solutions(
-      [&](double c) { return sums.at(c).q * rho2_ - target; }, target, single, h.sigma_over_R,
-      gaussian_lo(h.sigma_over_R), gaussian_hi(h.sigma_over_R), 1e-16 * rho_);
+  LoadSolutions res = detail::smoothed_solutions([&](double c) { return sums.at(c).q * rho2_ - target; }, target,
+                                                 single, h.sigma_over_R, gaussian_lo(h.sigma_over_R),
+                                                 gaussian_hi(h.sigma_over_R), 1e-16 * rho_);
   res.asperity_evaluations = single.asperity_evaluations + sums.calls();
   return res;
 }
@@ -659,10 +665,10 @@ MeanCylinderState BasicCylinder<Model>::phase_average(double c, const GaussianHe
   using QA = std::complex<double>;
   const detail::ArcIntegrals<Model> arc(*this);
   double err = 0, err_a = 0, err_n = 0;
-  const QA v = arc.smoothed(c, h.sigma_over_R, err, [&](double y) { return QA(arc.q_sum(y, err_a), arc.a2_sum(y, err_a)); });
-  const QA n = arc.smoothed(c, h.sigma_over_R, err_n, [&](double y) {
-    return QA(arc.arc_length(y - cr_), arc.arc_length(y - cl_));
-  });
+  const QA v =
+      arc.smoothed(c, h.sigma_over_R, err, [&](double y) { return QA(arc.q_sum(y, err_a), arc.a2_sum(y, err_a)); });
+  const QA n = arc.smoothed(c, h.sigma_over_R, err_n,
+                            [&](double y) { return QA(arc.arc_length(y - cr_), arc.arc_length(y - cl_)); });
   MeanCylinderState r;
   r.c_over_R = c;
   r.load_over_EstarR2 = v.real() * rho2_;
@@ -715,8 +721,9 @@ std::vector<Warning> BasicCylinder<Model>::warnings_for(double a) const {
   const double half_pitch = 0.5 * pitch_;
   if (a > half_pitch)
     w.push_back(Warning{WarningKind::spots_overlap, a, half_pitch,
-                        "contact spots wider than half the pitch: a/R = " + short_number(a) + " > l/(2R) = " +
-                            short_number(half_pitch) + " (neighbouring asperities interact; the model assumes they do not)"});
+                        "contact spots wider than half the pitch: a/R = " + short_number(a) +
+                            " > l/(2R) = " + short_number(half_pitch) +
+                            " (neighbouring asperities interact; the model assumes they do not)"});
   const double a_rho = a / rho_;
   if (a_rho > WarningLimits::max_a_over_rho)
     w.push_back(Warning{WarningKind::large_contact_radius, a_rho, WarningLimits::max_a_over_rho,
@@ -724,10 +731,11 @@ std::vector<Warning> BasicCylinder<Model>::warnings_for(double a) const {
                             short_number(WarningLimits::max_a_over_rho) + " (Hertz's small-slope assumption fails)"});
   const double range = std::fabs(cl_);
   if (range > WarningLimits::max_jump_out_over_R)
-    w.push_back(Warning{WarningKind::long_adhesive_range, range, WarningLimits::max_jump_out_over_R,
-                        "adhesive range not small against the cylinder: |c^l|/R = " + short_number(range) + " > " +
-                            short_number(WarningLimits::max_jump_out_over_R) +
-                            " (tips hang on far from the surface; the model treats the adhesion as local to the tips)"});
+    w.push_back(
+        Warning{WarningKind::long_adhesive_range, range, WarningLimits::max_jump_out_over_R,
+                "adhesive range not small against the cylinder: |c^l|/R = " + short_number(range) + " > " +
+                    short_number(WarningLimits::max_jump_out_over_R) +
+                    " (tips hang on far from the surface; the model treats the adhesion as local to the tips)"});
   return w;
 }
 

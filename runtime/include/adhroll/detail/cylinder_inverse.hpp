@@ -422,7 +422,8 @@ class LoadInverse {
     const double mid = 0.5 * (a + e);
     for (std::size_t k = 0; k < n_probes_; ++k) {
       const Probe& p = probes_[k];
-      if (p.s.c > a && p.s.c < e && (p.nr > -1 || p.nl > 0) && (!best || std::fabs(p.s.c - mid) < std::fabs(best->s.c - mid)))
+      if (p.s.c > a && p.s.c < e && (p.nr > -1 || p.nl > 0) &&
+          (!best || std::fabs(p.s.c - mid) < std::fabs(best->s.c - mid)))
         best = &p;
     }
     return best;
@@ -436,8 +437,8 @@ class LoadInverse {
     double m = p ? p->s.c : next_after(mid);
     if (!(m < n.e.c)) m = last_at_or_below(mid);
     if (!(m > n.a.c && m < n.e.c))
-      fail(ErrorKind::internal, "solve_load: no breakpoint inside [" + format_double(n.a.c) + ", " +
-                                    format_double(n.e.c) + ")");
+      fail(ErrorKind::internal,
+           "solve_load: no breakpoint inside [" + format_double(n.a.c) + ", " + format_double(n.e.c) + ")");
     long long nrm, nlm;
     counts_before(m, nrm, nlm);
     const auto [nrm2, nlm2] = counts(m);
@@ -552,15 +553,15 @@ class LoadInverse {
   const BasicCylinder<Model>& cyl_;
   const double target_;
   Counted counted_[kCounted];
-  std::vector<std::vector<double>> spare_;  // spent sample buffers
+  std::vector<std::vector<double>> spare_;                        // spent sample buffers
   std::vector<std::pair<std::size_t, std::size_t>> piece_stack_;  // solve_piece's intervals
-  std::array<Probe, kProbes> probes_;      // the last probes
+  std::array<Probe, kProbes> probes_;                             // the last probes
   std::size_t next_probe_ = 0, n_probes_ = 0;
   unsigned next_counted_ = 0;
-  long long calls_ = 0;                   // model calls so far (LoadSolutions::asperity_evaluations)
-  double lb_below_ = -inf;                // the largest c seen with LB(c) <= target
-  double lb_above_ = inf;                 // the smallest c seen with LB(c) > target
-  double g_below_ = 0, g_above_ = 0;      // value_of_lb there
+  long long calls_ = 0;               // model calls so far (LoadSolutions::asperity_evaluations)
+  double lb_below_ = -inf;            // the largest c seen with LB(c) <= target
+  double lb_above_ = inf;             // the smallest c seen with LB(c) > target
+  double g_below_ = 0, g_above_ = 0;  // value_of_lb there
   LoadSolutions res_;
 };
 

@@ -34,11 +34,13 @@ class ArcIntegrals {
   /// The phase-averaged sum of q over both sides at c (rho units; 0 below c^r, where nothing interacts).
   /// Adds its quadrature error estimate to err.
   double q_sum(double c, double& err) const {
-    return arc_sum(c, [](const AsperityState& st) { return st.q_over_Estar_rho2; }, err);
+    return arc_sum(
+        c, [](const AsperityState& st) { return st.q_over_Estar_rho2; }, err);
   }
   /// The same for a^2 (rho units).
   double a2_sum(double c, double& err) const {
-    return arc_sum(c, [](const AsperityState& st) { return st.a_over_rho * st.a_over_rho; }, err);
+    return arc_sum(
+        c, [](const AsperityState& st) { return st.a_over_rho * st.a_over_rho; }, err);
   }
   long long calls() const noexcept { return calls_; }
 
@@ -103,9 +105,7 @@ class ArcIntegrals {
     for (bool approach : {true, false}) {
       const double thr = threshold(approach), q_thr = std::max(0.0, threshold_force(approach));
       const double vt = std::sqrt(std::max(0.0, v - thr));
-      const auto g = [&](double s) {
-        return std::max(q_thr, force(approach, v - s * s)) / std::sqrt(2.0 - s * s);
-      };
+      const auto g = [&](double s) { return std::max(q_thr, force(approach, v - s * s)) / std::sqrt(2.0 - s * s); };
       ub += pieces(g, 0.0, vt, !approach, err);
     }
     const double scale = static_cast<double>(cyl_.geom_.N) * boost::math::double_constants::one_div_pi;
@@ -127,7 +127,8 @@ class ArcIntegrals {
       const double hr = std::max(thr, y.cz_);
       const double vh = std::sqrt(std::max(0.0, c - hr));
       const auto g = [&](double s) { return force(approach, c - s * s) / std::sqrt(2.0 - s * s); };
-      pos += pieces(g, 0.0, vh, false, err) * static_cast<double>(y.geom_.N) * boost::math::double_constants::one_div_pi;
+      pos +=
+          pieces(g, 0.0, vh, false, err) * static_cast<double>(y.geom_.N) * boost::math::double_constants::one_div_pi;
       if (y.cz_ > thr) {
         const double x0 = std::max(0.0, c - y.cz_);
         band += arc_length(x0 + (y.cz_ - thr)) - arc_length(x0);
@@ -322,7 +323,7 @@ class PhaseAverageInverse {
   const BasicCylinder<Model>& cyl_;
   ArcIntegrals<Model> arc_;
   const double target_;
-  double err_ = 0;  // the largest quadrature error estimate of P seen, R units
+  double err_ = 0;                         // the largest quadrature error estimate of P seen, R units
   std::vector<double> tangencies_, kept_;  // leaves that touch the target without crossing it
   LoadSolutions res_;
 };

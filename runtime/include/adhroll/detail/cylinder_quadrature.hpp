@@ -9,9 +9,9 @@
 // by one, so that the integrand is smooth only within a cell (with format 1's cubic Hermite cells K15 - G7
 // overestimated the error by 10^3 and subdivided needlessly).
 #pragma once
+#include <algorithm>
 #include <boost/math/constants/constants.hpp>
 #include <boost/math/quadrature/gauss_kronrod.hpp>
-#include <algorithm>
 #include <cmath>
 #include <complex>
 #include <cstddef>

@@ -43,7 +43,7 @@ namespace adhroll {
 class MaugisCurve;
 struct MaugisPoint;
 struct AsperityState;
-}
+}  // namespace adhroll
 
 /// The hot paths (binding, scalar and batch queries) are compiled three times and the best for the CPU is
 /// picked at load time (GCC/Clang function multiversioning): x86-64-v4 (AVX-512), x86-64-v3 (AVX2, FMA) and
@@ -112,7 +112,7 @@ inline double chebyshev_point(int n, int k) noexcept {
 
 // --- a bound material's cells ---------------------------------------------------------------------------
 
-constexpr int kCellBits = 3;                     ///< 8 cells per octave
+constexpr int kCellBits = 3;  ///< 8 cells per octave
 constexpr int kCellsPerOctave = 1 << kCellBits;
 constexpr int kCellDegree = 5;
 constexpr int kCellCoeffs = kCellDegree + 1;
@@ -187,7 +187,7 @@ constexpr int kFoldDegree = 8;  ///< of the fold panels (the format's: the loade
 struct FoldPanels {
   double xi_lo = 0, width = 0;
   double s_lo = 0, inv_width = 0;  ///< s at xi_lo, 1/width
-  std::vector<double> coeffs;  ///< [n_panels][3][kFoldDegree + 1]: delta_l, P, A; monomial in t
+  std::vector<double> coeffs;      ///< [n_panels][3][kFoldDegree + 1]: delta_l, P, A; monomial in t
   std::size_t n_panels() const noexcept { return coeffs.size() / (3 * static_cast<std::size_t>(kFoldDegree + 1)); }
 };
 
@@ -199,16 +199,16 @@ struct UnboundLayout {
   /// positions ordered by lambda: the below side reversed (s falling), lambda_1, the above side (s rising).
   std::vector<double> lanes;
   std::size_t n_positions = 0;
-  double rho_scale = 0;              ///< 9/(2 pi lambda_1^3): (lambda/lambda_1)^3 = rho_scale p0bar^2/gammabar
-  double inv_lambda_1 = 0;           ///< 1/lambda_1
-  std::array<double, 128> inv_c{};   ///< ln: 1/c_j, c_j = 1 + (j + 1/2)/128 rounded
-  std::array<double, 128> log_c{};   ///< ln: -ln(inv_c_j)
-  std::array<double, 64> exp2_j{};   ///< exp: 2^(j/64)
+  double rho_scale = 0;             ///< 9/(2 pi lambda_1^3): (lambda/lambda_1)^3 = rho_scale p0bar^2/gammabar
+  double inv_lambda_1 = 0;          ///< 1/lambda_1
+  std::array<double, 128> inv_c{};  ///< ln: 1/c_j, c_j = 1 + (j + 1/2)/128 rounded
+  std::array<double, 128> log_c{};  ///< ln: -ln(inv_c_j)
+  std::array<double, 64> exp2_j{};  ///< exp: 2^(j/64)
 };
 
 struct CurveFamily {
-  double lambda_1 = 0;         ///< node 0, the fold switch
-  double log_lambda_1 = 0;     ///< ln(lambda_1)
+  double lambda_1 = 0;      ///< node 0, the fold switch
+  double log_lambda_1 = 0;  ///< ln(lambda_1)
   double xi_lo = 0, xi_step = 0, inv_xi_step = 0;
   LambdaSide below, above;
   std::vector<double> lambda;  ///< [n_nodes]: lambda_1, then below (s rising), then above (s rising)
@@ -228,7 +228,7 @@ struct CurveFamily {
     return coeffs.data() + (static_cast<std::size_t>(octave - kOctaveLo) * n_nodes() + node) * node_stride();
   }
   FoldPanels fold;
-  UnboundLayout unbound;       ///< filled by prepare_unbound (the loader); empty in the generator
+  UnboundLayout unbound;  ///< filled by prepare_unbound (the loader); empty in the generator
 
   /// lambda of node j of a side (the generator's nodes; the loader checks the stored ones against it).
   double side_lambda(bool above_side, std::size_t j) const;
@@ -302,12 +302,11 @@ struct PieceStart {
 };
 PieceStart piece_start(const MaugisCurve& c);
 
-/// The octave coefficients of one curve (Maugis units, relative to its start), written to out + (e - kOctaveLo) * out_stride for
-/// e in [kOctaveLo, octave_hi), each kFunctions * (degree + 1) doubles. Exact values at Chebyshev points of
-/// every octave, interpolated at the positions y = (delta_s + y_k) - delta_s that the runtime will compute
-/// for them; below 2^-36, where that subtraction loses y's digits, the curve is followed in its parameter
-/// instead (y from a quadrature of d delta/d theta). Throws adhroll::Error naming lambda if the stable
-/// branch is not monotone.
+/// The octave coefficients of one curve (Maugis units, relative to its start), written to out + (e - kOctaveLo) *
+/// out_stride for e in [kOctaveLo, octave_hi), each kFunctions * (degree + 1) doubles. Exact values at Chebyshev points
+/// of every octave, interpolated at the positions y = (delta_s + y_k) - delta_s that the runtime will compute for them;
+/// below 2^-36, where that subtraction loses y's digits, the curve is followed in its parameter instead (y from a
+/// quadrature of d delta/d theta). Throws adhroll::Error naming lambda if the stable branch is not monotone.
 void fit_curve(const MaugisCurve& c, int degree, int octave_hi, double* out, std::size_t out_stride);
 
 }  // namespace adhroll::detail

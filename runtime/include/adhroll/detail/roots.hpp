@@ -26,8 +26,8 @@ double bracketed_newton(FdF fdf, double lo, double hi, double flo, double fhi, d
   if (flo == 0.0) return lo;
   if (fhi == 0.0) return hi;
   if ((flo > 0.0) == (fhi > 0.0))
-    fail(ErrorKind::internal, "bracketed_newton: no sign change on [" + format_double(lo) + ", " +
-                                  format_double(hi) + "]");
+    fail(ErrorKind::internal,
+         "bracketed_newton: no sign change on [" + format_double(lo) + ", " + format_double(hi) + "]");
   // Orient so that f(xneg) < 0 < f(xpos).
   double xneg = flo < 0.0 ? lo : hi;
   double xpos = flo < 0.0 ? hi : lo;
@@ -36,7 +36,10 @@ double bracketed_newton(FdF fdf, double lo, double hi, double flo, double fhi, d
   for (int it = 0; it < 200; ++it) {
     auto [f, df] = fdf(x);
     if (f == 0.0) return x;
-    if (f < 0.0) xneg = x; else xpos = x;
+    if (f < 0.0)
+      xneg = x;
+    else
+      xpos = x;
     const double a = std::fmin(xneg, xpos), b = std::fmax(xneg, xpos);
     double xn = x - f / df;
     const bool newton_ok = std::isfinite(xn) && xn > a && xn < b && std::fabs(xn - x) < 0.5 * dx_old;

@@ -13,7 +13,7 @@ class GnuplotVars {
   GnuplotVars& set(const std::string& name, const std::string& value);
   GnuplotVars& set(const std::string& name, const char* value) { return set(name, std::string(value)); }
   GnuplotVars& set_array(const std::string& name, const std::vector<double>& values);  ///< name[1..n]
-  const std::string& text() const { return text_; }  ///< the argument of gnuplot -e
+  const std::string& text() const { return text_; }                                    ///< the argument of gnuplot -e
 
  private:
   std::string text_;
