@@ -107,14 +107,14 @@ BENCHMARK(BM_FloorBatch);
 // --- asperity states --------------------------------------------------------------------------------
 
 struct AsperityInputs {
-  Asperity table;
+  TableAsperity table;
   ExactAsperity exact;
   std::vector<double> c_over_rho;
 };
 
 const AsperityInputs& paper_asperity() {
   static const AsperityInputs in = [] {
-    Asperity t = TableSet::embedded().asperity(kPaperGammaBar, kPaperP0Bar);
+    TableAsperity t = AsperityTable::embedded().asperity(kPaperGammaBar, kPaperP0Bar);
     ExactAsperity e(Material(kPaperGammaBar, kPaperP0Bar));
     Rng r(0xA5BE7171);
     std::vector<double> c(kPoints);
@@ -197,7 +197,7 @@ UnboundInputs unbound_inputs(bool whole_domain) {
 }
 
 void unbound(benchmark::State& state, const UnboundInputs& in) {
-  const TableSet table = TableSet::embedded();
+  const AsperityTable table = AsperityTable::embedded();
   std::size_t i = 0;
   for (auto _ : state) {
     AsperityState s = table.withdrawal(in.material[i].gamma_bar, in.material[i].p0_bar, in.c_over_rho[i]);
@@ -207,7 +207,7 @@ void unbound(benchmark::State& state, const UnboundInputs& in) {
   state.SetItemsProcessed(state.iterations());
 }
 
-// TableSet::withdrawal(gammabar, p0bar, c): one state of its own material, without binding (the polydisperse
+// AsperityTable::withdrawal(gammabar, p0bar, c): one state of its own material, without binding (the polydisperse
 // packing above: the table's part it touches stays in cache, as it does in a simulation's contact loop).
 void BM_AsperityUnbound(benchmark::State& state) {
   static const UnboundInputs in = unbound_inputs(false);
@@ -250,10 +250,10 @@ void bind_scenes(benchmark::State& state, BindSet set) {
   static const std::vector<bench::MaterialPoint> sets[] = {materials(BindSet::domain), materials(BindSet::tabulated),
                                                            materials(BindSet::fold_band)};
   const std::vector<bench::MaterialPoint>& m = sets[static_cast<int>(set)];
-  const TableSet table = TableSet::embedded();
+  const AsperityTable table = AsperityTable::embedded();
   std::size_t i = 0;
   for (auto _ : state) {
-    Asperity a = table.asperity(m[i].gamma_bar, m[i].p0_bar);
+    TableAsperity a = table.asperity(m[i].gamma_bar, m[i].p0_bar);
     benchmark::DoNotOptimize(a);
     i = (i + 1) & kMask;
   }
@@ -279,7 +279,7 @@ BENCHMARK(BM_SceneBindFoldBand)->Unit(benchmark::kMicrosecond);
 // --- the cylinder -------------------------------------------------------------------------------------
 
 struct CylinderInputs {
-  BasicCylinder<Asperity> cylinder;
+  BasicCylinder<TableAsperity> cylinder;
   double c0_over_R;              // P(c0) = 1.25e-4
   std::vector<double> c_over_R;  // c0 +- 30 %
   std::vector<double> loads;     // 1.25e-4 +- 30 %, one in eight negative
@@ -287,7 +287,8 @@ struct CylinderInputs {
 
 const CylinderInputs& paper_cylinder() {
   static const CylinderInputs in = [] {
-    BasicCylinder<Asperity> cyl(TableSet::embedded().asperity(kPaperGammaBar, kPaperP0Bar), Geometry{kRhoOverR, kN});
+    BasicCylinder<TableAsperity> cyl(AsperityTable::embedded().asperity(kPaperGammaBar, kPaperP0Bar),
+                                     Geometry{kRhoOverR, kN});
     const LoadSolutions op = cyl.solve_load(kPaperLoad_over_EstarR2);
     if (op.c_over_R.empty())
       throw Error(ErrorKind::internal, "adhroll-bench: P = 1.25e-4 has no solution on Fig. 4's cylinder");
@@ -377,14 +378,15 @@ const std::vector<char>& default_table_bytes() {
   return bytes;
 }
 
-// file: TableSet::open on tables/default.h5 (the OS page cache keeps it warm after the first run).
-// embedded: TableSet::from_image on the same bytes in memory, which is the code path of
-// TableSet::embedded() (that one loads once and caches, so it cannot be timed itself).
+// file: AsperityTable::open on tables/default.h5 (the OS page cache keeps it warm after the first run).
+// embedded: AsperityTable::from_image on the same bytes in memory, which is the code path of
+// AsperityTable::embedded() (that one loads once and caches, so it cannot be timed itself).
 void BM_TableLoad(benchmark::State& state, TableSource source) {
   const std::vector<char>& bytes = default_table_bytes();
   for (auto _ : state) {
-    TableSet t = source == TableSource::file ? TableSet::open(ADHROLL_DEFAULT_TABLE_PATH)
-                                             : TableSet::from_image(bytes.data(), bytes.size(), "bench:image");
+    AsperityTable t = source == TableSource::file
+                          ? AsperityTable::open(ADHROLL_DEFAULT_TABLE_PATH)
+                          : AsperityTable::from_image(bytes.data(), bytes.size(), "bench:image");
     benchmark::DoNotOptimize(t);
   }
   state.SetItemsProcessed(state.iterations());
@@ -402,7 +404,7 @@ int main(int argc, char** argv) {
   benchmark::AddCustomContext("cpu_model", bench::cpu_model());
   benchmark::AddCustomContext("compiler", ADHROLL_BENCH_COMPILER);
   benchmark::AddCustomContext("cxx_flags", ADHROLL_BENCH_CXX_FLAGS);
-  const TableInfo& info = TableSet::embedded().info();
+  const TableInfo& info = AsperityTable::embedded().info();
   benchmark::AddCustomContext("table", info.source + ": " + std::to_string(info.n_lambda) + " lambda nodes x " +
                                            std::to_string(info.n_octaves) + " octaves of degree " +
                                            std::to_string(info.octave_degree) + ", " + std::to_string(info.bytes) +

@@ -26,13 +26,13 @@ constexpr double kLoad_over_EstarR2 = 1.25e-4;
 constexpr double kSigmaOverR = 1e-5;
 
 struct Inputs {
-  BasicCylinder<Asperity> cylinder;
+  BasicCylinder<TableAsperity> cylinder;
   std::vector<double> c_over_R;  // c0 +- 30 %, c0 the single-level root at the paper's load (bench.cpp's draw)
 };
 
 const Inputs& inputs() {
   static const Inputs in = [] {
-    BasicCylinder<Asperity> cyl(TableSet::embedded().asperity(kGammaBar, kP0Bar), Geometry{kRhoOverR, kN});
+    BasicCylinder<TableAsperity> cyl(AsperityTable::embedded().asperity(kGammaBar, kP0Bar), Geometry{kRhoOverR, kN});
     const double c0 = cyl.solve_load(kLoad_over_EstarR2).c_over_R.at(0);
     Rng r(0xC711DE75);
     std::vector<double> c(kPoints);

@@ -30,7 +30,7 @@ constexpr std::size_t kMaxPoints = 65536;
 // hysteresis band, half on the tail), every one a table lookup, so the surfaces' own costs are not hidden under
 // root solves.
 struct Inputs {
-  Asperity table = TableSet::embedded().asperity(0.01, 0.1);
+  TableAsperity table = AsperityTable::embedded().asperity(0.01, 0.1);
   std::vector<double> c;
   Inputs() {
     const ExactAsperity e(Material(0.01, 0.1));
@@ -80,7 +80,7 @@ void BM_EmbedCBatch(benchmark::State& state) {
   adhroll_table_free(t);
 }
 
-/// The module's Asperity for the same material, bound in the embedded interpreter. Kept as a raw reference:
+/// The module's TableAsperity for the same material, bound in the embedded interpreter. Kept as a raw reference:
 /// a static py::object would be released after main() has finalized the interpreter.
 py::object python_asperity() {
   static PyObject* const asp =

@@ -479,8 +479,8 @@ std::string plot_label_of(const TableCase& tc) {
 }
 
 /// adhroll's table: one bound scene per material of `materials` (shared by its query sets).
-AsperityMethod table_method(const TableSet& ts, const TableCase& tc, const QuerySet& materials) {
-  auto scenes = std::make_shared<std::vector<Asperity>>();
+AsperityMethod table_method(const AsperityTable& ts, const TableCase& tc, const QuerySet& materials) {
+  auto scenes = std::make_shared<std::vector<TableAsperity>>();
   const auto t0 = Clock::now();
   for (const auto& mp : materials.material) scenes->push_back(ts.asperity(mp.gamma_bar, mp.p0_bar));
   AsperityMethod m;
@@ -492,11 +492,11 @@ AsperityMethod table_method(const TableSet& ts, const TableCase& tc, const Query
                static_cast<double>(materials.material.size());
   m.table_bytes = static_cast<double>(ts.info().bytes);
   double bytes = 0;
-  for (const Asperity& a : *scenes) bytes += static_cast<double>(a.memory_bytes());
+  for (const TableAsperity& a : *scenes) bytes += static_cast<double>(a.memory_bytes());
   m.scene_bytes = bytes / static_cast<double>(scenes->size());
   m.scalar = [scenes](const QuerySet& q, Outputs& o) {
     for (std::size_t k = 0; k + 1 < q.first.size(); ++k) {
-      const Asperity& a = (*scenes)[k];
+      const TableAsperity& a = (*scenes)[k];
       for (std::size_t i = q.first[k]; i < q.first[k + 1]; ++i) {
         const AsperityState s = a.withdrawal(q.c_over_rho[i]);
         o.q[i] = s.q_over_Estar_rho2;
@@ -513,14 +513,14 @@ AsperityMethod table_method(const TableSet& ts, const TableCase& tc, const Query
   return m;
 }
 
-/// adhroll's table without binding: TableSet::withdrawal(gammabar, p0bar, c), every call its own material.
-AsperityMethod unbound_method(const TableSet& ts, const TableCase& tc) {
+/// adhroll's table without binding: AsperityTable::withdrawal(gammabar, p0bar, c), every call its own material.
+AsperityMethod unbound_method(const AsperityTable& ts, const TableCase& tc) {
   AsperityMethod m;
   m.method = "adhroll table, no binding";
   m.resolution = tc.label;
   m.plot_label = "no bind " + plot_label_of(tc);
   m.breakdown_name = "no binding " + plot_label_of(tc);
-  m.note = "`TableSet::withdrawal(γ̄, p̄0, c)`: no scene, nothing set up";
+  m.note = "`AsperityTable::withdrawal(γ̄, p̄0, c)`: no scene, nothing set up";
   m.setup_us = 0;
   m.table_bytes = static_cast<double>(ts.info().bytes);
   m.scene_bytes = 0;
@@ -910,7 +910,7 @@ struct Context {
 /// The tables compared, coarse to fine: generated ones and the shipped default.
 struct Tables {
   std::vector<TableCase> cases;
-  std::vector<TableSet> sets;
+  std::vector<AsperityTable> sets;
   std::size_t default_index = 0;  // the shipped one
 };
 
@@ -950,9 +950,9 @@ Tables make_tables(const Context& cx) {
   shipped.path = ADHROLL_DEFAULT_TABLE_PATH;
   shipped.shipped = true;
   cases.push_back(shipped);
-  std::vector<TableSet> sets;
+  std::vector<AsperityTable> sets;
   for (TableCase& tc : cases) {
-    sets.push_back(TableSet::open(tc.path));
+    sets.push_back(AsperityTable::open(tc.path));
     const std::string& spec = sets.back().info().spec;
     tc.lambda_step = std::stod(spec_value(spec, "lambda_step"));
     tc.octave_degree = std::stoi(spec_value(spec, "octave_degree"));
@@ -1273,18 +1273,18 @@ void md_headline(std::ostream& md, const Report& rp) {
 
 void md_query_sets(std::ostream& md, const Report& rp) {
   const QuerySet &qs = rp.q.all, &typ = rp.q.typical, &slice = rp.q.slice;
-  // Points the default table answers with the exact solve instead of a lookup (Asperity::solved_exactly).
-  const TableSet& dt = rp.tables.sets[rp.tables.default_index];
+  // Points the default table answers with the exact solve instead of a lookup (TableAsperity::solved_exactly).
+  const AsperityTable& dt = rp.tables.sets[rp.tables.default_index];
   const auto exact_share = [&](const QuerySet& q) {
     std::size_t n = 0;
     for (std::size_t m = 0; m + 1 < q.first.size(); ++m) {
-      const Asperity a = dt.asperity(q.material[m].gamma_bar, q.material[m].p0_bar);
+      const TableAsperity a = dt.asperity(q.material[m].gamma_bar, q.material[m].p0_bar);
       for (std::size_t i = q.first[m]; i < q.first[m + 1]; ++i) n += a.solved_exactly(q.c_over_rho[i]) ? 1 : 0;
     }
     return static_cast<double>(n) / static_cast<double>(q.size());
   };
   md << "## Query sets\n\n"
-     << "- **Asperity:** " << qs.material.size() << " materials × " << kPointsPerMaterial
+     << "- **TableAsperity:** " << qs.material.size() << " materials × " << kPointsPerMaterial
      << " penetrations = " << qs.size()
      << " (γ̄, p̄0, c) points, c ∈ [c^l, 10 ρ] on the withdrawal branch (q^l, a^l), grouped by material (one bound scene "
         "answers "
@@ -1322,7 +1322,7 @@ void md_methods(std::ostream& md, const Options& opt, const Report& rp) {
      << "- **exact:** `ExactAsperity::withdrawal`, the root solve of the Maugis–Dugdale curve (the reference; error 0 "
         "by "
         "definition).\n"
-     << "- **adhroll table:** `TableSet::open(file).asperity(γ̄, p̄0)` then `withdrawal(c)` (scalar) and "
+     << "- **adhroll table:** `AsperityTable::open(file).asperity(γ̄, p̄0)` then `withdrawal(c)` (scalar) and "
         "`withdrawal(c, n, q, a)` (batch): a bound material's own cells, 8 per octave of y = c/D − c_s/D, degree 5 in "
         "q and a, "
         "the cell from y's exponent and top mantissa bits (runtime/include/adhroll/detail/family.hpp). The family: per "
@@ -1331,7 +1331,8 @@ void md_methods(std::ostream& md, const Options& opt, const Report& rp) {
         "resolutions vary the λ step and d. The generated tables keep every other key of the default spec and set "
         "verify_tolerance = 1 so that the generator writes the coarse ones; the default row is the shipped "
         "tables/default.h5.\n"
-     << "- **adhroll table, no binding:** `TableSet::withdrawal(γ̄, p̄0, c)` on the default table: each call its own "
+     << "- **adhroll table, no binding:** `AsperityTable::withdrawal(γ̄, p̄0, c)` on the default table: each call its "
+        "own "
         "material "
         "(polydisperse DEM), the stencil's octave polynomials evaluated directly.\n";
   for (const TableCase& tc : rp.tables.cases)

@@ -23,13 +23,13 @@ struct TableOutcome {
   std::string where;        ///< which call gave it
 };
 
-/// TableSet::from_image on the bytes; if the table loads, binds materials at the corners and the centre
+/// AsperityTable::from_image on the bytes; if the table loads, binds materials at the corners and the centre
 /// of its domain and evaluates both branches from below c^r to c_max. adhroll::Error from from_image or
 /// a binding is expected; any other exception propagates (a bug).
 inline TableOutcome load_and_evaluate(const std::uint8_t* data, std::size_t size) {
   TableOutcome o;
   try {
-    const TableSet t = TableSet::from_image(data, size, "fuzz:image");
+    const AsperityTable t = AsperityTable::from_image(data, size, "fuzz:image");
     o.loaded = true;
     const TableDomain& d = t.domain();
     const double gs[3] = {d.gamma_bar_min, std::sqrt(d.gamma_bar_min * d.gamma_bar_max), d.gamma_bar_max};
@@ -37,7 +37,7 @@ inline TableOutcome load_and_evaluate(const std::uint8_t* data, std::size_t size
     for (double g : gs)
       for (double p : ps) {
         try {
-          const Asperity a = t.asperity(g, p);
+          const TableAsperity a = t.asperity(g, p);
           for (double x : {-2.0, -1.0, -0.5, 0.0, 0.01, 0.3, 1.0, 3.0, 10.0}) {
             const double c = x < 0 ? x * g : x * d.c_max_over_rho / 10.0;
             const AsperityState r = a.approach(c), l = a.withdrawal(c);

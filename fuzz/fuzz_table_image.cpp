@@ -1,4 +1,4 @@
-// libFuzzer target: arbitrary bytes as an HDF5 table file image, through TableSet::from_image (the
+// libFuzzer target: arbitrary bytes as an HDF5 table file image, through AsperityTable::from_image (the
 // path the embedded default table takes). A table that loads is also bound and evaluated
 // (entry_points.hpp, shared with the Catch2 replay of saved findings).
 //

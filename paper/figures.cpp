@@ -74,7 +74,7 @@ Fig3Panel fig3_panel(double g, double p0, double c_min, double c_max) {
   }
   f.c.push_back(below(f.c_r));
   for (int j = 0; j <= 600; ++j) f.c.push_back(f.c_r + (c_max - f.c_r) * j / 600.0);
-  const Asperity a = bind(g, p0);
+  const TableAsperity a = bind(g, p0);
   for (double c : f.c) {
     f.q_r.push_back(a.q_r(c));
     f.q_l.push_back(a.q_l(c));
@@ -90,9 +90,9 @@ Fig4Case fig4_case(double g, double p0, const Geometry& geo, double load) {
   Fig4Case k;
   k.gamma_bar = g;
   k.p0_bar = p0;
-  const Asperity a = bind(g, p0);
+  const TableAsperity a = bind(g, p0);
   k.exact_model = a.uses_exact_fallback();
-  const BasicCylinder<Asperity> cyl(a, geo);
+  const BasicCylinder<TableAsperity> cyl(a, geo);
   const LoadSolutions sol = cyl.solve_load(load);
   k.roots = sol.c_over_R;
   if (k.roots.empty())
@@ -109,9 +109,9 @@ Fig5Curve fig5_curve(double g, double p0, const Geometry& geo, double P_max) {
   Fig5Curve f;
   f.gamma_bar = g;
   f.p0_bar = p0;
-  const Asperity a = bind(g, p0);
+  const TableAsperity a = bind(g, p0);
   f.exact_model = a.uses_exact_fallback();
-  const BasicCylinder<Asperity> cyl(a, geo);
+  const BasicCylinder<TableAsperity> cyl(a, geo);
   f.c_r = cyl.c_r_over_R();
   f.c_l = cyl.c_l_over_R();
   // Breakpoints of P(c) above c^r: c^r + s_i (right, i >= 1) and c^l + s_i (left, i >= 1). Within each
@@ -168,8 +168,8 @@ Fig7Curve fig7_curve(double rho, double p0, long long N, double c, const std::ve
   f.x_saturation = 16.0 * p0 * p0 / pi * rho;  // gammabar = 16 p0bar^2/pi <=> lambda = 2 (9/256)^(1/3)
   for (double x : xs) {
     const double g = x / rho;
-    const Asperity a = bind(g, p0);
-    const BasicCylinder<Asperity> cyl(a, Geometry{rho, N});
+    const TableAsperity a = bind(g, p0);
+    const BasicCylinder<TableAsperity> cyl(a, Geometry{rho, N});
     if (c < cyl.c_r_over_R()) throw Error(ErrorKind::internal, "figure 7: the penetration lies below c^r");
     f.points.push_back(Fig7Point{x, g, a.lambda(), a.dw(), cyl.moment_over_EstarR3(c)});
   }
@@ -178,8 +178,8 @@ Fig7Curve fig7_curve(double rho, double p0, long long N, double c, const std::ve
 
 }  // namespace
 
-Asperity bind(double gamma_bar, double p0_bar) {
-  return TableSet::embedded().asperity(gamma_bar, p0_bar, Fallback::exact);
+TableAsperity bind(double gamma_bar, double p0_bar) {
+  return AsperityTable::embedded().asperity(gamma_bar, p0_bar, Fallback::exact);
 }
 
 std::vector<Fig3Panel> fig3_data() {
@@ -218,7 +218,7 @@ Fig5Gaussian fig5_gaussian_data() {
   f.N = 10000;
   f.sigma_over_R = 2e-5;
   const double P_max = fig5_P_max;
-  const BasicCylinder<Asperity> cyl(bind(f.gamma_bar, f.p0_bar), Geometry{f.rho_over_R, f.N});
+  const BasicCylinder<TableAsperity> cyl(bind(f.gamma_bar, f.p0_bar), Geometry{f.rho_over_R, f.N});
   const GaussianHeights h{f.sigma_over_R};
   // The expected P(c) is smooth on the scale sigma: samples sigma/4 apart from where the first asperity can
   // reach c^r, until P passes P_max.
@@ -242,9 +242,9 @@ Fig8Data fig8_data() {
   d.N = 5000;
   d.phases = 64;
   d.load = 1.25e-4;
-  const BasicCylinder<Asperity> cyl(bind(d.gamma_bar, d.p0_bar), Geometry{d.rho_over_R, d.N});
+  const BasicCylinder<TableAsperity> cyl(bind(d.gamma_bar, d.p0_bar), Geometry{d.rho_over_R, d.N});
   d.c_r = cyl.c_r_over_R();
-  std::vector<BasicCylinder<Asperity>> lattices;
+  std::vector<BasicCylinder<TableAsperity>> lattices;
   for (int j = 0; j < d.phases; ++j) lattices.push_back(cyl.with_phase(static_cast<double>(j) / d.phases));
   const auto point = [&](double c) {
     Fig8Point p;
@@ -252,7 +252,7 @@ Fig8Data fig8_data() {
     p.P_average = cyl.phase_average_load_over_EstarR2(c);
     p.P_low = inf;
     p.P_high = -inf;
-    for (const BasicCylinder<Asperity>& l : lattices) {
+    for (const BasicCylinder<TableAsperity>& l : lattices) {
       const double P = l.load_over_EstarR2(c);
       p.P_low = std::min(p.P_low, P);
       p.P_high = std::max(p.P_high, P);
@@ -280,7 +280,7 @@ Fig6Data fig6_data() {
   d.rho_over_R = 0.01;
   d.sigma_over_R = 0.01;
   d.N = 10000;
-  const BasicCylinder<Asperity> cyl(bind(d.gamma_bar, d.p0_bar), Geometry{d.rho_over_R, d.N});
+  const BasicCylinder<TableAsperity> cyl(bind(d.gamma_bar, d.p0_bar), Geometry{d.rho_over_R, d.N});
   d.c_r = cyl.c_r_over_R();
   d.M_saturation = static_cast<double>(d.N) * cyl.dw_over_EstarR3() / two_pi;
   std::vector<double> cs;

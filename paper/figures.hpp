@@ -17,7 +17,7 @@ namespace adhroll::paper {
 
 /// The model every figure plots: the table where it covers the material, else the exact model
 /// (Fallback::exact).
-Asperity bind(double gamma_bar, double p0_bar);
+TableAsperity bind(double gamma_bar, double p0_bar);
 
 // ---- Fig. 3: q(c) of one asperity -------------------------------------------------------------------
 struct CurvePoint {

@@ -56,8 +56,8 @@ Plot fig3(const fs::path& dir, const std::vector<Fig3Panel>& panels, Json& j) {
     const Fig3Panel& f = panels[k];
     for (const CurvePoint& p : f.curve)
       csv << names[k] << ",curve," << num(p.state.c_over_rho) << "," << num(p.state.q_over_Estar_rho2) << ","
-          << num(p.state.a_over_rho) << "," << to_string(p.state.branch) << "," << (p.stable ? 1 : 0) << "\n";
-    const Asperity a = bind(f.gamma_bar, f.p0_bar);
+          << num(p.state.a_over_rho) << "," << to_string(p.state.kind) << "," << (p.stable ? 1 : 0) << "\n";
+    const TableAsperity a = bind(f.gamma_bar, f.p0_bar);
     for (const char* series : {"approach", "withdrawal", "loss"}) {
       for (std::size_t i = 0; i < f.c.size(); ++i) {
         const double c = f.c[i];
@@ -65,7 +65,7 @@ Plot fig3(const fs::path& dir, const std::vector<Fig3Panel>& panels, Json& j) {
         if (series[0] == 'l' && (c < f.c_l || c > f.c_r)) continue;
         const AsperityState st = r ? a.approach(c) : a.withdrawal(c);
         csv << names[k] << "," << series << "," << num(c) << "," << num(r ? f.q_r[i] : f.q_l[i]) << ","
-            << num(st.a_over_rho) << "," << to_string(st.branch) << ",1\n";
+            << num(st.a_over_rho) << "," << to_string(st.kind) << ",1\n";
       }
     }
   }
@@ -102,9 +102,9 @@ Plot fig3(const fs::path& dir, const std::vector<Fig3Panel>& panels, Json& j) {
                        {"pull_off", f.pull_off},
                        {"landing_q", f.landing.q_over_Estar_rho2},
                        {"landing_a", f.landing.a_over_rho},
-                       {"landing_branch", to_string(f.landing.branch)},
+                       {"landing_branch", to_string(f.landing.kind)},
                        {"fold_q", f.fold.q_over_Estar_rho2},
-                       {"fold_branch", to_string(f.fold.branch)}});
+                       {"fold_branch", to_string(f.fold.kind)}});
   return plot;
 }
 

@@ -53,7 +53,7 @@ std::vector<double> c_values() {
 
 TEST_CASE("C API: results equal the C++ calls bit for bit", "[c_api]") {
   Handles h;
-  const Asperity a = TableSet::embedded().asperity(0.01, 0.1);
+  const TableAsperity a = AsperityTable::embedded().asperity(0.01, 0.1);
   const ExactAsperity e(Material(0.01, 0.1));
   const std::vector<double> c = c_values();
   std::vector<double> q(c.size()), r(c.size()), qc(c.size()), rc(c.size());
@@ -77,7 +77,7 @@ TEST_CASE("C API: results equal the C++ calls bit for bit", "[c_api]") {
   CHECK(dw == a.dw());
   CHECK(po == a.pull_off());
 
-  const BasicCylinder<Asperity> cyl(a, Geometry{0.01, 5000});
+  const BasicCylinder<TableAsperity> cyl(a, Geometry{0.01, 5000});
   double P, Sr, Sn, M;
   long long nr, nl;
   REQUIRE(adhroll_cylinder_state(h.cylinder, 9e-4, &P, &nr, &nl, &Sr, &Sn) == ADHROLL_OK);
@@ -93,7 +93,7 @@ TEST_CASE("C API: results equal the C++ calls bit for bit", "[c_api]") {
   // N = 1e4 has loads with several roots: capacity 1 writes the first and reports them all.
   adhroll_cylinder* c4 = nullptr;
   REQUIRE(adhroll_cylinder_new(h.asperity, 0.01, 10000, &c4) == ADHROLL_OK);
-  const BasicCylinder<Asperity> ref4(a, Geometry{0.01, 10000});
+  const BasicCylinder<TableAsperity> ref4(a, Geometry{0.01, 10000});
   bool tested = false;
   for (double target = 2e-6; target < 1e-3 && !tested; target *= 1.3) {
     const LoadSolutions sol = ref4.solve_load(target);
@@ -213,8 +213,8 @@ TEST_CASE("C API: messages are per thread and shared handles give the same bits 
 TEST_CASE("C API: Gaussian heights, the lattice phase, the phase range and the warnings equal the C++ calls",
           "[c_api]") {
   Handles h;
-  const Asperity a = TableSet::embedded().asperity(0.01, 0.1);
-  const BasicCylinder<Asperity> cyl(a, Geometry{0.01, 5000});
+  const TableAsperity a = AsperityTable::embedded().asperity(0.01, 0.1);
+  const BasicCylinder<TableAsperity> cyl(a, Geometry{0.01, 5000});
   const GaussianHeights heights{1e-4};
   double P, Nr, Nl, Sr, Sn;
 

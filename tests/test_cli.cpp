@@ -300,7 +300,7 @@ TEST_CASE("adhroll: an unreadable table exits 2, and the library raises bad_tabl
   const ChildResult lib = unprivileged([&] {
     if (::access(f.c_str(), R_OK) == 0) return 3;  // still readable: the test would prove nothing
     try {
-      (void)TableSet::open(f);
+      (void)AsperityTable::open(f);
       return 4;
     } catch (const Error& e) {
       const std::string what = e.what();
@@ -400,7 +400,7 @@ void check_cylinder_state(const Json& j, const BasicCylinder<Model>& cyl, double
     check_numbers(a, {{"x", pr[i].x_over_R}, {"c", pr[i].c_over_R}, {"q", pr[i].q_over_EstarR2}, {"a", pr[i].a_over_R}},
                   {"branch", "state"});
     CHECK(a["branch"] == (pr[i].side == Side::right ? "approach" : pr[i].side == Side::left ? "withdrawal" : "center"));
-    CHECK(a["state"] == to_string(pr[i].branch));
+    CHECK(a["state"] == to_string(pr[i].kind));
   }
 }
 
@@ -439,17 +439,17 @@ TEST_CASE("adhroll asperity prints the library's values, table and exact", "[rel
   const std::vector<double> cs = {-0.017, -0.015, -0.01, -0.005, 0, 0.01, 0.05, 0.1};
   const std::vector<std::string> args = {"asperity", "--gamma", "0.01",
                                          "--p0",     "0.1",     "--c=-0.017,-0.015,-0.01,-0.005,0,0.01,0.05,0.1"};
-  check_asperity_json(cli_json(args), TableSet::embedded().asperity(0.01, 0.1), cs);
+  check_asperity_json(cli_json(args), AsperityTable::embedded().asperity(0.01, 0.1), cs);
   std::vector<std::string> exact = args;
   exact.insert(exact.end(), {"--source", "exact"});
   check_asperity_json(cli_json(exact), ExactAsperity(Material(0.01, 0.1)), cs);
   // Tiny penetrations that strtod flags as underflow (ERANGE) are still the numbers written: accepted.
   check_asperity_json(cli_json({"asperity", "--gamma", "0.01", "--p0", "0.1", "--c", "1e-320,-4.9e-324"}),
-                      TableSet::embedded().asperity(0.01, 0.1), {1e-320, -4.9e-324});
+                      AsperityTable::embedded().asperity(0.01, 0.1), {1e-320, -4.9e-324});
   // A value that starts with '-', given as the next argument; and an explicit --table.
   check_asperity_json(
       cli_json({"asperity", "--gamma", "0.1", "--p0", "0.1", "--c", "-0.105", "--table", default_table}),
-      TableSet::open(default_table).asperity(0.1, 0.1), {-0.105});
+      AsperityTable::open(default_table).asperity(0.1, 0.1), {-0.105});
 }
 
 TEST_CASE("adhroll cylinder prints the library's values: a penetration, a load, a profile, Gaussian heights",
@@ -462,7 +462,7 @@ TEST_CASE("adhroll cylinder prints the library's values: a penetration, a load, 
     return a;
   };
   const Geometry g{0.01, 5000};
-  const BasicCylinder<Asperity> table(TableSet::embedded().asperity(0.01, 0.1), g);
+  const BasicCylinder<TableAsperity> table(AsperityTable::embedded().asperity(0.01, 0.1), g);
   const ExactCylinder exact(ExactAsperity(Material(0.01, 0.1)), g);
   check_cylinder_state(cli_json(with({"--c", "9e-4"})), table, 9e-4, nullptr, false);
   check_cylinder_state(cli_json(with({"--c", "9e-4", "--profile"})), table, 9e-4, nullptr, true);
@@ -485,13 +485,13 @@ TEST_CASE("adhroll cylinder: Gaussian heights, the lattice phase, the phase aver
     a.insert(a.end(), extra.begin(), extra.end());
     return a;
   };
-  const BasicCylinder<Asperity> table(TableSet::embedded().asperity(0.01, 0.1), Geometry{0.01, 5000});
+  const BasicCylinder<TableAsperity> table(AsperityTable::embedded().asperity(0.01, 0.1), Geometry{0.01, 5000});
   const GaussianHeights h{1e-5};
   // --heights gaussian: expectations over the heights; M uses them too.
   check_mean_state(cli_json(with("5000", {"--c", "9e-4", "--heights", "gaussian", "--sigma-over-R", "1e-5"})),
                    table.state(9e-4, h), table.moment_over_EstarR3(9e-4, h), table.warnings(9e-4, h));
   // --phase: the shifted lattice, integer counts.
-  const BasicCylinder<Asperity> shifted = table.with_phase(0.25);
+  const BasicCylinder<TableAsperity> shifted = table.with_phase(0.25);
   check_cylinder_state(cli_json(with("5000", {"--c", "9e-4", "--phase", "0.25"})), shifted, 9e-4, nullptr, false);
   check_cylinder_state(cli_json(with("5000", {"--c", "9e-4", "--phase", "0.25", "--profile"})), shifted, 9e-4, nullptr,
                        true);
@@ -539,7 +539,7 @@ TEST_CASE("adhroll cylinder: Gaussian heights, the lattice phase, the phase aver
 
 TEST_CASE("adhroll info prints the table's metadata and domain", "[reliability][cli]") {
   const Json j = cli_json({"info", "--table", default_table});
-  const TableSet t = TableSet::open(default_table);
+  const AsperityTable t = AsperityTable::open(default_table);
   const TableInfo& i = t.info();
   const TableDomain& d = t.domain();
   check_numbers(

@@ -174,7 +174,7 @@ void check_history_rules(const Model& m) {
   for (double c : {mid, cl, std::nextafter(cr, -inf), mid}) {
     const AsperityState s = step(m, h, c);
     CHECK(s.q_over_Estar_rho2 == 0.0);
-    CHECK(s.branch == Branch::none);
+    CHECK(s.kind == ContactKind::none);
     CHECK_FALSE(attached(h));
   }
   // Jump-in at c^r exactly: the landing state, which the approach branch gives.
@@ -224,7 +224,7 @@ TEST_CASE("contact history: all zero is never touched, jumps at c^r and below c^
   for (const Case& k : kCases) {
     INFO("gamma_bar = " << k.gamma_bar << ", p0_bar = " << k.p0_bar);
     check_history_rules(ExactAsperity(Material(k.gamma_bar, k.p0_bar)));
-    check_history_rules(TableSet::embedded().asperity(k.gamma_bar, k.p0_bar));
+    check_history_rules(AsperityTable::embedded().asperity(k.gamma_bar, k.p0_bar));
   }
 }
 
@@ -240,7 +240,7 @@ TEST_CASE("contact: the energy dissipated along random paths is the completed lo
   // (the runtime's bound), and |q| <= 2F on the band (the pull-off lies between -2F, DMT, and -1.5F, JKR), so
   // each completed loop may differ from dw by up to 2e-7 F (c^r - c^l).
   for (const Case& k : kCases) {
-    const Asperity a = TableSet::embedded().asperity(k.gamma_bar, k.p0_bar);
+    const TableAsperity a = AsperityTable::embedded().asperity(k.gamma_bar, k.p0_bar);
     const double F = a.material().scales().F_over_Estar_rho2;
     check_energy(a, 2e-7 * F * (a.c_r() - a.c_l()), "table");
   }

@@ -1,6 +1,6 @@
 // Corrupt tables: every kind of damage to a copy of the default table (missing or reshaped datasets,
 // non-finite and implausible values, bad attributes, truncation, a flipped bit in any dataset's values) is rejected as
-// bad_table by TableSet::open, TableSet::from_image and `adhroll info --table` (exit 2), with a message
+// bad_table by AsperityTable::open, AsperityTable::from_image and `adhroll info --table` (exit 2), with a message
 // naming the file and what is wrong; nothing is half-loaded. Tags [reliability][table][corrupt].
 //
 // Paths come from CMake: ADHROLL_CLI (the built adhroll), ADHROLL_DEFAULT_TABLE_PATH (tables/default.h5).
@@ -438,7 +438,7 @@ std::vector<Corruption> corruptions(const TableInfo& good) {
 TEST_CASE("every corrupt table is rejected as bad_table by open, from_image and the CLI (exit 2)",
           "[reliability][table][corrupt]") {
   TempDir tmp;
-  const TableInfo good = TableSet::open(default_table).info();
+  const TableInfo good = AsperityTable::open(default_table).info();
   const std::vector<Corruption> cs = corruptions(good);
   REQUIRE(cs.size() >= 50);
   int i = 0;
@@ -458,13 +458,13 @@ TEST_CASE("every corrupt table is rejected as bad_table by open, from_image and 
         CHECK(found);
       }
     };
-    // Nothing half-loaded: a TableSet that held a good table still holds it after a failed load.
-    TableSet t = TableSet::embedded();
+    // Nothing half-loaded: a AsperityTable that held a good table still holds it after a failed load.
+    AsperityTable t = AsperityTable::embedded();
     for (int via = 0; via < 2; ++via) {
-      INFO((via == 0 ? "TableSet::open" : "TableSet::from_image"));
+      INFO((via == 0 ? "AsperityTable::open" : "AsperityTable::from_image"));
       bool threw = false;
       try {
-        t = via == 0 ? TableSet::open(path) : TableSet::from_image(bytes.data(), bytes.size(), image_name);
+        t = via == 0 ? AsperityTable::open(path) : AsperityTable::from_image(bytes.data(), bytes.size(), image_name);
       } catch (const adhroll::Error& e) {
         threw = true;
         CHECK(static_cast<int>(e.kind()) == static_cast<int>(ErrorKind::bad_table));
@@ -486,7 +486,7 @@ TEST_CASE("every corrupt table is rejected as bad_table by open, from_image and 
   // No HDF5 object (file, dataset, attribute) was left open by any of the failed loads.
   CHECK(H5Fget_obj_count(H5F_OBJ_ALL, H5F_OBJ_ALL) == 0);
   // And the library still loads a good table afterwards.
-  CHECK(TableSet::open(default_table).info().n_lambda == good.n_lambda);
+  CHECK(AsperityTable::open(default_table).info().n_lambda == good.n_lambda);
 }
 
 // The error policy asks every message to name the offending value and the valid range (and the loader
@@ -516,7 +516,7 @@ TEST_CASE("corrupt-table messages name the dataset and the offending value", "[r
       H5Edit e(p);
       c.edit(e);
     }
-    check_error([&] { (void)TableSet::open(p); }, ErrorKind::bad_table, c.needles);
+    check_error([&] { (void)AsperityTable::open(p); }, ErrorKind::bad_table, c.needles);
   }
 }
 
@@ -542,8 +542,8 @@ TEST_CASE("a flipped byte in the payload of /family/coefficients is detected",
   b[at] ^= 0x01;                        // the lowest mantissa bit of some byte: a finite, plausible value
   const std::string p = tmp / "flipped.h5";
   write_bytes(p, b);
-  CHECK_THROWS_AS(TableSet::open(p), adhroll::Error);
-  CHECK_THROWS_AS(TableSet::from_image(b.data(), b.size(), "image:flipped"), adhroll::Error);
+  CHECK_THROWS_AS(AsperityTable::open(p), adhroll::Error);
+  CHECK_THROWS_AS(AsperityTable::from_image(b.data(), b.size(), "image:flipped"), adhroll::Error);
 }
 
 namespace {
@@ -583,8 +583,8 @@ TEST_CASE("a flipped bit in any dataset's values is refused by that dataset's ch
     const std::string p = tmp / "flipped.h5";
     write_bytes(p, b);
     const std::vector<std::string> needles = {"'" + pl.name + "'", "fails its checksum"};
-    check_error([&] { (void)TableSet::open(p); }, ErrorKind::bad_table, needles);
-    check_error([&] { (void)TableSet::from_image(b.data(), b.size(), "image:flipped"); }, ErrorKind::bad_table,
+    check_error([&] { (void)AsperityTable::open(p); }, ErrorKind::bad_table, needles);
+    check_error([&] { (void)AsperityTable::from_image(b.data(), b.size(), "image:flipped"); }, ErrorKind::bad_table,
                 needles);
   }
 }

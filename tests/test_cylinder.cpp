@@ -35,7 +35,7 @@ struct Direct {
 Direct direct_sum(const ExactAsperity& e, double rho, long long N, double c) {
   Direct d;
   const AsperityState centre = e.approach(c / rho);
-  if (centre.branch == Branch::none) return d;  // below c^r nothing interacts
+  if (centre.kind == ContactKind::none) return d;  // below c^r nothing interacts
   const auto add = [&](const AsperityState& st) {
     d.P += st.q_over_Estar_rho2 * rho * rho;
     d.abs_sum += std::fabs(st.q_over_Estar_rho2) * rho * rho;
@@ -45,11 +45,11 @@ Direct direct_sum(const ExactAsperity& e, double rho, long long N, double c) {
   for (long long i = 1; i <= N / 2; ++i) {
     const double ci = (c - s_of(i, N)) / rho;
     const AsperityState r = e.approach(ci), l = e.withdrawal(ci);
-    if (r.branch != Branch::none) {
+    if (r.kind != ContactKind::none) {
       ++d.nr;
       add(r);
     }
-    if (l.branch != Branch::none) {
+    if (l.kind != ContactKind::none) {
       ++d.nl;
       add(l);
     }
@@ -255,7 +255,7 @@ TEST_CASE("an asperity entering at a left breakpoint carries the fold force", "[
       const std::vector<ProfilePoint> p = cyl.profile(b);
       REQUIRE(p.front().side == Side::left);
       REQUIRE(p.front().index == k);
-      CHECK(p.front().branch != Branch::none);
+      CHECK(p.front().kind != ContactKind::none);
       CHECK(p.front().q_over_EstarR2 == Approx(q_fold).epsilon(1e-6));
       // And P jumps there by that force.
       const double jump = cyl.load_over_EstarR2(b) - cyl.load_over_EstarR2(std::nextafter(b, -1.0));
@@ -311,8 +311,8 @@ TEST_CASE("the profile lists every interacting asperity with its state", "[cylin
     // The same model call, converted with products rounded differently: a few ulps.
     CHECK(a.q_over_EstarR2 == Approx(st.q_over_Estar_rho2 * rho * rho).epsilon(1e-15));
     CHECK(a.a_over_R == Approx(st.a_over_rho * rho).epsilon(1e-15));
-    CHECK(a.branch == st.branch);
-    CHECK(a.branch != Branch::none);
+    CHECK(a.kind == st.kind);
+    CHECK(a.kind != ContactKind::none);
     sum += a.q_over_EstarR2;
     abs_sum += std::fabs(a.q_over_EstarR2);
   }
@@ -461,9 +461,9 @@ TEST_CASE("the same code serves the table model: loads, and every root against a
           "[cylinder][table][hard]") {
   const double rho = 0.01;
   const long long N = 5000;
-  const Asperity table = TableSet::embedded().asperity(0.01, 0.1);
+  const TableAsperity table = AsperityTable::embedded().asperity(0.01, 0.1);
   const ExactAsperity e(Material(0.01, 0.1));
-  const BasicCylinder<Asperity> cyl(table, Geometry{rho, N});
+  const BasicCylinder<TableAsperity> cyl(table, Geometry{rho, N});
   const ExactCylinder ref(e, Geometry{rho, N});
   for (double c : {-5e-5, 1e-4, 9.27e-4, 3e-3, 0.05}) {
     const Direct d = direct_sum(e, rho, N, c);
@@ -616,7 +616,7 @@ TEST_CASE("the README's quoted numbers: Fig. 4's solution and counts, Fig. 5's l
     REQUIRE(!above.c_over_R.empty());
     for (double c : above.c_over_R) CHECK(fig5.real_area_over_R2(c) > 0.0);
   };
-  SECTION("table") { check(TableSet::embedded().asperity(0.01, 0.1)); }
+  SECTION("table") { check(AsperityTable::embedded().asperity(0.01, 0.1)); }
   SECTION("exact") { check(ExactAsperity(Material(0.01, 0.1))); }
 }
 
@@ -629,9 +629,15 @@ struct ParabolaAsperity {
   static constexpr double max_c_over_rho = 10.0;
   double k = 2.0, c_m = -0.3, q_min = -0.1, cr = -0.2, cl = -0.45;
   double f(double c) const { return k * (c - c_m) * (c - c_m) + q_min; }
-  AsperityState on_branch(double c) const { return AsperityState{c, f(c), std::sqrt(c - cl), 0.0, Branch::contact}; }
-  AsperityState approach(double c) const { return c < cr ? AsperityState{c, 0, 0, 0, Branch::none} : on_branch(c); }
-  AsperityState withdrawal(double c) const { return c < cl ? AsperityState{c, 0, 0, 0, Branch::none} : on_branch(c); }
+  AsperityState on_branch(double c) const {
+    return AsperityState{c, f(c), std::sqrt(c - cl), 0.0, ContactKind::contact};
+  }
+  AsperityState approach(double c) const {
+    return c < cr ? AsperityState{c, 0, 0, 0, ContactKind::none} : on_branch(c);
+  }
+  AsperityState withdrawal(double c) const {
+    return c < cl ? AsperityState{c, 0, 0, 0, ContactKind::none} : on_branch(c);
+  }
   double c_r() const { return cr; }
   double c_l() const { return cl; }
   double dw() const {  // -int_{c_l}^{c_r} f dc
@@ -655,8 +661,8 @@ struct WrappedExact {
 // The table behind a wrapper with its batch call but without withdrawal_slope: solve_load's pieces then use
 // TOMS 748 instead of Newton steps on the slopes, on the same sums bit for bit.
 struct TableWithoutSlope {
-  static constexpr double max_c_over_rho = Asperity::max_c_over_rho;
-  Asperity t;
+  static constexpr double max_c_over_rho = TableAsperity::max_c_over_rho;
+  TableAsperity t;
   AsperityState approach(double c) const { return t.approach(c); }
   AsperityState withdrawal(double c) const { return t.withdrawal(c); }
   void withdrawal(const double* c, std::size_t n, double* q, double* a) const { t.withdrawal(c, n, q, a); }
@@ -670,9 +676,9 @@ struct TableWithoutSlope {
 
 TEST_CASE("Newton steps on the table's slopes find TOMS 748's roots", "[cylinder][table]") {
   const double rho = 0.01;
-  const Asperity table = TableSet::embedded().asperity(0.01, 0.1);
+  const TableAsperity table = AsperityTable::embedded().asperity(0.01, 0.1);
   const Geometry g{rho, 5000};
-  const BasicCylinder<Asperity> newton(table, g);
+  const BasicCylinder<TableAsperity> newton(table, g);
   const BasicCylinder<TableWithoutSlope> toms(TableWithoutSlope{table}, g);
   int roots = 0;
   for (double T : {1.25e-4, 8e-5, 2e-4, 1e-5, 1e-7, -1e-6, -1e-5, -2e-5}) {
@@ -795,7 +801,7 @@ namespace {
 // side t = i - phi (i >= 1), c_t = c - 2 sin^2(pi t/N); the leaving side counts only for c >= c^r.
 Direct direct_sum_at_phase(const ExactAsperity& e, double rho, long long N, double phi, double c) {
   Direct d;
-  if (e.approach(c / rho).branch == Branch::none) return d;
+  if (e.approach(c / rho).kind == ContactKind::none) return d;
   const auto add = [&](const AsperityState& st) {
     d.P += st.q_over_Estar_rho2 * rho * rho;
     d.abs_sum += std::fabs(st.q_over_Estar_rho2) * rho * rho;
@@ -803,13 +809,13 @@ Direct direct_sum_at_phase(const ExactAsperity& e, double rho, long long N, doub
   };
   for (long long i = 0; 4 * (i + phi) <= N; ++i) {
     const AsperityState r = e.approach((c - s_at(i + phi, N)) / rho);
-    if (r.branch == Branch::none) continue;
+    if (r.kind == ContactKind::none) continue;
     if (i > 0 || phi > 0) ++d.nr;  // at phase 0 the centre is not counted on the right
     add(r);
   }
   for (long long i = 1; 4 * (i - phi) <= N; ++i) {
     const AsperityState l = e.withdrawal((c - s_at(i - phi, N)) / rho);
-    if (l.branch == Branch::none) continue;
+    if (l.kind == ContactKind::none) continue;
     ++d.nl;
     add(l);
   }
@@ -869,12 +875,12 @@ TEST_CASE("at any lattice phase the state equals a direct sum over the shifted l
 }
 
 TEST_CASE("solve_load at a lattice phase finds every root and gap that a dense scan finds", "[cylinder][phase][hard]") {
-  const Asperity table = TableSet::embedded().asperity(0.01, 0.1);
+  const TableAsperity table = AsperityTable::embedded().asperity(0.01, 0.1);
   const ExactAsperity e(Material(0.01, 0.1));
   const double rho = 0.01, c_top = 3e-3;
   const double force = std::fabs(e.pull_off()) * rho * rho;
   for (double phi : {0.3, 0.75}) {
-    const BasicCylinder<Asperity> cyl(table, Geometry{rho, 5000, phi});
+    const BasicCylinder<TableAsperity> cyl(table, Geometry{rho, 5000, phi});
     const Scan s = dense_scan(cyl, c_top, 48);
     const Targets tg = targets_from(s);
     std::vector<double> targets = tg.t;
@@ -886,10 +892,10 @@ TEST_CASE("solve_load at a lattice phase finds every root and gap that a dense s
 }
 
 TEST_CASE("the phase average is the continuum integral: a dense phase scan agrees with it", "[cylinder][phase]") {
-  const Asperity table = TableSet::embedded().asperity(0.01, 0.1);
+  const TableAsperity table = AsperityTable::embedded().asperity(0.01, 0.1);
   const double rho = 0.01;
   const long long N = 5000;
-  const BasicCylinder<Asperity> cyl(table, Geometry{rho, N});
+  const BasicCylinder<TableAsperity> cyl(table, Geometry{rho, N});
   const int M = 4096;  // midpoint rule over phi
   // P(c, phi) is smooth in phi except where an asperity enters: once per side per period, by the threshold
   // force (landing or fold). The midpoint rule's error at a jump J is at most |J|/(2M), plus O(1/M^2) for the
@@ -927,8 +933,8 @@ TEST_CASE("the phase average is the continuum integral: a dense phase scan agree
 }
 
 TEST_CASE("roots of the phase-averaged load, and the bobbing range over the phase", "[cylinder][phase]") {
-  const Asperity table = TableSet::embedded().asperity(0.01, 0.1);
-  const BasicCylinder<Asperity> cyl(table, Geometry{0.01, 5000});
+  const TableAsperity table = AsperityTable::embedded().asperity(0.01, 0.1);
+  const BasicCylinder<TableAsperity> cyl(table, Geometry{0.01, 5000});
   // A scan of the averaged P(c) on [c^r, 3e-3] (it is continuous above c^r): every sign change holds a root.
   std::vector<double> cs, Ps;
   const double c0 = cyl.c_r_over_R(), c1 = 3e-3;
@@ -981,14 +987,14 @@ TEST_CASE("the bobbing range is the infimum and the supremum of the roots over e
   // Fig. 4's asperity on two lattices. At Fig. 4's load the highest root's piece ends (an asperity leaves it
   // at its threshold) between grid phases: the supremum is that end, not a grid phase. On N = 1000 the
   // extremes sit at grid phases 0 and 31/32, so the pieces are followed across the wrap from 1 to 0.
-  const Asperity table = TableSet::embedded().asperity(0.01, 0.1);
+  const TableAsperity table = AsperityTable::embedded().asperity(0.01, 0.1);
   struct Scene {
     long long N;
     double P;
   };
   for (const Scene sc : {Scene{5000, 1.25e-4}, Scene{5000, -1e-6}, Scene{1000, 1.25e-4}, Scene{1000, 1e-6}}) {
     INFO("N = " << sc.N << ", P/(E* R^2) = " << sc.P);
-    const BasicCylinder<Asperity> cyl(table, Geometry{0.01, sc.N});
+    const BasicCylinder<TableAsperity> cyl(table, Geometry{0.01, sc.N});
     const PhaseRange r = cyl.phase_range(sc.P);
     REQUIRE(r.reached);
     CHECK(r.load_over_EstarR2 == sc.P);
@@ -1064,7 +1070,7 @@ namespace {
 struct MonteCarlo {
   double P = 0, P_se = 0, S = 0, S_se = 0, Nr = 0, Nr_se = 0, Nl = 0, Nl_se = 0;
 };
-MonteCarlo monte_carlo(const Asperity& m, double rho, long long N, double c, double sigma, int samples,
+MonteCarlo monte_carlo(const TableAsperity& m, double rho, long long N, double c, double sigma, int samples,
                        std::uint64_t seed) {
   std::mt19937_64 rng(seed);
   std::normal_distribution<double> z(0.0, sigma);
@@ -1108,10 +1114,10 @@ MonteCarlo monte_carlo(const Asperity& m, double rho, long long N, double c, dou
 
 TEST_CASE("Gaussian heights: seeded Monte Carlo agrees with the quadrature within 4 standard errors",
           "[cylinder][gaussian]") {
-  const Asperity table = TableSet::embedded().asperity(0.01, 0.1);
+  const TableAsperity table = AsperityTable::embedded().asperity(0.01, 0.1);
   const double rho = 0.01;
   const long long N = 5000;
-  const BasicCylinder<Asperity> cyl(table, Geometry{rho, N});
+  const BasicCylinder<TableAsperity> cyl(table, Geometry{rho, N});
   double worst = 0;
   for (double sigma : {1e-4, 2e-5}) {
     const GaussianHeights h{sigma};
@@ -1141,8 +1147,8 @@ TEST_CASE("Gaussian heights: seeded Monte Carlo agrees with the quadrature withi
 }
 
 TEST_CASE("Gaussian heights tend to single level as sigma -> 0", "[cylinder][gaussian]") {
-  const Asperity table = TableSet::embedded().asperity(0.01, 0.1);
-  const BasicCylinder<Asperity> cyl(table, Geometry{0.01, 5000});
+  const TableAsperity table = AsperityTable::embedded().asperity(0.01, 0.1);
+  const BasicCylinder<TableAsperity> cyl(table, Geometry{0.01, 5000});
   // Away from breakpoints the single-level P is smooth, and E[P(c + sigma Z)] - P(c) = sigma^2 P''(c)/2 + ...:
   // the difference falls 100 times per decade of sigma until rounding (1e-16 of sum |q_i|) is reached.
   for (double c : {2.5e-4, 9.1e-4}) {
@@ -1169,8 +1175,8 @@ TEST_CASE("Gaussian heights tend to single level as sigma -> 0", "[cylinder][gau
 
 TEST_CASE("Gaussian roots of P(c) = P satisfy it, and no sign change of the expected load is missed",
           "[cylinder][gaussian]") {
-  const Asperity table = TableSet::embedded().asperity(0.01, 0.1);
-  const BasicCylinder<Asperity> cyl(table, Geometry{0.01, 5000});
+  const TableAsperity table = AsperityTable::embedded().asperity(0.01, 0.1);
+  const BasicCylinder<TableAsperity> cyl(table, Geometry{0.01, 5000});
   for (double sigma : {1e-4, 1e-5}) {
     const GaussianHeights h{sigma};
     // A scan of the expected load (smooth) at sigma/4 over [c^r - 8 sigma, 2e-3].
@@ -1201,8 +1207,8 @@ TEST_CASE("Gaussian roots of P(c) = P satisfy it, and no sign change of the expe
 }
 
 TEST_CASE("Gaussian heights with the phase: the phase average smoothed, and its roots", "[cylinder][gaussian][phase]") {
-  const Asperity table = TableSet::embedded().asperity(0.01, 0.1);
-  const BasicCylinder<Asperity> cyl(table, Geometry{0.01, 5000});
+  const TableAsperity table = AsperityTable::embedded().asperity(0.01, 0.1);
+  const BasicCylinder<TableAsperity> cyl(table, Geometry{0.01, 5000});
   const double sigma = 5e-5;
   const GaussianHeights h{sigma};
   // Smoothing commutes with averaging: the phase average of the expected load equals the expectation of the
@@ -1362,7 +1368,7 @@ TEST_CASE("Gaussian heights on parabola asperities equal the truncated-normal mo
 
 TEST_CASE("Gaussian heights: the exact model and the table agree to the table's accuracy", "[cylinder][gaussian]") {
   const double rho = 0.01;
-  const BasicCylinder<Asperity> table(TableSet::embedded().asperity(0.01, 0.1), Geometry{rho, 5000});
+  const BasicCylinder<TableAsperity> table(AsperityTable::embedded().asperity(0.01, 0.1), Geometry{rho, 5000});
   const ExactCylinder exact(ExactAsperity(Material(0.01, 0.1)), Geometry{rho, 5000});
   const GaussianHeights h{2e-5};
   for (double c : {-5e-5, 5e-4, 9.27e-4}) {

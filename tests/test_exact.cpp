@@ -81,9 +81,9 @@ TEST_CASE("the fold and landing predicates flip exactly at the switch points", "
   // The fold on the no-contact branch is the closed form c^l = -gammabar - 8 p0^2/pi^2 (docs/model.md §4),
   // i.e. delta_l = delta_r - beta*^2/2 in Maugis units.
   CHECK(f_lo.delta_l() == Approx(f_lo.delta_r() - 0.5 * f_lo.beta_star() * f_lo.beta_star()).epsilon(4 * eps));
-  CHECK(f_hi.fold().branch == Branch::contact);
-  CHECK(l_lo.landing().branch == Branch::no_contact);
-  CHECK(l_hi.landing().branch == Branch::contact);
+  CHECK(f_hi.fold().kind == ContactKind::contact);
+  CHECK(l_lo.landing().kind == ContactKind::no_contact);
+  CHECK(l_hi.landing().kind == ContactKind::contact);
 }
 
 TEST_CASE("jump-out, loss, pull-off and stable states are continuous across the regime switches", "[exact][hard]") {
@@ -198,7 +198,7 @@ TEST_CASE("fixed-grip jump-out tends to the JKR values c^l/D = -3 6^(-2/3) and q
   // At lambda = 1e3 that rate predicts 1.4e-7 and 3.8e-8; tolerances are twice and thrice those.
   CHECK(dd3 <= 3e-7);
   CHECK(dP3 <= 1e-7);
-  CHECK(m3.fold().branch == Branch::contact);
+  CHECK(m3.fold().kind == ContactKind::contact);
   WARN("JKR jump-out at lambda = 1e3: |c^l/D + 0.908560| = " << dd3 << ", |q/F + 5/6| = " << dP3);
 }
 
@@ -300,9 +300,9 @@ TEST_CASE("anchor values of docs/model.md: pull-off, loss and jump-in", "[exact]
         CHECK(ex.c_r() == -g);
         CHECK(rel(ex.curve().delta_r(), -2.0 / (pi * ex.lambda())) <= 2 * eps);
         // Nothing acts below c^r; at c^r the state jumps onto the landing state.
-        CHECK(ex.approach(std::nextafter(-g, -inf)).branch == Branch::none);
+        CHECK(ex.approach(std::nextafter(-g, -inf)).kind == ContactKind::none);
         const AsperityState at = ex.approach(-g), land = ex.landing();
-        CHECK(at.branch == land.branch);
+        CHECK(at.kind == land.kind);
         // Both solve the same curve at delta_r (up to the rounding of c^r/D): the force agrees to ~1e-15 of F.
         CHECK(std::fabs(at.q_over_Estar_rho2 - land.q_over_Estar_rho2) <=
               1e-12 * ex.material().scales().F_over_Estar_rho2);
@@ -437,7 +437,7 @@ TEST_CASE("the library's branches, scaled by D, F and L, equal docs/model.md's r
             std::max({std::fabs(r.q), 4.0L / 3 * r.a * r.a * r.a, 2 * p0 * r.b * r.b * (al * sa + theta)}));
       check("a", s.a_over_rho, r.a, std::max(r.a, 1e-16L * r.b));  // a = 0 at theta = pi/2
       check("b", s.b_over_rho, r.b, r.b);
-      CHECK(s.branch == Branch::contact);
+      CHECK(s.kind == ContactKind::contact);
     }
     // No-contact branch, GM2007 (2.10): c = b^2/2 - 4 p0 b/pi - gammabar, q = -pi p0 b^2, up to b0 (the contact
     // branch's b at alpha = 0).
@@ -452,7 +452,7 @@ TEST_CASE("the library's branches, scaled by D, F and L, equal docs/model.md's r
       check("c", s.c_over_rho, c, std::max({std::fabs(c), b * b / 2, static_cast<long double>(g)}));
       check("q", s.q_over_Estar_rho2, q, std::max(std::fabs(q), static_cast<long double>(p0 * b0 * b0)));
       CHECK(s.a_over_rho == 0.0);
-      CHECK(s.branch == Branch::no_contact);
+      CHECK(s.kind == ContactKind::no_contact);
     }
   }
   WARN("rho-unit closed forms vs library: max error / scale = " << max_err);
@@ -547,7 +547,7 @@ TEST_CASE("sweep lambda = 0.005..200: one fold, a finite monotone stable branch,
     CHECK(cl <= ex.c_contact());
     // Nothing acts below the jump-out.
     const AsperityState below = ex.withdrawal(cl - 1e-9 * D);
-    CHECK(below.branch == Branch::none);
+    CHECK(below.kind == ContactKind::none);
     CHECK(below.q_over_Estar_rho2 == 0.0);
 
     // c from c^l + 1e-12 D to 10 rho: log-spaced in c - c^l (dense at the fold), plus c^r, contact onset and
@@ -569,12 +569,12 @@ TEST_CASE("sweep lambda = 0.005..200: one fold, a finite monotone stable branch,
       const AsperityState w = ex.withdrawal(c), r = ex.approach(c);
       if (!(std::isfinite(w.q_over_Estar_rho2) && std::isfinite(w.a_over_rho) && std::isfinite(w.b_over_rho)))
         fail("non-finite withdrawal state", c);
-      if (w.branch == Branch::none) fail("no withdrawal state above c^l", c);
+      if (w.kind == ContactKind::none) fail("no withdrawal state above c^l", c);
       if (c >= cr) {
         if (!(r.q_over_Estar_rho2 == w.q_over_Estar_rho2 && r.a_over_rho == w.a_over_rho &&
-              r.b_over_rho == w.b_over_rho && r.branch == w.branch))
+              r.b_over_rho == w.b_over_rho && r.kind == w.kind))
           fail("q^r != q^l above c^r", c);
-      } else if (!(r.branch == Branch::none && r.q_over_Estar_rho2 == 0.0 && r.a_over_rho == 0.0)) {
+      } else if (!(r.kind == ContactKind::none && r.q_over_Estar_rho2 == 0.0 && r.a_over_rho == 0.0)) {
         fail("q^r != 0 below c^r", c);
       }
       // The force never falls below the pull-off (the minimum of q over the curve), up to rounding.
@@ -602,7 +602,7 @@ TEST_CASE("sweep lambda = 0.005..200: one fold, a finite monotone stable branch,
     const double just_below = std::nextafter(cr, -inf);
     const AsperityState r_below = ex.approach(just_below), w_below = ex.withdrawal(just_below);
     const AsperityState w_at = ex.withdrawal(cr);
-    CHECK(r_below.branch == Branch::none);
+    CHECK(r_below.kind == ContactKind::none);
     CHECK(r_below.q_over_Estar_rho2 == 0.0);
     CHECK(ex.approach(cr).q_over_Estar_rho2 == w_at.q_over_Estar_rho2);
     const MaugisPoint& land = ex.curve().landing();
@@ -690,7 +690,7 @@ TEST_CASE("the pressure is -p0 in the adhesive zone, 0 beyond b, and compressive
   }
   SECTION("no interaction: p = 0") {
     const AsperityState s = ex.approach(1.5 * ex.c_r());
-    REQUIRE(s.branch == Branch::none);
+    REQUIRE(s.kind == ContactKind::none);
     for (double r : {0.0, 1e-3, 1.0}) CHECK(ex.pressure(s, r) == 0.0);
   }
   SECTION("compressed, small adhesion: p(0) > 0 and close to Hertz's (2/pi) a") {

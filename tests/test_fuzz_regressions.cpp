@@ -131,7 +131,7 @@ TEST_CASE("a corrupt group heap cannot make the loader run away", "[reliability]
 // a silently garbage bound otherwise). The root must be the one state P(c) = target.
 TEST_CASE("a cylinder with no interacting neighbours inverts its load", "[reliability][fuzz][cylinder]") {
   const Geometry geom{0.01, 12};
-  const BasicCylinder<Asperity> cyl(TableSet::embedded().asperity(0.01, 0.2), geom);
+  const BasicCylinder<TableAsperity> cyl(AsperityTable::embedded().asperity(0.01, 0.2), geom);
   REQUIRE(cyl.counts(cyl.max_c_over_R()).N_r == 0);
   const LoadSolutions s = cyl.solve_load(1e-4);
   REQUIRE(s.c_over_R.size() == 1);

@@ -112,7 +112,7 @@ TEST_CASE("adhroll-generate refuses a table that fails its spot checks, and writ
   const RunResult ok = run_program(generator, {"--spec", dir / "ok.spec", "--out", dir / "ok.h5"});
   INFO("stderr: " << ok.err);
   CHECK(ok.exit_code == 0);
-  CHECK_NOTHROW(TableSet::open(dir / "ok.h5"));
+  CHECK_NOTHROW(AsperityTable::open(dir / "ok.h5"));
   // A refusal leaves a previous table at --out byte for byte.
   const std::string out = dir / "previous.h5";
   fs::copy_file(default_table, out);
@@ -246,7 +246,7 @@ void kill_while_writing(int sig) {
     CHECK(r.signal == sig);
     CHECK(after == before);  // the rename comes only after the write and a full re-validation
   } else if (after != before) {
-    CHECK_NOTHROW(TableSet::open(out));  // it finished first: the new table must be complete
+    CHECK_NOTHROW(AsperityTable::open(out));  // it finished first: the new table must be complete
   }
   // After SIGINT the generator removes its temporary file; after SIGKILL it cannot (acceptable).
   if (sig == SIGINT) CHECK(temp_files(dir.path()).empty());

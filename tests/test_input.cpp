@@ -28,10 +28,10 @@ const double inf_ = std::numeric_limits<double>::infinity();
 TEST_CASE("every bad parameter raises adhroll::Error naming the value", "[reliability][input]") {
   const Material good(0.01, 0.1);
   const ExactAsperity ex(good);
-  const Asperity tab = TableSet::embedded().asperity(0.01, 0.1);
+  const TableAsperity tab = AsperityTable::embedded().asperity(0.01, 0.1);
   const Geometry geom{0.01, 1000};
   const ExactCylinder ecyl(ex, geom);
-  const BasicCylinder<Asperity> tcyl(tab, geom);
+  const BasicCylinder<TableAsperity> tcyl(tab, geom);
   const MaugisCurve curve(1.0);
   const double c_max = ecyl.max_c_over_R();
 
@@ -53,16 +53,16 @@ TEST_CASE("every bad parameter raises adhroll::Error naming the value", "[reliab
                      [v = v] { ExactAsperity(Material(v, 0.1)); },
                      arg,
                      {"gamma/(p0 rho) = " + text}});
-    cases.push_back({"TableSet::asperity gamma = " + text,
-                     [v = v] { (void)TableSet::embedded().asperity(v, 0.1); },
+    cases.push_back({"AsperityTable::asperity gamma = " + text,
+                     [v = v] { (void)AsperityTable::embedded().asperity(v, 0.1); },
                      arg,
                      {"gamma/(p0 rho) = " + text}});
-    cases.push_back({"TableSet::asperity p0 = " + text,
-                     [v = v] { (void)TableSet::embedded().asperity(0.01, v); },
+    cases.push_back({"AsperityTable::asperity p0 = " + text,
+                     [v = v] { (void)AsperityTable::embedded().asperity(0.01, v); },
                      arg,
                      {"p0/E* = " + text}});
-    cases.push_back({"TableSet::asperity (exact fallback) p0 = " + text,
-                     [v = v] { (void)TableSet::embedded().asperity(0.01, v, Fallback::exact); },
+    cases.push_back({"AsperityTable::asperity (exact fallback) p0 = " + text,
+                     [v = v] { (void)AsperityTable::embedded().asperity(0.01, v, Fallback::exact); },
                      arg,
                      {"p0/E* = " + text}});
     cases.push_back({"Gaussian sigma/R = " + text,
@@ -75,11 +75,11 @@ TEST_CASE("every bad parameter raises adhroll::Error naming the value", "[reliab
       {"Material overflowing lambda", [] { Material(1e-300, 1e300); }, arg, {"e-300", "outside double range"}});
   // Outside the table's domain (no fallback): out_of_domain, naming the value and the domain.
   cases.push_back({"table gamma below the domain",
-                   [] { (void)TableSet::embedded().asperity(1e-9, 0.1); },
+                   [] { (void)AsperityTable::embedded().asperity(1e-9, 0.1); },
                    ErrorKind::out_of_domain,
                    {"gamma/(p0 rho) = 1e-09,", "outside the table's domain"}});
   cases.push_back({"table p0 above the domain",
-                   [] { (void)TableSet::embedded().asperity(0.01, 2.0); },
+                   [] { (void)AsperityTable::embedded().asperity(0.01, 2.0); },
                    ErrorKind::out_of_domain,
                    {"p0/E* = 2", "outside the table's domain"}});
   // Penetrations: finite and <= 10 rho (the supported max).
@@ -92,13 +92,17 @@ TEST_CASE("every bad parameter raises adhroll::Error naming the value", "[reliab
                      {"c/rho = " + text, "10]"}});
     cases.push_back(
         {"ExactAsperity::withdrawal c = " + text, [&ex, v = v] { (void)ex.withdrawal(v); }, arg, {"c/rho = " + text}});
-    cases.push_back(
-        {"Asperity::approach c = " + text, [&tab, v = v] { (void)tab.approach(v); }, arg, {"c/rho = " + text, "10]"}});
-    cases.push_back(
-        {"Asperity::withdrawal c = " + text, [&tab, v = v] { (void)tab.withdrawal(v); }, arg, {"c/rho = " + text}});
-    cases.push_back({"Asperity::q_l c = " + text, [&tab, v = v] { (void)tab.q_l(v); }, arg, {"c/rho = " + text}});
+    cases.push_back({"TableAsperity::approach c = " + text,
+                     [&tab, v = v] { (void)tab.approach(v); },
+                     arg,
+                     {"c/rho = " + text, "10]"}});
+    cases.push_back({"TableAsperity::withdrawal c = " + text,
+                     [&tab, v = v] { (void)tab.withdrawal(v); },
+                     arg,
+                     {"c/rho = " + text}});
+    cases.push_back({"TableAsperity::q_l c = " + text, [&tab, v = v] { (void)tab.q_l(v); }, arg, {"c/rho = " + text}});
   }
-  cases.push_back({"Asperity just above 10 rho",
+  cases.push_back({"TableAsperity just above 10 rho",
                    [&tab] { (void)tab.approach(std::nextafter(10.0, 11.0)); },
                    arg,
                    {"c/rho = 10.000000000000002"}});
@@ -109,7 +113,7 @@ TEST_CASE("every bad parameter raises adhroll::Error naming the value", "[reliab
                    [&curve] { (void)curve.stable(curve.delta_l() - 1.0); },
                    arg,
                    {"below the jump-out"}});
-  cases.push_back({"Asperity batch with a nan",
+  cases.push_back({"TableAsperity batch with a nan",
                    [&tab] {
                      const double c[4] = {0.1, 0.2, nan_, 0.3};
                      double q[4], a[4];
@@ -117,7 +121,7 @@ TEST_CASE("every bad parameter raises adhroll::Error naming the value", "[reliab
                    },
                    arg,
                    {"c/rho = nan"}});
-  cases.push_back({"Asperity batch with a null input",
+  cases.push_back({"TableAsperity batch with a null input",
                    [&tab] {
                      double q[3];
                      tab.withdrawal(nullptr, 3, q, nullptr);
@@ -152,7 +156,7 @@ TEST_CASE("every bad parameter raises adhroll::Error naming the value", "[reliab
                      {"N = " + text, "[1, 10000000]"}});
     cases.push_back({"table cylinder N = " + text,
                      [&tab, n] {
-                       BasicCylinder<Asperity> c(tab, Geometry{0.01, n});
+                       BasicCylinder<TableAsperity> c(tab, Geometry{0.01, n});
                      },
                      arg,
                      {"N = " + text}});
@@ -186,14 +190,16 @@ TEST_CASE("every bad parameter raises adhroll::Error naming the value", "[reliab
                      {"P/(E* R^2) = " + text}});
   }
   // Files.
-  cases.push_back({"TableSet::open of a missing file",
-                   [] { (void)TableSet::open("/nonexistent/adhroll/table.h5"); },
+  cases.push_back({"AsperityTable::open of a missing file",
+                   [] { (void)AsperityTable::open("/nonexistent/adhroll/table.h5"); },
                    ErrorKind::bad_table,
                    {"/nonexistent/adhroll/table.h5", "does not exist"}});
-  cases.push_back(
-      {"TableSet::open of a directory", [] { (void)TableSet::open("/"); }, ErrorKind::bad_table, {"is a directory"}});
-  cases.push_back({"TableSet::from_image of nothing",
-                   [] { (void)TableSet::from_image(nullptr, 0, "img:empty"); },
+  cases.push_back({"AsperityTable::open of a directory",
+                   [] { (void)AsperityTable::open("/"); },
+                   ErrorKind::bad_table,
+                   {"is a directory"}});
+  cases.push_back({"AsperityTable::from_image of nothing",
+                   [] { (void)AsperityTable::from_image(nullptr, 0, "img:empty"); },
                    ErrorKind::bad_table,
                    {"img:empty", "empty file image"}});
 
@@ -205,7 +211,7 @@ TEST_CASE("every bad parameter raises adhroll::Error naming the value", "[reliab
 }
 
 TEST_CASE("a rejected batch writes nothing", "[reliability][input]") {
-  const Asperity tab = TableSet::embedded().asperity(0.01, 0.1);
+  const TableAsperity tab = AsperityTable::embedded().asperity(0.01, 0.1);
   const double c[4] = {0.1, 0.2, 0.3, 11.0};
   double q[4] = {-7, -7, -7, -7}, a[4] = {-7, -7, -7, -7};
   REQUIRE_THROWS_AS(tab.approach(c, 4, q, a), adhroll::Error);
@@ -220,7 +226,7 @@ TEST_CASE("a load that no state reaches is no solution, not an error", "[reliabi
   const ExactAsperity ex(Material(0.01, 0.1));
   const Geometry geom{0.01, 1000};
   const ExactCylinder ecyl(ex, geom);
-  const BasicCylinder<Asperity> tcyl(TableSet::embedded().asperity(0.01, 0.1), geom);
+  const BasicCylinder<TableAsperity> tcyl(AsperityTable::embedded().asperity(0.01, 0.1), geom);
   // P(c_max) bounds P from above (a sum of rising terms dominates there); 10x that and far below the
   // most negative possible sum (N asperities at the pull-off) are both unreachable.
   const double p_top = ecyl.load_over_EstarR2(ecyl.max_c_over_R());

@@ -202,7 +202,7 @@ TEST_CASE("the gap at the edge of the adhesive zone equals h0: h(b) = u(b) + b^2
     const double err = std::fabs(h - g) / g;
     double& worst = floor < 1e-10 * g ? max_err : max_err_ill;
     worst = std::max(worst, err);
-    INFO("lambda = " << ex.lambda() << ", branch " << to_string(s.branch) << ", a = " << a << ", b = " << b
+    INFO("lambda = " << ex.lambda() << ", branch " << to_string(s.kind) << ", a = " << a << ", b = " << b
                      << ", c = " << c << ", gammabar = " << g << ", h(b) = " << h);
     CHECK(std::fabs(h - g) <= 1e-9 * g + floor);
   };

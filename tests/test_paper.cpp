@@ -83,13 +83,13 @@ TEST_CASE("Fig. 3: the shaded area is the loss, the branches jump where docs/mod
     }
   }
   // (a) The paper's gammabar = 0.01: lambda = 1.13 > 0.938, so the fold and the landing lie on the contact branch.
-  CHECK(panels[0].fold.branch == Branch::contact);
-  CHECK(panels[0].landing.branch == Branch::contact);
+  CHECK(panels[0].fold.kind == ContactKind::contact);
+  CHECK(panels[0].landing.kind == ContactKind::contact);
   // (b) gammabar = 0.1: lambda = 0.52 < 0.655, the whole loop on the no-contact branch, closed forms apply
   // (1e-12: rounding of the Maugis-unit closed forms and their rescaling).
   const paper::Fig3Panel& b = panels[1];
-  CHECK(b.fold.branch == Branch::no_contact);
-  CHECK(b.landing.branch == Branch::no_contact);
+  CHECK(b.fold.kind == ContactKind::no_contact);
+  CHECK(b.landing.kind == ContactKind::no_contact);
   CHECK(rel(b.c_l, -b.gamma_bar - 8.0 * b.p0_bar * b.p0_bar / (pi * pi)) < 1e-12);
   CHECK(rel(b.dw, dw_no_contact(b.p0_bar)) < 1e-12);
 }
@@ -155,9 +155,9 @@ TEST_CASE("Fig. 4: without adhesion the pressure is symmetric and positive, and 
 
 TEST_CASE("Fig. 5: with adhesion the areas are non-unique in P, and contact persists at negative P", "[paper]") {
   const paper::Fig5Data& d = fig5();
-  const BasicCylinder<Asperity> adh(TableSet::embedded().asperity(0.01, 0.1), Geometry{d.rho_over_R, d.N});
-  const BasicCylinder<Asperity> dry(TableSet::embedded().asperity(1e-9, 0.1, Fallback::exact),
-                                    Geometry{d.rho_over_R, d.N});
+  const BasicCylinder<TableAsperity> adh(AsperityTable::embedded().asperity(0.01, 0.1), Geometry{d.rho_over_R, d.N});
+  const BasicCylinder<TableAsperity> dry(AsperityTable::embedded().asperity(1e-9, 0.1, Fallback::exact),
+                                         Geometry{d.rho_over_R, d.N});
 
   // Non-unique: over loads across the plotted range, some P is reached at two c with different areas.
   int multi = 0;
@@ -223,7 +223,8 @@ TEST_CASE("Fig. 5: with adhesion the areas are non-unique in P, and contact pers
 
 TEST_CASE("Fig. 6: single-level M jumps at d = -c^r, Gaussian M rises smoothly, both level off", "[paper]") {
   const paper::Fig6Data d = paper::fig6_data();
-  const BasicCylinder<Asperity> cyl(TableSet::embedded().asperity(d.gamma_bar, d.p0_bar), Geometry{d.rho_over_R, d.N});
+  const BasicCylinder<TableAsperity> cyl(AsperityTable::embedded().asperity(d.gamma_bar, d.p0_bar),
+                                         Geometry{d.rho_over_R, d.N});
   const double cr = cyl.c_r_over_R();
   CHECK(cr == d.c_r);
   // The level: N dw/(2 pi), and dw is the no-contact closed form here (lambda = 0.52 <= 0.655; 1e-12: rounding).
@@ -349,7 +350,7 @@ TEST_CASE("Fig. 5 with Gaussian heights: single smooth curves, real counts, cont
 
 TEST_CASE("Fig. 8: the phase average is the sampled phases' mean, inside their band; the cylinder bobs", "[paper]") {
   const paper::Fig8Data d = paper::fig8_data();
-  const Asperity a = TableSet::embedded().asperity(d.gamma_bar, d.p0_bar);
+  const TableAsperity a = AsperityTable::embedded().asperity(d.gamma_bar, d.p0_bar);
   // The rectangle rule over 64 phases errs by at most the jumps (an asperity enters once per side per
   // period, by its threshold force) over 64, twice for margin; the continuum integral is far more accurate.
   const double jumps = (std::fabs(a.landing().q_over_Estar_rho2) + std::fabs(a.withdrawal(a.c_l()).q_over_Estar_rho2)) *

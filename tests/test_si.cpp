@@ -45,7 +45,7 @@ TEST_CASE("si::Sphere: the rho-unit asperity times E* rho^2, rho and E* rho^3", 
   // The derived parameters: w/(p0 rho) and p0/E*, each one division away from the inputs (1 ulp each).
   CHECK(close(s.gamma_over_p0rho(), 1e-3, 4e-16));
   CHECK(close(s.p0_over_Estar(), 0.125, 0.0));
-  const Asperity a = TableSet::embedded().asperity(s.gamma_over_p0rho(), s.p0_over_Estar());
+  const TableAsperity a = AsperityTable::embedded().asperity(s.gamma_over_p0rho(), s.p0_over_Estar());
   CHECK(s.lambda() == a.lambda());
   CHECK_FALSE(s.evaluates_exactly());
   // Scales of docs/model.md §2; products of three doubles: a few ulps.
@@ -56,10 +56,10 @@ TEST_CASE("si::Sphere: the rho-unit asperity times E* rho^2, rho and E* rho^3", 
   CHECK(close(s.loss_per_cycle(), a.dw() * kE * kRho * kRho * kRho, ulps));
   std::vector<double> pen, f(600), r(600);
   for (int i = 0; i < 600; ++i) pen.push_back(s.jump_out_penetration() * 1.2 + 0.3 * kRho * i / 599.0);
-  for (Direction d : {Direction::approach, Direction::withdrawal}) {
+  for (Branch d : {Branch::approach, Branch::withdrawal}) {
     s.evaluate(d, pen.data(), pen.size(), f.data(), r.data());  // 600 > one 256-point chunk
     for (std::size_t i = 0; i < pen.size(); ++i) {
-      const AsperityState st = d == Direction::approach ? a.approach(pen[i] / kRho) : a.withdrawal(pen[i] / kRho);
+      const AsperityState st = d == Branch::approach ? a.approach(pen[i] / kRho) : a.withdrawal(pen[i] / kRho);
       CHECK(f[i] == s.force(pen[i], d));
       CHECK(r[i] == s.contact_radius(pen[i], d));
       CHECK(close(f[i], st.q_over_Estar_rho2 * kE * kRho * kRho, ulps));
@@ -113,7 +113,7 @@ TEST_CASE("si::Sphere: sources, steps, and every refusal names the value", "[si]
   CHECK_THAT(message_of([&] { s.force(11 * kRho); }), Contains("penetration = 2.2"));
   CHECK(s.force(s.max_penetration()) > 0.0);  // the largest penetration accepted is evaluated
   std::vector<double> bad = {0.0, std::nan("")}, out = {7.0, 7.0};
-  REQUIRE_THROWS_AS(s.evaluate(Direction::approach, bad.data(), 2, out.data(), out.data()), Error);
+  REQUIRE_THROWS_AS(s.evaluate(Branch::approach, bad.data(), 2, out.data(), out.data()), Error);
   CHECK(out == std::vector<double>{7.0, 7.0});
   CHECK(h.detachments == 1.0);
   REQUIRE_THROWS_AS(s.step(h, std::nan("")), Error);
@@ -125,8 +125,8 @@ TEST_CASE("si::Cylinder: the R-unit cylinder per ring and per length", "[si]") {
   const double rho = 1e-6, R = 1e-4, E = 1e9;
   const si::Sphere s(rho, E, 1.0, 1e8);
   const si::Cylinder cyl(s, R, 5000);
-  const Asperity a = TableSet::embedded().asperity(s.gamma_over_p0rho(), s.p0_over_Estar());
-  const BasicCylinder<Asperity> ref(a, Geometry{rho / R, 5000});
+  const TableAsperity a = AsperityTable::embedded().asperity(s.gamma_over_p0rho(), s.p0_over_Estar());
+  const BasicCylinder<TableAsperity> ref(a, Geometry{rho / R, 5000});
   const double l = 2 * pi * R / 5000, ulps = 8 * std::numeric_limits<double>::epsilon();
   CHECK(close(cyl.ring_length(), l, ulps));
   for (double c_over_R :
@@ -151,8 +151,8 @@ TEST_CASE("si::Cylinder: under a load, the smallest root unless P(c) first jumps
   const double rho = 1e-6, R = 1e-4, E = 1e9;
   const si::Sphere s(rho, E, 1.0, 1e8);
   const si::Cylinder cyl(s, R, 10000);
-  const BasicCylinder<Asperity> ref(TableSet::embedded().asperity(s.gamma_over_p0rho(), s.p0_over_Estar()),
-                                    Geometry{rho / R, 10000});
+  const BasicCylinder<TableAsperity> ref(AsperityTable::embedded().asperity(s.gamma_over_p0rho(), s.p0_over_Estar()),
+                                         Geometry{rho / R, 10000});
   const double l = cyl.ring_length();
   int several = 0, first_gap = 0, roots_used = 0;
   for (double P = 2e-7; P < 2e-3; P *= 1.7) {
@@ -195,8 +195,8 @@ TEST_CASE("si::Cylinder: the lattice phase, expected states, warnings and the ph
   const double rho = 1e-6, R = 1e-4, E = 1e9, sigma = 1e-8;  // sigma/R = 1e-4
   const si::Sphere s(rho, E, 1.0, 1e8);
   const si::Cylinder cyl(s, R, 5000), shifted(s, R, 5000, 0.5);
-  const Asperity a = TableSet::embedded().asperity(s.gamma_over_p0rho(), s.p0_over_Estar());
-  const BasicCylinder<Asperity> ref(a, Geometry{rho / R, 5000});
+  const TableAsperity a = AsperityTable::embedded().asperity(s.gamma_over_p0rho(), s.p0_over_Estar());
+  const BasicCylinder<TableAsperity> ref(a, Geometry{rho / R, 5000});
   const GaussianHeights h{sigma / R};
   // Each SI value is an R-unit one times its scale: a few roundings (the same budget as the test above).
   const double ulps = 8 * std::numeric_limits<double>::epsilon(), pen = 9e-8, c = pen / R;

@@ -105,15 +105,15 @@ struct Checked {
 // max(|q|, F), a by max(a, L)). The bound: 1e-9, plus, within y = c/D - c_s/D < 1e-10 of the piece start,
 // the fold floor (detail::fold_floor: the exact state's change over 8 ulps of delta_s, which rounds the fold's
 // own position and limits any method, the exact solve included).
-Checked check_state(const Asperity& a, const ExactAsperity& e, double c, bool approach) {
+Checked check_state(const TableAsperity& a, const ExactAsperity& e, double c, bool approach) {
   const AsperityState t = approach ? a.approach(c) : a.withdrawal(c), x = approach ? e.approach(c) : e.withdrawal(c);
   // The same branch: none below the threshold, no_contact on the closed-form piece, contact on the tabulated one.
-  CHECK(static_cast<int>(t.branch) == static_cast<int>(x.branch));
+  CHECK(static_cast<int>(t.kind) == static_cast<int>(x.kind));
   const MaugisScales& s = e.material().scales();
   Checked r;
   r.err = normalized_error(s, t, x);
   r.allowed = 1e-9;
-  if (x.branch == Branch::contact) {
+  if (x.kind == ContactKind::contact) {
     const double delta = std::fmax(c * (1.0 / s.D_over_rho), e.curve().delta_l());
     const double delta_s = detail::piece_start(e.curve()).delta_s;
     r.y = delta - delta_s;
@@ -128,7 +128,7 @@ Checked check_state(const Asperity& a, const ExactAsperity& e, double c, bool ap
 
 TEST_CASE("embedded default table matches the exact model to 1e-9 over the whole domain (seeded sweep)",
           "[table][hard]") {
-  const TableSet t = TableSet::embedded();
+  const AsperityTable t = AsperityTable::embedded();
   const TableDomain& d = t.domain();
   std::mt19937_64 rng(20261214);
   std::uniform_real_distribution<double> u01(0.0, 1.0);
@@ -148,7 +148,7 @@ TEST_CASE("embedded default table matches the exact model to 1e-9 over the whole
     } else {  // the fold band: lambda within 1e-10..0.3 (relative) of lambda_1, both sides; and the landing switch
       std::tie(g, p) = material_near(rng, d, kind == 5 ? l2 : l1, -10.0, -0.5);
     }
-    const Asperity a = t.asperity(g, p);
+    const TableAsperity a = t.asperity(g, p);
     const ExactAsperity e(Material(g, p));
     const double D = e.material().scales().D_over_rho;
     for (int k = 0; k < per_material; ++k) {
@@ -163,12 +163,12 @@ TEST_CASE("embedded default table matches the exact model to 1e-9 over the whole
         case 3: c = e.c_l() + (e.c_r() - e.c_l()) * u01(rng); break;  // the hysteresis band
         case 4:
           c = e.c_r() + std::pow(10.0, std::log10(1e-6) + (1.0 - std::log10(1e-6)) * u01(rng));
-          break;                                                                // up to 10 rho
-        case 5: c = Asperity::max_c_over_rho * (1.0 - 1e-3 * u01(rng)); break;  // the top of the range
+          break;                                                                     // up to 10 rho
+        case 5: c = TableAsperity::max_c_over_rho * (1.0 - 1e-3 * u01(rng)); break;  // the top of the range
         case 6: c = std::nextafter(k % 16 < 8 ? e.c_l() : e.c_contact(), HUGE_VAL); break;
-        default: c = e.c_l() + (Asperity::max_c_over_rho - e.c_l()) * u01(rng); break;
+        default: c = e.c_l() + (TableAsperity::max_c_over_rho - e.c_l()) * u01(rng); break;
       }
-      c = std::min(c, Asperity::max_c_over_rho);
+      c = std::min(c, TableAsperity::max_c_over_rho);
       for (const bool approach : {false, true}) {
         const Checked r = check_state(a, e, c, approach);
         INFO("gamma/(p0 rho) = " << g << ", p0/E* = " << p << ", lambda = " << a.lambda() << ", c/rho = " << c
@@ -196,19 +196,19 @@ TEST_CASE("embedded default table matches the exact model to 1e-9 over the whole
 }
 
 TEST_CASE("branch labels of table states are the exact model's at and next to every threshold", "[table]") {
-  const TableSet t = TableSet::embedded();
+  const AsperityTable t = AsperityTable::embedded();
   // lambda below lambda_1 (a closed-form no-contact piece before contact onset), at it, and above.
   const double l1 = lambda_fold_switch();
   for (const double lam : {0.05, 0.6, l1 * (1 - 1e-9), l1 * (1 + 1e-9), 1.127, 20.0}) {
     const double p = lam < 0.1 ? 0.003 : lam > 10 ? 0.5 : 0.1, g = gamma_for(lam, p);
-    const Asperity a = t.asperity(g, p);
+    const TableAsperity a = t.asperity(g, p);
     const ExactAsperity e(Material(g, p));
     for (const double c0 : {e.c_l(), e.c_contact(), e.c_r()})
       for (double c = c0, k = 0; k < 4; ++k, c = std::nextafter(c, HUGE_VAL)) {
         for (const double x : {c, 2 * c0 - c}) {
           INFO("lambda = " << lam << ", c/rho = " << x);
-          CHECK(static_cast<int>(a.withdrawal(x).branch) == static_cast<int>(e.withdrawal(x).branch));
-          CHECK(static_cast<int>(a.approach(x).branch) == static_cast<int>(e.approach(x).branch));
+          CHECK(static_cast<int>(a.withdrawal(x).kind) == static_cast<int>(e.withdrawal(x).kind));
+          CHECK(static_cast<int>(a.approach(x).kind) == static_cast<int>(e.approach(x).kind));
         }
       }
   }
@@ -231,7 +231,7 @@ TEST_CASE("cells: index and position from a double's bits", "[table]") {
 
 TEST_CASE("states without binding equal the bound material's and the exact model's (seeded sweep)",
           "[table][unbound]") {
-  const TableSet t = TableSet::embedded();
+  const AsperityTable t = AsperityTable::embedded();
   const TableDomain& d = t.domain();
   std::mt19937_64 rng(20261215);
   std::uniform_real_distribution<double> u01(0.0, 1.0);
@@ -245,14 +245,14 @@ TEST_CASE("states without binding equal the bound material's and the exact model
     } else {  // next to lambda_1, down to s = 1e-11 (below the first node, 1e-8)
       std::tie(g, p) = material_near(rng, d, l1, -11.0, -0.5);
     }
-    const Asperity a = t.asperity(g, p);
+    const TableAsperity a = t.asperity(g, p);
     const ExactAsperity e(Material(g, p));
     const MaugisScales& sc = e.material().scales();
     for (int k = 0; k < 40; ++k) {
       double c = k % 4 == 0 ? e.c_l() + sc.D_over_rho * std::pow(10.0, -12.0 + 11.0 * u01(rng))
                             : e.c_l() - 0.1 * (e.c_r() - e.c_l()) +
                                   (1.2 * (e.c_r() - e.c_l()) + std::pow(u01(rng), 3) * 10.0) * u01(rng);
-      c = std::min(c, Asperity::max_c_over_rho);
+      c = std::min(c, TableAsperity::max_c_over_rho);
       for (const bool approach : {false, true}) {
         const AsperityState x = approach ? t.approach(g, p, c) : t.withdrawal(g, p, c);
         const AsperityState b = approach ? a.approach(c) : a.withdrawal(c);
@@ -265,16 +265,16 @@ TEST_CASE("states without binding equal the bound material's and the exact model
           return std::fabs(c - c0) <= 16 * (std::nextafter(std::fabs(c0), HUGE_VAL) - std::fabs(c0));
         };
         if (!near_threshold(e.c_l()) && !near_threshold(e.c_contact()) && !near_threshold(e.c_r()))
-          CHECK(static_cast<int>(x.branch) == static_cast<int>(b.branch));
+          CHECK(static_cast<int>(x.kind) == static_cast<int>(b.kind));
         const AsperityState ex = approach ? e.approach(c) : e.withdrawal(c);
         const double vs_bound = normalized_error(sc, x, b), vs_exact = normalized_error(sc, x, ex);
-        if (x.branch != b.branch) continue;  // next to a threshold (above)
+        if (x.kind != b.kind) continue;  // next to a threshold (above)
         // 1e-9 plus the fold floor at twice the bound path's: the state's change over 16 ulps of delta_l.
         // Unlike a bound material, which uses the exact model's own scales and fold, this path rounds D, lambda
         // and the fold's position on its own, an ulp or a few apart, which the square-root (or cube-root)
         // start amplifies next to it (on the no-contact piece too).
         double allowed = 1e-9;
-        if (ex.branch != Branch::none) {
+        if (ex.kind != ContactKind::none) {
           const double delta = std::fmax(c * (1.0 / sc.D_over_rho), e.curve().delta_l());
           allowed += 2.0 * detail::fold_floor(e.curve().stable(delta), e.curve().delta_l());
         }
@@ -292,7 +292,7 @@ TEST_CASE("states without binding equal the bound material's and the exact model
 }
 
 TEST_CASE("states without binding: errors and the exact fallback as for a bound material", "[table][unbound]") {
-  const TableSet t = TableSet::embedded();
+  const AsperityTable t = AsperityTable::embedded();
   REQUIRE_THROWS_WITH(t.withdrawal(0.1, 2.0, 0.0),
                       Catch::Contains("outside the table's domain") && Catch::Contains("p0/E* in [0.001, 1]"));
   REQUIRE_THROWS_AS(t.approach(std::nan(""), 0.1, 0.0), adhroll::Error);
@@ -306,17 +306,17 @@ TEST_CASE("states without binding: errors and the exact fallback as for a bound 
   CHECK(x.q_over_Estar_rho2 == y.q_over_Estar_rho2);
   CHECK(x.a_over_rho == y.a_over_rho);
   // Below the thresholds: no interaction.
-  const Asperity a = t.asperity(0.01, 0.1);
-  CHECK(t.approach(0.01, 0.1, -0.0101).branch == Branch::none);  // c < c^r = -0.01
-  CHECK(t.withdrawal(0.01, 0.1, a.c_l() * 1.001).branch == Branch::none);
+  const TableAsperity a = t.asperity(0.01, 0.1);
+  CHECK(t.approach(0.01, 0.1, -0.0101).kind == ContactKind::none);  // c < c^r = -0.01
+  CHECK(t.withdrawal(0.01, 0.1, a.c_l() * 1.001).kind == ContactKind::none);
   CHECK(t.withdrawal(0.01, 0.1, a.c_l() * 1.001).q_over_Estar_rho2 == 0.0);
 }
 
 TEST_CASE("bound scalars equal the exact model's (they are solved exactly at bind time)", "[table]") {
-  const TableSet t = TableSet::embedded();
+  const AsperityTable t = AsperityTable::embedded();
   for (double g : {1e-5, 3e-4, 0.01, 0.2, 1.0})
     for (double p : {1e-3, 0.02, 0.1, 1.0}) {
-      const Asperity a = t.asperity(g, p);
+      const TableAsperity a = t.asperity(g, p);
       const ExactAsperity e(Material(g, p));
       // Same closed forms and solvers on the same lambda: equal to the last ulps (1e-13 allows for the
       // Gauss-Kronrod loss and the toms748 end points).
@@ -347,9 +347,9 @@ TEST_CASE("the grid datasets equal the exact model at the grid points", "[table]
 }
 
 TEST_CASE("batch calls give the scalar calls' results exactly", "[table]") {
-  const TableSet t = TableSet::embedded();
+  const AsperityTable t = AsperityTable::embedded();
   for (const double g : {0.01, 0.5}) {  // lambda 1.13 (the paper's) and 0.14 (a no-contact piece)
-    const Asperity a = t.asperity(g, 0.1);
+    const TableAsperity a = t.asperity(g, 0.1);
     std::vector<double> c;
     for (int i = 0; i <= 400; ++i) c.push_back(a.c_l() - 0.01 + (10.0 - a.c_l() + 0.01) * std::pow(i / 400.0, 3));
     std::vector<double> q(c.size()), r(c.size()), qr(c.size()), rr(c.size());
@@ -369,7 +369,7 @@ TEST_CASE("batch calls give the scalar calls' results exactly", "[table]") {
     CHECK(mismatches(q_only, q) == 0);
     CHECK(mismatches(a_only, r) == 0);
   }
-  const Asperity a = t.asperity(0.01, 0.1);
+  const TableAsperity a = t.asperity(0.01, 0.1);
   // n = 0 writes nothing and accepts null pointers.
   std::vector<double> q(2, -7.0);
   double c0 = 0.0;
@@ -385,9 +385,9 @@ TEST_CASE("batch calls give the scalar calls' results exactly", "[table]") {
 }
 
 TEST_CASE("withdrawal_slope: withdrawal's q bit for bit, and the slope of the interpolant", "[table]") {
-  const TableSet t = TableSet::embedded();
+  const AsperityTable t = AsperityTable::embedded();
   for (const double g : {1e-4, 0.01, 0.5}) {  // lambda 1.13 (the paper's), and 0.14 with a no-contact piece
-    const Asperity a = t.asperity(g, 0.1);
+    const TableAsperity a = t.asperity(g, 0.1);
     std::vector<double> c;
     for (int i = 0; i <= 400; ++i) c.push_back(a.c_l() - 0.01 + (10.0 - a.c_l() + 0.01) * std::pow(i / 400.0, 3));
     std::vector<double> q(c.size()), d(c.size()), q_ref(c.size());
@@ -413,7 +413,7 @@ TEST_CASE("withdrawal_slope: withdrawal's q bit for bit, and the slope of the in
     CHECK(compared > 300);
   }
   // No interpolant (the exact fallback): NaN where the model interacts, 0 below c_l; bad c throws first.
-  const Asperity x = t.asperity(2.0, 0.1, Fallback::exact);
+  const TableAsperity x = t.asperity(2.0, 0.1, Fallback::exact);
   const double cx[2] = {x.c_l() - 0.1, 0.1};
   double qx[2], dx[2];
   x.withdrawal_slope(cx, 2, qx, dx);
@@ -428,7 +428,7 @@ TEST_CASE("withdrawal_slope: withdrawal's q bit for bit, and the slope of the in
 }
 
 TEST_CASE("outside the domain: an error naming the domain, or the exact model on request", "[table]") {
-  const TableSet t = TableSet::embedded();
+  const AsperityTable t = AsperityTable::embedded();
   REQUIRE_THROWS_AS(t.asperity(2.0, 0.1), adhroll::Error);
   REQUIRE_THROWS_WITH(t.asperity(0.1, 2.0),
                       Catch::Contains("outside the table's domain") && Catch::Contains("p0/E* in [0.001, 1]"));
@@ -438,7 +438,7 @@ TEST_CASE("outside the domain: an error naming the domain, or the exact model on
   } catch (const adhroll::Error& e) {
     CHECK(e.kind() == ErrorKind::out_of_domain);
   }
-  const Asperity a = t.asperity(2.0, 0.1, Fallback::exact);
+  const TableAsperity a = t.asperity(2.0, 0.1, Fallback::exact);
   CHECK(a.uses_exact_fallback());
   const ExactAsperity e(Material(2.0, 0.1));
   CHECK(a.q_l(0.1) == e.withdrawal(0.1).q_over_Estar_rho2);  // the same exact solve
@@ -452,11 +452,11 @@ TEST_CASE("the committed spec's hash is the committed table's spec hash", "[tabl
   std::stringstream s;
   s << in.rdbuf();
   const gen::Spec spec = gen::parse_spec(s.str(), ADHROLL_DEFAULT_SPEC_PATH);
-  const TableSet t = TableSet::open(ADHROLL_DEFAULT_TABLE_PATH);
+  const AsperityTable t = AsperityTable::open(ADHROLL_DEFAULT_TABLE_PATH);
   CHECK(t.info().spec == spec.canonical());
   CHECK(t.info().spec_hash == gen::spec_hash(spec.canonical()));
   CHECK(t.info().spec == gen::Spec{}.canonical());  // the built-in default is the committed spec
-  CHECK(TableSet::embedded().info().spec_hash == t.info().spec_hash);
+  CHECK(AsperityTable::embedded().info().spec_hash == t.info().spec_hash);
 }
 
 TEST_CASE("regenerating the committed spec on one thread gives the committed data bit for bit",
@@ -494,8 +494,8 @@ TEST_CASE("a table that stops short of 10 rho solves above its c_max exactly, an
         f, fam, {grid.gamma_bar, grid.p0_bar, grid.lambda, grid.c_r, grid.c_l, grid.dw, grid.pull_off, grid.c_contact},
         spec.canonical(), "2026-01-01T00:00:00Z", spec.c_max_over_rho);
   }
-  const TableSet t = TableSet::open(tmp.path);
-  const Asperity a = t.asperity(0.01, 0.1);
+  const AsperityTable t = AsperityTable::open(tmp.path);
+  const TableAsperity a = t.asperity(0.01, 0.1);
   const ExactAsperity e(Material(0.01, 0.1));
   CHECK_FALSE(a.uses_exact_fallback());
   CHECK(a.memory_bytes() > 0);
@@ -504,10 +504,10 @@ TEST_CASE("a table that stops short of 10 rho solves above its c_max exactly, an
   CHECK(a.withdrawal(5.0).q_over_Estar_rho2 == e.withdrawal(5.0).q_over_Estar_rho2);
   CHECK(t.withdrawal(0.01, 0.1, 5.0).q_over_Estar_rho2 == e.withdrawal(5.0).q_over_Estar_rho2);
   // The default table reaches 10 rho for every material: nothing is solved exactly.
-  const Asperity d = TableSet::embedded().asperity(1e-5, 1e-3);  // the corner with the smallest D
+  const TableAsperity d = AsperityTable::embedded().asperity(1e-5, 1e-3);  // the corner with the smallest D
   for (const double c : {d.c_l(), 0.0, 1.0, 9.99, 10.0}) CHECK_FALSE(d.solved_exactly(c));
-  CHECK(TableSet::embedded().asperity(2.0, 0.1, Fallback::exact).solved_exactly(0.1));
-  CHECK(TableSet::embedded().asperity(2.0, 0.1, Fallback::exact).memory_bytes() == 0);
+  CHECK(AsperityTable::embedded().asperity(2.0, 0.1, Fallback::exact).solved_exactly(0.1));
+  CHECK(AsperityTable::embedded().asperity(2.0, 0.1, Fallback::exact).memory_bytes() == 0);
 }
 
 TEST_CASE("the generator's spot checks refuse a family coarser than its tolerance, and pass it at a looser one",
@@ -527,7 +527,7 @@ TEST_CASE("the generator's spot checks refuse a family coarser than its toleranc
 }
 
 TEST_CASE("Eigen batch overloads agree with the scalar calls and check sizes", "[table]") {
-  const Asperity a = TableSet::embedded().asperity(0.003, 0.05);
+  const TableAsperity a = AsperityTable::embedded().asperity(0.003, 0.05);
   Eigen::ArrayXd c = Eigen::ArrayXd::LinSpaced(64, a.c_l(), 0.5), q(64), r(64);
   withdrawal(a, c, q, r);
   for (Eigen::Index i = 0; i < c.size(); ++i) {

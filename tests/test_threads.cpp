@@ -93,7 +93,7 @@ bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
 
 TEST_CASE("scenes bound and evaluated on 8 threads give the single-threaded results bit for bit", "[threads][table]") {
   const std::vector<Mat> ms = materials();
-  // Threads first, so that the first TableSet::embedded() (the lazy load of the image) is concurrent too.
+  // Threads first, so that the first AsperityTable::embedded() (the lazy load of the image) is concurrent too.
   std::vector<std::vector<std::vector<double>>> got(kThreads, std::vector<std::vector<double>>(ms.size()));
   std::atomic<int> errors{0};
   run_together([&](int t) {
@@ -101,7 +101,7 @@ TEST_CASE("scenes bound and evaluated on 8 threads give the single-threaded resu
       for (int rep = 0; rep < 3; ++rep)
         for (std::size_t k = 0; k < ms.size(); ++k) {
           const std::size_t i = (k + static_cast<std::size_t>(t)) % ms.size();  // a different order per thread
-          const Asperity a = TableSet::embedded().asperity(ms[i].g, ms[i].p);
+          const TableAsperity a = AsperityTable::embedded().asperity(ms[i].g, ms[i].p);
           got[t][i] = evaluate(a, penetrations(ms[i].g));
         }
     } catch (...) {
@@ -111,13 +111,14 @@ TEST_CASE("scenes bound and evaluated on 8 threads give the single-threaded resu
   REQUIRE(errors.load() == 0);
   for (std::size_t i = 0; i < ms.size(); ++i) {
     INFO("gamma/(p0 rho) = " << ms[i].g << ", p0/E* = " << ms[i].p);
-    const std::vector<double> ref = evaluate(TableSet::embedded().asperity(ms[i].g, ms[i].p), penetrations(ms[i].g));
+    const std::vector<double> ref =
+        evaluate(AsperityTable::embedded().asperity(ms[i].g, ms[i].p), penetrations(ms[i].g));
     for (int t = 0; t < kThreads; ++t) CHECK(same_bits(got[t][i], ref));
   }
 }
 
 TEST_CASE("one shared scene evaluated from 8 threads, scalar and batch", "[threads][table]") {
-  const Asperity a = TableSet::embedded().asperity(0.01, 0.1);
+  const TableAsperity a = AsperityTable::embedded().asperity(0.01, 0.1);
   const std::vector<double> cs = penetrations(0.01);
   const std::vector<double> ref = evaluate(a, cs);
   std::vector<double> ref_q(cs.size()), ref_a(cs.size());
@@ -129,7 +130,7 @@ TEST_CASE("one shared scene evaluated from 8 threads, scalar and batch", "[threa
       if (!same_bits(evaluate(a, cs), ref)) bad.fetch_add(1);
       a.withdrawal(cs.data(), cs.size(), q.data(), ar.data());
       if (!same_bits(q, ref_q) || !same_bits(ar, ref_a)) bad.fetch_add(1);
-      const Asperity copy = a;  // copies share the bound curve
+      const TableAsperity copy = a;  // copies share the bound curve
       if (!same_bits(evaluate(copy, cs), ref)) bad.fetch_add(1);
     }
   });
@@ -139,7 +140,7 @@ TEST_CASE("one shared scene evaluated from 8 threads, scalar and batch", "[threa
 TEST_CASE("states without binding from 8 threads on one shared table match a single thread bit for bit",
           "[threads][table]") {
   const std::vector<Mat> ms = materials();
-  const TableSet t = TableSet::embedded();
+  const AsperityTable t = AsperityTable::embedded();
   const auto unbound = [&](std::size_t i) {
     std::vector<double> v;
     for (const double c : penetrations(ms[i].g))
@@ -172,7 +173,7 @@ TEST_CASE("the same table file opened from 8 threads at once loads identically",
   run_together([&](int t) {
     try {
       for (int rep = 0; rep < 2; ++rep) {
-        const TableSet ts = TableSet::open(path);
+        const AsperityTable ts = AsperityTable::open(path);
         hashes[t] = ts.info().spec_hash;
         n_lambda[t] = ts.info().n_lambda;
         for (std::size_t i = 0; i < ms.size(); ++i)
@@ -183,7 +184,7 @@ TEST_CASE("the same table file opened from 8 threads at once loads identically",
     }
   });
   REQUIRE(errors.load() == 0);
-  const TableSet ref = TableSet::open(path);
+  const AsperityTable ref = AsperityTable::open(path);
   for (int t = 0; t < kThreads; ++t) {
     CHECK(hashes[t] == ref.info().spec_hash);
     CHECK(n_lambda[t] == ref.info().n_lambda);
@@ -222,7 +223,7 @@ TEST_CASE("ExactAsperity from 8 threads, shared and per thread, matches a single
 }
 
 TEST_CASE("a shared table cylinder answers loads and inverses from 8 threads like one thread", "[threads][cylinder]") {
-  const BasicCylinder<Asperity> cyl(TableSet::embedded().asperity(0.01, 0.1), Geometry{0.01, 1000});
+  const BasicCylinder<TableAsperity> cyl(AsperityTable::embedded().asperity(0.01, 0.1), Geometry{0.01, 1000});
   std::vector<double> cs;
   for (int k = 0; k < 60; ++k)
     cs.push_back(cyl.c_l_over_R() + (0.5 * cyl.max_c_over_R() - cyl.c_l_over_R()) * k / 59.0);
@@ -274,12 +275,12 @@ TEST_CASE("child: corrupt tables rejected on worker threads", "[.][threads-child
   const auto load = [&] {
     // The image first: the exit-time message needs the failed H5Fopen's entries left on the stack.
     try {
-      (void)TableSet::from_image(junk.data(), junk.size(), "image:junk");
+      (void)AsperityTable::from_image(junk.data(), junk.size(), "image:junk");
     } catch (const adhroll::Error& e) {
       if (e.kind() == ErrorKind::bad_table) rejected.fetch_add(1);
     }
     try {
-      (void)TableSet::open(bad);
+      (void)AsperityTable::open(bad);
     } catch (const adhroll::Error& e) {
       if (e.kind() == ErrorKind::bad_table) rejected.fetch_add(1);
     }

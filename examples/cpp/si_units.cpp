@@ -11,7 +11,7 @@ int main() {
               tip.jump_in_penetration(), tip.jump_out_penetration(), tip.pull_off_force(), tip.loss_per_cycle());
   for (double pen : {-5e-9, 2e-8})
     std::printf("penetration %g m: force %.5g N approaching, %.5g N withdrawing\n", pen,
-                tip.force(pen, Direction::approach), tip.force(pen, Direction::withdrawal));
+                tip.force(pen, Branch::approach), tip.force(pen, Branch::withdrawal));
 
   // A cylinder of radius 100 um with 5000 such tips around it, rolling under 10 kN per metre of length.
   const si::Cylinder roller(tip, /*radius*/ 1e-4, /*N*/ 5000);

@@ -102,13 +102,14 @@ bool ModelOptions::parse(const std::string& key, ArgReader& args) {
   return true;
 }
 
-std::shared_ptr<const adhroll::TableSet> open_table(LAMMPS* lmp, const std::string& style,
-                                                    const ModelOptions& options) {
-  std::shared_ptr<const adhroll::TableSet> table;
+std::shared_ptr<const adhroll::AsperityTable> open_table(LAMMPS* lmp, const std::string& style,
+                                                         const ModelOptions& options) {
+  std::shared_ptr<const adhroll::AsperityTable> table;
   std::string msg;
   try {
-    table = std::make_shared<const adhroll::TableSet>(
-        options.table_path.empty() ? adhroll::TableSet::embedded() : adhroll::TableSet::open(options.table_path));
+    table = std::make_shared<const adhroll::AsperityTable>(options.table_path.empty()
+                                                               ? adhroll::AsperityTable::embedded()
+                                                               : adhroll::AsperityTable::open(options.table_path));
   } catch (const std::exception& e) {
     msg = "fix " + style + ": cannot use the table " +
           (options.table_path.empty() ? std::string("(embedded default)") : "'" + options.table_path + "'") + ": " +

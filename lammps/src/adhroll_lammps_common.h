@@ -66,8 +66,8 @@ struct ModelOptions {
 };
 
 /// Opens the table (or the embedded one) on every rank; stops LAMMPS with the file's error on failure.
-std::shared_ptr<const adhroll::TableSet> open_table(LAMMPS_NS::LAMMPS* lmp, const std::string& style,
-                                                    const ModelOptions& options);
+std::shared_ptr<const adhroll::AsperityTable> open_table(LAMMPS_NS::LAMMPS* lmp, const std::string& style,
+                                                         const ModelOptions& options);
 
 /// Bound models (or anything built from one radius) keyed by the exact radius value, filled lazily.
 /// At most `capacity` entries: inserting into a full cache empties it first (entries are immutable and

@@ -39,7 +39,7 @@ class FixAdhrollRoll : public Fix {
   double memory_usage() override;
 
  private:
-  using TableCylinder = adhroll::BasicCylinder<adhroll::Asperity>;
+  using TableCylinder = adhroll::BasicCylinder<adhroll::TableAsperity>;
   using ExactCylinder = adhroll::BasicCylinder<adhroll::ExactAsperity>;
 
   template <class Model>
@@ -55,7 +55,7 @@ class FixAdhrollRoll : public Fix {
   double rows_ = 0;       // rows per unit length (0: square lattice)
   double sigma_ = 0;      // r.m.s. asperity height (length; 0: single level)
   double inertia_ = 0.5;  // I = inertia m R^2
-  std::optional<adhroll::Asperity> table_model_;
+  std::optional<adhroll::TableAsperity> table_model_;
   std::optional<adhroll::ExactAsperity> exact_model_;
   adhroll_lammps::RadiusCache<TableCylinder> table_cache_;
   adhroll_lammps::RadiusCache<ExactCylinder> exact_cache_;

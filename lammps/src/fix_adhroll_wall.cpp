@@ -86,7 +86,7 @@ void FixAdhrollWall::init() {
 
 double FixAdhrollWall::gamma_bar(double radius) const { return opt_.work / (opt_.cohesion_e * radius); }
 
-adhroll::Asperity FixAdhrollWall::bind_table(double radius) const {
+adhroll::TableAsperity FixAdhrollWall::bind_table(double radius) const {
   return table_->asperity(gamma_bar(radius), opt_.cohesion / opt_.modulus, opt_.model.fallback());
 }
 
@@ -159,7 +159,7 @@ void FixAdhrollWall::apply(adhroll_lammps::RadiusCache<Model>& cache) {
   const int nlocal = atom->nlocal;
   const std::size_t flushes = cache.flushes();
   const auto bind = [this](double r) {
-    if constexpr (std::is_same_v<Model, adhroll::Asperity>)
+    if constexpr (std::is_same_v<Model, adhroll::TableAsperity>)
       return bind_table(r);
     else
       return bind_exact(r);
@@ -219,9 +219,9 @@ void FixAdhrollWall::restart(char* buf) { vector_.read_restart(lmp, buf); }
 
 double FixAdhrollWall::memory_usage() {
   double bytes = static_cast<double>(atom->nmax) * n_cols * sizeof(double);
-  // A table-bound material also holds its own cells (Asperity::memory_bytes; none on the exact fallback).
-  table_cache_.for_each([&bytes](const adhroll::Asperity& a) {
-    bytes += static_cast<double>(sizeof(adhroll::Asperity) + a.memory_bytes());
+  // A table-bound material also holds its own cells (TableAsperity::memory_bytes; none on the exact fallback).
+  table_cache_.for_each([&bytes](const adhroll::TableAsperity& a) {
+    bytes += static_cast<double>(sizeof(adhroll::TableAsperity) + a.memory_bytes());
   });
   bytes += static_cast<double>(exact_cache_.size()) * sizeof(adhroll::ExactAsperity);
   return bytes;

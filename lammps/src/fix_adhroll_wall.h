@@ -61,15 +61,15 @@ class FixAdhrollWall : public Fix {
   void apply(adhroll_lammps::RadiusCache<Model>& cache);
   /// gammabar = W/(P0 radius): the one expression both the binds and the skip test use.
   double gamma_bar(double radius) const;
-  adhroll::Asperity bind_table(double radius) const;
+  adhroll::TableAsperity bind_table(double radius) const;
   adhroll::ExactAsperity bind_exact(double radius) const;
   /// Collective: every atom of the group has a usable radius (stops LAMMPS naming the first bad one).
   void check_atoms();
   void warn_flushes(std::size_t flushes);
 
   adhroll_lammps::CommonOptions opt_;
-  std::shared_ptr<const adhroll::TableSet> table_;
-  adhroll_lammps::RadiusCache<adhroll::Asperity> table_cache_;
+  std::shared_ptr<const adhroll::AsperityTable> table_;
+  adhroll_lammps::RadiusCache<adhroll::TableAsperity> table_cache_;
   adhroll_lammps::RadiusCache<adhroll::ExactAsperity> exact_cache_;
   std::size_t flushes_warned_ = 0;
 

@@ -55,8 +55,8 @@ struct Material {
       E /= nktv2p;
     });
   }
-  adhroll::TableSet tables() const {
-    return table.empty() ? adhroll::TableSet::embedded() : adhroll::TableSet::open(table);
+  adhroll::AsperityTable tables() const {
+    return table.empty() ? adhroll::AsperityTable::embedded() : adhroll::AsperityTable::open(table);
   }
 };
 
@@ -87,7 +87,7 @@ class Sphere {
 
  private:
   double r_;
-  std::optional<adhroll::Asperity> table_;
+  std::optional<adhroll::TableAsperity> table_;
   std::optional<adhroll::ExactAsperity> exact_;
   adhroll::ContactHistory h_;
 };
@@ -279,7 +279,7 @@ struct DepositionOptions {
 void deposition(const DepositionOptions& o) {
   const auto frames = read_dump(o.dump);
   const Frame& f = frames.back();
-  const adhroll::TableSet tables = o.mat.tables();
+  const adhroll::AsperityTable tables = o.mat.tables();
   double sum = 0, f_abs = 0, f_sum = 0;
   long long events = 0, attached = 0;
   std::set<double> radii;
@@ -361,8 +361,8 @@ void roll(const RollOptions& o) {
   const double c_over_R = (R - (f0.at(r0, "y") - o.ylo)) / R;
   const double rows = o.rows > 0 ? o.rows : static_cast<double>(o.ring) / (2.0 * pi * R);
   const double gb = o.mat.W / (o.mat.P0 * o.rho), pb = o.mat.P0 / o.mat.E;
-  const adhroll::Asperity asp = o.mat.tables().asperity(gb, pb);
-  const adhroll::BasicCylinder<adhroll::Asperity> cyl(asp, adhroll::Geometry{o.rho / R, o.ring});
+  const adhroll::TableAsperity asp = o.mat.tables().asperity(gb, pb);
+  const adhroll::BasicCylinder<adhroll::TableAsperity> cyl(asp, adhroll::Geometry{o.rho / R, o.ring});
   // Normal force per unit length: rows x P_row (GM2007 (2.13) through the cylinder model).
   const double P = rows * o.mat.E * R * R * cyl.load_over_EstarR2(c_over_R);
   expect(std::fabs(o.fix[0] + P) <= 1e-12 * std::fabs(P),

@@ -25,7 +25,7 @@
 #include "adhroll/version.hpp"
 
 namespace py = pybind11;
-using adhroll::Direction;
+using adhroll::Branch;
 using adhroll::detail::AnyAsperity;
 using adhroll::detail::AnyCylinder;
 
@@ -68,9 +68,9 @@ void translate(std::exception_ptr p) {
 
 [[noreturn]] void bad_value(const std::string& what) { throw adhroll::Error(adhroll::ErrorKind::bad_argument, what); }
 
-Direction parse_branch(const std::string& b) {
-  if (b == "approach") return Direction::approach;
-  if (b == "withdrawal") return Direction::withdrawal;
+Branch parse_branch(const std::string& b) {
+  if (b == "approach") return Branch::approach;
+  if (b == "withdrawal") return Branch::withdrawal;
   bad_value("branch = '" + b + "' is invalid: it must be 'approach' or 'withdrawal'");
 }
 
@@ -180,7 +180,7 @@ py::object map_each(py::handle obj, const char* name, G&& g) {
 // --- the classes -------------------------------------------------------------------------------------
 
 struct PyTable {
-  adhroll::TableSet table;
+  adhroll::AsperityTable table;
 };
 
 /// adhroll.Asperity (bound on a table) and its subclass adhroll.ExactAsperity.
@@ -192,7 +192,7 @@ struct PyExactAsperity : PyAsperity {
 };
 
 py::object asperity_eval(const PyAsperity& self, py::handle c, const std::string& branch, bool want_q) {
-  const Direction d = parse_branch(branch);
+  const Branch d = parse_branch(branch);
   return map_input(to_input(c, "c"), [&](const double* x, std::size_t n, double* out) {
     self.model.evaluate(d, x, n, want_q ? out : nullptr, want_q ? nullptr : out);
   });
@@ -350,12 +350,12 @@ adhroll::Fallback parse_fallback(const std::string& f) {
 void bind_asperities(py::module_& m) {
   py::class_<PyTable>(m, "Table", "An immutable, validated asperity table: the embedded default, or a file.")
       .def(py::init([](py::object path) {
-             if (path.is_none()) return PyTable{adhroll::TableSet::embedded()};
+             if (path.is_none()) return PyTable{adhroll::AsperityTable::embedded()};
              py::object p = path;  // str, or an os.PathLike (pathlib.Path) of str
              if (!py::isinstance<py::str>(p) && py::hasattr(p, "__fspath__")) p = p.attr("__fspath__")();
              if (!py::isinstance<py::str>(p))
                wrong_type("path = " + short_repr(path) + " is not a str or an os.PathLike of str");
-             return PyTable{adhroll::TableSet::open(p.cast<std::string>())};
+             return PyTable{adhroll::AsperityTable::open(p.cast<std::string>())};
            }),
            py::arg("path") = py::none(), "Table() is the embedded default table; Table(path) opens a file.")
       .def(
@@ -535,7 +535,7 @@ void bind_si(py::module_& m) {
       .def(
           "force",
           [](const Sphere& s, py::handle pen, const std::string& b) {
-            const Direction d = parse_branch(b);
+            const Branch d = parse_branch(b);
             return map_input(to_input(pen, "penetration"),
                              [&](const double* x, std::size_t n, double* out) { s.evaluate(d, x, n, out, nullptr); });
           },
@@ -543,7 +543,7 @@ void bind_si(py::module_& m) {
       .def(
           "contact_radius",
           [](const Sphere& s, py::handle pen, const std::string& b) {
-            const Direction d = parse_branch(b);
+            const Branch d = parse_branch(b);
             return map_input(to_input(pen, "penetration"),
                              [&](const double* x, std::size_t n, double* out) { s.evaluate(d, x, n, nullptr, out); });
           },

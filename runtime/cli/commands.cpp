@@ -37,7 +37,9 @@ void add_source_flags(CLI::App& c) {
   add_value(c, "table", "FILE", "an HDF5 table (tables/README.md); default: the default table built into adhroll");
 }
 
-TableSet table_of(const Args& a) { return a.has("table") ? TableSet::open(a.get("table")) : TableSet::embedded(); }
+AsperityTable table_of(const Args& a) {
+  return a.has("table") ? AsperityTable::open(a.get("table")) : AsperityTable::embedded();
+}
 
 /// --source: "table" (default) or "exact".
 bool use_exact(const Args& a) {
@@ -55,8 +57,9 @@ std::string with_model(const Args& a, const Body& body) {
   const double g = a.number("gamma"), p0 = a.number("p0");
   if (exact) return body(ExactAsperity(Material(g, p0)));
   // Outside the table's domain the message says how to ask for the exact model on this command line.
-  const TableSet t = table_of(a);
-  return body(std::get<Asperity>(detail::AnyAsperity::bind(&t, g, p0, Fallback::none, "--source exact").variant()));
+  const AsperityTable t = table_of(a);
+  return body(
+      std::get<TableAsperity>(detail::AnyAsperity::bind(&t, g, p0, Fallback::none, "--source exact").variant()));
 }
 
 // ---- asperity: rho units (c/rho, q/(E* rho^2), a/rho, dw/(E* rho^3)) ---------------------------------
@@ -177,7 +180,7 @@ Json cylinder_state(const BasicCylinder<Model>& cyl, double c, const Args& a, co
                           {"branch", p.side == Side::right  ? "approach"
                                      : p.side == Side::left ? "withdrawal"
                                                             : "center"},
-                          {"state", to_string(p.branch)}});
+                          {"state", to_string(p.kind)}});
   }
   j["warnings"] = messages(cylinder_warnings(cyl, c, m));
   return j;
@@ -275,7 +278,7 @@ Command cylinder_command() {
 // ---- info ------------------------------------------------------------------------------------------------
 
 std::string info_json(const Args& a) {
-  const TableSet t = table_of(a);
+  const AsperityTable t = table_of(a);
   const TableInfo& i = t.info();
   const TableDomain& d = t.domain();
   const auto size = [](std::size_t n) { return static_cast<long long>(n); };

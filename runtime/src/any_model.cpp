@@ -8,13 +8,13 @@
 
 namespace adhroll::detail {
 
-AnyAsperity AnyAsperity::bind(const TableSet* table, double g, double p, Fallback fallback, const char* hint) {
+AnyAsperity AnyAsperity::bind(const AsperityTable* table, double g, double p, Fallback fallback, const char* hint) {
   if (!table) return AnyAsperity(ExactAsperity(Material(g, p)));
   try {
     return AnyAsperity(table->asperity(g, p, fallback));
   } catch (const Error& e) {
     if (e.kind() != ErrorKind::out_of_domain || !hint) throw;
-    // TableSet's message ends with the C++ way to ask for the fallback; say it the caller's way.
+    // AsperityTable's message ends with the C++ way to ask for the fallback; say it the caller's way.
     std::string what = e.what();
     const std::string cxx = "(pass Fallback::exact to use the exact model)";
     const std::string own = std::string("(pass ") + hint + " to use the exact model)";
@@ -28,7 +28,7 @@ AnyAsperity AnyAsperity::bind(const TableSet* table, double g, double p, Fallbac
 }
 
 bool AnyAsperity::evaluates_exactly() const noexcept {
-  return is_exact_model() || std::get<Asperity>(m_).uses_exact_fallback();
+  return is_exact_model() || std::get<TableAsperity>(m_).uses_exact_fallback();
 }
 
 const Material& AnyAsperity::material() const noexcept {
@@ -60,9 +60,9 @@ AsperityState AnyAsperity::withdrawal(double c) const {
   return std::visit([c](const auto& m) { return m.withdrawal(c); }, m_);
 }
 
-void AnyAsperity::evaluate(Direction d, const double* c, std::size_t n, double* q, double* a) const {
-  if (const Asperity* t = std::get_if<Asperity>(&m_)) {
-    if (d == Direction::approach)
+void AnyAsperity::evaluate(Branch d, const double* c, std::size_t n, double* q, double* a) const {
+  if (const TableAsperity* t = std::get_if<TableAsperity>(&m_)) {
+    if (d == Branch::approach)
       t->approach(c, n, q, a);
     else
       t->withdrawal(c, n, q, a);
@@ -74,7 +74,7 @@ void AnyAsperity::evaluate(Direction d, const double* c, std::size_t n, double* 
   for (std::size_t i = 0; i < n; ++i)
     if (!(std::isfinite(c[i]) && c[i] <= max_c_over_rho)) (void)e.approach(c[i]);  // throws the model's message
   for (std::size_t i = 0; i < n; ++i) {
-    const AsperityState s = d == Direction::approach ? e.approach(c[i]) : e.withdrawal(c[i]);
+    const AsperityState s = d == Branch::approach ? e.approach(c[i]) : e.withdrawal(c[i]);
     if (q) q[i] = s.q_over_Estar_rho2;
     if (a) a[i] = s.a_over_rho;
   }
@@ -86,7 +86,7 @@ AsperityState AnyAsperity::step(ContactHistory& h, double c) const {
 
 namespace {
 AnyCylinder::Variant make_cylinder(const AnyAsperity& a, const Geometry& g) {
-  if (const Asperity* t = std::get_if<Asperity>(&a.variant())) return BasicCylinder<Asperity>(*t, g);
+  if (const TableAsperity* t = std::get_if<TableAsperity>(&a.variant())) return BasicCylinder<TableAsperity>(*t, g);
   return BasicCylinder<ExactAsperity>(std::get<ExactAsperity>(a.variant()), g);
 }
 

@@ -16,7 +16,7 @@ namespace {
 using boost::math::double_constants::half_pi;
 }
 
-Asperity::Asperity(const Material& m) : material_(m), curve_(m.lambda()) {
+TableAsperity::TableAsperity(const Material& m) : material_(m), curve_(m.lambda()) {
   const MaugisScales& s = m.scales();
   D_ = s.D_over_rho;
   inv_D_ = 1.0 / s.D_over_rho;
@@ -30,7 +30,7 @@ Asperity::Asperity(const Material& m) : material_(m), curve_(m.lambda()) {
   no_contact_piece_ = curve_.fold_on_no_contact();
 }
 
-void Asperity::bind(const detail::CurveFamily& f, const detail::CellMap& m) {
+void TableAsperity::bind(const detail::CurveFamily& f, const detail::CellMap& m) {
   // The cells reach y = c/D - delta_s at c = max_c_over_rho (the top octave holding it), or the family's
   // last octave if that is lower: beyond it, state() solves the exact model.
   const double y_top = max_c_over_rho * inv_D_ - delta_s_;
@@ -46,12 +46,12 @@ void Asperity::bind(const detail::CurveFamily& f, const detail::CellMap& m) {
   cells_ = std::move(cells);
 }
 
-AsperityState Asperity::landing() const noexcept {
+AsperityState TableAsperity::landing() const noexcept {
   const MaugisPoint& p = curve_.landing();
-  return AsperityState{c_r(), p.P * F_, p.A * L_, p.B * L_, p.branch};
+  return AsperityState{c_r(), p.P * F_, p.A * L_, p.B * L_, p.kind};
 }
 
-void Asperity::bad_c(double c) const {
+void TableAsperity::bad_c(double c) const {
   detail::fail(ErrorKind::bad_argument, "c/rho = " + detail::format_double(c) +
                                             " is outside the supported range (-inf, " +
                                             detail::format_double(max_c_over_rho) + "]");
@@ -61,16 +61,16 @@ namespace {
 /// The larger of two numbers that are not NaN: one maxsd (std::fmax is a libm call, for NaN's sake).
 inline double larger(double a, double b) noexcept { return a > b ? a : b; }
 /// Finite and <= max (NaN fails both comparisons).
-inline bool c_valid(double c) noexcept { return c <= Asperity::max_c_over_rho && c >= -DBL_MAX; }
+inline bool c_valid(double c) noexcept { return c <= TableAsperity::max_c_over_rho && c >= -DBL_MAX; }
 }  // namespace
 
-AsperityState Asperity::exact_state(double c, double delta) const {
+AsperityState TableAsperity::exact_state(double c, double delta) const {
   const MaugisPoint p = curve_.stable(delta);
-  return AsperityState{c, p.P * F_, p.A * L_, 0.0, p.branch};
+  return AsperityState{c, p.P * F_, p.A * L_, 0.0, p.kind};
 }
 
 // Inlined into the multiversioned callers below.
-inline __attribute__((always_inline)) AsperityState Asperity::state(double c) const {
+inline __attribute__((always_inline)) AsperityState TableAsperity::state(double c) const {
   // delta of an interacting c: interaction is decided on c itself, and c/D may land an ulp below delta_l
   // (clamped as the exact model does).
   const double delta = larger(c * inv_D_, delta_l_);
@@ -78,33 +78,33 @@ inline __attribute__((always_inline)) AsperityState Asperity::state(double c) co
   if (no_contact_piece_ && !(y > 0.0)) {
     // No-contact branch, closed form (GM2007 (2.10)): beta = beta* + sqrt(2 (delta - delta_l)), A = 0.
     const double b = beta_star_ + std::sqrt(2.0 * (delta - delta_l_));
-    return AsperityState{c, p_no_contact_ * b * b * F_, 0.0, 0.0, Branch::no_contact};
+    return AsperityState{c, p_no_contact_ * b * b * F_, 0.0, 0.0, ContactKind::no_contact};
   }
   // The cell from y's bits (detail/family.hpp); y below 2^-60 (the fold floor) is evaluated at 2^-60.
   const detail::CellPos p = detail::cell_of(larger(y, detail::kYMin));
   if (p.cell >= n_cells_) return exact_state(c, delta);  // no cells (exact fallback), or beyond the table's c_max
   const detail::QA v = detail::eval_cell(cell_data_ + p.cell * detail::kCellStride, p.t);
-  return AsperityState{c, v.q, v.a, 0.0, Branch::contact};
+  return AsperityState{c, v.q, v.a, 0.0, ContactKind::contact};
 }
 
-bool Asperity::solved_exactly(double c) const noexcept {
+bool TableAsperity::solved_exactly(double c) const noexcept {
   if (!cells_) return true;
   const double y = larger(c * inv_D_, delta_l_) - delta_s_;
   return y > 0.0 && detail::cell_of(larger(y, detail::kYMin)).cell >= n_cells_;
 }
 
-ADHROLL_HOT_CLONES AsperityState Asperity::lookup(double c, double threshold) const {
+ADHROLL_HOT_CLONES AsperityState TableAsperity::lookup(double c, double threshold) const {
   if (!c_valid(c)) bad_c(c);
-  if (c < threshold) return AsperityState{c, 0, 0, 0, Branch::none};
+  if (c < threshold) return AsperityState{c, 0, 0, 0, ContactKind::none};
   return state(c);
 }
 
 // Not multiversioned themselves: Clang clones only functions not used before their definition (the
 // header's q_r ... use these).
-AsperityState Asperity::approach(double c) const { return lookup(c, c_r()); }
-AsperityState Asperity::withdrawal(double c) const { return lookup(c, c_l_); }
+AsperityState TableAsperity::approach(double c) const { return lookup(c, c_r()); }
+AsperityState TableAsperity::withdrawal(double c) const { return lookup(c, c_l_); }
 
-ADHROLL_HOT_CLONES void Asperity::check_batch(const double* c, std::size_t n) const {
+ADHROLL_HOT_CLONES void TableAsperity::check_batch(const double* c, std::size_t n) const {
   if (n > 0 && c == nullptr) detail::fail(ErrorKind::bad_argument, "batch call: c is null with n > 0");
   // One vectorizable pass (a count, not a branch); only a failure looks for the first bad value.
   std::size_t bad = 0;
@@ -117,7 +117,7 @@ ADHROLL_HOT_CLONES void Asperity::check_batch(const double* c, std::size_t n) co
 namespace {
 // The batch loop for a material whose cells reach max_c_over_rho: every c is looked up, without branches
 // (c below the threshold is looked up at y = 0 and replaced by 0). NoContact: lambda < lambda_1, with the
-// closed-form no-contact piece for y <= 0. The same arithmetic as Asperity::state, so the same bits.
+// closed-form no-contact piece for y <= 0. The same arithmetic as TableAsperity::state, so the same bits.
 // Second: what goes into the second array beside q (nothing, the contact radius a, or the slope dq/dc).
 struct BatchMaterial {
   const double* cells;
@@ -180,7 +180,8 @@ inline __attribute__((always_inline)) void batch_cells(const BatchMaterial& m, c
 }
 }  // namespace
 
-ADHROLL_HOT_CLONES void Asperity::batch(const double* c, std::size_t n, double* q, double* a, double threshold) const {
+ADHROLL_HOT_CLONES void TableAsperity::batch(const double* c, std::size_t n, double* q, double* a,
+                                             double threshold) const {
   if (q && cells_ && n_cells_ == max_c_cells_) {
     const BatchMaterial m{cell_data_, inv_D_, delta_l_, delta_s_, beta_star_, p_no_contact_, F_};
     if (a)
@@ -192,14 +193,14 @@ ADHROLL_HOT_CLONES void Asperity::batch(const double* c, std::size_t n, double* 
     return;
   }
   for (std::size_t i = 0; i < n; ++i) {
-    AsperityState s{c[i], 0.0, 0.0, 0.0, Branch::none};
+    AsperityState s{c[i], 0.0, 0.0, 0.0, ContactKind::none};
     if (c[i] >= threshold) s = state(c[i]);
     if (q) q[i] = s.q_over_Estar_rho2;
     if (a) a[i] = s.a_over_rho;
   }
 }
 
-ADHROLL_HOT_CLONES void Asperity::slope_batch(const double* c, std::size_t n, double* q, double* dq_dc) const {
+ADHROLL_HOT_CLONES void TableAsperity::slope_batch(const double* c, std::size_t n, double* q, double* dq_dc) const {
   if (cells_ && n_cells_ == max_c_cells_) {
     const BatchMaterial m{cell_data_, inv_D_, delta_l_, delta_s_, beta_star_, p_no_contact_, F_};
     no_contact_piece_ ? batch_cells<true, Second::slope>(m, c, n, q, dq_dc, c_l_)
@@ -211,17 +212,17 @@ ADHROLL_HOT_CLONES void Asperity::slope_batch(const double* c, std::size_t n, do
   for (std::size_t i = 0; i < n; ++i) dq_dc[i] = c[i] >= c_l_ ? std::numeric_limits<double>::quiet_NaN() : 0.0;
 }
 
-void Asperity::withdrawal_slope(const double* c, std::size_t n, double* q, double* dq_dc) const {
+void TableAsperity::withdrawal_slope(const double* c, std::size_t n, double* q, double* dq_dc) const {
   check_batch(c, n);
   slope_batch(c, n, q, dq_dc);
 }
 
-void Asperity::approach(const double* c, std::size_t n, double* q, double* a) const {
+void TableAsperity::approach(const double* c, std::size_t n, double* q, double* a) const {
   check_batch(c, n);
   batch(c, n, q, a, c_r());
 }
 
-void Asperity::withdrawal(const double* c, std::size_t n, double* q, double* a) const {
+void TableAsperity::withdrawal(const double* c, std::size_t n, double* q, double* a) const {
   check_batch(c, n);
   batch(c, n, q, a, c_l_);
 }

@@ -16,7 +16,7 @@
 #include "adhroll/version.hpp"
 
 struct adhroll_table {
-  adhroll::TableSet table;
+  adhroll::AsperityTable table;
 };
 struct adhroll_asperity {
   adhroll::detail::AnyAsperity model;
@@ -83,9 +83,9 @@ void require_out(const void* p, const char* name) {
   if (!p) fail(ErrorKind::bad_argument, std::string(name) + " is NULL");
 }
 
-adhroll::Direction direction_of(int branch) {
-  if (branch == ADHROLL_APPROACH) return adhroll::Direction::approach;
-  if (branch == ADHROLL_WITHDRAWAL) return adhroll::Direction::withdrawal;
+adhroll::Branch direction_of(int branch) {
+  if (branch == ADHROLL_APPROACH) return adhroll::Branch::approach;
+  if (branch == ADHROLL_WITHDRAWAL) return adhroll::Branch::withdrawal;
   fail(ErrorKind::bad_argument,
        "branch = " + std::to_string(branch) + " is invalid: it must be ADHROLL_APPROACH (0) or ADHROLL_WITHDRAWAL (1)");
 }
@@ -129,7 +129,7 @@ const char* adhroll_last_error(void) {
 int adhroll_table_open(const char* path, adhroll_table** out) {
   return guard("adhroll_table_open", [&] {
     require_out(out, "out");
-    adhroll::TableSet t = path ? adhroll::TableSet::open(path) : adhroll::TableSet::embedded();
+    adhroll::AsperityTable t = path ? adhroll::AsperityTable::open(path) : adhroll::AsperityTable::embedded();
     *out = new adhroll_table{std::move(t)};
   });
 }
@@ -167,7 +167,7 @@ int adhroll_asperity_eval(const adhroll_asperity* a, int branch, size_t n, const
                           double* a_over_rho) {
   return guard("adhroll_asperity_eval", [&] {
     require_handle(a, "asperity");
-    const adhroll::Direction d = direction_of(branch);
+    const adhroll::Branch d = direction_of(branch);
     if (n > 0 && !c_over_rho) fail(ErrorKind::bad_argument, "c_over_rho is NULL with n = " + std::to_string(n));
     a->model.evaluate(d, c_over_rho, n, q, a_over_rho);  // validates every c before writing
   });

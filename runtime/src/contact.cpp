@@ -39,9 +39,9 @@ AsperityState step_impl(const Model& m, ContactHistory& h, double c) {
 
 }  // namespace
 
-const char* to_string(Direction d) noexcept { return d == Direction::approach ? "approach" : "withdrawal"; }
+const char* to_string(Branch d) noexcept { return d == Branch::approach ? "approach" : "withdrawal"; }
 
-AsperityState step(const Asperity& model, ContactHistory& h, double c) { return step_impl(model, h, c); }
+AsperityState step(const TableAsperity& model, ContactHistory& h, double c) { return step_impl(model, h, c); }
 AsperityState step(const ExactAsperity& model, ContactHistory& h, double c) { return step_impl(model, h, c); }
 
 }  // namespace adhroll

@@ -1,5 +1,5 @@
 // The rough cylinder (adhroll/cylinder.hpp): its non-template parts, and its one instantiation for the table
-// (Asperity) and the exact model (ExactAsperity), which the header declares extern.
+// (TableAsperity) and the exact model (ExactAsperity), which the header declares extern.
 #include "adhroll/detail/cylinder_impl.hpp"
 
 #include <string>
@@ -98,6 +98,6 @@ const NormalRule& normal_rule(int n) {
 }  // namespace detail
 
 template class BasicCylinder<ExactAsperity>;
-template class BasicCylinder<Asperity>;
+template class BasicCylinder<TableAsperity>;
 
 }  // namespace adhroll

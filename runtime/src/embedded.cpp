@@ -13,14 +13,14 @@ extern const unsigned char adhroll_default_table_end[];
 
 namespace adhroll {
 
-TableSet TableSet::embedded() {
+AsperityTable AsperityTable::embedded() {
   // Loaded once (thread-safe static initialisation); every caller shares the immutable data.
-  static const TableSet table = [] {
+  static const AsperityTable table = [] {
     const std::size_t n = static_cast<std::size_t>(adhroll_default_table_end - adhroll_default_table_begin);
     if (n == 0)
       detail::fail(ErrorKind::bad_table,
                    "embedded:default: this build embeds no table (tables/default.h5 was missing at configure time)");
-    return TableSet::from_image(adhroll_default_table_begin, n, "embedded:default");
+    return AsperityTable::from_image(adhroll_default_table_begin, n, "embedded:default");
   }();
   return table;
 }

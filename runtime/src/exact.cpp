@@ -76,11 +76,11 @@ double theta_root(G g, double lo, double hi) {
 
 }  // namespace
 
-const char* to_string(Branch b) noexcept {
+const char* to_string(ContactKind b) noexcept {
   switch (b) {
-    case Branch::none: return "none";
-    case Branch::no_contact: return "no_contact";
-    case Branch::contact: return "contact";
+    case ContactKind::none: return "none";
+    case ContactKind::no_contact: return "no_contact";
+    case ContactKind::contact: return "contact";
   }
   return "?";
 }
@@ -103,7 +103,7 @@ MaugisPoint MaugisCurve::no_contact(double beta) const noexcept {
   p.ddelta = beta - beta_star_;
   p.dP = -pi * lambda_ * beta;
   p.dA = 0.0;
-  p.branch = Branch::no_contact;
+  p.kind = ContactKind::no_contact;
   return p;
 }
 
@@ -129,7 +129,7 @@ MaugisPoint MaugisCurve::contact(double t) const noexcept {
   const double g = al * st + t;
   p.P = p.A * p.A * p.A - l * B * B * g;
   p.dP = 3.0 * p.A * p.A * p.dA - l * (2.0 * B * dB * g + B * B * 2.0 * al * al);
-  p.branch = Branch::contact;
+  p.kind = ContactKind::contact;
   return p;
 }
 
@@ -228,7 +228,7 @@ double MaugisCurve::solve_contact_from(double delta, double theta_hi, double del
 
 MaugisPoint MaugisCurve::stable_below(double delta, const MaugisPoint& below) const {
   // delta above below.delta on the stable contact branch: theta lies under below.param.
-  if (!(below.branch == Branch::contact && delta > below.delta)) return stable(delta);
+  if (!(below.kind == ContactKind::contact && delta > below.delta)) return stable(delta);
   return contact(solve_contact_from(delta, below.param, below.delta, 0.97 * below.param));
 }
 
@@ -272,7 +272,7 @@ ExactAsperity::ExactAsperity(const Material& m) : material_(m), curve_(m.lambda(
 AsperityState ExactAsperity::to_rho_units(const MaugisPoint& p) const noexcept {
   const MaugisScales& s = material_.scales();
   return AsperityState{p.delta * s.D_over_rho, p.P * s.F_over_Estar_rho2, p.A * s.L_over_rho, p.B * s.L_over_rho,
-                       p.branch};
+                       p.kind};
 }
 
 double ExactAsperity::c_r() const noexcept { return -material_.gamma_bar(); }
@@ -305,13 +305,13 @@ AsperityState ExactAsperity::stable_state(double c) const {
 
 AsperityState ExactAsperity::approach(double c) const {
   check_c(c);
-  if (c < c_r()) return AsperityState{c, 0, 0, 0, Branch::none};
+  if (c < c_r()) return AsperityState{c, 0, 0, 0, ContactKind::none};
   return stable_state(c);
 }
 
 AsperityState ExactAsperity::withdrawal(double c) const {
   check_c(c);
-  if (c < c_l()) return AsperityState{c, 0, 0, 0, Branch::none};
+  if (c < c_l()) return AsperityState{c, 0, 0, 0, ContactKind::none};
   return stable_state(c);
 }
 
@@ -320,8 +320,8 @@ double ExactAsperity::pressure(const AsperityState& s, double r) const {
   r = std::fabs(r);
   const double p0 = material_.p0_bar();
   const double a = s.a_over_rho, b = s.b_over_rho;
-  if (s.branch == Branch::none || r >= b) return 0.0;
-  if (s.branch == Branch::no_contact || r >= a) return -p0;  // GM2007 (2.3): -p0 in the adhesive zone
+  if (s.kind == ContactKind::none || r >= b) return 0.0;
+  if (s.kind == ContactKind::no_contact || r >= a) return -p0;  // GM2007 (2.3): -p0 in the adhesive zone
   // docs/model.md §3: p = (2/pi) sqrt(a^2 - r^2) - (2 p0/pi) arctan sqrt((b^2 - a^2)/(a^2 - r^2))
   const double ar = (a - r) * (a + r);
   return 2.0 / pi * std::sqrt(ar) - 2.0 * p0 / pi * std::atan(std::sqrt((b - a) * (b + a) / ar));

@@ -512,7 +512,7 @@ inline __attribute__((always_inline)) bool unbound_n(const CurveFamily& f, doubl
   const double lambda = f.lambda_1 * table_exp(u, ln_ratio), inv_lambda = u.inv_lambda_1 * table_exp(u, -ln_ratio);
   const double h = 1.5 * p, inv_h = 1.0 / h;
   const double L = h * inv_lambda, inv_L = lambda * inv_h, inv_D = inv_L * inv_L, D = L * L, F = pi * g * p;
-  out = AsperityState{c, 0.0, 0.0, 0.0, Branch::none};
+  out = AsperityState{c, 0.0, 0.0, 0.0, ContactKind::none};
   if (approach && c < -g) return true;  // c^r = -gammabar
   // s = |ln lambda - ln lambda_1|: its absolute error (~1e-16) moves the fold panels' delta_l by
   // (d delta_l/ds) 1e-16, about an ulp, and the stencil not at all.
@@ -520,11 +520,11 @@ inline __attribute__((always_inline)) bool unbound_n(const CurveFamily& f, doubl
   const LambdaPos pos{s, s > 0 ? table_log(u, s) + s : -HUGE_VAL};
   const CurveStart cs = curve_start_impl(f, lambda, pos);
   if (!approach && c < cs.delta_l * D) return true;  // c^l
-  // As a bound Asperity::state: delta clamped to the fold, the no-contact piece in closed form (GM2007 (2.10)).
+  // As a bound TableAsperity::state: delta clamped to the fold, the no-contact piece in closed form (GM2007 (2.10)).
   const double delta = larger(c * inv_D, cs.delta_l), y = delta - cs.delta_s;
   if (cs.no_contact_piece && !(y > 0.0)) {
     const double b = cs.beta_star + std::sqrt(2.0 * (delta - cs.delta_l));
-    out = AsperityState{c, -half_pi * lambda * b * b * F, 0.0, 0.0, Branch::no_contact};
+    out = AsperityState{c, -half_pi * lambda * b * b * F, 0.0, 0.0, ContactKind::no_contact};
     return true;
   }
   const double yy = larger(y, kYMin);
@@ -537,7 +537,8 @@ inline __attribute__((always_inline)) bool unbound_n(const CurveFamily& f, doubl
   const double* P = u.lanes.data() + static_cast<std::size_t>(e - kOctaveLo) * (kFunctions * N) * stride + ls.p0;
   double pa[kFunctions];
   stencil_sum<N>(P, P + N * stride, stride, ls, t, pa);
-  out = AsperityState{c, cs.P_s * F + pa[0] * F, cs.A_s * L + pa[1] * L, 0.0, Branch::contact};  // a multiply-add each
+  out = AsperityState{c, cs.P_s * F + pa[0] * F, cs.A_s * L + pa[1] * L, 0.0,
+                      ContactKind::contact};  // a multiply-add each
   return true;
 }
 

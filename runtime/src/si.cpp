@@ -52,7 +52,7 @@ std::string sphere_args(double rho, double E, double w, double p0) {
          ", work_of_adhesion = " + with_unit(w, "J/m^2") + ", cohesive_stress = " + with_unit(p0, "Pa") + ")";
 }
 
-detail::AnyAsperity bind_sphere(const TableSet* table, double rho, double E, double w, double p0, Source source) {
+detail::AnyAsperity bind_sphere(const AsperityTable* table, double rho, double E, double w, double p0, Source source) {
   const char* where = "si::Sphere";
   require_positive_si(where, "radius", rho, "m");
   require_positive_si(where, "elastic_modulus", E, "Pa");
@@ -67,7 +67,7 @@ detail::AnyAsperity bind_sphere(const TableSet* table, double rho, double E, dou
     const Fallback fb = source == Source::automatic ? Fallback::exact : Fallback::none;
     const char* hint = "the automatic or the exact source";
     if (table) return detail::AnyAsperity::bind(table, gamma_bar, p0_bar, fb, hint);
-    const TableSet t = TableSet::embedded();
+    const AsperityTable t = AsperityTable::embedded();
     return detail::AnyAsperity::bind(&t, gamma_bar, p0_bar, fb, hint);
   } catch (const Error& e) {
     throw Error(e.kind(), args + ": " + e.what());
@@ -95,7 +95,7 @@ Sphere::Sphere(double radius, double E, double w, double p0, Source source)
       w_(w),
       p0_(p0) {}
 
-Sphere::Sphere(const TableSet& table, double radius, double E, double w, double p0, Source source)
+Sphere::Sphere(const AsperityTable& table, double radius, double E, double w, double p0, Source source)
     : model_(std::make_shared<const detail::AnyAsperity>(bind_sphere(&table, radius, E, w, p0, source))),
       rho_(radius),
       Estar_(E),
@@ -122,15 +122,15 @@ void check_penetration(double pen, double max_pen) {
 }
 }  // namespace
 
-SphereState Sphere::state(double pen, Direction d) const {
+SphereState Sphere::state(double pen, Branch d) const {
   check_penetration(pen, max_penetration());
   const AsperityState s = model_->state(d, pen / rho_);
   return SphereState{pen, s.q_over_Estar_rho2 * force_scale(), s.a_over_rho * rho_};
 }
-double Sphere::force(double pen, Direction d) const { return state(pen, d).force; }
-double Sphere::contact_radius(double pen, Direction d) const { return state(pen, d).contact_radius; }
+double Sphere::force(double pen, Branch d) const { return state(pen, d).force; }
+double Sphere::contact_radius(double pen, Branch d) const { return state(pen, d).contact_radius; }
 
-void Sphere::evaluate(Direction d, const double* pen, std::size_t n, double* force, double* radius) const {
+void Sphere::evaluate(Branch d, const double* pen, std::size_t n, double* force, double* radius) const {
   if (n > 0 && pen == nullptr)
     detail::fail(ErrorKind::bad_argument, "si::Sphere batch call: penetration is null with n > 0");
   const double max_pen = max_penetration();

@@ -257,20 +257,21 @@ void write_table(h5::File& f, const CurveFamily& fam, const GridDatasets& g, con
 }  // namespace detail
 
 // ---------------------------------------------------------------------------------------------------
-TableSet TableSet::open(const std::string& path) {
-  return TableSet(std::make_shared<const TableData>(detail::load_table(h5::File::open_read(path))));
+AsperityTable AsperityTable::open(const std::string& path) {
+  return AsperityTable(std::make_shared<const TableData>(detail::load_table(h5::File::open_read(path))));
 }
 
-TableSet TableSet::from_image(const void* data, std::size_t size, const std::string& name) {
+AsperityTable AsperityTable::from_image(const void* data, std::size_t size, const std::string& name) {
   // load_table copies everything out and closes the image before returning, so HDF5 need not copy the
   // bytes (copying made a 10 MB image take ~100 ms to open instead of ~3 ms).
-  return TableSet(std::make_shared<const TableData>(detail::load_table(h5::File::open_image(data, size, name, true))));
+  return AsperityTable(
+      std::make_shared<const TableData>(detail::load_table(h5::File::open_image(data, size, name, true))));
 }
 
-const TableInfo& TableSet::info() const noexcept { return data_->info; }
-const TableDomain& TableSet::domain() const noexcept { return data_->domain; }
+const TableInfo& AsperityTable::info() const noexcept { return data_->info; }
+const TableDomain& AsperityTable::domain() const noexcept { return data_->domain; }
 
-Asperity TableSet::asperity(double g, double p, Fallback fallback) const {
+TableAsperity AsperityTable::asperity(double g, double p, Fallback fallback) const {
   const Material m(g, p);
   const TableDomain& d = data_->domain;
   const bool inside = g >= d.gamma_bar_min && g <= d.gamma_bar_max && p >= d.p0_bar_min && p <= d.p0_bar_max;
@@ -281,27 +282,27 @@ Asperity TableSet::asperity(double g, double p, Fallback fallback) const {
                      ", " + detail::format_double(d.gamma_bar_max) + "], p0/E* in [" +
                      detail::format_double(d.p0_bar_min) + ", " + detail::format_double(d.p0_bar_max) +
                      "] (pass Fallback::exact to use the exact model)");
-  Asperity a(m);  // the exact scalars: fold, landing, loss, pull-off
+  TableAsperity a(m);  // the exact scalars: fold, landing, loss, pull-off
   if (inside) a.bind(data_->family, data_->cell_map);
   return a;
 }
 
-AsperityState TableSet::approach(double g, double p, double c, Fallback fallback) const {
+AsperityState AsperityTable::approach(double g, double p, double c, Fallback fallback) const {
   return unbound(g, p, c, fallback, true);
 }
-AsperityState TableSet::withdrawal(double g, double p, double c, Fallback fallback) const {
+AsperityState AsperityTable::withdrawal(double g, double p, double c, Fallback fallback) const {
   return unbound(g, p, c, fallback, false);
 }
 
-AsperityState TableSet::unbound(double g, double p, double c, Fallback fallback, bool approach) const {
+AsperityState AsperityTable::unbound(double g, double p, double c, Fallback fallback, bool approach) const {
   const TableDomain& d = data_->domain;
   const bool inside = g >= d.gamma_bar_min && g <= d.gamma_bar_max && p >= d.p0_bar_min && p <= d.p0_bar_max;
   // One named result, returned from every path: unbound_state writes the caller's object itself (a copy of a
   // just-written state would wait for its stores, on the query's critical path).
   AsperityState out;
-  if (!inside || !(c <= Asperity::max_c_over_rho && c >= -DBL_MAX)) {
+  if (!inside || !(c <= TableAsperity::max_c_over_rho && c >= -DBL_MAX)) {
     // Every error (and the exact fallback) through the bound path's checks and messages.
-    const Asperity a = asperity(g, p, fallback);
+    const TableAsperity a = asperity(g, p, fallback);
     out = approach ? a.approach(c) : a.withdrawal(c);
   } else if (!detail::unbound_state(data_->family, g, p, c, approach, out)) {
     const ExactAsperity e{Material(g, p)};  // beyond a table that stops short of max_c_over_rho

@@ -1,4 +1,4 @@
-// adhroll::Asperity: one material bound to a table ("a scene"), evaluated in nanoseconds.
+// adhroll::TableAsperity: one material bound to a table ("a scene"), evaluated in nanoseconds.
 // Immutable; copies share the bound cells; every query is const, allocation-free and thread-safe.
 // Units: rho units (c/rho, q/(E* rho^2), a/rho, dw/(E* rho^3)), like ExactAsperity.
 #pragma once
@@ -11,13 +11,13 @@
 
 namespace adhroll {
 
-class TableSet;
+class AsperityTable;
 namespace detail {
 struct CurveFamily;
 struct CellMap;
 }  // namespace detail
 
-class Asperity {
+class TableAsperity {
  public:
   static constexpr double max_c_over_rho = ExactAsperity::max_c_over_rho;
 
@@ -62,9 +62,9 @@ class Asperity {
   void withdrawal_slope(const double* c_over_rho, std::size_t n, double* q, double* dq_dc) const;
 
  private:
-  friend class TableSet;
+  friend class AsperityTable;
   /// The exact scalars and scales; no cells (the exact fallback) until bind().
-  explicit Asperity(const Material& m);
+  explicit TableAsperity(const Material& m);
   /// Builds this material's cells from the family (detail/family.hpp).
   void bind(const detail::CurveFamily& f, const detail::CellMap& m);
   [[noreturn]] void bad_c(double c) const;
@@ -90,5 +90,8 @@ class Asperity {
   double delta_s_, delta_l_, beta_star_, p_no_contact_;  // p_no_contact_ = -(pi/2) lambda
   bool no_contact_piece_;
 };
+
+/// Deprecated name of TableAsperity, kept for one version.
+using Asperity [[deprecated("use adhroll::TableAsperity")]] = TableAsperity;
 
 }  // namespace adhroll

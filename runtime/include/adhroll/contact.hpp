@@ -11,13 +11,10 @@
 
 namespace adhroll {
 
-class Asperity;
+class TableAsperity;
 
-/// Which branch of the hysteresis loop a query follows: approach (q^r, c increasing, nothing below c^r) or
-/// withdrawal (q^l, c decreasing, attached down to c^l). step() picks the branch itself from the history.
-enum class Direction { approach, withdrawal };
-
-const char* to_string(Direction d) noexcept;
+/// Deprecated name of adhroll::Branch (adhroll/exact.hpp), kept for one version.
+using Direction [[deprecated("use adhroll::Branch")]] = Branch;
 
 /// What a DEM code stores per contact: two doubles, all zero meaning "never touched".
 /// Plain data, so that it can live in a host code's per-contact or per-atom arrays.
@@ -26,10 +23,10 @@ struct ContactHistory {
   double detachments = 0.0;  ///< completed attach-detach loops (jump-outs) so far
 };
 
-/// Advances `h` to penetration c/rho and returns the state there: q = a = 0 (Branch::none) when detached.
+/// Advances `h` to penetration c/rho and returns the state there: q = a = 0 (ContactKind::none) when detached.
 /// Throws adhroll::Error, leaving `h` unchanged, if c is not finite or above the model's max_c_over_rho, or
 /// if `h` does not hold 0 or 1 in `attached` and a finite, non-negative count in `detachments`.
-AsperityState step(const Asperity& model, ContactHistory& h, double c_over_rho);
+AsperityState step(const TableAsperity& model, ContactHistory& h, double c_over_rho);
 AsperityState step(const ExactAsperity& model, ContactHistory& h, double c_over_rho);
 
 /// True when `h` is attached.

@@ -6,7 +6,7 @@
 //   c_i/rho = (c_i/R) / (rho/R),  q/(E* R^2) = (q/(E* rho^2)) (rho/R)^2,  a/R = (a/rho)(rho/R),
 //   dw/(E* R^3) = (dw/(E* rho^3)) (rho/R)^3.
 //
-// Index order. Asperity i >= 0 is counted from the central one (i = 0, penetration c). Right (x > 0,
+// Index order. TableAsperity i >= 0 is counted from the central one (i = 0, penetration c). Right (x > 0,
 // approaching, q^r) and left (x < 0, leaving, q^l) neighbours both run i = 1, 2, ...; profile() lists them
 // by increasing x: left i = N^l..1, centre, right i = 1..N^r.
 // Lattice phase phi (Geometry::phase, docs/model.md §8): the asperities sit at t = i + phi pitches from the
@@ -26,7 +26,7 @@
 //  * S_n counts every interacting asperity (a > 0 or not), as the paper's formula does.
 //
 // This header is the API only. The implementation is in adhroll/detail/cylinder_impl.hpp (the inverse in
-// adhroll/detail/cylinder_inverse.hpp), instantiated once in the library for the table (Asperity) and the
+// adhroll/detail/cylinder_inverse.hpp), instantiated once in the library for the table (TableAsperity) and the
 // exact model (ExactAsperity); the extern declarations at the end keep users from compiling it again. To
 // bind a cylinder to another model, include adhroll/detail/cylinder_impl.hpp (it needs the Boost.Math
 // headers) in one translation unit, or in every one that uses BasicCylinder<YourModel>.
@@ -88,7 +88,7 @@ struct ProfilePoint {
   double c_over_R = 0;        ///< c_i/R, GM2007 (2.1)
   double q_over_EstarR2 = 0;  ///< force, > 0 compressive
   double a_over_R = 0;        ///< contact radius
-  Branch branch = Branch::none;
+  ContactKind kind = ContactKind::none;
 };
 
 /// Expectations over Gaussian heights, or averages over the lattice phase (docs/model.md §8), in R units:
@@ -142,7 +142,7 @@ enum class GaussianN1 {
   paper            ///< N1 = N Phi(c/sigma): the paper's (4.4), which drops c^r
 };
 
-/// Asperity heights Gaussian with r.m.s. sigma (GM2007 (4.4); docs/model.md §7-§8), independent from one
+/// TableAsperity heights Gaussian with r.m.s. sigma (GM2007 (4.4); docs/model.md §7-§8), independent from one
 /// asperity to the next. n1 only chooses the moment's N1; loads, areas and counts always use the heights as
 /// they are (an asperity raised by z sits at c_i + z).
 struct GaussianHeights {
@@ -171,8 +171,8 @@ struct LoadSolutions {
 /// thread-safe, and the scalar calls (counts, loads, areas, moments) allocate nothing.
 ///
 /// Model must provide, in rho units (rho = 1, E* = 1):
-///   AsperityState approach(double c_over_rho) const;    // q^r branch, Branch::none below c_r
-///   AsperityState withdrawal(double c_over_rho) const;  // q^l branch, Branch::none below c_l
+///   AsperityState approach(double c_over_rho) const;    // q^r branch, ContactKind::none below c_r
+///   AsperityState withdrawal(double c_over_rho) const;  // q^l branch, ContactKind::none below c_l
 ///   (for c >= c_r() the two return the same state, bit for bit: both are the stable branch there)
 ///   double c_r() const; double c_l() const; double dw() const;
 ///   AsperityState landing() const;                      // the state right after the jump-in at c_r
@@ -313,7 +313,7 @@ class BasicCylinder {
   /// from_model (if given) says whether the model itself answered (not the threshold fallback).
   AsperityState right_state(double ci_over_R, bool* from_model = nullptr) const;
   AsperityState left_state(double ci_over_R) const;
-  /// Asperity i's state at central penetration c, on the approach or the withdrawal branch.
+  /// TableAsperity i's state at central penetration c, on the approach or the withdrawal branch.
   AsperityState state_at(double c, long long i, bool on_approach) const;
   /// Visits the interacting asperities in the library's one summation order: the approach side i = 0..nr
   /// (the centre first at phase 0), then the leaving side i = 1..nl; f(i, on_approach). nr = -1: none.
@@ -365,10 +365,10 @@ class BasicCylinder {
 };
 
 using ExactCylinder = BasicCylinder<ExactAsperity>;
-using TableCylinder = BasicCylinder<Asperity>;
+using TableCylinder = BasicCylinder<TableAsperity>;
 
 // Instantiated once, in the library (src/cylinder.cpp).
 extern template class BasicCylinder<ExactAsperity>;
-extern template class BasicCylinder<Asperity>;
+extern template class BasicCylinder<TableAsperity>;
 
 }  // namespace adhroll

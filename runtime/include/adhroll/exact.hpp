@@ -14,11 +14,18 @@
 
 namespace adhroll {
 
-enum class Branch {
+enum class ContactKind {
   none,        ///< no interaction: q = a = b = 0
   no_contact,  ///< adhesive disc of radius b, no contact (a = 0), GM2007 (2.10)
   contact      ///< contact disc of radius a inside an adhesive ring, GM2007 (2.8)-(2.9)
 };
+
+const char* to_string(ContactKind b) noexcept;
+
+/// Which branch of the hysteresis loop a query follows: approach (q^r, c increasing, nothing below c^r) or
+/// withdrawal (q^l, c decreasing, attached down to c^l). adhroll::step() picks the branch itself from a
+/// contact's history.
+enum class Branch { approach, withdrawal };
 
 const char* to_string(Branch b) noexcept;
 
@@ -33,7 +40,7 @@ struct MaugisPoint {
   double ddelta;  ///< d delta / d param
   double dP;      ///< d P / d param
   double dA;      ///< d A / d param
-  Branch branch;
+  ContactKind kind;
 };
 
 /// The lambda family of Maugis-Dugdale curves (Maugis 1992), in Maugis units.
@@ -114,7 +121,7 @@ struct AsperityState {
   double q_over_Estar_rho2 = 0;  ///< force q/(E* rho^2), > 0 compressive
   double a_over_rho = 0;         ///< contact radius a/rho
   double b_over_rho = 0;         ///< outer radius of the adhesive zone b/rho
-  Branch branch = Branch::none;
+  ContactKind kind = ContactKind::none;
 };
 
 /// The exact model for one material, in rho units. Immutable after construction.

@@ -61,8 +61,8 @@ class Sphere {
   Sphere(double radius, double elastic_modulus, double work_of_adhesion, double cohesive_stress,
          Source source = Source::automatic);
   /// The same on a given table (ignored with Source::exact).
-  Sphere(const TableSet& table, double radius, double elastic_modulus, double work_of_adhesion, double cohesive_stress,
-         Source source = Source::automatic);
+  Sphere(const AsperityTable& table, double radius, double elastic_modulus, double work_of_adhesion,
+         double cohesive_stress, Source source = Source::automatic);
 
   double radius() const noexcept { return rho_; }             ///< m
   double elastic_modulus() const noexcept { return Estar_; }  ///< E*, Pa
@@ -81,13 +81,13 @@ class Sphere {
 
   /// Force [N] at a penetration [m] on the approach or withdrawal branch (0 where nothing interacts).
   /// Throws adhroll::Error naming the penetration unless it is finite and at most max_penetration().
-  double force(double penetration, Direction d = Direction::approach) const;
+  double force(double penetration, Branch d = Branch::approach) const;
   /// Contact radius [m] at a penetration [m] on one branch.
-  double contact_radius(double penetration, Direction d = Direction::approach) const;
-  SphereState state(double penetration, Direction d = Direction::approach) const;
+  double contact_radius(double penetration, Branch d = Branch::approach) const;
+  SphereState state(double penetration, Branch d = Branch::approach) const;
   /// n states on one branch; force or contact_radius may be null. Validates every penetration first and
   /// throws before writing anything.
-  void evaluate(Direction d, const double* penetration, std::size_t n, double* force, double* contact_radius) const;
+  void evaluate(Branch d, const double* penetration, std::size_t n, double* force, double* contact_radius) const;
   /// Advances the per-contact history (adhroll/contact.hpp) to `penetration` and returns the state there.
   SphereState step(ContactHistory& h, double penetration) const;
   double max_penetration() const noexcept;  ///< m (10 rho)

@@ -1,4 +1,4 @@
-// adhroll::TableSet: an immutable, validated asperity table (a file, or the embedded default).
+// adhroll::AsperityTable: an immutable, validated asperity table (a file, or the embedded default).
 // Loading validates everything once; afterwards nothing touches HDF5. Copies share the data.
 #pragma once
 #include <cstddef>
@@ -41,36 +41,39 @@ enum class Fallback {
   exact  ///< bind the exact model instead (microseconds per state instead of nanoseconds)
 };
 
-class TableSet {
+class AsperityTable {
  public:
   /// Opens and validates a table file. Throws adhroll::Error(bad_table) naming the file and dataset.
-  static TableSet open(const std::string& path);
+  static AsperityTable open(const std::string& path);
   /// Opens and validates a table from an HDF5 file image in memory (the bytes are copied).
-  static TableSet from_image(const void* data, std::size_t size, const std::string& name);
+  static AsperityTable from_image(const void* data, std::size_t size, const std::string& name);
   /// The default table compiled into the library (loaded once, shared, thread-safe).
-  static TableSet embedded();
+  static AsperityTable embedded();
 
   const TableInfo& info() const noexcept;
   const TableDomain& domain() const noexcept;
 
   /// Binds a material: lambda, the scales, the exact scalars and the material's own 1-D curve.
   /// Throws adhroll::Error for bad parameters, or out_of_domain unless fallback == Fallback::exact.
-  Asperity asperity(double gamma_over_p0rho, double p0_over_Estar, Fallback fallback = Fallback::none) const;
+  TableAsperity asperity(double gamma_over_p0rho, double p0_over_Estar, Fallback fallback = Fallback::none) const;
 
   /// The approach (q^r) or withdrawal (q^l) state of a material at c/rho without binding it, for codes where
   /// every contact has its own material and so its own lambda (polydisperse DEM): the same table and the
   /// same accuracy as asperity(g, p).approach(c), at about 85 ns instead of a bind (~15 us) plus a lookup.
   /// b is not tabulated (b_over_rho = 0). Throws adhroll::Error like asperity() for the material (or solves
-  /// the exact model with Fallback::exact) and like Asperity::approach() for c. Const and thread-safe.
+  /// the exact model with Fallback::exact) and like TableAsperity::approach() for c. Const and thread-safe.
   AsperityState approach(double gamma_over_p0rho, double p0_over_Estar, double c_over_rho,
                          Fallback fallback = Fallback::none) const;
   AsperityState withdrawal(double gamma_over_p0rho, double p0_over_Estar, double c_over_rho,
                            Fallback fallback = Fallback::none) const;
 
  private:
-  explicit TableSet(std::shared_ptr<const detail::TableData> d) : data_(std::move(d)) {}
+  explicit AsperityTable(std::shared_ptr<const detail::TableData> d) : data_(std::move(d)) {}
   AsperityState unbound(double g, double p, double c, Fallback fallback, bool approach) const;
   std::shared_ptr<const detail::TableData> data_;
 };
+
+/// Deprecated name of AsperityTable, kept for one version.
+using TableSet [[deprecated("use adhroll::AsperityTable")]] = AsperityTable;
 
 }  // namespace adhroll

@@ -1,6 +1,6 @@
 // adhroll::detail::AnyAsperity and AnyCylinder: one value type over the table-bound and the exact asperity
 // model (and the cylinders on them), for the surfaces that choose the model at run time: the C API, the SI
-// classes and the Python module. C++ code that knows its model uses Asperity / ExactAsperity and
+// classes and the Python module. C++ code that knows its model uses TableAsperity / ExactAsperity and
 // BasicCylinder<Model> directly; these wrappers add one dispatch per call (per batch for the batch calls).
 // Immutable, cheap to copy (the bound curve is shared), every query const and thread-safe. Units as the
 // wrapped types: rho units for the asperity, R units for the cylinder.
@@ -19,16 +19,16 @@ namespace adhroll::detail {
 
 class AnyAsperity {
  public:
-  using Variant = std::variant<Asperity, ExactAsperity>;
+  using Variant = std::variant<TableAsperity, ExactAsperity>;
   static constexpr double max_c_over_rho = ExactAsperity::max_c_over_rho;
-  static_assert(Asperity::max_c_over_rho == ExactAsperity::max_c_over_rho, "both models share the c/rho domain");
+  static_assert(TableAsperity::max_c_over_rho == ExactAsperity::max_c_over_rho, "both models share the c/rho domain");
 
-  explicit AnyAsperity(Asperity a) : m_(std::move(a)) {}
+  explicit AnyAsperity(TableAsperity a) : m_(std::move(a)) {}
   explicit AnyAsperity(ExactAsperity e) : m_(std::move(e)) {}
-  /// Binds (gammabar, p0bar) on `table` (TableSet::asperity with `fallback`), or the exact model when
+  /// Binds (gammabar, p0bar) on `table` (AsperityTable::asperity with `fallback`), or the exact model when
   /// `table` is null. Throws adhroll::Error as those do; an out_of_domain message then says how to ask for
   /// the fallback in the caller's own terms (`fallback_hint`, e.g. "exact_fallback = 1") if one is given.
-  static AnyAsperity bind(const TableSet* table, double gamma_over_p0rho, double p0_over_Estar, Fallback fallback,
+  static AnyAsperity bind(const AsperityTable* table, double gamma_over_p0rho, double p0_over_Estar, Fallback fallback,
                           const char* fallback_hint = nullptr);
 
   const Variant& variant() const noexcept { return m_; }
@@ -47,12 +47,12 @@ class AnyAsperity {
 
   AsperityState approach(double c_over_rho) const;
   AsperityState withdrawal(double c_over_rho) const;
-  AsperityState state(Direction d, double c_over_rho) const {
-    return d == Direction::approach ? approach(c_over_rho) : withdrawal(c_over_rho);
+  AsperityState state(Branch d, double c_over_rho) const {
+    return d == Branch::approach ? approach(c_over_rho) : withdrawal(c_over_rho);
   }
   /// n states on branch d, written to q and a (either may be null; q may alias c). Validates every c first
   /// and throws before writing anything if one is bad.
-  void evaluate(Direction d, const double* c_over_rho, std::size_t n, double* q, double* a) const;
+  void evaluate(Branch d, const double* c_over_rho, std::size_t n, double* q, double* a) const;
   /// adhroll::step on the wrapped model.
   AsperityState step(ContactHistory& h, double c_over_rho) const;
 
@@ -71,7 +71,7 @@ struct Averaging {
 
 class AnyCylinder {
  public:
-  using Variant = std::variant<BasicCylinder<Asperity>, BasicCylinder<ExactAsperity>>;
+  using Variant = std::variant<BasicCylinder<TableAsperity>, BasicCylinder<ExactAsperity>>;
 
   /// BasicCylinder(model, geometry) on the wrapped model. Throws adhroll::Error as that does.
   AnyCylinder(const AnyAsperity& model, const Geometry& geometry);

@@ -1,5 +1,5 @@
 // The rough cylinder's implementation; the API and its conventions are in adhroll/cylinder.hpp, the
-// inverse P(c) = P in adhroll/detail/cylinder_inverse.hpp. The library instantiates it for Asperity and
+// inverse P(c) = P in adhroll/detail/cylinder_inverse.hpp. The library instantiates it for TableAsperity and
 // ExactAsperity (src/cylinder.cpp); include this header only to bind a cylinder to another model.
 #pragma once
 #include <algorithm>
@@ -110,11 +110,11 @@ void BasicCylinder<Model>::init_fold() {
   // A model that tests its threshold after a unit conversion may reject c_l() by an ulp.
   double x = cl_rho_;
   fold_ = model_.withdrawal(x);
-  for (int k = 0; k < 16 && fold_.branch == Branch::none; ++k) {
+  for (int k = 0; k < 16 && fold_.kind == ContactKind::none; ++k) {
     x = std::nextafter(x, std::numeric_limits<double>::infinity());
     fold_ = model_.withdrawal(x);
   }
-  if (fold_.branch == Branch::none)
+  if (fold_.kind == ContactKind::none)
     detail::fail(ErrorKind::internal,
                  "cylinder: the model has no state at its own c_l = " + detail::format_double(cl_rho_));
   fold_.c_over_rho = cl_rho_;
@@ -232,8 +232,8 @@ AsperityState BasicCylinder<Model>::right_state(double ci, bool* from_model) con
   // The unit conversion may put c_i an ulp below the model's c_r although ci >= c^r/R: clamp.
   const double x = std::max(ci / rho_, cr_rho_);
   AsperityState s = model_.approach(x);
-  if (from_model) *from_model = s.branch != Branch::none;
-  if (s.branch == Branch::none) {
+  if (from_model) *from_model = s.kind != ContactKind::none;
+  if (s.kind == ContactKind::none) {
     if (!(x <= cr_rho_ + 1e-12 * (1.0 + std::fabs(cr_rho_))))
       detail::fail(ErrorKind::internal,
                    "cylinder: the model's approach branch is empty at c/rho = " + detail::format_double(x));
@@ -247,7 +247,7 @@ template <class Model>
 AsperityState BasicCylinder<Model>::left_state(double ci) const {
   const double x = std::max(ci / rho_, cl_rho_);
   AsperityState s = model_.withdrawal(x);
-  if (s.branch == Branch::none) {
+  if (s.kind == ContactKind::none) {
     // The model's own threshold test can reject c_l() by an ulp; the state there is the fold.
     if (!(x <= cl_rho_ + 1e-12 * (1.0 + std::fabs(cl_rho_))))
       detail::fail(ErrorKind::internal,
@@ -279,7 +279,7 @@ template <class F>
 long long BasicCylinder<Model>::for_each_state(double c, long long nr, long long nl, F&& f) const {
   // Not AsperityState (its member initializers would clear the whole array on every call).
   double tq[detail::kTwins], ta[detail::kTwins], tb[detail::kTwins], tc[detail::kTwins];
-  Branch tbr[detail::kTwins];
+  ContactKind tbr[detail::kTwins];
   bool reuse[detail::kTwins];
   const bool shared = geom_.phase == 0.0;  // both sides at the same offsets
   for (long long i = 0; i <= nr; ++i) {
@@ -289,7 +289,7 @@ long long BasicCylinder<Model>::for_each_state(double c, long long nr, long long
     f(i, true, st);
     if (i < detail::kTwins) {
       tq[i] = st.q_over_Estar_rho2, ta[i] = st.a_over_rho, tb[i] = st.b_over_rho, tc[i] = st.c_over_rho;
-      tbr[i] = st.branch;
+      tbr[i] = st.kind;
       // The leaving twin sees x = max(ci/rho, c^l/rho): the same x exactly when ci/rho >= c^r/rho.
       reuse[i] = shared && from_model && ci / rho_ >= cr_rho_;
     }
@@ -546,7 +546,7 @@ std::vector<ProfilePoint> BasicCylinder<Model>::profile(double c) const {
     const Side where = i == 0 && phi == 0.0 ? Side::center : (on_approach ? Side::right : Side::left);
     const double x = on_approach ? (static_cast<double>(i) + phi) * pitch_ : -((static_cast<double>(i) - phi) * pitch_);
     out[static_cast<std::size_t>(on_approach ? nl + i : nl - i)] = ProfilePoint{
-        i, where, x, c - side(on_approach).s[i], st.q_over_Estar_rho2 * rho2_, st.a_over_rho * rho_, st.branch};
+        i, where, x, c - side(on_approach).s[i], st.q_over_Estar_rho2 * rho2_, st.a_over_rho * rho_, st.kind};
   });
   return out;
 }

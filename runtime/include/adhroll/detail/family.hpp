@@ -181,7 +181,7 @@ struct LambdaSide {
 
 /// The fold above lambda_1 (the contact piece's start there): delta_l, P and A as polynomials of degree d in
 /// xi, one per panel [xi_lo + j*width, xi_lo + (j+1)*width), in t in [-1, 1). For queries without binding
-/// (TableSet::approach/withdrawal of a material), which need the fold's position to an ulp or two: the slope
+/// (AsperityTable::approach/withdrawal of a material), which need the fold's position to an ulp or two: the slope
 /// of the curve in delta diverges there (below lambda_1 the start, contact onset, has a closed form).
 constexpr int kFoldDegree = 8;  ///< of the fold panels (the format's: the loader checks it)
 struct FoldPanels {
@@ -287,7 +287,7 @@ struct CurveStart {
 CurveStart curve_start(const CurveFamily& f, double lambda, const LambdaPos& pos);
 
 /// The state of a material (gammabar, p0bar inside the table's domain, c valid) without binding: as a bound
-/// Asperity computes it, with the piece start from curve_start and the stencil's octave polynomials evaluated
+/// TableAsperity computes it, with the piece start from curve_start and the stencil's octave polynomials evaluated
 /// directly. Returns false if y lies beyond the family's last octave (the caller solves exactly).
 bool unbound_state(const CurveFamily& f, double g, double p, double c, bool approach, AsperityState& out);
 /// Fills f.unbound from the family (once, after loading: unbound_state reads it).
