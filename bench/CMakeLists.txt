@@ -11,7 +11,7 @@ configure_file(build_info.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/build_info.hpp @ONL
 
 add_executable(adhroll-bench bench.cpp bench_cylinder.cpp)
 set_target_properties(adhroll-bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
-target_link_libraries(adhroll-bench PRIVATE adhroll::adhroll Boost::headers benchmark::benchmark adhroll_warnings)
+target_link_libraries(adhroll-bench PRIVATE adhroll::adhroll adhroll_internal benchmark::benchmark adhroll_warnings)
 target_include_directories(adhroll-bench PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
 # BM_TableLoad reads the shipped table itself (file and image paths).
 target_compile_definitions(adhroll-bench PRIVATE ADHROLL_DEFAULT_TABLE_PATH="${PROJECT_SOURCE_DIR}/tables/default.h5")
@@ -38,7 +38,7 @@ if(TARGET adhroll-generate)
   add_executable(adhroll-report report.cpp)
   set_target_properties(adhroll-report PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
   find_package(nlohmann_json 3.2 CONFIG REQUIRED)
-  target_link_libraries(adhroll-report PRIVATE adhroll::adhroll adhroll_tools_common Boost::headers CLI11::CLI11 nlohmann_json::nlohmann_json adhroll_warnings)
+  target_link_libraries(adhroll-report PRIVATE adhroll::adhroll adhroll_internal adhroll_tools_common CLI11::CLI11 nlohmann_json::nlohmann_json adhroll_warnings)
   target_include_directories(adhroll-report PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
   target_compile_definitions(adhroll-report PRIVATE ADHROLL_DEFAULT_TABLE_PATH="${PROJECT_SOURCE_DIR}/tables/default.h5")
   add_dependencies(adhroll-report adhroll-generate)

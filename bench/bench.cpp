@@ -13,6 +13,7 @@
 
 #include "adhroll/asperity.hpp"
 #include "adhroll/cylinder.hpp"
+#include "adhroll/detail/cylinder_engine.hpp"
 #include "adhroll/detail/family.hpp"
 #include "adhroll/exact.hpp"
 #include "adhroll/table.hpp"

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "adhroll/cylinder.hpp"
+#include "adhroll/detail/cylinder_engine.hpp"
 #include "adhroll/table.hpp"
 #include "sampling.hpp"
 

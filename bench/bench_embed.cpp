@@ -80,7 +80,7 @@ void BM_EmbedCBatch(benchmark::State& state) {
   adhroll_table_free(t);
 }
 
-/// The module's TableAsperity for the same material, bound in the embedded interpreter. Kept as a raw reference:
+/// The module's Asperity for the same material, bound in the embedded interpreter. Kept as a raw reference:
 /// a static py::object would be released after main() has finalized the interpreter.
 py::object python_asperity() {
   static PyObject* const asp =

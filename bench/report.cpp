@@ -42,6 +42,7 @@ using std::isnan;
 
 #include "adhroll/asperity.hpp"
 #include "adhroll/cylinder.hpp"
+#include "adhroll/detail/cylinder_engine.hpp"
 #include "adhroll/detail/family.hpp"
 #include "adhroll/exact.hpp"
 #include "adhroll/table.hpp"
@@ -49,6 +50,7 @@ using std::isnan;
 #include "adhroll_tools/command_line.hpp"
 #include "adhroll_tools/files.hpp"
 #include "adhroll_tools/gnuplot.hpp"
+#include "adhroll_tools/io_error.hpp"
 #include "adhroll_tools/process.hpp"
 #include "adhroll_tools/time.hpp"
 #include "build_info.hpp"
@@ -81,7 +83,7 @@ struct Options {
 std::string proc_text(const std::string& path) {
   try {
     return tools::read_text(path);
-  } catch (const Error&) {
+  } catch (const tools::IoError&) {
     return "";
   }
 }
@@ -929,7 +931,7 @@ TableCase generate_table(const Context& cx, const std::string& generator, double
   const auto t0 = Clock::now();
   const std::vector<std::string> argv = {generator, "--spec", spec.string(), "--out", out.string()};
   const tools::ProcessResult r = tools::run_process(argv);
-  if (r.exit_code != 0) throw Error(ErrorKind::io, tools::command_line(argv) + " failed:\n" + r.err);
+  if (r.exit_code != 0) throw tools::IoError(tools::command_line(argv) + " failed:\n" + r.err);
   tc.generate_s = std::chrono::duration<double>(Clock::now() - t0).count();
   std::istringstream lg(r.err);
   for (std::string line; std::getline(lg, line);)
@@ -1048,7 +1050,7 @@ std::vector<EmbedRow> embed_rows(const Context& cx) {
                                          "--benchmark_report_aggregates_only=true",
                                          std::string("--benchmark_min_time=") + (cx.opt.quick ? "0.01" : "0.2")};
   const tools::ProcessResult r = tools::run_process(argv);
-  if (r.exit_code != 0) throw Error(ErrorKind::io, tools::command_line(argv) + " failed:\n" + r.err);
+  if (r.exit_code != 0) throw tools::IoError(tools::command_line(argv) + " failed:\n" + r.err);
   std::vector<EmbedRow> rows;
   const nlohmann::json doc = nlohmann::json::parse(r.out);  // named: a range-for over a temporary's member dangles
   for (const nlohmann::json& b : doc.at("benchmarks")) {
@@ -1202,7 +1204,7 @@ std::string plot(const Context& cx, const fs::path& dat, const fs::path& png, do
   try {
     const std::string failure = tools::run_gnuplot(vars, script, png.string());
     return failure.empty() ? "" : failure + ": no PNG was written.";
-  } catch (const Error& e) {
+  } catch (const tools::IoError& e) {
     return std::string(e.what()) + ": no PNG was written.";
   }
 }

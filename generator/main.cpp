@@ -14,6 +14,7 @@
 #include "adhroll/version.hpp"
 #include "adhroll_tools/command_line.hpp"
 #include "adhroll_tools/files.hpp"
+#include "adhroll_tools/io_error.hpp"
 #include "adhroll_tools/time.hpp"
 #include "build.hpp"
 #include "table_data.hpp"
@@ -78,8 +79,8 @@ gen::Spec read_spec(const std::string& path) {
   std::string text;
   try {
     text = tools::read_text(path);
-  } catch (const Error& e) {
-    throw Error(e.kind(), std::string("--spec ") + e.what());
+  } catch (const tools::IoError& e) {
+    throw tools::IoError(std::string("--spec ") + e.what());
   }
   return gen::parse_spec(text, path);
 }
@@ -110,7 +111,7 @@ void write_atomically(const std::string& out, const gen::Spec& spec, const detai
   }
   (void)detail::load_table(h5::File::open_read(g_tmp));
   if (std::rename(g_tmp.c_str(), out.c_str()) != 0)
-    throw Error(ErrorKind::io, "--out " + out + ": cannot rename the finished table into place");
+    throw tools::IoError("--out " + out + ": cannot rename the finished table into place");
   g_tmp.clear();
 }
 

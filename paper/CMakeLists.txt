@@ -1,10 +1,10 @@
-# paper/: the paper's figures 3-7 (and Fig. 8, the phase average) as a library (figures.hpp: their data; output.hpp: `adhroll figures`,
+# paper/: the paper's figures 3-7 (and Fig. 8, the phase average) as a library (figures.hpp: their data; output.hpp: `adhroll-figures`,
 # which writes CSV and draws them with the checked-in gnuplot scripts fig3.gp .. fig7.gp). Used by
 # tests/test_paper.cpp and by the `adhroll` tool. Internal: never installed.
 find_package(Threads REQUIRED)
 find_package(nlohmann_json 3.2 CONFIG REQUIRED)
 
-# The scripts are compiled in (.incbin, as the default table is), so that `adhroll figures` works from any
+# The scripts are compiled in (.incbin, as the default table is), so that `adhroll-figures` works from any
 # directory; editing one rebuilds the library.
 set(scripts "")
 set(ADHROLL_PAPER_SCRIPTS "")
@@ -20,5 +20,5 @@ set_source_files_properties(${CMAKE_CURRENT_BINARY_DIR}/scripts.S PROPERTIES OBJ
 
 add_library(adhroll_paper STATIC figures.cpp output.cpp ${CMAKE_CURRENT_BINARY_DIR}/scripts.S)
 target_include_directories(adhroll_paper PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(adhroll_paper PUBLIC adhroll
+target_link_libraries(adhroll_paper PUBLIC adhroll adhroll_internal
   PRIVATE adhroll_tools_common Boost::headers nlohmann_json::nlohmann_json Threads::Threads adhroll_warnings)

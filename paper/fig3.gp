@@ -1,5 +1,5 @@
 # Fig. 3 of Goryacheva & Makhovskaya (2007): the force on one Maugis-Dugdale asperity against its
-# penetration, approach and withdrawal branches, two panels (a) and (b). `adhroll figures --out DIR` writes
+# penetration, approach and withdrawal branches, two panels (a) and (b). `adhroll-figures --out DIR` writes
 # DIR/fig3.csv (paper/figures.hpp, Fig3Panel) and runs this script with its numbers (paper/output.cpp):
 #   gnuplot -e "csv='DIR/fig3.csv'; png='DIR/fig3.png'; terminal='pngcairo'; array gamma[2] = [...]; ..." fig3.gp
 # Per panel k = 1, 2 (arrays, rho units): gamma = gamma/(p0 rho), p0 = p0/E*, lambda; the plotted range

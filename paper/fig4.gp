@@ -1,5 +1,5 @@
 # Fig. 4 of Goryacheva & Makhovskaya (2007): the mean pressure per asperity along the contact, with and
-# without adhesion. `adhroll figures --out DIR` writes DIR/fig4.csv (paper/figures.hpp, Fig4Data) and runs
+# without adhesion. `adhroll-figures --out DIR` writes DIR/fig4.csv (paper/figures.hpp, Fig4Data) and runs
 # this script with its numbers (paper/output.cpp):
 #   gnuplot -e "csv='DIR/fig4.csv'; png='DIR/fig4.png'; terminal='pngcairo'; load = 1.25e-4; ..." fig4.gp
 # Numbers (R units): load = P/(E* R^2), rho = rho/R, N; the plotted states' c/R and counts N^r, N^l, with

@@ -1,7 +1,7 @@
 # Fig. 5 of Goryacheva & Makhovskaya (2007): the nominal and real contact areas against the load, with and
 # without adhesion, each panel with an inset on the negative loads; beside them (beyond the paper) the
 # adhesive case with Gaussian asperity heights, whose expected areas are single smooth curves.
-# `adhroll figures --out DIR` writes DIR/fig5.csv (paper/figures.hpp, Fig5Data), DIR/fig5_gaussian.csv
+# `adhroll-figures --out DIR` writes DIR/fig5.csv (paper/figures.hpp, Fig5Data), DIR/fig5_gaussian.csv
 # (Fig5Gaussian: c/R, P/(E* R^2), S_n/R^2, S_r/R^2, N^r, N^l, expectations; its path in csv_gauss, its
 # sigma/R in sigma) and runs this script with its numbers (paper/output.cpp):
 #   gnuplot -e "csv='DIR/fig5.csv'; png='DIR/fig5.png'; terminal='pngcairo'; rho = 0.01; ..." fig5.gp

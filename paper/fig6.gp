@@ -1,5 +1,5 @@
 # Fig. 6 of Goryacheva & Makhovskaya (2007): the rolling-resistance moment against the gap d = -c, with
-# single-level and with Gaussian asperity heights. `adhroll figures --out DIR` writes DIR/fig6.csv
+# single-level and with Gaussian asperity heights. `adhroll-figures --out DIR` writes DIR/fig6.csv
 # (paper/figures.hpp, Fig6Data) and runs this script with its numbers (paper/output.cpp):
 #   gnuplot -e "csv='DIR/fig6.csv'; png='DIR/fig6.png'; terminal='pngcairo'; gamma = 0.1; ..." fig6.gp
 # Numbers: gamma = gamma/(p0 rho), p0 = p0/E*, rho = rho/R, N, sigma = sigma/R; c_r = c^r/R; M_sat = N dw/(2 pi)

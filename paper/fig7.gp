@@ -1,5 +1,5 @@
 # Fig. 7 of Goryacheva & Makhovskaya (2007): the rolling-resistance moment against the work of adhesion,
-# for two asperity radii. `adhroll figures --out DIR` writes DIR/fig7.csv (paper/figures.hpp, Fig7Data) and
+# for two asperity radii. `adhroll-figures --out DIR` writes DIR/fig7.csv (paper/figures.hpp, Fig7Data) and
 # runs this script with its numbers (paper/output.cpp):
 #   gnuplot -e "csv='DIR/fig7.csv'; png='DIR/fig7.png'; terminal='pngcairo'; p0 = 0.1; ..." fig7.gp
 # Numbers: p0 = p0/E*, N, c = c/R (the penetration); M_max (the larger saturation level, M/(E* R^3)); x_min,

@@ -2,7 +2,7 @@
 # asperity lattice, with the band between the least and the largest load over 64 phases. Panel (a): P(c)
 # over the sweep; panel (b): around the paper's load, P less the average, where the band (the lattice's own
 # ripple) and the bobbing of a cylinder rolling under that load are visible.
-# `adhroll figures --out DIR` writes DIR/fig8.csv (paper/figures.hpp, Fig8Data) and runs this script with
+# `adhroll-figures --out DIR` writes DIR/fig8.csv (paper/figures.hpp, Fig8Data) and runs this script with
 # its numbers (paper/output.cpp): rho = rho/R, N, phases, c_r, c_top (the sweep's end), P_top (the largest
 # load), band (the widest band), load (the paper's), c_bob_lo and c_bob_hi (the range of its roots over the
 # phase), c_avg_root (the root of the averaged load), zoom_lo and zoom_hi (panel (b)'s range).

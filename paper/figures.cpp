@@ -179,7 +179,7 @@ Fig7Curve fig7_curve(double rho, double p0, long long N, double c, const std::ve
 }  // namespace
 
 TableAsperity bind(double gamma_bar, double p0_bar) {
-  return AsperityTable::embedded().asperity(gamma_bar, p0_bar, Fallback::exact);
+  return AsperityTable::embedded().asperity(gamma_bar, p0_bar, ModelSource::table_or_exact);
 }
 
 std::vector<Fig3Panel> fig3_data() {

@@ -1,6 +1,6 @@
 // The paper's figures 3-7 (and two beyond it: Fig. 5 with Gaussian heights, Fig. 8 the phase average) (Goryacheva &
 // Makhovskaya 2007; docs/model.md §6-§7): their data, computed with the library's public API. output.hpp writes them
-// (`adhroll figures --out DIR`: CSV, and PNG through the gnuplot scripts paper/fig3.gp..fig7.gp).
+// (`adhroll-figures --out DIR`: CSV, and PNG through the gnuplot scripts paper/fig3.gp..fig8.gp).
 //
 // Units as in the paper: one asperity in rho units (c/rho, q/(E* rho^2)); the cylinder in R units per row
 // (x/R, c/R, P/(E* R^2), S/R^2, M/(E* R^3)). The data functions are exposed so that the tests assert the
@@ -11,12 +11,13 @@
 
 #include "adhroll/asperity.hpp"
 #include "adhroll/cylinder.hpp"
+#include "adhroll/detail/cylinder_engine.hpp"
 #include "adhroll/exact.hpp"
 
 namespace adhroll::paper {
 
 /// The model every figure plots: the table where it covers the material, else the exact model
-/// (Fallback::exact).
+/// (ModelSource::table_or_exact).
 TableAsperity bind(double gamma_bar, double p0_bar);
 
 // ---- Fig. 3: q(c) of one asperity -------------------------------------------------------------------
@@ -46,7 +47,7 @@ struct Fig4Case {
   CylinderState state;                ///< at roots.front()
   double moment = 0;                  ///< single-level M/(E* R^3) at roots.front()
   std::vector<ProfilePoint> profile;  ///< by increasing x
-  bool exact_model = false;           ///< bound with Fallback::exact (outside the table's domain)
+  bool exact_model = false;           ///< bound with ModelSource::table_or_exact (outside the table's domain)
 };
 struct Fig4Data {
   double rho_over_R = 0, load = 0, pitch = 0;  ///< pitch = l/R = 2 pi/N

@@ -1,4 +1,4 @@
-// `adhroll figures`: CSV files, the gnuplot runs and the JSON summary. See output.hpp.
+// `adhroll-figures`: CSV files, the gnuplot runs and the JSON summary. See output.hpp.
 //
 // Each figure's plot is a checked-in script, paper/figN.gp, compiled into the program (scripts.S); it reads
 // DIR/figN.csv and the few numbers it draws besides the data (ranges, labels), which are passed to it as
@@ -19,6 +19,7 @@
 #include "adhroll/error.hpp"
 #include "adhroll_tools/files.hpp"
 #include "adhroll_tools/gnuplot.hpp"
+#include "adhroll_tools/io_error.hpp"
 #include "adhroll_tools/process.hpp"
 #include "figures.hpp"
 
@@ -313,18 +314,16 @@ std::string png_terminal() {
   tools::ProcessResult r;
   try {
     r = tools::run_process({"gnuplot", "-e", "print GPVAL_TERMINALS"});
-  } catch (const Error&) {
-    throw Error(
-        ErrorKind::io,
-        "adhroll figures needs gnuplot on PATH (Debian: apt-get install gnuplot-nox; see scripts/install-deps.sh)");
+  } catch (const tools::IoError&) {
+    throw tools::IoError(
+        "adhroll-figures needs gnuplot on PATH (Debian: apt-get install gnuplot-nox; see scripts/install-deps.sh)");
   }
-  if (r.exit_code != 0)
-    throw Error(ErrorKind::io, "adhroll figures: gnuplot -e 'print GPVAL_TERMINALS' failed: " + r.err);
+  if (r.exit_code != 0) throw tools::IoError("adhroll-figures: gnuplot -e 'print GPVAL_TERMINALS' failed: " + r.err);
   std::istringstream words(r.err + " " + r.out);  // gnuplot prints to stderr
   bool cairo = false, gd = false;
   for (std::string w; words >> w;) cairo = cairo || w == "pngcairo", gd = gd || w == "png";
   if (!cairo && !gd)
-    throw Error(ErrorKind::io, "adhroll figures: this gnuplot has neither the pngcairo nor the png terminal");
+    throw tools::IoError("adhroll-figures: this gnuplot has neither the pngcairo nor the png terminal");
   return cairo ? "pngcairo" : "png";
 }
 
@@ -349,19 +348,19 @@ void draw_all(const fs::path& dir, const std::string& terminal, const std::vecto
     });
   for (std::thread& t : threads) t.join();
   for (const std::string& e : errors)
-    if (!e.empty()) throw Error(ErrorKind::io, "adhroll figures: " + e);
+    if (!e.empty()) throw tools::IoError("adhroll-figures: " + e);
 }
 
 }  // namespace
 
 std::string write_figures(const std::string& out_dir) {
-  if (out_dir.empty()) throw Error(ErrorKind::bad_argument, "adhroll figures: --out DIR is empty");
+  if (out_dir.empty()) throw Error(ErrorKind::bad_argument, "adhroll-figures: --out DIR is empty");
   const fs::path dir = fs::absolute(fs::path(out_dir));
   std::error_code ec;
   fs::create_directories(dir, ec);
   if (ec || !fs::is_directory(dir))
-    throw Error(ErrorKind::io,
-                "adhroll figures: cannot create the directory " + dir.string() + (ec ? ": " + ec.message() : ""));
+    throw tools::IoError("adhroll-figures: cannot create the directory " + dir.string() +
+                         (ec ? ": " + ec.message() : ""));
   const std::string terminal = png_terminal();
   Json j = {{"out", dir.string()}, {"terminal", terminal}};
   std::vector<Plot> plots;

@@ -1,4 +1,4 @@
-// `adhroll figures --out DIR`: the paper's figures 3-7 (figures.hpp) written as DIR/figN.csv, drawn by the
+// `adhroll-figures --out DIR`: the paper's figures 3-8 (figures.hpp) written as DIR/figN.csv, drawn by the
 // gnuplot scripts paper/figN.gp (compiled into the program) as DIR/figN.png, and summed up in JSON.
 #pragma once
 #include <string>

@@ -22,9 +22,11 @@ add_library(adhroll
   src/table.cpp
   src/h5.cpp
   src/embedded.cpp
+  src/cylinder_engine.cpp
   src/cylinder.cpp
+  src/evaluation.cpp
   src/contact.cpp
-  src/any_model.cpp
+  src/model.cpp
   src/si.cpp
   src/c_api.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/embedded.S
@@ -52,14 +54,13 @@ target_link_libraries(adhroll PRIVATE $<BUILD_INTERFACE:Boost::headers>
   ${ADHROLL_XXHASH_LIBRARY} $<BUILD_INTERFACE:adhroll_warnings>)
 target_compile_features(adhroll PUBLIC cxx_std_17)
 
-# The library's internal interface (the table's reader and writer, the HDF5 layer), for the generator and
-# the tests that write or inspect table files. Never installed.
+# The library's internal interface, never installed: the engine's headers (runtime/internal/adhroll/detail:
+# the cylinder engine, the curve family, the schema, the root finders, the argument checks) and the table's
+# reader and writer with the HDF5 layer, for the generator, the tests, the benchmarks and the figures.
 add_library(adhroll_internal INTERFACE)
 target_include_directories(adhroll_internal INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/internal)
-target_link_libraries(adhroll_internal INTERFACE adhroll hdf5::hdf5)
+target_link_libraries(adhroll_internal INTERFACE adhroll hdf5::hdf5 Boost::headers)
 
-# The `adhroll` query tool.
-add_subdirectory(cli)
 
 # Installation: headers, the library (with its embedded table), the default table file, and an
 # exported package (find_package(adhroll CONFIG REQUIRED) -> adhroll::adhroll).
@@ -71,7 +72,6 @@ install(TARGETS adhroll EXPORT adhrollTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(TARGETS adhroll_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 if(EXISTS "${ADHROLL_DEFAULT_TABLE}")
   install(FILES "${ADHROLL_DEFAULT_TABLE}" DESTINATION ${CMAKE_INSTALL_DATADIR}/adhroll)
 endif()

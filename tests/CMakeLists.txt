@@ -10,7 +10,7 @@ target_link_libraries(adhroll_test_main PUBLIC Catch2::Catch2)
 # One executable per area; ctest sees every TEST_CASE through catch_discover_tests.
 function(adhroll_test name)
   add_executable(${name} ${ARGN} $<TARGET_OBJECTS:adhroll_test_main>)
-  target_link_libraries(${name} PRIVATE adhroll::adhroll Catch2::Catch2 Boost::headers adhroll_warnings)
+  target_link_libraries(${name} PRIVATE adhroll::adhroll adhroll_internal Catch2::Catch2 adhroll_warnings)
   catch_discover_tests(${name})
 endfunction()
 
@@ -21,7 +21,7 @@ adhroll_test(test_contact test_contact.cpp)
 adhroll_test(test_si test_si.cpp)
 # The C API from C++ (its thread test runs under the tsan preset too, hence the label on the whole binary).
 add_executable(test_c_api test_c_api.cpp $<TARGET_OBJECTS:adhroll_test_main>)
-target_link_libraries(test_c_api PRIVATE adhroll::adhroll Catch2::Catch2 Threads::Threads adhroll_warnings)
+target_link_libraries(test_c_api PRIVATE adhroll::adhroll adhroll_internal Catch2::Catch2 Threads::Threads adhroll_warnings)
 catch_discover_tests(test_c_api PROPERTIES LABELS threads)
 
 # Peer-code reference values live in tests/data (tests/data/README.md gives their provenance).
@@ -69,7 +69,8 @@ target_compile_options(header_check PRIVATE -std=c++17)
 # (test_input) and the command-line tools (test_cli), corrupt tables (test_corrupt_tables), the generator's
 # refusals and interruptions (test_generator), and the fuzzers' findings replayed through the fuzz targets'
 # entry points (test_fuzz_regressions). They run the built programs.
-set(adhroll_programs ADHROLL_CLI="$<TARGET_FILE:adhroll_cli>" ADHROLL_DEFAULT_TABLE_PATH="${PROJECT_SOURCE_DIR}/tables/default.h5")
+set(adhroll_programs ADHROLL_CLI="$<TARGET_FILE:adhroll_cli>" ADHROLL_FIGURES="$<TARGET_FILE:adhroll-figures>"
+    ADHROLL_DEFAULT_TABLE_PATH="${PROJECT_SOURCE_DIR}/tables/default.h5")
 if(TARGET adhroll-generate)
   list(APPEND adhroll_programs ADHROLL_GENERATE="$<TARGET_FILE:adhroll-generate>")
 else()
@@ -84,7 +85,7 @@ function(adhroll_reliability_test name)
   adhroll_test(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE adhroll_tools_common)
   target_compile_definitions(${name} PRIVATE ${adhroll_programs})
-  add_dependencies(${name} adhroll_cli)
+  add_dependencies(${name} adhroll_cli adhroll-figures)
   foreach(t adhroll-generate adhroll-report)
     if(TARGET ${t})
       add_dependencies(${name} ${t})
@@ -108,13 +109,13 @@ target_compile_definitions(test_fuzz_regressions PRIVATE ADHROLL_FUZZ_DIR="${PRO
 
 # Thread safety (Catch2 tag [threads]; ctest label "threads", which the tsan test preset selects).
 add_executable(test_threads test_threads.cpp $<TARGET_OBJECTS:adhroll_test_main>)
-target_link_libraries(test_threads PRIVATE adhroll::adhroll adhroll_tools_common Catch2::Catch2 Threads::Threads adhroll_warnings)
+target_link_libraries(test_threads PRIVATE adhroll::adhroll adhroll_internal adhroll_tools_common Catch2::Catch2 Threads::Threads adhroll_warnings)
 target_compile_definitions(test_threads PRIVATE ADHROLL_DEFAULT_TABLE_PATH="${PROJECT_SOURCE_DIR}/tables/default.h5")
 catch_discover_tests(test_threads PROPERTIES LABELS threads)
 
 # The paper's figures (tag [paper]): the data and `adhroll figures` (paper/).
 adhroll_test(test_paper test_paper.cpp)
-target_link_libraries(test_paper PRIVATE adhroll_paper nlohmann_json::nlohmann_json)
+target_link_libraries(test_paper PRIVATE adhroll_paper adhroll_tools_common nlohmann_json::nlohmann_json)
 
 # Recorded outputs (tests/recorded/recorded.py): the command line's and the Python module's results for a
 # fixed set of queries, recorded before a refactor, must come back identical as parsed doubles.

@@ -13,6 +13,7 @@
 
 #include "adhroll/adhroll.h"
 #include "adhroll/cylinder.hpp"
+#include "adhroll/detail/cylinder_engine.hpp"
 #include "adhroll/table.hpp"
 
 using namespace adhroll;

@@ -20,6 +20,7 @@
 #include <nlohmann/json.hpp>
 
 #include "adhroll/cylinder.hpp"
+#include "adhroll/detail/cylinder_engine.hpp"
 #include "adhroll/error.hpp"
 #include "adhroll/exact.hpp"
 #include "adhroll/table.hpp"
@@ -610,7 +611,6 @@ const std::vector<std::pair<std::string, std::vector<std::string>>> kCommands = 
      {"--gamma", "--p0", "--rho-over-R", "--N", "--c", "--load", "--sigma-over-R", "--heights", "--phase",
       "--phase-average", "--paper-gaussian", "--profile", "--source", "--table"}},
     {"info", {"--table"}},
-    {"figures", {"--out"}},
 };
 
 /// Runs `exe args`; it must exit 0 with text on stdout and nothing on stderr. Returns stdout.
@@ -653,8 +653,8 @@ TEST_CASE("adhroll --help, help, help CMD, CMD --help and --version answer on st
                     "M/(E* R^3)"});
   check_lists(help_of(cli_exe, {"asperity", "--help"}), {"c/rho", "q/(E* rho^2)", "gamma/(p0 rho)", "p0/E*"});
   CHECK(help_of(cli_exe, {"--version"}) == "adhroll " ADHROLL_VERSION_STRING "\n");
-  // In-process (the tests', the fuzzer's), help is text, not JSON, and lists the query commands alone:
-  // `figures` belongs to the executable.
+  // In-process (the tests', the fuzzer's), help is text, not JSON, and lists the query commands; the figures
+  // are a program of their own (adhroll-figures).
   const char* argv[] = {"adhroll", "--help"};
   const cli::Output out = cli::run(2, argv);
   CHECK_FALSE(out.json);
@@ -674,7 +674,6 @@ TEST_CASE("adhroll: a usage error ends with the hint to --help", "[reliability][
       {{"asperity", "--gamma", "0.01", "--p0", "0.1", "--c", "0", "--source", "bogus"}, "adhroll asperity"},
       {{"cylinder", "--gamma", "0.01", "--p0", "0.1", "--rho-over-R", "0.01", "--N", "10"}, "adhroll cylinder"},
       {{"info", "--table"}, "adhroll info"},
-      {{"figures"}, "adhroll figures"},
   };
   for (const auto& [args, who] : cases) {
     const RunResult r = run_program(cli_exe, args);
@@ -686,14 +685,16 @@ TEST_CASE("adhroll: a usage error ends with the hint to --help", "[reliability][
   }
 }
 
-TEST_CASE("adhroll-generate and adhroll-report: --help and --version answer; a usage error ends with the hint",
-          "[reliability][cli]") {
+TEST_CASE(
+    "adhroll-generate, adhroll-report, adhroll-figures: --help and --version answer; a usage error ends with the hint",
+    "[reliability][cli]") {
   const std::vector<std::pair<std::string, std::vector<std::string>>> tools = {
       {ADHROLL_GENERATE,
        {"--spec", "--out", "--threads", "--print-spec", "--version", "--help", "Examples:", "default"}},
       {ADHROLL_REPORT,
        {"--out", "--quick", "--no-plot", "--seed", "--reps", "--generator", "--version", "--help",
         "Examples:", "default"}},
+      {ADHROLL_FIGURES, {"--out", "--version", "--help", "Example:", "gnuplot"}},
   };
   for (const auto& [exe, words] : tools) {
     if (exe.empty()) continue;  // not built in this configuration

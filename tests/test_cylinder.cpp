@@ -84,7 +84,7 @@ struct Scan {
 template <class Cylinder>
 Scan dense_scan(const Cylinder& cyl, double c_top, int K) {
   Scan s;
-  s.bp = breakpoints(cyl.c_r_over_R(), cyl.c_l_over_R(), cyl.geometry().N, c_top, cyl.geometry().phase);
+  s.bp = breakpoints(cyl.c_r_over_R(), cyl.c_l_over_R(), cyl.geometry().N, c_top, cyl.phase());
   for (std::size_t k = 0; k < s.bp.size(); ++k) {
     const double a = s.bp[k], b = k + 1 < s.bp.size() ? s.bp[k + 1] : c_top, w = b - a;
     std::vector<double> cs, ps;
@@ -831,7 +831,7 @@ TEST_CASE("at any lattice phase the state equals a direct sum over the shifted l
   const ExactCylinder base(e, Geometry{rho, N});
   for (double phi : {0.0, 0.25, 0.5, 0.9, 0.999}) {
     const ExactCylinder cyl = base.with_phase(phi);
-    CHECK(cyl.geometry().phase == phi);
+    CHECK(cyl.phase() == phi);
     for (double c : {base.c_r_over_R(), -5e-5, 0.0, 3e-4, 9.27e-4, 2e-3}) {
       INFO("phase " << phi << " c/R = " << c);
       const Direct d = direct_sum_at_phase(e, rho, N, phi, c);
@@ -870,7 +870,7 @@ TEST_CASE("at any lattice phase the state equals a direct sum over the shifted l
   CHECK(base.with_phase(0.3).moment_over_EstarR3(9e-4) == base.moment_over_EstarR3(9e-4));
   for (double bad : {-0.1, 1.0, 1.5, std::numeric_limits<double>::quiet_NaN()}) {
     REQUIRE_THROWS_AS(base.with_phase(bad), Error);
-    REQUIRE_THROWS_AS(ExactCylinder(e, Geometry{rho, N, bad}), Error);
+    REQUIRE_THROWS_AS(ExactCylinder(e, Geometry{rho, N}, bad), Error);
   }
 }
 
@@ -880,7 +880,7 @@ TEST_CASE("solve_load at a lattice phase finds every root and gap that a dense s
   const double rho = 0.01, c_top = 3e-3;
   const double force = std::fabs(e.pull_off()) * rho * rho;
   for (double phi : {0.3, 0.75}) {
-    const BasicCylinder<TableAsperity> cyl(table, Geometry{rho, 5000, phi});
+    const BasicCylinder<TableAsperity> cyl(table, Geometry{rho, 5000}, phi);
     const Scan s = dense_scan(cyl, c_top, 48);
     const Targets tg = targets_from(s);
     std::vector<double> targets = tg.t;

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "adhroll/cylinder.hpp"
+#include "adhroll/detail/cylinder_engine.hpp"
 #include "adhroll/error.hpp"
 #include "adhroll/exact.hpp"
 #include "adhroll/table.hpp"

@@ -12,6 +12,7 @@
 
 #include "adhroll/cylinder.hpp"
 #include "adhroll/detail/check.hpp"
+#include "adhroll/detail/cylinder_engine.hpp"
 #include "adhroll/error.hpp"
 #include "adhroll/exact.hpp"
 #include "adhroll/table.hpp"
@@ -62,7 +63,7 @@ TEST_CASE("every bad parameter raises adhroll::Error naming the value", "[reliab
                      arg,
                      {"p0/E* = " + text}});
     cases.push_back({"AsperityTable::asperity (exact fallback) p0 = " + text,
-                     [v = v] { (void)AsperityTable::embedded().asperity(0.01, v, Fallback::exact); },
+                     [v = v] { (void)AsperityTable::embedded().asperity(0.01, v, ModelSource::table_or_exact); },
                      arg,
                      {"p0/E* = " + text}});
     cases.push_back({"Gaussian sigma/R = " + text,
@@ -102,7 +103,7 @@ TEST_CASE("every bad parameter raises adhroll::Error naming the value", "[reliab
                      {"c/rho = " + text}});
     cases.push_back({"TableAsperity::q_l c = " + text, [&tab, v = v] { (void)tab.q_l(v); }, arg, {"c/rho = " + text}});
   }
-  cases.push_back({"TableAsperity just above 10 rho",
+  cases.push_back({"Asperity just above 10 rho",
                    [&tab] { (void)tab.approach(std::nextafter(10.0, 11.0)); },
                    arg,
                    {"c/rho = 10.000000000000002"}});
@@ -113,7 +114,7 @@ TEST_CASE("every bad parameter raises adhroll::Error naming the value", "[reliab
                    [&curve] { (void)curve.stable(curve.delta_l() - 1.0); },
                    arg,
                    {"below the jump-out"}});
-  cases.push_back({"TableAsperity batch with a nan",
+  cases.push_back({"Asperity batch with a nan",
                    [&tab] {
                      const double c[4] = {0.1, 0.2, nan_, 0.3};
                      double q[4], a[4];
@@ -121,7 +122,7 @@ TEST_CASE("every bad parameter raises adhroll::Error naming the value", "[reliab
                    },
                    arg,
                    {"c/rho = nan"}});
-  cases.push_back({"TableAsperity batch with a null input",
+  cases.push_back({"Asperity batch with a null input",
                    [&tab] {
                      double q[3];
                      tab.withdrawal(nullptr, 3, q, nullptr);

@@ -1,5 +1,5 @@
 // The paper's claims about its Figs. 3-7 (docs/model.md §6-§7), and Fig. 8 (§8), asserted on the numbers that
-// `adhroll figures` plots (paper/figures.hpp) and on the library directly. Tag [paper].
+// `adhroll-figures` plots (paper/figures.hpp) and on the library directly. Tag [paper].
 #include <catch2/catch.hpp>
 
 #include <boost/math/constants/constants.hpp>
@@ -21,6 +21,7 @@
 #include "adhroll/cylinder.hpp"
 #include "adhroll/exact.hpp"
 #include "adhroll/table.hpp"
+#include "adhroll_tools/io_error.hpp"
 #include "figures.hpp"  // paper/
 #include "output.hpp"   // paper/
 
@@ -156,7 +157,7 @@ TEST_CASE("Fig. 4: without adhesion the pressure is symmetric and positive, and 
 TEST_CASE("Fig. 5: with adhesion the areas are non-unique in P, and contact persists at negative P", "[paper]") {
   const paper::Fig5Data& d = fig5();
   const BasicCylinder<TableAsperity> adh(AsperityTable::embedded().asperity(0.01, 0.1), Geometry{d.rho_over_R, d.N});
-  const BasicCylinder<TableAsperity> dry(AsperityTable::embedded().asperity(1e-9, 0.1, Fallback::exact),
+  const BasicCylinder<TableAsperity> dry(AsperityTable::embedded().asperity(1e-9, 0.1, ModelSource::table_or_exact),
                                          Geometry{d.rho_over_R, d.N});
 
   // Non-unique: over loads across the plotted range, some P is reached at two c with different areas.
@@ -316,6 +317,17 @@ std::string error_of(const std::function<void()>& call, ErrorKind kind) {
   return "";
 }
 
+/// Runs `call`, which must throw the programs' tools::IoError; returns its message.
+std::string io_error_of(const std::function<void()>& call) {
+  try {
+    call();
+  } catch (const adhroll::tools::IoError& e) {
+    return e.what();
+  }
+  FAIL_CHECK("no tools::IoError");
+  return "";
+}
+
 }  // namespace
 
 TEST_CASE("Fig. 5 with Gaussian heights: single smooth curves, real counts, contact at negative P", "[paper]") {
@@ -383,7 +395,7 @@ TEST_CASE("Fig. 8: the phase average is the sampled phases' mean, inside their b
                                   << d.bobbing.c_max_over_R << "]; the averaged load's root is " << d.average_root);
 }
 
-TEST_CASE("adhroll figures writes the PNGs and CSVs of Figs. 3-8 and sums them up in JSON", "[paper]") {
+TEST_CASE("adhroll-figures writes the PNGs and CSVs of Figs. 3-8 and sums them up in JSON", "[paper]") {
   REQUIRE(std::system("command -v gnuplot >/dev/null 2>&1") == 0);  // scripts/install-deps.sh installs gnuplot-nox
   namespace fs = std::filesystem;
   const fs::path dir =
@@ -422,11 +434,11 @@ TEST_CASE("adhroll figures writes the PNGs and CSVs of Figs. 3-8 and sums them u
   CHECK_THAT(error_of([] { paper::write_figures(""); }, ErrorKind::bad_argument),
              Catch::Matchers::Contains("--out DIR is empty"));
   std::ofstream(dir / "plain-file") << "x";
-  CHECK_THAT(error_of([&] { paper::write_figures((dir / "plain-file" / "out").string()); }, ErrorKind::io),
+  CHECK_THAT(io_error_of([&] { paper::write_figures((dir / "plain-file" / "out").string()); }),
              Catch::Matchers::Contains("cannot create the directory"));
   const std::string path = std::getenv("PATH") ? std::getenv("PATH") : "";
   ::setenv("PATH", (dir / "sub").c_str(), 1);  // a PATH without gnuplot
-  const std::string no_gnuplot = error_of([&] { paper::write_figures((dir / "again").string()); }, ErrorKind::io);
+  const std::string no_gnuplot = io_error_of([&] { paper::write_figures((dir / "again").string()); });
   ::setenv("PATH", path.c_str(), 1);
   CHECK_THAT(no_gnuplot, Catch::Matchers::Contains("needs gnuplot on PATH"));
   std::error_code ec;

@@ -11,7 +11,7 @@
 #include <boost/math/constants/constants.hpp>
 
 #include "adhroll/cylinder.hpp"
-#include "adhroll/detail/any_model.hpp"
+#include "adhroll/detail/cylinder_engine.hpp"
 #include "adhroll/si.hpp"
 #include "adhroll/table.hpp"
 
@@ -24,6 +24,14 @@ using boost::math::double_constants::pi;
 
 // rho = 2 um, E* = 2 GPa, w = 0.5 J/m^2, p0 = 250 MPa: gamma/(p0 rho) = 1e-3, p0/E* = 0.125.
 constexpr double kRho = 2e-6, kE = 2e9, kW = 0.5, kP0 = 2.5e8;
+
+/// Single-level heights, sigma [m] for the moment alone.
+si::Evaluation single(double sigma) { return si::Evaluation{Heights::single, sigma}; }
+/// Gaussian heights of r.m.s. sigma [m] (single level for sigma = 0), optionally averaged over the phase.
+si::Evaluation expected(double sigma, bool phase_average = false) {
+  return si::Evaluation{sigma > 0.0 ? Heights::gaussian : Heights::single, sigma, GaussianN1::shifted_by_c_r,
+                        phase_average};
+}
 
 /// |x - ref| <= rel |ref|
 bool close(double x, double ref, double rel) { return std::fabs(x - ref) <= rel * std::fabs(ref); }
@@ -83,14 +91,14 @@ TEST_CASE("si::Sphere: the pull-off force lies between JKR's 1.5 pi w rho and DM
 }
 
 TEST_CASE("si::Sphere: sources, steps, and every refusal names the value", "[si]") {
-  const si::Sphere exact(kRho, kE, kW, kP0, si::Source::exact);
+  const si::Sphere exact(kRho, kE, kW, kP0, ModelSource::exact);
   CHECK(exact.evaluates_exactly());
   const ExactAsperity e(Material(exact.gamma_over_p0rho(), exact.p0_over_Estar()));
   CHECK(exact.force(1e-8) == e.approach(1e-8 / kRho).q_over_Estar_rho2 * kE * kRho * kRho);
   // Outside the table (gamma/(p0 rho) = 2): automatic serves it exactly, table refuses it.
   CHECK(si::Sphere(kRho, kE, 1000.0, kP0).evaluates_exactly());
   try {
-    si::Sphere(kRho, kE, 1000.0, kP0, si::Source::table);
+    si::Sphere(kRho, kE, 1000.0, kP0, ModelSource::table);
     FAIL("no error");
   } catch (const Error& err) {
     CHECK(err.kind() == ErrorKind::out_of_domain);
@@ -131,7 +139,7 @@ TEST_CASE("si::Cylinder: the R-unit cylinder per ring and per length", "[si]") {
   CHECK(close(cyl.ring_length(), l, ulps));
   for (double c_over_R :
        {-0.9e-4, 5e-4, 9e-4, 2e-3}) {  // not at a threshold (c^r/R = -1e-4), where SI rounding decides
-    const si::CylinderState st = cyl.at_penetration(c_over_R * R, 1e-6);
+    const si::CylinderState st = cyl.state(c_over_R * R, single(1e-6));
     const CylinderState r = ref.state(c_over_R);
     INFO("c/R = " << c_over_R);
     CHECK(st.N_r == r.N_r);
@@ -183,8 +191,8 @@ TEST_CASE("si::Cylinder: under a load, the smallest root unless P(c) first jumps
   CHECK_THAT(message_of([&] { cyl.at_load(0.0); }), Contains("load_per_length = 0 N/m"));
   CHECK_THAT(message_of([&] { cyl.at_load(-1.0); }), Contains("load_per_length = -1 N/m"));
   CHECK_THAT(message_of([&] { cyl.at_load(1e9); }), Contains("never reached"));
-  CHECK_THAT(message_of([&] { cyl.rolling_resistance(1.0, -1.0); }), Contains("sigma = -1 m"));
-  CHECK_THAT(message_of([&] { cyl.at_penetration(1.0); }), Contains("penetration = 1 m"));
+  CHECK_THAT(message_of([&] { cyl.rolling_resistance(1.0, single(-1.0)); }), Contains("sigma = -1 m"));
+  CHECK_THAT(message_of([&] { cyl.state(1.0); }), Contains("penetration = 1 m"));
   CHECK_THAT(message_of([&] { si::Cylinder(s, 0.5 * rho, 100); }), Contains("rho/R = 2"));
   CHECK_THAT(message_of([&] { si::Cylinder(s, R, 0); }), Contains("N = 0"));
   CHECK_THAT(message_of([&] { si::Cylinder(s, std::nan(""), 10); }), Contains("radius = nan m"));
@@ -203,24 +211,23 @@ TEST_CASE("si::Cylinder: the lattice phase, expected states, warnings and the ph
   CHECK((cyl.phase() == 0.0 && shifted.phase() == 0.5));
 
   // sigma 0, no average: at_penetration's numbers, to the bit.
-  const si::CylinderState st = cyl.at_penetration(pen);
-  const si::ExpectedCylinderState e0 = cyl.expected_at_penetration(pen, 0.0);
+  const si::CylinderState st = cyl.state(pen);
+  const si::CylinderState e0 = cyl.state(pen, expected(0.0));
   CHECK((e0.load_per_ring == st.load_per_ring && e0.N_r == static_cast<double>(st.N_r) &&
          e0.N_l == static_cast<double>(st.N_l) && e0.real_area_per_ring == st.real_area_per_ring &&
          e0.nominal_area_per_ring == st.nominal_area_per_ring && e0.moment_per_ring == st.moment_per_ring));
-  const auto matches = [&](const si::ExpectedCylinderState& x, const MeanCylinderState& r) {
+  const auto matches = [&](const si::CylinderState& x, const CylinderState& r) {
     return close(x.load_per_ring, r.load_over_EstarR2 * E * R * R, ulps) &&
            close(x.load_per_length, x.load_per_ring / cyl.ring_length(), ulps) && x.N_r == r.N_r && x.N_l == r.N_l &&
            close(x.real_area_per_ring, r.real_area_over_R2 * R * R, ulps) &&
            close(x.nominal_area_per_ring, r.nominal_area_over_R2 * R * R, ulps);
   };
-  const si::ExpectedCylinderState g = cyl.expected_at_penetration(pen, sigma);
+  const si::CylinderState g = cyl.state(pen, expected(sigma));
   CHECK(matches(g, ref.state(c, h)));
   CHECK(close(g.moment_per_ring, ref.moment_over_EstarR3(c, h) * E * R * R * R, ulps));
-  CHECK(matches(cyl.expected_at_penetration(pen, 0.0, true), ref.phase_average(c)));
-  CHECK(matches(cyl.expected_at_penetration(pen, sigma, true), ref.phase_average(c, h)));
-  CHECK(close(shifted.at_penetration(pen).load_per_ring, ref.with_phase(0.5).state(c).load_over_EstarR2 * E * R * R,
-              ulps));
+  CHECK(matches(cyl.state(pen, expected(0.0, true)), ref.phase_average(c)));
+  CHECK(matches(cyl.state(pen, expected(sigma, true)), ref.phase_average(c, h)));
+  CHECK(close(shifted.state(pen).load_per_ring, ref.with_phase(0.5).state(c).load_over_EstarR2 * E * R * R, ulps));
 
   // The warnings are the R-unit ones (dimensionless), single-level and Gaussian.
   const auto same = [](const std::vector<Warning>& x, const std::vector<Warning>& y) {
@@ -230,7 +237,7 @@ TEST_CASE("si::Cylinder: the lattice phase, expected states, warnings and the ph
     return true;
   };
   CHECK((!cyl.warnings(pen).empty() && same(cyl.warnings(pen), ref.warnings(c))));
-  CHECK(same(cyl.warnings(pen, sigma), ref.warnings(c, h)));
+  CHECK(same(cyl.warnings(pen, expected(sigma)), ref.warnings(c, h)));
   CHECK(si::Cylinder(s, R, 1000).warnings(1e-8).empty());  // N = 1000, c = 1e-4 R: small spots, far apart
 
   // The phase range: the R-unit range times R, under the same load per length.
@@ -246,12 +253,12 @@ TEST_CASE("si::Cylinder: the lattice phase, expected states, warnings and the ph
   // Refusals name the SI value.
   CHECK_THAT(message_of([&] { si::Cylinder(s, R, 5000, 1.0); }), Contains("lattice phase = 1"));
   CHECK_THAT(message_of([&] { si::Cylinder(s, R, 5000, std::nan("")); }), Contains("phase = nan"));
-  CHECK_THAT(message_of([&] { cyl.expected_at_penetration(pen, -sigma); }), Contains("sigma = -1e-08 m"));
-  CHECK_THAT(message_of([&] { cyl.expected_at_penetration(std::nan(""), sigma); }), Contains("penetration = nan m"));
-  CHECK_THAT(message_of([&] { cyl.expected_at_penetration(9e-6, 1e-6); }),
+  CHECK_THAT(message_of([&] { cyl.state(pen, expected(-sigma)); }), Contains("sigma = -1e-08 m"));
+  CHECK_THAT(message_of([&] { cyl.state(std::nan(""), expected(sigma)); }), Contains("penetration = nan m"));
+  CHECK_THAT(message_of([&] { cyl.state(9e-6, expected(1e-6)); }),
              Contains("penetration = 9e-06 m, sigma = 1e-06 m") && Contains("8 sigma/R"));
-  CHECK_THAT(message_of([&] { shifted.expected_at_penetration(pen, 0.0, true); }), Contains("lattice phase = 0.5"));
+  CHECK_THAT(message_of([&] { shifted.state(pen, expected(0.0, true)); }), Contains("phase = 0.5"));
   CHECK_THAT(message_of([&] { cyl.warnings(std::nan("")); }), Contains("penetration = nan m"));
-  CHECK_THAT(message_of([&] { cyl.warnings(pen, std::nan("")); }), Contains("sigma = nan m"));
+  CHECK_THAT(message_of([&] { cyl.warnings(pen, expected(std::nan(""))); }), Contains("sigma = nan m"));
   CHECK_THAT(message_of([&] { cyl.phase_range(std::nan("")); }), Contains("load_per_length = nan N/m"));
 }

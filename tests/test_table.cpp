@@ -300,9 +300,9 @@ TEST_CASE("states without binding: errors and the exact fallback as for a bound 
   REQUIRE_THROWS_WITH(t.withdrawal(0.01, 0.1, 10.5), Catch::Contains("c/rho = 10.5") && Catch::Contains("(-inf, 10]"));
   REQUIRE_THROWS_AS(t.withdrawal(0.01, 0.1, std::nan("")), adhroll::Error);
   REQUIRE_THROWS_AS(t.withdrawal(0.01, 0.1, -HUGE_VAL), adhroll::Error);
-  // Outside the domain with Fallback::exact: the exact model's state itself.
+  // Outside the domain with ModelSource::table_or_exact: the exact model's state itself.
   const ExactAsperity e(Material(2.0, 0.1));
-  const AsperityState x = t.withdrawal(2.0, 0.1, 0.1, Fallback::exact), y = e.withdrawal(0.1);
+  const AsperityState x = t.withdrawal(2.0, 0.1, 0.1, ModelSource::table_or_exact), y = e.withdrawal(0.1);
   CHECK(x.q_over_Estar_rho2 == y.q_over_Estar_rho2);
   CHECK(x.a_over_rho == y.a_over_rho);
   // Below the thresholds: no interaction.
@@ -413,7 +413,7 @@ TEST_CASE("withdrawal_slope: withdrawal's q bit for bit, and the slope of the in
     CHECK(compared > 300);
   }
   // No interpolant (the exact fallback): NaN where the model interacts, 0 below c_l; bad c throws first.
-  const TableAsperity x = t.asperity(2.0, 0.1, Fallback::exact);
+  const TableAsperity x = t.asperity(2.0, 0.1, ModelSource::table_or_exact);
   const double cx[2] = {x.c_l() - 0.1, 0.1};
   double qx[2], dx[2];
   x.withdrawal_slope(cx, 2, qx, dx);
@@ -438,11 +438,11 @@ TEST_CASE("outside the domain: an error naming the domain, or the exact model on
   } catch (const adhroll::Error& e) {
     CHECK(e.kind() == ErrorKind::out_of_domain);
   }
-  const TableAsperity a = t.asperity(2.0, 0.1, Fallback::exact);
+  const TableAsperity a = t.asperity(2.0, 0.1, ModelSource::table_or_exact);
   CHECK(a.uses_exact_fallback());
   const ExactAsperity e(Material(2.0, 0.1));
   CHECK(a.q_l(0.1) == e.withdrawal(0.1).q_over_Estar_rho2);  // the same exact solve
-  REQUIRE_THROWS_AS(t.asperity(std::nan(""), 0.1, Fallback::exact), adhroll::Error);
+  REQUIRE_THROWS_AS(t.asperity(std::nan(""), 0.1, ModelSource::table_or_exact), adhroll::Error);
   REQUIRE_THROWS_AS(t.asperity(0.1, 0.1).q_l(10.5), adhroll::Error);
   REQUIRE_THROWS_AS(t.asperity(0.1, 0.1).q_r(std::nan("")), adhroll::Error);
 }
@@ -506,8 +506,8 @@ TEST_CASE("a table that stops short of 10 rho solves above its c_max exactly, an
   // The default table reaches 10 rho for every material: nothing is solved exactly.
   const TableAsperity d = AsperityTable::embedded().asperity(1e-5, 1e-3);  // the corner with the smallest D
   for (const double c : {d.c_l(), 0.0, 1.0, 9.99, 10.0}) CHECK_FALSE(d.solved_exactly(c));
-  CHECK(AsperityTable::embedded().asperity(2.0, 0.1, Fallback::exact).solved_exactly(0.1));
-  CHECK(AsperityTable::embedded().asperity(2.0, 0.1, Fallback::exact).memory_bytes() == 0);
+  CHECK(AsperityTable::embedded().asperity(2.0, 0.1, ModelSource::table_or_exact).solved_exactly(0.1));
+  CHECK(AsperityTable::embedded().asperity(2.0, 0.1, ModelSource::table_or_exact).memory_bytes() == 0);
 }
 
 TEST_CASE("the generator's spot checks refuse a family coarser than its tolerance, and pass it at a looser one",

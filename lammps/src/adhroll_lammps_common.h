@@ -62,7 +62,9 @@ struct ModelOptions {
 
   /// Consumes `key` and its value if it is one of the four keywords; false if it is not one of them.
   bool parse(const std::string& key, ArgReader& args);
-  adhroll::Fallback fallback() const { return fallback_exact ? adhroll::Fallback::exact : adhroll::Fallback::none; }
+  adhroll::ModelSource source() const {
+    return fallback_exact ? adhroll::ModelSource::table_or_exact : adhroll::ModelSource::table;
+  }
 };
 
 /// Opens the table (or the embedded one) on every rank; stops LAMMPS with the file's error on failure.

@@ -63,23 +63,15 @@ FixAdhrollRoll::FixAdhrollRoll(LAMMPS* lmp, int narg, char** arg) : Fix(lmp, nar
 
   // One asperity material for every disk: gammabar = W/(P0 rho), p0bar = P0/E*.
   const double gamma_bar = opt_.work / (opt_.cohesion_e * rho_), p0_bar = opt_.cohesion / opt_.modulus;
+  const auto table = opt_.model.exact ? nullptr : adhroll_lammps::open_table(lmp, kStyle, opt_.model);
   try {
-    if (opt_.model.exact) exact_model_.emplace(adhroll::Material(gamma_bar, p0_bar));
-  } catch (const std::exception& e) {
+    model_.emplace(table ? adhroll::AsperityModel::bind(opt_.model.source(), *table, gamma_bar, p0_bar)
+                         : adhroll::AsperityModel::bind(adhroll::ModelSource::exact, gamma_bar, p0_bar));
+  } catch (const adhroll::Error& e) {
     args.fail(std::string("the asperity (W/(P0 rho), P0/ESTAR) = (") + num(gamma_bar) + ", " + num(p0_bar) +
-              "): " + e.what());
+              "): " + adhroll::with_hint(e, "use 'model exact' or 'fallback exact'").what());
   }
-  if (!opt_.model.exact) {
-    const auto table = adhroll_lammps::open_table(lmp, kStyle, opt_.model);
-    try {
-      table_model_.emplace(table->asperity(gamma_bar, p0_bar, opt_.model.fallback()));
-    } catch (const std::exception& e) {
-      args.fail(std::string("the asperity (W/(P0 rho), P0/ESTAR) = (") + num(gamma_bar) + ", " + num(p0_bar) +
-                "): " + e.what() + "; use 'model exact' or 'fallback exact'");
-    }
-  }
-  table_cache_.reset(opt_.model.cache_capacity);
-  exact_cache_.reset(opt_.model.cache_capacity);
+  cache_.reset(opt_.model.cache_capacity);
 
   restart_global = 1;
   dynamic_group_allow = 1;
@@ -102,9 +94,11 @@ double FixAdhrollRoll::rows_per_length(double R) const {
   return rows_ > 0.0 ? rows_ : static_cast<double>(ring_) / (2.0 * pi * R);
 }
 
-template <class Model>
-void FixAdhrollRoll::check_atoms(const Model& model,
-                                 adhroll_lammps::RadiusCache<adhroll::BasicCylinder<Model>>& cache) {
+adhroll::Cylinder FixAdhrollRoll::cylinder(double R) const {
+  return adhroll::Cylinder(*model_, adhroll::Geometry{rho_ / R, ring_});
+}
+
+void FixAdhrollRoll::check_atoms() {
   std::string msg;
   const double* radius = atom->radius;
   const int* mask = atom->mask;
@@ -112,7 +106,7 @@ void FixAdhrollRoll::check_atoms(const Model& model,
     if (!(mask[i] & groupbit)) continue;
     const double R = radius[i];
     try {
-      cache.get(R, [&](double r) { return adhroll::BasicCylinder<Model>(model, adhroll::Geometry{rho_ / r, ring_}); });
+      cache_.get(R, [&](double r) { return cylinder(r); });
     } catch (const std::exception& e) {
       msg = std::string("fix ") + kStyle + ": atom " + std::to_string(static_cast<long long>(atom->tag[i])) +
             " has radius " + num(R) + " (rho/R = " + num(rho_ / R) + "): " + e.what();
@@ -122,23 +116,12 @@ void FixAdhrollRoll::check_atoms(const Model& model,
 }
 
 void FixAdhrollRoll::setup(int vflag) {
-  if (opt_.model.exact)
-    check_atoms(*exact_model_, exact_cache_);
-  else
-    check_atoms(*table_model_, table_cache_);
+  check_atoms();
   post_force(vflag);
 }
 
 void FixAdhrollRoll::post_force(int /*vflag*/) {
   vector_.new_step();
-  if (opt_.model.exact)
-    apply(*exact_model_, exact_cache_);
-  else
-    apply(*table_model_, table_cache_);
-}
-
-template <class Model>
-void FixAdhrollRoll::apply(const Model& model, adhroll_lammps::RadiusCache<adhroll::BasicCylinder<Model>>& cache) {
   double** x = atom->x;
   double** f = atom->f;
   double** omega = atom->omega;
@@ -148,24 +131,24 @@ void FixAdhrollRoll::apply(const Model& model, adhroll_lammps::RadiusCache<adhro
   const int* mask = atom->mask;
   const double dt = update->dt;
   const double ftm2v = force->ftm2v;
-  const auto make = [&](double r) { return adhroll::BasicCylinder<Model>(model, adhroll::Geometry{rho_ / r, ring_}); };
+  const auto make = [&](double r) { return cylinder(r); };
   for (int i = 0; i < atom->nlocal; ++i) {
     if (!(mask[i] & groupbit)) continue;
     const double R = radius[i];
     const double k = dt * ftm2v / (inertia_ * rmass[i] * R * R);  // spin change per unit torque over one step
     const double rows = rows_per_length(R);
+    adhroll::Evaluation heights;  // single level; sigma > 0: the moment over Gaussian heights (GM2007 (4.4))
+    heights.sigma_over_R = sigma_ / R;
     for (int w = 0; w < 2; ++w) {
       if (!(w == 0 ? opt_.planes.has_lo : opt_.planes.has_hi)) continue;
       const double c_over_R = (R - (w == 0 ? x[i][1] - opt_.planes.lo : opt_.planes.hi - x[i][1])) / R;
       double P = 0, M = 0;
       bool contact = false;
       try {
-        const adhroll::BasicCylinder<Model>& cyl = cache.get(R, make);
+        const adhroll::Cylinder& cyl = cache_.get(R, make);
         contact = c_over_R >= cyl.c_r_over_R();
         P = rows * opt_.modulus_e * R * R * cyl.load_over_EstarR2(c_over_R);
-        M = rows * opt_.modulus_e * R * R * R *
-            (sigma_ > 0.0 ? cyl.moment_over_EstarR3(c_over_R, adhroll::GaussianHeights{sigma_ / R})
-                          : cyl.moment_over_EstarR3(c_over_R));
+        M = rows * opt_.modulus_e * R * R * R * cyl.moment_over_EstarR3(c_over_R, heights);
       } catch (const std::exception& e) {
         error->one(FLERR, std::string("fix ") + kStyle + ": atom " +
                               std::to_string(static_cast<long long>(atom->tag[i])) + " (radius " + num(R) + ", c/R = " +
@@ -191,7 +174,4 @@ void FixAdhrollRoll::write_restart(FILE* fp) { vector_.write_restart(lmp, fp); }
 
 void FixAdhrollRoll::restart(char* buf) { vector_.read_restart(lmp, buf); }
 
-double FixAdhrollRoll::memory_usage() {
-  return static_cast<double>(table_cache_.size()) * sizeof(TableCylinder) +
-         static_cast<double>(exact_cache_.size()) * sizeof(ExactCylinder);
-}
+double FixAdhrollRoll::memory_usage() { return static_cast<double>(cache_.size()) * sizeof(adhroll::Cylinder); }

@@ -20,6 +20,7 @@ FixStyle(adhroll/roll,FixAdhrollRoll);
 #include <adhroll/asperity.hpp>
 #include <adhroll/cylinder.hpp>
 #include <adhroll/exact.hpp>
+#include <adhroll/model.hpp>
 #include <adhroll/table.hpp>
 
 #include "adhroll_lammps_common.h"
@@ -39,13 +40,9 @@ class FixAdhrollRoll : public Fix {
   double memory_usage() override;
 
  private:
-  using TableCylinder = adhroll::BasicCylinder<adhroll::TableAsperity>;
-  using ExactCylinder = adhroll::BasicCylinder<adhroll::ExactAsperity>;
-
-  template <class Model>
-  void apply(const Model& model, adhroll_lammps::RadiusCache<adhroll::BasicCylinder<Model> >& cache);
-  template <class Model>
-  void check_atoms(const Model& model, adhroll_lammps::RadiusCache<adhroll::BasicCylinder<Model> >& cache);
+  /// The cylinder for a disk of radius R (the cache's entry).
+  adhroll::Cylinder cylinder(double R) const;
+  void check_atoms();
   /// Rows of asperities per unit length for a disk of radius R: `rows`, or N/(2 pi R) (square lattice).
   double rows_per_length(double R) const;
 
@@ -55,10 +52,8 @@ class FixAdhrollRoll : public Fix {
   double rows_ = 0;       // rows per unit length (0: square lattice)
   double sigma_ = 0;      // r.m.s. asperity height (length; 0: single level)
   double inertia_ = 0.5;  // I = inertia m R^2
-  std::optional<adhroll::TableAsperity> table_model_;
-  std::optional<adhroll::ExactAsperity> exact_model_;
-  adhroll_lammps::RadiusCache<TableCylinder> table_cache_;
-  adhroll_lammps::RadiusCache<ExactCylinder> exact_cache_;
+  std::optional<adhroll::AsperityModel> model_;
+  adhroll_lammps::RadiusCache<adhroll::Cylinder> cache_;
 
   adhroll_lammps::GlobalVector vector_;  // wall force along y, disks in contact, cumulative work against the torque
 };

@@ -87,7 +87,7 @@ void FixAdhrollWall::init() {
 double FixAdhrollWall::gamma_bar(double radius) const { return opt_.work / (opt_.cohesion_e * radius); }
 
 adhroll::TableAsperity FixAdhrollWall::bind_table(double radius) const {
-  return table_->asperity(gamma_bar(radius), opt_.cohesion / opt_.modulus, opt_.model.fallback());
+  return table_->asperity(gamma_bar(radius), opt_.cohesion / opt_.modulus, opt_.model.source());
 }
 
 adhroll::ExactAsperity FixAdhrollWall::bind_exact(double radius) const {

@@ -362,7 +362,7 @@ void roll(const RollOptions& o) {
   const double rows = o.rows > 0 ? o.rows : static_cast<double>(o.ring) / (2.0 * pi * R);
   const double gb = o.mat.W / (o.mat.P0 * o.rho), pb = o.mat.P0 / o.mat.E;
   const adhroll::TableAsperity asp = o.mat.tables().asperity(gb, pb);
-  const adhroll::BasicCylinder<adhroll::TableAsperity> cyl(asp, adhroll::Geometry{o.rho / R, o.ring});
+  const adhroll::Cylinder cyl(adhroll::AsperityModel(asp), adhroll::Geometry{o.rho / R, o.ring});
   // Normal force per unit length: rows x P_row (GM2007 (2.13) through the cylinder model).
   const double P = rows * o.mat.E * R * R * cyl.load_over_EstarR2(c_over_R);
   expect(std::fabs(o.fix[0] + P) <= 1e-12 * std::fabs(P),

@@ -511,13 +511,21 @@ def test_warnings_flag_the_papers_fig5_lattice_and_not_a_benign_one(asp):
 
 
 @pytest.mark.parametrize("kw, text", [({"heights": "foo"}, "heights = 'foo'"),
-                                      ({"heights": "gaussian"}, "sigma_over_R = 0 is invalid with heights='gaussian'"),
-                                      ({"heights": "gaussian", "sigma_over_R": -1e-4}, "sigma_over_R = -1e-04"),
-                                      ({"heights": "gaussian", "sigma_over_R": math.nan}, "sigma_over_R = nan"),
-                                      ({"sigma_over_R": 1e-4}, "sigma_over_R = 1e-04 does not change the load")])
+                                      ({"heights": "gaussian"}, "Gaussian heights need their r.m.s. sigma/R > 0"),
+                                      ({"heights": "gaussian", "sigma_over_R": -1e-4}, "sigma/R = -1e-04"),
+                                      ({"heights": "gaussian", "sigma_over_R": math.nan}, "sigma/R = nan")])
 def test_bad_height_keywords_raise_value_error_naming_the_value(cyl, kw, text):
     with pytest.raises(ValueError, match=re.escape(text)):
         cyl.load(1e-3, **kw)
+
+
+def test_sigma_with_single_level_heights_changes_only_the_moment(cyl):
+    # The command line's rule (--sigma-over-R without --heights gaussian): the paper's mixed model.
+    c = np.array([2e-4, 9.27e-4])
+    assert np.array_equal(cyl.load(c, sigma_over_R=1e-4), cyl.load(c))
+    mixed, single = cyl.state(-5e-5, 1e-4), cyl.state(-5e-5)  # c - c^r = 0.5 sigma: Phi = 0.69
+    assert mixed["P"] == single["P"] and mixed["N_r"] == single["N_r"] and mixed["M"] != single["M"]
+    assert cyl.warnings(9.27e-4, 1e-4) == cyl.warnings(9.27e-4)
 
 
 def test_bad_phases_raise_value_error_naming_the_value(asp, cyl):

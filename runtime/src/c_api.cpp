@@ -11,18 +11,21 @@
 #include <optional>
 #include <string>
 
-#include "adhroll/detail/any_model.hpp"
+#include "adhroll/cylinder.hpp"
 #include "adhroll/detail/check.hpp"
+#include "adhroll/model.hpp"
 #include "adhroll/version.hpp"
 
 struct adhroll_table {
   adhroll::AsperityTable table;
 };
 struct adhroll_asperity {
-  adhroll::detail::AnyAsperity model;
+  adhroll::AsperityModel model;
 };
+/// A cylinder and its lattice phase (the C API gives the phase at creation; the core takes it per call).
 struct adhroll_cylinder {
-  adhroll::detail::AnyCylinder cylinder;
+  adhroll::Cylinder cylinder;
+  double phase;
 };
 
 namespace {
@@ -40,7 +43,6 @@ int code_of(ErrorKind k) noexcept {
     case ErrorKind::out_of_domain: return ADHROLL_OUT_OF_DOMAIN;
     case ErrorKind::bad_table: return ADHROLL_BAD_TABLE;
     case ErrorKind::internal: return ADHROLL_INTERNAL;
-    case ErrorKind::io: return ADHROLL_INTERNAL;  // the tools' kind: the library never raises it
   }
   return ADHROLL_INTERNAL;
 }
@@ -95,12 +97,24 @@ void put(T* out, T v) noexcept {
   if (out) *out = v;
 }
 
-/// The C API's phase_average flag: 0 or 1.
-bool phase_average_of(int phase_average) {
+/// The C API's way to say how a state is evaluated: sigma_over_R > 0 means Gaussian heights of that r.m.s.
+/// (only the moment uses them in adhroll_cylinder_moment), phase_average is 0 or 1, the phase is the
+/// cylinder's own. The core validates the rest.
+adhroll::Evaluation evaluation(const adhroll_cylinder* c, double sigma_over_R, int phase_average = 0) {
   if (phase_average != 0 && phase_average != 1)
     fail(ErrorKind::bad_argument,
          "phase_average = " + std::to_string(phase_average) + " is invalid: it must be 0 or 1");
-  return phase_average == 1;
+  adhroll::Evaluation e;
+  e.heights = sigma_over_R > 0.0 ? adhroll::Heights::gaussian : adhroll::Heights::single;
+  e.sigma_over_R = sigma_over_R;
+  e.phase = c->phase;
+  e.phase_average = phase_average == 1;
+  return e;
+}
+
+adhroll_cylinder* new_cylinder(const adhroll_asperity* a, double rho_over_R, long long N, double phase) {
+  adhroll::validate(adhroll::Evaluation{adhroll::Heights::single, 0.0, adhroll::GaussianN1::shifted_by_c_r, phase});
+  return new adhroll_cylinder{adhroll::Cylinder(a->model, adhroll::Geometry{rho_over_R, N}), phase};
 }
 
 /// The roots written as adhroll_cylinder_solve_load writes them (after every check passed).
@@ -143,9 +157,18 @@ int adhroll_asperity_bind(const adhroll_table* t, double gamma_over_p0rho, doubl
     if (exact_fallback != 0 && exact_fallback != 1)
       fail(ErrorKind::bad_argument,
            "exact_fallback = " + std::to_string(exact_fallback) + " is invalid: it must be 0 or 1");
-    const adhroll::Fallback fb = exact_fallback ? adhroll::Fallback::exact : adhroll::Fallback::none;
-    *out = new adhroll_asperity{adhroll::detail::AnyAsperity::bind(t ? &t->table : nullptr, gamma_over_p0rho,
-                                                                   p0_over_Estar, fb, "exact_fallback = 1")};
+    using adhroll::ModelSource;
+    const ModelSource source = !t               ? ModelSource::exact
+                               : exact_fallback ? ModelSource::table_or_exact
+                                                : ModelSource::table;
+    try {
+      *out =
+          new adhroll_asperity{source == ModelSource::exact
+                                   ? adhroll::AsperityModel::bind(source, gamma_over_p0rho, p0_over_Estar)
+                                   : adhroll::AsperityModel::bind(source, t->table, gamma_over_p0rho, p0_over_Estar)};
+    } catch (const adhroll::Error& e) {
+      throw adhroll::with_hint(e, "pass exact_fallback = 1 to use the exact model");
+    }
   });
 }
 
@@ -191,7 +214,7 @@ int adhroll_cylinder_new(const adhroll_asperity* a, double rho_over_R, long long
   return guard("adhroll_cylinder_new", [&] {
     require_out(out, "out");
     require_handle(a, "asperity");
-    *out = new adhroll_cylinder{adhroll::detail::AnyCylinder(a->model, adhroll::Geometry{rho_over_R, N})};
+    *out = new_cylinder(a, rho_over_R, N, 0.0);
   });
 }
 
@@ -201,10 +224,10 @@ int adhroll_cylinder_state(const adhroll_cylinder* c, double c_over_R, double* P
                            double* S_r, double* S_n) {
   return guard("adhroll_cylinder_state", [&] {
     require_handle(c, "cylinder");
-    const adhroll::CylinderState s = c->cylinder.state(c_over_R);
+    const adhroll::CylinderState s = c->cylinder.state(c_over_R, evaluation(c, 0.0));
     put(P, s.load_over_EstarR2);
-    put(N_r, s.N_r);
-    put(N_l, s.N_l);
+    put(N_r, static_cast<long long>(s.N_r));  // whole numbers at one level and one phase
+    put(N_l, static_cast<long long>(s.N_l));
     put(S_r, s.real_area_over_R2);
     put(S_n, s.nominal_area_over_R2);
   });
@@ -214,7 +237,9 @@ int adhroll_cylinder_moment(const adhroll_cylinder* c, double c_over_R, double s
   return guard("adhroll_cylinder_moment", [&] {
     require_handle(c, "cylinder");
     require_out(M, "M");
-    *M = c->cylinder.moment_over_EstarR3(c_over_R, sigma_over_R);
+    adhroll::Evaluation e = evaluation(c, sigma_over_R);
+    e.heights = adhroll::Heights::single;  // sigma is the moment's alone here (GM2007 (4.4))
+    *M = c->cylinder.moment_over_EstarR3(c_over_R, e);
   });
 }
 
@@ -223,7 +248,7 @@ int adhroll_cylinder_solve_load(const adhroll_cylinder* c, double P, size_t capa
   return guard("adhroll_cylinder_solve_load", [&] {
     require_handle(c, "cylinder");
     require_roots(capacity, c_roots, n_roots);
-    write_roots(c->cylinder.solve_load(P), capacity, c_roots, n_roots);
+    write_roots(c->cylinder.solve_load(P, evaluation(c, 0.0)), capacity, c_roots, n_roots);
   });
 }
 
@@ -249,7 +274,7 @@ int adhroll_cylinder_new_phase(const adhroll_asperity* a, double rho_over_R, lon
   return guard("adhroll_cylinder_new_phase", [&] {
     require_out(out, "out");
     require_handle(a, "asperity");
-    *out = new adhroll_cylinder{adhroll::detail::AnyCylinder(a->model, adhroll::Geometry{rho_over_R, N, phase})};
+    *out = new_cylinder(a, rho_over_R, N, phase);
   });
 }
 
@@ -257,8 +282,7 @@ int adhroll_cylinder_expected_state(const adhroll_cylinder* c, double c_over_R, 
                                     double* P, double* N_r, double* N_l, double* S_r, double* S_n) {
   return guard("adhroll_cylinder_expected_state", [&] {
     require_handle(c, "cylinder");
-    const adhroll::MeanCylinderState s =
-        c->cylinder.mean_state(c_over_R, {sigma_over_R, phase_average_of(phase_average)});
+    const adhroll::CylinderState s = c->cylinder.state(c_over_R, evaluation(c, sigma_over_R, phase_average));
     put(P, s.load_over_EstarR2);
     put(N_r, s.N_r);
     put(N_l, s.N_l);
@@ -272,7 +296,7 @@ int adhroll_cylinder_solve_load_ex(const adhroll_cylinder* c, double P, double s
   return guard("adhroll_cylinder_solve_load_ex", [&] {
     require_handle(c, "cylinder");
     require_roots(capacity, c_roots, n_roots);
-    write_roots(c->cylinder.solve_load(P, {sigma_over_R, phase_average_of(phase_average)}), capacity, c_roots, n_roots);
+    write_roots(c->cylinder.solve_load(P, evaluation(c, sigma_over_R, phase_average)), capacity, c_roots, n_roots);
   });
 }
 
@@ -297,7 +321,8 @@ int adhroll_cylinder_warnings(const adhroll_cylinder* c, double c_over_R, double
     require_handle(c, "cylinder");
     if (capacity > 0 && !buf) fail(ErrorKind::bad_argument, "buf is NULL with capacity = " + std::to_string(capacity));
     std::string text;
-    for (const adhroll::Warning& w : c->cylinder.warnings(c_over_R, sigma_over_R)) text += w.message + "\n";
+    for (const adhroll::Warning& w : c->cylinder.warnings(c_over_R, evaluation(c, sigma_over_R)))
+      text += w.message + "\n";
     if (capacity > 0) {
       const std::size_t n = std::min(capacity - 1, text.size());
       text.copy(buf, n);

@@ -1,103 +1,140 @@
-// The rough cylinder (adhroll/cylinder.hpp): its non-template parts, and its one instantiation for the table
-// (TableAsperity) and the exact model (ExactAsperity), which the header declares extern.
-#include "adhroll/detail/cylinder_impl.hpp"
+// The public rough cylinder (adhroll/cylinder.hpp): every call validates its Evaluation, picks the engine's
+// bound model once, and decides here, in one place, which of the engine's sums answers it.
+#include "adhroll/cylinder.hpp"
 
 #include <string>
+#include <variant>
 
-#include "adhroll/asperity.hpp"
-#include "adhroll/exact.hpp"
+#include "adhroll/detail/check.hpp"
+#include "adhroll/detail/cylinder_engine.hpp"
 
 namespace adhroll {
-
-void validate(const Geometry& g) {
-  if (!(std::isfinite(g.rho_over_R) && g.rho_over_R > 0.0 && g.rho_over_R < 1.0))
-    detail::fail(ErrorKind::bad_argument,
-                 "rho/R = " + detail::format_double(g.rho_over_R) + " is outside the valid range (0, 1)");
-  if (!(g.N >= 1 && g.N <= Geometry::max_N))
-    detail::fail(ErrorKind::bad_argument, "N = " + std::to_string(g.N) + " is outside the valid range [1, " +
-                                              std::to_string(Geometry::max_N) + "]");
-  if (!(std::isfinite(g.phase) && g.phase >= 0.0 && g.phase < 1.0))
-    detail::fail(ErrorKind::bad_argument,
-                 "lattice phase = " + detail::format_double(g.phase) + " is outside the valid range [0, 1)");
-}
-
-const char* to_string(Side s) noexcept {
-  switch (s) {
-    case Side::left: return "left";
-    case Side::center: return "center";
-    case Side::right: return "right";
-  }
-  return "?";
-}
-
-const char* to_string(WarningKind k) noexcept {
-  switch (k) {
-    case WarningKind::spots_overlap: return "spots_overlap";
-    case WarningKind::large_contact_radius: return "large_contact_radius";
-    case WarningKind::long_adhesive_range: return "long_adhesive_range";
-  }
-  return "?";
-}
-
-namespace detail {
-
 namespace {
 
-// Gauss-Hermite nodes and weights for the weight exp(-t^2) by Newton's method on the orthonormal Hermite
-// recurrence (Golub & Welsch's rule computed the classical way; Press et al., "gauher"), mapped to the
-// standard normal: x = sqrt 2 t, w = w_t/sqrt(pi).
-NormalRule make_normal_rule(int n) {
-  const double pim4 = 0.7511255444649425;  // pi^(-1/4)
-  std::vector<double> t(static_cast<std::size_t>(n)), w(static_cast<std::size_t>(n));
-  double z = 0;
-  for (int i = 0; i < (n + 1) / 2; ++i) {
-    if (i == 0)
-      z = std::sqrt(2.0 * n + 1) - 1.85575 * std::pow(2.0 * n + 1, -0.16667);
-    else if (i == 1)
-      z -= 1.14 * std::pow(static_cast<double>(n), 0.426) / z;
-    else if (i == 2)
-      z = 1.86 * z - 0.86 * t[0];
-    else if (i == 3)
-      z = 1.91 * z - 0.91 * t[1];
-    else
-      z = 2.0 * z - t[static_cast<std::size_t>(i - 2)];
-    double pp = 0;
-    for (int it = 0; it < 100; ++it) {
-      double p1 = pim4, p2 = 0;
-      for (int j = 1; j <= n; ++j) {
-        const double p3 = p2;
-        p2 = p1;
-        p1 = z * std::sqrt(2.0 / j) * p2 - std::sqrt((j - 1.0) / j) * p3;
-      }
-      pp = std::sqrt(2.0 * n) * p2;
-      const double dz = p1 / pp;
-      z -= dz;
-      if (std::fabs(dz) <= 1e-15 * std::fabs(z)) break;
-    }
-    t[static_cast<std::size_t>(i)] = z;
-    t[static_cast<std::size_t>(n - 1 - i)] = -z;
-    w[static_cast<std::size_t>(i)] = w[static_cast<std::size_t>(n - 1 - i)] = 2.0 / (pp * pp);
-  }
-  NormalRule r;
-  for (int i = 0; i < n; ++i) {
-    r.x.push_back(boost::math::double_constants::root_two * t[static_cast<std::size_t>(i)]);
-    r.w.push_back(w[static_cast<std::size_t>(i)] / boost::math::double_constants::root_pi);
-  }
-  return r;
+Cylinder::Engine make_engine(const AsperityModel& m, const Geometry& g) {
+  if (const TableAsperity* t = m.table_model()) return Cylinder::Engine{m, TableCylinder(*t, g)};
+  return Cylinder::Engine{m, ExactCylinder(*m.exact_model(), g)};
+}
+
+GaussianHeights heights_of(const Evaluation& e) { return GaussianHeights{e.sigma_over_R, e.n1}; }
+
+/// f(engine) on the engine at the evaluation's lattice phase (a copy with its lattice re-tabulated when the
+/// phase is not 0).
+template <class Engine, class F>
+decltype(auto) at_phase(const Engine& cyl, const Evaluation& e, F&& f) {
+  if (e.phase == 0.0) return f(cyl);
+  return f(cyl.with_phase(e.phase));
+}
+
+/// GM2007 (4.2)-(4.4): single level, or N1 over Gaussian heights; the same at every phase.
+template <class Engine>
+double moment_of(const Engine& cyl, double c, const Evaluation& e) {
+  return e.gaussian_moment() ? cyl.moment_over_EstarR3(c, heights_of(e)) : cyl.moment_over_EstarR3(c);
+}
+
+template <class Engine>
+CylinderState state_of(const Engine& cyl, double c, const Evaluation& e) {
+  CylinderState s;
+  if (e.phase_average)
+    s = e.heights == Heights::gaussian ? cyl.phase_average(c, heights_of(e)) : cyl.phase_average(c);
+  else
+    s = at_phase(cyl, e, [&](const Engine& y) {
+      return e.heights == Heights::gaussian ? y.state(c, heights_of(e)) : y.state(c);
+    });
+  s.moment_over_EstarR3 = moment_of(cyl, c, e);
+  return s;
+}
+
+template <class Engine>
+double load_of(const Engine& cyl, double c, const Evaluation& e) {
+  if (e.phase_average)
+    return e.heights == Heights::gaussian ? cyl.phase_average(c, heights_of(e)).load_over_EstarR2
+                                          : cyl.phase_average_load_over_EstarR2(c);
+  return at_phase(cyl, e, [&](const Engine& y) {
+    return e.heights == Heights::gaussian ? y.load_over_EstarR2(c, heights_of(e)) : y.load_over_EstarR2(c);
+  });
+}
+
+template <class Engine>
+LoadSolutions roots_of(const Engine& cyl, double P, const Evaluation& e) {
+  if (e.phase_average)
+    return e.heights == Heights::gaussian ? cyl.solve_load_phase_average(P, heights_of(e))
+                                          : cyl.solve_load_phase_average(P);
+  return at_phase(cyl, e, [&](const Engine& y) {
+    return e.heights == Heights::gaussian ? y.solve_load(P, heights_of(e)) : y.solve_load(P);
+  });
 }
 
 }  // namespace
 
-const NormalRule& normal_rule(int n) {
-  static const NormalRule r10 = make_normal_rule(10), r16 = make_normal_rule(16);
-  if (n == 10) return r10;
-  if (n == 16) return r16;
-  fail(ErrorKind::internal, "normal_rule: no rule with " + std::to_string(n) + " nodes");
+Cylinder::Cylinder(const AsperityModel& model, const Geometry& geometry)
+    : engine_(std::make_shared<const Engine>(make_engine(model, geometry))) {}
+
+const AsperityModel& Cylinder::model() const noexcept { return engine_->model; }
+
+// The scalars are the same on both engines; read them from whichever is bound.
+const Geometry& Cylinder::geometry() const noexcept {
+  return std::visit([](const auto& c) -> const Geometry& { return c.geometry(); }, engine_->cylinder);
+}
+double Cylinder::pitch_over_R() const noexcept {
+  return std::visit([](const auto& c) { return c.pitch_over_R(); }, engine_->cylinder);
+}
+double Cylinder::c_r_over_R() const noexcept {
+  return std::visit([](const auto& c) { return c.c_r_over_R(); }, engine_->cylinder);
+}
+double Cylinder::c_l_over_R() const noexcept {
+  return std::visit([](const auto& c) { return c.c_l_over_R(); }, engine_->cylinder);
+}
+double Cylinder::max_c_over_R() const noexcept {
+  return std::visit([](const auto& c) { return c.max_c_over_R(); }, engine_->cylinder);
+}
+double Cylinder::dw_over_EstarR3() const noexcept {
+  return std::visit([](const auto& c) { return c.dw_over_EstarR3(); }, engine_->cylinder);
 }
 
-}  // namespace detail
+CylinderState Cylinder::state(double c, const Evaluation& e) const {
+  validate(e);
+  return std::visit([&](const auto& y) { return state_of(y, c, e); }, engine_->cylinder);
+}
 
-template class BasicCylinder<ExactAsperity>;
-template class BasicCylinder<TableAsperity>;
+double Cylinder::load_over_EstarR2(double c, const Evaluation& e) const {
+  validate(e);
+  return std::visit([&](const auto& y) { return load_of(y, c, e); }, engine_->cylinder);
+}
+
+double Cylinder::moment_over_EstarR3(double c, const Evaluation& e) const {
+  validate(e);
+  return std::visit([&](const auto& y) { return moment_of(y, c, e); }, engine_->cylinder);
+}
+
+LoadSolutions Cylinder::solve_load(double P, const Evaluation& e) const {
+  validate(e);
+  return std::visit([&](const auto& y) { return roots_of(y, P, e); }, engine_->cylinder);
+}
+
+std::vector<ProfilePoint> Cylinder::profile(double c, const Evaluation& e) const {
+  validate(e);
+  if (!e.single_level())
+    detail::fail(ErrorKind::bad_argument,
+                 "a profile lists single-level asperities at one lattice phase: it is not defined with Gaussian "
+                 "heights or the phase average");
+  return std::visit([&](const auto& y) { return at_phase(y, e, [&](const auto& z) { return z.profile(c); }); },
+                    engine_->cylinder);
+}
+
+std::vector<Warning> Cylinder::warnings(double c, const Evaluation& e) const {
+  validate(e);
+  return std::visit(
+      [&](const auto& y) { return e.heights == Heights::gaussian ? y.warnings(c, heights_of(e)) : y.warnings(c); },
+      engine_->cylinder);
+}
+
+std::vector<Warning> Cylinder::scene_warnings() const {
+  return std::visit([](const auto& y) { return y.scene_warnings(); }, engine_->cylinder);
+}
+
+PhaseRange Cylinder::phase_range(double P) const {
+  return std::visit([&](const auto& y) { return y.phase_range(P); }, engine_->cylinder);
+}
 
 }  // namespace adhroll

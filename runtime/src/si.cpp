@@ -9,7 +9,6 @@
 
 #include <boost/math/constants/constants.hpp>
 
-#include "adhroll/detail/any_model.hpp"
 #include "adhroll/detail/check.hpp"
 
 namespace adhroll::si {
@@ -52,7 +51,7 @@ std::string sphere_args(double rho, double E, double w, double p0) {
          ", work_of_adhesion = " + with_unit(w, "J/m^2") + ", cohesive_stress = " + with_unit(p0, "Pa") + ")";
 }
 
-detail::AnyAsperity bind_sphere(const AsperityTable* table, double rho, double E, double w, double p0, Source source) {
+AsperityModel bind_sphere(const AsperityTable* table, double rho, double E, double w, double p0, ModelSource source) {
   const char* where = "si::Sphere";
   require_positive_si(where, "radius", rho, "m");
   require_positive_si(where, "elastic_modulus", E, "Pa");
@@ -63,40 +62,27 @@ detail::AnyAsperity bind_sphere(const AsperityTable* table, double rho, double E
   // docs/model.md §2: gamma/(p0 rho) = h0/rho with h0 = w/p0, and p0/E*.
   const double gamma_bar = w / (p0 * rho), p0_bar = p0 / E;
   try {
-    if (source == Source::exact) return detail::AnyAsperity::bind(nullptr, gamma_bar, p0_bar, Fallback::none);
-    const Fallback fb = source == Source::automatic ? Fallback::exact : Fallback::none;
-    const char* hint = "the automatic or the exact source";
-    if (table) return detail::AnyAsperity::bind(table, gamma_bar, p0_bar, fb, hint);
-    const AsperityTable t = AsperityTable::embedded();
-    return detail::AnyAsperity::bind(&t, gamma_bar, p0_bar, fb, hint);
+    return table ? AsperityModel::bind(source, *table, gamma_bar, p0_bar)
+                 : AsperityModel::bind(source, gamma_bar, p0_bar);
   } catch (const Error& e) {
-    throw Error(e.kind(), args + ": " + e.what());
+    throw Error(e.kind(), args + ": " + with_hint(e, "use the table_or_exact or the exact source").what());
   }
 }
 
 }  // namespace
 
-const char* to_string(Source s) noexcept {
-  switch (s) {
-    case Source::automatic: return "automatic";
-    case Source::table: return "table";
-    case Source::exact: return "exact";
-  }
-  return "?";
-}
-
 // ---------------------------------------------------------------------------------------------------
 // Sphere
 
-Sphere::Sphere(double radius, double E, double w, double p0, Source source)
-    : model_(std::make_shared<const detail::AnyAsperity>(bind_sphere(nullptr, radius, E, w, p0, source))),
+Sphere::Sphere(double radius, double E, double w, double p0, ModelSource source)
+    : model_(std::make_shared<const AsperityModel>(bind_sphere(nullptr, radius, E, w, p0, source))),
       rho_(radius),
       Estar_(E),
       w_(w),
       p0_(p0) {}
 
-Sphere::Sphere(const AsperityTable& table, double radius, double E, double w, double p0, Source source)
-    : model_(std::make_shared<const detail::AnyAsperity>(bind_sphere(&table, radius, E, w, p0, source))),
+Sphere::Sphere(const AsperityTable& table, double radius, double E, double w, double p0, ModelSource source)
+    : model_(std::make_shared<const AsperityModel>(bind_sphere(&table, radius, E, w, p0, source))),
       rho_(radius),
       Estar_(E),
       w_(w),
@@ -111,7 +97,7 @@ double Sphere::jump_in_penetration() const noexcept { return model_->c_r() * rho
 double Sphere::jump_out_penetration() const noexcept { return model_->c_l() * rho_; }
 double Sphere::pull_off_force() const noexcept { return model_->pull_off() * force_scale(); }
 double Sphere::loss_per_cycle() const noexcept { return model_->dw() * Estar_ * rho_ * rho_ * rho_; }
-double Sphere::max_penetration() const noexcept { return largest_scaled(detail::AnyAsperity::max_c_over_rho, rho_); }
+double Sphere::max_penetration() const noexcept { return largest_scaled(AsperityModel::max_c_over_rho, rho_); }
 
 namespace {
 void check_penetration(double pen, double max_pen) {
@@ -160,54 +146,27 @@ SphereState Sphere::step(ContactHistory& h, double pen) const {
 // Cylinder
 
 namespace {
-std::shared_ptr<const detail::AnyCylinder> bind_cylinder(const Sphere& s, double R, long long N, double phase) {
+adhroll::Cylinder bind_cylinder(const Sphere& s, double R, long long N, double phase) {
   require_positive_si("si::Cylinder", "radius", R, "m");
   const std::string args = "si::Cylinder(radius = " + with_unit(R, "m") + ", N = " + std::to_string(N) +
                            (phase != 0.0 ? ", phase = " + format_double(phase) : std::string()) +
                            ", asperity radius = " + with_unit(s.radius(), "m") + ")";
   checked_scale(args, "E* R^3 (the moment scale, N m)", s.elastic_modulus() * R * R * R);
   try {
-    return std::make_shared<const detail::AnyCylinder>(s.model(), Geometry{s.radius() / R, N, phase});
+    validate(adhroll::Evaluation{Heights::single, 0.0, GaussianN1::shifted_by_c_r, phase, false});
+    return adhroll::Cylinder(s.model(), Geometry{s.radius() / R, N});
   } catch (const Error& e) {
     throw Error(e.kind(), args + ": " + e.what());
   }
 }
-void check_sigma(double sigma) {
-  if (!(std::isfinite(sigma) && sigma >= 0.0))
-    detail::fail(ErrorKind::bad_argument, "si::Cylinder: sigma = " + with_unit(sigma, "m") +
-                                              " is invalid: it must be finite and >= 0 (0: single-level heights)");
-}
-}  // namespace
 
-Cylinder::Cylinder(const Sphere& asperity, double radius, long long N) : Cylinder(asperity, radius, N, 0.0) {}
-
-Cylinder::Cylinder(const Sphere& asperity, double radius, long long N, double phase)
-    : sphere_(asperity),
-      cyl_(bind_cylinder(asperity, radius, N, phase)),
-      R_(radius),
-      Estar_(asperity.elastic_modulus()) {}
-
-long long Cylinder::asperities_per_ring() const noexcept { return cyl_->geometry().N; }
-double Cylinder::ring_length() const noexcept { return 2.0 * pi * R_ / static_cast<double>(asperities_per_ring()); }
-double Cylinder::max_penetration() const noexcept { return largest_scaled(cyl_->max_c_over_R(), R_); }
-double Cylinder::phase() const noexcept { return cyl_->geometry().phase; }
-
-namespace {
 void check_cylinder_penetration(double pen, double max_pen) {
   if (!std::isfinite(pen) || pen > max_pen)
     detail::fail(ErrorKind::bad_argument, "si::Cylinder: penetration = " + with_unit(pen, "m") +
                                               " is outside the supported range (-inf, " + with_unit(max_pen, "m") +
                                               "]");
 }
-}  // namespace
 
-CylinderState Cylinder::at_penetration(double pen, double sigma) const {
-  check_cylinder_penetration(pen, max_penetration());
-  check_sigma(sigma);
-  return state_at(pen / R_, sigma);
-}
-
-namespace {
 /// Runs f, an R-unit call at penetration pen with heights sigma, with its errors prefixed by the SI values.
 template <class F>
 auto in_si(double pen, double sigma, F&& f) {
@@ -220,18 +179,60 @@ auto in_si(double pen, double sigma, F&& f) {
 }
 }  // namespace
 
-ExpectedCylinderState Cylinder::expected_at_penetration(double pen, double sigma, bool phase_average) const {
+Cylinder::Cylinder(const Sphere& asperity, double radius, long long N, double phase)
+    : sphere_(asperity),
+      cyl_(bind_cylinder(asperity, radius, N, phase)),
+      R_(radius),
+      Estar_(asperity.elastic_modulus()),
+      phase_(phase) {}
+
+long long Cylinder::asperities_per_ring() const noexcept { return cyl_.geometry().N; }
+double Cylinder::ring_length() const noexcept { return 2.0 * pi * R_ / static_cast<double>(asperities_per_ring()); }
+double Cylinder::max_penetration() const noexcept { return largest_scaled(cyl_.max_c_over_R(), R_); }
+
+adhroll::Evaluation Cylinder::in_R_units(double pen, const Evaluation& e) const {
   check_cylinder_penetration(pen, max_penetration());
-  check_sigma(sigma);
-  const double c = pen / R_;
-  const MeanCylinderState s = in_si(pen, sigma, [&] { return cyl_->mean_state(c, {sigma / R_, phase_average}); });
-  return scaled<ExpectedCylinderState>(s, c, sigma);
+  if (!(std::isfinite(e.sigma) && e.sigma >= 0.0))
+    detail::fail(ErrorKind::bad_argument, "si::Cylinder: sigma = " + with_unit(e.sigma, "m") +
+                                              " is invalid: it must be finite and >= 0 (0: single-level heights)");
+  return adhroll::Evaluation{e.heights, e.sigma / R_, e.n1, phase_, e.phase_average};
 }
 
-std::vector<Warning> Cylinder::warnings(double pen, double sigma) const {
-  check_cylinder_penetration(pen, max_penetration());
-  check_sigma(sigma);
-  return in_si(pen, sigma, [&] { return cyl_->warnings(pen / R_, sigma / R_); });
+/// An R-unit state in SI units.
+CylinderState Cylinder::scaled(const adhroll::CylinderState& s) const {
+  const double l = ring_length(), R2 = R_ * R_;
+  CylinderState out;
+  out.penetration = s.c_over_R * R_;
+  out.load_per_ring = s.load_over_EstarR2 * Estar_ * R2;
+  out.load_per_length = out.load_per_ring / l;
+  out.moment_per_ring = s.moment_over_EstarR3 * Estar_ * R2 * R_;
+  out.moment_per_length = out.moment_per_ring / l;
+  out.N_r = s.N_r;
+  out.N_l = s.N_l;
+  out.real_area_per_ring = s.real_area_over_R2 * R2;
+  out.nominal_area_per_ring = s.nominal_area_over_R2 * R2;
+  return out;
+}
+
+CylinderState Cylinder::state(double pen, const Evaluation& e) const {
+  const adhroll::Evaluation r = in_R_units(pen, e);
+  return scaled(in_si(pen, e.sigma, [&] { return cyl_.state(pen / R_, r); }));
+}
+
+double Cylinder::load_per_length(double pen, const Evaluation& e) const {
+  const adhroll::Evaluation r = in_R_units(pen, e);
+  return in_si(pen, e.sigma, [&] { return cyl_.load_over_EstarR2(pen / R_, r); }) * Estar_ * R_ * R_ / ring_length();
+}
+
+double Cylinder::moment_per_length(double pen, const Evaluation& e) const {
+  const adhroll::Evaluation r = in_R_units(pen, e);
+  return in_si(pen, e.sigma, [&] { return cyl_.moment_over_EstarR3(pen / R_, r); }) * Estar_ * R_ * R_ * R_ /
+         ring_length();
+}
+
+std::vector<Warning> Cylinder::warnings(double pen, const Evaluation& e) const {
+  const adhroll::Evaluation r = in_R_units(pen, e);
+  return in_si(pen, e.sigma, [&] { return cyl_.warnings(pen / R_, r); });
 }
 
 PhaseRange Cylinder::phase_range(double W) const {
@@ -239,7 +240,7 @@ PhaseRange Cylinder::phase_range(double W) const {
     detail::fail(ErrorKind::bad_argument,
                  "si::Cylinder: load_per_length = " + with_unit(W, "N/m") + " is invalid: it must be finite");
   const double l = ring_length(), scale = Estar_ * R_ * R_;
-  const adhroll::PhaseRange r = cyl_->phase_range(W * l / scale);  // P/(E* R^2) per ring
+  const adhroll::PhaseRange r = cyl_.phase_range(W * l / scale);  // P/(E* R^2) per ring
   PhaseRange out;
   out.load_per_length = W;
   out.reached = r.reached;
@@ -251,41 +252,15 @@ PhaseRange Cylinder::phase_range(double W) const {
   return out;
 }
 
-CylinderState Cylinder::state_at(double c, double sigma) const {
-  return scaled<CylinderState>(cyl_->state(c), c, sigma);
-}
-
-/// An R-unit state (CylinderState or MeanCylinderState) at c/R in SI units, with the moment for heights sigma [m].
-template <class Out, class In>
-Out Cylinder::scaled(const In& s, double c, double sigma) const {
-  const double l = ring_length(), R2 = R_ * R_;
-  Out out;
-  out.penetration = c * R_;
-  out.load_per_ring = s.load_over_EstarR2 * Estar_ * R2;
-  out.load_per_length = out.load_per_ring / l;
-  out.moment_per_ring = cyl_->moment_over_EstarR3(c, sigma / R_) * Estar_ * R2 * R_;
-  out.moment_per_length = out.moment_per_ring / l;
-  out.N_r = s.N_r;
-  out.N_l = s.N_l;
-  out.real_area_per_ring = s.real_area_over_R2 * R2;
-  out.nominal_area_per_ring = s.nominal_area_over_R2 * R2;
-  return out;
-}
-
-double Cylinder::load_per_length(double pen) const { return at_penetration(pen).load_per_length; }
-double Cylinder::moment_per_length(double pen, double sigma) const {
-  return at_penetration(pen, sigma).moment_per_length;
-}
-
-CylinderState Cylinder::at_load(double W, double sigma) const {
+CylinderState Cylinder::at_load(double W, const Evaluation& e) const {
   if (!(std::isfinite(W) && W > 0.0))
     detail::fail(ErrorKind::bad_argument, "si::Cylinder: load_per_length = " + with_unit(W, "N/m") +
                                               " is invalid: it must be finite and > 0 (a cylinder lowered under a "
                                               "zero or tensile load never reaches contact)");
-  check_sigma(sigma);
+  const adhroll::Evaluation r = in_R_units(0.0, e);
   const double l = ring_length(), scale = Estar_ * R_ * R_;
   const double P = W * l / scale;  // P/(E* R^2) per ring
-  const LoadSolutions sol = cyl_->solve_load(P);
+  const LoadSolutions sol = cyl_.solve_load(P, r);
   const std::string load = "load_per_length = " + with_unit(W, "N/m") + " (P/(E* R^2) = " + format_double(P) + ")";
   const auto jumps = [&] {
     std::string s;
@@ -308,13 +283,13 @@ CylinderState Cylinder::at_load(double W, double sigma) const {
                      " is first met where P(c) jumps over it, so no equilibrium is reached when "
                      "the cylinder is lowered under it (" +
                      jumps() + "; the smallest equilibrium above is c = " + with_unit(c * R_, "m") + ")");
-  return state_at(c, sigma);
+  return scaled(cyl_.state(c, r));
 }
 
-double Cylinder::rolling_resistance(double W, double sigma) const {
-  const CylinderState s = at_load(W, sigma);
+double Cylinder::rolling_resistance(double W, const Evaluation& e) const {
+  const CylinderState s = at_load(W, e);
   return s.moment_per_ring /
-         (s.load_per_ring * R_);  // mu_r = M/(P R): the moment of docs/model.md §7 per unit load and radius
+         (s.load_per_ring * R_);  // mu_r = M/(P R): docs/model.md §7's moment per unit load and radius
 }
 
 }  // namespace adhroll::si

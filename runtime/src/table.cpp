@@ -271,38 +271,40 @@ AsperityTable AsperityTable::from_image(const void* data, std::size_t size, cons
 const TableInfo& AsperityTable::info() const noexcept { return data_->info; }
 const TableDomain& AsperityTable::domain() const noexcept { return data_->domain; }
 
-TableAsperity AsperityTable::asperity(double g, double p, Fallback fallback) const {
+const char* to_string(ModelSource s) noexcept {
+  switch (s) {
+    case ModelSource::table: return "table";
+    case ModelSource::exact: return "exact";
+    case ModelSource::table_or_exact: return "table_or_exact";
+  }
+  return "?";
+}
+
+TableAsperity AsperityTable::asperity(double g, double p, ModelSource source) const {
   const Material m(g, p);
   const TableDomain& d = data_->domain;
   const bool inside = g >= d.gamma_bar_min && g <= d.gamma_bar_max && p >= d.p0_bar_min && p <= d.p0_bar_max;
-  if (!inside && fallback != Fallback::exact)
+  if (!inside && source == ModelSource::table)
     detail::fail(ErrorKind::out_of_domain,
                  "gamma/(p0 rho) = " + detail::format_double(g) + ", p0/E* = " + detail::format_double(p) +
                      " is outside the table's domain gamma/(p0 rho) in [" + detail::format_double(d.gamma_bar_min) +
                      ", " + detail::format_double(d.gamma_bar_max) + "], p0/E* in [" +
-                     detail::format_double(d.p0_bar_min) + ", " + detail::format_double(d.p0_bar_max) +
-                     "] (pass Fallback::exact to use the exact model)");
+                     detail::format_double(d.p0_bar_min) + ", " + detail::format_double(d.p0_bar_max) + "]");
   TableAsperity a(m);  // the exact scalars: fold, landing, loss, pull-off
-  if (inside) a.bind(data_->family, data_->cell_map);
+  if (inside && source != ModelSource::exact) a.bind(data_->family, data_->cell_map);
   return a;
 }
 
-AsperityState AsperityTable::approach(double g, double p, double c, Fallback fallback) const {
-  return unbound(g, p, c, fallback, true);
-}
-AsperityState AsperityTable::withdrawal(double g, double p, double c, Fallback fallback) const {
-  return unbound(g, p, c, fallback, false);
-}
-
-AsperityState AsperityTable::unbound(double g, double p, double c, Fallback fallback, bool approach) const {
+AsperityState AsperityTable::state(Branch b, double g, double p, double c, ModelSource source) const {
+  const bool approach = b == Branch::approach;
   const TableDomain& d = data_->domain;
   const bool inside = g >= d.gamma_bar_min && g <= d.gamma_bar_max && p >= d.p0_bar_min && p <= d.p0_bar_max;
   // One named result, returned from every path: unbound_state writes the caller's object itself (a copy of a
   // just-written state would wait for its stores, on the query's critical path).
   AsperityState out;
-  if (!inside || !(c <= TableAsperity::max_c_over_rho && c >= -DBL_MAX)) {
-    // Every error (and the exact fallback) through the bound path's checks and messages.
-    const TableAsperity a = asperity(g, p, fallback);
+  if (!inside || source == ModelSource::exact || !(c <= TableAsperity::max_c_over_rho && c >= -DBL_MAX)) {
+    // Every error (and the exact model) through the bound path's checks and messages.
+    const TableAsperity a = asperity(g, p, source);
     out = approach ? a.approach(c) : a.withdrawal(c);
   } else if (!detail::unbound_state(data_->family, g, p, c, approach, out)) {
     const ExactAsperity e{Material(g, p)};  // beyond a table that stops short of max_c_over_rho

@@ -2,16 +2,18 @@
 #pragma once
 #include <Eigen/Core>
 
+#include <string>
+
 #include "adhroll/asperity.hpp"
-#include "adhroll/detail/check.hpp"
+#include "adhroll/error.hpp"
 
 namespace adhroll {
 
 namespace detail {
 inline void check_batch_sizes(Eigen::Index c, Eigen::Index q, Eigen::Index a) {
   if (q != c || a != c)
-    fail(ErrorKind::bad_argument, "batch call: c, q and a must have the same size (" + std::to_string(c) + ", " +
-                                      std::to_string(q) + ", " + std::to_string(a) + ")");
+    throw Error(ErrorKind::bad_argument, "batch call: c, q and a must have the same size (" + std::to_string(c) + ", " +
+                                             std::to_string(q) + ", " + std::to_string(a) + ")");
 }
 }  // namespace detail
 

@@ -10,8 +10,7 @@ enum class ErrorKind {
   bad_argument,   ///< a parameter or query is not finite, or outside its valid range
   out_of_domain,  ///< a query lies outside the table's domain (and no exact fallback was asked for)
   bad_table,      ///< a table file is missing, unreadable, corrupt or of another format
-  internal,       ///< a numerical check failed (e.g. a curve with more than one fold)
-  io              ///< the tools only: a file other than a table (output, spec) or a program (gnuplot) failed
+  internal        ///< a numerical check failed (e.g. a curve with more than one fold)
 };
 
 /// Raised for every precondition failure. The message names the offending value and the valid range.

@@ -15,11 +15,13 @@
 //   c = (c/R) R,  load per ring P = (P/(E* R^2)) E* R^2,  moment per ring M = (M/(E* R^3)) E* R^3,
 //   area per ring S = (S/R^2) R^2.
 //
-// The model's source (Source): by default the embedded table, with the exact model outside the table's
-// domain (microseconds instead of nanoseconds per state there); Source::table refuses materials outside the
-// table, Source::exact always solves the exact model. Every object is immutable and thread-safe; every
-// input is validated and an adhroll::Error names the SI value and, for the model's parameters, the
-// derived dimensionless one.
+// The model's source (adhroll::ModelSource): by default the embedded table, with the exact model outside the
+// table's domain (ModelSource::table_or_exact: microseconds instead of nanoseconds per state there);
+// ModelSource::table refuses materials outside the table, ModelSource::exact always solves the exact model.
+// How a cylinder's state is evaluated is si::Evaluation, adhroll::Evaluation with the heights' r.m.s. in
+// metres; the cylinder's lattice phase is its own, given at construction. Every object is immutable and
+// thread-safe; every input is validated and an adhroll::Error names the SI value and, for the model's
+// parameters, the derived dimensionless one.
 #pragma once
 #include <cstddef>
 #include <memory>
@@ -27,24 +29,11 @@
 
 #include "adhroll/contact.hpp"
 #include "adhroll/cylinder.hpp"
+#include "adhroll/evaluation.hpp"
+#include "adhroll/model.hpp"
 #include "adhroll/table.hpp"
 
-namespace adhroll {
-namespace detail {
-class AnyAsperity;
-class AnyCylinder;
-}  // namespace detail
-
-namespace si {
-
-/// Where a Sphere's states come from.
-enum class Source {
-  automatic,  ///< the table; the exact model outside its domain (default)
-  table,      ///< the table only: adhroll::Error(out_of_domain) outside its domain
-  exact       ///< the exact model (root solves, about a microsecond per state)
-};
-
-const char* to_string(Source s) noexcept;
+namespace adhroll::si {
 
 /// One state of a Sphere, SI units.
 struct SphereState {
@@ -57,12 +46,12 @@ class Sphere {
  public:
   /// Binds the asperity on the embedded default table (or the exact model, per `source`).
   /// Throws adhroll::Error naming the value unless every argument is finite and > 0, and if the derived
-  /// gamma/(p0 rho), p0/E* are refused by the model (or, with Source::table, lie outside the table).
+  /// gamma/(p0 rho), p0/E* are refused by the model (or, with ModelSource::table, lie outside the table).
   Sphere(double radius, double elastic_modulus, double work_of_adhesion, double cohesive_stress,
-         Source source = Source::automatic);
-  /// The same on a given table (ignored with Source::exact).
+         ModelSource source = ModelSource::table_or_exact);
+  /// The same on a given table (ignored with ModelSource::exact).
   Sphere(const AsperityTable& table, double radius, double elastic_modulus, double work_of_adhesion,
-         double cohesive_stress, Source source = Source::automatic);
+         double cohesive_stress, ModelSource source = ModelSource::table_or_exact);
 
   double radius() const noexcept { return rho_; }             ///< m
   double elastic_modulus() const noexcept { return Estar_; }  ///< E*, Pa
@@ -71,7 +60,7 @@ class Sphere {
   double gamma_over_p0rho() const noexcept;                   ///< w/(p0 rho)
   double p0_over_Estar() const noexcept;                      ///< p0/E*
   double lambda() const noexcept;                             ///< Maugis' parameter
-  /// True when the states come from root solves (Source::exact, or outside the table with automatic).
+  /// True when the states come from root solves (ModelSource::exact, or outside the table with table_or_exact).
   bool evaluates_exactly() const noexcept;
 
   double jump_in_penetration() const noexcept;   ///< c^r, m (< 0: the gap closes before contact)
@@ -93,37 +82,37 @@ class Sphere {
   double max_penetration() const noexcept;  ///< m (10 rho)
 
   /// The bound model in rho units.
-  const detail::AnyAsperity& model() const noexcept { return *model_; }
+  const AsperityModel& model() const noexcept { return *model_; }
 
  private:
   double force_scale() const noexcept { return Estar_ * rho_ * rho_; }  ///< E* rho^2, N: one rounding order
-  std::shared_ptr<const detail::AnyAsperity> model_;
+  std::shared_ptr<const AsperityModel> model_;
   double rho_, Estar_, w_, p0_;
 };
 
 /// A rough cylinder's state at one penetration, SI units ("ring": one row of N asperities, length 2 pi R/N).
+/// The counts are whole numbers for single-level heights at one phase, expectations or averages otherwise.
 struct CylinderState {
-  double penetration = 0;            ///< c of the central asperity, m
+  double penetration = 0;            ///< c of the central asperity (the heights' mean level), m
   double load_per_ring = 0;          ///< P, N
   double load_per_length = 0;        ///< P/l, N/m
   double moment_per_ring = 0;        ///< M, N m
   double moment_per_length = 0;      ///< M/l, N m/m
-  long long N_r = 0, N_l = 0;        ///< interacting neighbours, approaching and leaving
+  double N_r = 0, N_l = 0;           ///< interacting neighbours, approaching and leaving
   double real_area_per_ring = 0;     ///< S_r, m^2
   double nominal_area_per_ring = 0;  ///< S_n, m^2
 };
 
-/// A rough cylinder's state as expectations over Gaussian asperity heights, or averages over the lattice phase
-/// (docs/model.md §8), SI units: CylinderState with real counts.
-struct ExpectedCylinderState {
-  double penetration = 0;            ///< c of the central asperity (the heights' mean level), m
-  double load_per_ring = 0;          ///< expected P, N
-  double load_per_length = 0;        ///< P/l, N/m
-  double moment_per_ring = 0;        ///< M, N m
-  double moment_per_length = 0;      ///< M/l, N m/m
-  double N_r = 0, N_l = 0;           ///< expected interacting neighbours, approaching and leaving
-  double real_area_per_ring = 0;     ///< S_r, m^2
-  double nominal_area_per_ring = 0;  ///< S_n, m^2
+/// Deprecated name of CylinderState, kept for one version.
+using ExpectedCylinderState [[deprecated("use adhroll::si::CylinderState")]] = CylinderState;
+
+/// How a cylinder's state is evaluated (adhroll::Evaluation, docs/model.md §7-§8), with the heights' r.m.s. in
+/// metres. The lattice phase is the cylinder's own.
+struct Evaluation {
+  Heights heights = Heights::single;
+  double sigma = 0;  ///< r.m.s. of the asperity heights, m (>= 0; with Heights::single only the moment uses it)
+  GaussianN1 n1 = GaussianN1::shifted_by_c_r;
+  bool phase_average = false;  ///< average over the lattice phase (a cylinder at phase 0 only)
 };
 
 /// How much a cylinder rolling steadily under a load bobs (docs/model.md §8): the lowest and the highest
@@ -137,62 +126,52 @@ struct PhaseRange {
 
 class Cylinder {
  public:
-  /// N copies of `asperity` around each cross-section of a cylinder of radius R [m]. Throws adhroll::Error
-  /// naming the value unless R is finite and > asperity.radius() (rho/R in (0, 1)) and 1 <= N <= 1e7.
-  Cylinder(const Sphere& asperity, double radius, long long N);
-  /// The same with the asperity lattice at phase 0 <= phase < 1: the asperities sit at angles (i + phase) 2 pi/N
-  /// from the bottom (0: one asperity at the bottom, as the paper and the constructor above have it).
-  Cylinder(const Sphere& asperity, double radius, long long N, double phase);
+  /// N copies of `asperity` around each cross-section of a cylinder of radius R [m], with the lattice at
+  /// phase 0 <= phase < 1: the asperities sit at angles (i + phase) 2 pi/N from the bottom (0: one asperity
+  /// at the bottom, as the paper has it). Throws adhroll::Error naming the value unless R is finite and
+  /// > asperity.radius() (rho/R in (0, 1)), 1 <= N <= 1e7 and the phase is in [0, 1).
+  Cylinder(const Sphere& asperity, double radius, long long N, double phase = 0.0);
 
   const Sphere& asperity() const noexcept { return sphere_; }
-  double radius() const noexcept { return R_; }    ///< R, m
-  long long asperities_per_ring() const noexcept;  ///< N
-  double ring_length() const noexcept;             ///< l = 2 pi R/N, m
-  double max_penetration() const noexcept;         ///< largest supported c, m
-  double phase() const noexcept;                   ///< the lattice phase, [0, 1)
+  double radius() const noexcept { return R_; }     ///< R, m
+  long long asperities_per_ring() const noexcept;   ///< N
+  double ring_length() const noexcept;              ///< l = 2 pi R/N, m
+  double max_penetration() const noexcept;          ///< largest supported c, m
+  double phase() const noexcept { return phase_; }  ///< the lattice phase, [0, 1)
 
-  /// Load, counts, areas and moment at penetration c [m]. sigma [m] is the r.m.s. of Gaussian asperity
-  /// heights for the moment (GM2007 (4.4)); 0 means single-level heights. Throws adhroll::Error naming
-  /// the value for a penetration outside (-inf, max_penetration()] or sigma not finite and >= 0.
-  CylinderState at_penetration(double penetration, double sigma = 0.0) const;
-  double load_per_length(double penetration) const;                        ///< N/m
-  double moment_per_length(double penetration, double sigma = 0.0) const;  ///< N m/m
+  /// Load, counts, areas and moment at penetration c [m]. Throws adhroll::Error naming the value for a
+  /// penetration outside (-inf, max_penetration()] or a bad evaluation (sigma not finite and >= 0, Gaussian
+  /// heights without sigma > 0, c + 8 sigma beyond max_penetration(), the phase average at a phase other
+  /// than 0).
+  CylinderState state(double penetration, const Evaluation& e = {}) const;
+  double load_per_length(double penetration, const Evaluation& e = {}) const;    ///< N/m
+  double moment_per_length(double penetration, const Evaluation& e = {}) const;  ///< N m/m
 
-  /// The state under a load per unit length [N/m] (> 0): the smallest penetration with P(c) = load, i.e.
-  /// the first equilibrium reached when the cylinder is lowered onto the surface under that load. Throws
-  /// adhroll::Error (bad_argument) naming the load and the jumps of P around it when the load is never
-  /// reached, or when P(c) first jumps over it (no equilibrium there: the cylinder would sit at the jump).
-  CylinderState at_load(double load_per_length, double sigma = 0.0) const;
+  /// The state under a load per unit length [N/m] (> 0): the smallest penetration where the load (as `e`
+  /// evaluates it) equals it, i.e. the first equilibrium reached when the cylinder is lowered onto the
+  /// surface under that load. Throws adhroll::Error (bad_argument) naming the load and the jumps of P around
+  /// it when the load is never reached, or when P(c) first jumps over it (no equilibrium there).
+  CylinderState at_load(double load_per_length, const Evaluation& e = {}) const;
   /// Rolling-resistance coefficient mu_r = M/(P R) at that state (M of docs/model.md §7), dimensionless.
-  double rolling_resistance(double load_per_length, double sigma = 0.0) const;
+  double rolling_resistance(double load_per_length, const Evaluation& e = {}) const;
 
-  /// Load, counts and areas at penetration c [m] as expectations over independent Gaussian asperity heights of
-  /// r.m.s. sigma [m] (sigma > 0; c + 8 sigma must not exceed max_penetration()), or single-level for sigma = 0;
-  /// with phase_average, averaged over the lattice phase (refused on a cylinder at a phase other than 0). The
-  /// moment is at_penetration(c, sigma)'s; with sigma = 0 and no average every value is at_penetration()'s.
-  /// Throws adhroll::Error naming the value.
-  ExpectedCylinderState expected_at_penetration(double penetration, double sigma, bool phase_average = false) const;
-
-  /// The model assumptions the state at penetration c [m] stretches (adhroll/cylinder.hpp's Warning, with
-  /// dimensionless values and limits: a/R against l/(2R), a/rho against 0.2, |c^l|/R against 0.01); empty when
-  /// nothing is stretched. sigma = 0: the single-level spots; sigma > 0 [m]: the r.m.s. spot over Gaussian
-  /// heights, as expected_at_penetration() has them. Throws adhroll::Error naming the value.
-  std::vector<Warning> warnings(double penetration, double sigma = 0.0) const;
-  /// The range of the single-level penetrations that carry a load per length [N/m] (finite) over every lattice
-  /// phase (as adhroll::BasicCylinder::phase_range: about 185 load solves).
+  /// The model assumptions the state at penetration c [m] stretches (adhroll::Warning, with dimensionless
+  /// values and limits: a/R against l/(2R), a/rho against 0.2, |c^l|/R against 0.01); empty when nothing is
+  /// stretched. With Gaussian heights the spot is the r.m.s. one. Throws adhroll::Error naming the value.
+  std::vector<Warning> warnings(double penetration, const Evaluation& e = {}) const;
+  /// The range of the single-level penetrations that carry a load per length [N/m] (finite) over every
+  /// lattice phase (adhroll::Cylinder::phase_range).
   PhaseRange phase_range(double load_per_length) const;
 
   /// The bound model in R units.
-  const detail::AnyCylinder& model() const noexcept { return *cyl_; }
+  const adhroll::Cylinder& model() const noexcept { return cyl_; }
 
  private:
-  CylinderState state_at(double c_over_R, double sigma) const;
-  template <class Out, class In>
-  Out scaled(const In& r_units, double c_over_R, double sigma) const;
+  adhroll::Evaluation in_R_units(double penetration, const Evaluation& e) const;
+  CylinderState scaled(const adhroll::CylinderState& s) const;
   Sphere sphere_;
-  std::shared_ptr<const detail::AnyCylinder> cyl_;
-  double R_, Estar_;
+  adhroll::Cylinder cyl_;
+  double R_, Estar_, phase_;
 };
 
-}  // namespace si
-}  // namespace adhroll
+}  // namespace adhroll::si

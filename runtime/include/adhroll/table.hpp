@@ -35,11 +35,16 @@ struct TableInfo {
   std::size_t bytes = 0;              ///< memory held by the tables
 };
 
-/// What to do when a material lies outside the table's domain.
-enum class Fallback {
-  none,  ///< raise adhroll::Error(out_of_domain) naming the domain (default)
-  exact  ///< bind the exact model instead (microseconds per state instead of nanoseconds)
+/// Where a bound model's states come from (a material is bound once, by AsperityModel::bind or
+/// AsperityTable::asperity).
+enum class ModelSource {
+  table,          ///< the table: adhroll::Error(out_of_domain) for a material outside its domain
+  exact,          ///< the exact model (root solves: about a microsecond per state)
+  table_or_exact  ///< the table, and the exact model for a material outside the table's domain
 };
+
+/// "table", "exact" or "table_or_exact".
+const char* to_string(ModelSource s) noexcept;
 
 class AsperityTable {
  public:
@@ -53,23 +58,31 @@ class AsperityTable {
   const TableInfo& info() const noexcept;
   const TableDomain& domain() const noexcept;
 
-  /// Binds a material: lambda, the scales, the exact scalars and the material's own 1-D curve.
-  /// Throws adhroll::Error for bad parameters, or out_of_domain unless fallback == Fallback::exact.
-  TableAsperity asperity(double gamma_over_p0rho, double p0_over_Estar, Fallback fallback = Fallback::none) const;
+  /// Binds a material: lambda, the scales, the exact scalars and the material's own 1-D curve. Throws
+  /// adhroll::Error for bad parameters, and out_of_domain for a material outside the domain with
+  /// ModelSource::table. With table_or_exact such a material evaluates the exact model instead, and with
+  /// exact every material does (TableAsperity::uses_exact_fallback()).
+  TableAsperity asperity(double gamma_over_p0rho, double p0_over_Estar, ModelSource source = ModelSource::table) const;
 
-  /// The approach (q^r) or withdrawal (q^l) state of a material at c/rho without binding it, for codes where
-  /// every contact has its own material and so its own lambda (polydisperse DEM): the same table and the
-  /// same accuracy as asperity(g, p).approach(c), at about 85 ns instead of a bind (~15 us) plus a lookup.
-  /// b is not tabulated (b_over_rho = 0). Throws adhroll::Error like asperity() for the material (or solves
-  /// the exact model with Fallback::exact) and like TableAsperity::approach() for c. Const and thread-safe.
+  /// The state of a material at c/rho on one branch without binding it, for codes where every contact has
+  /// its own material and so its own lambda (polydisperse DEM): the same table and the same accuracy as
+  /// asperity(g, p).state(b, c), for the cost of a few lookups instead of a bind plus one
+  /// (bench/results/REPORT.md has both). b is not tabulated (b_over_rho = 0). Throws adhroll::Error like
+  /// asperity() for the material (solving the exact model where the source says so) and like
+  /// TableAsperity::state() for c. Const and thread-safe.
+  AsperityState state(Branch b, double gamma_over_p0rho, double p0_over_Estar, double c_over_rho,
+                      ModelSource source = ModelSource::table) const;
   AsperityState approach(double gamma_over_p0rho, double p0_over_Estar, double c_over_rho,
-                         Fallback fallback = Fallback::none) const;
+                         ModelSource source = ModelSource::table) const {
+    return state(Branch::approach, gamma_over_p0rho, p0_over_Estar, c_over_rho, source);
+  }
   AsperityState withdrawal(double gamma_over_p0rho, double p0_over_Estar, double c_over_rho,
-                           Fallback fallback = Fallback::none) const;
+                           ModelSource source = ModelSource::table) const {
+    return state(Branch::withdrawal, gamma_over_p0rho, p0_over_Estar, c_over_rho, source);
+  }
 
  private:
   explicit AsperityTable(std::shared_ptr<const detail::TableData> d) : data_(std::move(d)) {}
-  AsperityState unbound(double g, double p, double c, Fallback fallback, bool approach) const;
   std::shared_ptr<const detail::TableData> data_;
 };
 

@@ -1,4 +1,5 @@
 #include "adhroll_tools/gnuplot.hpp"
+#include "adhroll_tools/io_error.hpp"
 
 #include <cstdio>
 #include <filesystem>
@@ -52,9 +53,8 @@ std::string run_gnuplot(const GnuplotVars& vars, const std::string& script, cons
   ProcessResult r;
   try {
     r = run_process(argv, opt);
-  } catch (const Error&) {
-    throw Error(ErrorKind::io,
-                "gnuplot is not on PATH (Debian: apt-get install gnuplot-nox; see scripts/install-deps.sh)");
+  } catch (const IoError&) {
+    throw IoError("gnuplot is not on PATH (Debian: apt-get install gnuplot-nox; see scripts/install-deps.sh)");
   }
   const std::string where = script + " (" + command_line(argv) + ")";
   if (r.exit_code != 0)

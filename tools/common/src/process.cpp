@@ -1,4 +1,5 @@
 #include "adhroll_tools/process.hpp"
+#include "adhroll_tools/io_error.hpp"
 
 #include <fcntl.h>
 #include <poll.h>
@@ -24,7 +25,7 @@ namespace {
 struct Pipe {
   int fd[2] = {-1, -1};
   Pipe() {
-    if (::pipe2(fd, O_CLOEXEC) != 0) throw Error(ErrorKind::io, std::string("pipe: ") + std::strerror(errno));
+    if (::pipe2(fd, O_CLOEXEC) != 0) throw IoError(std::string("pipe: ") + std::strerror(errno));
   }
   ~Pipe() { close(0), close(1); }
   Pipe(const Pipe&) = delete;
@@ -75,7 +76,7 @@ pid_t spawn(const std::vector<std::string>& argv, int in_fd, int out_fd, int err
   pid_t pid = 0;
   const int rc = ::posix_spawnp(&pid, args[0], &fa, nullptr, args.data(), environ);
   posix_spawn_file_actions_destroy(&fa);
-  if (rc != 0) throw Error(ErrorKind::io, "cannot run " + command_line(argv) + ": " + std::strerror(rc));
+  if (rc != 0) throw IoError("cannot run " + command_line(argv) + ": " + std::strerror(rc));
   return pid;
 }
 
@@ -96,7 +97,7 @@ bool drain(int fd, std::string& text) {
 }  // namespace
 
 ProcessResult run_process(const std::vector<std::string>& argv, const RunOptions& opt) {
-  if (argv.empty() || argv[0].empty()) throw Error(ErrorKind::io, "run_process: no program given");
+  if (argv.empty() || argv[0].empty()) throw IoError("run_process: no program given");
   Pipe out, err, in;
   SigpipeGuard guard;
   const pid_t pid = spawn(argv, opt.input.empty() ? -1 : in.fd[0], out.fd[1], err.fd[1]);
@@ -128,7 +129,7 @@ ProcessResult run_process(const std::vector<std::string>& argv, const RunOptions
       wait_ms = static_cast<int>(left * 1000) + 1;
     }
     if (::poll(fds, static_cast<nfds_t>(n), wait_ms) < 0 && errno != EINTR)
-      throw Error(ErrorKind::io, std::string("poll: ") + std::strerror(errno));
+      throw IoError(std::string("poll: ") + std::strerror(errno));
     for (int k = 0; k < n; ++k) {
       if (fds[k].revents == 0) continue;
       if (fds[k].fd == in.fd[1]) {
@@ -148,7 +149,7 @@ ProcessResult run_process(const std::vector<std::string>& argv, const RunOptions
   int status = 0;
   struct rusage ru {};
   while (::wait4(pid, &status, 0, &ru) < 0)
-    if (errno != EINTR) throw Error(ErrorKind::io, std::string("waitpid: ") + std::strerror(errno));
+    if (errno != EINTR) throw IoError(std::string("waitpid: ") + std::strerror(errno));
   r.max_rss_kb = ru.ru_maxrss;
   if (WIFEXITED(status)) r.exit_code = WEXITSTATUS(status);
   if (WIFSIGNALED(status)) r.signal = WTERMSIG(status);

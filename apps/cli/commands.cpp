@@ -4,8 +4,8 @@
 #include <nlohmann/json.hpp>
 
 #include "adhroll/cylinder.hpp"
-#include "adhroll/detail/any_model.hpp"
-#include "adhroll/exact.hpp"
+#include "adhroll/evaluation.hpp"
+#include "adhroll/model.hpp"
 #include "adhroll/table.hpp"
 #include "adhroll/version.hpp"
 #include "options.hpp"
@@ -41,31 +41,24 @@ AsperityTable table_of(const Args& a) {
   return a.has("table") ? AsperityTable::open(a.get("table")) : AsperityTable::embedded();
 }
 
-/// --source: "table" (default) or "exact".
-bool use_exact(const Args& a) {
+/// --source table|exact (default table) and --table FILE, bound into the one model value.
+AsperityModel model_of(const Args& a) {
   const std::string source = a.has("source") ? a.get("source") : "table";
   if (source != "exact" && source != "table")
     usage_error(a.command(), "--source = '" + source + "' is invalid: use table or exact");
   if (source == "exact" && a.has("table")) usage_error(a.command(), "--table is meaningless with --source exact");
-  return source == "exact";
-}
-
-/// Runs body(model) on the exact model or on the table's, as --source says.
-template <class Body>
-std::string with_model(const Args& a, const Body& body) {
-  const bool exact = use_exact(a);
   const double g = a.number("gamma"), p0 = a.number("p0");
-  if (exact) return body(ExactAsperity(Material(g, p0)));
-  // Outside the table's domain the message says how to ask for the exact model on this command line.
-  const AsperityTable t = table_of(a);
-  return body(
-      std::get<TableAsperity>(detail::AnyAsperity::bind(&t, g, p0, Fallback::none, "--source exact").variant()));
+  if (source == "exact") return AsperityModel::bind(ModelSource::exact, g, p0);
+  try {
+    return AsperityModel::bind(ModelSource::table, table_of(a), g, p0);
+  } catch (const Error& e) {
+    throw with_hint(e, "pass --source exact to use the exact model");
+  }
 }
 
 // ---- asperity: rho units (c/rho, q/(E* rho^2), a/rho, dw/(E* rho^3)) ---------------------------------
 
-template <class Model>
-std::string asperity_json(const Model& e, const std::vector<double>& cs) {
+std::string asperity_json(const AsperityModel& e, const std::vector<double>& cs) {
   Json points = Json::array();
   for (double c : cs) {
     const AsperityState r = e.approach(c), l = e.withdrawal(c);
@@ -101,46 +94,31 @@ Command asperity_command() {
               true);
     add_source_flags(s);
   };
-  c.run = [](const Args& a) {
-    return with_model(a, [&](const auto& model) { return asperity_json(model, a.numbers("c")); });
-  };
+  c.run = [](const Args& a) { return asperity_json(model_of(a), a.numbers("c")); };
   return c;
 }
 
 // ---- cylinder: R units (c/R, P/(E* R^2), S/R^2, M/(E* R^3)) -------------------------------------------
 
-/// How the cylinder command evaluates a state: --heights single|gaussian, --phase-average (docs/model.md §8).
-struct CylinderMode {
-  bool gaussian = false;  ///< P, S_r, N_r, N_l as expectations over Gaussian heights
-  bool average = false;   ///< ... averaged over the lattice phase
-  bool sigma = false;     ///< --sigma-over-R given: the moment uses Gaussian heights
-  GaussianHeights heights;
-};
-
-CylinderMode cylinder_mode(const Args& a) {
-  CylinderMode m;
+/// --heights single|gaussian, --sigma-over-R, --paper-gaussian, --phase and --phase-average as the core's
+/// Evaluation (its rules are the core's: adhroll::validate(Evaluation)).
+Evaluation evaluation_of(const Args& a) {
+  Evaluation e;
   const std::string heights = a.has("heights") ? a.get("heights") : "single";
   if (heights != "single" && heights != "gaussian")
     usage_error(a.command(), "--heights = '" + heights + "' is invalid: use single or gaussian");
-  m.gaussian = heights == "gaussian";
-  m.average = a.on("phase-average");
-  m.sigma = a.has("sigma-over-R");
-  if (m.gaussian && !m.sigma)
-    usage_error(a.command(), "--heights gaussian needs --sigma-over-R S (the heights' r.m.s. over R, > 0)");
-  if (a.on("paper-gaussian") && !m.sigma) usage_error(a.command(), "--paper-gaussian needs --sigma-over-R");
-  if (m.average && a.has("phase"))
-    usage_error(a.command(), "--phase " + a.get("phase") +
-                                 " cannot be combined with --phase-average, which averages over every phase in [0, 1): "
-                                 "pass one of them");
-  if (a.on("profile") && (m.gaussian || m.average))
-    usage_error(a.command(),
-                "--profile lists single-level asperities at one phase: it is meaningless with "
-                "--heights gaussian or --phase-average");
-  if (m.sigma) {
-    m.heights.sigma_over_R = a.number("sigma-over-R");
-    m.heights.n1 = a.on("paper-gaussian") ? GaussianN1::paper : GaussianN1::shifted_by_c_r;
+  e.heights = heights == "gaussian" ? Heights::gaussian : Heights::single;
+  if (a.has("sigma-over-R")) {
+    e.sigma_over_R = a.number("sigma-over-R");
+    if (!(e.sigma_over_R > 0.0))
+      usage_error(a.command(), "--sigma-over-R = " + a.get("sigma-over-R") +
+                                   " is invalid: it must be > 0 (leave it out for single-level heights)");
   }
-  return m;
+  if (a.on("paper-gaussian")) e.n1 = GaussianN1::paper;
+  if (a.has("phase")) e.phase = a.number("phase");
+  e.phase_average = a.on("phase-average");
+  validate(e);
+  return e;
 }
 
 Json messages(const std::vector<Warning>& w) {
@@ -149,30 +127,21 @@ Json messages(const std::vector<Warning>& w) {
   return list;
 }
 
-template <class Model>
-std::vector<Warning> cylinder_warnings(const BasicCylinder<Model>& cyl, double c, const CylinderMode& m) {
-  return m.gaussian ? cyl.warnings(c, m.heights) : cyl.warnings(c);
-}
+/// A count as the contract prints it: a whole number at one level and one phase, else a real number.
+Json count(double n, const Evaluation& e) { return e.single_level() ? Json(static_cast<long long>(n)) : Json(n); }
 
-template <class Model>
-Json cylinder_state(const BasicCylinder<Model>& cyl, double c, const Args& a, const CylinderMode& m) {
-  const double M = m.sigma ? cyl.moment_over_EstarR3(c, m.heights) : cyl.moment_over_EstarR3(c);
-  Json j;
-  if (m.gaussian || m.average) {  // the counts are real numbers
-    const MeanCylinderState st =
-        m.average ? (m.gaussian ? cyl.phase_average(c, m.heights) : cyl.phase_average(c)) : cyl.state(c, m.heights);
-    j = Json{{"c", c},        {"P", st.load_over_EstarR2},   {"N_r", st.N_r},
-             {"N_l", st.N_l}, {"S_r", st.real_area_over_R2}, {"S_n", st.nominal_area_over_R2},
-             {"M", M}};
-  } else {
-    const CylinderState st = cyl.state(c);
-    j = Json{{"c", c},        {"P", st.load_over_EstarR2},   {"N_r", st.N_r},
-             {"N_l", st.N_l}, {"S_r", st.real_area_over_R2}, {"S_n", st.nominal_area_over_R2},
-             {"M", M}};
-  }
+Json cylinder_state(const Cylinder& cyl, double c, const Args& a, const Evaluation& e) {
+  const CylinderState st = cyl.state(c, e);
+  Json j = Json{{"c", c},
+                {"P", st.load_over_EstarR2},
+                {"N_r", count(st.N_r, e)},
+                {"N_l", count(st.N_l, e)},
+                {"S_r", st.real_area_over_R2},
+                {"S_n", st.nominal_area_over_R2},
+                {"M", st.moment_over_EstarR3}};
   if (a.on("profile")) {
     Json& list = j["asperities"] = Json::array();
-    for (const ProfilePoint& p : cyl.profile(c))
+    for (const ProfilePoint& p : cyl.profile(c, e))
       list.push_back(Json{{"x", p.x_over_R},
                           {"c", p.c_over_R},
                           {"q", p.q_over_EstarR2},
@@ -182,33 +151,23 @@ Json cylinder_state(const BasicCylinder<Model>& cyl, double c, const Args& a, co
                                                             : "center"},
                           {"state", to_string(p.kind)}});
   }
-  j["warnings"] = messages(cylinder_warnings(cyl, c, m));
+  j["warnings"] = messages(cyl.warnings(c, e));
   return j;
 }
 
-template <class Model>
-LoadSolutions cylinder_solve(const BasicCylinder<Model>& cyl, double load, const CylinderMode& m) {
-  if (m.average) return m.gaussian ? cyl.solve_load_phase_average(load, m.heights) : cyl.solve_load_phase_average(load);
-  return m.gaussian ? cyl.solve_load(load, m.heights) : cyl.solve_load(load);
-}
-
-template <class Model>
-std::string cylinder_json(const Model& model, const Args& a) {
-  Geometry g;
-  g.rho_over_R = a.number("rho-over-R");
-  g.N = a.count("N", Geometry::max_N);
-  if (a.has("phase")) g.phase = a.number("phase");
-  const CylinderMode m = cylinder_mode(a);
-  const BasicCylinder<Model> cyl(model, g);
+std::string cylinder_json(const AsperityModel& model, const Args& a) {
+  const Geometry g{a.number("rho-over-R"), a.count("N", Geometry::max_N)};
+  const Evaluation e = evaluation_of(a);
+  const Cylinder cyl(model, g);
   if (a.has("c") == a.has("load")) usage_error(a.command(), "give exactly one of --c C and --load P");
-  if (a.has("c")) return text(cylinder_state(cyl, a.number("c"), a, m));
-  const LoadSolutions sol = cylinder_solve(cyl, a.number("load"), m);
+  if (a.has("c")) return text(cylinder_state(cyl, a.number("c"), a, e));
+  const LoadSolutions sol = cyl.solve_load(a.number("load"), e);
   Json solutions = Json::array(), gaps = Json::array();
   // The scene's warnings: the geometry's own, and for each kind the worst of the solutions'.
   std::vector<Warning> worst = cyl.scene_warnings();
   for (double c : sol.c_over_R) {
-    solutions.push_back(cylinder_state(cyl, c, a, m));
-    for (const Warning& w : cylinder_warnings(cyl, c, m)) {
+    solutions.push_back(cylinder_state(cyl, c, a, e));
+    for (const Warning& w : cyl.warnings(c, e)) {
       const auto same = std::find_if(worst.begin(), worst.end(), [&](const Warning& x) { return x.kind == w.kind; });
       if (same == worst.end())
         worst.push_back(w);
@@ -271,7 +230,7 @@ Command cylinder_command() {
                "asperity (R units)");
     add_source_flags(s);
   };
-  c.run = [](const Args& a) { return with_model(a, [&](const auto& model) { return cylinder_json(model, a); }); };
+  c.run = [](const Args& a) { return cylinder_json(model_of(a), a); };
   return c;
 }
 

@@ -18,8 +18,8 @@
 #include <utility>
 #include <vector>
 
-#include "adhroll/cylinder.hpp"
 #include "adhroll/detail/check.hpp"
+#include "adhroll/detail/cylinder_engine.hpp"
 #include "adhroll/detail/cylinder_quadrature.hpp"
 #include "adhroll/detail/roots.hpp"
 

@@ -25,8 +25,8 @@
 #include <limits>
 #include <vector>
 
-#include "adhroll/cylinder.hpp"
 #include "adhroll/detail/check.hpp"
+#include "adhroll/detail/cylinder_engine.hpp"
 #include "adhroll/detail/cylinder_quadrature.hpp"
 #include "adhroll/detail/roots.hpp"
 
@@ -94,9 +94,9 @@ class GaussianSums {
       if (i < kTwins) twin[i] = e, n_twins = i + 1;
       const double p = normal_cdf((x - y.cr_) / sigma_);
       s.n_all += p;
-      if (i > 0 || y.geom_.phase != 0.0) s.n_r += p;
+      if (i > 0 || y.phase_ != 0.0) s.n_r += p;
     }
-    const bool shared = y.geom_.phase == 0.0;
+    const bool shared = y.phase_ == 0.0;
     for (long long i = 1; i <= y.left_.i_max; ++i) {
       const double x = c - y.left_.s[i];
       if (x + K < y.cl_) break;

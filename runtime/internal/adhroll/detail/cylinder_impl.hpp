@@ -15,8 +15,8 @@
 #include <utility>
 #include <vector>
 
-#include "adhroll/cylinder.hpp"
 #include "adhroll/detail/check.hpp"
+#include "adhroll/detail/cylinder_engine.hpp"
 #include "adhroll/detail/cylinder_gaussian.hpp"
 #include "adhroll/detail/cylinder_inverse.hpp"
 #include "adhroll/detail/cylinder_phase.hpp"
@@ -36,9 +36,10 @@ inline double largest_c_over_R(double max_c_over_rho, double rho_over_R) noexcep
 }  // namespace detail
 
 template <class Model>
-BasicCylinder<Model>::BasicCylinder(Model model, const Geometry& geometry) : model_(std::move(model)), geom_(geometry) {
-  using boost::math::double_constants::pi;
+BasicCylinder<Model>::BasicCylinder(Model model, const Geometry& geometry, double phase)
+    : model_(std::move(model)), geom_(geometry), phase_(phase) {
   validate(geom_);
+  detail::validate_phase(phase_);
   rho_ = geom_.rho_over_R;
   rho2_ = rho_ * rho_;
   pitch_ = boost::math::double_constants::two_pi / static_cast<double>(geom_.N);  // l/R = 2 pi/N
@@ -65,8 +66,8 @@ BasicCylinder<Model>::BasicCylinder(Model model, const Geometry& geometry) : mod
                      " is not below the largest supported c/R = " + detail::format_double(c_max_) + " (min(" +
                      detail::format_double(Model::max_c_over_rho) + " rho/R, 1 + c^l/R)): nothing could ever interact");
 
-  tabulate(right_, geom_.phase, 0, cr_);
-  tabulate(left_, -geom_.phase, 1, cl_);
+  tabulate(right_, phase_, 0, cr_);
+  tabulate(left_, -phase_, 1, cl_);
 
   landing_ = model_.landing();
   init_fold();
@@ -98,8 +99,8 @@ void BasicCylinder<Model>::tabulate(LatticeSide& side, double shift, long long i
 template <class Model>
 BasicCylinder<Model> BasicCylinder<Model>::with_phase(double phase) const {
   BasicCylinder<Model> out(*this);
-  out.geom_.phase = phase;
-  validate(out.geom_);
+  detail::validate_phase(phase);
+  out.phase_ = phase;
   out.tabulate(out.right_, phase, 0, cr_);
   out.tabulate(out.left_, -phase, 1, cl_);
   return out;
@@ -201,7 +202,7 @@ long long BasicCylinder<Model>::last_index(const LatticeSide& side, double c, do
   // arcsin y = y + y^3/6 + ... leave < 1e-8 relative, and skip the libm call.)
   const double x = std::min(0.5 * (c - thr), 1.0), y = std::sqrt(x);
   const double arc = x < 1e-2 ? y * (1.0 + x / 6.0) : std::asin(y);
-  const double shift = side.i_min == 0 ? -geom_.phase : geom_.phase;
+  const double shift = side.i_min == 0 ? -phase_ : phase_;
   const double nf = std::floor(static_cast<double>(geom_.N) * boost::math::double_constants::one_div_pi * arc + shift);
   const double lo = static_cast<double>(side.i_min), hi = static_cast<double>(side.i_max);
   long long n = nf < lo ? side.i_min : (nf > hi ? side.i_max : static_cast<long long>(nf));
@@ -281,7 +282,7 @@ long long BasicCylinder<Model>::for_each_state(double c, long long nr, long long
   double tq[detail::kTwins], ta[detail::kTwins], tb[detail::kTwins], tc[detail::kTwins];
   ContactKind tbr[detail::kTwins];
   bool reuse[detail::kTwins];
-  const bool shared = geom_.phase == 0.0;  // both sides at the same offsets
+  const bool shared = phase_ == 0.0;  // both sides at the same offsets
   for (long long i = 0; i <= nr; ++i) {
     const double ci = c - right_.s[i];
     bool from_model = false;
@@ -326,7 +327,7 @@ long long BasicCylinder<Model>::for_each_qa(double c, long long nr, long long nl
     while (k_twin >= 0 && !(x[k_twin] >= cr_rho_)) --k_twin;
     for (long long k = 0; k <= nr; ++k) x[k] = std::max(x[k], cr_rho_);
     if (nr >= 0) model_.withdrawal(x, static_cast<std::size_t>(nr + 1), q, a);
-    const long long l0 = geom_.phase == 0.0 ? std::min(std::max(k_twin, 0LL), nl) + 1 : 1;  // first own left index
+    const long long l0 = phase_ == 0.0 ? std::min(std::max(k_twin, 0LL), nl) + 1 : 1;  // first own left index
     const long long nown = nl + 1 - l0;
     for (long long j = 0; j < nown; ++j) xl[j] = std::max((c - left_.s[l0 + j]) / rho_, cl_rho_);
     if (nown > 0) model_.withdrawal(xl, static_cast<std::size_t>(nown), ql, al);
@@ -366,7 +367,7 @@ long long BasicCylinder<Model>::batch_array(double c, long long nr, long long nl
   long long k_twin = nr;
   while (k_twin >= 0 && !(x[k_twin] >= cr_rho_)) --k_twin;
   for (long long k = 0; k <= nr; ++k) x[k] = std::max(x[k], cr_rho_);
-  const long long l0 = geom_.phase == 0.0 ? std::min(std::max(k_twin, 0LL), nl) + 1 : 1;
+  const long long l0 = phase_ == 0.0 ? std::min(std::max(k_twin, 0LL), nl) + 1 : 1;
   const long long nown = std::max(nl + 1 - l0, 0LL);
   for (long long j = 0; j < nown; ++j) x[nr + 1 + j] = std::max((c - left_.s[l0 + j]) / rho_, cl_rho_);
   if (nr + 1 + nown > 0) call(x, static_cast<std::size_t>(nr + 1 + nown), q, a);
@@ -415,7 +416,7 @@ long long BasicCylinder<Model>::for_each_qa_chunked(double c, long long nr, long
   constexpr long long kChunk = 128;
   double x[kChunk], q[kChunk], a[kChunk], tq[detail::kTwins], ta[detail::kTwins];
   bool reuse[detail::kTwins];
-  const bool shared = geom_.phase == 0.0;
+  const bool shared = phase_ == 0.0;
   long long calls = 0;
   for (long long i0 = 0; i0 <= nr; i0 += kChunk) {
     const long long n = std::min(kChunk, nr + 1 - i0);
@@ -489,7 +490,7 @@ template <class Model>
 Counts BasicCylinder<Model>::counts(double c) const {
   check_c(c);
   if (c < cr_) return Counts{};
-  return Counts{last_right(c) + (geom_.phase == 0.0 ? 0 : 1), last_left(c)};
+  return Counts{last_right(c) + (phase_ == 0.0 ? 0 : 1), last_left(c)};
 }
 
 template <class Model>
@@ -522,7 +523,7 @@ CylinderState BasicCylinder<Model>::state(double c) const {
   r.c_over_R = c;
   if (c < cr_) return r;
   const long long nr = last_right(c), nl = last_left(c);
-  r.N_r = nr + (geom_.phase == 0.0 ? 0 : 1);  // at phase 0 the centre is not counted on the right
+  r.N_r = nr + (phase_ == 0.0 ? 0 : 1);  // at phase 0 the centre is not counted on the right
   r.N_l = nl;
   double q = 0, a2 = 0;
   sum_fixed<true>(c, nr, nl, q, a2);
@@ -541,7 +542,7 @@ std::vector<ProfilePoint> BasicCylinder<Model>::profile(double c) const {
   out.resize(static_cast<std::size_t>(1 + nr + nl));
   // By increasing x: left i = N^l..1 at slots 0..N^l-1, then the approach side i = 0..: t_i = i + phi pitches
   // from the bottom on the right, -(i - phi) on the left.
-  const double phi = geom_.phase;
+  const double phi = phase_;
   for_each_state(c, nr, nl, [&](long long i, bool on_approach, const AsperityState& st) {
     const Side where = i == 0 && phi == 0.0 ? Side::center : (on_approach ? Side::right : Side::left);
     const double x = on_approach ? (static_cast<double>(i) + phi) * pitch_ : -((static_cast<double>(i) - phi) * pitch_);
@@ -568,9 +569,9 @@ double BasicCylinder<Model>::moment_over_EstarR3(double c, const GaussianHeights
 }
 
 template <class Model>
-MeanCylinderState BasicCylinder<Model>::phase_average(double c) const {
+CylinderState BasicCylinder<Model>::phase_average(double c) const {
   check_c(c);
-  MeanCylinderState r;
+  CylinderState r;
   r.c_over_R = c;
   if (c < cr_) return r;
   const detail::ArcIntegrals<Model> arc(*this);
@@ -626,10 +627,10 @@ void BasicCylinder<Model>::check_gaussian(double c, const GaussianHeights& h) co
 }
 
 template <class Model>
-MeanCylinderState BasicCylinder<Model>::state(double c, const GaussianHeights& h) const {
+CylinderState BasicCylinder<Model>::state(double c, const GaussianHeights& h) const {
   check_gaussian(c, h);
   const typename detail::GaussianSums<Model>::Sums s = detail::GaussianSums<Model>(*this, h.sigma_over_R).at(c);
-  MeanCylinderState r;
+  CylinderState r;
   r.c_over_R = c;
   r.load_over_EstarR2 = s.q * rho2_;
   r.N_r = s.n_r;
@@ -660,7 +661,7 @@ LoadSolutions BasicCylinder<Model>::solve_load(double target, const GaussianHeig
 }
 
 template <class Model>
-MeanCylinderState BasicCylinder<Model>::phase_average(double c, const GaussianHeights& h) const {
+CylinderState BasicCylinder<Model>::phase_average(double c, const GaussianHeights& h) const {
   check_gaussian(c, h);
   using QA = std::complex<double>;
   const detail::ArcIntegrals<Model> arc(*this);
@@ -669,7 +670,7 @@ MeanCylinderState BasicCylinder<Model>::phase_average(double c, const GaussianHe
       arc.smoothed(c, h.sigma_over_R, err, [&](double y) { return QA(arc.q_sum(y, err_a), arc.a2_sum(y, err_a)); });
   const QA n = arc.smoothed(c, h.sigma_over_R, err_n,
                             [&](double y) { return QA(arc.arc_length(y - cr_), arc.arc_length(y - cl_)); });
-  MeanCylinderState r;
+  CylinderState r;
   r.c_over_R = c;
   r.load_over_EstarR2 = v.real() * rho2_;
   r.real_area_over_R2 = boost::math::double_constants::pi * v.imag() * rho2_;

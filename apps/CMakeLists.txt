@@ -1,0 +1,20 @@
+# The programs over the library: `adhroll`, the query tool (docs/design.md, "The adhroll command line"),
+# and `adhroll-figures`, the paper's figures (paper/). Each only parses its arguments, calls the library
+# and prints.
+find_package(CLI11 2 CONFIG REQUIRED)
+find_package(nlohmann_json 3.2 CONFIG REQUIRED)
+include(GNUInstallDirs)
+
+# The query commands are a library, so that the tests and the fuzzer call them in-process.
+add_library(adhroll_cli_commands STATIC cli/commands.cpp cli/options.cpp)
+target_include_directories(adhroll_cli_commands PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cli)
+target_link_libraries(adhroll_cli_commands PUBLIC adhroll PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json adhroll_warnings)
+
+add_executable(adhroll_cli cli/main.cpp)
+set_target_properties(adhroll_cli PROPERTIES OUTPUT_NAME adhroll RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+target_link_libraries(adhroll_cli PRIVATE adhroll_cli_commands adhroll_warnings)
+install(TARGETS adhroll_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+add_executable(adhroll-figures figures/main.cpp)
+set_target_properties(adhroll-figures PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+target_link_libraries(adhroll-figures PRIVATE adhroll_paper adhroll_tools_common CLI11::CLI11 adhroll_warnings)

@@ -1,0 +1,81 @@
+// adhroll::AsperityModel: one bound asperity model, from the table or the exact model, chosen at run time.
+//
+// Every surface (C++, C, SI, Python, the command line, LAMMPS) makes its model through AsperityModel::bind
+// with a ModelSource (adhroll/table.hpp), so the choice between the table and the exact model is made in one place,
+// with one set of messages. A surface that wants to tell its users how to ask for the exact model in its own syntax
+// appends that hint to an out_of_domain error (with_hint below); nothing else rewrites messages.
+//
+// Immutable and cheap to copy (a bound table model shares its cells); every query is const and
+// thread-safe, and the scalar and batch states allocate nothing. Units: rho units (c/rho, q/(E* rho^2),
+// a/rho, dw/(E* rho^3)), like the models it wraps. The cylinder and the sphere take it as their model.
+#pragma once
+#include <cstddef>
+#include <string>
+#include <variant>
+
+#include "adhroll/asperity.hpp"
+#include "adhroll/contact.hpp"
+#include "adhroll/error.hpp"
+#include "adhroll/exact.hpp"
+#include "adhroll/table.hpp"
+
+namespace adhroll {
+
+/// An out_of_domain error with the surface's own way to ask for the exact model appended to its message,
+/// e.g. with_hint(e, "pass --source exact to use the exact model"); any other error unchanged.
+Error with_hint(const Error& e, const std::string& hint);
+
+class AsperityModel {
+ public:
+  /// A material gamma/(p0 rho), p0/E* bound per `source`: on `table` (table, table_or_exact), or the exact
+  /// model (the table is not used). Throws adhroll::Error naming the value for a bad parameter, and
+  /// out_of_domain for a material outside the table with ModelSource::table.
+  static AsperityModel bind(ModelSource source, const AsperityTable& table, double gamma_over_p0rho,
+                            double p0_over_Estar);
+  /// The same on the embedded default table.
+  static AsperityModel bind(ModelSource source, double gamma_over_p0rho, double p0_over_Estar);
+
+  explicit AsperityModel(TableAsperity m) : m_(std::move(m)) {}
+  explicit AsperityModel(ExactAsperity m) : m_(std::move(m)) {}
+
+  static constexpr double max_c_over_rho = ExactAsperity::max_c_over_rho;
+
+  /// The source it was bound with: exact for the exact model; table for a table model, and table_or_exact
+  /// for a table model that evaluates the exact model (outside the table's domain).
+  ModelSource source() const noexcept;
+  /// True when states come from root solves: the exact model, or a table model's exact fallback.
+  bool evaluates_exactly() const noexcept;
+  /// The wrapped model: exactly one of these is non-null.
+  const TableAsperity* table_model() const noexcept { return std::get_if<TableAsperity>(&m_); }
+  const ExactAsperity* exact_model() const noexcept { return std::get_if<ExactAsperity>(&m_); }
+
+  const Material& material() const noexcept;
+  double lambda() const noexcept;
+  double c_r() const noexcept;             ///< jump-in c^r/rho = -gamma/(p0 rho)
+  double c_l() const noexcept;             ///< jump-out c^l/rho
+  double dw() const noexcept;              ///< loss per cycle dw/(E* rho^3)
+  double pull_off() const noexcept;        ///< min q/(E* rho^2) over the curve
+  AsperityState landing() const noexcept;  ///< the state right after the jump-in at c^r
+
+  /// The state on one branch at c/rho (nothing below the branch's threshold). Throws adhroll::Error naming
+  /// c unless it is finite and at most max_c_over_rho.
+  AsperityState state(Branch b, double c_over_rho) const;
+  AsperityState approach(double c_over_rho) const { return state(Branch::approach, c_over_rho); }
+  AsperityState withdrawal(double c_over_rho) const { return state(Branch::withdrawal, c_over_rho); }
+  /// n states on one branch, written to q and a (either may be null). Validates every c first and throws
+  /// before writing anything if one is bad.
+  void evaluate(Branch b, const double* c_over_rho, std::size_t n, double* q, double* a) const;
+  /// adhroll::step (adhroll/contact.hpp) on this model.
+  AsperityState step(ContactHistory& h, double c_over_rho) const;
+
+  /// f(model) with the wrapped model's own type: one dispatch for a whole computation.
+  template <class F>
+  decltype(auto) visit(F&& f) const {
+    return std::visit(std::forward<F>(f), m_);
+  }
+
+ private:
+  std::variant<TableAsperity, ExactAsperity> m_;
+};
+
+}  // namespace adhroll
