@@ -8,6 +8,8 @@ add_library(adhroll_lammps_styles STATIC
   src/adhroll_lammps_common.cpp
   src/fix_adhroll_wall.cpp
   src/fix_adhroll_roll.cpp
+  src/fix_adhroll_pair_history.cpp
+  src/pair_adhroll.cpp
   src/register.cpp)
 target_include_directories(adhroll_lammps_styles PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(adhroll_lammps_styles PUBLIC adhroll::adhroll LAMMPS::lammps MPI::MPI_CXX PRIVATE adhroll_warnings)

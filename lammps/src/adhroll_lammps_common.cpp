@@ -17,12 +17,12 @@ using LAMMPS_NS::LAMMPS;
 
 std::string num(double v) {
   char buf[40];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
+  std::snprintf(buf, sizeof buf, "%g", v);
   return buf;
 }
 
 void ArgReader::fail(const std::string& msg) const {
-  lmp_->error->all(FLERR, std::string("fix ") + style_ + ": " + msg);
+  lmp_->error->all(FLERR, style_ + ": " + msg);
 }
 
 std::string ArgReader::word(const std::string& what) {
@@ -102,7 +102,7 @@ bool ModelOptions::parse(const std::string& key, ArgReader& args) {
   return true;
 }
 
-std::shared_ptr<const adhroll::AsperityTable> open_table(LAMMPS* lmp, const std::string& style,
+std::shared_ptr<const adhroll::AsperityTable> open_table(LAMMPS* lmp, const std::string& command,
                                                          const ModelOptions& options) {
   std::shared_ptr<const adhroll::AsperityTable> table;
   std::string msg;
@@ -111,7 +111,7 @@ std::shared_ptr<const adhroll::AsperityTable> open_table(LAMMPS* lmp, const std:
                                                                ? adhroll::AsperityTable::embedded()
                                                                : adhroll::AsperityTable::open(options.table_path));
   } catch (const std::exception& e) {
-    msg = "fix " + style + ": cannot use the table " +
+    msg = command + ": cannot use the table " +
           (options.table_path.empty() ? std::string("(embedded default)") : "'" + options.table_path + "'") + ": " +
           e.what();
   }

@@ -17,16 +17,16 @@
 
 namespace adhroll_lammps {
 
-/// A number as %.17g, for error messages.
+/// A number as %g, for error messages (LAMMPS's convention).
 std::string num(double v);
 
-/// Reads the words of a fix command one keyword at a time; every failure stops LAMMPS through error->all with
-/// a message that starts with "fix <style>:" and names the word. All ranks parse the same words, so error->all
-/// is safe here.
+/// Reads the words of a command one keyword at a time; every failure stops LAMMPS through error->all with a
+/// message that starts with the command (e.g. "fix adhroll/wall:", "pair_coeff 1 2:") and names the keyword and
+/// the word. All ranks parse the same words, so error->all is safe here.
 class ArgReader {
  public:
-  ArgReader(LAMMPS_NS::LAMMPS* lmp, const std::string& style, int narg, char** arg, int first)
-      : lmp_(lmp), style_(style), narg_(narg), arg_(arg), i_(first) {}
+  ArgReader(LAMMPS_NS::LAMMPS* lmp, const std::string& command, int narg, char** arg, int first)
+      : lmp_(lmp), style_(command), narg_(narg), arg_(arg), i_(first) {}
 
   bool done() const { return i_ >= narg_; }
   /// The next word (error if none is left; `what` says what was expected).
@@ -67,8 +67,9 @@ struct ModelOptions {
   }
 };
 
-/// Opens the table (or the embedded one) on every rank; stops LAMMPS with the file's error on failure.
-std::shared_ptr<const adhroll::AsperityTable> open_table(LAMMPS_NS::LAMMPS* lmp, const std::string& style,
+/// Opens the table (or the embedded one) on every rank; stops LAMMPS with the file's error on failure, the
+/// message starting with `command` (e.g. "fix adhroll/wall").
+std::shared_ptr<const adhroll::AsperityTable> open_table(LAMMPS_NS::LAMMPS* lmp, const std::string& command,
                                                          const ModelOptions& options);
 
 /// Bound models (or anything built from one radius) keyed by the exact radius value, filled lazily.

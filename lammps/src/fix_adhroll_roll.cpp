@@ -33,7 +33,7 @@ using boost::math::double_constants::pi;
 }  // namespace
 
 FixAdhrollRoll::FixAdhrollRoll(LAMMPS* lmp, int narg, char** arg) : Fix(lmp, narg, arg), opt_("yplane") {
-  adhroll_lammps::ArgReader args(lmp, kStyle, narg, arg, 3);
+  adhroll_lammps::ArgReader args(lmp, std::string("fix ") + kStyle, narg, arg, 3);
   if (!atom->sphere_flag || !atom->omega_flag || !atom->torque_flag || !atom->rmass_flag)
     args.fail("requires atom_style sphere (radius, per-atom mass, omega and torque)");
   if (domain->dimension != 2) args.fail("needs a 2-d simulation (dimension 2: disks are cylinders of unit length)");
@@ -63,7 +63,7 @@ FixAdhrollRoll::FixAdhrollRoll(LAMMPS* lmp, int narg, char** arg) : Fix(lmp, nar
 
   // One asperity material for every disk: gammabar = W/(P0 rho), p0bar = P0/E*.
   const double gamma_bar = opt_.work / (opt_.cohesion_e * rho_), p0_bar = opt_.cohesion / opt_.modulus;
-  const auto table = opt_.model.exact ? nullptr : adhroll_lammps::open_table(lmp, kStyle, opt_.model);
+  const auto table = opt_.model.exact ? nullptr : adhroll_lammps::open_table(lmp, std::string("fix ") + kStyle, opt_.model);
   try {
     model_.emplace(table ? adhroll::AsperityModel::bind(opt_.model.source(), *table, gamma_bar, p0_bar)
                          : adhroll::AsperityModel::bind(adhroll::ModelSource::exact, gamma_bar, p0_bar));

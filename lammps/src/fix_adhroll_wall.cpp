@@ -26,7 +26,7 @@ const char* const kStyle = "adhroll/wall";
 }
 
 FixAdhrollWall::FixAdhrollWall(LAMMPS* lmp, int narg, char** arg) : Fix(lmp, narg, arg), opt_("zplane") {
-  adhroll_lammps::ArgReader args(lmp, kStyle, narg, arg, 3);
+  adhroll_lammps::ArgReader args(lmp, std::string("fix ") + kStyle, narg, arg, 3);
   if (!atom->radius_flag)
     args.fail("requires atom_style sphere (atoms with a radius); this run's atom style has no radius");
   if (domain->dimension != 3) args.fail("needs a 3-d simulation (walls normal to z); in 2-d use fix adhroll/roll");
@@ -40,7 +40,7 @@ FixAdhrollWall::FixAdhrollWall(LAMMPS* lmp, int narg, char** arg) : Fix(lmp, nar
                    std::string("fix ") + kStyle + ": z is periodic; the walls act only as planes inside the box");
 
   if (!opt_.model.exact) {
-    table_ = adhroll_lammps::open_table(lmp, kStyle, opt_.model);
+    table_ = adhroll_lammps::open_table(lmp, std::string("fix ") + kStyle, opt_.model);
     const adhroll::TableDomain& d = table_->domain();
     const double p0bar = opt_.cohesion / opt_.modulus;
     if (!opt_.model.fallback_exact && !(p0bar >= d.p0_bar_min && p0bar <= d.p0_bar_max))

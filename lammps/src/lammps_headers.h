@@ -24,6 +24,7 @@ int make_args_checked(const S& format, const Args&... args);  // never defined: 
 #include "error.h"
 #include "fix.h"
 #include "force.h"
+#include "neigh_list.h"
 #include "input.h"
 #include "lammps.h"
 #include "memory.h"

@@ -1,0 +1,88 @@
+// The per-contact history of pair_style adhroll (an internal fix the pair style creates; lammps/README.md,
+// "How the contacts keep their history"). Each contact's record lives in two places:
+//  - during a run, in arrays parallel to the pair style's neighbour list (one record per listed pair), which
+//    the force loop reads and writes;
+//  - on reneighbouring steps, at the end of a run and before a restart file is written, copied into per-atom
+//    partner lists keyed by the partner's tag, held by both atoms of every contact that has a state. Those
+//    lists move with their atoms (exchange, sort, restart files); after the new list is built the records are
+//    put back beside it. With newton_pair on, a pair with a ghost atom is listed on one rank only, so that
+//    rank's record is sent to the ghost's owner by a reverse communication.
+#ifdef FIX_CLASS
+// clang-format off
+FixStyle(ADHROLL/PAIR/HISTORY,FixAdhrollPairHistory);
+// clang-format on
+#else
+
+#ifndef ADHROLL_LAMMPS_FIX_ADHROLL_PAIR_HISTORY_H
+#define ADHROLL_LAMMPS_FIX_ADHROLL_PAIR_HISTORY_H
+
+#include <cstddef>
+#include <vector>
+
+#include "lammps_headers.h"
+
+namespace LAMMPS_NS {
+
+class FixAdhrollPairHistory : public Fix {
+ public:
+  /// Doubles per contact record: [0] attached (0 or 1), then the style's other per-contact values.
+  static constexpr int n_record = 9;
+  static constexpr const char* id_name = "ADHROLL_PAIR_HISTORY";
+
+  FixAdhrollPairHistory(class LAMMPS*, int, char**);
+  ~FixAdhrollPairHistory() override;
+  int setmask() override;
+  void init() override;
+  void setup_post_neighbor() override;
+  void pre_exchange() override;
+  void post_neighbor() override;
+  void end_of_step() override;
+  void post_run() override;
+  void write_restart(FILE*) override;
+  void restart(char*) override;
+
+  double memory_usage() override;
+  void grow_arrays(int) override;
+  void copy_arrays(int, int, int) override;
+  void set_arrays(int) override;
+  int pack_exchange(int, double*) override;
+  int unpack_exchange(int, double*) override;
+  int pack_restart(int, double*) override;
+  void unpack_restart(int, int) override;
+  int size_restart(int) override;
+  int maxsize_restart() override;
+  int pack_reverse_comm_size(int, int) override;
+  int pack_reverse_comm(int, int, double*) override;
+  void unpack_reverse_comm(int, int*, double*) override;
+
+  /// The neighbour list whose pairs the records follow (the pair style's), set by the pair style.
+  void set_list(NeighList* list) { list_ = list; }
+  /// The record of the listed pair (i, jj-th neighbour of i), valid from post_neighbor until the next exchange.
+  double* record(int i, int jj) { return records_.data() + (first_[i] + jj) * n_record; }
+  /// The record of the pair (i, j) wherever the list holds it, or null (for compute pair/local: not fast).
+  const double* find(int i, int j) const;
+  /// This rank's share of the cumulative hysteresis loss (energy), kept in restart files.
+  double& loss() { return loss_; }
+
+ private:
+  /// Copies every listed pair's record with a state into both atoms' partner lists (see the top).
+  void records_to_partners();
+  /// Puts the partner lists' records beside the current neighbour list (zero where a pair has none).
+  void partners_to_records();
+  static bool has_state(const double* rec);
+
+  NeighList* list_ = nullptr;
+  bool records_valid_ = false;
+  std::vector<double> records_;     // n_record per listed pair
+  std::vector<std::size_t> first_;  // first listed pair of each local atom
+  int nlocal_list_ = 0, nall_list_ = 0;
+
+  // Per atom (owned; ghosts only during records_to_partners): (partner tag, record) pairs, flattened.
+  std::vector<std::vector<double>> partners_;
+  double loss_ = 0.0;
+};
+
+}  // namespace LAMMPS_NS
+
+#endif
+#endif
