@@ -1,7 +1,7 @@
 # Tests of adhroll inside LAMMPS (lammps/tests/README.md): each runs adhroll-lammps on an input script (most of
 # them the examples in examples/lammps/) and checks the dumps with adhroll-lammps-check, on 1 and on 2 ranks.
 find_package(CLI11 CONFIG REQUIRED)
-add_executable(adhroll-lammps-check check.cpp)
+add_executable(adhroll-lammps-check check.cpp check_pair.cpp)
 target_link_libraries(adhroll-lammps-check PRIVATE adhroll::adhroll CLI11::CLI11 adhroll_warnings)
 
 set(ADHROLL_LAMMPS_MPIRUN "${MPIEXEC_EXECUTABLE}" CACHE FILEPATH "mpirun used by the 2-rank LAMMPS tests")
@@ -22,6 +22,10 @@ adhroll_lammps_test(lammps_restart restart.sh)
 adhroll_lammps_test(lammps_bad_input bad_input.sh)
 adhroll_lammps_test(lammps_cli cli.sh)
 adhroll_lammps_test(lammps_roll roll.sh)
+adhroll_lammps_test(lammps_pair_cycle_exact pair_cycle.sh exact)
+adhroll_lammps_test(lammps_pair_cycle_table pair_cycle.sh table)
+adhroll_lammps_test(lammps_pair_migration pair_band.sh)
+adhroll_lammps_test(lammps_pair_restart pair_restart.sh)
 
 # The benchmark script runs (a few spheres, a few steps; timings are not checked).
 add_test(NAME lammps_bench_smoke COMMAND bash -c

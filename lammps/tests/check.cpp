@@ -16,27 +16,17 @@
 
 #include <adhroll/adhroll.hpp>
 
+#include "check_util.hpp"
 #include "dump.hpp"
 
 namespace {
 
 using adhroll_check::Frame;
 using adhroll_check::read_dump;
+using adhroll_check::expect;
+using adhroll_check::g;
 constexpr double kEps = std::numeric_limits<double>::epsilon();
 using boost::math::double_constants::pi;
-
-int failures = 0;
-
-void expect(bool ok, const std::string& what) {
-  std::printf("%s: %s\n", ok ? "ok  " : "FAIL", what.c_str());
-  if (!ok) ++failures;
-}
-
-std::string g(double v) {
-  char b[40];
-  std::snprintf(b, sizeof b, "%.6g", v);
-  return b;
-}
 
 /// The run's material, in its own units: W (energy/area), P0 and E* (pressure; divided by nktv2p, LAMMPS's
 /// pressure per energy/volume, they are energy/volume: this struct keeps them so).
@@ -500,8 +490,10 @@ int main(int argc, char** argv) {
   r->add_option("--id", ro.id);
   r->add_option("--fix", ro.fix, "the fix's global vector")->required()->expected(3);
 
+  const auto pair_checks = adhroll_check::add_pair_checks(app);
   CLI11_PARSE(app, argc, argv);
   try {
+    pair_checks();
     if (*c) cycle(co);
     if (*s) same(so);
     if (*b) band(bo);
@@ -513,6 +505,7 @@ int main(int argc, char** argv) {
     std::printf("FAIL: %s\n", e.what());
     return 1;
   }
+  const int failures = adhroll_check::failures();
   std::printf("%s\n", failures == 0 ? "all checks passed" : (std::to_string(failures) + " check(s) failed").c_str());
   return failures == 0 ? 0 : 1;
 }

@@ -1,0 +1,346 @@
+// The checker's subcommands for pair_style adhroll (lammps/tests/README.md lists them): a two-sphere cycle
+// against the exact curve at R_eff, a contact held in the hysteresis band, the cumulative loss counted from
+// per-contact output, and two dumps that agree within a stated tolerance.
+#include <CLI/CLI.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <iostream>
+#include <limits>
+#include <map>
+#include <memory>
+#include <optional>
+#include <set>
+#include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <adhroll/adhroll.hpp>
+
+#include "check_util.hpp"
+#include "dump.hpp"
+
+namespace adhroll_check {
+namespace {
+
+constexpr double kEps = std::numeric_limits<double>::epsilon();
+
+/// The pair's material in the run's units (P0 and E* as energy/volume after dividing by nktv2p).
+struct PairMaterial {
+  double W = 0, P0 = 0, E = 0, nktv2p = 1;
+  std::string model = "table";
+  void add(CLI::App& app) {
+    app.add_option("--work", W, "W")->required();
+    app.add_option("--cohesion", P0, "P0")->required();
+    app.add_option("--modulus", E, "the pair's E*")->required();
+    app.add_option("--nktv2p", nktv2p);
+    app.add_option("--model", model)->check(CLI::IsMember({"table", "exact"}));
+  }
+  double gamma_bar(double R) const { return W / (P0 / nktv2p * R); }
+  double p0_bar() const { return P0 / E; }
+  double E_e() const { return E / nktv2p; }
+};
+
+/// One contact replayed independently of the pair style: the hysteresis rule on the exact model or on the
+/// table's unbound states, at R = r_i r_j/(r_i + r_j).
+class Contact {
+ public:
+  Contact(const PairMaterial& m, double R, bool exact) : R_(R), gb_(m.gamma_bar(R)), pb_(m.p0_bar()) {
+    if (exact)
+      exact_.emplace(adhroll::Material(gb_, pb_));
+    else
+      table_ = std::make_shared<adhroll::AsperityTable>(adhroll::AsperityTable::embedded());
+  }
+  /// q/(E* R^2) at c/R, advancing the state.
+  double step(double c_over_R) {
+    const adhroll::Branch b = attached_ ? adhroll::Branch::withdrawal : adhroll::Branch::approach;
+    const adhroll::AsperityState s =
+        exact_ ? (attached_ ? exact_->withdrawal(c_over_R) : exact_->approach(c_over_R))
+               : table_->state(b, gb_, pb_, c_over_R);
+    const bool now = s.kind != adhroll::ContactKind::none;
+    if (attached_ && !now) ++detachments_;
+    attached_ = now;
+    return s.q_over_Estar_rho2;
+  }
+  bool attached() const { return attached_; }
+  int detachments() const { return detachments_; }
+  const adhroll::AsperityModel& bound() {
+    if (!bound_)
+      bound_.emplace(exact_ ? adhroll::AsperityModel(*exact_) : adhroll::AsperityModel(table_->asperity(gb_, pb_)));
+    return *bound_;
+  }
+  double F() const { return adhroll::Material(gb_, pb_).scales().F_over_Estar_rho2; }
+
+ private:
+  double R_, gb_, pb_;
+  std::optional<adhroll::ExactAsperity> exact_;
+  std::shared_ptr<adhroll::AsperityTable> table_;
+  std::optional<adhroll::AsperityModel> bound_;
+  bool attached_ = false;
+  int detachments_ = 0;
+};
+
+struct Pair2 {
+  double r1, r2, R, dist, c, q_on_1;  // q_on_1: the force on atom 1 along the line from 2 to 1, as force
+  long long p1 = 0, p2 = 0;
+};
+Pair2 pair_of(const Frame& f, long long a = 1, long long b = 2) {
+  const std::size_t i = f.row_of(a), j = f.row_of(b);
+  Pair2 p;
+  p.r1 = f.at(i, "radius");
+  p.r2 = f.at(j, "radius");
+  p.R = p.r1 * p.r2 / (p.r1 + p.r2);
+  double d[3], fn = 0;
+  const char* xs[3] = {"x", "y", "z"};
+  const char* fs[3] = {"fx", "fy", "fz"};
+  for (int k = 0; k < 3; ++k) d[k] = f.has(xs[k]) ? f.at(i, xs[k]) - f.at(j, xs[k]) : 0.0;
+  p.dist = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+  for (int k = 0; k < 3; ++k)
+    if (f.has(fs[k])) fn += f.at(i, fs[k]) * d[k] / p.dist;
+  p.c = p.r1 + p.r2 - p.dist;
+  p.q_on_1 = fn;
+  if (f.has("proc")) {
+    p.p1 = static_cast<long long>(f.at(i, "proc"));
+    p.p2 = static_cast<long long>(f.at(j, "proc"));
+  }
+  return p;
+}
+
+// ---- pair-cycle: two spheres through one approach-withdrawal cycle ----
+
+struct CycleOptions {
+  std::string dump;
+  PairMaterial mat;
+  double tol_exact = 0, tol_same = 0, loss = 0;
+};
+
+void pair_cycle(const CycleOptions& o) {
+  const auto frames = read_dump(o.dump);
+  const Pair2 p0 = pair_of(frames[0]);
+  const double R = p0.R, ER2 = o.mat.E_e() * R * R;
+  Contact exact(o.mat, R, true), same(o.mat, R, o.mat.model == "exact");
+  double err_exact = 0, err_same = 0, area = 0, h = 0, c_prev = 0, q_prev = 0;
+  bool attached_seen = false;
+  for (std::size_t k = 0; k < frames.size(); ++k) {
+    const Pair2 p = pair_of(frames[k]);
+    const double c = p.c / R, q = p.q_on_1 / ER2;
+    const double qe = exact.step(c), qs = same.step(c);
+    err_exact = std::max(err_exact, std::fabs(q - qe) / std::max(std::fabs(qe), exact.F()));
+    err_same = std::max(err_same, std::fabs(q - qs) / std::max(std::fabs(qs), exact.F()));
+    attached_seen = attached_seen || same.attached();
+    if (k > 0) {
+      area += 0.5 * (q + q_prev) * (c - c_prev);
+      h = std::max(h, std::fabs(c - c_prev));
+    }
+    c_prev = c;
+    q_prev = q;
+  }
+  expect(frames.size() > 100, std::to_string(frames.size()) + " dumped steps; R_eff = " + g(R));
+  expect(attached_seen && same.detachments() == 1 && !same.attached(), "the pair jumped in and out exactly once");
+  expect(err_exact <= o.tol_exact, "dumped q = F.n/(E* R^2) against the exact model at R_eff: max error " +
+                                       g(err_exact) + " (normalized by max(|q|, F)) <= " + g(o.tol_exact));
+  expect(err_same <= o.tol_same, "against the same model replayed (" + o.mat.model + "): max error " + g(err_same) +
+                                     " <= " + g(o.tol_same));
+  // The loop area's only discretization error is at the jumps, at most half a step times each jump (the
+  // smooth parts are O(h^1.5)): the bound h (|q_landing| + |q_fold|).
+  const adhroll::AsperityModel& m = same.bound();
+  const double dw = m.dw(), tol = h * (std::fabs(m.landing().q_over_Estar_rho2) +
+                                       std::fabs(m.withdrawal(m.c_l()).q_over_Estar_rho2));
+  expect(std::fabs(area - dw) <= tol, "loop area " + g(area) + " against dw " + g(dw) + ": error " +
+                                          g(std::fabs(area - dw)) + " <= the time-step bound " + g(tol));
+  const double expected = dw * o.mat.E_e() * R * R * R;
+  expect(std::fabs(o.loss - expected) <= 1e-13 * expected,
+         "compute pair's cumulative loss " + g(o.loss) + " equals dw E* R_eff^3 = " + g(expected) + " to 1e-13");
+}
+
+// ---- pair-band: the pair is attached inside [c^l, c^r), split across ranks ----
+
+struct BandOptions {
+  std::string dump;
+  PairMaterial mat;
+  long long from_step = 0;
+  bool need_split = false;
+};
+
+void pair_band(const BandOptions& o) {
+  const auto frames = read_dump(o.dump);
+  const Pair2 p0 = pair_of(frames[0]);
+  Contact same(o.mat, p0.R, o.mat.model == "exact");
+  const adhroll::AsperityModel& m = same.bound();
+  std::size_t n = 0, split = 0, in_band = 0;
+  double err = 0;
+  std::set<long long> procs;
+  for (const Frame& f : frames) {
+    if (f.step < o.from_step) continue;
+    const Pair2 p = pair_of(f);
+    const double c = p.c / p.R, q = p.q_on_1 / (o.mat.E_e() * p.R * p.R);
+    ++n;
+    if (c >= m.c_l() && c < m.c_r() && q < 0) ++in_band;
+    const adhroll::AsperityState w = m.withdrawal(c);
+    err = std::max(err, std::fabs(q - w.q_over_Estar_rho2) / same.F());
+    if (p.p1 != p.p2) ++split;
+    procs.insert(p.p1);
+    procs.insert(p.p2);
+  }
+  expect(n > 0 && in_band == n, std::to_string(in_band) + " of " + std::to_string(n) + " frames from step " +
+                                    std::to_string(o.from_step) + " hold the pair attached in the band [c^l, c^r) = [" +
+                                    g(m.c_l()) + ", " + g(m.c_r()) + ") R_eff with an adhesive force");
+  // The run's table states are the unbound ones, the bound model's agree to the table's accuracy.
+  expect(err <= 1e-7, "the force follows the withdrawal branch: max error " + g(err) + " (normalized by F) <= 1e-7");
+  if (o.need_split)
+    expect(split > 0 && procs.size() >= 2, "the two atoms were owned by different ranks in " + std::to_string(split) +
+                                               " frames (ranks seen: " + std::to_string(procs.size()) + ")");
+}
+
+// ---- pair-loss: the cumulative loss from per-contact output, every step ----
+
+struct LossOptions {
+  std::string local = "-", atoms;
+  PairMaterial mat;
+  double loss = 0, attached = -1;
+  long long min_detachments = 1;
+};
+
+std::map<long long, double> radii_of(const std::string& path) {
+  const auto frames = read_dump(path);
+  std::map<long long, double> r;
+  const Frame& f = frames.back();
+  for (std::size_t row = 0; row < f.value.size(); ++row)
+    r[static_cast<long long>(f.at(row, "id"))] = f.at(row, "radius");
+  return r;
+}
+
+void pair_loss(const LossOptions& o) {
+  const auto radii = radii_of(o.atoms);
+  std::ifstream file;
+  if (o.local != "-") file.open(o.local);
+  std::istream& in = o.local == "-" ? std::cin : file;
+  std::map<std::pair<long long, long long>, int> prev, now, detached;
+  std::string line;
+  long long frames = 0, lost = 0;
+  while (std::getline(in, line)) {
+    if (line.rfind("ITEM: TIMESTEP", 0) != 0) throw std::runtime_error("local dump: expected ITEM: TIMESTEP");
+    std::getline(in, line);
+    std::getline(in, line);  // ITEM: NUMBER OF ENTRIES
+    std::getline(in, line);
+    const long long n = std::stoll(line);
+    for (int k = 0; k < 4; ++k) std::getline(in, line);  // box bounds, ITEM: ENTRIES
+    now.clear();
+    for (long long e = 0; e < n; ++e) {
+      std::getline(in, line);
+      std::istringstream row(line);
+      double a = 0, b = 0, att = 0;
+      row >> a >> b >> att;
+      const auto key = std::minmax(static_cast<long long>(a), static_cast<long long>(b));
+      now[key] = att != 0.0 ? 1 : 0;
+    }
+    for (const auto& [key, att] : prev) {
+      if (!att) continue;
+      const auto it = now.find(key);
+      if (it == now.end())
+        ++lost;  // an attached contact left the list without detaching
+      else if (!it->second)
+        ++detached[key];
+    }
+    std::swap(prev, now);
+    ++frames;
+  }
+  long long events = 0;
+  double sum = 0;
+  auto table = adhroll::AsperityTable::embedded();
+  for (const auto& [key, count] : detached) {
+    const double r1 = radii.at(key.first), r2 = radii.at(key.second), R = r1 * r2 / (r1 + r2);
+    const double dw = o.mat.model == "exact"
+                          ? adhroll::ExactAsperity(adhroll::Material(o.mat.gamma_bar(R), o.mat.p0_bar())).dw()
+                          : table.asperity(o.mat.gamma_bar(R), o.mat.p0_bar()).dw();
+    sum += count * dw * o.mat.E_e() * R * R * R;
+    events += count;
+  }
+  long long attached = 0;
+  for (const auto& kv : prev) attached += kv.second;
+  expect(frames > 1, std::to_string(frames) + " steps of per-contact output read");
+  expect(lost == 0, std::to_string(lost) + " attached contacts left the neighbour lists without detaching");
+  expect(events >= o.min_detachments, std::to_string(events) + " detachments of " + std::to_string(detached.size()) +
+                                          " distinct contacts (at least " + std::to_string(o.min_detachments) + ")");
+  // Two sums of the same positive terms in different orders (ranks, newton off halves) differ by at most
+  // 2 (terms) eps sum.
+  const double tol = 2.0 * static_cast<double>(events + 1) * kEps * sum;
+  expect(std::fabs(o.loss - sum) <= tol, "compute pair's cumulative loss " + g(o.loss) +
+                                             " against sum(detachments dw(R_eff) E* R_eff^3) = " + g(sum) +
+                                             " from the per-contact output: difference " + g(std::fabs(o.loss - sum)) +
+                                             " <= " + g(tol));
+  if (o.attached >= 0)
+    expect(static_cast<double>(attached) == o.attached, "attached contacts at the end: " + std::to_string(attached) +
+                                                            " in the per-contact output, " + g(o.attached) +
+                                                            " from compute pair");
+}
+
+// ---- close: two dumps agree atom by atom within a tolerance relative to each column's scale ----
+
+struct CloseOptions {
+  std::string a, b;
+  std::vector<std::string> columns;
+  double rel = 0;
+};
+
+void close(const CloseOptions& o) {
+  const Frame A = read_dump(o.a).back(), B = read_dump(o.b).back();
+  expect(A.step == B.step && A.value.size() == B.value.size(),
+         "the last frames: step " + std::to_string(A.step) + ", " + std::to_string(A.value.size()) + " atoms");
+  for (const std::string& col : o.columns) {
+    double scale = 0, worst = 0;
+    for (std::size_t r = 0; r < A.value.size(); ++r) scale = std::max(scale, std::fabs(A.at(r, col)));
+    for (std::size_t r = 0; r < A.value.size(); ++r) {
+      const long long id = static_cast<long long>(A.at(r, "id"));
+      worst = std::max(worst, std::fabs(A.at(r, col) - B.at(B.row_of(id), col)));
+    }
+    expect(worst <= o.rel * scale, col + ": largest difference " + g(worst) + " = " + g(scale > 0 ? worst / scale : 0) +
+                                       " of the column's largest value " + g(scale) + " (at most " + g(o.rel) + ")");
+  }
+}
+
+}  // namespace
+
+std::function<void()> add_pair_checks(CLI::App& app) {
+  auto co = std::make_shared<CycleOptions>();
+  auto* c = app.add_subcommand("pair-cycle", "two spheres (pair_style adhroll) through one cycle");
+  c->add_option("--dump", co->dump)->required();
+  co->mat.add(*c);
+  c->add_option("--tol-exact", co->tol_exact)->required();
+  c->add_option("--tol-same", co->tol_same)->required();
+  c->add_option("--loss", co->loss)->required();
+
+  auto bo = std::make_shared<BandOptions>();
+  auto* b = app.add_subcommand("pair-band", "a pair attached inside the hysteresis band");
+  b->add_option("--dump", bo->dump)->required();
+  bo->mat.add(*b);
+  b->add_option("--from-step", bo->from_step);
+  b->add_flag("--need-split", bo->need_split, "the two atoms must have been on different ranks");
+
+  auto lo = std::make_shared<LossOptions>();
+  auto* l = app.add_subcommand("pair-loss", "cumulative loss from per-contact output (dump local, every step)");
+  l->add_option("--local", lo->local, "the local dump (tag1 tag2 attached; - for stdin)");
+  l->add_option("--atoms", lo->atoms, "an atom dump with id and radius")->required();
+  lo->mat.add(*l);
+  l->add_option("--loss", lo->loss)->required();
+  l->add_option("--attached", lo->attached);
+  l->add_option("--min-detachments", lo->min_detachments);
+
+  auto so = std::make_shared<CloseOptions>();
+  auto* s = app.add_subcommand("close", "two dumps' last frames agree within a relative tolerance");
+  s->add_option("--a", so->a)->required();
+  s->add_option("--b", so->b)->required();
+  s->add_option("--columns", so->columns)->required();
+  s->add_option("--rel", so->rel, "tolerance relative to the column's largest |value|")->required();
+
+  return [=] {
+    if (*c) pair_cycle(*co);
+    if (*b) pair_band(*bo);
+    if (*l) pair_loss(*lo);
+    if (*s) close(*so);
+  };
+}
+
+}  // namespace adhroll_check
