@@ -26,6 +26,7 @@ adhroll_lammps_test(lammps_pair_cycle_exact pair_cycle.sh exact)
 adhroll_lammps_test(lammps_pair_cycle_table pair_cycle.sh table)
 adhroll_lammps_test(lammps_pair_migration pair_band.sh)
 adhroll_lammps_test(lammps_pair_restart pair_restart.sh)
+adhroll_lammps_test(lammps_pair_pile pile.sh)
 
 # The benchmark script runs (a few spheres, a few steps; timings are not checked).
 add_test(NAME lammps_bench_smoke COMMAND bash -c

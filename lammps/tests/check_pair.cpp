@@ -194,13 +194,58 @@ void pair_band(const BandOptions& o) {
                                                " frames (ranks seen: " + std::to_string(procs.size()) + ")");
 }
 
-// ---- pair-loss: the cumulative loss from per-contact output, every step ----
+// ---- pair-detachments, pair-loss: the cumulative loss from per-contact output, every step ----
+
+/// Reads a local dump (tag1 tag2 attached per entry, every step), from a file or "-" (stdin, e.g. a FIFO the
+/// run writes), and writes every contact's detachment count ("tag1 tag2 count"), then a line
+/// "attached N lost L": the contacts attached in the last frame and the attached contacts that left the output
+/// without detaching.
+void pair_detachments(const std::string& local, const std::string& out) {
+  std::ifstream file;
+  if (local != "-") file.open(local);
+  std::istream& in = local == "-" ? std::cin : file;
+  std::map<std::pair<long long, long long>, int> prev, now, detached;
+  std::string line;
+  long long frames = 0, lost = 0;
+  while (std::getline(in, line)) {
+    if (line.rfind("ITEM: TIMESTEP", 0) != 0) throw std::runtime_error("local dump: expected ITEM: TIMESTEP");
+    std::getline(in, line);
+    std::getline(in, line);  // ITEM: NUMBER OF ENTRIES
+    std::getline(in, line);
+    const long long n = std::stoll(line);
+    for (int k = 0; k < 5; ++k) std::getline(in, line);  // ITEM: BOX BOUNDS, three bounds, ITEM: ENTRIES
+    now.clear();
+    for (long long e = 0; e < n; ++e) {
+      std::getline(in, line);
+      std::istringstream row(line);
+      double a = 0, b = 0, att = 0;
+      row >> a >> b >> att;
+      const long long ta = static_cast<long long>(a), tb = static_cast<long long>(b);
+      now[{std::min(ta, tb), std::max(ta, tb)}] = att != 0.0 ? 1 : 0;
+    }
+    for (const auto& [key, att] : prev) {
+      if (!att) continue;
+      const auto it = now.find(key);
+      if (it == now.end())
+        ++lost;  // an attached contact left the list without detaching
+      else if (!it->second)
+        ++detached[key];
+    }
+    std::swap(prev, now);
+    ++frames;
+  }
+  long long attached = 0;
+  for (const auto& kv : prev) attached += kv.second;
+  std::ofstream o(out);
+  for (const auto& [key, count] : detached) o << key.first << ' ' << key.second << ' ' << count << '\n';
+  o << "attached " << attached << " lost " << lost << " frames " << frames << '\n';
+}
 
 struct LossOptions {
-  std::string local = "-", atoms;
+  std::string detachments, atoms;
   PairMaterial mat;
   double loss = 0, attached = -1;
-  long long min_detachments = 1;
+  long long min_detachments = 1, min_frames = 2;
 };
 
 std::map<long long, double> radii_of(const std::string& path) {
@@ -214,55 +259,31 @@ std::map<long long, double> radii_of(const std::string& path) {
 
 void pair_loss(const LossOptions& o) {
   const auto radii = radii_of(o.atoms);
-  std::ifstream file;
-  if (o.local != "-") file.open(o.local);
-  std::istream& in = o.local == "-" ? std::cin : file;
-  std::map<std::pair<long long, long long>, int> prev, now, detached;
-  std::string line;
-  long long frames = 0, lost = 0;
-  while (std::getline(in, line)) {
-    if (line.rfind("ITEM: TIMESTEP", 0) != 0) throw std::runtime_error("local dump: expected ITEM: TIMESTEP");
-    std::getline(in, line);
-    std::getline(in, line);  // ITEM: NUMBER OF ENTRIES
-    std::getline(in, line);
-    const long long n = std::stoll(line);
-    for (int k = 0; k < 4; ++k) std::getline(in, line);  // box bounds, ITEM: ENTRIES
-    now.clear();
-    for (long long e = 0; e < n; ++e) {
-      std::getline(in, line);
-      std::istringstream row(line);
-      double a = 0, b = 0, att = 0;
-      row >> a >> b >> att;
-      const auto key = std::minmax(static_cast<long long>(a), static_cast<long long>(b));
-      now[key] = att != 0.0 ? 1 : 0;
-    }
-    for (const auto& [key, att] : prev) {
-      if (!att) continue;
-      const auto it = now.find(key);
-      if (it == now.end())
-        ++lost;  // an attached contact left the list without detaching
-      else if (!it->second)
-        ++detached[key];
-    }
-    std::swap(prev, now);
-    ++frames;
-  }
-  long long events = 0;
+  std::ifstream in(o.detachments);
+  if (!in) throw std::runtime_error("cannot open " + o.detachments);
+  long long events = 0, contacts = 0, attached = -1, lost = -1, frames = 0;
   double sum = 0;
-  auto table = adhroll::AsperityTable::embedded();
-  for (const auto& [key, count] : detached) {
-    const double r1 = radii.at(key.first), r2 = radii.at(key.second), R = r1 * r2 / (r1 + r2);
+  const auto table = adhroll::AsperityTable::embedded();
+  for (std::string w; in >> w;) {
+    if (w == "attached") {
+      std::string l, f;
+      in >> attached >> l >> lost >> f >> frames;
+      break;
+    }
+    long long t2 = 0, count = 0;
+    const long long t1 = std::stoll(w);
+    in >> t2 >> count;
+    const double r1 = radii.at(t1), r2 = radii.at(t2), R = r1 * r2 / (r1 + r2);
     const double dw = o.mat.model == "exact"
                           ? adhroll::ExactAsperity(adhroll::Material(o.mat.gamma_bar(R), o.mat.p0_bar())).dw()
                           : table.asperity(o.mat.gamma_bar(R), o.mat.p0_bar()).dw();
-    sum += count * dw * o.mat.E_e() * R * R * R;
+    sum += static_cast<double>(count) * dw * o.mat.E_e() * R * R * R;
     events += count;
+    ++contacts;
   }
-  long long attached = 0;
-  for (const auto& kv : prev) attached += kv.second;
-  expect(frames > 1, std::to_string(frames) + " steps of per-contact output read");
+  expect(frames >= o.min_frames, std::to_string(frames) + " steps of per-contact output read");
   expect(lost == 0, std::to_string(lost) + " attached contacts left the neighbour lists without detaching");
-  expect(events >= o.min_detachments, std::to_string(events) + " detachments of " + std::to_string(detached.size()) +
+  expect(events >= o.min_detachments, std::to_string(events) + " detachments of " + std::to_string(contacts) +
                                           " distinct contacts (at least " + std::to_string(o.min_detachments) + ")");
   // Two sums of the same positive terms in different orders (ranks, newton off halves) differ by at most
   // 2 (terms) eps sum.
@@ -319,14 +340,20 @@ std::function<void()> add_pair_checks(CLI::App& app) {
   b->add_option("--from-step", bo->from_step);
   b->add_flag("--need-split", bo->need_split, "the two atoms must have been on different ranks");
 
+  auto dlocal = std::make_shared<std::string>("-"), dout = std::make_shared<std::string>();
+  auto* dt = app.add_subcommand("pair-detachments", "every contact's detachments from per-contact output");
+  dt->add_option("--local", *dlocal, "the local dump (tag1 tag2 attached every step; - for stdin)");
+  dt->add_option("--out", *dout)->required();
+
   auto lo = std::make_shared<LossOptions>();
-  auto* l = app.add_subcommand("pair-loss", "cumulative loss from per-contact output (dump local, every step)");
-  l->add_option("--local", lo->local, "the local dump (tag1 tag2 attached; - for stdin)");
+  auto* l = app.add_subcommand("pair-loss", "cumulative loss against the detachments pair-detachments counted");
+  l->add_option("--detachments", lo->detachments)->required();
   l->add_option("--atoms", lo->atoms, "an atom dump with id and radius")->required();
   lo->mat.add(*l);
   l->add_option("--loss", lo->loss)->required();
   l->add_option("--attached", lo->attached);
   l->add_option("--min-detachments", lo->min_detachments);
+  l->add_option("--min-frames", lo->min_frames);
 
   auto so = std::make_shared<CloseOptions>();
   auto* s = app.add_subcommand("close", "two dumps' last frames agree within a relative tolerance");
@@ -338,6 +365,7 @@ std::function<void()> add_pair_checks(CLI::App& app) {
   return [=] {
     if (*c) pair_cycle(*co);
     if (*b) pair_band(*bo);
+    if (*dt) pair_detachments(*dlocal, *dout);
     if (*l) pair_loss(*lo);
     if (*s) close(*so);
   };
