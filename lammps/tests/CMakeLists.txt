@@ -27,6 +27,7 @@ adhroll_lammps_test(lammps_pair_cycle_table pair_cycle.sh table)
 adhroll_lammps_test(lammps_pair_migration pair_band.sh)
 adhroll_lammps_test(lammps_pair_restart pair_restart.sh)
 adhroll_lammps_test(lammps_pair_pile pile.sh)
+adhroll_lammps_test(lammps_pair_bad_input pair_bad_input.sh)
 
 # The benchmark script runs (a few spheres, a few steps; timings are not checked).
 add_test(NAME lammps_bench_smoke COMMAND bash -c
