@@ -6,6 +6,7 @@ find_package(MPI REQUIRED COMPONENTS CXX)
 # The styles, as a library that the executable (and the plugin) link.
 add_library(adhroll_lammps_styles STATIC
   src/adhroll_lammps_common.cpp
+  src/fix_adhroll_base.cpp
   src/fix_adhroll_wall.cpp
   src/fix_adhroll_roll.cpp
   src/fix_adhroll_pair_history.cpp

@@ -1,6 +1,7 @@
 // Argument parsing, collective errors, table loading (adhroll_lammps_common.h).
 #include "adhroll_lammps_common.h"
 
+#include <algorithm>
 #include <cctype>
 #include <climits>
 #include <cmath>
@@ -120,22 +121,34 @@ std::shared_ptr<const adhroll::AsperityTable> open_table(LAMMPS* lmp, const std:
 }
 
 bool CommonOptions::parse(const std::string& key, ArgReader& args) {
-  if (key == plane_keyword)
-    planes.parse(args, plane_keyword);
-  else if (key == "work")
+  const auto it = std::find(plane_keywords.begin(), plane_keywords.end(), key);
+  if (it != plane_keywords.end()) {
+    if (!plane_keyword.empty() && plane_keyword != key)
+      args.fail("'" + key + "' after '" + plane_keyword + "': give the walls of one axis only");
+    plane_keyword = key;
+    axis = key[0] - 'x';
+    planes.parse(args, key);
+  } else if (key == "work") {
     work = args.positive("work W (energy/area)");
-  else if (key == "cohesion")
+  } else if (key == "cohesion") {
     cohesion = args.positive("cohesion P0 (pressure)");
-  else if (key == "modulus")
+  } else if (key == "modulus") {
     modulus = args.positive("modulus ESTAR (pressure)");
-  else
+  } else {
     return model.parse(key, args);
+  }
   return true;
 }
 
 void CommonOptions::finish(ArgReader& args, LAMMPS* lmp) {
-  const std::string axis(1, static_cast<char>(std::toupper(static_cast<unsigned char>(plane_keyword[0]))));
-  if (!planes.has_lo && !planes.has_hi) args.fail("missing '" + plane_keyword + " " + axis + "LO " + axis + "HI'");
+  const std::string& first = plane_keywords.front();
+  const std::string axis_name(1, static_cast<char>(std::toupper(static_cast<unsigned char>(first[0]))));
+  if (!planes.has_lo && !planes.has_hi) {
+    std::string others;
+    for (std::size_t k = 1; k < plane_keywords.size(); ++k) others += (k > 1 ? ", " : "") + plane_keywords[k];
+    args.fail("missing '" + first + " " + axis_name + "LO " + axis_name + "HI'" +
+              (others.empty() ? "" : " (or " + others + " with the same values)"));
+  }
   if (!(work > 0)) args.fail("missing 'work W' (work of adhesion, energy/area)");
   if (!(cohesion > 0)) args.fail("missing 'cohesion P0' (Dugdale cohesive stress, pressure)");
   if (!(modulus > 0)) args.fail("missing 'modulus ESTAR' (contact modulus, pressure)");
@@ -145,7 +158,9 @@ void CommonOptions::finish(ArgReader& args, LAMMPS* lmp) {
 }
 
 std::string CommonOptions::keywords() const {
-  return plane_keyword + ", work, cohesion, modulus, model, table, fallback, cache";
+  std::string k;
+  for (const auto& p : plane_keywords) k += p + ", ";
+  return k + "work, cohesion, modulus, model, table, fallback, cache";
 }
 
 double GlobalVector::get(LAMMPS* lmp, int n) {

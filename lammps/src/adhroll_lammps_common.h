@@ -146,11 +146,15 @@ struct Planes {
   void parse(ArgReader& args, const std::string& keyword);
 };
 
-/// The keywords both fixes take: the planes (under the fix's own keyword), the asperity material
+/// The keywords both fixes take: the planes (under one of the fix's plane keywords), the asperity material
 /// (work, cohesion, modulus) and the model (model, table, fallback, cache).
 struct CommonOptions {
-  explicit CommonOptions(std::string plane_keyword) : plane_keyword(std::move(plane_keyword)) {}
-  std::string plane_keyword;  ///< zplane or yplane
+  /// plane_keywords: the plane keywords the fix takes, the first being the default's name in messages
+  /// (e.g. {"zplane", "xplane", "yplane"}); exactly one of them must be given.
+  explicit CommonOptions(std::vector<std::string> plane_keywords) : plane_keywords(std::move(plane_keywords)) {}
+  std::vector<std::string> plane_keywords;
+  std::string plane_keyword;  ///< the one given (empty until parsed)
+  int axis = -1;              ///< its axis: 0, 1, 2 for x, y, z
   Planes planes;
   double work = 0, cohesion = 0, modulus = 0;  ///< W (energy/area), P0 and E* (pressure)
   double cohesion_e = 0, modulus_e = 0;        ///< P0 and E* as energy/volume (pressure / force->nktv2p)

@@ -32,62 +32,44 @@ const char* const kStyle = "adhroll/roll";
 using boost::math::double_constants::pi;
 }  // namespace
 
-FixAdhrollRoll::FixAdhrollRoll(LAMMPS* lmp, int narg, char** arg) : Fix(lmp, narg, arg), opt_("yplane") {
-  adhroll_lammps::ArgReader args(lmp, std::string("fix ") + kStyle, narg, arg, 3);
+FixAdhrollRoll::FixAdhrollRoll(LAMMPS* lmp, int narg, char** arg)
+    : FixBase(lmp, narg, arg, kStyle, {"yplane"}) {
+  adhroll_lammps::ArgReader args(lmp, command(), narg, arg, 3);
   if (!atom->sphere_flag || !atom->omega_flag || !atom->torque_flag || !atom->rmass_flag)
     args.fail("requires atom_style sphere (radius, per-atom mass, omega and torque)");
   if (domain->dimension != 2) args.fail("needs a 2-d simulation (dimension 2: disks are cylinders of unit length)");
   bool have_rho = false, have_ring = false;
-  while (!args.done()) {
-    const std::string key = args.word("a keyword");
-    if (opt_.parse(key, args)) continue;
+  const auto extra = [&](const std::string& key, adhroll_lammps::ArgReader& a) {
     if (key == "rho") {
-      rho_ = args.positive("rho RHO (asperity tip radius, length)");
+      rho_ = a.positive("rho RHO (asperity tip radius, length)");
       have_rho = true;
     } else if (key == "ring") {
-      ring_ = args.integer("ring N (asperities around the circumference)", 1, adhroll::Geometry::max_N);
+      ring_ = a.integer("ring N (asperities around the circumference)", 1, adhroll::Geometry::max_N);
       have_ring = true;
     } else if (key == "rows") {
-      rows_ = args.positive("rows NROWS (rows of asperities per unit length, 1/length)");
+      rows_ = a.positive("rows NROWS (rows of asperities per unit length, 1/length)");
     } else if (key == "sigma") {
-      sigma_ = args.positive("sigma S (r.m.s. asperity height, length)");
+      sigma_ = a.positive("sigma S (r.m.s. asperity height, length)");
     } else if (key == "inertia") {
-      inertia_ = args.positive("inertia F (I = F m R^2)");
+      inertia_ = a.positive("inertia F (I = F m R^2)");
     } else {
-      args.fail("unknown keyword '" + key + "' (expected " + opt_.keywords() + ", rho, ring, rows, sigma or inertia)");
+      return false;
     }
-  }
-  opt_.finish(args, lmp);
+    return true;
+  };
+  parse(narg, arg, extra, ", rho, ring, rows, sigma or inertia");
   if (!have_rho) args.fail("missing 'rho RHO' (asperity tip radius, length)");
   if (!have_ring) args.fail("missing 'ring N' (asperities around the circumference)");
 
   // One asperity material for every disk: gammabar = W/(P0 rho), p0bar = P0/E*.
   const double gamma_bar = opt_.work / (opt_.cohesion_e * rho_), p0_bar = opt_.cohesion / opt_.modulus;
-  const auto table = opt_.model.exact ? nullptr : adhroll_lammps::open_table(lmp, std::string("fix ") + kStyle, opt_.model);
   try {
-    model_.emplace(table ? adhroll::AsperityModel::bind(opt_.model.source(), *table, gamma_bar, p0_bar)
-                         : adhroll::AsperityModel::bind(adhroll::ModelSource::exact, gamma_bar, p0_bar));
+    model_.emplace(bind(gamma_bar, p0_bar));
   } catch (const adhroll::Error& e) {
     args.fail(std::string("the asperity (W/(P0 rho), P0/ESTAR) = (") + num(gamma_bar) + ", " + num(p0_bar) +
-              "): " + adhroll::with_hint(e, "use 'model exact' or 'fallback exact'").what());
+              "): " + adhroll::with_hint(e, hint()).what());
   }
   cache_.reset(opt_.model.cache_capacity);
-
-  restart_global = 1;
-  dynamic_group_allow = 1;
-  vector_flag = 1;
-  size_vector = 3;
-  global_freq = 1;
-  extvector = 0;  // totals, never divided by the atom count (thermo_modify norm, the default in lj units)
-}
-
-int FixAdhrollRoll::setmask() { return POST_FORCE; }
-
-void FixAdhrollRoll::init() {
-  if (std::strncmp(update->integrate_style, "respa", 5) == 0)
-    error->all(FLERR, std::string("fix ") + kStyle + " does not support run_style respa");
-  if (update->whichflag == 2)
-    error->warning(FLERR, std::string("fix ") + kStyle + " does not act during energy minimization");
 }
 
 double FixAdhrollRoll::rows_per_length(double R) const {
@@ -108,16 +90,11 @@ void FixAdhrollRoll::check_atoms() {
     try {
       cache_.get(R, [&](double r) { return cylinder(r); });
     } catch (const std::exception& e) {
-      msg = std::string("fix ") + kStyle + ": atom " + std::to_string(static_cast<long long>(atom->tag[i])) +
+      msg = command() + ": atom " + std::to_string(static_cast<long long>(atom->tag[i])) +
             " has radius " + num(R) + " (rho/R = " + num(rho_ / R) + "): " + e.what();
     }
   }
   adhroll_lammps::stop_if_any(lmp, msg);
-}
-
-void FixAdhrollRoll::setup(int vflag) {
-  check_atoms();
-  post_force(vflag);
 }
 
 void FixAdhrollRoll::post_force(int /*vflag*/) {
@@ -150,7 +127,7 @@ void FixAdhrollRoll::post_force(int /*vflag*/) {
         P = rows * opt_.modulus_e * R * R * cyl.load_over_EstarR2(c_over_R);
         M = rows * opt_.modulus_e * R * R * R * cyl.moment_over_EstarR3(c_over_R, heights);
       } catch (const std::exception& e) {
-        error->one(FLERR, std::string("fix ") + kStyle + ": atom " +
+        error->one(FLERR, command() + ": atom " +
                               std::to_string(static_cast<long long>(atom->tag[i])) + " (radius " + num(R) + ", c/R = " +
                               num(c_over_R) + " at the " + (w == 0 ? "lower" : "upper") + " wall): " + e.what());
       }
@@ -167,11 +144,5 @@ void FixAdhrollRoll::post_force(int /*vflag*/) {
     }
   }
 }
-
-double FixAdhrollRoll::compute_vector(int n) { return vector_.get(lmp, n); }
-
-void FixAdhrollRoll::write_restart(FILE* fp) { vector_.write_restart(lmp, fp); }
-
-void FixAdhrollRoll::restart(char* buf) { vector_.read_restart(lmp, buf); }
 
 double FixAdhrollRoll::memory_usage() { return static_cast<double>(cache_.size()) * sizeof(adhroll::Cylinder); }

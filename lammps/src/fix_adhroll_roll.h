@@ -24,29 +24,23 @@ FixStyle(adhroll/roll,FixAdhrollRoll);
 #include <adhroll/table.hpp>
 
 #include "adhroll_lammps_common.h"
+#include "fix_adhroll_base.h"
 
 namespace LAMMPS_NS {
 
-class FixAdhrollRoll : public Fix {
+class FixAdhrollRoll : public adhroll_lammps::FixBase {
  public:
   FixAdhrollRoll(class LAMMPS*, int, char**);
-  int setmask() override;
-  void init() override;
-  void setup(int) override;
   void post_force(int) override;
-  double compute_vector(int) override;
-  void write_restart(FILE*) override;
-  void restart(char*) override;
   double memory_usage() override;
 
  private:
   /// The cylinder for a disk of radius R (the cache's entry).
   adhroll::Cylinder cylinder(double R) const;
-  void check_atoms();
+  void check_atoms() override;
   /// Rows of asperities per unit length for a disk of radius R: `rows`, or N/(2 pi R) (square lattice).
   double rows_per_length(double R) const;
 
-  adhroll_lammps::CommonOptions opt_;
   double rho_ = 0;        // asperity tip radius (length)
   long long ring_ = 0;    // asperities around the circumference
   double rows_ = 0;       // rows per unit length (0: square lattice)
@@ -54,8 +48,6 @@ class FixAdhrollRoll : public Fix {
   double inertia_ = 0.5;  // I = inertia m R^2
   std::optional<adhroll::AsperityModel> model_;
   adhroll_lammps::RadiusCache<adhroll::Cylinder> cache_;
-
-  adhroll_lammps::GlobalVector vector_;  // wall force along y, disks in contact, cumulative work against the torque
 };
 
 }  // namespace LAMMPS_NS

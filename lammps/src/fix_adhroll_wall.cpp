@@ -1,6 +1,7 @@
 // fix adhroll/wall (fix_adhroll_wall.h; lammps/README.md documents the command, its units and its output).
 //
-// Per atom i of radius r and per wall: c = r - (distance from the centre to the plane), and in rho units
+// Per atom i of radius r and per wall (planes normal to the axis of xplane, yplane or zplane):
+// c = r - (distance from the centre to the plane), and in rho units
 // (rho = r) the asperity has gammabar = W/(P0 r) and p0bar = P0/E* (P0 and E* as energy/volume, i.e. LAMMPS's
 // pressure divided by force->nktv2p, which is 1 in si, cgs and lj units). adhroll::step advances the atom's
 // ContactHistory for that wall to c/r (the hysteresis rule of docs/model.md §4: jump-in at c^r, jump-out below
@@ -25,39 +26,31 @@ namespace {
 const char* const kStyle = "adhroll/wall";
 }
 
-FixAdhrollWall::FixAdhrollWall(LAMMPS* lmp, int narg, char** arg) : Fix(lmp, narg, arg), opt_("zplane") {
-  adhroll_lammps::ArgReader args(lmp, std::string("fix ") + kStyle, narg, arg, 3);
+FixAdhrollWall::FixAdhrollWall(LAMMPS* lmp, int narg, char** arg)
+    : FixBase(lmp, narg, arg, kStyle, {"zplane", "xplane", "yplane"}) {
+  adhroll_lammps::ArgReader args(lmp, command(), narg, arg, 3);
   if (!atom->radius_flag)
     args.fail("requires atom_style sphere (atoms with a radius); this run's atom style has no radius");
-  if (domain->dimension != 3) args.fail("needs a 3-d simulation (walls normal to z); in 2-d use fix adhroll/roll");
-  while (!args.done()) {
-    const std::string key = args.word("a keyword");
-    if (!opt_.parse(key, args)) args.fail("unknown keyword '" + key + "' (expected " + opt_.keywords() + ")");
-  }
-  opt_.finish(args, lmp);
-  if (domain->zperiodic)
-    error->warning(FLERR,
-                   std::string("fix ") + kStyle + ": z is periodic; the walls act only as planes inside the box");
+  if (domain->dimension != 3) args.fail("needs a 3-d simulation; in 2-d use fix adhroll/roll");
+  parse(
+      narg, arg, [](const std::string&, adhroll_lammps::ArgReader&) { return false; }, "");
+  const char axis = static_cast<char>('x' + opt_.axis);
+  if (domain->periodicity[opt_.axis])
+    error->warning(FLERR, command() + ": " + axis + " is periodic; the walls act only as planes inside the box");
+  jump_in_ = opt_.work / opt_.cohesion_e;
 
-  if (!opt_.model.exact) {
-    table_ = adhroll_lammps::open_table(lmp, std::string("fix ") + kStyle, opt_.model);
+  if (table_) {
     const adhroll::TableDomain& d = table_->domain();
     const double p0bar = opt_.cohesion / opt_.modulus;
     if (!opt_.model.fallback_exact && !(p0bar >= d.p0_bar_min && p0bar <= d.p0_bar_max))
       args.fail("cohesion/modulus = P0/ESTAR = " + num(p0bar) + " is outside the table's domain p0/E* in [" +
-                num(d.p0_bar_min) + ", " + num(d.p0_bar_max) + "]; use 'model exact' or 'fallback exact'");
+                num(d.p0_bar_min) + ", " + num(d.p0_bar_max) + "]; " + hint());
   }
   table_cache_.reset(opt_.model.cache_capacity);
   exact_cache_.reset(opt_.model.cache_capacity);
 
-  restart_global = 1;
   restart_peratom = 1;
   create_attribute = 1;
-  dynamic_group_allow = 1;
-  vector_flag = 1;
-  size_vector = 3;
-  global_freq = 1;
-  extvector = 0;  // totals, never divided by the atom count (thermo_modify norm, the default in lj units)
   peratom_flag = 1;
   size_peratom_cols = n_output;
   peratom_freq = 1;
@@ -75,23 +68,14 @@ FixAdhrollWall::~FixAdhrollWall() {
   memory->destroy(state_);
 }
 
-int FixAdhrollWall::setmask() { return POST_FORCE; }
-
-void FixAdhrollWall::init() {
-  if (std::strncmp(update->integrate_style, "respa", 5) == 0)
-    error->all(FLERR, std::string("fix ") + kStyle + " does not support run_style respa");
-  if (update->whichflag == 2)
-    error->warning(FLERR, std::string("fix ") + kStyle + " does not act during energy minimization");
-}
-
 double FixAdhrollWall::gamma_bar(double radius) const { return opt_.work / (opt_.cohesion_e * radius); }
 
 adhroll::TableAsperity FixAdhrollWall::bind_table(double radius) const {
-  return table_->asperity(gamma_bar(radius), opt_.cohesion / opt_.modulus, opt_.model.source());
+  return *bind(gamma_bar(radius), opt_.cohesion / opt_.modulus).table_model();
 }
 
 adhroll::ExactAsperity FixAdhrollWall::bind_exact(double radius) const {
-  return adhroll::ExactAsperity(adhroll::Material(gamma_bar(radius), opt_.cohesion / opt_.modulus));
+  return *bind(gamma_bar(radius), opt_.cohesion / opt_.modulus).exact_model();
 }
 
 void FixAdhrollWall::check_atoms() {
@@ -120,26 +104,21 @@ void FixAdhrollWall::check_atoms() {
               num(d.gamma_bar_min) + ", " + num(d.gamma_bar_max) + "] (radii from " +
               num(opt_.work / (opt_.cohesion_e * d.gamma_bar_max)) + " to " +
               num(opt_.work / (opt_.cohesion_e * d.gamma_bar_min)) +
-              " in this run's units); use 'model exact' or 'fallback exact'";
+              " in this run's units); " + hint();
         break;
       }
     }
     for (int w = 0; w < 2; ++w) {
       if (!(w == 0 ? opt_.planes.has_lo : opt_.planes.has_hi)) continue;
-      const double c = r - (w == 0 ? x[i][2] - opt_.planes.lo : opt_.planes.hi - x[i][2]);
+      const double c = r - (w == 0 ? x[i][opt_.axis] - opt_.planes.lo : opt_.planes.hi - x[i][opt_.axis]);
       if (!(c / r <= adhroll::ExactAsperity::max_c_over_rho))
         msg = who + " and penetrates the " + (w == 0 ? "lower" : "upper") + " wall by c = " + num(c) +
               " (c/radius = " + num(c / r) + "; at most " + num(adhroll::ExactAsperity::max_c_over_rho) +
               " is supported): is it on the wrong side of the wall?";
     }
   }
-  if (!msg.empty()) msg = std::string("fix ") + kStyle + ": " + msg;
+  if (!msg.empty()) msg = command() + ": " + msg;
   adhroll_lammps::stop_if_any(lmp, msg);
-}
-
-void FixAdhrollWall::setup(int vflag) {
-  check_atoms();
-  post_force(vflag);
 }
 
 void FixAdhrollWall::post_force(int /*vflag*/) {
@@ -164,38 +143,45 @@ void FixAdhrollWall::apply(adhroll_lammps::RadiusCache<Model>& cache) {
     else
       return bind_exact(r);
   };
+  const int axis = opt_.axis;
+  const bool has[2] = {opt_.planes.has_lo, opt_.planes.has_hi};
+  const double lo = opt_.planes.lo, hi = opt_.planes.hi;
   for (int i = 0; i < nlocal; ++i) {
-    state_[i][n_state] = 0.0;
+    double* si = state_[i];
+    si[n_state] = 0.0;
     if (!(mask[i] & groupbit)) continue;
-    const double r = radius[i];
-    double fz = 0.0;
+    const double r = radius[i], xa = x[i][axis];
+    // Distance from each plane; detached and farther than r + W/P0 (c < c^r = -W/P0, the comparison step()
+    // makes): nothing acts and nothing changes. This test is all an atom far from the walls costs.
+    const double dist[2] = {xa - lo, hi - xa};
+    const bool near[2] = {has[0] && (si[0] != 0.0 || dist[0] <= r + jump_in_),
+                          has[1] && (si[2] != 0.0 || dist[1] <= r + jump_in_)};
+    if (!near[0] && !near[1]) continue;
+    double fa = 0.0;
     bool attached = false;
     for (int w = 0; w < 2; ++w) {
-      if (!(w == 0 ? opt_.planes.has_lo : opt_.planes.has_hi)) continue;
-      double* s = state_[i] + 2 * w;
-      const double c_over_rho = (r - (w == 0 ? x[i][2] - opt_.planes.lo : opt_.planes.hi - x[i][2])) / r;
-      // Detached and below c^r = -gammabar (the comparison step() makes): nothing acts and nothing changes.
-      if (s[0] == 0.0 && c_over_rho < -gamma_bar(r)) continue;
+      if (!near[w]) continue;
+      double* s = si + 2 * w;
+      const double c_over_rho = (r - dist[w]) / r;
       try {
-        const Model& model = cache.get(r, bind, state_[i][n_output]);
+        const Model& model = cache.get(r, bind, si[n_output]);
         adhroll::ContactHistory h{s[0], s[1]};
         const adhroll::AsperityState st = adhroll::step(model, h, c_over_rho);
         if (h.detachments != s[1]) vector_.add_loss((h.detachments - s[1]) * model.dw() * opt_.modulus_e * r * r * r);
         s[0] = h.attached;
         s[1] = h.detachments;
         const double q = st.q_over_Estar_rho2 * opt_.modulus_e * r * r;  // > 0 pushes the atom off the wall
-        fz += w == 0 ? q : -q;
+        fa += w == 0 ? q : -q;
         attached = attached || adhroll::attached(h);
       } catch (const std::exception& e) {
-        error->one(FLERR, std::string("fix ") + kStyle + ": atom " +
-                              std::to_string(static_cast<long long>(atom->tag[i])) + " (radius " + num(r) +
-                              ", c/radius = " + num(c_over_rho) + " at the " + (w == 0 ? "lower" : "upper") +
+        error->one(FLERR, command() + ": atom " + std::to_string(static_cast<long long>(atom->tag[i])) + " (radius " +
+                              num(r) + ", c/radius = " + num(c_over_rho) + " at the " + (w == 0 ? "lower" : "upper") +
                               " wall): " + e.what());
       }
     }
-    f[i][2] += fz;
-    state_[i][n_state] = fz;
-    vector_.add_force(-fz);  // the force the atom exerts on the walls
+    f[i][axis] += fa;
+    si[n_state] = fa;
+    vector_.add_force(-fa);  // the force the atom exerts on the walls
     if (attached) vector_.add_count();
   }
   if (cache.flushes() != flushes) warn_flushes(cache.flushes());
@@ -204,16 +190,10 @@ void FixAdhrollWall::apply(adhroll_lammps::RadiusCache<Model>& cache) {
 void FixAdhrollWall::warn_flushes(std::size_t flushes) {
   if (flushes_warned_ != 0) return;
   flushes_warned_ = flushes;
-  error->warning(FLERR, std::string("fix ") + kStyle + ": more than " + std::to_string(opt_.model.cache_capacity) +
+  error->warning(FLERR, command() + ": more than " + std::to_string(opt_.model.cache_capacity) +
                             " distinct radii interacted with the wall, so the per-radius cache was emptied and is "
                             "refilled as needed; if this happens every step, raise 'cache N'");
 }
-
-double FixAdhrollWall::compute_vector(int n) { return vector_.get(lmp, n); }
-
-void FixAdhrollWall::write_restart(FILE* fp) { vector_.write_restart(lmp, fp); }
-
-void FixAdhrollWall::restart(char* buf) { vector_.read_restart(lmp, buf); }
 
 // ---- per-atom state: grown, copied, exchanged and written to restart files with the atoms ----
 

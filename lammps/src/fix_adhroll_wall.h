@@ -1,8 +1,9 @@
 // fix adhroll/wall: every atom (atom_style sphere) a Maugis-Dugdale sphere of its own radius against flat walls
-// normal to z, with its hysteresis kept per atom and per wall (lammps/README.md documents the command).
+// normal to x, y or z, with its hysteresis kept per atom and per wall (lammps/doc/fix_adhroll_wall.rst documents
+// the command).
 //
-//   fix ID group-ID adhroll/wall zplane ZLO ZHI work W cohesion P0 modulus ESTAR [model table|exact] [table FILE]
-//       [fallback none|exact] [cache N]
+//   fix ID group-ID adhroll/wall zplane|xplane|yplane LO HI work W cohesion P0 modulus ESTAR [model table|exact]
+//       [table FILE] [fallback none|exact] [cache N]
 #ifdef FIX_CLASS
 // clang-format off
 FixStyle(adhroll/wall,FixAdhrollWall);
@@ -21,21 +22,15 @@ FixStyle(adhroll/wall,FixAdhrollWall);
 #include <adhroll/table.hpp>
 
 #include "adhroll_lammps_common.h"
+#include "fix_adhroll_base.h"
 
 namespace LAMMPS_NS {
 
-class FixAdhrollWall : public Fix {
+class FixAdhrollWall : public adhroll_lammps::FixBase {
  public:
   FixAdhrollWall(class LAMMPS*, int, char**);
   ~FixAdhrollWall() override;
-  int setmask() override;
-  void init() override;
-  void setup(int) override;
   void post_force(int) override;
-  double compute_vector(int) override;
-
-  void write_restart(FILE*) override;
-  void restart(char*) override;
 
   double memory_usage() override;
   void grow_arrays(int) override;
@@ -50,7 +45,7 @@ class FixAdhrollWall : public Fix {
 
   /// Per-atom columns. The first five are the per-atom output f_ID[1..5]: the hysteresis state (attached,
   /// detachments) for the lower wall, then for the upper one, kept through exchange and restart; then this
-  /// step's wall force on the atom along z (recomputed every step, so exchanged but not written to restart
+  /// step's wall force on the atom along the walls' normal (recomputed every step, so exchanged but not written to restart
   /// files). The sixth is the atom's slot hint in the per-radius cache (reset on exchange and restart).
   static constexpr int n_state = 4;
   static constexpr int n_output = 5;
@@ -64,17 +59,15 @@ class FixAdhrollWall : public Fix {
   adhroll::TableAsperity bind_table(double radius) const;
   adhroll::ExactAsperity bind_exact(double radius) const;
   /// Collective: every atom of the group has a usable radius (stops LAMMPS naming the first bad one).
-  void check_atoms();
+  void check_atoms() override;
   void warn_flushes(std::size_t flushes);
 
-  adhroll_lammps::CommonOptions opt_;
-  std::shared_ptr<const adhroll::AsperityTable> table_;
+  double jump_in_ = 0;  // -c^r = W/P0 (length): an atom farther than r + jump_in_ from a wall cannot touch it
   adhroll_lammps::RadiusCache<adhroll::TableAsperity> table_cache_;
   adhroll_lammps::RadiusCache<adhroll::ExactAsperity> exact_cache_;
   std::size_t flushes_warned_ = 0;
 
-  double** state_ = nullptr;             // [nmax][n_cols]
-  adhroll_lammps::GlobalVector vector_;  // wall force along z, attached atoms, cumulative loss
+  double** state_ = nullptr;  // [nmax][n_cols]
 };
 
 }  // namespace LAMMPS_NS
