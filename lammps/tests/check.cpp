@@ -211,7 +211,8 @@ void moved(const std::string& a, const std::string& b, long long min) {
 struct BandOptions {
   std::string dump, model = "table";
   Material mat;
-  double zlo = 0;
+  double zlo = 0, zhi = 0;
+  std::string side = "lo";  // lo: the wall at zlo (facing +z); hi: the wall at zhi (facing -z)
   long long step = 0, min = 1;
   bool need_procs = false;
 };
@@ -232,8 +233,11 @@ void band(const BandOptions& o) {
         const Sphere s(o.mat, r, o.model == "exact");
         it = thresholds.emplace(r, std::make_pair(s.c_l(), s.c_r())).first;
       }
-      const double c = (r - (f.at(row, "z") - o.zlo)) / r;
-      if (c >= it->second.first && c < it->second.second && f.at(row, "f_w[1]") == 1.0 && f.at(row, "f_w[5]") < 0.0) {
+      const bool lo = o.side == "lo";
+      const double c = (r - (lo ? f.at(row, "z") - o.zlo : o.zhi - f.at(row, "z"))) / r;
+      // Attached to that wall (its flag) with an adhesive force: towards the wall, -z for lo and +z for hi.
+      const bool adhesive = lo ? f.at(row, "f_w[5]") < 0.0 : f.at(row, "f_w[5]") > 0.0;
+      if (c >= it->second.first && c < it->second.second && f.at(row, lo ? "f_w[1]" : "f_w[3]") == 1.0 && adhesive) {
         ++n;
         if (f.has("proc")) procs.insert(static_cast<long long>(f.at(row, "proc")));
       }
@@ -339,6 +343,7 @@ struct RollOptions {
   std::string dump, model = "table";
   Material mat;
   double rho = 0, rows = 0, sigma = 0, ylo = 0, inertia = 0.5, dt = 0;
+  std::optional<double> yhi;  // the disk rolls on the upper wall (facing -y) at yhi instead of the lower one
   long long ring = 0, id = 1;
   std::vector<double> fix;  // the fix's global vector: force on the wall, disks in contact, cumulative loss
 };
@@ -348,15 +353,19 @@ void roll(const RollOptions& o) {
   const Frame& f0 = frames.front();
   const std::size_t r0 = f0.row_of(o.id);
   const double R = f0.at(r0, "radius"), m = f0.at(r0, "mass"), I = o.inertia * m * R * R;
-  const double c_over_R = (R - (f0.at(r0, "y") - o.ylo)) / R;
+  const double c_over_R = (R - (o.yhi ? *o.yhi - f0.at(r0, "y") : f0.at(r0, "y") - o.ylo)) / R;
   const double rows = o.rows > 0 ? o.rows : static_cast<double>(o.ring) / (2.0 * pi * R);
   const double gb = o.mat.W / (o.mat.P0 * o.rho), pb = o.mat.P0 / o.mat.E;
   const adhroll::TableAsperity asp = o.mat.tables().asperity(gb, pb);
   const adhroll::Cylinder cyl(adhroll::AsperityModel(asp), adhroll::Geometry{o.rho / R, o.ring});
   // Normal force per unit length: rows x P_row (GM2007 (2.13) through the cylinder model).
   const double P = rows * o.mat.E * R * R * cyl.load_over_EstarR2(c_over_R);
-  expect(std::fabs(o.fix[0] + P) <= 1e-12 * std::fabs(P),
-         "force on the wall " + g(o.fix[0]) + " = -rows P_row(c) = " + g(-P) + " to 1e-12 (c/R = " + g(c_over_R) + ")");
+  // The disk presses the lower wall towards -y and the upper one towards +y.
+  const double on_wall = o.yhi ? P : -P;
+  expect(std::fabs(o.fix[0] - on_wall) <= 1e-12 * std::fabs(P), "force on the " + std::string(o.yhi ? "upper" : "lower") +
+                                                                      " wall " + g(o.fix[0]) + " = " +
+                                                                      (o.yhi ? "+" : "-") + "rows P_row(c) = " +
+                                                                      g(on_wall) + " to 1e-12 (c/R = " + g(c_over_R) + ")");
   // The moment per unit length, in closed form: each of the N asperities of each row completes one loop per
   // revolution (a fraction Phi((c - c^r)/sigma) of them with Gaussian heights), so 2 pi M = rows N Phi dw E* rho^3.
   const double phi =
@@ -449,6 +458,8 @@ int main(int argc, char** argv) {
   bo.mat.add(*b);
   b->add_option("--model", bo.model)->check(CLI::IsMember({"table", "exact"}));
   b->add_option("--zlo", bo.zlo);
+  b->add_option("--zhi", bo.zhi);
+  b->add_option("--side", bo.side, "lo or hi: the wall the atoms are attached to")->check(CLI::IsMember({"lo", "hi"}));
   b->add_option("--step", bo.step, "the step to look at (-1: every step)")->required();
   b->add_option("--min", bo.min);
   b->add_flag("--need-procs", bo.need_procs, "the band atoms must have been on ranks 0 and 1 (dump column proc)");
@@ -485,6 +496,7 @@ int main(int argc, char** argv) {
   r->add_option("--rows", ro.rows, "rows per unit length (default: square lattice)");
   r->add_option("--sigma", ro.sigma, "r.m.s. asperity height (default: single level)");
   r->add_option("--ylo", ro.ylo);
+  r->add_option("--yhi", ro.yhi, "the disk rolls on the upper wall at this y");
   r->add_option("--inertia", ro.inertia);
   r->add_option("--dt", ro.dt)->required();
   r->add_option("--id", ro.id);
