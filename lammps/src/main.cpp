@@ -23,12 +23,18 @@ int main(int argc, char** argv) {
   MPI_Comm_rank(MPI_COMM_WORLD, &me);
   if (me == 0 && asks_for_help(argc, argv))
     std::printf(
-        "adhroll-lammps: LAMMPS with adhroll's styles (lammps/README.md)\n"
-        "  fix ID group adhroll/wall zplane ZLO ZHI work W cohesion P0 modulus ESTAR [model table|exact] [table FILE]\n"
-        "      [fallback none|exact] [cache N]\n"
+        "adhroll-lammps: LAMMPS with adhroll's styles (lammps/README.md, lammps/doc/*.rst)\n"
+        "* Pair styles added by adhroll:\n"
+        "  pair_style adhroll [model table|exact] [table FILE] [fallback none|exact] [cache N]\n"
+        "  pair_coeff I J work W cohesion P0 (modulus ESTAR | youngs E poisson NU) [damping GN]\n"
+        "      [tangential KT GT MU] [rough RHO DENSITY]\n"
+        "  compute ID group-ID pair adhroll   # [1] cumulative hysteresis loss, [2] attached contacts\n"
+        "* Fix styles added by adhroll:\n"
+        "  fix ID group adhroll/wall zplane|xplane|yplane LO HI work W cohesion P0 modulus ESTAR\n"
+        "      [model table|exact] [table FILE] [fallback none|exact] [cache N]\n"
         "  fix ID group adhroll/roll yplane YLO YHI work W cohesion P0 modulus ESTAR rho RHO ring N [rows NROWS]\n"
         "      [sigma S] [inertia F] [model table|exact] [table FILE] [fallback none|exact] [cache N]\n"
-        "It takes lmp's command line; LAMMPS's own help follows.\n\n");
+        "It takes lmp's command line; LAMMPS's own help (its styles) follows.\n\n");
   // LAMMPS prints its help and exits inside the constructor when asked to.
   auto* lmp = new LAMMPS_NS::LAMMPS(argc, argv, MPI_COMM_WORLD);
   adhroll_lammps::register_styles(lmp);

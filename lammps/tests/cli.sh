@@ -2,7 +2,9 @@
 # it reads the input from stdin; -var, -log and -screen behave as in lmp.
 source "$(dirname "$0")/common.sh"
 "$LMP" -h > help.txt
-grep -q "fix ID group adhroll/wall zplane ZLO ZHI work W cohesion P0 modulus ESTAR" help.txt
+grep -q "fix ID group adhroll/wall zplane|xplane|yplane LO HI work W cohesion P0 modulus ESTAR" help.txt
+grep -q "pair_style adhroll \[model table|exact\]" help.txt
+grep -q "fix ID group adhroll/roll yplane YLO YHI" help.txt
 grep -q "Large-scale Atomic/Molecular Massively Parallel Simulator" help.txt
 echo "ok  : -h prints adhroll's styles and LAMMPS's help, exit 0"
 echo 'print "ADHROLL_STDIN ${x}"' | "$LMP" -var x 42 -log stdin.log > stdin.out

@@ -4,7 +4,7 @@
 # cumulative loss agrees to summation-order rounding.
 source "$(dirname "$0")/common.sh"
 MAT=(--work 0.05 --cohesion 1.0e8 --modulus 1.0e9)
-VARS=(-var examples "$EXAMPLES" -var inputs "$INPUTS" -var restart deposit.restart)
+VARS=(-var examples "$EXAMPLES" -var inputs "$INPUTS" -var restart deposit.restart -var W 0.05 -var P0 1.0e8 -var E 1.0e9)
 run_lammps 1 write.lammps -in "$INPUTS/in.restart_write" "${VARS[@]}" -var steps 20000 -var out write.dump
 run_lammps 2 read.lammps -in "$INPUTS/in.restart_read" "${VARS[@]}" -var out read.dump
 "$CHECK" band --dump write.dump "${MAT[@]}" --step 20000 --min 1
