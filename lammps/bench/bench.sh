@@ -26,7 +26,7 @@ ns_per_atom_step() {  # wall start: loop time per atom-step (ns)
   awk -v n=$((SIDE * SIDE * steps)) '/^Loop time of/ {t = $4} /% CPU use/ {c = $1 / 100} END {printf "%.3f", t * c / n * 1e9}' run.log
 }
 median() { printf '%s\n' "$@" | sort -g | awk '{a[NR]=$1} END {print (NR % 2) ? a[(NR+1)/2] : (a[NR/2]+a[NR/2+1])/2}'; }
-for start in deposition resting; do
+for start in deposition resting apart; do
   declare -A runs=() ns=()
   for ((k = 0; k < REPEAT; ++k)); do
     for wall in "${walls[@]}"; do runs[$wall]+="$(ns_per_atom_step "$wall" "$start") "; done

@@ -12,7 +12,7 @@ using namespace FixConst;
 
 namespace {
 constexpr int kEntry = FixAdhrollPairHistory::n_record + 1;  // partner tag, then its record
-// A listed pair's record as its other atom sees it: the tangential displacement (entries 1-3) changes sign.
+// A record as the pair's other atom sees it: the tangential spring's elongation (entries 1-3) changes sign.
 void mirrored(const double* rec, double* out) {
   for (int k = 0; k < FixAdhrollPairHistory::n_record; ++k) out[k] = (k >= 1 && k <= 3) ? -rec[k] : rec[k];
 }
@@ -40,10 +40,14 @@ void FixAdhrollPairHistory::init() {
   if (!atom->tag_enable) error->all(FLERR, std::string("pair_style adhroll: needs atom IDs (atom_modify id yes)"));
 }
 
-bool FixAdhrollPairHistory::has_state(const double* rec) {
-  for (int k = 0; k < n_record; ++k)
-    if (rec[k] != 0.0) return true;
-  return false;
+bool FixAdhrollPairHistory::record_at(std::size_t k, double* rec) const {
+  rec[0] = flags_[k];
+  bool any = rec[0] != 0.0;
+  for (int m = 0; m < n_extra; ++m) {
+    rec[1 + m] = extra_[k * n_extra + m];
+    any = any || rec[1 + m] != 0.0;
+  }
+  return any;
 }
 
 void FixAdhrollPairHistory::records_to_partners() {
@@ -52,13 +56,12 @@ void FixAdhrollPairHistory::records_to_partners() {
   const bool newton = force->newton_pair != 0;
   const int nclear = newton ? nall_list_ : nlocal_list_;
   for (int i = 0; i < nclear; ++i) partners_[i].clear();
-  double mirror[n_record];
+  double rec[n_record], mirror[n_record];
   for (int ii = 0; ii < list_->inum; ++ii) {
     const int i = list_->ilist[ii];
     const int* jlist = list_->firstneigh[i];
     for (int jj = 0; jj < list_->numneigh[i]; ++jj) {
-      const double* rec = record(i, jj);
-      if (!has_state(rec)) continue;
+      if (!record_at(first_[i] + static_cast<std::size_t>(jj), rec)) continue;
       const int j = jlist[jj] & NEIGHMASK;
       partners_[i].push_back(static_cast<double>(tag[j]));
       partners_[i].insert(partners_[i].end(), rec, rec + n_record);
@@ -90,7 +93,8 @@ void FixAdhrollPairHistory::partners_to_records() {
     first_[i] = total;
     total += static_cast<std::size_t>(list_->numneigh[i]);
   }
-  records_.assign(total * n_record, 0.0);
+  flags_.assign(total, 0.0);
+  extra_.assign(total * n_extra, 0.0);
   for (int ii = 0; ii < list_->inum; ++ii) {
     const int i = list_->ilist[ii];
     const std::vector<double>& p = partners_[i];
@@ -100,7 +104,8 @@ void FixAdhrollPairHistory::partners_to_records() {
       const double t = static_cast<double>(tag[jlist[jj] & NEIGHMASK]);
       for (std::size_t k = 0; k < p.size(); k += kEntry)
         if (p[k] == t) {
-          std::memcpy(record(i, jj), &p[k + 1], n_record * sizeof(double));
+          flags(i)[jj] = p[k + 1];
+          std::memcpy(extra(i, jj), &p[k + 2], n_extra * sizeof(double));
           break;
         }
     }
@@ -117,7 +122,7 @@ const double* FixAdhrollPairHistory::find(int i, int j) const {
     if (a >= nlocal_list_) continue;
     const int* jlist = list_->firstneigh[a];
     for (int jj = 0; jj < list_->numneigh[a]; ++jj)
-      if ((jlist[jj] & NEIGHMASK) == b) return records_.data() + (first_[a] + jj) * n_record;
+      if ((jlist[jj] & NEIGHMASK) == b) return flags_.data() + first_[a] + jj;
   }
   return nullptr;
 }
@@ -157,7 +162,8 @@ void FixAdhrollPairHistory::restart(char* buf) {
 // ---- per-atom partner lists: grown, copied, exchanged and written to restart files with the atoms ----
 
 double FixAdhrollPairHistory::memory_usage() {
-  double bytes = static_cast<double>(records_.capacity() * sizeof(double) + first_.capacity() * sizeof(std::size_t));
+  double bytes = static_cast<double>((flags_.capacity() + extra_.capacity()) * sizeof(double) +
+                                     first_.capacity() * sizeof(std::size_t));
   for (const auto& p : partners_) bytes += static_cast<double>(sizeof(p) + p.capacity() * sizeof(double));
   return bytes;
 }

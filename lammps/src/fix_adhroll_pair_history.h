@@ -25,8 +25,10 @@ namespace LAMMPS_NS {
 
 class FixAdhrollPairHistory : public Fix {
  public:
-  /// Doubles per contact record: [0] attached (0 or 1), then the style's other per-contact values.
-  static constexpr int n_record = 9;
+  /// Doubles per contact record: the attached flag (0 or 1), then n_extra more per-contact values (the
+  /// tangential spring's elongation [0..2], the pull-off force [3], and four kept for the rough contact).
+  static constexpr int n_extra = 8;
+  static constexpr int n_record = 1 + n_extra;
   static constexpr const char* id_name = "ADHROLL_PAIR_HISTORY";
 
   FixAdhrollPairHistory(class LAMMPS*, int, char**);
@@ -57,9 +59,12 @@ class FixAdhrollPairHistory : public Fix {
 
   /// The neighbour list whose pairs the records follow (the pair style's), set by the pair style.
   void set_list(NeighList* list) { list_ = list; }
-  /// The record of the listed pair (i, jj-th neighbour of i), valid from post_neighbor until the next exchange.
-  double* record(int i, int jj) { return records_.data() + (first_[i] + jj) * n_record; }
-  /// The record of the pair (i, j) wherever the list holds it, or null (for compute pair/local: not fast).
+  /// The attached flags of atom i's listed pairs ([jj]: its jj-th neighbour), valid from post_neighbor until the
+  /// next exchange. Kept apart from the other values so that the pairs far apart read one dense array.
+  double* flags(int i) { return flags_.data() + first_[i]; }
+  /// The other values of the listed pair (i, jj-th neighbour).
+  double* extra(int i, int jj) { return extra_.data() + (first_[i] + jj) * n_extra; }
+  /// The attached flag of the pair (i, j) wherever the list holds it, or null (for compute pair/local: not fast).
   const double* find(int i, int j) const;
   /// This rank's share of the cumulative hysteresis loss (energy), kept in restart files.
   double& loss() { return loss_; }
@@ -69,11 +74,13 @@ class FixAdhrollPairHistory : public Fix {
   void records_to_partners();
   /// Puts the partner lists' records beside the current neighbour list (zero where a pair has none).
   void partners_to_records();
-  static bool has_state(const double* rec);
+  /// Whether the listed pair at position k has a state, and its record (flag, then extra) in `rec`.
+  bool record_at(std::size_t k, double* rec) const;
 
   NeighList* list_ = nullptr;
   bool records_valid_ = false;
-  std::vector<double> records_;     // n_record per listed pair
+  std::vector<double> flags_;       // one per listed pair
+  std::vector<double> extra_;       // n_extra per listed pair
   std::vector<std::size_t> first_;  // first listed pair of each local atom
   int nlocal_list_ = 0, nall_list_ = 0;
 

@@ -32,7 +32,7 @@ using adhroll_lammps::num;
 
 namespace {
 const char* const kStyle = "pair_style adhroll";
-constexpr int kFc = 4;  // record entry: the pull-off force |min q| E* R^2 (with a tangential spring)
+constexpr int kFc = 3;  // extra entry: the pull-off force |min q| E* R^2 (with a tangential spring)
 }  // namespace
 
 struct PairAdhroll::Model {
@@ -333,45 +333,52 @@ void PairAdhroll::compute(int eflag, int vflag) {
                                               "which the neighbour lists were set for: start a new run");
       const int* jlist = list->firstneigh[i];
       const int jnum = list->numneigh[i];
+      double* flag = history_->flags(i);
+      const Derived* di = derived_.data() + index(it, 0);
+      const double xi0 = x[i][0], xi1 = x[i][1], xi2 = x[i][2];
       for (int jj = 0; jj < jnum; ++jj) {
         j = jlist[jj] & NEIGHMASK;
-        double* rec = history_->record(i, jj);
-        const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
+        const double dx = xi0 - x[j][0], dy = xi1 - x[j][1], dz = xi2 - x[j][2];
         const double rsq = dx * dx + dy * dy + dz * dz;
         const int jt = type[j];
-        const Derived& d = derived_[index(it, jt)];
-        const double radsum = ri + radius[j];
-        const bool was = rec[0] != 0.0;
-        // Detached and beyond c^r = -W/P0 (R-independent): nothing acts and nothing changes.
+        const Derived& d = di[jt];
+        const double rj = radius[j], radsum = ri + rj;
+        const bool was = flag[jj] != 0.0;
+        // Detached and beyond c^r = -W/P0 (R-independent): nothing acts and nothing changes. This test is all
+        // a pair far apart costs.
         if (!was && rsq >= (radsum + d.jump_in) * (radsum + d.jump_in)) continue;
         const double r = std::sqrt(rsq);
-        const double R = ri * radius[j] / radsum;
+        const double inv_R = radsum / (ri * rj);  // 1/R, R = r_i r_j/(r_i + r_j)
+        const double R = 1.0 / inv_R;
         c = radsum - r;
-        const adhroll::Branch b = was ? adhroll::Branch::withdrawal : adhroll::Branch::approach;
+        const double c_over_R = c * inv_R, gamma_bar_R = d.jump_in * inv_R;  // gammabar = W/(P0 R)
         adhroll::AsperityState st;
         if (options_.exact) {
           const adhroll::ExactAsperity& m = model_->exact[index(it, jt)].get(R, [&](double rr) {
             return adhroll::ExactAsperity(adhroll::Material(gamma_bar(it, jt, rr), d.p0_bar));
           });
-          st = was ? m.withdrawal(c / R) : m.approach(c / R);
+          st = was ? m.withdrawal(c_over_R) : m.approach(c_over_R);
         } else {
-          st = table_->state(b, gamma_bar(it, jt, R), d.p0_bar, c / R, options_.source());
+          st = table_->state(was ? adhroll::Branch::withdrawal : adhroll::Branch::approach, gamma_bar_R, d.p0_bar,
+                             c_over_R, options_.source());
         }
         const bool now = st.kind != adhroll::ContactKind::none;
         const double share = (newton_pair || j < nlocal) ? 1.0 : 0.5;  // newton off: both ranks list a ghost pair
+        double* ex = history_->extra(i, jj);
         if (was && !now) {
           loss += share * loss_per_cycle(it, jt, R);
-          for (int k = 0; k < FixAdhrollPairHistory::n_record; ++k) rec[k] = 0.0;
+          flag[jj] = 0.0;
+          for (int k = 0; k < FixAdhrollPairHistory::n_extra; ++k) ex[k] = 0.0;
           continue;
         }
         if (!now) continue;
         if (!was) {
-          rec[0] = 1.0;
+          flag[jj] = 1.0;
           if (d.tangential) {
             const adhroll::AsperityModel m =
-                options_.exact ? adhroll::AsperityModel::bind(adhroll::ModelSource::exact, gamma_bar(it, jt, R), d.p0_bar)
-                               : adhroll::AsperityModel::bind(options_.source(), *table_, gamma_bar(it, jt, R), d.p0_bar);
-            rec[kFc] = -m.pull_off() * d.modulus_e * R * R;
+                options_.exact ? adhroll::AsperityModel::bind(adhroll::ModelSource::exact, gamma_bar_R, d.p0_bar)
+                               : adhroll::AsperityModel::bind(options_.source(), *table_, gamma_bar_R, d.p0_bar);
+            ex[kFc] = -m.pull_off() * d.modulus_e * R * R;
           }
         }
         attached_ += share;
@@ -388,12 +395,12 @@ void PairAdhroll::compute(int eflag, int vflag) {
           fn -= cf.damping * meff * vn;  // viscous normal damping, F = -gamma_n m_eff v_n
           if (d.tangential) {
             // Relative velocity of the contact points (i minus j), a_i = r_i - c/2 from each centre.
-            const double ai = ri - 0.5 * c, aj = radius[j] - 0.5 * c;
+            const double ai = ri - 0.5 * c, aj = rj - 0.5 * c;
             const double w[3] = {ai * omega[i][0] + aj * omega[j][0], ai * omega[i][1] + aj * omega[j][1],
                                  ai * omega[i][2] + aj * omega[j][2]};
             const double vt[3] = {vr[0] - vn * nx - (w[1] * nz - w[2] * ny), vr[1] - vn * ny - (w[2] * nx - w[0] * nz),
                                   vr[2] - vn * nz - (w[0] * ny - w[1] * nx)};
-            double* xi = rec + 1;  // the spring's elongation, kept in the tangent plane at its length
+            double* xi = ex;  // the spring's elongation, kept in the tangent plane at its length
             const double len0 = std::sqrt(xi[0] * xi[0] + xi[1] * xi[1] + xi[2] * xi[2]);
             const double xn = xi[0] * nx + xi[1] * ny + xi[2] * nz;
             for (int k = 0; k < 3; ++k) xi[k] -= xn * (k == 0 ? nx : k == 1 ? ny : nz);
@@ -403,7 +410,7 @@ void PairAdhroll::compute(int eflag, int vflag) {
             for (int k = 0; k < 3; ++k) xi[k] += vt[k] * dt;
             for (int k = 0; k < 3; ++k) ft[k] = -cf.kt * xi[k] - cf.gammat * meff * vt[k];
             // Coulomb limit on the adhesive contact's load, mu |F_n + 2 F_c| (the form LAMMPS's JKR and DMT use).
-            const double limit = cf.mu * std::fabs(fmd + 2.0 * rec[kFc]);
+            const double limit = cf.mu * std::fabs(fmd + 2.0 * ex[kFc]);
             const double ftmag = std::sqrt(ft[0] * ft[0] + ft[1] * ft[1] + ft[2] * ft[2]);
             if (ftmag > limit) {
               const double s = ftmag > 0.0 ? limit / ftmag : 0.0;
@@ -443,8 +450,8 @@ double PairAdhroll::single(int i, int j, int itype, int jtype, double rsq, doubl
   const double radsum = atom->radius[i] + atom->radius[j];
   const double r = std::sqrt(rsq);
   const double c = radsum - r;
-  const double* rec = history_->find(i, j);
-  const bool attached = rec != nullptr && rec[0] != 0.0;
+  const double* flag = history_->find(i, j);
+  const bool attached = flag != nullptr && *flag != 0.0;
   svector[0] = c;
   svector[1] = attached ? 1.0 : 0.0;
   svector[2] = 0.0;
