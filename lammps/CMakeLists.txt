@@ -41,3 +41,13 @@ endif()
 if(ADHROLL_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
+
+# For LAMMPS's own Python module (python3-lammps): adhroll.lammps.register(lmp) loads this library from beside
+# the package and calls adhroll_lammps_register (src/register.cpp) on the instance.
+if(ADHROLL_BUILD_PYTHON)
+  add_library(adhroll_lammps_python MODULE src/register.cpp)
+  target_link_libraries(adhroll_lammps_python PRIVATE adhroll_lammps_styles)
+  set_target_properties(adhroll_lammps_python PROPERTIES OUTPUT_NAME _lammps_styles PREFIX "" SUFFIX ".so"
+    LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python/adhroll BUILD_WITH_INSTALL_RPATH ON)
+  install(TARGETS adhroll_lammps_python LIBRARY DESTINATION ${ADHROLL_PYTHON_INSTALL_DIR}/adhroll)
+endif()

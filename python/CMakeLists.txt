@@ -18,7 +18,7 @@ set_target_properties(adhroll_python PROPERTIES OUTPUT_NAME _core LIBRARY_OUTPUT
 target_link_libraries(adhroll_python PRIVATE adhroll::adhroll adhroll_warnings)
 
 # The pure-Python files of the package, copied beside the extension (re-copied when they change).
-set(adhroll_py_files __init__.py si.py)
+set(adhroll_py_files __init__.py si.py lammps.py)
 foreach(f ${adhroll_py_files})
   configure_file(adhroll/${f} ${adhroll_py_dir}/${f} COPYONLY)
 endforeach()

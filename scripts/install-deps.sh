@@ -9,7 +9,7 @@ packages=(
   libbenchmark-dev catch2
   gnuplot-nox
   python3-dev pybind11-dev python3-pybind11 python3-numpy python3-pytest python3-matplotlib
-  lammps liblammps-dev libfmt-dev openmpi-bin libcli11-dev
+  lammps liblammps-dev libfmt-dev openmpi-bin python3-lammps
   clang libclang-rt-14-dev
 )
 missing=()

@@ -28,6 +28,12 @@ adhroll_lammps_test(lammps_pair_migration pair_band.sh)
 adhroll_lammps_test(lammps_pair_restart pair_restart.sh)
 adhroll_lammps_test(lammps_pair_pile pile.sh)
 adhroll_lammps_test(lammps_pair_bad_input pair_bad_input.sh)
+if(ADHROLL_BUILD_PYTHON)
+  # LAMMPS's own Python module (python3-lammps) with adhroll.lammps.register.
+  adhroll_lammps_test(lammps_python_register python_register.sh ${Python3_EXECUTABLE})
+  set_tests_properties(lammps_python_register PROPERTIES
+    ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0;PYTHONPATH=${PROJECT_BINARY_DIR}/python;OMP_NUM_THREADS=1")
+endif()
 
 # The benchmark script runs (a few spheres, a few steps; timings are not checked).
 add_test(NAME lammps_bench_smoke COMMAND bash -c
