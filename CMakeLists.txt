@@ -14,6 +14,9 @@ option(ADHROLL_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(ADHROLL_BUILD_GENERATOR "Build adhroll-generate, the table generator" ON)
 option(ADHROLL_BUILD_PYTHON "Build the Python module adhroll (pybind11, /usr/bin/python3)" ON)
 option(ADHROLL_WARNINGS_AS_ERRORS "Treat warnings as errors" OFF)
+option(ADHROLL_BUILD_FUZZ "Build the libFuzzer targets in fuzz/ (clang++ only: use the fuzz preset)" OFF)
+option(ADHROLL_REQUIRE_LAMMPS "Stop at configure time when no installed LAMMPS is found (CI and the release preset)"
+       OFF)
 
 add_library(adhroll_warnings INTERFACE)
 target_compile_options(adhroll_warnings INTERFACE -Wall -Wextra -Wpedantic)
@@ -46,15 +49,19 @@ endif()
 if(ADHROLL_BUILD_TESTS)
   add_subdirectory(examples)  # after tests/ (its consumer-test function) and python/
 endif()
-# adhroll inside LAMMPS (lammps/README.md), whenever an installed LAMMPS is found (not in the fuzz build).
-find_package(LAMMPS QUIET)
+# adhroll inside LAMMPS (lammps/README.md), whenever an installed LAMMPS is found (not in the fuzz build), and
+# always with ADHROLL_REQUIRE_LAMMPS, so that its tests never skip quietly.
+if(ADHROLL_REQUIRE_LAMMPS AND NOT ADHROLL_BUILD_FUZZ)
+  find_package(LAMMPS REQUIRED)
+else()
+  find_package(LAMMPS QUIET)
+endif()
 if(LAMMPS_FOUND AND NOT ADHROLL_BUILD_FUZZ)
   add_subdirectory(lammps)
 endif()
 if(ADHROLL_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
-option(ADHROLL_BUILD_FUZZ "Build the libFuzzer targets in fuzz/ (clang++ only: use the fuzz preset)" OFF)
 if(ADHROLL_BUILD_FUZZ)
   add_subdirectory(fuzz)
 endif()
