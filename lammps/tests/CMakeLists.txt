@@ -28,6 +28,7 @@ adhroll_lammps_test(lammps_pair_migration pair_band.sh)
 adhroll_lammps_test(lammps_pair_restart pair_restart.sh)
 adhroll_lammps_test(lammps_pair_pile pile.sh)
 adhroll_lammps_test(lammps_pair_bad_input pair_bad_input.sh)
+adhroll_lammps_test(lammps_pair_friction pair_friction.sh)
 if(ADHROLL_BUILD_PYTHON)
   # LAMMPS's own Python module (python3-lammps) with adhroll.lammps.register.
   adhroll_lammps_test(lammps_python_register python_register.sh ${Python3_EXECUTABLE})

@@ -298,6 +298,90 @@ void pair_loss(const LossOptions& o) {
                                                             " from compute pair");
 }
 
+// ---- pair-friction: damping and the tangential spring along a prescribed path ----
+
+struct FrictionOptions {
+  std::string dump;
+  PairMaterial mat;
+  double gn = 0, kt = 0, gt = 0, mu = 0, dt = 0;
+};
+
+struct V3 {
+  double x = 0, y = 0, z = 0;
+};
+V3 operator+(V3 a, V3 b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
+V3 operator-(V3 a, V3 b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
+V3 operator*(double s, V3 a) { return {s * a.x, s * a.y, s * a.z}; }
+double dot(V3 a, V3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+double norm(V3 a) { return std::sqrt(dot(a, a)); }
+V3 vec(const Frame& f, std::size_t row, const char* a, const char* b) {
+  return {f.at(row, a), f.at(row, b), 0.0};  // the path lies in the x-y plane
+}
+
+void pair_friction(const FrictionOptions& o) {
+  // The standard linear spring with history, Coulomb-limited (lammps/doc/pair_adhroll.rst): the elongation xi
+  // is turned into the tangent plane at its length, grows by v_t dt, F_t = -k_t xi - g_t m_eff v_t, and at
+  // |F_t| > mu |F_md + 2 F_c| it is scaled down to that and xi set to match. The normal force is the
+  // Maugis-Dugdale force minus g_n m_eff v_n. Replayed here from the dumped positions and velocities.
+  const auto frames = read_dump(o.dump);
+  const Pair2 p0 = pair_of(frames[0]);
+  Contact same(o.mat, p0.R, o.mat.model == "exact");
+  const double ER2 = o.mat.E_e() * p0.R * p0.R;
+  const double Fc = -same.bound().pull_off() * ER2;
+  double err_n = 0, err_t = 0, scale = 0;
+  std::size_t slipping = 0, sticking = 0, damped = 0;
+  V3 xi;
+  for (const Frame& f : frames) {
+    const std::size_t i = f.row_of(1), j = f.row_of(2);
+    const double mi = f.at(i, "mass"), mj = f.at(j, "mass"), meff = mi * mj / (mi + mj);
+    const V3 d = vec(f, i, "x", "y") - vec(f, j, "x", "y");
+    const double r = norm(d);
+    const V3 n = (1.0 / r) * d;
+    const double c = f.at(i, "radius") + f.at(j, "radius") - r;
+    const double q = same.step(c / p0.R);
+    if (!same.attached()) {
+      xi = V3{};
+      continue;
+    }
+    const V3 vr = vec(f, i, "vx", "vy") - vec(f, j, "vx", "vy");
+    const double vn = dot(vr, n);
+    const V3 vt = vr - vn * n;
+    const double fmd = q * ER2, fn = fmd - o.gn * meff * vn;
+    const double len0 = norm(xi);
+    xi = xi - dot(xi, n) * n;
+    if (norm(xi) > 0) xi = (len0 / norm(xi)) * xi;
+    xi = xi + o.dt * vt;
+    V3 ft = (-o.kt) * xi - (o.gt * meff) * vt;
+    const double limit = o.mu * std::fabs(fmd + 2.0 * Fc);
+    if (norm(ft) > limit && o.kt > 0) {
+      ft = (limit / norm(ft)) * ft;
+      xi = (-1.0 / o.kt) * (ft + (o.gt * meff) * vt);
+      ++slipping;
+    } else if (norm(ft) > 0) {
+      ++sticking;
+    }
+    if (std::fabs(o.gn * meff * vn) > 0) ++damped;
+    const V3 f1 = vec(f, i, "fx", "fy");
+    const double f1n = dot(f1, n);
+    const V3 f1t = f1 - f1n * n;
+    scale = std::max(scale, std::max(std::fabs(fn), Fc));
+    err_n = std::max(err_n, std::fabs(f1n - fn));
+    err_t = std::max(err_t, norm(f1t - ft));
+  }
+  const bool plain = o.gn == 0 && o.kt == 0;  // no keyword: the force must be the normal MD force alone
+  if (plain)
+    expect(damped == 0 && sticking == 0 && slipping == 0, "no damping and no tangential force to replay");
+  else
+    expect(damped > 100 && sticking > 10 && slipping > 100,
+           std::to_string(damped) + " damped steps, " + std::to_string(sticking) + " sticking and " +
+               std::to_string(slipping) + " slipping tangential steps (at least 100, 10, 100)");
+  // The dumped forces and the replay compute the same expressions in other orders: rounding only.
+  expect(err_n <= 1e-12 * scale, "normal force F_md - g_n m_eff v_n: max difference " + g(err_n) + " <= 1e-12 x " +
+                                     g(scale) + " (the largest of |F_n| and F_c)");
+  expect(err_t <= 1e-12 * scale, "tangential force (spring, damping, Coulomb limit mu |F_n + 2 F_c|): max difference " +
+                                     g(err_t) + " <= 1e-12 x " + g(scale));
+}
+
 // ---- close: two dumps agree atom by atom within a tolerance relative to each column's scale ----
 
 struct CloseOptions {
@@ -355,6 +439,16 @@ std::function<void()> add_pair_checks(CLI::App& app) {
   l->add_option("--min-detachments", lo->min_detachments);
   l->add_option("--min-frames", lo->min_frames);
 
+  auto fo = std::make_shared<FrictionOptions>();
+  auto* fr = app.add_subcommand("pair-friction", "damping and the tangential spring along a prescribed path");
+  fr->add_option("--dump", fo->dump)->required();
+  fo->mat.add(*fr);
+  fr->add_option("--damping", fo->gn)->required();
+  fr->add_option("--kt", fo->kt)->required();
+  fr->add_option("--gt", fo->gt)->required();
+  fr->add_option("--mu", fo->mu)->required();
+  fr->add_option("--dt", fo->dt)->required();
+
   auto so = std::make_shared<CloseOptions>();
   auto* s = app.add_subcommand("close", "two dumps' last frames agree within a relative tolerance");
   s->add_option("--a", so->a)->required();
@@ -368,6 +462,7 @@ std::function<void()> add_pair_checks(CLI::App& app) {
     if (*dt) pair_detachments(*dlocal, *dout);
     if (*l) pair_loss(*lo);
     if (*s) close(*so);
+    if (*fr) pair_friction(*fo);
   };
 }
 
