@@ -34,7 +34,9 @@ FixAdhrollPairHistory::~FixAdhrollPairHistory() {
   atom->delete_callback(id, Atom::RESTART);
 }
 
-int FixAdhrollPairHistory::setmask() { return PRE_EXCHANGE | POST_NEIGHBOR | END_OF_STEP; }
+int FixAdhrollPairHistory::setmask() {
+  return PRE_EXCHANGE | POST_NEIGHBOR | END_OF_STEP | MIN_PRE_EXCHANGE | MIN_POST_NEIGHBOR;
+}
 
 void FixAdhrollPairHistory::init() {
   if (!atom->tag_enable) error->all(FLERR, std::string("pair_style adhroll: needs atom IDs (atom_modify id yes)"));

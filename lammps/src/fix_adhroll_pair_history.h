@@ -40,6 +40,8 @@ class FixAdhrollPairHistory : public Fix {
   void post_neighbor() override;
   void end_of_step() override;
   void post_run() override;
+  void min_pre_exchange() override { pre_exchange(); }
+  void min_post_neighbor() override { post_neighbor(); }
   void write_restart(FILE*) override;
   void restart(char*) override;
 
