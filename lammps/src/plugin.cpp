@@ -1,11 +1,13 @@
 // Plugin entry point, for a LAMMPS built with the PLUGIN package: `plugin load adhrollplugin.so` in an input
-// script (or -pk / LAMMPS_PLUGIN_PATH) registers both styles. Built only where lammpsplugin.h is installed
+// script (or -pk / LAMMPS_PLUGIN_PATH) registers adhroll's styles. Built only where lammpsplugin.h is installed
 // (lammps/CMakeLists.txt); Debian's LAMMPS has no PLUGIN package, so this file is not compiled or tested there.
 #include "lammpsplugin.h"
 #include "version.h"
 
+#include "fix_adhroll_pair_history.h"
 #include "fix_adhroll_roll.h"
 #include "fix_adhroll_wall.h"
+#include "pair_adhroll.h"
 
 namespace {
 
@@ -27,6 +29,8 @@ void add(lammpsplugin_regfunc register_plugin, void* lmp, void* handle, const ch
   (*register_plugin)(&plugin, lmp);
 }
 
+LAMMPS_NS::Pair* create_pair(LAMMPS_NS::LAMMPS* lmp) { return new LAMMPS_NS::PairAdhroll(lmp); }
+
 }  // namespace
 
 extern "C" void lammpsplugin_init(void* lmp, void* handle, void* regfunc) {
@@ -35,4 +39,15 @@ extern "C" void lammpsplugin_init(void* lmp, void* handle, void* regfunc) {
       &create<LAMMPS_NS::FixAdhrollWall>);
   add(register_plugin, lmp, handle, "adhroll/roll", "adhroll: rolling resistance of rough cylinders (2-d disks)",
       &create<LAMMPS_NS::FixAdhrollRoll>);
+  add(register_plugin, lmp, handle, "ADHROLL/PAIR/HISTORY", "adhroll: the contacts' history of pair_style adhroll",
+      &create<LAMMPS_NS::FixAdhrollPairHistory>);
+  lammpsplugin_t pair{};
+  pair.version = LAMMPS_VERSION;
+  pair.style = "pair";
+  pair.name = "adhroll";
+  pair.info = "adhroll: Maugis-Dugdale sphere-sphere contacts with hysteresis";
+  pair.author = "adhroll";
+  pair.creator.v1 = reinterpret_cast<lammpsplugin_factory1*>(&create_pair);  // LAMMPS casts it to a PairCreator
+  pair.handle = handle;
+  (*register_plugin)(&pair, lmp);
 }
