@@ -1,5 +1,5 @@
-# Restart under pair_style adhroll: 1 rank runs inputs/in.pair_band halfway through the crossing (a pair attached
-# in the band after one full cycle) and writes a restart file; 2 ranks read it (pair style, coefficients, every
+# Restart under pair_style adhroll: 1 rank runs inputs/in.pair_band into the carrying (a pair attached in the band
+# after one full cycle, its atoms on both sides of the ranks' boundary) and writes a restart file; 2 ranks read it (pair style, coefficients, every
 # contact's history and the cumulative loss come from the file) and finish. The continued dump equals an
 # uninterrupted 1-rank run's from the restart step on, the pair stays attached in the band (split across the
 # ranks), and the cumulative loss is the same.
@@ -8,8 +8,8 @@ ESTAR=$(awk 'BEGIN {printf "%.17g", 3.4e9 / (2 * (1 - 0.34 * 0.34))}')
 run_lammps 1 full.lammps -in "$INPUTS/in.pair_band" -var out full.dump
 run_lammps 1 write.lammps -in "$INPUTS/in.pair_band" -var half 1 -var restart band.restart -var out write.dump
 run_lammps 2 read.lammps -in "$INPUTS/in.pair_band_read" -var restart band.restart -var out read.dump
-"$CHECK" same --a full.dump --b read.dump --ignore proc --from-step 6000 --min-frames 100
-"$CHECK" pair-band --dump read.dump --work 0.08 --cohesion 2.7e8 --modulus "$ESTAR" --from-step 6000 --need-split
+"$CHECK" same --a full.dump --b read.dump --ignore proc --from-step 5000 --min-frames 150
+"$CHECK" pair-band --dump read.dump --work 0.08 --cohesion 2.7e8 --modulus "$ESTAR" --from-step 5000 --need-split
 for key in ADHROLL_LOSS ADHROLL_ATTACHED; do
   a=$(printed full.lammps $key); b=$(printed read.lammps $key)
   if [ "$a" != "$b" ] || [ "$a" = 0 ]; then echo "FAIL: $key $a (uninterrupted) vs $b (restarted)"; exit 1; fi
