@@ -22,9 +22,7 @@ std::string num(double v) {
   return buf;
 }
 
-void ArgReader::fail(const std::string& msg) const {
-  lmp_->error->all(FLERR, style_ + ": " + msg);
-}
+void ArgReader::fail(const std::string& msg) const { lmp_->error->all(FLERR, style_ + ": " + msg); }
 
 std::string ArgReader::word(const std::string& what) {
   if (i_ >= narg_) fail("missing value: expected " + what + " after '" + std::string(arg_[i_ - 1]) + "'");

@@ -87,7 +87,7 @@ class FixAdhrollPairHistory : public Fix {
   int nlocal_list_ = 0, nall_list_ = 0;
 
   // Per atom (owned; ghosts only during records_to_partners): (partner tag, record) pairs, flattened.
-  std::vector<std::vector<double>> partners_;
+  std::vector<std::vector<double> > partners_;
   double loss_ = 0.0;
 };
 

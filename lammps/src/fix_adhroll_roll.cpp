@@ -32,8 +32,7 @@ const char* const kStyle = "adhroll/roll";
 using boost::math::double_constants::pi;
 }  // namespace
 
-FixAdhrollRoll::FixAdhrollRoll(LAMMPS* lmp, int narg, char** arg)
-    : FixBase(lmp, narg, arg, kStyle, {"yplane"}) {
+FixAdhrollRoll::FixAdhrollRoll(LAMMPS* lmp, int narg, char** arg) : FixBase(lmp, narg, arg, kStyle, {"yplane"}) {
   adhroll_lammps::ArgReader args(lmp, command(), narg, arg, 3);
   if (!atom->sphere_flag || !atom->omega_flag || !atom->torque_flag || !atom->rmass_flag)
     args.fail("requires atom_style sphere (radius, per-atom mass, omega and torque)");
@@ -90,8 +89,8 @@ void FixAdhrollRoll::check_atoms() {
     try {
       cache_.get(R, [&](double r) { return cylinder(r); });
     } catch (const std::exception& e) {
-      msg = command() + ": atom " + std::to_string(static_cast<long long>(atom->tag[i])) +
-            " has radius " + num(R) + " (rho/R = " + num(rho_ / R) + "): " + e.what();
+      msg = command() + ": atom " + std::to_string(static_cast<long long>(atom->tag[i])) + " has radius " + num(R) +
+            " (rho/R = " + num(rho_ / R) + "): " + e.what();
     }
   }
   adhroll_lammps::stop_if_any(lmp, msg);
@@ -127,9 +126,9 @@ void FixAdhrollRoll::post_force(int /*vflag*/) {
         P = rows * opt_.modulus_e * R * R * cyl.load_over_EstarR2(c_over_R);
         M = rows * opt_.modulus_e * R * R * R * cyl.moment_over_EstarR3(c_over_R, heights);
       } catch (const std::exception& e) {
-        error->one(FLERR, command() + ": atom " +
-                              std::to_string(static_cast<long long>(atom->tag[i])) + " (radius " + num(R) + ", c/R = " +
-                              num(c_over_R) + " at the " + (w == 0 ? "lower" : "upper") + " wall): " + e.what());
+        error->one(FLERR, command() + ": atom " + std::to_string(static_cast<long long>(atom->tag[i])) + " (radius " +
+                              num(R) + ", c/R = " + num(c_over_R) + " at the " + (w == 0 ? "lower" : "upper") +
+                              " wall): " + e.what());
       }
       const double fy = w == 0 ? P : -P;  // P > 0 pushes the disk off the wall
       f[i][1] += fy;

@@ -103,8 +103,7 @@ void FixAdhrollWall::check_atoms() {
         msg = who + ", so gamma/(p0 rho) = W/(P0 radius) = " + num(g) + " lies outside the table's domain [" +
               num(d.gamma_bar_min) + ", " + num(d.gamma_bar_max) + "] (radii from " +
               num(opt_.work / (opt_.cohesion_e * d.gamma_bar_max)) + " to " +
-              num(opt_.work / (opt_.cohesion_e * d.gamma_bar_min)) +
-              " in this run's units); " + hint();
+              num(opt_.work / (opt_.cohesion_e * d.gamma_bar_min)) + " in this run's units); " + hint();
         break;
       }
     }

@@ -45,8 +45,8 @@ class FixAdhrollWall : public adhroll_lammps::FixBase {
 
   /// Per-atom columns. The first five are the per-atom output f_ID[1..5]: the hysteresis state (attached,
   /// detachments) for the lower wall, then for the upper one, kept through exchange and restart; then this
-  /// step's wall force on the atom along the walls' normal (recomputed every step, so exchanged but not written to restart
-  /// files). The sixth is the atom's slot hint in the per-radius cache (reset on exchange and restart).
+  /// step's wall force on the atom along the walls' normal (recomputed every step, so exchanged but not written to
+  /// restart files). The sixth is the atom's slot hint in the per-radius cache (reset on exchange and restart).
   static constexpr int n_state = 4;
   static constexpr int n_output = 5;
   static constexpr int n_cols = 6;

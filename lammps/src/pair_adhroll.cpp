@@ -204,7 +204,8 @@ void PairAdhroll::init_style() {
 
   if (!options_.exact && !table_) table_ = adhroll_lammps::open_table(lmp, kStyle, options_);
   const std::size_t n = coeff_.size();
-  model_->exact.assign(options_.exact ? n : 0, adhroll_lammps::RadiusCache<adhroll::ExactAsperity>(options_.cache_capacity));
+  model_->exact.assign(options_.exact ? n : 0,
+                       adhroll_lammps::RadiusCache<adhroll::ExactAsperity>(options_.cache_capacity));
   radius_bounds();
   any_tangential_ = false;
 }
@@ -226,9 +227,10 @@ double PairAdhroll::reach(int it, int jt, double R_max, double R_min) {
   const int n = 17;
   for (int k = 0; k < n; ++k) {
     const double R = R_min * std::pow(R_max / R_min, n == 1 ? 1.0 : static_cast<double>(k) / (n - 1));
-    adhroll::AsperityModel m = options_.exact || !table_
-                                   ? adhroll::AsperityModel::bind(adhroll::ModelSource::exact, gamma_bar(it, jt, R), d.p0_bar)
-                                   : adhroll::AsperityModel::bind(options_.source(), *table_, gamma_bar(it, jt, R), d.p0_bar);
+    adhroll::AsperityModel m =
+        options_.exact || !table_
+            ? adhroll::AsperityModel::bind(adhroll::ModelSource::exact, gamma_bar(it, jt, R), d.p0_bar)
+            : adhroll::AsperityModel::bind(options_.source(), *table_, gamma_bar(it, jt, R), d.p0_bar);
     most = std::max(most, -m.c_l() * R);
   }
   return most;
@@ -268,9 +270,9 @@ double PairAdhroll::init_one(int i, int j) {
                             " is outside the table's domain p0/E* in [" + num(dom.p0_bar_min) + ", " +
                             num(dom.p0_bar_max) + "]; use 'pair_style adhroll model exact'");
     if (!(g_lo >= dom.gamma_bar_min && g_hi <= dom.gamma_bar_max))
-      error->all(FLERR, who + ": effective radii from " + num(R_min) + " to " + num(R_max) +
-                            " give W/(P0 R) from " + num(g_lo) + " to " + num(g_hi) + ", outside the table's domain [" +
-                            num(dom.gamma_bar_min) + ", " + num(dom.gamma_bar_max) + "] (effective radii from " +
+      error->all(FLERR, who + ": effective radii from " + num(R_min) + " to " + num(R_max) + " give W/(P0 R) from " +
+                            num(g_lo) + " to " + num(g_hi) + ", outside the table's domain [" + num(dom.gamma_bar_min) +
+                            ", " + num(dom.gamma_bar_max) + "] (effective radii from " +
                             num(c.work / (d.cohesion_e * dom.gamma_bar_max)) + " to " +
                             num(c.work / (d.cohesion_e * dom.gamma_bar_min)) +
                             "); use 'pair_style adhroll model exact'");
@@ -292,9 +294,10 @@ double PairAdhroll::loss_per_cycle(int it, int jt, double R) {
   const double g = gamma_bar(it, jt, R);
   double dw;
   if (options_.exact)
-    dw = model_->exact[index(it, jt)]
-             .get(R, [&](double r) { return adhroll::ExactAsperity(adhroll::Material(gamma_bar(it, jt, r), d.p0_bar)); })
-             .dw();
+    dw =
+        model_->exact[index(it, jt)]
+            .get(R, [&](double r) { return adhroll::ExactAsperity(adhroll::Material(gamma_bar(it, jt, r), d.p0_bar)); })
+            .dw();
   else
     dw = adhroll::AsperityModel::bind(options_.source(), *table_, g, d.p0_bar).dw();
   return dw * d.modulus_e * R * R * R;  // docs/model.md §5: dw in E* rho^3
@@ -329,8 +332,10 @@ void PairAdhroll::compute(int eflag, int vflag) {
       i = list->ilist[ii];
       const double ri = radius[i];
       const int it = type[i];
-      if (ri > rmax_[it]) fail_pair(i, i, 0.0, "the atom's radius exceeds its type's largest radius at the run's start, "
-                                              "which the neighbour lists were set for: start a new run");
+      if (ri > rmax_[it])
+        fail_pair(i, i, 0.0,
+                  "the atom's radius exceeds its type's largest radius at the run's start, "
+                  "which the neighbour lists were set for: start a new run");
       const int* jlist = list->firstneigh[i];
       const int jnum = list->numneigh[i];
       double* flag = history_->flags(i);
@@ -354,9 +359,8 @@ void PairAdhroll::compute(int eflag, int vflag) {
         const double c_over_R = c * inv_R, gamma_bar_R = d.jump_in * inv_R;  // gammabar = W/(P0 R)
         adhroll::AsperityState st;
         if (options_.exact) {
-          const adhroll::ExactAsperity& m = model_->exact[index(it, jt)].get(R, [&](double rr) {
-            return adhroll::ExactAsperity(adhroll::Material(gamma_bar(it, jt, rr), d.p0_bar));
-          });
+          const adhroll::ExactAsperity& m = model_->exact[index(it, jt)].get(
+              R, [&](double rr) { return adhroll::ExactAsperity(adhroll::Material(gamma_bar(it, jt, rr), d.p0_bar)); });
           st = was ? m.withdrawal(c_over_R) : m.approach(c_over_R);
         } else {
           st = table_->state(was ? adhroll::Branch::withdrawal : adhroll::Branch::approach, gamma_bar_R, d.p0_bar,
@@ -419,7 +423,8 @@ void PairAdhroll::compute(int eflag, int vflag) {
                 xi[k] = -(ft[k] + cf.gammat * meff * vt[k]) / cf.kt;  // the spring at the slip limit
               }
             }
-            const double tq[3] = {ny * ft[2] - nz * ft[1], nz * ft[0] - nx * ft[2], nx * ft[1] - ny * ft[0]};  // n x F_t
+            const double tq[3] = {ny * ft[2] - nz * ft[1], nz * ft[0] - nx * ft[2],
+                                  nx * ft[1] - ny * ft[0]};  // n x F_t
             for (int k = 0; k < 3; ++k) torque[i][k] -= ai * tq[k];
             if (newton_pair || j < nlocal)
               for (int k = 0; k < 3; ++k) torque[j][k] -= aj * tq[k];
@@ -444,8 +449,8 @@ void PairAdhroll::compute(int eflag, int vflag) {
   pvector[1] = attached_;
 }
 
-double PairAdhroll::single(int i, int j, int itype, int jtype, double rsq, double /*factor_coul*/,
-                           double /*factor_lj*/, double& fforce) {
+double PairAdhroll::single(int i, int j, int itype, int jtype, double rsq, double /*factor_coul*/, double /*factor_lj*/,
+                           double& fforce) {
   // The normal force of the contact's current state (damping and the tangential force are not included).
   const double radsum = atom->radius[i] + atom->radius[j];
   const double r = std::sqrt(rsq);
@@ -463,7 +468,10 @@ double PairAdhroll::single(int i, int j, int itype, int jtype, double rsq, doubl
   try {
     if (options_.exact)
       st = model_->exact[index(itype, jtype)]
-               .get(R, [&](double rr) { return adhroll::ExactAsperity(adhroll::Material(gamma_bar(itype, jtype, rr), d.p0_bar)); })
+               .get(R,
+                    [&](double rr) {
+                      return adhroll::ExactAsperity(adhroll::Material(gamma_bar(itype, jtype, rr), d.p0_bar));
+                    })
                .withdrawal(c / R);
     else
       st = table_->state(adhroll::Branch::withdrawal, gamma_bar(itype, jtype, R), d.p0_bar, c / R, options_.source());

@@ -47,12 +47,12 @@ class PairAdhroll : public Pair {
 
   /// One type pair's coefficients as given (or mixed), in the run's units.
   struct Coeff {
-    int set = 0;                                  ///< 1 when pair_coeff gave it, 2 when mixed
-    double work = 0, cohesion = 0, modulus = 0;   ///< W (energy/area), P0 and E* (pressure)
-    double youngs = 0, poisson = -2;              ///< youngs/poisson (E* = E/(2(1-nu^2))); poisson -2: not given
-    double damping = 0;                           ///< normal damping gamma_n (1/time; 0: none)
-    double kt = 0, gammat = 0, mu = 0;            ///< tangential spring (force/length), damping (1/time), friction
-    double rho = 0, density = 0;                  ///< rough: asperity tip radius, asperities per area (0: smooth)
+    int set = 0;                                 ///< 1 when pair_coeff gave it, 2 when mixed
+    double work = 0, cohesion = 0, modulus = 0;  ///< W (energy/area), P0 and E* (pressure)
+    double youngs = 0, poisson = -2;             ///< youngs/poisson (E* = E/(2(1-nu^2))); poisson -2: not given
+    double damping = 0;                          ///< normal damping gamma_n (1/time; 0: none)
+    double kt = 0, gammat = 0, mu = 0;           ///< tangential spring (force/length), damping (1/time), friction
+    double rho = 0, density = 0;                 ///< rough: asperity tip radius, asperities per area (0: smooth)
   };
 
  private:
@@ -82,7 +82,7 @@ class PairAdhroll : public Pair {
   adhroll_lammps::ModelOptions options_;
   std::shared_ptr<const adhroll::AsperityTable> table_;
   std::unique_ptr<Model> model_;
-  std::vector<Coeff> coeff_;     // [(ntypes+1)^2], index it*(ntypes+1)+jt
+  std::vector<Coeff> coeff_;  // [(ntypes+1)^2], index it*(ntypes+1)+jt
   std::vector<Derived> derived_;
   std::vector<double> rmax_, rmin_;  // per type
   FixAdhrollPairHistory* history_ = nullptr;

@@ -21,10 +21,10 @@
 
 namespace {
 
-using adhroll_check::Frame;
-using adhroll_check::read_dump;
 using adhroll_check::expect;
+using adhroll_check::Frame;
 using adhroll_check::g;
+using adhroll_check::read_dump;
 constexpr double kEps = std::numeric_limits<double>::epsilon();
 using boost::math::double_constants::pi;
 
@@ -362,10 +362,9 @@ void roll(const RollOptions& o) {
   const double P = rows * o.mat.E * R * R * cyl.load_over_EstarR2(c_over_R);
   // The disk presses the lower wall towards -y and the upper one towards +y.
   const double on_wall = o.yhi ? P : -P;
-  expect(std::fabs(o.fix[0] - on_wall) <= 1e-12 * std::fabs(P), "force on the " + std::string(o.yhi ? "upper" : "lower") +
-                                                                      " wall " + g(o.fix[0]) + " = " +
-                                                                      (o.yhi ? "+" : "-") + "rows P_row(c) = " +
-                                                                      g(on_wall) + " to 1e-12 (c/R = " + g(c_over_R) + ")");
+  expect(std::fabs(o.fix[0] - on_wall) <= 1e-12 * std::fabs(P),
+         "force on the " + std::string(o.yhi ? "upper" : "lower") + " wall " + g(o.fix[0]) + " = " +
+             (o.yhi ? "+" : "-") + "rows P_row(c) = " + g(on_wall) + " to 1e-12 (c/R = " + g(c_over_R) + ")");
   // The moment per unit length, in closed form: each of the N asperities of each row completes one loop per
   // revolution (a fraction Phi((c - c^r)/sigma) of them with Gaussian heights), so 2 pi M = rows N Phi dw E* rho^3.
   const double phi =

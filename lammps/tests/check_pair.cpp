@@ -56,9 +56,8 @@ class Contact {
   /// q/(E* R^2) at c/R, advancing the state.
   double step(double c_over_R) {
     const adhroll::Branch b = attached_ ? adhroll::Branch::withdrawal : adhroll::Branch::approach;
-    const adhroll::AsperityState s =
-        exact_ ? (attached_ ? exact_->withdrawal(c_over_R) : exact_->approach(c_over_R))
-               : table_->state(b, gb_, pb_, c_over_R);
+    const adhroll::AsperityState s = exact_ ? (attached_ ? exact_->withdrawal(c_over_R) : exact_->approach(c_over_R))
+                                            : table_->state(b, gb_, pb_, c_over_R);
     const bool now = s.kind != adhroll::ContactKind::none;
     if (attached_ && !now) ++detachments_;
     attached_ = now;
@@ -141,8 +140,8 @@ void pair_cycle(const CycleOptions& o) {
   expect(attached_seen && same.detachments() == 1 && !same.attached(), "the pair jumped in and out exactly once");
   expect(err_exact <= o.tol_exact, "dumped q = F.n/(E* R^2) against the exact model at R_eff: max error " +
                                        g(err_exact) + " (normalized by max(|q|, F)) <= " + g(o.tol_exact));
-  expect(err_same <= o.tol_same, "against the same model replayed (" + o.mat.model + "): max error " + g(err_same) +
-                                     " <= " + g(o.tol_same));
+  expect(err_same <= o.tol_same,
+         "against the same model replayed (" + o.mat.model + "): max error " + g(err_same) + " <= " + g(o.tol_same));
   // The loop area's only discretization error is at the jumps, at most half a step times each jump (the
   // smooth parts are O(h^1.5)): the bound h (|q_landing| + |q_fold|).
   const adhroll::AsperityModel& m = same.bound();
@@ -288,10 +287,9 @@ void pair_loss(const LossOptions& o) {
   // Two sums of the same positive terms in different orders (ranks, newton off halves) differ by at most
   // 2 (terms) eps sum.
   const double tol = 2.0 * static_cast<double>(events + 1) * kEps * sum;
-  expect(std::fabs(o.loss - sum) <= tol, "compute pair's cumulative loss " + g(o.loss) +
-                                             " against sum(detachments dw(R_eff) E* R_eff^3) = " + g(sum) +
-                                             " from the per-contact output: difference " + g(std::fabs(o.loss - sum)) +
-                                             " <= " + g(tol));
+  expect(std::fabs(o.loss - sum) <= tol,
+         "compute pair's cumulative loss " + g(o.loss) + " against sum(detachments dw(R_eff) E* R_eff^3) = " + g(sum) +
+             " from the per-contact output: difference " + g(std::fabs(o.loss - sum)) + " <= " + g(tol));
   if (o.attached >= 0)
     expect(static_cast<double>(attached) == o.attached, "attached contacts at the end: " + std::to_string(attached) +
                                                             " in the per-contact output, " + g(o.attached) +
