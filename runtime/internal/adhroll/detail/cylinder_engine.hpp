@@ -35,6 +35,8 @@
 #pragma once
 #include <cstddef>
 #include <string>
+#include <type_traits>
+#include <utility>
 #include <variant>
 #include <vector>
 
@@ -70,6 +72,22 @@ struct GaussianHeights {
 ///   static constexpr double max_c_over_rho;
 /// and is copied in. Nothing else of it is used.
 namespace detail {
+/// Whether a model has the batch call withdrawal(const double* c, size_t n, double* q, double* a).
+template <class M, class = void>
+struct has_batch_withdrawal : std::false_type {};
+template <class M>
+struct has_batch_withdrawal<M, std::void_t<decltype(std::declval<const M&>().withdrawal(
+                                   static_cast<const double*>(nullptr), std::size_t(0), static_cast<double*>(nullptr),
+                                   static_cast<double*>(nullptr)))>> : std::true_type {};
+
+/// Whether a model has withdrawal_slope(const double* c, size_t n, double* q, double* dq_dc) (the table).
+template <class M, class = void>
+struct has_batch_slope : std::false_type {};
+template <class M>
+struct has_batch_slope<M, std::void_t<decltype(std::declval<const M&>().withdrawal_slope(
+                              static_cast<const double*>(nullptr), std::size_t(0), static_cast<double*>(nullptr),
+                              static_cast<double*>(nullptr)))>> : std::true_type {};
+
 /// Throws adhroll::Error (bad_argument) naming the phase unless it is finite and in [0, 1).
 void validate_phase(double phase);
 
@@ -205,8 +223,13 @@ class BasicCylinder {
   long long last_left(double c) const noexcept { return last_index(left_, c, cl_); }
   /// The smallest double c with c - s_i >= thr: asperity i interacts from c on, exactly as last_index says.
   double breakpoint(long long i, bool on_approach) const noexcept;
-  /// The state of an asperity at c_i/R on the approach (q^r) or the withdrawal (q^l) branch, rho units.
-  /// from_model (if given) says whether the model itself answered (not the threshold fallback).
+  /// The state of an asperity at x = c_i/rho, already at or above the side's threshold, on the approach
+  /// (q^r) or the withdrawal (q^l) branch, rho units: the model's, or the state at the threshold where the
+  /// model's own test rejects x by rounding. from_model (if given) says whether the model itself answered.
+  template <Branch B>
+  AsperityState branch_state(double x, bool* from_model = nullptr) const;
+  [[noreturn]] void empty_branch(double x, Branch b) const;
+  /// The same at c_i/R on each side (x = max(c_i/rho, threshold)).
   AsperityState right_state(double ci_over_R, bool* from_model = nullptr) const;
   AsperityState left_state(double ci_over_R) const;
   /// Asperity i's state at central penetration c, on the approach or the withdrawal branch.
@@ -215,31 +238,51 @@ class BasicCylinder {
   /// (the centre first at phase 0), then the leaving side i = 1..nl; f(i, on_approach). nr = -1: none.
   template <class F>
   static void for_each_interacting(long long nr, long long nl, F&& f);
-  /// The same order with the states: f(i, on_approach, state). At phase 0 a leaving asperity i <= nr reuses
-  /// its approaching twin's state (same c_i; above c^r both branches are the stable state), which halves
-  /// the model calls and changes no value.
-  /// Returns the number of model calls made.
-  template <class F>
-  long long for_each_state(double c, long long nr, long long nl, F&& f) const;
-  /// The same for the force and the contact radius alone: f(i, on_approach, q, a), rho units. With a model
-  /// that has the batch call withdrawal(const double* c, size_t n, double* q, double* a) (the table), the
-  /// states come from it, in chunks (the same values: above c^r the stable branch is the withdrawal one).
-  template <class F>
-  long long for_each_qa(double c, long long nr, long long nl, F&& f) const;
-  template <class F>
-  long long for_each_qa_chunked(double c, long long nr, long long nl, F&& f) const;
-  /// The forces (and contact radii, if a is not null) of for_each_interacting's asperities written in its
-  /// order, q[0..nr + nl]: q[i] for the approach side, q[nr + i] for the leaving side. Sums over the array
-  /// then keep their accumulators in registers. Returns the number of model calls made.
+
+  /// What gather() computes for each asperity beside its force q (rho units).
+  enum class Second { none, contact_radius, slope };
+  /// A run of gathered asperities: the slots first .. first + n - 1 of the summation order (slot i for the
+  /// approach side's i, slot nr + i for the leaving side's), their forces q, the Second output (null for
+  /// none) and their state kinds (null unless asked for).
+  struct Gathered {
+    long long first, n;
+    const double* q;
+    const double* second;
+    const ContactKind* kind;
+  };
+  /// The one traversal every sum reads: the interacting asperities at c (nr, nl from last_right/last_left),
+  /// evaluated into contiguous buffers and passed to sink(const Gathered&) run by run, in summation order.
+  /// A model with the batch call withdrawal(const double* c, size_t n, double* q, double* a) (the table) is
+  /// asked in batches (withdrawal_slope for Second::slope, which needs it); above c^r its withdrawal state
+  /// is the approach state, and the batch never falls back to a threshold state. kinds asks for the state
+  /// kinds, which only the scalar calls give. At phase 0 a leaving asperity i reuses its approaching twin's
+  /// state (the same c_i; above c^r both branches are the stable state), which halves the model calls and
+  /// changes no value. Returns the number of model evaluations.
+  template <Second S, bool Kinds, class Sink>
+  long long gather(double c, long long nr, long long nl, Sink&& sink) const;
+  /// gather()'s batch path for sides shorter than detail::kChunk: both sides in one model call.
+  template <Second S, class Sink>
+  long long gather_once(double c, long long nr, long long nl, Sink&& sink) const;
+  /// gather()'s general path: each side in chunks of detail::kChunk.
+  template <Second S, bool Kinds, class Sink>
+  long long gather_sides(double c, long long nr, long long nl, Sink&& sink) const;
+  /// Whether gather<S, Kinds> asks the model's batch call (the scalar calls otherwise).
+  template <Second S, bool Kinds>
+  static constexpr bool batched() {
+    return !Kinds && detail::has_batch_withdrawal<Model>::value &&
+           (S != Second::slope || detail::has_batch_slope<Model>::value);
+  }
+  /// n states at x (clamped to the side's threshold) into q, s (the Second output) and kind (Kinds), by the
+  /// batch call when batched(), else by branch_state, whose from_model it writes.
+  template <Second S, bool Kinds, Branch Side>
+  void evaluate(const double* x, long long n, double* q, double* s, ContactKind* kind, bool* from_model) const;
+  /// The forces (and contact radii, if a is not null) gathered into q[0..nr + nl], a[0..nr + nl].
   long long qa_array(double c, long long nr, long long nl, double* q, double* a) const;
-  /// qa_array's batch path (nr, nl < detail::kTwins) with the model's batch call call(x, n, q, second).
-  template <class Batch>
-  long long batch_array(double c, long long nr, long long nl, double* q, double* second, Batch call) const;
   /// With a model that has withdrawal_slope (the table): the sum of q and of dq/dc over the fixed set (rho
-  /// units; q bit for bit sum_q's), true; false (nothing written) without one or for sides of kTwins or more.
+  /// units; q bit for bit sum_q's), true; false (nothing written) without one or for sides of kChunk or more.
   bool sum_q_slope(double c, long long nr, long long nl, double& q, double& dq_dc, long long* calls) const;
-  /// Sums of q and a^2 (rho units) over a fixed set of asperities, in for_each_interacting's order.
-  /// Both return the number of model calls made.
+  /// Sums of q and a^2 (rho units) over a fixed set of asperities, in the summation order, added to q and a2.
+  /// Returns the number of model evaluations.
   template <bool Areas>
   long long sum_fixed(double c, long long nr, long long nl, double& q, double& a2) const;
   double sum_q(double c, long long nr, long long nl, long long* calls = nullptr) const;

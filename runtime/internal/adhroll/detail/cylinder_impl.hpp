@@ -229,34 +229,36 @@ double BasicCylinder<Model>::breakpoint(long long i, bool on_approach) const noe
 }
 
 template <class Model>
-AsperityState BasicCylinder<Model>::right_state(double ci, bool* from_model) const {
-  // The unit conversion may put c_i an ulp below the model's c_r although ci >= c^r/R: clamp.
-  const double x = std::max(ci / rho_, cr_rho_);
-  AsperityState s = model_.approach(x);
+template <Branch B>
+AsperityState BasicCylinder<Model>::branch_state(double x, bool* from_model) const {
+  constexpr bool approach = B == Branch::approach;
+  AsperityState s = approach ? model_.approach(x) : model_.withdrawal(x);
   if (from_model) *from_model = s.kind != ContactKind::none;
   if (s.kind == ContactKind::none) {
-    if (!(x <= cr_rho_ + 1e-12 * (1.0 + std::fabs(cr_rho_))))
-      detail::fail(ErrorKind::internal,
-                   "cylinder: the model's approach branch is empty at c/rho = " + detail::format_double(x));
-    s = landing_;
+    // The unit conversion, or the model's own threshold test, may reject its threshold by an ulp; the state
+    // there is the landing (approach) or the fold (withdrawal).
+    const double thr = approach ? cr_rho_ : cl_rho_;
+    if (!(x <= thr + 1e-12 * (1.0 + std::fabs(thr)))) empty_branch(x, B);
+    s = approach ? landing_ : fold_;
     s.c_over_rho = x;
   }
   return s;
 }
 
 template <class Model>
+void BasicCylinder<Model>::empty_branch(double x, Branch b) const {
+  detail::fail(ErrorKind::internal, std::string("cylinder: the model's ") + to_string(b) +
+                                        " branch is empty at c/rho = " + detail::format_double(x));
+}
+
+template <class Model>
+AsperityState BasicCylinder<Model>::right_state(double ci, bool* from_model) const {
+  return branch_state<Branch::approach>(std::max(ci / rho_, cr_rho_), from_model);
+}
+
+template <class Model>
 AsperityState BasicCylinder<Model>::left_state(double ci) const {
-  const double x = std::max(ci / rho_, cl_rho_);
-  AsperityState s = model_.withdrawal(x);
-  if (s.kind == ContactKind::none) {
-    // The model's own threshold test can reject c_l() by an ulp; the state there is the fold.
-    if (!(x <= cl_rho_ + 1e-12 * (1.0 + std::fabs(cl_rho_))))
-      detail::fail(ErrorKind::internal,
-                   "cylinder: the model's withdrawal branch is empty at c/rho = " + detail::format_double(x));
-    s = fold_;
-    s.c_over_rho = x;
-  }
-  return s;
+  return branch_state<Branch::withdrawal>(std::max(ci / rho_, cl_rho_));
 }
 
 template <class Model>
@@ -272,134 +274,141 @@ void BasicCylinder<Model>::for_each_interacting(long long nr, long long nl, F&& 
 }
 
 namespace detail {
-constexpr long long kTwins = 256;  // approaching twins kept on the stack; beyond, the leaving side calls the model
+/// Asperities gathered per model call (stack buffers); a leaving asperity i < kChunk can reuse its twin.
+constexpr long long kChunk = 256;
 }  // namespace detail
 
 template <class Model>
-template <class F>
-long long BasicCylinder<Model>::for_each_state(double c, long long nr, long long nl, F&& f) const {
-  // Not AsperityState (its member initializers would clear the whole array on every call).
-  double tq[detail::kTwins], ta[detail::kTwins], tb[detail::kTwins], tc[detail::kTwins];
-  ContactKind tbr[detail::kTwins];
-  bool reuse[detail::kTwins];
-  const bool shared = phase_ == 0.0;  // both sides at the same offsets
-  for (long long i = 0; i <= nr; ++i) {
-    const double ci = c - right_.s[i];
-    bool from_model = false;
-    const AsperityState st = right_state(ci, &from_model);
-    f(i, true, st);
-    if (i < detail::kTwins) {
-      tq[i] = st.q_over_Estar_rho2, ta[i] = st.a_over_rho, tb[i] = st.b_over_rho, tc[i] = st.c_over_rho;
-      tbr[i] = st.kind;
-      // The leaving twin sees x = max(ci/rho, c^l/rho): the same x exactly when ci/rho >= c^r/rho.
-      reuse[i] = shared && from_model && ci / rho_ >= cr_rho_;
+template <typename BasicCylinder<Model>::Second S, bool Kinds, Branch Side>
+void BasicCylinder<Model>::evaluate(const double* x, long long n, double* q, double* s, ContactKind* kind,
+                                    bool* from_model) const {
+  if constexpr (batched<S, Kinds>()) {
+    if (n <= 0) return;
+    if constexpr (S == Second::slope)
+      model_.withdrawal_slope(x, static_cast<std::size_t>(n), q, s);
+    else
+      model_.withdrawal(x, static_cast<std::size_t>(n), q, S == Second::contact_radius ? s : nullptr);
+  } else {
+    static_assert(S != Second::slope, "slopes come from the model's batch call withdrawal_slope");
+    for (long long k = 0; k < n; ++k) {
+      const AsperityState st = branch_state<Side>(x[k], &from_model[k]);
+      q[k] = st.q_over_Estar_rho2;
+      if constexpr (S == Second::contact_radius) s[k] = st.a_over_rho;
+      if constexpr (Kinds) kind[k] = st.kind;
     }
   }
-  long long calls = nr + 1;
-  for (long long i = 1; i <= nl; ++i) {
-    if (i <= nr && i < detail::kTwins && reuse[i]) {
-      f(i, false, AsperityState{tc[i], tq[i], ta[i], tb[i], tbr[i]});
-    } else {
-      f(i, false, left_state(c - left_.s[i]));
-      ++calls;
+}
+
+template <class Model>
+template <typename BasicCylinder<Model>::Second S, bool Kinds, class Sink>
+long long BasicCylinder<Model>::gather(double c, long long nr, long long nl, Sink&& sink) const {
+  if constexpr (batched<S, Kinds>())
+    if (nr < detail::kChunk && nl < detail::kChunk) return gather_once<S>(c, nr, nl, sink);
+  return gather_sides<S, Kinds>(c, nr, nl, sink);
+}
+
+template <class Model>
+template <typename BasicCylinder<Model>::Second S, class Sink>
+long long BasicCylinder<Model>::gather_once(double c, long long nr, long long nl, Sink&& sink) const {
+  // x holds the approach side, then the leaving asperities without a twin. x = (c - s_i)/rho falls with i,
+  // so the twins a leaving asperity can reuse (x >= c^r/rho before the clamp) are a prefix i <= k_twin.
+  constexpr long long kBuf = 2 * detail::kChunk;
+  constexpr bool kSecond = S != Second::none;
+  double x[kBuf], q[kBuf], s[kSecond ? kBuf : 1];
+  for (long long k = 0; k <= nr; ++k) x[k] = (c - right_.s[k]) / rho_;
+  long long k_twin = nr;
+  while (k_twin >= 0 && !(x[k_twin] >= cr_rho_)) --k_twin;
+  for (long long k = 0; k <= nr; ++k) x[k] = std::max(x[k], cr_rho_);
+  const long long l0 = phase_ == 0.0 ? std::min(std::max(k_twin, 0LL), nl) + 1 : 1;  // first own leaving index
+  const long long nown = std::max(nl + 1 - l0, 0LL);
+  for (long long j = 0; j < nown; ++j) x[nr + 1 + j] = std::max((c - left_.s[l0 + j]) / rho_, cl_rho_);
+  evaluate<S, false, Branch::withdrawal>(x, nr + 1 + nown, q, s, nullptr, nullptr);
+  // Three runs in the summation order: the approach side, the leaving twins (their approach states), the
+  // leaving asperities without a twin.
+  const double* const so = kSecond ? s : nullptr;
+  sink(Gathered{0, nr + 1, q, so, nullptr});
+  if (l0 > 1) sink(Gathered{nr + 1, l0 - 1, q + 1, kSecond ? s + 1 : nullptr, nullptr});
+  if (nown > 0) sink(Gathered{nr + l0, nown, q + nr + 1, kSecond ? s + nr + 1 : nullptr, nullptr});
+  return nr + 1 + nown;
+}
+
+template <class Model>
+template <typename BasicCylinder<Model>::Second S, bool Kinds, class Sink>
+long long BasicCylinder<Model>::gather_sides(double c, long long nr, long long nl, Sink&& sink) const {
+  constexpr long long K = detail::kChunk;
+  constexpr bool kSecond = S != Second::none, kBatch = batched<S, Kinds>();
+  double x[K], xu[K], q[K], s[K], tq[K], ts[K];
+  ContactKind kd[K], tk[K];
+  bool from_model[K], reuse[K];
+  double* const so = kSecond ? s : nullptr;
+  ContactKind* const ko = Kinds ? kd : nullptr;
+  const bool shared = phase_ == 0.0;  // both sides at the same offsets
+  long long calls = 0;
+  for (long long i0 = 0; i0 <= nr; i0 += K) {  // the approach side
+    const long long n = std::min(K, nr + 1 - i0);
+    for (long long k = 0; k < n; ++k) {
+      xu[k] = (c - right_.s[i0 + k]) / rho_;
+      x[k] = std::max(xu[k], cr_rho_);
     }
+    evaluate<S, Kinds, Branch::approach>(x, n, q, s, kd, from_model);
+    calls += n;
+    for (long long k = 0; k < n && i0 + k < K; ++k) {
+      const long long i = i0 + k;
+      // The leaving twin sees x = max(c_i/rho, c^l/rho): the same x exactly when c_i/rho >= c^r/rho. The batch
+      // call never falls back to a threshold state; a scalar call that did is not reused.
+      reuse[i] = shared && (kBatch || from_model[k]) && xu[k] >= cr_rho_;
+      tq[i] = q[k];
+      if constexpr (kSecond) ts[i] = s[k];
+      if constexpr (Kinds) tk[i] = kd[k];
+    }
+    sink(Gathered{i0, n, q, so, ko});
+  }
+  double ql[K], sl[K];
+  ContactKind kl[K];
+  for (long long i0 = 1; i0 <= nl; i0 += K) {  // the leaving side: the asperities without a twin, then all
+    const long long n = std::min(K, nl + 1 - i0);
+    const auto twin = [&](long long i) { return i <= nr && i < K && reuse[i]; };
+    long long m = 0;
+    for (long long k = 0; k < n; ++k)
+      if (!twin(i0 + k)) x[m++] = std::max((c - left_.s[i0 + k]) / rho_, cl_rho_);
+    evaluate<S, Kinds, Branch::withdrawal>(x, m, q, s, kd, from_model);
+    calls += m;
+    for (long long k = 0, j = 0; k < n; ++k) {
+      const long long i = i0 + k;
+      const bool t = twin(i);
+      ql[k] = t ? tq[i] : q[j];
+      if constexpr (kSecond) sl[k] = t ? ts[i] : s[j];
+      if constexpr (Kinds) kl[k] = t ? tk[i] : kd[j];
+      if (!t) ++j;
+    }
+    sink(Gathered{nr + i0, n, ql, kSecond ? sl : nullptr, Kinds ? kl : nullptr});
   }
   return calls;
 }
 
 template <class Model>
-template <class F>
-long long BasicCylinder<Model>::for_each_qa(double c, long long nr, long long nl, F&& f) const {
-  if constexpr (!detail::has_batch_withdrawal<Model>::value) {
-    return for_each_state(c, nr, nl, [&](long long i, bool on_approach, const AsperityState& st) {
-      f(i, on_approach, st.q_over_Estar_rho2, st.a_over_rho);
-    });
-  } else {
-    // The batch call answers withdrawal(x) for each x >= c_l(), the value right_state and left_state get:
-    // above c^r from approach(x), the same state. It is never empty there, so no threshold fallback arises.
-    // x = (c - s_i)/rho falls with i, so the twins a leaving asperity can reuse (x >= c^r/rho, before the
-    // clamp) are a prefix i <= k_twin, and the leaving side calls the model for one contiguous range.
-    constexpr long long kBuf = detail::kTwins;
-    if (nr >= kBuf || nl >= kBuf) return for_each_qa_chunked(c, nr, nl, f);
-    double x[kBuf], q[kBuf], a[kBuf], xl[kBuf], ql[kBuf], al[kBuf];
-    for (long long k = 0; k <= nr; ++k) x[k] = (c - right_.s[k]) / rho_;
-    long long k_twin = nr;
-    while (k_twin >= 0 && !(x[k_twin] >= cr_rho_)) --k_twin;
-    for (long long k = 0; k <= nr; ++k) x[k] = std::max(x[k], cr_rho_);
-    if (nr >= 0) model_.withdrawal(x, static_cast<std::size_t>(nr + 1), q, a);
-    const long long l0 = phase_ == 0.0 ? std::min(std::max(k_twin, 0LL), nl) + 1 : 1;  // first own left index
-    const long long nown = nl + 1 - l0;
-    for (long long j = 0; j < nown; ++j) xl[j] = std::max((c - left_.s[l0 + j]) / rho_, cl_rho_);
-    if (nown > 0) model_.withdrawal(xl, static_cast<std::size_t>(nown), ql, al);
-    for (long long k = 0; k <= nr; ++k) f(k, true, q[k], a[k]);
-    for (long long i = 1; i < l0; ++i) f(i, false, q[i], a[i]);
-    for (long long j = 0; j < nown; ++j) f(l0 + j, false, ql[j], al[j]);
-    return nr + 1 + std::max(nown, 0LL);
-  }
-}
-
-template <class Model>
 long long BasicCylinder<Model>::qa_array(double c, long long nr, long long nl, double* q, double* a) const {
-  if constexpr (detail::has_batch_withdrawal<Model>::value) {
-    constexpr long long kBuf = detail::kTwins;
-    if (nr < kBuf && nl < kBuf)  // as for_each_qa's batch path, writing straight into the caller's arrays
-      return batch_array(c, nr, nl, q, a, [this](const double* x, std::size_t n, double* qo, double* ao) {
-        model_.withdrawal(x, n, qo, ao);
-      });
-  }
-  long long k = 0;
-  return for_each_qa(c, nr, nl, [&](long long, bool, double qi, double ai) {
-    q[k] = qi;
-    if (a) a[k] = ai;
-    ++k;
+  if (!a)
+    return gather<Second::none, false>(c, nr, nl, [&](const Gathered& g) { std::copy(g.q, g.q + g.n, q + g.first); });
+  return gather<Second::contact_radius, false>(c, nr, nl, [&](const Gathered& g) {
+    std::copy(g.q, g.q + g.n, q + g.first);
+    std::copy(g.second, g.second + g.n, a + g.first);
   });
-}
-
-template <class Model>
-template <class Batch>
-long long BasicCylinder<Model>::batch_array(double c, long long nr, long long nl, double* q, double* a,
-                                            Batch call) const {
-  // nr, nl < kTwins. The second output a (if not null) is whatever call writes beside q. One model call for
-  // both sides: x holds the approach side, then the leaving asperities without a twin.
-  constexpr long long kBuf = 2 * detail::kTwins;
-  double x[kBuf];
-  for (long long k = 0; k <= nr; ++k) x[k] = (c - right_.s[k]) / rho_;
-  long long k_twin = nr;
-  while (k_twin >= 0 && !(x[k_twin] >= cr_rho_)) --k_twin;
-  for (long long k = 0; k <= nr; ++k) x[k] = std::max(x[k], cr_rho_);
-  const long long l0 = phase_ == 0.0 ? std::min(std::max(k_twin, 0LL), nl) + 1 : 1;
-  const long long nown = std::max(nl + 1 - l0, 0LL);
-  for (long long j = 0; j < nown; ++j) x[nr + 1 + j] = std::max((c - left_.s[l0 + j]) / rho_, cl_rho_);
-  if (nr + 1 + nown > 0) call(x, static_cast<std::size_t>(nr + 1 + nown), q, a);
-  // The leaving ones move from nr + 1 + j to their slots nr + l0 + j (l0 >= 1: upwards, last first), then
-  // the twins fill nr + 1 .. nr + l0 - 1.
-  for (long long j = nown - 1; j >= 0 && l0 > 1; --j) {
-    q[nr + l0 + j] = q[nr + 1 + j];
-    if (a) a[nr + l0 + j] = a[nr + 1 + j];
-  }
-  for (long long i = 1; i < l0; ++i) {
-    q[nr + i] = q[i];
-    if (a) a[nr + i] = a[i];
-  }
-  return nr + 1 + nown;
 }
 
 template <class Model>
 bool BasicCylinder<Model>::sum_q_slope(double c, long long nr, long long nl, double& q, double& dq,
                                        long long* calls) const {
   if constexpr (detail::has_batch_slope<Model>::value) {
-    constexpr long long kBuf = detail::kTwins;
-    if (nr < kBuf && nl < kBuf) {
-      double qs[2 * kBuf], ds[2 * kBuf];
-      const long long n = batch_array(
-          c, nr, nl, qs, ds,
-          [this](const double* x, std::size_t m, double* qo, double* dqo) { model_.withdrawal_slope(x, m, qo, dqo); });
+    if (nr < detail::kChunk && nl < detail::kChunk) {
+      double sq = 0, sd = 0;  // the summation order, as sum_q sums
+      const long long n = gather<Second::slope, false>(c, nr, nl, [&](const Gathered& g) {
+        for (long long k = 0; k < g.n; ++k) {
+          sq += g.q[k];
+          sd += g.second[k];
+        }
+      });
       if (calls) *calls += n;
-      double sq = 0, sd = 0;  // for_each_interacting's order, as sum_q sums
-      for (long long k = 0; k < nr + 1 + nl; ++k) {
-        sq += qs[k];
-        sd += ds[k];
-      }
       q = sq;
       dq = sd;
       return true;
@@ -410,72 +419,20 @@ bool BasicCylinder<Model>::sum_q_slope(double c, long long nr, long long nl, dou
 }
 
 template <class Model>
-template <class F>
-long long BasicCylinder<Model>::for_each_qa_chunked(double c, long long nr, long long nl, F&& f) const {
-  // for_each_qa's batch path for sides longer than its buffers: the same values, in chunks.
-  constexpr long long kChunk = 128;
-  double x[kChunk], q[kChunk], a[kChunk], tq[detail::kTwins], ta[detail::kTwins];
-  bool reuse[detail::kTwins];
-  const bool shared = phase_ == 0.0;
-  long long calls = 0;
-  for (long long i0 = 0; i0 <= nr; i0 += kChunk) {
-    const long long n = std::min(kChunk, nr + 1 - i0);
-    for (long long k = 0; k < n; ++k) x[k] = (c - right_.s[i0 + k]) / rho_;
-    for (long long k = 0; k < n; ++k) {
-      const long long i = i0 + k;
-      if (i < detail::kTwins) reuse[i] = shared && x[k] >= cr_rho_;
-      x[k] = std::max(x[k], cr_rho_);
-    }
-    model_.withdrawal(x, static_cast<std::size_t>(n), q, a);
-    calls += n;
-    for (long long k = 0; k < n; ++k) {
-      const long long i = i0 + k;
-      f(i, true, q[k], a[k]);
-      if (i < detail::kTwins) tq[i] = q[k], ta[i] = a[k];
-    }
-  }
-  for (long long i0 = 1; i0 <= nl; i0 += kChunk) {
-    const long long n = std::min(kChunk, nl + 1 - i0);
-    long long m = 0;
-    const auto twin = [&](long long i) { return i <= nr && i < detail::kTwins && reuse[i]; };
-    for (long long k = 0; k < n; ++k)
-      if (!twin(i0 + k)) x[m++] = std::max((c - left_.s[i0 + k]) / rho_, cl_rho_);
-    if (m > 0) model_.withdrawal(x, static_cast<std::size_t>(m), q, a);
-    calls += m;
-    for (long long k = 0, j = 0; k < n; ++k) {
-      const long long i = i0 + k;
-      if (twin(i)) {
-        f(i, false, tq[i], ta[i]);
-      } else {
-        f(i, false, q[j], a[j]);
-        ++j;
-      }
-    }
-  }
-  return calls;
-}
-
-template <class Model>
 template <bool Areas>
 long long BasicCylinder<Model>::sum_fixed(double c, long long nr, long long nl, double& q, double& a2) const {
   // GM2007 (2.13): centre and right on q^r, left on q^l; c_i from GM2007 (2.1).
-  constexpr long long kBuf = 2 * detail::kTwins;
-  if (nr + 1 + nl <= kBuf) {
-    double qs[kBuf], as[kBuf];
-    const long long calls = qa_array(c, nr, nl, qs, Areas ? as : nullptr);
-    double sq = q, sa = a2;  // local accumulators, in the same order
-    for (long long k = 0; k < nr + 1 + nl; ++k) {
-      sq += qs[k];
-      if (Areas) sa += as[k] * as[k];
-    }
-    q = sq;
-    a2 = sa;
-    return calls;
-  }
-  return for_each_qa(c, nr, nl, [&](long long, bool, double qi, double ai) {
-    q += qi;
-    if (Areas) a2 += ai * ai;
-  });
+  double sq = q, sa = a2;  // local accumulators, in the summation order
+  const long long calls = gather < Areas ? Second::contact_radius : Second::none,
+                  false > (c, nr, nl, [&](const Gathered&g) {
+                    for (long long k = 0; k < g.n; ++k) {
+                      sq += g.q[k];
+                      if constexpr (Areas) sa += g.second[k] * g.second[k];
+                    }
+                  });
+  q = sq;
+  a2 = sa;
+  return calls;
 }
 
 template <class Model>
@@ -543,11 +500,17 @@ std::vector<ProfilePoint> BasicCylinder<Model>::profile(double c) const {
   // By increasing x: left i = N^l..1 at slots 0..N^l-1, then the approach side i = 0..: t_i = i + phi pitches
   // from the bottom on the right, -(i - phi) on the left.
   const double phi = phase_;
-  for_each_state(c, nr, nl, [&](long long i, bool on_approach, const AsperityState& st) {
-    const Side where = i == 0 && phi == 0.0 ? Side::center : (on_approach ? Side::right : Side::left);
-    const double x = on_approach ? (static_cast<double>(i) + phi) * pitch_ : -((static_cast<double>(i) - phi) * pitch_);
-    out[static_cast<std::size_t>(on_approach ? nl + i : nl - i)] = ProfilePoint{
-        i, where, x, c - side(on_approach).s[i], st.q_over_Estar_rho2 * rho2_, st.a_over_rho * rho_, st.kind};
+  gather<Second::contact_radius, true>(c, nr, nl, [&](const Gathered& g) {
+    for (long long k = 0; k < g.n; ++k) {
+      const long long slot = g.first + k;
+      const bool on_approach = slot <= nr;
+      const long long i = on_approach ? slot : slot - nr;
+      const Side where = i == 0 && phi == 0.0 ? Side::center : (on_approach ? Side::right : Side::left);
+      const double x =
+          on_approach ? (static_cast<double>(i) + phi) * pitch_ : -((static_cast<double>(i) - phi) * pitch_);
+      out[static_cast<std::size_t>(on_approach ? nl + i : nl - i)] =
+          ProfilePoint{i, where, x, c - side(on_approach).s[i], g.q[k] * rho2_, g.second[k] * rho_, g.kind[k]};
+    }
   });
   return out;
 }

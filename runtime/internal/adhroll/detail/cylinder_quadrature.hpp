@@ -20,22 +20,6 @@
 
 namespace adhroll::detail {
 
-/// Whether a model has the batch call withdrawal(const double* c, size_t n, double* q, double* a).
-template <class M, class = void>
-struct has_batch_withdrawal : std::false_type {};
-template <class M>
-struct has_batch_withdrawal<M, std::void_t<decltype(std::declval<const M&>().withdrawal(
-                                   static_cast<const double*>(nullptr), std::size_t(0), static_cast<double*>(nullptr),
-                                   static_cast<double*>(nullptr)))>> : std::true_type {};
-
-/// Whether a model has withdrawal_slope(const double* c, size_t n, double* q, double* dq_dc) (the table).
-template <class M, class = void>
-struct has_batch_slope : std::false_type {};
-template <class M>
-struct has_batch_slope<M, std::void_t<decltype(std::declval<const M&>().withdrawal_slope(
-                              static_cast<const double*>(nullptr), std::size_t(0), static_cast<double*>(nullptr),
-                              static_cast<double*>(nullptr)))>> : std::true_type {};
-
 /// Gaussian heights are cut at |z| <= kGaussianCut standard deviations: 2 Phi(-8) = 1.2e-15 of the mass
 /// is left out.
 constexpr double kGaussianCut = 8.0;
