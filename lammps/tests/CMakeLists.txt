@@ -36,10 +36,14 @@ if(ADHROLL_BUILD_PYTHON)
     ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0;PYTHONPATH=${PROJECT_BINARY_DIR}/python;OMP_NUM_THREADS=1")
 endif()
 
-# The benchmark script runs (a few spheres, a few steps; timings are not checked).
+# The benchmark scripts run (a few spheres, a few steps; timings are not checked): three starts with two ratio
+# lines each for the walls, two starts with three ratio lines each for the pair styles.
 add_test(NAME lammps_bench_smoke COMMAND bash -c
-  "${PROJECT_SOURCE_DIR}/lammps/bench/bench.sh $<TARGET_FILE:adhroll-lammps> 1 4 200 | tee /dev/stderr | grep -c 'adhroll/wall / wall/gran' | grep -qx 4")
-set_tests_properties(lammps_bench_smoke PROPERTIES LABELS lammps TIMEOUT 120 ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
+  "${PROJECT_SOURCE_DIR}/lammps/bench/bench.sh $<TARGET_FILE:adhroll-lammps> 1 4 200 | tee /dev/stderr | grep -c 'adhroll/wall / wall/gran' | grep -qx 6")
+add_test(NAME lammps_bench_pair_smoke COMMAND bash -c
+  "${PROJECT_SOURCE_DIR}/lammps/bench/bench_pair.sh $<TARGET_FILE:adhroll-lammps> 1 4 50 | tee /dev/stderr | grep -c '^adhroll / granular' | grep -qx 6")
+set_tests_properties(lammps_bench_smoke lammps_bench_pair_smoke PROPERTIES LABELS lammps TIMEOUT 120
+  ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
 
 # The rule at omega ~ 0 on its own (Catch2; no LAMMPS needed).
 find_package(Catch2 REQUIRED)
