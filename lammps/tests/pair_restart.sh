@@ -8,7 +8,7 @@ ESTAR=$(awk 'BEGIN {printf "%.17g", 3.4e9 / (2 * (1 - 0.34 * 0.34))}')
 run_lammps 1 full.lammps -in "$INPUTS/in.pair_band" -var out full.dump
 run_lammps 1 write.lammps -in "$INPUTS/in.pair_band" -var half 1 -var restart band.restart -var out write.dump
 run_lammps 2 read.lammps -in "$INPUTS/in.pair_band_read" -var restart band.restart -var out read.dump
-"$CHECK" same --a full.dump --b read.dump --ignore proc --from-step 5000 --min-frames 150
+"$CHECK" same --a full.dump --b read.dump --ignore proc --from-step 5000 --min-frames 350
 "$CHECK" pair-band --dump read.dump --work 0.08 --cohesion 2.7e8 --modulus "$ESTAR" --from-step 5000 --need-split
 for key in ADHROLL_LOSS ADHROLL_ATTACHED; do
   a=$(printed full.lammps $key); b=$(printed read.lammps $key)
