@@ -333,9 +333,10 @@ void PairAdhroll::compute(int eflag, int vflag) {
       const double ri = radius[i];
       const int it = type[i];
       if (ri > rmax_[it])
-        fail_pair(i, i, 0.0,
-                  "the atom's radius exceeds its type's largest radius at the run's start, "
-                  "which the neighbour lists were set for: start a new run");
+        error->one(FLERR, std::string(kStyle) + ": atom " + std::to_string(static_cast<long long>(atom->tag[i])) +
+                              " has radius " + num(ri) + ", larger than the largest radius of type " +
+                              std::to_string(it) + " when the run started (" + num(rmax_[it]) +
+                              "), for which the neighbour lists were set up: start a new run");
       const int* jlist = list->firstneigh[i];
       const int jnum = list->numneigh[i];
       double* flag = history_->flags(i);

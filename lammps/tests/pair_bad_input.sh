@@ -8,7 +8,7 @@ source "$(dirname "$0")/common.sh"
 preamble() {
   local style=$1 comm=$2 radius=$3 types=$4
   echo "units si"
-  echo "atom_style $style"
+  echo "atom_style ${style/sphere1/sphere 1}"  # sphere1: radii that may change during a run
   echo "boundary f f f"
   echo "processors * 1 1"
   [ "$comm" = vel ] && echo "comm_modify vel yes"
@@ -16,7 +16,7 @@ preamble() {
   echo "create_box $types box"
   echo "create_atoms 1 single -1e-5 0 0"
   echo "create_atoms $types single 1e-5 0 0"
-  if [ "$style" = sphere ]; then
+  if [ "$style" != atomic ]; then
     echo "set atom 1 diameter 1e-5"
     echo "set atom 2 diameter $(awk "BEGIN{print 2*$radius}")"
   fi
@@ -81,5 +81,7 @@ case_ 1 sphere vel 1e-12 1 "pair_style adhroll\npair_coeff 1 1 $MAT" "pair_coeff
 case_ 2 sphere vel 1e-12 1 "pair_style adhroll\npair_coeff 1 1 $MAT" "pair_coeff 1 1: effective radii from 5e-13"
 case_ 1 sphere vel 0 1 "pair_style adhroll\npair_coeff 1 1 $MAT" "every atom must have a radius > 0"
 case_ 1 sphere vel 5e-6 2 "pair_style adhroll\npair_coeff 1 1 $MAT" "All pair coeffs are not set"
+# A radius that grows during a run beyond its type's largest at the start (fix adapt): the lists would miss it.
+case_ 1 sphere1 vel 5e-6 1 "pair_style adhroll\npair_coeff 1 1 $MAT\nfix i all nve/sphere\nvariable d equal 1.0e-5*(1+elapsed)\nfix a all adapt 1 atom diameter v_d\nrun 3" "pair_style adhroll: atom 1 has radius 1e-05, larger than the largest radius of type 1 when the run started (5e-06)"
 echo "$pass passed, $fail failed"
 [ $fail -eq 0 ]
