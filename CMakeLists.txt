@@ -1,4 +1,4 @@
-cmake_minimum_required(VERSION 3.20)
+cmake_minimum_required(VERSION 3.21)
 project(adhroll VERSION 0.1.0 LANGUAGES C CXX)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
@@ -9,10 +9,13 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
-option(ADHROLL_BUILD_TESTS "Build the Catch2 test suite" ON)
-option(ADHROLL_BUILD_BENCH "Build the Google Benchmark programs" ON)
+# Every option, before anything uses it. Tests and benchmarks are built by default only when adhroll is the
+# top-level project (not when another project adds it with add_subdirectory or FetchContent).
+option(ADHROLL_BUILD_TESTS "Build the Catch2 test suite" ${PROJECT_IS_TOP_LEVEL})
+option(ADHROLL_BUILD_BENCH "Build the Google Benchmark programs" ${PROJECT_IS_TOP_LEVEL})
 option(ADHROLL_BUILD_GENERATOR "Build adhroll-generate, the table generator" ON)
 option(ADHROLL_BUILD_PYTHON "Build the Python module adhroll (pybind11, /usr/bin/python3)" ON)
+option(ADHROLL_BUILD_FUZZ "Build the libFuzzer targets in fuzz/ (clang++ only: use the fuzz preset)" OFF)
 option(ADHROLL_WARNINGS_AS_ERRORS "Treat warnings as errors" OFF)
 
 add_library(adhroll_warnings INTERFACE)
@@ -29,7 +32,9 @@ find_package(HDF5 REQUIRED COMPONENTS C HL)  # imported targets hdf5::hdf5, hdf5
 find_path(ADHROLL_XXHASH_INCLUDE_DIR xxhash.h REQUIRED)
 find_library(ADHROLL_XXHASH_LIBRARY NAMES xxhash REQUIRED)
 
-enable_testing()
+if(ADHROLL_BUILD_TESTS)
+  enable_testing()
+endif()
 add_subdirectory(runtime)
 add_subdirectory(tools/common)
 add_subdirectory(paper)
@@ -54,7 +59,6 @@ endif()
 if(ADHROLL_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
-option(ADHROLL_BUILD_FUZZ "Build the libFuzzer targets in fuzz/ (clang++ only: use the fuzz preset)" OFF)
 if(ADHROLL_BUILD_FUZZ)
   add_subdirectory(fuzz)
 endif()

@@ -11,3 +11,5 @@ target_link_libraries(adhroll_generator PUBLIC adhroll adhroll_internal PRIVATE 
 add_executable(adhroll-generate main.cpp)
 set_target_properties(adhroll-generate PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 target_link_libraries(adhroll-generate PRIVATE adhroll_generator adhroll_tools_common CLI11::CLI11 adhroll_warnings)
+include(GNUInstallDirs)
+install(TARGETS adhroll-generate RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -119,8 +119,8 @@ Fig5Curve fig5_curve(double g, double p0, const Geometry& geo, double P_max) {
   // entering left asperity makes P move like sqrt(c - c_break), and up to the double below its end.
   const auto push = [&](double c, long long piece) {
     const CylinderState st = cyl.state(c);
-    f.points.push_back(
-        Fig5Point{c, st.load_over_EstarR2, st.nominal_area_over_R2, st.real_area_over_R2, st.N_r, st.N_l, piece});
+    f.points.push_back(Fig5Point{c, st.load_over_EstarR2, st.nominal_area_over_R2, st.real_area_over_R2,
+                                 static_cast<long long>(st.N_r), static_cast<long long>(st.N_l), piece});
   };
   push(below(f.c_r), 0);  // just below c^r: no contact, P = S = 0
   long long ir = 1, il = 1;
@@ -224,7 +224,7 @@ Fig5Gaussian fig5_gaussian_data() {
   // reach c^r, until P passes P_max.
   f.P_min = inf;
   for (double c = cyl.c_r_over_R() - 8.0 * f.sigma_over_R;; c += 0.25 * f.sigma_over_R) {
-    const MeanCylinderState st = cyl.state(c, h);
+    const CylinderState st = cyl.state(c, h);
     f.points.push_back(
         Fig5GaussPoint{c, st.load_over_EstarR2, st.nominal_area_over_R2, st.real_area_over_R2, st.N_r, st.N_l});
     f.max_load_error = std::max(f.max_load_error, st.load_error_over_EstarR2);

@@ -15,7 +15,9 @@ function(adhroll_test name)
 endfunction()
 
 adhroll_test(test_exact test_exact.cpp)
-adhroll_test(test_cylinder test_cylinder.cpp)
+foreach(t sums inverse models phase gaussian warnings public)
+  adhroll_test(test_cylinder_${t} test_cylinder_${t}.cpp)
+endforeach()
 adhroll_test(test_integral_equation test_integral_equation.cpp)
 adhroll_test(test_contact test_contact.cpp)
 adhroll_test(test_si test_si.cpp)
@@ -34,7 +36,8 @@ target_compile_definitions(test_table PRIVATE
   ADHROLL_DEFAULT_SPEC_PATH="${PROJECT_SOURCE_DIR}/tables/default.spec")
 
 # The installed package works for downstream projects (find_package(adhroll CONFIG REQUIRED)) that enable
-# only C++ or only C: each test installs into its own scratch prefix, builds the project and runs it.
+# only C++ or only C, and each installed header compiles on its own from the prefix: each test installs
+# into its own scratch prefix, builds the project and runs it.
 # adhroll_consumer_test(<name> <project dir> <C|CXX> [program]) is also used for examples/.
 function(adhroll_consumer_test name dir lang)
   set(program consumer)
@@ -49,21 +52,7 @@ function(adhroll_consumer_test name dir lang)
 endfunction()
 adhroll_consumer_test(consumer_cxx ${CMAKE_CURRENT_SOURCE_DIR}/consumer/cxx CXX)
 adhroll_consumer_test(consumer_c ${CMAKE_CURRENT_SOURCE_DIR}/consumer/c C)
-
-# Each public header compiles on its own (one translation unit per header).
-file(GLOB adhroll_public_headers RELATIVE ${PROJECT_SOURCE_DIR}/runtime/include ${PROJECT_SOURCE_DIR}/runtime/include/adhroll/*.hpp)
-list(APPEND adhroll_public_headers adhroll/version.hpp)  # generated into the build tree
-set(header_sources "")
-foreach(h ${adhroll_public_headers})
-  string(MAKE_C_IDENTIFIER ${h} id)
-  set(src ${CMAKE_CURRENT_BINARY_DIR}/header_check/${id}.cpp)
-  file(WRITE ${src}.in "#include <${h}>\n#include <${h}>\n")
-  configure_file(${src}.in ${src} COPYONLY)
-  list(APPEND header_sources ${src})
-endforeach()
-add_library(header_check OBJECT ${header_sources})
-target_link_libraries(header_check PRIVATE adhroll::adhroll Eigen3::Eigen adhroll_warnings)
-target_compile_options(header_check PRIVATE -std=c++17)
+adhroll_consumer_test(consumer_headers ${CMAKE_CURRENT_SOURCE_DIR}/consumer/headers CXX)
 
 # Reliability, one executable per area (they share reliability_util.hpp): bad input through the library
 # (test_input) and the command-line tools (test_cli), corrupt tables (test_corrupt_tables), the generator's

@@ -226,7 +226,7 @@ TEST_CASE("C API: Gaussian heights, the lattice phase, the phase range and the w
   REQUIRE(adhroll_cylinder_expected_state(h.cylinder, 9e-4, 0.0, 0, &P, &Nr, &Nl, &Sr, &Sn) == ADHROLL_OK);
   CHECK((P == P1 && Nr == static_cast<double>(nr) && Nl == static_cast<double>(nl) && Sr == Sr1 && Sn == Sn1));
 
-  const auto same = [&](const MeanCylinderState& s) {
+  const auto same = [&](const CylinderState& s) {
     return P == s.load_over_EstarR2 && Nr == s.N_r && Nl == s.N_l && Sr == s.real_area_over_R2 &&
            Sn == s.nominal_area_over_R2;
   };

@@ -406,7 +406,7 @@ void check_cylinder_state(const Json& j, const BasicCylinder<Model>& cyl, double
 }
 
 /// The expected (Gaussian heights) or phase-averaged state: the counts are real numbers.
-void check_mean_state(const Json& j, const MeanCylinderState& st, double M, const std::vector<Warning>& w) {
+void check_mean_state(const Json& j, const CylinderState& st, double M, const std::vector<Warning>& w) {
   check_numbers(j,
                 {{"c", st.c_over_R},
                  {"P", st.load_over_EstarR2},
