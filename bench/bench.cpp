@@ -37,8 +37,8 @@ constexpr long long kN = 5000;
 constexpr double kPaperLoad_over_EstarR2 = 1.25e-4;
 constexpr double kSigmaOverR = 0.01;
 
-// The band around the fold switch lambda_1 = 0.93795 (x/÷ 1.1) where format-1 tables bound each material's
-// own exact curve (~500 us); the table now interpolates there like everywhere else.
+// The band around the fold switch lambda_1 = 0.93795 (x/÷ 1.1), where the curve's singularities close in on
+// each other: binding there must cost what it costs elsewhere.
 constexpr double kFoldBandLo = 0.853, kFoldBandHi = 1.032;
 
 // --- the lookup floor -----------------------------------------------------------------------------

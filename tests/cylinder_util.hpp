@@ -17,7 +17,6 @@
 
 namespace adhroll::test {
 
-
 using boost::math::double_constants::pi;
 
 // 2 sin^2(i pi/N): GM2007 (2.1) with l/(2R) = pi/N, written here independently of the library.
@@ -173,9 +172,6 @@ inline Targets targets_from(const Scan& s) {
   return Targets{t, dips};
 }
 
-
-
-
 // A toy asperity with exactly the structure the cylinder relies on, in rho units: the stable branch is the
 // parabola f(c) = k (c - c_m)^2 + q_min (unimodal, convex, negative minimum), jump-in at c_r, jump-out at
 // c_l < c_r. Bound through adhroll/detail/cylinder_impl.hpp, as a user's own model would be.
@@ -226,9 +222,6 @@ struct TableWithoutSlope {
   AsperityState landing() const { return t.landing(); }
 };
 
-
-
-
 // GM2007 (2.13) summed directly over the lattice at phase phi: approach side t = i + phi (i >= 0), leaving
 // side t = i - phi (i >= 1), c_t = c - 2 sin^2(pi t/N); the leaving side counts only for c >= c^r.
 inline Direct direct_sum_at_phase(const ExactAsperity& e, double rho, long long N, double phi, double c) {
@@ -254,9 +247,6 @@ inline Direct direct_sum_at_phase(const ExactAsperity& e, double rho, long long 
   return d;
 }
 
-
-
-
 // Seeded Monte Carlo over independent heights, written out from the model's definition: asperity i at
 // c_i + z_i; approach side on q^r, leaving side on q^l if c + z_i >= c^r and c_i + z_i >= c^l. Every asperity
 // whose c_i is within 10 sigma of its threshold is drawn (the library cuts at 8).
@@ -264,7 +254,7 @@ struct MonteCarlo {
   double P = 0, P_se = 0, S = 0, S_se = 0, Nr = 0, Nr_se = 0, Nl = 0, Nl_se = 0;
 };
 inline MonteCarlo monte_carlo(const TableAsperity& m, double rho, long long N, double c, double sigma, int samples,
-                       std::uint64_t seed) {
+                              std::uint64_t seed) {
   std::mt19937_64 rng(seed);
   std::normal_distribution<double> z(0.0, sigma);
   const double cr = m.c_r() * rho, cl = m.c_l() * rho;
@@ -302,6 +292,5 @@ inline MonteCarlo monte_carlo(const TableAsperity& m, double rho, long long N, d
   }
   return r;
 }
-
 
 }  // namespace adhroll::test

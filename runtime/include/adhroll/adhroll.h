@@ -41,77 +41,84 @@ typedef struct adhroll_contact {
   double state[2];
 } adhroll_contact; /* all zero: never touched */
 
+/* --- Version and errors -------------------------------------------------------------------------- */
+
 /* The library's version, "major.minor.patch". */
 const char* adhroll_version(void);
 /* This thread's last failure; "" after a successful call. Valid until this thread's next call. */
-const char* adhroll_last_error(void); /* this thread's last failure; "" after a successful call */
+const char* adhroll_last_error(void);
 
-/* Opens and validates a table file (ADHROLL_BAD_TABLE if it is missing or bad). */
-int adhroll_table_open(const char* path, adhroll_table** out); /* path NULL: embedded default */
-void adhroll_table_free(adhroll_table* t);                     /* free(NULL) is a no-op */
+/* --- Tables ---------------------------------------------------------------------------------------- */
+
+/* Opens and validates a table file, or the embedded default table for path NULL (ADHROLL_BAD_TABLE if
+   the file is missing or bad). */
+int adhroll_table_open(const char* path, adhroll_table** out);
+/* Frees a table; NULL is a no-op (as for every _free below). */
+void adhroll_table_free(adhroll_table* t);
+
+/* --- Asperities (rho units) ------------------------------------------------------------------------- */
 
 /* Binds a material. On a table: ADHROLL_OUT_OF_DOMAIN outside the table's domain unless exact_fallback
    is 1 (then the exact model serves it); exact_fallback must be 0 or 1. t NULL: the exact model, for
    any finite gamma_over_p0rho > 0 and p0_over_Estar > 0. */
 int adhroll_asperity_bind(const adhroll_table* t, double gamma_over_p0rho, double p0_over_Estar, int exact_fallback,
-                          adhroll_asperity** out); /* t NULL: exact model */
+                          adhroll_asperity** out);
 void adhroll_asperity_free(adhroll_asperity* a);
 /* Maugis' lambda, jump-in c^r/rho, jump-out c^l/rho, loss per cycle dw/(E* rho^3) and pull-off
-   min q/(E* rho^2). */
+   min q/(E* rho^2). Any output may be NULL. */
 int adhroll_asperity_scalars(const adhroll_asperity* a, double* lambda, double* c_r, double* c_l, double* dw,
-                             double* pull_off); /* any output may be NULL */
+                             double* pull_off);
 /* n states on one branch (ADHROLL_APPROACH: q^r, ADHROLL_WITHDRAWAL: q^l): q/(E* rho^2) and a/rho at
    each c/rho <= 10. Every c is checked before anything is written; q may be the same array as
-   c_over_rho. */
+   c_over_rho; q or a_over_rho may be NULL. */
 int adhroll_asperity_eval(const adhroll_asperity* a, int branch, size_t n, const double* c_over_rho, double* q,
-                          double* a_over_rho); /* q or a_over_rho may be NULL */
-/* Advances the contact to c/rho and returns its state: from all zero, q = 0 until c >= c^r (jump-in),
-   then the stable branch until c < c^l (jump-out), then q = 0 until c >= c^r again. On failure *h is
-   unchanged. q or a_over_rho may be NULL. */
-int adhroll_contact_step(const adhroll_asperity* a, adhroll_contact* h, double c_over_rho, double* q,
-                         double* a_over_rho); /* hysteresis kept in *h */
-
-/* N asperities of radius rho around the cylinder's cross-section: 0 < rho_over_R < 1, 1 <= N <= 1e7. */
-int adhroll_cylinder_new(const adhroll_asperity* a, double rho_over_R, long long N, adhroll_cylinder** out);
-void adhroll_cylinder_free(adhroll_cylinder* c);
-/* Load, interacting neighbours (approaching N_r, leaving N_l), real and nominal areas at central
-   penetration c/R. Any output may be NULL. */
-int adhroll_cylinder_state(const adhroll_cylinder* c, double c_over_R, double* P, long long* N_r, long long* N_l,
-                           double* S_r, double* S_n); /* R units, as the CLI */
-/* Rolling-resistance moment M/(E* R^3) per row. */
-int adhroll_cylinder_moment(const adhroll_cylinder* c, double c_over_R, double sigma_over_R,
-                            double* M); /* sigma 0: single level; > 0: Gaussian */
-/* Every c/R with P(c) = P, ascending; *n_roots is their number, of which the first
-   min(capacity, *n_roots) are written (c_roots may be NULL if capacity is 0). No root is not an error:
-   the load is then never reached, or P(c) jumps over it. */
-int adhroll_cylinder_solve_load(const adhroll_cylinder* c, double P, size_t capacity, double* c_roots,
-                                size_t* n_roots); /* n_roots: all; writes
-                                                     min(capacity, n_roots) */
-
-/* --- Additions ------------------------------------------------------------------------------------ */
-
+                          double* a_over_rho);
 /* 1 if the asperity computes its states by root solves (the exact model, or a table's exact fallback),
    0 if it interpolates the table. */
 int adhroll_asperity_is_exact(const adhroll_asperity* a, int* is_exact);
-/* The cylinder's jump-in c^r/R, jump-out c^l/R and largest supported c/R. Any output may be NULL. */
-int adhroll_cylinder_limits(const adhroll_cylinder* c, double* c_r, double* c_l, double* max_c);
 
-/* --- Gaussian heights, the lattice phase and the validity warnings (docs/model.md §8-§9) ----------------
- * As the command line's --heights gaussian --sigma-over-R S (here sigma_over_R > 0; 0 means single-level
- * heights), --phase F and --phase-average (here phase_average = 1; it must be 0 or 1, and a cylinder at a
- * phase other than 0 refuses it, as the command line refuses --phase beside --phase-average). */
+/* --- Contacts --------------------------------------------------------------------------------------- */
 
-/* adhroll_cylinder_new with the lattice at phase 0 <= phase < 1: the asperities sit at angles
-   (i + phase) 2 pi/N from the bottom. Phase 0 is adhroll_cylinder_new's lattice, with one asperity at the
-   bottom; at any other phase none is there, N_r counts every approaching asperity and S_n = (l/R)^2
-   (N_r + N_l). The moment does not depend on the phase. */
+/* Advances the contact to c/rho and returns its state, keeping the hysteresis in *h: from all zero, q = 0
+   until c >= c^r (jump-in), then the stable branch until c < c^l (jump-out), then q = 0 until c >= c^r
+   again. On failure *h is unchanged. q or a_over_rho may be NULL. */
+int adhroll_contact_step(const adhroll_asperity* a, adhroll_contact* h, double c_over_rho, double* q,
+                         double* a_over_rho);
+
+/* --- Cylinders (R units, per row of asperities, as the command line) -------------------------------- */
+
+/* N asperities of radius rho around the cylinder's cross-section: 0 < rho_over_R < 1, 1 <= N <= 1e7. */
+int adhroll_cylinder_new(const adhroll_asperity* a, double rho_over_R, long long N, adhroll_cylinder** out);
+/* The same with the lattice at phase 0 <= phase < 1: the asperities sit at angles (i + phase) 2 pi/N from
+   the bottom. Phase 0 is adhroll_cylinder_new's lattice, with one asperity at the bottom; at any other phase
+   none is there, N_r counts every approaching asperity and S_n = (l/R)^2 (N_r + N_l). The moment does not
+   depend on the phase. */
 int adhroll_cylinder_new_phase(const adhroll_asperity* a, double rho_over_R, long long N, double phase,
                                adhroll_cylinder** out);
+void adhroll_cylinder_free(adhroll_cylinder* c);
+/* The cylinder's jump-in c^r/R, jump-out c^l/R and largest supported c/R. Any output may be NULL. */
+int adhroll_cylinder_limits(const adhroll_cylinder* c, double* c_r, double* c_l, double* max_c);
+/* Load, interacting neighbours (approaching N_r, leaving N_l), real and nominal areas at central
+   penetration c/R, single-level heights. Any output may be NULL. */
+int adhroll_cylinder_state(const adhroll_cylinder* c, double c_over_R, double* P, long long* N_r, long long* N_l,
+                           double* S_r, double* S_n);
+/* The rolling-resistance moment M/(E* R^3) per row: single-level heights for sigma_over_R = 0, the moment
+   over Gaussian heights of that r.m.s. for sigma_over_R > 0 (N1 = N Phi((c - c^r)/sigma)). */
+int adhroll_cylinder_moment(const adhroll_cylinder* c, double c_over_R, double sigma_over_R, double* M);
+/* Every c/R with P(c) = P, ascending: *n_roots is their number, of which the first min(capacity, *n_roots)
+   are written (c_roots may be NULL if capacity is 0). No root is not an error: the load is then never
+   reached, or P(c) jumps over it. */
+int adhroll_cylinder_solve_load(const adhroll_cylinder* c, double P, size_t capacity, double* c_roots, size_t* n_roots);
+
+/* Gaussian heights and the phase average, as the command line's --heights gaussian --sigma-over-R S (here
+   sigma_over_R > 0; 0 means single-level heights) and --phase-average (here phase_average = 1; it must be 0
+   or 1, and a cylinder at a phase other than 0 refuses it). */
+
 /* Load, counts and areas at c/R as real numbers: with sigma_over_R > 0 the expectations over independent
    Gaussian asperity heights of that r.m.s. (c/R + 8 sigma/R must not exceed the largest supported c/R),
    with phase_average = 1 the averages over the lattice phase, with both the average of the expectations;
-   with sigma_over_R = 0 and phase_average = 0 adhroll_cylinder_state's values, bit for bit. The moment is
-   adhroll_cylinder_moment's (its sigma_over_R). Any output may be NULL. */
+   with sigma_over_R = 0 and phase_average = 0 adhroll_cylinder_state's values, bit for bit. Any output may
+   be NULL. */
 int adhroll_cylinder_expected_state(const adhroll_cylinder* c, double c_over_R, double sigma_over_R, int phase_average,
                                     double* P, double* N_r, double* N_l, double* S_r, double* S_n);
 /* Every c/R where that load (as adhroll_cylinder_expected_state computes it) equals P, ascending; written as
@@ -123,9 +130,7 @@ int adhroll_cylinder_solve_load_ex(const adhroll_cylinder* c, double P, double s
    P(c) = P over every lattice phase (c_min <= c_max, R units), and the phases in [0, 1) where they occur.
    *reached is 1 if some phase has a root, else 0; then nothing else is written. reached must not be NULL; the
    other outputs may be. Each extreme is a root at the phase reported; where the extreme root jumps away as
-   the phase moves on, it is the root at the last phase (to a double) before the jump. Costs 32 load solves,
-   then for each extreme up to two bisections and a Brent search over the phase: 185 solves on the README's
-   cylinder (docs/model.md §8). */
+   the phase moves on, it is the root at the last phase (to a double) before the jump (docs/model.md §8). */
 int adhroll_cylinder_phase_range(const adhroll_cylinder* c, double P, int* reached, double* c_min, double* c_max,
                                  double* phase_at_min, double* phase_at_max);
 /* The model assumptions the state at c/R stretches (sigma_over_R = 0: single-level heights; > 0: the r.m.s.

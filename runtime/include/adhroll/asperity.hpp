@@ -1,4 +1,4 @@
-// adhroll::TableAsperity: one material bound to a table ("a scene"), evaluated in nanoseconds.
+// adhroll::TableAsperity: one material bound to a table ("a scene"), evaluated by lookup.
 // Immutable; copies share the bound cells; every query is const, allocation-free and thread-safe.
 // Units: rho units (c/rho, q/(E* rho^2), a/rho, dw/(E* rho^3)), like ExactAsperity.
 #pragma once
@@ -65,7 +65,7 @@ class TableAsperity {
   friend class AsperityTable;
   /// The exact scalars and scales; no cells (the exact fallback) until bind().
   explicit TableAsperity(const Material& m);
-  /// Builds this material's cells from the family (detail/family.hpp).
+  /// Builds this material's cells from the table's curve family.
   void bind(const detail::CurveFamily& f, const detail::CellMap& m);
   [[noreturn]] void bad_c(double c) const;
   void check_batch(const double* c, std::size_t n) const;

@@ -16,7 +16,7 @@
 //   area per ring S = (S/R^2) R^2.
 //
 // The model's source (adhroll::ModelSource): by default the embedded table, with the exact model outside the
-// table's domain (ModelSource::table_or_exact: microseconds instead of nanoseconds per state there);
+// table's domain (ModelSource::table_or_exact: root solves instead of lookups there);
 // ModelSource::table refuses materials outside the table, ModelSource::exact always solves the exact model.
 // How a cylinder's state is evaluated is si::Evaluation, adhroll::Evaluation with the heights' r.m.s. in
 // metres; the cylinder's lattice phase is its own, given at construction. Every object is immutable and

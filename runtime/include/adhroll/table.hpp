@@ -39,7 +39,7 @@ struct TableInfo {
 /// AsperityTable::asperity).
 enum class ModelSource {
   table,          ///< the table: adhroll::Error(out_of_domain) for a material outside its domain
-  exact,          ///< the exact model (root solves: about a microsecond per state)
+  exact,          ///< the exact model (root solves)
   table_or_exact  ///< the table, and the exact model for a material outside the table's domain
 };
 

@@ -168,9 +168,9 @@ class BasicCylinder {
   LoadSolutions solve_load_phase_average(double load_over_EstarR2, const GaussianHeights& heights) const;
   /// The range of the roots of P(c) = target over the lattice phase: how much a cylinder rolling under that
   /// load bobs. Each extreme is a root at the phase reported, inside a piece of roots (Brent's method) or the
-  /// limit at a piece's end (the last double phase on it). 32 phases, then per extreme a bisection for each
-  /// piece end within a grid cell of the grid's extreme and a Brent search: 185 solves at Fig. 4's load,
-  /// at most 32 + 2 (2 * 64 + 60). The method: detail/cylinder_phase.hpp and docs/model.md §8.
+  /// limit at a piece's end (the last double phase on it): a grid of 32 phases, then per extreme a bisection
+  /// for each piece end within a grid cell of the grid's extreme and a Brent search, at most
+  /// 32 + 2 (2 * 64 + 60) solves. The method: detail/cylinder_phase.hpp and docs/model.md §8.
   PhaseRange phase_range(double load_over_EstarR2) const;
 
   /// The assumptions stretched at c/R (empty when none is), at any phase: the spot is the largest one an
@@ -184,9 +184,8 @@ class BasicCylinder {
   /// Every c in the domain with P(c) = target, every jump of P over the target, or nothing: the set is
   /// complete (per-asperity bounds prove that no piece left out can meet the target; the method is
   /// described in adhroll/detail/cylinder_inverse.hpp and docs/model.md §6). Roots are converged to about
-  /// 2e-15 relative in c. Cost at Fig. 4 on the table: about 8 sums, 320 model calls (a leaving asperity
-  /// reuses its approaching twin's state; Newton steps on the table's slopes take 2-3 sums per root, TOMS 748
-  /// about 5 for a model without withdrawal_slope).
+  /// 2e-15 relative in c: by Newton steps on the table's slopes (withdrawal_slope) where the model has them,
+  /// by TOMS 748 otherwise.
   /// Throws adhroll::Error if the target is not finite.
   LoadSolutions solve_load(double load_over_EstarR2) const;
 

@@ -399,8 +399,8 @@ class PhaseRangeSearch {
   }
 
   /// The extreme at grid phase j, on its piece: the piece's ends within the two neighbouring grid cells, then
-  /// Brent's method between them (about 25 solves to 1.5e-8 in phi: at an inner extreme dc/dphi = 0, so c
-  /// is then off by about c'' 1e-16 / 2, far below its rounding).
+  /// Brent's method between them, to 1.5e-8 in phi: at an inner extreme dc/dphi = 0, so c is then off by about
+  /// c'' 1e-16 / 2, far below its rounding.
   void refine(const std::vector<Roots>& grid, int j, bool lowest) {
     const long long n = piece(grid[j], lowest);
     double ends[2];

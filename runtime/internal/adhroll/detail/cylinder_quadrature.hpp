@@ -6,8 +6,8 @@
 // conservative one for the halves' sum, which is returned). The tolerance is relative to the integrand's L1
 // norm, so that integrals that cancel (forces of both signs along the arc) do not subdivide forever. This
 // difference, unlike K15 - G7, tracks the real error for the table model, whose cells are polynomials fitted one
-// by one, so that the integrand is smooth only within a cell (with format 1's cubic Hermite cells K15 - G7
-// overestimated the error by 10^3 and subdivided needlessly).
+// by one, so that the integrand is smooth only within a cell, where K15 - G7 can overestimate the error by
+// orders of magnitude and subdivide needlessly.
 #pragma once
 #include <algorithm>
 #include <boost/math/constants/constants.hpp>
@@ -49,8 +49,7 @@ auto kronrod15(G& g, double a, double b, double* L1 = nullptr) {
 /// Refines the panel [a, b] whose K15 is q until it and its halves agree to abs_tol (at most depth levels).
 /// The error estimate of an accepted pair of halves is the larger of that difference and their K15 - G7
 /// differences: the first tracks smooth integrands, the second bounds the table's piecewise ones, for which two
-/// K15 sums can agree by chance (measured with format 1's cubic Hermite cells: 4e-14 reported against 4e-12
-/// actual without it).
+/// K15 sums can agree by chance and understate the error.
 template <class G, class V>
 V kronrod_refine(G& g, double a, double b, V q, double abs_tol, int depth, double& err) {
   using std::abs;
