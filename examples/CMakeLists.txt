@@ -2,6 +2,7 @@
 # against a scratch install of the package (like tests/consumer/), the Python ones on the built module.
 adhroll_consumer_test(example_c ${CMAKE_CURRENT_SOURCE_DIR}/c C contact_cycle)
 adhroll_consumer_test(example_cpp_si ${CMAKE_CURRENT_SOURCE_DIR}/cpp CXX si_units)
+adhroll_consumer_test(example_cpp_quickstart ${CMAKE_CURRENT_SOURCE_DIR}/cpp CXX quickstart)
 if(ADHROLL_BUILD_PYTHON)
   set(env "PYTHONPATH=${PROJECT_BINARY_DIR}/python")
   add_test(NAME example_python_basics COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/python/basics.py)
