@@ -17,7 +17,6 @@ option(ADHROLL_BUILD_GENERATOR "Build adhroll-generate, the table generator" ON)
 option(ADHROLL_BUILD_PYTHON "Build the Python module adhroll (pybind11, /usr/bin/python3)" ON)
 option(ADHROLL_BUILD_FUZZ "Build the libFuzzer targets in fuzz/ (clang++ only: use the fuzz preset)" OFF)
 option(ADHROLL_WARNINGS_AS_ERRORS "Treat warnings as errors" OFF)
-option(ADHROLL_BUILD_FUZZ "Build the libFuzzer targets in fuzz/ (clang++ only: use the fuzz preset)" OFF)
 option(ADHROLL_REQUIRE_LAMMPS "Stop at configure time when no installed LAMMPS is found (CI and the release preset)"
        OFF)
 
