@@ -1,5 +1,6 @@
-// The cylinder engine is a template over the asperity model: custom models bind through the implementation
-// header, and a second instantiation gives the library's results bit for bit. Tags [cylinder].
+// Other asperity models: the engine is a template over the model, so a test model binds through the
+// implementation header, and a model of one's own plugs into the public API through AsperityModel::custom
+// (adhroll/model_concept.hpp). Tags [cylinder].
 #include <boost/math/constants/constants.hpp>
 #include <catch2/catch.hpp>
 
@@ -15,6 +16,8 @@
 
 #include "adhroll/cylinder.hpp"
 #include "adhroll/detail/cylinder_impl.hpp"  // to bind the engine to the tests' own models
+#include "adhroll/model.hpp"
+#include "adhroll/model_concept.hpp"
 #include "adhroll/table.hpp"
 #include "cylinder_util.hpp"
 
@@ -117,3 +120,61 @@ TEST_CASE("a second instantiation of the template gives the library's results bi
 }
 
 // ---------------------------------------------------------------------------------------------------
+
+namespace {
+
+// The exact model as a model of one's own (adhroll/model_concept.hpp), reached through virtual calls.
+class ExactAsOwn : public AsperityModelConcept {
+ public:
+  explicit ExactAsOwn(double g, double p) : e_(Material(g, p)) {}
+  Material material() const override { return e_.material(); }
+  AsperityState approach(double c) const override { return e_.approach(c); }
+  AsperityState withdrawal(double c) const override { return e_.withdrawal(c); }
+  double c_r() const override { return e_.c_r(); }
+  double c_l() const override { return e_.c_l(); }
+  double dw() const override { return e_.dw(); }
+  double pull_off() const override { return e_.pull_off(); }
+  AsperityState landing() const override { return e_.landing(); }
+
+ private:
+  ExactAsperity e_;
+};
+
+// A model that breaks the concept's rules: c_l above c_r.
+class Inverted : public ExactAsOwn {
+ public:
+  using ExactAsOwn::ExactAsOwn;
+  double c_l() const override { return 1.0; }
+};
+
+}  // namespace
+
+TEST_CASE("a model of one's own plugs in through AsperityModel::custom: the exact model's results bit for bit",
+          "[cylinder]") {
+  const AsperityModel own = AsperityModel::custom(std::make_shared<ExactAsOwn>(0.01, 0.1));
+  const AsperityModel exact = AsperityModel::bind(ModelSource::exact, 0.01, 0.1);
+  REQUIRE(own.custom_model() != nullptr);
+  CHECK((own.lambda() == exact.lambda() && own.c_l() == exact.c_l() && own.dw() == exact.dw()));
+  const Geometry g{0.01, 5000};
+  const Cylinder a(own, g), b(exact, g);
+  Evaluation gaussian;
+  gaussian.heights = Heights::gaussian;
+  gaussian.sigma_over_R = 2e-5;
+  for (double c : {-2e-4, 2e-4, 9.27e-4}) {
+    CHECK(a.state(c).load_over_EstarR2 == b.state(c).load_over_EstarR2);
+    CHECK(a.state(c).real_area_over_R2 == b.state(c).real_area_over_R2);
+    CHECK(a.load_over_EstarR2(c, gaussian) == b.load_over_EstarR2(c, gaussian));
+  }
+  CHECK(a.solve_load(1.25e-4).c_over_R == b.solve_load(1.25e-4).c_over_R);
+  // The contact history follows the same rule on it.
+  ContactHistory h1, h2;
+  for (double c : {-0.02, 0.01, -0.015, -0.02, 0.0}) {
+    CHECK(own.step(h1, c).q_over_Estar_rho2 == exact.step(h2, c).q_over_Estar_rho2);
+    CHECK(h1.detachments == h2.detachments);
+  }
+  // Its queries are checked before they reach it; a model that breaks the rules is refused at once.
+  REQUIRE_THROWS_AS(own.approach(std::nan("")), Error);
+  REQUIRE_THROWS_AS(own.withdrawal(11.0), Error);
+  REQUIRE_THROWS_AS(AsperityModel::custom(nullptr), Error);
+  CHECK_THROWS_WITH(AsperityModel::custom(std::make_shared<Inverted>(0.01, 0.1)), Catch::Contains("c_l < c_r"));
+}

@@ -11,8 +11,8 @@ int main() {
   const AsperityState s = asperity.withdrawal(/*c/rho*/ 0.02);  // q^l/(E* rho^2), a/rho
   double c[3] = {-0.015, 0.0, 0.05}, q[3];
   asperity.evaluate(Branch::approach, c, 3, q, nullptr);  // a batch on one branch
-  std::printf("c^r = %g, c^l = %.6g, dw = %.6g; q^l(0.02) = %.6g, q^r(0.05) = %.6g\n", asperity.c_r(),
-              asperity.c_l(), asperity.dw(), s.q_over_Estar_rho2, q[2]);
+  std::printf("c^r = %g, c^l = %.6g, dw = %.6g; q^l(0.02) = %.6g, q^r(0.05) = %.6g\n", asperity.c_r(), asperity.c_l(),
+              asperity.dw(), s.q_over_Estar_rho2, q[2]);
 
   // A rough cylinder of N = 5000 such asperities, rho/R = 0.01 (R units, per row of asperities).
   const Cylinder cyl(asperity, Geometry{/*rho/R*/ 0.01, /*N*/ 5000});

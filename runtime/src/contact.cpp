@@ -5,6 +5,7 @@
 
 #include "adhroll/asperity.hpp"
 #include "adhroll/detail/check.hpp"
+#include "adhroll/model.hpp"
 
 namespace adhroll {
 namespace {
@@ -43,5 +44,6 @@ const char* to_string(Branch d) noexcept { return d == Branch::approach ? "appro
 
 AsperityState step(const TableAsperity& model, ContactHistory& h, double c) { return step_impl(model, h, c); }
 AsperityState step(const ExactAsperity& model, ContactHistory& h, double c) { return step_impl(model, h, c); }
+AsperityState step(const CustomAsperity& model, ContactHistory& h, double c) { return step_impl(model, h, c); }
 
 }  // namespace adhroll

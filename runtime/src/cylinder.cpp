@@ -13,7 +13,8 @@ namespace {
 
 Cylinder::Engine make_engine(const AsperityModel& m, const Geometry& g) {
   if (const TableAsperity* t = m.table_model()) return Cylinder::Engine{m, TableCylinder(*t, g)};
-  return Cylinder::Engine{m, ExactCylinder(*m.exact_model(), g)};
+  if (const ExactAsperity* e = m.exact_model()) return Cylinder::Engine{m, ExactCylinder(*e, g)};
+  return Cylinder::Engine{m, BasicCylinder<CustomAsperity>(*m.custom_model(), g)};
 }
 
 GaussianHeights heights_of(const Evaluation& e) { return GaussianHeights{e.sigma_over_R, e.n1}; }

@@ -102,5 +102,6 @@ const NormalRule& normal_rule(int n) {
 
 template class BasicCylinder<ExactAsperity>;
 template class BasicCylinder<TableAsperity>;
+template class BasicCylinder<CustomAsperity>;
 
 }  // namespace adhroll

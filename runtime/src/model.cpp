@@ -23,6 +23,42 @@ AsperityModel AsperityModel::bind(ModelSource source, double g, double p) {
   return AsperityModel(AsperityTable::embedded().asperity(g, p, source));
 }
 
+CustomAsperity::CustomAsperity(std::shared_ptr<const AsperityModelConcept> model)
+    : m_(model ? std::move(model) : throw Error(ErrorKind::bad_argument, "AsperityModel::custom: the model is null")),
+      material_(m_->material()) {
+  const double cr = m_->c_r(), cl = m_->c_l(), dw = m_->dw();
+  if (!(std::isfinite(cr) && std::isfinite(cl) && cl < cr))
+    detail::fail(ErrorKind::bad_argument, "AsperityModel::custom: c_l = " + detail::format_double(cl) +
+                                              ", c_r = " + detail::format_double(cr) +
+                                              " are invalid: they must be finite with c_l < c_r");
+  if (!(std::isfinite(dw) && dw > 0.0))
+    detail::fail(ErrorKind::bad_argument,
+                 "AsperityModel::custom: dw = " + detail::format_double(dw) + " is invalid: it must be finite and > 0");
+}
+
+namespace {
+void check_c(double c) {
+  if (!(std::isfinite(c) && c <= CustomAsperity::max_c_over_rho))
+    detail::fail(ErrorKind::bad_argument, "c/rho = " + detail::format_double(c) +
+                                              " is outside the supported range (-inf, " +
+                                              detail::format_double(CustomAsperity::max_c_over_rho) + "]");
+}
+}  // namespace
+
+AsperityState CustomAsperity::approach(double c) const {
+  check_c(c);
+  return m_->approach(c);
+}
+
+AsperityState CustomAsperity::withdrawal(double c) const {
+  check_c(c);
+  return m_->withdrawal(c);
+}
+
+AsperityModel AsperityModel::custom(std::shared_ptr<const AsperityModelConcept> model) {
+  return AsperityModel(CustomAsperity(std::move(model)));
+}
+
 ModelSource AsperityModel::source() const noexcept {
   if (const TableAsperity* t = table_model())
     return t->uses_exact_fallback() ? ModelSource::table_or_exact : ModelSource::table;
@@ -65,16 +101,17 @@ void AsperityModel::evaluate(Branch b, const double* c, std::size_t n, double* q
       t->withdrawal(c, n, q, a);
     return;
   }
-  // The exact model has scalar calls only: validate everything first (its messages), then evaluate.
-  const ExactAsperity& e = *exact_model();
+  // The other models have scalar calls only: validate everything first (their messages), then evaluate.
   if (n > 0 && c == nullptr) detail::fail(ErrorKind::bad_argument, "batch call: c is null with n > 0");
   for (std::size_t i = 0; i < n; ++i)
-    if (!(std::isfinite(c[i]) && c[i] <= max_c_over_rho)) (void)e.approach(c[i]);  // throws the model's message
-  for (std::size_t i = 0; i < n; ++i) {
-    const AsperityState s = b == Branch::approach ? e.approach(c[i]) : e.withdrawal(c[i]);
-    if (q) q[i] = s.q_over_Estar_rho2;
-    if (a) a[i] = s.a_over_rho;
-  }
+    if (!(std::isfinite(c[i]) && c[i] <= max_c_over_rho)) (void)approach(c[i]);  // throws the model's message
+  visit([&](const auto& m) {
+    for (std::size_t i = 0; i < n; ++i) {
+      const AsperityState s = b == Branch::approach ? m.approach(c[i]) : m.withdrawal(c[i]);
+      if (q) q[i] = s.q_over_Estar_rho2;
+      if (a) a[i] = s.a_over_rho;
+    }
+  });
 }
 
 AsperityState AsperityModel::step(ContactHistory& h, double c) const {

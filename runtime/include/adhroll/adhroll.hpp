@@ -8,6 +8,7 @@
 #include "adhroll/exact.hpp"
 #include "adhroll/material.hpp"
 #include "adhroll/model.hpp"
+#include "adhroll/model_concept.hpp"
 #include "adhroll/si.hpp"
 #include "adhroll/table.hpp"
 #include "adhroll/version.hpp"

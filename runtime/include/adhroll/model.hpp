@@ -10,6 +10,7 @@
 // a/rho, dw/(E* rho^3)), like the models it wraps. The cylinder and the sphere take it as their model.
 #pragma once
 #include <cstddef>
+#include <memory>
 #include <string>
 #include <variant>
 
@@ -17,6 +18,7 @@
 #include "adhroll/contact.hpp"
 #include "adhroll/error.hpp"
 #include "adhroll/exact.hpp"
+#include "adhroll/model_concept.hpp"
 #include "adhroll/table.hpp"
 
 namespace adhroll {
@@ -24,6 +26,32 @@ namespace adhroll {
 /// An out_of_domain error with the surface's own way to ask for the exact model appended to its message,
 /// e.g. with_hint(e, "pass --source exact to use the exact model"); any other error unchanged.
 Error with_hint(const Error& e, const std::string& hint);
+
+/// A model of your own (adhroll/model_concept.hpp) as the library holds it: shared, immutable, with its
+/// queries checked (c finite and at most max_c_over_rho) before they reach it.
+class CustomAsperity {
+ public:
+  static constexpr double max_c_over_rho = ExactAsperity::max_c_over_rho;
+  /// Throws adhroll::Error (bad_argument) for a null model, or one whose c_l() < c_r() and dw() > 0 fail.
+  explicit CustomAsperity(std::shared_ptr<const AsperityModelConcept> model);
+  const AsperityModelConcept& concept_model() const noexcept { return *m_; }
+  const Material& material() const noexcept { return material_; }
+  double lambda() const noexcept { return material_.lambda(); }
+  double c_r() const { return m_->c_r(); }
+  double c_l() const { return m_->c_l(); }
+  double dw() const { return m_->dw(); }
+  double pull_off() const { return m_->pull_off(); }
+  AsperityState landing() const { return m_->landing(); }
+  AsperityState approach(double c_over_rho) const;
+  AsperityState withdrawal(double c_over_rho) const;
+
+ private:
+  std::shared_ptr<const AsperityModelConcept> m_;
+  Material material_;
+};
+
+/// adhroll::step (adhroll/contact.hpp) on a model of your own.
+AsperityState step(const CustomAsperity& model, ContactHistory& h, double c_over_rho);
 
 class AsperityModel {
  public:
@@ -35,19 +63,26 @@ class AsperityModel {
   /// The same on the embedded default table.
   static AsperityModel bind(ModelSource source, double gamma_over_p0rho, double p0_over_Estar);
 
+  /// A model of your own (adhroll/model_concept.hpp).
+  static AsperityModel custom(std::shared_ptr<const AsperityModelConcept> model);
+
   explicit AsperityModel(TableAsperity m) : m_(std::move(m)) {}
   explicit AsperityModel(ExactAsperity m) : m_(std::move(m)) {}
+  explicit AsperityModel(CustomAsperity m) : m_(std::move(m)) {}
 
   static constexpr double max_c_over_rho = ExactAsperity::max_c_over_rho;
 
-  /// The source it was bound with: exact for the exact model; table for a table model, and table_or_exact
-  /// for a table model that evaluates the exact model (outside the table's domain).
+  /// The source it was bound with: exact for the exact model (and for a model of your own, which answers
+  /// itself); table for a table model, and table_or_exact for a table model that evaluates the exact model
+  /// (outside the table's domain).
   ModelSource source() const noexcept;
-  /// True when states come from root solves: the exact model, or a table model's exact fallback.
+  /// True when states do not come from the table: the exact model, a table model's exact fallback, or a
+  /// model of your own.
   bool evaluates_exactly() const noexcept;
   /// The wrapped model: exactly one of these is non-null.
   const TableAsperity* table_model() const noexcept { return std::get_if<TableAsperity>(&m_); }
   const ExactAsperity* exact_model() const noexcept { return std::get_if<ExactAsperity>(&m_); }
+  const CustomAsperity* custom_model() const noexcept { return std::get_if<CustomAsperity>(&m_); }
 
   const Material& material() const noexcept;
   double lambda() const noexcept;
@@ -75,7 +110,7 @@ class AsperityModel {
   }
 
  private:
-  std::variant<TableAsperity, ExactAsperity> m_;
+  std::variant<TableAsperity, ExactAsperity, CustomAsperity> m_;
 };
 
 }  // namespace adhroll

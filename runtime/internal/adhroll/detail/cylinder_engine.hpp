@@ -43,6 +43,7 @@
 #include "adhroll/asperity.hpp"
 #include "adhroll/cylinder.hpp"
 #include "adhroll/exact.hpp"
+#include "adhroll/model.hpp"
 
 namespace adhroll {
 
@@ -309,11 +310,12 @@ using TableCylinder = BasicCylinder<TableAsperity>;
 // Instantiated once, in the library (src/cylinder.cpp).
 extern template class BasicCylinder<ExactAsperity>;
 extern template class BasicCylinder<TableAsperity>;
+extern template class BasicCylinder<CustomAsperity>;
 
 /// What the public adhroll::Cylinder holds: the model and the engine bound to it, at phase 0.
 struct Cylinder::Engine {
   AsperityModel model;
-  std::variant<TableCylinder, ExactCylinder> cylinder;
+  std::variant<TableCylinder, ExactCylinder, BasicCylinder<CustomAsperity>> cylinder;
 };
 
 }  // namespace adhroll
