@@ -23,6 +23,7 @@ add_library(adhroll
   src/h5.cpp
   src/embedded.cpp
   src/cylinder.cpp
+  src/sphere.cpp
   src/contact.cpp
   src/any_model.cpp
   src/si.cpp
