@@ -24,6 +24,7 @@ add_library(adhroll
   src/embedded.cpp
   src/cylinder.cpp
   src/sphere.cpp
+  src/sphere_contact.cpp
   src/contact.cpp
   src/any_model.cpp
   src/si.cpp

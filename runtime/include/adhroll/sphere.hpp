@@ -112,14 +112,16 @@ struct SphereWarningLimits {
 };
 
 /// The reduced contact state a DEM code keeps per contact (docs/model.md §13): four doubles, all zero meaning
-/// "never touched". Plain data, so that it can live in a host code's per-contact history arrays. It stands for
-/// the set of attached asperities beyond the disc d >= c^r (which is always attached): a memory disc left by
-/// normal pressing, carried back by rolling, and the band of lines swept through the disc while rolling.
+/// "never touched". Plain data, so that it can live in a host code's per-contact history arrays. Beyond the disc
+/// d >= c^r, which is always attached, it stands for the asperities that hang on between c^l and c^r: those of
+/// the discs d >= c^r of the past, carried back by rolling. Their levels (c - c^r at the time) are taken to vary
+/// linearly from the present one at the centre to the anchor level K at the distance X behind it, and to stay K
+/// from there to L, where the rolling began.
 struct SphereContactHistory {
-  double memory_over_R = 0;         ///< K/R: the memory disc's radius is sqrt(2 K R)
-  double memory_offset_over_R = 0;  ///< X/R: how far rolling has carried the memory disc behind the centre
-  double band_over_R = 0;           ///< B/R: the band's half-width is sqrt(2 B R) (0: no band)
-  double band_length_over_R = 0;    ///< L/R: the rolled distance over which the band has been laid down
+  double memory_over_R = 0;         ///< K/R: the anchor level (the disc there has radius sqrt(2 K R))
+  double memory_offset_over_R = 0;  ///< X/R: the anchor's distance behind the centre
+  double band_length_over_R = 0;    ///< L/R: the rolled distance since the memory began (L >= X)
+  double c_over_R = 0;              ///< c/R at the last step
 };
 
 /// What one step of the reduced contact returns, in R units.
@@ -183,8 +185,8 @@ class RoughSphere {
   /// resisting rolling and the energy dissipated in the step. Throws adhroll::Error, leaving `h` unchanged, if
   /// c is not finite or above max_c_over_R(), rolled is not finite and >= 0, or `h` is not a valid state.
   SphereContactStep step(SphereContactHistory& h, double c_over_R, double rolled_over_R) const;
-  /// The load and moment of a state at c/R without advancing it (what step() returns for rolled = 0 after it).
-  SphereContactStep contact_load(const SphereContactHistory& h, double c_over_R) const;
+  /// The load and moment of a state at its own penetration (what its last step returned; dissipated = 0).
+  SphereContactStep contact_load(const SphereContactHistory& h) const;
 
  private:
   RoughSphere(std::shared_ptr<const detail::SphereCurves> curves, const SphereGeometry& geometry);
