@@ -224,6 +224,11 @@ RoughSphere::RoughSphere(std::shared_ptr<const detail::SphereCurves> curves, con
   while (c_max_ / k_ > curves_->max_c) c_max_ = std::nextafter(c_max_, -std::numeric_limits<double>::infinity());
 }
 
+RoughSphere::RoughSphere(const AsperityModel& model, const SphereGeometry& geometry)
+    : RoughSphere(
+          (adhroll::validate(geometry), model.visit([](const auto& m) { return detail::build_sphere_curves(m); })),
+          geometry) {}
+
 RoughSphere::RoughSphere(const TableAsperity& model, const SphereGeometry& geometry)
     : RoughSphere((adhroll::validate(geometry), detail::build_sphere_curves(model)), geometry) {}
 

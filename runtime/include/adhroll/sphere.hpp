@@ -22,8 +22,8 @@
 // rising on the interacting range (docs/model.md §12 proves it), so its roots are at most two and found by
 // bracketing on each side of the minimum: the set returned is complete.
 //
-// This header is the API only. The bound curves are built by adhroll/detail/sphere_impl.hpp (a template over
-// the asperity model, instantiated in the library for TableAsperity and ExactAsperity).
+// This header is the API only. The bound curves are built by the library's detail/sphere_impl.hpp (a template
+// over the asperity model, instantiated for TableAsperity and ExactAsperity).
 #pragma once
 #include <cstddef>
 #include <memory>
@@ -34,6 +34,7 @@
 #include "adhroll/asperity.hpp"
 #include "adhroll/cylinder.hpp"
 #include "adhroll/exact.hpp"
+#include "adhroll/model.hpp"
 
 namespace adhroll {
 
@@ -139,6 +140,8 @@ struct SphereCurves;
 /// geometry. Immutable; copies share the bound curves; every query is const and thread-safe.
 class RoughSphere {
  public:
+  /// Binds a model (the table's or the exact one, adhroll/model.hpp): samples its stable branch once.
+  RoughSphere(const AsperityModel& model, const SphereGeometry& geometry);
   /// Binds the table model (a few hundred microseconds: the model is sampled on about 3000 nodes).
   RoughSphere(const TableAsperity& model, const SphereGeometry& geometry);
   /// Binds the exact model (a few milliseconds: the same nodes, each a root solve).
