@@ -16,6 +16,7 @@ endfunction()
 
 adhroll_test(test_exact test_exact.cpp)
 adhroll_test(test_cylinder test_cylinder.cpp)
+adhroll_test(test_sphere test_sphere.cpp)
 adhroll_test(test_integral_equation test_integral_equation.cpp)
 adhroll_test(test_contact test_contact.cpp)
 adhroll_test(test_si test_si.cpp)
