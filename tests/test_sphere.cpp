@@ -4,7 +4,9 @@
 // truth: discrete asperities at random positions, each stepped with its own ContactHistory, through steady
 // rolling, normal press-and-pull cycles and combined paths, against the continuum and the reduced DEM state.
 #include <algorithm>
+#include <array>
 #include <boost/math/constants/constants.hpp>
+#include <boost/math/quadrature/gauss.hpp>
 #include <boost/math/quadrature/gauss_kronrod.hpp>
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -80,8 +82,7 @@ struct ExactBranch {
 
 // --- the Chebyshev machinery -----------------------------------------------------------------------------------
 
-TEST_CASE("sphere: Chebyshev panels fit, integrate and differentiate polynomials of degree 16 exactly",
-          "[sphere]") {
+TEST_CASE("sphere: Chebyshev panels fit, integrate and differentiate polynomials of degree 16 exactly", "[sphere]") {
   // p(t) = sum_k t^k/(k + 1): on the nodes, the fit of a degree-16 polynomial is exact, its antiderivative and
   // derivative too, up to rounding (a few ulps times the coefficients' sum, < 1e-13).
   const auto p = [](double t) {
@@ -106,7 +107,8 @@ TEST_CASE("sphere: Chebyshev panels fit, integrate and differentiate polynomials
   detail::sphere_integrate(a, 1.0, 0.0, I);
   detail::sphere_differentiate(a, 1.0, d);
   double c[4 * detail::kSphereTerms];
-  for (int j = 0; j < detail::kSphereTerms; ++j) c[4 * j] = a[j], c[4 * j + 1] = I[j], c[4 * j + 2] = d[j], c[4 * j + 3] = 0;
+  for (int j = 0; j < detail::kSphereTerms; ++j)
+    c[4 * j] = a[j], c[4 * j + 1] = I[j], c[4 * j + 2] = d[j], c[4 * j + 3] = 0;
   for (double t : {-1.0, -0.7, -0.1, 0.0, 0.3, 0.99, 1.0}) {
     double out[4];
     detail::sphere_clenshaw4(c, t, out);
@@ -188,13 +190,42 @@ namespace {
 /// the table model's own q and a: the attached x-interval of each line y, as the contract states it, in R units.
 struct PlaneSums {
   double P = 0, M = 0, S = 0, N = 0;
+  double Q2 = 0, M2 = 0;  // int q^2 and int (q x)^2: Poisson positions sample P and M with these variances
 };
+
+using Six = std::array<double, 6>;
+
+/// Adaptive Gauss-Kronrod (15 points) of a six-valued g on [a, b] to tol of each component's own L1 norm.
+template <class G>
+Six gk6(const G& g, double a, double b, double tol, int depth = 14) {
+  using Rule = boost::math::quadrature::gauss_kronrod<double, 15>;
+  using Gauss = boost::math::quadrature::gauss<double, 7>;
+  const double m = 0.5 * (a + b), h = 0.5 * (b - a);
+  const auto& x = Rule::abscissa();
+  const auto& wk = Rule::weights();
+  const auto& wg = Gauss::weights();
+  Six k{}, gs{}, l1{};
+  for (std::size_t i = 0; i < x.size(); ++i)
+    for (int r = 0; r < (x[i] == 0.0 ? 1 : 2); ++r) {
+      const Six v = g(r == 0 ? m + h * x[i] : m - h * x[i]);
+      for (int j = 0; j < 6; ++j) {
+        k[j] += h * wk[i] * v[j], l1[j] += h * wk[i] * std::fabs(v[j]);
+        if (i % 2 == 0) gs[j] += h * wg[i / 2] * v[j];
+      }
+    }
+  bool done = true;
+  for (int j = 0; j < 6; ++j) done = done && std::fabs(k[j] - gs[j]) <= tol * l1[j];
+  if (done || depth == 0) return k;
+  const Six lo = gk6(g, a, m, tol, depth - 1), hi = gk6(g, m, b, tol, depth - 1);
+  for (int j = 0; j < 6; ++j) k[j] = lo[j] + hi[j];
+  return k;
+}
 
 PlaneSums plane_integral(const TableAsperity& m, double k, double eta, MotionKind kind, double c, double c_max) {
   const double cr = m.c_r() * k, cl = m.c_l() * k, on = m.c_contact() * k;
   // Per line |y| <= y0: x from -xb(y) (behind) to xf(y) (ahead); d = c - (x^2 + y^2)/2.
   double y0 = 0, back = 0, front = 0;  // xb^2 = 2 (c - back) - y^2, xf^2 = 2 (c - front) - y^2
-  if (kind == MotionKind::rolling) {  // lines whose deepest point reaches c^r: ahead to c^r, behind to c^l
+  if (kind == MotionKind::rolling) {   // lines whose deepest point reaches c^r: ahead to c^r, behind to c^l
     if (c < cr) return {};
     y0 = std::sqrt(2.0 * (c - cr)), front = cr, back = cl;
   } else if (kind == MotionKind::approach) {
@@ -205,46 +236,60 @@ PlaneSums plane_integral(const TableAsperity& m, double k, double eta, MotionKin
     if (c_max < cr || c < lo) return {};
     y0 = std::sqrt(2.0 * (c - lo)), front = back = lo;
   }
-  const auto state = [&](double x, double y) { return m.withdrawal((c - 0.5 * (x * x + y * y)) / k); };
-  // Inner integrals over x in [-xb, xf] of q, q x, a^2 and 1, split where d crosses the contact onset; the
-  // ends have d = front or back, where the fold's square root sits (behind, at c^l): x = end -+ tau^2.
+  // The line's integrals of q, q x, a^2, 1, q^2 and (q x)^2 over x in [-xb, xf], split where d crosses the contact
+  // onset; at the ends d = front or back, where the fold's square root sits (behind, at c^l): x = end -+ tau^2.
   const auto line = [&](double y) {
-    PlaneSums s;
     const double xb = std::sqrt(std::max(2.0 * (c - back) - y * y, 0.0));
     const double xf = std::sqrt(std::max(2.0 * (c - front) - y * y, 0.0));
     std::vector<double> cuts = {-xb, xf};
     const double x_on2 = 2.0 * (c - on) - y * y;
-    if (x_on2 > 0.0) {
-      const double x_on = std::sqrt(x_on2);
-      if (-x_on > -xb && -x_on < xf) cuts.push_back(-x_on);
-      if (x_on > -xb && x_on < xf) cuts.push_back(x_on);
-    }
+    if (x_on2 > 0.0)
+      for (double x_on : {-std::sqrt(x_on2), std::sqrt(x_on2)})
+        if (x_on > -xb && x_on < xf) cuts.push_back(x_on);
     std::sort(cuts.begin(), cuts.end());
-    for (int what = 0; what < 3; ++what) {
-      const auto g = [&](double x) {
-        const AsperityState st = state(x, y);
-        return what == 0 ? st.q_over_Estar_rho2 : (what == 1 ? st.q_over_Estar_rho2 * x : st.a_over_rho * st.a_over_rho);
-      };
-      double v = 0;
-      for (std::size_t i = 0; i + 1 < cuts.size(); ++i) v += gk_sqrt_ends(g, cuts[i], cuts[i + 1]);
-      (what == 0 ? s.P : (what == 1 ? s.M : s.S)) = v;
-    }
-    s.N = xb + xf;
-    return s;
-  };
-  // Outer integral over y = y0 sin(theta): the lines' lengths go like sqrt(y0 - |y|) at the edge.
-  PlaneSums out;
-  for (int what = 0; what < 4; ++what) {
-    const auto g = [&](double th) {
-      const PlaneSums s = line(y0 * std::sin(th));
-      const double v = what == 0 ? s.P : (what == 1 ? s.M : (what == 2 ? s.S : s.N));
-      return v * y0 * std::cos(th);
+    const auto at = [&](double x) {
+      const AsperityState st = m.withdrawal((c - 0.5 * (x * x + y * y)) / k);
+      const double q = st.q_over_Estar_rho2;
+      return Six{q, q * x, st.a_over_rho * st.a_over_rho, 1.0, q * q, q * q * x * x};
     };
-    const double v = 2.0 * gk(g, 0.0, 0.5 * pi, 1e-11);  // both signs of y
-    (what == 0 ? out.P : (what == 1 ? out.M : (what == 2 ? out.S : out.N))) = v;
+    Six v{};
+    for (std::size_t i = 0; i + 1 < cuts.size(); ++i) {
+      const double a = cuts[i], b = cuts[i + 1], h = std::sqrt(0.5 * (b - a));
+      const auto lower = [&](double t) {
+        Six r = at(a + t * t);
+        for (double& e : r) e *= 2.0 * t;
+        return r;
+      };
+      const auto upper = [&](double t) {
+        Six r = at(b - t * t);
+        for (double& e : r) e *= 2.0 * t;
+        return r;
+      };
+      const Six p = gk6(lower, 0.0, h, 1e-12), q = gk6(upper, 0.0, h, 1e-12);
+      for (int j = 0; j < 6; ++j) v[j] += p[j] + q[j];
+    }
+    return v;
+  };
+  // Outer integral over y = y0 sin(theta) (the lines' lengths go like sqrt(y0 - |y|) at the edge), split where a
+  // line is tangent to the onset circle.
+  const auto outer = [&](double th) {
+    Six v = line(y0 * std::sin(th));
+    for (double& e : v) e *= 2.0 * y0 * std::cos(th);  // both signs of y
+    return v;
+  };
+  std::vector<double> ths = {0.0, 0.5 * pi};
+  const double r_on2 = 2.0 * (c - on);
+  if (r_on2 > 0.0 && r_on2 < y0 * y0) ths.insert(ths.begin() + 1, std::asin(std::sqrt(r_on2) / y0));
+  Six t{};
+  for (std::size_t i = 0; i + 1 < ths.size(); ++i) {
+    const Six v = gk6(outer, ths[i], ths[i + 1], 1e-11);
+    for (int j = 0; j < 6; ++j) t[j] += v[j];
   }
-  // q in E* rho^2 and a in rho: P/(E* R^2) = eta R^2 k^2 int q, S_r/R^2 = pi eta R^2 k^2 int a^2, N = eta R^2 int 1.
-  out.P *= eta * k * k, out.M *= eta * k * k, out.S *= pi * eta * k * k, out.N *= eta;
+  // q in E* rho^2 and a in rho: P/(E* R^2) = eta R^2 k^2 int q, S_r/R^2 = pi eta R^2 k^2 int a^2, N = eta R^2 int 1;
+  // the variances of Poisson sums, eta int q^2 and eta int (q x)^2, in the same units squared.
+  PlaneSums out;
+  out.P = eta * k * k * t[0], out.M = eta * k * k * t[1], out.S = pi * eta * k * k * t[2], out.N = eta * t[3];
+  out.Q2 = eta * std::pow(k, 4) * t[4], out.M2 = eta * std::pow(k, 4) * t[5];
   return out;
 }
 
@@ -267,8 +312,9 @@ TEST_CASE("sphere: the 1-D reductions equal the integrals over the contact plane
                         {MotionKind::rolling, 1e-3, 0},          {MotionKind::approach, 2e-4, 0},
                         {MotionKind::withdrawal, -1.2e-4, 1e-3}, {MotionKind::withdrawal, 5e-4, 1e-3}};
   for (const Case& cs : cases) {
-    const Motion mo = cs.kind == MotionKind::withdrawal ? Motion::withdrawal(cs.c_max)
-                                                        : (cs.kind == MotionKind::approach ? Motion::approach() : Motion{});
+    const Motion mo = cs.kind == MotionKind::withdrawal
+                          ? Motion::withdrawal(cs.c_max)
+                          : (cs.kind == MotionKind::approach ? Motion::approach() : Motion{});
     const SphereState st = sp.state(cs.c, mo);
     const PlaneSums ref = plane_integral(m, kRho, kEta, cs.kind, cs.c, cs.c_max);
     const double scale = std::fabs(ref.P) + std::fabs(st.load_over_EstarR2) + 1e-300;
@@ -282,4 +328,247 @@ TEST_CASE("sphere: the 1-D reductions equal the integrals over the contact plane
       CHECK(st.moment_over_EstarR3 == 0.0);  // M = 0 without rolling (the contract)
     }
   }
+}
+
+// --- the public states against exact-model integrals -------------------------------------------------------
+
+TEST_CASE("sphere: states on the table are within 1e-8 of exact-model integrals", "[sphere][accuracy]") {
+  // The rolling load, area and crescent, and the approach and withdrawal loads, against the same reductions
+  // integrated from the exact model by the reference quadrature. Normalised by what every interacting
+  // asperity contributes in absolute value: ETA (rho/R)^3 2 pi int_{c^l}^{max(c, c^r)} |f| du (and a^2 for the
+  // area). The table's states to 1e-8 (the table's own 1e-10 integrated); the exact model's to 1e-12.
+  const ExactAsperity ex(Material(kGamma, kP0));
+  const ExactBranch br{ex};
+  const SphereGeometry g{kRho, kEta};
+  const RoughSphere st(paper_table(), g), se(ex, g);
+  const double k = kRho, sP = kEta * k * k * k, cr = ex.c_r(), cl = ex.c_l(), on = ex.c_contact();
+  const auto G = [&](double u) { return gk_split([&](double v) { return br.f(v); }, cl, u, on); };
+  const auto H = [&](double u) { return gk_split([&](double v) { return br.a2(v); }, cl, u, on); };
+  const auto crescent = [&](double s, bool area) {
+    const auto w = [&](double u) {
+      return (area ? br.a2(u) : br.f(u)) * std::atan2(s, std::sqrt(std::max(cr - u, 0.0)));
+    };
+    return gk_split(w, cl, cr, on);
+  };
+  const double G_r = G(cr), H_r = H(cr);
+  double worst_table = 0, worst_exact = 0;
+  for (double A : {1e-9, 1e-6, 1e-3, 0.01, 0.1, 0.5, 1.0, 4.0, 9.9}) {  // c/rho = c^r + A
+    const double x = cr + A, c = x * k;
+    const double L1 = 2.0 * pi * gk_split([&](double v) { return std::fabs(br.f(v)); }, cl, x, on);
+    const double A1 = 2.0 * pi * pi * std::max(H(x), H_r);
+    const double P_roll = 2.0 * pi * (G(x) - G_r) + 2.0 * crescent(std::sqrt(A), false);
+    const double S_roll = pi * (2.0 * pi * (H(x) - H_r) + 2.0 * crescent(std::sqrt(A), true));
+    const double P_app = 2.0 * pi * (G(x) - G_r);
+    const double xm = std::min(x + 0.3, ex.max_c_over_rho), L = std::max(cl, x - (xm - cr));
+    const double P_wd = 2.0 * pi * (G(x) - G(L));
+    for (const RoughSphere* sp : {&st, &se}) {
+      double& worst = sp == &st ? worst_table : worst_exact;
+      const SphereState r = sp->state(c), a = sp->state(c, Motion::approach()),
+                        w = sp->state(c, Motion::withdrawal(xm * k));
+      worst = std::max(worst, std::fabs(r.load_over_EstarR2 / sP - P_roll) / L1);
+      worst = std::max(worst, std::fabs(r.real_area_over_R2 / sP - S_roll) / A1);
+      worst = std::max(worst, std::fabs(a.load_over_EstarR2 / sP - P_app) / L1);
+      worst = std::max(worst, std::fabs(w.load_over_EstarR2 / sP - P_wd) / L1);
+    }
+  }
+  CHECK(worst_table <= 1e-8);
+  CHECK(worst_exact <= 1e-12);
+}
+
+TEST_CASE("sphere: the geometry only scales the bound curves", "[sphere]") {
+  // P/(E* R^2) = ETA (rho/R)^3 P(c/rho), N = ETA (rho/R) N(c/rho), M/(E* R^3) = ETA (rho/R)^(7/2) M(c/rho): two
+  // geometries at the same c/rho give the same reduced values to a few ulps (one multiplication each).
+  const RoughSphere a(paper_table(), SphereGeometry{0.01, 1e5});
+  const RoughSphere b = a.with_geometry(SphereGeometry{0.003, 7e3});
+  for (double x : {-0.01, -0.005, 0.02, 1.0}) {  // c/rho
+    const SphereState sa = a.state(x * 0.01), sb = b.state(x * 0.003);
+    const double ka = 1e5 * 1e-6, kb = 7e3 * 0.003 * 0.003 * 0.003;
+    CHECK(std::fabs(sa.load_over_EstarR2 / ka - sb.load_over_EstarR2 / kb) <=
+          1e-14 * std::fabs(sa.load_over_EstarR2 / ka));
+    CHECK(std::fabs(sa.N / (1e5 * 0.01) - sb.N / (7e3 * 0.003)) <= 1e-14 * sa.N / (1e5 * 0.01));
+    CHECK(std::fabs(sa.moment_over_EstarR3 / (ka * 0.1) - sb.moment_over_EstarR3 / (kb * std::sqrt(0.003))) <=
+          1e-14 * sa.moment_over_EstarR3 / (ka * 0.1));
+  }
+  CHECK(a.memory_bytes() == b.memory_bytes());  // the curves are shared
+}
+
+// --- the inverse -------------------------------------------------------------------------------------------
+
+namespace {
+
+/// The sign changes of P - target on a dense grid over [lo, hi] (graded towards lo, where P starts): a count that
+/// the inverse's roots must match (the grid resolves every crossing that is not a tangency).
+template <class F>
+int sign_changes(const F& P, double target, double lo, double hi, int n = 20000) {
+  int changes = 0;
+  double prev = P(lo) - target;
+  for (int i = 1; i <= n; ++i) {
+    const double t = static_cast<double>(i) / n, c = lo + (hi - lo) * t * t * t;
+    const double v = P(c) - target;
+    if ((v < 0.0) != (prev < 0.0) && prev != 0.0) ++changes;
+    if (v != 0.0) prev = v;
+  }
+  return changes;
+}
+
+}  // namespace
+
+TEST_CASE("sphere: the inverse returns every root of P(c) = P and no gap", "[sphere][inverse]") {
+  // Each motion's load falls from 0 at its threshold to a minimum and rises (docs/model.md §12), so a target
+  // has two roots between the minimum and 0, one above 0 up to the load at the largest c, none elsewhere. Each
+  // root is checked by its residual (4 ulps of c times the slope, plus 1e-14 of the load's scale) and the set by a
+  // dense scan of sign changes; P is continuous, so there are no gaps.
+  const RoughSphere sp(paper_table(), SphereGeometry{kRho, kEta});
+  const double cr = sp.c_r_over_R(), cl = sp.c_l_over_R(), cmax = sp.max_c_over_R();
+  for (const Motion m : {Motion::rolling(), Motion::approach(), Motion::withdrawal(2e-3)}) {
+    const double lo = m.kind == MotionKind::withdrawal ? cl : cr, hi = m.c_max_over_R ? *m.c_max_over_R : cmax;
+    const auto P = [&](double c) { return sp.state(c, m).load_over_EstarR2; };
+    double Pmin = 0;
+    for (int i = 1; i <= 4000; ++i) Pmin = std::min(Pmin, P(lo + (hi - lo) * std::pow(i / 4000.0, 3)));
+    const double scale = std::fabs(Pmin);
+    for (double target : {1.5 * Pmin, 0.999 * Pmin, 0.5 * Pmin, -1e-3 * scale, 0.0, 1e-3 * scale, 10 * scale,
+                          0.5 * P(hi), 1.01 * P(hi)}) {
+      const LoadSolutions r = sp.solve_load(target, m);
+      CHECK(r.gaps.empty());
+      CHECK(r.zero_without_contact == (target == 0.0));
+      CHECK(std::is_sorted(r.c_over_R.begin(), r.c_over_R.end()));
+      for (double c : r.c_over_R) {
+        const double h = 1e-9 * std::fabs(c) + 1e-12, slope = std::fabs(P(std::min(c + h, hi)) - P(c - h)) / (2 * h);
+        CHECK(std::fabs(P(c) - target) <= 4.0 * std::numeric_limits<double>::epsilon() * std::fabs(c) * slope +
+                                              1e-14 * (scale + std::fabs(target)));
+      }
+      CHECK(static_cast<int>(r.c_over_R.size()) == sign_changes(P, target, lo, hi));
+    }
+  }
+}
+
+// --- Gaussian heights -----------------------------------------------------------------------------------------
+
+TEST_CASE("sphere: Gaussian heights smooth the single-level states", "[sphere][gaussian]") {
+  // E[F](c) = int F_single(c + sigma z) phi(z) dz, by the library's panels against a composite trapezoid rule in
+  // tau (z = z0 + tau^2 from the threshold, which makes the start smooth) with 20000 panels: O(h^2) ~ 1e-9 of the
+  // scale. Withdrawal at c = c_max is approach, with heights as without. As sigma -> 0 the smoothed load tends to
+  // the single-level one like sigma^2 P''/2: halving sigma divides the difference by about 4 (3.5 to 4.5).
+  const RoughSphere sp(paper_table(), SphereGeometry{kRho, kEta});
+  const double cr = sp.c_r_over_R(), sig = 2e-5;
+  for (const Motion m : {Motion::rolling(), Motion::approach(), Motion::withdrawal(1e-3)}) {
+    for (double c : {cr - 3 * sig, cr + sig, 0.0, 8e-4}) {
+      const SphereState e = sp.state(c, m, SphereHeights{sig});
+      const double thr = m.kind == MotionKind::withdrawal ? std::max(sp.c_l_over_R(), c - (1e-3 - cr)) : cr;
+      const double z0 = std::max(-8.0, (thr - c) / sig), t1 = std::sqrt(8.0 - z0);
+      double P = 0, M = 0, N = 0, L1 = 0;
+      const int n = 20000;
+      for (int i = 0; i <= n; ++i) {
+        const double tau = t1 * i / n, z = z0 + tau * tau, w = (i == 0 || i == n ? 0.5 : 1.0) * t1 / n * 2.0 * tau;
+        const Motion mz = m.kind == MotionKind::withdrawal ? Motion::withdrawal(1e-3 + sig * z) : m;
+        const SphereState s = sp.state(c + sig * z, mz);
+        const double pdf = std::exp(-0.5 * z * z) / std::sqrt(2 * pi);
+        P += w * pdf * s.load_over_EstarR2, M += w * pdf * s.moment_over_EstarR3, N += w * pdf * s.N;
+        L1 += w * pdf * std::fabs(s.load_over_EstarR2);
+      }
+      CHECK(std::fabs(e.load_over_EstarR2 - P) <= 1e-8 * L1);
+      CHECK(std::fabs(e.moment_over_EstarR3 - M) <= 1e-8 * std::fabs(M) + 1e-30);
+      CHECK(std::fabs(e.N - N) <= 1e-8 * N + 1e-30);
+    }
+  }
+  const SphereState a = sp.state(5e-4, Motion::approach(), SphereHeights{sig});
+  const SphereState w = sp.state(5e-4, Motion::withdrawal(5e-4), SphereHeights{sig});
+  CHECK(std::fabs(a.load_over_EstarR2 - w.load_over_EstarR2) <= 1e-13 * std::fabs(a.load_over_EstarR2));
+  const double c = 8e-4, P0 = sp.state(c).load_over_EstarR2;
+  const double d1 = sp.state(c, Motion{}, SphereHeights{4e-6}).load_over_EstarR2 - P0;
+  const double d2 = sp.state(c, Motion{}, SphereHeights{2e-6}).load_over_EstarR2 - P0;
+  CHECK(d1 / d2 >= 3.5);
+  CHECK(d1 / d2 <= 4.5);
+}
+
+TEST_CASE("sphere: the inverse over Gaussian heights", "[sphere][gaussian][inverse]") {
+  // The smoothed load also falls and then rises (docs/model.md §12): every root by its residual (1e-10 of the
+  // load's scale: the roots are converged to 4e-15 in c and the load to 1e-11 of its L1 norm) and the set by
+  // a scan of sign changes.
+  const RoughSphere sp(paper_table(), SphereGeometry{kRho, kEta});
+  const SphereHeights h{2e-5};
+  const double cr = sp.c_r_over_R();
+  const auto P = [&](double c) { return sp.state(c, Motion{}, h).load_over_EstarR2; };
+  const double lo = cr - 8 * h.sigma_over_R, hi = 2e-3;
+  double Pmin = 0;
+  for (int i = 1; i <= 400; ++i) Pmin = std::min(Pmin, P(lo + (hi - lo) * i / 400.0));
+  for (double target : {1.1 * Pmin, 0.5 * Pmin, 0.0, 1e-6}) {
+    const LoadSolutions r = sp.solve_load(target, Motion{}, h);
+    for (double c : r.c_over_R) CHECK(std::fabs(P(c) - target) <= 1e-10 * std::fabs(Pmin));
+    CHECK(static_cast<int>(r.c_over_R.size()) == sign_changes(P, target, lo, hi, 1500));
+  }
+}
+
+// --- warnings and bad input -------------------------------------------------------------------------------
+
+TEST_CASE("sphere: warnings name the stretched assumption", "[sphere][warnings]") {
+  const auto kinds = [](const std::vector<SphereWarning>& w) {
+    std::vector<SphereWarningKind> k;
+    for (const SphereWarning& x : w) k.push_back(x.kind);
+    return k;
+  };
+  const auto has = [&](const std::vector<SphereWarning>& w, SphereWarningKind k) {
+    const std::vector<SphereWarningKind> v = kinds(w);
+    return std::find(v.begin(), v.end(), k) != v.end();
+  };
+  const RoughSphere dense(paper_table(), SphereGeometry{kRho, kEta}), sparse = dense.with_geometry({kRho, 10.0});
+  // At c = 1e-3 R the deepest spot has a = 0.74 rho: wider than half the spacing 1/(2 sqrt(1e5)) R = 0.0016 R.
+  const std::vector<SphereWarning> w = dense.warnings(1e-3);
+  CHECK(has(w, SphereWarningKind::spots_overlap));
+  CHECK(has(w, SphereWarningKind::large_contact_radius));
+  CHECK_FALSE(has(sparse.warnings(1e-3), SphereWarningKind::spots_overlap));  // spacing 0.16 R
+  CHECK(w[0].message.find("0.001581") != std::string::npos);                  // names the limit
+  CHECK(dense.warnings(-5e-4).empty());                                       // nothing interacts
+  CHECK(dense.warnings(-1e-4 + 1e-9, Motion::approach()).size() <= 1);        // a small landing spot
+  // r/R of the outermost interacting asperity: sqrt(2 (c - c^l)) > 0.2 from c/R = 0.02.
+  CHECK(has(sparse.warnings(0.03), SphereWarningKind::large_interaction_radius));
+  CHECK_FALSE(has(sparse.warnings(0.015), SphereWarningKind::large_interaction_radius));
+  // A long adhesive range: |c^l|/R = 1.0001 * 0.02 > 0.01 at every c.
+  const RoughSphere wide(AsperityTable::embedded().asperity(1.0, 0.01), SphereGeometry{0.02, 10.0});
+  CHECK(has(wide.scene_warnings(), SphereWarningKind::long_adhesive_range));
+  CHECK(dense.scene_warnings().empty());
+  CHECK(has(dense.warnings(1e-3, Motion{}, SphereHeights{1e-5}), SphereWarningKind::spots_overlap));
+}
+
+TEST_CASE("sphere: bad input is an Error naming the value and its range", "[sphere][input]") {
+  const auto message = [](auto&& f) {
+    try {
+      f();
+    } catch (const Error& e) {
+      CHECK(e.kind() == ErrorKind::bad_argument);
+      return std::string(e.what());
+    }
+    FAIL("no adhroll::Error");
+    return std::string();
+  };
+  const TableAsperity& m = paper_table();
+  CHECK(message([&] { RoughSphere(m, SphereGeometry{0.01, 0.0}); }).find("(0, inf)") != std::string::npos);
+  CHECK(message([&] { RoughSphere(m, SphereGeometry{0.01, -3.0}); }).find("-3") != std::string::npos);
+  CHECK(message([&] { RoughSphere(m, SphereGeometry{0.01, std::nan("")}); }).find("nan") != std::string::npos);
+  CHECK(message([&] { RoughSphere(m, SphereGeometry{1.0, 1e5}); }).find("rho/R = 1 is outside") != std::string::npos);
+  CHECK(message([&] { RoughSphere(m, SphereGeometry{0.0, 1e5}); }).find("(0, 1)") != std::string::npos);
+  const RoughSphere sp(m, SphereGeometry{kRho, kEta});
+  CHECK(message([&] { sp.state(1e-3, Motion::withdrawal(5e-4)); }).find("below c/R = 0.001") != std::string::npos);
+  CHECK(message([&] {
+          sp.state(1e-3, Motion{MotionKind::withdrawal, std::nullopt});
+        }).find("needs c_max") != std::string::npos);
+  CHECK(message([&] {
+          sp.state(1e-3, Motion{MotionKind::rolling, 2e-3});
+        }).find("only to withdrawal") != std::string::npos);
+  CHECK(message([&] {
+          sp.state(1e-3, Motion{static_cast<MotionKind>(7), std::nullopt});
+        }).find("motion = 7") != std::string::npos);
+  CHECK(message([&] { parse_motion("sliding"); }).find("'sliding' is unknown") != std::string::npos);
+  CHECK(parse_motion("withdrawal") == MotionKind::withdrawal);
+  CHECK(message([&] { sp.state(0.2); }).find("c/R = 0.2 is outside") != std::string::npos);
+  CHECK(message([&] { sp.state(std::nan("")); }).find("nan") != std::string::npos);
+  CHECK(message([&] { sp.solve_load(std::nan("")); }).find("P/(E* R^2) = nan") != std::string::npos);
+  CHECK(message([&] { sp.state(1e-3, Motion{}, SphereHeights{0.0}); }).find("sigma/R = 0") != std::string::npos);
+  CHECK(message([&] { sp.state(0.099, Motion{}, SphereHeights{1e-3}); }).find("8 sigma/R") != std::string::npos);
+  SphereContactHistory h;
+  CHECK(message([&] { sp.step(h, 1e-3, -1.0); }).find("rolled distance/R = -1") != std::string::npos);
+  h.memory_over_R = -1.0;
+  const SphereContactHistory bad = h;
+  CHECK(message([&] { sp.step(h, 1e-3, 0.0); }).find("memory_over_R = -1") != std::string::npos);
+  CHECK(h.memory_over_R == bad.memory_over_R);  // left unchanged
 }

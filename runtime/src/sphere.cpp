@@ -124,19 +124,25 @@ SphereSums kronrod15(const G& g, double a, double b, double& err, double& L1) {
   return k;
 }
 
-/// Adaptive K15 on [a, b] to tol of the load's L1 norm (bisecting while |K15 - G7| exceeds it); adds the error
-/// estimate of the load to err.
+/// A panel is accepted once |K15 - G7| is below this fraction of its own L1 norm: the single-level load near its
+/// threshold is a difference of running integrals, G(c) - G(c^r), whose rounding (an ulp of G) is ~1e-11 of the
+/// load there, so a finer tolerance would bisect on rounding.
+constexpr double kPanelFloor = 1e-10;
+
+/// Adaptive K15 on [a, b] to the absolute tolerance abs_tol on the load (bisecting while |K15 - G7| exceeds it and
+/// kPanelFloor of the panel's L1 norm, each half to half of it); adds the error estimate of the load to err.
 template <class G>
-SphereSums integrate_sums(const G& g, double a, double b, double tol, double& err, int depth = 24) {
+SphereSums integrate_sums(const G& g, double a, double b, double abs_tol, double& err, int depth = 30) {
   if (!(b > a)) return SphereSums{};
   double e = 0, L1 = 0;
   const SphereSums v = kronrod15(g, a, b, e, L1);
-  if (e <= tol * L1 || depth == 0 || e == 0.0) {
+  const double m = 0.5 * (a + b);
+  if (e <= abs_tol || e <= kPanelFloor * L1 || depth == 0 || !(m > a && b > m)) {
     err += e;
     return v;
   }
-  const double m = 0.5 * (a + b);
-  return integrate_sums(g, a, m, tol, err, depth - 1) + integrate_sums(g, m, b, tol, err, depth - 1);
+  return integrate_sums(g, a, m, 0.5 * abs_tol, err, depth - 1) +
+         integrate_sums(g, m, b, 0.5 * abs_tol, err, depth - 1);
 }
 
 constexpr double kHeightTolerance = 1e-11;  // of the L1 norm of the load's integrand over the heights
@@ -147,8 +153,7 @@ constexpr double kHeightCut = kSphereHeightCut;
 SphereSums gaussian_sums(const SphereCurves& c, MotionKind k, double x, double x_max, double sig, double& err) {
   // E[F(c + sigma z)] over z ~ N(0, 1) (docs/model.md §12): an asperity raised by sigma z behaves as at the
   // sphere penetration c + sigma z (and c_max + sigma z). Nothing interacts below z0, where the single-level
-  // sums start (like sqrt(c - c^r) when rolling, linearly otherwise): z = z0 + tau^2 on [z0, z0 + 2], panels of
-  // width 2 beyond.
+  // sums start (like sqrt(c - c^r) when rolling, linearly otherwise).
   double thr = c.c_r;
   if (k == MotionKind::withdrawal) {
     if (!(x_max + kHeightCut * sig >= c.c_r)) return SphereSums{};
@@ -157,16 +162,42 @@ SphereSums gaussian_sums(const SphereCurves& c, MotionKind k, double x, double x
   const double z0 = std::max(-kHeightCut, (thr - x) / sig);
   if (!(z0 < kHeightCut)) return SphereSums{};
   const auto g = [&](double z) { return normal_pdf_sphere(z) * single_sums(c, k, x + sig * z, x_max + sig * z); };
+  // On the first panel the penetration is taken from the threshold, thr + sigma tau^2, not from z0 + tau^2, which
+  // near the cut (z0 ~ 8) would resolve tau^2 only to an ulp of 8.
+  const double from = z0 > -kHeightCut ? thr : x + sig * z0;
+  const auto h = [&](double tau) {
+    const double xz = from + sig * tau * tau;
+    return (2.0 * tau * normal_pdf_sphere(z0 + tau * tau)) * single_sums(c, k, xz, x_max + (xz - x));
+  };
+  // The panels: [z0, z0 + 2] in tau (unless the cut starts it), then z in widths of 2 up to the cut.
+  struct Panel {
+    double a, b;
+    bool tau;
+  };
+  Panel panels[10];
+  int n = 0;
   const double z1 = std::min(z0 + 2.0, kHeightCut);
-  SphereSums v;
-  if (z0 > -kHeightCut) {
-    const auto h = [&](double tau) { return (2.0 * tau) * g(z0 + tau * tau); };
-    v = integrate_sums(h, 0.0, std::sqrt(z1 - z0), kHeightTolerance, err);
-  } else {
-    v = integrate_sums(g, z0, z1, kHeightTolerance, err);
+  panels[n++] = z0 > -kHeightCut ? Panel{0.0, std::sqrt(z1 - z0), true} : Panel{z0, z1, false};
+  for (double a = z1; a < kHeightCut && n < 10; a += 2.0) panels[n++] = Panel{a, std::min(a + 2.0, kHeightCut), false};
+  // The tolerance is absolute: kHeightTolerance of the load's L1 norm over all panels as K15 first sees it, but
+  // never below that of a millionth of 2 pi dw (the hanging crescent's scale). Near the threshold penetrations
+  // are resolved only to an ulp of c^r, which makes the integrand noisy where it is tiny; the floor keeps a state
+  // whose heights barely reach the threshold (c + 8 sigma ~ c^r) from being refined on that noise.
+  double L1 = 0;
+  for (int i = 0; i < n; ++i) {
+    double e = 0, l = 0;
+    if (panels[i].tau)
+      kronrod15(h, panels[i].a, panels[i].b, e, l);
+    else
+      kronrod15(g, panels[i].a, panels[i].b, e, l);
+    L1 += l;
   }
-  for (double a = z1; a < kHeightCut; a += 2.0)
-    v = v + integrate_sums(g, a, std::min(a + 2.0, kHeightCut), kHeightTolerance, err);
+  SphereSums v;
+  if (!(L1 > 0.0)) return v;
+  const double tol = kHeightTolerance * std::max(L1, 1e-6 * boost::math::double_constants::two_pi * c.dw) / n;
+  for (int i = 0; i < n; ++i)
+    v = v + (panels[i].tau ? integrate_sums(h, panels[i].a, panels[i].b, tol, err)
+                           : integrate_sums(g, panels[i].a, panels[i].b, tol, err));
   return v;
 }
 
