@@ -11,7 +11,10 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
+#include <cstdlib>
 #include <limits>
+#include <optional>
 #include <random>
 #include <string>
 #include <vector>
@@ -66,6 +69,12 @@ template <class F>
 double gk_split(const F& g, double a, double b, double kink) {
   if (kink > a && kink < b) return gk_sqrt_ends(g, a, kink) + gk_sqrt_ends(g, kink, b);
   return gk_sqrt_ends(g, a, b);
+}
+
+/// Prints a measured figure when ADHROLL_SPHERE_REPORT is set (the numbers docs/model.md §12-§13 quote); the tests
+/// assert on them either way.
+void report(const std::string& what, double value) {
+  if (std::getenv("ADHROLL_SPHERE_REPORT")) std::printf("sphere report: %s = %.6g\n", what.c_str(), value);
 }
 
 /// The exact model's stable branch f(u) = q and a(u)^2 at u >= c^l.
@@ -164,6 +173,8 @@ TEST_CASE("sphere: the bound curves reproduce the exact model's integrals", "[sp
   }
   CHECK(worst_exact <= 1e-12);
   CHECK(worst_table <= 1e-8);
+  report("curves: worst error of the exact model's (relative to 1e-12 plus its floor, x 1e-12)", worst_exact);
+  report("curves: worst error of the table's", worst_table);
 }
 
 TEST_CASE("sphere: the loss per cycle from the bound branch equals the model's", "[sphere]") {
@@ -373,6 +384,8 @@ TEST_CASE("sphere: states on the table are within 1e-8 of exact-model integrals"
   }
   CHECK(worst_table <= 1e-8);
   CHECK(worst_exact <= 1e-12);
+  report("states: worst normalised error on the table", worst_table);
+  report("states: worst normalised error on the exact model", worst_exact);
 }
 
 TEST_CASE("sphere: the geometry only scales the bound curves", "[sphere]") {
@@ -571,4 +584,338 @@ TEST_CASE("sphere: bad input is an Error naming the value and its range", "[sphe
   const SphereContactHistory bad = h;
   CHECK(message([&] { sp.step(h, 1e-3, 0.0); }).find("memory_over_R = -1") != std::string::npos);
   CHECK(h.memory_over_R == bad.memory_over_R);  // left unchanged
+}
+
+// --- ground truth: explicit tracking of discrete asperities ------------------------------------------------------
+
+namespace {
+
+/// Sums over the asperities at one step, R units: P/(E* R^2), M/(E* R^3) (all of them, and the hanging ones alone,
+/// d < c^r), S_r/R^2 and the number interacting.
+struct Sums {
+  double P = 0, M = 0, M_hang = 0, S = 0, N = 0;
+};
+
+/// Discrete asperities at random positions on a strip [x0, x1] x [-Y, Y] of the sphere (density eta per R^2):
+/// Poisson points, or one uniform point in each cell of a square grid of cell area 1/eta (stratified: the same
+/// expectations with a smaller variance), each with its own height (sigma > 0) and its own ContactHistory. The
+/// contact centre starts at x = 0 and moves by the rolled distance of each step; every asperity within `reach` of
+/// it is stepped (adhroll::step) to its penetration d = c + z - ((x - X)^2 + y^2)/2; one that falls behind the
+/// reach is stepped once more there (it jumps out) and dropped.
+class Tracker {
+ public:
+  Tracker(const TableAsperity& m, double k, double eta, double x0, double x1, double Y, std::uint64_t seed,
+          bool stratified, double sigma, double reach)
+      : m_(m), k_(k), reach_(reach), dw_(m.dw() * k * k * k) {
+    std::mt19937_64 rng(seed);
+    std::uniform_real_distribution<double> u01(0.0, 1.0);
+    std::normal_distribution<double> z(0.0, 1.0);
+    const auto add = [&](double x, double y) { a_.push_back(Asp{x, y, sigma > 0.0 ? sigma * z(rng) : 0.0, {}}); };
+    if (stratified) {
+      const double h = 1.0 / std::sqrt(eta);
+      for (double x = x0; x < x1; x += h)
+        for (double y = -Y; y < Y; y += h) add(x + h * u01(rng), y + h * u01(rng));
+    } else {
+      std::poisson_distribution<long> n(eta * (x1 - x0) * 2.0 * Y);
+      for (long i = n(rng); i > 0; --i) add(x0 + (x1 - x0) * u01(rng), -Y + 2.0 * Y * u01(rng));
+    }
+    std::sort(a_.begin(), a_.end(), [](const Asp& p, const Asp& q) { return p.x < q.x; });
+  }
+
+  Sums step(double c, double ds) {
+    X_ += ds;
+    while (hi_ < a_.size() && a_[hi_].x - X_ <= reach_) ++hi_;
+    while (lo_ < hi_ && a_[lo_].x - X_ < -reach_) visit(a_[lo_++], c, nullptr);
+    Sums s;
+    for (std::size_t i = lo_; i < hi_; ++i) visit(a_[i], c, &s);
+    s.P *= k_ * k_, s.M *= k_ * k_, s.M_hang *= k_ * k_, s.S *= pi * k_ * k_;
+    return s;
+  }
+  /// The energy lost so far, E* R^3: dw for every jump-out.
+  double lost() const noexcept { return jump_outs_ * dw_; }
+
+ private:
+  struct Asp {
+    double x, y, z;
+    ContactHistory h;
+  };
+  void visit(Asp& p, double c, Sums* s) {
+    const double xr = p.x - X_, d = c + p.z - 0.5 * (xr * xr + p.y * p.y);
+    const double before = p.h.detachments;
+    const AsperityState st = adhroll::step(m_, p.h, d / k_);
+    jump_outs_ += p.h.detachments - before;
+    if (!s || st.kind == ContactKind::none) return;
+    const double q = st.q_over_Estar_rho2;
+    s->P += q, s->M += q * xr, s->S += st.a_over_rho * st.a_over_rho, s->N += 1.0;
+    if (d < m_.c_r() * k_) s->M_hang += q * xr;
+  }
+  const TableAsperity& m_;
+  double k_, reach_, dw_, X_ = 0, jump_outs_ = 0;
+  std::vector<Asp> a_;
+  std::size_t lo_ = 0, hi_ = 0;
+};
+
+/// Mean and standard error over seeds.
+struct Stat {
+  double s = 0, s2 = 0;
+  int n = 0;
+  void add(double v) { s += v, s2 += v * v, ++n; }
+  double mean() const { return s / n; }
+  double se() const { return std::sqrt(std::max(s2 / n - mean() * mean(), 0.0) / (n - 1)); }
+};
+
+}  // namespace
+
+TEST_CASE("sphere: steady rolling agrees with explicit tracking within the sampling error", "[sphere][tracking]") {
+  // Poisson asperities (24 seeds) on a strip 40 contact radii long, rolled through at c/R = 1e-3 in steps of
+  // r_r/40 and averaged over the steps once the first contact diameter has passed. The seeds' spread gives the
+  // standard error (~1/sqrt(N) of the instantaneous spread, N = 712 interacting asperities, reduced by the
+  // averaging); the continuum must lie within 4 of them plus 2e-4 of its value, the bias of the step (a line
+  // whose deepest point reaches c^r between two steps is missed: (step/y_m)^2/16 = 4e-5 of the lines, twice).
+  // The moment is measured three ways: the asperities' sum of q x, the same over the hanging ones alone (the
+  // disc d >= c^r contributes zero on average by symmetry, so this estimates the same M with less noise), and
+  // the jump-outs per rolled distance times dw (the energy balance).
+  const TableAsperity& m = paper_table();
+  const RoughSphere sp(m, SphereGeometry{kRho, kEta});
+  const double c = 1e-3, cr = sp.c_r_over_R(), cl = sp.c_l_over_R();
+  const double rl = std::sqrt(2.0 * (c - cl)), rr = std::sqrt(2.0 * (c - cr)), dx = rr / 40, roll = 40 * rl;
+  const SphereState cont = sp.state(c);
+  Stat P, M, Mh, Me, N, S;
+  double inst_P2 = 0, snaps = 0;
+  for (int seed = 0; seed < 24; ++seed) {
+    Tracker t(m, kRho, kEta, 0.0, roll + 3 * rl, 1.01 * rl, 1000 + seed, false, 0.0, rl + dx);
+
+    double sP = 0, sM = 0, sMh = 0, sN = 0, sS = 0, n = 0, lost0 = 0;
+    const double start = 2 * rl + dx;  // the first asperities have passed the whole contact
+    for (double X = 0; X < roll; X += dx) {
+      if (X < start && X + dx >= start) lost0 = t.lost();
+      const Sums s = t.step(c, dx);
+      if (X + dx < start) continue;
+      sP += s.P, sM += s.M, sMh += s.M_hang, sN += s.N, sS += s.S, n += 1;
+      inst_P2 += (s.P - cont.load_over_EstarR2) * (s.P - cont.load_over_EstarR2), snaps += 1;
+    }
+    P.add(sP / n), M.add(sM / n), Mh.add(sMh / n), N.add(sN / n), S.add(sS / n);
+    Me.add((t.lost() - lost0) / (n * dx));
+  }
+  const auto agrees = [](const Stat& st, double ref) {
+    return std::fabs(st.mean() - ref) <= 4.0 * st.se() + 2e-4 * std::fabs(ref);
+  };
+  CHECK(agrees(P, cont.load_over_EstarR2));
+  CHECK(agrees(M, cont.moment_over_EstarR3));
+  CHECK(agrees(Mh, cont.moment_over_EstarR3));
+  CHECK(agrees(Me, cont.moment_over_EstarR3));
+  CHECK(agrees(N, cont.N));
+  CHECK(agrees(S, cont.real_area_over_R2));
+  report("steady rolling: tracked P / continuum - 1", P.mean() / cont.load_over_EstarR2 - 1.0);
+  report("steady rolling: its standard error (relative)", P.se() / cont.load_over_EstarR2);
+  report("steady rolling: tracked M (hanging) / continuum - 1", Mh.mean() / cont.moment_over_EstarR3 - 1.0);
+  report("steady rolling: its standard error (relative)", Mh.se() / cont.moment_over_EstarR3);
+  report("steady rolling: M from jump-outs / continuum - 1", Me.mean() / cont.moment_over_EstarR3 - 1.0);
+  report("steady rolling: its standard error (relative)", Me.se() / cont.moment_over_EstarR3);
+  // The instantaneous spread of a Poisson sum is sqrt(eta int q^2 dA) (the plane integral's Q2): the tracked
+  // spread within 10 % of it (the estimate from ~40000 correlated steps of 24 strips is good to a few %).
+  const PlaneSums plane = plane_integral(m, kRho, kEta, MotionKind::rolling, c, 0.0);
+  const double sd = std::sqrt(inst_P2 / snaps), sd_pred = std::sqrt(plane.Q2);
+  CHECK(std::fabs(sd / sd_pred - 1.0) <= 0.1);
+  // The continuum is within 1 % of one sphere's load (one standard deviation) once N (sd/P)^2/1e-4 asperities
+  // interact: sd/P falls like 1/sqrt(N).
+  const double n_1pc = cont.N * plane.Q2 / (1e-4 * cont.load_over_EstarR2 * cont.load_over_EstarR2);
+  const double n_1pc_moment = cont.N * plane.M2 / (1e-4 * cont.moment_over_EstarR3 * cont.moment_over_EstarR3);
+  report("instantaneous relative sd of P at N = 712", sd / cont.load_over_EstarR2);
+  report("interacting asperities for 1 % in P", n_1pc);
+  report("interacting asperities for 1 % in the instantaneous moment", n_1pc_moment);
+  CHECK(n_1pc > 1e4);  // 2.4e4 for this scene: far more than the 712 that interact
+  CHECK(n_1pc < 1e5);
+}
+
+TEST_CASE("sphere: Gaussian heights agree with tracked asperities of random heights", "[sphere][tracking][gaussian]") {
+  // Each asperity has its own height z ~ N(0, sigma^2) (sigma = 0.2 |c^r|) and jumps in iff its own penetration
+  // reaches c^r: the tracked means against the expectations over heights, within 4 standard errors plus the
+  // step's bias (as above). At c/R = -1e-4 = c^r only the raised asperities interact.
+  const TableAsperity& m = paper_table();
+  const RoughSphere sp(m, SphereGeometry{kRho, kEta});
+  const double sig = 2e-5, cl = sp.c_l_over_R();
+  for (double c : {-1e-4, 1e-3}) {
+    const SphereState cont = sp.state(c, Motion{}, SphereHeights{sig});
+    const double rl = std::sqrt(2.0 * (c + 8 * sig - cl)), dx = rl / 40, roll = 30 * rl;
+    Stat P, Mh, N;
+    for (int seed = 0; seed < 16; ++seed) {
+      Tracker t(m, kRho, kEta, 0.0, roll + 3 * rl, 1.01 * rl, 5000 + seed, false, sig, rl + dx);
+      double sP = 0, sM = 0, sN = 0, n = 0;
+      for (double X = 0; X < roll; X += dx) {
+        const Sums s = t.step(c, dx);
+        if (X < 2 * rl) continue;
+        sP += s.P, sM += s.M_hang, sN += s.N, n += 1;
+      }
+      P.add(sP / n), Mh.add(sM / n), N.add(sN / n);
+    }
+    CHECK(std::fabs(P.mean() - cont.load_over_EstarR2) <= 4.0 * P.se() + 2e-4 * std::fabs(cont.load_over_EstarR2));
+    CHECK(std::fabs(Mh.mean() - cont.moment_over_EstarR3) <= 4.0 * Mh.se() + 2e-4 * cont.moment_over_EstarR3);
+    CHECK(std::fabs(N.mean() - cont.N) <= 4.0 * N.se() + 2e-4 * cont.N);
+  }
+}
+
+namespace {
+
+/// One step of a path: the penetration after it and the distance rolled during it.
+struct PathStep {
+  double c, ds;
+};
+
+void press(std::vector<PathStep>& p, double from, double to, int n) {
+  for (int i = 1; i <= n; ++i) p.push_back({from + (to - from) * i / n, 0.0});
+}
+
+}  // namespace
+
+TEST_CASE("sphere: normal press-and-pull cycles agree with explicit tracking", "[sphere][tracking]") {
+  // Poisson asperities (64 seeds) on a square around the contact, no rolling. The path: pressed from far away to
+  // 1e-3 R and pulled off (one loop), pressed to 5e-4 R, pulled back to 2e-4 R (still attached), pressed to
+  // 6e-4 R and pulled off. The continuum's approach and withdrawal(c_max) motions cover the first press and
+  // pull, the second press and the partial pull; the reduced state covers the whole path and is exact for
+  // normal motion (its memory disc is the attached disc). Each tracked mean within 4 standard errors of them.
+  const TableAsperity& m = paper_table();
+  const RoughSphere sp(m, SphereGeometry{kRho, kEta});
+  const double far = -2.5e-4;
+  std::vector<PathStep> path;
+  std::vector<Motion> motion;  // the continuum motion of each step, if one applies
+  const auto leg = [&](double from, double to, int n, std::optional<Motion> mo) {
+    press(path, from, to, n);
+    for (int i = 0; i < n; ++i) motion.push_back(mo ? *mo : Motion{MotionKind::rolling, -1.0});
+  };
+  leg(far, 1e-3, 60, Motion::approach());
+  leg(1e-3, far, 60, Motion::withdrawal(1e-3));
+  leg(far, 5e-4, 40, Motion::approach());
+  leg(5e-4, 2e-4, 20, Motion::withdrawal(5e-4));
+  leg(2e-4, 6e-4, 20, std::nullopt);
+  leg(6e-4, far, 40, std::nullopt);
+  const double reach = std::sqrt(2.0 * (1e-3 - sp.c_l_over_R())) * 1.01;
+  std::vector<Stat> P(path.size());
+  std::vector<double> lost(path.size());
+  for (int seed = 0; seed < 64; ++seed) {
+    Tracker t(m, kRho, kEta, -reach, reach, reach, 9000 + seed, false, 0.0, 2 * reach);
+    for (std::size_t j = 0; j < path.size(); ++j) {
+      P[j].add(t.step(path[j].c, 0.0).P);
+      lost[j] += t.lost() / 64;
+    }
+  }
+  SphereContactHistory h;
+  double lost_reduced = 0, worst = 0;
+  for (std::size_t j = 0; j < path.size(); ++j) {
+    const SphereContactStep r = sp.step(h, path[j].c, 0.0);
+    lost_reduced += r.dissipated_over_EstarR3;
+    CHECK(std::fabs(P[j].mean() - r.load_over_EstarR2) <= 4.0 * P[j].se() + 1e-12);
+    CHECK(r.moment_over_EstarR3 == 0.0);
+    if (motion[j].c_max_over_R && *motion[j].c_max_over_R < 0.0) continue;  // no continuum motion here
+    const double cont = sp.state(path[j].c, motion[j]).load_over_EstarR2;
+    CHECK(std::fabs(P[j].mean() - cont) <= 4.0 * P[j].se() + 1e-12);
+    // The reduced state is the continuum itself on normal paths (the same integrals of the bound curves).
+    CHECK(std::fabs(r.load_over_EstarR2 - cont) <= 1e-12 * (std::fabs(cont) + 1e-6));
+    if (P[j].se() > 0.0) worst = std::max(worst, std::fabs(P[j].mean() - cont) / P[j].se());
+  }
+  report("normal cycles: worst |tracked - continuum| in standard errors", worst);
+  // Energy: two full loops' jump-outs; the reduced state counts the rings it loses, the tracking its jump-outs.
+  CHECK(std::fabs(lost_reduced - lost.back()) <= 0.01 * lost.back());
+}
+
+TEST_CASE("sphere: the reduced contact state is exact in steady rolling", "[sphere][contact]") {
+  // After a press and a roll longer than the band's reach, the reduced state is the steady crescent: its load and
+  // moment are state(c) of the rolling motion (the same integrals), and the energy it loses per rolled distance
+  // is that moment (docs/model.md §12): 1e-12 relative.
+  const RoughSphere sp(paper_table(), SphereGeometry{kRho, kEta});
+  const double c = 1e-3, ds = 1e-4;
+  SphereContactHistory h;
+  for (int i = 1; i <= 50; ++i) sp.step(h, -2e-4 + (c + 2e-4) * i / 50, 0.0);
+  SphereContactStep r;
+  for (int i = 0; i < 1500; ++i) r = sp.step(h, c, ds);
+  const SphereState st = sp.state(c);
+  CHECK(std::fabs(r.load_over_EstarR2 - st.load_over_EstarR2) <= 1e-12 * st.load_over_EstarR2);
+  CHECK(std::fabs(r.moment_over_EstarR3 - st.moment_over_EstarR3) <= 1e-12 * st.moment_over_EstarR3);
+  CHECK(std::fabs(r.dissipated_over_EstarR3 / ds - st.moment_over_EstarR3) <= 1e-12 * st.moment_over_EstarR3);
+  const SphereContactStep again = sp.contact_load(h);
+  CHECK(again.load_over_EstarR2 == r.load_over_EstarR2);
+  // Pulled off without rolling, the memory disc holds: withdrawal after pressing to c.
+  r = sp.step(h, 2e-4, 0.0);
+  const double wd = sp.state(2e-4, Motion::withdrawal(c)).load_over_EstarR2;
+  CHECK(r.load_over_EstarR2 <= wd);    // the band behind adds its hanging (tensile) asperities to the disc
+  CHECK(r.moment_over_EstarR3 > 0.0);  // and its moment stays
+}
+
+TEST_CASE("sphere: the reduced contact state reproduces tracking on combined paths", "[sphere][tracking][contact]") {
+  // Stratified asperities (128 seeds, ETA = 1e5) pressed to c_m = 1e-3 R, rolled 2 contact radii, then pulled off
+  // while rolling at dc/ds = kappa r_r (r_r the disc's radius at c_m): gently (0.1), as steeply as the disc's own
+  // slope (1), steeply (5); pressed, rolled, stopped and pulled off at rest; and pressed, pulled back to 2e-4 R,
+  // rolled and pulled off while rolling. Steps of r_r/100. The reduced state must stay within its bound at every
+  // step: the load within 0.2 % of the path's largest |P|, the moment within 3 % of the steady moment at c_m, the
+  // energy lost over the path within 1 %, each plus 4.5 standard errors of the tracked mean.
+  const TableAsperity& m = paper_table();
+  const RoughSphere sp(m, SphereGeometry{kRho, kEta});
+  const double cm = 1e-3, far = -2.5e-4, cr = sp.c_r_over_R(), cl = sp.c_l_over_R();
+  const double rl = std::sqrt(2.0 * (cm - cl)), rr = std::sqrt(2.0 * (cm - cr)), dx = rr / 100;
+  const double M_steady = sp.state(cm).moment_over_EstarR3;
+  struct Path {
+    const char* name;
+    std::vector<PathStep> steps;
+  };
+  std::vector<Path> paths;
+  const auto build = [&](const char* name, double c_roll, double kappa, bool stop) {
+    Path p{name, {}};
+    press(p.steps, far, cm, 100);
+    if (c_roll < cm) press(p.steps, cm, c_roll, 100);
+    for (double s = 0; s < 2 * rl; s += dx) p.steps.push_back({c_roll, dx});
+    for (double c = c_roll; c > far;) {
+      c = std::max(c - (stop ? rr * rr / 80 : kappa * rr * dx), far);
+      p.steps.push_back({c, stop ? 0.0 : dx});
+    }
+    paths.push_back(std::move(p));
+  };
+  build("press, roll, pull off rolling gently (dc/ds = 0.1 r_r)", cm, 0.1, false);
+  build("press, roll, pull off rolling at dc/ds = r_r", cm, 1.0, false);
+  build("press, roll, pull off rolling steeply (dc/ds = 5 r_r)", cm, 5.0, false);
+  build("press, roll, stop, pull off at rest", cm, 0.0, true);
+  build("press, pull back to 2e-4 R, roll, pull off rolling at dc/ds = r_r", 2e-4, 1.0, false);
+  // More seeds for the figures docs/model.md §13 quotes: ADHROLL_SPHERE_SEEDS (the bound's test uses 128).
+  const char* more = std::getenv("ADHROLL_SPHERE_SEEDS");
+  const int seeds = more ? std::max(std::atoi(more), 2) : 128;
+  double worst_P = 0, worst_M = 0, worst_E = 0;
+  for (const Path& p : paths) {
+    double length = 0;
+    for (const PathStep& s : p.steps) length += s.ds;
+    const std::size_t n = p.steps.size();
+    std::vector<Stat> P(n), M(n);
+    Stat E;
+    for (int seed = 0; seed < seeds; ++seed) {
+      Tracker t(m, kRho, kEta, -rl - dx, length + rl + dx, 1.01 * rl, 20000 + seed, true, 0.0, rl + 2 * dx);
+      for (std::size_t j = 0; j < n; ++j) {
+        const Sums s = t.step(p.steps[j].c, p.steps[j].ds);
+        P[j].add(s.P), M[j].add(s.M_hang);
+      }
+      E.add(t.lost());
+    }
+    double P_max = 0;
+    for (const Stat& s : P) P_max = std::max(P_max, std::fabs(s.mean()));
+    SphereContactHistory h;
+    double lost = 0, path_M = 0, path_M_se = 0;
+    std::size_t at = 0;
+    for (std::size_t j = 0; j < n; ++j) {
+      const SphereContactStep r = sp.step(h, p.steps[j].c, p.steps[j].ds);
+      lost += r.dissipated_over_EstarR3;
+      const double dP = std::fabs(r.load_over_EstarR2 - P[j].mean()),
+                   dM = std::fabs(r.moment_over_EstarR3 - M[j].mean());
+      CHECK(dP <= 2e-3 * P_max + 4.5 * P[j].se());
+      CHECK(dM <= 0.03 * M_steady + 4.5 * M[j].se());
+      worst_P = std::max(worst_P, dP / P_max), worst_M = std::max(worst_M, dM / M_steady);
+      if (dM > path_M) path_M = dM, path_M_se = M[j].se(), at = j;
+    }
+    report(std::string(p.name) + ": worst |dM| / steady M", path_M / M_steady);
+    report(std::string(p.name) + ": its standard error / steady M", path_M_se / M_steady);
+    report(std::string(p.name) + ": at step", static_cast<double>(at));
+    report(std::string(p.name) + ": of", static_cast<double>(n));
+    CHECK(std::fabs(lost - E.mean()) <= 0.01 * E.mean() + 4.5 * E.se());
+    worst_E = std::max(worst_E, std::fabs(lost / E.mean() - 1.0));
+    report(std::string(p.name) + ": energy reduced/tracked - 1", lost / E.mean() - 1.0);
+  }
+  report("combined paths: worst |dP| / max |P|", worst_P);
+  report("combined paths: worst |dM| / steady M", worst_M);
+  report("combined paths: worst energy error", worst_E);
 }
