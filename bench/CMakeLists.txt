@@ -9,7 +9,7 @@ string(TOUPPER "${CMAKE_BUILD_TYPE}" _adhroll_bt)
 string(STRIP "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${_adhroll_bt}} [${CMAKE_BUILD_TYPE}]" _adhroll_flags)
 configure_file(build_info.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/build_info.hpp @ONLY)
 
-add_executable(adhroll-bench bench.cpp bench_cylinder.cpp)
+add_executable(adhroll-bench bench.cpp bench_cylinder.cpp bench_sphere.cpp)
 set_target_properties(adhroll-bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 target_link_libraries(adhroll-bench PRIVATE adhroll::adhroll adhroll_internal benchmark::benchmark adhroll_warnings)
 target_include_directories(adhroll-bench PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
