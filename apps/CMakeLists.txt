@@ -18,3 +18,10 @@ install(TARGETS adhroll_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 add_executable(adhroll-figures figures/main.cpp)
 set_target_properties(adhroll-figures PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 target_link_libraries(adhroll-figures PRIVATE adhroll_paper adhroll_tools_common CLI11::CLI11 adhroll_warnings)
+
+# `adhroll-sphere-figures`: the rough sphere's figures' data (docs/figures/sphere_*.csv); sphere_figures/plot.py
+# draws them. It reuses the tests' explicit tracking (tests/sphere_tracking.hpp).
+add_executable(adhroll-sphere-figures sphere_figures/main.cpp)
+set_target_properties(adhroll-sphere-figures PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+target_include_directories(adhroll-sphere-figures PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_link_libraries(adhroll-sphere-figures PRIVATE adhroll CLI11::CLI11 Boost::headers adhroll_warnings)
