@@ -18,6 +18,7 @@ install(TARGETS adhroll_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 add_executable(adhroll-figures figures/main.cpp)
 set_target_properties(adhroll-figures PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 target_link_libraries(adhroll-figures PRIVATE adhroll_paper adhroll_tools_common CLI11::CLI11 adhroll_warnings)
+install(TARGETS adhroll-figures RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 # `adhroll-sphere-figures`: the rough sphere's figures' data (docs/figures/sphere_*.csv); sphere_figures/plot.py
 # draws them. It reuses the tests' explicit tracking (tests/sphere_tracking.hpp).
