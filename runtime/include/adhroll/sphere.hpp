@@ -142,9 +142,10 @@ class RoughSphere {
  public:
   /// Binds a model (the table's or the exact one, adhroll/model.hpp): samples its stable branch once.
   RoughSphere(const AsperityModel& model, const SphereGeometry& geometry);
-  /// Binds the table model (a few hundred microseconds: the model is sampled on about 3000 nodes).
+  /// Binds the table model: about 3 ms (the branch is sampled on 900-1900 nodes, the crescent integrated at
+  /// about 450).
   RoughSphere(const TableAsperity& model, const SphereGeometry& geometry);
-  /// Binds the exact model (a few milliseconds: the same nodes, each a root solve).
+  /// Binds the exact model: a few ms more (each node is a root solve).
   RoughSphere(const ExactAsperity& model, const SphereGeometry& geometry);
   /// The same bound curves with another geometry (validated; nothing is recomputed).
   RoughSphere with_geometry(const SphereGeometry& geometry) const;
@@ -165,8 +166,8 @@ class RoughSphere {
 
   /// Every c with P(c) = target in the motion, ascending (at most two: see the top), with no gaps. A target of 0
   /// is also met by every c at or below the threshold where nothing interacts (zero_without_contact). Roots are
-  /// converged to about 4e-15 relative in c. Throws adhroll::Error if the target is not finite or the motion
-  /// is not valid.
+  /// converged to about 4e-15 relative in c; asperity_evaluations counts the loads evaluated. Throws
+  /// adhroll::Error if the target is not finite or the motion is not valid.
   LoadSolutions solve_load(double load_over_EstarR2, const Motion& motion = Motion::rolling()) const;
   /// The same for the load over Gaussian heights (smooth and, like the single-level one, falling then rising).
   LoadSolutions solve_load(double load_over_EstarR2, const Motion& motion, const SphereHeights& heights) const;
