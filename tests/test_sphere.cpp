@@ -199,8 +199,9 @@ TEST_CASE("sphere: the loss per cycle from the bound branch equals the model's",
 
 namespace {
 
-/// P, M, S_r and N of the contract's rule, integrated over the contact plane line by line (y outer, x inner) with
-/// the table model's own q and a: the attached x-interval of each line y, as the contract states it, in R units.
+/// P, M, S_r and N of the model's rule (docs/model.md §12), integrated over the contact plane line by line (y outer, x
+/// inner) with the table model's own q and a: the attached x-interval of each line y, as the rule states it, in R
+/// units.
 struct PlaneSums {
   double P = 0, M = 0, S = 0, N = 0;
   double Q2 = 0, M2 = 0;  // int q^2 and int (q x)^2: Poisson positions sample P and M with these variances
@@ -309,11 +310,11 @@ PlaneSums plane_integral(const TableAsperity& m, double k, double eta, MotionKin
 }  // namespace
 
 TEST_CASE("sphere: the 1-D reductions equal the integrals over the contact plane", "[sphere][reduction]") {
-  // The contract's rule integrated line by line over (x, y), against the library's reduction to integrals over
-  // the penetration (r dr = R du, the crescent's arc 2 arcsin(y_m/r)); both on the table model, so only the
-  // reduction and the quadratures differ: 1e-8 of the plane integral's |P| scale (its nested Gauss-Kronrod is
-  // good to ~1e-10). M from the forces (the plane's int q x) against the state's energy balance
-  // 2 eta R y_m dw: 1e-7 relative (the table's q integrates to dw within 1e-9, the plane's quadrature ~1e-10).
+  // The model's rule (docs/model.md §12) integrated line by line over (x, y), against the library's reduction to
+  // integrals over the penetration (r dr = R du, the crescent's arc 2 arcsin(y_m/r)); both on the table model, so only
+  // the reduction and the quadratures differ: 1e-8 of the plane integral's |P| scale (its nested Gauss-Kronrod is good
+  // to ~1e-10). M from the forces (the plane's int q x) against the state's energy balance 2 eta R y_m dw: 1e-7
+  // relative (the table's q integrates to dw within 1e-9, the plane's quadrature ~1e-10).
   const TableAsperity& m = paper_table();
   const RoughSphere sp(m, SphereGeometry{kRho, kEta});
   const double cr = sp.c_r_over_R();
@@ -338,7 +339,7 @@ TEST_CASE("sphere: the 1-D reductions equal the integrals over the contact plane
       CHECK(ref.M > 0.0);
       CHECK(std::fabs(st.moment_over_EstarR3 - ref.M) <= 1e-7 * ref.M);
     } else {
-      CHECK(st.moment_over_EstarR3 == 0.0);  // M = 0 without rolling (the contract)
+      CHECK(st.moment_over_EstarR3 == 0.0);  // M = 0 without rolling (docs/model.md §12)
     }
   }
 }
