@@ -25,6 +25,8 @@ add_library(adhroll
   src/cylinder_engine.cpp
   src/cylinder.cpp
   src/evaluation.cpp
+  src/sphere.cpp
+  src/sphere_contact.cpp
   src/contact.cpp
   src/model.cpp
   src/si.cpp
