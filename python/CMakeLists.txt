@@ -12,13 +12,16 @@ set(ADHROLL_PYTHON_INSTALL_DIR "lib/python${Python3_VERSION_MAJOR}.${Python3_VER
     CACHE STRING "Where `cmake --install` puts the Python package, relative to the prefix")
 
 set(adhroll_py_dir ${PROJECT_BINARY_DIR}/python/adhroll)
-pybind11_add_module(adhroll_python MODULE src/module.cpp src/common.cpp src/asperity.cpp src/contact.cpp
-                    src/cylinder.cpp src/si.cpp)
+pybind11_add_module(adhroll_python MODULE src/module.cpp src/common.cpp src/calls.cpp src/asperity.cpp
+                    src/contact.cpp src/cylinder.cpp src/si.cpp)
 set_target_properties(adhroll_python PROPERTIES OUTPUT_NAME _core LIBRARY_OUTPUT_DIRECTORY ${adhroll_py_dir})
 target_link_libraries(adhroll_python PRIVATE adhroll::adhroll adhroll_warnings)
 
-# The pure-Python files of the package, copied beside the extension (re-copied when they change).
-set(adhroll_py_files __init__.py si.py)
+# The package's own files (its Python modules, type stubs and py.typed), copied beside the extension
+# (re-copied when they change; a file added to python/adhroll/ is picked up at the next configure).
+file(GLOB adhroll_py_files RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}/adhroll CONFIGURE_DEPENDS
+     ${CMAKE_CURRENT_SOURCE_DIR}/adhroll/*.py ${CMAKE_CURRENT_SOURCE_DIR}/adhroll/*.pyi
+     ${CMAKE_CURRENT_SOURCE_DIR}/adhroll/py.typed)
 foreach(f ${adhroll_py_files})
   configure_file(adhroll/${f} ${adhroll_py_dir}/${f} COPYONLY)
 endforeach()

@@ -18,6 +18,11 @@ from ._core import (
 )
 from . import si
 
+# The classes print and pickle under the name users import them by (adhroll.Table, not adhroll._core.Table).
+for _cls in (ArgumentTypeError, Asperity, Contact, Cylinder, DomainError, ExactAsperity, Table, TableError):
+    _cls.__module__ = __name__
+del _cls
+
 __all__ = [
     "__version__",
     "ArgumentTypeError",

@@ -16,16 +16,18 @@ py::object asperity_eval(const PyAsperity& self, py::handle c, const std::string
 }
 
 PyTable open_table(py::object path) {
-  if (path.is_none()) return PyTable{AsperityTable::embedded()};
+  if (path.is_none()) return PyTable{AsperityTable::embedded(), ""};
   py::object p = path;  // str, or an os.PathLike (pathlib.Path) of str
   if (!py::isinstance<py::str>(p) && py::hasattr(p, "__fspath__")) p = p.attr("__fspath__")();
   if (!py::isinstance<py::str>(p)) wrong_type("path = " + short_repr(path) + " is not a str or an os.PathLike of str");
-  return PyTable{AsperityTable::open(p.cast<std::string>())};
+  const std::string file = p.cast<std::string>();
+  return PyTable{AsperityTable::open(file), file};
 }
 
-PyAsperity bind(const PyTable& t, double g, double p, const std::string& fallback) {
+PyAsperity bind_asperity(const PyTable& t, double g, double p, const std::string& fallback) {
+  const ModelSource source = parse_fallback(fallback);
   try {
-    return PyAsperity{AsperityModel::bind(parse_fallback(fallback), t.table, g, p)};
+    return PyAsperity(AsperityModel::bind(source, t.table, g, p), t, source);
   } catch (const Error& e) {
     throw with_hint(e, "pass fallback='exact' to use the exact model");
   }
@@ -41,44 +43,105 @@ py::dict domain(const PyTable& t) {
   return r;
 }
 
-std::string repr(const PyAsperity& a) {
-  return std::string(a.model.exact_model() ? "adhroll.ExactAsperity" : "adhroll.Asperity") +
-         "(gamma_bar=" + py::repr(py::float_(a.model.material().gamma_bar())).cast<std::string>() +
-         ", p0_bar=" + py::repr(py::float_(a.model.material().p0_bar())).cast<std::string>() + ")";
+/// (c, q, b) on the contact branch at contact radii a/rho: the exact model's curve (a table model's own).
+py::tuple at_contact_radius(const PyAsperity& self, py::handle a) {
+  const Points p = broadcast({{a, "a"}});
+  const ExactAsperity* bound = self.model.exact_model();
+  const ExactAsperity own = bound ? *bound : ExactAsperity(self.model.material());
+  const std::vector<AsperityState> s =
+      compute_points<AsperityState>(p, [&](const Points& x, std::size_t i) { return own.at_contact_radius(x.at(0, i)); });
+  return py::make_tuple(as_array(p, s, [](const AsperityState& v) { return v.c_over_rho; }),
+                        as_array(p, s, [](const AsperityState& v) { return v.q_over_Estar_rho2; }),
+                        as_array(p, s, [](const AsperityState& v) { return v.b_over_rho; }));
+}
+
+void register_table(py::module_& m) {
+  py::class_<PyTable>(m, "Table",
+                      "An immutable, validated asperity table: the embedded default (Table()), or an HDF5 table "
+                      "file (Table(path), a str or os.PathLike). It pickles as its path (the embedded one as itself).")
+      .def(py::init(&open_table), py::arg("path") = py::none(),
+           "path: an HDF5 table file (tables/README.md); None (the default) for the table built into adhroll.")
+      .def("asperity", &bind_asperity, py::arg("gamma_bar"), py::arg("p0_bar"), py::arg("fallback") = "none",
+           "Binds one material: gamma_bar = gamma/(p0 rho) (the adhesive range over the asperity radius), "
+           "p0_bar = p0/E* (the adhesive stress over the contact modulus), both > 0. Outside the table's domain "
+           "raises DomainError, unless fallback='exact' (the exact model serves it).")
+      .def_property_readonly("domain", &domain,
+                             "{'gamma_bar': (lo, hi), 'p0_bar': (lo, hi), 'lambda': (lo, hi), 'c_max': c/rho}")
+      .def_property_readonly(
+          "source", [](const PyTable& t) { return t.table.info().source; },
+          "The file it was read from, or 'embedded:default'.")
+      .def("__repr__", [](const PyTable& t) { return repr_of(t); })
+      .def(py::pickle([](const PyTable& t) { return py::make_tuple(t.path.empty() ? py::object(py::none()) : py::str(t.path)); },
+                      [](const py::tuple& s) { return open_table(s[0]); }));
+}
+
+void register_models(py::module_& m) {
+  using Self = const PyAsperity&;
+  py::class_<PyAsperity>(m, "Asperity",
+                         "One material bound to a table, in rho units: c/rho, q/(E* rho^2), a/rho, dw/(E* rho^3). "
+                         "Made by Table.asperity(); immutable, picklable.")
+      .def_property_readonly("lam", [](Self a) { return a.model.lambda(); }, "Maugis' parameter lambda.")
+      .def_property_readonly("c_r", [](Self a) { return a.model.c_r(); }, "Jump-in penetration c^r/rho (= -gamma_bar).")
+      .def_property_readonly("c_l", [](Self a) { return a.model.c_l(); }, "Jump-out penetration c^l/rho.")
+      .def_property_readonly("dw", [](Self a) { return a.model.dw(); }, "Loss per approach-withdrawal cycle, dw/(E* rho^3).")
+      .def_property_readonly("pull_off", [](Self a) { return a.model.pull_off(); },
+                             "The most tensile force on the curve, min q/(E* rho^2) (< 0).")
+      .def_property_readonly("gamma_bar", [](Self a) { return a.model.material().gamma_bar(); }, "gamma/(p0 rho).")
+      .def_property_readonly("p0_bar", [](Self a) { return a.model.material().p0_bar(); }, "p0/E*.")
+      .def_property_readonly(
+          "exact", [](Self a) { return a.model.evaluates_exactly(); },
+          "True when states are root solves (the exact model or the table's exact fallback).")
+      .def(
+          "q", [](Self a, py::handle c, const std::string& b) { return asperity_eval(a, c, b, true); }, py::arg("c"),
+          py::arg("branch") = "approach",
+          "Force q/(E* rho^2) (> 0 compressive) at penetration c/rho (a number or an array, <= 10) on the branch "
+          "'approach' (nothing below c^r) or 'withdrawal' (attached down to c^l).")
+      .def(
+          "a", [](Self a, py::handle c, const std::string& b) { return asperity_eval(a, c, b, false); }, py::arg("c"),
+          py::arg("branch") = "approach", "Contact radius a/rho at penetration c/rho (a number or an array) on one branch.")
+      .def("at_contact_radius", &at_contact_radius, py::arg("a"),
+           "The contact-branch state with contact radius a/rho (a number or an array, >= 0), stable or not "
+           "(Maugis' curve by its contact radius, from the exact model): the tuple (c/rho, q/(E* rho^2), b/rho), "
+           "b the outer radius of the adhesive zone. Below the fold's radius (the jump-out) the state is unstable "
+           "under displacement control, below the pull-off's under load control.")
+      .def("__repr__", [](Self a) { return repr_of(a); })
+      .def(py::pickle(
+          [](Self a) {
+            return py::make_tuple(py::cast(*a.table), a.model.material().gamma_bar(), a.model.material().p0_bar(),
+                                  a.source == ModelSource::table ? "none" : "exact");
+          },
+          [](const py::tuple& s) {
+            return bind_asperity(s[0].cast<const PyTable&>(), s[1].cast<double>(), s[2].cast<double>(), s[3].cast<std::string>());
+          }));
+
+  py::class_<PyExactAsperity, PyAsperity>(m, "ExactAsperity",
+                                          "The exact Maugis-Dugdale model for one material (rho units): every state "
+                                          "a root solve. Immutable, picklable.")
+      .def(py::init<double, double>(), py::arg("gamma_bar"), py::arg("p0_bar"),
+           "gamma_bar = gamma/(p0 rho) and p0_bar = p0/E*, both finite and > 0.")
+      .def(py::pickle(
+          [](const PyExactAsperity& a) {
+            return py::make_tuple(a.model.material().gamma_bar(), a.model.material().p0_bar());
+          },
+          [](const py::tuple& s) { return PyExactAsperity(s[0].cast<double>(), s[1].cast<double>()); }));
 }
 
 }  // namespace
 
+std::string repr_of(const PyTable& t) {
+  return t.path.empty() ? "adhroll.Table()" : "adhroll.Table(" + py::repr(py::str(t.path)).cast<std::string>() + ")";
+}
+
+std::string repr_of(const PyAsperity& a) {
+  const std::string args = "gamma_bar=" + float_repr(a.model.material().gamma_bar()) +
+                           ", p0_bar=" + float_repr(a.model.material().p0_bar());
+  if (!a.table) return "adhroll.ExactAsperity(" + args + ")";
+  return repr_of(*a.table) + ".asperity(" + args + (a.source == ModelSource::table ? "" : ", fallback='exact'") + ")";
+}
+
 void register_asperity(py::module_& m) {
-  py::class_<PyTable>(m, "Table", "An immutable, validated asperity table: the embedded default, or a file.")
-      .def(py::init(&open_table), py::arg("path") = py::none(),
-           "Table() is the embedded default table; Table(path) opens a file.")
-      .def("asperity", &bind, py::arg("gamma_bar"), py::arg("p0_bar"), py::arg("fallback") = "none",
-           "Binds gamma/(p0 rho), p0/E*; outside the domain raises DomainError unless fallback='exact'.")
-      .def_property_readonly("domain", &domain)
-      .def_property_readonly("source", [](const PyTable& t) { return t.table.info().source; });
-
-  py::class_<PyAsperity>(m, "Asperity", "One material bound to a table (rho units). Made by Table.asperity().")
-      .def_property_readonly("lam", [](const PyAsperity& a) { return a.model.lambda(); })
-      .def_property_readonly("c_r", [](const PyAsperity& a) { return a.model.c_r(); })
-      .def_property_readonly("c_l", [](const PyAsperity& a) { return a.model.c_l(); })
-      .def_property_readonly("dw", [](const PyAsperity& a) { return a.model.dw(); })
-      .def_property_readonly("pull_off", [](const PyAsperity& a) { return a.model.pull_off(); })
-      .def_property_readonly("gamma_bar", [](const PyAsperity& a) { return a.model.material().gamma_bar(); })
-      .def_property_readonly("p0_bar", [](const PyAsperity& a) { return a.model.material().p0_bar(); })
-      .def_property_readonly(
-          "exact", [](const PyAsperity& a) { return a.model.evaluates_exactly(); },
-          "True when states are root solves (the exact model or the table's exact fallback)")
-      .def(
-          "q", [](const PyAsperity& a, py::handle c, const std::string& b) { return asperity_eval(a, c, b, true); },
-          py::arg("c"), py::arg("branch") = "approach", "Force q/(E* rho^2) at c/rho on one branch.")
-      .def(
-          "a", [](const PyAsperity& a, py::handle c, const std::string& b) { return asperity_eval(a, c, b, false); },
-          py::arg("c"), py::arg("branch") = "approach", "Contact radius a/rho at c/rho on one branch.")
-      .def("__repr__", &repr);
-
-  py::class_<PyExactAsperity, PyAsperity>(m, "ExactAsperity", "The exact model for one material (rho units).")
-      .def(py::init<double, double>(), py::arg("gamma_bar"), py::arg("p0_bar"));
+  register_table(m);
+  register_models(m);
 }
 
 }  // namespace adhroll::python

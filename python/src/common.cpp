@@ -40,6 +40,25 @@ PyObject* new_exception(py::module_& m, const char* name, PyObject* base, const 
 
 bool is_real_or_integer_kind(char kind) { return kind == 'f' || kind == 'i' || kind == 'u'; }
 
+/// "3, 4" for a shape (3, 4).
+std::string shape_text(const std::vector<py::ssize_t>& shape) {
+  std::string s;
+  for (std::size_t d = 0; d < shape.size(); ++d) s += (d ? ", " : "") + std::to_string(shape[d]);
+  return s;
+}
+
+/// "3" for a 1-d array, "1, 2" for a 2-d one: the element at flat C-order index i.
+std::string flat_index(const std::vector<py::ssize_t>& shape, py::ssize_t i) {
+  std::vector<py::ssize_t> idx(shape.size());
+  for (std::size_t d = shape.size(); d-- > 0;) {
+    idx[d] = i % shape[d];
+    i /= shape[d];
+  }
+  std::string s;
+  for (std::size_t d = 0; d < idx.size(); ++d) s += (d ? ", " : "") + std::to_string(idx[d]);
+  return s;
+}
+
 }  // namespace
 
 void register_errors(py::module_& m) {
@@ -61,6 +80,8 @@ std::string short_repr(py::handle h) {
   std::string r = py::repr(h).cast<std::string>();
   return r.size() > 80 ? r.substr(0, 77) + "..." : r;
 }
+
+std::string float_repr(double v) { return py::repr(py::float_(v)).cast<std::string>(); }
 
 Branch parse_branch(const std::string& b) {
   if (b == "approach") return Branch::approach;
@@ -128,6 +149,7 @@ Input to_input(py::handle obj, const char* name) {
       PyErr_Clear();
       bad_value(std::string(name) + " = " + short_repr(obj) + " does not fit in a double");
     }
+    if (std::isnan(v)) bad_value(std::string(name) + " = nan is not a number");
     in.scalar = v;
     return in;
   }
@@ -145,12 +167,48 @@ Input to_input(py::handle obj, const char* name) {
                ": pass real or integer numbers (float64 is used)");
   if (numpy_scalar) {  // a NumPy scalar (numpy.float32(0.1), numpy.int64(2)): a number, like a float
     in.scalar = *Array::ensure(a).data();
+    if (std::isnan(*in.scalar)) bad_value(std::string(name) + " = nan is not a number");
     return in;
   }
   in.array = Array::ensure(a);
   if (!in.array) throw py::error_already_set();
   in.shape.assign(a.shape(), a.shape() + a.ndim());
+  const double* x = in.array.data();
+  for (py::ssize_t i = 0; i < in.array.size(); ++i)
+    if (std::isnan(x[i]))
+      bad_value(std::string(name) + "[" + flat_index(in.shape, i) + "] = nan is not a number");
   return in;
+}
+
+Points broadcast(const std::vector<std::pair<py::handle, const char*>>& args) {
+  Points p;
+  for (const auto& [obj, name] : args) {
+    p.inputs.push_back(to_input(obj, name));
+    p.scalar = p.scalar && p.inputs.back().scalar.has_value();
+  }
+  if (p.scalar) return p;
+  py::list arrays;
+  for (const Input& in : p.inputs) arrays.append(in.scalar ? py::object(py::float_(*in.scalar)) : py::object(in.array));
+  py::object common;
+  try {
+    common = py::module_::import("numpy").attr("broadcast_arrays")(*arrays);
+  } catch (const py::error_already_set&) {
+    std::string shapes;
+    for (std::size_t k = 0; k < args.size(); ++k)
+      shapes += (k ? ", " : "") + std::string(args[k].second) + " " +
+                (p.inputs[k].scalar ? std::string("a number") : "of shape (" + shape_text(p.inputs[k].shape) + ")");
+    bad_value("the arguments do not broadcast to one shape: " + shapes);
+  }
+  const py::list out = common;
+  for (std::size_t k = 0; k < p.inputs.size(); ++k) {
+    p.inputs[k].scalar.reset();
+    p.inputs[k].array = Array::ensure(out[k]);  // a broadcast view is copied once into a contiguous array
+    if (!p.inputs[k].array) throw py::error_already_set();
+  }
+  const py::array first = out[0];
+  p.shape.assign(first.shape(), first.shape() + first.ndim());
+  for (Input& in : p.inputs) in.shape = p.shape;
+  return p;
 }
 
 }  // namespace adhroll::python

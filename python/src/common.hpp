@@ -1,10 +1,12 @@
 // What every registration file of the Python module shares: the translation of adhroll::Error into
-// Python's exceptions, the parsing of the module's keywords into the core's values, and the conversion of
-// a number or array argument into doubles (and back). python/README.md documents the conventions.
+// Python's exceptions, the parsing of the module's keywords into the core's values, the conversion of a
+// number or array argument into doubles (and back), and the finishing pass over the module (named
+// signatures, argument errors in the module's own words). python/README.md documents the conventions.
 #pragma once
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 
+#include <algorithm>
 #include <cstddef>
 #include <optional>
 #include <string>
@@ -33,6 +35,21 @@ void register_errors(py::module_& m);
 [[noreturn]] void wrong_type(const std::string& what);
 /// repr(h), cut to 80 characters.
 std::string short_repr(py::handle h);
+/// repr(float(v)): the shortest text that reads back as v, as Python writes it.
+std::string float_repr(double v);
+
+// --- the finishing pass (module.cpp calls it last) -----------------------------------------------------
+
+/// For every function and method of `m` and its submodules (classes included): a text signature made from
+/// its py::arg names and defaults, so that inspect.signature and help() show them (and each class gets its
+/// __init__'s); and a check of every call before pybind11 sees it, which raises
+///   - TypeError naming an unknown keyword (with the closest valid one and the list of them), a missing
+///     argument, a repeated one or too many positional ones,
+///   - ValueError "NAME = nan is not a number" for a NaN float argument,
+///   - adhroll.ArgumentTypeError naming the argument and the type it needs, instead of pybind11's
+///     "incompatible function arguments".
+/// A function added later by any registration file gets all three without further code.
+void finish_module(py::module_& m);
 
 // --- keywords as the core's values ------------------------------------------------------------------
 
@@ -60,9 +77,11 @@ struct Input {
   Array array;
   std::vector<py::ssize_t> shape;
   std::size_t size() const { return scalar ? 1 : static_cast<std::size_t>(array.size()); }
+  double at(std::size_t i) const { return scalar ? *scalar : array.data()[i]; }
 };
 
-/// A number (Python's or NumPy's) or anything numpy.asarray turns into a real or integer array.
+/// A number (Python's or NumPy's) or anything numpy.asarray turns into a real or integer array. A NaN is
+/// refused as "NAME = nan is not a number" (an array's element as "NAME[i] = nan").
 Input to_input(py::handle obj, const char* name);
 
 /// f(c, n, out) on the input's values, the array case without the GIL; a float or an ndarray of the
@@ -94,6 +113,47 @@ py::object map_each(py::handle obj, const char* name, G&& g) {
     for (std::size_t i = 0; i < n; ++i) tmp[i] = g(c[i]);
     std::copy(tmp.begin(), tmp.end(), out);
   });
+}
+
+/// Several number-or-array arguments broadcast against each other (NumPy's rules): all numbers, or arrays of
+/// one common shape.
+struct Points {
+  std::vector<Input> inputs;      ///< each argument; arrays already broadcast to `shape`
+  std::vector<py::ssize_t> shape;  ///< the common shape (empty and `scalar` for numbers only)
+  bool scalar = true;
+  std::size_t size() const { return scalar ? 1 : inputs.front().size(); }
+  /// The k-th argument at point i.
+  double at(std::size_t k, std::size_t i) const { return inputs[k].at(i); }
+};
+
+/// The arguments as Points; a shape mismatch is a ValueError naming the arguments and their shapes.
+Points broadcast(const std::vector<std::pair<py::handle, const char*>>& args);
+
+/// g(points, i) -> T at every point, computed without the GIL for arrays into a vector (a failure part-way
+/// leaves nothing behind).
+template <class T, class G>
+std::vector<T> compute_points(const Points& p, G&& g) {
+  std::vector<T> out(p.size());
+  const auto run = [&] {
+    for (std::size_t i = 0; i < out.size(); ++i) out[i] = g(p, i);
+  };
+  if (p.scalar) {
+    run();
+  } else {
+    py::gil_scoped_release nogil;
+    run();
+  }
+  return out;
+}
+
+/// A float for numbers, else a float64 ndarray of the points' shape, of value(x) for each result x.
+template <class T, class V>
+py::object as_array(const Points& p, const std::vector<T>& xs, V&& value) {
+  if (p.scalar) return py::float_(value(xs.front()));
+  py::array_t<double> out(p.shape);
+  double* o = out.mutable_data();
+  for (std::size_t i = 0; i < xs.size(); ++i) o[i] = value(xs[i]);
+  return std::move(out);
 }
 
 /// f() with the GIL released (f touches no Python object).

@@ -11,12 +11,32 @@ namespace {
 
 struct PyCylinder {
   Cylinder cylinder;
-  double phase;  ///< the lattice phase in [0, 1): asperities at angles (i + phase) 2 pi/N
+  double phase;         ///< the lattice phase in [0, 1): asperities at angles (i + phase) 2 pi/N
+  py::object asperity;  ///< the Python Asperity it was made on (for repr and pickling)
 };
 
 PyCylinder* make(const PyAsperity& a, double rho_over_R, py::handle N, double phase) {
   validate(Evaluation{Heights::single, 0.0, GaussianN1::shifted_by_c_r, phase});
-  return new PyCylinder{Cylinder(a.model, Geometry{rho_over_R, count_arg(N, "N")}), phase};
+  // The caller's own object (its class, e.g. ExactAsperity), not a copy.
+  return new PyCylinder{Cylinder(a.model, Geometry{rho_over_R, count_arg(N, "N")}), phase,
+                        py::cast(&a, py::return_value_policy::reference)};
+}
+
+std::string repr(const PyCylinder& c) {
+  return "adhroll.Cylinder(" + repr_of(c.asperity.cast<const PyAsperity&>()) +
+         ", rho_over_R=" + float_repr(c.cylinder.geometry().rho_over_R) +
+         ", N=" + std::to_string(c.cylinder.geometry().N) + (c.phase != 0.0 ? ", phase=" + float_repr(c.phase) : "") +
+         ")";
+}
+
+py::tuple state_of(const PyCylinder& c) {
+  return py::make_tuple(c.asperity, c.cylinder.geometry().rho_over_R, c.cylinder.geometry().N, c.phase);
+}
+
+PyCylinder* restore(const py::tuple& s) {
+  PyCylinder* c = make(s[0].cast<const PyAsperity&>(), s[1].cast<double>(), s[2], s[3].cast<double>());
+  c->asperity = s[0];
+  return c;
 }
 
 /// {c, P, N_r, N_l, S_r, S_n, M} at c/R, as `adhroll cylinder --c` prints them: the counts are ints for
@@ -64,16 +84,30 @@ void register_cylinder(py::module_& m) {
   using Self = const PyCylinder&;
   const auto heights = py::arg("heights") = "single";
   const auto average = py::arg("phase_average") = false;
-  py::class_<PyCylinder>(m, "Cylinder", "A rough cylinder of N asperities per cross-section (R units, per row).")
+  py::class_<PyCylinder>(m, "Cylinder",
+                         "A rigid rough cylinder of radius R on an elastic half-space, with N asperities of radius rho "
+                         "per cross-section, in R units per row: c/R, P/(E* R^2), S/R^2, M/(E* R^3). Immutable, "
+                         "picklable.")
       .def(py::init(&make), py::arg("asperity"), py::arg("rho_over_R"), py::arg("N"), py::arg("phase") = 0.0,
-           "phase in [0, 1): the asperities sit at angles (i + phase) 2 pi/N from the bottom (0: one at the bottom).")
-      .def_property_readonly("rho_over_R", [](Self c) { return c.cylinder.geometry().rho_over_R; })
-      .def_property_readonly("N", [](Self c) { return c.cylinder.geometry().N; })
-      .def_property_readonly("phase", [](Self c) { return c.phase; })
-      .def_property_readonly("c_r", [](Self c) { return c.cylinder.c_r_over_R(); })
-      .def_property_readonly("c_l", [](Self c) { return c.cylinder.c_l_over_R(); })
-      .def_property_readonly("max_c", [](Self c) { return c.cylinder.max_c_over_R(); })
-      .def_property_readonly("dw", [](Self c) { return c.cylinder.dw_over_EstarR3(); })
+           "asperity: an Asperity or ExactAsperity; rho_over_R = rho/R in (0, 1); N: asperities per "
+           "cross-section, a whole number in [1, 1e7] (an int or an integral float); phase in [0, 1): the asperities "
+           "sit at angles (i + phase) 2 pi/N from the bottom (0: one at the bottom).")
+      .def_property_readonly(
+          "rho_over_R", [](Self c) { return c.cylinder.geometry().rho_over_R; }, "rho/R.")
+      .def_property_readonly(
+          "N", [](Self c) { return c.cylinder.geometry().N; }, "Asperities per cross-section.")
+      .def_property_readonly(
+          "phase", [](Self c) { return c.phase; }, "The lattice phase in [0, 1).")
+      .def_property_readonly(
+          "asperity", [](Self c) { return c.asperity; }, "The asperity it was made on.")
+      .def_property_readonly(
+          "c_r", [](Self c) { return c.cylinder.c_r_over_R(); }, "The asperities' jump-in c^r/R.")
+      .def_property_readonly(
+          "c_l", [](Self c) { return c.cylinder.c_l_over_R(); }, "The asperities' jump-out c^l/R.")
+      .def_property_readonly(
+          "max_c", [](Self c) { return c.cylinder.max_c_over_R(); }, "The largest supported c/R.")
+      .def_property_readonly(
+          "dw", [](Self c) { return c.cylinder.dw_over_EstarR3(); }, "One asperity's loss per cycle, dw/(E* R^3).")
       .def_property_readonly(
           "scene_warnings", [](Self c) { return messages(c.cylinder.scene_warnings()); },
           "The warnings that hold at every c (the geometry's own: a long adhesive range).")
@@ -134,7 +168,9 @@ void register_cylinder(py::module_& m) {
           [](Self self, double P) { return range_dict(without_gil([&] { return self.cylinder.phase_range(P); })); },
           py::arg("P"),
           "How much the cylinder bobs rolling under P: {P, reached, c_min, c_max, phase_at_min, phase_at_max}, the "
-          "lowest and highest single-level root over every lattice phase (None when no phase reaches P).");
+          "lowest and highest single-level root over every lattice phase (None when no phase reaches P).")
+      .def("__repr__", &repr)
+      .def(py::pickle(&state_of, &restore));
 }
 
 }  // namespace adhroll::python

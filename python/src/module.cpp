@@ -4,6 +4,7 @@
 #include <pybind11/pybind11.h>
 
 #include "adhroll/version.hpp"
+#include "common.hpp"
 #include "module.hpp"
 
 PYBIND11_MODULE(_core, m) {
@@ -14,4 +15,5 @@ PYBIND11_MODULE(_core, m) {
   adhroll::python::register_contact(m);
   adhroll::python::register_cylinder(m);
   adhroll::python::register_si(m);
+  adhroll::python::finish_module(m);  // last: signs and checks every function registered above
 }

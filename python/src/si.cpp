@@ -1,4 +1,6 @@
-// adhroll.si: the asperity and the rough cylinder in SI units (adhroll/si.hpp).
+// adhroll.si: the asperity and the rough cylinder in SI units (adhroll/si.hpp), and Maugis' parameter.
+// Every argument named penetration, contact_radius, load_per_length or sigma takes a number or an array
+// (broadcast against the call's other arrays), and the result has its shape.
 #include <string>
 
 #include "adhroll/si.hpp"
@@ -8,12 +10,30 @@
 namespace adhroll::python {
 namespace {
 
-using si::Cylinder;
-using si::Sphere;
+/// adhroll.si.Sphere, with what it was made from (for repr and pickling).
+struct PySphere {
+  si::Sphere sphere;
+  std::string source;            ///< as asked for: "auto", "table" or "exact"
+  std::optional<PyTable> table;  ///< a table given by the caller (none: the embedded default)
+};
 
-Sphere make_sphere(double r, double E, double w, double p0, const std::string& source, const PyTable* table) {
+/// adhroll.si.Cylinder, with the Python Sphere it was made on.
+struct PySiCylinder {
+  si::Cylinder cylinder;
+  py::object sphere;
+};
+
+PySphere make_sphere(double r, double E, double w, double p0, const std::string& source, const PyTable* table) {
   const ModelSource s = parse_source(source);
-  return table ? Sphere(table->table, r, E, w, p0, s) : Sphere(r, E, w, p0, s);
+  return PySphere{table ? si::Sphere(table->table, r, E, w, p0, s) : si::Sphere(r, E, w, p0, s), source,
+                  table ? std::optional<PyTable>(*table) : std::nullopt};
+}
+
+std::string repr(const PySphere& p) {
+  const si::Sphere& s = p.sphere;
+  return "adhroll.si.Sphere(radius=" + float_repr(s.radius()) + ", elastic_modulus=" + float_repr(s.elastic_modulus()) +
+         ", work_of_adhesion=" + float_repr(s.work_of_adhesion()) + ", cohesive_stress=" + float_repr(s.cohesive_stress()) +
+         (p.source != "auto" ? ", source='" + p.source + "'" : "") + (p.table ? ", table=" + repr_of(*p.table) : "") + ")";
 }
 
 /// The SI keywords of a cylinder call: sigma [m] (> 0 with heights="gaussian"; with "single", the moment's
@@ -26,17 +46,33 @@ si::Evaluation si_evaluation(double sigma, Heights heights, bool phase_average) 
   return e;
 }
 
-py::dict state_dict(const si::CylinderState& s, bool whole_counts) {
+/// sigma > 0 chooses Gaussian heights (expected_at_penetration and warnings).
+si::Evaluation by_sigma(double sigma, bool phase_average) {
+  return si_evaluation(sigma, sigma > 0.0 ? Heights::gaussian : Heights::single, phase_average);
+}
+
+/// The state dict at every point: floats and ints for numbers, arrays of the points' shape otherwise.
+py::dict state_dict(const Points& p, const std::vector<si::CylinderState>& s, bool whole_counts) {
+  const auto col = [&](double si::CylinderState::*field) {
+    return as_array(p, s, [&](const si::CylinderState& x) { return x.*field; });
+  };
+  const auto count = [&](double si::CylinderState::*field) {
+    if (p.scalar) return count_value(s.front().*field, whole_counts);
+    if (!whole_counts) return col(field);
+    py::array_t<long long> out(p.shape);
+    for (std::size_t i = 0; i < s.size(); ++i) out.mutable_data()[i] = static_cast<long long>(s[i].*field);
+    return py::object(std::move(out));
+  };
   py::dict d;
-  d["penetration"] = s.penetration;
-  d["load_per_ring"] = s.load_per_ring;
-  d["load_per_length"] = s.load_per_length;
-  d["moment_per_ring"] = s.moment_per_ring;
-  d["moment_per_length"] = s.moment_per_length;
-  d["N_r"] = count_value(s.N_r, whole_counts);
-  d["N_l"] = count_value(s.N_l, whole_counts);
-  d["real_area_per_ring"] = s.real_area_per_ring;
-  d["nominal_area_per_ring"] = s.nominal_area_per_ring;
+  d["penetration"] = col(&si::CylinderState::penetration);
+  d["load_per_ring"] = col(&si::CylinderState::load_per_ring);
+  d["load_per_length"] = col(&si::CylinderState::load_per_length);
+  d["moment_per_ring"] = col(&si::CylinderState::moment_per_ring);
+  d["moment_per_length"] = col(&si::CylinderState::moment_per_length);
+  d["N_r"] = count(&si::CylinderState::N_r);
+  d["N_l"] = count(&si::CylinderState::N_l);
+  d["real_area_per_ring"] = col(&si::CylinderState::real_area_per_ring);
+  d["nominal_area_per_ring"] = col(&si::CylinderState::nominal_area_per_ring);
   return d;
 }
 
@@ -52,104 +88,280 @@ py::dict range_dict(const si::PhaseRange& r) {
   return d;
 }
 
-void register_sphere(py::module_& si) {
-  py::class_<Sphere>(si, "Sphere", "A Maugis-Dugdale sphere in SI units.")
-      .def(py::init(&make_sphere), py::arg("radius"), py::arg("elastic_modulus"), py::arg("work_of_adhesion"),
-           py::arg("cohesive_stress"), py::kw_only(), py::arg("source") = "auto", py::arg("table") = nullptr)
-      .def_property_readonly("radius", &Sphere::radius)
-      .def_property_readonly("elastic_modulus", &Sphere::elastic_modulus)
-      .def_property_readonly("work_of_adhesion", &Sphere::work_of_adhesion)
-      .def_property_readonly("cohesive_stress", &Sphere::cohesive_stress)
-      .def_property_readonly("gamma_bar", &Sphere::gamma_over_p0rho)
-      .def_property_readonly("p0_bar", &Sphere::p0_over_Estar)
-      .def_property_readonly("lam", &Sphere::lambda)
-      .def_property_readonly("exact", &Sphere::evaluates_exactly)
-      .def_property_readonly("jump_in_penetration", &Sphere::jump_in_penetration)
-      .def_property_readonly("jump_out_penetration", &Sphere::jump_out_penetration)
-      .def_property_readonly("pull_off_force", &Sphere::pull_off_force)
-      .def_property_readonly("loss_per_cycle", &Sphere::loss_per_cycle)
-      .def_property_readonly("max_penetration", &Sphere::max_penetration)
-      .def(
-          "force",
-          [](const Sphere& s, py::handle pen, const std::string& b) {
-            const Branch d = parse_branch(b);
-            return map_input(to_input(pen, "penetration"),
-                             [&](const double* x, std::size_t n, double* out) { s.evaluate(d, x, n, out, nullptr); });
-          },
-          py::arg("penetration"), py::arg("branch") = "approach", "Force [N] at a penetration [m].")
-      .def(
-          "contact_radius",
-          [](const Sphere& s, py::handle pen, const std::string& b) {
-            const Branch d = parse_branch(b);
-            return map_input(to_input(pen, "penetration"),
-                             [&](const double* x, std::size_t n, double* out) { s.evaluate(d, x, n, nullptr, out); });
-          },
-          py::arg("penetration"), py::arg("branch") = "approach", "Contact radius [m] at a penetration [m].");
+/// f(x, sigma) -> CylinderState over the broadcast (x, sigma) points, as a state dict.
+template <class F>
+py::dict states(py::handle x, const char* x_name, py::handle sigma, bool whole_counts, F&& f) {
+  const Points p = broadcast({{x, x_name}, {sigma, "sigma"}});
+  const auto s = compute_points<si::CylinderState>(p, [&](const Points& q, std::size_t i) { return f(q.at(0, i), q.at(1, i)); });
+  return state_dict(p, s, whole_counts);
 }
 
-void register_si_cylinder(py::module_& si) {
+/// f(x, sigma) -> double over the broadcast (x, sigma) points.
+template <class F>
+py::object values(py::handle x, const char* x_name, py::handle sigma, F&& f) {
+  const Points p = broadcast({{x, x_name}, {sigma, "sigma"}});
+  const auto v = compute_points<double>(p, [&](const Points& q, std::size_t i) { return f(q.at(0, i), q.at(1, i)); });
+  return as_array(p, v, [](double d) { return d; });
+}
+
+// --- Sphere -----------------------------------------------------------------------------------------------
+
+py::object sphere_eval(const PySphere& s, py::handle pen, const std::string& branch, bool want_force) {
+  const Branch d = parse_branch(branch);
+  return map_input(to_input(pen, "penetration"), [&](const double* x, std::size_t n, double* out) {
+    s.sphere.evaluate(d, x, n, want_force ? out : nullptr, want_force ? nullptr : out);
+  });
+}
+
+py::tuple force_and_penetration(const PySphere& s, py::handle a) {
+  const Points p = broadcast({{a, "contact_radius"}});
+  if (p.scalar) {
+    const si::SphereState st = s.sphere.at_contact_radius(p.at(0, 0));
+    return py::make_tuple(st.force, st.penetration);
+  }
+  py::array_t<double> force(p.shape), pen(p.shape);
+  const double* radius = p.inputs[0].array.data();
+  double *f = force.mutable_data(), *x = pen.mutable_data();
+  {
+    py::gil_scoped_release nogil;
+    s.sphere.at_contact_radius(radius, p.size(), x, f);  // validates every radius before writing
+  }
+  return py::make_tuple(std::move(force), std::move(pen));
+}
+
+py::tuple sphere_state(const PySphere& p) {
+  const si::Sphere& s = p.sphere;
+  return py::make_tuple(s.radius(), s.elastic_modulus(), s.work_of_adhesion(), s.cohesive_stress(), p.source,
+                        p.table ? py::cast(*p.table) : py::object(py::none()));
+}
+
+PySphere sphere_restore(const py::tuple& t) {
+  const py::object table = t[5];
+  const PyTable* tp = table.is_none() ? nullptr : &table.cast<const PyTable&>();
+  return make_sphere(t[0].cast<double>(), t[1].cast<double>(), t[2].cast<double>(), t[3].cast<double>(),
+                     t[4].cast<std::string>(), tp);
+}
+
+void register_sphere(py::module_& si) {
+  using Self = const PySphere&;
+  py::class_<PySphere>(si, "Sphere",
+                       "A Maugis-Dugdale sphere (one asperity) in SI units, with the parameters named as "
+                       "ContactEngineering/Adhesion's MaugisDugdale names them. Immutable, picklable.")
+      .def(py::init(&make_sphere), py::arg("radius"), py::arg("elastic_modulus"), py::arg("work_of_adhesion"),
+           py::arg("cohesive_stress"), py::kw_only(), py::arg("source") = "auto", py::arg("table") = nullptr,
+           "radius rho [m], elastic_modulus: the contact modulus E* [Pa], work_of_adhesion w [J/m^2], "
+           "cohesive_stress p0 [Pa], all finite and > 0. source='auto' (the table, the exact model outside its "
+           "domain), 'table' (refuses materials outside it) or 'exact'; table: a Table (default: the embedded one).")
+      .def_property_readonly(
+          "radius", [](Self s) { return s.sphere.radius(); }, "rho [m].")
+      .def_property_readonly(
+          "elastic_modulus", [](Self s) { return s.sphere.elastic_modulus(); }, "E* [Pa].")
+      .def_property_readonly(
+          "work_of_adhesion", [](Self s) { return s.sphere.work_of_adhesion(); }, "w [J/m^2].")
+      .def_property_readonly(
+          "cohesive_stress", [](Self s) { return s.sphere.cohesive_stress(); }, "p0 [Pa].")
+      .def_property_readonly(
+          "source", [](Self s) { return s.source; }, "The source asked for: 'auto', 'table' or 'exact'.")
+      .def_property_readonly(
+          "gamma_bar", [](Self s) { return s.sphere.gamma_over_p0rho(); }, "The model's gamma/(p0 rho) = w/(p0 rho).")
+      .def_property_readonly(
+          "p0_bar", [](Self s) { return s.sphere.p0_over_Estar(); }, "The model's p0/E*.")
+      .def_property_readonly(
+          "lam", [](Self s) { return s.sphere.lambda(); }, "Maugis' parameter lambda.")
+      .def_property_readonly(
+          "exact", [](Self s) { return s.sphere.evaluates_exactly(); }, "True when states are root solves.")
+      .def_property_readonly(
+          "jump_in_penetration", [](Self s) { return s.sphere.jump_in_penetration(); },
+          "c^r [m] (< 0: the gap closes before contact).")
+      .def_property_readonly(
+          "jump_out_penetration", [](Self s) { return s.sphere.jump_out_penetration(); }, "c^l [m].")
+      .def_property_readonly(
+          "pull_off_force", [](Self s) { return s.sphere.pull_off_force(); },
+          "The most tensile force on the curve [N] (< 0).")
+      .def_property_readonly(
+          "loss_per_cycle", [](Self s) { return s.sphere.loss_per_cycle(); },
+          "Energy lost per approach-withdrawal cycle [J] (> 0).")
+      .def_property_readonly(
+          "max_penetration", [](Self s) { return s.sphere.max_penetration(); }, "The largest supported penetration [m] (10 rho).")
+      .def(
+          "force", [](Self s, py::handle pen, const std::string& b) { return sphere_eval(s, pen, b, true); },
+          py::arg("penetration"), py::arg("branch") = "approach",
+          "Force [N] (> 0 compressive) at a penetration [m] (a number or an array) on the branch 'approach' or "
+          "'withdrawal'.")
+      .def(
+          "contact_radius", [](Self s, py::handle pen, const std::string& b) { return sphere_eval(s, pen, b, false); },
+          py::arg("penetration"), py::arg("branch") = "approach",
+          "Contact radius [m] at a penetration [m] (a number or an array) on one branch.")
+      .def("force_and_penetration", &force_and_penetration, py::arg("contact_radius"),
+           "The contact-branch state with this contact radius [m] (a number or an array, >= 0), stable or not: "
+           "the tuple (force [N], penetration [m]), as Adhesion's MaugisDugdale.load_and_displacement gives "
+           "(load, displacement). Always the exact model's curve.")
+      .def("__repr__", &repr)
+      .def(py::pickle(&sphere_state, &sphere_restore));
+}
+
+// --- Cylinder ---------------------------------------------------------------------------------------------
+
+PySiCylinder* make_cylinder(const PySphere& s, double radius, py::handle N, double phase) {
+  return new PySiCylinder{si::Cylinder(s.sphere, radius, count_arg(N, "N"), phase),
+                          py::cast(&s, py::return_value_policy::reference)};
+}
+
+std::string repr_cylinder(const PySiCylinder& c) {
+  return "adhroll.si.Cylinder(" + repr(c.sphere.cast<const PySphere&>()) + ", radius=" + float_repr(c.cylinder.radius()) +
+         ", N=" + std::to_string(c.cylinder.asperities_per_ring()) +
+         (c.cylinder.phase() != 0.0 ? ", phase=" + float_repr(c.cylinder.phase()) : "") + ")";
+}
+
+void register_cylinder_states(py::class_<PySiCylinder>& cls) {
+  using Self = const PySiCylinder&;
   const auto single = [](double sigma) { return si_evaluation(sigma, Heights::single, false); };
-  py::class_<Cylinder>(si, "Cylinder", "A rough cylinder in SI units; a ring is one row of N asperities.")
-      .def(py::init([](const Sphere& a, double radius, py::handle N, double phase) {
-             return new Cylinder(a, radius, count_arg(N, "N"), phase);
-           }),
-           py::arg("asperity"), py::arg("radius"), py::arg("N"), py::arg("phase") = 0.0,
-           "phase in [0, 1): the asperities sit at angles (i + phase) 2 pi/N from the bottom.")
-      .def_property_readonly("radius", &Cylinder::radius)
-      .def_property_readonly("phase", &Cylinder::phase)
-      .def_property_readonly("N", &Cylinder::asperities_per_ring)
-      .def_property_readonly("ring_length", &Cylinder::ring_length)
-      .def_property_readonly("max_penetration", &Cylinder::max_penetration)
+  cls.def(
+         "state",
+         [](Self c, py::handle pen, py::handle sigma, const std::string& h, bool avg) {
+           const Heights heights = parse_heights(h);
+           return states(pen, "penetration", sigma, heights == Heights::single && !avg, [&](double x, double s) {
+             return c.cylinder.state(x, si_evaluation(s, heights, avg));
+           });
+         },
+         py::arg("penetration"), py::arg("sigma") = 0.0, py::kw_only(), py::arg("heights") = "single",
+         py::arg("phase_average") = false,
+         "The state at a penetration [m]: {penetration, load_per_ring [N], load_per_length [N/m], moment_per_ring "
+         "[N m], moment_per_length [N m/m], N_r, N_l, real_area_per_ring [m^2], nominal_area_per_ring [m^2]}. "
+         "sigma [m]: the r.m.s. of Gaussian asperity heights (with heights='single' only the moment uses it; "
+         "heights='gaussian' needs sigma > 0); phase_average=True averages over the lattice phase. The counts "
+         "are ints at one level and one phase. Arrays in (penetration and sigma broadcast): arrays out.")
       .def(
           "at_penetration",
-          [=](const Cylinder& c, double pen, double sigma) { return state_dict(c.state(pen, single(sigma)), true); },
-          py::arg("penetration"), py::arg("sigma") = 0.0)
-      .def(
-          "at_load",
-          [=](const Cylinder& c, double W, double sigma) { return state_dict(c.at_load(W, single(sigma)), true); },
-          py::arg("load_per_length"), py::arg("sigma") = 0.0,
-          "The first equilibrium reached when lowered under load_per_length [N/m] (the smallest root).")
-      .def(
-          "rolling_resistance",
-          [=](const Cylinder& c, double W, double sigma) { return c.rolling_resistance(W, single(sigma)); },
-          py::arg("load_per_length"), py::arg("sigma") = 0.0, "mu_r = M/(P R) at a load per length [N/m].")
+          [=](Self c, py::handle pen, py::handle sigma) {
+            return states(pen, "penetration", sigma, true, [&](double x, double s) { return c.cylinder.state(x, single(s)); });
+          },
+          py::arg("penetration"), py::arg("sigma") = 0.0,
+          "state(penetration, sigma): single-level heights (sigma [m] changes only the moment).")
       .def(
           "expected_at_penetration",
-          [](const Cylinder& c, double pen, double sigma, bool avg) {
-            const si::Evaluation e = si_evaluation(sigma, sigma > 0.0 ? Heights::gaussian : Heights::single, avg);
-            return state_dict(c.state(pen, e), false);
+          [](Self c, py::handle pen, py::handle sigma, bool avg) {
+            return states(pen, "penetration", sigma, false,
+                          [&](double x, double s) { return c.cylinder.state(x, by_sigma(s, avg)); });
           },
           py::arg("penetration"), py::arg("sigma"), py::arg("phase_average") = false,
           "at_penetration's keys with load, counts (floats) and areas as expectations over Gaussian heights of "
           "r.m.s. sigma [m] (> 0; 0: single level), averaged over the lattice phase with phase_average=True.")
       .def(
-          "warnings",
-          [](const Cylinder& c, double pen, double sigma) {
-            return messages(
-                c.warnings(pen, si_evaluation(sigma, sigma > 0.0 ? Heights::gaussian : Heights::single, false)));
+          "at_load",
+          [=](Self c, py::handle W, py::handle sigma) {
+            return states(W, "load_per_length", sigma, true, [&](double x, double s) { return c.cylinder.at_load(x, single(s)); });
           },
-          py::arg("penetration"), py::arg("sigma") = 0.0,
-          "The model assumptions stretched at a penetration [m] (sigma [m] > 0: the r.m.s. spot over Gaussian "
-          "heights), as messages: empty when nothing is stretched.")
+          py::arg("load_per_length"), py::arg("sigma") = 0.0,
+          "The state where the cylinder, lowered under load_per_length [N/m] (> 0), first reaches equilibrium "
+          "(the smallest root); sigma [m] as for at_penetration. Arrays in: arrays out.")
+      .def(
+          "rolling_resistance",
+          [=](Self c, py::handle W, py::handle sigma) {
+            return values(W, "load_per_length", sigma,
+                          [&](double x, double s) { return c.cylinder.rolling_resistance(x, single(s)); });
+          },
+          py::arg("load_per_length"), py::arg("sigma") = 0.0,
+          "mu_r = M/(P R) (dimensionless) at a load per length [N/m] (at_load's state); sigma [m]: Gaussian heights "
+          "for the moment. Arrays in: arrays out.");
+}
+
+void register_cylinder_rest(py::class_<PySiCylinder>& cls) {
+  using Self = const PySiCylinder&;
+  const auto single = [](double sigma) { return si_evaluation(sigma, Heights::single, false); };
+  cls.def(
+         "warnings",
+         [](Self c, double pen, double sigma) { return messages(c.cylinder.warnings(pen, by_sigma(sigma, false))); },
+         py::arg("penetration"), py::arg("sigma") = 0.0,
+         "The model assumptions stretched at a penetration [m] (sigma [m] > 0: the r.m.s. spot over Gaussian "
+         "heights), as messages: empty when nothing is stretched.")
       .def(
           "phase_range",
-          [](const Cylinder& c, double W) { return range_dict(without_gil([&] { return c.phase_range(W); })); },
+          [](Self c, double W) { return range_dict(without_gil([&] { return c.cylinder.phase_range(W); })); },
           py::arg("load_per_length"),
           "How much the cylinder bobs rolling under a load per length [N/m]: {load_per_length, reached, "
           "penetration_min, penetration_max, phase_at_min, phase_at_max} over every lattice phase (None: never "
           "reached).")
       .def(
           "load_per_length",
-          [](const Cylinder& c, py::handle pen) {
-            return map_each(pen, "penetration", [&](double x) { return c.load_per_length(x); });
+          [](Self c, py::handle pen) {
+            return map_each(pen, "penetration", [&](double x) { return c.cylinder.load_per_length(x); });
           },
-          py::arg("penetration"))
+          py::arg("penetration"), "Load per length [N/m] at a penetration [m] (a number or an array).")
       .def(
           "moment_per_length",
-          [=](const Cylinder& c, py::handle pen, double sigma) {
-            return map_each(pen, "penetration", [&](double x) { return c.moment_per_length(x, single(sigma)); });
+          [=](Self c, py::handle pen, py::handle sigma) {
+            return values(pen, "penetration", sigma,
+                          [&](double x, double s) { return c.cylinder.moment_per_length(x, single(s)); });
           },
-          py::arg("penetration"), py::arg("sigma") = 0.0);
+          py::arg("penetration"), py::arg("sigma") = 0.0,
+          "Rolling-resistance moment per length [N m/m] at a penetration [m]; sigma [m] > 0: Gaussian heights.")
+      .def("__repr__", &repr_cylinder)
+      .def(py::pickle(
+          [](Self c) {
+            return py::make_tuple(c.sphere, c.cylinder.radius(), c.cylinder.asperities_per_ring(), c.cylinder.phase());
+          },
+          [](const py::tuple& t) {
+            PySiCylinder* c = make_cylinder(t[0].cast<const PySphere&>(), t[1].cast<double>(), t[2], t[3].cast<double>());
+            c->sphere = t[0];
+            return c;
+          }));
+}
+
+void register_si_cylinder(py::module_& si) {
+  using Self = const PySiCylinder&;
+  py::class_<PySiCylinder> cls(si, "Cylinder",
+                               "A rough cylinder in SI units: radius R [m] with N Sphere asperities per "
+                               "cross-section; a ring is one row of N asperities, ring_length = 2 pi R/N long. "
+                               "Immutable, picklable.");
+  cls.def(py::init(&make_cylinder), py::arg("asperity"), py::arg("radius"), py::arg("N"), py::arg("phase") = 0.0,
+          "asperity: a Sphere; radius R [m] (> the asperity's radius); N: asperities per cross-section, a whole "
+          "number in [1, 1e7]; phase in [0, 1): the asperities sit at angles (i + phase) 2 pi/N from the bottom.")
+      .def_property_readonly(
+          "asperity", [](Self c) { return c.sphere; }, "The Sphere it was made on.")
+      .def_property_readonly(
+          "radius", [](Self c) { return c.cylinder.radius(); }, "R [m].")
+      .def_property_readonly(
+          "phase", [](Self c) { return c.cylinder.phase(); }, "The lattice phase in [0, 1).")
+      .def_property_readonly(
+          "N", [](Self c) { return c.cylinder.asperities_per_ring(); }, "Asperities per cross-section.")
+      .def_property_readonly(
+          "ring_length", [](Self c) { return c.cylinder.ring_length(); }, "l = 2 pi R/N [m].")
+      .def_property_readonly(
+          "max_penetration", [](Self c) { return c.cylinder.max_penetration(); }, "The largest supported penetration [m].");
+  register_cylinder_states(cls);
+  register_cylinder_rest(cls);
+}
+
+void register_lambda(py::module_& si) {
+  si.def(
+      "maugis_parameter",
+      [](py::handle r, py::handle E, py::handle w, py::handle p0) {
+        const Points p =
+            broadcast({{r, "radius"}, {E, "elastic_modulus"}, {w, "work_of_adhesion"}, {p0, "cohesive_stress"}});
+        const auto v = compute_points<double>(p, [](const Points& x, std::size_t i) {
+          return si::maugis_parameter(x.at(0, i), x.at(1, i), x.at(2, i), x.at(3, i));
+        });
+        return as_array(p, v, [](double d) { return d; });
+      },
+      py::arg("radius"), py::arg("elastic_modulus"), py::arg("work_of_adhesion"), py::arg("cohesive_stress"),
+      "Maugis' parameter lambda = 2 p0 (9 rho/(16 pi w E*^2))^(1/3) (dimensionless) of a sphere of radius [m], "
+      "contact modulus elastic_modulus [Pa], work_of_adhesion [J/m^2] and cohesive_stress [Pa]: the lam of "
+      "Sphere(...) with them. Numbers or arrays (broadcast).");
+  si.def(
+      "cohesive_stress",
+      [](py::handle lam, py::handle r, py::handle E, py::handle w) {
+        const Points p =
+            broadcast({{lam, "maugis_parameter"}, {r, "radius"}, {E, "elastic_modulus"}, {w, "work_of_adhesion"}});
+        const auto v = compute_points<double>(p, [](const Points& x, std::size_t i) {
+          return si::cohesive_stress(x.at(0, i), x.at(1, i), x.at(2, i), x.at(3, i));
+        });
+        return as_array(p, v, [](double d) { return d; });
+      },
+      py::arg("maugis_parameter"), py::arg("radius"), py::arg("elastic_modulus"), py::arg("work_of_adhesion"),
+      "The cohesive stress p0 [Pa] that gives Maugis' parameter lambda (> 0) to a sphere of radius [m], "
+      "elastic_modulus [Pa] and work_of_adhesion [J/m^2]: p0 = (lambda/2) (16 pi w E*^2/(9 rho))^(1/3), the "
+      "inverse of maugis_parameter. Numbers or arrays (broadcast).");
 }
 
 }  // namespace
@@ -158,6 +370,7 @@ void register_si(py::module_& m) {
   py::module_ si = m.def_submodule("si", "SI units: metres, newtons, pascals, joules.");
   register_sphere(si);
   register_si_cylinder(si);
+  register_lambda(si);
 }
 
 }  // namespace adhroll::python

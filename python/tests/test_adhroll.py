@@ -362,7 +362,7 @@ def test_sphere_sources():
 
 
 @pytest.mark.parametrize("name, value, text", [("radius", -1.0, "-1 m"), ("elastic_modulus", 0.0, "0 Pa"),
-                                               ("work_of_adhesion", math.nan, "nan J/m"),
+                                               ("work_of_adhesion", math.nan, "nan is not a number"),
                                                ("cohesive_stress", math.inf, "inf Pa")])
 def test_bad_sphere_parameters_raise_value_error_naming_them(name, value, text):
     with pytest.raises(ValueError, match=f"{name} = {text}"):
@@ -513,7 +513,8 @@ def test_warnings_flag_the_papers_fig5_lattice_and_not_a_benign_one(asp):
 @pytest.mark.parametrize("kw, text", [({"heights": "foo"}, "heights = 'foo'"),
                                       ({"heights": "gaussian"}, "Gaussian heights need their r.m.s. sigma/R > 0"),
                                       ({"heights": "gaussian", "sigma_over_R": -1e-4}, "sigma/R = -1e-04"),
-                                      ({"heights": "gaussian", "sigma_over_R": math.nan}, "sigma/R = nan")])
+                                      ({"heights": "gaussian", "sigma_over_R": math.nan},
+                                       "sigma_over_R = nan is not a number")])
 def test_bad_height_keywords_raise_value_error_naming_the_value(cyl, kw, text):
     with pytest.raises(ValueError, match=re.escape(text)):
         cyl.load(1e-3, **kw)
@@ -573,5 +574,5 @@ def test_si_cylinder_phase_expected_states_warnings_and_phase_range(asp, cyl):
         adhroll.si.Cylinder(tip, radius=R, N=5000, phase=0.5).expected_at_penetration(pen, 0.0, phase_average=True)
     with pytest.raises(ValueError, match="phase = 1"):
         adhroll.si.Cylinder(tip, radius=R, N=5000, phase=1.0)
-    with pytest.raises(ValueError, match="penetration = nan m"):
+    with pytest.raises(ValueError, match="penetration = nan is not a number"):
         si.warnings(math.nan)

@@ -327,4 +327,39 @@ double ExactAsperity::pressure(const AsperityState& s, double r) const {
   return 2.0 / pi * std::sqrt(ar) - 2.0 * p0 / pi * std::atan(std::sqrt((b - a) * (b + a) / ar));
 }
 
+// ---------------------------------------------------------------------------------------------------
+// The curve by its contact radius.
+
+MaugisPoint MaugisCurve::contact_at_radius(double A) const {
+  if (!(std::isfinite(A) && A >= 0.0))
+    detail::fail(ErrorKind::bad_argument, "a/L = " + detail::format_double(A) +
+                                              " is invalid: the contact radius must be finite and >= 0");
+  if (A == 0.0) return onset_;
+  // dA/dtheta = -sin(t) B + cos(t) dB/dt < 0 (dB/dt < 0 from (2.8)): one root on (0, pi/2). The Hertz tail,
+  // delta ~ A^2 ~ 3/(2 lambda theta^3), gives the first guess; the bracket's low end shrinks from it.
+  double lo = std::fmin(std::cbrt(1.5 / (lambda_ * A * A)), 0.5 * half_pi);
+  MaugisPoint plo = contact(lo);
+  while (plo.A <= A) {
+    lo *= 0.25;
+    if (lo < 1e-100)
+      detail::fail(ErrorKind::bad_argument, "a/L = " + detail::format_double(A) + " is too large to solve for");
+    plo = contact(lo);
+  }
+  const double theta = detail::bracketed_newton(
+      [this, A](double t) {
+        const MaugisPoint p = contact(t);
+        return std::pair<double, double>(p.A - A, p.dA);
+      },
+      lo, half_pi, plo.A - A, -A, lo);
+  return contact(theta);
+}
+
+AsperityState ExactAsperity::at_contact_radius(double a) const {
+  if (!(std::isfinite(a) && a >= 0.0))
+    detail::fail(ErrorKind::bad_argument, "a/rho = " + detail::format_double(a) +
+                                              " is invalid: the contact radius must be finite and >= 0");
+  // a/L = (a/rho) / (L/rho) (docs/model.md §2).
+  return to_rho_units(curve_.contact_at_radius(a / material_.scales().L_over_rho));
+}
+
 }  // namespace adhroll

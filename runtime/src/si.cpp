@@ -292,4 +292,65 @@ double Cylinder::rolling_resistance(double W, const Evaluation& e) const {
          (s.load_per_ring * R_);  // mu_r = M/(P R): docs/model.md §7's moment per unit load and radius
 }
 
+// ---------------------------------------------------------------------------------------------------
+// Maugis' parameter, and the sphere's curve by its contact radius
+
+double maugis_parameter(double radius, double E, double w, double p0) {
+  const char* where = "si::maugis_parameter";
+  require_positive_si(where, "radius", radius, "m");
+  require_positive_si(where, "elastic_modulus", E, "Pa");
+  require_positive_si(where, "work_of_adhesion", w, "J/m^2");
+  require_positive_si(where, "cohesive_stress", p0, "Pa");
+  // The sphere's gamma/(p0 rho) and p0/E* (docs/model.md §2), so that lambda is the one the sphere binds.
+  return maugis_lambda(w / (p0 * radius), p0 / E);
+}
+
+double cohesive_stress(double lambda, double radius, double E, double w) {
+  const char* where = "si::cohesive_stress";
+  if (!(std::isfinite(lambda) && lambda > 0.0))
+    detail::fail(ErrorKind::bad_argument, std::string(where) + ": maugis_parameter = " + format_double(lambda) +
+                                              " is invalid: it must be finite and > 0");
+  require_positive_si(where, "radius", radius, "m");
+  require_positive_si(where, "elastic_modulus", E, "Pa");
+  require_positive_si(where, "work_of_adhesion", w, "J/m^2");
+  // docs/model.md §2: lambda = 2 p0 (9 rho/(16 pi w E*^2))^(1/3), solved for p0; E*^(2/3) taken apart so that
+  // E*^2 cannot overflow.
+  const double p0 = 0.5 * lambda * std::cbrt(16.0 * pi * w / (9.0 * radius)) * std::cbrt(E) * std::cbrt(E);
+  return checked_scale(std::string(where) + "(maugis_parameter = " + format_double(lambda) + ", radius = " +
+                           with_unit(radius, "m") + ", elastic_modulus = " + with_unit(E, "Pa") +
+                           ", work_of_adhesion = " + with_unit(w, "J/m^2") + ")",
+                       "cohesive_stress", p0);
+}
+
+namespace {
+void check_contact_radius(double a) {
+  if (!(std::isfinite(a) && a >= 0.0))
+    detail::fail(ErrorKind::bad_argument, "si::Sphere: contact_radius = " + with_unit(a, "m") +
+                                              " is invalid: it must be finite and >= 0");
+}
+}  // namespace
+
+void Sphere::at_contact_radius(const double* a, std::size_t n, double* pen, double* force) const {
+  if (n > 0 && a == nullptr)
+    detail::fail(ErrorKind::bad_argument, "si::Sphere batch call: contact_radius is null with n > 0");
+  for (std::size_t i = 0; i < n; ++i) check_contact_radius(a[i]);
+  if (n == 0) return;
+  // The parametric curve is the exact model's; a table-bound sphere binds it once per call.
+  const ExactAsperity* bound = model_->exact_model();
+  const ExactAsperity own = bound ? *bound : ExactAsperity(model_->material());
+  const double fs = force_scale();
+  for (std::size_t i = 0; i < n; ++i) {
+    const AsperityState s = own.at_contact_radius(a[i] / rho_);
+    if (pen) pen[i] = s.c_over_rho * rho_;
+    if (force) force[i] = s.q_over_Estar_rho2 * fs;
+  }
+}
+
+SphereState Sphere::at_contact_radius(double a) const {
+  SphereState s;
+  s.contact_radius = a;
+  at_contact_radius(&a, 1, &s.penetration, &s.force);
+  return s;
+}
+
 }  // namespace adhroll::si

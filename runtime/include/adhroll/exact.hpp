@@ -99,6 +99,12 @@ class MaugisCurve {
   /// sign exactly once (a single fold). Used by the tests and by the generator on every curve.
   void check_single_fold(int samples = 2000) const;
 
+  /// The contact-branch point with contact radius a/L = A (finite, >= 0): Maugis' curve by its contact radius,
+  /// stable or not. A = cos(theta) B(theta) falls strictly from +inf (theta -> 0) to 0 (theta = pi/2, the
+  /// onset), so theta is its unique root. Under displacement control the points with A below the fold's
+  /// (fold().A) are unstable, under load control those below the pull-off's. Throws adhroll::Error naming A.
+  MaugisPoint contact_at_radius(double A) const;
+
  private:
   double solve_contact(double delta, double theta_top) const;
   double solve_contact_from(double delta, double theta_hi, double delta_hi, double guess) const;
@@ -152,6 +158,10 @@ class ExactAsperity {
 
   /// A Maugis-unit curve point converted to rho units.
   AsperityState to_rho_units(const MaugisPoint& p) const noexcept;
+
+  /// The contact-branch state with contact radius a/rho (finite, >= 0), stable or not: c/rho, q/(E* rho^2),
+  /// a/rho and b/rho of MaugisCurve::contact_at_radius (no limit on c). Throws adhroll::Error naming a/rho.
+  AsperityState at_contact_radius(double a_over_rho) const;
 
  private:
   void check_c(double c_over_rho) const;

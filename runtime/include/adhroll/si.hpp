@@ -81,6 +81,14 @@ class Sphere {
   SphereState step(ContactHistory& h, double penetration) const;
   double max_penetration() const noexcept;  ///< m (10 rho)
 
+  /// The contact-branch state with this contact radius [m] (finite, >= 0), stable or not: Maugis' curve by its
+  /// contact radius (ExactAsperity::at_contact_radius), from the exact model whatever the source, with no
+  /// limit on the penetration. Throws adhroll::Error naming the contact radius.
+  SphereState at_contact_radius(double contact_radius) const;
+  /// n of them; penetration or force may be null. Validates every contact radius first and throws before
+  /// writing anything.
+  void at_contact_radius(const double* contact_radius, std::size_t n, double* penetration, double* force) const;
+
   /// The bound model in rho units.
   const AsperityModel& model() const noexcept { return *model_; }
 
@@ -89,6 +97,15 @@ class Sphere {
   std::shared_ptr<const AsperityModel> model_;
   double rho_, Estar_, w_, p0_;
 };
+
+/// Maugis' parameter of a sphere of radius rho [m], contact modulus E* [Pa], work of adhesion w [J/m^2] and
+/// cohesive stress p0 [Pa]: lambda = 2 p0 (9 rho/(16 pi w E*^2))^(1/3) (docs/model.md §2), the lambda of the
+/// sphere's gamma/(p0 rho) and p0/E*. Throws adhroll::Error naming the value unless each is finite and > 0.
+double maugis_parameter(double radius, double elastic_modulus, double work_of_adhesion, double cohesive_stress);
+/// Its inverse in p0: the cohesive stress [Pa] that gives Maugis' parameter lambda (> 0),
+/// p0 = (lambda/2) (16 pi w E*^2/(9 rho))^(1/3). Throws adhroll::Error naming the value unless each is finite
+/// and > 0 (and the result a finite, normal double).
+double cohesive_stress(double maugis_parameter, double radius, double elastic_modulus, double work_of_adhesion);
 
 /// A rough cylinder's state at one penetration, SI units ("ring": one row of N asperities, length 2 pi R/N).
 /// The counts are whole numbers for single-level heights at one phase, expectations or averages otherwise.
