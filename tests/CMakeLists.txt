@@ -24,8 +24,11 @@ add_executable(test_c_api test_c_api.cpp $<TARGET_OBJECTS:adhroll_test_main>)
 target_link_libraries(test_c_api PRIVATE adhroll::adhroll adhroll_internal Catch2::Catch2 Threads::Threads adhroll_warnings)
 catch_discover_tests(test_c_api PROPERTIES LABELS threads)
 
+# The exact curve by its contact radius, and Maugis' parameter in SI units.
+adhroll_test(test_parametric test_parametric.cpp)
 # Peer-code reference values live in tests/data (tests/data/README.md gives their provenance).
 target_compile_definitions(test_exact PRIVATE ADHROLL_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+target_compile_definitions(test_parametric PRIVATE ADHROLL_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 
 adhroll_test(test_table test_table.cpp)
 target_link_libraries(test_table PRIVATE adhroll_generator Eigen3::Eigen)

@@ -40,11 +40,11 @@ PyObject* new_exception(py::module_& m, const char* name, PyObject* base, const 
 
 bool is_real_or_integer_kind(char kind) { return kind == 'f' || kind == 'i' || kind == 'u'; }
 
-/// "3, 4" for a shape (3, 4).
+/// "3, 4" for a shape (3, 4), "3," for (3,).
 std::string shape_text(const std::vector<py::ssize_t>& shape) {
   std::string s;
   for (std::size_t d = 0; d < shape.size(); ++d) s += (d ? ", " : "") + std::to_string(shape[d]);
-  return s;
+  return shape.size() == 1 ? s + "," : s;  // as Python writes a 1-tuple
 }
 
 /// "3" for a 1-d array, "1, 2" for a 2-d one: the element at flat C-order index i.

@@ -118,8 +118,9 @@ void register_cylinder(py::module_& m) {
             return map_each(c, "c_over_R", [&](double x) { return self.cylinder.load_over_EstarR2(x, e); });
           },
           py::arg("c_over_R"), py::kw_only(), heights, py::arg("sigma_over_R") = 0.0, average,
-          "P/(E* R^2) at c/R: single-level, expected over Gaussian heights (heights='gaussian'), and/or averaged "
-          "over the lattice phase (phase_average=True).")
+          "P/(E* R^2) per row at c_over_R = c/R (a number or an array): single-level heights, or with "
+          "heights='gaussian' the expectation over independent Gaussian heights of r.m.s. sigma_over_R = sigma/R "
+          "(> 0), and/or with phase_average=True the average over the lattice phase.")
       .def(
           "moment",
           [](Self self, py::handle c, double sigma) {
@@ -127,7 +128,8 @@ void register_cylinder(py::module_& m) {
             return map_each(c, "c_over_R", [&](double x) { return self.cylinder.moment_over_EstarR3(x, e); });
           },
           py::arg("c_over_R"), py::arg("sigma_over_R") = 0.0,
-          "M/(E* R^3) at c/R: single-level heights for sigma_over_R = 0, Gaussian for > 0.")
+          "The rolling-resistance moment M/(E* R^3) per row at c_over_R = c/R (a number or an array): "
+          "single-level heights for sigma_over_R = 0, Gaussian heights of r.m.s. sigma_over_R = sigma/R for > 0.")
       .def(
           "state",
           [](Self self, double c, double sigma, const std::string& h, bool avg) {
@@ -135,7 +137,9 @@ void register_cylinder(py::module_& m) {
             return state_dict(self.cylinder.state(c, e), e);
           },
           py::arg("c_over_R"), py::arg("sigma_over_R") = 0.0, py::kw_only(), heights, average,
-          "{c, P, N_r, N_l, S_r, S_n, M} at c/R (as adhroll cylinder --c; its warnings are warnings()).")
+          "{c, P, N_r, N_l, S_r, S_n, M} at c_over_R = c/R, as adhroll cylinder --c prints them (its warnings are "
+          "warnings()): heights, sigma_over_R and phase_average as for load(), except that with heights='single' "
+          "sigma_over_R changes only M (the paper's mixed model). The counts are ints at one level and one phase.")
       .def(
           "solve_load",
           [](Self self, double P, double sigma, const std::string& h, bool avg) {
@@ -146,7 +150,8 @@ void register_cylinder(py::module_& m) {
             return out;
           },
           py::arg("P"), py::arg("sigma_over_R") = 0.0, py::kw_only(), heights, average,
-          "Every state with P(c) = P, ascending in c (an empty list: never reached; see load_gaps).")
+          "Every state with P(c) = P (P/(E* R^2) per row), ascending in c, as state() dicts; heights, sigma_over_R "
+          "and phase_average choose the load as for load(). An empty list: P is never reached (see load_gaps).")
       .def(
           "load_gaps",
           [](Self self, double P, const std::string& h, double sigma, bool avg) {
@@ -154,15 +159,16 @@ void register_cylinder(py::module_& m) {
             return gaps_list(without_gil([&] { return self.cylinder.solve_load(P, e); }));
           },
           py::arg("P"), py::kw_only(), heights, py::arg("sigma_over_R") = 0.0, average,
-          "Every jump of P(c) over P: {c, P_below, P_above}.")
+          "Every jump of P(c) over P (P/(E* R^2)): a list of {c, P_below, P_above}; heights, sigma_over_R and "
+          "phase_average as for load().")
       .def(
           "warnings",
           [](Self self, double c, double sigma, const std::string& h, bool avg) {
             return messages(self.cylinder.warnings(c, evaluation(h, sigma, self.phase, avg)));
           },
           py::arg("c_over_R"), py::arg("sigma_over_R") = 0.0, py::kw_only(), heights, average,
-          "The model assumptions stretched at c/R, as messages (the command line's \"warnings\" for the same "
-          "arguments): empty when nothing is stretched.")
+          "The model assumptions stretched at c_over_R = c/R, as messages (the command line's \"warnings\" for the "
+          "same arguments; heights, sigma_over_R and phase_average as for state()): empty when nothing is stretched.")
       .def(
           "phase_range",
           [](Self self, double P) { return range_dict(without_gil([&] { return self.cylinder.phase_range(P); })); },

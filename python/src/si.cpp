@@ -193,7 +193,7 @@ void register_sphere(py::module_& si) {
           py::arg("penetration"), py::arg("branch") = "approach",
           "Contact radius [m] at a penetration [m] (a number or an array) on one branch.")
       .def("force_and_penetration", &force_and_penetration, py::arg("contact_radius"),
-           "The contact-branch state with this contact radius [m] (a number or an array, >= 0), stable or not: "
+           "The contact-branch state with contact_radius [m] (a number or an array, >= 0), stable or not: "
            "the tuple (force [N], penetration [m]), as Adhesion's MaugisDugdale.load_and_displacement gives "
            "(load, displacement). Always the exact model's curve.")
       .def("__repr__", &repr)
@@ -245,8 +245,9 @@ void register_cylinder_states(py::class_<PySiCylinder>& cls) {
                           [&](double x, double s) { return c.cylinder.state(x, by_sigma(s, avg)); });
           },
           py::arg("penetration"), py::arg("sigma"), py::arg("phase_average") = false,
-          "at_penetration's keys with load, counts (floats) and areas as expectations over Gaussian heights of "
-          "r.m.s. sigma [m] (> 0; 0: single level), averaged over the lattice phase with phase_average=True.")
+          "The state at a penetration [m] (at_penetration's keys) with the load, counts (floats) and areas as "
+          "expectations over Gaussian heights of r.m.s. sigma [m] (> 0; 0: single level), averaged over the lattice "
+          "phase with phase_average=True.")
       .def(
           "at_load",
           [=](Self c, py::handle W, py::handle sigma) {
@@ -262,8 +263,8 @@ void register_cylinder_states(py::class_<PySiCylinder>& cls) {
                           [&](double x, double s) { return c.cylinder.rolling_resistance(x, single(s)); });
           },
           py::arg("load_per_length"), py::arg("sigma") = 0.0,
-          "mu_r = M/(P R) (dimensionless) at a load per length [N/m] (at_load's state); sigma [m]: Gaussian heights "
-          "for the moment. Arrays in: arrays out.");
+          "The rolling-resistance coefficient mu_r = M/(P R) (dimensionless) at load_per_length [N/m] (> 0; "
+          "at_load's state); sigma [m]: Gaussian heights for the moment. Arrays in: arrays out.");
 }
 
 void register_cylinder_rest(py::class_<PySiCylinder>& cls) {
