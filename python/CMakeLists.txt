@@ -34,6 +34,12 @@ if(ADHROLL_BUILD_TESTS)
   # The pytest suite, on the built package.
   add_test(NAME python_pytest
            COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests)
-  set_tests_properties(python_pytest PROPERTIES
-    ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;ADHROLL_CLI=$<TARGET_FILE:adhroll_cli>;ADHROLL_TEST_DATA=${PROJECT_SOURCE_DIR}/tests/data;ADHROLL_DEFAULT_TABLE_PATH=${PROJECT_SOURCE_DIR}/tables/default.h5")
+  set(adhroll_pytest_env "ADHROLL_CLI=$<TARGET_FILE:adhroll_cli>;ADHROLL_TEST_DATA=${PROJECT_SOURCE_DIR}/tests/data;ADHROLL_DEFAULT_TABLE_PATH=${PROJECT_SOURCE_DIR}/tables/default.h5")
+  set_tests_properties(python_pytest PROPERTIES ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;${adhroll_pytest_env}")
+  # The same suite against the package as pip installs it (pyproject.toml, setup.py) into a fresh virtual
+  # environment, with this build's module (no second CMake build); it also builds a wheel.
+  add_test(NAME python_pip_install
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tests/run_installed.py --source ${PROJECT_SOURCE_DIR}
+                   --work ${CMAKE_CURRENT_BINARY_DIR}/pip-install-check --prebuilt ${adhroll_py_dir})
+  set_tests_properties(python_pip_install PROPERTIES ENVIRONMENT "${adhroll_pytest_env}" TIMEOUT 600)
 endif()
