@@ -6,9 +6,12 @@ find_package(nlohmann_json 3.2 CONFIG REQUIRED)
 include(GNUInstallDirs)
 
 # The query commands are a library, so that the tests and the fuzzer call them in-process.
-add_library(adhroll_cli_commands STATIC cli/commands.cpp cli/options.cpp)
+# One file per command (asperity, cylinder, info), the flag groups they share (flags), the output formats
+# (output) and the tool itself (commands: help, version, errors).
+add_library(adhroll_cli_commands STATIC cli/commands.cpp cli/options.cpp cli/flags.cpp cli/output.cpp
+            cli/asperity.cpp cli/cylinder.cpp cli/info.cpp)
 target_include_directories(adhroll_cli_commands PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cli)
-target_link_libraries(adhroll_cli_commands PUBLIC adhroll PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json adhroll_warnings)
+target_link_libraries(adhroll_cli_commands PUBLIC adhroll CLI11::CLI11 nlohmann_json::nlohmann_json PRIVATE adhroll_warnings)
 
 add_executable(adhroll_cli cli/main.cpp)
 set_target_properties(adhroll_cli PROPERTIES OUTPUT_NAME adhroll RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

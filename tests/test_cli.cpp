@@ -124,37 +124,39 @@ TEST_CASE("adhroll: bad input exits 1, a bad table path exits 2, stderr only", "
   // Outside the table's domain: bad input (1), with the domain named.
   cases.push_back({"gamma below the table", with(asp, "--gamma", "1e-9"), 1, {"outside the table's domain"}});
   // Usage errors.
-  cases.push_back({"missing --gamma", without(asp, "--gamma"), 1, {"--gamma is required"}});
-  cases.push_back({"missing --p0", without(asp, "--p0"), 1, {"--p0 is required"}});
-  cases.push_back({"missing --c", without(asp, "--c"), 1, {"--c is required"}});
+  cases.push_back({"missing --gamma", without(asp, "--gamma"), 1, {"--gamma is missing"}});
+  cases.push_back({"missing --p0", without(asp, "--p0"), 1, {"--p0 is missing"}});
+  cases.push_back({"missing --c", without(asp, "--c"), 1, {"--c is missing"}});
   cases.push_back({"missing value at the end",
                    {"asperity", "--gamma", "0.01", "--p0", "0.1", "--c"},
                    1,
-                   {"--c: 1 required C1[,C2,...] missing"}});
-  cases.push_back({"unknown flag",
-                   with(asp, "--bogus", "1"),
-                   1,
-                   {"unexpected arguments (an unknown flag, or a value without its flag): '--bogus' '1'"}});
+                   {"--c needs a value (--c C1[,C2,...]) and none follows it"}});
+  cases.push_back({"unknown flag", with(asp, "--bogus", "1"), 1, {"unknown flag '--bogus'; its flags are --help"}});
   cases.push_back({"unknown switch",
                    {"asperity", "--gamma", "0.01", "--p0", "0.1", "--c", "0.5", "--profile"},
                    1,
                    {"'--profile'"}});
-  cases.push_back(
-      {"a single-dash flag", {"asperity", "-gamma", "0.01", "--p0", "0.1", "--c", "0.5"}, 1, {"--gamma is required"}});
-  cases.push_back({"a single-dash extra", with(asp, "-x", "1"), 1, {"'-x' '1'"}});
-  cases.push_back(
-      {"a stray positional", {"asperity", "stray", "--gamma", "0.01", "--p0", "0.1", "--c", "0.5"}, 1, {"'stray'"}});
+  cases.push_back({"a single-dash flag",
+                   {"asperity", "-gamma", "0.01", "--p0", "0.1", "--c", "0.5"},
+                   1,
+                   {"unknown flag '-gamma' (did you mean --gamma?)"}});
+  cases.push_back({"a single-dash extra", with(asp, "-x", "1"), 1, {"unknown flag '-x'"}});
+  cases.push_back({"a stray positional",
+                   {"asperity", "stray", "--gamma", "0.01", "--p0", "0.1", "--c", "0.5"},
+                   1,
+                   {"unexpected argument 'stray': every value follows its flag"}});
   cases.push_back({"a repeated flag",
                    {"asperity", "--gamma", "0.01", "--gamma", "0.02", "--p0", "0.1", "--c", "0.5"},
                    1,
-                   {"--gamma: At Most 1 required but received 2"}});
+                   {"--gamma (or --gamma-bar) was given twice: give each flag once"}});
   cases.push_back({"--source bogus", with(asp, "--source", "bogus"), 1, {"'bogus'"}});
   cases.push_back({"--table with --source exact", with(asp_exact, "--table", default_table), 1, {"--table"}});
   cases.push_back({"unknown command", {"frobnicate"}, 1, {"unknown command 'frobnicate'"}});
   cases.push_back({"empty command", {""}, 1, {"unknown command ''"}});
   cases.push_back({"no command", {}, 1, {"usage"}});
-  cases.push_back({"info: unknown flag", {"info", "--gamma", "1"}, 1, {"'--gamma' '1'"}});
-  cases.push_back({"info: --table without a value", {"info", "--table"}, 1, {"--table: 1 required FILE missing"}});
+  cases.push_back({"info: unknown flag", {"info", "--gamma", "1"}, 1, {"unknown flag '--gamma'"}});
+  cases.push_back(
+      {"info: --table without a value", {"info", "--table"}, 1, {"--table needs a value (--table FILE) and none"}});
   // Bad table paths: exit 2, the path named.
   const std::string missing = tmp / "no-such-table.h5";
   fs::create_directory(tmp / "a-directory.h5");

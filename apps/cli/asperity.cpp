@@ -1,0 +1,60 @@
+// `adhroll asperity`: one asperity's states in rho units (c/rho, q/(E* rho^2), a/rho, dw/(E* rho^3)).
+#include "commands.hpp"
+#include "flags.hpp"
+
+namespace adhroll::cli {
+namespace {
+
+Report asperity_report(const AsperityModel& e, const std::vector<double>& cs) {
+  Report r;
+  Table t;
+  t.header = {"c [rho]", "q_r [E* rho^2]", "a_r [rho]", "q_l [E* rho^2]", "a_l [rho]"};
+  Json points = Json::array();
+  for (double c : cs) {
+    const AsperityState ap = e.approach(c), wd = e.withdrawal(c);
+    points.push_back(Json{{"c", c},
+                          {"q_r", ap.q_over_Estar_rho2},
+                          {"a_r", ap.a_over_rho},
+                          {"q_l", wd.q_over_Estar_rho2},
+                          {"a_l", wd.a_over_rho}});
+    t.rows.push_back({c, ap.q_over_Estar_rho2, ap.a_over_rho, wd.q_over_Estar_rho2, wd.a_over_rho});
+  }
+  r.json = Json{{"lambda", e.lambda()},   {"c_r", e.c_r()},           {"c_l", e.c_l()},
+                {"dw", e.dw()},           {"pull_off", e.pull_off()}, {"points", points}};
+  r.scalars = {{"lambda", e.lambda()},
+               {"c_r [rho]", e.c_r()},
+               {"c_l [rho]", e.c_l()},
+               {"dw [E* rho^3]", e.dw()},
+               {"pull_off [E* rho^2]", e.pull_off()}};
+  r.tables.push_back(std::move(t));
+  return r;
+}
+
+}  // namespace
+
+Command asperity_command() {
+  Command c;
+  c.name = "asperity";
+  c.summary =
+      "One asperity: its approach (q^r, a^r) and withdrawal (q^l, a^l) states at each penetration c, with the "
+      "material's lambda, jump-in c^r, jump-out c^l, loss per cycle dw and pull-off force.\n"
+      "Prints {\"lambda\",\"c_r\",\"c_l\",\"dw\",\"pull_off\",\"points\":[{\"c\",\"q_r\",\"a_r\",\"q_l\",\"a_l\"}]} in rho "
+      "units: c/rho, q/(E* rho^2), a/rho, dw/(E* rho^3); c > 0 is pressed in, q > 0 compressive. The material is "
+      "--gamma and --p0, or in SI --radius, --modulus, --work-of-adhesion and --cohesive-stress (the output stays "
+      "in rho units).";
+  c.example = "adhroll asperity --gamma 0.01 --p0 0.1 --c=-0.017,-0.015,0,0.05";
+  c.add_flags = [](CLI::App& s) {
+    add_material_flags(s);
+    add_value(s, "c", "C1[,C2,...]",
+              "penetrations c/rho, comma-separated, each <= 10 (write a list that starts with "
+              "'-' as --c -0.015,0 or --c=-0.015,0)");
+    add_source_flags(s);
+  };
+  c.run = [](const Args& a) {
+    const AsperityModel model = model_of(a);
+    return asperity_report(model, a.numbers("c"));
+  };
+  return c;
+}
+
+}  // namespace adhroll::cli
