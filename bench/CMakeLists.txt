@@ -35,11 +35,14 @@ endif()
 
 # adhroll-report generates its coarse and fine tables with adhroll-generate (found beside itself).
 if(TARGET adhroll-generate)
-  add_executable(adhroll-report report.cpp)
+  # One file per section of REPORT.md (report/report.hpp lists them).
+  add_executable(adhroll-report report/main.cpp report/environment.cpp report/queries.cpp report/measure.cpp
+                 report/asperity_methods.cpp report/cylinder.cpp report/stages.cpp report/lammps.cpp
+                 report/rolling.cpp report/speed_vs_error.cpp report/details.cpp report/embedding.cpp)
   set_target_properties(adhroll-report PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
   find_package(nlohmann_json 3.2 CONFIG REQUIRED)
   target_link_libraries(adhroll-report PRIVATE adhroll::adhroll adhroll_internal adhroll_tools_common CLI11::CLI11 nlohmann_json::nlohmann_json adhroll_warnings)
-  target_include_directories(adhroll-report PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
+  target_include_directories(adhroll-report PRIVATE ${CMAKE_CURRENT_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(adhroll-report PRIVATE ADHROLL_DEFAULT_TABLE_PATH="${PROJECT_SOURCE_DIR}/tables/default.h5")
   add_dependencies(adhroll-report adhroll-generate)
   # A small run (one generated table, few points, no plot) into the build tree: the report still works.
