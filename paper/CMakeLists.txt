@@ -1,5 +1,5 @@
-# paper/: the paper's figures 3-7 (and Fig. 8, the phase average) as a library (figures.hpp: their data; output.hpp: `adhroll-figures`,
-# which writes CSV and draws them with the checked-in gnuplot scripts fig3.gp .. fig7.gp). Used by
+# paper/: the paper's figures 3-7 (and Figs. 8 and 9 beyond it: the phase average, mu_r against the load) as a library (figures.hpp: their data; output.hpp: `adhroll-figures`,
+# which writes CSV and draws them with the checked-in gnuplot scripts fig3.gp .. fig9.gp). Used by
 # tests/test_paper.cpp and by the `adhroll` tool. Internal: never installed.
 find_package(Threads REQUIRED)
 find_package(nlohmann_json 3.2 CONFIG REQUIRED)
@@ -8,7 +8,7 @@ find_package(nlohmann_json 3.2 CONFIG REQUIRED)
 # directory; editing one rebuilds the library.
 set(scripts "")
 set(ADHROLL_PAPER_SCRIPTS "")
-foreach(n 3 4 5 6 7 8)
+foreach(n 3 4 5 6 7 8 9)
   set(gp "${CMAKE_CURRENT_SOURCE_DIR}/fig${n}.gp")
   list(APPEND scripts "${gp}")
   string(APPEND ADHROLL_PAPER_SCRIPTS

@@ -273,6 +273,47 @@ Fig8Data fig8_data() {
   return d;
 }
 
+namespace {
+Fig9Curve fig9_curve(const std::string& name, double g, double p0, const Geometry& geo, double sigma, double P_max) {
+  Fig9Curve f;
+  f.name = name;
+  f.gamma_bar = g;
+  f.sigma_over_R = sigma;
+  const BasicCylinder<TableAsperity> cyl(bind(g, p0), geo);
+  GaussianHeights h;
+  h.sigma_over_R = sigma;
+  // From below c^r (less 4 sigma with Gaussian heights) in steps of 1e-6 R (a hundredth of Fig. 4's
+  // penetration; mu_r is smooth in P away from the jumps of P(c)), until P passes P_max.
+  const double dc = 1e-6;
+  for (double c = below(cyl.c_r_over_R()) - 4.0 * sigma;; c += dc) {
+    Fig9Point p;
+    p.c = c;
+    p.P = sigma > 0 ? cyl.state(c, h).load_over_EstarR2 : cyl.load_over_EstarR2(c);
+    p.M = sigma > 0 ? cyl.moment_over_EstarR3(c, h) : cyl.moment_over_EstarR3(c);
+    p.mu_r = p.P > 0 ? p.M / p.P : std::numeric_limits<double>::quiet_NaN();
+    f.points.push_back(p);
+    if (p.P > P_max) break;
+  }
+  return f;
+}
+}  // namespace
+
+Fig9Data fig9_data() {
+  Fig9Data d;
+  d.p0_bar = 0.1;
+  d.rho_over_R = 0.01;
+  d.N = 5000;
+  d.P_max = fig5_P_max;
+  d.load = 1.25e-4;
+  const Geometry geo{d.rho_over_R, d.N};
+  d.curves.push_back(fig9_curve("adhesion", 0.01, d.p0_bar, geo, 0.0, d.P_max));
+  d.curves.push_back(fig9_curve("gaussian", 0.01, d.p0_bar, geo, 5e-4, d.P_max));
+  d.curves.push_back(fig9_curve("weaker_adhesion", 1e-3, d.p0_bar, geo, 0.0, d.P_max));
+  const BasicCylinder<TableAsperity> cyl(bind(0.01, d.p0_bar), geo);
+  d.mu_r_at_load = cyl.moment_over_EstarR3(cyl.solve_load(d.load).c_over_R.at(0)) / d.load;
+  return d;
+}
+
 Fig6Data fig6_data() {
   Fig6Data d;
   d.gamma_bar = 0.1;

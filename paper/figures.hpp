@@ -143,4 +143,26 @@ struct Fig8Data {
 /// within one phase step of the true extremes).
 Fig8Data fig8_data();
 
+// ---- Fig. 9 (beyond the paper): the rolling resistance against the load ------------------------------
+struct Fig9Point {
+  double c = 0, P = 0, M = 0;  ///< c/R, P/(E* R^2), M/(E* R^3)
+  double mu_r = 0;             ///< M/(P R) = M/P in these units; NaN where P <= 0
+};
+struct Fig9Curve {
+  std::string name;         ///< the CSV's case
+  double gamma_bar = 0;     ///< gamma/(p0 rho)
+  double sigma_over_R = 0;  ///< 0: single-level heights; > 0: Gaussian heights (P and M expectations)
+  std::vector<Fig9Point> points;  ///< ascending c, from just below c^r until P passes Fig9Data::P_max
+};
+struct Fig9Data {
+  double p0_bar = 0, rho_over_R = 0, P_max = 0;
+  long long N = 0;
+  std::vector<Fig9Curve> curves;  ///< adhesion (gammabar 0.01), Gaussian heights, weaker adhesion (gammabar 1e-3)
+  double load = 0;                ///< the paper's load
+  double mu_r_at_load = 0;        ///< single-level mu_r there (gammabar 0.01, the first root)
+};
+/// Fig. 4's cylinder (p0bar = 0.1, rho/R = 0.01, N = 5000): mu_r = M/(P R) along every branch of P(c) > 0, for
+/// gammabar = 0.01 with single-level and with Gaussian heights (sigma/R = 5e-4), and for gammabar = 1e-3.
+Fig9Data fig9_data();
+
 }  // namespace adhroll::paper

@@ -23,9 +23,9 @@
 #include "adhroll_tools/process.hpp"
 #include "figures.hpp"
 
-extern "C" {  // paper/fig3.gp .. fig7.gp, NUL-terminated (scripts.S, assembled by the build)
+extern "C" {  // paper/fig3.gp .. fig9.gp, NUL-terminated (scripts.S, assembled by the build)
 extern const char adhroll_paper_fig3_gp[], adhroll_paper_fig4_gp[], adhroll_paper_fig5_gp[], adhroll_paper_fig6_gp[],
-    adhroll_paper_fig7_gp[], adhroll_paper_fig8_gp[];
+    adhroll_paper_fig7_gp[], adhroll_paper_fig8_gp[], adhroll_paper_fig9_gp[];
 }
 
 namespace adhroll::paper {
@@ -247,6 +247,26 @@ Plot fig8(const fs::path& dir, const Fig8Data& d, Json& j) {
   return plot;
 }
 
+// ---- Fig. 9 ----
+Plot fig9(const fs::path& dir, const Fig9Data& d, Json& j) {
+  std::ostringstream csv;
+  csv << "case,gamma_over_p0rho,sigma_over_R,c_over_R,P_over_EstarR2,M_over_EstarR3,mu_r\n";
+  for (const Fig9Curve& k : d.curves)
+    for (const Fig9Point& p : k.points)
+      csv << k.name << "," << num(k.gamma_bar) << "," << num(k.sigma_over_R) << "," << num(p.c) << "," << num(p.P)
+          << "," << num(p.M) << "," << (std::isnan(p.mu_r) ? std::string("nan") : num(p.mu_r)) << "\n";
+  tools::write_text((dir / "fig9.csv").string(), csv.str());
+  Plot plot{"fig9", adhroll_paper_fig9_gp, {}};
+  plot.vars.set("rho", d.rho_over_R).set("N", static_cast<double>(d.N)).set("p0", d.p0_bar).set("P_max", d.P_max);
+  plot.vars.set("load", d.load).set("mu_at_load", d.mu_r_at_load).set("sigma", d.curves[1].sigma_over_R);
+  j["fig9"] = Json{{"p0_over_Estar", d.p0_bar},
+                   {"rho_over_R", d.rho_over_R},
+                   {"N", d.N},
+                   {"load", d.load},
+                   {"mu_r_at_load", d.mu_r_at_load}};
+  return plot;
+}
+
 // ---- Fig. 6 ----
 Plot fig6(const fs::path& dir, const Fig6Data& d, Json& j) {
   std::ostringstream csv;
@@ -370,6 +390,7 @@ std::string write_figures(const std::string& out_dir) {
   plots.push_back(fig6(dir, fig6_data(), j));
   plots.push_back(fig7(dir, fig7_data(), j));
   plots.push_back(fig8(dir, fig8_data(), j));
+  plots.push_back(fig9(dir, fig9_data(), j));
   draw_all(dir, terminal, plots);
   Json files = Json::array();
   for (const Plot& p : plots) files.push_back(p.name + ".png"), files.push_back(p.name + ".csv");

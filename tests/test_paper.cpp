@@ -20,6 +20,7 @@
 #include "adhroll/asperity.hpp"
 #include "adhroll/cylinder.hpp"
 #include "adhroll/exact.hpp"
+#include "adhroll/si.hpp"
 #include "adhroll/table.hpp"
 #include "adhroll_tools/io_error.hpp"
 #include "figures.hpp"  // paper/
@@ -395,7 +396,39 @@ TEST_CASE("Fig. 8: the phase average is the sampled phases' mean, inside their b
                                   << d.bobbing.c_max_over_R << "]; the averaged load's root is " << d.average_root);
 }
 
-TEST_CASE("adhroll-figures writes the PNGs and CSVs of Figs. 3-8 and sums them up in JSON", "[paper]") {
+TEST_CASE("Fig. 9: mu_r = M/(P R) falls as 1/P once M saturates, less with Gaussian heights and weaker adhesion",
+          "[paper]") {
+  const paper::Fig9Data d = paper::fig9_data();
+  REQUIRE(d.curves.size() == 3);
+  const auto saturation = [&](double g) {
+    const BasicCylinder<TableAsperity> cyl(paper::bind(g, d.p0_bar), Geometry{d.rho_over_R, d.N});
+    return static_cast<double>(d.N) * cyl.dw_over_EstarR3() / two_pi;  // N dw/(2 pi), docs/model.md §7
+  };
+  const double sat = saturation(0.01), weak = saturation(1e-3);
+  for (const paper::Fig9Curve& k : d.curves) {
+    INFO(k.name);
+    REQUIRE(k.points.size() > 100);
+    CHECK(k.points.back().P > d.P_max);
+    const double level = k.gamma_bar == 0.01 ? sat : weak;
+    for (const paper::Fig9Point& p : k.points) {
+      // Never more than every asperity on the arc cycling (4 ulps: the Gaussian sum's rounding).
+      CHECK(p.M <= level * (1 + 4 * std::numeric_limits<double>::epsilon()));
+      CHECK(std::isnan(p.mu_r) == !(p.P > 0));
+      if (k.sigma_over_R == 0 && p.c >= d.curves[0].points.front().c + 1e-5 && p.P > 0)
+        CHECK(p.M == level);  // single-level heights: saturated from just above c^r on, so mu_r P is constant
+    }
+  }
+  CHECK(weak < sat);  // weaker adhesion loses less per cycle
+  // The paper's load: the same mu_r as adhroll::si::Cylinder::rolling_resistance on the SI cylinder with these
+  // dimensionless parameters (rho = 1 um, E* = 1 GPa: w = gammabar p0 rho, p0 = p0bar E*; R = rho/(rho/R)),
+  // another surface over the same core; a few roundings from the SI scaling (1e-13).
+  const double rho = 1e-6, E = 1e9, p0 = d.p0_bar * E, w = 0.01 * p0 * rho, R = rho / d.rho_over_R;
+  const si::Cylinder scyl(si::Sphere(rho, E, w, p0), R, d.N);
+  const double W = d.load * E * R * R / scyl.ring_length();  // P per ring over the ring's length
+  CHECK(rel(scyl.rolling_resistance(W), d.mu_r_at_load) < 1e-13);
+}
+
+TEST_CASE("adhroll-figures writes the PNGs and CSVs of Figs. 3-9 and sums them up in JSON", "[paper]") {
   REQUIRE(std::system("command -v gnuplot >/dev/null 2>&1") == 0);  // scripts/install-deps.sh installs gnuplot-nox
   namespace fs = std::filesystem;
   const fs::path dir =
@@ -403,7 +436,7 @@ TEST_CASE("adhroll-figures writes the PNGs and CSVs of Figs. 3-8 and sums them u
       ("adhroll-test-figures-" + std::to_string(std::chrono::steady_clock::now().time_since_epoch().count()));
   const nlohmann::json j = nlohmann::json::parse(paper::write_figures((dir / "sub").string()));  // creates parents too
   std::vector<std::string> files;
-  for (int k = 3; k <= 8; ++k)
+  for (int k = 3; k <= 9; ++k)
     for (const char* ext : {".png", ".csv"}) {
       const fs::path f = dir / "sub" / ("fig" + std::to_string(k) + ext);
       INFO(f.string());
@@ -427,6 +460,7 @@ TEST_CASE("adhroll-figures writes the PNGs and CSVs of Figs. 3-8 and sums them u
   CHECK(j["fig4"]["adhesion"]["N_l"].get<long long>() == fig4().adhesion.state.N_l);
   CHECK(j["fig5"]["adhesion"]["P_min_with_contact"].get<double>() == fig5().adhesion.P_min);
   CHECK(j["fig6"]["M_saturation"].get<double>() == paper::fig6_data().M_saturation);
+  CHECK(j["fig9"]["mu_r_at_load"].get<double>() == paper::fig9_data().mu_r_at_load);
   CHECK(j["fig3"][1]["dw_quadrature"].get<double>() == paper::fig3_data()[1].dw_quadrature);
 
   // Failures are errors of their kind: an empty --out is bad input; a directory that cannot be created and

@@ -48,9 +48,9 @@ void md_lammps_table(std::ostream& md, const LammpsResults& r) {
 
 }  // namespace
 
-LammpsResults read_lammps_results(const fs::path& file) {
+LammpsResults read_lammps_results(const fs::path& file, const std::string& shown) {
   LammpsResults r;
-  r.path = file.string();
+  r.path = shown;
   std::ifstream in(file);
   if (!in) {
     r.problem = "no LAMMPS results: " + r.path + " does not exist (the LAMMPS benchmark writes it; bench/README.md)";

@@ -110,8 +110,9 @@ int run(const Options& opt) {
   rp.cs = make_cylinder_set(opt.seed + 2, opt.quick);
   rp.cyl = cylinder_methods(cx, rp.tables, rp.cs);
   rp.rolling = make_rolling(rp.tables, opt.quick);
-  rp.lammps = read_lammps_results(opt.lammps.empty() ? fs::path(ADHROLL_BENCH_SOURCE_DIR) / "results" / "lammps.json"
-                                                     : fs::path(opt.lammps));
+  rp.lammps = opt.lammps.empty() ? read_lammps_results(fs::path(ADHROLL_BENCH_SOURCE_DIR) / "results" / "lammps.json",
+                                                      "bench/results/lammps.json")
+                                 : read_lammps_results(opt.lammps, opt.lammps);
   time_all(cx, rp);
   rp.embed = embed_rows(cx);
   cx.say("errors");

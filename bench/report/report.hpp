@@ -291,7 +291,8 @@ struct LammpsResults {
   std::vector<LammpsRun> runs;
 };
 
-LammpsResults read_lammps_results(const fs::path& file);
+/// `shown`: how REPORT.md names the file (bench/results/lammps.json for the default).
+LammpsResults read_lammps_results(const fs::path& file, const std::string& shown);
 void md_lammps(std::ostream& md, const LammpsResults& r);
 
 // ---- rolling.cpp -----------------------------------------------------------------------------------------
