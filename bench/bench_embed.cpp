@@ -1,7 +1,9 @@
 // adhroll-bench-embed: what the embedding surfaces cost beside the C++ calls they wrap, in one run. The same
 // bound asperity and the same points go through the C++ batch call, the C API's batch call and the Python
 // module's array call (in an interpreter embedded with pybind11::embed, calling the built module), for n
-// points per call; and single states through each surface's scalar call. Items/s is points (or calls) per
+// points per call; single states through each surface's scalar call; and the SI functions of adhroll.si
+// (si.Cylinder's rolling_resistance, at_load, state, ..., si.Sphere.force, si.maugis_parameter) through one
+// array call against a Python loop of scalar calls over the same 256 points. Items/s is points (or calls) per
 // second of CPU time; bench/README.md lists the benchmarks.
 #include <benchmark/benchmark.h>
 #include <pybind11/embed.h>
@@ -169,6 +171,52 @@ void BM_EmbedPythonScalar(benchmark::State& state) { python_loop(state, "asp.q(x
 void BM_EmbedPythonLoopBaseline(benchmark::State& state) { python_loop(state, "abs(x)"); }
 BENCHMARK(BM_EmbedPythonScalar);
 BENCHMARK(BM_EmbedPythonLoopBaseline);
+
+// --- the SI functions: an array call against a Python loop of scalar calls, per point -------------------------
+
+/// Fig. 4's cylinder in SI units (rho = 1 um, E* = 1 GPa, p0 = 0.1 GPa, w = 1 J/m^2: gamma/(p0 rho) = 0.01,
+/// p0/E* = 0.1; R = 100 um, N = 5000), and 256 inputs of each kind: loads per length 2e3..2e4 N/m (P/(E* R^2)
+/// 2.5e-5..2.5e-4), penetrations of the cylinder 50..140 nm, of one asperity -10..100 nm, cohesive stresses.
+const char* const kSiSetup = R"(
+import numpy as np
+from adhroll import si
+sph = si.Sphere(radius=1e-6, elastic_modulus=1e9, work_of_adhesion=1.0, cohesive_stress=1e8)
+cyl = si.Cylinder(sph, radius=1e-4, N=5000)
+inputs = {"W": np.linspace(2e3, 2e4, 256), "pen": np.linspace(5e-8, 1.4e-7, 256),
+          "tip": np.linspace(-1e-8, 1e-7, 256), "p0": np.linspace(1e7, 1e9, 256)}
+lists = {k: v.tolist() for k, v in inputs.items()}
+)";
+
+constexpr int kSiPoints = 256;
+
+/// f(X) for the 256 inputs `x` in one call (array) or in a Python loop of 256 calls (loop); items = points.
+void si_call(benchmark::State& state, const std::string& f, const std::string& x, bool loop) {
+  py::dict scope;
+  py::exec(kSiSetup, scope);
+  const std::string call = f.find("X") == std::string::npos ? f + "(X)" : f;
+  const std::string body = loop ? "[" + std::string(call).replace(call.find('X'), 1, "v") + " for v in lists['" + x + "']]"
+                                : std::string(call).replace(call.find('X'), 1, "inputs['" + x + "']");
+  py::exec("def run():\n    return " + body + "\n", scope);
+  const py::object run = scope["run"];
+  for (auto _ : state) {
+    py::object out = run();
+    benchmark::DoNotOptimize(out.ptr());
+  }
+  state.SetItemsProcessed(state.iterations() * kSiPoints);
+}
+
+void BM_EmbedSiArray(benchmark::State& state, const char* f, const char* x) { si_call(state, f, x, false); }
+void BM_EmbedSiLoop(benchmark::State& state, const char* f, const char* x) { si_call(state, f, x, true); }
+#define ADHROLL_SI_BENCH(name, f, x)                 \
+  BENCHMARK_CAPTURE(BM_EmbedSiArray, name, f, x); \
+  BENCHMARK_CAPTURE(BM_EmbedSiLoop, name, f, x)
+ADHROLL_SI_BENCH(rolling_resistance, "cyl.rolling_resistance", "W");
+ADHROLL_SI_BENCH(at_load, "cyl.at_load", "W");
+ADHROLL_SI_BENCH(state, "cyl.state", "pen");
+ADHROLL_SI_BENCH(load_per_length, "cyl.load_per_length", "pen");
+ADHROLL_SI_BENCH(sphere_force, "sph.force", "tip");
+ADHROLL_SI_BENCH(maugis_parameter, "si.maugis_parameter(1e-6, 1e9, 1.0, X)", "p0");
+#undef ADHROLL_SI_BENCH
 
 }  // namespace
 

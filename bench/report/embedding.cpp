@@ -47,6 +47,20 @@ std::vector<EmbedRow> embed_rows(const Context& cx) {
   return rows;
 }
 
+/// The SI functions: one array call over 256 points against a Python loop of 256 scalar calls.
+void md_si_arrays(std::ostream& md, const std::vector<EmbedRow>& rows) {
+  md << "\nThe SI functions of `adhroll.si` (Fig. 4's cylinder and asperity in SI units), ns per point over 256 "
+        "points: one call with a NumPy array against a Python loop of 256 calls with floats (the loop's time "
+        "includes the interpreter's).\n\n"
+        "| function | array call | Python loop | loop / array |\n|---|---|---|---|\n";
+  for (const char* f : {"rolling_resistance", "at_load", "state", "load_per_length", "sphere_force", "maugis_parameter"}) {
+    const double array = embed_ns(rows, std::string("BM_EmbedSiArray/") + f), loop = embed_ns(rows, std::string("BM_EmbedSiLoop/") + f);
+    if (!std::isfinite(array)) continue;
+    md << "| `" << (std::string(f) == "sphere_force" ? "Sphere.force" : std::string(f) == "maugis_parameter" ? "maugis_parameter" : "Cylinder." + std::string(f))
+       << "` | " << ns3(array) << " | " << ns3(loop) << " | " << fixed(loop / array, 1) << " |\n";
+  }
+}
+
 void md_embedding(std::ostream& md, const std::vector<EmbedRow>& rows) {
   if (rows.empty()) return;
   md << "\n## Embedding surfaces\n\n"
@@ -71,6 +85,7 @@ void md_embedding(std::ostream& md, const std::vector<EmbedRow>& rows) {
   md << " `BM_EmbedPythonScalar` is a Python loop calling `asp.q(x, 'withdrawal')`, and `BM_EmbedPythonLoopBaseline` "
         "the "
         "same loop calling `abs(x)`: the interpreter's own share.\n";
+  md_si_arrays(md, rows);
 }
 
 }  // namespace adhroll::report

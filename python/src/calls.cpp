@@ -4,6 +4,7 @@
 // NaN or a wrong type is reported in the module's words. pybind11 keeps each function's names, defaults and
 // argument counts in its function_record (the capsule a pybind11 function carries as its `self`); this file
 // reads them there, so a function needs nothing beyond its py::arg list.
+#include <array>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
@@ -130,9 +131,9 @@ void refuse_keyword(const Record& r, const std::string& key) {
              (list.empty() ? "; it takes no keyword arguments" : "; its arguments are " + list));
 }
 
-void check_nan(const Record& r, const std::string& name, PyObject* v) {
+void check_nan(const Record& r, std::size_t i, PyObject* v) {
   if (PyFloat_Check(v) && std::isnan(PyFloat_AS_DOUBLE(v)))
-    throw py::value_error(function_name(r) + ": " + name + " = nan is not a number");
+    throw py::value_error(function_name(r) + ": " + arg_name(r, i) + " = nan is not a number");
 }
 
 /// Counts, keywords and NaNs; throws py::type_error or py::value_error.
@@ -142,10 +143,14 @@ void check_call(const Record& r, PyObject* args, PyObject* kwargs) {
     type_error(function_name(r) + " takes at most " + std::to_string(r.nargs_pos - self) + " positional argument" +
                (r.nargs_pos - self == 1 ? "" : "s") + " (" + std::to_string(given - self) + " given); its arguments are " +
                keyword_list(r));
-  std::vector<bool> seen(named_count(r), false);
-  for (std::size_t i = 0; i < given && i < seen.size(); ++i) {
+  // Which arguments the call gives: on the stack (every function here has far fewer than 64), no allocation.
+  constexpr std::size_t kMax = 64;
+  const std::size_t n = named_count(r);
+  if (n > kMax) return;  // leave such a function's checks to pybind11
+  std::array<bool, kMax> seen{};
+  for (std::size_t i = 0; i < given && i < n; ++i) {
     seen[i] = true;
-    if (i >= self) check_nan(r, arg_name(r, i), PyTuple_GET_ITEM(args, static_cast<Py_ssize_t>(i)));
+    if (i >= self) check_nan(r, i, PyTuple_GET_ITEM(args, static_cast<Py_ssize_t>(i)));
   }
   PyObject *key = nullptr, *value = nullptr;
   for (Py_ssize_t pos = 0; kwargs && PyDict_Next(kwargs, &pos, &key, &value);) {
@@ -157,9 +162,9 @@ void check_call(const Record& r, PyObject* args, PyObject* kwargs) {
     if (seen[static_cast<std::size_t>(i)])
       type_error(function_name(r) + " got two values for argument '" + arg_name(r, static_cast<std::size_t>(i)) + "'");
     seen[static_cast<std::size_t>(i)] = true;
-    check_nan(r, arg_name(r, static_cast<std::size_t>(i)), value);
+    check_nan(r, static_cast<std::size_t>(i), value);
   }
-  for (std::size_t i = self; i < seen.size(); ++i)
+  for (std::size_t i = self; i < n; ++i)
     if (!seen[i] && !has_default(r, i))
       type_error(function_name(r) + " is missing its argument '" + arg_name(r, i) + "'; its arguments are " +
                  keyword_list(r));
