@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Installs every Debian 12 package adhroll needs (build, tests, benchmarks, plots, fuzzing).
+# Installs every Debian 12 package adhroll needs (build, tests, benchmarks, plots, fuzzing, and the pip install:
+# python3-venv, python3-pip, python3-setuptools, python3-wheel).
 # Run as root. Does nothing when everything is already installed.
 set -euo pipefail
 packages=(
@@ -9,6 +10,7 @@ packages=(
   libbenchmark-dev catch2
   gnuplot-nox
   python3-dev pybind11-dev python3-pybind11 python3-numpy python3-pytest python3-matplotlib
+  python3-venv python3-pip python3-setuptools python3-wheel
   lammps liblammps-dev libfmt-dev openmpi-bin libcli11-dev
   clang libclang-rt-14-dev
 )
