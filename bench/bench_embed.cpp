@@ -194,8 +194,9 @@ void si_call(benchmark::State& state, const std::string& f, const std::string& x
   py::dict scope;
   py::exec(kSiSetup, scope);
   const std::string call = f.find("X") == std::string::npos ? f + "(X)" : f;
-  const std::string body = loop ? "[" + std::string(call).replace(call.find('X'), 1, "v") + " for v in lists['" + x + "']]"
-                                : std::string(call).replace(call.find('X'), 1, "inputs['" + x + "']");
+  const std::string body =
+      loop ? "[" + std::string(call).replace(call.find('X'), 1, "v") + " for v in lists['" + x + "']]"
+           : std::string(call).replace(call.find('X'), 1, "inputs['" + x + "']");
   py::exec("def run():\n    return " + body + "\n", scope);
   const py::object run = scope["run"];
   for (auto _ : state) {
@@ -207,7 +208,7 @@ void si_call(benchmark::State& state, const std::string& f, const std::string& x
 
 void BM_EmbedSiArray(benchmark::State& state, const char* f, const char* x) { si_call(state, f, x, false); }
 void BM_EmbedSiLoop(benchmark::State& state, const char* f, const char* x) { si_call(state, f, x, true); }
-#define ADHROLL_SI_BENCH(name, f, x)                 \
+#define ADHROLL_SI_BENCH(name, f, x)              \
   BENCHMARK_CAPTURE(BM_EmbedSiArray, name, f, x); \
   BENCHMARK_CAPTURE(BM_EmbedSiLoop, name, f, x)
 ADHROLL_SI_BENCH(rolling_resistance, "cyl.rolling_resistance", "W");

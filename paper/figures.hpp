@@ -149,9 +149,9 @@ struct Fig9Point {
   double mu_r = 0;             ///< M/(P R) = M/P in these units; NaN where P <= 0
 };
 struct Fig9Curve {
-  std::string name;         ///< the CSV's case
-  double gamma_bar = 0;     ///< gamma/(p0 rho)
-  double sigma_over_R = 0;  ///< 0: single-level heights; > 0: Gaussian heights (P and M expectations)
+  std::string name;               ///< the CSV's case
+  double gamma_bar = 0;           ///< gamma/(p0 rho)
+  double sigma_over_R = 0;        ///< 0: single-level heights; > 0: Gaussian heights (P and M expectations)
   std::vector<Fig9Point> points;  ///< ascending c, from just below c^r until P passes Fig9Data::P_max
 };
 struct Fig9Data {

@@ -92,7 +92,8 @@ TEST_CASE("--format json is the default's bytes; table and csv carry the same va
   REQUIRE(t.size() == 5 + 1 + 1 + 5);  // 5 scalars, a blank line, the header, 5 points
   CHECK(t[0].rfind("lambda ", 0) == 0);
   CHECK(t[1].rfind("c_r [rho] ", 0) == 0);
-  CHECK(columns(t[6]) == std::vector<std::string>{"c [rho]", "q_r [E* rho^2]", "a_r [rho]", "q_l [E* rho^2]", "a_l [rho]"});
+  CHECK(columns(t[6]) ==
+        std::vector<std::string>{"c [rho]", "q_r [E* rho^2]", "a_r [rho]", "q_l [E* rho^2]", "a_l [rho]"});
   for (std::size_t i = 6; i < t.size(); ++i) CHECK(t[i].size() == t[6].size());  // right-aligned under the header
   for (std::size_t i = 0; i < 5; ++i) {
     std::istringstream row(t[7 + i]);
@@ -108,8 +109,9 @@ TEST_CASE("--format json is the default's bytes; table and csv carry the same va
   // csv: the scalars as leading columns, every number in its round-trip form.
   const std::vector<std::string> c = lines_of(ok(kAsp + " --format csv"));
   REQUIRE(c.size() == 6);
-  CHECK(c[0] == "lambda,c_r [rho],c_l [rho],dw [E* rho^3],pull_off [E* rho^2],c [rho],q_r [E* rho^2],a_r [rho],"
-                "q_l [E* rho^2],a_l [rho]");
+  CHECK(c[0] ==
+        "lambda,c_r [rho],c_l [rho],dw [E* rho^3],pull_off [E* rho^2],c [rho],q_r [E* rho^2],a_r [rho],"
+        "q_l [E* rho^2],a_l [rho]");
   for (std::size_t i = 0; i < 5; ++i) {
     const std::vector<std::string> cells = split(c[1 + i], ',');
     REQUIRE(cells.size() == 10);
@@ -193,11 +195,13 @@ TEST_CASE("bad command lines are refused in the tool's own words, exactly", "[re
        "adhroll asperity: --gamma (or --gamma-bar) was given twice: give each flag once"},
       {"asperity --gamma 0.01 --gamma-bar 0.02 --p0 0.1 --c 0",
        "adhroll asperity: --gamma (or --gamma-bar) was given twice: give each flag once"},
-      {"asperity --gamma 0.01 --p0 0.1 --c", "adhroll asperity: --c needs a value (--c C1[,C2,...]) and none follows it"},
+      {"asperity --gamma 0.01 --p0 0.1 --c",
+       "adhroll asperity: --c needs a value (--c C1[,C2,...]) and none follows it"},
       {"asperity --gamma --p0 0.1 --c 0",
        "adhroll asperity: --gamma needs a value (--gamma G), but '--p0' follows it (a value that starts with '-' is "
        "written --gamma=VALUE)"},
-      {kCyl + " --c 0 --profile=yes", "adhroll cylinder: --profile is a switch: it takes no value (write just --profile)"},
+      {kCyl + " --c 0 --profile=yes",
+       "adhroll cylinder: --profile is a switch: it takes no value (write just --profile)"},
       {kCyl + " --c 0 --profile --profile", "adhroll cylinder: --profile was given twice: give each flag once"},
       {kCyl + " --c 0 --sigma 1e-5",
        "adhroll cylinder: unknown flag '--sigma' (did you mean --sigma-over-R?); its flags are --help, --gamma, "
@@ -219,7 +223,8 @@ TEST_CASE("bad command lines are refused in the tool's own words, exactly", "[re
        "adhroll asperity: --p0 is missing: the material needs --gamma and --p0 (gamma/(p0 rho) and p0/E*)"},
       {"asperity --radius -1e-6 --modulus 1e9 --work-of-adhesion 0.01 --cohesive-stress 1e8 --c 0",
        "adhroll asperity: --radius = -1e-6 is invalid: it must be a length > 0, in m"},
-      {"asperity" + si.substr(0, si.size() - 3) + "abc --c 0", "adhroll asperity: --cohesive-stress = 'abc' is not a number"},
+      {"asperity" + si.substr(0, si.size() - 3) + "abc --c 0",
+       "adhroll asperity: --cohesive-stress = 'abc' is not a number"},
       {"asperity --gamma 0.01 --p0 0.1 --c 0 --format xml",
        "adhroll asperity: --format = 'xml' is invalid: use json, table or csv"},
       {"cylinder" + si + " --rho-over-R 0.01 --cylinder-radius 1e-4 --N 10 --c 0",
@@ -233,10 +238,12 @@ TEST_CASE("bad command lines are refused in the tool's own words, exactly", "[re
       {kCyl + " --c 0 --profile --format csv",
        "adhroll cylinder: --profile lists each state's asperities, which a CSV table cannot hold: use --format json "
        "or table"},
-      {"cylindre", "adhroll: unknown command 'cylindre' (did you mean cylinder?); commands: asperity, cylinder, info, "
-                   "help"},
-      {"--versoin", "adhroll: unknown flag '--versoin' (did you mean --version?); give a command first: asperity, "
-                    "cylinder, info, help"},
+      {"cylindre",
+       "adhroll: unknown command 'cylindre' (did you mean cylinder?); commands: asperity, cylinder, info, "
+       "help"},
+      {"--versoin",
+       "adhroll: unknown flag '--versoin' (did you mean --version?); give a command first: asperity, "
+       "cylinder, info, help"},
   };
   for (const auto& [line, message] : cases) {
     const RunResult r = run_program(cli_exe, args_of(line));
@@ -250,19 +257,28 @@ TEST_CASE("bad command lines are refused in the tool's own words, exactly", "[re
 
 TEST_CASE("no bad command line shows CLI11's own phrases", "[reliability][cli][input]") {
   const std::vector<std::string> lines = {
-      "asperity --gamma 0.01 --p0 0.1",           "asperity --gamma 0.01 --p0 0.1 --c 0 --c 1",
-      "asperity --gamma 0.01 --p0 0.1 --c --c",   "asperity --gamma=0.01 --gamma=0.02 --p0 0.1 --c 0",
-      "asperity -- --gamma 0.01",                 "asperity --gamma 0.01 --p0 0.1 --c 0 -x",
-      "info --table",                             "info --table a --table b",
-      "info extra",                               kCyl,
-      kCyl + " --c 0 --load 1",                   kCyl + " --c 0 --phase-average=1",
-      "cylinder --N",                             "help asperity extra",
-      "asperity --help=1",                        "asperity --format",
+      "asperity --gamma 0.01 --p0 0.1",
+      "asperity --gamma 0.01 --p0 0.1 --c 0 --c 1",
+      "asperity --gamma 0.01 --p0 0.1 --c --c",
+      "asperity --gamma=0.01 --gamma=0.02 --p0 0.1 --c 0",
+      "asperity -- --gamma 0.01",
+      "asperity --gamma 0.01 --p0 0.1 --c 0 -x",
+      "info --table",
+      "info --table a --table b",
+      "info extra",
+      kCyl,
+      kCyl + " --c 0 --load 1",
+      kCyl + " --c 0 --phase-average=1",
+      "cylinder --N",
+      "help asperity extra",
+      "asperity --help=1",
+      "asperity --format",
       "asperity --gamma 0.01 --p0 0.1 --c 0 --format table --format csv",
   };
-  const std::vector<std::string> raw = {"At Most",  "At least",  "required but received", "is required",
-                                        "not expected", "Could not convert", "Expected", "ArgumentMismatch",
-                                        "Run with --help for more information", "INVALID"};
+  const std::vector<std::string> raw = {"At Most",     "At least",         "required but received",
+                                        "is required", "not expected",     "Could not convert",
+                                        "Expected",    "ArgumentMismatch", "Run with --help for more information",
+                                        "INVALID"};
   for (const std::string& line : lines) {
     const RunResult r = run_program(cli_exe, args_of(line));
     INFO("adhroll " << line << "\nstderr: " << r.err);

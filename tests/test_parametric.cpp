@@ -98,7 +98,8 @@ TEST_CASE("ExactAsperity::at_contact_radius gives the stable states back from th
           "[exact][parametric]") {
   for (double lambda : kLambdas) {
     // A material with this lambda at p0/E* = 0.1: gammabar = (9/(16 pi)) (2 p0bar^(2/3)/lambda)^3.
-    const double p0 = 0.1, g = 9.0 / (16.0 * boost::math::double_constants::pi) * std::pow(2 * std::cbrt(p0 * p0) / lambda, 3);
+    const double p0 = 0.1,
+                 g = 9.0 / (16.0 * boost::math::double_constants::pi) * std::pow(2 * std::cbrt(p0 * p0) / lambda, 3);
     const ExactAsperity e(Material(g, p0));
     INFO("lambda = " << lambda << ", gammabar = " << g);
     for (double c : {0.5 * e.c_r(), 0.0, 0.01, 0.1, 1.0, 5.0}) {
@@ -110,7 +111,8 @@ TEST_CASE("ExactAsperity::at_contact_radius gives the stable states back from th
       // The stable solve and the radius solve each land within a few ulps of their roots; c and q then agree
       // to the curve's slope in a, bounded here by 1e-11 of the scales.
       CHECK(std::fabs(r.c_over_rho - c) <= 1e-11 * (std::fabs(c) + std::fabs(e.c_l())));
-      CHECK(std::fabs(r.q_over_Estar_rho2 - s.q_over_Estar_rho2) <= 1e-11 * (std::fabs(s.q_over_Estar_rho2) + std::fabs(e.pull_off())));
+      CHECK(std::fabs(r.q_over_Estar_rho2 - s.q_over_Estar_rho2) <=
+            1e-11 * (std::fabs(s.q_over_Estar_rho2) + std::fabs(e.pull_off())));
       CHECK(std::fabs(r.b_over_rho - s.b_over_rho) <= 1e-11 * s.b_over_rho);
     }
   }
@@ -155,7 +157,8 @@ TEST_CASE("si::maugis_parameter is the sphere's lambda and si::cohesive_stress i
     CHECK(lambda == Material(w / (p0 * rho), p0 / E).lambda());
     // Maugis (1992): lambda = 2 p0 / (pi w K^2/rho)^(1/3), K = 4 E*/3; a dozen roundings apart.
     const double K = 4.0 * E / 3.0;
-    CHECK(std::fabs(lambda - 2.0 * p0 / std::cbrt(boost::math::double_constants::pi * w * K * K / rho)) <= 32 * eps * lambda);
+    CHECK(std::fabs(lambda - 2.0 * p0 / std::cbrt(boost::math::double_constants::pi * w * K * K / rho)) <=
+          32 * eps * lambda);
     // The inverse: cube roots and products, a dozen roundings each way.
     CHECK(std::fabs(si::cohesive_stress(lambda, rho, E, w) - p0) <= 32 * eps * p0);
   }

@@ -19,8 +19,8 @@ Report asperity_report(const AsperityModel& e, const std::vector<double>& cs) {
                           {"a_l", wd.a_over_rho}});
     t.rows.push_back({c, ap.q_over_Estar_rho2, ap.a_over_rho, wd.q_over_Estar_rho2, wd.a_over_rho});
   }
-  r.json = Json{{"lambda", e.lambda()},   {"c_r", e.c_r()},           {"c_l", e.c_l()},
-                {"dw", e.dw()},           {"pull_off", e.pull_off()}, {"points", points}};
+  r.json = Json{{"lambda", e.lambda()}, {"c_r", e.c_r()},           {"c_l", e.c_l()},
+                {"dw", e.dw()},         {"pull_off", e.pull_off()}, {"points", points}};
   r.scalars = {{"lambda", e.lambda()},
                {"c_r [rho]", e.c_r()},
                {"c_l [rho]", e.c_l()},
@@ -38,7 +38,8 @@ Command asperity_command() {
   c.summary =
       "One asperity: its approach (q^r, a^r) and withdrawal (q^l, a^l) states at each penetration c, with the "
       "material's lambda, jump-in c^r, jump-out c^l, loss per cycle dw and pull-off force.\n"
-      "Prints {\"lambda\",\"c_r\",\"c_l\",\"dw\",\"pull_off\",\"points\":[{\"c\",\"q_r\",\"a_r\",\"q_l\",\"a_l\"}]} in rho "
+      "Prints {\"lambda\",\"c_r\",\"c_l\",\"dw\",\"pull_off\",\"points\":[{\"c\",\"q_r\",\"a_r\",\"q_l\",\"a_l\"}]} in "
+      "rho "
       "units: c/rho, q/(E* rho^2), a/rho, dw/(E* rho^3); c > 0 is pressed in, q > 0 compressive. The material is "
       "--gamma and --p0, or in SI --radius, --modulus, --work-of-adhesion and --cohesive-stress (the output stays "
       "in rho units).";

@@ -24,8 +24,8 @@ class Args;
 /// One command of the tool.
 struct Command {
   std::string name;
-  std::string summary;                     ///< what it does and prints, units included (its help's first lines)
-  std::string example;                     ///< one complete call (its help's last line)
+  std::string summary;                       ///< what it does and prints, units included (its help's first lines)
+  std::string example;                       ///< one complete call (its help's last line)
   std::function<void(CLI::App&)> add_flags;  ///< declares its flags (options.hpp, flags.hpp); --format is the tool's
   std::function<Report(const Args&)> run;    ///< its output; throws adhroll::Error
 };

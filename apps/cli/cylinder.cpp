@@ -39,8 +39,8 @@ Json messages(const std::vector<Warning>& w) {
 /// A count as the contract prints it: a whole number at one level and one phase, else a real number.
 Json count(double n, const Evaluation& e) { return e.single_level() ? Json(static_cast<long long>(n)) : Json(n); }
 
-const std::vector<std::string> kStateHeader = {"c [R]",       "P [E* R^2]",  "N_r",        "N_l",
-                                               "S_r [R^2]",   "S_n [R^2]",   "M [E* R^3]"};
+const std::vector<std::string> kStateHeader = {"c [R]",     "P [E* R^2]", "N_r",       "N_l",
+                                               "S_r [R^2]", "S_n [R^2]",  "M [E* R^3]"};
 
 /// One state: its JSON object (the contract's) and its row.
 struct State {
@@ -163,8 +163,9 @@ Report at_load(const Cylinder& cyl, double load, const Args& a, const Evaluation
 Report cylinder_report(const Args& a) {
   if (a.has("c") == a.has("load")) usage_error(a.command(), "give exactly one of --c C and --load P");
   if (a.on("profile") && a.format() == "csv")
-    usage_error(a.command(), "--profile lists each state's asperities, which a CSV table cannot hold: use --format "
-                             "json or table");
+    usage_error(a.command(),
+                "--profile lists each state's asperities, which a CSV table cannot hold: use --format "
+                "json or table");
   const MaterialInput m = material_of(a);
   const AsperityModel model = model_of(a);
   const Geometry g{rho_over_R_of(a, m), a.count("N", Geometry::max_N)};
@@ -183,7 +184,8 @@ Command cylinder_command() {
       "With --c: its load, the interacting asperities on the approach (N_r) and withdrawal (N_l) sides, the real and "
       "nominal contact areas and the rolling-resistance moment. With --load: every penetration that carries the load, "
       "and the jumps of P(c) over it.\n"
-      "Prints {\"c\",\"P\",\"N_r\",\"N_l\",\"S_r\",\"S_n\",\"M\",\"warnings\"} with one --c value ({\"points\":[...]} of "
+      "Prints {\"c\",\"P\",\"N_r\",\"N_l\",\"S_r\",\"S_n\",\"M\",\"warnings\"} with one --c value ({\"points\":[...]} "
+      "of "
       "such objects with several), and {\"load\",\"solutions\":[{...the same...}],\"gaps\":[{\"c\",\"P_below\","
       "\"P_above\"}],\"zero_without_contact\",\"warnings\"} with --load, in R units: c/R, P/(E* R^2), S/R^2, "
       "M/(E* R^3), per row. \"warnings\" lists each model assumption the scene stretches, with its values (empty "

@@ -85,17 +85,20 @@ void add_size_flags(CLI::App& c) {
 MaterialInput material_of(const Args& a) {
   const std::vector<std::string> dimensionless = given(a, kDimensionless), si = given(a, kSI);
   if (!dimensionless.empty() && !si.empty())
-    usage_error(a.command(), "give the material either as --gamma and --p0 (dimensionless) or as --radius, --modulus, "
-                             "--work-of-adhesion and --cohesive-stress (SI), not both: " +
-                                 dimensionless.front() + " and " + si.front() + " were given");
+    usage_error(a.command(),
+                "give the material either as --gamma and --p0 (dimensionless) or as --radius, --modulus, "
+                "--work-of-adhesion and --cohesive-stress (SI), not both: " +
+                    dimensionless.front() + " and " + si.front() + " were given");
   if (!si.empty()) return si_material(a);
   if (dimensionless.empty())
-    usage_error(a.command(), "give the material: --gamma G --p0 P0 (dimensionless), or --radius, --modulus, "
-                             "--work-of-adhesion and --cohesive-stress (SI)");
+    usage_error(a.command(),
+                "give the material: --gamma G --p0 P0 (dimensionless), or --radius, --modulus, "
+                "--work-of-adhesion and --cohesive-stress (SI)");
   const std::vector<std::string> lack = missing(a, kDimensionless);
   if (!lack.empty())
-    usage_error(a.command(), lack.front() + " is missing: the material needs --gamma and --p0 (gamma/(p0 rho) and "
-                                            "p0/E*)");
+    usage_error(a.command(), lack.front() +
+                                 " is missing: the material needs --gamma and --p0 (gamma/(p0 rho) and "
+                                 "p0/E*)");
   return MaterialInput{a.number("gamma"), a.number("p0"), std::nullopt};
 }
 
@@ -122,11 +125,13 @@ double rho_over_R_of(const Args& a, const MaterialInput& m) {
     usage_error(a.command(), "give --rho-over-R or --cylinder-radius, not both");
   if (a.has("rho-over-R")) return a.number("rho-over-R");
   if (!a.has("cylinder-radius"))
-    usage_error(a.command(), "give the cylinder's size: --rho-over-R X (or, with the SI material, --cylinder-radius "
-                             "R in m)");
+    usage_error(a.command(),
+                "give the cylinder's size: --rho-over-R X (or, with the SI material, --cylinder-radius "
+                "R in m)");
   if (!m.radius_m)
-    usage_error(a.command(), "--cylinder-radius needs the SI material (--radius, --modulus, --work-of-adhesion, "
-                             "--cohesive-stress); with --gamma and --p0 give --rho-over-R");
+    usage_error(a.command(),
+                "--cylinder-radius needs the SI material (--radius, --modulus, --work-of-adhesion, "
+                "--cohesive-stress); with --gamma and --p0 give --rho-over-R");
   return *m.radius_m / a.positive("cylinder-radius", "a length > 0, in m");
 }
 

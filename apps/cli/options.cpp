@@ -119,7 +119,8 @@ void check_arguments(const CLI::App& command, const std::string& name, const std
     const CLI::Option& o = *it->second;
     if (++uses[&o] > 1) usage_error(name, spoken(o) + " was given twice: give each flag once");
     if (o.get_items_expected_max() == 0) {  // a switch
-      if (eq != std::string::npos) usage_error(name, flag + " is a switch: it takes no value (write just " + flag + ")");
+      if (eq != std::string::npos)
+        usage_error(name, flag + " is a switch: it takes no value (write just " + flag + ")");
       continue;
     }
     if (eq != std::string::npos) continue;  // --flag=value

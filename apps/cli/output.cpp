@@ -78,7 +78,8 @@ std::string as_table(const Report& r) {
     for (const auto& [name, value] : r.scalars) {
       std::istringstream lines(human(value));  // a text of several lines (a table's spec): one row each
       std::string line;
-      for (bool first = true; std::getline(lines, line) || first; first = false) cells.push_back({first ? name : "", line});
+      for (bool first = true; std::getline(lines, line) || first; first = false)
+        cells.push_back({first ? name : "", line});
     }
     aligned(out, cells, {true, true});
   }

@@ -2,10 +2,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <sstream>
 #include <string>
 #include <vector>
-#include <functional>
 
 #include "adhroll/material.hpp"
 #include "report.hpp"

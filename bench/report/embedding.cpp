@@ -53,10 +53,15 @@ void md_si_arrays(std::ostream& md, const std::vector<EmbedRow>& rows) {
         "points: one call with a NumPy array against a Python loop of 256 calls with floats (the loop's time "
         "includes the interpreter's).\n\n"
         "| function | array call | Python loop | loop / array |\n|---|---|---|---|\n";
-  for (const char* f : {"rolling_resistance", "at_load", "state", "load_per_length", "sphere_force", "maugis_parameter"}) {
-    const double array = embed_ns(rows, std::string("BM_EmbedSiArray/") + f), loop = embed_ns(rows, std::string("BM_EmbedSiLoop/") + f);
+  for (const char* f :
+       {"rolling_resistance", "at_load", "state", "load_per_length", "sphere_force", "maugis_parameter"}) {
+    const double array = embed_ns(rows, std::string("BM_EmbedSiArray/") + f),
+                 loop = embed_ns(rows, std::string("BM_EmbedSiLoop/") + f);
     if (!std::isfinite(array)) continue;
-    md << "| `" << (std::string(f) == "sphere_force" ? "Sphere.force" : std::string(f) == "maugis_parameter" ? "maugis_parameter" : "Cylinder." + std::string(f))
+    md << "| `"
+       << (std::string(f) == "sphere_force"       ? "Sphere.force"
+           : std::string(f) == "maugis_parameter" ? "maugis_parameter"
+                                                  : "Cylinder." + std::string(f))
        << "` | " << ns3(array) << " | " << ns3(loop) << " | " << fixed(loop / array, 1) << " |\n";
   }
 }

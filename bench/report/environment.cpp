@@ -87,6 +87,8 @@ Context::~Context() {
   fs::remove_all(work, ec);
 }
 
-void Context::say(const std::string& s) const { std::fprintf(stderr, "adhroll-report: [%6.1f s] %s\n", seconds(), s.c_str()); }
+void Context::say(const std::string& s) const {
+  std::fprintf(stderr, "adhroll-report: [%6.1f s] %s\n", seconds(), s.c_str());
+}
 
 }  // namespace adhroll::report

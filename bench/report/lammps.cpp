@@ -40,9 +40,9 @@ void md_lammps_table(std::ostream& md, const LammpsResults& r) {
     const LammpsRun *jkr = find_run(r, "jkr", run.start), *dmt = find_run(r, "dmt", run.start);
     const double vj = jkr ? own / per_contact(r, *jkr) : nan_v, vd = dmt ? own / per_contact(r, *dmt) : nan_v;
     md << "| " << run.start << " | " << run.label << " | " << ns3(run.ns_per_atom_step) << " | "
-       << (std::isnan(run.contacts_per_step) ? std::string("—") : fixed(run.contacts_per_step, 0)) << " | "
-       << ns3(own) << " | " << (std::isnan(vj) ? "—" : fixed(vj, 2) + "×") << " | "
-       << (std::isnan(vd) ? "—" : fixed(vd, 2) + "×") << " |\n";
+       << (std::isnan(run.contacts_per_step) ? std::string("—") : fixed(run.contacts_per_step, 0)) << " | " << ns3(own)
+       << " | " << (std::isnan(vj) ? "—" : fixed(vj, 2) + "×") << " | " << (std::isnan(vd) ? "—" : fixed(vd, 2) + "×")
+       << " |\n";
   }
 }
 

@@ -111,7 +111,7 @@ int run(const Options& opt) {
   rp.cyl = cylinder_methods(cx, rp.tables, rp.cs);
   rp.rolling = make_rolling(rp.tables, opt.quick);
   rp.lammps = opt.lammps.empty() ? read_lammps_results(fs::path(ADHROLL_BENCH_SOURCE_DIR) / "results" / "lammps.json",
-                                                      "bench/results/lammps.json")
+                                                       "bench/results/lammps.json")
                                  : read_lammps_results(opt.lammps, opt.lammps);
   time_all(cx, rp);
   rp.embed = embed_rows(cx);

@@ -299,10 +299,10 @@ void md_lammps(std::ostream& md, const LammpsResults& r);
 
 /// mu_r = M/(P R) of Fig. 4's cylinder at one load, from the table and the exact model.
 struct RollingRow {
-  double load = 0;                             ///< P/(E* R^2) per row
-  double mu_table = nan_v, mu_exact = nan_v;   ///< single-level heights, the first root
-  double mu_gauss = nan_v;                     ///< Gaussian heights, sigma/R = kRollingSigma
-  double c_table = nan_v;                      ///< that root, c/R
+  double load = 0;                            ///< P/(E* R^2) per row
+  double mu_table = nan_v, mu_exact = nan_v;  ///< single-level heights, the first root
+  double mu_gauss = nan_v;                    ///< Gaussian heights, sigma/R = kRollingSigma
+  double c_table = nan_v;                     ///< that root, c/R
 };
 constexpr double kRollingSigma = 2e-4;  ///< sigma/R of the Gaussian rows: about the penetrations' own scale
 

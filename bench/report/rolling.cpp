@@ -78,9 +78,10 @@ void md_rolling(std::ostream& md, const Rolling& r, double floor_ns) {
     md << "| " << sci(row.load, 3) << " | " << sci(row.c_table, 4) << " | " << sci(row.mu_table, 6) << " | "
        << sci(row.mu_exact, 6) << " | " << sci(std::fabs(row.mu_table - row.mu_exact) / std::fabs(row.mu_exact), 1)
        << " | " << sci(row.mu_gauss, 4) << " |\n";
-  md << "\nOne μ_r (all roots of P(c) = P, then M at the first): **" << ns3(r.table.ns() / 1e3) << " µs from the table, "
-     << ns3(r.exact.ns() / 1e3) << " µs from the exact model** (" << fixed(r.exact.ns() / r.table.ns(), 0)
-     << "× the table; CPU-time medians; " << ns3(r.table.ns() / floor_ns) << "× the floor).\n\n";
+  md << "\nOne μ_r (all roots of P(c) = P, then M at the first): **" << ns3(r.table.ns() / 1e3)
+     << " µs from the table, " << ns3(r.exact.ns() / 1e3) << " µs from the exact model** ("
+     << fixed(r.exact.ns() / r.table.ns(), 0) << "× the table; CPU-time medians; " << ns3(r.table.ns() / floor_ns)
+     << "× the floor).\n\n";
 }
 
 }  // namespace adhroll::report

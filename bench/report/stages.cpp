@@ -108,5 +108,4 @@ std::vector<AsperityMethod> slice_methods(const Context& cx, const Tables& t, co
   return m;
 }
 
-
 }  // namespace adhroll::report

@@ -48,8 +48,8 @@ py::tuple at_contact_radius(const PyAsperity& self, py::handle a) {
   const Points p = broadcast({{a, "a"}});
   const ExactAsperity* bound = self.model.exact_model();
   const ExactAsperity own = bound ? *bound : ExactAsperity(self.model.material());
-  const std::vector<AsperityState> s =
-      compute_points<AsperityState>(p, [&](const Points& x, std::size_t i) { return own.at_contact_radius(x.at(0, i)); });
+  const std::vector<AsperityState> s = compute_points<AsperityState>(
+      p, [&](const Points& x, std::size_t i) { return own.at_contact_radius(x.at(0, i)); });
   return py::make_tuple(as_array(p, s, [](const AsperityState& v) { return v.c_over_rho; }),
                         as_array(p, s, [](const AsperityState& v) { return v.q_over_Estar_rho2; }),
                         as_array(p, s, [](const AsperityState& v) { return v.b_over_rho; }));
@@ -71,8 +71,9 @@ void register_table(py::module_& m) {
           "source", [](const PyTable& t) { return t.table.info().source; },
           "The file it was read from, or 'embedded:default'.")
       .def("__repr__", [](const PyTable& t) { return repr_of(t); })
-      .def(py::pickle([](const PyTable& t) { return py::make_tuple(t.path.empty() ? py::object(py::none()) : py::str(t.path)); },
-                      [](const py::tuple& s) { return open_table(s[0]); }));
+      .def(py::pickle(
+          [](const PyTable& t) { return py::make_tuple(t.path.empty() ? py::object(py::none()) : py::str(t.path)); },
+          [](const py::tuple& s) { return open_table(s[0]); }));
 }
 
 void register_models(py::module_& m) {
@@ -80,14 +81,21 @@ void register_models(py::module_& m) {
   py::class_<PyAsperity>(m, "Asperity",
                          "One material bound to a table, in rho units: c/rho, q/(E* rho^2), a/rho, dw/(E* rho^3). "
                          "Made by Table.asperity(); immutable, picklable.")
-      .def_property_readonly("lam", [](Self a) { return a.model.lambda(); }, "Maugis' parameter lambda.")
-      .def_property_readonly("c_r", [](Self a) { return a.model.c_r(); }, "Jump-in penetration c^r/rho (= -gamma_bar).")
-      .def_property_readonly("c_l", [](Self a) { return a.model.c_l(); }, "Jump-out penetration c^l/rho.")
-      .def_property_readonly("dw", [](Self a) { return a.model.dw(); }, "Loss per approach-withdrawal cycle, dw/(E* rho^3).")
-      .def_property_readonly("pull_off", [](Self a) { return a.model.pull_off(); },
-                             "The most tensile force on the curve, min q/(E* rho^2) (< 0).")
-      .def_property_readonly("gamma_bar", [](Self a) { return a.model.material().gamma_bar(); }, "gamma/(p0 rho).")
-      .def_property_readonly("p0_bar", [](Self a) { return a.model.material().p0_bar(); }, "p0/E*.")
+      .def_property_readonly(
+          "lam", [](Self a) { return a.model.lambda(); }, "Maugis' parameter lambda.")
+      .def_property_readonly(
+          "c_r", [](Self a) { return a.model.c_r(); }, "Jump-in penetration c^r/rho (= -gamma_bar).")
+      .def_property_readonly(
+          "c_l", [](Self a) { return a.model.c_l(); }, "Jump-out penetration c^l/rho.")
+      .def_property_readonly(
+          "dw", [](Self a) { return a.model.dw(); }, "Loss per approach-withdrawal cycle, dw/(E* rho^3).")
+      .def_property_readonly(
+          "pull_off", [](Self a) { return a.model.pull_off(); },
+          "The most tensile force on the curve, min q/(E* rho^2) (< 0).")
+      .def_property_readonly(
+          "gamma_bar", [](Self a) { return a.model.material().gamma_bar(); }, "gamma/(p0 rho).")
+      .def_property_readonly(
+          "p0_bar", [](Self a) { return a.model.material().p0_bar(); }, "p0/E*.")
       .def_property_readonly(
           "exact", [](Self a) { return a.model.evaluates_exactly(); },
           "True when states are root solves (the exact model or the table's exact fallback).")
@@ -98,7 +106,8 @@ void register_models(py::module_& m) {
           "'approach' (nothing below c^r) or 'withdrawal' (attached down to c^l).")
       .def(
           "a", [](Self a, py::handle c, const std::string& b) { return asperity_eval(a, c, b, false); }, py::arg("c"),
-          py::arg("branch") = "approach", "Contact radius a/rho at penetration c/rho (a number or an array) on one branch.")
+          py::arg("branch") = "approach",
+          "Contact radius a/rho at penetration c/rho (a number or an array) on one branch.")
       .def("at_contact_radius", &at_contact_radius, py::arg("a"),
            "The contact-branch state with contact radius a/rho (a number or an array, >= 0), stable or not "
            "(Maugis' curve by its contact radius, from the exact model): the tuple (c/rho, q/(E* rho^2), b/rho), "
@@ -111,7 +120,8 @@ void register_models(py::module_& m) {
                                   a.source == ModelSource::table ? "none" : "exact");
           },
           [](const py::tuple& s) {
-            return bind_asperity(s[0].cast<const PyTable&>(), s[1].cast<double>(), s[2].cast<double>(), s[3].cast<std::string>());
+            return bind_asperity(s[0].cast<const PyTable&>(), s[1].cast<double>(), s[2].cast<double>(),
+                                 s[3].cast<std::string>());
           }));
 
   py::class_<PyExactAsperity, PyAsperity>(m, "ExactAsperity",
@@ -133,8 +143,8 @@ std::string repr_of(const PyTable& t) {
 }
 
 std::string repr_of(const PyAsperity& a) {
-  const std::string args = "gamma_bar=" + float_repr(a.model.material().gamma_bar()) +
-                           ", p0_bar=" + float_repr(a.model.material().p0_bar());
+  const std::string args =
+      "gamma_bar=" + float_repr(a.model.material().gamma_bar()) + ", p0_bar=" + float_repr(a.model.material().p0_bar());
   if (!a.table) return "adhroll.ExactAsperity(" + args + ")";
   return repr_of(*a.table) + ".asperity(" + args + (a.source == ModelSource::table ? "" : ", fallback='exact'") + ")";
 }

@@ -44,8 +44,8 @@ std::string public_name(std::string s) {
 std::string function_name(const Record& r) {
   const py::handle scope = r.scope;
   if (!PyType_Check(scope.ptr())) return public_name(py::str(scope.attr("__name__"))) + "." + r.name + "()";
-  const std::string cls = public_name(py::str(scope.attr("__module__"))) + "." +
-                          std::string(py::str(scope.attr("__qualname__")));
+  const std::string cls =
+      public_name(py::str(scope.attr("__module__"))) + "." + std::string(py::str(scope.attr("__qualname__")));
   return std::strcmp(r.name, "__init__") == 0 ? cls + "()" : cls + "." + r.name + "()";
 }
 
@@ -141,8 +141,8 @@ void check_call(const Record& r, PyObject* args, PyObject* kwargs) {
   const std::size_t given = static_cast<std::size_t>(PyTuple_GET_SIZE(args)), self = r.is_method ? 1 : 0;
   if (!r.has_args && given > r.nargs_pos)
     type_error(function_name(r) + " takes at most " + std::to_string(r.nargs_pos - self) + " positional argument" +
-               (r.nargs_pos - self == 1 ? "" : "s") + " (" + std::to_string(given - self) + " given); its arguments are " +
-               keyword_list(r));
+               (r.nargs_pos - self == 1 ? "" : "s") + " (" + std::to_string(given - self) +
+               " given); its arguments are " + keyword_list(r));
   // Which arguments the call gives: on the stack (every function here has far fewer than 64), no allocation.
   constexpr std::size_t kMax = 64;
   const std::size_t n = named_count(r);
@@ -212,7 +212,8 @@ bool accepts(const std::string& t, PyObject* v) {
   if (t == "int") return PyIndex_Check(v) && !PyFloat_Check(v);
   if (t == "str") return PyUnicode_Check(v) || PyBytes_Check(v);
   const std::string opt = "Optional[";
-  if (t.compare(0, opt.size(), opt) == 0) return v == Py_None || accepts(t.substr(opt.size(), t.size() - opt.size() - 1), v);
+  if (t.compare(0, opt.size(), opt) == 0)
+    return v == Py_None || accepts(t.substr(opt.size(), t.size() - opt.size() - 1), v);
   const std::size_t dot = t.rfind('.');
   if (t.compare(0, 8, "adhroll.") != 0 || dot == std::string::npos) return true;  // object, bool, ...: anything
   const py::object cls = py::module_::import(t.substr(0, dot).c_str()).attr(t.substr(dot + 1).c_str());
@@ -224,15 +225,16 @@ std::string type_words(const std::string& t) {
   if (t == "int") return "an int";
   if (t == "str") return "a str";
   const std::string opt = "Optional[";
-  if (t.compare(0, opt.size(), opt) == 0) return type_words(t.substr(opt.size(), t.size() - opt.size() - 1)) + " or None";
+  if (t.compare(0, opt.size(), opt) == 0)
+    return type_words(t.substr(opt.size(), t.size() - opt.size() - 1)) + " or None";
   return "an " + public_name(t);
 }
 
 void explain_types(const Record& r, PyObject* args, PyObject* kwargs) {
   const std::vector<std::string> types = declared_types(r);
   const auto check = [&](std::size_t i, PyObject* v) {
-    const bool none_default = v == Py_None && i < r.args.size() && r.args[i].descr &&
-                              std::strcmp(r.args[i].descr, "None") == 0;
+    const bool none_default =
+        v == Py_None && i < r.args.size() && r.args[i].descr && std::strcmp(r.args[i].descr, "None") == 0;
     if (i < types.size() && !none_default && !accepts(types[i], v))
       throw py::type_error(function_name(r) + ": " + arg_name(r, i) + " = " + short_repr(v) + " is " +
                            std::string(Py_TYPE(v)->tp_name) + ": it must be " + type_words(types[i]));
@@ -329,9 +331,12 @@ void finish_class(py::handle cls, std::set<const Record*>& done) {
   const py::dict members = py::reinterpret_borrow<py::dict>(reinterpret_cast<PyTypeObject*>(cls.ptr())->tp_dict);
   for (const auto& item : members) {
     PyObject* v = item.second.ptr();
-    if (PyInstanceMethod_Check(v)) finish_function(PyInstanceMethod_GET_FUNCTION(v), done);
-    else if (PyCFunction_Check(v)) finish_function(v, done);
-    else if (py::isinstance<py::staticmethod>(item.second)) finish_function(item.second.attr("__func__").ptr(), done);
+    if (PyInstanceMethod_Check(v))
+      finish_function(PyInstanceMethod_GET_FUNCTION(v), done);
+    else if (PyCFunction_Check(v))
+      finish_function(v, done);
+    else if (py::isinstance<py::staticmethod>(item.second))
+      finish_function(item.second.attr("__func__").ptr(), done);
   }
   sign_class(cls);
 }

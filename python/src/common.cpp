@@ -175,8 +175,7 @@ Input to_input(py::handle obj, const char* name) {
   in.shape.assign(a.shape(), a.shape() + a.ndim());
   const double* x = in.array.data();
   for (py::ssize_t i = 0; i < in.array.size(); ++i)
-    if (std::isnan(x[i]))
-      bad_value(std::string(name) + "[" + flat_index(in.shape, i) + "] = nan is not a number");
+    if (std::isnan(x[i])) bad_value(std::string(name) + "[" + flat_index(in.shape, i) + "] = nan is not a number");
   return in;
 }
 

@@ -118,7 +118,7 @@ py::object map_each(py::handle obj, const char* name, G&& g) {
 /// Several number-or-array arguments broadcast against each other (NumPy's rules): all numbers, or arrays of
 /// one common shape.
 struct Points {
-  std::vector<Input> inputs;      ///< each argument; arrays already broadcast to `shape`
+  std::vector<Input> inputs;       ///< each argument; arrays already broadcast to `shape`
   std::vector<py::ssize_t> shape;  ///< the common shape (empty and `scalar` for numbers only)
   bool scalar = true;
   std::size_t size() const { return scalar ? 1 : inputs.front().size(); }

@@ -1,5 +1,6 @@
 // The Python module's objects that more than one registration file uses, and the registration functions,
-// one per concept (module.cpp calls them in order, then finish_module, common.hpp, for the signatures and argument checks).
+// one per concept (module.cpp calls them in order, then finish_module, common.hpp, for the signatures and argument
+// checks).
 #pragma once
 #include <pybind11/pybind11.h>
 
@@ -36,7 +37,8 @@ struct PyAsperity {
   ModelSource source;            ///< as asked for: table (fallback="none"), table_or_exact or exact
 };
 struct PyExactAsperity : PyAsperity {
-  PyExactAsperity(double g, double p) : PyAsperity(AsperityModel::bind(ModelSource::exact, g, p), {}, ModelSource::exact) {}
+  PyExactAsperity(double g, double p)
+      : PyAsperity(AsperityModel::bind(ModelSource::exact, g, p), {}, ModelSource::exact) {}
 };
 
 /// The expressions that make them again: "adhroll.Table()", "adhroll.Table('t.h5').asperity(gamma_bar=0.01,

@@ -32,8 +32,10 @@ PySphere make_sphere(double r, double E, double w, double p0, const std::string&
 std::string repr(const PySphere& p) {
   const si::Sphere& s = p.sphere;
   return "adhroll.si.Sphere(radius=" + float_repr(s.radius()) + ", elastic_modulus=" + float_repr(s.elastic_modulus()) +
-         ", work_of_adhesion=" + float_repr(s.work_of_adhesion()) + ", cohesive_stress=" + float_repr(s.cohesive_stress()) +
-         (p.source != "auto" ? ", source='" + p.source + "'" : "") + (p.table ? ", table=" + repr_of(*p.table) : "") + ")";
+         ", work_of_adhesion=" + float_repr(s.work_of_adhesion()) +
+         ", cohesive_stress=" + float_repr(s.cohesive_stress()) +
+         (p.source != "auto" ? ", source='" + p.source + "'" : "") + (p.table ? ", table=" + repr_of(*p.table) : "") +
+         ")";
 }
 
 /// The SI keywords of a cylinder call: sigma [m] (> 0 with heights="gaussian"; with "single", the moment's
@@ -92,7 +94,8 @@ py::dict range_dict(const si::PhaseRange& r) {
 template <class F>
 py::dict states(py::handle x, const char* x_name, py::handle sigma, bool whole_counts, F&& f) {
   const Points p = broadcast({{x, x_name}, {sigma, "sigma"}});
-  const auto s = compute_points<si::CylinderState>(p, [&](const Points& q, std::size_t i) { return f(q.at(0, i), q.at(1, i)); });
+  const auto s =
+      compute_points<si::CylinderState>(p, [&](const Points& q, std::size_t i) { return f(q.at(0, i), q.at(1, i)); });
   return state_dict(p, s, whole_counts);
 }
 
@@ -182,7 +185,8 @@ void register_sphere(py::module_& si) {
           "loss_per_cycle", [](Self s) { return s.sphere.loss_per_cycle(); },
           "Energy lost per approach-withdrawal cycle [J] (> 0).")
       .def_property_readonly(
-          "max_penetration", [](Self s) { return s.sphere.max_penetration(); }, "The largest supported penetration [m] (10 rho).")
+          "max_penetration", [](Self s) { return s.sphere.max_penetration(); },
+          "The largest supported penetration [m] (10 rho).")
       .def(
           "force", [](Self s, py::handle pen, const std::string& b) { return sphere_eval(s, pen, b, true); },
           py::arg("penetration"), py::arg("branch") = "approach",
@@ -208,8 +212,8 @@ PySiCylinder* make_cylinder(const PySphere& s, double radius, py::handle N, doub
 }
 
 std::string repr_cylinder(const PySiCylinder& c) {
-  return "adhroll.si.Cylinder(" + repr(c.sphere.cast<const PySphere&>()) + ", radius=" + float_repr(c.cylinder.radius()) +
-         ", N=" + std::to_string(c.cylinder.asperities_per_ring()) +
+  return "adhroll.si.Cylinder(" + repr(c.sphere.cast<const PySphere&>()) +
+         ", radius=" + float_repr(c.cylinder.radius()) + ", N=" + std::to_string(c.cylinder.asperities_per_ring()) +
          (c.cylinder.phase() != 0.0 ? ", phase=" + float_repr(c.cylinder.phase()) : "") + ")";
 }
 
@@ -220,9 +224,8 @@ void register_cylinder_states(py::class_<PySiCylinder>& cls) {
          "state",
          [](Self c, py::handle pen, py::handle sigma, const std::string& h, bool avg) {
            const Heights heights = parse_heights(h);
-           return states(pen, "penetration", sigma, heights == Heights::single && !avg, [&](double x, double s) {
-             return c.cylinder.state(x, si_evaluation(s, heights, avg));
-           });
+           return states(pen, "penetration", sigma, heights == Heights::single && !avg,
+                         [&](double x, double s) { return c.cylinder.state(x, si_evaluation(s, heights, avg)); });
          },
          py::arg("penetration"), py::arg("sigma") = 0.0, py::kw_only(), py::arg("heights") = "single",
          py::arg("phase_average") = false,
@@ -234,7 +237,8 @@ void register_cylinder_states(py::class_<PySiCylinder>& cls) {
       .def(
           "at_penetration",
           [=](Self c, py::handle pen, py::handle sigma) {
-            return states(pen, "penetration", sigma, true, [&](double x, double s) { return c.cylinder.state(x, single(s)); });
+            return states(pen, "penetration", sigma, true,
+                          [&](double x, double s) { return c.cylinder.state(x, single(s)); });
           },
           py::arg("penetration"), py::arg("sigma") = 0.0,
           "state(penetration, sigma): single-level heights (sigma [m] changes only the moment).")
@@ -251,7 +255,8 @@ void register_cylinder_states(py::class_<PySiCylinder>& cls) {
       .def(
           "at_load",
           [=](Self c, py::handle W, py::handle sigma) {
-            return states(W, "load_per_length", sigma, true, [&](double x, double s) { return c.cylinder.at_load(x, single(s)); });
+            return states(W, "load_per_length", sigma, true,
+                          [&](double x, double s) { return c.cylinder.at_load(x, single(s)); });
           },
           py::arg("load_per_length"), py::arg("sigma") = 0.0,
           "The state where the cylinder, lowered under load_per_length [N/m] (> 0), first reaches equilibrium "
@@ -303,7 +308,8 @@ void register_cylinder_rest(py::class_<PySiCylinder>& cls) {
             return py::make_tuple(c.sphere, c.cylinder.radius(), c.cylinder.asperities_per_ring(), c.cylinder.phase());
           },
           [](const py::tuple& t) {
-            PySiCylinder* c = make_cylinder(t[0].cast<const PySphere&>(), t[1].cast<double>(), t[2], t[3].cast<double>());
+            PySiCylinder* c =
+                make_cylinder(t[0].cast<const PySphere&>(), t[1].cast<double>(), t[2], t[3].cast<double>());
             c->sphere = t[0];
             return c;
           }));
@@ -329,7 +335,8 @@ void register_si_cylinder(py::module_& si) {
       .def_property_readonly(
           "ring_length", [](Self c) { return c.cylinder.ring_length(); }, "l = 2 pi R/N [m].")
       .def_property_readonly(
-          "max_penetration", [](Self c) { return c.cylinder.max_penetration(); }, "The largest supported penetration [m].");
+          "max_penetration", [](Self c) { return c.cylinder.max_penetration(); },
+          "The largest supported penetration [m].");
   register_cylinder_states(cls);
   register_cylinder_rest(cls);
 }

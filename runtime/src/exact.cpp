@@ -332,8 +332,8 @@ double ExactAsperity::pressure(const AsperityState& s, double r) const {
 
 MaugisPoint MaugisCurve::contact_at_radius(double A) const {
   if (!(std::isfinite(A) && A >= 0.0))
-    detail::fail(ErrorKind::bad_argument, "a/L = " + detail::format_double(A) +
-                                              " is invalid: the contact radius must be finite and >= 0");
+    detail::fail(ErrorKind::bad_argument,
+                 "a/L = " + detail::format_double(A) + " is invalid: the contact radius must be finite and >= 0");
   if (A == 0.0) return onset_;
   // dA/dtheta = -sin(t) B + cos(t) dB/dt < 0 (dB/dt < 0 from (2.8)): one root on (0, pi/2). The Hertz tail,
   // delta ~ A^2 ~ 3/(2 lambda theta^3), gives the first guess; the bracket's low end shrinks from it.
@@ -356,8 +356,8 @@ MaugisPoint MaugisCurve::contact_at_radius(double A) const {
 
 AsperityState ExactAsperity::at_contact_radius(double a) const {
   if (!(std::isfinite(a) && a >= 0.0))
-    detail::fail(ErrorKind::bad_argument, "a/rho = " + detail::format_double(a) +
-                                              " is invalid: the contact radius must be finite and >= 0");
+    detail::fail(ErrorKind::bad_argument,
+                 "a/rho = " + detail::format_double(a) + " is invalid: the contact radius must be finite and >= 0");
   // a/L = (a/rho) / (L/rho) (docs/model.md §2).
   return to_rho_units(curve_.contact_at_radius(a / material_.scales().L_over_rho));
 }

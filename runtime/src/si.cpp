@@ -316,8 +316,8 @@ double cohesive_stress(double lambda, double radius, double E, double w) {
   // docs/model.md §2: lambda = 2 p0 (9 rho/(16 pi w E*^2))^(1/3), solved for p0; E*^(2/3) taken apart so that
   // E*^2 cannot overflow.
   const double p0 = 0.5 * lambda * std::cbrt(16.0 * pi * w / (9.0 * radius)) * std::cbrt(E) * std::cbrt(E);
-  return checked_scale(std::string(where) + "(maugis_parameter = " + format_double(lambda) + ", radius = " +
-                           with_unit(radius, "m") + ", elastic_modulus = " + with_unit(E, "Pa") +
+  return checked_scale(std::string(where) + "(maugis_parameter = " + format_double(lambda) +
+                           ", radius = " + with_unit(radius, "m") + ", elastic_modulus = " + with_unit(E, "Pa") +
                            ", work_of_adhesion = " + with_unit(w, "J/m^2") + ")",
                        "cohesive_stress", p0);
 }
@@ -325,8 +325,8 @@ double cohesive_stress(double lambda, double radius, double E, double w) {
 namespace {
 void check_contact_radius(double a) {
   if (!(std::isfinite(a) && a >= 0.0))
-    detail::fail(ErrorKind::bad_argument, "si::Sphere: contact_radius = " + with_unit(a, "m") +
-                                              " is invalid: it must be finite and >= 0");
+    detail::fail(ErrorKind::bad_argument,
+                 "si::Sphere: contact_radius = " + with_unit(a, "m") + " is invalid: it must be finite and >= 0");
 }
 }  // namespace
 
