@@ -83,7 +83,8 @@ const std::string kCyl = "cylinder --gamma 0.01 --p0 0.1 --rho-over-R 0.01 --N 5
 
 }  // namespace
 
-TEST_CASE("--format json is the default's bytes; table and csv carry the same values", "[reliability][cli]") {
+TEST_CASE("the json format is the default's bytes, and the table and csv formats carry the same values",
+          "[reliability][cli]") {
   CHECK(ok(kAsp + " --format json") == ok(kAsp));
   const Json j = Json::parse(ok(kAsp));
 
@@ -173,7 +174,8 @@ TEST_CASE("cylinder --c takes a list: one value prints today's object, several {
   CHECK(many["points"][2] == Json::parse(ok(kCyl + " --c=-1e-5")));
 }
 
-TEST_CASE("-V is --version; the help names the aliases, the SI flags and the formats", "[reliability][cli]") {
+TEST_CASE("the short version flag is the long one, and the help names the aliases, the SI flags and the formats",
+          "[reliability][cli]") {
   CHECK(ok("-V") == "adhroll " ADHROLL_VERSION_STRING "\n");
   CHECK(ok("-V") == ok("--version"));
   const std::string help = ok("asperity --help");

@@ -118,7 +118,7 @@ TEST_CASE("ExactAsperity::at_contact_radius gives the stable states back from th
   }
 }
 
-TEST_CASE("si::Sphere::at_contact_radius scales the rho-unit curve; bad radii are refused", "[si][parametric]") {
+TEST_CASE("si::Sphere::at_contact_radius scales the rho-unit curve, and bad radii are refused", "[si][parametric]") {
   const double rho = 2e-6, E = 2e9, w = 0.5, p0 = 2.5e8;
   const si::Sphere s(rho, E, w, p0);
   const ExactAsperity e(Material(w / (p0 * rho), p0 / E));
