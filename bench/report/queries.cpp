@@ -49,6 +49,34 @@ bench::MaterialPoint draw_material(bench::Rng& r, MaterialKind k, const bench::D
   }
 }
 
+/// One material's penetrations: kPointsPerKind of each kind, shuffled (no method may profit from sorted inputs).
+std::vector<std::pair<double, PointKind>> draw_points(bench::Rng& r, const ExactAsperity& e) {
+  const double cl = e.c_l(), cr = e.c_r(), con = e.c_contact(), D = e.material().scales().D_over_rho;
+  const auto small = [&] { return D * r.log_uniform(1e-6, 1e-2); };
+  const auto beside = [&](double c0) {
+    double c = c0 + (r.uniform() < 0.5 ? -1.0 : 1.0) * small();
+    if (c < cl + 1e-6 * D) c = c0 + small();  // the lower side lies below c^l
+    return c;
+  };
+  std::vector<std::pair<double, PointKind>> pts;
+  for (int k = 0; k < static_cast<int>(PointKind::count); ++k)
+    for (int j = 0; j < kPointsPerKind[static_cast<std::size_t>(k)]; ++j) {
+      double c = 0;
+      switch (static_cast<PointKind>(k)) {
+        case PointKind::mixed: c = bench::draw_c_mixed(r, cl, cr, kCTop_over_rho); break;
+        case PointKind::near_c_l: c = cl + small(); break;
+        case PointKind::near_c_r: c = beside(cr); break;
+        case PointKind::near_onset: c = beside(con); break;
+        case PointKind::near_top: c = j == 0 ? kCTop_over_rho : kCTop_over_rho - r.uniform(0, 1e-3); break;
+        case PointKind::uniform:
+        default: c = r.uniform(cl, kCTop_over_rho); break;
+      }
+      pts.emplace_back(std::min(c, kCTop_over_rho), static_cast<PointKind>(k));
+    }
+  for (std::size_t i = pts.size(); i > 1; --i) std::swap(pts[i - 1], pts[r.below(i)]);
+  return pts;
+}
+
 }  // namespace
 
 const char* const kMaterialKindName[] = {
@@ -88,34 +116,11 @@ QuerySet make_queries(std::size_t n_materials, std::uint64_t seed, double p0_fix
 
   for (std::size_t m = 0; m < n_materials; ++m) {
     const ExactAsperity& e = qs.exact[m];
-    const double cl = e.c_l(), cr = e.c_r(), con = e.c_contact(), D = e.material().scales().D_over_rho;
     const double w = e.material().work_over_Estar_rho();
     qs.F.push_back(pi * w);
     qs.L.push_back(std::cbrt(0.75 * pi * w));
     qs.first.push_back(qs.size());
-    const auto small = [&] { return D * r.log_uniform(1e-6, 1e-2); };
-    const auto beside = [&](double c0) {
-      double c = c0 + (r.uniform() < 0.5 ? -1.0 : 1.0) * small();
-      if (c < cl + 1e-6 * D) c = c0 + small();  // the lower side lies below c^l
-      return c;
-    };
-    std::vector<std::pair<double, PointKind>> pts;
-    for (int k = 0; k < static_cast<int>(PointKind::count); ++k)
-      for (int j = 0; j < kPointsPerKind[static_cast<std::size_t>(k)]; ++j) {
-        double c = 0;
-        switch (static_cast<PointKind>(k)) {
-          case PointKind::mixed: c = bench::draw_c_mixed(r, cl, cr, kCTop_over_rho); break;
-          case PointKind::near_c_l: c = cl + small(); break;
-          case PointKind::near_c_r: c = beside(cr); break;
-          case PointKind::near_onset: c = beside(con); break;
-          case PointKind::near_top: c = j == 0 ? kCTop_over_rho : kCTop_over_rho - r.uniform(0, 1e-3); break;
-          case PointKind::uniform:
-          default: c = r.uniform(cl, kCTop_over_rho); break;
-        }
-        pts.emplace_back(std::min(c, kCTop_over_rho), static_cast<PointKind>(k));
-      }
-    // Shuffled within the material: no method may profit from sorted inputs.
-    for (std::size_t i = pts.size(); i > 1; --i) std::swap(pts[i - 1], pts[r.below(i)]);
+    const std::vector<std::pair<double, PointKind>> pts = draw_points(r, e);
     for (const auto& p : pts) {
       qs.c_over_rho.push_back(p.first);
       qs.kind.push_back(p.second);

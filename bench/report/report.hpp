@@ -302,7 +302,7 @@ struct RollingRow {
   double load = 0;                            ///< P/(E* R^2) per row
   double mu_table = nan_v, mu_exact = nan_v;  ///< single-level heights, the first root
   double mu_gauss = nan_v;                    ///< Gaussian heights, sigma/R = kRollingSigma
-  double c_table = nan_v;                     ///< that root, c/R
+  double c_table = nan_v, c_exact = nan_v;    ///< that root, c/R
 };
 constexpr double kRollingSigma = 2e-4;  ///< sigma/R of the Gaussian rows: about the penetrations' own scale
 

@@ -57,7 +57,7 @@ std::unique_ptr<Rolling> make_rolling(const Tables& t, bool quick) {
   r->exact = Timed(
       "rolling/exact",
       [p, exact] {
-        for (RollingRow& row : p->rows) row.mu_exact = mu_r(*exact, row.load, {});
+        for (RollingRow& row : p->rows) row.mu_exact = mu_r(*exact, row.load, {}, &row.c_exact);
       },
       n);
   return r;
@@ -71,13 +71,14 @@ void md_rolling(std::ostream& md, const Rolling& r, double floor_ns) {
      << sci(kRollingSigma, 1)
      << " (the table). The single-level moment saturates once every passing asperity cycles, so μ_r falls as "
         "1/P; with Gaussian heights fewer asperities cycle. docs/figures/fig9.png plots it over the whole range "
-        "(`adhroll-figures`).\n\n"
-        "| P/(E* R²) | c/R | μ_r, table | μ_r, exact | relative difference | μ_r, Gaussian σ/R = "
+        "(`adhroll-figures`). Table and exact model agree on μ_r to the last digit: above c^r the single-level "
+        "moment is N Δw/(2π), and both bind Δw from the exact model; the table's error shows in the root c/R.\n\n"
+        "| P/(E* R²) | c/R | Δc/c, table | μ_r, table | μ_r, exact | μ_r, Gaussian σ/R = "
      << sci(kRollingSigma, 1) << " |\n|---|---|---|---|---|---|\n";
   for (const RollingRow& row : r.rows)
-    md << "| " << sci(row.load, 3) << " | " << sci(row.c_table, 4) << " | " << sci(row.mu_table, 6) << " | "
-       << sci(row.mu_exact, 6) << " | " << sci(std::fabs(row.mu_table - row.mu_exact) / std::fabs(row.mu_exact), 1)
-       << " | " << sci(row.mu_gauss, 4) << " |\n";
+    md << "| " << sci(row.load, 3) << " | " << sci(row.c_exact, 6) << " | "
+       << sci(std::fabs(row.c_table - row.c_exact) / std::fabs(row.c_exact), 1) << " | " << sci(row.mu_table, 6)
+       << " | " << sci(row.mu_exact, 6) << " | " << sci(row.mu_gauss, 4) << " |\n";
   md << "\nOne μ_r (all roots of P(c) = P, then M at the first): **" << ns3(r.table.ns() / 1e3)
      << " µs from the table, " << ns3(r.exact.ns() / 1e3) << " µs from the exact model** ("
      << fixed(r.exact.ns() / r.table.ns(), 0) << "× the table; CPU-time medians; " << ns3(r.table.ns() / floor_ns)

@@ -78,20 +78,14 @@ py::dict range_dict(const PhaseRange& r) {
   return d;
 }
 
-}  // namespace
+using Class = py::class_<PyCylinder>;
+using Self = const PyCylinder&;
 
-void register_cylinder(py::module_& m) {
-  using Self = const PyCylinder&;
-  const auto heights = py::arg("heights") = "single";
-  const auto average = py::arg("phase_average") = false;
-  py::class_<PyCylinder>(m, "Cylinder",
-                         "A rigid rough cylinder of radius R on an elastic half-space, with N asperities of radius rho "
-                         "per cross-section, in R units per row: c/R, P/(E* R^2), S/R^2, M/(E* R^3). Immutable, "
-                         "picklable.")
-      .def(py::init(&make), py::arg("asperity"), py::arg("rho_over_R"), py::arg("N"), py::arg("phase") = 0.0,
-           "asperity: an Asperity or ExactAsperity; rho_over_R = rho/R in (0, 1); N: asperities per "
-           "cross-section, a whole number in [1, 1e7] (an int or an integral float); phase in [0, 1): the asperities "
-           "sit at angles (i + phase) 2 pi/N from the bottom (0: one at the bottom).")
+void register_properties(Class& cls) {
+  cls.def(py::init(&make), py::arg("asperity"), py::arg("rho_over_R"), py::arg("N"), py::arg("phase") = 0.0,
+          "asperity: an Asperity or ExactAsperity; rho_over_R = rho/R in (0, 1); N: asperities per "
+          "cross-section, a whole number in [1, 1e7] (an int or an integral float); phase in [0, 1): the asperities "
+          "sit at angles (i + phase) 2 pi/N from the bottom (0: one at the bottom).")
       .def_property_readonly(
           "rho_over_R", [](Self c) { return c.cylinder.geometry().rho_over_R; }, "rho/R.")
       .def_property_readonly(
@@ -111,16 +105,23 @@ void register_cylinder(py::module_& m) {
       .def_property_readonly(
           "scene_warnings", [](Self c) { return messages(c.cylinder.scene_warnings()); },
           "The warnings that hold at every c (the geometry's own: a long adhesive range).")
-      .def(
-          "load",
-          [](Self self, py::handle c, const std::string& h, double sigma, bool avg) {
-            const Evaluation e = evaluation(h, sigma, self.phase, avg);
-            return map_each(c, "c_over_R", [&](double x) { return self.cylinder.load_over_EstarR2(x, e); });
-          },
-          py::arg("c_over_R"), py::kw_only(), heights, py::arg("sigma_over_R") = 0.0, average,
-          "P/(E* R^2) per row at c_over_R = c/R (a number or an array): single-level heights, or with "
-          "heights='gaussian' the expectation over independent Gaussian heights of r.m.s. sigma_over_R = sigma/R "
-          "(> 0), and/or with phase_average=True the average over the lattice phase.")
+      .def("__repr__", &repr)
+      .def(py::pickle(&state_of, &restore));
+}
+
+void register_queries(Class& cls) {
+  const auto heights = py::arg("heights") = "single";
+  const auto average = py::arg("phase_average") = false;
+  cls.def(
+         "load",
+         [](Self self, py::handle c, const std::string& h, double sigma, bool avg) {
+           const Evaluation e = evaluation(h, sigma, self.phase, avg);
+           return map_each(c, "c_over_R", [&](double x) { return self.cylinder.load_over_EstarR2(x, e); });
+         },
+         py::arg("c_over_R"), py::kw_only(), heights, py::arg("sigma_over_R") = 0.0, average,
+         "P/(E* R^2) per row at c_over_R = c/R (a number or an array): single-level heights, or with "
+         "heights='gaussian' the expectation over independent Gaussian heights of r.m.s. sigma_over_R = sigma/R "
+         "(> 0), and/or with phase_average=True the average over the lattice phase.")
       .def(
           "moment",
           [](Self self, py::handle c, double sigma) {
@@ -174,9 +175,17 @@ void register_cylinder(py::module_& m) {
           [](Self self, double P) { return range_dict(without_gil([&] { return self.cylinder.phase_range(P); })); },
           py::arg("P"),
           "How much the cylinder bobs rolling under P: {P, reached, c_min, c_max, phase_at_min, phase_at_max}, the "
-          "lowest and highest single-level root over every lattice phase (None when no phase reaches P).")
-      .def("__repr__", &repr)
-      .def(py::pickle(&state_of, &restore));
+          "lowest and highest single-level root over every lattice phase (None when no phase reaches P).");
+}
+
+}  // namespace
+
+void register_cylinder(py::module_& m) {
+  Class cls(m, "Cylinder",
+            "A rigid rough cylinder of radius R on an elastic half-space, with N asperities of radius rho per "
+            "cross-section, in R units per row: c/R, P/(E* R^2), S/R^2, M/(E* R^3). Immutable, picklable.");
+  register_properties(cls);
+  register_queries(cls);
 }
 
 }  // namespace adhroll::python
