@@ -18,6 +18,7 @@ adhroll_test(test_exact test_exact.cpp)
 foreach(t sums inverse models phase gaussian warnings public)
   adhroll_test(test_cylinder_${t} test_cylinder_${t}.cpp)
 endforeach()
+adhroll_test(test_sphere test_sphere.cpp)
 adhroll_test(test_integral_equation test_integral_equation.cpp)
 adhroll_test(test_contact test_contact.cpp)
 adhroll_test(test_si test_si.cpp)
@@ -26,8 +27,11 @@ add_executable(test_c_api test_c_api.cpp $<TARGET_OBJECTS:adhroll_test_main>)
 target_link_libraries(test_c_api PRIVATE adhroll::adhroll adhroll_internal Catch2::Catch2 Threads::Threads adhroll_warnings)
 catch_discover_tests(test_c_api PROPERTIES LABELS threads)
 
+# The exact curve by its contact radius, and Maugis' parameter in SI units.
+adhroll_test(test_parametric test_parametric.cpp)
 # Peer-code reference values live in tests/data (tests/data/README.md gives their provenance).
 target_compile_definitions(test_exact PRIVATE ADHROLL_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+target_compile_definitions(test_parametric PRIVATE ADHROLL_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 
 adhroll_test(test_table test_table.cpp)
 target_link_libraries(test_table PRIVATE adhroll_generator Eigen3::Eigen)
@@ -85,6 +89,8 @@ endfunction()
 adhroll_reliability_test(test_input)
 adhroll_reliability_test(test_cli)
 target_link_libraries(test_cli PRIVATE adhroll_cli_commands nlohmann_json::nlohmann_json)
+adhroll_reliability_test(test_cli_people)  # --format, SI flags, aliases, lists, the tool's own error words
+target_link_libraries(test_cli_people PRIVATE nlohmann_json::nlohmann_json)
 adhroll_reliability_test(test_corrupt_tables)
 target_link_libraries(test_corrupt_tables PRIVATE hdf5::hdf5)  # it damages copies of the default table
 if(TARGET adhroll_generator)
