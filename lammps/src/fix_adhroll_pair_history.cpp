@@ -2,10 +2,12 @@
 #include "fix_adhroll_pair_history.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 
 #include "neigh_list.h"
 #include "output.h"
+#include "rolling_rule.h"
 
 using namespace LAMMPS_NS;
 using namespace FixConst;
@@ -24,6 +26,8 @@ FixAdhrollPairHistory::FixAdhrollPairHistory(LAMMPS* lmp, int narg, char** arg) 
   create_attribute = 1;
   maxexchange_dynamic = 1;
   maxexchange = 1;
+  comm_forward = 3;  // the torques on ghost atoms, for the rolling torques
+  comm_reverse = 3;  // the rolling torques on ghost atoms, to their owners (newton_pair on)
   FixAdhrollPairHistory::grow_arrays(atom->nmax);
   atom->add_callback(Atom::GROW);
   atom->add_callback(Atom::RESTART);
@@ -35,7 +39,7 @@ FixAdhrollPairHistory::~FixAdhrollPairHistory() {
 }
 
 int FixAdhrollPairHistory::setmask() {
-  return PRE_EXCHANGE | POST_NEIGHBOR | END_OF_STEP | MIN_PRE_EXCHANGE | MIN_POST_NEIGHBOR;
+  return PRE_EXCHANGE | POST_NEIGHBOR | END_OF_STEP | POST_FORCE | MIN_PRE_EXCHANGE | MIN_POST_NEIGHBOR;
 }
 
 void FixAdhrollPairHistory::init() {
@@ -129,6 +133,11 @@ const double* FixAdhrollPairHistory::find(int i, int j) const {
   return nullptr;
 }
 
+const double* FixAdhrollPairHistory::find_extra(int i, int j) const {
+  const double* flag = find(i, j);
+  return flag == nullptr ? nullptr : extra_.data() + static_cast<std::size_t>(flag - flags_.data()) * n_extra;
+}
+
 void FixAdhrollPairHistory::setup_post_neighbor() { partners_to_records(); }
 
 void FixAdhrollPairHistory::pre_exchange() {
@@ -141,6 +150,59 @@ void FixAdhrollPairHistory::post_neighbor() { partners_to_records(); }
 void FixAdhrollPairHistory::end_of_step() {
   // A restart file written at the end of this step takes the partner lists: bring them up to date.
   if (output->restart_flag && output->next_restart == update->ntimestep) records_to_partners();
+}
+
+void FixAdhrollPairHistory::setup(int /*vflag*/) {
+  if (rolling_) apply_rolling();
+}
+
+void FixAdhrollPairHistory::post_force(int /*vflag*/) {
+  if (rolling_) apply_rolling();
+}
+
+void FixAdhrollPairHistory::apply_rolling() {
+  // Collective (forward and reverse communication): every rank comes here on every step once rolling is on.
+  const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
+  const bool newton = force->newton_pair != 0;
+  double** torque = atom->torque;
+  double** omega = atom->omega;
+  const double* rmass = atom->rmass;
+  const double* radius = atom->radius;
+  torque_all_.assign(3 * static_cast<std::size_t>(nall), 0.0);
+  for (int i = 0; i < nlocal; ++i)
+    for (int a = 0; a < 3; ++a) torque_all_[3 * i + a] = torque[i][a];
+  comm->forward_comm_fix(this, 3);  // the ghosts' torques: their owners' totals
+  rolling_tq_.assign(torque_all_.size(), 0.0);
+  const double dt_ftm2v = update->dt * force->ftm2v;
+  for (const Roll& r : rolls_) {
+    const double Ii = 0.4 * rmass[r.i] * radius[r.i] * radius[r.i];  // solid spheres (fix nve/sphere's inertia)
+    const double Ij = 0.4 * rmass[r.j] * radius[r.j] * radius[r.j];
+    const double Ieq = Ii * Ij / (Ii + Ij);
+    double w[3], tau[3];
+    for (int a = 0; a < 3; ++a) {
+      w[a] = omega[r.i][a] - omega[r.j][a];
+      tau[a] = Ieq * (torque_all_[3 * r.i + a] / Ii - torque_all_[3 * r.j + a] / Ij);
+    }
+    // Rolling only: the twist about the normal is not resisted.
+    const double wn = w[0] * r.n[0] + w[1] * r.n[1] + w[2] * r.n[2];
+    const double tn = tau[0] * r.n[0] + tau[1] * r.n[1] + tau[2] * r.n[2];
+    for (int a = 0; a < 3; ++a) {
+      w[a] -= wn * r.n[a];
+      tau[a] -= tn * r.n[a];
+    }
+    double out[3];
+    adhroll_lammps::resisting_pair_torque(r.M, w, tau, dt_ftm2v * (1.0 / Ii + 1.0 / Ij), out);
+    for (int a = 0; a < 3; ++a) rolling_tq_[3 * r.i + a] += out[a];
+    if (newton || r.j < nlocal)
+      for (int a = 0; a < 3; ++a) rolling_tq_[3 * r.j + a] -= out[a];
+  }
+  if (newton) {
+    exchange_ = Exchange::torques;
+    comm->reverse_comm_fix(this, 3);
+    exchange_ = Exchange::partners;
+  }
+  for (int i = 0; i < nlocal; ++i)
+    for (int a = 0; a < 3; ++a) torque[i][a] += rolling_tq_[3 * i + a];
 }
 
 void FixAdhrollPairHistory::post_run() { records_to_partners(); }
@@ -219,7 +281,23 @@ int FixAdhrollPairHistory::pack_reverse_comm_size(int n, int first) {
   return size;
 }
 
+int FixAdhrollPairHistory::pack_forward_comm(int n, int* list, double* buf, int /*pbc_flag*/, int* /*pbc*/) {
+  double** torque = atom->torque;
+  int m = 0;
+  for (int k = 0; k < n; ++k)
+    for (int a = 0; a < 3; ++a) buf[m++] = list[k] < atom->nlocal ? torque[list[k]][a] : torque_all_[3 * list[k] + a];
+  return m;
+}
+
+void FixAdhrollPairHistory::unpack_forward_comm(int n, int first, double* buf) {
+  for (int k = 0; k < 3 * n; ++k) torque_all_[3 * static_cast<std::size_t>(first) + k] = buf[k];
+}
+
 int FixAdhrollPairHistory::pack_reverse_comm(int n, int first, double* buf) {
+  if (exchange_ == Exchange::torques) {
+    std::copy(rolling_tq_.begin() + 3 * first, rolling_tq_.begin() + 3 * (first + n), buf);
+    return 3 * n;
+  }
   int m = 0;
   for (int i = first; i < first + n; ++i) {
     const std::vector<double>& p = partners_[i];
@@ -231,6 +309,11 @@ int FixAdhrollPairHistory::pack_reverse_comm(int n, int first, double* buf) {
 }
 
 void FixAdhrollPairHistory::unpack_reverse_comm(int n, int* list, double* buf) {
+  if (exchange_ == Exchange::torques) {
+    for (int k = 0; k < n; ++k)
+      for (int a = 0; a < 3; ++a) rolling_tq_[3 * static_cast<std::size_t>(list[k]) + a] += buf[3 * k + a];
+    return;
+  }
   int m = 0;
   for (int k = 0; k < n; ++k) {
     const int size = static_cast<int>(buf[m++]);

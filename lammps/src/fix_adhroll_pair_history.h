@@ -7,6 +7,8 @@
 //    lists move with their atoms (exchange, sort, restart files); after the new list is built the records are
 //    put back beside it. With newton_pair on, a pair with a ghost atom is listed on one rank only, so that
 //    rank's record is sent to the ghost's owner by a reverse communication.
+// It also applies the rough contacts' rolling-resistance torques (post_force, once every other torque on the
+// atoms is known; see apply_rolling()).
 #ifdef FIX_CLASS
 // clang-format off
 FixStyle(ADHROLL/PAIR/HISTORY,FixAdhrollPairHistory);
@@ -26,7 +28,8 @@ namespace LAMMPS_NS {
 class FixAdhrollPairHistory : public Fix {
  public:
   /// Doubles per contact record: the attached flag (0 or 1), then n_extra more per-contact values (the
-  /// tangential spring's elongation [0..2], the pull-off force [3], and four kept for the rough contact).
+  /// tangential spring's elongation [0..2], the pull-off force [3], and the rough contact's reduced state [4..7]:
+  /// K, X, L and c of adhroll::SphereContactHistory in length units).
   static constexpr int n_extra = 8;
   static constexpr int n_record = 1 + n_extra;
   static constexpr const char* id_name = "ADHROLL_PAIR_HISTORY";
@@ -39,6 +42,8 @@ class FixAdhrollPairHistory : public Fix {
   void pre_exchange() override;
   void post_neighbor() override;
   void end_of_step() override;
+  void setup(int) override;
+  void post_force(int) override;
   void post_run() override;
   void min_pre_exchange() override { pre_exchange(); }
   void min_post_neighbor() override { post_neighbor(); }
@@ -55,6 +60,8 @@ class FixAdhrollPairHistory : public Fix {
   void unpack_restart(int, int) override;
   int size_restart(int) override;
   int maxsize_restart() override;
+  int pack_forward_comm(int, int*, double*, int, int*) override;
+  void unpack_forward_comm(int, int, double*) override;
   int pack_reverse_comm_size(int, int) override;
   int pack_reverse_comm(int, int, double*) override;
   void unpack_reverse_comm(int, int*, double*) override;
@@ -68,8 +75,21 @@ class FixAdhrollPairHistory : public Fix {
   double* extra(int i, int jj) { return extra_.data() + (first_[i] + jj) * n_extra; }
   /// The attached flag of the pair (i, j) wherever the list holds it, or null (for compute pair/local: not fast).
   const double* find(int i, int j) const;
+  /// The other values of the pair (i, j) wherever the list holds it, or null.
+  const double* find_extra(int i, int j) const;
   /// This rank's share of the cumulative hysteresis loss (energy), kept in restart files.
   double& loss() { return loss_; }
+
+  /// A rough contact's rolling-resistance moment M (torque units), queued by the pair style's compute for
+  /// post_force: local atom i, neighbour j (local or ghost), the unit normal n from j to i.
+  struct Roll {
+    int i = 0, j = 0;
+    double M = 0, n[3] = {0, 0, 0};
+  };
+  /// Turns the rolling torques on (the pair style has rough contacts; the same on every rank: it communicates).
+  void set_rolling(bool on) { rolling_ = on; }
+  /// This step's queued moments, cleared by the pair style at the start of its compute.
+  std::vector<Roll>& rolls() { return rolls_; }
 
  private:
   /// Copies every listed pair's record with a state into both atoms' partner lists (see the top).
@@ -78,6 +98,9 @@ class FixAdhrollPairHistory : public Fix {
   void partners_to_records();
   /// Whether the listed pair at position k has a state, and its record (flag, then extra) in `rec`.
   bool record_at(std::size_t k, double* rec) const;
+  /// Applies the queued moments by the pair form of the roll fix's rule (rolling_rule.h), with every other
+  /// torque on both atoms (the owners' totals, also for ghosts) as the torque it holds against.
+  void apply_rolling();
 
   NeighList* list_ = nullptr;
   bool records_valid_ = false;
@@ -89,6 +112,12 @@ class FixAdhrollPairHistory : public Fix {
   // Per atom (owned; ghosts only during records_to_partners): (partner tag, record) pairs, flattened.
   std::vector<std::vector<double> > partners_;
   double loss_ = 0.0;
+
+  bool rolling_ = false;
+  std::vector<Roll> rolls_;
+  enum class Exchange { partners, torques } exchange_ = Exchange::partners;  // what reverse communication carries
+  std::vector<double> torque_all_;  // [3 per atom, ghosts included] the torques before the rolling torques
+  std::vector<double> rolling_tq_;  // [3 per atom, ghosts included] the rolling torques
 };
 
 }  // namespace LAMMPS_NS

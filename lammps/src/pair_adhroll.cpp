@@ -33,6 +33,10 @@ using adhroll_lammps::num;
 namespace {
 const char* const kStyle = "pair_style adhroll";
 constexpr int kFc = 3;  // extra entry: the pull-off force |min q| E* R^2 (with a tangential spring)
+constexpr int kRough = 4;  // extra entries 4-7: the rough contact's K, X, L and c (SphereContactHistory, lengths)
+// The geometry the rough sphere is bound with; each contact takes its own (RHO/R_eff, DENSITY R_eff^2) from it
+// by with_geometry, which recomputes nothing (docs/model.md §12, "Scaling").
+constexpr double kBoundRhoOverR = 0.5;
 }  // namespace
 
 struct PairAdhroll::Model {
@@ -133,9 +137,6 @@ PairAdhroll::Coeff PairAdhroll::parse_coeff(int narg, char** arg, int first) con
   if (youngs != poisson) args.fail("'youngs E' and 'poisson NU' go together");
   if (!modulus && !youngs) args.fail("missing 'modulus ESTAR' or 'youngs E poisson NU' (contact modulus, pressure)");
   if (youngs) c.modulus = c.youngs / (2.0 * (1.0 - c.poisson * c.poisson));  // two spheres of one material
-  if (c.rho > 0)
-    args.fail("rough RHO = " + num(c.rho) + " DENSITY = " + num(c.density) +
-              ": the rough-sphere contact is not available yet in this build of pair_style adhroll");
   c.set = 1;
   return c;
 }
@@ -167,6 +168,8 @@ PairAdhroll::Coeff PairAdhroll::mix(const Coeff& a, const Coeff& b) const {
   c.kt = std::sqrt(a.kt * b.kt);
   c.gammat = std::sqrt(a.gammat * b.gammat);
   c.mu = std::sqrt(a.mu * b.mu);
+  c.rho = std::sqrt(a.rho * b.rho);  // rough only if both are (0 otherwise)
+  c.density = std::sqrt(a.density * b.density);
   return c;
 }
 
@@ -207,7 +210,9 @@ void PairAdhroll::init_style() {
   model_->exact.assign(options_.exact ? n : 0,
                        adhroll_lammps::RadiusCache<adhroll::ExactAsperity>(options_.cache_capacity));
   radius_bounds();
-  any_tangential_ = false;
+  spheres_.clear();
+  spheres_.resize(n);
+  any_tangential_ = any_rough_ = false;
 }
 
 void PairAdhroll::init_list(int /*id*/, NeighList* ptr) {
@@ -252,7 +257,10 @@ double PairAdhroll::init_one(int i, int j) {
   d.p0_bar = c.cohesion / c.modulus;
   d.jump_in = c.work / d.cohesion_e;  // -c^r = W/P0, the same for every R
   d.tangential = c.kt > 0.0;
+  d.rough = c.rho > 0.0;
   any_tangential_ = any_tangential_ || d.tangential;
+  any_rough_ = any_rough_ || d.rough;
+  history_->set_rolling(any_rough_);
   derived_[index(i, j)] = derived_[index(j, i)] = d;
 
   const std::string who = "pair_coeff " + std::to_string(i) + " " + std::to_string(j);
@@ -262,7 +270,7 @@ double PairAdhroll::init_one(int i, int j) {
   if (!(R_min > 0.0))
     error->all(FLERR, std::string(kStyle) + ": atoms of type " + std::to_string(rmin_[i] > 0 ? j : i) +
                           " have radius " + num(std::min(rmin_[i], rmin_[j])) + ": every atom must have a radius > 0");
-  if (table_ && options_.source() == adhroll::ModelSource::table) {
+  if (!d.rough && table_ && options_.source() == adhroll::ModelSource::table) {
     const adhroll::TableDomain& dom = table_->domain();
     const double g_hi = gamma_bar(i, j, R_min), g_lo = gamma_bar(i, j, R_max);
     if (!(d.p0_bar >= dom.p0_bar_min && d.p0_bar <= dom.p0_bar_max))
@@ -277,17 +285,89 @@ double PairAdhroll::init_one(int i, int j) {
                             num(c.work / (d.cohesion_e * dom.gamma_bar_min)) +
                             "); use 'pair_style adhroll model exact'");
   }
-  try {
-    d.reach = reach(i, j, R_max, R_min);
-  } catch (const std::exception& e) {
-    error->all(FLERR, who + ": " + e.what());
+  if (d.rough) {
+    d.reach = bind_rough(i, j, R_min);
+  } else {
+    try {
+      d.reach = reach(i, j, R_max, R_min);
+    } catch (const std::exception& e) {
+      error->all(FLERR, who + ": " + e.what());
+    }
   }
   derived_[index(i, j)] = derived_[index(j, i)] = d;
   // Contacts reach beyond touching by up to d.reach; the lists must find every pair that far apart.
   return rmax_[i] + rmax_[j] + d.reach;
 }
 
+double PairAdhroll::bind_rough(int it, int jt, double R_min) {
+  const Coeff& c = coeff_[index(it, jt)];
+  const Derived& d = derived_[index(it, jt)];
+  const std::string who = "pair_coeff " + std::to_string(it) + " " + std::to_string(jt);
+  if (!(c.rho < R_min))
+    error->all(FLERR, who + ": rough RHO = " + num(c.rho) + " is not below the effective radius R_eff = " +
+                          num(R_min) + " of the pair's smallest atoms (types " + std::to_string(it) + " and " +
+                          std::to_string(jt) + "): the asperities' tip radius must be in (0, R_eff)");
+  try {
+    // One asperity of tip radius RHO: gammabar = W/(P0 RHO), p0bar = P0/E* (docs/model.md §2), the same for every
+    // contact of the pair, so that the sphere is bound once.
+    const double gb = c.work / (d.cohesion_e * c.rho);
+    const adhroll::AsperityModel m =
+        options_.exact || !table_ ? adhroll::AsperityModel::bind(adhroll::ModelSource::exact, gb, d.p0_bar)
+                                  : adhroll::AsperityModel::bind(options_.source(), *table_, gb, d.p0_bar);
+    spheres_[index(it, jt)] = spheres_[index(jt, it)] = std::make_shared<const adhroll::RoughSphere>(
+        m, adhroll::SphereGeometry{kBoundRhoOverR, c.density * (c.rho / kBoundRhoOverR) * (c.rho / kBoundRhoOverR)});
+  } catch (const std::exception& e) {
+    error->all(FLERR, who + ": rough RHO = " + num(c.rho) + " DENSITY = " + num(c.density) + ": " + e.what());
+  }
+  // The asperities jump out at the asperity's c^l: the same separation for every R_eff (rho units scale).
+  return -spheres_[index(it, jt)]->c_l_over_R() * c.rho / kBoundRhoOverR;
+}
+
 // ---- forces ----
+
+double PairAdhroll::rough_step(int i, int j, int jj, int it, int jt, double R, double c, const double n[3],
+                               double share, bool& attached) {
+  const Coeff& cf = coeff_[index(it, jt)];
+  const Derived& d = derived_[index(it, jt)];
+  const adhroll::RoughSphere* bound = spheres_[index(it, jt)].get();
+  if (bound == nullptr)
+    fail_pair(i, j, c, "no rough sphere was bound for their types (no such atoms when the run started): start a new run");
+  const adhroll::RoughSphere sphere = bound->with_geometry({cf.rho / R, cf.density * R * R});
+  double* ex = history_->extra(i, jj) + kRough;
+  adhroll::SphereContactHistory h{ex[0] / R, ex[1] / R, ex[2] / R, ex[3] / R};
+  const bool touched = ex[0] > 0.0 || ex[1] > 0.0 || ex[2] > 0.0;
+  // The rolled distance of the step: the relative rolling velocity R_eff (omega_i - omega_j) x n (the standard
+  // granular rolling displacement rate; the twist about n does not roll) over one time step. None while LAMMPS
+  // sets up a run (the forces of the same positions again).
+  double** omega = atom->omega;
+  double w[3];
+  for (int a = 0; a < 3; ++a) w[a] = omega[i][a] - omega[j][a];
+  const double wn = w[0] * n[0] + w[1] * n[1] + w[2] * n[2];
+  double w2 = 0.0;
+  for (int a = 0; a < 3; ++a) w2 += (w[a] - wn * n[a]) * (w[a] - wn * n[a]);
+  const double ds = update->setupflag ? 0.0 : R * std::sqrt(w2) * update->dt;
+  // Nothing moved: the state stands, with the moment that holds the contact at rest (a step of ds = 0 would
+  // take it for a normal motion, docs/model.md §13).
+  const adhroll::SphereContactStep st =
+      touched && ds == 0.0 && c == ex[3] ? sphere.contact_load(h) : sphere.step(h, c / R, ds / R);
+  attached = h.memory_over_R > 0.0 || h.memory_offset_over_R > 0.0 || h.band_length_over_R > 0.0;
+  ex[0] = attached ? h.memory_over_R * R : 0.0;
+  ex[1] = attached ? h.memory_offset_over_R * R : 0.0;
+  ex[2] = attached ? h.band_length_over_R * R : 0.0;
+  ex[3] = attached ? c : 0.0;
+  const double ER3 = d.modulus_e * R * R * R;
+  history_->loss() += share * st.dissipated_over_EstarR3 * ER3;  // docs/model.md §13: dw per jump-out
+  const double M = st.moment_over_EstarR3 * ER3;
+  if (attached && M > 0.0) {
+    FixAdhrollPairHistory::Roll roll;
+    roll.i = i;
+    roll.j = j;
+    roll.M = M;
+    for (int a = 0; a < 3; ++a) roll.n[a] = n[a];
+    history_->rolls().push_back(roll);
+  }
+  return st.load_over_EstarR2 * d.modulus_e * R * R;  // P E* R_eff^2, > 0 pushes them apart
+}
 
 double PairAdhroll::loss_per_cycle(int it, int jt, double R) {
   const Derived& d = derived_[index(it, jt)];
@@ -324,6 +404,7 @@ void PairAdhroll::compute(int eflag, int vflag) {
   const double dt = update->dt;
   double& loss = history_->loss();
   attached_ = 0.0;
+  history_->rolls().clear();
 
   int i = 0, j = 0;
   double c = 0.0;
@@ -357,39 +438,55 @@ void PairAdhroll::compute(int eflag, int vflag) {
         const double inv_R = radsum / (ri * rj);  // 1/R, R = r_i r_j/(r_i + r_j)
         const double R = 1.0 / inv_R;
         c = radsum - r;
-        const double c_over_R = c * inv_R, gamma_bar_R = d.jump_in * inv_R;  // gammabar = W/(P0 R)
-        adhroll::AsperityState st;
-        if (options_.exact) {
-          const adhroll::ExactAsperity& m = model_->exact[index(it, jt)].get(
-              R, [&](double rr) { return adhroll::ExactAsperity(adhroll::Material(gamma_bar(it, jt, rr), d.p0_bar)); });
-          st = was ? m.withdrawal(c_over_R) : m.approach(c_over_R);
-        } else {
-          st = table_->state(was ? adhroll::Branch::withdrawal : adhroll::Branch::approach, gamma_bar_R, d.p0_bar,
-                             c_over_R, options_.source());
-        }
-        const bool now = st.kind != adhroll::ContactKind::none;
         const double share = (newton_pair || j < nlocal) ? 1.0 : 0.5;  // newton off: both ranks list a ghost pair
         double* ex = history_->extra(i, jj);
-        if (was && !now) {
-          loss += share * loss_per_cycle(it, jt, R);
-          flag[jj] = 0.0;
-          for (int k = 0; k < FixAdhrollPairHistory::n_extra; ++k) ex[k] = 0.0;
-          continue;
-        }
-        if (!now) continue;
-        if (!was) {
-          flag[jj] = 1.0;
-          if (d.tangential) {
-            const adhroll::AsperityModel m =
-                options_.exact ? adhroll::AsperityModel::bind(adhroll::ModelSource::exact, gamma_bar_R, d.p0_bar)
-                               : adhroll::AsperityModel::bind(options_.source(), *table_, gamma_bar_R, d.p0_bar);
-            ex[kFc] = -m.pull_off() * d.modulus_e * R * R;
+        const double nx = dx / r, ny = dy / r, nz = dz / r;
+        double fn = 0.0;  // > 0 pushes them apart
+        if (d.rough) {
+          const double n[3] = {nx, ny, nz};
+          bool now = false;
+          fn = rough_step(i, j, jj, it, jt, R, c, n, share, now);
+          if (!now) {
+            if (was) {
+              flag[jj] = 0.0;
+              for (int k = 0; k < FixAdhrollPairHistory::n_extra; ++k) ex[k] = 0.0;
+            }
+            continue;
           }
+          flag[jj] = 1.0;
+        } else {
+          const double c_over_R = c * inv_R, gamma_bar_R = d.jump_in * inv_R;  // gammabar = W/(P0 R)
+          adhroll::AsperityState st;
+          if (options_.exact) {
+            const adhroll::ExactAsperity& m = model_->exact[index(it, jt)].get(R, [&](double rr) {
+              return adhroll::ExactAsperity(adhroll::Material(gamma_bar(it, jt, rr), d.p0_bar));
+            });
+            st = was ? m.withdrawal(c_over_R) : m.approach(c_over_R);
+          } else {
+            st = table_->state(was ? adhroll::Branch::withdrawal : adhroll::Branch::approach, gamma_bar_R, d.p0_bar,
+                               c_over_R, options_.source());
+          }
+          const bool now = st.kind != adhroll::ContactKind::none;
+          if (was && !now) {
+            loss += share * loss_per_cycle(it, jt, R);
+            flag[jj] = 0.0;
+            for (int k = 0; k < FixAdhrollPairHistory::n_extra; ++k) ex[k] = 0.0;
+            continue;
+          }
+          if (!now) continue;
+          if (!was) {
+            flag[jj] = 1.0;
+            if (d.tangential) {
+              const adhroll::AsperityModel m =
+                  options_.exact ? adhroll::AsperityModel::bind(adhroll::ModelSource::exact, gamma_bar_R, d.p0_bar)
+                                 : adhroll::AsperityModel::bind(options_.source(), *table_, gamma_bar_R, d.p0_bar);
+              ex[kFc] = -m.pull_off() * d.modulus_e * R * R;
+            }
+          }
+          fn = st.q_over_Estar_rho2 * d.modulus_e * R * R;
         }
         attached_ += share;
 
-        const double nx = dx / r, ny = dy / r, nz = dz / r;
-        double fn = st.q_over_Estar_rho2 * d.modulus_e * R * R;  // > 0 pushes them apart
         double ft[3] = {0.0, 0.0, 0.0};
         const Coeff& cf = coeff_[index(it, jt)];
         if (cf.damping > 0.0 || d.tangential) {
@@ -465,6 +562,22 @@ double PairAdhroll::single(int i, int j, int itype, int jtype, double rsq, doubl
   if (!attached || r == 0.0) return 0.0;
   const double R = atom->radius[i] * atom->radius[j] / radsum;
   const Derived& d = derived_[index(itype, jtype)];
+  if (d.rough) {  // the load of the contact's reduced state
+    const double* ex = history_->find_extra(i, j) + kRough;
+    const adhroll::SphereContactHistory h{ex[0] / R, ex[1] / R, ex[2] / R, ex[3] / R};
+    const Coeff& cf = coeff_[index(itype, jtype)];
+    try {
+      svector[2] = spheres_[index(itype, jtype)]
+                       ->with_geometry({cf.rho / R, cf.density * R * R})
+                       .contact_load(h)
+                       .load_over_EstarR2 *
+                   d.modulus_e * R * R;
+    } catch (const std::exception& e) {
+      fail_pair(i, j, c, e.what());
+    }
+    fforce = svector[2] / r;
+    return 0.0;
+  }
   adhroll::AsperityState st;
   try {
     if (options_.exact)
@@ -551,5 +664,8 @@ double PairAdhroll::memory_usage() {
   double bytes = Pair::memory_usage();
   bytes += static_cast<double>(coeff_.size() * (sizeof(Coeff) + sizeof(Derived)));
   for (const auto& cache : model_->exact) bytes += static_cast<double>(cache.size() * sizeof(adhroll::ExactAsperity));
+  for (int i = 1; i <= atom->ntypes; ++i)  // the rough spheres' bound curves, once per type pair
+    for (int j = i; j <= atom->ntypes && index(j, j) < spheres_.size(); ++j)
+      if (spheres_[index(i, j)]) bytes += static_cast<double>(spheres_[index(i, j)]->memory_bytes());
   return bytes;
 }

@@ -19,6 +19,7 @@ PairStyle(adhroll,PairAdhroll);
 #include <vector>
 
 #include <adhroll/exact.hpp>
+#include <adhroll/sphere.hpp>
 #include <adhroll/table.hpp>
 
 #include "adhroll_lammps_common.h"
@@ -63,6 +64,7 @@ class PairAdhroll : public Pair {
     double jump_in = 0;                    ///< -c^r = W/P0: the separation at which contacts form (length)
     double reach = 0;                      ///< the largest jump-out separation -c^l over the pair's radii
     bool tangential = false;
+    bool rough = false;  ///< rough: the contact is the rough sphere spheres_[index] at each pair's R_eff
   };
   struct Model;  // the table or the exact-model cache
 
@@ -78,15 +80,25 @@ class PairAdhroll : public Pair {
   /// The largest jump-out separation over effective radii in (0, R_max] (bound models, at init).
   double reach(int it, int jt, double R_max, double R_min);
   [[noreturn]] void fail_pair(int i, int j, double c, const char* what);
+  /// Binds the rough sphere of a type pair (once per material; every contact scales it to its own R_eff) and
+  /// checks RHO against the pair's smallest effective radius. Returns the jump-out separation -c^l (length).
+  double bind_rough(int it, int jt, double R_min);
+  /// One step of a rough contact (listed pair i, jj-th neighbour j) at penetration c and effective radius R:
+  /// advances its reduced state, adds its loss, queues its rolling-resistance moment for the history fix and
+  /// returns the normal force (> 0 pushes apart). Sets `attached`.
+  double rough_step(int i, int j, int jj, int it, int jt, double R, double c, const double n[3], double share,
+                    bool& attached);
 
   adhroll_lammps::ModelOptions options_;
   std::shared_ptr<const adhroll::AsperityTable> table_;
   std::unique_ptr<Model> model_;
   std::vector<Coeff> coeff_;  // [(ntypes+1)^2], index it*(ntypes+1)+jt
   std::vector<Derived> derived_;
+  std::vector<std::shared_ptr<const adhroll::RoughSphere>> spheres_;  // per type pair (rough only), rho/R = 1/2
   std::vector<double> rmax_, rmin_;  // per type
   FixAdhrollPairHistory* history_ = nullptr;
   bool any_tangential_ = false;
+  bool any_rough_ = false;
   double attached_ = 0;  // this step's attached contacts on this rank (ghost pairs count 1/2 with newton off)
   std::size_t index(int it, int jt) const { return static_cast<std::size_t>(it) * (atom->ntypes + 1) + jt; }
 };
