@@ -29,6 +29,8 @@ adhroll_lammps_test(lammps_pair_restart pair_restart.sh)
 adhroll_lammps_test(lammps_pair_pile pile.sh)
 adhroll_lammps_test(lammps_pair_bad_input pair_bad_input.sh)
 adhroll_lammps_test(lammps_pair_friction pair_friction.sh)
+adhroll_lammps_test(lammps_pair_rough_exact pair_rough.sh exact)
+adhroll_lammps_test(lammps_pair_rough_table pair_rough.sh table)
 if(ADHROLL_BUILD_PYTHON)
   # LAMMPS's own Python module (python3-lammps) with adhroll.lammps.register.
   adhroll_lammps_test(lammps_python_register python_register.sh ${Python3_EXECUTABLE})

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include <adhroll/adhroll.hpp>
+#include <adhroll/sphere.hpp>
 
 #include "check_util.hpp"
 #include "dump.hpp"
@@ -404,6 +405,111 @@ void close(const CloseOptions& o) {
   }
 }
 
+
+// ---- pair-rough: a rough pair pressed, pulled back, rolled and pulled off, replayed on the library directly ----
+
+struct RoughOptions {
+  std::string dump;
+  PairMaterial mat;
+  double rho = 0, density = 0, dt = 0;
+  long long roll_from = 0, steady_from = 0, roll_to = 0;  // the rolling phase (steps), its steady half
+  double loss_pulled = 0, loss_steady = 0, loss_rolled = 0, loss = 0;
+  double tol_force = 0, tol_moment = 0, tol_steady = 0, tol_transient = 0;
+};
+
+V3 v3(const Frame& f, std::size_t row, const char* a, const char* b, const char* c) {
+  return {f.at(row, a), f.at(row, b), f.at(row, c)};
+}
+
+void pair_rough(const RoughOptions& o) {
+  // The library's reduced contact state stepped directly at the pair's own geometry (the style binds its sphere
+  // once per material and scales it), with the rolled distance R |(omega_1 - omega_2) x n| dt of each step and
+  // the style's documented rule for a step where nothing moved (the state stands).
+  const auto frames = read_dump(o.dump);
+  const Pair2 p0 = pair_of(frames[0]);
+  const double R = p0.R, E = o.mat.E_e(), ER2 = E * R * R, ER3 = ER2 * R;
+  const double gb = o.mat.W / (o.mat.P0 / o.mat.nktv2p * o.rho);  // one asperity: W/(P0 RHO)
+  const adhroll::AsperityTable table = adhroll::AsperityTable::embedded();
+  const adhroll::AsperityModel m = o.mat.model == "exact"
+                                       ? adhroll::AsperityModel::bind(adhroll::ModelSource::exact, gb, o.mat.p0_bar())
+                                       : adhroll::AsperityModel::bind(adhroll::ModelSource::table, table, gb, o.mat.p0_bar());
+  const adhroll::RoughSphere sphere(m, adhroll::SphereGeometry{o.rho / R, o.density * R * R});
+  adhroll::SphereContactHistory h;
+  double c_prev = 0, lost = 0, lost_pulled = 0, lost_steady = 0, lost_rolled = 0, work_roll = 0, work_steady = 0;
+  double fmax = 0, mmax = 0, err_f = 0, err_m = 0, err_opp = 0, M_end = 0, c_end = 0;
+  std::size_t rolling_frames = 0, attached_frames = 0;
+  for (std::size_t k = 1; k < frames.size(); ++k) {
+    const Frame& f = frames[k];
+    const std::size_t i = f.row_of(1), j = f.row_of(2);
+    const Pair2 p = pair_of(f);
+    const V3 nn = {1.0, 0.0, 0.0};  // the path lies on the x axis: the twist about it does not roll
+    const V3 w1 = v3(f, i, "omegax", "omegay", "omegaz"), w2 = v3(f, j, "omegax", "omegay", "omegaz");
+    const V3 w = w1 - w2, wt = w - dot(w, nn) * nn;
+    const double ds = R * norm(wt) * o.dt;
+    const bool touched = h.memory_over_R > 0 || h.memory_offset_over_R > 0 || h.band_length_over_R > 0;
+    const adhroll::SphereContactStep st =
+        touched && ds == 0.0 && p.c == c_prev ? sphere.contact_load(h) : sphere.step(h, p.c / R, ds / R);
+    if (!(h.memory_over_R > 0 || h.memory_offset_over_R > 0 || h.band_length_over_R > 0)) h = {};
+    c_prev = p.c;
+    lost += st.dissipated_over_EstarR3 * ER3;
+    if (f.step <= o.roll_from) lost_pulled = lost;
+    if (f.step <= o.steady_from) lost_steady = lost;
+    if (f.step <= o.roll_to) lost_rolled = lost;
+    // The force on atom 1 along n (from 2 to 1) and the torques: -M w/|w| on 1 and +M w/|w| on 2 while the spin
+    // is far beyond what one step's torque could stop (the rule's full moment).
+    const double P = st.load_over_EstarR2 * ER2, M = st.moment_over_EstarR3 * ER3;
+    const V3 t1 = v3(f, i, "tqx", "tqy", "tqz"), t2 = v3(f, j, "tqx", "tqy", "tqz");
+    const V3 expect_t = norm(wt) > 0 ? (-M / norm(wt)) * wt : V3{};
+    fmax = std::max(fmax, std::fabs(P));
+    mmax = std::max(mmax, M);
+    err_f = std::max(err_f, std::fabs(p.q_on_1 - P));
+    err_m = std::max(err_m, norm(t1 - expect_t));
+    err_opp = std::max(err_opp, norm(t1 + t2));
+    if (M > 0) ++rolling_frames;
+    if (h.memory_over_R > 0) ++attached_frames;
+    if (f.step > o.roll_from && f.step <= o.roll_to) {
+      const double power = -(dot(t1, w1) + dot(t2, w2));  // the rate of work against the rolling torques
+      work_roll += power * o.dt;
+      if (f.step > o.steady_from) work_steady += power * o.dt;
+    }
+    if (f.step == o.roll_to) {
+      M_end = norm(t1);
+      c_end = p.c;
+    }
+  }
+  expect(rolling_frames > 100 && attached_frames > rolling_frames && h.memory_over_R == 0,
+         std::to_string(attached_frames) + " attached and " + std::to_string(rolling_frames) +
+             " rolling steps; detached at the end (R_eff = " + g(R) + ", RHO/R = " + g(o.rho / R) + ")");
+  // The style and the replay evaluate the same state at the same c: rounding only (the style keeps the state in
+  // lengths, the replay in R units).
+  expect(err_f <= o.tol_force * fmax, "normal force P E* R^2 against the library's reduced state stepped directly: max "
+                                      "difference " + g(err_f) + " <= " + g(o.tol_force) + " x max |P| " + g(fmax));
+  expect(err_m <= o.tol_moment * mmax, "torque on sphere 1 = -M w/|w| (the rule's full moment): max difference " +
+                                           g(err_m) + " <= " + g(o.tol_moment) + " x max M " + g(mmax));
+  expect(err_opp <= o.tol_moment * mmax, "torques on the two spheres equal and opposite: max |t1 + t2| " + g(err_opp));
+  // At the end of the rolling the memory is the steady crescent: its moment is the rolling sphere's at that c.
+  const double M_steady = sphere.state(c_end / R, adhroll::Motion::rolling()).moment_over_EstarR3 * ER3;
+  expect(std::fabs(M_end - M_steady) <= o.tol_steady * M_steady,
+         "steady rolling at c = " + g(c_end / R) + " R: |torque| " + g(M_end) + " against RoughSphere::state's M " +
+             g(M_steady) + ": relative difference " + g(std::fabs(M_end - M_steady) / M_steady) +
+             " <= " + g(o.tol_steady));
+  // Energy: compute pair's loss is the replay's, phase by phase (rounding of sums of a few thousand terms), and
+  // the work against the rolling torque is the energy dissipated while rolling: exactly per step in steady rolling
+  // (docs/model.md §13), within the memory's build-up over the whole rolling phase.
+  const double tol_sum = 1e-12;
+  const std::pair<double, double> phases[] = {
+      {o.loss_pulled, lost_pulled}, {o.loss_steady, lost_steady}, {o.loss_rolled, lost_rolled}, {o.loss, lost}};
+  for (const auto& [style, replay] : phases)
+    expect(std::fabs(style - replay) <= tol_sum * replay, "compute pair's cumulative loss " + g(style) +
+                                                               " against the replay's " + g(replay) + " (to 1e-12)");
+  const double d_steady = o.loss_rolled - o.loss_steady, d_roll = o.loss_rolled - o.loss_pulled;
+  expect(std::fabs(work_steady - d_steady) <= o.tol_steady * d_steady,
+         "steady rolling: work against the rolling torque " + g(work_steady) + " against the loss " + g(d_steady) +
+             ": relative difference " + g(std::fabs(work_steady - d_steady) / d_steady) + " <= " + g(o.tol_steady));
+  expect(std::fabs(work_roll - d_roll) <= o.tol_transient * d_roll,
+         "the whole rolling phase: work " + g(work_roll) + " against the loss " + g(d_roll) + ": relative difference " +
+             g(std::fabs(work_roll - d_roll) / d_roll) + " <= " + g(o.tol_transient));
+}
 }  // namespace
 
 std::function<void()> add_pair_checks(CLI::App& app) {
@@ -447,6 +553,25 @@ std::function<void()> add_pair_checks(CLI::App& app) {
   fr->add_option("--mu", fo->mu)->required();
   fr->add_option("--dt", fo->dt)->required();
 
+  auto ro = std::make_shared<RoughOptions>();
+  auto* rg = app.add_subcommand("pair-rough", "a rough pair pressed, pulled, rolled and pulled off");
+  rg->add_option("--dump", ro->dump)->required();
+  ro->mat.add(*rg);
+  rg->add_option("--rho", ro->rho)->required();
+  rg->add_option("--density", ro->density)->required();
+  rg->add_option("--dt", ro->dt)->required();
+  rg->add_option("--roll-from", ro->roll_from)->required();
+  rg->add_option("--steady-from", ro->steady_from)->required();
+  rg->add_option("--roll-to", ro->roll_to)->required();
+  rg->add_option("--loss-pulled", ro->loss_pulled)->required();
+  rg->add_option("--loss-steady", ro->loss_steady)->required();
+  rg->add_option("--loss-rolled", ro->loss_rolled)->required();
+  rg->add_option("--loss", ro->loss)->required();
+  rg->add_option("--tol-force", ro->tol_force)->required();
+  rg->add_option("--tol-moment", ro->tol_moment)->required();
+  rg->add_option("--tol-steady", ro->tol_steady)->required();
+  rg->add_option("--tol-transient", ro->tol_transient)->required();
+
   auto so = std::make_shared<CloseOptions>();
   auto* s = app.add_subcommand("close", "two dumps' last frames agree within a relative tolerance");
   s->add_option("--a", so->a)->required();
@@ -461,6 +586,7 @@ std::function<void()> add_pair_checks(CLI::App& app) {
     if (*l) pair_loss(*lo);
     if (*s) close(*so);
     if (*fr) pair_friction(*fo);
+    if (*rg) pair_rough(*ro);
   };
 }
 

@@ -1,0 +1,24 @@
+# The rough contact of pair_style adhroll (examples/lammps/in.pair_rough): two rough spheres pressed, pulled back,
+# rolled (sphere 1 spinning) and pulled off while rolling. The checker steps the library's reduced contact state
+# (adhroll::RoughSphere::step) directly along the dumped path and requires, at every step: the normal force and
+# the torques (-M w/|w| on sphere 1, the opposite on sphere 2); at the end of the rolling the steady rolling
+# sphere's moment at that c; compute pair's loss after every phase; and the work done against the rolling torque
+# equal to the energy dissipated while rolling.
+source "$(dirname "$0")/common.sh"
+MODEL=$1
+ESTAR=$(awk 'BEGIN {printf "%.17g", 3.4e9 / (2 * (1 - 0.34 * 0.34))}')  # youngs 3.4e9 poisson 0.34, two spheres
+run_lammps 1 log.lammps -in "$EXAMPLES/in.pair_rough" -var model "$MODEL" -var out rough.dump
+# Phases (in.pair_rough's defaults): pressed to step 1000, pulled back to 1500, rolled to 3500 (steady from 2500),
+# pulled off to 4500.
+# Tolerances: the style and the replay evaluate the same states in other units (lengths against R units), so the
+# force, the torques, the steady moment and the steady energy balance agree to rounding (1e-12; measured 2e-15,
+# 8e-16, 5e-16, 2e-14). Over the whole rolling phase the memory is built up from the pulled-back disc, where the
+# reduced state's moment and its jump-outs are two approximations of the same history (docs/model.md §13: 2 % of
+# the steady moment right after rolling starts from a partial pull): 1 % (measured 0.76 %).
+"$CHECK" pair-rough --dump rough.dump --work 0.08 --cohesion 2.7e8 --modulus "$ESTAR" --model "$MODEL" \
+  --rho 5e-8 --density 1e14 --dt 1e-9 --roll-from 1500 --steady-from 2500 --roll-to 3500 \
+  --loss-pulled "$(printed log.lammps ADHROLL_LOSS_PULLED)" --loss-steady "$(printed log.lammps ADHROLL_LOSS_STEADY)" \
+  --loss-rolled "$(printed log.lammps ADHROLL_LOSS_ROLLED)" --loss "$(printed log.lammps ADHROLL_LOSS)" \
+  --tol-force 1e-12 --tol-moment 1e-12 --tol-steady 1e-12 --tol-transient 0.01
+[ "$(printed log.lammps ADHROLL_ATTACHED)" = 0 ] || { echo "FAIL: still attached at the end"; exit 1; }
+echo "detached at the end"
