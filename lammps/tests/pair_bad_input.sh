@@ -1,6 +1,6 @@
 # Bad input to pair_style adhroll: every keyword's bad values, missing keywords, a missing 'comm_modify vel yes',
-# an atom style without radius, materials and radii outside the table's domain, and the rough option (parsed and
-# checked; the rough-sphere contact itself is not in this build). Each stops adhroll-lammps through error->all
+# an atom style without radius, materials and radii outside the table's domain, and the rough option (its values,
+# RHO below every effective radius, the asperity inside the table's domain). Each stops adhroll-lammps through error->all
 # with a message naming the keyword and the value (printed with %g), and a non-zero exit. One case runs on 2 ranks.
 source "$(dirname "$0")/common.sh"
 
@@ -72,9 +72,15 @@ ok "$MAT tangential 0 0 0.5" "tangential KT (tangential stiffness, force/length)
 ok "$MAT tangential 1e3 -1 0.5" "tangential GT = -1 is invalid: it must be >= 0"
 ok "$MAT tangential 1e3 0 -0.1" "tangential MU = -0.1 is invalid: it must be >= 0"
 ok "$MAT tangential 1e3 0" "missing value: expected tangential MU (friction coefficient) after '0'"
-ok "$MAT rough -1e-7 1e12" "rough RHO (asperity tip radius, length) = -1e-07 is invalid: it must be > 0"
+ok "$MAT rough -1e-7 1e14" "rough RHO (asperity tip radius, length) = -1e-07 is invalid: it must be > 0"
+ok "$MAT rough 0 1e14" "rough RHO (asperity tip radius, length) = 0 is invalid: it must be > 0"
 ok "$MAT rough 1e-7 0" "rough DENSITY (asperities per unit area) = 0 is invalid: it must be > 0"
-ok "$MAT rough 1e-7 1e12" "rough RHO = 1e-07 DENSITY = 1e+12: the rough-sphere contact is not available yet"
+ok "$MAT rough 1e-7 -1e14" "rough DENSITY (asperities per unit area) = -1e+14 is invalid: it must be > 0"
+ok "$MAT rough 1e-7 abc" "rough DENSITY (asperities per unit area) = 'abc' is not a finite number"
+ok "$MAT rough 1e-7" "missing value: expected rough DENSITY (asperities per unit area) after '1e-7'"
+ok "$MAT rough 2.5e-6 1e14" "pair_coeff 1 1: rough RHO = 2.5e-06 is not below the effective radius R_eff = 2.5e-06"
+ok "$MAT rough 3e-6 1e14" "pair_coeff 1 1: rough RHO = 3e-06 is not below the effective radius R_eff = 2.5e-06"
+ok "$MAT rough 1e-12 1e14" "pair_coeff 1 1: rough RHO = 1e-12 DENSITY = 1e+14: gamma/(p0 rho) = 296.29"
 ok "$MAT foo 3" "pair_coeff 1 1: unknown keyword 'foo'"
 ok "work 0.08 cohesion 2.7e10 modulus 1.9e9" "pair_coeff 1 1: cohesion/modulus = P0/ESTAR = 14.2105 is outside the table's domain p0/E* in [0.001, 1]"
 case_ 1 sphere vel 1e-12 1 "pair_style adhroll\npair_coeff 1 1 $MAT" "pair_coeff 1 1: effective radii from 5e-13 to 2.5e-06 give W/(P0 R) from 0.000118519 to 592.593, outside the table's domain [1e-05, 1]"
