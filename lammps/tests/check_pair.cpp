@@ -162,10 +162,49 @@ struct BandOptions {
   PairMaterial mat;
   long long from_step = 0;
   bool need_split = false;
+  double rho = 0, density = 0, c_max = 0;  // the rough pair, pressed to c_max (R units) before the band
 };
+
+/// The rough pair (--rho, --density) held in the band after a press to c_max: every frame's force against the
+/// rough sphere pulled back from c_max (the withdrawal motion, which the reduced state holds exactly at rest).
+void rough_band(const BandOptions& o, const std::vector<Frame>& frames) {
+  const double R = pair_of(frames[0]).R, ER2 = o.mat.E_e() * R * R;
+  const double gb = o.mat.W / (o.mat.P0 / o.mat.nktv2p * o.rho);
+  const adhroll::AsperityTable table = adhroll::AsperityTable::embedded();
+  const adhroll::RoughSphere sphere(adhroll::AsperityModel::bind(adhroll::ModelSource::table, table, gb, o.mat.p0_bar()),
+                                    adhroll::SphereGeometry{o.rho / R, o.density * R * R});
+  std::size_t n = 0, split = 0, in_band = 0;
+  double err = 0, scale = 0;
+  std::set<long long> procs;
+  for (const Frame& f : frames) {
+    if (f.step < o.from_step) continue;
+    const Pair2 p = pair_of(f);
+    const double c = p.c / R, q = p.q_on_1 / ER2;
+    ++n;
+    if (c >= sphere.c_l_over_R() && c < sphere.c_r_over_R() && q < 0) ++in_band;
+    const double P = sphere.state(c, adhroll::Motion::withdrawal(o.c_max)).load_over_EstarR2;
+    err = std::max(err, std::fabs(q - P));
+    scale = std::max(scale, std::fabs(P));
+    if (p.p1 != p.p2) ++split;
+    procs.insert(p.p1);
+    procs.insert(p.p2);
+  }
+  expect(n > 0 && in_band == n, std::to_string(in_band) + " of " + std::to_string(n) + " frames from step " +
+                                    std::to_string(o.from_step) + " hold the rough pair attached in the band [c^l, c^r) = [" +
+                                    g(sphere.c_l_over_R()) + ", " + g(sphere.c_r_over_R()) +
+                                    ") R_eff with an adhesive force");
+  // At rest the reduced state is exact for normal motion (docs/model.md §13): the style's state and the withdrawal
+  // motion's integrals agree to the bound curves' accuracy (1e-10 of the load's scale; measured 6e-12).
+  expect(err <= 1e-10 * scale, "the force is the rough sphere's pulled back from c_max = " + g(o.c_max) +
+                                  " R: max difference " + g(err) + " <= 1e-10 x " + g(scale));
+  if (o.need_split)
+    expect(split > 0 && procs.size() >= 2, "the two atoms were owned by different ranks in " + std::to_string(split) +
+                                               " frames (ranks seen: " + std::to_string(procs.size()) + ")");
+}
 
 void pair_band(const BandOptions& o) {
   const auto frames = read_dump(o.dump);
+  if (o.rho > 0) return rough_band(o, frames);
   const Pair2 p0 = pair_of(frames[0]);
   Contact same(o.mat, p0.R, o.mat.model == "exact");
   const adhroll::AsperityModel& m = same.bound();
@@ -527,6 +566,9 @@ std::function<void()> add_pair_checks(CLI::App& app) {
   bo->mat.add(*b);
   b->add_option("--from-step", bo->from_step);
   b->add_flag("--need-split", bo->need_split, "the two atoms must have been on different ranks");
+  b->add_option("--rho", bo->rho, "rough: RHO");
+  b->add_option("--density", bo->density, "rough: DENSITY");
+  b->add_option("--c-max", bo->c_max, "rough: the deepest press before the band, c/R");
 
   auto dlocal = std::make_shared<std::string>("-"), dout = std::make_shared<std::string>();
   auto* dt = app.add_subcommand("pair-detachments", "every contact's detachments from per-contact output");
