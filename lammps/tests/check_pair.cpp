@@ -549,6 +549,45 @@ void pair_rough(const RoughOptions& o) {
          "the whole rolling phase: work " + g(work_roll) + " against the loss " + g(d_roll) + ": relative difference " +
              g(std::fabs(work_roll - d_roll) / d_roll) + " <= " + g(o.tol_transient));
 }
+
+// ---- pair-spin-stop: a rough pair's relative spin slowed by the rolling torques until it stops ----
+
+void pair_spin_stop(const std::string& dump) {
+  const auto frames = read_dump(dump);
+  const auto inertia = [](const Frame& f, std::size_t row) {
+    return 0.4 * f.at(row, "mass") * f.at(row, "radius") * f.at(row, "radius");  // solid spheres
+  };
+  const Frame& f0 = frames.front();
+  const std::size_t a = f0.row_of(1), b = f0.row_of(2);
+  const double I1 = inertia(f0, a), I2 = inertia(f0, b);
+  const double w0 = f0.at(a, "omegaz") - f0.at(b, "omegaz");
+  const double L0 = I1 * f0.at(a, "omegaz") + I2 * f0.at(b, "omegaz");
+  double w_prev = w0, grew = 0, most_negative = 0, L_err = 0;
+  long long stopped_at = -1;
+  for (const Frame& f : frames) {
+    const std::size_t i = f.row_of(1), j = f.row_of(2);
+    const double w = f.at(i, "omegaz") - f.at(j, "omegaz");
+    grew = std::max(grew, w - w_prev);
+    most_negative = std::min(most_negative, w);
+    L_err = std::max(L_err, std::fabs(I1 * f.at(i, "omegaz") + I2 * f.at(j, "omegaz") - L0));
+    // Stopped: within rounding of w0 (the two spins are each about w0, their difference cancels to 1e-12 of it).
+    if (std::fabs(w) <= 1e-12 * w0) {
+      if (stopped_at < 0) stopped_at = f.step;
+    } else {
+      stopped_at = -1;
+    }
+    w_prev = w;
+  }
+  expect(w0 > 0 && stopped_at > 100 && stopped_at < frames.back().step,
+         "the relative spin " + g(w0) + " stopped at step " + std::to_string(stopped_at) + " and stayed stopped to step " +
+             std::to_string(frames.back().step) + " (|w| <= 1e-12 w0)");
+  // Never reversed, never grew: rounding of the two spins' difference only (1e-12 w0).
+  expect(most_negative >= -1e-12 * w0 && grew <= 1e-12 * w0,
+         "never reversed (least " + g(most_negative) + ") and never grew (most " + g(grew) + ") beyond 1e-12 w0");
+  // Equal and opposite torques: the angular momentum about z is kept, to the integration's rounding.
+  expect(L_err <= 1e-12 * std::fabs(L0), "angular momentum I1 w1 + I2 w2 kept: largest change " + g(L_err) +
+                                             " <= 1e-12 x " + g(std::fabs(L0)));
+}
 }  // namespace
 
 std::function<void()> add_pair_checks(CLI::App& app) {
@@ -614,6 +653,10 @@ std::function<void()> add_pair_checks(CLI::App& app) {
   rg->add_option("--tol-steady", ro->tol_steady)->required();
   rg->add_option("--tol-transient", ro->tol_transient)->required();
 
+  auto stop_dump = std::make_shared<std::string>();
+  auto* sp = app.add_subcommand("pair-spin-stop", "a rough pair's relative spin slowed until it stops");
+  sp->add_option("--dump", *stop_dump)->required();
+
   auto so = std::make_shared<CloseOptions>();
   auto* s = app.add_subcommand("close", "two dumps' last frames agree within a relative tolerance");
   s->add_option("--a", so->a)->required();
@@ -629,6 +672,7 @@ std::function<void()> add_pair_checks(CLI::App& app) {
     if (*s) close(*so);
     if (*fr) pair_friction(*fo);
     if (*rg) pair_rough(*ro);
+    if (*sp) pair_spin_stop(*stop_dump);
   };
 }
 

@@ -3,7 +3,7 @@
 # (adhroll::RoughSphere::step) directly along the dumped path and requires, at every step: the normal force and
 # the torques (-M w/|w| on sphere 1, the opposite on sphere 2); at the end of the rolling the steady rolling
 # sphere's moment at that c; compute pair's loss after every phase; and the work done against the rolling torque
-# equal to the energy dissipated while rolling.
+# equal to the energy dissipated while rolling. Then the spin-down below.
 source "$(dirname "$0")/common.sh"
 MODEL=$1
 ESTAR=$(awk 'BEGIN {printf "%.17g", 3.4e9 / (2 * (1 - 0.34 * 0.34))}')  # youngs 3.4e9 poisson 0.34, two spheres
@@ -22,3 +22,17 @@ run_lammps 1 log.lammps -in "$EXAMPLES/in.pair_rough" -var model "$MODEL" -var o
   --tol-force 1e-12 --tol-moment 1e-12 --tol-steady 1e-12 --tol-transient 0.01
 [ "$(printed log.lammps ADHROLL_ATTACHED)" = 0 ] || { echo "FAIL: still attached at the end"; exit 1; }
 echo "detached at the end"
+
+# Spinning down (inputs/in.pair_rough_stop, once): the rolling torques slow the relative spin until it stops, never
+# reverse it, and keep the angular momentum; on 2 ranks, the pair split between them, with newton_pair on (the
+# ghost's torque goes back to its owner) and off (each rank applies its own atom's), the dump equals the 1-rank one.
+[ "$MODEL" = table ] || exit 0
+run_lammps 1 stop1.lammps -in "$INPUTS/in.pair_rough_stop" -var out stop1.dump
+"$CHECK" pair-spin-stop --dump stop1.dump
+for newton in on off; do
+  run_lammps 2 stop2.lammps -in "$INPUTS/in.pair_rough_stop" -var newton $newton -var out stop2.dump
+  "$CHECK" same --a stop1.dump --b stop2.dump --ignore proc --min-frames 3000
+  awk '/ITEM: TIMESTEP/ {getline; step = $1} /^1 / {p1 = $NF} /^2 / {if ($NF != p1) split++} END {
+    printf "%s: newton %s: the two atoms on different ranks in %d frames\n", split > 0 ? "ok  " : "FAIL", "'$newton'", split
+    exit !(split > 0) }' stop2.dump
+done
