@@ -32,7 +32,7 @@ run_lammps 1 stop1.lammps -in "$INPUTS/in.pair_rough_stop" -var out stop1.dump
 for newton in on off; do
   run_lammps 2 stop2.lammps -in "$INPUTS/in.pair_rough_stop" -var newton $newton -var out stop2.dump
   "$CHECK" same --a stop1.dump --b stop2.dump --ignore proc --min-frames 3000
-  awk '/ITEM: TIMESTEP/ {getline; step = $1} /^1 / {p1 = $NF} /^2 / {if ($NF != p1) split++} END {
-    printf "%s: newton %s: the two atoms on different ranks in %d frames\n", split > 0 ? "ok  " : "FAIL", "'$newton'", split
-    exit !(split > 0) }' stop2.dump
+  awk '/ITEM: TIMESTEP/ {getline; step = $1} /^1 / {p1 = $NF} /^2 / {if ($NF != p1) nsplit++} END {
+    printf "%s: newton %s: the two atoms on different ranks in %d frames\n", (nsplit > 0 ? "ok  " : "FAIL"), "'$newton'", nsplit
+    exit !(nsplit > 0) }' stop2.dump
 done
