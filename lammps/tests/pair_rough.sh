@@ -9,7 +9,7 @@ MODEL=$1
 ESTAR=$(awk 'BEGIN {printf "%.17g", 3.4e9 / (2 * (1 - 0.34 * 0.34))}')  # youngs 3.4e9 poisson 0.34, two spheres
 run_lammps 1 log.lammps -in "$EXAMPLES/in.pair_rough" -var model "$MODEL" -var out rough.dump
 # Phases (in.pair_rough's defaults): pressed to step 1000, pulled back to 1500, rolled to 3500 (steady from 2500),
-# pulled off to 4500.
+# pulled back while rolling to 3750, paused to 3950, pulled off to 4700.
 # Tolerances: the style and the replay evaluate the same states in other units (lengths against R units), so the
 # force, the torques, the steady moment and the steady energy balance agree to rounding (1e-12; measured 2e-15,
 # 8e-16, 5e-16, 2e-14). Over the whole rolling phase the memory is built up from the pulled-back disc, where the
