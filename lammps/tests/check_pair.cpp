@@ -552,7 +552,7 @@ void pair_rough(const RoughOptions& o) {
 
 // ---- pair-spin-stop: a rough pair's relative spin slowed by the rolling torques until it stops ----
 
-void pair_spin_stop(const std::string& dump) {
+void pair_spin_stop(const std::string& dump, bool other_torques) {
   const auto frames = read_dump(dump);
   const auto inertia = [](const Frame& f, std::size_t row) {
     return 0.4 * f.at(row, "mass") * f.at(row, "radius") * f.at(row, "radius");  // solid spheres
@@ -562,7 +562,7 @@ void pair_spin_stop(const std::string& dump) {
   const double I1 = inertia(f0, a), I2 = inertia(f0, b);
   const double w0 = f0.at(a, "omegaz") - f0.at(b, "omegaz");
   const double L0 = I1 * f0.at(a, "omegaz") + I2 * f0.at(b, "omegaz");
-  double w_prev = w0, grew = 0, most_negative = 0, L_err = 0;
+  double w_prev = w0, grew = 0, most_negative = 0, L_err = 0, w1_stop = 0;
   long long stopped_at = -1;
   for (const Frame& f : frames) {
     const std::size_t i = f.row_of(1), j = f.row_of(2);
@@ -572,7 +572,10 @@ void pair_spin_stop(const std::string& dump) {
     L_err = std::max(L_err, std::fabs(I1 * f.at(i, "omegaz") + I2 * f.at(j, "omegaz") - L0));
     // Stopped: within rounding of w0 (the two spins are each about w0, their difference cancels to 1e-12 of it).
     if (std::fabs(w) <= 1e-12 * w0) {
-      if (stopped_at < 0) stopped_at = f.step;
+      if (stopped_at < 0) {
+        stopped_at = f.step;
+        w1_stop = f.at(i, "omegaz");
+      }
     } else {
       stopped_at = -1;
     }
@@ -581,9 +584,18 @@ void pair_spin_stop(const std::string& dump) {
   expect(w0 > 0 && stopped_at > 100 && stopped_at < frames.back().step,
          "the relative spin " + g(w0) + " stopped at step " + std::to_string(stopped_at) + " and stayed stopped to step " +
              std::to_string(frames.back().step) + " (|w| <= 1e-12 w0)");
-  // Never reversed, never grew: rounding of the two spins' difference only (1e-12 w0).
-  expect(most_negative >= -1e-12 * w0 && grew <= 1e-12 * w0,
-         "never reversed (least " + g(most_negative) + ") and never grew (most " + g(grew) + ") beyond 1e-12 w0");
+  // Never reversed, and without other torques never grew: rounding of the two spins' difference only (1e-12 w0).
+  // (Other torques may speed it up while it rolls: only the rolling torque is bounded by M.)
+  expect(most_negative >= -1e-12 * w0 && (other_torques || grew <= 1e-12 * w0),
+         "never reversed (least " + g(most_negative) + ")" +
+             (other_torques ? std::string() : " and never grew (most " + g(grew) + ")") + " beyond 1e-12 w0");
+  if (other_torques) {  // held at rest while other torques (below M) change both spins
+    const double w1_end = frames.back().at(frames.back().row_of(1), "omegaz");
+    expect(std::fabs(w1_end - w1_stop) > 1e-2 * w0,
+           "held at rest under the other torques: sphere 1's spin went from " + g(w1_stop) + " to " + g(w1_end) +
+               " meanwhile (by more than 1e-2 w0)");
+    return;
+  }
   // Equal and opposite torques: the angular momentum about z is kept, to the integration's rounding.
   expect(L_err <= 1e-12 * std::fabs(L0), "angular momentum I1 w1 + I2 w2 kept: largest change " + g(L_err) +
                                              " <= 1e-12 x " + g(std::fabs(L0)));
@@ -654,8 +666,10 @@ std::function<void()> add_pair_checks(CLI::App& app) {
   rg->add_option("--tol-transient", ro->tol_transient)->required();
 
   auto stop_dump = std::make_shared<std::string>();
+  auto stop_other = std::make_shared<bool>(false);
   auto* sp = app.add_subcommand("pair-spin-stop", "a rough pair's relative spin slowed until it stops");
   sp->add_option("--dump", *stop_dump)->required();
+  sp->add_flag("--other-torques", *stop_other, "other torques act: held at rest under them, no angular momentum check");
 
   auto so = std::make_shared<CloseOptions>();
   auto* s = app.add_subcommand("close", "two dumps' last frames agree within a relative tolerance");
@@ -672,7 +686,7 @@ std::function<void()> add_pair_checks(CLI::App& app) {
     if (*s) close(*so);
     if (*fr) pair_friction(*fo);
     if (*rg) pair_rough(*ro);
-    if (*sp) pair_spin_stop(*stop_dump);
+    if (*sp) pair_spin_stop(*stop_dump, *stop_other);
   };
 }
 

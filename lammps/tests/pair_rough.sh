@@ -24,11 +24,15 @@ run_lammps 1 log.lammps -in "$EXAMPLES/in.pair_rough" -var model "$MODEL" -var o
 echo "detached at the end"
 
 # Spinning down (inputs/in.pair_rough_stop, once): the rolling torques slow the relative spin until it stops, never
-# reverse it, and keep the angular momentum; on 2 ranks, the pair split between them, with newton_pair on (the
+# reverse it, and keep the angular momentum; held at rest under other torques below M (below); on 2 ranks, the pair split between them, with newton_pair on (the
 # ghost's torque goes back to its owner) and off (each rank applies its own atom's), the dump equals the 1-rank one.
 [ "$MODEL" = table ] || exit 0
 run_lammps 1 stop1.lammps -in "$INPUTS/in.pair_rough_stop" -var out stop1.dump
 "$CHECK" pair-spin-stop --dump stop1.dump
+# With a weak tangential spring (MU = 1e-3) the sliding contact's torques keep acting after the stop, below M: the
+# rule holds the relative spin at rest while both spins change under them.
+run_lammps 1 stopmu.lammps -in "$INPUTS/in.pair_rough_stop" -var mu 1e-3 -var out stopmu.dump
+"$CHECK" pair-spin-stop --dump stopmu.dump --other-torques
 for newton in on off; do
   run_lammps 2 stop2.lammps -in "$INPUTS/in.pair_rough_stop" -var newton $newton -var out stop2.dump
   "$CHECK" same --a stop1.dump --b stop2.dump --ignore proc --min-frames 3000
