@@ -12,6 +12,10 @@
 // evaluation AsperityTable::state(branch, gammabar, p0bar, c), and `model exact` keeps a bounded cache of exact
 // models per type pair keyed by R. A model is bound only where a scalar is needed: at a detachment (dw), at a
 // jump-in with a tangential spring (the pull-off force), and at init (the reach of the neighbour lists).
+//
+// With `rough RHO DENSITY` the contact is the rough sphere (docs/model.md §12-13): bound once per type pair
+// (bind_rough) and scaled to each contact's R, its reduced state kept in the contact's record (rough_step); the
+// rolling-resistance moments are applied by the history fix once every other torque is known.
 #include "pair_adhroll.h"
 
 #include <algorithm>
@@ -32,7 +36,7 @@ using adhroll_lammps::num;
 
 namespace {
 const char* const kStyle = "pair_style adhroll";
-constexpr int kFc = 3;  // extra entry: the pull-off force |min q| E* R^2 (with a tangential spring)
+constexpr int kFc = 3;     // extra entry: the pull-off force |min q| E* R^2 (with a tangential spring)
 constexpr int kRough = 4;  // extra entries 4-7: the rough contact's K, X, L and c (SphereContactHistory, lengths)
 // The geometry the rough sphere is bound with; each contact takes its own (RHO/R_eff, DENSITY R_eff^2) from it
 // by with_geometry, which recomputes nothing (docs/model.md §12, "Scaling").
@@ -304,16 +308,16 @@ double PairAdhroll::bind_rough(int it, int jt, double R_min) {
   const Derived& d = derived_[index(it, jt)];
   const std::string who = "pair_coeff " + std::to_string(it) + " " + std::to_string(jt);
   if (!(c.rho < R_min))
-    error->all(FLERR, who + ": rough RHO = " + num(c.rho) + " is not below the effective radius R_eff = " +
-                          num(R_min) + " of the pair's smallest atoms (types " + std::to_string(it) + " and " +
-                          std::to_string(jt) + "): the asperities' tip radius must be in (0, R_eff)");
+    error->all(FLERR, who + ": rough RHO = " + num(c.rho) + " is not below the effective radius R_eff = " + num(R_min) +
+                          " of the pair's smallest atoms (types " + std::to_string(it) + " and " + std::to_string(jt) +
+                          "): the asperities' tip radius must be in (0, R_eff)");
   try {
     // One asperity of tip radius RHO: gammabar = W/(P0 RHO), p0bar = P0/E* (docs/model.md §2), the same for every
     // contact of the pair, so that the sphere is bound once.
     const double gb = c.work / (d.cohesion_e * c.rho);
-    const adhroll::AsperityModel m =
-        options_.exact || !table_ ? adhroll::AsperityModel::bind(adhroll::ModelSource::exact, gb, d.p0_bar)
-                                  : adhroll::AsperityModel::bind(options_.source(), *table_, gb, d.p0_bar);
+    const adhroll::AsperityModel m = options_.exact || !table_
+                                         ? adhroll::AsperityModel::bind(adhroll::ModelSource::exact, gb, d.p0_bar)
+                                         : adhroll::AsperityModel::bind(options_.source(), *table_, gb, d.p0_bar);
     spheres_[index(it, jt)] = spheres_[index(jt, it)] = std::make_shared<const adhroll::RoughSphere>(
         m, adhroll::SphereGeometry{kBoundRhoOverR, c.density * (c.rho / kBoundRhoOverR) * (c.rho / kBoundRhoOverR)});
   } catch (const std::exception& e) {
@@ -331,7 +335,8 @@ double PairAdhroll::rough_step(int i, int j, int jj, int it, int jt, double R, d
   const Derived& d = derived_[index(it, jt)];
   const adhroll::RoughSphere* bound = spheres_[index(it, jt)].get();
   if (bound == nullptr)
-    fail_pair(i, j, c, "no rough sphere was bound for their types (no such atoms when the run started): start a new run");
+    fail_pair(i, j, c,
+              "no rough sphere was bound for their types (no such atoms when the run started): start a new run");
   const adhroll::RoughSphere sphere = bound->with_geometry({cf.rho / R, cf.density * R * R});
   double* ex = history_->extra(i, jj) + kRough;
   adhroll::SphereContactHistory h{ex[0] / R, ex[1] / R, ex[2] / R, ex[3] / R};
@@ -664,8 +669,9 @@ double PairAdhroll::memory_usage() {
   double bytes = Pair::memory_usage();
   bytes += static_cast<double>(coeff_.size() * (sizeof(Coeff) + sizeof(Derived)));
   for (const auto& cache : model_->exact) bytes += static_cast<double>(cache.size() * sizeof(adhroll::ExactAsperity));
-  for (int i = 1; i <= atom->ntypes; ++i)  // the rough spheres' bound curves, once per type pair
-    for (int j = i; j <= atom->ntypes && index(j, j) < spheres_.size(); ++j)
-      if (spheres_[index(i, j)]) bytes += static_cast<double>(spheres_[index(i, j)]->memory_bytes());
+  if (!spheres_.empty())  // the rough spheres' bound curves, once per type pair
+    for (int i = 1; i <= atom->ntypes; ++i)
+      for (int j = i; j <= atom->ntypes; ++j)
+        if (spheres_[index(i, j)]) bytes += static_cast<double>(spheres_[index(i, j)]->memory_bytes());
   return bytes;
 }

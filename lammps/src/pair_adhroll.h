@@ -94,8 +94,8 @@ class PairAdhroll : public Pair {
   std::unique_ptr<Model> model_;
   std::vector<Coeff> coeff_;  // [(ntypes+1)^2], index it*(ntypes+1)+jt
   std::vector<Derived> derived_;
-  std::vector<std::shared_ptr<const adhroll::RoughSphere>> spheres_;  // per type pair (rough only), rho/R = 1/2
-  std::vector<double> rmax_, rmin_;  // per type
+  std::vector<std::shared_ptr<const adhroll::RoughSphere> > spheres_;  // per type pair (rough only), rho/R = 1/2
+  std::vector<double> rmax_, rmin_;                                    // per type
   FixAdhrollPairHistory* history_ = nullptr;
   bool any_tangential_ = false;
   bool any_rough_ = false;

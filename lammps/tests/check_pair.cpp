@@ -171,8 +171,9 @@ void rough_band(const BandOptions& o, const std::vector<Frame>& frames) {
   const double R = pair_of(frames[0]).R, ER2 = o.mat.E_e() * R * R;
   const double gb = o.mat.W / (o.mat.P0 / o.mat.nktv2p * o.rho);
   const adhroll::AsperityTable table = adhroll::AsperityTable::embedded();
-  const adhroll::RoughSphere sphere(adhroll::AsperityModel::bind(adhroll::ModelSource::table, table, gb, o.mat.p0_bar()),
-                                    adhroll::SphereGeometry{o.rho / R, o.density * R * R});
+  const adhroll::RoughSphere sphere(
+      adhroll::AsperityModel::bind(adhroll::ModelSource::table, table, gb, o.mat.p0_bar()),
+      adhroll::SphereGeometry{o.rho / R, o.density * R * R});
   std::size_t n = 0, split = 0, in_band = 0;
   double err = 0, scale = 0;
   std::set<long long> procs;
@@ -189,14 +190,14 @@ void rough_band(const BandOptions& o, const std::vector<Frame>& frames) {
     procs.insert(p.p1);
     procs.insert(p.p2);
   }
-  expect(n > 0 && in_band == n, std::to_string(in_band) + " of " + std::to_string(n) + " frames from step " +
-                                    std::to_string(o.from_step) + " hold the rough pair attached in the band [c^l, c^r) = [" +
-                                    g(sphere.c_l_over_R()) + ", " + g(sphere.c_r_over_R()) +
-                                    ") R_eff with an adhesive force");
+  expect(n > 0 && in_band == n,
+         std::to_string(in_band) + " of " + std::to_string(n) + " frames from step " + std::to_string(o.from_step) +
+             " hold the rough pair attached in the band [c^l, c^r) = [" + g(sphere.c_l_over_R()) + ", " +
+             g(sphere.c_r_over_R()) + ") R_eff with an adhesive force");
   // At rest the reduced state is exact for normal motion (docs/model.md §13): the style's state and the withdrawal
   // motion's integrals agree to the bound curves' accuracy (1e-10 of the load's scale; measured 6e-12).
   expect(err <= 1e-10 * scale, "the force is the rough sphere's pulled back from c_max = " + g(o.c_max) +
-                                  " R: max difference " + g(err) + " <= 1e-10 x " + g(scale));
+                                   " R: max difference " + g(err) + " <= 1e-10 x " + g(scale));
   if (o.need_split)
     expect(split > 0 && procs.size() >= 2, "the two atoms were owned by different ranks in " + std::to_string(split) +
                                                " frames (ranks seen: " + std::to_string(procs.size()) + ")");
@@ -444,7 +445,6 @@ void close(const CloseOptions& o) {
   }
 }
 
-
 // ---- pair-rough: a rough pair pressed, pulled back, rolled and pulled off, replayed on the library directly ----
 
 struct RoughOptions {
@@ -469,9 +469,9 @@ void pair_rough(const RoughOptions& o) {
   const double R = p0.R, E = o.mat.E_e(), ER2 = E * R * R, ER3 = ER2 * R;
   const double gb = o.mat.W / (o.mat.P0 / o.mat.nktv2p * o.rho);  // one asperity: W/(P0 RHO)
   const adhroll::AsperityTable table = adhroll::AsperityTable::embedded();
-  const adhroll::AsperityModel m = o.mat.model == "exact"
-                                       ? adhroll::AsperityModel::bind(adhroll::ModelSource::exact, gb, o.mat.p0_bar())
-                                       : adhroll::AsperityModel::bind(adhroll::ModelSource::table, table, gb, o.mat.p0_bar());
+  const adhroll::AsperityModel m =
+      o.mat.model == "exact" ? adhroll::AsperityModel::bind(adhroll::ModelSource::exact, gb, o.mat.p0_bar())
+                             : adhroll::AsperityModel::bind(adhroll::ModelSource::table, table, gb, o.mat.p0_bar());
   const adhroll::RoughSphere sphere(m, adhroll::SphereGeometry{o.rho / R, o.density * R * R});
   adhroll::SphereContactHistory h;
   double c_prev = 0, lost = 0, lost_pulled = 0, lost_steady = 0, lost_rolled = 0, work_roll = 0, work_steady = 0;
@@ -521,8 +521,10 @@ void pair_rough(const RoughOptions& o) {
              " rolling steps; detached at the end (R_eff = " + g(R) + ", RHO/R = " + g(o.rho / R) + ")");
   // The style and the replay evaluate the same state at the same c: rounding only (the style keeps the state in
   // lengths, the replay in R units).
-  expect(err_f <= o.tol_force * fmax, "normal force P E* R^2 against the library's reduced state stepped directly: max "
-                                      "difference " + g(err_f) + " <= " + g(o.tol_force) + " x max |P| " + g(fmax));
+  expect(err_f <= o.tol_force * fmax,
+         "normal force P E* R^2 against the library's reduced state stepped directly: max "
+         "difference " +
+             g(err_f) + " <= " + g(o.tol_force) + " x max |P| " + g(fmax));
   expect(err_m <= o.tol_moment * mmax, "torque on sphere 1 = -M w/|w| (the rule's full moment): max difference " +
                                            g(err_m) + " <= " + g(o.tol_moment) + " x max M " + g(mmax));
   expect(err_opp <= o.tol_moment * mmax, "torques on the two spheres equal and opposite: max |t1 + t2| " + g(err_opp));
@@ -539,8 +541,8 @@ void pair_rough(const RoughOptions& o) {
   const std::pair<double, double> phases[] = {
       {o.loss_pulled, lost_pulled}, {o.loss_steady, lost_steady}, {o.loss_rolled, lost_rolled}, {o.loss, lost}};
   for (const auto& [style, replay] : phases)
-    expect(std::fabs(style - replay) <= tol_sum * replay, "compute pair's cumulative loss " + g(style) +
-                                                               " against the replay's " + g(replay) + " (to 1e-12)");
+    expect(std::fabs(style - replay) <= tol_sum * replay,
+           "compute pair's cumulative loss " + g(style) + " against the replay's " + g(replay) + " (to 1e-12)");
   const double d_steady = o.loss_rolled - o.loss_steady, d_roll = o.loss_rolled - o.loss_pulled;
   expect(std::fabs(work_steady - d_steady) <= o.tol_steady * d_steady,
          "steady rolling: work against the rolling torque " + g(work_steady) + " against the loss " + g(d_steady) +
@@ -582,8 +584,8 @@ void pair_spin_stop(const std::string& dump, bool other_torques) {
     w_prev = w;
   }
   expect(w0 > 0 && stopped_at > 100 && stopped_at < frames.back().step,
-         "the relative spin " + g(w0) + " stopped at step " + std::to_string(stopped_at) + " and stayed stopped to step " +
-             std::to_string(frames.back().step) + " (|w| <= 1e-12 w0)");
+         "the relative spin " + g(w0) + " stopped at step " + std::to_string(stopped_at) +
+             " and stayed stopped to step " + std::to_string(frames.back().step) + " (|w| <= 1e-12 w0)");
   // Never reversed, and without other torques never grew: rounding of the two spins' difference only (1e-12 w0).
   // (Other torques may speed it up while it rolls: only the rolling torque is bounded by M.)
   expect(most_negative >= -1e-12 * w0 && (other_torques || grew <= 1e-12 * w0),
@@ -591,14 +593,14 @@ void pair_spin_stop(const std::string& dump, bool other_torques) {
              (other_torques ? std::string() : " and never grew (most " + g(grew) + ")") + " beyond 1e-12 w0");
   if (other_torques) {  // held at rest while other torques (below M) change both spins
     const double w1_end = frames.back().at(frames.back().row_of(1), "omegaz");
-    expect(std::fabs(w1_end - w1_stop) > 1e-2 * w0,
-           "held at rest under the other torques: sphere 1's spin went from " + g(w1_stop) + " to " + g(w1_end) +
-               " meanwhile (by more than 1e-2 w0)");
+    expect(std::fabs(w1_end - w1_stop) > 1e-2 * w0, "held at rest under the other torques: sphere 1's spin went from " +
+                                                        g(w1_stop) + " to " + g(w1_end) +
+                                                        " meanwhile (by more than 1e-2 w0)");
     return;
   }
   // Equal and opposite torques: the angular momentum about z is kept, to the integration's rounding.
-  expect(L_err <= 1e-12 * std::fabs(L0), "angular momentum I1 w1 + I2 w2 kept: largest change " + g(L_err) +
-                                             " <= 1e-12 x " + g(std::fabs(L0)));
+  expect(L_err <= 1e-12 * std::fabs(L0),
+         "angular momentum I1 w1 + I2 w2 kept: largest change " + g(L_err) + " <= 1e-12 x " + g(std::fabs(L0)));
 }
 }  // namespace
 
