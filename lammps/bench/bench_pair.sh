@@ -14,9 +14,10 @@ cd "$work"
 export OMP_NUM_THREADS=1
 echo "CPU: $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //'), $(grep -c '^processor' /proc/cpuinfo) cores; 1 MPI rank"
 echo "$((SIDE * SIDE * SIDE)) spheres, $STEPS steps; median of $REPEAT runs"
-pairs=(adhroll dmt dmth jkr)
-declare -A label=([adhroll]="pair_style adhroll (table)" [dmt]="granular dmt, linear_nohistory"
-  [dmth]="granular dmt, linear_history 0" [jkr]="granular jkr, linear_history 0")
+pairs=(adhroll rough dmt dmth jkr jkrroll)
+declare -A label=([adhroll]="pair_style adhroll (table)" [rough]="pair_style adhroll rough (rolling)" [dmt]="granular dmt, linear_nohistory"
+  [dmth]="granular dmt, linear_history 0" [jkr]="granular jkr, linear_history 0"
+  [jkrroll]="granular jkr, rolling sds (rolling)")
 one_run() {  # pair start: "pair-ns-per-neighbour-step whole-ns-per-atom-step neighbours"
   "$LMP" -in "$here/in.bench_pair" -log none -screen run.log -var pair "$1" -var start "$2" -var side "$SIDE" \
     -var steps "$STEPS" > /dev/null
@@ -42,6 +43,10 @@ for start in contact apart; do
   for ref in dmt dmth jkr; do
     awk -v a="${pm[adhroll]}" -v b="${pm[$ref]}" -v c="${wm[adhroll]}" -v d="${wm[$ref]}" -v r="${label[$ref]}" -v s=$start \
       'BEGIN {printf "adhroll / %s (%s): %.2f per neighbour pair, %.2f whole step\n", r, s, a / b, c / d}'
+  done
+  for ref in adhroll jkrroll; do
+    awk -v a="${pm[rough]}" -v b="${pm[$ref]}" -v c="${wm[rough]}" -v d="${wm[$ref]}" -v r="${label[$ref]}" -v s=$start \
+      'BEGIN {printf "adhroll rough / %s (%s): %.2f per neighbour pair, %.2f whole step\n", r, s, a / b, c / d}'
   done
   unset pr wr pm wm nb
 done

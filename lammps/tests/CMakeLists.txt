@@ -39,11 +39,11 @@ if(ADHROLL_BUILD_PYTHON)
 endif()
 
 # The benchmark scripts run (a few spheres, a few steps; timings are not checked): three starts with two ratio
-# lines each for the walls, two starts with three ratio lines each for the pair styles.
+# lines each for the walls, two starts with five ratio lines each for the pair styles (three smooth, two rough).
 add_test(NAME lammps_bench_smoke COMMAND bash -c
   "${PROJECT_SOURCE_DIR}/lammps/bench/bench.sh $<TARGET_FILE:adhroll-lammps> 1 4 200 | tee /dev/stderr | grep -c 'adhroll/wall / wall/gran' | grep -qx 6")
 add_test(NAME lammps_bench_pair_smoke COMMAND bash -c
-  "${PROJECT_SOURCE_DIR}/lammps/bench/bench_pair.sh $<TARGET_FILE:adhroll-lammps> 1 4 50 | tee /dev/stderr | grep -c '^adhroll / granular' | grep -qx 6")
+  "${PROJECT_SOURCE_DIR}/lammps/bench/bench_pair.sh $<TARGET_FILE:adhroll-lammps> 1 4 50 | tee /dev/stderr | grep -c '^adhroll \\(rough \\)\\?/ ' | grep -qx 10")
 set_tests_properties(lammps_bench_smoke lammps_bench_pair_smoke PROPERTIES LABELS lammps TIMEOUT 120
   ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
 
