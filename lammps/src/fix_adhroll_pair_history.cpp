@@ -2,7 +2,6 @@
 #include "fix_adhroll_pair_history.h"
 
 #include <algorithm>
-#include <cmath>
 #include <cstring>
 
 #include "neigh_list.h"
@@ -143,6 +142,7 @@ void FixAdhrollPairHistory::setup_post_neighbor() { partners_to_records(); }
 void FixAdhrollPairHistory::pre_exchange() {
   records_to_partners();
   records_valid_ = false;  // the atoms are about to move: the list's indices go stale
+  rolls_.clear();          // and so do the queued moments' (the pair style queues them again)
 }
 
 void FixAdhrollPairHistory::post_neighbor() { partners_to_records(); }
