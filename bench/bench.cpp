@@ -4,6 +4,8 @@
 // Scripts depend on the benchmark names; bench/README.md lists what each one measures.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstddef>
 #include <fstream>
@@ -276,6 +278,96 @@ BENCHMARK(BM_SceneBindTabulated)->Unit(benchmark::kMicrosecond);
 // lambda log-uniform in the fold band [0.853, 1.032].
 void BM_SceneBindFoldBand(benchmark::State& state) { bind_scenes(state, BindSet::fold_band); }
 BENCHMARK(BM_SceneBindFoldBand)->Unit(benchmark::kMicrosecond);
+
+// --- binding next to the regime switches ------------------------------------------------------------------
+
+// Fine scans around lambda_1 = 0.93795 (the fold leaves the no-contact branch) and lambda_2 = 0.65519 (the landing
+// leaves it): lambda = lambda_s (1 + 1e-4 x), x uniform in [-1, 1] on 129 points and log-spaced down to 1e-15 on
+// either side, at p0bar = 0.002, 0.02, 0.1 and 0.5 (those inside the default domain).
+enum class Switch { fold, landing };
+
+std::vector<bench::MaterialPoint> switch_scan(Switch which) {
+  const double ls = which == Switch::fold ? lambda_fold_switch() : lambda_landing_switch();
+  std::vector<double> x;
+  for (int i = 0; i <= 128; ++i) x.push_back(-1.0 + i / 64.0);
+  for (int k = 5; k <= 15; ++k)
+    for (const double sign : {-1.0, 1.0}) x.push_back(sign * std::pow(10.0, 4 - k));
+  const bench::Domain d;
+  std::vector<bench::MaterialPoint> m;
+  for (const double p : {0.002, 0.02, 0.1, 0.5})
+    for (const double xi : x) {
+      const double g = bench::gamma_bar_for_lambda(ls * (1.0 + 1e-4 * xi), p);
+      if (d.contains(g, p)) m.push_back({g, p});
+    }
+  return m;
+}
+
+// Each material's cost alone over the scan, the worst and the median: the best of 5 timings (steady clock) of `reps`
+// calls each (enough calls for the clock's own cost, ~20 ns, not to count).
+template <class Bind>
+void scan_counters(benchmark::State& state, const std::vector<bench::MaterialPoint>& m, int reps, Bind bind) {
+  std::vector<double> t;
+  for (const auto& x : m) {
+    double best = HUGE_VAL;
+    for (int r = 0; r < 5; ++r) {
+      const auto t0 = std::chrono::steady_clock::now();
+      for (int k = 0; k < reps; ++k) bind(x);
+      best = std::min(best, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() / reps);
+    }
+    t.push_back(best);
+  }
+  const double worst = *std::max_element(t.begin(), t.end());
+  std::nth_element(t.begin(), t.begin() + static_cast<std::ptrdiff_t>(t.size() / 2), t.end());
+  const double median = t[t.size() / 2];
+  state.counters["worst_us"] = worst * 1e6;
+  state.counters["median_us"] = median * 1e6;
+  state.counters["worst_over_median"] = worst / median;
+}
+
+template <class Bind>
+void bind_switch_scan(benchmark::State& state, Switch which, int reps, Bind bind) {
+  static const std::vector<bench::MaterialPoint> scans[] = {switch_scan(Switch::fold), switch_scan(Switch::landing)};
+  const std::vector<bench::MaterialPoint>& m = scans[static_cast<int>(which)];
+  std::size_t i = 0;
+  for (auto _ : state) {
+    bind(m[i]);
+    i = i + 1 == m.size() ? 0 : i + 1;
+  }
+  state.SetItemsProcessed(state.iterations());
+  scan_counters(state, m, reps, bind);
+}
+
+// AsperityTable::asperity(gammabar, p0bar) over the scan around one switch.
+void BM_SceneBindSwitch(benchmark::State& state, Switch which) {
+  const AsperityTable table = AsperityTable::embedded();
+  bind_switch_scan(state, which, 1, [&](const bench::MaterialPoint& x) {
+    TableAsperity a = table.asperity(x.gamma_bar, x.p0_bar);
+    benchmark::DoNotOptimize(a);
+  });
+}
+BENCHMARK_CAPTURE(BM_SceneBindSwitch, fold, Switch::fold)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_SceneBindSwitch, landing, Switch::landing)->Unit(benchmark::kMicrosecond);
+
+// ExactAsperity(Material(gammabar, p0bar)) over the same scans.
+void BM_ExactBindSwitch(benchmark::State& state, Switch which) {
+  bind_switch_scan(state, which, 1, [](const bench::MaterialPoint& x) {
+    ExactAsperity e{Material(x.gamma_bar, x.p0_bar)};
+    benchmark::DoNotOptimize(e);
+  });
+}
+BENCHMARK_CAPTURE(BM_ExactBindSwitch, fold, Switch::fold)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_ExactBindSwitch, landing, Switch::landing)->Unit(benchmark::kMicrosecond);
+
+// One state without binding (AsperityTable::withdrawal(gammabar, p0bar, c) at c = c^r/2) over the same scans.
+void BM_AsperityUnboundSwitch(benchmark::State& state, Switch which) {
+  const AsperityTable table = AsperityTable::embedded();
+  bind_switch_scan(state, which, 64, [&](const bench::MaterialPoint& x) {
+    AsperityState s = table.withdrawal(x.gamma_bar, x.p0_bar, -0.5 * x.gamma_bar);
+    benchmark::DoNotOptimize(s);
+  });
+}
+BENCHMARK_CAPTURE(BM_AsperityUnboundSwitch, fold, Switch::fold);
+BENCHMARK_CAPTURE(BM_AsperityUnboundSwitch, landing, Switch::landing);
 
 // --- the cylinder -------------------------------------------------------------------------------------
 

@@ -47,6 +47,21 @@ double A2_of(double t) noexcept {
   return sum;
 }
 
+// S(t) = sin t - t cos t = integral_0^t u sin u du = sum_k (-1)^(k+1) 2k t^(2k+1) / (2k+1)!, O(t^3): its series
+// for small t, where the closed form cancels.
+double S_of(double t) noexcept {
+  if (t >= 0.6) return std::sin(t) - t * std::cos(t);
+  const double t2 = t * t;
+  double term = t2 * t / 3.0, sum = term;  // k = 1
+  for (int k = 1; k < 30; ++k) {
+    // term_(k+1)/term_k = -t^2 (2k + 2) / ((2k + 2)(2k + 3) 2k)
+    term *= -t2 / ((2.0 * k + 3) * (2.0 * k));
+    sum += term;
+    if (std::fabs(term) <= 1e-17 * std::fabs(sum)) break;
+  }
+  return sum;
+}
+
 // The root of a b^2 + c b = 1 that does not cancel: b = 2/(c + sqrt(c^2 + 4a)) (docs/model.md §3).
 double stable_root(double a, double c) noexcept { return 2.0 / (c + std::sqrt(c * c + 4.0 * a)); }
 
@@ -57,6 +72,37 @@ double beta0_of(double lambda) noexcept {
 }
 
 double beta_star_of(double lambda) noexcept { return 8.0 * lambda / (3.0 * pi); }
+
+// delta_r - delta_onset, without the cancellation next to lambda_2 where it vanishes. On the no-contact branch
+// (GM2007 (2.10)) delta(beta0) - delta_r = beta0 (beta0 - 2 beta*)/2, and with h(b) = a0 b^2 + c0 b - 1 (the (2.8)
+// of beta0_of, h(beta0) = 0): beta0 - 2 beta* = -h(2 beta*)/(a0 (beta0 + 2 beta*) + c0), h(2 beta*) = (32/9) lambda^3
+// - 1. lambda^3 = hi + lo exactly to ~1e-32 (fused multiply-adds give the products' rounding errors), and 32 hi - 9
+// is exact where it cancels (Sterbenz), so the difference keeps its relative precision however close lambda_2 is.
+double landing_rise(double lambda, double beta0) noexcept {
+  const double l2 = lambda * lambda, e2 = std::fma(lambda, lambda, -l2);
+  const double l3 = l2 * lambda, e3 = std::fma(l2, lambda, -l3) + e2 * lambda;
+  const double h = ((32.0 * l3 - 9.0) + 32.0 * e3) / 9.0;
+  const double a0 = 0.25 * pi * lambda, c0 = 4.0 / 3.0 * lambda * lambda * (half_pi - 1.0);
+  return beta0 * h / (2.0 * (a0 * (beta0 + 2.0 * beta_star_of(lambda)) + c0));
+}
+
+// The contact branch at theta = pi/2 - e, relative to onset (e = 0, b = beta0), so that what vanishes at onset keeps
+// its relative precision (docs/model.md §11): the rise delta - delta_onset (~e^2) and b/L. From (2.8):
+// (a - a0) and (c - c0) via A1(pi/2) - A1(pi/2 - e) = pi sin^2 e - A1(e) and A2(pi/2) - A2(pi/2 - e) =
+// pi sin^2(e/2) - S(e), then b - beta0 = -((a - a0) beta0^2 + (c - c0) beta0)/(a (b + beta0) + c); corrected (2.9):
+// delta - delta_onset = b^2 sin^2 e - (4/3) lambda ((b - beta0) cos e - 2 beta0 sin^2(e/2)).
+struct PastOnset {
+  double rise, B;
+};
+PastOnset past_onset(double lambda, double beta0, double e) noexcept {
+  const double se = std::sin(e), ce = std::cos(e), sh = std::sin(0.5 * e);
+  const double dA1 = pi * se * se - A1_of(e), dA2 = pi * sh * sh - S_of(e);  // both >= 0
+  const double da = 0.5 * lambda * dA1, dc = 4.0 / 3.0 * lambda * lambda * dA2;
+  const double a = 0.25 * pi * lambda - da, c = 4.0 / 3.0 * lambda * lambda * (half_pi - 1.0) - dc;
+  const double B = stable_root(a, c);
+  const double dB = (da * beta0 * beta0 + dc * beta0) / (a * (B + beta0) + c);
+  return {B * B * se * se - 4.0 / 3.0 * lambda * (dB * ce - 2.0 * beta0 * sh * sh), beta0 + dB};
+}
 
 using boost::math::tools::eps_tolerance;
 
@@ -158,6 +204,8 @@ MaugisCurve::MaugisCurve(double lambda) : lambda_(lambda) {
   // Landing of the jump-in at delta_r (docs/model.md §4): first stable point with delta = delta_r.
   if (lands_on_no_contact()) {
     landing_ = no_contact(2.0 * beta_star_);  // delta(beta) = delta_r at beta = 2 beta*
+  } else if (fold_on_no_contact() && landing_rise(lambda_, beta0_) < kPastOnset) {
+    landing_ = landing_past_onset();
   } else {
     landing_ = contact(solve_contact(delta_r_, fold_on_no_contact() ? half_pi : fold_.param));
   }
@@ -191,11 +239,44 @@ MaugisCurve::MaugisCurve(double lambda) : lambda_(lambda) {
       const MaugisPoint p = contact(t);
       return p.P * p.ddelta;
     };
+    // To 1e-13 of dw, not of the contact part alone: just past lambda_2 that part is a sliver next to onset whose
+    // relative precision is limited by theta's (ulp(pi/2)/(pi/2 - theta)), and 1e-13 of itself would subdivide it
+    // to the depth limit for nothing (the no-contact part nc then holds almost all of dw).
+    using GK = boost::math::quadrature::gauss_kronrod<double, 31>;
     double err = 0.0;
-    const double quad =
-        boost::math::quadrature::gauss_kronrod<double, 31>::integrate(f, landing_.param, t_top, 10, 1e-13, &err);
+    double quad = GK::integrate(f, landing_.param, t_top, 0, 0.0, &err);
+    const double tol = 1e-13 * (std::fabs(nc) + std::fabs(quad));
+    if (err > 1e-13 * std::fabs(quad) && err > tol)
+      quad = GK::integrate(f, landing_.param, t_top, 10, tol / std::fabs(quad), &err);
     dw_ = nc + quad;
   }
+}
+
+MaugisPoint MaugisCurve::landing_past_onset() const {
+  // Next to lambda_2 the landing's contact radius grows like sqrt(lambda - lambda_2), as e = pi/2 - theta does, and
+  // a root in theta is as ill-conditioned as the curve is flat there. In v = e^2 the rise delta - delta_onset is
+  // linear at onset, so the root moves smoothly through lambda_2 and TOMS 748 finds it to an ulp of v.
+  const double target = landing_rise(lambda_, beta0_);
+  double v = 0.0;
+  if (target > 0.0) {  // else lambda is within rounding of lambda_2: the landing is at onset
+    const auto g = [this, target](double x) { return past_onset(lambda_, beta0_, std::sqrt(x)).rise - target; };
+    double hi = 2.0 * target, ghi = g(hi);  // rise ~ 0.67 v at lambda_2
+    while (!(ghi > 0.0)) {
+      hi *= 4.0;
+      if (hi > half_pi * half_pi) detail::fail(ErrorKind::internal, "landing past onset: no bracket");
+      ghi = g(hi);
+    }
+    v = detail::bracketed_root(g, 0.0, hi, -target, ghi, eps_tolerance<double>(53), detail::RootPick::midpoint);
+  }
+  const double e = std::sqrt(v), se = std::sin(e), ce = std::cos(e);
+  MaugisPoint p = contact(half_pi - e);  // its parameter and derivatives
+  const PastOnset po = past_onset(lambda_, beta0_, e);
+  p.B = po.B;
+  p.A = se * po.B;
+  p.delta = delta_r_;
+  // corrected (2.9): P = A^3 - lambda B^2 (alpha sin t + t), with alpha = sin e and sin t = cos e
+  p.P = p.A * p.A * p.A - lambda_ * po.B * po.B * (se * ce + (half_pi - e));
+  return p;
 }
 
 double MaugisCurve::solve_contact(double delta, double theta_top) const {

@@ -100,6 +100,9 @@ class MaugisCurve {
   void check_single_fold(int samples = 2000) const;
 
  private:
+  /// Landings whose rise delta_r - delta_onset is below this are solved past onset (landing_past_onset).
+  static constexpr double kPastOnset = 1e-6;
+  MaugisPoint landing_past_onset() const;
   double solve_contact(double delta, double theta_top) const;
   double solve_contact_from(double delta, double theta_hi, double delta_hi, double guess) const;
   double lambda_;
