@@ -4,12 +4,15 @@
 // Scripts depend on the benchmark names; bench/README.md lists what each one measures.
 #include <benchmark/benchmark.h>
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstddef>
 #include <fstream>
 #include <iterator>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -20,8 +23,10 @@
 #include "adhroll/exact.hpp"
 #include "adhroll/table.hpp"
 #include "build_info.hpp"
+#include "h5.hpp"
 #include "machine.hpp"
 #include "sampling.hpp"
+#include "table_data.hpp"
 
 namespace {
 
@@ -460,7 +465,7 @@ BENCHMARK(BM_MomentGaussian);
 
 // --- loading a table ------------------------------------------------------------------------------------
 
-enum class TableSource { file, embedded };
+enum class TableSource { file, image, embedded };
 
 const std::vector<char>& default_table_bytes() {
   static const std::vector<char> bytes = [] {
@@ -471,22 +476,63 @@ const std::vector<char>& default_table_bytes() {
   return bytes;
 }
 
-// file: AsperityTable::open on tables/default.h5 (the OS page cache keeps it warm after the first run).
-// embedded: AsperityTable::from_image on the same bytes in memory, which is the code path of
-// AsperityTable::embedded() (that one loads once and caches, so it cannot be timed itself).
+// One load: file, AsperityTable::open on tables/default.h5 (the OS page cache keeps it warm); image,
+// AsperityTable::from_image on the same bytes in memory (copied out); embedded, the code path of
+// AsperityTable::embedded() on the same bytes (read in place: they live as long as the program, as the embedded
+// image does), which cannot be timed itself because it loads once and caches.
+std::shared_ptr<const void> load_once(TableSource source) {
+  const std::vector<char>& bytes = default_table_bytes();
+  switch (source) {
+    case TableSource::file: return std::make_shared<AsperityTable>(AsperityTable::open(ADHROLL_DEFAULT_TABLE_PATH));
+    case TableSource::image:
+      return std::make_shared<AsperityTable>(AsperityTable::from_image(bytes.data(), bytes.size(), "bench:image"));
+    case TableSource::embedded:
+      return std::make_shared<const detail::TableData>(detail::load_table(
+          h5::File::open_image(bytes.data(), bytes.size(), "bench:embedded", h5::ImageBytes::persistent), true));
+  }
+  return nullptr;
+}
+
+// This process's resident memory in bytes (/proc/self/statm, Linux; 0 elsewhere).
+double resident_bytes() {
+  std::ifstream f("/proc/self/statm");
+  double size = 0, resident = 0;
+  if (!(f >> size >> resident)) return 0;
+  return resident * static_cast<double>(sysconf(_SC_PAGESIZE));
+}
+
 void BM_TableLoad(benchmark::State& state, TableSource source) {
   const std::vector<char>& bytes = default_table_bytes();
+  // What one loaded table keeps resident: the process's resident memory before and after a load that is kept
+  // (its image's bytes were read, so they are resident already), measured before the timed loads.
+  const double before = resident_bytes();
+  const std::shared_ptr<const void> kept = load_once(source);
+  state.counters["resident_MB"] = (resident_bytes() - before) / 1e6;
   for (auto _ : state) {
-    AsperityTable t = source == TableSource::file
-                          ? AsperityTable::open(ADHROLL_DEFAULT_TABLE_PATH)
-                          : AsperityTable::from_image(bytes.data(), bytes.size(), "bench:image");
+    std::shared_ptr<const void> t = load_once(source);
     benchmark::DoNotOptimize(t);
   }
   state.SetItemsProcessed(state.iterations());
   state.SetBytesProcessed(state.iterations() * static_cast<std::int64_t>(bytes.size()));
 }
 BENCHMARK_CAPTURE(BM_TableLoad, file, TableSource::file)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_TableLoad, image, TableSource::image)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_TableLoad, embedded, TableSource::embedded)->Unit(benchmark::kMillisecond);
+
+// The first query without binding on a freshly loaded table builds the layout those queries read (7 MB, once per
+// table); the load itself does not.
+void BM_TableFirstUnboundQuery(benchmark::State& state) {
+  const std::vector<char>& bytes = default_table_bytes();
+  for (auto _ : state) {
+    state.PauseTiming();
+    const AsperityTable t = AsperityTable::from_image(bytes.data(), bytes.size(), "bench:image");
+    state.ResumeTiming();
+    AsperityState s = t.withdrawal(kPaperGammaBar, kPaperP0Bar, 0.0);
+    benchmark::DoNotOptimize(s);
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_TableFirstUnboundQuery)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

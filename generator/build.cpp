@@ -85,8 +85,8 @@ detail::CurveFamily build_family(const Spec& s, int threads, const Progress& pro
   f.below = {1, side_count(s, f.xi_lo, std::log(f.lambda_1 / lmin))};
   f.above = {1 + f.below.count, side_count(s, f.xi_lo, std::log(lmax / f.lambda_1))};
   f.lambda.push_back(f.lambda_1);
-  for (std::size_t j = 0; j < f.below.count; ++j) f.lambda.push_back(f.side_lambda(false, j));
-  for (std::size_t j = 0; j < f.above.count; ++j) f.lambda.push_back(f.side_lambda(true, j));
+  for (std::size_t j = 0; j < f.below.count; ++j) f.lambda.push_back(f.side_lambda(detail::Lambda1Side::below, j));
+  for (std::size_t j = 0; j < f.above.count; ++j) f.lambda.push_back(f.side_lambda(detail::Lambda1Side::above, j));
   // y range: up to c_max/D at the grid's smallest D (smallest gamma and p0), above the lowest piece start.
   const Material corner(s.gamma_bar_min, s.p0_bar_min);
   f.octave_hi = detail::octave_of(detail::y_max_bound(s.c_max_over_rho / corner.scales().D_over_rho, lmin, lmax)) + 1;
@@ -115,7 +115,8 @@ detail::CurveFamily build_family(const Spec& s, int threads, const Progress& pro
       v[1][k] = c.fold().P;
       v[2][k] = c.fold().A;
     }
-    for (int q = 0; q < 3; ++q) detail::interpolate_monomial(np, t, v[q], f.fold.coeffs.data() + (j * 3 + q) * np);
+    for (int q = 0; q < 3; ++q)
+      detail::interpolate_monomial(np, t, v[q], f.fold.coeffs.mutable_data() + (j * 3 + q) * np);
   });
 
   std::atomic<std::size_t> done{0};
@@ -206,9 +207,9 @@ VerifyReport verify_family(const detail::CurveFamily& f, int threads, double tol
     c.check_single_fold();
     const detail::PieceStart ps = detail::piece_start(c);
     const double delta_s = ps.delta_s;
-    const std::vector<double> cells =
-        detail::bind_cells(f, map, detail::lambda_stencil(f, lambdas[i], c.fold_on_no_contact()), f.octave_hi,
-                           c.contact(ps.theta), 1.0, 1.0);
+    const detail::Lambda1Side side = c.fold_on_no_contact() ? detail::Lambda1Side::below : detail::Lambda1Side::above;
+    const detail::DoubleArray cells = detail::bind_cells(f, map, detail::lambda_stencil(f, lambdas[i], side),
+                                                         f.octave_hi, c.contact(ps.theta), 1.0, 1.0);
     // The piece start as queries without binding compute it (the fold panels above lambda_1, closed forms
     // below) against the exact curve's: delta_s to 32 ulps (the exact fold's own root-solve noise is ~8),
     // P and A to 1e-12.
@@ -234,7 +235,7 @@ VerifyReport verify_family(const detail::CurveFamily& f, int threads, double tol
     };
     const auto error = [&](double delta) {
       const double y = std::max(delta - delta_s, detail::kYMin);
-      const detail::QA v = detail::eval_cells(cells.data(), y);
+      const detail::QA v = detail::eval_cells<detail::HotClone::baseline>(cells.data(), y);
       const MaugisPoint e = c.stable(delta);
       return std::array<double, 2>{std::fabs(v.q - e.P) / std::max(std::fabs(e.P), 1.0),
                                    std::fabs(v.a - e.A) / std::max(e.A, 1.0)};

@@ -17,6 +17,7 @@
 #include "adhroll_tools/io_error.hpp"
 #include "adhroll_tools/time.hpp"
 #include "build.hpp"
+#include "second_opinion.hpp"
 #include "table_data.hpp"
 
 namespace {
@@ -125,8 +126,13 @@ int generate(const Options& o) {
   const detail::CurveFamily fam = gen::build_family(spec, o.threads, show_progress);
   const gen::GridScalars grid = gen::build_grid(spec, o.threads, show_progress);
   const gen::VerifyReport rep = gen::verify_family(fam, o.threads, spec.verify_tolerance, show_progress);
+  const gen::SecondOpinionReport gsl = gen::check_grid_second_opinion(grid, o.threads);
   const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::fprintf(stderr, "adhroll-generate: %s; %.1f s on %d threads\n", gen::summary(fam, rep).c_str(), secs, o.threads);
+  std::fprintf(stderr,
+               "adhroll-generate: GSL's second opinion at %ld grid points: c^l within %.1e, dw %.1e, pull-off %.1e "
+               "(relative)\n",
+               gsl.checks, gsl.c_l, gsl.dw, gsl.pull_off);
   write_atomically(o.out, spec, fam, grid);
   std::fprintf(stderr, "adhroll-generate: wrote %s\n", o.out.c_str());
   return 0;

@@ -15,6 +15,7 @@ configure_file(src/embedded.S.in ${CMAKE_CURRENT_BINARY_DIR}/embedded.S @ONLY)
 set_source_files_properties(${CMAKE_CURRENT_BINARY_DIR}/embedded.S PROPERTIES OBJECT_DEPENDS "${ADHROLL_EMBED_DEPENDS}")
 
 add_library(adhroll
+  src/buffer.cpp
   src/material.cpp
   src/exact.cpp
   src/family.cpp

@@ -33,6 +33,30 @@ target_compile_definitions(test_table PRIVATE
   ADHROLL_DEFAULT_TABLE_PATH="${PROJECT_SOURCE_DIR}/tables/default.h5"
   ADHROLL_DEFAULT_SPEC_PATH="${PROJECT_SOURCE_DIR}/tables/default.spec")
 
+# Every clone of the hot paths (runtime/internal/adhroll/detail/family.hpp): test_clones compares them in one
+# process; the table and cylinder tests then run whole under each (ADHROLL_HOT_CLONE picks it; a clone the CPU
+# cannot run leaves the CPU's choice, which test_clones' first case reports). The generator's cases are left out:
+# they fit curves and call no hot path.
+adhroll_test(test_clones test_clones.cpp)
+adhroll_test(test_cylinder_edges test_cylinder_edges.cpp)
+
+# A second opinion from GSL (generator/second_opinion.cpp; GSL is GPL-3: the generator and the tests only).
+if(TARGET adhroll_generator)
+  adhroll_test(test_gsl test_gsl.cpp)
+  target_link_libraries(test_gsl PRIVATE adhroll_generator)
+endif()
+set(adhroll_clone_runs test_table "~[generator]" test_cylinder "*")
+foreach(clone x86-64-v4 x86-64-v3 baseline portable)
+  set(args ${adhroll_clone_runs})
+  while(args)
+    list(POP_FRONT args exe filter)
+    add_test(NAME clone_${clone}_${exe} COMMAND ${exe} ${filter})
+    set_tests_properties(clone_${clone}_${exe} PROPERTIES ENVIRONMENT ADHROLL_HOT_CLONE=${clone} LABELS clones)
+  endwhile()
+  add_test(NAME clone_${clone}_check COMMAND test_clones "the hot-path clone ADHROLL_HOT_CLONE names*")
+  set_tests_properties(clone_${clone}_check PROPERTIES ENVIRONMENT ADHROLL_HOT_CLONE=${clone} LABELS clones)
+endforeach()
+
 # The installed package works for downstream projects (find_package(adhroll CONFIG REQUIRED)) that enable
 # only C++ or only C: each test installs into its own scratch prefix, builds the project and runs it.
 # adhroll_consumer_test(<name> <project dir> <C|CXX> [program]) is also used for examples/.

@@ -9,12 +9,16 @@
 #include <fstream>
 #include <limits>
 #include <map>
+#include <random>
 #include <sstream>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "adhroll/exact.hpp"
+#include "adhroll/model.hpp"
+#include "adhroll/table.hpp"
+#include "reference_maugis.hpp"
 
 using namespace adhroll;
 
@@ -701,5 +705,131 @@ TEST_CASE("the pressure is -p0 in the adhesive zone, 0 beyond b, and compressive
     // p(0) = (2/pi) a - (2 p0/pi) arctan(...): below Hertz by at most p0 (arctan < pi/2).
     CHECK(pc < pH);
     CHECK(pH - pc <= 1e-3);
+  }
+}
+
+// ---------------------------------------------------------------------------------------------------
+// Jump states (docs/model.md §4): the fold and the landing, solved exactly
+// ---------------------------------------------------------------------------------------------------
+
+namespace {
+
+using reference::R50;
+
+// max over (c, q, a) of the errors the jump states promise: c relative, q by F, a absolute (rho units), each
+// against the 50-digit curve of the material's own lambda (the double the library computes: what is compared is the
+// solve, not lambda's rounding, which next to lambda_2 moves the landing's a by up to 1e-16/sqrt(lambda - lambda_2)).
+struct JumpErrors {
+  double c = 0, q = 0, a = 0;
+};
+JumpErrors jump_errors(const AsperityState& s, const reference::Point50& p, double g, double p0) {
+  const R50 w = R50(g) * R50(p0), pi50 = boost::math::constants::pi<R50>();
+  const R50 F = pi50 * w, L = cbrt(3 * pi50 * w / 4), D = L * L;
+  const R50 c = p.delta * D, q = p.P * F, a = p.A * L;
+  return {static_cast<double>(abs((R50(s.c_over_rho) - c) / c)),
+          static_cast<double>(abs((R50(s.q_over_Estar_rho2) - q) / F)),
+          static_cast<double>(abs(R50(s.a_over_rho) - a))};
+}
+
+// gammabar at lambda and p0bar, and the checks of one material's two jump states against the reference.
+void check_jump_states(double lambda, double p0, JumpErrors& worst) {
+  const double g = gamma_for_lambda(lambda, p0);
+  const ExactAsperity ex{Material(g, p0)};
+  const reference::Curve50 ref{R50(ex.lambda())};
+  for (int which = 0; which < 2; ++which) {
+    const AsperityState s = which == 0 ? ex.jump_out_state() : ex.jump_in_state();
+    const JumpErrors e = jump_errors(s, which == 0 ? ref.fold() : ref.landing(), g, p0);
+    INFO((which == 0 ? "jump-out" : "jump-in") << " at lambda = " << full(ex.lambda()) << ", p0bar = " << p0 << ": c "
+                                               << e.c << ", q/F " << e.q << ", a/rho " << e.a);
+    // The promise (docs/model.md §4): c and q/F to 1e-12, a/rho to 1e-9.
+    CHECK(e.c <= 1e-12);
+    CHECK(e.q <= 1e-12);
+    CHECK(e.a <= 1e-9);
+    worst.c = std::max(worst.c, e.c);
+    worst.q = std::max(worst.q, e.q);
+    worst.a = std::max(worst.a, e.a);
+  }
+}
+
+}  // namespace
+
+TEST_CASE("jump states are exact to 1e-12 in c and q/F and 1e-9 in a/rho next to both regime switches",
+          "[exact][hard][jumps]") {
+  JumpErrors worst;
+  for (const double ls : {lambda_fold_switch(), lambda_landing_switch()})
+    for (const double p0 : {1e-3, 1.0}) {
+      std::vector<double> lambdas;
+      for (const double x : {1e-2, 1e-4, 1e-6, 1e-8, 1e-10, 1e-12, 1e-14})
+        for (const double sign : {-1.0, 1.0}) lambdas.push_back(ls * (1.0 + sign * x));
+      lambdas.push_back(ls);
+      for (const int ulps : {1, 4, 64}) {
+        double lo = ls, hi = ls;
+        for (int k = 0; k < ulps; ++k) lo = std::nextafter(lo, 0.0), hi = std::nextafter(hi, inf);
+        lambdas.push_back(lo);
+        lambdas.push_back(hi);
+      }
+      for (const double l : lambdas) check_jump_states(l, p0, worst);
+    }
+  WARN("jump states next to the switches, worst: c " << worst.c << ", q/F " << worst.q << ", a/rho " << worst.a);
+}
+
+TEST_CASE("jump states are exact over the model's whole range (seeded)", "[exact][jumps]") {
+  std::mt19937_64 rng(0x5EED'1DEA);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  JumpErrors worst;
+  for (int i = 0; i < 40; ++i) {
+    // lambda log-uniform over [1e-4, 1e4], p0bar over [1e-9, 1] (ModelDomain).
+    const double lambda = std::pow(10.0, -4.0 + 8.0 * u(rng)), p0 = std::pow(10.0, -9.0 * u(rng));
+    check_jump_states(lambda, p0, worst);
+  }
+  WARN("jump states over the model's range, worst: c " << worst.c << ", q/F " << worst.q << ", a/rho " << worst.a);
+}
+
+TEST_CASE("the table's and the bound model's jump states are the exact model's, bit for bit", "[exact][jumps]") {
+  const AsperityTable table = AsperityTable::embedded();
+  const auto same = [](const AsperityState& x, const AsperityState& y) {
+    return x.c_over_rho == y.c_over_rho && x.q_over_Estar_rho2 == y.q_over_Estar_rho2 && x.a_over_rho == y.a_over_rho &&
+           x.b_over_rho == y.b_over_rho && x.kind == y.kind;
+  };
+  int compared = 0;
+  for (const double l :
+       {0.3, lambda_landing_switch() * (1 + 1e-9), 0.8, lambda_fold_switch() * (1 + 1e-9), 1.127, 20.0})
+    for (const double p0 : {0.02, 0.1, 0.5}) {
+      const double g = gamma_for_lambda(l, p0);
+      if (!(g >= 1e-5 && g <= 1.0)) continue;  // inside the default table's domain
+      ++compared;
+      const ExactAsperity ex{Material(g, p0)};
+      const TableAsperity tab = table.asperity(g, p0);
+      INFO("lambda = " << l << ", p0bar = " << p0);
+      REQUIRE_FALSE(tab.uses_exact_fallback());
+      CHECK(same(tab.jump_out_state(), ex.jump_out_state()));
+      CHECK(same(tab.jump_in_state(), ex.jump_in_state()));
+      CHECK(same(ex.jump_in_state(), ex.landing()));
+      CHECK(ex.jump_out_state().c_over_rho == ex.c_l());
+      CHECK(ex.jump_in_state().c_over_rho == ex.c_r());
+      for (const ModelSource src : {ModelSource::table, ModelSource::exact}) {
+        const AsperityModel m = AsperityModel::bind(src, table, g, p0);
+        CHECK(same(m.jump_out_state(), ex.jump_out_state()));
+        CHECK(same(m.jump_in_state(), ex.jump_in_state()));
+      }
+    }
+  CHECK(compared >= 12);
+}
+
+TEST_CASE("the jump states are where the branches end: withdrawal at c^l and approach at c^r", "[exact][jumps]") {
+  // At c^l the withdrawal branch is the fold, to its floor: a - a_l ~ sqrt(delta - delta_l), and c^l/D is rounded,
+  // so an evaluation there is off by about sqrt(8 ulp) of the scale (docs/model.md §11). At c^r the approach branch
+  // is the landing, solved anew from c^r: to the solve's tolerance.
+  for (const double l : {0.3, 0.7, lambda_fold_switch() * (1 + 1e-6), 1.127, 20.0}) {
+    const ExactAsperity ex = asperity_with_lambda(l, 0.1);
+    const MaugisScales& s = ex.material().scales();
+    const AsperityState out = ex.jump_out_state(), at_l = ex.withdrawal(ex.c_l());
+    const AsperityState in = ex.jump_in_state(), at_r = ex.approach(ex.c_r());
+    INFO("lambda = " << l);
+    CHECK(std::fabs(at_l.q_over_Estar_rho2 - out.q_over_Estar_rho2) <= 1e-7 * s.F_over_Estar_rho2);
+    CHECK(std::fabs(at_l.a_over_rho - out.a_over_rho) <= 1e-7 * s.L_over_rho);
+    CHECK(std::fabs(at_r.q_over_Estar_rho2 - in.q_over_Estar_rho2) <= 1e-12 * s.F_over_Estar_rho2);
+    CHECK(std::fabs(at_r.a_over_rho - in.a_over_rho) <= 1e-9 * s.L_over_rho);
+    CHECK(at_r.kind == in.kind);
   }
 }

@@ -3,9 +3,11 @@
 // solution. Tags [reliability][input].
 #include <catch2/catch.hpp>
 
+#include <boost/math/constants/constants.hpp>
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <random>
 #include <string>
 #include <utility>
 #include <vector>
@@ -15,6 +17,8 @@
 #include "adhroll/detail/cylinder_engine.hpp"
 #include "adhroll/error.hpp"
 #include "adhroll/exact.hpp"
+#include "adhroll/material.hpp"
+#include "adhroll/model.hpp"
 #include "adhroll/table.hpp"
 #include "reliability_util.hpp"
 
@@ -72,8 +76,27 @@ TEST_CASE("every bad parameter raises adhroll::Error naming the value", "[reliab
                      {"sigma/R = " + text}});
     cases.push_back({"MaugisCurve lambda = " + text, [v = v] { MaugisCurve c(v); }, arg, {"lambda = " + text}});
   }
-  cases.push_back(
-      {"Material overflowing lambda", [] { Material(1e-300, 1e300); }, arg, {"e-300", "outside double range"}});
+  // Outside the model's range (docs/model.md §12): p0/E* in [1e-9, 1], lambda in [1e-4, 1e4].
+  cases.push_back({"Material p0 above the model's range",
+                   [] { Material(0.01, 1e300); },
+                   arg,
+                   {"p0/E* = 1e+300", "model's range [1e-09, 1]"}});
+  cases.push_back({"Material p0 below the model's range",
+                   [] { Material(1e-20, 1e-10); },
+                   arg,
+                   {"p0/E* = 1e-10", "model's range [1e-09, 1]"}});
+  cases.push_back({"Material lambda above the model's range",
+                   [] { Material(1e-300, 0.1); },
+                   arg,
+                   {"gamma/(p0 rho) = 1e-300", "lambda = 2.4", "[1e-04, 10000]"}});
+  cases.push_back({"ExactAsperity lambda below the model's range",
+                   [] { ExactAsperity(Material(1e300, 0.1)); },
+                   arg,
+                   {"gamma/(p0 rho) = 1e+300", "lambda = ", "[1e-04, 10000]"}});
+  cases.push_back({"AsperityTable::asperity (exact fallback) p0 above the model's range",
+                   [] { (void)AsperityTable::embedded().asperity(0.01, 1000.0, ModelSource::table_or_exact); },
+                   arg,
+                   {"p0/E* = 1000", "model's range [1e-09, 1]"}});
   // Outside the table's domain (no fallback): out_of_domain, naming the value and the domain.
   cases.push_back({"table gamma below the domain",
                    [] { (void)AsperityTable::embedded().asperity(1e-9, 0.1); },
@@ -82,7 +105,11 @@ TEST_CASE("every bad parameter raises adhroll::Error naming the value", "[reliab
   cases.push_back({"table p0 above the domain",
                    [] { (void)AsperityTable::embedded().asperity(0.01, 2.0); },
                    ErrorKind::out_of_domain,
-                   {"p0/E* = 2", "outside the table's domain"}});
+                   {"p0/E* = 2", "outside the table's domain", "the exact model cannot serve it either"}});
+  cases.push_back({"table p0 below the domain",
+                   [] { (void)AsperityTable::embedded().asperity(0.01, 1e-4); },
+                   ErrorKind::out_of_domain,
+                   {"p0/E* = 1e-04", "outside the table's domain"}});
   // Penetrations: finite and <= 10 rho (the supported max).
   const std::vector<std::pair<double, std::string>> bad_c = {
       {nan_, "nan"}, {inf_, "inf"}, {-inf_, "-inf"}, {10.5, "10.5"}, {1e300, "1e+300"}};
@@ -244,4 +271,112 @@ TEST_CASE("a load that no state reaches is no solution, not an error", "[reliabi
     CHECK(s.c_over_R.empty());
     CHECK(s.gaps.empty());
   }
+}
+
+// ---------------------------------------------------------------------------------------------------
+// The model's range (docs/model.md §12), fuzzed: outside it every constructor refuses with bad_argument naming the
+// value; inside it every evaluation answers or refuses the query as bad input, and nothing internal escapes.
+// ---------------------------------------------------------------------------------------------------
+
+namespace {
+
+// The values a fuzzer tries first: signed zeros, denormals, the range's edges and their neighbours, extremes.
+std::vector<double> edge_values() {
+  const double dmin = std::numeric_limits<double>::denorm_min(), dmax = std::numeric_limits<double>::max();
+  std::vector<double> v = {0.0,   -0.0,  dmin, 1e-310, 1e-300, 1e-100, 1e-30, 1e-20, 1e-12, 1e-10, 1e-9,
+                           1e-6,  1e-4,  1e-3, 0.01,   0.1,    0.5,    1.0,   2.0,   10.0,  1e4,   1e6,
+                           1e100, 1e300, dmax, inf_,   -inf_,  nan_,   -1e-3, -1.0,  -1e300};
+  for (const double x : {1e-9, 1.0, 1e-4, 1e4}) {
+    v.push_back(std::nextafter(x, 0.0));
+    v.push_back(std::nextafter(x, inf_));
+  }
+  return v;
+}
+
+// What one call may do: answer, or throw adhroll::Error of a kind other than internal (anything else fails).
+template <class F>
+void no_internal_error(const std::string& what, F&& call) {
+  try {
+    call();
+  } catch (const adhroll::Error& e) {
+    if (e.kind() == ErrorKind::internal) FAIL_CHECK(what << ": internal error: " << e.what());
+  } catch (const std::exception& e) {
+    FAIL_CHECK(what << ": not an adhroll::Error: " << e.what());
+  }
+}
+
+// Every evaluation of one model at c on both branches (scalar and batch), its pressure and a contact step.
+template <class M>
+void evaluate_everything(const std::string& name, const M& m, double c) {
+  for (const Branch b : {Branch::approach, Branch::withdrawal}) {
+    const std::string what = name + " at c/rho = " + detail::format_double(c) + " (" + to_string(b) + ")";
+    no_internal_error(what, [&] {
+      const AsperityState s = b == Branch::approach ? m.approach(c) : m.withdrawal(c);
+      if (!(std::isfinite(s.q_over_Estar_rho2) && std::isfinite(s.a_over_rho) && s.a_over_rho >= 0.0))
+        FAIL_CHECK(what << ": q = " << s.q_over_Estar_rho2 << ", a = " << s.a_over_rho);
+    });
+  }
+}
+
+}  // namespace
+
+TEST_CASE("the model's range is refused outside and solved inside: no internal error escapes (fuzzed, seeded)",
+          "[reliability][input][domain]") {
+  std::mt19937_64 rng(0xD0'3A1'F022);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const std::vector<double> edges = edge_values();
+  std::vector<std::pair<double, double>> materials;
+  for (const double g : edges)
+    for (const double p : edges) materials.emplace_back(g, p);
+  // Random pairs over every exponent, either sign, and pairs inside the range by lambda and p0bar (edges included).
+  for (int i = 0; i < 300; ++i) {
+    const double g = (u(rng) < 0.1 ? -1.0 : 1.0) * std::pow(10.0, -320.0 + 628.0 * u(rng));
+    const double p = std::pow(10.0, -320.0 + 628.0 * u(rng));
+    materials.emplace_back(g, p);
+    const double lambda = std::pow(10.0, -4.0 + 8.0 * u(rng)), p0 = std::pow(10.0, -9.0 * u(rng));
+    materials.emplace_back(9.0 * p0 * p0 / (2.0 * boost::math::double_constants::pi * lambda * lambda * lambda), p0);
+  }
+  const AsperityTable table = AsperityTable::embedded();
+  int inside = 0;
+  for (const auto& [g, p] : materials) {
+    const std::string name = "gamma/(p0 rho) = " + detail::format_double(g) + ", p0/E* = " + detail::format_double(p);
+    INFO(name);
+    if (!ModelDomain::contains(g, p)) {
+      // Outside: refused at construction, as bad input, naming the value.
+      try {
+        const ExactAsperity e{Material(g, p)};
+        FAIL_CHECK(name << ": constructed outside the model's range (lambda = " << e.lambda() << ")");
+      } catch (const adhroll::Error& e) {
+        CHECK(e.kind() == ErrorKind::bad_argument);
+      }
+      for (const ModelSource s : {ModelSource::exact, ModelSource::table, ModelSource::table_or_exact})
+        no_internal_error(name + " bind (" + to_string(s) + ")", [&] { (void)AsperityModel::bind(s, g, p); });
+      continue;
+    }
+    ++inside;
+    ExactAsperity ex{Material(0.01, 0.1)};
+    REQUIRE_NOTHROW(ex = ExactAsperity{Material(g, p)});
+    std::vector<double> cs = edges;
+    for (const double c0 : {ex.c_l(), ex.c_r(), ex.c_contact()})
+      for (const double c : {c0, std::nextafter(c0, -inf_), std::nextafter(c0, inf_), c0 + 1e-9 * std::fabs(c0)})
+        cs.push_back(c);
+    for (int k = 0; k < 4; ++k) cs.push_back(ex.c_l() + (10.0 - ex.c_l()) * std::pow(u(rng), 4));
+    for (const double c : cs) {
+      evaluate_everything("exact, " + name, ex, c);
+      no_internal_error("table, " + name + " without binding", [&] {
+        (void)table.approach(g, p, c, ModelSource::table_or_exact);
+        (void)table.withdrawal(g, p, c, ModelSource::table_or_exact);
+      });
+    }
+    const AsperityModel model = AsperityModel::bind(ModelSource::table_or_exact, table, g, p);
+    no_internal_error(name + " batch and steps", [&] {
+      std::vector<double> q(cs.size()), a(cs.size());
+      (void)ex.pressure(ex.approach(ex.c_r()), 0.5 * ex.approach(ex.c_r()).b_over_rho);
+      ContactHistory h;
+      for (const double c : cs)
+        if (std::isfinite(c) && c <= 10.0) (void)model.step(h, c);
+      model.evaluate(Branch::withdrawal, cs.data(), cs.size(), q.data(), a.data());  // bad c: bad_argument
+    });
+  }
+  CHECK(inside > 300);  // the random pairs inside the range, at least
 }

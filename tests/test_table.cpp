@@ -49,7 +49,8 @@ struct Errors {
 
 // Number of elements that differ (bit for bit, as doubles compare), or -1 for a size mismatch; a
 // failing CHECK then prints one number, not a million.
-long mismatches(const std::vector<double>& a, const std::vector<double>& b) {
+template <class A, class B>
+long mismatches(const A& a, const B& b) {
   if (a.size() != b.size()) return -1;
   long n = 0;
   for (std::size_t i = 0; i < a.size(); ++i) n += !(a[i] == b[i]);

@@ -41,6 +41,9 @@ py::dict domain(const PyTable& t) {
   return r;
 }
 
+// A state at a jump as the tuple (c, q, a), rho units.
+py::tuple jump_state(const AsperityState& s) { return py::make_tuple(s.c_over_rho, s.q_over_Estar_rho2, s.a_over_rho); }
+
 std::string repr(const PyAsperity& a) {
   return std::string(a.model.exact_model() ? "adhroll.ExactAsperity" : "adhroll.Asperity") +
          "(gamma_bar=" + py::repr(py::float_(a.model.material().gamma_bar())).cast<std::string>() +
@@ -64,6 +67,12 @@ void register_asperity(py::module_& m) {
       .def_property_readonly("c_l", [](const PyAsperity& a) { return a.model.c_l(); })
       .def_property_readonly("dw", [](const PyAsperity& a) { return a.model.dw(); })
       .def_property_readonly("pull_off", [](const PyAsperity& a) { return a.model.pull_off(); })
+      .def_property_readonly(
+          "jump_out_state", [](const PyAsperity& a) { return jump_state(a.model.jump_out_state()); },
+          "(c, q, a) at the jump-out c^l: the fold, solved exactly (the reference at the jump, also on a table)")
+      .def_property_readonly(
+          "jump_in_state", [](const PyAsperity& a) { return jump_state(a.model.jump_in_state()); },
+          "(c, q, a) at the jump-in c^r: where the jump lands on the stable branch, solved exactly")
       .def_property_readonly("gamma_bar", [](const PyAsperity& a) { return a.model.material().gamma_bar(); })
       .def_property_readonly("p0_bar", [](const PyAsperity& a) { return a.model.material().p0_bar(); })
       .def_property_readonly(

@@ -37,6 +37,21 @@ def exact():
     return adhroll.ExactAsperity(G, P0)
 
 
+def test_jump_states_are_tuples_on_both_models_and_the_exact_models_values(table, asp, exact):
+    # (c, q, a) at the jump-out c^l (the fold) and the jump-in c^r (the landing), rho units: the same values,
+    # solved exactly, on a table model and on the exact model.
+    for m in (asp, exact, table.asperity(2.0, 0.1, fallback="exact")):
+        for s in (m.jump_out_state, m.jump_in_state):
+            assert isinstance(s, tuple) and len(s) == 3 and all(type(x) is float for x in s)
+        assert m.jump_out_state[0] == m.c_l and m.jump_in_state[0] == m.c_r
+        assert m.jump_out_state[1] < 0 and m.jump_out_state[2] >= 0
+    assert asp.jump_out_state == exact.jump_out_state and asp.jump_in_state == exact.jump_in_state
+    # On the withdrawal branch just above the fold the state approaches the jump-out state (a ~ sqrt(c - c^l)).
+    c, q, a = exact.jump_out_state
+    F = math.pi * G * P0
+    assert abs(exact.q(c * (1 - 1e-12), branch="withdrawal") - q) <= 1e-5 * F
+
+
 def c_samples(a, n=64, seed=1):
     """Seeded c/rho below c^l, in the hysteresis band and on the contact branch up to 0.3."""
     rng = np.random.default_rng(seed)
@@ -526,6 +541,23 @@ def test_sigma_with_single_level_heights_changes_only_the_moment(cyl):
     mixed, single = cyl.state(-5e-5, 1e-4), cyl.state(-5e-5)  # c - c^r = 0.5 sigma: Phi = 0.69
     assert mixed["P"] == single["P"] and mixed["N_r"] == single["N_r"] and mixed["M"] != single["M"]
     assert cyl.warnings(9.27e-4, 1e-4) == cyl.warnings(9.27e-4)
+
+
+def test_single_level_warnings_equal_the_command_line(cyl):
+    # heights="single" with a sigma: the paper's mixed model, whose sigma is the moment's alone; the warnings are
+    # the single-level state's. The same flags on the command line give the same messages. At c = -1e-4 R the
+    # Gaussian r.m.s. spot is twice as wide, so a sigma leaking into single-level warnings shows.
+    cli = os.environ.get("ADHROLL_CLI")
+    if not cli:
+        pytest.skip("ADHROLL_CLI not set (ctest sets it)")
+    sigma = 1e-3
+    for c in (-1e-4, 2e-4, 9.27e-4):
+        args = [cli, "cylinder", "--gamma", str(G), "--p0", str(P0), "--rho-over-R", "0.01", "--N", "5000",
+                "--c", str(c), "--heights", "single", "--sigma-over-R", str(sigma)]
+        out = json.loads(subprocess.run(args, check=True, capture_output=True, text=True).stdout)
+        assert out["warnings"] == cyl.warnings(c, sigma, heights="single")
+        assert out["warnings"] == cyl.warnings(c)
+    assert cyl.warnings(-1e-4, sigma, heights="gaussian") != cyl.warnings(-1e-4, sigma, heights="single")
 
 
 def test_bad_phases_raise_value_error_naming_the_value(asp, cyl):

@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "adhroll/detail/buffer.hpp"
+
 namespace adhroll::h5 {
 
 /// An owned HDF5 identifier, closed with its matching H5*close.
@@ -40,21 +42,27 @@ class Handle {
 
 struct Array {
   std::vector<hsize_t> dims;
-  std::vector<double> data;
+  detail::DoubleArray data;
 };
+
+/// Who keeps a file image's bytes: HDF5 (a copy), the caller while the File is open, or the program (a persistent
+/// image, the embedded table: its datasets can be read where they lie).
+enum class ImageBytes { copy, borrowed, persistent };
 
 /// A file opened for reading (from disk, or from an in-memory file image) or created for writing.
 class File {
  public:
   static File open_read(const std::string& path);
-  /// Opens a file image; the bytes are copied unless `keep_buffer` (then they must outlive the File).
-  static File open_image(const void* data, std::size_t size, const std::string& name, bool keep_buffer);
+  /// Opens a file image (HDF5 copies the bytes only for ImageBytes::copy).
+  static File open_image(const void* data, std::size_t size, const std::string& name, ImageBytes bytes);
   static File create(const std::string& path);
 
   const std::string& name() const { return name_; }
 
   bool exists(const std::string& path) const;
-  Array read_doubles(const std::string& dataset) const;
+  /// A dataset of doubles, its checksum verified. With in_place, on a persistent image, a contiguous and aligned
+  /// dataset is a view of the image's bytes (no copy); otherwise, and for every other file, it is read into memory.
+  Array read_doubles(const std::string& dataset, bool in_place = false) const;
   std::vector<long long> read_ints(const std::string& dataset, std::vector<hsize_t>& dims) const;
   std::string read_string_attr(const std::string& object, const std::string& attr) const;
   long long read_int_attr(const std::string& object, const std::string& attr) const;
@@ -78,9 +86,12 @@ class File {
   void write_dataset(const std::string& name, const std::vector<hsize_t>& dims, hid_t file_type, hid_t mem_type,
                      const void* data, std::size_t bytes, const std::string& units, const std::string& meaning);
   void verify_checksum(const std::string& name, const void* data, std::size_t bytes) const;
+  const double* in_place_data(hid_t dataset, std::size_t bytes) const;
   Handle open_object(const std::string& path) const;
   std::string name_;
   Handle file_;
+  const unsigned char* image_ = nullptr;  // a persistent image's bytes, for in-place reads
+  std::size_t image_size_ = 0;
 };
 
 }  // namespace adhroll::h5

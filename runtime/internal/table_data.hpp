@@ -1,5 +1,7 @@
 // The loaded contents of a table (internal). Immutable once built by load_table().
 #pragma once
+#include <memory>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -15,10 +17,26 @@ struct TableData {
   CurveFamily family;
   CellMap cell_map;                       // octave polynomial -> a bound material's cells (family's degree)
   std::vector<double> gamma_bar, p0_bar;  // the user's grid axes
+
+  /// What queries without binding read: built from the family by the first such query (once, thread-safe), so
+  /// that a table only bound, as most are, never pays for its 7 MB.
+  const UnboundLayout& unbound() const {
+    std::call_once(lazy_->once, [this] { lazy_->layout = make_unbound_layout(family); });
+    return lazy_->layout;
+  }
+
+ private:
+  struct Lazy {
+    std::once_flag once;
+    UnboundLayout layout;
+  };
+  std::unique_ptr<Lazy> lazy_ = std::make_unique<Lazy>();
 };
 
-/// Reads and validates everything; throws Error(bad_table) naming the file and dataset.
-TableData load_table(const h5::File& f);
+/// Reads and validates everything; throws Error(bad_table) naming the file and dataset. With in_place, the file
+/// must be an image whose bytes outlive the table (the embedded one): its large datasets are then read where they
+/// lie, not copied.
+TableData load_table(const h5::File& f, bool in_place = false);
 
 /// Writes a table (the generator's job; here so that reader and writer share one schema).
 struct GridDatasets {

@@ -7,6 +7,7 @@
 
 #include <boost/math/constants/constants.hpp>
 
+#include "adhroll/detail/buffer.hpp"
 #include "adhroll/detail/check.hpp"
 #include "adhroll/detail/family.hpp"
 
@@ -35,8 +36,10 @@ void TableAsperity::bind(const detail::CurveFamily& f, const detail::CellMap& m)
   // last octave if that is lower: beyond it, state() solves the exact model.
   const double y_top = max_c_over_rho * inv_D_ - delta_s_;
   const int octave_top = std::min(detail::octave_of(std::fmax(y_top, detail::kYMin)) + 1, f.octave_hi);
-  auto cells = std::make_shared<const std::vector<double>>(
-      detail::bind_cells(f, m, detail::lambda_stencil(f, curve_.lambda(), curve_.fold_on_no_contact()), octave_top,
+  const detail::Lambda1Side side =
+      curve_.fold_on_no_contact() ? detail::Lambda1Side::below : detail::Lambda1Side::above;
+  auto cells = std::make_shared<const detail::DoubleArray>(
+      detail::bind_cells(f, m, detail::lambda_stencil(f, curve_.lambda(), side), octave_top,
                          curve_.contact(detail::piece_start(curve_).theta), F_, L_));
   cell_data_ = cells->data();
   n_cells_ = cells->size() / detail::kCellStride;
@@ -46,9 +49,16 @@ void TableAsperity::bind(const detail::CurveFamily& f, const detail::CellMap& m)
   cells_ = std::move(cells);
 }
 
+std::size_t TableAsperity::memory_bytes() const noexcept { return cells_ ? cells_->size() * sizeof(double) : 0; }
+
 AsperityState TableAsperity::landing() const noexcept {
   const MaugisPoint& p = curve_.landing();
   return AsperityState{c_r(), p.P * F_, p.A * L_, p.B * L_, p.kind};
+}
+
+AsperityState TableAsperity::jump_out_state() const noexcept {
+  const MaugisPoint& p = curve_.fold();
+  return AsperityState{c_l_, p.P * F_, p.A * L_, p.B * L_, p.kind};
 }
 
 void TableAsperity::bad_c(double c) const {
@@ -69,49 +79,10 @@ AsperityState TableAsperity::exact_state(double c, double delta) const {
   return AsperityState{c, p.P * F_, p.A * L_, 0.0, p.kind};
 }
 
-// Inlined into the multiversioned callers below.
-inline __attribute__((always_inline)) AsperityState TableAsperity::state(double c) const {
-  // delta of an interacting c: interaction is decided on c itself, and c/D may land an ulp below delta_l
-  // (clamped as the exact model does).
-  const double delta = larger(c * inv_D_, delta_l_);
-  const double y = delta - delta_s_;
-  if (no_contact_piece_ && !(y > 0.0)) {
-    // No-contact branch, closed form (GM2007 (2.10)): beta = beta* + sqrt(2 (delta - delta_l)), A = 0.
-    const double b = beta_star_ + std::sqrt(2.0 * (delta - delta_l_));
-    return AsperityState{c, p_no_contact_ * b * b * F_, 0.0, 0.0, ContactKind::no_contact};
-  }
-  // The cell from y's bits (detail/family.hpp); y below 2^-60 (the fold floor) is evaluated at 2^-60.
-  const detail::CellPos p = detail::cell_of(larger(y, detail::kYMin));
-  if (p.cell >= n_cells_) return exact_state(c, delta);  // no cells (exact fallback), or beyond the table's c_max
-  const detail::QA v = detail::eval_cell(cell_data_ + p.cell * detail::kCellStride, p.t);
-  return AsperityState{c, v.q, v.a, 0.0, ContactKind::contact};
-}
-
 bool TableAsperity::solved_exactly(double c) const noexcept {
   if (!cells_) return true;
   const double y = larger(c * inv_D_, delta_l_) - delta_s_;
   return y > 0.0 && detail::cell_of(larger(y, detail::kYMin)).cell >= n_cells_;
-}
-
-ADHROLL_HOT_CLONES AsperityState TableAsperity::lookup(double c, double threshold) const {
-  if (!c_valid(c)) bad_c(c);
-  if (c < threshold) return AsperityState{c, 0, 0, 0, ContactKind::none};
-  return state(c);
-}
-
-// Not multiversioned themselves: Clang clones only functions not used before their definition (the
-// header's q_r ... use these).
-AsperityState TableAsperity::approach(double c) const { return lookup(c, c_r()); }
-AsperityState TableAsperity::withdrawal(double c) const { return lookup(c, c_l_); }
-
-ADHROLL_HOT_CLONES void TableAsperity::check_batch(const double* c, std::size_t n) const {
-  if (n > 0 && c == nullptr) detail::fail(ErrorKind::bad_argument, "batch call: c is null with n > 0");
-  // One vectorizable pass (a count, not a branch); only a failure looks for the first bad value.
-  std::size_t bad = 0;
-  for (std::size_t i = 0; i < n; ++i) bad += !(c[i] <= max_c_over_rho) | !(c[i] >= -DBL_MAX);
-  if (bad == 0) return;
-  for (std::size_t i = 0; i < n; ++i)
-    if (!c_valid(c[i])) bad_c(c[i]);
 }
 
 namespace {
@@ -124,9 +95,9 @@ struct BatchMaterial {
   double inv_D, delta_l, delta_s, beta_star, p_no_contact, F;
 };
 enum class Second { none, area, slope };
-template <bool NoContact, Second Out>
-inline __attribute__((always_inline)) void batch_cells(const BatchMaterial& m, const double* c, std::size_t n,
-                                                       double* q, double* a, double threshold) {
+template <detail::HotClone K, bool NoContact, Second Out>
+ADHROLL_ALWAYS_INLINE void batch_cells(const BatchMaterial& m, const double* c, std::size_t n, double* q, double* a,
+                                       double threshold) {
   // Blocks of 64: the cells and positions of a block first (a loop that vectorizes), then the cells'
   // polynomials (indexed loads: one state at a time).
   constexpr std::size_t kBlock = 64;
@@ -151,7 +122,7 @@ inline __attribute__((always_inline)) void batch_cells(const BatchMaterial& m, c
     for (std::size_t j = 0; j < nb; ++j) {
       const std::size_t i = i0 + j;
       const double* k = m.cells + cell[j];
-      const detail::QA v = detail::eval_cell(k, t[j]);
+      const detail::QA v = detail::eval_cell<K>(k, t[j]);
       double qi = v.q, ai = v.a;
       if (Out == Second::slope) {  // dq/dt by Horner beside eval_cell's q (ascending q_k at k[2 k])
         double s = k[2 * detail::kCellDegree], d = 0.0;
@@ -180,51 +151,131 @@ inline __attribute__((always_inline)) void batch_cells(const BatchMaterial& m, c
 }
 }  // namespace
 
-ADHROLL_HOT_CLONES void TableAsperity::batch(const double* c, std::size_t n, double* q, double* a,
-                                             double threshold) const {
-  if (q && cells_ && n_cells_ == max_c_cells_) {
-    const BatchMaterial m{cell_data_, inv_D_, delta_l_, delta_s_, beta_star_, p_no_contact_, F_};
-    if (a)
-      no_contact_piece_ ? batch_cells<true, Second::area>(m, c, n, q, a, threshold)
-                        : batch_cells<false, Second::area>(m, c, n, q, a, threshold);
-    else
-      no_contact_piece_ ? batch_cells<true, Second::none>(m, c, n, q, a, threshold)
-                        : batch_cells<false, Second::none>(m, c, n, q, a, threshold);
-    return;
+namespace detail {
+
+// The hot paths of TableAsperity for clone K (detail/family.hpp), inlined into each clone's entry points below.
+struct TableAsperityKernels {
+  // The stable state at c >= the branch's threshold: the contact piece from the cells, the no-contact piece in
+  // closed form, the exact model without cells or beyond them.
+  template <HotClone K>
+  static ADHROLL_ALWAYS_INLINE AsperityState state(const TableAsperity& a, double c) {
+    // delta of an interacting c: interaction is decided on c itself, and c/D may land an ulp below delta_l
+    // (clamped as the exact model does).
+    const double delta = larger(c * a.inv_D_, a.delta_l_);
+    const double y = delta - a.delta_s_;
+    if (a.no_contact_piece_ && !(y > 0.0)) {
+      // No-contact branch, closed form (GM2007 (2.10)): beta = beta* + sqrt(2 (delta - delta_l)), A = 0.
+      const double b = a.beta_star_ + std::sqrt(2.0 * (delta - a.delta_l_));
+      return AsperityState{c, a.p_no_contact_ * b * b * a.F_, 0.0, 0.0, ContactKind::no_contact};
+    }
+    // The cell from y's bits (detail/family.hpp); y below 2^-60 (the fold floor) is evaluated at 2^-60.
+    const CellPos p = cell_of(larger(y, kYMin));
+    if (p.cell >= a.n_cells_) return a.exact_state(c, delta);  // no cells (exact fallback), or beyond the table
+    const QA v = eval_cell<K>(a.cell_data_ + p.cell * kCellStride, p.t);
+    return AsperityState{c, v.q, v.a, 0.0, ContactKind::contact};
   }
-  for (std::size_t i = 0; i < n; ++i) {
-    AsperityState s{c[i], 0.0, 0.0, 0.0, ContactKind::none};
-    if (c[i] >= threshold) s = state(c[i]);
-    if (q) q[i] = s.q_over_Estar_rho2;
-    if (a) a[i] = s.a_over_rho;
+
+  // The checked scalar query: c validated, no interaction below the threshold (c^r or c^l), else state(c).
+  template <HotClone K>
+  static ADHROLL_ALWAYS_INLINE AsperityState lookup(const TableAsperity& a, double c, double threshold) {
+    if (!c_valid(c)) a.bad_c(c);
+    if (c < threshold) return AsperityState{c, 0, 0, 0, ContactKind::none};
+    return state<K>(a, c);
   }
+
+  static ADHROLL_ALWAYS_INLINE void check_batch(const TableAsperity& a, const double* c, std::size_t n) {
+    if (n > 0 && c == nullptr) fail(ErrorKind::bad_argument, "batch call: c is null with n > 0");
+    // One vectorizable pass (a count, not a branch); only a failure looks for the first bad value.
+    std::size_t bad = 0;
+    for (std::size_t i = 0; i < n; ++i) bad += !(c[i] <= TableAsperity::max_c_over_rho) | !(c[i] >= -DBL_MAX);
+    if (bad == 0) return;
+    for (std::size_t i = 0; i < n; ++i)
+      if (!c_valid(c[i])) a.bad_c(c[i]);
+  }
+
+  template <HotClone K>
+  static ADHROLL_ALWAYS_INLINE void batch(const TableAsperity& t, const double* c, std::size_t n, double* q, double* a,
+                                          double threshold) {
+    if (q && t.cells_ && t.n_cells_ == t.max_c_cells_) {
+      const BatchMaterial m{t.cell_data_, t.inv_D_, t.delta_l_, t.delta_s_, t.beta_star_, t.p_no_contact_, t.F_};
+      if (a)
+        t.no_contact_piece_ ? batch_cells<K, true, Second::area>(m, c, n, q, a, threshold)
+                            : batch_cells<K, false, Second::area>(m, c, n, q, a, threshold);
+      else
+        t.no_contact_piece_ ? batch_cells<K, true, Second::none>(m, c, n, q, a, threshold)
+                            : batch_cells<K, false, Second::none>(m, c, n, q, a, threshold);
+      return;
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+      AsperityState s{c[i], 0.0, 0.0, 0.0, ContactKind::none};
+      if (c[i] >= threshold) s = state<K>(t, c[i]);
+      if (q) q[i] = s.q_over_Estar_rho2;
+      if (a) a[i] = s.a_over_rho;
+    }
+  }
+
+  template <HotClone K>
+  static ADHROLL_ALWAYS_INLINE void slope_batch(const TableAsperity& t, const double* c, std::size_t n, double* q,
+                                                double* dq_dc) {
+    if (t.cells_ && t.n_cells_ == t.max_c_cells_) {
+      const BatchMaterial m{t.cell_data_, t.inv_D_, t.delta_l_, t.delta_s_, t.beta_star_, t.p_no_contact_, t.F_};
+      t.no_contact_piece_ ? batch_cells<K, true, Second::slope>(m, c, n, q, dq_dc, t.c_l_)
+                          : batch_cells<K, false, Second::slope>(m, c, n, q, dq_dc, t.c_l_);
+      return;
+    }
+    // Without cells reaching max_c_over_rho (the exact fallback): the states, and no interpolant to differentiate.
+    batch<K>(t, c, n, q, nullptr, t.c_l_);
+    for (std::size_t i = 0; i < n; ++i) dq_dc[i] = c[i] >= t.c_l_ ? std::numeric_limits<double>::quiet_NaN() : 0.0;
+  }
+};
+
+}  // namespace detail
+
+namespace {
+
+// One entry point per clone, each compiled for its instruction set (detail/family.hpp).
+template <detail::HotClone K>
+struct Entry;
+#define ADHROLL_TABLE_ENTRY(K, TARGET)                                                                             \
+  template <>                                                                                                      \
+  struct Entry<K> {                                                                                                \
+    using X = detail::TableAsperityKernels;                                                                        \
+    TARGET static AsperityState lookup(const TableAsperity& t, double c, double threshold) {                       \
+      return X::lookup<K>(t, c, threshold);                                                                        \
+    }                                                                                                              \
+    TARGET static void batch(const TableAsperity& t, const double* c, std::size_t n, double* q, double* a,         \
+                             double threshold) {                                                                   \
+      X::check_batch(t, c, n);                                                                                     \
+      X::batch<K>(t, c, n, q, a, threshold);                                                                       \
+    }                                                                                                              \
+    TARGET static void slope_batch(const TableAsperity& t, const double* c, std::size_t n, double* q, double* d) { \
+      X::check_batch(t, c, n);                                                                                     \
+      X::slope_batch<K>(t, c, n, q, d);                                                                            \
+    }                                                                                                              \
+  };
+ADHROLL_FOR_EACH_CLONE(ADHROLL_TABLE_ENTRY)
+#undef ADHROLL_TABLE_ENTRY
+
+}  // namespace
+
+AsperityState TableAsperity::approach(double c) const {
+  return detail::dispatch_hot([&](auto k) { return Entry<decltype(k)::value>::lookup(*this, c, c_r()); });
 }
 
-ADHROLL_HOT_CLONES void TableAsperity::slope_batch(const double* c, std::size_t n, double* q, double* dq_dc) const {
-  if (cells_ && n_cells_ == max_c_cells_) {
-    const BatchMaterial m{cell_data_, inv_D_, delta_l_, delta_s_, beta_star_, p_no_contact_, F_};
-    no_contact_piece_ ? batch_cells<true, Second::slope>(m, c, n, q, dq_dc, c_l_)
-                      : batch_cells<false, Second::slope>(m, c, n, q, dq_dc, c_l_);
-    return;
-  }
-  // Without cells reaching max_c_over_rho (the exact fallback): the states, and no interpolant to differentiate.
-  batch(c, n, q, nullptr, c_l_);
-  for (std::size_t i = 0; i < n; ++i) dq_dc[i] = c[i] >= c_l_ ? std::numeric_limits<double>::quiet_NaN() : 0.0;
+AsperityState TableAsperity::withdrawal(double c) const {
+  return detail::dispatch_hot([&](auto k) { return Entry<decltype(k)::value>::lookup(*this, c, c_l_); });
 }
 
 void TableAsperity::withdrawal_slope(const double* c, std::size_t n, double* q, double* dq_dc) const {
-  check_batch(c, n);
-  slope_batch(c, n, q, dq_dc);
+  detail::dispatch_hot([&](auto k) { Entry<decltype(k)::value>::slope_batch(*this, c, n, q, dq_dc); });
 }
 
 void TableAsperity::approach(const double* c, std::size_t n, double* q, double* a) const {
-  check_batch(c, n);
-  batch(c, n, q, a, c_r());
+  detail::dispatch_hot([&](auto k) { Entry<decltype(k)::value>::batch(*this, c, n, q, a, c_r()); });
 }
 
 void TableAsperity::withdrawal(const double* c, std::size_t n, double* q, double* a) const {
-  check_batch(c, n);
-  batch(c, n, q, a, c_l_);
+  detail::dispatch_hot([&](auto k) { Entry<decltype(k)::value>::batch(*this, c, n, q, a, c_l_); });
 }
 
 }  // namespace adhroll

@@ -10,6 +10,7 @@
 #include <new>
 #include <optional>
 #include <string>
+#include <utility>
 
 #include "adhroll/cylinder.hpp"
 #include "adhroll/detail/check.hpp"
@@ -257,6 +258,19 @@ int adhroll_asperity_is_exact(const adhroll_asperity* a, int* is_exact) {
     require_handle(a, "asperity");
     require_out(is_exact, "is_exact");
     *is_exact = a->model.evaluates_exactly() ? 1 : 0;
+  });
+}
+
+int adhroll_asperity_jump_states(const adhroll_asperity* a, double jump_out[3], double jump_in[3]) {
+  return guard("adhroll_asperity_jump_states", [&] {
+    require_handle(a, "asperity");
+    const adhroll::AsperityState o = a->model.jump_out_state(), i = a->model.jump_in_state();
+    for (const auto& [out, s] : {std::pair<double*, const adhroll::AsperityState*>{jump_out, &o}, {jump_in, &i}})
+      if (out) {
+        out[0] = s->c_over_rho;
+        out[1] = s->q_over_Estar_rho2;
+        out[2] = s->a_over_rho;
+      }
   });
 }
 

@@ -1,5 +1,6 @@
 // The default table compiled into the library as an HDF5 file image (embedded.S, made by the build
-// from tables/default.h5), opened with H5LTopen_file_image: the runtime needs no file on disk.
+// from tables/default.h5), opened with H5LTopen_file_image: the runtime needs no file on disk, and its large
+// datasets are read where they lie in the library's read-only data, never copied.
 #include <cstddef>
 #include <mutex>
 
@@ -20,7 +21,7 @@ AsperityTable AsperityTable::embedded() {
     if (n == 0)
       detail::fail(ErrorKind::bad_table,
                    "embedded:default: this build embeds no table (tables/default.h5 was missing at configure time)");
-    return AsperityTable::from_image(adhroll_default_table_begin, n, "embedded:default");
+    return AsperityTable::from_persistent_image(adhroll_default_table_begin, n, "embedded:default");
   }();
   return table;
 }

@@ -180,10 +180,16 @@ MaugisPoint MaugisCurve::contact(double t) const noexcept {
 }
 
 MaugisCurve::MaugisCurve(double lambda) : lambda_(lambda) {
-  detail::require_positive("lambda", lambda);
+  if (!(lambda >= ModelDomain::lambda_min && lambda <= ModelDomain::lambda_max))
+    detail::fail(ErrorKind::bad_argument, "lambda = " + detail::format_double(lambda) +
+                                              " is invalid: it must lie in the model's range [" +
+                                              detail::format_double(ModelDomain::lambda_min) + ", " +
+                                              detail::format_double(ModelDomain::lambda_max) + "]");
   beta_star_ = beta_star_of(lambda);
   beta0_ = beta0_of(lambda);
-  delta_r_ = -2.0 / (pi * lambda);  // c^r/D = -2/(pi lambda): c^r = -gammabar (docs/model.md §4)
+  delta_r_ = -2.0 / (pi * lambda);                   // c^r/D = -2/(pi lambda): c^r = -gammabar (docs/model.md §4)
+  const double rise = landing_rise(lambda, beta0_);  // delta_r - delta_onset, > 0 iff 2 beta* > beta0
+  lands_on_no_contact_ = !(rise > 0.0);
   onset_ = contact(half_pi);
   onset_.B = beta0_;  // the same root, written once
 
@@ -204,8 +210,8 @@ MaugisCurve::MaugisCurve(double lambda) : lambda_(lambda) {
   // Landing of the jump-in at delta_r (docs/model.md §4): first stable point with delta = delta_r.
   if (lands_on_no_contact()) {
     landing_ = no_contact(2.0 * beta_star_);  // delta(beta) = delta_r at beta = 2 beta*
-  } else if (fold_on_no_contact() && landing_rise(lambda_, beta0_) < kPastOnset) {
-    landing_ = landing_past_onset();
+  } else if (fold_on_no_contact() && rise < kPastOnset) {
+    landing_ = landing_past_onset(rise);
   } else {
     landing_ = contact(solve_contact(delta_r_, fold_on_no_contact() ? half_pi : fold_.param));
   }
@@ -252,13 +258,12 @@ MaugisCurve::MaugisCurve(double lambda) : lambda_(lambda) {
   }
 }
 
-MaugisPoint MaugisCurve::landing_past_onset() const {
+MaugisPoint MaugisCurve::landing_past_onset(double target) const {
   // Next to lambda_2 the landing's contact radius grows like sqrt(lambda - lambda_2), as e = pi/2 - theta does, and
   // a root in theta is as ill-conditioned as the curve is flat there. In v = e^2 the rise delta - delta_onset is
   // linear at onset, so the root moves smoothly through lambda_2 and TOMS 748 finds it to an ulp of v.
-  const double target = landing_rise(lambda_, beta0_);
   double v = 0.0;
-  if (target > 0.0) {  // else lambda is within rounding of lambda_2: the landing is at onset
+  {
     const auto g = [this, target](double x) { return past_onset(lambda_, beta0_, std::sqrt(x)).rise - target; };
     double hi = 2.0 * target, ghi = g(hi);  // rise ~ 0.67 v at lambda_2
     while (!(ghi > 0.0)) {
@@ -364,6 +369,11 @@ double ExactAsperity::pull_off() const noexcept { return curve_.pull_off() * mat
 AsperityState ExactAsperity::landing() const noexcept {
   AsperityState s = to_rho_units(curve_.landing());
   s.c_over_rho = c_r();
+  return s;
+}
+AsperityState ExactAsperity::jump_out_state() const noexcept {
+  AsperityState s = to_rho_units(curve_.fold());
+  s.c_over_rho = c_l();
   return s;
 }
 

@@ -3,7 +3,9 @@
 #include "adhroll/detail/family.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <string>
 
@@ -19,18 +21,79 @@ namespace {
 using boost::math::double_constants::half_pi;
 }
 
-const char* hot_path_isa() noexcept {
-#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__)) && !defined(ADHROLL_NO_MULTIVERSIONING)
-  __builtin_cpu_init();
-  // The features of the x86-64 micro-architecture levels that the clones are compiled for.
-  if (__builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512bw") && __builtin_cpu_supports("avx512cd") &&
-      __builtin_cpu_supports("avx512dq") && __builtin_cpu_supports("avx512vl") && __builtin_cpu_supports("avx2") &&
-      __builtin_cpu_supports("fma") && __builtin_cpu_supports("bmi2"))
-    return "x86-64-v4 (AVX-512F, FMA)";
-  if (__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma") && __builtin_cpu_supports("bmi2"))
-    return "x86-64-v3 (AVX2, FMA)";
+const char* to_string(HotClone k) noexcept {
+  switch (k) {
+    case HotClone::x86_64_v4: return "x86-64-v4";
+    case HotClone::x86_64_v3: return "x86-64-v3";
+    case HotClone::baseline: return "baseline";
+    case HotClone::portable: return "portable";
+  }
+  return "?";
+}
+
+bool hot_clone_runs_here(HotClone k) noexcept {
+  switch (k) {
+    case HotClone::portable: return true;
+    case HotClone::baseline: return ADHROLL_VECTOR_LANES != 0;
+    case HotClone::x86_64_v4:
+    case HotClone::x86_64_v3:
+#if ADHROLL_X86_CLONES
+      __builtin_cpu_init();
+      // The features of the x86-64 micro-architecture levels the clones are compiled for (those both GCC and Clang
+      // name; a CPU with them has the rest of its level).
+      if (!(__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma") && __builtin_cpu_supports("bmi2")))
+        return false;
+      return k == HotClone::x86_64_v3 || (__builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512bw") &&
+                                          __builtin_cpu_supports("avx512cd") && __builtin_cpu_supports("avx512dq") &&
+                                          __builtin_cpu_supports("avx512vl"));
+#else
+      return false;
 #endif
-  return "baseline (SSE2)";
+  }
+  return false;
+}
+
+namespace {
+
+// ADHROLL_HOT_CLONE if it names a clone this CPU runs, else the widest one it runs.
+HotClone initial_clone() noexcept {
+  constexpr HotClone all[] = {HotClone::x86_64_v4, HotClone::x86_64_v3, HotClone::baseline, HotClone::portable};
+  if (const char* v = std::getenv("ADHROLL_HOT_CLONE"))
+    for (const HotClone k : all)
+      if (std::strcmp(v, to_string(k)) == 0 && hot_clone_runs_here(k)) return k;
+  for (const HotClone k : all)
+    if (hot_clone_runs_here(k)) return k;
+  return HotClone::portable;
+}
+
+// The active clone, -1 until the first hot call resolves it (constant-initialised: no guard on the hot path).
+std::atomic<int> active_clone{-1};
+
+}  // namespace
+
+HotClone hot_clone() noexcept {
+  int k = active_clone.load(std::memory_order_relaxed);
+  if (k < 0) {
+    k = static_cast<int>(initial_clone());  // threads racing here all store the same value
+    active_clone.store(k, std::memory_order_relaxed);
+  }
+  return static_cast<HotClone>(k);
+}
+
+void set_hot_clone(HotClone k) {
+  if (!hot_clone_runs_here(k))
+    fail(ErrorKind::bad_argument, std::string("hot-path clone ") + to_string(k) + " cannot run on this CPU or build");
+  active_clone.store(static_cast<int>(k), std::memory_order_relaxed);
+}
+
+const char* hot_path_isa() noexcept {
+  switch (hot_clone()) {
+    case HotClone::x86_64_v4: return "x86-64-v4 (AVX-512F, FMA)";
+    case HotClone::x86_64_v3: return "x86-64-v3 (AVX2, FMA)";
+    case HotClone::baseline: return "baseline (SSE2)";
+    case HotClone::portable: return "portable (SSE2, no vector extensions)";
+  }
+  return "?";
 }
 
 void interpolate_monomial(int n, const double* t, const double* f, double* mono) {
@@ -65,9 +128,9 @@ double s_of_xi(double xi) {
   return std::exp(ls);
 }
 
-double CurveFamily::side_lambda(bool above_side, std::size_t j) const {
+double CurveFamily::side_lambda(Lambda1Side side, std::size_t j) const {
   const double s = s_of_xi(xi_lo + xi_step * static_cast<double>(j));
-  return above_side ? lambda_1 * std::exp(s) : lambda_1 * std::exp(-s);
+  return side == Lambda1Side::above ? lambda_1 * std::exp(s) : lambda_1 * std::exp(-s);
 }
 
 namespace {
@@ -79,16 +142,104 @@ inline __attribute__((always_inline)) LambdaPos pos_impl(const CurveFamily& f, d
   return {s, s > 0 ? xi_of_s(s) : -HUGE_VAL};
 }
 
-// 1/prod_{j != i} (i - j) of the uniform 8-point stencil.
-constexpr double kInvDenominator[kLambdaStencil] = {-1.0 / 5040, 1.0 / 720, -1.0 / 240, 1.0 / 144,
-                                                    -1.0 / 144,  1.0 / 240, -1.0 / 720, 1.0 / 5040};
+// --- the lambda stencil: one definition for binding and for every clone of the queries without binding -----
 
-inline __attribute__((always_inline)) LambdaStencil stencil_impl(const CurveFamily& f, const LambdaPos& pos,
-                                                                 bool fold_on_no_contact) {
-  const LambdaSide& side = fold_on_no_contact ? f.below : f.above;
-  const double s = pos.s;
+// 1/prod_{j != i} (i - j) of the uniform 8-point stencil, and the node offsets i, in both lane orders.
+constexpr double kInvUp[kLambdaStencil] = {-1.0 / 5040, 1.0 / 720, -1.0 / 240, 1.0 / 144,
+                                           -1.0 / 144,  1.0 / 240, -1.0 / 720, 1.0 / 5040};
+constexpr double kInvDown[kLambdaStencil] = {1.0 / 5040, -1.0 / 720, 1.0 / 240, -1.0 / 144,
+                                             1.0 / 144,  -1.0 / 240, 1.0 / 720, -1.0 / 5040};
+constexpr double kUp[kLambdaStencil] = {0, 1, 2, 3, 4, 5, 6, 7}, kDown[kLambdaStencil] = {7, 6, 5, 4, 3, 2, 1, 0};
+
+// 8 doubles side by side as a plain array: the lanes of binding and of the portable clone. Its product scans run
+// in sequence, lane after lane.
+struct PortableLanes {
+  double v[kLambdaStencil];
+  double& operator[](std::size_t l) noexcept { return v[l]; }
+  double operator[](std::size_t l) const noexcept { return v[l]; }
+};
+ADHROLL_ALWAYS_INLINE PortableLanes operator*(PortableLanes a, const PortableLanes& b) noexcept {
+  for (std::size_t l = 0; l < kLambdaStencil; ++l) a.v[l] *= b.v[l];
+  return a;
+}
+ADHROLL_ALWAYS_INLINE PortableLanes operator-(double x, const PortableLanes& b) noexcept {
+  PortableLanes r;
+  for (std::size_t l = 0; l < kLambdaStencil; ++l) r.v[l] = x - b.v[l];
+  return r;
+}
+template <class V>
+ADHROLL_ALWAYS_INLINE V lanes_of(const double (&c)[kLambdaStencil]) noexcept {
+  return V{c[0], c[1], c[2], c[3], c[4], c[5], c[6], c[7]};
+}
+// The exclusive product scans upwards (lane l: prod_{m < l} d_m) and downwards (prod_{m > l} d_m).
+ADHROLL_ALWAYS_INLINE PortableLanes products_before(const PortableLanes& d) noexcept {
+  PortableLanes r;
+  r.v[0] = 1.0;
+  for (std::size_t l = 1; l < kLambdaStencil; ++l) r.v[l] = r.v[l - 1] * d.v[l - 1];
+  return r;
+}
+ADHROLL_ALWAYS_INLINE PortableLanes products_after(const PortableLanes& d) noexcept {
+  PortableLanes r;
+  r.v[kLambdaStencil - 1] = 1.0;
+  for (std::size_t l = kLambdaStencil - 1; l-- > 0;) r.v[l] = r.v[l + 1] * d.v[l + 1];
+  return r;
+}
+
+#if ADHROLL_VECTOR_LANES
+#if !defined(__clang__)
+// The vector helpers below are always inlined: no call passes or returns a vector, whatever the clone's ABI. (GCC
+// reports this at the end of the file, so the pragma holds to there.)
+#pragma GCC diagnostic ignored "-Wpsabi"
+#endif
+// The stencil's 8 nodes side by side in one vector: one lane each, in the positions' order.
+typedef double Lanes __attribute__((vector_size(kLambdaStencil * sizeof(double))));
+ADHROLL_ALWAYS_INLINE Lanes load_lanes(const double* c) noexcept {
+  Lanes v;
+  std::memcpy(&v, c, sizeof v);
+  return v;
+}
+constexpr Lanes kOnes = {1, 1, 1, 1, 1, 1, 1, 1};
+// The exclusive product scans of uniform_weights, in log2(8) = 3 steps each: upwards over (1, d0, ..., d6), and
+// downwards over (d1, ..., d7, 1).
+ADHROLL_ALWAYS_INLINE Lanes products_before(Lanes d) noexcept {
+  Lanes a = __builtin_shufflevector(d, kOnes, 8, 0, 1, 2, 3, 4, 5, 6);
+  a *= __builtin_shufflevector(a, kOnes, 8, 0, 1, 2, 3, 4, 5, 6);
+  a *= __builtin_shufflevector(a, kOnes, 8, 8, 0, 1, 2, 3, 4, 5);
+  return a * __builtin_shufflevector(a, kOnes, 8, 8, 8, 8, 0, 1, 2, 3);
+}
+ADHROLL_ALWAYS_INLINE Lanes products_after(Lanes d) noexcept {
+  Lanes a = __builtin_shufflevector(d, kOnes, 1, 2, 3, 4, 5, 6, 7, 8);
+  a *= __builtin_shufflevector(a, kOnes, 1, 2, 3, 4, 5, 6, 7, 8);
+  a *= __builtin_shufflevector(a, kOnes, 2, 3, 4, 5, 6, 7, 8, 8);
+  return a * __builtin_shufflevector(a, kOnes, 4, 5, 6, 7, 8, 8, 8, 8);
+}
+
+#endif
+
+// The uniform 8-point Lagrange weights at x, lane l holding node i = l (ascending) or i = 7 - l (descending):
+// w_i = prod_{j != i} (x - j) / prod_{j != i} (i - j), the numerator as the products of d = x - i over the lanes
+// before and after l. V is PortableLanes, or the vector extension's Lanes (with log-step scans) below.
+template <class V>
+ADHROLL_ALWAYS_INLINE V uniform_weights(double x, bool descending) noexcept {
+  const V d = x - lanes_of<V>(descending ? kDown : kUp);
+  return products_before(d) * products_after(d) * lanes_of<V>(descending ? kInvDown : kInvUp);
+}
+
+// r = (xi - xi_lo)/xi_step, the position of lambda among the side's nodes (-1 at lambda_1 itself).
+ADHROLL_ALWAYS_INLINE double node_position(const CurveFamily& f, const LambdaPos& pos) noexcept {
+  return pos.s > 0 ? (pos.xi - f.xi_lo) * f.inv_xi_step : -1.0;
+}
+// The first of the 8 uniform nodes around r >= 3 (the side extends 4 nodes beyond the table's domain, so that
+// inside it the stencil is centred: the clamp only guards the array). r >= 3: truncation is floor.
+ADHROLL_ALWAYS_INLINE long uniform_first(const LambdaSide& side, double r) noexcept {
+  const long k = static_cast<long>(r) - (kLambdaStencil / 2 - 1);
+  return std::min(k, static_cast<long>(side.count) - kLambdaStencil);
+}
+
+ADHROLL_ALWAYS_INLINE LambdaStencil stencil_impl(const CurveFamily& f, const LambdaPos& pos, Lambda1Side which) {
+  const LambdaSide& side = f.side(which);
+  const double s = pos.s, r = node_position(f, pos);
   LambdaStencil st;
-  const double r = s > 0 ? (pos.xi - f.xi_lo) * f.inv_xi_step : -1.0;
   if (r < 3.0) {
     // Next to lambda_1: Lagrange in s itself on lambda_1 (s = 0) and the side's first 7 nodes; the curve at
     // fixed y is analytic in s there, on a disc far wider than these nodes (detail/family.hpp).
@@ -107,20 +258,11 @@ inline __attribute__((always_inline)) LambdaStencil stencil_impl(const CurveFami
     }
     return st;
   }
-  // Lagrange in xi on 8 uniform nodes around r (the side extends 4 nodes beyond the table's domain, so that
-  // inside it the stencil is centred: the clamp only guards the array). r >= 3: truncation is floor.
-  long k = static_cast<long>(r) - (kLambdaStencil / 2 - 1);
-  k = std::min(k, static_cast<long>(side.count) - kLambdaStencil);
-  // Weights w_i = prod_{j != i} (x - j) / prod_{j != i} (i - j) from prefix and suffix products (the
-  // denominators are constants).
-  const double x = r - static_cast<double>(k);
-  double prefix[kLambdaStencil], suffix[kLambdaStencil];
-  prefix[0] = suffix[kLambdaStencil - 1] = 1.0;
-  for (int i = 1; i < kLambdaStencil; ++i) prefix[i] = prefix[i - 1] * (x - (i - 1));
-  for (int i = kLambdaStencil - 2; i >= 0; --i) suffix[i] = suffix[i + 1] * (x - (i + 1));
-  for (int i = 0; i < kLambdaStencil; ++i) {
-    st.node[static_cast<std::size_t>(i)] = side.first + static_cast<std::size_t>(k + i);
-    st.weight[static_cast<std::size_t>(i)] = prefix[i] * suffix[i] * kInvDenominator[i];
+  const long k = uniform_first(side, r);
+  const PortableLanes w = uniform_weights<PortableLanes>(r - static_cast<double>(k), false);
+  for (std::size_t i = 0; i < kLambdaStencil; ++i) {
+    st.node[i] = side.first + static_cast<std::size_t>(k) + i;
+    st.weight[i] = w[i];
   }
   return st;
 }
@@ -129,8 +271,8 @@ inline __attribute__((always_inline)) LambdaStencil stencil_impl(const CurveFami
 
 LambdaPos lambda_pos(const CurveFamily& f, double lambda) { return pos_impl(f, lambda); }
 
-LambdaStencil lambda_stencil(const CurveFamily& f, const LambdaPos& pos, bool fold_on_no_contact) {
-  return stencil_impl(f, pos, fold_on_no_contact);
+LambdaStencil lambda_stencil(const CurveFamily& f, const LambdaPos& pos, Lambda1Side side) {
+  return stencil_impl(f, pos, side);
 }
 
 CellMap make_cell_map(int degree) {
@@ -208,19 +350,29 @@ inline __attribute__((always_inline)) void bind_dispatch(const CurveFamily& f, c
   if (!found) fail(ErrorKind::internal, "octave degree " + std::to_string(f.degree) + " has no binding instance");
 }
 
-// Multiversioned (not a template: Clang does not clone those).
-ADHROLL_HOT_CLONES void bind_octaves(const CurveFamily& f, const CellMap& m, const LambdaStencil& st, int octave_top,
-                                     const double* scale, const double* start, double* out) {
-  bind_dispatch<5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19, 20, 21>(f, m, st, octave_top, scale, start, out);
-}
+// One entry point per clone, each compiled for its instruction set (detail/family.hpp).
+template <HotClone K>
+struct BindEntry;
+#define ADHROLL_BIND_ENTRY(K, TARGET)                                                                                  \
+  template <>                                                                                                          \
+  struct BindEntry<K> {                                                                                                \
+    TARGET static void run(const CurveFamily& f, const CellMap& m, const LambdaStencil& st, int octave_top,            \
+                           const double* scale, const double* start, double* out) {                                    \
+      bind_dispatch<5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19, 20, 21>(f, m, st, octave_top, scale, start, \
+                                                                                   out);                               \
+    }                                                                                                                  \
+  };
+ADHROLL_FOR_EACH_CLONE(ADHROLL_BIND_ENTRY)
+#undef ADHROLL_BIND_ENTRY
 
 }  // namespace
 
-std::vector<double> bind_cells(const CurveFamily& f, const CellMap& m, const LambdaStencil& st, int octave_top,
-                               const MaugisPoint& start, double q_scale, double a_scale) {
-  std::vector<double> out(static_cast<std::size_t>(octave_top - kOctaveLo) * kCellsPerOctave * kCellStride);
+DoubleArray bind_cells(const CurveFamily& f, const CellMap& m, const LambdaStencil& st, int octave_top,
+                       const MaugisPoint& start, double q_scale, double a_scale) {
+  DoubleArray out(static_cast<std::size_t>(octave_top - kOctaveLo) * kCellsPerOctave * kCellStride);
   const double pa[kFunctions] = {start.P, start.A}, scale[kFunctions] = {q_scale, a_scale};
-  bind_octaves(f, m, st, octave_top, scale, pa, out.data());
+  dispatch_hot(
+      [&](auto k) { BindEntry<decltype(k)::value>::run(f, m, st, octave_top, scale, pa, out.mutable_data()); });
   return out;
 }
 
@@ -378,114 +530,43 @@ inline __attribute__((always_inline)) double table_exp(const UnboundLayout& u, d
 
 // The stencil in the order of UnboundLayout::lanes: 8 adjacent positions from p0. Node n is at position B - n below
 // lambda_1 (B = nodes below: the side reversed), B for lambda_1 itself, n above.
-inline __attribute__((always_inline)) std::size_t lane_p0(const CurveFamily& f, const LambdaStencil& st, bool below) {
+ADHROLL_ALWAYS_INLINE std::size_t lane_p0(const CurveFamily& f, const LambdaStencil& st, bool below) {
   if (below) return f.below.count - st.node[kLambdaStencil - 1];  // the stencil's nodes rise in s, their positions fall
   return st.node[0] == 0 ? f.below.count : st.node[0];
 }
 
-#if defined(__clang__) || (defined(__GNUC__) && __GNUC__ >= 12)
-#if !defined(__clang__)
-// The vector helpers below are always inlined: no call passes or returns a vector, whatever the clone's ABI. (GCC
-// reports this at the end of the file, so the pragma holds to there.)
-#pragma GCC diagnostic ignored "-Wpsabi"
-#endif
-// The stencil's 8 nodes side by side: one lane each, in the positions' order.
-typedef double Lanes __attribute__((vector_size(kLambdaStencil * sizeof(double))));
-inline Lanes load_lanes(const double* c) noexcept {
-  Lanes v;
-  std::memcpy(&v, c, sizeof v);
-  return v;
-}
-constexpr Lanes kOnes = {1, 1, 1, 1, 1, 1, 1, 1};
-// Inclusive products over the lanes, upwards (lane l: prod_{m <= l}) and downwards (prod_{m >= l}).
-inline __attribute__((always_inline)) Lanes scan_up(Lanes a) {
-  a *= __builtin_shufflevector(a, kOnes, 8, 0, 1, 2, 3, 4, 5, 6);
-  a *= __builtin_shufflevector(a, kOnes, 8, 8, 0, 1, 2, 3, 4, 5);
-  return a * __builtin_shufflevector(a, kOnes, 8, 8, 8, 8, 0, 1, 2, 3);
-}
-inline __attribute__((always_inline)) Lanes scan_down(Lanes a) {
-  a *= __builtin_shufflevector(a, kOnes, 1, 2, 3, 4, 5, 6, 7, 8);
-  a *= __builtin_shufflevector(a, kOnes, 2, 3, 4, 5, 6, 7, 8, 8);
-  return a * __builtin_shufflevector(a, kOnes, 4, 5, 6, 7, 8, 8, 8, 8);
-}
-
+// The stencil of stencil_impl in the lanes' order (LaneStencil::w[l] for position p0 + l). Its uniform case stays in
+// registers: a weight stored as 8 scalars and loaded as one vector would wait for the stores to retire (they cannot
+// be forwarded), on the query's critical path.
+template <class V>
 struct LaneStencil {
   std::size_t p0;
-  Lanes w;  ///< lane l's weight
+  V w;
 };
-// The stencil of stencil_impl in the lanes' order. Its uniform case in registers: a weight stored as 8 scalars and
-// loaded as one vector would wait for the stores to retire (they cannot be forwarded), on the query's critical path.
-inline __attribute__((always_inline)) LaneStencil lane_stencil(const CurveFamily& f, const LambdaPos& pos, bool below) {
-  const LambdaSide& side = below ? f.below : f.above;
-  const double r = pos.s > 0 ? (pos.xi - f.xi_lo) * f.inv_xi_step : -1.0;
-  LaneStencil ls;
+template <class V>
+ADHROLL_ALWAYS_INLINE LaneStencil<V> lane_stencil(const CurveFamily& f, const LambdaPos& pos, Lambda1Side which) {
+  const bool below = which == Lambda1Side::below;
+  const double r = node_position(f, pos);
+  LaneStencil<V> ls;
   if (r < 3.0) {  // next to lambda_1: stencil_impl's stencil in s, reordered
-    const LambdaStencil st = stencil_impl(f, pos, below);
+    const LambdaStencil st = stencil_impl(f, pos, which);
     ls.p0 = lane_p0(f, st, below);
     for (std::size_t l = 0; l < kLambdaStencil; ++l) ls.w[l] = st.weight[below ? kLambdaStencil - 1 - l : l];
     return ls;
   }
-  // As stencil_impl: Lagrange in xi on the 8 nodes side.first + k + i, i < 8, at x = r - k; lane l holds node i = l
-  // above lambda_1, i = 7 - l below. w_i = prod_{j != i} (x - j) / prod_{j != i} (i - j), the products over the
-  // other lanes from an upward and a downward scan of d = x - i.
-  long k = static_cast<long>(r) - (kLambdaStencil / 2 - 1);
-  k = std::min(k, static_cast<long>(side.count) - kLambdaStencil);
-  const double x = r - static_cast<double>(k);
-  constexpr Lanes up_i = {0, 1, 2, 3, 4, 5, 6, 7}, down_i = {7, 6, 5, 4, 3, 2, 1, 0};
-  constexpr Lanes inv_up = {kInvDenominator[0], kInvDenominator[1], kInvDenominator[2], kInvDenominator[3],
-                            kInvDenominator[4], kInvDenominator[5], kInvDenominator[6], kInvDenominator[7]};
-  constexpr Lanes inv_down = {kInvDenominator[7], kInvDenominator[6], kInvDenominator[5], kInvDenominator[4],
-                              kInvDenominator[3], kInvDenominator[2], kInvDenominator[1], kInvDenominator[0]};
-  const Lanes d = x - (below ? down_i : up_i);
-  const Lanes before = scan_up(__builtin_shufflevector(d, kOnes, 8, 0, 1, 2, 3, 4, 5, 6));
-  const Lanes after = scan_down(__builtin_shufflevector(d, kOnes, 1, 2, 3, 4, 5, 6, 7, 8));
-  ls.w = before * after * (below ? inv_down : inv_up);
-  ls.p0 =
-      below ? f.below.count - static_cast<std::size_t>(k) - kLambdaStencil : side.first + static_cast<std::size_t>(k);
+  // As stencil_impl, on the nodes side.first + k + i: lane l holds node i = l above lambda_1, i = 7 - l below.
+  const long k = uniform_first(f.side(which), r);
+  ls.w = uniform_weights<V>(r - static_cast<double>(k), below);
+  ls.p0 = below ? f.below.count - static_cast<std::size_t>(k) - kLambdaStencil
+                : f.above.first + static_cast<std::size_t>(k);
   return ls;
 }
 
-// The 8 polynomials sum_k c[k stride + l] t^k (l < 8, N terms) side by side, by Estrin's scheme (as estrin below).
+// The portable clone's weighted sum of the stencil's 8 nodes' P and A at t: Horner's scheme per node, summed in
+// the lanes' order.
 template <int N>
-inline __attribute__((always_inline)) Lanes estrin_lanes(const double* c, std::size_t stride, Lanes t) {
-  if constexpr (N == 1)
-    return load_lanes(c);
-  else if constexpr (N == 2)
-    return load_lanes(c) + load_lanes(c + stride) * t;
-  else {
-    constexpr int K = lower_power_of_two(N);
-    return estrin_lanes<K>(c, stride, t) + power2<K>(t) * estrin_lanes<N - K>(c + K * stride, stride, t);
-  }
-}
-// sum_l w_l P_l(t) and sum_l w_l A_l(t): the stencil's weighted sum of its nodes' P and A at t.
-template <int N>
-inline __attribute__((always_inline)) void stencil_sum(const double* P, const double* A, std::size_t stride,
-                                                       const LaneStencil& ls, double t, double* out) {
-  const Lanes tt = {t, t, t, t, t, t, t, t};
-  const Lanes p = estrin_lanes<N>(P, stride, tt) * ls.w, a = estrin_lanes<N>(A, stride, tt) * ls.w;
-  // Both sums at once, halving the lanes three times: p's in lanes 0-3, a's in 4-7, then pairs, then one each.
-  const Lanes h = __builtin_shufflevector(p, a, 0, 1, 2, 3, 8, 9, 10, 11) +
-                  __builtin_shufflevector(p, a, 4, 5, 6, 7, 12, 13, 14, 15);
-  const Lanes q = h + __builtin_shufflevector(h, h, 2, 3, 0, 1, 6, 7, 4, 5);
-  const Lanes r = q + __builtin_shufflevector(q, q, 1, 0, 3, 2, 5, 4, 7, 6);
-  out[0] = r[0];
-  out[1] = r[4];
-}
-#else
-struct LaneStencil {
-  std::size_t p0;
-  std::array<double, kLambdaStencil> w;
-};
-inline LaneStencil lane_stencil(const CurveFamily& f, const LambdaPos& pos, bool below) {
-  const LambdaStencil st = stencil_impl(f, pos, below);
-  LaneStencil ls;
-  ls.p0 = lane_p0(f, st, below);
-  for (std::size_t l = 0; l < kLambdaStencil; ++l) ls.w[l] = st.weight[below ? kLambdaStencil - 1 - l : l];
-  return ls;
-}
-template <int N>
-inline void stencil_sum(const double* P, const double* A, std::size_t stride, const LaneStencil& ls, double t,
-                        double* out) {
+ADHROLL_ALWAYS_INLINE void stencil_sum(const double* P, const double* A, std::size_t stride,
+                                       const LaneStencil<PortableLanes>& ls, double t, double* out) {
   out[0] = out[1] = 0.0;
   for (std::size_t l = 0; l < kLambdaStencil; ++l) {
     double p = P[(N - 1) * stride + l], a = A[(N - 1) * stride + l];
@@ -497,41 +578,77 @@ inline void stencil_sum(const double* P, const double* A, std::size_t stride, co
     out[1] += ls.w[l] * a;
   }
 }
+
+#if ADHROLL_VECTOR_LANES
+// The 8 polynomials sum_k c[k stride + l] t^k (l < 8, N terms) side by side, by Estrin's scheme (as estrin above).
+template <int N>
+ADHROLL_ALWAYS_INLINE Lanes estrin_lanes(const double* c, std::size_t stride, Lanes t) {
+  if constexpr (N == 1)
+    return load_lanes(c);
+  else if constexpr (N == 2)
+    return load_lanes(c) + load_lanes(c + stride) * t;
+  else {
+    constexpr int K = lower_power_of_two(N);
+    return estrin_lanes<K>(c, stride, t) + power2<K>(t) * estrin_lanes<N - K>(c + K * stride, stride, t);
+  }
+}
+// sum_l w_l P_l(t) and sum_l w_l A_l(t): the stencil's weighted sum of its nodes' P and A at t.
+template <int N>
+ADHROLL_ALWAYS_INLINE void stencil_sum(const double* P, const double* A, std::size_t stride,
+                                       const LaneStencil<Lanes>& ls, double t, double* out) {
+  const Lanes tt = {t, t, t, t, t, t, t, t};
+  const Lanes p = estrin_lanes<N>(P, stride, tt) * ls.w, a = estrin_lanes<N>(A, stride, tt) * ls.w;
+  // Both sums at once, halving the lanes three times: p's in lanes 0-3, a's in 4-7, then pairs, then one each.
+  const Lanes h = __builtin_shufflevector(p, a, 0, 1, 2, 3, 8, 9, 10, 11) +
+                  __builtin_shufflevector(p, a, 4, 5, 6, 7, 12, 13, 14, 15);
+  const Lanes q = h + __builtin_shufflevector(h, h, 2, 3, 0, 1, 6, 7, 4, 5);
+  const Lanes r = q + __builtin_shufflevector(q, q, 1, 0, 3, 2, 5, 4, 7, 6);
+  out[0] = r[0];
+  out[1] = r[4];
+}
+#endif
+
+// The lanes of clone K: the vector extension's, but for the portable clone.
+#if ADHROLL_VECTOR_LANES
+template <HotClone K>
+using LanesOf = std::conditional_t<K == HotClone::portable, PortableLanes, Lanes>;
+#else
+template <HotClone K>
+using LanesOf = PortableLanes;
 #endif
 
 // The unbound state for octave polynomials of N = degree + 1 terms (unrolled, as binding is).
-template <int N>
-inline __attribute__((always_inline)) bool unbound_n(const CurveFamily& f, double g, double p, double c, bool approach,
-                                                     AsperityState& out) {
+template <HotClone K, int N>
+ADHROLL_ALWAYS_INLINE bool unbound_n(const CurveFamily& f, const UnboundLayout& u, double g, double p, double c,
+                                     Branch b, AsperityState& out) {
   // The Maugis scales (docs/model.md §2): lambda^3 = 9 p0^2/(2 pi g) and lambda L = 3 p0/2; D = L^2, F = pi w with
   // w = g p0 (rho units). ln(lambda/lambda_1) from rho = (lambda/lambda_1)^3, lambda and 1/lambda from its
   // exponentials (independent: a short chain), 1/(1.5 p0) off the chain.
   using boost::math::double_constants::pi;
-  const UnboundLayout& u = f.unbound;
   const double ln_ratio = table_log(u, p * p * u.rho_scale / g) * (1.0 / 3.0);
   const double lambda = f.lambda_1 * table_exp(u, ln_ratio), inv_lambda = u.inv_lambda_1 * table_exp(u, -ln_ratio);
   const double h = 1.5 * p, inv_h = 1.0 / h;
   const double L = h * inv_lambda, inv_L = lambda * inv_h, inv_D = inv_L * inv_L, D = L * L, F = pi * g * p;
   out = AsperityState{c, 0.0, 0.0, 0.0, ContactKind::none};
-  if (approach && c < -g) return true;  // c^r = -gammabar
+  if (b == Branch::approach && c < -g) return true;  // c^r = -gammabar
   // s = |ln lambda - ln lambda_1|: its absolute error (~1e-16) moves the fold panels' delta_l by
   // (d delta_l/ds) 1e-16, about an ulp, and the stencil not at all.
   const double s = std::fabs(ln_ratio);
   const LambdaPos pos{s, s > 0 ? table_log(u, s) + s : -HUGE_VAL};
   const CurveStart cs = curve_start_impl(f, lambda, pos);
-  if (!approach && c < cs.delta_l * D) return true;  // c^l
+  if (b == Branch::withdrawal && c < cs.delta_l * D) return true;  // c^l
   // As a bound TableAsperity::state: delta clamped to the fold, the no-contact piece in closed form (GM2007 (2.10)).
   const double delta = larger(c * inv_D, cs.delta_l), y = delta - cs.delta_s;
   if (cs.no_contact_piece && !(y > 0.0)) {
-    const double b = cs.beta_star + std::sqrt(2.0 * (delta - cs.delta_l));
-    out = AsperityState{c, -half_pi * lambda * b * b * F, 0.0, 0.0, ContactKind::no_contact};
+    const double beta = cs.beta_star + std::sqrt(2.0 * (delta - cs.delta_l));
+    out = AsperityState{c, -half_pi * lambda * beta * beta * F, 0.0, 0.0, ContactKind::no_contact};
     return true;
   }
   const double yy = larger(y, kYMin);
   const int e = octave_of(yy);
   if (e >= f.octave_hi) return false;  // beyond a table that stops short of max_c_over_rho
   // The stencil's 8 nodes' P and A at y's position in the octave, side by side, then their weighted sum.
-  const LaneStencil ls = lane_stencil(f, pos, cs.no_contact_piece);
+  const auto ls = lane_stencil<LanesOf<K>>(f, pos, cs.no_contact_piece ? Lambda1Side::below : Lambda1Side::above);
   const double t = 2.0 * double_of((bits_of(yy) & 0x000FFFFFFFFFFFFFULL) | 0x3FF0000000000000ULL) - 3.0;
   const std::size_t stride = u.n_positions;
   const double* P = u.lanes.data() + static_cast<std::size_t>(e - kOctaveLo) * (kFunctions * N) * stride + ls.p0;
@@ -542,30 +659,44 @@ inline __attribute__((always_inline)) bool unbound_n(const CurveFamily& f, doubl
   return true;
 }
 
-template <int... N>
-inline __attribute__((always_inline)) bool unbound_dispatch(const CurveFamily& f, double g, double p, double c,
-                                                            bool approach, AsperityState& out) {
+template <HotClone K, int... N>
+ADHROLL_ALWAYS_INLINE bool unbound_dispatch(const CurveFamily& f, const UnboundLayout& u, double g, double p, double c,
+                                            Branch b, AsperityState& out) {
   bool ok = false;
-  const bool found = ((f.degree + 1 == N ? (ok = unbound_n<N>(f, g, p, c, approach, out), true) : false) || ...);
+  const bool found = ((f.degree + 1 == N ? (ok = unbound_n<K, N>(f, u, g, p, c, b, out), true) : false) || ...);
   if (!found) fail(ErrorKind::internal, "octave degree " + std::to_string(f.degree) + " has no query instance");
   return ok;
 }
 
+// One entry point per clone, each compiled for its instruction set (detail/family.hpp).
+template <HotClone K>
+struct UnboundEntry;
+#define ADHROLL_UNBOUND_ENTRY(K, TARGET)                                                                          \
+  template <>                                                                                                     \
+  struct UnboundEntry<K> {                                                                                        \
+    TARGET static bool run(const CurveFamily& f, const UnboundLayout& u, double g, double p, double c, Branch b,  \
+                           AsperityState& out) {                                                                  \
+      return unbound_dispatch<K, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19, 20, 21>(f, u, g, p, c, b, \
+                                                                                                out);             \
+    }                                                                                                             \
+  };
+ADHROLL_FOR_EACH_CLONE(ADHROLL_UNBOUND_ENTRY)
+#undef ADHROLL_UNBOUND_ENTRY
+
 }  // namespace
 
-// Multiversioned (not a template: Clang does not clone those).
-ADHROLL_HOT_CLONES bool unbound_state(const CurveFamily& f, double g, double p, double c, bool approach,
-                                      AsperityState& out) {
-  return unbound_dispatch<5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19, 20, 21>(f, g, p, c, approach, out);
+bool unbound_state(const CurveFamily& f, const UnboundLayout& u, double g, double p, double c, Branch b,
+                   AsperityState& out) {
+  return dispatch_hot([&](auto k) { return UnboundEntry<decltype(k)::value>::run(f, u, g, p, c, b, out); });
 }
 
-void prepare_unbound(CurveFamily& f) {
-  UnboundLayout& u = f.unbound;
+UnboundLayout make_unbound_layout(const CurveFamily& f) {
+  UnboundLayout u;
   const std::size_t n = static_cast<std::size_t>(f.degree + 1), nodes = f.n_nodes(), B = f.below.count;
   u.n_positions = nodes;
-  u.lanes.assign(f.coeffs.size(), 0.0);
+  u.lanes = DoubleArray(f.coeffs.size());  // every element written below
   for (int e = kOctaveLo; e < f.octave_hi; ++e) {
-    double* dst = u.lanes.data() + static_cast<std::size_t>(e - kOctaveLo) * kFunctions * n * nodes;
+    double* dst = u.lanes.mutable_data() + static_cast<std::size_t>(e - kOctaveLo) * kFunctions * n * nodes;
     for (std::size_t k = 0; k < kFunctions * n; ++k, dst += nodes)  // written in order, read with a stride
       for (std::size_t position = 0; position < nodes; ++position) {
         const std::size_t node = position < B ? B - position : position == B ? 0 : position;
@@ -582,6 +713,7 @@ void prepare_unbound(CurveFamily& f) {
   }
   for (std::size_t j = 0; j < u.exp2_j.size(); ++j)
     u.exp2_j[j] = static_cast<double>(std::exp2(static_cast<long double>(j) / 64.0L));
+  return u;
 }
 
 PieceStart piece_start(const MaugisCurve& c) {

@@ -6,6 +6,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <cstdint>
 #include <cstdio>
 #include <mutex>
 
@@ -60,16 +61,21 @@ void File::require_checksummed_format() const {
          " is not an adhroll table's (adhroll-generate writes version >= 2, with metadata checksums)");
 }
 
-File File::open_image(const void* data, std::size_t size, const std::string& name, bool keep_buffer) {
+File File::open_image(const void* data, std::size_t size, const std::string& name, ImageBytes bytes) {
   silence_hdf5();
   File f;
   f.name_ = name;
   if (data == nullptr || size == 0) f.fail("empty file image");
-  const unsigned flags = keep_buffer ? (H5LT_FILE_IMAGE_DONT_COPY | H5LT_FILE_IMAGE_DONT_RELEASE) : 0u;
+  // Read-only, and without a copy unless asked: HDF5 then reads the caller's bytes and never writes or frees them.
+  const unsigned flags = bytes == ImageBytes::copy ? 0u : (H5LT_FILE_IMAGE_DONT_COPY | H5LT_FILE_IMAGE_DONT_RELEASE);
   const hid_t id = H5LTopen_file_image(const_cast<void*>(data), size, flags);
   if (id < 0) f.fail("is not a valid HDF5 file image");
   f.file_ = Handle(id, H5Fclose);
   f.require_checksummed_format();
+  if (bytes == ImageBytes::persistent) {
+    f.image_ = static_cast<const unsigned char*>(data);
+    f.image_size_ = size;
+  }
   return f;
 }
 
@@ -112,7 +118,7 @@ void File::verify_checksum(const std::string& name, const void* data, std::size_
          "): the file is corrupt");
 }
 
-Array File::read_doubles(const std::string& name) const {
+Array File::read_doubles(const std::string& name, bool in_place) const {
   if (!exists(name)) fail("missing dataset '" + name + "'");
   Handle ds(H5Dopen2(file_.get(), name.c_str(), H5P_DEFAULT), H5Dclose);
   if (ds.get() < 0) fail("cannot open dataset '" + name + "'");
@@ -141,11 +147,31 @@ Array File::read_doubles(const std::string& name) const {
   if (H5Dget_storage_size(ds.get()) < n * sizeof(double))
     fail("dataset '" + name + "' claims " + std::to_string(n) + " values but stores only " +
          std::to_string(H5Dget_storage_size(ds.get())) + " bytes (corrupt or truncated file)");
-  a.data.resize(static_cast<std::size_t>(n));
-  if (H5Dread(ds.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, a.data.data()) < 0)
-    fail("cannot read dataset '" + name + "' (corrupt or truncated file)");
-  verify_checksum(name, a.data.data(), a.data.size() * sizeof(double));
+  const std::size_t bytes = static_cast<std::size_t>(n) * sizeof(double);
+  if (const double* p = in_place ? in_place_data(ds.get(), bytes) : nullptr) {
+    a.data = detail::DoubleArray::view(p, static_cast<std::size_t>(n));
+  } else {
+    a.data = detail::DoubleArray(static_cast<std::size_t>(n));  // every value written by H5Dread
+    if (H5Dread(ds.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, a.data.mutable_data()) < 0)
+      fail("cannot read dataset '" + name + "' (corrupt or truncated file)");
+  }
+  verify_checksum(name, a.data.data(), bytes);
   return a;
+}
+
+const double* File::in_place_data(hid_t ds, std::size_t bytes) const {
+  // Where a dataset's values lie in a persistent image, or null: stored contiguously and unfiltered (as
+  // adhroll-generate writes them) as little-endian doubles (read_doubles checked the type; so is this host), and at an
+  // address inside the image that a double may be read from. HDF5 offsets are from the start of the file, which the
+  // image is.
+  if (!image_) return nullptr;
+  Handle dcpl(H5Dget_create_plist(ds), H5Pclose);
+  if (dcpl.get() < 0 || H5Pget_layout(dcpl.get()) != H5D_CONTIGUOUS || H5Pget_nfilters(dcpl.get()) != 0) return nullptr;
+  const haddr_t offset = H5Dget_offset(ds);
+  if (offset == HADDR_UNDEF || offset > image_size_ || bytes > image_size_ - offset) return nullptr;
+  const unsigned char* p = image_ + offset;
+  if (reinterpret_cast<std::uintptr_t>(p) % alignof(double) != 0) return nullptr;
+  return reinterpret_cast<const double*>(p);
 }
 
 std::vector<long long> File::read_ints(const std::string& name, std::vector<hsize_t>& dims) const {

@@ -10,6 +10,7 @@ namespace adhroll {
 
 Error with_hint(const Error& e, const std::string& hint) {
   if (e.kind() != ErrorKind::out_of_domain || hint.empty()) return e;
+  if (std::string(e.what()).find(detail::kExactCannotServe) != std::string::npos) return e;  // no hint applies
   return Error(e.kind(), std::string(e.what()) + " (" + hint + ")");
 }
 
@@ -51,6 +52,12 @@ double AsperityModel::pull_off() const noexcept {
 }
 AsperityState AsperityModel::landing() const noexcept {
   return visit([](const auto& m) { return m.landing(); });
+}
+AsperityState AsperityModel::jump_out_state() const noexcept {
+  return visit([](const auto& m) { return m.jump_out_state(); });
+}
+AsperityState AsperityModel::jump_in_state() const noexcept {
+  return visit([](const auto& m) { return m.jump_in_state(); });
 }
 
 AsperityState AsperityModel::state(Branch b, double c) const {

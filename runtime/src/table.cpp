@@ -22,7 +22,8 @@ namespace {
   fail(ErrorKind::bad_table, f.name() + ": " + what);
 }
 
-void require_finite_all(const h5::File& f, const std::string& name, const std::vector<double>& v) {
+template <class Values>
+void require_finite_all(const h5::File& f, const std::string& name, const Values& v) {
   for (std::size_t i = 0; i < v.size(); ++i)
     if (!std::isfinite(v[i]))
       bad(f, "dataset '" + name + "' has a non-finite value at flat index " + std::to_string(i));
@@ -37,11 +38,11 @@ std::vector<double> read_1d(const h5::File& f, const char* name) {
   h5::Array a = f.read_doubles(name);
   if (a.dims.size() != 1) bad(f, std::string("dataset '") + name + "' must be 1-D");
   require_finite_all(f, name, a.data);
-  return a.data;
+  return a.data.to_vector();
 }
 }  // namespace
 
-TableData load_table(const h5::File& f) {
+TableData load_table(const h5::File& f, bool in_place) {
   TableData t;
   TableInfo& in = t.info;
   in.source = f.name();
@@ -89,7 +90,7 @@ TableData load_table(const h5::File& f) {
   // The lambda family.
   CurveFamily& fam = t.family;
   fam.lambda = read_1d(f, sc::family_lambda);
-  h5::Array co = f.read_doubles(sc::family_coefficients);
+  h5::Array co = f.read_doubles(sc::family_coefficients, in_place);
   const std::string on = std::string("'") + sc::family_coefficients + "'";
   const auto int_attr = [&](const char* name, long long lo, long long hi) {
     const long long v = f.read_int_attr(sc::family_group, name);
@@ -149,7 +150,7 @@ TableData load_table(const h5::File& f) {
   fam.coeffs = std::move(co.data);
   t.cell_map = make_cell_map(fam.degree);
   // The fold panels, from xi_lo to the last node above lambda_1.
-  h5::Array fo = f.read_doubles(sc::family_fold);
+  h5::Array fo = f.read_doubles(sc::family_fold, in_place);
   const std::string fn = std::string("'") + sc::family_fold + "'";
   fam.fold.xi_lo = fam.xi_lo;
   fam.fold.s_lo = s_of_xi(fam.xi_lo);
@@ -166,7 +167,6 @@ TableData load_table(const h5::File& f) {
       bad(f, "dataset " + fn + " has the implausible value " + format_double(fo.data[i]) + " at flat index " +
                  std::to_string(i));
   fam.fold.coeffs = std::move(fo.data);
-  prepare_unbound(fam);
   in.n_lambda = fam.lambda.size();
   in.n_octaves = static_cast<std::size_t>(fam.n_octaves());
   in.octave_degree = fam.degree;
@@ -262,10 +262,14 @@ AsperityTable AsperityTable::open(const std::string& path) {
 }
 
 AsperityTable AsperityTable::from_image(const void* data, std::size_t size, const std::string& name) {
-  // load_table copies everything out and closes the image before returning, so HDF5 need not copy the
-  // bytes (copying made a 10 MB image take ~100 ms to open instead of ~3 ms).
-  return AsperityTable(
-      std::make_shared<const TableData>(detail::load_table(h5::File::open_image(data, size, name, true))));
+  // load_table copies everything out and closes the image before returning, so HDF5 need not copy the bytes.
+  return AsperityTable(std::make_shared<const TableData>(
+      detail::load_table(h5::File::open_image(data, size, name, h5::ImageBytes::borrowed))));
+}
+
+AsperityTable AsperityTable::from_persistent_image(const void* data, std::size_t size, const std::string& name) {
+  return AsperityTable(std::make_shared<const TableData>(
+      detail::load_table(h5::File::open_image(data, size, name, h5::ImageBytes::persistent), true)));
 }
 
 const TableInfo& AsperityTable::info() const noexcept { return data_->info; }
@@ -281,15 +285,18 @@ const char* to_string(ModelSource s) noexcept {
 }
 
 TableAsperity AsperityTable::asperity(double g, double p, ModelSource source) const {
-  const Material m(g, p);
+  detail::require_positive("gamma/(p0 rho)", g);
+  detail::require_positive("p0/E*", p);
   const TableDomain& d = data_->domain;
   const bool inside = g >= d.gamma_bar_min && g <= d.gamma_bar_max && p >= d.p0_bar_min && p <= d.p0_bar_max;
-  if (!inside && source == ModelSource::table)
+  if (!inside && source == ModelSource::table)  // the table's refusal first, as every surface documents it
     detail::fail(ErrorKind::out_of_domain,
                  "gamma/(p0 rho) = " + detail::format_double(g) + ", p0/E* = " + detail::format_double(p) +
                      " is outside the table's domain gamma/(p0 rho) in [" + detail::format_double(d.gamma_bar_min) +
                      ", " + detail::format_double(d.gamma_bar_max) + "], p0/E* in [" +
-                     detail::format_double(d.p0_bar_min) + ", " + detail::format_double(d.p0_bar_max) + "]");
+                     detail::format_double(d.p0_bar_min) + ", " + detail::format_double(d.p0_bar_max) + "]" +
+                     (ModelDomain::contains(g, p) ? std::string() : detail::outside_the_model(g, p)));
+  const Material m(g, p);
   TableAsperity a(m);  // the exact scalars: fold, landing, loss, pull-off
   if (inside && source != ModelSource::exact) a.bind(data_->family, data_->cell_map);
   return a;
@@ -306,7 +313,7 @@ AsperityState AsperityTable::state(Branch b, double g, double p, double c, Model
     // Every error (and the exact model) through the bound path's checks and messages.
     const TableAsperity a = asperity(g, p, source);
     out = approach ? a.approach(c) : a.withdrawal(c);
-  } else if (!detail::unbound_state(data_->family, g, p, c, approach, out)) {
+  } else if (!detail::unbound_state(data_->family, data_->unbound(), g, p, c, b, out)) {
     const ExactAsperity e{Material(g, p)};  // beyond a table that stops short of max_c_over_rho
     out = approach ? e.approach(c) : e.withdrawal(c);
   }

@@ -95,6 +95,11 @@ int adhroll_cylinder_solve_load(const adhroll_cylinder* c, double P, size_t capa
 int adhroll_asperity_is_exact(const adhroll_asperity* a, int* is_exact);
 /* The cylinder's jump-in c^r/R, jump-out c^l/R and largest supported c/R. Any output may be NULL. */
 int adhroll_cylinder_limits(const adhroll_cylinder* c, double* c_r, double* c_l, double* max_c);
+/* The asperity's states at its jumps, each written as {c/rho, q/(E* rho^2), a/rho}: jump_out at the fold c^l (the
+   last stable state on withdrawal), jump_in where the jump at c^r lands on the stable branch. Solved exactly, on a
+   table too: they are the reference at the jumps (an evaluation at c^l, a rounded fold, is accurate only to about
+   the square root of its rounding there). Either array may be NULL. */
+int adhroll_asperity_jump_states(const adhroll_asperity* a, double jump_out[3], double jump_in[3]);
 
 /* --- Gaussian heights, the lattice phase and the validity warnings (docs/model.md §8-§9) ----------------
  * As the command line's --heights gaussian --sigma-over-R S (here sigma_over_R > 0; 0 means single-level

@@ -5,7 +5,6 @@
 #include <cstddef>
 #include <cstdint>
 #include <memory>
-#include <vector>
 
 #include "adhroll/exact.hpp"
 
@@ -15,6 +14,8 @@ class AsperityTable;
 namespace detail {
 struct CurveFamily;
 struct CellMap;
+class DoubleArray;
+struct TableAsperityKernels;
 }  // namespace detail
 
 class TableAsperity {
@@ -29,7 +30,7 @@ class TableAsperity {
   /// the table's c_max_over_rho (never, for the default table: it reaches max_c_over_rho).
   bool solved_exactly(double c_over_rho) const noexcept;
   /// Bytes this scene holds: its own cells (shared by its copies), or 0 for the exact fallback.
-  std::size_t memory_bytes() const noexcept { return cells_ ? cells_->size() * sizeof(double) : 0; }
+  std::size_t memory_bytes() const noexcept;
 
   // Scalars: solved exactly at bind time (Maugis-unit closed forms and root solves; not interpolated).
   double c_r() const noexcept { return -material_.gamma_bar(); }
@@ -38,6 +39,11 @@ class TableAsperity {
   double dw() const noexcept { return curve_.dw() * F_ * D_; }
   double pull_off() const noexcept { return curve_.pull_off() * F_; }
   AsperityState landing() const noexcept;
+  /// The state at the jump-out: the fold (c^l, q, a), the last stable state on withdrawal. Solved exactly at bind
+  /// time (the root of d c/d(curve parameter) = 0, not an evaluation at a rounded c^l): the reference at the jump.
+  AsperityState jump_out_state() const noexcept;
+  /// The state at the jump-in: the landing on the stable branch at c^r (c^r, q, a), solved exactly at bind time.
+  AsperityState jump_in_state() const noexcept { return landing(); }
 
   /// Approach branch q^r at c/rho (q = a = 0 below c^r). b is not tabulated: b_over_rho is 0.
   /// Throws adhroll::Error if c is not finite or above max_c_over_rho.
@@ -67,22 +73,14 @@ class TableAsperity {
   explicit TableAsperity(const Material& m);
   /// Builds this material's cells from the family (detail/family.hpp).
   void bind(const detail::CurveFamily& f, const detail::CellMap& m);
+  /// The hot paths (the scalar and batch queries), one clone per instruction set (src/asperity.cpp).
+  friend struct detail::TableAsperityKernels;
   [[noreturn]] void bad_c(double c) const;
-  void check_batch(const double* c, std::size_t n) const;
-  /// The stable state at c >= the branch's threshold (contact piece from the cells, no-contact piece in
-  /// closed form, the exact model without cells or beyond them).
-  AsperityState state(double c) const;
-  /// The checked scalar query: c validated, no interaction below the threshold (c^r or c^l), else state(c).
-  AsperityState lookup(double c, double threshold) const;
   AsperityState exact_state(double c, double delta) const;
-  void batch(const double* c, std::size_t n, double* q, double* a, double threshold) const;
-  /// withdrawal_slope() after its checks (multiversioned, like batch(): a clone must be called from its own
-  /// translation unit for clang to emit it).
-  void slope_batch(const double* c, std::size_t n, double* q, double* dq_dc) const;
 
   Material material_;
   MaugisCurve curve_;
-  std::shared_ptr<const std::vector<double>> cells_;  // [n_cells][q, a coefficients]; null = exact
+  std::shared_ptr<const detail::DoubleArray> cells_;  // [n_cells][q, a coefficients]; null = exact
   const double* cell_data_ = nullptr;                 // cells_->data(), kept alive by cells_
   std::uint64_t n_cells_ = 0;
   std::uint64_t max_c_cells_ = 0;  // cells up to max_c_over_rho: == n_cells_ when the table reaches it

@@ -46,7 +46,8 @@ struct MaugisPoint {
 /// The lambda family of Maugis-Dugdale curves (Maugis 1992), in Maugis units.
 class MaugisCurve {
  public:
-  /// Binds lambda (finite, > 0) and solves for the fold, landing, loss and pull-off once.
+  /// Binds lambda and solves for the fold, landing, loss and pull-off once. Throws adhroll::Error(bad_argument)
+  /// unless lambda lies in [ModelDomain::lambda_min, lambda_max].
   explicit MaugisCurve(double lambda);
 
   double lambda() const noexcept { return lambda_; }
@@ -63,8 +64,10 @@ class MaugisCurve {
   double beta0() const noexcept { return beta0_; }
   /// True when beta* < beta0: the fold (c^l) lies on the no-contact branch (lambda < 0.93795).
   bool fold_on_no_contact() const noexcept { return beta_star_ < beta0_; }
-  /// True when 2 beta* <= beta0: the jump-in lands on the no-contact branch (lambda <= 0.65519).
-  bool lands_on_no_contact() const noexcept { return 2.0 * beta_star_ <= beta0_; }
+  /// True when 2 beta* <= beta0: the jump-in lands on the no-contact branch (lambda <= 0.65519). Decided on
+  /// (32/9) lambda^3 - 1, which has the sign of 2 beta* - beta0 and is computed to an ulp however close lambda_2 is,
+  /// so that the landing's side is right even within rounding of the switch.
+  bool lands_on_no_contact() const noexcept { return lands_on_no_contact_; }
 
   /// c^r/D = -2/(pi lambda): the gap at the tip reaches h0 (docs/model.md §4).
   double delta_r() const noexcept { return delta_r_; }
@@ -102,11 +105,12 @@ class MaugisCurve {
  private:
   /// Landings whose rise delta_r - delta_onset is below this are solved past onset (landing_past_onset).
   static constexpr double kPastOnset = 1e-6;
-  MaugisPoint landing_past_onset() const;
+  MaugisPoint landing_past_onset(double rise) const;
   double solve_contact(double delta, double theta_top) const;
   double solve_contact_from(double delta, double theta_hi, double delta_hi, double guess) const;
   double lambda_;
   double beta_star_, beta0_, delta_r_;
+  bool lands_on_no_contact_;
   MaugisPoint onset_, fold_, landing_, pull_off_;
   double dw_;
 };
@@ -145,6 +149,11 @@ class ExactAsperity {
   double dw() const noexcept;              ///< loss per cycle dw/(E* rho^3)
   double pull_off() const noexcept;        ///< min q/(E* rho^2) over the curve (< 0)
   AsperityState landing() const noexcept;  ///< the state right after the jump-in at c^r
+  /// The state at the jump-out (c^l, q, a): the fold, the last stable state on withdrawal, solved at construction as
+  /// the root of d c/d(curve parameter) = 0 rather than evaluated at a rounded c^l. The reference at the jump.
+  AsperityState jump_out_state() const noexcept;
+  /// The state at the jump-in (c^r, q, a): where the jump lands on the stable branch (landing()).
+  AsperityState jump_in_state() const noexcept { return landing(); }
 
   /// Approach branch q^r: no interaction below c^r, else the stable state (docs/model.md §4).
   AsperityState approach(double c_over_rho) const;

@@ -14,10 +14,25 @@ struct MaugisScales {
   double energy_over_Estar_rho3() const noexcept { return F_over_Estar_rho2 * D_over_rho; }
 };
 
-/// gammabar = gamma/(p0 rho) = h0/rho and p0bar = p0/E*. Both finite and > 0; validated on construction.
+/// Where the model is solved (docs/model.md §12), for every material and so for the exact model and the tables:
+///   - lambda in [1e-4, 1e4]: two decades beyond the default table on either side, deep into the DMT limit (the
+///     hysteresis loop is (16/(9 pi)) lambda^3 of gammabar wide, 6e-13 at the end) and the JKR limit (the pull-off
+///     within 1e-6 of -1.5 F);
+///   - p0/E* in [1e-9, 1]: a cohesive stress above the contact modulus leaves linear elasticity, and below 1e-9
+///     (weak long-range adhesion on the stiffest solids) no physical pair lies.
+/// gamma/(p0 rho) = 9 p0bar^2/(2 pi lambda^3) follows from the two.
+struct ModelDomain {
+  static constexpr double lambda_min = 1e-4, lambda_max = 1e4;
+  static constexpr double p0_bar_min = 1e-9, p0_bar_max = 1.0;
+  /// True when Material(gamma_over_p0rho, p0_over_Estar) accepts the pair.
+  static bool contains(double gamma_over_p0rho, double p0_over_Estar) noexcept;
+};
+
+/// gammabar = gamma/(p0 rho) = h0/rho and p0bar = p0/E*, validated on construction.
 class Material {
  public:
-  /// Throws adhroll::Error naming the value if either parameter is not finite and > 0.
+  /// Throws adhroll::Error(bad_argument) naming the value and the range unless gamma/(p0 rho) is finite and > 0,
+  /// p0/E* lies in ModelDomain's range and the two give a lambda in it.
   Material(double gamma_over_p0rho, double p0_over_Estar);
 
   double gamma_bar() const noexcept { return gamma_bar_; }

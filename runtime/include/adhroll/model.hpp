@@ -22,7 +22,8 @@
 namespace adhroll {
 
 /// An out_of_domain error with the surface's own way to ask for the exact model appended to its message,
-/// e.g. with_hint(e, "pass --source exact to use the exact model"); any other error unchanged.
+/// e.g. with_hint(e, "pass --source exact to use the exact model"); any other error, and one for a material outside
+/// the model's range (ModelDomain, which the exact model refuses too), unchanged.
 Error with_hint(const Error& e, const std::string& hint);
 
 class AsperityModel {
@@ -56,6 +57,10 @@ class AsperityModel {
   double dw() const noexcept;              ///< loss per cycle dw/(E* rho^3)
   double pull_off() const noexcept;        ///< min q/(E* rho^2) over the curve
   AsperityState landing() const noexcept;  ///< the state right after the jump-in at c^r
+  /// The state at the jump-out (c^l, q, a), the fold: solved exactly, the reference at the jump (also on a table).
+  AsperityState jump_out_state() const noexcept;
+  /// The state at the jump-in (c^r, q, a), the landing on the stable branch: solved exactly, as jump_out_state().
+  AsperityState jump_in_state() const noexcept;
 
   /// The state on one branch at c/rho (nothing below the branch's threshold). Throws adhroll::Error naming
   /// c unless it is finite and at most max_c_over_rho.

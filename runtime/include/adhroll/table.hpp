@@ -83,6 +83,8 @@ class AsperityTable {
 
  private:
   explicit AsperityTable(std::shared_ptr<const detail::TableData> d) : data_(std::move(d)) {}
+  /// A table image whose bytes live as long as the program (embedded()): its large datasets are read in place.
+  static AsperityTable from_persistent_image(const void* data, std::size_t size, const std::string& name);
   std::shared_ptr<const detail::TableData> data_;
 };
 

@@ -30,6 +30,12 @@ inline void require_finite(const char* name, double v) {
     fail(ErrorKind::bad_argument, std::string(name) + " = " + format_double(v) + " is invalid: it must be finite");
 }
 
+/// The words of an out_of_domain error for a material the exact model cannot serve either (outside
+/// ModelDomain): with_hint then appends no hint to use it.
+inline constexpr char kExactCannotServe[] = "outside the model's range, so the exact model cannot serve it either";
+/// The end of such a message (src/material.cpp): " and <kExactCannotServe>: ..., the model's range".
+std::string outside_the_model(double gamma_over_p0rho, double p0_over_Estar);
+
 /// name must be finite and lie in [lo, hi].
 inline void require_in(const char* name, double v, double lo, double hi) {
   if (!(std::isfinite(v) && v >= lo && v <= hi))

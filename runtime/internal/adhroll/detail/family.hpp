@@ -35,9 +35,12 @@
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
+#include <type_traits>
 #include <vector>
 
 #include <boost/math/constants/constants.hpp>
+
+#include "adhroll/detail/buffer.hpp"
 
 namespace adhroll {
 class MaugisCurve;
@@ -45,31 +48,86 @@ struct MaugisPoint;
 struct AsperityState;
 }  // namespace adhroll
 
-/// The hot paths (binding, scalar and batch queries) are compiled three times and the best for the CPU is
-/// picked at load time (GCC/Clang function multiversioning): x86-64-v4 (AVX-512), x86-64-v3 (AVX2, FMA) and
-/// the baseline. The v3 and v4 clones use the same fused multiply-adds and give the same bits (every x86-64
-/// CPU since about 2013 runs one of them); the baseline clone multiplies and adds, and may differ from them
-/// in the last bits.
-/// Not under ThreadSanitizer: the clones' resolvers (ifuncs) run while the dynamic loader relocates, before
-/// the sanitizer's runtime is up, and its instrumentation of them crashes there.
-#if defined(__SANITIZE_THREAD__)
-#define ADHROLL_NO_MULTIVERSIONING 1
-#elif defined(__has_feature)
-#if __has_feature(thread_sanitizer)
-#define ADHROLL_NO_MULTIVERSIONING 1
-#endif
-#endif
-#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__)) && !defined(ADHROLL_NO_MULTIVERSIONING)
-#define ADHROLL_HOT_CLONES __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
+/// The hot paths (binding, scalar and batch queries, states without binding) are compiled as four clones, and every
+/// call runs the one chosen once per process (hot_clone()):
+///   - x86-64-v4 (AVX-512), x86-64-v3 (AVX2, FMA) and the baseline (SSE2): the same code for three instruction
+///     sets. v3 and v4 contract multiply-adds into fused ones and give the same bits (every x86-64 CPU since about
+///     2013 runs one of them); the baseline multiplies and adds, and may differ from them in the last bits;
+///   - portable: the baseline without GCC's vector extensions, the code a compiler without them builds.
+/// The CPU picks the widest it runs. ADHROLL_HOT_CLONE=x86-64-v4|x86-64-v3|baseline|portable in the environment
+/// picks one instead (read once, at the first hot call; a clone this CPU cannot run is ignored), so that the tests
+/// run every clone on any machine (tests/CMakeLists.txt).
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+#define ADHROLL_X86_CLONES 1
+#define ADHROLL_TARGET_V4 __attribute__((target("arch=x86-64-v4")))
+#define ADHROLL_TARGET_V3 __attribute__((target("arch=x86-64-v3")))
 #else
-#define ADHROLL_HOT_CLONES
+#define ADHROLL_X86_CLONES 0
 #endif
+/// GCC's vector extensions with __builtin_shufflevector (GCC 12 and later, Clang): the lanes of queries without
+/// binding. Without them only the portable clone exists.
+#if defined(__clang__) || (defined(__GNUC__) && __GNUC__ >= 12)
+#define ADHROLL_VECTOR_LANES 1
+#else
+#define ADHROLL_VECTOR_LANES 0
+#endif
+#define ADHROLL_ALWAYS_INLINE inline __attribute__((always_inline))
+
+namespace adhroll {
+enum class Branch;
+}
 
 namespace adhroll::detail {
 
-/// Which clone of the hot paths this CPU runs: "x86-64-v4 (AVX-512F, FMA)", "x86-64-v3 (AVX2, FMA)" or
-/// "baseline (SSE2)".
+enum class HotClone { x86_64_v4, x86_64_v3, baseline, portable };
+
+/// "x86-64-v4", "x86-64-v3", "baseline" or "portable" (the values of ADHROLL_HOT_CLONE).
+const char* to_string(HotClone k) noexcept;
+/// True when this CPU and this build can run clone k.
+bool hot_clone_runs_here(HotClone k) noexcept;
+/// The clone the hot paths run.
+HotClone hot_clone() noexcept;
+/// Runs the hot paths on clone k from now on (for tests comparing the clones; not while other threads query).
+/// Throws adhroll::Error(bad_argument) if this CPU or build cannot run it.
+void set_hot_clone(HotClone k);
+/// What hot_clone() runs, for the benchmarks' context: "x86-64-v4 (AVX-512F, FMA)", "x86-64-v3 (AVX2, FMA)",
+/// "baseline (SSE2)" or "portable (SSE2, no vector extensions)".
 const char* hot_path_isa() noexcept;
+
+template <HotClone K>
+using CloneTag = std::integral_constant<HotClone, K>;
+
+/// M(clone, target attribute) for every clone this build compiles: a translation unit defines its entry points
+/// once, as a macro, and instantiates it for each clone with this.
+#if ADHROLL_X86_CLONES
+#define ADHROLL_X86_CLONE_ENTRIES(M)                           \
+  M(::adhroll::detail::HotClone::x86_64_v4, ADHROLL_TARGET_V4) \
+  M(::adhroll::detail::HotClone::x86_64_v3, ADHROLL_TARGET_V3)
+#else
+#define ADHROLL_X86_CLONE_ENTRIES(M)
+#endif
+#if ADHROLL_VECTOR_LANES
+#define ADHROLL_BASELINE_CLONE_ENTRY(M) M(::adhroll::detail::HotClone::baseline, )
+#else
+#define ADHROLL_BASELINE_CLONE_ENTRY(M)
+#endif
+#define ADHROLL_FOR_EACH_CLONE(M) \
+  ADHROLL_X86_CLONE_ENTRIES(M) ADHROLL_BASELINE_CLONE_ENTRY(M) M(::adhroll::detail::HotClone::portable, )
+
+/// f(CloneTag<k>{}) for the active clone k: each caller's clone entry points are picked by one switch.
+template <class F>
+decltype(auto) dispatch_hot(F&& f) {
+  switch (hot_clone()) {
+#if ADHROLL_X86_CLONES
+    case HotClone::x86_64_v4: return f(CloneTag<HotClone::x86_64_v4>{});
+    case HotClone::x86_64_v3: return f(CloneTag<HotClone::x86_64_v3>{});
+#endif
+#if ADHROLL_VECTOR_LANES
+    case HotClone::baseline: return f(CloneTag<HotClone::baseline>{});
+#endif
+    default: return f(CloneTag<HotClone::portable>{});
+  }
+}
 
 // --- the y axis -----------------------------------------------------------------------------------------
 
@@ -131,15 +189,24 @@ inline CellPos cell_of(double y) noexcept {
   return {(b >> (52 - kCellBits)) - base, 2.0 * v - 3.0};
 }
 
-/// q and a of one cell at t: the two degree-5 polynomials side by side, one packed multiply-add per Horner
-/// step (interleaved coefficients). GCC and Clang contract it into packed fused multiply-adds where the CPU
-/// has them (the x86-64-v3 and v4 clones, which give the same bits); the baseline clone multiplies and adds.
+/// q and a of one cell at t: the two degree-5 polynomials side by side, by Horner's scheme on interleaved
+/// coefficients. GCC and Clang contract each step into a fused multiply-add where the clone has them (x86-64-v3
+/// and v4, which give the same bits); the baseline and portable clones multiply and add. Every clone but the
+/// portable one steps both polynomials at once, as one 2-lane vector (GCC's vector extensions).
 struct QA {
   double q, a;
 };
+ADHROLL_ALWAYS_INLINE QA eval_cell_portable(const double* c, double t) noexcept {
+  double q = c[2 * kCellDegree], a = c[2 * kCellDegree + 1];
+  for (int j = kCellDegree - 1; j >= 0; --j) {
+    q = q * t + c[2 * j];
+    a = a * t + c[2 * j + 1];
+  }
+  return {q, a};
+}
 #if defined(__GNUC__)
 typedef double Pair __attribute__((vector_size(16)));
-inline QA eval_cell(const double* c, double t) noexcept {
+ADHROLL_ALWAYS_INLINE QA eval_cell_pair(const double* c, double t) noexcept {
   Pair s, k;
   std::memcpy(&s, c + 2 * kCellDegree, sizeof s);
   const Pair tt = {t, t};
@@ -149,20 +216,19 @@ inline QA eval_cell(const double* c, double t) noexcept {
   }
   return {s[0], s[1]};
 }
-#else
-inline QA eval_cell(const double* c, double t) noexcept {
-  double q = c[2 * kCellDegree], a = c[2 * kCellDegree + 1];
-  for (int j = kCellDegree - 1; j >= 0; --j) {
-    q = q * t + c[2 * j];
-    a = a * t + c[2 * j + 1];
-  }
-  return {q, a};
-}
 #endif
+template <HotClone K>
+ADHROLL_ALWAYS_INLINE QA eval_cell(const double* c, double t) noexcept {
+#if defined(__GNUC__)
+  if constexpr (K != HotClone::portable) return eval_cell_pair(c, t);
+#endif
+  return eval_cell_portable(c, t);
+}
 /// q and a at y >= kYMin on a bound material's cells (y within them: the caller checks).
-inline QA eval_cells(const double* cells, double y) noexcept {
+template <HotClone K>
+ADHROLL_ALWAYS_INLINE QA eval_cells(const double* cells, double y) noexcept {
   const CellPos p = cell_of(y);
-  return eval_cell(cells + p.cell * kCellStride, p.t);
+  return eval_cell<K>(cells + p.cell * kCellStride, p.t);
 }
 
 // --- the lambda axis ------------------------------------------------------------------------------------
@@ -172,6 +238,10 @@ constexpr int kLambdaStencil = 8;
 /// xi = ln s + s of s = |ln(lambda/lambda_1)| > 0, and its inverse (Newton; for the generator and the loader).
 inline double xi_of_s(double s) noexcept { return std::log(s) + s; }
 double s_of_xi(double xi);
+
+/// The side of lambda_1 a lambda lies on: below it the fold is on the no-contact branch, above it on the contact
+/// branch (MaugisCurve::fold_on_no_contact decides, so that the side always matches the piece start).
+enum class Lambda1Side { below, above };
 
 /// One side of lambda_1: nodes first .. first+count-1 of the family, at xi = xi_lo + j*xi_step, on the side
 /// where lambda < lambda_1 (below) or > lambda_1 (above).
@@ -187,17 +257,18 @@ constexpr int kFoldDegree = 8;  ///< of the fold panels (the format's: the loade
 struct FoldPanels {
   double xi_lo = 0, width = 0;
   double s_lo = 0, inv_width = 0;  ///< s at xi_lo, 1/width
-  std::vector<double> coeffs;      ///< [n_panels][3][kFoldDegree + 1]: delta_l, P, A; monomial in t
+  DoubleArray coeffs;              ///< [n_panels][3][kFoldDegree + 1]: delta_l, P, A; monomial in t
   std::size_t n_panels() const noexcept { return coeffs.size() / (3 * static_cast<std::size_t>(kFoldDegree + 1)); }
 };
 
-/// What queries without binding read besides the family, derived from it at load (prepare_unbound): the octave
-/// coefficients again, ordered so that a stencil's 8 nodes are 8 adjacent doubles for every coefficient, and the
-/// tables of the queries' inline logarithm and exponential (detail/family.cpp).
+/// What queries without binding read besides the family, derived from it when the first such query comes
+/// (make_unbound_layout; a table builds it once, detail/table_data.hpp): the octave coefficients again, ordered so
+/// that a stencil's 8 nodes are 8 adjacent doubles for every coefficient, and the tables of the queries' inline
+/// logarithm and exponential (detail/family.cpp).
 struct UnboundLayout {
   /// [n_octaves][kFunctions][degree + 1][n_nodes]: coefficient k of function fn in octave e at node position j, the
   /// positions ordered by lambda: the below side reversed (s falling), lambda_1, the above side (s rising).
-  std::vector<double> lanes;
+  DoubleArray lanes;
   std::size_t n_positions = 0;
   double rho_scale = 0;             ///< 9/(2 pi lambda_1^3): (lambda/lambda_1)^3 = rho_scale p0bar^2/gammabar
   double inv_lambda_1 = 0;          ///< 1/lambda_1
@@ -216,7 +287,7 @@ struct CurveFamily {
   int octave_hi = 0;           ///< octaves kOctaveLo .. octave_hi - 1
   /// [n_octaves][n_nodes][kFunctions][degree + 1]: monomial coefficients in t of P - P_s and A - A_s (the
   /// curve relative to its start, which binding adds back exactly), Maugis units.
-  std::vector<double> coeffs;
+  DoubleArray coeffs;
 
   std::size_t n_nodes() const noexcept { return lambda.size(); }
   int n_octaves() const noexcept { return octave_hi - kOctaveLo; }
@@ -225,13 +296,13 @@ struct CurveFamily {
     return coeffs.data() + (static_cast<std::size_t>(octave - kOctaveLo) * n_nodes() + node) * node_stride();
   }
   double* at(int octave, std::size_t node) noexcept {
-    return coeffs.data() + (static_cast<std::size_t>(octave - kOctaveLo) * n_nodes() + node) * node_stride();
+    return coeffs.mutable_data() + (static_cast<std::size_t>(octave - kOctaveLo) * n_nodes() + node) * node_stride();
   }
   FoldPanels fold;
-  UnboundLayout unbound;  ///< filled by prepare_unbound (the loader); empty in the generator
 
+  const LambdaSide& side(Lambda1Side s) const noexcept { return s == Lambda1Side::below ? below : above; }
   /// lambda of node j of a side (the generator's nodes; the loader checks the stored ones against it).
-  double side_lambda(bool above_side, std::size_t j) const;
+  double side_lambda(Lambda1Side s, std::size_t j) const;
 };
 
 /// The interpolation stencil of one lambda: node indices and weights.
@@ -246,12 +317,11 @@ struct LambdaPos {
 };
 LambdaPos lambda_pos(const CurveFamily& f, double lambda);
 
-/// The stencil of lambda on the side given by fold_on_no_contact (the curve's own test, so that the side
-/// always matches the piece start). Lagrange in xi, shifted inwards at the side's far end; next to
+/// The stencil of lambda on one side of lambda_1. Lagrange in xi, shifted inwards at the side's far end; next to
 /// lambda_1 (s below the side's 4th node) Lagrange in s on lambda_1 and the side's first 7 nodes.
-LambdaStencil lambda_stencil(const CurveFamily& f, const LambdaPos& pos, bool fold_on_no_contact);
-inline LambdaStencil lambda_stencil(const CurveFamily& f, double lambda, bool fold_on_no_contact) {
-  return lambda_stencil(f, lambda_pos(f, lambda), fold_on_no_contact);
+LambdaStencil lambda_stencil(const CurveFamily& f, const LambdaPos& pos, Lambda1Side side);
+inline LambdaStencil lambda_stencil(const CurveFamily& f, double lambda, Lambda1Side side) {
+  return lambda_stencil(f, lambda_pos(f, lambda), side);
 }
 
 /// The conversion of one octave polynomial (degree d) into its 8 cells: for each function, out = M v with
@@ -265,8 +335,8 @@ CellMap make_cell_map(int degree);
 /// A bound material's cells for octaves kOctaveLo .. octave_top - 1: [n_octaves * 8][kCellStride]: the
 /// interpolated curve relative to its start plus the material's exact start (P, A of `start`), q scaled by
 /// q_scale and a by a_scale.
-std::vector<double> bind_cells(const CurveFamily& f, const CellMap& m, const LambdaStencil& st, int octave_top,
-                               const MaugisPoint& start, double q_scale, double a_scale);
+DoubleArray bind_cells(const CurveFamily& f, const CellMap& m, const LambdaStencil& st, int octave_top,
+                       const MaugisPoint& start, double q_scale, double a_scale);
 
 /// An upper bound of y = delta - delta_s over materials with c/D <= c_over_D_max and lambda in
 /// [lambda_min, lambda_max]: delta_s >= delta_l >= delta_r - beta*^2/2 = -2/(pi lambda) - (8 lambda/(3 pi))^2/2.
@@ -286,12 +356,14 @@ struct CurveStart {
 };
 CurveStart curve_start(const CurveFamily& f, double lambda, const LambdaPos& pos);
 
-/// The state of a material (gammabar, p0bar inside the table's domain, c valid) without binding: as a bound
-/// TableAsperity computes it, with the piece start from curve_start and the stencil's octave polynomials evaluated
-/// directly. Returns false if y lies beyond the family's last octave (the caller solves exactly).
-bool unbound_state(const CurveFamily& f, double g, double p, double c, bool approach, AsperityState& out);
-/// Fills f.unbound from the family (once, after loading: unbound_state reads it).
-void prepare_unbound(CurveFamily& f);
+/// The state of a material (gammabar, p0bar inside the table's domain, c valid) on branch b without binding: as a
+/// bound TableAsperity computes it, with the piece start from curve_start and the stencil's octave polynomials
+/// evaluated directly (from u, the family's make_unbound_layout). Returns false if y lies beyond the family's last
+/// octave (the caller solves exactly).
+bool unbound_state(const CurveFamily& f, const UnboundLayout& u, double g, double p, double c, Branch b,
+                   AsperityState& out);
+/// The layout unbound_state reads, from the family.
+UnboundLayout make_unbound_layout(const CurveFamily& f);
 
 // --- the exact curve (the generator's nodes and the tests' reference) -----------------------------------
 
@@ -305,8 +377,8 @@ PieceStart piece_start(const MaugisCurve& c);
 /// The octave coefficients of one curve (Maugis units, relative to its start), written to out + (e - kOctaveLo) *
 /// out_stride for e in [kOctaveLo, octave_hi), each kFunctions * (degree + 1) doubles. Exact values at Chebyshev points
 /// of every octave, interpolated at the positions y = (delta_s + y_k) - delta_s that the runtime will compute for them;
-/// below 2^-36, where that subtraction loses y's digits, the curve is followed in its parameter instead (y from a
-/// quadrature of d delta/d theta). Throws adhroll::Error naming lambda if the stable branch is not monotone.
+/// below 2^-10, where that subtraction starts to lose y's digits, the curve is followed in its parameter instead (y
+/// from a quadrature of d delta/d theta). Throws adhroll::Error naming lambda if the stable branch is not monotone.
 void fit_curve(const MaugisCurve& c, int degree, int octave_hi, double* out, std::size_t out_stride);
 
 }  // namespace adhroll::detail
