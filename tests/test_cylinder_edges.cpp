@@ -41,3 +41,47 @@ TEST_CASE("the long-range warning switches on at |c^l|/R = 0.01: silent at 0.009
     }
   }
 }
+
+TEST_CASE("a phase-range piece keeps its count across the lattice phase 0, so its extreme is found across it",
+          "[cylinder][phase]") {
+  // At phase 0 one asperity sits at the centre, in neither N_r nor N_l; at any other phase none does. A piece of
+  // roots is named by the number of asperities interacting on it, centre included: the same number on both sides
+  // of phase 0. Here (gammabar 0.5, p0bar 0.05 on rho/R = 0.05, N = 300) the lowest root at the grid's phase 0 lies
+  // on a piece whose minimum is inside it at phase 0.9706 (-0.029): phase_range must follow the piece across 0 to
+  // it. A name that left the centre out at phase 0 would cut the piece there, and the search would end short of
+  // the minimum (at phase 0.984, 1.8e-7 R above it).
+  const Cylinder cyl(AsperityModel::bind(ModelSource::table, 0.5, 0.05), Geometry{0.05, 300});
+  const double P = 1.124e-4;
+  const auto at = [&](double phase) {
+    Evaluation e;
+    e.phase = phase;
+    return e;
+  };
+  // The count is continuous at fixed c across phase 0, once the centre is counted at phase 0.
+  for (const double c : {0.012, 0.0175, 0.0176}) {
+    const CylinderState s0 = cyl.state(c, at(0.0)), after = cyl.state(c, at(1e-9)),
+                        before = cyl.state(c, at(std::nextafter(1.0, 0.0)));
+    INFO("c/R = " << c);
+    CHECK(s0.N_r + s0.N_l + 1.0 == after.N_r + after.N_l);
+    CHECK(s0.N_r + s0.N_l + 1.0 == before.N_r + before.N_l);
+  }
+  // The lowest root over phases within a grid cell (1/32) of 0, on a dense scan: an upper bound of the true minimum.
+  double scan = HUGE_VAL, at_zero = HUGE_VAL;
+  for (int k = -400; k <= 400; ++k) {
+    const double phase = k < 0 ? 1.0 + k / (32.0 * 400.0) : k / (32.0 * 400.0);
+    for (const double c : cyl.solve_load(P, at(phase)).c_over_R) {
+      scan = std::min(scan, c);
+      if (k == 0) at_zero = std::min(at_zero, c);
+    }
+  }
+  const PhaseRange r = cyl.phase_range(P);
+  REQUIRE(r.reached);
+  INFO("lowest root: " << at_zero << " at phase 0, " << scan << " on the scan, " << r.c_min_over_R
+                       << " reported at phase " << r.phase_at_min);
+  REQUIRE(scan < at_zero - 1e-7);  // the case has its minimum away from phase 0 (by 2.5e-7 R)
+  // Brent's minimum on the piece lies at or below the scan's (1e-12 R: the roots' own tolerance), and is attained.
+  CHECK(r.c_min_over_R <= scan + 1e-12);
+  CHECK(r.phase_at_min > 0.9);
+  const std::vector<double> roots = cyl.solve_load(P, at(r.phase_at_min)).c_over_R;
+  CHECK(std::find(roots.begin(), roots.end(), r.c_min_over_R) != roots.end());
+}
