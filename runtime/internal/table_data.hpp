@@ -1,5 +1,6 @@
 // The loaded contents of a table (internal). Immutable once built by load_table().
 #pragma once
+#include <atomic>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -21,7 +22,11 @@ struct TableData {
   /// What queries without binding read: built from the family by the first such query (once, thread-safe), so
   /// that a table only bound, as most are, never pays for its 7 MB.
   const UnboundLayout& unbound() const {
-    std::call_once(lazy_->once, [this] { lazy_->layout = make_unbound_layout(family); });
+    if (const UnboundLayout* u = lazy_->ready.load(std::memory_order_acquire)) return *u;  // one load once built
+    std::call_once(lazy_->once, [this] {
+      lazy_->layout = make_unbound_layout(family);
+      lazy_->ready.store(&lazy_->layout, std::memory_order_release);
+    });
     return lazy_->layout;
   }
 
@@ -29,6 +34,7 @@ struct TableData {
   struct Lazy {
     std::once_flag once;
     UnboundLayout layout;
+    std::atomic<const UnboundLayout*> ready{nullptr};
   };
   std::unique_ptr<Lazy> lazy_ = std::make_unique<Lazy>();
 };

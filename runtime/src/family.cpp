@@ -66,24 +66,18 @@ HotClone initial_clone() noexcept {
   return HotClone::portable;
 }
 
-// The active clone, -1 until the first hot call resolves it (constant-initialised: no guard on the hot path).
-std::atomic<int> active_clone{-1};
-
 }  // namespace
 
-HotClone hot_clone() noexcept {
-  int k = active_clone.load(std::memory_order_relaxed);
-  if (k < 0) {
-    k = static_cast<int>(initial_clone());  // threads racing here all store the same value
-    active_clone.store(k, std::memory_order_relaxed);
-  }
-  return static_cast<HotClone>(k);
+HotClone resolve_hot_clone() noexcept {
+  const HotClone k = initial_clone();  // threads racing here all store the same value
+  active_hot_clone.store(static_cast<int>(k), std::memory_order_relaxed);
+  return k;
 }
 
 void set_hot_clone(HotClone k) {
   if (!hot_clone_runs_here(k))
     fail(ErrorKind::bad_argument, std::string("hot-path clone ") + to_string(k) + " cannot run on this CPU or build");
-  active_clone.store(static_cast<int>(k), std::memory_order_relaxed);
+  active_hot_clone.store(static_cast<int>(k), std::memory_order_relaxed);
 }
 
 const char* hot_path_isa() noexcept {

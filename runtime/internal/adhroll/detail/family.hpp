@@ -31,6 +31,7 @@
 // piece start comes from closed forms below lambda_1 and from the fold panels above it (FoldPanels).
 #pragma once
 #include <array>
+#include <atomic>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -85,8 +86,16 @@ enum class HotClone { x86_64_v4, x86_64_v3, baseline, portable };
 const char* to_string(HotClone k) noexcept;
 /// True when this CPU and this build can run clone k.
 bool hot_clone_runs_here(HotClone k) noexcept;
+/// The active clone, -1 until the first hot call resolves it (constant-initialised, so that reading it needs no
+/// guard: one load on the hot path).
+inline std::atomic<int> active_hot_clone{-1};
+/// Resolves the active clone (ADHROLL_HOT_CLONE, else the CPU's choice) and stores it.
+HotClone resolve_hot_clone() noexcept;
 /// The clone the hot paths run.
-HotClone hot_clone() noexcept;
+inline HotClone hot_clone() noexcept {
+  const int k = active_hot_clone.load(std::memory_order_relaxed);
+  return __builtin_expect(k >= 0, 1) ? static_cast<HotClone>(k) : resolve_hot_clone();
+}
 /// Runs the hot paths on clone k from now on (for tests comparing the clones; not while other threads query).
 /// Throws adhroll::Error(bad_argument) if this CPU or build cannot run it.
 void set_hot_clone(HotClone k);
@@ -115,18 +124,19 @@ using CloneTag = std::integral_constant<HotClone, K>;
   ADHROLL_X86_CLONE_ENTRIES(M) ADHROLL_BASELINE_CLONE_ENTRY(M) M(::adhroll::detail::HotClone::portable, )
 
 /// f(CloneTag<k>{}) for the active clone k: each caller's clone entry points are picked by one switch.
+/// The clones are tested widest first: the CPU's own choice, on every x86-64 CPU since about 2013, costs one
+/// load and one predicted branch.
 template <class F>
 decltype(auto) dispatch_hot(F&& f) {
-  switch (hot_clone()) {
+  const HotClone k = hot_clone();
 #if ADHROLL_X86_CLONES
-    case HotClone::x86_64_v4: return f(CloneTag<HotClone::x86_64_v4>{});
-    case HotClone::x86_64_v3: return f(CloneTag<HotClone::x86_64_v3>{});
+  if (__builtin_expect(k == HotClone::x86_64_v4, 1)) return f(CloneTag<HotClone::x86_64_v4>{});
+  if (k == HotClone::x86_64_v3) return f(CloneTag<HotClone::x86_64_v3>{});
 #endif
 #if ADHROLL_VECTOR_LANES
-    case HotClone::baseline: return f(CloneTag<HotClone::baseline>{});
+  if (k == HotClone::baseline) return f(CloneTag<HotClone::baseline>{});
 #endif
-    default: return f(CloneTag<HotClone::portable>{});
-  }
+  return f(CloneTag<HotClone::portable>{});
 }
 
 // --- the y axis -----------------------------------------------------------------------------------------
