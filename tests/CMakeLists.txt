@@ -15,7 +15,10 @@ function(adhroll_test name)
 endfunction()
 
 adhroll_test(test_exact test_exact.cpp)
-adhroll_test(test_cylinder test_cylinder.cpp)
+foreach(t sums inverse models phase gaussian warnings public)
+  adhroll_test(test_cylinder_${t} test_cylinder_${t}.cpp)
+endforeach()
+adhroll_test(test_sphere test_sphere.cpp)
 adhroll_test(test_integral_equation test_integral_equation.cpp)
 adhroll_test(test_contact test_contact.cpp)
 adhroll_test(test_si test_si.cpp)
@@ -24,8 +27,11 @@ add_executable(test_c_api test_c_api.cpp $<TARGET_OBJECTS:adhroll_test_main>)
 target_link_libraries(test_c_api PRIVATE adhroll::adhroll adhroll_internal Catch2::Catch2 Threads::Threads adhroll_warnings)
 catch_discover_tests(test_c_api PROPERTIES LABELS threads)
 
+# The exact curve by its contact radius, and Maugis' parameter in SI units.
+adhroll_test(test_parametric test_parametric.cpp)
 # Peer-code reference values live in tests/data (tests/data/README.md gives their provenance).
 target_compile_definitions(test_exact PRIVATE ADHROLL_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+target_compile_definitions(test_parametric PRIVATE ADHROLL_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 
 adhroll_test(test_table test_table.cpp)
 target_link_libraries(test_table PRIVATE adhroll_generator Eigen3::Eigen)
@@ -58,7 +64,8 @@ foreach(clone x86-64-v4 x86-64-v3 baseline portable)
 endforeach()
 
 # The installed package works for downstream projects (find_package(adhroll CONFIG REQUIRED)) that enable
-# only C++ or only C: each test installs into its own scratch prefix, builds the project and runs it.
+# only C++ or only C, and each installed header compiles on its own from the prefix: each test installs
+# into its own scratch prefix, builds the project and runs it.
 # adhroll_consumer_test(<name> <project dir> <C|CXX> [program]) is also used for examples/.
 function(adhroll_consumer_test name dir lang)
   set(program consumer)
@@ -73,21 +80,7 @@ function(adhroll_consumer_test name dir lang)
 endfunction()
 adhroll_consumer_test(consumer_cxx ${CMAKE_CURRENT_SOURCE_DIR}/consumer/cxx CXX)
 adhroll_consumer_test(consumer_c ${CMAKE_CURRENT_SOURCE_DIR}/consumer/c C)
-
-# Each public header compiles on its own (one translation unit per header).
-file(GLOB adhroll_public_headers RELATIVE ${PROJECT_SOURCE_DIR}/runtime/include ${PROJECT_SOURCE_DIR}/runtime/include/adhroll/*.hpp)
-list(APPEND adhroll_public_headers adhroll/version.hpp)  # generated into the build tree
-set(header_sources "")
-foreach(h ${adhroll_public_headers})
-  string(MAKE_C_IDENTIFIER ${h} id)
-  set(src ${CMAKE_CURRENT_BINARY_DIR}/header_check/${id}.cpp)
-  file(WRITE ${src}.in "#include <${h}>\n#include <${h}>\n")
-  configure_file(${src}.in ${src} COPYONLY)
-  list(APPEND header_sources ${src})
-endforeach()
-add_library(header_check OBJECT ${header_sources})
-target_link_libraries(header_check PRIVATE adhroll::adhroll Eigen3::Eigen adhroll_warnings)
-target_compile_options(header_check PRIVATE -std=c++17)
+adhroll_consumer_test(consumer_headers ${CMAKE_CURRENT_SOURCE_DIR}/consumer/headers CXX)
 
 # Reliability, one executable per area (they share reliability_util.hpp): bad input through the library
 # (test_input) and the command-line tools (test_cli), corrupt tables (test_corrupt_tables), the generator's
@@ -120,6 +113,8 @@ endfunction()
 adhroll_reliability_test(test_input)
 adhroll_reliability_test(test_cli)
 target_link_libraries(test_cli PRIVATE adhroll_cli_commands nlohmann_json::nlohmann_json)
+adhroll_reliability_test(test_cli_people)  # --format, SI flags, aliases, lists, the tool's own error words
+target_link_libraries(test_cli_people PRIVATE nlohmann_json::nlohmann_json)
 adhroll_reliability_test(test_corrupt_tables)
 target_link_libraries(test_corrupt_tables PRIVATE hdf5::hdf5)  # it damages copies of the default table
 if(TARGET adhroll_generator)

@@ -76,7 +76,7 @@ TEST_CASE("every bad parameter raises adhroll::Error naming the value", "[reliab
                      {"sigma/R = " + text}});
     cases.push_back({"MaugisCurve lambda = " + text, [v = v] { MaugisCurve c(v); }, arg, {"lambda = " + text}});
   }
-  // Outside the model's range (docs/model.md §12): p0/E* in [1e-9, 1], lambda in [1e-4, 1e4].
+  // Outside the model's range (docs/model.md §14): p0/E* in [1e-9, 1], lambda in [1e-4, 1e4].
   cases.push_back({"Material p0 above the model's range",
                    [] { Material(0.01, 1e300); },
                    arg,
@@ -274,7 +274,7 @@ TEST_CASE("a load that no state reaches is no solution, not an error", "[reliabi
 }
 
 // ---------------------------------------------------------------------------------------------------
-// The model's range (docs/model.md §12), fuzzed: outside it every constructor refuses with bad_argument naming the
+// The model's range (docs/model.md §14), fuzzed: outside it every constructor refuses with bad_argument naming the
 // value; inside it every evaluation answers or refuses the query as bad input, and nothing internal escapes.
 // ---------------------------------------------------------------------------------------------------
 

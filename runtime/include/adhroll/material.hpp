@@ -14,7 +14,7 @@ struct MaugisScales {
   double energy_over_Estar_rho3() const noexcept { return F_over_Estar_rho2 * D_over_rho; }
 };
 
-/// Where the model is solved (docs/model.md §12), for every material and so for the exact model and the tables:
+/// Where the model is solved (docs/model.md §14), for every material and so for the exact model and the tables:
 ///   - lambda in [1e-4, 1e4]: two decades beyond the default table on either side, deep into the DMT limit (the
 ///     hysteresis loop is (16/(9 pi)) lambda^3 of gammabar wide, 6e-13 at the end) and the JKR limit (the pull-off
 ///     within 1e-6 of -1.5 F);

@@ -6,8 +6,8 @@
 // conservative one for the halves' sum, which is returned). The tolerance is relative to the integrand's L1
 // norm, so that integrals that cancel (forces of both signs along the arc) do not subdivide forever. This
 // difference, unlike K15 - G7, tracks the real error for the table model, whose cells are polynomials fitted one
-// by one, so that the integrand is smooth only within a cell (with format 1's cubic Hermite cells K15 - G7
-// overestimated the error by 10^3 and subdivided needlessly).
+// by one, so that the integrand is smooth only within a cell, where K15 - G7 can overestimate the error by
+// orders of magnitude and subdivide needlessly.
 #pragma once
 #include <algorithm>
 #include <boost/math/constants/constants.hpp>
@@ -19,22 +19,6 @@
 #include <utility>
 
 namespace adhroll::detail {
-
-/// Whether a model has the batch call withdrawal(const double* c, size_t n, double* q, double* a).
-template <class M, class = void>
-struct has_batch_withdrawal : std::false_type {};
-template <class M>
-struct has_batch_withdrawal<M, std::void_t<decltype(std::declval<const M&>().withdrawal(
-                                   static_cast<const double*>(nullptr), std::size_t(0), static_cast<double*>(nullptr),
-                                   static_cast<double*>(nullptr)))>> : std::true_type {};
-
-/// Whether a model has withdrawal_slope(const double* c, size_t n, double* q, double* dq_dc) (the table).
-template <class M, class = void>
-struct has_batch_slope : std::false_type {};
-template <class M>
-struct has_batch_slope<M, std::void_t<decltype(std::declval<const M&>().withdrawal_slope(
-                              static_cast<const double*>(nullptr), std::size_t(0), static_cast<double*>(nullptr),
-                              static_cast<double*>(nullptr)))>> : std::true_type {};
 
 /// Gaussian heights are cut at |z| <= kGaussianCut standard deviations: 2 Phi(-8) = 1.2e-15 of the mass
 /// is left out.
@@ -65,8 +49,7 @@ auto kronrod15(G& g, double a, double b, double* L1 = nullptr) {
 /// Refines the panel [a, b] whose K15 is q until it and its halves agree to abs_tol (at most depth levels).
 /// The error estimate of an accepted pair of halves is the larger of that difference and their K15 - G7
 /// differences: the first tracks smooth integrands, the second bounds the table's piecewise ones, for which two
-/// K15 sums can agree by chance (measured with format 1's cubic Hermite cells: 4e-14 reported against 4e-12
-/// actual without it).
+/// K15 sums can agree by chance and understate the error.
 template <class G, class V>
 V kronrod_refine(G& g, double a, double b, V q, double abs_tol, int depth, double& err) {
   using std::abs;
