@@ -14,8 +14,8 @@
 //  * The stable branch f(c) = withdrawal(c).q is unimodal: it falls from c_l() to a negative minimum, then
 //    rises without bound (the inverse's bounds prove their completeness from this).
 //  * dw() = -(integral of f over [c_l, c_r]) > 0, the loss of one approach-withdrawal cycle (GM2007 (4.1),
-//    corrected); pull_off() = the minimum of f; landing() = the state at c_r() right after the jump-in (jump_in_state());
-//    jump_out_state() = the state at the fold c_l().
+//    corrected); pull_off() = the minimum of f; landing() = the state at c_r() right after the jump-in
+//    (jump_in_state()); jump_out_state() = the state at the fold c_l().
 //  * Every finite c <= AsperityModel::max_c_over_rho is answered; any other c raises adhroll::Error
 //    (bad_argument) naming it.
 //  * Every call is const and safe from many threads at once.
