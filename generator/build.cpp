@@ -179,12 +179,9 @@ void check_node(const detail::CurveFamily& f, std::size_t i, double tol) {
   }
 }
 
-}  // namespace
-
-VerifyReport verify_family(const detail::CurveFamily& f, int threads, double tol, const Progress& progress) {
-  parallel_for(f.n_nodes(), threads, [&](std::size_t i) { check_node(f, i, tol); });
-  // The lambdas checked: on each side, every node and the mid-point to the next one (in xi), and two points
-  // between lambda_1 and the side's first node.
+// The lambdas checked: on each side, every node and the mid-point to the next one (in xi), and two points
+// between lambda_1 and the side's first node.
+std::vector<double> checked_lambdas(const detail::CurveFamily& f) {
   std::vector<double> lambdas = {f.lambda_1};
   for (const bool above : {false, true}) {
     const detail::LambdaSide& side = above ? f.above : f.below;
@@ -198,77 +195,100 @@ VerifyReport verify_family(const detail::CurveFamily& f, int threads, double tol
                         std::exp(sign * detail::s_of_xi(f.xi_lo + f.xi_step * (static_cast<double>(j) + 0.5))));
     }
   }
-  const detail::CellMap map = detail::make_cell_map(f.degree);
-  std::vector<VerifyReport> per(lambdas.size());
-  std::atomic<std::size_t> done{0};
-  parallel_for(lambdas.size(), threads, [&](std::size_t i) {
-    VerifyReport& r = per[i];
-    const MaugisCurve c(lambdas[i]);
-    c.check_single_fold();
-    const detail::PieceStart ps = detail::piece_start(c);
-    const double delta_s = ps.delta_s;
-    const detail::Lambda1Side side = c.fold_on_no_contact() ? detail::Lambda1Side::below : detail::Lambda1Side::above;
-    const detail::DoubleArray cells = detail::bind_cells(f, map, detail::lambda_stencil(f, lambdas[i], side),
-                                                         f.octave_hi, c.contact(ps.theta), 1.0, 1.0);
-    // The piece start as queries without binding compute it (the fold panels above lambda_1, closed forms
-    // below) against the exact curve's: delta_s to 32 ulps (the exact fold's own root-solve noise is ~8),
-    // P and A to 1e-12.
-    {
-      const detail::CurveStart cs = detail::curve_start(f, lambdas[i], detail::lambda_pos(f, lambdas[i]));
-      const MaugisPoint start = c.contact(ps.theta);
-      const double ulp = std::nextafter(std::fabs(delta_s), HUGE_VAL) - std::fabs(delta_s);
-      const double ulps = std::fabs(cs.delta_s - delta_s) / ulp,
-                   dpa = std::max(std::fabs(cs.P_s - start.P), std::fabs(cs.A_s - start.A));
-      r.max_start_ulps = std::max(r.max_start_ulps, ulps);
-      if (cs.no_contact_piece != c.fold_on_no_contact() || !(ulps <= 32) || !(dpa <= 1e-12) ||
-          (cs.no_contact_piece && !(std::fabs(cs.delta_l - c.delta_l()) <= 32 * ulp)))
-        detail::fail(ErrorKind::internal, "lambda = " + detail::format_double(lambdas[i]) +
-                                              ": the piece start without binding is " + detail::format_double(ulps) +
-                                              " ulps and " + detail::format_double(dpa) + " off the exact curve's");
-    }
-    std::uint64_t seed = 0x9E3779B97F4A7C15ull * (i + 1);
-    const auto uniform = [&seed] {  // splitmix64: the same checks on every platform
-      std::uint64_t z = (seed += 0x9E3779B97F4A7C15ull);
-      z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-      z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-      return static_cast<double>((z ^ (z >> 31)) >> 11) * 0x1.0p-53;
-    };
-    const auto error = [&](double delta) {
-      const double y = std::max(delta - delta_s, detail::kYMin);
-      const detail::QA v = detail::eval_cells<detail::HotClone::baseline>(cells.data(), y);
-      const MaugisPoint e = c.stable(delta);
-      return std::array<double, 2>{std::fabs(v.q - e.P) / std::max(std::fabs(e.P), 1.0),
-                                   std::fabs(v.a - e.A) / std::max(e.A, 1.0)};
-    };
-    for (int e = -50; e < f.octave_hi; ++e)
-      for (int k = 0; k < 3; ++k) {
-        const double delta = delta_s + detail::y_at(e, 2.0 * uniform() - 1.0), y = delta - delta_s;
-        if (!(y > 0)) continue;
-        const std::array<double, 2> err = error(delta);
-        double allowed = tol;
-        if (y < 1e-10) {
-          // The fold floor: the state's sensitivity to 8 ulps of delta_s, the rounding of the fold's own
-          // position (and the exact solve's resolution there), which no table can beat.
-          const MaugisPoint p = c.stable(delta);
-          const double floor = detail::fold_floor(p, delta_s);
-          allowed += floor;
-          r.max_floor_excess = std::max(r.max_floor_excess, std::max(err[0], err[1]) - floor);
-        } else {
-          if (std::max(err[0], err[1]) > std::max(r.max_err_P, r.max_err_A)) {
-            r.worst_lambda = lambdas[i];
-            r.worst_y = y;
-          }
-          r.max_err_P = std::max(r.max_err_P, err[0]);
-          r.max_err_A = std::max(r.max_err_A, err[1]);
+  return lambdas;
+}
+
+// The piece start as queries without binding compute it (the fold panels above lambda_1, closed forms below)
+// against the exact curve's: delta_s to 32 ulps (the exact fold's own root-solve noise is ~8), P and A to 1e-12.
+void check_piece_start(const detail::CurveFamily& f, const MaugisCurve& c, const detail::PieceStart& ps,
+                       VerifyReport& r) {
+  const double lambda = c.lambda(), delta_s = ps.delta_s;
+  const detail::CurveStart cs = detail::curve_start(f, lambda, detail::lambda_pos(f, lambda));
+  const MaugisPoint start = c.contact(ps.theta);
+  const double ulp = std::nextafter(std::fabs(delta_s), HUGE_VAL) - std::fabs(delta_s);
+  const double ulps = std::fabs(cs.delta_s - delta_s) / ulp,
+               dpa = std::max(std::fabs(cs.P_s - start.P), std::fabs(cs.A_s - start.A));
+  r.max_start_ulps = std::max(r.max_start_ulps, ulps);
+  if (cs.no_contact_piece != c.fold_on_no_contact() || !(ulps <= 32) || !(dpa <= 1e-12) ||
+      (cs.no_contact_piece && !(std::fabs(cs.delta_l - c.delta_l()) <= 32 * ulp)))
+    detail::fail(ErrorKind::internal, "lambda = " + detail::format_double(lambda) +
+                                          ": the piece start without binding is " + detail::format_double(ulps) +
+                                          " ulps and " + detail::format_double(dpa) + " off the exact curve's");
+}
+
+// splitmix64 in [0, 1): the same spot checks on every platform.
+class SpotDraw {
+ public:
+  explicit SpotDraw(std::size_t i) : seed_(0x9E3779B97F4A7C15ull * (i + 1)) {}
+  double operator()() {
+    std::uint64_t z = (seed_ += 0x9E3779B97F4A7C15ull);
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+    return static_cast<double>((z ^ (z >> 31)) >> 11) * 0x1.0p-53;
+  }
+
+ private:
+  std::uint64_t seed_;
+};
+
+// Three seeded spot checks per octave of the bound cells against the exact curve (errors normalized by
+// max(|P|, 1) and max(A, 1)): within tol above y = 1e-10, and within tol plus the fold floor below it.
+void spot_check_cells(const detail::CurveFamily& f, const MaugisCurve& c, const detail::DoubleArray& cells,
+                      double delta_s, SpotDraw& uniform, double tol, VerifyReport& r) {
+  const auto error = [&](double delta) {
+    const double y = std::max(delta - delta_s, detail::kYMin);
+    const detail::QA v = detail::eval_cells<detail::HotClone::baseline>(cells.data(), y);
+    const MaugisPoint e = c.stable(delta);
+    return std::array<double, 2>{std::fabs(v.q - e.P) / std::max(std::fabs(e.P), 1.0),
+                                 std::fabs(v.a - e.A) / std::max(e.A, 1.0)};
+  };
+  for (int e = -50; e < f.octave_hi; ++e)
+    for (int k = 0; k < 3; ++k) {
+      const double delta = delta_s + detail::y_at(e, 2.0 * uniform() - 1.0), y = delta - delta_s;
+      if (!(y > 0)) continue;
+      const std::array<double, 2> err = error(delta);
+      double allowed = tol;
+      if (y < 1e-10) {
+        // The fold floor: the state's sensitivity to 8 ulps of delta_s, the rounding of the fold's own
+        // position (and the exact solve's resolution there), which no table can beat.
+        const MaugisPoint p = c.stable(delta);
+        const double floor = detail::fold_floor(p, delta_s);
+        allowed += floor;
+        r.max_floor_excess = std::max(r.max_floor_excess, std::max(err[0], err[1]) - floor);
+      } else {
+        if (std::max(err[0], err[1]) > std::max(r.max_err_P, r.max_err_A)) {
+          r.worst_lambda = c.lambda();
+          r.worst_y = y;
         }
-        if (!(err[0] <= allowed) || !(err[1] <= allowed))
-          detail::fail(ErrorKind::internal, "interpolation error " + detail::format_double(std::max(err[0], err[1])) +
-                                                " above the tolerance " + detail::format_double(allowed) + " at " +
-                                                where(lambdas[i], y));
-        r.checks += 1;
+        r.max_err_P = std::max(r.max_err_P, err[0]);
+        r.max_err_A = std::max(r.max_err_A, err[1]);
       }
-    if (progress) progress("verify", ++done, lambdas.size());
-  });
+      if (!(err[0] <= allowed) || !(err[1] <= allowed))
+        detail::fail(ErrorKind::internal, "interpolation error " + detail::format_double(std::max(err[0], err[1])) +
+                                              " above the tolerance " + detail::format_double(allowed) + " at " +
+                                              where(c.lambda(), y));
+      r.checks += 1;
+    }
+}
+
+// One checked lambda (the i-th, which seeds its spot checks): bound as a material would be, then compared.
+VerifyReport verify_lambda(const detail::CurveFamily& f, const detail::CellMap& map, double lambda, std::size_t i,
+                           double tol) {
+  VerifyReport r;
+  const MaugisCurve c(lambda);
+  c.check_single_fold();
+  const detail::PieceStart ps = detail::piece_start(c);
+  const detail::Lambda1Side side = c.fold_on_no_contact() ? detail::Lambda1Side::below : detail::Lambda1Side::above;
+  const detail::DoubleArray cells = detail::bind_cells(f, map, detail::lambda_stencil(f, lambda, side), f.octave_hi,
+                                                       c.contact(ps.theta), 1.0, 1.0);
+  check_piece_start(f, c, ps, r);
+  SpotDraw uniform(i);
+  spot_check_cells(f, c, cells, ps.delta_s, uniform, tol, r);
+  return r;
+}
+
+// The worst of the per-lambda reports (and where it was), the total count.
+VerifyReport merge(const std::vector<VerifyReport>& per) {
   VerifyReport total;
   for (const auto& r : per) {
     if (std::max(r.max_err_P, r.max_err_A) > std::max(total.max_err_P, total.max_err_A)) {
@@ -282,6 +302,22 @@ VerifyReport verify_family(const detail::CurveFamily& f, int threads, double tol
     total.checks += r.checks;
   }
   return total;
+}
+
+}  // namespace
+
+// The stored curves' shape at every node, then spot checks of bound cells at and between the nodes.
+VerifyReport verify_family(const detail::CurveFamily& f, int threads, double tol, const Progress& progress) {
+  parallel_for(f.n_nodes(), threads, [&](std::size_t i) { check_node(f, i, tol); });
+  const std::vector<double> lambdas = checked_lambdas(f);
+  const detail::CellMap map = detail::make_cell_map(f.degree);
+  std::vector<VerifyReport> per(lambdas.size());
+  std::atomic<std::size_t> done{0};
+  parallel_for(lambdas.size(), threads, [&](std::size_t i) {
+    per[i] = verify_lambda(f, map, lambdas[i], i, tol);
+    if (progress) progress("verify", ++done, lambdas.size());
+  });
+  return merge(per);
 }
 
 std::string summary(const detail::CurveFamily& f, const VerifyReport& r) {

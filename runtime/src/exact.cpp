@@ -192,70 +192,69 @@ MaugisCurve::MaugisCurve(double lambda) : lambda_(lambda) {
   lands_on_no_contact_ = !(rise > 0.0);
   onset_ = contact(half_pi);
   onset_.B = beta0_;  // the same root, written once
+  // Each step reads the points found before it: the landing's search starts at the fold, the loss runs
+  // from the fold to the landing.
+  fold_ = find_fold();
+  landing_ = find_landing(rise);
+  pull_off_ = find_pull_off();
+  dw_ = find_dw();
+}
 
-  // Fold: closed form on the no-contact branch, else the root of d delta/d theta on the contact branch.
-  if (fold_on_no_contact()) {
-    fold_ = no_contact(beta_star_);
-  } else if (!(onset_.ddelta > 0.0)) {
-    // beta* exceeds beta0 by a few ulps (lambda within rounding of the switch): d delta/d theta at
-    // onset is rounding noise, and the fold is at onset.
-    fold_ = onset_;
-  } else {
-    double lo = 0.5;
-    while (contact(lo).ddelta >= 0.0 && lo > 1e-12) lo *= 0.5;
-    const double th = theta_root([this](double t) { return contact(t).ddelta; }, lo, half_pi);
-    fold_ = contact(th);
-  }
+MaugisPoint MaugisCurve::find_fold() const {
+  // Closed form on the no-contact branch, else the root of d delta/d theta on the contact branch.
+  if (fold_on_no_contact()) return no_contact(beta_star_);
+  // beta* exceeds beta0 by a few ulps (lambda within rounding of the switch): d delta/d theta at onset is
+  // rounding noise, and the fold is at onset.
+  if (!(onset_.ddelta > 0.0)) return onset_;
+  double lo = 0.5;
+  while (contact(lo).ddelta >= 0.0 && lo > 1e-12) lo *= 0.5;
+  return contact(theta_root([this](double t) { return contact(t).ddelta; }, lo, half_pi));
+}
 
-  // Landing of the jump-in at delta_r (docs/model.md §4): first stable point with delta = delta_r.
-  if (lands_on_no_contact()) {
-    landing_ = no_contact(2.0 * beta_star_);  // delta(beta) = delta_r at beta = 2 beta*
-  } else if (fold_on_no_contact() && rise < kPastOnset) {
-    landing_ = landing_past_onset(rise);
-  } else {
-    landing_ = contact(solve_contact(delta_r_, fold_on_no_contact() ? half_pi : fold_.param));
-  }
+MaugisPoint MaugisCurve::find_landing(double rise) const {
+  // The jump-in at delta_r lands on the first stable point with delta = delta_r (docs/model.md §4).
+  if (lands_on_no_contact()) return no_contact(2.0 * beta_star_);  // delta(beta) = delta_r at beta = 2 beta*
+  if (fold_on_no_contact() && rise < kPastOnset) return landing_past_onset(rise);
+  return contact(solve_contact(delta_r_, fold_on_no_contact() ? half_pi : fold_.param));
+}
 
-  // Pull-off: P falls along the no-contact branch (dP/dbeta < 0); on the contact branch P is minimal
-  // where dP/dtheta = 0, unless it already rises at onset.
-  if (onset_.dP <= 0.0) {
-    pull_off_ = onset_;
-  } else {
-    double lo = 0.5;
-    while (contact(lo).dP >= 0.0 && lo > 1e-12) lo *= 0.5;
-    pull_off_ = contact(theta_root([this](double t) { return contact(t).dP; }, lo, half_pi));
-  }
+MaugisPoint MaugisCurve::find_pull_off() const {
+  // P falls along the no-contact branch (dP/dbeta < 0); on the contact branch P is minimal where
+  // dP/dtheta = 0, unless it already rises at onset.
+  if (onset_.dP <= 0.0) return onset_;
+  double lo = 0.5;
+  while (contact(lo).dP >= 0.0 && lo > 1e-12) lo *= 0.5;
+  return contact(theta_root([this](double t) { return contact(t).dP; }, lo, half_pi));
+}
 
+double MaugisCurve::find_dw() const {
   // Loss dw = -integral P d delta over the stable branch from the fold to the landing (corrected 4.1).
   // On the no-contact branch the integral is closed: -int P d delta = (pi/2) lambda [B^4/4 - beta* B^3/3].
   const auto nc_primitive = [this](double b) {
     return half_pi * lambda_ * (0.25 * b * b * b * b - beta_star_ * b * b * b / 3.0);
   };
-  if (lands_on_no_contact()) {
-    // docs/model.md: dw = (17/12) pi p0bar b*^4 in rho units = (17/24) pi lambda beta*^4 in Maugis units.
-    dw_ = 17.0 / 24.0 * pi * lambda_ * std::pow(beta_star_, 4);
-  } else {
-    double nc = 0.0, t_top = fold_.param;
-    if (fold_on_no_contact()) {
-      nc = nc_primitive(beta0_) - nc_primitive(beta_star_);
-      t_top = half_pi;
-    }
-    // Along theta the stable branch runs from t_top down to the landing; d delta = ddelta dtheta.
-    const auto f = [this](double t) {
-      const MaugisPoint p = contact(t);
-      return p.P * p.ddelta;
-    };
-    // To 1e-13 of dw, not of the contact part alone: just past lambda_2 that part is a sliver next to onset whose
-    // relative precision is limited by theta's (ulp(pi/2)/(pi/2 - theta)), and 1e-13 of itself would subdivide it
-    // to the depth limit for nothing (the no-contact part nc then holds almost all of dw).
-    using GK = boost::math::quadrature::gauss_kronrod<double, 31>;
-    double err = 0.0;
-    double quad = GK::integrate(f, landing_.param, t_top, 0, 0.0, &err);
-    const double tol = 1e-13 * (std::fabs(nc) + std::fabs(quad));
-    if (err > 1e-13 * std::fabs(quad) && err > tol)
-      quad = GK::integrate(f, landing_.param, t_top, 10, tol / std::fabs(quad), &err);
-    dw_ = nc + quad;
+  // docs/model.md: dw = (17/12) pi p0bar b*^4 in rho units = (17/24) pi lambda beta*^4 in Maugis units.
+  if (lands_on_no_contact()) return 17.0 / 24.0 * pi * lambda_ * std::pow(beta_star_, 4);
+  double nc = 0.0, t_top = fold_.param;
+  if (fold_on_no_contact()) {
+    nc = nc_primitive(beta0_) - nc_primitive(beta_star_);
+    t_top = half_pi;
   }
+  // Along theta the stable branch runs from t_top down to the landing; d delta = ddelta dtheta.
+  const auto f = [this](double t) {
+    const MaugisPoint p = contact(t);
+    return p.P * p.ddelta;
+  };
+  // To 1e-13 of dw, not of the contact part alone: just past lambda_2 that part is a sliver next to onset whose
+  // relative precision is limited by theta's (ulp(pi/2)/(pi/2 - theta)), and 1e-13 of itself would subdivide it
+  // to the depth limit for nothing (the no-contact part nc then holds almost all of dw).
+  using GK = boost::math::quadrature::gauss_kronrod<double, 31>;
+  double err = 0.0;
+  double quad = GK::integrate(f, landing_.param, t_top, 0, 0.0, &err);
+  const double tol = 1e-13 * (std::fabs(nc) + std::fabs(quad));
+  if (err > 1e-13 * std::fabs(quad) && err > tol)
+    quad = GK::integrate(f, landing_.param, t_top, 10, tol / std::fabs(quad), &err);
+  return nc + quad;
 }
 
 MaugisPoint MaugisCurve::landing_past_onset(double target) const {

@@ -40,12 +40,35 @@ std::vector<double> read_1d(const h5::File& f, const char* name) {
   require_finite_all(f, name, a.data);
   return a.data.to_vector();
 }
-}  // namespace
+// An integer attribute of '/family', refused outside [lo, hi] (sizes and octaves index arrays).
+long long family_int_attr(const h5::File& f, const char* name, long long lo, long long hi) {
+  const long long v = f.read_int_attr(sc::family_group, name);
+  if (v < lo || v > hi)
+    bad(f, std::string("attribute '") + name + "' on '/family' = " + std::to_string(v) + " is outside [" +
+               std::to_string(lo) + ", " + std::to_string(hi) + "]");
+  return v;
+}
 
-TableData load_table(const h5::File& f, bool in_place) {
-  TableData t;
-  TableInfo& in = t.info;
-  in.source = f.name();
+// A real attribute of '/family', refused outside (lo, hi] (steps and widths are divided by).
+double family_double_attr(const h5::File& f, const char* name, double lo, double hi) {
+  const double v = f.read_double_attr(sc::family_group, name);
+  if (!(std::isfinite(v) && v > lo && v <= hi))
+    bad(f, std::string("attribute '") + name + "' on '/family' = " + format_double(v) + " is outside (" +
+               format_double(lo) + ", " + format_double(hi) + "]");
+  return v;
+}
+
+// Coefficients far above O(|q/F|) (about 1e10 at the top octave) are refused, so that every evaluation stays
+// finite: Lagrange weights, the cell map and the scales cannot overflow from 1e100.
+void require_plausible(const h5::File& f, const std::string& quoted_name, const detail::DoubleArray& v) {
+  for (std::size_t i = 0; i < v.size(); ++i)
+    if (!(std::fabs(v[i]) <= 1e100))
+      bad(f, "dataset " + quoted_name + " has the implausible value " + format_double(v[i]) + " at flat index " +
+                 std::to_string(i));
+}
+
+// The root attributes: a format and version this library reads, and a spec that matches its hash.
+void read_header(const h5::File& f, TableInfo& in) {
   in.format = f.read_string_attr("/", sc::attr_format);
   if (in.format != sc::format_name)
     bad(f, "attribute 'format' is '" + in.format + "', not an adhroll table ('" + sc::format_name + "')");
@@ -65,8 +88,11 @@ TableData load_table(const h5::File& f, bool in_place) {
   in.created = f.read_string_attr("/", sc::attr_created);
   if (xxh3_64_hex(in.spec) != in.spec_hash)
     bad(f, "spec_hash " + in.spec_hash + " does not match the stored spec (hash " + xxh3_64_hex(in.spec) + ")");
+}
 
-  // The user's grid.
+// The user's grid: positive, increasing axes, and every per-material dataset finite and of the grid's shape.
+void read_grid(const h5::File& f, TableData& t) {
+  TableInfo& in = t.info;
   t.gamma_bar = read_1d(f, sc::grid_gamma);
   t.p0_bar = read_1d(f, sc::grid_p0);
   require_increasing(f, sc::grid_gamma, t.gamma_bar);
@@ -86,41 +112,26 @@ TableData load_table(const h5::File& f, bool in_place) {
                  std::to_string(in.n_p0) + "]");
     require_finite_all(f, name, a.data);
   }
+}
 
-  // The lambda family.
-  CurveFamily& fam = t.family;
-  fam.lambda = read_1d(f, sc::family_lambda);
-  h5::Array co = f.read_doubles(sc::family_coefficients, in_place);
-  const std::string on = std::string("'") + sc::family_coefficients + "'";
-  const auto int_attr = [&](const char* name, long long lo, long long hi) {
-    const long long v = f.read_int_attr(sc::family_group, name);
-    if (v < lo || v > hi)
-      bad(f, std::string("attribute '") + name + "' on '/family' = " + std::to_string(v) + " is outside [" +
-                 std::to_string(lo) + ", " + std::to_string(hi) + "]");
-    return v;
-  };
-  const auto double_attr = [&](const char* name, double lo, double hi) {
-    const double v = f.read_double_attr(sc::family_group, name);
-    if (!(std::isfinite(v) && v > lo && v <= hi))
-      bad(f, std::string("attribute '") + name + "' on '/family' = " + format_double(v) + " is outside (" +
-                 format_double(lo) + ", " + format_double(hi) + "]");
-    return v;
-  };
-  fam.lambda_1 = double_attr(sc::attr_lambda_1, 0.0, 10.0);
+// The lambda axis: node 0 is lambda_1, and every side node lies where xi puts it (uniform in xi = ln s + s,
+// tables/README.md), so that the stencil is computed, not searched.
+void read_lambda_axis(const h5::File& f, CurveFamily& fam) {
+  fam.lambda_1 = family_double_attr(f, sc::attr_lambda_1, 0.0, 10.0);
   fam.log_lambda_1 = std::log(fam.lambda_1);
   static const double l1 = lambda_fold_switch();
   if (std::fabs(fam.lambda_1 / l1 - 1.0) > 1e-14 || fam.lambda.front() != fam.lambda_1)
     bad(f, "attribute 'lambda_1' = " + format_double(fam.lambda_1) +
                " (and node 0 of '/family/lambda') must be the fold switch lambda_1 = " + format_double(l1));
-  fam.xi_lo = double_attr(sc::attr_xi_lo, -60.0, 0.0);
-  fam.xi_step = double_attr(sc::attr_xi_step, 0.0, 2.0);
+  fam.xi_lo = family_double_attr(f, sc::attr_xi_lo, -60.0, 0.0);
+  fam.xi_step = family_double_attr(f, sc::attr_xi_step, 0.0, 2.0);
   fam.inv_xi_step = 1.0 / fam.xi_step;
-  fam.below = {1, static_cast<std::size_t>(int_attr(sc::attr_nodes_below, kLambdaStencil, 1 << 20))};
-  fam.above = {1 + fam.below.count, static_cast<std::size_t>(int_attr(sc::attr_nodes_above, kLambdaStencil, 1 << 20))};
+  fam.below = {1, static_cast<std::size_t>(family_int_attr(f, sc::attr_nodes_below, kLambdaStencil, 1 << 20))};
+  fam.above = {1 + fam.below.count,
+               static_cast<std::size_t>(family_int_attr(f, sc::attr_nodes_above, kLambdaStencil, 1 << 20))};
   if (1 + fam.below.count + fam.above.count != fam.lambda.size())
     bad(f, "dataset '/family/lambda' has " + std::to_string(fam.lambda.size()) +
                " nodes, not 1 + nodes_below + nodes_above = " + std::to_string(1 + fam.below.count + fam.above.count));
-  // Every side node where xi puts it: uniform in xi = ln s + s, so that the stencil is computed, not searched.
   for (const bool above : {false, true}) {
     const LambdaSide& side = above ? fam.above : fam.below;
     for (std::size_t j = 0; j < side.count; ++j) {
@@ -131,8 +142,13 @@ TableData load_table(const h5::File& f, bool in_place) {
                    " is not at xi = " + format_double(xi) + (above ? " above" : " below") + " lambda_1");
     }
   }
-  const long long olo = int_attr(sc::attr_octave_lo, kOctaveLo, kOctaveLo);
-  fam.octave_hi = static_cast<int>(int_attr(sc::attr_octave_hi, olo + 1, 1000));
+}
+
+// The octave polynomials [octave][lambda][P, A][degree + 1]: the octave range, the shape, finite and plausible.
+void read_octaves(const h5::File& f, h5::Array co, CurveFamily& fam) {
+  const std::string on = std::string("'") + sc::family_coefficients + "'";
+  const long long olo = family_int_attr(f, sc::attr_octave_lo, kOctaveLo, kOctaveLo);
+  fam.octave_hi = static_cast<int>(family_int_attr(f, sc::attr_octave_hi, olo + 1, 1000));
   if (co.dims.size() != 4 || co.dims[0] != static_cast<hsize_t>(fam.n_octaves()) || co.dims[1] != fam.lambda.size() ||
       co.dims[2] != static_cast<hsize_t>(kFunctions) || co.dims[3] < 5 ||
       co.dims[3] > static_cast<hsize_t>(kMaxOctaveDegree + 1))
@@ -141,20 +157,17 @@ TableData load_table(const h5::File& f, bool in_place) {
                std::to_string(kMaxOctaveDegree) + "]");
   fam.degree = static_cast<int>(co.dims[3]) - 1;
   require_finite_all(f, sc::family_coefficients, co.data);
-  // The octave polynomials are O(|q/F|) at most (about 1e10 at the top octave); a bound far above that keeps
-  // every evaluation finite: Lagrange weights, the cell map and the scales cannot overflow from 1e100.
-  for (std::size_t i = 0; i < co.data.size(); ++i)
-    if (!(std::fabs(co.data[i]) <= 1e100))
-      bad(f, "dataset " + on + " has the implausible value " + format_double(co.data[i]) + " at flat index " +
-                 std::to_string(i));
+  require_plausible(f, on, co.data);
   fam.coeffs = std::move(co.data);
-  t.cell_map = make_cell_map(fam.degree);
-  // The fold panels, from xi_lo to the last node above lambda_1.
+}
+
+// The fold panels above lambda_1 (what the unbound path needs for delta_s), from xi_lo to the last node.
+void read_fold(const h5::File& f, bool in_place, CurveFamily& fam) {
   h5::Array fo = f.read_doubles(sc::family_fold, in_place);
   const std::string fn = std::string("'") + sc::family_fold + "'";
   fam.fold.xi_lo = fam.xi_lo;
   fam.fold.s_lo = s_of_xi(fam.xi_lo);
-  fam.fold.width = double_attr(sc::attr_fold_width, 0.0, 10.0);
+  fam.fold.width = family_double_attr(f, sc::attr_fold_width, 0.0, 10.0);
   fam.fold.inv_width = 1.0 / fam.fold.width;
   const double xi_last = fam.xi_lo + fam.xi_step * static_cast<double>(fam.above.count - 1);
   if (fo.dims.size() != 3 || fo.dims[1] != 3 || fo.dims[2] != static_cast<hsize_t>(kFoldDegree + 1) ||
@@ -162,17 +175,14 @@ TableData load_table(const h5::File& f, bool in_place) {
     bad(f, "dataset " + fn + " must have shape [n_panels][3][" + std::to_string(kFoldDegree + 1) +
                "], its panels reaching the last node above lambda_1 (xi = " + format_double(xi_last) + ")");
   require_finite_all(f, sc::family_fold, fo.data);
-  for (std::size_t i = 0; i < fo.data.size(); ++i)
-    if (!(std::fabs(fo.data[i]) <= 1e100))
-      bad(f, "dataset " + fn + " has the implausible value " + format_double(fo.data[i]) + " at flat index " +
-                 std::to_string(i));
+  require_plausible(f, fn, fo.data);
   fam.fold.coeffs = std::move(fo.data);
-  in.n_lambda = fam.lambda.size();
-  in.n_octaves = static_cast<std::size_t>(fam.n_octaves());
-  in.octave_degree = fam.degree;
-  in.n_x = in.n_octaves * static_cast<std::size_t>(fam.degree + 1);
-  in.bytes = fam.coeffs.size() * sizeof(double);
+}
 
+// The domain the grid promises, and the family covering it: the lambda range with a centred stencil on either
+// side (4 nodes to spare), and c_max at the smallest D.
+void read_domain(const h5::File& f, TableData& t) {
+  const CurveFamily& fam = t.family;
   TableDomain& d = t.domain;
   d.gamma_bar_min = t.gamma_bar.front();
   d.gamma_bar_max = t.gamma_bar.back();
@@ -183,8 +193,6 @@ TableData load_table(const h5::File& f, bool in_place) {
   d.c_max_over_rho = f.read_double_attr("/", sc::attr_c_max);
   if (!(d.c_max_over_rho > 0 && d.c_max_over_rho <= ExactAsperity::max_c_over_rho))
     bad(f, "attribute 'c_max_over_rho' = " + format_double(d.c_max_over_rho) + " is outside (0, 10]");
-  // The family must cover the domain: the lambda range with a centred stencil on either side (4 nodes to
-  // spare), and c_max at the smallest D.
   for (const double lam : {d.lambda_min, d.lambda_max}) {
     const bool above = lam > fam.lambda_1;
     const LambdaSide& side = above ? fam.above : fam.below;
@@ -195,8 +203,32 @@ TableData load_table(const h5::File& f, bool in_place) {
   const Material corner(d.gamma_bar_min, d.p0_bar_min);
   if (!(y_max_bound(d.c_max_over_rho / corner.scales().D_over_rho, d.lambda_min, d.lambda_max) <
         std::ldexp(1.0, fam.octave_hi)))
-    bad(f, "dataset " + on + " does not reach c_max_over_rho at the grid's smallest scale D (attribute 'octave_hi' = " +
+    bad(f, "dataset '" + std::string(sc::family_coefficients) +
+               "' does not reach c_max_over_rho at the grid's smallest scale D (attribute 'octave_hi' = " +
                std::to_string(fam.octave_hi) + ")");
+}
+}  // namespace
+
+// Every step validates what it reads, in the file's order, so that the first problem found is the one named.
+TableData load_table(const h5::File& f, bool in_place) {
+  TableData t;
+  t.info.source = f.name();
+  read_header(f, t.info);
+  read_grid(f, t);
+  CurveFamily& fam = t.family;
+  fam.lambda = read_1d(f, sc::family_lambda);
+  h5::Array co = f.read_doubles(sc::family_coefficients, in_place);
+  read_lambda_axis(f, fam);
+  read_octaves(f, std::move(co), fam);
+  t.cell_map = make_cell_map(fam.degree);
+  read_fold(f, in_place, fam);
+  TableInfo& in = t.info;
+  in.n_lambda = fam.lambda.size();
+  in.n_octaves = static_cast<std::size_t>(fam.n_octaves());
+  in.octave_degree = fam.degree;
+  in.n_x = in.n_octaves * static_cast<std::size_t>(fam.degree + 1);
+  in.bytes = fam.coeffs.size() * sizeof(double);
+  read_domain(f, t);
   return t;
 }
 

@@ -111,6 +111,11 @@ class MaugisCurve {
  private:
   /// Landings whose rise delta_r - delta_onset is below this are solved past onset (landing_past_onset).
   static constexpr double kPastOnset = 1e-6;
+  // The construction's steps, in order (each reads the members the ones before it set).
+  MaugisPoint find_fold() const;
+  MaugisPoint find_landing(double rise) const;
+  MaugisPoint find_pull_off() const;
+  double find_dw() const;
   MaugisPoint landing_past_onset(double rise) const;
   double solve_contact(double delta, double theta_top) const;
   double solve_contact_from(double delta, double theta_hi, double delta_hi, double guess) const;
