@@ -145,3 +145,9 @@ if(ADHROLL_BUILD_PYTHON)
 else()
   add_test(NAME recorded_outputs COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/recorded/recorded.py ${adhroll_recorded_args} --cli-only)
 endif()
+
+# The docs' performance figures (scripts/perf-figures.py): every marked figure as bench/results gives it, and
+# none outside a marker; and the checker itself on a small tree of its own (a wrong figure must fail).
+add_test(NAME perf_figures COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/perf-figures.py --root
+                                   ${PROJECT_SOURCE_DIR})
+add_test(NAME perf_figures_selftest COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/perf_figures_selftest.py)
