@@ -10,7 +10,9 @@ The rules:
    TEXT must be exactly what NAME renders from bench/results; `--fix` writes it. NAME is one of FIGURES
    below, or `bm:BENCHMARK` (one adhroll-bench figure: its CPU-time median per item and its ratio to
    BM_Floor, or to BM_FloorBatch for a per-point batch benchmark, with the CPU and the date of the run),
-   or `time:BENCHMARK` (the same without the ratio, for what is not a hot path).
+   or `time:BENCHMARK` (the same without the ratio, for what is not a hot path), or `file:PATH` (a results
+   file shown whole, as a fenced block: PATH under bench/results/ or lammps/bench/results/, a text output that
+   names its CPU itself, such as the LAMMPS benchmarks' wall.txt and pair.txt).
    Every rendered figure names its source, the CPU and the date of the run (blocks in full, inline
    figures in short). A marker written in backticks (`<!-- perf:NAME -->`) is text about markers, not one.
 2. Outside the markers, the checked files (DOCS) carry no performance-looking figure: a number followed
@@ -18,7 +20,7 @@ The rules:
    ratio (a number directly followed by ×, unless a number follows: 48×13 is a shape; or a number followed
    by "× / x / times" and "BM_Floor", "the floor", "faster", "slower" or "the cost"). Write such a figure
    as a marker (add its renderer here if none fits), or drop it. Fenced code blocks are checked too.
-3. The sources, all in bench/results/: adhroll-bench.json (Google Benchmark's JSON of a full
+3. The sources, all in bench/results/ (and, for `file:`, lammps/bench/results/): adhroll-bench.json (Google Benchmark's JSON of a full
    `adhroll-bench --benchmark_repetitions=3 --benchmark_report_aggregates_only=true` run; its context names
    the CPU), REPORT.md (adhroll-report; its header names the CPU and the date) and lammps.json (the LAMMPS
    benchmark, bench/README.md). Re-run those, then `--fix`, to update every figure at once.
@@ -344,6 +346,18 @@ def time_only(R, name):
     return f"{t(R.bm(name)[0])} ({bench_source(R)})"
 
 
+RESULT_DIRS = ("bench/results/", "lammps/bench/results/")
+
+
+def whole_file(R, rel):
+    if not rel.startswith(RESULT_DIRS) or ".." in rel:
+        raise KeyError(f"file:{rel} is not under {' or '.join(RESULT_DIRS)}")
+    path = R.dir.parent.parent / rel
+    if not path.is_file():
+        raise KeyError(f"{rel} does not exist")
+    return "\n```\n" + path.read_text().rstrip("\n") + "\n```\n"
+
+
 def floor_now(R):
     return f"{t(R.bm('BM_Floor')[0])} ({bench_source(R)})"
 
@@ -367,8 +381,10 @@ def render(R, name):
         return bm(R, name[3:])
     if name.startswith("time:"):
         return time_only(R, name[5:])
+    if name.startswith("file:"):
+        return whole_file(R, name[5:])
     if name not in FIGURES:
-        raise KeyError(f"unknown figure '{name}' (known: {', '.join(sorted(FIGURES))}, bm:BENCHMARK, time:BENCHMARK)")
+        raise KeyError(f"unknown figure '{name}' (known: {', '.join(sorted(FIGURES))}, bm:BENCHMARK, time:BENCHMARK, file:PATH)")
     return FIGURES[name](R)
 
 

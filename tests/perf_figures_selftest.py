@@ -79,6 +79,17 @@ def main():
                "doc.md:3: figure 'nonesuch' cannot be rendered: unknown figure" in err,
                "unknown figures and benchmarks are named", err)
 
+        # A results file shown whole: --fix copies it in as a fenced block; a path outside the results is refused.
+        (root / "lammps" / "bench" / "results").mkdir(parents=True)
+        (root / "lammps" / "bench" / "results" / "wall.txt").write_text("CPU: Test CPU 9000\nwall 13.19 ns\n")
+        doc.write_text("x\n<!-- perf:file:lammps/bench/results/wall.txt --><!-- /perf -->\n")
+        rc, err = run(root, "--fix")
+        expect(rc == 0 and doc.read_text() == "x\n<!-- perf:file:lammps/bench/results/wall.txt -->\n```\n"
+               "CPU: Test CPU 9000\nwall 13.19 ns\n```\n<!-- /perf -->\n", "file: shows the results file", doc.read_text())
+        doc.write_text("x\n<!-- perf:file:README.md -->y<!-- /perf -->\n")
+        rc, err = run(root)
+        expect(rc == 1 and "is not under bench/results/" in err, "file: reads only results", err)
+
         # An opening marker without its closing one fails.
         doc.write_text("x\n<!-- perf:bm:BM_Lookup -->10 ns\n")
         rc, err = run(root)
