@@ -279,8 +279,8 @@ VerifyReport verify_lambda(const detail::CurveFamily& f, const detail::CellMap& 
   c.check_single_fold();
   const detail::PieceStart ps = detail::piece_start(c);
   const detail::Lambda1Side side = c.fold_on_no_contact() ? detail::Lambda1Side::below : detail::Lambda1Side::above;
-  const detail::DoubleArray cells = detail::bind_cells(f, map, detail::lambda_stencil(f, lambda, side), f.octave_hi,
-                                                       c.contact(ps.theta), 1.0, 1.0);
+  const detail::DoubleArray cells =
+      detail::bind_cells(f, map, detail::lambda_stencil(f, lambda, side), f.octave_hi, c.contact(ps.theta), 1.0, 1.0);
   check_piece_start(f, c, ps, r);
   SpotDraw uniform(i);
   spot_check_cells(f, c, cells, ps.delta_s, uniform, tol, r);
