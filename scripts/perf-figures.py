@@ -248,7 +248,8 @@ def readme_performance(R):
         f"| Fig. 4 cylinder, how much it bobs over the phase (`phase_range`) | table | — | — | "
         f"{t(R.bm('BM_CylinderPhaseRange')[0])}, {R.counter('BM_CylinderPhaseRange', 'solves'):.0f} load solves † |",
         f"| bind a material: over the domain / in the fold band | table | exact scalars | — | "
-        f"{b('BM_SceneBind')} / {b('BM_SceneBindFoldBand')} † |",
+        f"{b('BM_SceneBind')} / {b('BM_SceneBindFoldBand')} † (REPORT.md's setup column, one wall-clock pass over its "
+        f"400 materials, hard cases included, is a mean of {t(float(typ['setup µs']) * 1e3)}) |",
         f"| moment, single level / Gaussian | — | exact | — | {b('BM_Moment')} / {b('BM_MomentGaussian')} † |",
         f"| load and validate the default table (XXH3 checksums verified) | file / embedded image | — | — | "
         f"{t(R.bm('BM_TableLoad/file')[0])} / {t(R.bm('BM_TableLoad/embedded')[0])} † |",
