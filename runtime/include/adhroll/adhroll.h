@@ -76,6 +76,11 @@ int adhroll_asperity_eval(const adhroll_asperity* a, int branch, size_t n, const
 /* 1 if the asperity computes its states by root solves (the exact model, or a table's exact fallback),
    0 if it interpolates the table. */
 int adhroll_asperity_is_exact(const adhroll_asperity* a, int* is_exact);
+/* The asperity's states at its jumps, each written as {c/rho, q/(E* rho^2), a/rho}: jump_out at the fold c^l (the
+   last stable state on withdrawal), jump_in where the jump at c^r lands on the stable branch. Solved exactly, on a
+   table too: they are the reference at the jumps (an evaluation at c^l, a rounded fold, is accurate only to about
+   the square root of its rounding there). Either array may be NULL. */
+int adhroll_asperity_jump_states(const adhroll_asperity* a, double jump_out[3], double jump_in[3]);
 
 /* --- Contacts --------------------------------------------------------------------------------------- */
 
