@@ -11,7 +11,7 @@ packages=(
   gnuplot-nox
   python3-dev pybind11-dev python3-pybind11 python3-numpy python3-pytest python3-matplotlib
   python3-venv python3-pip python3-setuptools python3-wheel
-  lammps liblammps-dev libfmt-dev openmpi-bin libcli11-dev
+  lammps liblammps-dev libfmt-dev openmpi-bin libcli11-dev python3-lammps
   clang libclang-rt-14-dev
 )
 missing=()

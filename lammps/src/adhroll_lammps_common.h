@@ -17,16 +17,16 @@
 
 namespace adhroll_lammps {
 
-/// A number as %.17g, for error messages.
+/// A number as %g, for error messages (LAMMPS's convention).
 std::string num(double v);
 
-/// Reads the words of a fix command one keyword at a time; every failure stops LAMMPS through error->all with
-/// a message that starts with "fix <style>:" and names the word. All ranks parse the same words, so error->all
-/// is safe here.
+/// Reads the words of a command one keyword at a time; every failure stops LAMMPS through error->all with a
+/// message that starts with the command (e.g. "fix adhroll/wall:", "pair_coeff 1 2:") and names the keyword and
+/// the word. All ranks parse the same words, so error->all is safe here.
 class ArgReader {
  public:
-  ArgReader(LAMMPS_NS::LAMMPS* lmp, const std::string& style, int narg, char** arg, int first)
-      : lmp_(lmp), style_(style), narg_(narg), arg_(arg), i_(first) {}
+  ArgReader(LAMMPS_NS::LAMMPS* lmp, const std::string& command, int narg, char** arg, int first)
+      : lmp_(lmp), style_(command), narg_(narg), arg_(arg), i_(first) {}
 
   bool done() const { return i_ >= narg_; }
   /// The next word (error if none is left; `what` says what was expected).
@@ -67,8 +67,9 @@ struct ModelOptions {
   }
 };
 
-/// Opens the table (or the embedded one) on every rank; stops LAMMPS with the file's error on failure.
-std::shared_ptr<const adhroll::AsperityTable> open_table(LAMMPS_NS::LAMMPS* lmp, const std::string& style,
+/// Opens the table (or the embedded one) on every rank; stops LAMMPS with the file's error on failure, the
+/// message starting with `command` (e.g. "fix adhroll/wall").
+std::shared_ptr<const adhroll::AsperityTable> open_table(LAMMPS_NS::LAMMPS* lmp, const std::string& command,
                                                          const ModelOptions& options);
 
 /// Bound models (or anything built from one radius) keyed by the exact radius value, filled lazily.
@@ -145,11 +146,15 @@ struct Planes {
   void parse(ArgReader& args, const std::string& keyword);
 };
 
-/// The keywords both fixes take: the planes (under the fix's own keyword), the asperity material
+/// The keywords both fixes take: the planes (under one of the fix's plane keywords), the asperity material
 /// (work, cohesion, modulus) and the model (model, table, fallback, cache).
 struct CommonOptions {
-  explicit CommonOptions(std::string plane_keyword) : plane_keyword(std::move(plane_keyword)) {}
-  std::string plane_keyword;  ///< zplane or yplane
+  /// plane_keywords: the plane keywords the fix takes, the first being the default's name in messages
+  /// (e.g. {"zplane", "xplane", "yplane"}); exactly one of them must be given.
+  explicit CommonOptions(std::vector<std::string> plane_keywords) : plane_keywords(std::move(plane_keywords)) {}
+  std::vector<std::string> plane_keywords;
+  std::string plane_keyword;  ///< the one given (empty until parsed)
+  int axis = -1;              ///< its axis: 0, 1, 2 for x, y, z
   Planes planes;
   double work = 0, cohesion = 0, modulus = 0;  ///< W (energy/area), P0 and E* (pressure)
   double cohesion_e = 0, modulus_e = 0;        ///< P0 and E* as energy/volume (pressure / force->nktv2p)
