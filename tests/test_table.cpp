@@ -291,6 +291,48 @@ TEST_CASE("states without binding equal the bound material's and the exact model
                                                        << " against the bound material");
 }
 
+TEST_CASE("located materials give the states without binding bit for bit (seeded sweep)", "[table][unbound]") {
+  const AsperityTable t = AsperityTable::embedded();
+  const TableDomain& d = t.domain();
+  std::mt19937_64 rng(20261222);
+  std::uniform_real_distribution<double> u01(0.0, 1.0);
+  const double l1 = lambda_fold_switch();
+  for (int m = 0; m < 400; ++m) {
+    double g, p;
+    if (m % 2 == 0) {
+      g = log_uniform(rng, d.gamma_bar_min, d.gamma_bar_max);
+      p = log_uniform(rng, d.p0_bar_min, d.p0_bar_max);
+    } else {  // next to lambda_1, where the stencil is Lagrange in s
+      std::tie(g, p) = material_near(rng, d, l1, -11.0, -0.5);
+    }
+    const LocatedMaterial at = t.locate(g, p);
+    REQUIRE(at.is(g, p, ModelSource::table));
+    CHECK_FALSE(at.is(std::nextafter(g, 1.0), p, ModelSource::table));
+    const ExactAsperity e(Material(g, p));
+    for (int k = 0; k < 30; ++k) {  // below c^l, the no-contact piece, the fold, the contact piece
+      const double c = std::min(e.c_l() - 0.1 * (e.c_r() - e.c_l()) +
+                                    (1.2 * (e.c_r() - e.c_l()) + std::pow(u01(rng), 3) * 10.0) * u01(rng),
+                                TableAsperity::max_c_over_rho);
+      for (const Branch b : {Branch::approach, Branch::withdrawal}) {
+        const AsperityState x = t.state(b, g, p, c), y = t.state(b, at, c);
+        INFO("gamma/(p0 rho) = " << g << ", p0/E* = " << p << ", c/rho = " << c);
+        // The same code on the same values: equal bits, not a tolerance.
+        CHECK(static_cast<int>(y.kind) == static_cast<int>(x.kind));
+        CHECK(y.q_over_Estar_rho2 == x.q_over_Estar_rho2);
+        CHECK(y.a_over_rho == x.a_over_rho);
+      }
+    }
+  }
+  // Outside the domain, ModelSource::exact and bad c: state()'s exact states and errors.
+  const LocatedMaterial out = t.locate(2.0, 0.1, ModelSource::table_or_exact);
+  CHECK(t.state(Branch::withdrawal, out, 0.1).q_over_Estar_rho2 == ExactAsperity(Material(2.0, 0.1)).withdrawal(0.1).q_over_Estar_rho2);
+  REQUIRE_THROWS_WITH(t.state(Branch::withdrawal, t.locate(0.1, 2.0), 0.0), Catch::Contains("outside the table's domain"));
+  REQUIRE_THROWS_WITH(t.state(Branch::withdrawal, t.locate(0.01, 0.1), 10.5), Catch::Contains("c/rho = 10.5"));
+  const LocatedMaterial ex = t.locate(0.01, 0.1, ModelSource::exact);
+  CHECK(t.state(Branch::approach, ex, 0.05).q_over_Estar_rho2 == ExactAsperity(Material(0.01, 0.1)).approach(0.05).q_over_Estar_rho2);
+  CHECK_FALSE(LocatedMaterial{}.is(0.01, 0.1, ModelSource::table));
+}
+
 TEST_CASE("states without binding: errors and the exact fallback as for a bound material", "[table][unbound]") {
   const AsperityTable t = AsperityTable::embedded();
   REQUIRE_THROWS_WITH(t.withdrawal(0.1, 2.0, 0.0),

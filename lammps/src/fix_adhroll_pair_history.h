@@ -73,6 +73,9 @@ class FixAdhrollPairHistory : public Fix {
   double* flags(int i) { return flags_.data() + first_[i]; }
   /// The other values of the listed pair (i, jj-th neighbour).
   double* extra(int i, int jj) { return extra_.data() + (first_[i] + jj) * n_extra; }
+  /// The position of atom i's first listed pair among all listed pairs (its jj-th: first(i) + jj), and their number.
+  std::size_t first(int i) const { return first_[i]; }
+  std::size_t n_listed() const { return flags_.size(); }
   /// The attached flag of the pair (i, j) wherever the list holds it, or null (for compute pair/local: not fast).
   const double* find(int i, int j) const;
   /// The other values of the pair (i, j) wherever the list holds it, or null.

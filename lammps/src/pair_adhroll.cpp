@@ -9,8 +9,9 @@
 // force q E* R^2 acts along the line of centres (q > 0 pushes the spheres apart).
 //
 // Every contact has its own R, so nothing is bound per contact: table states come from the table's unbound
-// evaluation AsperityTable::state(branch, gammabar, p0bar, c), and `model exact` keeps a bounded cache of exact
-// models per type pair keyed by R. A model is bound only where a scalar is needed: at a detachment (dw), at a
+// evaluation, each contact's material located on the table once (AsperityTable::locate, kept per listed pair while
+// the neighbour list stands) and its states AsperityTable::state(branch, located, c), and `model exact` keeps a
+// bounded cache of exact models per type pair keyed by R. A model is bound only where a scalar is needed: at a detachment (dw), at a
 // jump-in with a tangential spring (the pull-off force), and at init (the reach of the neighbour lists).
 #include "pair_adhroll.h"
 
@@ -389,6 +390,22 @@ void PairAdhroll::fail_pair(int i, int j, double c, const char* what) {
                         " and " + num(atom->radius[j]) + ", c = " + num(c) + "): " + what);
 }
 
+const adhroll::LocatedMaterial& PairAdhroll::located(int i, int jj, double gamma_bar_R, double p0_bar) {
+  if (neighbor->lastcall != located_list_ || slot_.size() != history_->n_listed()) {  // a new list: new pairs
+    located_list_ = neighbor->lastcall;
+    slot_.assign(history_->n_listed(), -1);
+    located_.clear();
+  }
+  int& k = slot_[history_->first(i) + static_cast<std::size_t>(jj)];
+  if (k < 0) {
+    k = static_cast<int>(located_.size());
+    located_.push_back(table_->locate(gamma_bar_R, p0_bar, options_.source()));
+  } else if (!located_[static_cast<std::size_t>(k)].is(gamma_bar_R, p0_bar, options_.source())) {
+    located_[static_cast<std::size_t>(k)] = table_->locate(gamma_bar_R, p0_bar, options_.source());  // R changed
+  }
+  return located_[static_cast<std::size_t>(k)];
+}
+
 void PairAdhroll::compute(int eflag, int vflag) {
   ev_init(eflag, vflag);
   double** x = atom->x;
@@ -463,8 +480,8 @@ void PairAdhroll::compute(int eflag, int vflag) {
             });
             st = was ? m.withdrawal(c_over_R) : m.approach(c_over_R);
           } else {
-            st = table_->state(was ? adhroll::Branch::withdrawal : adhroll::Branch::approach, gamma_bar_R, d.p0_bar,
-                               c_over_R, options_.source());
+            st = table_->state(was ? adhroll::Branch::withdrawal : adhroll::Branch::approach,
+                               located(i, jj, gamma_bar_R, d.p0_bar), c_over_R);
           }
           const bool now = st.kind != adhroll::ContactKind::none;
           if (was && !now) {

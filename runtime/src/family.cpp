@@ -12,6 +12,7 @@
 #include "adhroll/detail/check.hpp"
 #include "adhroll/exact.hpp"
 #include "adhroll/material.hpp"
+#include "adhroll/table.hpp"
 
 namespace adhroll::detail {
 
@@ -460,9 +461,9 @@ inline __attribute__((always_inline)) Lanes estrin_lanes(const double* c, std::s
 // sum_l w_l P_l(t) and sum_l w_l A_l(t): the stencil's weighted sum of its nodes' P and A at t.
 template <int N>
 inline __attribute__((always_inline)) void stencil_sum(const double* P, const double* A, std::size_t stride,
-                                                       const LaneStencil& ls, double t, double* out) {
-  const Lanes tt = {t, t, t, t, t, t, t, t};
-  const Lanes p = estrin_lanes<N>(P, stride, tt) * ls.w, a = estrin_lanes<N>(A, stride, tt) * ls.w;
+                                                       const double* weight, double t, double* out) {
+  const Lanes tt = {t, t, t, t, t, t, t, t}, w = load_lanes(weight);
+  const Lanes p = estrin_lanes<N>(P, stride, tt) * w, a = estrin_lanes<N>(A, stride, tt) * w;
   // Both sums at once, halving the lanes three times: p's in lanes 0-3, a's in 4-7, then pairs, then one each.
   const Lanes h = __builtin_shufflevector(p, a, 0, 1, 2, 3, 8, 9, 10, 11) +
                   __builtin_shufflevector(p, a, 4, 5, 6, 7, 12, 13, 14, 15);
@@ -484,7 +485,7 @@ inline LaneStencil lane_stencil(const CurveFamily& f, const LambdaPos& pos, bool
   return ls;
 }
 template <int N>
-inline void stencil_sum(const double* P, const double* A, std::size_t stride, const LaneStencil& ls, double t,
+inline void stencil_sum(const double* P, const double* A, std::size_t stride, const double* w, double t,
                         double* out) {
   out[0] = out[1] = 0.0;
   for (std::size_t l = 0; l < kLambdaStencil; ++l) {
@@ -493,70 +494,122 @@ inline void stencil_sum(const double* P, const double* A, std::size_t stride, co
       p = p * t + P[k * stride + l];
       a = a * t + A[k * stride + l];
     }
-    out[0] += ls.w[l] * p;
-    out[1] += ls.w[l] * a;
+    out[0] += w[l] * p;
+    out[1] += w[l] * a;
   }
 }
 #endif
 
-// The unbound state for octave polynomials of N = degree + 1 terms (unrolled, as binding is).
-template <int N>
-inline __attribute__((always_inline)) bool unbound_n(const CurveFamily& f, double g, double p, double c, bool approach,
-                                                     AsperityState& out) {
-  // The Maugis scales (docs/model.md §2): lambda^3 = 9 p0^2/(2 pi g) and lambda L = 3 p0/2; D = L^2, F = pi w with
-  // w = g p0 (rho units). ln(lambda/lambda_1) from rho = (lambda/lambda_1)^3, lambda and 1/lambda from its
-  // exponentials (independent: a short chain), 1/(1.5 p0) off the chain.
+// The material's part of an unbound state: its Maugis scales (docs/model.md §2), the curve's start and the lambda
+// stencil. lambda^3 = 9 p0^2/(2 pi g) and lambda L = 3 p0/2; D = L^2, F = pi w with w = g p0 (rho units).
+// ln(lambda/lambda_1) from rho = (lambda/lambda_1)^3, lambda and 1/lambda from its exponentials (independent: a short
+// chain), 1/(1.5 p0) off the chain.
+inline __attribute__((always_inline)) void locate_impl(const CurveFamily& f, double g, double p, UnboundMaterial& m) {
   using boost::math::double_constants::pi;
   const UnboundLayout& u = f.unbound;
   const double ln_ratio = table_log(u, p * p * u.rho_scale / g) * (1.0 / 3.0);
   const double lambda = f.lambda_1 * table_exp(u, ln_ratio), inv_lambda = u.inv_lambda_1 * table_exp(u, -ln_ratio);
   const double h = 1.5 * p, inv_h = 1.0 / h;
-  const double L = h * inv_lambda, inv_L = lambda * inv_h, inv_D = inv_L * inv_L, D = L * L, F = pi * g * p;
-  out = AsperityState{c, 0.0, 0.0, 0.0, ContactKind::none};
-  if (approach && c < -g) return true;  // c^r = -gammabar
+  const double L = h * inv_lambda, inv_L = lambda * inv_h;
+  m.g = g;
+  m.lambda = lambda;
+  m.L = L;
+  m.inv_D = inv_L * inv_L;
+  m.D = L * L;
+  m.F = pi * g * p;
   // s = |ln lambda - ln lambda_1|: its absolute error (~1e-16) moves the fold panels' delta_l by
   // (d delta_l/ds) 1e-16, about an ulp, and the stencil not at all.
   const double s = std::fabs(ln_ratio);
   const LambdaPos pos{s, s > 0 ? table_log(u, s) + s : -HUGE_VAL};
   const CurveStart cs = curve_start_impl(f, lambda, pos);
-  if (!approach && c < cs.delta_l * D) return true;  // c^l
+  m.delta_s = cs.delta_s;
+  m.P_s = cs.P_s;
+  m.A_s = cs.A_s;
+  m.delta_l = cs.delta_l;
+  m.beta_star = cs.beta_star;
+  m.no_contact_piece = cs.no_contact_piece;
+  const LaneStencil ls = lane_stencil(f, pos, cs.no_contact_piece);
+  static_assert(sizeof ls.w == sizeof m.w, "the stencil's weights fill UnboundMaterial::w");
+  m.p0 = ls.p0;
+  std::memcpy(m.w, &ls.w, sizeof m.w);
+}
+
+// Hides x's value from the optimizer (an empty asm that may change it), so that no expression folds into it.
+inline __attribute__((always_inline)) void opaque(double& x) {
+#if defined(__GNUC__) && (defined(__x86_64__) || defined(__i386__))
+  asm("" : "+x"(x));
+#elif defined(__GNUC__)
+  asm("" : "+r"(x));
+#else
+  (void)x;
+#endif
+}
+
+// c's part of an unbound state, for octave polynomials of N = degree + 1 terms (unrolled, as binding is).
+template <int N>
+inline __attribute__((always_inline)) bool evaluate_n(const CurveFamily& f, const UnboundMaterial& m, double c,
+                                                      bool approach, AsperityState& out) {
+  out = AsperityState{c, 0.0, 0.0, 0.0, ContactKind::none};
+  if (approach && c < -m.g) return true;            // c^r = -gammabar
+  if (!approach && c < m.delta_l * m.D) return true;  // c^l
   // As a bound TableAsperity::state: delta clamped to the fold, the no-contact piece in closed form (GM2007 (2.10)).
-  const double delta = larger(c * inv_D, cs.delta_l), y = delta - cs.delta_s;
-  if (cs.no_contact_piece && !(y > 0.0)) {
-    const double b = cs.beta_star + std::sqrt(2.0 * (delta - cs.delta_l));
-    out = AsperityState{c, -half_pi * lambda * b * b * F, 0.0, 0.0, ContactKind::no_contact};
+  const double delta = larger(c * m.inv_D, m.delta_l), y = delta - m.delta_s;
+  if (m.no_contact_piece && !(y > 0.0)) {
+    const double b = m.beta_star + std::sqrt(2.0 * (delta - m.delta_l));
+    out = AsperityState{c, -half_pi * m.lambda * b * b * m.F, 0.0, 0.0, ContactKind::no_contact};
     return true;
   }
   const double yy = larger(y, kYMin);
   const int e = octave_of(yy);
   if (e >= f.octave_hi) return false;  // beyond a table that stops short of max_c_over_rho
   // The stencil's 8 nodes' P and A at y's position in the octave, side by side, then their weighted sum.
-  const LaneStencil ls = lane_stencil(f, pos, cs.no_contact_piece);
   const double t = 2.0 * double_of((bits_of(yy) & 0x000FFFFFFFFFFFFFULL) | 0x3FF0000000000000ULL) - 3.0;
-  const std::size_t stride = u.n_positions;
-  const double* P = u.lanes.data() + static_cast<std::size_t>(e - kOctaveLo) * (kFunctions * N) * stride + ls.p0;
+  const std::size_t stride = f.unbound.n_positions;
+  const double* P =
+      f.unbound.lanes.data() + static_cast<std::size_t>(e - kOctaveLo) * (kFunctions * N) * stride + m.p0;
   double pa[kFunctions];
-  stencil_sum<N>(P, P + N * stride, stride, ls, t, pa);
-  out = AsperityState{c, cs.P_s * F + pa[0] * F, cs.A_s * L + pa[1] * L, 0.0,
-                      ContactKind::contact};  // a multiply-add each
+  stencil_sum<N>(P, P + N * stride, stride, m.w, t, pa);
+  // A multiply-add each, P_s F + (pa F): the products pa F are made opaque first, so that the compiler cannot fuse
+  // either product of the sum (its choice depends on the inlining) and both forms of the query round alike.
+  double paF[kFunctions] = {pa[0] * m.F, pa[1] * m.L};
+  opaque(paF[0]);
+  opaque(paF[1]);
+  out = AsperityState{c, m.P_s * m.F + paF[0], m.A_s * m.L + paF[1], 0.0, ContactKind::contact};
   return true;
 }
 
 template <int... N>
-inline __attribute__((always_inline)) bool unbound_dispatch(const CurveFamily& f, double g, double p, double c,
-                                                            bool approach, AsperityState& out) {
+inline __attribute__((always_inline)) bool evaluate_dispatch(const CurveFamily& f, const UnboundMaterial& m, double c,
+                                                             bool approach, AsperityState& out) {
   bool ok = false;
-  const bool found = ((f.degree + 1 == N ? (ok = unbound_n<N>(f, g, p, c, approach, out), true) : false) || ...);
+  const bool found = ((f.degree + 1 == N ? (ok = evaluate_n<N>(f, m, c, approach, out), true) : false) || ...);
   if (!found) fail(ErrorKind::internal, "octave degree " + std::to_string(f.degree) + " has no query instance");
   return ok;
+}
+// The table's degree picks the unrolled instance (the loader accepts degrees 4 .. kMaxOctaveDegree).
+inline __attribute__((always_inline)) bool evaluate(const CurveFamily& f, const UnboundMaterial& m, double c,
+                                                    bool approach, AsperityState& out) {
+  return evaluate_dispatch<5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19, 20, 21>(f, m, c, approach, out);
 }
 
 }  // namespace
 
-// Multiversioned (not a template: Clang does not clone those).
+// Multiversioned (not templates: Clang does not clone those). The one-call form is the two parts in one: the same
+// code, so the same bits.
 ADHROLL_HOT_CLONES bool unbound_state(const CurveFamily& f, double g, double p, double c, bool approach,
                                       AsperityState& out) {
-  return unbound_dispatch<5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19, 20, 21>(f, g, p, c, approach, out);
+  UnboundMaterial m;
+  locate_impl(f, g, p, m);
+  return evaluate(f, m, c, approach, out);
+}
+
+ADHROLL_HOT_CLONES void locate_unbound(const CurveFamily& f, double g, double p, UnboundMaterial& m) {
+  locate_impl(f, g, p, m);
+}
+
+ADHROLL_HOT_CLONES bool unbound_state(const CurveFamily& f, const UnboundMaterial& m, double c, bool approach,
+                                      AsperityState& out) {
+  return evaluate(f, m, c, approach, out);
 }
 
 void prepare_unbound(CurveFamily& f) {

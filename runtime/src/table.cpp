@@ -295,14 +295,20 @@ TableAsperity AsperityTable::asperity(double g, double p, ModelSource source) co
   return a;
 }
 
+namespace {
+bool in_domain(const TableDomain& d, double g, double p) noexcept {
+  return g >= d.gamma_bar_min && g <= d.gamma_bar_max && p >= d.p0_bar_min && p <= d.p0_bar_max;
+}
+bool valid_c(double c) noexcept { return c <= TableAsperity::max_c_over_rho && c >= -DBL_MAX; }
+}  // namespace
+
 AsperityState AsperityTable::state(Branch b, double g, double p, double c, ModelSource source) const {
   const bool approach = b == Branch::approach;
-  const TableDomain& d = data_->domain;
-  const bool inside = g >= d.gamma_bar_min && g <= d.gamma_bar_max && p >= d.p0_bar_min && p <= d.p0_bar_max;
+  const bool inside = in_domain(data_->domain, g, p);
   // One named result, returned from every path: unbound_state writes the caller's object itself (a copy of a
   // just-written state would wait for its stores, on the query's critical path).
   AsperityState out;
-  if (!inside || source == ModelSource::exact || !(c <= TableAsperity::max_c_over_rho && c >= -DBL_MAX)) {
+  if (!inside || source == ModelSource::exact || !valid_c(c)) {
     // Every error (and the exact model) through the bound path's checks and messages.
     const TableAsperity a = asperity(g, p, source);
     out = approach ? a.approach(c) : a.withdrawal(c);
@@ -310,6 +316,24 @@ AsperityState AsperityTable::state(Branch b, double g, double p, double c, Model
     const ExactAsperity e{Material(g, p)};  // beyond a table that stops short of max_c_over_rho
     out = approach ? e.approach(c) : e.withdrawal(c);
   }
+  return out;
+}
+
+LocatedMaterial AsperityTable::locate(double g, double p, ModelSource source) const noexcept {
+  LocatedMaterial m;
+  m.g_ = g;
+  m.p_ = p;
+  m.source_ = source;
+  m.unbound_ = source != ModelSource::exact && in_domain(data_->domain, g, p);
+  if (m.unbound_) detail::locate_unbound(data_->family, g, p, m.m_);
+  return m;
+}
+
+AsperityState AsperityTable::state(Branch b, const LocatedMaterial& m, double c) const {
+  // The paths of state(b, g, p, c, source): every error, the exact model and the end of a short table through it.
+  AsperityState out;
+  if (!m.unbound_ || !valid_c(c) || !detail::unbound_state(data_->family, m.m_, c, b == Branch::approach, out))
+    out = state(b, m.g_, m.p_, c, m.source_);
   return out;
 }
 

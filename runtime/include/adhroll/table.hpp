@@ -11,7 +11,16 @@ namespace adhroll {
 
 namespace detail {
 struct TableData;
-}
+/// The material's part of a state without binding (AsperityTable::locate fills it, AsperityTable::state reads it):
+/// the Maugis scales, the start of the stable branch's contact piece and the lambda stencil, Maugis units.
+struct UnboundMaterial {
+  double g = 0, lambda = 0, L = 0, D = 0, inv_D = 0, F = 0;
+  double delta_s = 0, P_s = 0, A_s = 0, delta_l = 0, beta_star = 0;
+  bool no_contact_piece = false;
+  std::size_t p0 = 0;          ///< the stencil's first position in the table's node order
+  alignas(64) double w[8]{};  ///< the stencil's weights, in that order
+};
+}  // namespace detail
 
 /// The rectangle of (gammabar, p0bar) a table covers, and what it implies.
 struct TableDomain {
@@ -46,6 +55,27 @@ enum class ModelSource {
 /// "table", "exact" or "table_or_exact".
 const char* to_string(ModelSource s) noexcept;
 
+/// A material found on a table without binding it (AsperityTable::locate), for codes that keep one per contact
+/// (polydisperse DEM: every contact its own material, each evaluated at many c). Its states are state(b, g, p, c,
+/// source)'s, bit for bit, without redoing the material's part of each (its scales, the curve's start and the
+/// lambda stencil). A default-constructed one locates nothing: is() is false for every material.
+class LocatedMaterial {
+ public:
+  LocatedMaterial() = default;
+  double gamma_bar() const noexcept { return g_; }
+  double p0_bar() const noexcept { return p_; }
+  ModelSource source() const noexcept { return source_; }
+  /// Whether this is the material (g, p) with this source: then state(b, *this, c) is state(b, g, p, c, source).
+  bool is(double g, double p, ModelSource s) const noexcept { return g == g_ && p == p_ && s == source_; }
+
+ private:
+  friend class AsperityTable;
+  double g_ = 0, p_ = 0;
+  ModelSource source_ = ModelSource::table;
+  bool unbound_ = false;  ///< m_ holds the material (inside the table's domain, from the table)
+  detail::UnboundMaterial m_;
+};
+
 class AsperityTable {
  public:
   /// Opens and validates a table file. Throws adhroll::Error(bad_table) naming the file and dataset.
@@ -72,6 +102,12 @@ class AsperityTable {
   /// TableAsperity::state() for c. Const and thread-safe.
   AsperityState state(Branch b, double gamma_over_p0rho, double p0_over_Estar, double c_over_rho,
                       ModelSource source = ModelSource::table) const;
+  /// A material's place on this table for state(b, located, c). Throws nothing: a material outside the domain
+  /// (or ModelSource::exact) is kept as given, and its states throw or solve exactly as state(b, g, p, c, source).
+  LocatedMaterial locate(double gamma_over_p0rho, double p0_over_Estar,
+                         ModelSource source = ModelSource::table) const noexcept;
+  /// state(b, m.gamma_bar(), m.p0_bar(), c, m.source()), bit for bit, for m from this table's locate().
+  AsperityState state(Branch b, const LocatedMaterial& m, double c_over_rho) const;
   AsperityState approach(double gamma_over_p0rho, double p0_over_Estar, double c_over_rho,
                          ModelSource source = ModelSource::table) const {
     return state(Branch::approach, gamma_over_p0rho, p0_over_Estar, c_over_rho, source);
