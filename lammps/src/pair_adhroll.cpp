@@ -391,12 +391,9 @@ void PairAdhroll::fail_pair(int i, int j, double c, const char* what) {
 }
 
 const adhroll::LocatedMaterial& PairAdhroll::located(int i, int jj, double gamma_bar_R, double p0_bar) {
-  if (neighbor->lastcall != located_list_ || slot_.size() != history_->n_listed()) {  // a new list: new pairs
-    located_list_ = neighbor->lastcall;
-    slot_.assign(history_->n_listed(), -1);
-    located_.clear();
-  }
   int& k = slot_[history_->first(i) + static_cast<std::size_t>(jj)];
+  if (k >= 0 && located_[static_cast<std::size_t>(k)].is(gamma_bar_R, p0_bar, options_.source()))
+    return located_[static_cast<std::size_t>(k)];
   if (k < 0) {
     k = static_cast<int>(located_.size());
     located_.push_back(table_->locate(gamma_bar_R, p0_bar, options_.source()));
@@ -420,8 +417,13 @@ void PairAdhroll::compute(int eflag, int vflag) {
   const int newton_pair = force->newton_pair;
   const double dt = update->dt;
   double& loss = history_->loss();
-  attached_ = 0.0;
+  double attached = 0.0;  // this step's attached contacts, kept apart from the arrays the loop writes
   history_->rolls().clear();
+  if (neighbor->lastcall != located_list_ || slot_.size() != history_->n_listed()) {  // a new list: new pairs
+    located_list_ = neighbor->lastcall;
+    slot_.assign(history_->n_listed(), -1);
+    located_.clear();
+  }
 
   int i = 0, j = 0;
   double c = 0.0;
@@ -502,7 +504,7 @@ void PairAdhroll::compute(int eflag, int vflag) {
           }
           fn = st.q_over_Estar_rho2 * d.modulus_e * R * R;
         }
-        attached_ += share;
+        attached += share;
 
         double ft[3] = {0.0, 0.0, 0.0};
         const Coeff& cf = coeff_[index(it, jt)];
@@ -560,6 +562,7 @@ void PairAdhroll::compute(int eflag, int vflag) {
   } catch (const std::exception& e) {
     fail_pair(i, j, c, e.what());
   }
+  attached_ = attached;
   pvector[0] = loss;
   pvector[1] = attached_;
 }

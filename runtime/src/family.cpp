@@ -586,10 +586,11 @@ inline __attribute__((always_inline)) bool evaluate_dispatch(const CurveFamily& 
   if (!found) fail(ErrorKind::internal, "octave degree " + std::to_string(f.degree) + " has no query instance");
   return ok;
 }
-// The table's degree picks the unrolled instance (the loader accepts degrees 4 .. kMaxOctaveDegree).
+// The table's degree picks the unrolled instance (the loader accepts degrees 4 .. kMaxOctaveDegree), the default
+// degree (12) tested first.
 inline __attribute__((always_inline)) bool evaluate(const CurveFamily& f, const UnboundMaterial& m, double c,
                                                     bool approach, AsperityState& out) {
-  return evaluate_dispatch<5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19, 20, 21>(f, m, c, approach, out);
+  return evaluate_dispatch<13, 5, 6, 7, 8, 9, 10, 11, 12, 14, 15, 16, 17, 18, 19, 20, 21>(f, m, c, approach, out);
 }
 
 }  // namespace
