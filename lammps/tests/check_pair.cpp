@@ -18,6 +18,7 @@
 #include <vector>
 
 #include <adhroll/adhroll.hpp>
+#include <adhroll/sphere.hpp>
 
 #include "check_util.hpp"
 #include "dump.hpp"
@@ -161,10 +162,49 @@ struct BandOptions {
   PairMaterial mat;
   long long from_step = 0;
   bool need_split = false;
+  double rho = 0, density = 0, c_max = 0;  // the rough pair, pressed to c_max (R units) before the band
 };
+
+/// The rough pair (--rho, --density) held in the band after a press to c_max: every frame's force against the
+/// rough sphere pulled back from c_max (the withdrawal motion, which the reduced state holds exactly at rest).
+void rough_band(const BandOptions& o, const std::vector<Frame>& frames) {
+  const double R = pair_of(frames[0]).R, ER2 = o.mat.E_e() * R * R;
+  const double gb = o.mat.W / (o.mat.P0 / o.mat.nktv2p * o.rho);
+  const adhroll::AsperityTable table = adhroll::AsperityTable::embedded();
+  const adhroll::RoughSphere sphere(adhroll::AsperityModel::bind(adhroll::ModelSource::table, table, gb, o.mat.p0_bar()),
+                                    adhroll::SphereGeometry{o.rho / R, o.density * R * R});
+  std::size_t n = 0, split = 0, in_band = 0;
+  double err = 0, scale = 0;
+  std::set<long long> procs;
+  for (const Frame& f : frames) {
+    if (f.step < o.from_step) continue;
+    const Pair2 p = pair_of(f);
+    const double c = p.c / R, q = p.q_on_1 / ER2;
+    ++n;
+    if (c >= sphere.c_l_over_R() && c < sphere.c_r_over_R() && q < 0) ++in_band;
+    const double P = sphere.state(c, adhroll::Motion::withdrawal(o.c_max)).load_over_EstarR2;
+    err = std::max(err, std::fabs(q - P));
+    scale = std::max(scale, std::fabs(P));
+    if (p.p1 != p.p2) ++split;
+    procs.insert(p.p1);
+    procs.insert(p.p2);
+  }
+  expect(n > 0 && in_band == n, std::to_string(in_band) + " of " + std::to_string(n) + " frames from step " +
+                                    std::to_string(o.from_step) + " hold the rough pair attached in the band [c^l, c^r) = [" +
+                                    g(sphere.c_l_over_R()) + ", " + g(sphere.c_r_over_R()) +
+                                    ") R_eff with an adhesive force");
+  // At rest the reduced state is exact for normal motion (docs/model.md §13): the style's state and the withdrawal
+  // motion's integrals agree to the bound curves' accuracy (1e-10 of the load's scale; measured 6e-12).
+  expect(err <= 1e-10 * scale, "the force is the rough sphere's pulled back from c_max = " + g(o.c_max) +
+                                  " R: max difference " + g(err) + " <= 1e-10 x " + g(scale));
+  if (o.need_split)
+    expect(split > 0 && procs.size() >= 2, "the two atoms were owned by different ranks in " + std::to_string(split) +
+                                               " frames (ranks seen: " + std::to_string(procs.size()) + ")");
+}
 
 void pair_band(const BandOptions& o) {
   const auto frames = read_dump(o.dump);
+  if (o.rho > 0) return rough_band(o, frames);
   const Pair2 p0 = pair_of(frames[0]);
   Contact same(o.mat, p0.R, o.mat.model == "exact");
   const adhroll::AsperityModel& m = same.bound();
@@ -404,6 +444,150 @@ void close(const CloseOptions& o) {
   }
 }
 
+
+// ---- pair-rough: a rough pair pressed, pulled back, rolled and pulled off, replayed on the library directly ----
+
+struct RoughOptions {
+  std::string dump;
+  PairMaterial mat;
+  double rho = 0, density = 0, dt = 0;
+  long long roll_from = 0, steady_from = 0, roll_to = 0;  // the rolling phase (steps), its steady half
+  double loss_pulled = 0, loss_steady = 0, loss_rolled = 0, loss = 0;
+  double tol_force = 0, tol_moment = 0, tol_steady = 0, tol_transient = 0;
+};
+
+V3 v3(const Frame& f, std::size_t row, const char* a, const char* b, const char* c) {
+  return {f.at(row, a), f.at(row, b), f.at(row, c)};
+}
+
+void pair_rough(const RoughOptions& o) {
+  // The library's reduced contact state stepped directly at the pair's own geometry (the style binds its sphere
+  // once per material and scales it), with the rolled distance R |(omega_1 - omega_2) x n| dt of each step and
+  // the style's documented rule for a step where nothing moved (the state stands).
+  const auto frames = read_dump(o.dump);
+  const Pair2 p0 = pair_of(frames[0]);
+  const double R = p0.R, E = o.mat.E_e(), ER2 = E * R * R, ER3 = ER2 * R;
+  const double gb = o.mat.W / (o.mat.P0 / o.mat.nktv2p * o.rho);  // one asperity: W/(P0 RHO)
+  const adhroll::AsperityTable table = adhroll::AsperityTable::embedded();
+  const adhroll::AsperityModel m = o.mat.model == "exact"
+                                       ? adhroll::AsperityModel::bind(adhroll::ModelSource::exact, gb, o.mat.p0_bar())
+                                       : adhroll::AsperityModel::bind(adhroll::ModelSource::table, table, gb, o.mat.p0_bar());
+  const adhroll::RoughSphere sphere(m, adhroll::SphereGeometry{o.rho / R, o.density * R * R});
+  adhroll::SphereContactHistory h;
+  double c_prev = 0, lost = 0, lost_pulled = 0, lost_steady = 0, lost_rolled = 0, work_roll = 0, work_steady = 0;
+  double fmax = 0, mmax = 0, err_f = 0, err_m = 0, err_opp = 0, M_end = 0, c_end = 0;
+  std::size_t rolling_frames = 0, attached_frames = 0;
+  for (std::size_t k = 1; k < frames.size(); ++k) {
+    const Frame& f = frames[k];
+    const std::size_t i = f.row_of(1), j = f.row_of(2);
+    const Pair2 p = pair_of(f);
+    const V3 nn = {1.0, 0.0, 0.0};  // the path lies on the x axis: the twist about it does not roll
+    const V3 w1 = v3(f, i, "omegax", "omegay", "omegaz"), w2 = v3(f, j, "omegax", "omegay", "omegaz");
+    const V3 w = w1 - w2, wt = w - dot(w, nn) * nn;
+    const double ds = R * norm(wt) * o.dt;
+    const bool touched = h.memory_over_R > 0 || h.memory_offset_over_R > 0 || h.band_length_over_R > 0;
+    const adhroll::SphereContactStep st =
+        touched && ds == 0.0 && p.c == c_prev ? sphere.contact_load(h) : sphere.step(h, p.c / R, ds / R);
+    if (!(h.memory_over_R > 0 || h.memory_offset_over_R > 0 || h.band_length_over_R > 0)) h = {};
+    c_prev = p.c;
+    lost += st.dissipated_over_EstarR3 * ER3;
+    if (f.step <= o.roll_from) lost_pulled = lost;
+    if (f.step <= o.steady_from) lost_steady = lost;
+    if (f.step <= o.roll_to) lost_rolled = lost;
+    // The force on atom 1 along n (from 2 to 1) and the torques: -M w/|w| on 1 and +M w/|w| on 2 while the spin
+    // is far beyond what one step's torque could stop (the rule's full moment).
+    const double P = st.load_over_EstarR2 * ER2, M = st.moment_over_EstarR3 * ER3;
+    const V3 t1 = v3(f, i, "tqx", "tqy", "tqz"), t2 = v3(f, j, "tqx", "tqy", "tqz");
+    const V3 expect_t = norm(wt) > 0 ? (-M / norm(wt)) * wt : V3{};
+    fmax = std::max(fmax, std::fabs(P));
+    mmax = std::max(mmax, M);
+    err_f = std::max(err_f, std::fabs(p.q_on_1 - P));
+    err_m = std::max(err_m, norm(t1 - expect_t));
+    err_opp = std::max(err_opp, norm(t1 + t2));
+    if (M > 0) ++rolling_frames;
+    if (h.memory_over_R > 0) ++attached_frames;
+    if (f.step > o.roll_from && f.step <= o.roll_to) {
+      const double power = -(dot(t1, w1) + dot(t2, w2));  // the rate of work against the rolling torques
+      work_roll += power * o.dt;
+      if (f.step > o.steady_from) work_steady += power * o.dt;
+    }
+    if (f.step == o.roll_to) {
+      M_end = norm(t1);
+      c_end = p.c;
+    }
+  }
+  expect(rolling_frames > 100 && attached_frames > rolling_frames && h.memory_over_R == 0,
+         std::to_string(attached_frames) + " attached and " + std::to_string(rolling_frames) +
+             " rolling steps; detached at the end (R_eff = " + g(R) + ", RHO/R = " + g(o.rho / R) + ")");
+  // The style and the replay evaluate the same state at the same c: rounding only (the style keeps the state in
+  // lengths, the replay in R units).
+  expect(err_f <= o.tol_force * fmax, "normal force P E* R^2 against the library's reduced state stepped directly: max "
+                                      "difference " + g(err_f) + " <= " + g(o.tol_force) + " x max |P| " + g(fmax));
+  expect(err_m <= o.tol_moment * mmax, "torque on sphere 1 = -M w/|w| (the rule's full moment): max difference " +
+                                           g(err_m) + " <= " + g(o.tol_moment) + " x max M " + g(mmax));
+  expect(err_opp <= o.tol_moment * mmax, "torques on the two spheres equal and opposite: max |t1 + t2| " + g(err_opp));
+  // At the end of the rolling the memory is the steady crescent: its moment is the rolling sphere's at that c.
+  const double M_steady = sphere.state(c_end / R, adhroll::Motion::rolling()).moment_over_EstarR3 * ER3;
+  expect(std::fabs(M_end - M_steady) <= o.tol_steady * M_steady,
+         "steady rolling at c = " + g(c_end / R) + " R: |torque| " + g(M_end) + " against RoughSphere::state's M " +
+             g(M_steady) + ": relative difference " + g(std::fabs(M_end - M_steady) / M_steady) +
+             " <= " + g(o.tol_steady));
+  // Energy: compute pair's loss is the replay's, phase by phase (rounding of sums of a few thousand terms), and
+  // the work against the rolling torque is the energy dissipated while rolling: exactly per step in steady rolling
+  // (docs/model.md §13), within the memory's build-up over the whole rolling phase.
+  const double tol_sum = 1e-12;
+  const std::pair<double, double> phases[] = {
+      {o.loss_pulled, lost_pulled}, {o.loss_steady, lost_steady}, {o.loss_rolled, lost_rolled}, {o.loss, lost}};
+  for (const auto& [style, replay] : phases)
+    expect(std::fabs(style - replay) <= tol_sum * replay, "compute pair's cumulative loss " + g(style) +
+                                                               " against the replay's " + g(replay) + " (to 1e-12)");
+  const double d_steady = o.loss_rolled - o.loss_steady, d_roll = o.loss_rolled - o.loss_pulled;
+  expect(std::fabs(work_steady - d_steady) <= o.tol_steady * d_steady,
+         "steady rolling: work against the rolling torque " + g(work_steady) + " against the loss " + g(d_steady) +
+             ": relative difference " + g(std::fabs(work_steady - d_steady) / d_steady) + " <= " + g(o.tol_steady));
+  expect(std::fabs(work_roll - d_roll) <= o.tol_transient * d_roll,
+         "the whole rolling phase: work " + g(work_roll) + " against the loss " + g(d_roll) + ": relative difference " +
+             g(std::fabs(work_roll - d_roll) / d_roll) + " <= " + g(o.tol_transient));
+}
+
+// ---- pair-spin-stop: a rough pair's relative spin slowed by the rolling torques until it stops ----
+
+void pair_spin_stop(const std::string& dump) {
+  const auto frames = read_dump(dump);
+  const auto inertia = [](const Frame& f, std::size_t row) {
+    return 0.4 * f.at(row, "mass") * f.at(row, "radius") * f.at(row, "radius");  // solid spheres
+  };
+  const Frame& f0 = frames.front();
+  const std::size_t a = f0.row_of(1), b = f0.row_of(2);
+  const double I1 = inertia(f0, a), I2 = inertia(f0, b);
+  const double w0 = f0.at(a, "omegaz") - f0.at(b, "omegaz");
+  const double L0 = I1 * f0.at(a, "omegaz") + I2 * f0.at(b, "omegaz");
+  double w_prev = w0, grew = 0, most_negative = 0, L_err = 0;
+  long long stopped_at = -1;
+  for (const Frame& f : frames) {
+    const std::size_t i = f.row_of(1), j = f.row_of(2);
+    const double w = f.at(i, "omegaz") - f.at(j, "omegaz");
+    grew = std::max(grew, w - w_prev);
+    most_negative = std::min(most_negative, w);
+    L_err = std::max(L_err, std::fabs(I1 * f.at(i, "omegaz") + I2 * f.at(j, "omegaz") - L0));
+    // Stopped: within rounding of w0 (the two spins are each about w0, their difference cancels to 1e-12 of it).
+    if (std::fabs(w) <= 1e-12 * w0) {
+      if (stopped_at < 0) stopped_at = f.step;
+    } else {
+      stopped_at = -1;
+    }
+    w_prev = w;
+  }
+  expect(w0 > 0 && stopped_at > 100 && stopped_at < frames.back().step,
+         "the relative spin " + g(w0) + " stopped at step " + std::to_string(stopped_at) + " and stayed stopped to step " +
+             std::to_string(frames.back().step) + " (|w| <= 1e-12 w0)");
+  // Never reversed, never grew: rounding of the two spins' difference only (1e-12 w0).
+  expect(most_negative >= -1e-12 * w0 && grew <= 1e-12 * w0,
+         "never reversed (least " + g(most_negative) + ") and never grew (most " + g(grew) + ") beyond 1e-12 w0");
+  // Equal and opposite torques: the angular momentum about z is kept, to the integration's rounding.
+  expect(L_err <= 1e-12 * std::fabs(L0), "angular momentum I1 w1 + I2 w2 kept: largest change " + g(L_err) +
+                                             " <= 1e-12 x " + g(std::fabs(L0)));
+}
 }  // namespace
 
 std::function<void()> add_pair_checks(CLI::App& app) {
@@ -421,6 +605,9 @@ std::function<void()> add_pair_checks(CLI::App& app) {
   bo->mat.add(*b);
   b->add_option("--from-step", bo->from_step);
   b->add_flag("--need-split", bo->need_split, "the two atoms must have been on different ranks");
+  b->add_option("--rho", bo->rho, "rough: RHO");
+  b->add_option("--density", bo->density, "rough: DENSITY");
+  b->add_option("--c-max", bo->c_max, "rough: the deepest press before the band, c/R");
 
   auto dlocal = std::make_shared<std::string>("-"), dout = std::make_shared<std::string>();
   auto* dt = app.add_subcommand("pair-detachments", "every contact's detachments from per-contact output");
@@ -447,6 +634,29 @@ std::function<void()> add_pair_checks(CLI::App& app) {
   fr->add_option("--mu", fo->mu)->required();
   fr->add_option("--dt", fo->dt)->required();
 
+  auto ro = std::make_shared<RoughOptions>();
+  auto* rg = app.add_subcommand("pair-rough", "a rough pair pressed, pulled, rolled and pulled off");
+  rg->add_option("--dump", ro->dump)->required();
+  ro->mat.add(*rg);
+  rg->add_option("--rho", ro->rho)->required();
+  rg->add_option("--density", ro->density)->required();
+  rg->add_option("--dt", ro->dt)->required();
+  rg->add_option("--roll-from", ro->roll_from)->required();
+  rg->add_option("--steady-from", ro->steady_from)->required();
+  rg->add_option("--roll-to", ro->roll_to)->required();
+  rg->add_option("--loss-pulled", ro->loss_pulled)->required();
+  rg->add_option("--loss-steady", ro->loss_steady)->required();
+  rg->add_option("--loss-rolled", ro->loss_rolled)->required();
+  rg->add_option("--loss", ro->loss)->required();
+  rg->add_option("--tol-force", ro->tol_force)->required();
+  rg->add_option("--tol-moment", ro->tol_moment)->required();
+  rg->add_option("--tol-steady", ro->tol_steady)->required();
+  rg->add_option("--tol-transient", ro->tol_transient)->required();
+
+  auto stop_dump = std::make_shared<std::string>();
+  auto* sp = app.add_subcommand("pair-spin-stop", "a rough pair's relative spin slowed until it stops");
+  sp->add_option("--dump", *stop_dump)->required();
+
   auto so = std::make_shared<CloseOptions>();
   auto* s = app.add_subcommand("close", "two dumps' last frames agree within a relative tolerance");
   s->add_option("--a", so->a)->required();
@@ -461,6 +671,8 @@ std::function<void()> add_pair_checks(CLI::App& app) {
     if (*l) pair_loss(*lo);
     if (*s) close(*so);
     if (*fr) pair_friction(*fo);
+    if (*rg) pair_rough(*ro);
+    if (*sp) pair_spin_stop(*stop_dump);
   };
 }
 
