@@ -223,6 +223,23 @@ void BM_AsperityUnboundDomain(benchmark::State& state) {
 }
 BENCHMARK(BM_AsperityUnboundDomain);
 
+// AsperityTable::state(b, located, c): the same states, each contact's material located once beforehand (as
+// pair_style adhroll keeps one per contact): what is left per state is c's part of the query.
+void BM_AsperityLocated(benchmark::State& state) {
+  static const UnboundInputs in = unbound_inputs(false);
+  const AsperityTable table = AsperityTable::embedded();
+  std::vector<LocatedMaterial> located;
+  for (const bench::MaterialPoint& m : in.material) located.push_back(table.locate(m.gamma_bar, m.p0_bar));
+  std::size_t i = 0;
+  for (auto _ : state) {
+    AsperityState s = table.state(Branch::withdrawal, located[i], in.c_over_rho[i]);
+    benchmark::DoNotOptimize(s);
+    i = (i + 1) & kMask;
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_AsperityLocated);
+
 // --- binding a scene ----------------------------------------------------------------------------------
 
 enum class BindSet { domain, tabulated, fold_band };

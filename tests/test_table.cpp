@@ -291,12 +291,14 @@ TEST_CASE("states without binding equal the bound material's and the exact model
                                                        << " against the bound material");
 }
 
-TEST_CASE("located materials give the states without binding bit for bit (seeded sweep)", "[table][unbound]") {
+TEST_CASE("located materials give the states without binding to rounding, whatever came before (seeded sweep)",
+          "[table][unbound]") {
   const AsperityTable t = AsperityTable::embedded();
   const TableDomain& d = t.domain();
   std::mt19937_64 rng(20261222);
   std::uniform_real_distribution<double> u01(0.0, 1.0);
   const double l1 = lambda_fold_switch();
+  double worst = 0;
   for (int m = 0; m < 400; ++m) {
     double g, p;
     if (m % 2 == 0) {
@@ -305,31 +307,49 @@ TEST_CASE("located materials give the states without binding bit for bit (seeded
     } else {  // next to lambda_1, where the stencil is Lagrange in s
       std::tie(g, p) = material_near(rng, d, l1, -11.0, -0.5);
     }
-    const LocatedMaterial at = t.locate(g, p);
+    LocatedMaterial at = t.locate(g, p);
     REQUIRE(at.is(g, p, ModelSource::table));
     CHECK_FALSE(at.is(std::nextafter(g, 1.0), p, ModelSource::table));
     const ExactAsperity e(Material(g, p));
+    const MaugisScales& sc = e.material().scales();
     for (int k = 0; k < 30; ++k) {  // below c^l, the no-contact piece, the fold, the contact piece
       const double c = std::min(e.c_l() - 0.1 * (e.c_r() - e.c_l()) +
                                     (1.2 * (e.c_r() - e.c_l()) + std::pow(u01(rng), 3) * 10.0) * u01(rng),
                                 TableAsperity::max_c_over_rho);
       for (const Branch b : {Branch::approach, Branch::withdrawal}) {
         const AsperityState x = t.state(b, g, p, c), y = t.state(b, at, c);
+        LocatedMaterial fresh = t.locate(g, p);  // no octave kept yet
+        const AsperityState z = t.state(b, fresh, c);
         INFO("gamma/(p0 rho) = " << g << ", p0/E* = " << p << ", c/rho = " << c);
-        // The same code on the same values: equal bits, not a tolerance.
+        // The kept octave polynomial is a function of the material and the octave only: the states do not depend
+        // on the ones before, to the bit.
+        CHECK(y.q_over_Estar_rho2 == z.q_over_Estar_rho2);
+        CHECK(y.a_over_rho == z.a_over_rho);
         CHECK(static_cast<int>(y.kind) == static_cast<int>(x.kind));
-        CHECK(y.q_over_Estar_rho2 == x.q_over_Estar_rho2);
-        CHECK(y.a_over_rho == x.a_over_rho);
+        // The same interpolant summed in the other order (the weights times the monomial coefficients, then the
+        // powers of t, instead of each node's polynomial at t, then the weights): both round sums of terms far
+        // larger than the result (8 Lagrange weights of either sign; degree-12 monomial coefficients on [-1, 1]
+        // that exceed the curve's values), by ~1e4 ulps of the scales at worst; 1e-12 is 2e3 times below the
+        // table's own error (1e-9, above) and twice the largest difference this sweep gives. Off the contact
+        // piece (below the thresholds, the no-contact closed form) the paths are the same code: equal bits.
+        const double err = normalized_error(sc, y, x);
+        CHECK(err <= 1e-12);
+        if (x.kind != ContactKind::contact) CHECK(err == 0.0);
+        worst = std::max(worst, err);
       }
     }
   }
+  WARN("located materials against state(b, g, p, c): max normalized difference " << worst);
   // Outside the domain, ModelSource::exact and bad c: state()'s exact states and errors.
-  const LocatedMaterial out = t.locate(2.0, 0.1, ModelSource::table_or_exact);
-  CHECK(t.state(Branch::withdrawal, out, 0.1).q_over_Estar_rho2 == ExactAsperity(Material(2.0, 0.1)).withdrawal(0.1).q_over_Estar_rho2);
-  REQUIRE_THROWS_WITH(t.state(Branch::withdrawal, t.locate(0.1, 2.0), 0.0), Catch::Contains("outside the table's domain"));
-  REQUIRE_THROWS_WITH(t.state(Branch::withdrawal, t.locate(0.01, 0.1), 10.5), Catch::Contains("c/rho = 10.5"));
-  const LocatedMaterial ex = t.locate(0.01, 0.1, ModelSource::exact);
-  CHECK(t.state(Branch::approach, ex, 0.05).q_over_Estar_rho2 == ExactAsperity(Material(0.01, 0.1)).approach(0.05).q_over_Estar_rho2);
+  LocatedMaterial out = t.locate(2.0, 0.1, ModelSource::table_or_exact);
+  CHECK(t.state(Branch::withdrawal, out, 0.1).q_over_Estar_rho2 ==
+        ExactAsperity(Material(2.0, 0.1)).withdrawal(0.1).q_over_Estar_rho2);
+  LocatedMaterial bad_p = t.locate(0.1, 2.0), ok = t.locate(0.01, 0.1);
+  REQUIRE_THROWS_WITH(t.state(Branch::withdrawal, bad_p, 0.0), Catch::Contains("outside the table's domain"));
+  REQUIRE_THROWS_WITH(t.state(Branch::withdrawal, ok, 10.5), Catch::Contains("c/rho = 10.5"));
+  LocatedMaterial ex = t.locate(0.01, 0.1, ModelSource::exact);
+  CHECK(t.state(Branch::approach, ex, 0.05).q_over_Estar_rho2 ==
+        ExactAsperity(Material(0.01, 0.1)).approach(0.05).q_over_Estar_rho2);
   CHECK_FALSE(LocatedMaterial{}.is(0.01, 0.1, ModelSource::table));
 }
 

@@ -390,7 +390,7 @@ void PairAdhroll::fail_pair(int i, int j, double c, const char* what) {
                         " and " + num(atom->radius[j]) + ", c = " + num(c) + "): " + what);
 }
 
-const adhroll::LocatedMaterial& PairAdhroll::located(int i, int jj, double gamma_bar_R, double p0_bar) {
+adhroll::LocatedMaterial& PairAdhroll::located(int i, int jj, double gamma_bar_R, double p0_bar) {
   int& k = slot_[history_->first(i) + static_cast<std::size_t>(jj)];
   if (k >= 0 && located_[static_cast<std::size_t>(k)].is(gamma_bar_R, p0_bar, options_.source()))
     return located_[static_cast<std::size_t>(k)];

@@ -98,7 +98,7 @@ class PairAdhroll : public Pair {
   std::vector<double> rmax_, rmin_;  // per type
   /// The table's material of a listed pair at (i, jj) (model table): each contact has its own R_eff, so its own
   /// gammabar = W/(P0 R_eff), located on the table once and kept while the neighbour list stands.
-  inline const adhroll::LocatedMaterial& located(int i, int jj, double gamma_bar_R, double p0_bar);
+  inline adhroll::LocatedMaterial& located(int i, int jj, double gamma_bar_R, double p0_bar);
   FixAdhrollPairHistory* history_ = nullptr;
   // Per listed pair: its material's index in located_, or -1 (none yet). Both are emptied at each new neighbour list;
   // located_ holds only the pairs that came within range since (each LocatedMaterial is 192 bytes).

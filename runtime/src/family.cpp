@@ -472,6 +472,29 @@ inline __attribute__((always_inline)) void stencil_sum(const double* P, const do
   out[0] = r[0];
   out[1] = r[4];
 }
+// The (P, A) polynomials sum_k c[2k + fn] t^k (N terms, interleaved) side by side, by Estrin's scheme.
+template <int N>
+inline __attribute__((always_inline)) Pair estrin_pair(const double* c, Pair t) {
+  Pair v;
+  if constexpr (N == 1) {
+    std::memcpy(&v, c, sizeof v);
+    return v;
+  } else if constexpr (N == 2) {
+    Pair h;
+    std::memcpy(&v, c, sizeof v);
+    std::memcpy(&h, c + 2, sizeof h);
+    return v + h * t;
+  } else {
+    constexpr int K = lower_power_of_two(N);
+    return estrin_pair<K>(c, t) + power2<K>(t) * estrin_pair<N - K>(c + 2 * K, t);
+  }
+}
+template <int N>
+inline __attribute__((always_inline)) void kept_sum(const double* poly, double t, double* out) {
+  const Pair v = estrin_pair<N>(poly, Pair{t, t});
+  out[0] = v[0];
+  out[1] = v[1];
+}
 #else
 struct LaneStencil {
   std::size_t p0;
@@ -498,7 +521,29 @@ inline void stencil_sum(const double* P, const double* A, std::size_t stride, co
     out[1] += w[l] * a;
   }
 }
+template <int N>
+inline void kept_sum(const double* poly, double t, double* out) {
+  double p = poly[2 * (N - 1)], a = poly[2 * (N - 1) + 1];
+  for (int k = N - 2; k >= 0; --k) {
+    p = p * t + poly[2 * k];
+    a = a * t + poly[2 * k + 1];
+  }
+  out[0] = p;
+  out[1] = a;
+}
 #endif
+
+// The stencil's sum of one octave's polynomials (N terms; P at P, A at P + N stride): sum_l w_l c_kl per power k,
+// (P, A) interleaved, as binding sums them (bind_octaves_n).
+template <int N>
+inline void sum_octave(const double* P, std::size_t stride, const double* w, double* poly) {
+  for (int k = 0; k < kFunctions * N; ++k) {
+    const double* c = P + static_cast<std::size_t>(k) * stride;
+    double acc = 0.0;
+    for (int l = 0; l < kLambdaStencil; ++l) acc += w[l] * c[l];
+    poly[2 * (k % N) + k / N] = acc;
+  }
+}
 
 // The material's part of an unbound state: its Maugis scales (docs/model.md §2), the curve's start and the lambda
 // stencil. lambda^3 = 9 p0^2/(2 pi g) and lambda L = 3 p0/2; D = L^2, F = pi w with w = g p0 (rho units).
@@ -546,8 +591,10 @@ inline __attribute__((always_inline)) void opaque(double& x) {
 }
 
 // c's part of an unbound state, for octave polynomials of N = degree + 1 terms (unrolled, as binding is).
-template <int N>
-inline __attribute__((always_inline)) bool evaluate_n(const CurveFamily& f, const UnboundMaterial& m, double c,
+// Keep: the stencil's sum of c's octave polynomials is kept in m (tables of up to UnboundMaterial::kMaxTerms terms)
+// and the state evaluates that; else the 8 nodes' polynomials are evaluated at t and summed.
+template <int N, bool Keep>
+inline __attribute__((always_inline)) bool evaluate_n(const CurveFamily& f, UnboundMaterial& m, double c,
                                                       bool approach, AsperityState& out) {
   out = AsperityState{c, 0.0, 0.0, 0.0, ContactKind::none};
   if (approach && c < -m.g) return true;            // c^r = -gammabar
@@ -562,15 +609,22 @@ inline __attribute__((always_inline)) bool evaluate_n(const CurveFamily& f, cons
   const double yy = larger(y, kYMin);
   const int e = octave_of(yy);
   if (e >= f.octave_hi) return false;  // beyond a table that stops short of max_c_over_rho
-  // The stencil's 8 nodes' P and A at y's position in the octave, side by side, then their weighted sum.
   const double t = 2.0 * double_of((bits_of(yy) & 0x000FFFFFFFFFFFFFULL) | 0x3FF0000000000000ULL) - 3.0;
   const std::size_t stride = f.unbound.n_positions;
   const double* P =
       f.unbound.lanes.data() + static_cast<std::size_t>(e - kOctaveLo) * (kFunctions * N) * stride + m.p0;
   double pa[kFunctions];
-  stencil_sum<N>(P, P + N * stride, stride, m.w, t, pa);
+  if constexpr (Keep && N <= UnboundMaterial::kMaxTerms) {
+    if (m.octave != e) {
+      sum_octave<N>(P, stride, m.w, m.poly);
+      m.octave = e;
+    }
+    kept_sum<N>(m.poly, t, pa);
+  } else {  // the stencil's 8 nodes' P and A at y's position in the octave, side by side, then their weighted sum
+    stencil_sum<N>(P, P + N * stride, stride, m.w, t, pa);
+  }
   // A multiply-add each, P_s F + (pa F): the products pa F are made opaque first, so that the compiler cannot fuse
-  // either product of the sum (its choice depends on the inlining) and both forms of the query round alike.
+  // either product of the sum (its choice would depend on the inlining).
   double paF[kFunctions] = {pa[0] * m.F, pa[1] * m.L};
   opaque(paF[0]);
   opaque(paF[1]);
@@ -578,39 +632,42 @@ inline __attribute__((always_inline)) bool evaluate_n(const CurveFamily& f, cons
   return true;
 }
 
-template <int... N>
-inline __attribute__((always_inline)) bool evaluate_dispatch(const CurveFamily& f, const UnboundMaterial& m, double c,
+template <bool Keep, int... N>
+inline __attribute__((always_inline)) bool evaluate_dispatch(const CurveFamily& f, UnboundMaterial& m, double c,
                                                              bool approach, AsperityState& out) {
   bool ok = false;
-  const bool found = ((f.degree + 1 == N ? (ok = evaluate_n<N>(f, m, c, approach, out), true) : false) || ...);
+  const bool found =
+      ((f.degree + 1 == N ? (ok = evaluate_n<N, Keep>(f, m, c, approach, out), true) : false) || ...);
   if (!found) fail(ErrorKind::internal, "octave degree " + std::to_string(f.degree) + " has no query instance");
   return ok;
 }
 // The table's degree picks the unrolled instance (the loader accepts degrees 4 .. kMaxOctaveDegree), the default
 // degree (12) tested first.
-inline __attribute__((always_inline)) bool evaluate(const CurveFamily& f, const UnboundMaterial& m, double c,
-                                                    bool approach, AsperityState& out) {
-  return evaluate_dispatch<13, 5, 6, 7, 8, 9, 10, 11, 12, 14, 15, 16, 17, 18, 19, 20, 21>(f, m, c, approach, out);
+template <bool Keep>
+inline __attribute__((always_inline)) bool evaluate(const CurveFamily& f, UnboundMaterial& m, double c, bool approach,
+                                                    AsperityState& out) {
+  return evaluate_dispatch<Keep, 13, 5, 6, 7, 8, 9, 10, 11, 12, 14, 15, 16, 17, 18, 19, 20, 21>(f, m, c, approach,
+                                                                                               out);
 }
 
 }  // namespace
 
-// Multiversioned (not templates: Clang does not clone those). The one-call form is the two parts in one: the same
-// code, so the same bits.
+// Multiversioned (not templates: Clang does not clone those). The one-call form is the two parts in one, the
+// stencil's sum taken at t.
 ADHROLL_HOT_CLONES bool unbound_state(const CurveFamily& f, double g, double p, double c, bool approach,
                                       AsperityState& out) {
   UnboundMaterial m;
   locate_impl(f, g, p, m);
-  return evaluate(f, m, c, approach, out);
+  return evaluate<false>(f, m, c, approach, out);
 }
 
 ADHROLL_HOT_CLONES void locate_unbound(const CurveFamily& f, double g, double p, UnboundMaterial& m) {
   locate_impl(f, g, p, m);
 }
 
-ADHROLL_HOT_CLONES bool unbound_state(const CurveFamily& f, const UnboundMaterial& m, double c, bool approach,
+ADHROLL_HOT_CLONES bool unbound_state(const CurveFamily& f, UnboundMaterial& m, double c, bool approach,
                                       AsperityState& out) {
-  return evaluate(f, m, c, approach, out);
+  return evaluate<true>(f, m, c, approach, out);
 }
 
 void prepare_unbound(CurveFamily& f) {

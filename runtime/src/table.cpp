@@ -329,7 +329,7 @@ LocatedMaterial AsperityTable::locate(double g, double p, ModelSource source) co
   return m;
 }
 
-AsperityState AsperityTable::state(Branch b, const LocatedMaterial& m, double c) const {
+AsperityState AsperityTable::state(Branch b, LocatedMaterial& m, double c) const {
   // The paths of state(b, g, p, c, source): every error, the exact model and the end of a short table through it.
   AsperityState out;
   if (!m.unbound_ || !valid_c(c) || !detail::unbound_state(data_->family, m.m_, c, b == Branch::approach, out))

@@ -12,13 +12,18 @@ namespace adhroll {
 namespace detail {
 struct TableData;
 /// The material's part of a state without binding (AsperityTable::locate fills it, AsperityTable::state reads it):
-/// the Maugis scales, the start of the stable branch's contact piece and the lambda stencil, Maugis units.
+/// the Maugis scales, the start of the stable branch's contact piece and the lambda stencil, Maugis units; and the
+/// stencil's sum of one octave's polynomials, kept for the octave of the last state.
 struct UnboundMaterial {
+  static constexpr int kNoOctave = -1000;  ///< `octave` before the first state
+  static constexpr int kMaxTerms = 16;     ///< of the kept octave polynomial (tables of higher degree do not keep it)
   double g = 0, lambda = 0, L = 0, D = 0, inv_D = 0, F = 0;
   double delta_s = 0, P_s = 0, A_s = 0, delta_l = 0, beta_star = 0;
   bool no_contact_piece = false;
+  int octave = kNoOctave;      ///< the octave whose polynomial `poly` holds
   std::size_t p0 = 0;          ///< the stencil's first position in the table's node order
-  alignas(64) double w[8]{};  ///< the stencil's weights, in that order
+  double w[8]{};               ///< the stencil's weights, in that order
+  double poly[2 * kMaxTerms]{};  ///< sum_l w_l c_kl of P - P_s and A - A_s in `octave`: (P, A) per power k of t
 };
 }  // namespace detail
 
@@ -57,8 +62,12 @@ const char* to_string(ModelSource s) noexcept;
 
 /// A material found on a table without binding it (AsperityTable::locate), for codes that keep one per contact
 /// (polydisperse DEM: every contact its own material, each evaluated at many c). Its states are state(b, g, p, c,
-/// source)'s, bit for bit, without redoing the material's part of each (its scales, the curve's start and the
-/// lambda stencil). A default-constructed one locates nothing: is() is false for every material.
+/// source)'s without redoing the material's part of each (its scales, the curve's start and the lambda stencil),
+/// and with the stencil's sum of the octave polynomials done once per octave (kept for the octave of the last
+/// state): the same interpolant summed in the other order, equal to state(b, g, p, c, source) to rounding (and to
+/// the bit where that takes the exact model, the closed form or the no-interaction path). Its states depend only
+/// on the material and c, never on the states before. 448 bytes. A default-constructed one locates nothing: is()
+/// is false for every material.
 class LocatedMaterial {
  public:
   LocatedMaterial() = default;
@@ -106,8 +115,9 @@ class AsperityTable {
   /// (or ModelSource::exact) is kept as given, and its states throw or solve exactly as state(b, g, p, c, source).
   LocatedMaterial locate(double gamma_over_p0rho, double p0_over_Estar,
                          ModelSource source = ModelSource::table) const noexcept;
-  /// state(b, m.gamma_bar(), m.p0_bar(), c, m.source()), bit for bit, for m from this table's locate().
-  AsperityState state(Branch b, const LocatedMaterial& m, double c_over_rho) const;
+  /// state(b, m.gamma_bar(), m.p0_bar(), c, m.source()) to rounding (see LocatedMaterial), for m from this table's
+  /// locate(); keeps the octave polynomial of c in m. Throws as that does. Thread-safe for distinct m.
+  AsperityState state(Branch b, LocatedMaterial& m, double c_over_rho) const;
   AsperityState approach(double gamma_over_p0rho, double p0_over_Estar, double c_over_rho,
                          ModelSource source = ModelSource::table) const {
     return state(Branch::approach, gamma_over_p0rho, p0_over_Estar, c_over_rho, source);

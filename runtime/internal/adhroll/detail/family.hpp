@@ -290,10 +290,11 @@ CurveStart curve_start(const CurveFamily& f, double lambda, const LambdaPos& pos
 /// TableAsperity computes it, with the piece start from curve_start and the stencil's octave polynomials evaluated
 /// directly. Returns false if y lies beyond the family's last octave (the caller solves exactly).
 bool unbound_state(const CurveFamily& f, double g, double p, double c, bool approach, AsperityState& out);
-/// unbound_state in two parts: the material's (locate_unbound, once per material) and c's (its bits).
+/// unbound_state in two parts: the material's (locate_unbound, once per material) and c's, with the stencil's sum
+/// of c's octave polynomials kept in m (once per octave; the same interpolant to rounding).
 struct UnboundMaterial;
 void locate_unbound(const CurveFamily& f, double g, double p, UnboundMaterial& m);
-bool unbound_state(const CurveFamily& f, const UnboundMaterial& m, double c, bool approach, AsperityState& out);
+bool unbound_state(const CurveFamily& f, UnboundMaterial& m, double c, bool approach, AsperityState& out);
 /// Fills f.unbound from the family (once, after loading: unbound_state reads it).
 void prepare_unbound(CurveFamily& f);
 
