@@ -313,9 +313,9 @@ TEST_CASE("located materials give the states without binding to rounding, whatev
     const ExactAsperity e(Material(g, p));
     const MaugisScales& sc = e.material().scales();
     for (int k = 0; k < 30; ++k) {  // below c^l, the no-contact piece, the fold, the contact piece
-      const double c = std::min(e.c_l() - 0.1 * (e.c_r() - e.c_l()) +
-                                    (1.2 * (e.c_r() - e.c_l()) + std::pow(u01(rng), 3) * 10.0) * u01(rng),
-                                TableAsperity::max_c_over_rho);
+      const double c = std::min(
+          e.c_l() - 0.1 * (e.c_r() - e.c_l()) + (1.2 * (e.c_r() - e.c_l()) + std::pow(u01(rng), 3) * 10.0) * u01(rng),
+          TableAsperity::max_c_over_rho);
       for (const Branch b : {Branch::approach, Branch::withdrawal}) {
         const AsperityState x = t.state(b, g, p, c), y = t.state(b, at, c);
         LocatedMaterial fresh = t.locate(g, p);  // no octave kept yet

@@ -10,9 +10,11 @@
 //
 // Every contact has its own R, so nothing is bound per contact: table states come from the table's unbound
 // evaluation, each contact's material located on the table once (AsperityTable::locate, kept per listed pair while
-// the neighbour list stands) and its states AsperityTable::state(branch, located, c), and `model exact` keeps a
-// bounded cache of exact models per type pair keyed by R. A model is bound only where a scalar is needed: at a detachment (dw), at a
-// jump-in with a tangential spring (the pull-off force), and at init (the reach of the neighbour lists).
+// the neighbour list stands, with the lambda stencil's sum of its last octave) and its states
+// AsperityTable::state(branch, located, c), and `model exact` keeps a
+// bounded cache of exact models per type pair keyed by R. A model is bound only where a scalar is needed: at a
+// detachment (dw), at a jump-in with a tangential spring (the pull-off force), and at init (the reach of the neighbour
+// lists).
 #include "pair_adhroll.h"
 
 #include <algorithm>
@@ -33,7 +35,7 @@ using adhroll_lammps::num;
 
 namespace {
 const char* const kStyle = "pair_style adhroll";
-constexpr int kFc = 3;  // extra entry: the pull-off force |min q| E* R^2 (with a tangential spring)
+constexpr int kFc = 3;     // extra entry: the pull-off force |min q| E* R^2 (with a tangential spring)
 constexpr int kRough = 4;  // extra entries 4-7: the rough contact's K, X, L and c (SphereContactHistory, lengths)
 // The geometry the rough sphere is bound with; each contact takes its own (RHO/R_eff, DENSITY R_eff^2) from it
 // by with_geometry, which recomputes nothing (docs/model.md §12, "Scaling").
@@ -305,16 +307,16 @@ double PairAdhroll::bind_rough(int it, int jt, double R_min) {
   const Derived& d = derived_[index(it, jt)];
   const std::string who = "pair_coeff " + std::to_string(it) + " " + std::to_string(jt);
   if (!(c.rho < R_min))
-    error->all(FLERR, who + ": rough RHO = " + num(c.rho) + " is not below the effective radius R_eff = " +
-                          num(R_min) + " of the pair's smallest atoms (types " + std::to_string(it) + " and " +
-                          std::to_string(jt) + "): the asperities' tip radius must be in (0, R_eff)");
+    error->all(FLERR, who + ": rough RHO = " + num(c.rho) + " is not below the effective radius R_eff = " + num(R_min) +
+                          " of the pair's smallest atoms (types " + std::to_string(it) + " and " + std::to_string(jt) +
+                          "): the asperities' tip radius must be in (0, R_eff)");
   try {
     // One asperity of tip radius RHO: gammabar = W/(P0 RHO), p0bar = P0/E* (docs/model.md §2), the same for every
     // contact of the pair, so that the sphere is bound once.
     const double gb = c.work / (d.cohesion_e * c.rho);
-    const adhroll::AsperityModel m =
-        options_.exact || !table_ ? adhroll::AsperityModel::bind(adhroll::ModelSource::exact, gb, d.p0_bar)
-                                  : adhroll::AsperityModel::bind(options_.source(), *table_, gb, d.p0_bar);
+    const adhroll::AsperityModel m = options_.exact || !table_
+                                         ? adhroll::AsperityModel::bind(adhroll::ModelSource::exact, gb, d.p0_bar)
+                                         : adhroll::AsperityModel::bind(options_.source(), *table_, gb, d.p0_bar);
     spheres_[index(it, jt)] = spheres_[index(jt, it)] = std::make_shared<const adhroll::RoughSphere>(
         m, adhroll::SphereGeometry{kBoundRhoOverR, c.density * (c.rho / kBoundRhoOverR) * (c.rho / kBoundRhoOverR)});
   } catch (const std::exception& e) {
@@ -332,7 +334,8 @@ double PairAdhroll::rough_step(int i, int j, int jj, int it, int jt, double R, d
   const Derived& d = derived_[index(it, jt)];
   const adhroll::RoughSphere* bound = spheres_[index(it, jt)].get();
   if (bound == nullptr)
-    fail_pair(i, j, c, "no rough sphere was bound for their types (no such atoms when the run started): start a new run");
+    fail_pair(i, j, c,
+              "no rough sphere was bound for their types (no such atoms when the run started): start a new run");
   const adhroll::RoughSphere sphere = bound->with_geometry({cf.rho / R, cf.density * R * R});
   double* ex = history_->extra(i, jj) + kRough;
   adhroll::SphereContactHistory h{ex[0] / R, ex[1] / R, ex[2] / R, ex[3] / R};

@@ -94,14 +94,14 @@ class PairAdhroll : public Pair {
   std::unique_ptr<Model> model_;
   std::vector<Coeff> coeff_;  // [(ntypes+1)^2], index it*(ntypes+1)+jt
   std::vector<Derived> derived_;
-  std::vector<std::shared_ptr<const adhroll::RoughSphere>> spheres_;  // per type pair (rough only), rho/R = 1/2
-  std::vector<double> rmax_, rmin_;  // per type
+  std::vector<std::shared_ptr<const adhroll::RoughSphere> > spheres_;  // per type pair (rough only), rho/R = 1/2
+  std::vector<double> rmax_, rmin_;                                    // per type
   /// The table's material of a listed pair at (i, jj) (model table): each contact has its own R_eff, so its own
   /// gammabar = W/(P0 R_eff), located on the table once and kept while the neighbour list stands.
   inline adhroll::LocatedMaterial& located(int i, int jj, double gamma_bar_R, double p0_bar);
   FixAdhrollPairHistory* history_ = nullptr;
   // Per listed pair: its material's index in located_, or -1 (none yet). Both are emptied at each new neighbour list;
-  // located_ holds only the pairs that came within range since (each LocatedMaterial is 192 bytes).
+  // located_ holds only the pairs that came within range since (448 bytes each).
   std::vector<int> slot_;
   std::vector<adhroll::LocatedMaterial> located_;
   bigint located_list_ = -1;  // the timestep of the neighbour list they follow (neighbor->lastcall)

@@ -508,8 +508,7 @@ inline LaneStencil lane_stencil(const CurveFamily& f, const LambdaPos& pos, bool
   return ls;
 }
 template <int N>
-inline void stencil_sum(const double* P, const double* A, std::size_t stride, const double* w, double t,
-                        double* out) {
+inline void stencil_sum(const double* P, const double* A, std::size_t stride, const double* w, double t, double* out) {
   out[0] = out[1] = 0.0;
   for (std::size_t l = 0; l < kLambdaStencil; ++l) {
     double p = P[(N - 1) * stride + l], a = A[(N - 1) * stride + l];
@@ -594,10 +593,10 @@ inline __attribute__((always_inline)) void opaque(double& x) {
 // Keep: the stencil's sum of c's octave polynomials is kept in m (tables of up to UnboundMaterial::kMaxTerms terms)
 // and the state evaluates that; else the 8 nodes' polynomials are evaluated at t and summed.
 template <int N, bool Keep>
-inline __attribute__((always_inline)) bool evaluate_n(const CurveFamily& f, UnboundMaterial& m, double c,
-                                                      bool approach, AsperityState& out) {
+inline __attribute__((always_inline)) bool evaluate_n(const CurveFamily& f, UnboundMaterial& m, double c, bool approach,
+                                                      AsperityState& out) {
   out = AsperityState{c, 0.0, 0.0, 0.0, ContactKind::none};
-  if (approach && c < -m.g) return true;            // c^r = -gammabar
+  if (approach && c < -m.g) return true;              // c^r = -gammabar
   if (!approach && c < m.delta_l * m.D) return true;  // c^l
   // As a bound TableAsperity::state: delta clamped to the fold, the no-contact piece in closed form (GM2007 (2.10)).
   const double delta = larger(c * m.inv_D, m.delta_l), y = delta - m.delta_s;
@@ -611,8 +610,7 @@ inline __attribute__((always_inline)) bool evaluate_n(const CurveFamily& f, Unbo
   if (e >= f.octave_hi) return false;  // beyond a table that stops short of max_c_over_rho
   const double t = 2.0 * double_of((bits_of(yy) & 0x000FFFFFFFFFFFFFULL) | 0x3FF0000000000000ULL) - 3.0;
   const std::size_t stride = f.unbound.n_positions;
-  const double* P =
-      f.unbound.lanes.data() + static_cast<std::size_t>(e - kOctaveLo) * (kFunctions * N) * stride + m.p0;
+  const double* P = f.unbound.lanes.data() + static_cast<std::size_t>(e - kOctaveLo) * (kFunctions * N) * stride + m.p0;
   double pa[kFunctions];
   if constexpr (Keep && N <= UnboundMaterial::kMaxTerms) {
     if (m.octave != e) {
@@ -636,8 +634,7 @@ template <bool Keep, int... N>
 inline __attribute__((always_inline)) bool evaluate_dispatch(const CurveFamily& f, UnboundMaterial& m, double c,
                                                              bool approach, AsperityState& out) {
   bool ok = false;
-  const bool found =
-      ((f.degree + 1 == N ? (ok = evaluate_n<N, Keep>(f, m, c, approach, out), true) : false) || ...);
+  const bool found = ((f.degree + 1 == N ? (ok = evaluate_n<N, Keep>(f, m, c, approach, out), true) : false) || ...);
   if (!found) fail(ErrorKind::internal, "octave degree " + std::to_string(f.degree) + " has no query instance");
   return ok;
 }
@@ -646,8 +643,7 @@ inline __attribute__((always_inline)) bool evaluate_dispatch(const CurveFamily& 
 template <bool Keep>
 inline __attribute__((always_inline)) bool evaluate(const CurveFamily& f, UnboundMaterial& m, double c, bool approach,
                                                     AsperityState& out) {
-  return evaluate_dispatch<Keep, 13, 5, 6, 7, 8, 9, 10, 11, 12, 14, 15, 16, 17, 18, 19, 20, 21>(f, m, c, approach,
-                                                                                               out);
+  return evaluate_dispatch<Keep, 13, 5, 6, 7, 8, 9, 10, 11, 12, 14, 15, 16, 17, 18, 19, 20, 21>(f, m, c, approach, out);
 }
 
 }  // namespace

@@ -20,9 +20,9 @@ struct UnboundMaterial {
   double g = 0, lambda = 0, L = 0, D = 0, inv_D = 0, F = 0;
   double delta_s = 0, P_s = 0, A_s = 0, delta_l = 0, beta_star = 0;
   bool no_contact_piece = false;
-  int octave = kNoOctave;      ///< the octave whose polynomial `poly` holds
-  std::size_t p0 = 0;          ///< the stencil's first position in the table's node order
-  double w[8]{};               ///< the stencil's weights, in that order
+  int octave = kNoOctave;        ///< the octave whose polynomial `poly` holds
+  std::size_t p0 = 0;            ///< the stencil's first position in the table's node order
+  double w[8]{};                 ///< the stencil's weights, in that order
   double poly[2 * kMaxTerms]{};  ///< sum_l w_l c_kl of P - P_s and A - A_s in `octave`: (P, A) per power k of t
 };
 }  // namespace detail
