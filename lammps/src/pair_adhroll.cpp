@@ -11,10 +11,13 @@
 // Every contact has its own R, so nothing is bound per contact: table states come from the table's unbound
 // evaluation, each contact's material located on the table once (AsperityTable::locate, kept per listed pair while
 // the neighbour list stands, with the lambda stencil's sum of its last octave) and its states
-// AsperityTable::state(branch, located, c), and `model exact` keeps a
-// bounded cache of exact models per type pair keyed by R. A model is bound only where a scalar is needed: at a
-// detachment (dw), at a jump-in with a tangential spring (the pull-off force), and at init (the reach of the neighbour
-// lists).
+// AsperityTable::state(branch, located, c), and `model exact` keeps a bounded cache of exact models per type pair
+// keyed by R. A model is bound only where a scalar is needed: at a detachment (dw), at a jump-in with a tangential
+// spring (the pull-off force), and at init (the reach of the neighbour lists).
+//
+// With `rough RHO DENSITY` the contact is the rough sphere (docs/model.md §12-13): bound once per type pair
+// (bind_rough) and scaled to each contact's R, its reduced state kept in the contact's record (rough_step); the
+// rolling-resistance moments are applied by the history fix once every other torque is known.
 #include "pair_adhroll.h"
 
 #include <algorithm>
@@ -687,8 +690,9 @@ double PairAdhroll::memory_usage() {
   double bytes = Pair::memory_usage();
   bytes += static_cast<double>(coeff_.size() * (sizeof(Coeff) + sizeof(Derived)));
   for (const auto& cache : model_->exact) bytes += static_cast<double>(cache.size() * sizeof(adhroll::ExactAsperity));
-  for (int i = 1; i <= atom->ntypes; ++i)  // the rough spheres' bound curves, once per type pair
-    for (int j = i; j <= atom->ntypes && index(j, j) < spheres_.size(); ++j)
-      if (spheres_[index(i, j)]) bytes += static_cast<double>(spheres_[index(i, j)]->memory_bytes());
+  if (!spheres_.empty())  // the rough spheres' bound curves, once per type pair
+    for (int i = 1; i <= atom->ntypes; ++i)
+      for (int j = i; j <= atom->ntypes; ++j)
+        if (spheres_[index(i, j)]) bytes += static_cast<double>(spheres_[index(i, j)]->memory_bytes());
   return bytes;
 }
