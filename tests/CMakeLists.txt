@@ -39,6 +39,33 @@ target_compile_definitions(test_table PRIVATE
   ADHROLL_DEFAULT_TABLE_PATH="${PROJECT_SOURCE_DIR}/tables/default.h5"
   ADHROLL_DEFAULT_SPEC_PATH="${PROJECT_SOURCE_DIR}/tables/default.spec")
 
+# Every clone of the hot paths (runtime/internal/adhroll/detail/family.hpp): test_clones compares them in one
+# process; the table and cylinder tests then run whole under each (ADHROLL_HOT_CLONE picks it; a clone the CPU
+# cannot run leaves the CPU's choice, which test_clones' first case reports). The generator's cases are left out:
+# they fit curves and call no hot path.
+adhroll_test(test_clones test_clones.cpp)
+adhroll_test(test_cylinder_edges test_cylinder_edges.cpp)
+
+# A second opinion from GSL (generator/second_opinion.cpp; GSL is GPL-3: the generator and the tests only).
+if(TARGET adhroll_generator)
+  adhroll_test(test_gsl test_gsl.cpp)
+  target_link_libraries(test_gsl PRIVATE adhroll_generator)
+endif()
+set(adhroll_clone_runs test_table "~[generator]")
+foreach(t sums inverse models phase gaussian warnings public edges)
+  list(APPEND adhroll_clone_runs test_cylinder_${t} "*")
+endforeach()
+foreach(clone x86-64-v4 x86-64-v3 baseline portable)
+  set(args ${adhroll_clone_runs})
+  while(args)
+    list(POP_FRONT args exe filter)
+    add_test(NAME clone_${clone}_${exe} COMMAND ${exe} ${filter})
+    set_tests_properties(clone_${clone}_${exe} PROPERTIES ENVIRONMENT ADHROLL_HOT_CLONE=${clone} LABELS clones)
+  endwhile()
+  add_test(NAME clone_${clone}_check COMMAND test_clones "the hot-path clone ADHROLL_HOT_CLONE names*")
+  set_tests_properties(clone_${clone}_check PROPERTIES ENVIRONMENT ADHROLL_HOT_CLONE=${clone} LABELS clones)
+endforeach()
+
 # The installed package works for downstream projects (find_package(adhroll CONFIG REQUIRED)) that enable
 # only C++ or only C, and each installed header compiles on its own from the prefix: each test installs
 # into its own scratch prefix, builds the project and runs it.
@@ -121,3 +148,9 @@ if(ADHROLL_BUILD_PYTHON)
 else()
   add_test(NAME recorded_outputs COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/recorded/recorded.py ${adhroll_recorded_args} --cli-only)
 endif()
+
+# The docs' performance figures (scripts/perf-figures.py): every marked figure as bench/results gives it, and
+# none outside a marker; and the checker itself on a small tree of its own (a wrong figure must fail).
+add_test(NAME perf_figures COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/perf-figures.py --root
+                                   ${PROJECT_SOURCE_DIR})
+add_test(NAME perf_figures_selftest COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/perf_figures_selftest.py)

@@ -111,10 +111,9 @@ class AsperityTable {
   /// TableAsperity::state() for c. Const and thread-safe.
   AsperityState state(Branch b, double gamma_over_p0rho, double p0_over_Estar, double c_over_rho,
                       ModelSource source = ModelSource::table) const;
-  /// A material's place on this table for state(b, located, c). Throws nothing: a material outside the domain
+  /// A material's place on this table for state(b, located, c). Checks nothing: a material outside the domain
   /// (or ModelSource::exact) is kept as given, and its states throw or solve exactly as state(b, g, p, c, source).
-  LocatedMaterial locate(double gamma_over_p0rho, double p0_over_Estar,
-                         ModelSource source = ModelSource::table) const noexcept;
+  LocatedMaterial locate(double gamma_over_p0rho, double p0_over_Estar, ModelSource source = ModelSource::table) const;
   /// state(b, m.gamma_bar(), m.p0_bar(), c, m.source()) to rounding (see LocatedMaterial), for m from this table's
   /// locate(); keeps the octave polynomial of c in m. Throws as that does. Thread-safe for distinct m.
   AsperityState state(Branch b, LocatedMaterial& m, double c_over_rho) const;
@@ -129,6 +128,8 @@ class AsperityTable {
 
  private:
   explicit AsperityTable(std::shared_ptr<const detail::TableData> d) : data_(std::move(d)) {}
+  /// A table image whose bytes live as long as the program (embedded()): its large datasets are read in place.
+  static AsperityTable from_persistent_image(const void* data, std::size_t size, const std::string& name);
   std::shared_ptr<const detail::TableData> data_;
 };
 
