@@ -14,6 +14,7 @@
 #include "adhroll/detail/check.hpp"
 #include "adhroll/exact.hpp"
 #include "adhroll/material.hpp"
+#include "adhroll/table.hpp"
 
 namespace adhroll::detail {
 
@@ -611,24 +612,34 @@ template <HotClone K>
 using LanesOf = PortableLanes;
 #endif
 
-// The unbound state for octave polynomials of N = degree + 1 terms (unrolled, as binding is).
-template <HotClone K, int N>
-ADHROLL_ALWAYS_INLINE bool unbound_n(const CurveFamily& f, const UnboundLayout& u, double g, double p, double c,
-                                     Branch b, AsperityState& out) {
-  // The Maugis scales (docs/model.md §2): lambda^3 = 9 p0^2/(2 pi g) and lambda L = 3 p0/2; D = L^2, F = pi w with
-  // w = g p0 (rho units). ln(lambda/lambda_1) from rho = (lambda/lambda_1)^3, lambda and 1/lambda from its
-  // exponentials (independent: a short chain), 1/(1.5 p0) off the chain.
+// The Maugis scales (docs/model.md §2): lambda^3 = 9 p0^2/(2 pi g) and lambda L = 3 p0/2; D = L^2, F = pi w with
+// w = g p0 (rho units). ln(lambda/lambda_1) from rho = (lambda/lambda_1)^3, lambda and 1/lambda from its
+// exponentials (independent: a short chain), 1/(1.5 p0) off the chain. And where lambda sits on the family's axis:
+// s = |ln lambda - ln lambda_1|, whose absolute error (~1e-16) moves the fold panels' delta_l by
+// (d delta_l/ds) 1e-16, about an ulp, and the stencil not at all.
+struct QueryScales {
+  double lambda, L, inv_D, D, F;
+  LambdaPos pos;
+};
+ADHROLL_ALWAYS_INLINE QueryScales query_scales(const CurveFamily& f, const UnboundLayout& u, double g, double p) {
   using boost::math::double_constants::pi;
   const double ln_ratio = table_log(u, p * p * u.rho_scale / g) * (1.0 / 3.0);
   const double lambda = f.lambda_1 * table_exp(u, ln_ratio), inv_lambda = u.inv_lambda_1 * table_exp(u, -ln_ratio);
   const double h = 1.5 * p, inv_h = 1.0 / h;
-  const double L = h * inv_lambda, inv_L = lambda * inv_h, inv_D = inv_L * inv_L, D = L * L, F = pi * g * p;
+  const double L = h * inv_lambda, inv_L = lambda * inv_h;
+  const double s = std::fabs(ln_ratio);
+  return {lambda, L, inv_L * inv_L, L * L, pi * g * p, {s, s > 0 ? table_log(u, s) + s : -HUGE_VAL}};
+}
+
+// The unbound state for octave polynomials of N = degree + 1 terms (unrolled, as binding is).
+template <HotClone K, int N>
+ADHROLL_ALWAYS_INLINE bool unbound_n(const CurveFamily& f, const UnboundLayout& u, double g, double p, double c,
+                                     Branch b, AsperityState& out) {
+  const QueryScales q = query_scales(f, u, g, p);
+  const double lambda = q.lambda, L = q.L, inv_D = q.inv_D, D = q.D, F = q.F;
+  const LambdaPos pos = q.pos;
   out = AsperityState{c, 0.0, 0.0, 0.0, ContactKind::none};
   if (b == Branch::approach && c < -g) return true;  // c^r = -gammabar
-  // s = |ln lambda - ln lambda_1|: its absolute error (~1e-16) moves the fold panels' delta_l by
-  // (d delta_l/ds) 1e-16, about an ulp, and the stencil not at all.
-  const double s = std::fabs(ln_ratio);
-  const LambdaPos pos{s, s > 0 ? table_log(u, s) + s : -HUGE_VAL};
   const CurveStart cs = curve_start_impl(f, lambda, pos);
   if (b == Branch::withdrawal && c < cs.delta_l * D) return true;  // c^l
   // As a bound TableAsperity::state: delta clamped to the fold, the no-contact piece in closed form (GM2007 (2.10)).
@@ -662,6 +673,162 @@ ADHROLL_ALWAYS_INLINE bool unbound_dispatch(const CurveFamily& f, const UnboundL
   return ok;
 }
 
+// --- located materials (AsperityTable::locate): the material's part of unbound_n once, c's part per state ---
+
+template <HotClone K>
+ADHROLL_ALWAYS_INLINE void locate_n(const CurveFamily& f, const UnboundLayout& u, double g, double p,
+                                    UnboundMaterial& m) {
+  const QueryScales q = query_scales(f, u, g, p);
+  const CurveStart cs = curve_start_impl(f, q.lambda, q.pos);
+  m.g = g;
+  m.lambda = q.lambda;
+  m.L = q.L;
+  m.D = q.D;
+  m.inv_D = q.inv_D;
+  m.F = q.F;
+  m.delta_s = cs.delta_s;
+  m.P_s = cs.P_s;
+  m.A_s = cs.A_s;
+  m.delta_l = cs.delta_l;
+  m.beta_star = cs.beta_star;
+  m.no_contact_piece = cs.no_contact_piece;
+  const auto ls = lane_stencil<LanesOf<K>>(f, q.pos, cs.no_contact_piece ? Lambda1Side::below : Lambda1Side::above);
+  m.p0 = ls.p0;
+  for (std::size_t l = 0; l < kLambdaStencil; ++l) m.w[l] = ls.w[l];
+  m.octave = UnboundMaterial::kNoOctave;
+}
+
+// The stencil's sum of one octave's polynomials (N terms; P at P, A at P + N stride): sum_l w_l c_kl per power k,
+// (P, A) interleaved, as binding sums them.
+template <int N>
+ADHROLL_ALWAYS_INLINE void sum_octave(const double* P, std::size_t stride, const double* w, double* poly) {
+  for (int k = 0; k < kFunctions * N; ++k) {
+    const double* c = P + static_cast<std::size_t>(k) * stride;
+    double acc = 0.0;
+    for (int l = 0; l < kLambdaStencil; ++l) acc += w[l] * c[l];
+    poly[2 * (k % N) + k / N] = acc;
+  }
+}
+#if ADHROLL_VECTOR_LANES
+typedef double Duo __attribute__((vector_size(2 * sizeof(double))));
+// The (P, A) polynomials sum_k c[2k + fn] t^k (N terms, interleaved) side by side, by Estrin's scheme.
+template <int N>
+ADHROLL_ALWAYS_INLINE Duo estrin_duo(const double* c, Duo t) {
+  Duo v, h;
+  if constexpr (N == 1) {
+    std::memcpy(&v, c, sizeof v);
+    return v;
+  } else if constexpr (N == 2) {
+    std::memcpy(&v, c, sizeof v);
+    std::memcpy(&h, c + 2, sizeof h);
+    return v + h * t;
+  } else {
+    constexpr int M = lower_power_of_two(N);
+    return estrin_duo<M>(c, t) + power2<M>(t) * estrin_duo<N - M>(c + 2 * M, t);
+  }
+}
+#endif
+// The kept octave polynomial at t: by Estrin's scheme in pairs, Horner's in the portable clone.
+template <HotClone K, int N>
+ADHROLL_ALWAYS_INLINE void kept_sum(const double* poly, double t, double* out) {
+#if ADHROLL_VECTOR_LANES
+  if constexpr (K != HotClone::portable) {
+    const Duo v = estrin_duo<N>(poly, Duo{t, t});
+    out[0] = v[0];
+    out[1] = v[1];
+    return;
+  }
+#endif
+  double p = poly[2 * (N - 1)], a = poly[2 * (N - 1) + 1];
+  for (int k = N - 2; k >= 0; --k) {
+    p = p * t + poly[2 * k];
+    a = a * t + poly[2 * k + 1];
+  }
+  out[0] = p;
+  out[1] = a;
+}
+
+// Hides x's value from the optimizer (an empty asm that may change it), so that no expression folds into it.
+ADHROLL_ALWAYS_INLINE void opaque(double& x) {
+#if defined(__GNUC__) && (defined(__x86_64__) || defined(__i386__))
+  asm("" : "+x"(x));
+#elif defined(__GNUC__)
+  asm("" : "+r"(x));
+#else
+  (void)x;
+#endif
+}
+
+// A located material's state: unbound_n's c part, the stencil's sum of the octave polynomials kept in m per octave
+// and clone (tables of up to UnboundMaterial::kMaxTerms terms; longer ones sum the 8 nodes at t, as unbound_n).
+template <HotClone K, int N>
+ADHROLL_ALWAYS_INLINE bool located_n(const CurveFamily& f, const UnboundLayout& u, UnboundMaterial& m, double c,
+                                     Branch b, AsperityState& out) {
+  out = AsperityState{c, 0.0, 0.0, 0.0, ContactKind::none};
+  if (b == Branch::approach && c < -m.g) return true;               // c^r = -gammabar
+  if (b == Branch::withdrawal && c < m.delta_l * m.D) return true;  // c^l
+  // As a bound TableAsperity::state: delta clamped to the fold, the no-contact piece in closed form (GM2007 (2.10)).
+  const double delta = larger(c * m.inv_D, m.delta_l), y = delta - m.delta_s;
+  if (m.no_contact_piece && !(y > 0.0)) {
+    const double beta = m.beta_star + std::sqrt(2.0 * (delta - m.delta_l));
+    out = AsperityState{c, -half_pi * m.lambda * beta * beta * m.F, 0.0, 0.0, ContactKind::no_contact};
+    return true;
+  }
+  const double yy = larger(y, kYMin);
+  const int e = octave_of(yy);
+  if (e >= f.octave_hi) return false;  // beyond a table that stops short of max_c_over_rho
+  const double t = 2.0 * double_of((bits_of(yy) & 0x000FFFFFFFFFFFFFULL) | 0x3FF0000000000000ULL) - 3.0;
+  const std::size_t stride = u.n_positions;
+  const double* P = u.lanes.data() + static_cast<std::size_t>(e - kOctaveLo) * (kFunctions * N) * stride + m.p0;
+  double pa[kFunctions];
+  if constexpr (N <= UnboundMaterial::kMaxTerms) {
+    const int key = e * 4 + static_cast<int>(K);  // the octave and the clone that summed it
+    if (m.octave != key) {
+      sum_octave<N>(P, stride, m.w, m.poly);
+      m.octave = key;
+    }
+    kept_sum<K, N>(m.poly, t, pa);
+  } else {
+    LaneStencil<LanesOf<K>> ls;
+    ls.p0 = m.p0;
+    for (std::size_t l = 0; l < kLambdaStencil; ++l) ls.w[l] = m.w[l];
+    stencil_sum<N>(P, P + N * stride, stride, ls, t, pa);
+  }
+  // A multiply-add each, P_s F + (pa F): the products pa F made opaque first, so that the compiler cannot fuse
+  // either product of the sum (its choice would depend on the inlining).
+  double paF[kFunctions] = {pa[0] * m.F, pa[1] * m.L};
+  opaque(paF[0]);
+  opaque(paF[1]);
+  out = AsperityState{c, m.P_s * m.F + paF[0], m.A_s * m.L + paF[1], 0.0, ContactKind::contact};
+  return true;
+}
+
+// The table's degree picks the unrolled instance, the default degree (12) tested first.
+template <HotClone K, int... N>
+ADHROLL_ALWAYS_INLINE bool located_dispatch(const CurveFamily& f, const UnboundLayout& u, UnboundMaterial& m, double c,
+                                            Branch b, AsperityState& out) {
+  bool ok = false;
+  const bool found = ((f.degree + 1 == N ? (ok = located_n<K, N>(f, u, m, c, b, out), true) : false) || ...);
+  if (!found) fail(ErrorKind::internal, "octave degree " + std::to_string(f.degree) + " has no query instance");
+  return ok;
+}
+
+template <HotClone K>
+struct LocatedEntry;
+#define ADHROLL_LOCATED_ENTRY(K, TARGET)                                                                              \
+  template <>                                                                                                         \
+  struct LocatedEntry<K> {                                                                                            \
+    TARGET static void locate(const CurveFamily& f, const UnboundLayout& u, double g, double p, UnboundMaterial& m) { \
+      locate_n<K>(f, u, g, p, m);                                                                                     \
+    }                                                                                                                 \
+    TARGET static bool state(const CurveFamily& f, const UnboundLayout& u, UnboundMaterial& m, double c, Branch b,    \
+                             AsperityState& out) {                                                                    \
+      return located_dispatch<K, 13, 5, 6, 7, 8, 9, 10, 11, 12, 14, 15, 16, 17, 18, 19, 20, 21>(f, u, m, c, b, out);  \
+    }                                                                                                                 \
+  };
+ADHROLL_FOR_EACH_CLONE(ADHROLL_LOCATED_ENTRY)
+#undef ADHROLL_LOCATED_ENTRY
+
 // One entry point per clone, each compiled for its instruction set (detail/family.hpp).
 template <HotClone K>
 struct UnboundEntry;
@@ -682,6 +849,15 @@ ADHROLL_FOR_EACH_CLONE(ADHROLL_UNBOUND_ENTRY)
 bool unbound_state(const CurveFamily& f, const UnboundLayout& u, double g, double p, double c, Branch b,
                    AsperityState& out) {
   return dispatch_hot([&](auto k) { return UnboundEntry<decltype(k)::value>::run(f, u, g, p, c, b, out); });
+}
+
+void locate_unbound(const CurveFamily& f, const UnboundLayout& u, double g, double p, UnboundMaterial& m) {
+  dispatch_hot([&](auto k) { LocatedEntry<decltype(k)::value>::locate(f, u, g, p, m); });
+}
+
+bool unbound_state(const CurveFamily& f, const UnboundLayout& u, UnboundMaterial& m, double c, Branch b,
+                   AsperityState& out) {
+  return dispatch_hot([&](auto k) { return LocatedEntry<decltype(k)::value>::state(f, u, m, c, b, out); });
 }
 
 UnboundLayout make_unbound_layout(const CurveFamily& f) {

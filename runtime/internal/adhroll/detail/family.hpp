@@ -372,6 +372,12 @@ CurveStart curve_start(const CurveFamily& f, double lambda, const LambdaPos& pos
 /// octave (the caller solves exactly).
 bool unbound_state(const CurveFamily& f, const UnboundLayout& u, double g, double p, double c, Branch b,
                    AsperityState& out);
+/// unbound_state in two parts: the material's (locate_unbound, once per material) and c's, with the stencil's sum
+/// of c's octave polynomials kept in m (once per octave and clone; the same interpolant to rounding).
+struct UnboundMaterial;
+void locate_unbound(const CurveFamily& f, const UnboundLayout& u, double g, double p, UnboundMaterial& m);
+bool unbound_state(const CurveFamily& f, const UnboundLayout& u, UnboundMaterial& m, double c, Branch b,
+                   AsperityState& out);
 /// The layout unbound_state reads, from the family.
 UnboundLayout make_unbound_layout(const CurveFamily& f);
 
