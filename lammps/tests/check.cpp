@@ -152,7 +152,15 @@ struct SameOptions {
   std::vector<std::string> ignore;
   long long from_step = std::numeric_limits<long long>::min();
   long long min_frames = 1;
+  double tol = 0;  ///< 0: the text of every value equal; else |a - b| <= tol max|column| in the frame
 };
+
+/// The largest magnitude in column col of a frame (the scale a --tol difference is measured against).
+double column_scale(const Frame& f, std::size_t col) {
+  double m = 0;
+  for (const auto& row : f.value) m = std::max(m, std::fabs(row[col]));
+  return m;
+}
 
 void same(const SameOptions& o) {
   const auto fa = read_dump(o.a), fb = read_dump(o.b);
@@ -178,8 +186,10 @@ void same(const SameOptions& o) {
     for (std::size_t col = 0; col < x.columns.size(); ++col) {
       if (std::find(o.ignore.begin(), o.ignore.end(), x.columns[col]) != o.ignore.end()) continue;
       const std::size_t col_b = y.column(x.columns[col]);
+      const double bound = o.tol > 0 ? o.tol * column_scale(x, col) : 0;
       for (std::size_t row = 0; row < x.text.size(); ++row, ++values) {
         if (x.text[row][col] == y.text[row][col_b]) continue;
+        if (o.tol > 0 && std::fabs(x.value[row][col] - y.value[row][col_b]) <= bound) continue;
         ++differ;
         if (first.empty())
           first = "step " + std::to_string(x.step) + ", row " + std::to_string(row) + ", " + x.columns[col] + ": " +
@@ -450,6 +460,7 @@ int main(int argc, char** argv) {
   s->add_option("--ignore", so.ignore, "columns not compared");
   s->add_option("--from-step", so.from_step);
   s->add_option("--min-frames", so.min_frames);
+  s->add_option("--tol", so.tol, "allowed difference, relative to the column's largest magnitude in the frame (default 0: equal text)");
 
   BandOptions bo;
   auto* b = app.add_subcommand("band", "atoms attached inside the hysteresis band");

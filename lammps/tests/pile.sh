@@ -2,8 +2,8 @@
 # adhesive floor, on 1, 2 and 4 ranks (oversubscribed). The 1-rank run streams its per-contact output
 # (compute pair/local: tags and attached flag, every step) through a FIFO into the checker, which counts every
 # contact's detachments itself; compute pair's cumulative loss must equal sum(detachments dw(R_eff) E* R_eff^3)
-# over them. The final dumps of the three runs are identical value for value, and their cumulative losses agree
-# to the rounding of their summation order.
+# over them. The final dumps on 1 and 2 ranks are identical value for value, on 4 ranks within 1e-12 of each column's
+# scale (see below), and their cumulative losses agree to the rounding of their summation order.
 source "$(dirname "$0")/common.sh"
 ESTAR=$(awk 'BEGIN {printf "%.17g", 3.4e9 / (2 * (1 - 0.34 * 0.34))}')
 STEPS=2000
@@ -21,7 +21,11 @@ n=$(awk '$1 != "attached" {n += $3} END {print n}' detachments.txt)
 for np in 2 4; do
   echo "== $np ranks"
   run_lammps $np log$np.lammps -in "$EXAMPLES/in.pile" -var steps $STEPS -var out pile$np.dump
-  "$CHECK" same --a pile1.dump --b pile$np.dump
+  # 1 and 2 ranks agree value for value. On 4 ranks some atoms see their partners as ghost images (x + L, rounded)
+  # and sum their contact forces in another order, a few ulps per step that the pile's 2000 steps carry on (3 ulps
+  # seen); 1e-12 of each column's scale bounds that with room, while a lost contact or history moves values by far more.
+  tol=0; [ "$np" = 4 ] && tol=1e-12
+  "$CHECK" same --a pile1.dump --b pile$np.dump --tol $tol
   for key in ADHROLL_PAIR_ATTACHED ADHROLL_FLOOR_LOSS; do
     [ "$(printed log1.lammps $key)" = "$(printed log$np.lammps $key)" ] || { echo "FAIL: $key differs"; exit 1; }
   done
