@@ -6,10 +6,10 @@ find_package(nlohmann_json 3.2 CONFIG REQUIRED)
 include(GNUInstallDirs)
 
 # The query commands are a library, so that the tests and the fuzzer call them in-process.
-# One file per command (asperity, cylinder, info), the flag groups they share (flags), the output formats
+# One file per command (asperity, cylinder, sphere, info), the flag groups they share (flags), the output formats
 # (output) and the tool itself (commands: help, version, errors).
 add_library(adhroll_cli_commands STATIC cli/commands.cpp cli/options.cpp cli/flags.cpp cli/output.cpp
-            cli/asperity.cpp cli/cylinder.cpp cli/info.cpp)
+            cli/asperity.cpp cli/cylinder.cpp cli/sphere.cpp cli/info.cpp)
 target_include_directories(adhroll_cli_commands PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cli)
 target_link_libraries(adhroll_cli_commands PUBLIC adhroll CLI11::CLI11 nlohmann_json::nlohmann_json PRIVATE adhroll_warnings)
 

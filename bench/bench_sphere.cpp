@@ -87,7 +87,7 @@ BENCHMARK(BM_SphereInverse);
 // One rolling state over Gaussian heights (sigma/R = 2e-5, a fifth of |c^r|).
 void BM_SphereStateGaussian(benchmark::State& state) {
   const Inputs& in = inputs();
-  const SphereHeights h{2e-5};
+  const Evaluation h{Heights::gaussian, 2e-5};
   std::size_t i = 0;
   for (auto _ : state) {
     SphereState s = in.sphere.state(in.c_over_R[i], Motion::rolling(), h);

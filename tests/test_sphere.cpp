@@ -469,7 +469,7 @@ TEST_CASE("sphere: Gaussian heights smooth the single-level states", "[sphere][g
   const double cr = sp.c_r_over_R(), sig = 2e-5;
   for (const Motion m : {Motion::rolling(), Motion::approach(), Motion::withdrawal(1e-3)}) {
     for (double c : {cr - 3 * sig, cr + sig, 0.0, 8e-4}) {
-      const SphereState e = sp.state(c, m, SphereHeights{sig});
+      const SphereState e = sp.state(c, m, Evaluation{Heights::gaussian, sig});
       const double thr = m.kind == MotionKind::withdrawal ? std::max(sp.c_l_over_R(), c - (1e-3 - cr)) : cr;
       const double z0 = std::max(-8.0, (thr - c) / sig), t1 = std::sqrt(8.0 - z0);
       double P = 0, M = 0, N = 0, L1 = 0;
@@ -487,12 +487,12 @@ TEST_CASE("sphere: Gaussian heights smooth the single-level states", "[sphere][g
       CHECK(std::fabs(e.N - N) <= 1e-8 * N + 1e-30);
     }
   }
-  const SphereState a = sp.state(5e-4, Motion::approach(), SphereHeights{sig});
-  const SphereState w = sp.state(5e-4, Motion::withdrawal(5e-4), SphereHeights{sig});
+  const SphereState a = sp.state(5e-4, Motion::approach(), Evaluation{Heights::gaussian, sig});
+  const SphereState w = sp.state(5e-4, Motion::withdrawal(5e-4), Evaluation{Heights::gaussian, sig});
   CHECK(std::fabs(a.load_over_EstarR2 - w.load_over_EstarR2) <= 1e-13 * std::fabs(a.load_over_EstarR2));
   const double c = 8e-4, P0 = sp.state(c).load_over_EstarR2;
-  const double d1 = sp.state(c, Motion{}, SphereHeights{4e-6}).load_over_EstarR2 - P0;
-  const double d2 = sp.state(c, Motion{}, SphereHeights{2e-6}).load_over_EstarR2 - P0;
+  const double d1 = sp.state(c, Motion{}, Evaluation{Heights::gaussian, 4e-6}).load_over_EstarR2 - P0;
+  const double d2 = sp.state(c, Motion{}, Evaluation{Heights::gaussian, 2e-6}).load_over_EstarR2 - P0;
   CHECK(d1 / d2 >= 3.5);
   CHECK(d1 / d2 <= 4.5);
 }
@@ -502,7 +502,7 @@ TEST_CASE("sphere: the inverse over Gaussian heights", "[sphere][gaussian][inver
   // load's scale: the roots are converged to 4e-15 in c and the load to 1e-11 of its L1 norm) and the set by
   // a scan of sign changes.
   const RoughSphere sp(paper_table(), SphereGeometry{kRho, kEta});
-  const SphereHeights h{2e-5};
+  const Evaluation h{Heights::gaussian, 2e-5};
   const double cr = sp.c_r_over_R();
   const auto P = [&](double c) { return sp.state(c, Motion{}, h).load_over_EstarR2; };
   const double lo = cr - 8 * h.sigma_over_R, hi = 2e-3;
@@ -543,7 +543,7 @@ TEST_CASE("sphere: warnings name the stretched assumption", "[sphere][warnings]"
   const RoughSphere wide(AsperityTable::embedded().asperity(1.0, 0.01), SphereGeometry{0.02, 10.0});
   CHECK(has(wide.scene_warnings(), SphereWarningKind::long_adhesive_range));
   CHECK(dense.scene_warnings().empty());
-  CHECK(has(dense.warnings(1e-3, Motion{}, SphereHeights{1e-5}), SphereWarningKind::spots_overlap));
+  CHECK(has(dense.warnings(1e-3, Motion{}, Evaluation{Heights::gaussian, 1e-5}), SphereWarningKind::spots_overlap));
 }
 
 TEST_CASE("sphere: bad input is an Error naming the value and its range", "[sphere][input]") {
@@ -579,8 +579,26 @@ TEST_CASE("sphere: bad input is an Error naming the value and its range", "[sphe
   CHECK(message([&] { sp.state(0.2); }).find("c/R = 0.2 is outside") != std::string::npos);
   CHECK(message([&] { sp.state(std::nan("")); }).find("nan") != std::string::npos);
   CHECK(message([&] { sp.solve_load(std::nan("")); }).find("P/(E* R^2) = nan") != std::string::npos);
-  CHECK(message([&] { sp.state(1e-3, Motion{}, SphereHeights{0.0}); }).find("sigma/R = 0") != std::string::npos);
-  CHECK(message([&] { sp.state(0.099, Motion{}, SphereHeights{1e-3}); }).find("8 sigma/R") != std::string::npos);
+  CHECK(message([&] { sp.state(1e-3, Motion{}, Evaluation{Heights::gaussian, 0.0}); }).find("sigma/R = 0") != std::string::npos);
+  CHECK(message([&] { sp.state(0.099, Motion{}, Evaluation{Heights::gaussian, 1e-3}); }).find("8 sigma/R") != std::string::npos);
+  // The cylinder's lattice fields and its mixed model are refused by name, in every call that takes an Evaluation.
+  Evaluation phase;
+  phase.phase = 0.25;
+  Evaluation average;
+  average.phase_average = true;
+  Evaluation paper{Heights::gaussian, 1e-5, GaussianN1::paper};
+  const Evaluation mixed{Heights::single, 1e-5};
+  CHECK(message([&] { sp.state(1e-3, Motion{}, phase); }).find("lattice phase = 0.25 does not apply") !=
+        std::string::npos);
+  CHECK(message([&] { sp.solve_load(1e-4, Motion{}, average); }).find("phase average does not apply") !=
+        std::string::npos);
+  CHECK(message([&] { sp.warnings(1e-3, Motion{}, paper); }).find("paper's N1") != std::string::npos);
+  CHECK(message([&] { sp.state(1e-3, Motion{}, mixed); }).find("sigma/R = 1e-05 is given with single-level") !=
+        std::string::npos);
+  CHECK_NOTHROW(validate_for_sphere(Evaluation{}));
+  CHECK_NOTHROW(validate_for_sphere(Evaluation{Heights::gaussian, 1e-5}));
+  // The default Evaluation is the single-level state, bit for bit.
+  CHECK(sp.state(1e-3, Motion{}, Evaluation{}).load_over_EstarR2 == sp.state(1e-3).load_over_EstarR2);
   SphereContactHistory h;
   CHECK(message([&] { sp.step(h, 1e-3, -1.0); }).find("rolled distance/R = -1") != std::string::npos);
   h.memory_over_R = -1.0;
@@ -661,7 +679,7 @@ TEST_CASE("sphere: Gaussian heights agree with tracked asperities of random heig
   const RoughSphere sp(m, SphereGeometry{kRho, kEta});
   const double sig = 2e-5, cl = sp.c_l_over_R();
   for (double c : {-1e-4, 1e-3}) {
-    const SphereState cont = sp.state(c, Motion{}, SphereHeights{sig});
+    const SphereState cont = sp.state(c, Motion{}, Evaluation{Heights::gaussian, sig});
     const double rl = std::sqrt(2.0 * (c + 8 * sig - cl)), dx = rl / 40, roll = 30 * rl;
     Stat P, Mh, N;
     for (int seed = 0; seed < 16; ++seed) {

@@ -3,7 +3,7 @@
 //
 // A command is a value (Command below): its name, help, flags and a function that turns the parsed flags
 // into a Report (output.hpp), which the tool prints in the --format asked for. Adding a command is one file
-// that makes its Command (asperity.cpp, cylinder.cpp and info.cpp are the examples) and one line in
+// that makes its Command (asperity.cpp, cylinder.cpp, sphere.cpp and info.cpp are the examples) and one line in
 // query_commands(); the flag groups it shares with the others are in flags.hpp.
 #pragma once
 #include <functional>
@@ -32,9 +32,10 @@ struct Command {
 
 Command asperity_command();  // asperity.cpp
 Command cylinder_command();  // cylinder.cpp
+Command sphere_command();    // sphere.cpp
 Command info_command();      // info.cpp
 
-/// The query commands: asperity, cylinder, info. (`adhroll-figures` is a program of its own.)
+/// The query commands: asperity, cylinder, sphere, info. (`adhroll-figures` is a program of its own.)
 std::vector<Command> query_commands();
 
 /// What the tool prints on stdout: a command's output (JSON unless --format says otherwise), or the help or

@@ -120,19 +120,54 @@ AsperityModel model_of(const Args& a) {
   }
 }
 
-double rho_over_R_of(const Args& a, const MaterialInput& m) {
-  if (a.has("rho-over-R") && a.has("cylinder-radius"))
-    usage_error(a.command(), "give --rho-over-R or --cylinder-radius, not both");
+namespace {
+
+/// rho/R from --rho-over-R, or from the SI --radius over the body's radius flag (`flag`, e.g. cylinder-radius).
+double size_ratio_of(const Args& a, const MaterialInput& m, const std::string& flag, const std::string& body) {
+  if (a.has("rho-over-R") && a.has(flag)) usage_error(a.command(), "give --rho-over-R or --" + flag + ", not both");
   if (a.has("rho-over-R")) return a.number("rho-over-R");
-  if (!a.has("cylinder-radius"))
-    usage_error(a.command(),
-                "give the cylinder's size: --rho-over-R X (or, with the SI material, --cylinder-radius "
-                "R in m)");
+  if (!a.has(flag))
+    usage_error(a.command(), "give the " + body + "'s size: --rho-over-R X (or, with the SI material, --" + flag +
+                                 " R in m)");
   if (!m.radius_m)
-    usage_error(a.command(),
-                "--cylinder-radius needs the SI material (--radius, --modulus, --work-of-adhesion, "
-                "--cohesive-stress); with --gamma and --p0 give --rho-over-R");
-  return *m.radius_m / a.positive("cylinder-radius", "a length > 0, in m");
+    usage_error(a.command(), "--" + flag +
+                                 " needs the SI material (--radius, --modulus, --work-of-adhesion, "
+                                 "--cohesive-stress); with --gamma and --p0 give --rho-over-R");
+  return *m.radius_m / a.positive(flag, "a length > 0, in m");
+}
+
+}  // namespace
+
+double rho_over_R_of(const Args& a, const MaterialInput& m) {
+  return size_ratio_of(a, m, "cylinder-radius", "cylinder");
+}
+
+void add_sphere_flags(CLI::App& c) {
+  add_value(c, "rho-over-R", "X", "rho/R: the asperity tip radius over the sphere radius, 0 < X < 1");
+  add_value(c, "sphere-radius", "M",
+            "with the SI material, instead of --rho-over-R: the sphere's radius R, in m (rho/R = --radius/R)");
+  add_value(c, "density", "ETA",
+            "ETA = eta R^2: the asperities per R^2 of the sphere's surface, finite and > 0 (a continuum: results are "
+            "expectations over their positions)");
+  add_value(c, "asperity-density", "PER_M2",
+            "with --sphere-radius, instead of --density: the asperities per m^2, eta (ETA = eta R^2)");
+}
+
+SphereGeometry sphere_geometry_of(const Args& a, const MaterialInput& m) {
+  SphereGeometry g;
+  g.rho_over_R = size_ratio_of(a, m, "sphere-radius", "sphere");
+  if (a.has("density") == a.has("asperity-density"))
+    usage_error(a.command(), "give exactly one of --density ETA (per R^2) and --asperity-density (per m^2)");
+  if (a.has("density")) {
+    g.density = a.number("density");
+  } else {
+    if (!a.has("sphere-radius"))
+      usage_error(a.command(), "--asperity-density needs --sphere-radius (ETA = eta R^2); with --rho-over-R give "
+                               "--density");
+    const double R = a.positive("sphere-radius", "a length > 0, in m");
+    g.density = a.number("asperity-density") * R * R;  // ETA = eta R^2 (docs/model.md §12)
+  }
+  return g;
 }
 
 }  // namespace adhroll::cli

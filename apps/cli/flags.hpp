@@ -8,6 +8,7 @@
 #include <optional>
 
 #include "adhroll/model.hpp"
+#include "adhroll/sphere.hpp"
 #include "adhroll/table.hpp"
 #include "options.hpp"
 
@@ -21,6 +22,9 @@ void add_source_flags(CLI::App& command);
 void add_table_flag(CLI::App& command);
 /// --rho-over-R X, or --cylinder-radius R [m] with the SI material.
 void add_size_flags(CLI::App& command);
+/// The rough sphere's geometry: --rho-over-R X or --sphere-radius R [m], and --density ETA (asperities per R^2)
+/// or --asperity-density [1/m^2] with the SI material and --sphere-radius.
+void add_sphere_flags(CLI::App& command);
 
 /// The material as the model takes it, and the asperity radius when it was given in SI.
 struct MaterialInput {
@@ -37,5 +41,7 @@ AsperityTable table_of(const Args& a);
 AsperityModel model_of(const Args& a);
 /// rho/R from --rho-over-R, or from the SI --radius over --cylinder-radius.
 double rho_over_R_of(const Args& a, const MaterialInput& m);
+/// The sphere's rho/R and ETA = eta R^2 from add_sphere_flags' flags (the core validates their ranges).
+SphereGeometry sphere_geometry_of(const Args& a, const MaterialInput& m);
 
 }  // namespace adhroll::cli

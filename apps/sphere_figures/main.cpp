@@ -53,7 +53,7 @@ void mu_r(const std::string& dir) {
   for (int i = 0; i <= 160; ++i) {
     const double c = c0 + (0.02 - c0) * std::pow(10.0, -4.0 + 4.0 * i / 160.0);
     for (int h = 0; h < 2; ++h) {
-      const SphereState s = h ? sphere.state(c, Motion{}, SphereHeights{2e-5}) : sphere.state(c);
+      const SphereState s = h ? sphere.state(c, Motion{}, Evaluation{Heights::gaussian, 2e-5}) : sphere.state(c);
       if (s.mu_r)
         f << "sphere," << (h ? "gaussian" : "single") << ',' << c << ',' << s.load_over_EstarR2 << ',' << *s.mu_r
           << '\n';

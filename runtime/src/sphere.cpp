@@ -240,6 +240,23 @@ void validate(const SphereGeometry& g) {
                                               " is outside the valid range (0, inf): it must be finite and > 0");
 }
 
+void validate_for_sphere(const Evaluation& e) {
+  adhroll::validate(e);
+  const auto refuse = [](const std::string& what) {
+    detail::fail(ErrorKind::bad_argument,
+                 what + " does not apply to the rough sphere, whose asperities are a continuum (every result is "
+                        "already an expectation over their positions)");
+  };
+  if (e.phase != 0.0) refuse("lattice phase = " + detail::format_double(e.phase));
+  if (e.phase_average) refuse("the phase average");
+  if (e.n1 == GaussianN1::paper) refuse("the paper's N1 = N Phi(c/sigma), a count on the cylinder's lattice,");
+  if (e.heights == Heights::single && e.sigma_over_R != 0.0)
+    detail::fail(ErrorKind::bad_argument,
+                 "sigma/R = " + detail::format_double(e.sigma_over_R) +
+                     " is given with single-level heights: the rough sphere uses sigma only with Gaussian heights "
+                     "(heights gaussian), where every result is an expectation over them");
+}
+
 // --- construction -----------------------------------------------------------------------------------------------
 
 RoughSphere::RoughSphere(std::shared_ptr<const detail::SphereCurves> curves, const SphereGeometry& geometry)
@@ -310,15 +327,15 @@ void RoughSphere::validate(const Motion& m, double c) const {
                                               ": a withdrawal after pressing to c_max needs c <= c_max");
 }
 
-void RoughSphere::check_heights(double c, const Motion& m, const SphereHeights& h) const {
-  detail::require_positive("sigma/R", h.sigma_over_R);
-  const double hi = c_max_ - detail::kSphereHeightCut * h.sigma_over_R;
+void RoughSphere::check_heights(double c, const Motion& m, double sigma) const {
+  detail::require_positive("sigma/R", sigma);
+  const double hi = c_max_ - detail::kSphereHeightCut * sigma;
   const double top = m.kind == MotionKind::withdrawal && m.c_max_over_R ? *m.c_max_over_R : c;
   if (!(top <= hi))
     detail::fail(ErrorKind::bad_argument,
                  std::string(m.kind == MotionKind::withdrawal ? "c_max/R = " : "c/R = ") + detail::format_double(top) +
                      " is outside the supported range with Gaussian heights (-inf, " + detail::format_double(hi) +
-                     "]: it plus 8 sigma/R (sigma/R = " + detail::format_double(h.sigma_over_R) +
+                     "]: it plus 8 sigma/R (sigma/R = " + detail::format_double(sigma) +
                      ") must not exceed the largest supported c/R = " + detail::format_double(c_max_));
 }
 
@@ -340,20 +357,25 @@ SphereState to_state(double c, const detail::SphereSums& s, double scale_P, doub
 
 }  // namespace
 
-SphereState RoughSphere::state(double c, const Motion& m) const {
+SphereState RoughSphere::state(double c, const Motion& m, const Evaluation& e) const {
+  validate_for_sphere(e);
+  return e.heights == Heights::gaussian ? gaussian_state(c, m, e.sigma_over_R) : single_state(c, m);
+}
+
+SphereState RoughSphere::single_state(double c, const Motion& m) const {
   check_c(c);
   validate(m, c);
   const double x_max = m.c_max_over_R ? *m.c_max_over_R / k_ : 0.0;
   return to_state(c, detail::single_sums(*curves_, m.kind, c / k_, x_max), scale_P_, scale_N_, scale_M_, sqrt_k_);
 }
 
-SphereState RoughSphere::state(double c, const Motion& m, const SphereHeights& h) const {
+SphereState RoughSphere::gaussian_state(double c, const Motion& m, double sigma) const {
   check_c(c);
   validate(m, c);
-  check_heights(c, m, h);
+  check_heights(c, m, sigma);
   const double x_max = m.c_max_over_R ? *m.c_max_over_R / k_ : 0.0;
   double err = 0;
-  const detail::SphereSums s = detail::gaussian_sums(*curves_, m.kind, c / k_, x_max, h.sigma_over_R / k_, err);
+  const detail::SphereSums s = detail::gaussian_sums(*curves_, m.kind, c / k_, x_max, sigma / k_, err);
   SphereState r = to_state(c, s, scale_P_, scale_N_, scale_M_, sqrt_k_);
   r.load_error_over_EstarR2 = scale_P_ * err;
   return r;
@@ -424,7 +446,12 @@ bool centre_attached(const detail::SphereCurves& c, MotionKind k, double x, doub
 
 }  // namespace
 
-std::vector<SphereWarning> RoughSphere::warnings(double c, const Motion& m) const {
+std::vector<SphereWarning> RoughSphere::warnings(double c, const Motion& m, const Evaluation& e) const {
+  validate_for_sphere(e);
+  return e.heights == Heights::gaussian ? gaussian_warnings(c, m, e.sigma_over_R) : single_warnings(c, m);
+}
+
+std::vector<SphereWarning> RoughSphere::single_warnings(double c, const Motion& m) const {
   check_c(c);
   validate(m, c);
   const double x = c / k_, x_max = m.c_max_over_R ? *m.c_max_over_R / k_ : 0.0;
@@ -432,11 +459,11 @@ std::vector<SphereWarning> RoughSphere::warnings(double c, const Motion& m) cons
   return warnings_for(a, interaction_radius(*curves_, m.kind, x, x_max, k_));
 }
 
-std::vector<SphereWarning> RoughSphere::warnings(double c, const Motion& m, const SphereHeights& h) const {
+std::vector<SphereWarning> RoughSphere::gaussian_warnings(double c, const Motion& m, double sigma) const {
   check_c(c);
   validate(m, c);
-  check_heights(c, m, h);
-  const double x = c / k_, x_max = m.c_max_over_R ? *m.c_max_over_R / k_ : 0.0, sig = h.sigma_over_R / k_;
+  check_heights(c, m, sigma);
+  const double x = c / k_, x_max = m.c_max_over_R ? *m.c_max_over_R / k_ : 0.0, sig = sigma / k_;
   // The deepest asperity's E[a^2] over its height, and the interaction radius of those raised by 3 sigma.
   double a2 = 0;
   for (int i = -80; i <= 80; ++i) {  // the midpoint rule at 0.1 sigma: a^2 is a bounded, piecewise smooth weight
@@ -586,7 +613,12 @@ class SphereInverse {
 
 }  // namespace
 
-LoadSolutions RoughSphere::solve_load(double target, const Motion& m) const {
+LoadSolutions RoughSphere::solve_load(double target, const Motion& m, const Evaluation& e) const {
+  validate_for_sphere(e);
+  return e.heights == Heights::gaussian ? gaussian_solve(target, m, e.sigma_over_R) : single_solve(target, m);
+}
+
+LoadSolutions RoughSphere::single_solve(double target, const Motion& m) const {
   detail::require_finite("P/(E* R^2)", target);
   validate(m, m.c_max_over_R ? *m.c_max_over_R : -std::numeric_limits<double>::infinity());
   LoadSolutions res;
@@ -598,13 +630,13 @@ LoadSolutions RoughSphere::solve_load(double target, const Motion& m) const {
   return res;
 }
 
-LoadSolutions RoughSphere::solve_load(double target, const Motion& m, const SphereHeights& h) const {
+LoadSolutions RoughSphere::gaussian_solve(double target, const Motion& m, double sigma) const {
   detail::require_finite("P/(E* R^2)", target);
   const double top = m.c_max_over_R ? *m.c_max_over_R : -std::numeric_limits<double>::infinity();
   validate(m, top);
-  check_heights(top, m, h);
+  check_heights(top, m, sigma);
   const detail::SphereCurves& c = *curves_;
-  const double sig = h.sigma_over_R / k_, x_max = m.c_max_over_R ? *m.c_max_over_R / k_ : 0.0;
+  const double sig = sigma / k_, x_max = m.c_max_over_R ? *m.c_max_over_R / k_ : 0.0;
   LoadSolutions res;
   res.load_over_EstarR2 = target;
   res.zero_without_contact = target == 0.0;

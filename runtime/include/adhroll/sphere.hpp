@@ -17,6 +17,14 @@
 // are computed once per material in rho units (P/(E* R^2) = ETA (rho/R)^3 P(c/rho), and so on), so that
 // with_geometry() costs nothing and a state costs a few lookups.
 //
+// How a state is evaluated is the core's Evaluation (adhroll/evaluation.hpp), as for the cylinder: single-level
+// heights (the default), or Heights::gaussian with sigma/R > 0, independent Gaussian heights of that r.m.s.: an
+// asperity raised by z behaves as at the sphere penetration c + z (it jumps in iff its own deepest penetration
+// reaches c^r, and so on), heights cut at |z| <= 8 sigma. The Evaluation's other fields describe the cylinder's
+// lattice (its phase, the phase average, the paper's N1 count) or its mixed model (sigma with single-level heights,
+// for the moment alone); a continuum has neither, so validate_for_sphere() refuses them by name rather than
+// ignoring them.
+//
 // P(c) is continuous in every motion (the continuum has no asperity entering with a finite force), so
 // solve_load() never reports gaps: LoadSolutions::gaps stays empty. It is, for each motion, falling and then
 // rising on the interacting range (docs/model.md §12 proves it), so its roots are at most two and found by
@@ -33,6 +41,7 @@
 
 #include "adhroll/asperity.hpp"
 #include "adhroll/cylinder.hpp"
+#include "adhroll/evaluation.hpp"
 #include "adhroll/exact.hpp"
 #include "adhroll/model.hpp"
 
@@ -47,6 +56,12 @@ struct SphereGeometry {
 /// Throws adhroll::Error (bad_argument) naming the value and the valid range unless 0 < rho/R < 1 and
 /// 0 < ETA < inf.
 void validate(const SphereGeometry& g);
+
+/// validate(Evaluation), then what a continuum of asperities refuses (adhroll::Error, bad_argument, naming the
+/// field and its value): a lattice phase other than 0, the phase average, the paper's N1, and sigma/R > 0 with
+/// single-level heights (the cylinder's mixed model, a Gaussian moment alone). Heights::gaussian with
+/// sigma/R > 0, or single-level heights with sigma/R = 0, pass.
+void validate_for_sphere(const Evaluation& e);
 
 /// The three motions (see the top).
 enum class MotionKind { rolling, approach, withdrawal };
@@ -76,13 +91,6 @@ struct SphereState {
   /// Error estimate of the load (quadrature over the heights; 0 for single-level heights, whose integrals are
   /// bound once per material to about 1e-12 of their scale, docs/model.md §12).
   double load_error_over_EstarR2 = 0;
-};
-
-/// Asperity heights Gaussian with r.m.s. sigma, independent from one asperity to the next: an asperity
-/// raised by z behaves as at the sphere penetration c + z (it jumps in iff its own deepest penetration
-/// reaches c^r, and so on). Heights are cut at |z| <= 8 sigma.
-struct SphereHeights {
-  double sigma_over_R = 0;  ///< finite, > 0
 };
 
 /// An assumption of the model that a scene stretches (docs/model.md §12).
@@ -158,25 +166,25 @@ class RoughSphere {
   /// Bytes the bound curves hold (shared by the copies).
   std::size_t memory_bytes() const noexcept;
 
-  /// The state at c/R in a motion (docs/model.md §12). Throws adhroll::Error naming the value and the range
-  /// if c is not finite or above max_c_over_R(), or the motion is not valid (validate(Motion) below).
-  SphereState state(double c_over_R, const Motion& motion = Motion::rolling()) const;
-  /// The same over Gaussian heights: c/R + 8 sigma/R (and c_max/R + 8 sigma/R) must not exceed max_c_over_R().
-  SphereState state(double c_over_R, const Motion& motion, const SphereHeights& heights) const;
+  /// The state at c/R in a motion (docs/model.md §12), at one level or over Gaussian heights (`e`, checked by
+  /// validate_for_sphere(); with Gaussian heights c/R + 8 sigma/R, and c_max/R + 8 sigma/R, must not exceed
+  /// max_c_over_R()). Throws adhroll::Error naming the value and the range if c is not finite or above
+  /// max_c_over_R(), or the motion is not valid (validate(Motion) below).
+  SphereState state(double c_over_R, const Motion& motion = Motion::rolling(), const Evaluation& e = {}) const;
 
   /// Every c with P(c) = target in the motion, ascending (at most two: see the top), with no gaps. A target of 0
-  /// is also met by every c at or below the threshold where nothing interacts (zero_without_contact). Roots are
-  /// converged to about 4e-15 relative in c; asperity_evaluations counts the loads evaluated. Throws
-  /// adhroll::Error if the target is not finite or the motion is not valid.
-  LoadSolutions solve_load(double load_over_EstarR2, const Motion& motion = Motion::rolling()) const;
-  /// The same for the load over Gaussian heights (smooth and, like the single-level one, falling then rising).
-  LoadSolutions solve_load(double load_over_EstarR2, const Motion& motion, const SphereHeights& heights) const;
+  /// is also met by every c at or below the threshold where nothing interacts (zero_without_contact). Single-level
+  /// roots are converged to about 4e-15 relative in c; asperity_evaluations counts the loads evaluated. The load
+  /// over Gaussian heights is smooth and, like the single-level one, falling then rising. Throws adhroll::Error if
+  /// the target is not finite, the motion is not valid or `e` is refused.
+  LoadSolutions solve_load(double load_over_EstarR2, const Motion& motion = Motion::rolling(),
+                           const Evaluation& e = {}) const;
 
   /// The assumptions stretched at c/R in the motion (empty when none is): the spot is the deepest asperity's, at
-  /// penetration c (with heights, its r.m.s. radius there); the interaction radius is that of the outermost
-  /// interacting asperity.
-  std::vector<SphereWarning> warnings(double c_over_R, const Motion& motion = Motion::rolling()) const;
-  std::vector<SphereWarning> warnings(double c_over_R, const Motion& motion, const SphereHeights& heights) const;
+  /// penetration c (with Gaussian heights, its r.m.s. radius there); the interaction radius is that of the
+  /// outermost interacting asperity.
+  std::vector<SphereWarning> warnings(double c_over_R, const Motion& motion = Motion::rolling(),
+                                      const Evaluation& e = {}) const;
   /// The warnings that hold at every c (a long adhesive range).
   std::vector<SphereWarning> scene_warnings() const;
 
@@ -195,7 +203,13 @@ class RoughSphere {
  private:
   RoughSphere(std::shared_ptr<const detail::SphereCurves> curves, const SphereGeometry& geometry);
   void check_c(double c_over_R) const;
-  void check_heights(double c_over_R, const Motion& motion, const SphereHeights& heights) const;
+  void check_heights(double c_over_R, const Motion& motion, double sigma_over_R) const;
+  SphereState single_state(double c_over_R, const Motion& motion) const;
+  SphereState gaussian_state(double c_over_R, const Motion& motion, double sigma_over_R) const;
+  LoadSolutions single_solve(double load_over_EstarR2, const Motion& motion) const;
+  LoadSolutions gaussian_solve(double load_over_EstarR2, const Motion& motion, double sigma_over_R) const;
+  std::vector<SphereWarning> single_warnings(double c_over_R, const Motion& motion) const;
+  std::vector<SphereWarning> gaussian_warnings(double c_over_R, const Motion& motion, double sigma_over_R) const;
   std::vector<SphereWarning> warnings_for(double a_over_rho, double radius_over_R) const;
 
   std::shared_ptr<const detail::SphereCurves> curves_;
