@@ -14,6 +14,7 @@
 #include "adhroll/adhroll.h"
 #include "adhroll/cylinder.hpp"
 #include "adhroll/detail/cylinder_engine.hpp"
+#include "adhroll/sphere.hpp"
 #include "adhroll/table.hpp"
 
 using namespace adhroll;
@@ -359,4 +360,122 @@ TEST_CASE("C API: the rough-cylinder extensions refuse bad input, name the value
         "lattice phase = 0.25");
   CHECK(untouched());
   adhroll_cylinder_free(cy);
+}
+
+// --- the rough sphere -----------------------------------------------------------------------------------------
+
+namespace {
+
+struct SphereHandles : Handles {
+  adhroll_sphere* sphere = nullptr;
+  SphereHandles() { REQUIRE(adhroll_sphere_new(asperity, 1e-3, 1e5, &sphere) == ADHROLL_OK); }
+  ~SphereHandles() { adhroll_sphere_free(sphere); }
+};
+
+}  // namespace
+
+TEST_CASE("C API: the rough sphere's states and roots equal the C++ calls bit for bit", "[c_api][sphere]") {
+  SphereHandles h;
+  const RoughSphere cpp(AsperityModel::bind(ModelSource::table, AsperityTable::embedded(), 0.01, 0.1),
+                        SphereGeometry{1e-3, 1e5});
+  double cr = 0, cl = 0, cmax = 0, dw = 0;
+  REQUIRE(adhroll_sphere_limits(h.sphere, &cr, &cl, &cmax, &dw) == ADHROLL_OK);
+  CHECK(cr == cpp.c_r_over_R());
+  CHECK(cl == cpp.c_l_over_R());
+  CHECK(cmax == cpp.max_c_over_R());
+  CHECK(dw == cpp.dw_over_EstarR3());
+  const adhroll_sphere_motion withdrawal{ADHROLL_MOTION_WITHDRAWAL, 1, 1.2e-3};
+  const adhroll_sphere_motion approach{ADHROLL_MOTION_APPROACH, 0, 0.0};
+  const std::pair<const adhroll_sphere_motion*, Motion> motions[] = {
+      {nullptr, Motion::rolling()}, {&approach, Motion::approach()}, {&withdrawal, Motion::withdrawal(1.2e-3)}};
+  for (const auto& [cm, m] : motions)
+    for (double sigma : {0.0, 1e-5})
+      for (double c : {-1e-3, -1e-5, 2e-4, 5e-4, 1e-3}) {
+        Evaluation e;
+        if (sigma > 0) e = Evaluation{Heights::gaussian, sigma};
+        const SphereState want = cpp.state(c, m, e);
+        adhroll_sphere_point got{};
+        REQUIRE(adhroll_sphere_state(h.sphere, c, cm, sigma, &got) == ADHROLL_OK);
+        CHECK(last().empty());
+        CHECK(got.c_over_R == want.c_over_R);
+        CHECK(got.P == want.load_over_EstarR2);
+        CHECK(got.M == want.moment_over_EstarR3);
+        CHECK(got.S_r == want.real_area_over_R2);
+        CHECK(got.N == want.N);
+        CHECK(got.has_mu_r == (want.mu_r ? 1 : 0));
+        CHECK(got.mu_r == want.mu_r.value_or(0.0));
+      }
+  for (const auto& [cm, m] : motions)
+    for (double P : {-1e-6, 0.0, 1e-5, 1e-4}) {
+      const LoadSolutions want = cpp.solve_load(P, m);
+      double roots[4] = {0, 0, 0, 0};
+      std::size_t n = 99;
+      REQUIRE(adhroll_sphere_solve_load(h.sphere, P, cm, 0.0, 4, roots, &n) == ADHROLL_OK);
+      REQUIRE(n == want.c_over_R.size());
+      for (std::size_t i = 0; i < n; ++i) CHECK(roots[i] == want.c_over_R[i]);
+      std::size_t count = 99;
+      CHECK(adhroll_sphere_solve_load(h.sphere, P, cm, 0.0, 0, nullptr, &count) == ADHROLL_OK);
+      CHECK(count == want.c_over_R.size());
+    }
+  std::string text;
+  for (const SphereWarning& w : cpp.warnings(1e-3)) text += w.message + "\n";
+  REQUIRE_FALSE(text.empty());  // a/rho ~ 1 at c/R = 1e-3 (Hertz's small slope fails)
+  char buf[1024];
+  std::size_t length = 0;
+  REQUIRE(adhroll_sphere_warnings(h.sphere, 1e-3, nullptr, 0.0, buf, sizeof buf, &length) == ADHROLL_OK);
+  CHECK(std::string(buf) == text);
+  CHECK(length == text.size());
+  char small[8];
+  REQUIRE(adhroll_sphere_warnings(h.sphere, 1e-3, nullptr, 0.0, small, sizeof small, &length) == ADHROLL_OK);
+  CHECK(std::string(small) == text.substr(0, 7));
+  CHECK(length == text.size());
+}
+
+TEST_CASE("C API: the rough sphere's bad input fails naming the value and writes nothing", "[c_api][sphere]") {
+  SphereHandles h;
+  adhroll_sphere* none = nullptr;
+  const auto refused = [&](int rc, const char* needle) {
+    CHECK(rc == ADHROLL_BAD_ARGUMENT);
+    CHECK_THAT(last(), Contains(needle));
+  };
+  refused(adhroll_sphere_new(h.asperity, 1e-3, 0.0, &none), "eta R^2 = 0 is outside the valid range (0, inf)");
+  refused(adhroll_sphere_new(h.asperity, 1e-3, -2.0, &none), "eta R^2 = -2");
+  refused(adhroll_sphere_new(h.asperity, 1e-3, kNaN, &none), "eta R^2 = nan");
+  refused(adhroll_sphere_new(h.asperity, 1e-3, std::numeric_limits<double>::infinity(), &none), "eta R^2 = inf");
+  refused(adhroll_sphere_new(h.asperity, 1.0, 1e5, &none), "rho/R = 1 is outside the valid range (0, 1)");
+  refused(adhroll_sphere_new(nullptr, 1e-3, 1e5, &none), "asperity is NULL");
+  refused(adhroll_sphere_new(h.asperity, 1e-3, 1e5, nullptr), "out is NULL");
+  CHECK(none == nullptr);
+
+  adhroll_sphere_point st{1, 2, 3, 4, 5, 6, 7};
+  const adhroll_sphere_point before = st;
+  const adhroll_sphere_motion below{ADHROLL_MOTION_WITHDRAWAL, 1, 1e-4};
+  const adhroll_sphere_motion stray{ADHROLL_MOTION_APPROACH, 1, 1e-3};
+  const adhroll_sphere_motion lacking{ADHROLL_MOTION_WITHDRAWAL, 0, 0.0};
+  const adhroll_sphere_motion unknown{3, 0, 0.0};
+  const adhroll_sphere_motion odd_flag{ADHROLL_MOTION_WITHDRAWAL, 2, 1e-3};
+  refused(adhroll_sphere_state(h.sphere, 5e-4, &below, 0.0, &st), "c_max/R = 1e-04 is below c/R = 5e-04");
+  refused(adhroll_sphere_state(h.sphere, 5e-4, &stray, 0.0, &st), "given with the motion approach");
+  refused(adhroll_sphere_state(h.sphere, 5e-4, &lacking, 0.0, &st), "motion withdrawal needs c_max/R");
+  refused(adhroll_sphere_state(h.sphere, 5e-4, &unknown, 0.0, &st), "motion->kind = 3 is invalid");
+  refused(adhroll_sphere_state(h.sphere, 5e-4, &odd_flag, 0.0, &st), "motion->has_c_max = 2");
+  refused(adhroll_sphere_state(h.sphere, kNaN, nullptr, 0.0, &st), "c/R = nan");
+  refused(adhroll_sphere_state(h.sphere, 5e-4, nullptr, -1e-5, &st), "sigma/R = -1e-05");
+  refused(adhroll_sphere_state(h.sphere, 5e-4, nullptr, 0.0, nullptr), "out is NULL");
+  refused(adhroll_sphere_state(nullptr, 5e-4, nullptr, 0.0, &st), "sphere is NULL");
+  CHECK(std::memcmp(&st, &before, sizeof st) == 0);
+
+  double roots[2] = {7, 7};
+  std::size_t n = 99;
+  refused(adhroll_sphere_solve_load(h.sphere, 1e-4, &unknown, 0.0, 2, roots, &n), "motion->kind = 3");
+  refused(adhroll_sphere_solve_load(h.sphere, kNaN, nullptr, 0.0, 2, roots, &n), "nan");
+  refused(adhroll_sphere_solve_load(h.sphere, 1e-4, nullptr, 0.0, 2, nullptr, &n), "c_roots is NULL");
+  CHECK((roots[0] == 7 && roots[1] == 7 && n == 99));
+  char buf[16] = "untouched";
+  std::size_t length = 99;
+  refused(adhroll_sphere_warnings(h.sphere, 5e-4, &stray, 0.0, buf, sizeof buf, &length), "only to withdrawal");
+  refused(adhroll_sphere_warnings(h.sphere, 5e-4, nullptr, 0.0, nullptr, 4, &length), "buf is NULL");
+  CHECK((std::string(buf) == "untouched" && length == 99));
+  CHECK(adhroll_sphere_limits(h.sphere, nullptr, nullptr, nullptr, nullptr) == ADHROLL_OK);
+  CHECK(last().empty());
 }

@@ -14,6 +14,7 @@
 #include "adhroll/cylinder.hpp"
 #include "adhroll/detail/check.hpp"
 #include "adhroll/model.hpp"
+#include "adhroll/sphere.hpp"
 #include "adhroll/version.hpp"
 
 struct adhroll_table {
@@ -26,6 +27,9 @@ struct adhroll_asperity {
 struct adhroll_cylinder {
   adhroll::Cylinder cylinder;
   double phase;
+};
+struct adhroll_sphere {
+  adhroll::RoughSphere sphere;
 };
 
 namespace {
@@ -128,6 +132,45 @@ void require_roots(std::size_t capacity, const double* c_roots, const std::size_
   require_out(n_roots, "n_roots");
   if (capacity > 0 && !c_roots)
     fail(ErrorKind::bad_argument, "c_roots is NULL with capacity = " + std::to_string(capacity));
+}
+
+void require_text(const char* buf, std::size_t capacity) {
+  if (capacity > 0 && !buf) fail(ErrorKind::bad_argument, "buf is NULL with capacity = " + std::to_string(capacity));
+}
+
+/// Warnings as the C API's text: one message per line, cut to the buffer, with its full length.
+template <class List>
+void write_text(const List& warnings, char* buf, std::size_t capacity, std::size_t* length) {
+  std::string text;
+  for (const auto& w : warnings) text += w.message + "\n";
+  if (capacity > 0) {
+    const std::size_t n = std::min(capacity - 1, text.size());
+    text.copy(buf, n);
+    buf[n] = '\0';
+  }
+  put(length, text.size());
+}
+
+/// The C motion as the core's (NULL: steady rolling); the core checks c_max against c and the domain.
+adhroll::Motion motion_of(const adhroll_sphere_motion* m) {
+  if (!m) return adhroll::Motion::rolling();
+  if (m->kind < ADHROLL_MOTION_ROLLING || m->kind > ADHROLL_MOTION_WITHDRAWAL)
+    fail(ErrorKind::bad_argument, "motion->kind = " + std::to_string(m->kind) +
+                                      " is invalid: it must be ADHROLL_MOTION_ROLLING (0), ADHROLL_MOTION_APPROACH "
+                                      "(1) or ADHROLL_MOTION_WITHDRAWAL (2)");
+  if (m->has_c_max != 0 && m->has_c_max != 1)
+    fail(ErrorKind::bad_argument,
+         "motion->has_c_max = " + std::to_string(m->has_c_max) + " is invalid: it must be 0 or 1");
+  const auto kind = static_cast<adhroll::MotionKind>(m->kind);  // the enums agree: rolling, approach, withdrawal
+  return adhroll::Motion{kind, m->has_c_max ? std::optional<double>(m->c_max_over_R) : std::nullopt};
+}
+
+/// sigma_over_R > 0: Gaussian heights of that r.m.s.; 0: one level (the core refuses the rest).
+adhroll::Evaluation sphere_evaluation(double sigma_over_R) {
+  adhroll::Evaluation e;
+  e.heights = sigma_over_R > 0.0 ? adhroll::Heights::gaussian : adhroll::Heights::single;
+  e.sigma_over_R = sigma_over_R;
+  return e;
 }
 
 }  // namespace
@@ -319,16 +362,60 @@ int adhroll_cylinder_warnings(const adhroll_cylinder* c, double c_over_R, double
                               size_t capacity, size_t* length) {
   return guard("adhroll_cylinder_warnings", [&] {
     require_handle(c, "cylinder");
-    if (capacity > 0 && !buf) fail(ErrorKind::bad_argument, "buf is NULL with capacity = " + std::to_string(capacity));
-    std::string text;
-    for (const adhroll::Warning& w : c->cylinder.warnings(c_over_R, evaluation(c, sigma_over_R)))
-      text += w.message + "\n";
-    if (capacity > 0) {
-      const std::size_t n = std::min(capacity - 1, text.size());
-      text.copy(buf, n);
-      buf[n] = '\0';
-    }
-    put(length, text.size());
+    require_text(buf, capacity);
+    write_text(c->cylinder.warnings(c_over_R, evaluation(c, sigma_over_R)), buf, capacity, length);
+  });
+}
+
+int adhroll_sphere_new(const adhroll_asperity* a, double rho_over_R, double density, adhroll_sphere** out) {
+  return guard("adhroll_sphere_new", [&] {
+    require_out(out, "out");
+    require_handle(a, "asperity");
+    *out = new adhroll_sphere{adhroll::RoughSphere(a->model, adhroll::SphereGeometry{rho_over_R, density})};
+  });
+}
+
+void adhroll_sphere_free(adhroll_sphere* s) { delete s; }
+
+int adhroll_sphere_limits(const adhroll_sphere* s, double* c_r, double* c_l, double* max_c, double* dw) {
+  return guard("adhroll_sphere_limits", [&] {
+    require_handle(s, "sphere");
+    put(c_r, s->sphere.c_r_over_R());
+    put(c_l, s->sphere.c_l_over_R());
+    put(max_c, s->sphere.max_c_over_R());
+    put(dw, s->sphere.dw_over_EstarR3());
+  });
+}
+
+int adhroll_sphere_state(const adhroll_sphere* s, double c_over_R, const adhroll_sphere_motion* motion,
+                         double sigma_over_R, adhroll_sphere_point* out) {
+  return guard("adhroll_sphere_state", [&] {
+    require_handle(s, "sphere");
+    require_out(out, "out");
+    const adhroll::SphereState st = s->sphere.state(c_over_R, motion_of(motion), sphere_evaluation(sigma_over_R));
+    *out = adhroll_sphere_point{st.c_over_R,          st.load_over_EstarR2, st.moment_over_EstarR3,
+                                st.real_area_over_R2, st.N,                 st.mu_r ? 1 : 0,
+                                st.mu_r.value_or(0.0)};
+  });
+}
+
+int adhroll_sphere_solve_load(const adhroll_sphere* s, double P, const adhroll_sphere_motion* motion,
+                              double sigma_over_R, size_t capacity, double* c_roots, size_t* n_roots) {
+  return guard("adhroll_sphere_solve_load", [&] {
+    require_handle(s, "sphere");
+    require_roots(capacity, c_roots, n_roots);
+    write_roots(s->sphere.solve_load(P, motion_of(motion), sphere_evaluation(sigma_over_R)), capacity, c_roots,
+                n_roots);
+  });
+}
+
+int adhroll_sphere_warnings(const adhroll_sphere* s, double c_over_R, const adhroll_sphere_motion* motion,
+                            double sigma_over_R, char* buf, size_t capacity, size_t* length) {
+  return guard("adhroll_sphere_warnings", [&] {
+    require_handle(s, "sphere");
+    require_text(buf, capacity);
+    write_text(s->sphere.warnings(c_over_R, motion_of(motion), sphere_evaluation(sigma_over_R)), buf, capacity,
+               length);
   });
 }
 

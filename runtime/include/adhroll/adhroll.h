@@ -1,8 +1,10 @@
-/* adhroll's C API (C99, and C++): the asperity, its per-contact hysteresis and the rough cylinder.
+/* adhroll's C API (C99, and C++): the asperity, its per-contact hysteresis, the rough cylinder and the
+ * rough sphere.
  *
  * Units as the command line tool: rho units for one asperity (c/rho, q/(E* rho^2), a/rho,
  * dw/(E* rho^3), with gamma_over_p0rho = gamma/(p0 rho) and p0_over_Estar = p0/E*), R units for the
- * cylinder (c/R, P/(E* R^2), S/R^2, M/(E* R^3), per row of asperities). c > 0 is pressed in, q > 0 is
+ * cylinder (c/R, P/(E* R^2), S/R^2, M/(E* R^3), per row of asperities) and for the sphere (c/R,
+ * P/(E* R^2), M/(E* R^3), S_r/R^2, with its density ETA = eta R^2). c > 0 is pressed in, q > 0 is
  * compressive.
  *
  * Errors. Every int function returns ADHROLL_OK or an error code. A failing call sets this thread's
@@ -12,7 +14,7 @@
  *
  * Threads. Handles are immutable after creation and every call on them is thread-safe; free a handle
  * only when no call uses it. An adhroll_contact belongs to its caller (one per contact, not shared).
- * A cylinder or an asperity keeps what it needs alive: the table and the asperity it was made from
+ * A cylinder, a sphere or an asperity keeps what it needs alive: the table and the asperity it was made from
  * may be freed first.
  */
 #ifndef ADHROLL_ADHROLL_H
@@ -142,6 +144,52 @@ int adhroll_cylinder_phase_range(const adhroll_cylinder* c, double P, int* reach
    may be NULL. */
 int adhroll_cylinder_warnings(const adhroll_cylinder* c, double c_over_R, double sigma_over_R, char* buf,
                               size_t capacity, size_t* length);
+
+/* --- Rough spheres (R units, as the command line's `adhroll sphere`) ------------------------------------
+   A rigid sphere of radius R carrying asperities of tip radius rho at areal density eta, all at one level (or
+   Gaussian heights), as a continuum: every result is an expectation over the asperities' positions
+   (docs/model.md §12). */
+
+typedef struct adhroll_sphere adhroll_sphere; /* opaque */
+/* The three motions: steady rolling along +x, approach from far away, withdrawal after pressing to c_max. */
+enum { ADHROLL_MOTION_ROLLING = 0, ADHROLL_MOTION_APPROACH = 1, ADHROLL_MOTION_WITHDRAWAL = 2 };
+/* A motion. has_c_max is 1 exactly for ADHROLL_MOTION_WITHDRAWAL, which needs c_max_over_R >= c/R (at most
+   the largest supported c/R); it must be 0 for the other motions. A NULL motion is steady rolling. */
+typedef struct adhroll_sphere_motion {
+  int kind; /* ADHROLL_MOTION_* */
+  int has_c_max;
+  double c_max_over_R;
+} adhroll_sphere_motion;
+/* One state, as `adhroll sphere` prints it: c/R, P/(E* R^2), M/(E* R^3) (the moment resisting rolling; 0
+   unless rolling), S_r/R^2 (real contact area), N (expected number of interacting asperities, a real), and
+   mu_r = M/(P R) where has_mu_r is 1 (P > 0); where P <= 0, has_mu_r is 0 and mu_r is 0 (the command line's
+   null). */
+typedef struct adhroll_sphere_point {
+  double c_over_R, P, M, S_r, N;
+  int has_mu_r;
+  double mu_r;
+} adhroll_sphere_point;
+
+/* Binds a rough sphere to a material: 0 < rho_over_R < 1 and density = eta R^2, finite and > 0. */
+int adhroll_sphere_new(const adhroll_asperity* a, double rho_over_R, double density, adhroll_sphere** out);
+void adhroll_sphere_free(adhroll_sphere* s);
+/* The jump-in c^r/R, jump-out c^l/R, largest supported c/R and one asperity's loss per cycle dw/(E* R^3).
+   Any output may be NULL. */
+int adhroll_sphere_limits(const adhroll_sphere* s, double* c_r, double* c_l, double* max_c, double* dw);
+/* The state at c/R in a motion: single-level heights for sigma_over_R = 0, the expectation over independent
+   Gaussian heights of that r.m.s. for sigma_over_R > 0 (c/R + 8 sigma/R, and c_max/R + 8 sigma/R, within the
+   largest supported c/R). out must not be NULL. */
+int adhroll_sphere_state(const adhroll_sphere* s, double c_over_R, const adhroll_sphere_motion* motion,
+                         double sigma_over_R, adhroll_sphere_point* out);
+/* Every c/R with P(c) = P in the motion (sigma_over_R as for adhroll_sphere_state), ascending: at most two
+   (P(c) falls, then rises, and never jumps). Written as adhroll_cylinder_solve_load writes its roots. */
+int adhroll_sphere_solve_load(const adhroll_sphere* s, double P, const adhroll_sphere_motion* motion,
+                              double sigma_over_R, size_t capacity, double* c_roots, size_t* n_roots);
+/* The model assumptions the state at c/R stretches, as text, one message per line (each ending in '\n'; ""
+   when nothing is stretched), in the order contact spots wider than half the mean spacing, a/rho > 0.2,
+   |c^l|/R > 0.01, an interaction radius r/R > 0.2. buf, capacity and length as for adhroll_cylinder_warnings. */
+int adhroll_sphere_warnings(const adhroll_sphere* s, double c_over_R, const adhroll_sphere_motion* motion,
+                            double sigma_over_R, char* buf, size_t capacity, size_t* length);
 
 #ifdef __cplusplus
 }

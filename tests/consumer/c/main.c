@@ -237,6 +237,60 @@ static void rough_cylinder(const adhroll_table* table) {
   adhroll_asperity_free(a);
 }
 
+/* The rough sphere: its motions, the inverse at a load, the warnings, and its refusals (nothing written). */
+static void rough_sphere(const adhroll_table* table) {
+  adhroll_asperity* a = NULL;
+  adhroll_sphere *s = NULL, *none = NULL;
+  adhroll_sphere_point st, back, kept;
+  adhroll_sphere_motion withdraw = {ADHROLL_MOTION_WITHDRAWAL, 1, 1e-3};
+  adhroll_sphere_motion approach = {ADHROLL_MOTION_APPROACH, 0, 0.0};
+  adhroll_sphere_motion bad_kind = {7, 0, 0.0}, stray_c_max = {ADHROLL_MOTION_ROLLING, 1, 1e-3};
+  adhroll_sphere_motion below = {ADHROLL_MOTION_WITHDRAWAL, 1, 1e-4};
+  double cr, cl, cmax, dw, roots[4];
+  size_t n = 0, i, length = 0;
+  char text[512];
+
+  CHECK(adhroll_asperity_bind(table, 0.01, 0.1, 0, &a) == ADHROLL_OK);
+  /* rho/R = 1e-3 with 1e5 asperities per R^2. */
+  CHECK(adhroll_sphere_new(a, 1e-3, 1e5, &s) == ADHROLL_OK && s != NULL);
+  adhroll_asperity_free(a); /* the sphere keeps its own copy */
+  a = NULL;
+  CHECK(adhroll_sphere_limits(s, &cr, &cl, &cmax, &dw) == ADHROLL_OK && cl < cr && dw > 0.0 && cmax > 1e-3);
+  CHECK(adhroll_sphere_state(s, 5e-4, NULL, 0.0, &st) == ADHROLL_OK);
+  CHECK(st.c_over_R == 5e-4 && st.P > 0.0 && st.M > 0.0 && st.N > 0.0 && st.S_r > 0.0 && st.has_mu_r == 1);
+  CHECK(close_rel(st.mu_r, st.M / st.P, 1e-15)); /* M/(P R) in R units */
+  /* Withdrawal from c_max holds more asperities than the approach, and rolls nothing. */
+  CHECK(adhroll_sphere_state(s, 5e-4, &withdraw, 0.0, &back) == ADHROLL_OK && back.M == 0.0);
+  CHECK(adhroll_sphere_state(s, 5e-4, &approach, 0.0, &kept) == ADHROLL_OK && back.N > kept.N);
+  /* Far out nothing interacts: mu_r is undefined. */
+  CHECK(adhroll_sphere_state(s, -1.0, NULL, 0.0, &kept) == ADHROLL_OK && kept.P == 0.0 && kept.has_mu_r == 0);
+  /* The load's roots carry it. */
+  CHECK(adhroll_sphere_solve_load(s, st.P, NULL, 0.0, 4, roots, &n) == ADHROLL_OK && n == 1);
+  for (i = 0; i < n; ++i) {
+    CHECK(adhroll_sphere_state(s, roots[i], NULL, 0.0, &kept) == ADHROLL_OK);
+    CHECK(close_rel(kept.P, st.P, 1e-12));
+  }
+  CHECK(adhroll_sphere_state(s, 5e-4, NULL, 1e-5, &kept) == ADHROLL_OK && kept.P > 0.0); /* Gaussian heights */
+  CHECK(adhroll_sphere_warnings(s, 5e-4, NULL, 0.0, text, sizeof text, &length) == ADHROLL_OK);
+  CHECK(strlen(text) == length && strstr(text, "a/rho") != NULL);
+
+  /* Failures write nothing. */
+  kept = st;
+  n = 99;
+  expect_error(adhroll_sphere_new(a, 1e-3, 0.0, &none), ADHROLL_BAD_ARGUMENT, "NULL");
+  CHECK(adhroll_asperity_bind(table, 0.01, 0.1, 0, &a) == ADHROLL_OK);
+  expect_error(adhroll_sphere_new(a, 1e-3, 0.0, &none), ADHROLL_BAD_ARGUMENT, "eta R^2 = 0");
+  expect_error(adhroll_sphere_new(a, 1e-3, INFINITY, &none), ADHROLL_BAD_ARGUMENT, "eta R^2 = inf");
+  expect_error(adhroll_sphere_new(a, 1.0, 1e5, &none), ADHROLL_BAD_ARGUMENT, "rho/R = 1");
+  expect_error(adhroll_sphere_state(s, 5e-4, &bad_kind, 0.0, &kept), ADHROLL_BAD_ARGUMENT, "motion->kind = 7");
+  expect_error(adhroll_sphere_state(s, 5e-4, &stray_c_max, 0.0, &kept), ADHROLL_BAD_ARGUMENT, "only to withdrawal");
+  expect_error(adhroll_sphere_state(s, 5e-4, &below, 0.0, &kept), ADHROLL_BAD_ARGUMENT, "below c/R");
+  expect_error(adhroll_sphere_solve_load(s, NAN, NULL, 0.0, 4, roots, &n), ADHROLL_BAD_ARGUMENT, "nan");
+  CHECK(kept.P == st.P && n == 99 && none == NULL);
+  adhroll_asperity_free(a);
+  adhroll_sphere_free(s);
+}
+
 int main(int argc, char** argv) {
   adhroll_table *embedded = NULL, *file = NULL, *none = NULL;
   printf("adhroll %s\n", adhroll_version());
@@ -249,11 +303,13 @@ int main(int argc, char** argv) {
   adhroll_table_free(NULL);
   adhroll_asperity_free(NULL);
   adhroll_cylinder_free(NULL);
+  adhroll_sphere_free(NULL);
 
   asperities(embedded);
   if (file) asperities(file);
   cylinder(embedded);
   rough_cylinder(embedded);
+  rough_sphere(embedded);
   adhroll_table_free(embedded);
   adhroll_table_free(file);
   CHECK(adhroll_table_open(NULL, &embedded) == ADHROLL_OK);
