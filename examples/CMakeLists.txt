@@ -9,7 +9,9 @@ if(ADHROLL_BUILD_PYTHON)
   add_test(NAME example_python_hysteresis_loop
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/python/hysteresis_loop.py
                    ${CMAKE_CURRENT_BINARY_DIR}/hysteresis_loop.png)
-  set_tests_properties(example_python_basics example_python_hysteresis_loop PROPERTIES ENVIRONMENT "${env}")
+  add_test(NAME example_python_rough_sphere COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/python/rough_sphere.py)
+  set_tests_properties(example_python_basics example_python_hysteresis_loop example_python_rough_sphere
+                       PROPERTIES ENVIRONMENT "${env}")
 endif()
 # The README's example blocks are these files, verbatim.
 add_test(NAME readme_examples_match COMMAND ${CMAKE_COMMAND} -DREADME=${PROJECT_SOURCE_DIR}/README.md

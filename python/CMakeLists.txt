@@ -13,7 +13,7 @@ set(ADHROLL_PYTHON_INSTALL_DIR "lib/python${Python3_VERSION_MAJOR}.${Python3_VER
 
 set(adhroll_py_dir ${PROJECT_BINARY_DIR}/python/adhroll)
 pybind11_add_module(adhroll_python MODULE src/module.cpp src/common.cpp src/calls.cpp src/asperity.cpp
-                    src/contact.cpp src/cylinder.cpp src/si.cpp)
+                    src/contact.cpp src/cylinder.cpp src/sphere.cpp src/si.cpp)
 set_target_properties(adhroll_python PROPERTIES OUTPUT_NAME _core LIBRARY_OUTPUT_DIRECTORY ${adhroll_py_dir})
 target_link_libraries(adhroll_python PRIVATE adhroll::adhroll adhroll_warnings)
 

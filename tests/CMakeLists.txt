@@ -91,6 +91,8 @@ adhroll_reliability_test(test_cli)
 target_link_libraries(test_cli PRIVATE adhroll_cli_commands nlohmann_json::nlohmann_json)
 adhroll_reliability_test(test_cli_people)  # --format, SI flags, aliases, lists, the tool's own error words
 target_link_libraries(test_cli_people PRIVATE nlohmann_json::nlohmann_json)
+adhroll_reliability_test(test_cli_sphere)  # `adhroll sphere` against the library, its refusals and help
+target_link_libraries(test_cli_sphere PRIVATE nlohmann_json::nlohmann_json)
 adhroll_reliability_test(test_corrupt_tables)
 target_link_libraries(test_corrupt_tables PRIVATE hdf5::hdf5)  # it damages copies of the default table
 if(TARGET adhroll_generator)

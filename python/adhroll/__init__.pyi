@@ -11,6 +11,7 @@ __version__: str
 
 _Branch = Literal["approach", "withdrawal"]
 _Heights = Literal["single", "gaussian"]
+_Motion = Literal["rolling", "approach", "withdrawal"]
 _FloatArray = npt.NDArray[np.float64]
 
 class DomainError(ValueError): ...
@@ -150,3 +151,97 @@ class Cylinder:
         self, c_over_R: float, sigma_over_R: float = 0.0, *, heights: _Heights = "single", phase_average: bool = False
     ) -> list[str]: ...
     def phase_range(self, P: float) -> _PhaseRange: ...
+
+class _SphereState(TypedDict):
+    c: float
+    P: float
+    M: float
+    S_r: float
+    N: float
+    mu_r: float | None
+
+class RoughSphere:
+    def __init__(self, asperity: Asperity, rho_over_R: float, density: float) -> None: ...
+    @property
+    def rho_over_R(self) -> float: ...
+    @property
+    def density(self) -> float: ...
+    @property
+    def asperity(self) -> Asperity: ...
+    @property
+    def c_r(self) -> float: ...
+    @property
+    def c_l(self) -> float: ...
+    @property
+    def max_c(self) -> float: ...
+    @property
+    def dw(self) -> float: ...
+    @property
+    def scene_warnings(self) -> list[str]: ...
+    @overload
+    def load(
+        self,
+        c_over_R: float,
+        motion: _Motion = "rolling",
+        c_max_over_R: float | None = None,
+        *,
+        heights: _Heights = "single",
+        sigma_over_R: float = 0.0,
+    ) -> float: ...
+    @overload
+    def load(
+        self,
+        c_over_R: npt.ArrayLike,
+        motion: _Motion = "rolling",
+        c_max_over_R: float | None = None,
+        *,
+        heights: _Heights = "single",
+        sigma_over_R: float = 0.0,
+    ) -> _FloatArray: ...
+    @overload
+    def moment(
+        self,
+        c_over_R: float,
+        motion: _Motion = "rolling",
+        c_max_over_R: float | None = None,
+        *,
+        heights: _Heights = "single",
+        sigma_over_R: float = 0.0,
+    ) -> float: ...
+    @overload
+    def moment(
+        self,
+        c_over_R: npt.ArrayLike,
+        motion: _Motion = "rolling",
+        c_max_over_R: float | None = None,
+        *,
+        heights: _Heights = "single",
+        sigma_over_R: float = 0.0,
+    ) -> _FloatArray: ...
+    def state(
+        self,
+        c_over_R: float,
+        motion: _Motion = "rolling",
+        c_max_over_R: float | None = None,
+        *,
+        heights: _Heights = "single",
+        sigma_over_R: float = 0.0,
+    ) -> _SphereState: ...
+    def solve_load(
+        self,
+        P: float,
+        motion: _Motion = "rolling",
+        c_max_over_R: float | None = None,
+        *,
+        heights: _Heights = "single",
+        sigma_over_R: float = 0.0,
+    ) -> list[_SphereState]: ...
+    def warnings(
+        self,
+        c_over_R: float,
+        motion: _Motion = "rolling",
+        c_max_over_R: float | None = None,
+        *,
+        heights: _Heights = "single",
+        sigma_over_R: float = 0.0,
+    ) -> list[str]: ...

@@ -4,19 +4,22 @@ Sphere(radius, elastic_modulus, work_of_adhesion, cohesive_stress) is a Maugis-D
 parameters named as ContactEngineering/Adhesion's MaugisDugdale names them; the model's
 gamma/(p0 rho) = work_of_adhesion / (cohesive_stress * radius) and p0/E* = cohesive_stress / elastic_modulus.
 Cylinder(sphere, radius, N) is a rough cylinder with N such asperities per cross-section.
+RoughSphere(radius, tip_radius, asperity_density, elastic_modulus, work_of_adhesion, cohesive_stress) is a rough
+sphere carrying such asperities at asperity_density per m^2: its force, moment and rolling resistance at a load.
 maugis_parameter(radius, elastic_modulus, work_of_adhesion, cohesive_stress) gives the sphere's lambda and
 cohesive_stress(maugis_parameter, radius, elastic_modulus, work_of_adhesion) inverts it.
 """
 from ._core import si as _si
 
 Cylinder = _si.Cylinder
+RoughSphere = _si.RoughSphere
 Sphere = _si.Sphere
 cohesive_stress = _si.cohesive_stress
 maugis_parameter = _si.maugis_parameter
 
 # The classes print and pickle as adhroll.si.Sphere (adhroll._core.si is not importable by that name).
-for _obj in (Cylinder, Sphere, cohesive_stress, maugis_parameter):
+for _obj in (Cylinder, RoughSphere, Sphere, cohesive_stress, maugis_parameter):
     _obj.__module__ = __name__
 del _obj
 
-__all__ = ["Cylinder", "Sphere", "cohesive_stress", "maugis_parameter"]
+__all__ = ["Cylinder", "RoughSphere", "Sphere", "cohesive_stress", "maugis_parameter"]

@@ -8,12 +8,13 @@
 #include "module.hpp"
 
 PYBIND11_MODULE(_core, m) {
-  m.doc() = "adhroll: adhesive rolling resistance of a rough cylinder (Maugis-Dugdale asperities)";
+  m.doc() = "adhroll: adhesive rolling resistance of a rough cylinder or sphere (Maugis-Dugdale asperities)";
   m.attr("__version__") = ADHROLL_VERSION_STRING;
   adhroll::python::register_errors(m);
   adhroll::python::register_asperity(m);
   adhroll::python::register_contact(m);
   adhroll::python::register_cylinder(m);
+  adhroll::python::register_rough_sphere(m);
   adhroll::python::register_si(m);
   adhroll::python::finish_module(m);  // last: signs and checks every function registered above
 }

@@ -1,5 +1,5 @@
-// adhroll.si: the asperity and the rough cylinder in SI units (adhroll/si.hpp), and Maugis' parameter.
-// Every argument named penetration, contact_radius, load_per_length or sigma takes a number or an array
+// adhroll.si: the asperity, the rough cylinder and the rough sphere in SI units (adhroll/si.hpp), and Maugis'
+// parameter. Every argument named penetration, contact_radius, load_per_length, force or sigma takes a number or an array
 // (broadcast against the call's other arrays), and the result has its shape.
 #include <string>
 
@@ -341,6 +341,156 @@ void register_si_cylinder(py::module_& si) {
   register_cylinder_rest(cls);
 }
 
+// --- RoughSphere -----------------------------------------------------------------------------------------
+
+/// adhroll.si.RoughSphere, with the Python Sphere (its asperity) it made.
+struct PyRoughSphereSI {
+  si::RoughSphere sphere;
+  py::object asperity;
+};
+
+PyRoughSphereSI* make_rough_sphere(double R, double rho, double eta, double E, double w, double p0,
+                                   const std::string& source, const PyTable* table) {
+  py::object asperity = py::cast(make_sphere(rho, E, w, p0, source, table));
+  return new PyRoughSphereSI{si::RoughSphere(asperity.cast<const PySphere&>().sphere, R, eta), asperity};
+}
+
+std::string repr_rough_sphere(const PyRoughSphereSI& s) {
+  const PySphere& a = s.asperity.cast<const PySphere&>();
+  return "adhroll.si.RoughSphere(radius=" + float_repr(s.sphere.radius()) +
+         ", tip_radius=" + float_repr(a.sphere.radius()) +
+         ", asperity_density=" + float_repr(s.sphere.asperity_density()) +
+         ", elastic_modulus=" + float_repr(a.sphere.elastic_modulus()) +
+         ", work_of_adhesion=" + float_repr(a.sphere.work_of_adhesion()) +
+         ", cohesive_stress=" + float_repr(a.sphere.cohesive_stress()) +
+         (a.source != "auto" ? ", source='" + a.source + "'" : "") + (a.table ? ", table=" + repr_of(*a.table) : "") +
+         ")";
+}
+
+/// The rough sphere's states at every point: floats for numbers, arrays of the points' shape otherwise; with
+/// mu_r the rolling-resistance coefficient (defined at every compressive load's state).
+py::dict rough_state_dict(const Points& p, const std::vector<si::RoughSphereState>& s, bool mu_r) {
+  const auto col = [&](double si::RoughSphereState::*field) {
+    return as_array(p, s, [&](const si::RoughSphereState& x) { return x.*field; });
+  };
+  py::dict d;
+  d["penetration"] = col(&si::RoughSphereState::penetration);
+  d["force"] = col(&si::RoughSphereState::force);
+  d["moment"] = col(&si::RoughSphereState::moment);
+  d["real_area"] = col(&si::RoughSphereState::real_area);
+  d["N"] = col(&si::RoughSphereState::N);
+  if (mu_r) d["rolling_resistance"] = as_array(p, s, [](const si::RoughSphereState& x) { return x.mu_r.value_or(0.0); });
+  return d;
+}
+
+/// f(x, sigma) -> RoughSphereState over the broadcast (x, sigma) points.
+template <class F>
+std::pair<Points, std::vector<si::RoughSphereState>> rough_states(py::handle x, const char* x_name, py::handle sigma,
+                                                                  F&& f) {
+  Points p = broadcast({{x, x_name}, {sigma, "sigma"}});
+  auto s = compute_points<si::RoughSphereState>(p, [&](const Points& q, std::size_t i) { return f(q.at(0, i), q.at(1, i)); });
+  return {std::move(p), std::move(s)};
+}
+
+void register_rough_sphere_queries(py::class_<PyRoughSphereSI>& cls) {
+  using Self = const PyRoughSphereSI&;
+  cls.def(
+         "state",
+         [](Self s, py::handle pen, py::handle sigma) {
+           const auto [p, st] = rough_states(pen, "penetration", sigma, [&](double x, double g) { return s.sphere.state(x, g); });
+           return rough_state_dict(p, st, false);
+         },
+         py::arg("penetration"), py::arg("sigma") = 0.0,
+         "The steady rolling state at a penetration [m]: {penetration [m], force [N], moment [N m] (resisting "
+         "rolling), real_area [m^2], N (expected interacting asperities)}; sigma [m] > 0: expectations over Gaussian "
+         "asperity heights of that r.m.s. Arrays in (penetration and sigma broadcast): arrays out.")
+      .def(
+          "force",
+          [](Self s, py::handle pen, py::handle sigma) {
+            return values(pen, "penetration", sigma, [&](double x, double g) { return s.sphere.state(x, g).force; });
+          },
+          py::arg("penetration"), py::arg("sigma") = 0.0,
+          "The force [N] (> 0 compressive) in steady rolling at a penetration [m]; sigma [m] as for state().")
+      .def(
+          "moment",
+          [](Self s, py::handle pen, py::handle sigma) {
+            return values(pen, "penetration", sigma, [&](double x, double g) { return s.sphere.state(x, g).moment; });
+          },
+          py::arg("penetration"), py::arg("sigma") = 0.0,
+          "The moment resisting steady rolling [N m] at a penetration [m]; sigma [m] as for state().")
+      .def(
+          "at_load",
+          [](Self s, py::handle F, py::handle sigma) {
+            const auto [p, st] = rough_states(F, "force", sigma, [&](double x, double g) { return s.sphere.at_load(x, g); });
+            return rough_state_dict(p, st, true);
+          },
+          py::arg("force"), py::arg("sigma") = 0.0,
+          "The steady rolling state under a compressive force [N] (> 0; it has exactly one equilibrium): state()'s "
+          "keys and rolling_resistance = M/(P R); sigma [m] as for state(). Arrays in: arrays out.")
+      .def(
+          "rolling_resistance",
+          [](Self s, py::handle F, py::handle sigma) {
+            return values(F, "force", sigma, [&](double x, double g) { return s.sphere.rolling_resistance(x, g); });
+          },
+          py::arg("force"), py::arg("sigma") = 0.0,
+          "The rolling-resistance coefficient mu_r = M/(P R) (dimensionless) under a compressive force [N] (> 0); "
+          "sigma [m] as for state(). Arrays in: arrays out.")
+      .def(
+          "warnings", [](Self s, double pen, double sigma) { return messages(s.sphere.warnings(pen, sigma)); },
+          py::arg("penetration"), py::arg("sigma") = 0.0,
+          "The model assumptions stretched by the rolling state at a penetration [m] (sigma [m] > 0: the r.m.s. spot "
+          "over Gaussian heights), as messages: empty when nothing is stretched.");
+}
+
+void register_si_rough_sphere(py::module_& si) {
+  using Self = const PyRoughSphereSI&;
+  py::class_<PyRoughSphereSI> cls(si, "RoughSphere",
+                                  "A rigid rough sphere in SI units: radius R [m] carrying Maugis-Dugdale asperities "
+                                  "of tip radius rho [m] at asperity_density eta [1/m^2], as a continuum (expectations "
+                                  "over their positions), in steady rolling. Immutable, picklable.");
+  cls.def(py::init(&make_rough_sphere), py::arg("radius"), py::arg("tip_radius"), py::arg("asperity_density"),
+          py::arg("elastic_modulus"), py::arg("work_of_adhesion"), py::arg("cohesive_stress"), py::kw_only(),
+          py::arg("source") = "auto", py::arg("table") = nullptr,
+          "radius R [m] (> tip_radius), tip_radius rho [m], asperity_density eta [1/m^2], elastic_modulus: the "
+          "contact modulus E* [Pa], work_of_adhesion w [J/m^2], cohesive_stress p0 [Pa], all finite and > 0; source "
+          "and table as for Sphere.")
+      .def_property_readonly(
+          "radius", [](Self s) { return s.sphere.radius(); }, "R [m].")
+      .def_property_readonly(
+          "tip_radius", [](Self s) { return s.sphere.asperity().radius(); }, "rho [m].")
+      .def_property_readonly(
+          "asperity_density", [](Self s) { return s.sphere.asperity_density(); }, "eta [1/m^2].")
+      .def_property_readonly(
+          "elastic_modulus", [](Self s) { return s.sphere.asperity().elastic_modulus(); }, "E* [Pa].")
+      .def_property_readonly(
+          "work_of_adhesion", [](Self s) { return s.sphere.asperity().work_of_adhesion(); }, "w [J/m^2].")
+      .def_property_readonly(
+          "cohesive_stress", [](Self s) { return s.sphere.asperity().cohesive_stress(); }, "p0 [Pa].")
+      .def_property_readonly(
+          "asperity", [](Self s) { return s.asperity; }, "The asperity, a Sphere.")
+      .def_property_readonly(
+          "rho_over_R", [](Self s) { return s.sphere.model().geometry().rho_over_R; }, "The model's rho/R.")
+      .def_property_readonly(
+          "density", [](Self s) { return s.sphere.model().geometry().density; }, "The model's eta R^2.")
+      .def_property_readonly(
+          "max_penetration", [](Self s) { return s.sphere.max_penetration(); }, "The largest supported penetration [m].")
+      .def("__repr__", &repr_rough_sphere)
+      .def(py::pickle(
+          [](Self s) {
+            const PySphere& a = s.asperity.cast<const PySphere&>();
+            return py::make_tuple(s.sphere.radius(), a.sphere.radius(), s.sphere.asperity_density(),
+                                  a.sphere.elastic_modulus(), a.sphere.work_of_adhesion(), a.sphere.cohesive_stress(),
+                                  a.source, a.table ? py::cast(*a.table) : py::object(py::none()));
+          },
+          [](const py::tuple& t) {
+            const py::object table = t[7];
+            return make_rough_sphere(t[0].cast<double>(), t[1].cast<double>(), t[2].cast<double>(), t[3].cast<double>(),
+                                     t[4].cast<double>(), t[5].cast<double>(), t[6].cast<std::string>(),
+                                     table.is_none() ? nullptr : &table.cast<const PyTable&>());
+          }));
+  register_rough_sphere_queries(cls);
+}
+
 void register_lambda(py::module_& si) {
   si.def(
       "maugis_parameter",
@@ -378,6 +528,7 @@ void register_si(py::module_& m) {
   py::module_ si = m.def_submodule("si", "SI units: metres, newtons, pascals, joules.");
   register_sphere(si);
   register_si_cylinder(si);
+  register_si_rough_sphere(si);
   register_lambda(si);
 }
 

@@ -15,6 +15,7 @@ from adhroll import si
 
 G, P0 = 0.01, 0.1
 SPHERE = dict(radius=1e-6, elastic_modulus=1e9, work_of_adhesion=0.01, cohesive_stress=1e8)  # gamma_bar 0.1
+ROUGH = {k: v for k, v in SPHERE.items() if k != "radius"}  # si.RoughSphere's material (tip_radius is rho)
 
 
 def samples():
@@ -30,11 +31,18 @@ def samples():
         "si.Sphere": sph, "si.Sphere (exact)": si.Sphere(**SPHERE, source="exact"),
         "si.Cylinder": si.Cylinder(sph, radius=1e-4, N=5000),
         "si.Cylinder (phase)": si.Cylinder(sph, radius=1e-4, N=5000, phase=0.5),
+        "RoughSphere": adhroll.RoughSphere(asp, rho_over_R=1e-3, density=1e5),
+        "RoughSphere (exact)": adhroll.RoughSphere(exact, rho_over_R=1e-3, density=1e5),
+        "si.RoughSphere": si.RoughSphere(radius=1e-3, tip_radius=1e-6, asperity_density=1e11, **ROUGH),
+        "si.RoughSphere (exact)": si.RoughSphere(
+            radius=1e-3, tip_radius=1e-6, asperity_density=1e11, **ROUGH, source="exact"),
     }
     path = os.environ.get("ADHROLL_DEFAULT_TABLE_PATH")
     if path:
         out["Table(path)"] = adhroll.Table(path)
         out["si.Sphere (table)"] = si.Sphere(**SPHERE, table=adhroll.Table(path))
+        out["si.RoughSphere (table)"] = si.RoughSphere(
+            radius=1e-3, tip_radius=1e-6, asperity_density=1e11, **ROUGH, table=adhroll.Table(path))
     return out
 
 
@@ -56,6 +64,11 @@ def results(obj):
         return [obj.source, obj.exact, obj.force(pen, "withdrawal").tolist(), obj.loss_per_cycle]
     if isinstance(obj, si.Cylinder):
         return [obj.phase, obj.load_per_length(np.linspace(-1e-8, 1e-7, 7)).tolist()]
+    if isinstance(obj, adhroll.RoughSphere):
+        x = np.linspace(obj.c_l, 2e-3, 9)
+        return [obj.density, obj.load(x).tolist(), obj.load(x, "withdrawal", 2e-3).tolist(), obj.moment(x).tolist()]
+    if isinstance(obj, si.RoughSphere):
+        return [obj.asperity.source, obj.force(np.linspace(-1e-8, 1e-6, 7)).tolist()]
     raise AssertionError(type(obj))
 
 

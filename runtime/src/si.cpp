@@ -295,6 +295,99 @@ double Cylinder::rolling_resistance(double W, const Evaluation& e) const {
 // ---------------------------------------------------------------------------------------------------
 // Maugis' parameter, and the sphere's curve by its contact radius
 
+// --- RoughSphere ----------------------------------------------------------------------------------------------
+
+namespace {
+adhroll::RoughSphere bind_rough_sphere(const Sphere& s, double R, double eta) {
+  const char* where = "si::RoughSphere";
+  require_positive_si(where, "radius", R, "m");
+  require_positive_si(where, "asperity_density", eta, "1/m^2");
+  const std::string args = "si::RoughSphere(radius = " + with_unit(R, "m") + ", asperity_density = " +
+                           with_unit(eta, "1/m^2") + ", tip radius = " + with_unit(s.radius(), "m") + ")";
+  checked_scale(args, "E* R^3 (the moment scale, N m)", s.elastic_modulus() * R * R * R);
+  try {
+    return adhroll::RoughSphere(s.model(), SphereGeometry{s.radius() / R, eta * R * R});  // ETA = eta R^2
+  } catch (const Error& e) {
+    throw Error(e.kind(), args + ": " + e.what());
+  }
+}
+}  // namespace
+
+RoughSphere::RoughSphere(const Sphere& asperity, double radius, double asperity_density)
+    : sphere_(asperity),
+      sp_(bind_rough_sphere(asperity, radius, asperity_density)),
+      R_(radius),
+      eta_(asperity_density),
+      Estar_(asperity.elastic_modulus()) {}
+
+double RoughSphere::max_penetration() const noexcept { return largest_scaled(sp_.max_c_over_R(), R_); }
+
+adhroll::Evaluation RoughSphere::in_R_units(double pen, double sigma) const {
+  if (!std::isfinite(pen) || pen > max_penetration())
+    detail::fail(ErrorKind::bad_argument, "si::RoughSphere: penetration = " + with_unit(pen, "m") +
+                                              " is outside the supported range (-inf, " +
+                                              with_unit(max_penetration(), "m") + "]");
+  if (!(std::isfinite(sigma) && sigma >= 0.0))
+    detail::fail(ErrorKind::bad_argument, "si::RoughSphere: sigma = " + with_unit(sigma, "m") +
+                                              " is invalid: it must be finite and >= 0 (0: single-level heights)");
+  adhroll::Evaluation e;
+  if (sigma > 0.0) e.heights = Heights::gaussian, e.sigma_over_R = sigma / R_;
+  return e;
+}
+
+RoughSphereState RoughSphere::scaled(const adhroll::SphereState& s) const {
+  const double F = Estar_ * R_ * R_;
+  RoughSphereState r;
+  r.penetration = s.c_over_R * R_;
+  r.force = s.load_over_EstarR2 * F;
+  r.moment = s.moment_over_EstarR3 * F * R_;
+  r.real_area = s.real_area_over_R2 * R_ * R_;
+  r.N = s.N;
+  r.mu_r = s.mu_r;  // M/(P R) is dimensionless
+  return r;
+}
+
+RoughSphereState RoughSphere::state(double pen, double sigma) const {
+  const adhroll::Evaluation e = in_R_units(pen, sigma);
+  try {
+    return scaled(sp_.state(pen / R_, Motion::rolling(), e));
+  } catch (const Error& x) {
+    throw Error(x.kind(), "si::RoughSphere: penetration = " + with_unit(pen, "m") + ", sigma = " +
+                              with_unit(sigma, "m") + ": " + x.what());
+  }
+}
+
+RoughSphereState RoughSphere::at_load(double force, double sigma) const {
+  if (!(std::isfinite(force) && force > 0.0))
+    detail::fail(ErrorKind::bad_argument, "si::RoughSphere: force = " + with_unit(force, "N") +
+                                              " is invalid: it must be finite and > 0 (compressive)");
+  const adhroll::Evaluation e = in_R_units(0.0, sigma);
+  const double P = force / (Estar_ * R_ * R_);  // P/(E* R^2)
+  LoadSolutions sol;
+  try {
+    sol = sp_.solve_load(P, Motion::rolling(), e);
+  } catch (const Error& x) {
+    throw Error(x.kind(), "si::RoughSphere: force = " + with_unit(force, "N") + ", sigma = " + with_unit(sigma, "m") +
+                              ": " + x.what());
+  }
+  if (sol.c_over_R.empty())
+    detail::fail(ErrorKind::bad_argument, "si::RoughSphere: force = " + with_unit(force, "N") +
+                                              " (P/(E* R^2) = " + format_double(P) +
+                                              ") is not reached up to the largest supported penetration " +
+                                              with_unit(max_penetration(), "m"));
+  return scaled(sp_.state(sol.c_over_R.back(), Motion::rolling(), e));  // the rising side's root
+}
+
+double RoughSphere::rolling_resistance(double force, double sigma) const {
+  const RoughSphereState s = at_load(force, sigma);
+  return s.mu_r.value_or(0.0);  // P > 0 at a compressive load's root: mu_r is defined
+}
+
+std::vector<SphereWarning> RoughSphere::warnings(double pen, double sigma) const {
+  const adhroll::Evaluation e = in_R_units(pen, sigma);
+  return sp_.warnings(pen / R_, Motion::rolling(), e);
+}
+
 double maugis_parameter(double radius, double E, double w, double p0) {
   const char* where = "si::maugis_parameter";
   require_positive_si(where, "radius", radius, "m");

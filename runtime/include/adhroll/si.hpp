@@ -9,6 +9,11 @@
 //   energy = (dw/(E* rho^3)) E* rho^3.
 // Signs as everywhere in adhroll: penetration > 0 is pressed in, force > 0 is compressive.
 //
+// A RoughSphere is the rough sphere of docs/model.md §12 in SI units: radius R [m] carrying these asperities
+// (their tip radius rho is the Sphere's radius) at eta asperities per m^2, in steady rolling. Its scales are
+//   c = (c/R) R,  force P = (P/(E* R^2)) E* R^2,  moment M = (M/(E* R^3)) E* R^3,  area S_r = (S_r/R^2) R^2,
+// with the model's rho/R = rho/R and density ETA = eta R^2.
+//
 // A Cylinder is the rough cylinder of docs/model.md §6-§7 in SI units: radius R [m] with N of these
 // asperities around each cross-section. One "ring" is one row of N asperities, which covers a length
 // l = 2 pi R/N of the cylinder; "per length" values are the ring's divided by l. Its scales are
@@ -25,12 +30,14 @@
 #pragma once
 #include <cstddef>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "adhroll/contact.hpp"
 #include "adhroll/cylinder.hpp"
 #include "adhroll/evaluation.hpp"
 #include "adhroll/model.hpp"
+#include "adhroll/sphere.hpp"
 #include "adhroll/table.hpp"
 
 namespace adhroll::si {
@@ -189,6 +196,52 @@ class Cylinder {
   Sphere sphere_;
   adhroll::Cylinder cyl_;
   double R_, Estar_, phase_;
+};
+
+/// A rough sphere's state in steady rolling, SI units (expectations over the asperities' positions).
+struct RoughSphereState {
+  double penetration = 0;         ///< c, m
+  double force = 0;               ///< P, N (> 0 compressive)
+  double moment = 0;              ///< M resisting rolling, N m
+  double real_area = 0;           ///< S_r, m^2
+  double N = 0;                   ///< expected number of interacting asperities
+  std::optional<double> mu_r;     ///< the rolling-resistance coefficient M/(P R); empty where P <= 0
+};
+
+class RoughSphere {
+ public:
+  /// A sphere of radius R [m] carrying `asperity` (its radius is the tip radius rho) at asperity_density eta
+  /// [1/m^2]. Throws adhroll::Error naming the value unless R is finite and > asperity.radius() (rho/R in
+  /// (0, 1)) and eta is finite and > 0.
+  RoughSphere(const Sphere& asperity, double radius, double asperity_density);
+
+  const Sphere& asperity() const noexcept { return sphere_; }
+  double radius() const noexcept { return R_; }              ///< R, m
+  double asperity_density() const noexcept { return eta_; }  ///< eta, 1/m^2
+  double max_penetration() const noexcept;                   ///< largest supported c, m
+
+  /// The state at penetration c [m] in steady rolling, single-level heights for sigma = 0, Gaussian heights of
+  /// r.m.s. sigma [m] for sigma > 0 (c + 8 sigma within max_penetration()). Throws adhroll::Error naming the
+  /// penetration or sigma.
+  RoughSphereState state(double penetration, double sigma = 0.0) const;
+  /// The rolling state under a compressive force [N] (finite, > 0): P(c) is 0 where nothing interacts, falls
+  /// and then rises (docs/model.md §12), so a positive force has exactly one root, on the rising side. Throws
+  /// adhroll::Error naming the force if it is not reached up to max_penetration().
+  RoughSphereState at_load(double force, double sigma = 0.0) const;
+  /// The rolling-resistance coefficient mu_r = M/(P R) (dimensionless) at that state.
+  double rolling_resistance(double force, double sigma = 0.0) const;
+  /// The model assumptions the rolling state at penetration c [m] stretches (dimensionless values and limits).
+  std::vector<SphereWarning> warnings(double penetration, double sigma = 0.0) const;
+
+  /// The bound model in R units.
+  const adhroll::RoughSphere& model() const noexcept { return sp_; }
+
+ private:
+  adhroll::Evaluation in_R_units(double penetration, double sigma) const;
+  RoughSphereState scaled(const adhroll::SphereState& s) const;
+  Sphere sphere_;
+  adhroll::RoughSphere sp_;
+  double R_, eta_, Estar_;
 };
 
 }  // namespace adhroll::si
