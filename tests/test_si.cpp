@@ -1,4 +1,4 @@
-// SI units (adhroll/si.hpp): the sphere and the rough cylinder against the dimensionless models they scale,
+// SI units (adhroll/si.hpp): the sphere, the rough cylinder and the rough sphere against the dimensionless models they scale,
 // the pull-off between the DMT and JKR limits, the root rule of the cylinder under a load, and every refusal.
 // Tags [si].
 #include <catch2/catch.hpp>
@@ -261,4 +261,48 @@ TEST_CASE("si::Cylinder: the lattice phase, expected states, warnings and the ph
   CHECK_THAT(message_of([&] { cyl.warnings(std::nan("")); }), Contains("penetration = nan m"));
   CHECK_THAT(message_of([&] { cyl.warnings(pen, expected(std::nan(""))); }), Contains("sigma = nan m"));
   CHECK_THAT(message_of([&] { cyl.phase_range(std::nan("")); }), Contains("load_per_length = nan N/m"));
+}
+
+TEST_CASE("si::RoughSphere: the R-unit sphere times E* R^2, E* R^3 and R^2; a load's one root; every refusal",
+          "[si][sphere]") {
+  const si::Sphere tip(kRho, kE, kW, kP0);
+  const double R = 2e-3, eta = 2.5e10;  // rho/R = 1e-3, ETA = eta R^2 = 1e5
+  const si::RoughSphere ball(tip, R, eta);
+  const RoughSphere model(tip.model(), SphereGeometry{kRho / R, eta * R * R});
+  CHECK(ball.model().geometry().rho_over_R == kRho / R);
+  CHECK(ball.model().geometry().density == eta * R * R);
+  const double F = kE * R * R;
+  for (double c : {-1e-5, 2e-4, 5e-4, 1e-3}) {
+    const si::RoughSphereState s = ball.state(c * R);
+    const SphereState d = model.state(c * R / R);
+    // The same R-unit state (c R / R is c to an ulp or two; the state is then the same call), scaled by one or
+    // two roundings: 4 ulps.
+    const double ulps = 4 * std::numeric_limits<double>::epsilon();
+    CHECK(close(s.force, d.load_over_EstarR2 * F, ulps));
+    CHECK(close(s.moment, d.moment_over_EstarR3 * F * R, ulps));
+    CHECK(close(s.real_area, d.real_area_over_R2 * R * R, ulps));
+    CHECK(s.N == d.N);
+    CHECK(s.mu_r.has_value() == d.mu_r.has_value());
+  }
+  // Under a compressive force: the one root of P(c) = force/(E* R^2), and its mu_r = M/(P R).
+  const double force = 1e-4 * F;
+  const LoadSolutions sol = model.solve_load(1e-4);
+  REQUIRE(sol.c_over_R.size() == 1);
+  const si::RoughSphereState at = ball.at_load(force);
+  CHECK(at.penetration == sol.c_over_R.front() * R);
+  CHECK(close(at.force, force, 1e-12));  // the root's residual: 4 ulps of c times the slope, relative to P
+  CHECK(ball.rolling_resistance(force) == *model.state(sol.c_over_R.front()).mu_r);
+  // mu_r is formed from the rho-unit sums, M/(P R) from the scaled ones: each a few roundings (8 ulps in all).
+  CHECK(close(ball.rolling_resistance(force), at.moment / (at.force * R), 8 * std::numeric_limits<double>::epsilon()));
+  // Refusals name the SI value.
+  CHECK_THAT(message_of([&] { si::RoughSphere(tip, R, 0.0); }), Contains("asperity_density = 0 1/m^2 is invalid"));
+  CHECK_THAT(message_of([&] { si::RoughSphere(tip, R, -1.0); }), Contains("asperity_density = -1 1/m^2"));
+  CHECK_THAT(message_of([&] { si::RoughSphere(tip, R, std::nan("")); }), Contains("asperity_density = nan"));
+  CHECK_THAT(message_of([&] { si::RoughSphere(tip, kRho, eta); }), Contains("rho/R = 1 is outside the valid range"));
+  CHECK_THAT(message_of([&] { si::RoughSphere(tip, -R, eta); }), Contains("radius = -0.002 m is invalid"));
+  CHECK_THAT(message_of([&] { ball.at_load(0.0); }), Contains("force = 0 N is invalid"));
+  CHECK_THAT(message_of([&] { ball.at_load(1e300); }), Contains("is not reached"));
+  CHECK_THAT(message_of([&] { ball.state(1.0); }), Contains("penetration = 1 m is outside the supported range"));
+  CHECK_THAT(message_of([&] { ball.state(1e-7, -1e-9); }), Contains("sigma = -1e-09 m is invalid"));
+  CHECK(ball.state(1e-6, 1e-8).force > 0.0);  // Gaussian heights
 }
