@@ -24,8 +24,8 @@ using Json = nlohmann::json;
 namespace {
 
 const std::string cli_exe = ADHROLL_CLI;
-const std::vector<std::string> kBase = {"sphere", "--gamma", "0.01", "--p0", "0.1", "--rho-over-R", "0.001",
-                                        "--density", "1e5"};
+const std::vector<std::string> kBase = {"sphere",       "--gamma", "0.01",      "--p0", "0.1",
+                                        "--rho-over-R", "0.001",   "--density", "1e5"};
 
 std::vector<std::string> args(std::vector<std::string> extra) {
   std::vector<std::string> a = kBase;
@@ -131,9 +131,9 @@ TEST_CASE("adhroll sphere: the exact source and the SI flags give the library's 
   const Json j = cli_json(args({"--c", "5e-4", "--source", "exact"}));
   check_point(j["points"][0], exact.state(5e-4));
   // SI: rho = 1 um, R = 1 mm, eta = 1e11 per m^2: rho/R = 1e-3 and ETA = eta R^2 = 1e5 as the tool forms them.
-  const Json si = cli_json({"sphere", "--radius", "1e-6", "--modulus", "1e9", "--work-of-adhesion", "1",
-                            "--cohesive-stress", "1e8", "--sphere-radius", "1e-3", "--asperity-density", "1e11",
-                            "--c", "5e-4"});
+  const Json si =
+      cli_json({"sphere", "--radius", "1e-6", "--modulus", "1e9", "--work-of-adhesion", "1", "--cohesive-stress", "1e8",
+                "--sphere-radius", "1e-3", "--asperity-density", "1e11", "--c", "5e-4"});
   const double rho_over_R = 1e-6 / 1e-3, eta = 1e11 * 1e-3 * 1e-3, gamma_bar = 1.0 / (1e8 * 1e-6);
   const RoughSphere s(AsperityModel::bind(ModelSource::table, AsperityTable::embedded(), gamma_bar, 1e8 / 1e9),
                       SphereGeometry{rho_over_R, eta});
@@ -155,9 +155,11 @@ TEST_CASE("adhroll sphere: bad input exits 1 naming the value and the range", "[
       {args({"--c", "5e-4", "--motion", "withdrawal", "--c-max", "1e-4"}),
        {"c_max/R = 1e-04 is below c/R = 5e-04", "c <= c_max"}},
       {args({"--c", "5e-4", "--c-max", "1e-3"}), {"--c-max = 1e-3 is given with --motion rolling", "withdrawal"}},
-      {args({"--c", "5e-4", "--motion", "approach", "--c-max", "1e-3"}), {"--c-max = 1e-3 is given with --motion approach"}},
+      {args({"--c", "5e-4", "--motion", "approach", "--c-max", "1e-3"}),
+       {"--c-max = 1e-3 is given with --motion approach"}},
       {args({"--c", "5e-4", "--motion", "withdrawal"}), {"--motion withdrawal needs --c-max"}},
-      {args({"--c", "5e-4", "--motion", "sliding"}), {"--motion = 'sliding' is invalid: use rolling, approach or withdrawal"}},
+      {args({"--c", "5e-4", "--motion", "sliding"}),
+       {"--motion = 'sliding' is invalid: use rolling, approach or withdrawal"}},
       {args({"--c", "5e-4", "--sigma-over-R", "1e-5"}), {"--sigma-over-R = 1e-5 needs --heights gaussian"}},
       {args({"--c", "5e-4", "--heights", "gaussian"}), {"--heights gaussian needs --sigma-over-R"}},
       {args({"--c", "5e-4", "--heights", "gaussian", "--sigma-over-R", "-1e-5"}), {"sigma/R = -1e-05"}},
@@ -176,10 +178,26 @@ TEST_CASE("adhroll sphere: bad input exits 1 naming the value and the range", "[
 TEST_CASE("adhroll sphere --help lists every flag, the units and an example", "[reliability][cli][sphere]") {
   const RunResult one = run_program(cli_exe, {"sphere", "--help"});
   REQUIRE(one.exit_code == 0);
-  for (const char* w :
-       {"--gamma", "--p0", "--rho-over-R", "--density", "--c", "--load", "--motion", "rolling|approach|withdrawal",
-        "--c-max", "--heights", "--sigma-over-R", "--source", "--table", "--sphere-radius", "--asperity-density",
-        "--format", "P/(E* R^2)", "M/(E* R^3)", "mu_r", "Example:\n  adhroll sphere "})
+  for (const char* w : {"--gamma",
+                        "--p0",
+                        "--rho-over-R",
+                        "--density",
+                        "--c",
+                        "--load",
+                        "--motion",
+                        "rolling|approach|withdrawal",
+                        "--c-max",
+                        "--heights",
+                        "--sigma-over-R",
+                        "--source",
+                        "--table",
+                        "--sphere-radius",
+                        "--asperity-density",
+                        "--format",
+                        "P/(E* R^2)",
+                        "M/(E* R^3)",
+                        "mu_r",
+                        "Example:\n  adhroll sphere "})
     CHECK_THAT(one.out, Catch::Matchers::Contains(w));
   const RunResult all = run_program(cli_exe, {"--help"});
   CHECK_THAT(all.out, Catch::Matchers::Contains("\n  adhroll sphere "));

@@ -1,5 +1,5 @@
-// SI units (adhroll/si.hpp): the sphere, the rough cylinder and the rough sphere against the dimensionless models they scale,
-// the pull-off between the DMT and JKR limits, the root rule of the cylinder under a load, and every refusal.
+// SI units (adhroll/si.hpp): the sphere, the rough cylinder and the rough sphere against the dimensionless models they
+// scale, the pull-off between the DMT and JKR limits, the root rule of the cylinder under a load, and every refusal.
 // Tags [si].
 #include <catch2/catch.hpp>
 

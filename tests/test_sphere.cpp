@@ -579,8 +579,12 @@ TEST_CASE("sphere: bad input is an Error naming the value and its range", "[sphe
   CHECK(message([&] { sp.state(0.2); }).find("c/R = 0.2 is outside") != std::string::npos);
   CHECK(message([&] { sp.state(std::nan("")); }).find("nan") != std::string::npos);
   CHECK(message([&] { sp.solve_load(std::nan("")); }).find("P/(E* R^2) = nan") != std::string::npos);
-  CHECK(message([&] { sp.state(1e-3, Motion{}, Evaluation{Heights::gaussian, 0.0}); }).find("sigma/R = 0") != std::string::npos);
-  CHECK(message([&] { sp.state(0.099, Motion{}, Evaluation{Heights::gaussian, 1e-3}); }).find("8 sigma/R") != std::string::npos);
+  CHECK(message([&] {
+          sp.state(1e-3, Motion{}, Evaluation{Heights::gaussian, 0.0});
+        }).find("sigma/R = 0") != std::string::npos);
+  CHECK(message([&] {
+          sp.state(0.099, Motion{}, Evaluation{Heights::gaussian, 1e-3});
+        }).find("8 sigma/R") != std::string::npos);
   // The cylinder's lattice fields and its mixed model are refused by name, in every call that takes an Evaluation.
   Evaluation phase;
   phase.phase = 0.25;

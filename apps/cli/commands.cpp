@@ -11,14 +11,16 @@ namespace {
 const char* const kDescription =
     "adhroll " ADHROLL_VERSION_STRING
     ": the adhesive rolling resistance of a rigid rough cylinder (Goryacheva & "
-    "Makhovskaya 2007) or rough sphere on an elastic half-space, from the exact Maugis-Dugdale asperity model or its HDF5 table.\n"
+    "Makhovskaya 2007) or rough sphere on an elastic half-space, from the exact Maugis-Dugdale asperity model or its "
+    "HDF5 table.\n"
     "Every command prints one JSON object on stdout (--format table: aligned columns with units, for people; "
     "--format csv: one table, for spreadsheets). Errors go to stderr, with exit code 1 for a usage error or "
     "bad input and 2 for a bad table file.";
 
 const char* const kFooter =
     "Units: one asperity in rho units (c/rho, q/(E* rho^2), a/rho, dw/(E* rho^3)), the cylinder and the sphere in "
-    "R units (c/R, P/(E* R^2), S/R^2, M/(E* R^3)); the material is gamma/(p0 rho) and p0/E* (--gamma, --p0), or in SI the "
+    "R units (c/R, P/(E* R^2), S/R^2, M/(E* R^3)); the material is gamma/(p0 rho) and p0/E* (--gamma, --p0), or in SI "
+    "the "
     "asperity radius, contact modulus, work of adhesion and cohesive stress (--radius, --modulus, "
     "--work-of-adhesion, --cohesive-stress; docs/design.md). c > 0 is pressed in, q > 0 compressive.\n"
     "Run 'adhroll help COMMAND' or 'adhroll COMMAND --help' for one command.\n"
@@ -152,7 +154,9 @@ struct Tool::Parser {
   }
 };
 
-std::vector<Command> query_commands() { return {asperity_command(), cylinder_command(), sphere_command(), info_command()}; }
+std::vector<Command> query_commands() {
+  return {asperity_command(), cylinder_command(), sphere_command(), info_command()};
+}
 
 Tool::Tool(std::vector<Command> commands)
     : commands_(std::move(commands)), parser_(std::make_unique<Parser>(commands_)) {}

@@ -127,8 +127,8 @@ double size_ratio_of(const Args& a, const MaterialInput& m, const std::string& f
   if (a.has("rho-over-R") && a.has(flag)) usage_error(a.command(), "give --rho-over-R or --" + flag + ", not both");
   if (a.has("rho-over-R")) return a.number("rho-over-R");
   if (!a.has(flag))
-    usage_error(a.command(), "give the " + body + "'s size: --rho-over-R X (or, with the SI material, --" + flag +
-                                 " R in m)");
+    usage_error(a.command(),
+                "give the " + body + "'s size: --rho-over-R X (or, with the SI material, --" + flag + " R in m)");
   if (!m.radius_m)
     usage_error(a.command(), "--" + flag +
                                  " needs the SI material (--radius, --modulus, --work-of-adhesion, "
@@ -162,8 +162,9 @@ SphereGeometry sphere_geometry_of(const Args& a, const MaterialInput& m) {
     g.density = a.number("density");
   } else {
     if (!a.has("sphere-radius"))
-      usage_error(a.command(), "--asperity-density needs --sphere-radius (ETA = eta R^2); with --rho-over-R give "
-                               "--density");
+      usage_error(a.command(),
+                  "--asperity-density needs --sphere-radius (ETA = eta R^2); with --rho-over-R give "
+                  "--density");
     const double R = a.positive("sphere-radius", "a length > 0, in m");
     g.density = a.number("asperity-density") * R * R;  // ETA = eta R^2 (docs/model.md §12)
   }

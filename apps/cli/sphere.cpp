@@ -25,8 +25,9 @@ Motion motion_of(const Args& a) {
     return Motion{kind, std::nullopt};
   }
   if (!a.has("c-max"))
-    usage_error(a.command(), "--motion withdrawal needs --c-max CM, the penetration c_max/R the sphere was pressed "
-                             "to (c <= CM)");
+    usage_error(a.command(),
+                "--motion withdrawal needs --c-max CM, the penetration c_max/R the sphere was pressed "
+                "to (c <= CM)");
   return Motion::withdrawal(a.number("c-max"));
 }
 

@@ -46,11 +46,11 @@ struct PyExactAsperity : PyAsperity {
 std::string repr_of(const PyTable& t);
 std::string repr_of(const PyAsperity& a);
 
-void register_errors(pybind11::module_& m);    // common.cpp
-void register_asperity(pybind11::module_& m);  // asperity.cpp: Table, Asperity, ExactAsperity
-void register_contact(pybind11::module_& m);   // contact.cpp: Contact
-void register_cylinder(pybind11::module_& m);  // cylinder.cpp: Cylinder
+void register_errors(pybind11::module_& m);        // common.cpp
+void register_asperity(pybind11::module_& m);      // asperity.cpp: Table, Asperity, ExactAsperity
+void register_contact(pybind11::module_& m);       // contact.cpp: Contact
+void register_cylinder(pybind11::module_& m);      // cylinder.cpp: Cylinder
 void register_rough_sphere(pybind11::module_& m);  // sphere.cpp: RoughSphere
-void register_si(pybind11::module_& m);        // si.cpp: the submodule si (Sphere, Cylinder, RoughSphere, lambda helpers)
+void register_si(pybind11::module_& m);  // si.cpp: the submodule si (Sphere, Cylinder, RoughSphere, lambda helpers)
 
 }  // namespace adhroll::python

@@ -1,6 +1,6 @@
 // adhroll.si: the asperity, the rough cylinder and the rough sphere in SI units (adhroll/si.hpp), and Maugis'
-// parameter. Every argument named penetration, contact_radius, load_per_length, force or sigma takes a number or an array
-// (broadcast against the call's other arrays), and the result has its shape.
+// parameter. Every argument named penetration, contact_radius, load_per_length, force or sigma takes a number or an
+// array (broadcast against the call's other arrays), and the result has its shape.
 #include <string>
 
 #include "adhroll/si.hpp"
@@ -379,7 +379,8 @@ py::dict rough_state_dict(const Points& p, const std::vector<si::RoughSphereStat
   d["moment"] = col(&si::RoughSphereState::moment);
   d["real_area"] = col(&si::RoughSphereState::real_area);
   d["N"] = col(&si::RoughSphereState::N);
-  if (mu_r) d["rolling_resistance"] = as_array(p, s, [](const si::RoughSphereState& x) { return x.mu_r.value_or(0.0); });
+  if (mu_r)
+    d["rolling_resistance"] = as_array(p, s, [](const si::RoughSphereState& x) { return x.mu_r.value_or(0.0); });
   return d;
 }
 
@@ -388,7 +389,8 @@ template <class F>
 std::pair<Points, std::vector<si::RoughSphereState>> rough_states(py::handle x, const char* x_name, py::handle sigma,
                                                                   F&& f) {
   Points p = broadcast({{x, x_name}, {sigma, "sigma"}});
-  auto s = compute_points<si::RoughSphereState>(p, [&](const Points& q, std::size_t i) { return f(q.at(0, i), q.at(1, i)); });
+  auto s = compute_points<si::RoughSphereState>(
+      p, [&](const Points& q, std::size_t i) { return f(q.at(0, i), q.at(1, i)); });
   return {std::move(p), std::move(s)};
 }
 
@@ -397,7 +399,8 @@ void register_rough_sphere_queries(py::class_<PyRoughSphereSI>& cls) {
   cls.def(
          "state",
          [](Self s, py::handle pen, py::handle sigma) {
-           const auto [p, st] = rough_states(pen, "penetration", sigma, [&](double x, double g) { return s.sphere.state(x, g); });
+           const auto [p, st] =
+               rough_states(pen, "penetration", sigma, [&](double x, double g) { return s.sphere.state(x, g); });
            return rough_state_dict(p, st, false);
          },
          py::arg("penetration"), py::arg("sigma") = 0.0,
@@ -421,7 +424,8 @@ void register_rough_sphere_queries(py::class_<PyRoughSphereSI>& cls) {
       .def(
           "at_load",
           [](Self s, py::handle F, py::handle sigma) {
-            const auto [p, st] = rough_states(F, "force", sigma, [&](double x, double g) { return s.sphere.at_load(x, g); });
+            const auto [p, st] =
+                rough_states(F, "force", sigma, [&](double x, double g) { return s.sphere.at_load(x, g); });
             return rough_state_dict(p, st, true);
           },
           py::arg("force"), py::arg("sigma") = 0.0,
@@ -473,7 +477,8 @@ void register_si_rough_sphere(py::module_& si) {
       .def_property_readonly(
           "density", [](Self s) { return s.sphere.model().geometry().density; }, "The model's eta R^2.")
       .def_property_readonly(
-          "max_penetration", [](Self s) { return s.sphere.max_penetration(); }, "The largest supported penetration [m].")
+          "max_penetration", [](Self s) { return s.sphere.max_penetration(); },
+          "The largest supported penetration [m].")
       .def("__repr__", &repr_rough_sphere)
       .def(py::pickle(
           [](Self s) {

@@ -143,7 +143,8 @@ void register_queries(Class& cls) {
           },
           py::arg("P"), motion, c_max, py::kw_only(), heights, sigma,
           "Every state with P(c) = P (P/(E* R^2)), ascending in c, as state() dicts: at most two (P(c) falls, then "
-          "rises, and never jumps); an empty list when P is never reached. The motion, c_max_over_R, heights and sigma_over_R as for load().")
+          "rises, and never jumps); an empty list when P is never reached. The motion, c_max_over_R, heights and "
+          "sigma_over_R as for load().")
       .def(
           "warnings",
           [](Self self, double c, const std::string& m, std::optional<double> cm, const std::string& h, double s) {

@@ -393,9 +393,8 @@ int adhroll_sphere_state(const adhroll_sphere* s, double c_over_R, const adhroll
     require_handle(s, "sphere");
     require_out(out, "out");
     const adhroll::SphereState st = s->sphere.state(c_over_R, motion_of(motion), sphere_evaluation(sigma_over_R));
-    *out = adhroll_sphere_point{st.c_over_R,          st.load_over_EstarR2, st.moment_over_EstarR3,
-                                st.real_area_over_R2, st.N,                 st.mu_r ? 1 : 0,
-                                st.mu_r.value_or(0.0)};
+    *out = adhroll_sphere_point{st.c_over_R, st.load_over_EstarR2, st.moment_over_EstarR3, st.real_area_over_R2,
+                                st.N,        st.mu_r ? 1 : 0,      st.mu_r.value_or(0.0)};
   });
 }
 
@@ -414,8 +413,7 @@ int adhroll_sphere_warnings(const adhroll_sphere* s, double c_over_R, const adhr
   return guard("adhroll_sphere_warnings", [&] {
     require_handle(s, "sphere");
     require_text(buf, capacity);
-    write_text(s->sphere.warnings(c_over_R, motion_of(motion), sphere_evaluation(sigma_over_R)), buf, capacity,
-               length);
+    write_text(s->sphere.warnings(c_over_R, motion_of(motion), sphere_evaluation(sigma_over_R)), buf, capacity, length);
   });
 }
 

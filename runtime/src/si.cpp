@@ -302,8 +302,9 @@ adhroll::RoughSphere bind_rough_sphere(const Sphere& s, double R, double eta) {
   const char* where = "si::RoughSphere";
   require_positive_si(where, "radius", R, "m");
   require_positive_si(where, "asperity_density", eta, "1/m^2");
-  const std::string args = "si::RoughSphere(radius = " + with_unit(R, "m") + ", asperity_density = " +
-                           with_unit(eta, "1/m^2") + ", tip radius = " + with_unit(s.radius(), "m") + ")";
+  const std::string args = "si::RoughSphere(radius = " + with_unit(R, "m") +
+                           ", asperity_density = " + with_unit(eta, "1/m^2") +
+                           ", tip radius = " + with_unit(s.radius(), "m") + ")";
   checked_scale(args, "E* R^3 (the moment scale, N m)", s.elastic_modulus() * R * R * R);
   try {
     return adhroll::RoughSphere(s.model(), SphereGeometry{s.radius() / R, eta * R * R});  // ETA = eta R^2
@@ -352,8 +353,8 @@ RoughSphereState RoughSphere::state(double pen, double sigma) const {
   try {
     return scaled(sp_.state(pen / R_, Motion::rolling(), e));
   } catch (const Error& x) {
-    throw Error(x.kind(), "si::RoughSphere: penetration = " + with_unit(pen, "m") + ", sigma = " +
-                              with_unit(sigma, "m") + ": " + x.what());
+    throw Error(x.kind(), "si::RoughSphere: penetration = " + with_unit(pen, "m") +
+                              ", sigma = " + with_unit(sigma, "m") + ": " + x.what());
   }
 }
 
@@ -371,10 +372,9 @@ RoughSphereState RoughSphere::at_load(double force, double sigma) const {
                               ": " + x.what());
   }
   if (sol.c_over_R.empty())
-    detail::fail(ErrorKind::bad_argument, "si::RoughSphere: force = " + with_unit(force, "N") +
-                                              " (P/(E* R^2) = " + format_double(P) +
-                                              ") is not reached up to the largest supported penetration " +
-                                              with_unit(max_penetration(), "m"));
+    detail::fail(ErrorKind::bad_argument,
+                 "si::RoughSphere: force = " + with_unit(force, "N") + " (P/(E* R^2) = " + format_double(P) +
+                     ") is not reached up to the largest supported penetration " + with_unit(max_penetration(), "m"));
   return scaled(sp_.state(sol.c_over_R.back(), Motion::rolling(), e));  // the rising side's root
 }
 

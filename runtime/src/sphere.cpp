@@ -244,8 +244,9 @@ void validate_for_sphere(const Evaluation& e) {
   adhroll::validate(e);
   const auto refuse = [](const std::string& what) {
     detail::fail(ErrorKind::bad_argument,
-                 what + " does not apply to the rough sphere, whose asperities are a continuum (every result is "
-                        "already an expectation over their positions)");
+                 what +
+                     " does not apply to the rough sphere, whose asperities are a continuum (every result is "
+                     "already an expectation over their positions)");
   };
   if (e.phase != 0.0) refuse("lattice phase = " + detail::format_double(e.phase));
   if (e.phase_average) refuse("the phase average");

@@ -200,12 +200,12 @@ class Cylinder {
 
 /// A rough sphere's state in steady rolling, SI units (expectations over the asperities' positions).
 struct RoughSphereState {
-  double penetration = 0;         ///< c, m
-  double force = 0;               ///< P, N (> 0 compressive)
-  double moment = 0;              ///< M resisting rolling, N m
-  double real_area = 0;           ///< S_r, m^2
-  double N = 0;                   ///< expected number of interacting asperities
-  std::optional<double> mu_r;     ///< the rolling-resistance coefficient M/(P R); empty where P <= 0
+  double penetration = 0;      ///< c, m
+  double force = 0;            ///< P, N (> 0 compressive)
+  double moment = 0;           ///< M resisting rolling, N m
+  double real_area = 0;        ///< S_r, m^2
+  double N = 0;                ///< expected number of interacting asperities
+  std::optional<double> mu_r;  ///< the rolling-resistance coefficient M/(P R); empty where P <= 0
 };
 
 class RoughSphere {
