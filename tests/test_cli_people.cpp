@@ -241,11 +241,11 @@ TEST_CASE("bad command lines are refused in the tool's own words, exactly", "[re
        "adhroll cylinder: --profile lists each state's asperities, which a CSV table cannot hold: use --format json "
        "or table"},
       {"cylindre",
-       "adhroll: unknown command 'cylindre' (did you mean cylinder?); commands: asperity, cylinder, info, "
-       "help"},
+       "adhroll: unknown command 'cylindre' (did you mean cylinder?); commands: asperity, cylinder, sphere, "
+       "info, help"},
       {"--versoin",
        "adhroll: unknown flag '--versoin' (did you mean --version?); give a command first: asperity, "
-       "cylinder, info, help"},
+       "cylinder, sphere, info, help"},
   };
   for (const auto& [line, message] : cases) {
     const RunResult r = run_program(cli_exe, args_of(line));
