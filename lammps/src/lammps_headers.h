@@ -28,5 +28,6 @@ int make_args_checked(const S& format, const Args&... args);  // never defined: 
 #include "lammps.h"
 #include "memory.h"
 #include "modify.h"
+#include "neigh_list.h"
 #include "update.h"
 #include "utils.h"
