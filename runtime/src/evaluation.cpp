@@ -12,14 +12,15 @@ namespace adhroll {
 void validate(const Evaluation& e) {
   using detail::fail;
   using detail::format_double;
-  const std::string sigma = "sigma/R = " + format_double(e.sigma_over_R);
+  // The message is composed only on failure: a valid evaluation is checked without allocating.
+  const auto sigma = [&e] { return "sigma/R = " + format_double(e.sigma_over_R); };
   if (!(std::isfinite(e.sigma_over_R) && e.sigma_over_R >= 0.0))
-    fail(ErrorKind::bad_argument, sigma + " is invalid: it must be finite and >= 0 (0: single-level heights)");
+    fail(ErrorKind::bad_argument, sigma() + " is invalid: it must be finite and >= 0 (0: single-level heights)");
   if (e.heights == Heights::gaussian && e.sigma_over_R == 0.0)
-    fail(ErrorKind::bad_argument, "Gaussian heights need their r.m.s. sigma/R > 0 (got " + sigma + ")");
+    fail(ErrorKind::bad_argument, "Gaussian heights need their r.m.s. sigma/R > 0 (got " + sigma() + ")");
   if (e.n1 == GaussianN1::paper && e.sigma_over_R == 0.0)
     fail(ErrorKind::bad_argument,
-         "the paper's N1 = N Phi(c/sigma) needs Gaussian heights of r.m.s. sigma/R > 0 (got " + sigma + ")");
+         "the paper's N1 = N Phi(c/sigma) needs Gaussian heights of r.m.s. sigma/R > 0 (got " + sigma() + ")");
   detail::validate_phase(e.phase);
   if (e.phase_average && e.phase != 0.0)
     fail(ErrorKind::bad_argument,

@@ -241,12 +241,6 @@ void validate(const SphereGeometry& g) {
 }
 
 void validate_for_sphere(const Evaluation& e) {
-  // One level, or Gaussian heights of a finite sigma > 0, with no lattice field set: what every state call asks;
-  // it passes without composing validate()'s messages.
-  const bool plain = e.phase == 0.0 && !e.phase_average && e.n1 == GaussianN1::shifted_by_c_r &&
-                     ((e.heights == Heights::single && e.sigma_over_R == 0.0) ||
-                      (e.heights == Heights::gaussian && std::isfinite(e.sigma_over_R) && e.sigma_over_R > 0.0));
-  if (plain) return;
   adhroll::validate(e);
   const auto refuse = [](const std::string& what) {
     detail::fail(ErrorKind::bad_argument,
