@@ -17,6 +17,9 @@ set_source_files_properties(${CMAKE_CURRENT_BINARY_DIR}/embedded.S PROPERTIES OB
 add_library(adhroll
   src/material.cpp
   src/exact.cpp
+  src/lennard_jones.cpp
+  src/lj_mesh.cpp
+  src/lj_solver.cpp
   src/family.cpp
   src/asperity.cpp
   src/table.cpp
@@ -47,7 +50,9 @@ set(adhroll_hdf5_installed "")
 foreach(lib ${HDF5_HL_LIBRARIES} ${HDF5_LIBRARIES})
   list(APPEND adhroll_hdf5_installed "$<INSTALL_INTERFACE:${lib}>")
 endforeach()
-target_link_libraries(adhroll PRIVATE $<BUILD_INTERFACE:Boost::headers>
+# Eigen (header-only, private): the Lennard-Jones solver's dense algebra.
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+target_link_libraries(adhroll PRIVATE $<BUILD_INTERFACE:Boost::headers> $<BUILD_INTERFACE:Eigen3::Eigen>
   $<BUILD_INTERFACE:hdf5::hdf5_hl> $<BUILD_INTERFACE:hdf5::hdf5> ${adhroll_hdf5_installed}
   ${ADHROLL_XXHASH_LIBRARY} $<BUILD_INTERFACE:adhroll_warnings>)
 target_compile_features(adhroll PUBLIC cxx_std_17)
@@ -56,7 +61,7 @@ target_compile_features(adhroll PUBLIC cxx_std_17)
 # the tests that write or inspect table files. Never installed.
 add_library(adhroll_internal INTERFACE)
 target_include_directories(adhroll_internal INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/internal)
-target_link_libraries(adhroll_internal INTERFACE adhroll hdf5::hdf5)
+target_link_libraries(adhroll_internal INTERFACE adhroll hdf5::hdf5 Eigen3::Eigen)
 
 # The `adhroll` query tool.
 add_subdirectory(cli)
