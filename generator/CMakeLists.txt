@@ -4,7 +4,7 @@
 find_package(Threads REQUIRED)
 find_package(CLI11 2 CONFIG REQUIRED)
 
-add_library(adhroll_generator STATIC build.cpp spec.cpp)
+add_library(adhroll_generator STATIC build.cpp spec.cpp lj_build.cpp)
 target_include_directories(adhroll_generator PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(adhroll_generator PUBLIC adhroll adhroll_internal PRIVATE Threads::Threads adhroll_warnings)
 

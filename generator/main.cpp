@@ -16,6 +16,7 @@
 #include "adhroll_tools/files.hpp"
 #include "adhroll_tools/time.hpp"
 #include "build.hpp"
+#include "lj_build.hpp"
 #include "table_data.hpp"
 
 namespace {
@@ -73,15 +74,13 @@ bool parse(int argc, char** argv, Options& o) {
   return true;
 }
 
-gen::Spec read_spec(const std::string& path) {
-  if (path.empty()) return gen::Spec{};
-  std::string text;
+std::string read_spec_text(const std::string& path) {
+  if (path.empty()) return std::string();
   try {
-    text = tools::read_text(path);
+    return tools::read_text(path);
   } catch (const Error& e) {
     throw Error(e.kind(), std::string("--spec ") + e.what());
   }
-  return gen::parse_spec(text, path);
 }
 
 /// About 10 lines per stage on stderr, whatever the size (the order of completion varies by thread).
@@ -93,10 +92,10 @@ void show_progress(const std::string& stage, std::size_t done, std::size_t total
     std::fprintf(stderr, "adhroll-generate: %-7s %zu/%zu\n", stage.c_str(), done, total);
 }
 
-/// Writes the table into a temporary file beside `out`, re-reads and validates it as the runtime will, then
-/// renames it over `out`. SIGINT and SIGTERM remove the temporary file.
-void write_atomically(const std::string& out, const gen::Spec& spec, const detail::CurveFamily& fam,
-                      const gen::GridScalars& grid) {
+/// Writes the table (write(file)) into a temporary file beside `out`, re-reads and validates it as the runtime will
+/// (check(file)), then renames it over `out`. SIGINT and SIGTERM remove the temporary file.
+template <class Write, class Check>
+void write_atomically(const std::string& out, Write write, Check check) {
   const std::size_t slash = out.find_last_of('/');
   const std::string dir = slash == std::string::npos ? "." : out.substr(0, slash);
   g_tmp = dir + "/.adhroll-generate." + std::to_string(::getpid()) + ".tmp";
@@ -104,18 +103,40 @@ void write_atomically(const std::string& out, const gen::Spec& spec, const detai
   std::signal(SIGTERM, on_signal);
   {
     h5::File f = h5::File::create(g_tmp);
-    detail::GridDatasets g{grid.gamma_bar, grid.p0_bar, grid.lambda,   grid.c_r,
-                           grid.c_l,       grid.dw,     grid.pull_off, grid.c_contact};
-    detail::write_table(f, fam, g, spec.canonical(), tools::utc_now(), spec.c_max_over_rho);
+    write(f);
   }
-  (void)detail::load_table(h5::File::open_read(g_tmp));
+  check(h5::File::open_read(g_tmp));
   if (std::rename(g_tmp.c_str(), out.c_str()) != 0)
     throw Error(ErrorKind::io, "--out " + out + ": cannot rename the finished table into place");
   g_tmp.clear();
 }
 
+/// The Lennard-Jones table (a `law = lj` spec): the family from one exact curve per node, spot-checked.
+int generate_lj(const Options& o, const std::string& text) {
+  const gen::LJSpec spec = gen::parse_lj_spec(text, o.spec_path);
+  if (o.print_spec) {
+    std::cout << spec.canonical();
+    return 0;
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  detail::lj::Family fam;
+  detail::lj::NodeScalars nodes;
+  gen::build_lj_family(spec, o.threads, show_progress, fam, nodes);
+  const gen::LJVerifyReport rep = gen::verify_lj_family(spec, fam, o.threads, show_progress);
+  const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::fprintf(stderr, "adhroll-generate: %s; %.1f s on %d threads\n", gen::lj_summary(fam, rep).c_str(), secs,
+               o.threads);
+  write_atomically(
+      o.out, [&](h5::File& f) { detail::lj::write_table(f, fam, nodes, spec.canonical(), tools::utc_now()); },
+      [](const h5::File& f) { (void)detail::lj::load_table(f); });
+  std::fprintf(stderr, "adhroll-generate: wrote %s\n", o.out.c_str());
+  return 0;
+}
+
 int generate(const Options& o) {
-  const gen::Spec spec = read_spec(o.spec_path);
+  const std::string text = read_spec_text(o.spec_path);
+  if (gen::is_lj_spec(text)) return generate_lj(o, text);
+  const gen::Spec spec = o.spec_path.empty() ? gen::Spec{} : gen::parse_spec(text, o.spec_path);
   if (o.print_spec) {
     std::cout << spec.canonical();
     return 0;
@@ -126,7 +147,14 @@ int generate(const Options& o) {
   const gen::VerifyReport rep = gen::verify_family(fam, o.threads, spec.verify_tolerance, show_progress);
   const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::fprintf(stderr, "adhroll-generate: %s; %.1f s on %d threads\n", gen::summary(fam, rep).c_str(), secs, o.threads);
-  write_atomically(o.out, spec, fam, grid);
+  write_atomically(
+      o.out,
+      [&](h5::File& f) {
+        detail::GridDatasets g{grid.gamma_bar, grid.p0_bar, grid.lambda,   grid.c_r,
+                               grid.c_l,       grid.dw,     grid.pull_off, grid.c_contact};
+        detail::write_table(f, fam, g, spec.canonical(), tools::utc_now(), spec.c_max_over_rho);
+      },
+      [](const h5::File& f) { (void)detail::load_table(f); });
   std::fprintf(stderr, "adhroll-generate: wrote %s\n", o.out.c_str());
   return 0;
 }

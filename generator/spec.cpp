@@ -83,6 +83,10 @@ Spec parse_spec(const std::string& text, const std::string& origin) {
       return a == std::string::npos ? std::string() : t.substr(a, b - a + 1);
     };
     const std::string key = trim(line.substr(0, eq)), val = trim(line.substr(eq + 1));
+    if (key == "law") {  // the Maugis-Dugdale law is this parser's; law = lj specs are read by parse_lj_spec
+      if (val != "md") detail::fail(ErrorKind::bad_argument, at + "law = '" + val + "' is not one of md, lj");
+      continue;
+    }
     auto it = fields.find(key);
     if (it == fields.end()) detail::fail(ErrorKind::bad_argument, at + "unknown key '" + key + "'");
     char* end = nullptr;

@@ -13,6 +13,18 @@ endif()
 enable_language(ASM)
 configure_file(src/embedded.S.in ${CMAKE_CURRENT_BINARY_DIR}/embedded.S @ONLY)
 set_source_files_properties(${CMAKE_CURRENT_BINARY_DIR}/embedded.S PROPERTIES OBJECT_DEPENDS "${ADHROLL_EMBED_DEPENDS}")
+# The default Lennard-Jones table, embedded the same way (LJTable::embedded()).
+set(ADHROLL_LJ_TABLE "${PROJECT_SOURCE_DIR}/tables/lennard_jones.h5" CACHE FILEPATH "Lennard-Jones table embedded in the library")
+if(EXISTS "${ADHROLL_LJ_TABLE}")
+  set(ADHROLL_EMBED_LJ_DIRECTIVE ".incbin \"${ADHROLL_LJ_TABLE}\"")
+  set(ADHROLL_EMBED_LJ_DEPENDS "${ADHROLL_LJ_TABLE}")
+else()
+  message(STATUS "ADHROLL_LJ_TABLE=${ADHROLL_LJ_TABLE} does not exist: the library embeds no Lennard-Jones table")
+  set(ADHROLL_EMBED_LJ_DIRECTIVE "")
+  set(ADHROLL_EMBED_LJ_DEPENDS "")
+endif()
+configure_file(src/embedded_lj.S.in ${CMAKE_CURRENT_BINARY_DIR}/embedded_lj.S @ONLY)
+set_source_files_properties(${CMAKE_CURRENT_BINARY_DIR}/embedded_lj.S PROPERTIES OBJECT_DEPENDS "${ADHROLL_EMBED_LJ_DEPENDS}")
 
 add_library(adhroll
   src/material.cpp
@@ -20,6 +32,9 @@ add_library(adhroll
   src/lennard_jones.cpp
   src/lj_mesh.cpp
   src/lj_solver.cpp
+  src/lj_family.cpp
+  src/lj_table.cpp
+  src/lj_table_asperity.cpp
   src/family.cpp
   src/asperity.cpp
   src/table.cpp
@@ -31,6 +46,7 @@ add_library(adhroll
   src/si.cpp
   src/c_api.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/embedded.S
+  ${CMAKE_CURRENT_BINARY_DIR}/embedded_lj.S
 )
 add_library(adhroll::adhroll ALIAS adhroll)
 # family.cpp passes 8-double vectors between always-inline functions of its own; g++ and clang warn that

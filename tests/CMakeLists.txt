@@ -27,6 +27,11 @@ catch_discover_tests(test_c_api PROPERTIES LABELS threads)
 # Peer-code reference values live in tests/data (tests/data/README.md gives their provenance).
 target_compile_definitions(test_exact PRIVATE ADHROLL_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 
+# The exact Lennard-Jones model; GSL's elliptic integrals are an independent reference for its ring kernel.
+find_package(GSL REQUIRED)
+adhroll_test(test_lennard_jones test_lennard_jones.cpp)
+target_link_libraries(test_lennard_jones PRIVATE adhroll_internal GSL::gsl)
+
 adhroll_test(test_table test_table.cpp)
 target_link_libraries(test_table PRIVATE adhroll_generator Eigen3::Eigen)
 target_compile_definitions(test_table PRIVATE

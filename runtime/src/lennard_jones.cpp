@@ -80,9 +80,9 @@ LennardJonesCurve::Impl::Impl(double mu_, double delta_max_, const LennardJonesN
 }
 
 void LennardJonesCurve::Impl::trace() {
-  // From beyond the cut (centre gap 10% past it) to delta_max, by pseudo-arc-length steps in the (asinh delta,
+  // From beyond the cut (twice its centre gap) to delta_max, by pseudo-arc-length steps in the (asinh delta,
   // asinh sigma) plane. At sigma = 0 the parameter's form switches: the step that would cross it lands on it.
-  const double G = 1.1 * (1.0 - delta_cut);
+  const double G = 2.0 * (1.0 - delta_cut);
   lj::State s = solver.start(G);
   if (!solver.solve_sigma(s, s.sigma)) internal(mu, "the far-field start does not converge");
   states.push_back(s);
@@ -107,9 +107,16 @@ void LennardJonesCurve::Impl::trace() {
     } else {
       ok = solver.step(s, h, next, iterations);
     }
-    if (!ok) {
+    // A step that lands behind its start, turns sigma's direction, or needs many Newton iterations may have jumped
+    // to another part of the curve (sigma rises along it): retry shorter; only a step too short to be wrong is a
+    // turning point of sigma itself.
+    const bool behind = ok && !(next.sigma > s.sigma && next.ts > 0);
+    if (!ok || behind || (!crosses && iterations > 6)) {
       h *= 0.5;
-      if (h < 1e-10) internal(mu, "the continuation stalls at c/eps = " + detail::format_double(s.Delta));
+      if (h < 1e-10)
+        internal(mu, behind ? "the curve parameter turns back at c/eps = " + detail::format_double(next.Delta) +
+                                  " (the parametrisation of docs/model.md §12 does not hold)"
+                            : "the continuation stalls at c/eps = " + detail::format_double(s.Delta));
       continue;
     }
     if (!crosses) {
@@ -118,9 +125,6 @@ void LennardJonesCurve::Impl::trace() {
       else if (iterations >= 7)
         h *= 0.6;
     }
-    if (!(next.sigma > s.sigma))
-      internal(mu, "the curve parameter turns back at c/eps = " + detail::format_double(next.Delta) +
-                       " (the parametrisation of docs/model.md §12 does not hold)");
     s = std::move(next);
     states.push_back(s);
   }
@@ -381,23 +385,59 @@ LJPoint LennardJonesCurve::at_parameter(double sigma) const {
 }
 
 std::vector<LJPoint> LennardJonesCurve::at_parameters(const std::vector<double>& sigma) const {
+  // In order, each solve predicted from the previous sample (or the nearest traced state, when that is nearer or
+  // on the other side of sigma = 0) and solved by chord iterations on a kept factorisation.
   std::vector<LJPoint> out;
   const double lo = impl_->states.front().sigma, hi = impl_->states.back().sigma;
+  const lj::Solver& solver = impl_->solver;
+  lj::Solver::Factor factor;
   lj::State prev;
   bool have = false;
   for (const double s : sigma) {
     detail::require_in("sigma", s, lo, hi);
-    // From the previous sample when it is nearer than any traced state (and on the same side of 0).
     const lj::State& traced = impl_->nearest(s);
     const bool use_prev = have && ((prev.sigma < 0) == (s < 0) || prev.sigma == 0.0) &&
                           std::fabs(prev.sigma - s) < std::fabs(traced.sigma - s);
-    lj::State st = impl_->solver.predict_sigma(use_prev ? prev : traced, s);
-    if (!impl_->solver.solve_sigma(st, s)) {
-      st = impl_->solver.predict_sigma(traced, s);
-      if (!impl_->solver.solve_sigma(st, s)) internal(impl_->mu, "no state at sigma = " + detail::format_double(s));
+    lj::State st = solver.predict_sigma(use_prev ? prev : traced, s);
+    if (!solver.solve_sigma_chord(st, s, factor)) {
+      st = solver.predict_sigma(traced, s);
+      if (!solver.solve_sigma(st, s)) internal(impl_->mu, "no state at sigma = " + detail::format_double(s));
     }
     out.push_back(point_of(st));
     prev = std::move(st);
+    have = true;
+  }
+  return out;
+}
+
+std::vector<LJPoint> LennardJonesCurve::at_centre_gaps(const std::vector<double>& gaps) const {
+  // Past sigma = 0 the centre gap falls along the curve: each state is predicted at the sigma interpolated between
+  // the traced states that bracket its gap (or from the previous sample), then solved at fixed gap (sigma free),
+  // again on the mesh for the sigma found if that differs.
+  std::vector<LJPoint> out;
+  const auto& st = impl_->states;
+  const lj::Solver& solver = impl_->solver;
+  lj::Solver::Factor factor;
+  lj::State prev;
+  bool have = false;
+  for (const double g : gaps) {
+    detail::require_in("centre gap h(0)/eps", g, st.back().H0, lj::kEdgeGap);
+    std::size_t i = 0;
+    while (i + 1 < st.size() && !(st[i + 1].sigma >= 0 && st[i + 1].H0 <= g)) ++i;
+    const lj::State &a = st[i], &b = st[std::min(i + 1, st.size() - 1)];
+    const double f = b.H0 != a.H0 ? (g - a.H0) / (b.H0 - a.H0) : 0.0;
+    const double guess = std::max(0.0, a.sigma + std::clamp(f, 0.0, 1.0) * (b.sigma - a.sigma));
+    const lj::State& from = have && std::fabs(prev.sigma - guess) < std::fabs(a.sigma - guess) ? prev : a;
+    lj::State s = solver.predict_sigma(from, guess);
+    bool ok = solver.solve_gap_chord(s, g, factor);
+    if (ok && solver.mesh_for(s.sigma).d != s.mesh.d) {
+      lj::State r = solver.predict_sigma(s, s.sigma);
+      ok = solver.solve_gap_chord(r, g, factor);
+      s = std::move(r);
+    }
+    if (!ok) internal(impl_->mu, "no state at the centre gap " + detail::format_double(g));
+    out.push_back(point_of(s));
+    prev = std::move(s);
     have = true;
   }
   return out;
@@ -407,6 +447,43 @@ double LennardJonesCurve::energy_at(double sigma) const {
   const double lo = impl_->states.front().sigma, hi = impl_->states.back().sigma;
   detail::require_in("sigma", sigma, lo, hi);
   return impl_->energy(impl_->solve_at(sigma));
+}
+
+double LennardJonesCurve::parameter_at_centre_gap(double H0) const {
+  detail::require_in("centre gap h(0)/eps", H0, 1e-3, lj::kEdgeGap);
+  // H0 falls along the curve past sigma = 0 (where it is kEdgeGap): bracket between traced states, then regula
+  // falsi (Illinois) on states solved at fixed sigma.
+  const auto& st = impl_->states;
+  std::size_t i = 0;
+  while (i < st.size() && !(st[i].sigma >= 0 && st[i].H0 <= H0)) ++i;
+  if (i == st.size() || i == 0)
+    detail::fail(ErrorKind::bad_argument, "centre gap h(0)/eps = " + detail::format_double(H0) +
+                                              " is not reached on the traced curve (down to " +
+                                              detail::format_double(st.back().H0) + ")");
+  if (st[i].H0 == H0) return st[i].sigma;
+  lj::State a = st[i - 1], b = st[i];
+  double fa = a.H0 - H0, fb = b.H0 - H0;
+  int side = 0;
+  for (int it = 0; it < 100 && std::fabs(b.sigma - a.sigma) > 1e-15 * std::max(1.0, b.sigma); ++it) {
+    double sm = (a.sigma * fb - b.sigma * fa) / (fb - fa);
+    if (!(sm > a.sigma && sm < b.sigma)) sm = 0.5 * (a.sigma + b.sigma);
+    lj::State m = impl_->solver.predict_sigma(std::fabs(sm - a.sigma) < std::fabs(sm - b.sigma) ? a : b, sm);
+    if (!impl_->solver.solve_sigma(m, sm)) internal(impl_->mu, "no state at sigma = " + detail::format_double(sm));
+    const double fm = m.H0 - H0;
+    if (fm == 0.0) return sm;
+    if ((fm > 0) == (fa > 0)) {
+      a = std::move(m);
+      fa = fm;
+      if (side == -1) fb *= 0.5;
+      side = -1;
+    } else {
+      b = std::move(m);
+      fb = fm;
+      if (side == 1) fa *= 0.5;
+      side = 1;
+    }
+  }
+  return std::fabs(fa) < std::fabs(fb) ? a.sigma : b.sigma;
 }
 
 // ---------------------------------------------------------------------------------------------------------

@@ -9,6 +9,13 @@ namespace adhroll::detail::lj {
 
 namespace {
 int ceil_log2(double v) { return static_cast<int>(std::ceil(std::log2(v))); }
+
+/// A solve has converged when its last correction is below 1e-12 (relative), or below 1e-10 and no longer
+/// shrinking: the rounding floor of the residual, ~1e-16 times its largest terms (c/eps and x^2/2, which cancel
+/// to the gap), reached in deep contact.
+bool converged(double change, double previous) {
+  return change < 1e-12 || (change < 1e-10 && change > 0.5 * previous);
+}
 }  // namespace
 
 // ---- mesh scale ----------------------------------------------------------------------------------------
@@ -37,8 +44,15 @@ double State::dQ_dsigma() const noexcept { return dQ_dtau / (ts * std::sqrt(1.0 
 // ---- solver ---------------------------------------------------------------------------------------------
 
 Solver::Solver(double mu, const Numerics& n) : mu_(mu), m_(std::pow(mu, 1.5)), n_(n) {
-  // The zone's width scales like 1/m for m > 1 (docs/model.md §12); the finest panel follows it.
-  lt_ = n.edge_cell * std::min(1.0, 1.0 / m_);
+  // The zone's width scales like 1/m for m > 1 (docs/model.md §12); the finest panel follows it, rounded down to a
+  // power of 2 so that neighbouring mu share their designs.
+  lt_ = std::exp2(std::floor(std::log2(n.edge_cell * std::min(1.0, 1.0 / m_))));
+}
+
+std::shared_ptr<const Design> Solver::keep(std::shared_ptr<const Design> d) const {
+  std::lock_guard<std::mutex> lock(keep_mutex_);
+  if (std::find(kept_.begin(), kept_.end(), d) == kept_.end()) kept_.push_back(d);
+  return d;
 }
 
 double Solver::hat(double v) noexcept { return std::asinh(v); }
@@ -56,7 +70,7 @@ Mesh Solver::mesh_for(double sigma) const {
     me.L0 = 8.0 * lt_;
     const double L = me.L(sigma);
     const int en = std::max(3, ceil_log2(n_.near_field / L)), eo = std::max(en + 1, ceil_log2(reach / L));
-    me.d = design(n_, 0, en, eo);
+    me.d = keep(design(n_, 0, en, eo));
     return me;
   }
   // An edge design with finest panel sqrt(sigma) 2^-k in (lt/2, lt].
@@ -64,7 +78,7 @@ Mesh Solver::mesh_for(double sigma) const {
   me.kind = ceil_log2(a / lt_);
   const double a_min = lt_ * std::ldexp(1.0, me.kind - 1);  // the smallest edge radius this design serves
   const int en = std::max(2, ceil_log2(n_.near_field / a_min)), eo = std::max(en + 1, ceil_log2(reach / a_min));
-  me.d = design(n_, me.kind, en, eo);
+  me.d = keep(design(n_, me.kind, en, eo));
   return me;
 }
 
@@ -188,6 +202,14 @@ void Solver::assemble(const State& s, const Target& t, Eigen::MatrixXd& J, Eigen
       F(N + 1) = s.Delta - t.value;
       J(N + 1, N) = 1.0;
       break;
+    case Row::gap: {  // H0 = 1 - Delta + 2 m L sum w P + shift (the Nystrom formula at x = 0)
+      const double h0 = Eigen::Map<const Eigen::VectorXd>(d.w.data(), N).dot(P);
+      F(N + 1) = 1.0 - s.Delta + 2.0 * m_ * L * h0 + shift - t.value;
+      for (int j = 0; j < N; ++j) J(N + 1, j) = 2.0 * m_ * L * d.w[j] * dP(j);
+      J(N + 1, N) = -1.0;
+      J(N + 1, N + 1) = 2.0 * m_ * dL * h0;
+      break;
+    }
   }
 }
 
@@ -197,6 +219,7 @@ bool Solver::newton(State& s, const Target& t, int max_iterations, int* iteratio
   Eigen::MatrixXd J;
   Eigen::VectorXd F;
   Eigen::PartialPivLU<Eigen::MatrixXd> lu;
+  double previous = HUGE_VAL;
   for (int it = 0; it < max_iterations; ++it) {
     assemble(s, t, J, F);
     lu.compute(J);
@@ -219,12 +242,13 @@ bool Solver::newton(State& s, const Target& t, int max_iterations, int* iteratio
     change = std::max({change, std::fabs(dx(N)) / std::max(1.0, std::fabs(s.Delta)),
                        std::fabs(ds) / std::max(1.0, std::fabs(s.sigma))});
     if (!(change == change)) return false;
-    if (change < 1e-12 && lam == 1.0) {
+    if (converged(change, previous) && lam == 1.0) {
       outputs(s);
       if (iterations) *iterations = it + 1;
       if (last) *last = std::move(lu);
       return true;
     }
+    previous = change;
   }
   return false;
 }
@@ -325,6 +349,62 @@ bool Solver::solve_sigma(State& s, double sigma, bool with_tangent) const {
   // With the sigma row last, the tangent solve gives d(state)/d sigma: oriented along rising sigma.
   if (with_tangent) tangent_from(s, lu);
   return true;
+}
+
+bool Solver::chord(State& s, const Target& t, Factor& f) const {
+  // Chord iterations x <- x - J0^-1 F(x) with J0 a nearby state's Jacobian: linear convergence at the rate
+  // |J0^-1 J - I|; more than 8 iterations, a step that does not contract or a new design refactorises (a Newton step).
+  const int N = s.mesh.d->size();
+  Eigen::MatrixXd J;
+  Eigen::VectorXd F;
+  double prev = HUGE_VAL;
+  for (int it = 0, since = 0; it < 60; ++it, ++since) {
+    const bool refactor = !f.valid || f.d != s.mesh.d || since >= 8;
+    assemble(s, t, J, F);
+    if (refactor) {
+      f.lu.compute(J);
+      f.d = s.mesh.d;
+      f.valid = true;
+      since = 0;
+      prev = HUGE_VAL;
+    }
+    const Eigen::VectorXd dx = f.lu.solve(-F);
+    if (!dx.allFinite()) return false;
+    double change = 0.0;
+    for (int j = 0; j < N; ++j) change = std::max(change, std::fabs(dx(j)) / std::max(1.0, std::fabs(s.H[j])));
+    change = std::max({change, std::fabs(dx(N)) / std::max(1.0, std::fabs(s.Delta)),
+                       std::fabs(dx(N + 1)) / std::max(1.0, std::fabs(s.sigma))});
+    if (!(change < 0.5 * prev) && !refactor) {  // not contracting: take a Newton step instead
+      f.valid = false;
+      continue;
+    }
+    const double prev_change = prev;
+    prev = change;
+    double lam = 1.0;
+    for (int j = 0; j < N; ++j)
+      if (s.H[j] + dx(j) < 0.3 * s.H[j]) lam = std::min(lam, 0.7 * s.H[j] / -dx(j));
+    if (s.mesh.kind > 0 && s.sigma + lam * dx(N + 1) <= 0.0) lam = std::min(lam, 0.5 * s.sigma / -dx(N + 1));
+    for (int j = 0; j < N; ++j) s.H[j] += lam * dx(j);
+    s.Delta += lam * dx(N);
+    s.sigma += lam * dx(N + 1);
+    if (t.row == Row::sigma) s.sigma = t.value;
+    if (s.sigma < 0 && t.row == Row::gap) return false;  // the gap row is for sigma >= 0
+    if (converged(change, prev_change) && lam == 1.0) {
+      outputs(s);
+      tangent_from(s, f.lu);  // from the kept factorisation: an approximate tangent, for the next prediction
+      return true;
+    }
+  }
+  return false;
+}
+
+bool Solver::solve_sigma_chord(State& s, double sigma, Factor& f) const {
+  s.sigma = sigma;
+  return chord(s, Target{Row::sigma, sigma, 0.0, 0.0, 0.0, 0.0}, f);
+}
+
+bool Solver::solve_gap_chord(State& s, double H0, Factor& f) const {
+  return chord(s, Target{Row::gap, H0, 0.0, 0.0, 0.0, 0.0}, f);
 }
 
 bool Solver::solve_delta(State& s, double Delta) const {

@@ -100,8 +100,14 @@ class LennardJonesCurve {
   LJPoint at_parameter(double sigma) const;
   /// The states at n rising curve parameters, each solve started from the last (for tabulation).
   std::vector<LJPoint> at_parameters(const std::vector<double>& sigma) const;
+  /// The states at n falling centre gaps h(0)/eps in (0, 1.5) (where the centre gap falls along the curve), each
+  /// solve started from the last (for tabulation).
+  std::vector<LJPoint> at_centre_gaps(const std::vector<double>& H0) const;
   /// The total potential energy (elastic plus interaction) of the state at sigma, in pi w rho eps.
   double energy_at(double sigma) const;
+  /// The curve parameter where the centre gap is H0 (in (0, 1.5]: the centre gap falls monotonically once it is
+  /// below 1.5 eps), e.g. 1 where the traction's sign change appears. Throws adhroll::Error outside the range.
+  double parameter_at_centre_gap(double H0) const;
 
   struct Impl;
 

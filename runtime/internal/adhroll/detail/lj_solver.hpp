@@ -27,6 +27,7 @@
 #include <Eigen/Dense>
 
 #include <memory>
+#include <mutex>
 #include <vector>
 
 namespace adhroll::detail::lj {
@@ -101,6 +102,8 @@ struct State {
 class Solver {
  public:
   Solver(double mu, const Numerics& n);
+  Solver(const Solver&) = delete;
+  Solver& operator=(const Solver&) = delete;
   double mu() const noexcept { return mu_; }
   double m() const noexcept { return m_; }
   double edge_cell() const noexcept { return lt_; }
@@ -113,6 +116,17 @@ class Solver {
   /// Newton at fixed sigma (a state predicted near it), with the tangent along rising sigma if asked. Returns
   /// false if it does not converge.
   bool solve_sigma(State& s, double sigma, bool with_tangent = true) const;
+  /// A factorised Jacobian kept between nearby solves (the chord method of solve_sigma_chord).
+  struct Factor {
+    std::shared_ptr<const Design> d;
+    Eigen::PartialPivLU<Eigen::MatrixXd> lu;
+    bool valid = false;
+  };
+  /// Fixed-sigma solve by chord iterations on a kept factorisation (refactorised when the design changes or the
+  /// iterations slow down), for the many nearby solves of tabulation; the same converged state as solve_sigma.
+  bool solve_sigma_chord(State& s, double sigma, Factor& f) const;
+  /// The same at a fixed centre gap H0 (sigma and Delta free), for sigma >= 0 (H0 <= kEdgeGap).
+  bool solve_gap_chord(State& s, double H0, Factor& f) const;
   /// Newton at fixed Delta, sigma free.
   bool solve_delta(State& s, double Delta) const;
   /// One pseudo-arc-length step of length h from s (with its tangent); on success the new state has its tangent
@@ -130,21 +144,27 @@ class Solver {
   static double unhat(double h) noexcept;
 
  private:
-  enum class Row { arc, sigma, delta };
+  enum class Row { arc, sigma, delta, gap };
   struct Target {
     Row row;
-    double value;        // sigma or Delta for Row::sigma / Row::delta
+    double value;        // sigma, Delta or H0 for Row::sigma / Row::delta / Row::gap
     double hD, hS;       // predicted point (asinh units) for Row::arc
     double tD, ts;       // direction for Row::arc
   };
   void assemble(const State& s, const Target& t, Eigen::MatrixXd& J, Eigen::VectorXd& F) const;
   bool newton(State& s, const Target& t, int max_iterations, int* iterations,
               Eigen::PartialPivLU<Eigen::MatrixXd>* last = nullptr) const;
+  bool chord(State& s, const Target& t, Factor& f) const;
   void tangent_from(State& s, const Eigen::PartialPivLU<Eigen::MatrixXd>& lu) const;
   void outputs(State& s) const;
   double tail_shift(const Mesh& me, double L) const noexcept;
+  std::shared_ptr<const Design> keep(std::shared_ptr<const Design> d) const;
   double mu_, m_, lt_;
   Numerics n_;
+  // Every design this solver has used, kept for its lifetime: solves between traced states reuse them (a design
+  // costs ~0.1-0.3 s to build; the shared cache holds a design only while someone uses it).
+  mutable std::mutex keep_mutex_;
+  mutable std::vector<std::shared_ptr<const Design>> kept_;
 };
 
 }  // namespace adhroll::detail::lj
