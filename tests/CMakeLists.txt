@@ -10,18 +10,20 @@ target_link_libraries(adhroll_test_main PUBLIC Catch2::Catch2)
 # One executable per area; ctest sees every TEST_CASE through catch_discover_tests.
 function(adhroll_test name)
   add_executable(${name} ${ARGN} $<TARGET_OBJECTS:adhroll_test_main>)
-  target_link_libraries(${name} PRIVATE adhroll::adhroll Catch2::Catch2 Boost::headers adhroll_warnings)
+  target_link_libraries(${name} PRIVATE adhroll::adhroll adhroll_internal Catch2::Catch2 adhroll_warnings)
   catch_discover_tests(${name})
 endfunction()
 
 adhroll_test(test_exact test_exact.cpp)
-adhroll_test(test_cylinder test_cylinder.cpp)
+foreach(t sums inverse models phase gaussian warnings public)
+  adhroll_test(test_cylinder_${t} test_cylinder_${t}.cpp)
+endforeach()
 adhroll_test(test_integral_equation test_integral_equation.cpp)
 adhroll_test(test_contact test_contact.cpp)
 adhroll_test(test_si test_si.cpp)
 # The C API from C++ (its thread test runs under the tsan preset too, hence the label on the whole binary).
 add_executable(test_c_api test_c_api.cpp $<TARGET_OBJECTS:adhroll_test_main>)
-target_link_libraries(test_c_api PRIVATE adhroll::adhroll Catch2::Catch2 Threads::Threads adhroll_warnings)
+target_link_libraries(test_c_api PRIVATE adhroll::adhroll adhroll_internal Catch2::Catch2 Threads::Threads adhroll_warnings)
 catch_discover_tests(test_c_api PROPERTIES LABELS threads)
 
 # Peer-code reference values live in tests/data (tests/data/README.md gives their provenance).
@@ -39,7 +41,8 @@ target_compile_definitions(test_table PRIVATE
   ADHROLL_DEFAULT_SPEC_PATH="${PROJECT_SOURCE_DIR}/tables/default.spec")
 
 # The installed package works for downstream projects (find_package(adhroll CONFIG REQUIRED)) that enable
-# only C++ or only C: each test installs into its own scratch prefix, builds the project and runs it.
+# only C++ or only C, and each installed header compiles on its own from the prefix: each test installs
+# into its own scratch prefix, builds the project and runs it.
 # adhroll_consumer_test(<name> <project dir> <C|CXX> [program]) is also used for examples/.
 function(adhroll_consumer_test name dir lang)
   set(program consumer)
@@ -54,27 +57,14 @@ function(adhroll_consumer_test name dir lang)
 endfunction()
 adhroll_consumer_test(consumer_cxx ${CMAKE_CURRENT_SOURCE_DIR}/consumer/cxx CXX)
 adhroll_consumer_test(consumer_c ${CMAKE_CURRENT_SOURCE_DIR}/consumer/c C)
-
-# Each public header compiles on its own (one translation unit per header).
-file(GLOB adhroll_public_headers RELATIVE ${PROJECT_SOURCE_DIR}/runtime/include ${PROJECT_SOURCE_DIR}/runtime/include/adhroll/*.hpp)
-list(APPEND adhroll_public_headers adhroll/version.hpp)  # generated into the build tree
-set(header_sources "")
-foreach(h ${adhroll_public_headers})
-  string(MAKE_C_IDENTIFIER ${h} id)
-  set(src ${CMAKE_CURRENT_BINARY_DIR}/header_check/${id}.cpp)
-  file(WRITE ${src}.in "#include <${h}>\n#include <${h}>\n")
-  configure_file(${src}.in ${src} COPYONLY)
-  list(APPEND header_sources ${src})
-endforeach()
-add_library(header_check OBJECT ${header_sources})
-target_link_libraries(header_check PRIVATE adhroll::adhroll Eigen3::Eigen adhroll_warnings)
-target_compile_options(header_check PRIVATE -std=c++17)
+adhroll_consumer_test(consumer_headers ${CMAKE_CURRENT_SOURCE_DIR}/consumer/headers CXX)
 
 # Reliability, one executable per area (they share reliability_util.hpp): bad input through the library
 # (test_input) and the command-line tools (test_cli), corrupt tables (test_corrupt_tables), the generator's
 # refusals and interruptions (test_generator), and the fuzzers' findings replayed through the fuzz targets'
 # entry points (test_fuzz_regressions). They run the built programs.
-set(adhroll_programs ADHROLL_CLI="$<TARGET_FILE:adhroll_cli>" ADHROLL_DEFAULT_TABLE_PATH="${PROJECT_SOURCE_DIR}/tables/default.h5")
+set(adhroll_programs ADHROLL_CLI="$<TARGET_FILE:adhroll_cli>" ADHROLL_FIGURES="$<TARGET_FILE:adhroll-figures>"
+    ADHROLL_DEFAULT_TABLE_PATH="${PROJECT_SOURCE_DIR}/tables/default.h5")
 if(TARGET adhroll-generate)
   list(APPEND adhroll_programs ADHROLL_GENERATE="$<TARGET_FILE:adhroll-generate>")
 else()
@@ -89,7 +79,7 @@ function(adhroll_reliability_test name)
   adhroll_test(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE adhroll_tools_common)
   target_compile_definitions(${name} PRIVATE ${adhroll_programs})
-  add_dependencies(${name} adhroll_cli)
+  add_dependencies(${name} adhroll_cli adhroll-figures)
   foreach(t adhroll-generate adhroll-report)
     if(TARGET ${t})
       add_dependencies(${name} ${t})
@@ -113,13 +103,13 @@ target_compile_definitions(test_fuzz_regressions PRIVATE ADHROLL_FUZZ_DIR="${PRO
 
 # Thread safety (Catch2 tag [threads]; ctest label "threads", which the tsan test preset selects).
 add_executable(test_threads test_threads.cpp $<TARGET_OBJECTS:adhroll_test_main>)
-target_link_libraries(test_threads PRIVATE adhroll::adhroll adhroll_tools_common Catch2::Catch2 Threads::Threads adhroll_warnings)
+target_link_libraries(test_threads PRIVATE adhroll::adhroll adhroll_internal adhroll_tools_common Catch2::Catch2 Threads::Threads adhroll_warnings)
 target_compile_definitions(test_threads PRIVATE ADHROLL_DEFAULT_TABLE_PATH="${PROJECT_SOURCE_DIR}/tables/default.h5")
 catch_discover_tests(test_threads PROPERTIES LABELS threads)
 
 # The paper's figures (tag [paper]): the data and `adhroll figures` (paper/).
 adhroll_test(test_paper test_paper.cpp)
-target_link_libraries(test_paper PRIVATE adhroll_paper nlohmann_json::nlohmann_json)
+target_link_libraries(test_paper PRIVATE adhroll_paper adhroll_tools_common nlohmann_json::nlohmann_json)
 
 # Recorded outputs (tests/recorded/recorded.py): the command line's and the Python module's results for a
 # fixed set of queries, recorded before a refactor, must come back identical as parsed doubles.

@@ -20,6 +20,7 @@
 #include <nlohmann/json.hpp>
 
 #include "adhroll/cylinder.hpp"
+#include "adhroll/detail/cylinder_engine.hpp"
 #include "adhroll/error.hpp"
 #include "adhroll/exact.hpp"
 #include "adhroll/table.hpp"
@@ -300,7 +301,7 @@ TEST_CASE("adhroll: an unreadable table exits 2, and the library raises bad_tabl
   const ChildResult lib = unprivileged([&] {
     if (::access(f.c_str(), R_OK) == 0) return 3;  // still readable: the test would prove nothing
     try {
-      (void)TableSet::open(f);
+      (void)AsperityTable::open(f);
       return 4;
     } catch (const Error& e) {
       const std::string what = e.what();
@@ -400,12 +401,12 @@ void check_cylinder_state(const Json& j, const BasicCylinder<Model>& cyl, double
     check_numbers(a, {{"x", pr[i].x_over_R}, {"c", pr[i].c_over_R}, {"q", pr[i].q_over_EstarR2}, {"a", pr[i].a_over_R}},
                   {"branch", "state"});
     CHECK(a["branch"] == (pr[i].side == Side::right ? "approach" : pr[i].side == Side::left ? "withdrawal" : "center"));
-    CHECK(a["state"] == to_string(pr[i].branch));
+    CHECK(a["state"] == to_string(pr[i].kind));
   }
 }
 
 /// The expected (Gaussian heights) or phase-averaged state: the counts are real numbers.
-void check_mean_state(const Json& j, const MeanCylinderState& st, double M, const std::vector<Warning>& w) {
+void check_mean_state(const Json& j, const CylinderState& st, double M, const std::vector<Warning>& w) {
   check_numbers(j,
                 {{"c", st.c_over_R},
                  {"P", st.load_over_EstarR2},
@@ -439,17 +440,17 @@ TEST_CASE("adhroll asperity prints the library's values, table and exact", "[rel
   const std::vector<double> cs = {-0.017, -0.015, -0.01, -0.005, 0, 0.01, 0.05, 0.1};
   const std::vector<std::string> args = {"asperity", "--gamma", "0.01",
                                          "--p0",     "0.1",     "--c=-0.017,-0.015,-0.01,-0.005,0,0.01,0.05,0.1"};
-  check_asperity_json(cli_json(args), TableSet::embedded().asperity(0.01, 0.1), cs);
+  check_asperity_json(cli_json(args), AsperityTable::embedded().asperity(0.01, 0.1), cs);
   std::vector<std::string> exact = args;
   exact.insert(exact.end(), {"--source", "exact"});
   check_asperity_json(cli_json(exact), ExactAsperity(Material(0.01, 0.1)), cs);
   // Tiny penetrations that strtod flags as underflow (ERANGE) are still the numbers written: accepted.
   check_asperity_json(cli_json({"asperity", "--gamma", "0.01", "--p0", "0.1", "--c", "1e-320,-4.9e-324"}),
-                      TableSet::embedded().asperity(0.01, 0.1), {1e-320, -4.9e-324});
+                      AsperityTable::embedded().asperity(0.01, 0.1), {1e-320, -4.9e-324});
   // A value that starts with '-', given as the next argument; and an explicit --table.
   check_asperity_json(
       cli_json({"asperity", "--gamma", "0.1", "--p0", "0.1", "--c", "-0.105", "--table", default_table}),
-      TableSet::open(default_table).asperity(0.1, 0.1), {-0.105});
+      AsperityTable::open(default_table).asperity(0.1, 0.1), {-0.105});
 }
 
 TEST_CASE("adhroll cylinder prints the library's values: a penetration, a load, a profile, Gaussian heights",
@@ -462,7 +463,7 @@ TEST_CASE("adhroll cylinder prints the library's values: a penetration, a load, 
     return a;
   };
   const Geometry g{0.01, 5000};
-  const BasicCylinder<Asperity> table(TableSet::embedded().asperity(0.01, 0.1), g);
+  const BasicCylinder<TableAsperity> table(AsperityTable::embedded().asperity(0.01, 0.1), g);
   const ExactCylinder exact(ExactAsperity(Material(0.01, 0.1)), g);
   check_cylinder_state(cli_json(with({"--c", "9e-4"})), table, 9e-4, nullptr, false);
   check_cylinder_state(cli_json(with({"--c", "9e-4", "--profile"})), table, 9e-4, nullptr, true);
@@ -485,13 +486,13 @@ TEST_CASE("adhroll cylinder: Gaussian heights, the lattice phase, the phase aver
     a.insert(a.end(), extra.begin(), extra.end());
     return a;
   };
-  const BasicCylinder<Asperity> table(TableSet::embedded().asperity(0.01, 0.1), Geometry{0.01, 5000});
+  const BasicCylinder<TableAsperity> table(AsperityTable::embedded().asperity(0.01, 0.1), Geometry{0.01, 5000});
   const GaussianHeights h{1e-5};
   // --heights gaussian: expectations over the heights; M uses them too.
   check_mean_state(cli_json(with("5000", {"--c", "9e-4", "--heights", "gaussian", "--sigma-over-R", "1e-5"})),
                    table.state(9e-4, h), table.moment_over_EstarR3(9e-4, h), table.warnings(9e-4, h));
   // --phase: the shifted lattice, integer counts.
-  const BasicCylinder<Asperity> shifted = table.with_phase(0.25);
+  const BasicCylinder<TableAsperity> shifted = table.with_phase(0.25);
   check_cylinder_state(cli_json(with("5000", {"--c", "9e-4", "--phase", "0.25"})), shifted, 9e-4, nullptr, false);
   check_cylinder_state(cli_json(with("5000", {"--c", "9e-4", "--phase", "0.25", "--profile"})), shifted, 9e-4, nullptr,
                        true);
@@ -539,7 +540,7 @@ TEST_CASE("adhroll cylinder: Gaussian heights, the lattice phase, the phase aver
 
 TEST_CASE("adhroll info prints the table's metadata and domain", "[reliability][cli]") {
   const Json j = cli_json({"info", "--table", default_table});
-  const TableSet t = TableSet::open(default_table);
+  const AsperityTable t = AsperityTable::open(default_table);
   const TableInfo& i = t.info();
   const TableDomain& d = t.domain();
   check_numbers(
@@ -610,7 +611,6 @@ const std::vector<std::pair<std::string, std::vector<std::string>>> kCommands = 
      {"--gamma", "--p0", "--rho-over-R", "--N", "--c", "--load", "--sigma-over-R", "--heights", "--phase",
       "--phase-average", "--paper-gaussian", "--profile", "--source", "--table"}},
     {"info", {"--table"}},
-    {"figures", {"--out"}},
 };
 
 /// Runs `exe args`; it must exit 0 with text on stdout and nothing on stderr. Returns stdout.
@@ -653,8 +653,8 @@ TEST_CASE("adhroll --help, help, help CMD, CMD --help and --version answer on st
                     "M/(E* R^3)"});
   check_lists(help_of(cli_exe, {"asperity", "--help"}), {"c/rho", "q/(E* rho^2)", "gamma/(p0 rho)", "p0/E*"});
   CHECK(help_of(cli_exe, {"--version"}) == "adhroll " ADHROLL_VERSION_STRING "\n");
-  // In-process (the tests', the fuzzer's), help is text, not JSON, and lists the query commands alone:
-  // `figures` belongs to the executable.
+  // In-process (the tests', the fuzzer's), help is text, not JSON, and lists the query commands; the figures
+  // are a program of their own (adhroll-figures).
   const char* argv[] = {"adhroll", "--help"};
   const cli::Output out = cli::run(2, argv);
   CHECK_FALSE(out.json);
@@ -674,7 +674,6 @@ TEST_CASE("adhroll: a usage error ends with the hint to --help", "[reliability][
       {{"asperity", "--gamma", "0.01", "--p0", "0.1", "--c", "0", "--source", "bogus"}, "adhroll asperity"},
       {{"cylinder", "--gamma", "0.01", "--p0", "0.1", "--rho-over-R", "0.01", "--N", "10"}, "adhroll cylinder"},
       {{"info", "--table"}, "adhroll info"},
-      {{"figures"}, "adhroll figures"},
   };
   for (const auto& [args, who] : cases) {
     const RunResult r = run_program(cli_exe, args);
@@ -686,14 +685,16 @@ TEST_CASE("adhroll: a usage error ends with the hint to --help", "[reliability][
   }
 }
 
-TEST_CASE("adhroll-generate and adhroll-report: --help and --version answer; a usage error ends with the hint",
-          "[reliability][cli]") {
+TEST_CASE(
+    "adhroll-generate, adhroll-report, adhroll-figures: --help and --version answer; a usage error ends with the hint",
+    "[reliability][cli]") {
   const std::vector<std::pair<std::string, std::vector<std::string>>> tools = {
       {ADHROLL_GENERATE,
        {"--spec", "--out", "--threads", "--print-spec", "--version", "--help", "Examples:", "default"}},
       {ADHROLL_REPORT,
        {"--out", "--quick", "--no-plot", "--seed", "--reps", "--generator", "--version", "--help",
         "Examples:", "default"}},
+      {ADHROLL_FIGURES, {"--out", "--version", "--help", "Example:", "gnuplot"}},
   };
   for (const auto& [exe, words] : tools) {
     if (exe.empty()) continue;  // not built in this configuration

@@ -294,8 +294,8 @@ TEST_CASE("Lennard-Jones: rho units of a material", "[lj]") {
   CHECK(s.c_over_rho == c);
   CHECK(s.q_over_Estar_rho2 == Approx(p.P * F).epsilon(1e-12));
   CHECK(s.a_over_rho == Approx(p.A * std::sqrt(eps)).epsilon(1e-12));
-  CHECK(s.branch == Branch::contact);
-  CHECK(a.approach(a.c_cut() * 1.01).branch == Branch::none);
+  CHECK(s.kind == ContactKind::contact);
+  CHECK(a.approach(a.c_cut() * 1.01).kind == ContactKind::none);
   // Single-valued at mu = 0.97? No: mu = tabor_mu(0.01, 0.1) = 0.973 > 0.70, so it jumps.
   CHECK(a.c_r().has_value());
   CHECK(*a.c_r() > *a.c_l());

@@ -1,5 +1,5 @@
 // The paper's claims about its Figs. 3-7 (docs/model.md §6-§7), and Fig. 8 (§8), asserted on the numbers that
-// `adhroll figures` plots (paper/figures.hpp) and on the library directly. Tag [paper].
+// `adhroll-figures` plots (paper/figures.hpp) and on the library directly. Tag [paper].
 #include <catch2/catch.hpp>
 
 #include <boost/math/constants/constants.hpp>
@@ -21,6 +21,7 @@
 #include "adhroll/cylinder.hpp"
 #include "adhroll/exact.hpp"
 #include "adhroll/table.hpp"
+#include "adhroll_tools/io_error.hpp"
 #include "figures.hpp"  // paper/
 #include "output.hpp"   // paper/
 
@@ -83,13 +84,13 @@ TEST_CASE("Fig. 3: the shaded area is the loss, the branches jump where docs/mod
     }
   }
   // (a) The paper's gammabar = 0.01: lambda = 1.13 > 0.938, so the fold and the landing lie on the contact branch.
-  CHECK(panels[0].fold.branch == Branch::contact);
-  CHECK(panels[0].landing.branch == Branch::contact);
+  CHECK(panels[0].fold.kind == ContactKind::contact);
+  CHECK(panels[0].landing.kind == ContactKind::contact);
   // (b) gammabar = 0.1: lambda = 0.52 < 0.655, the whole loop on the no-contact branch, closed forms apply
   // (1e-12: rounding of the Maugis-unit closed forms and their rescaling).
   const paper::Fig3Panel& b = panels[1];
-  CHECK(b.fold.branch == Branch::no_contact);
-  CHECK(b.landing.branch == Branch::no_contact);
+  CHECK(b.fold.kind == ContactKind::no_contact);
+  CHECK(b.landing.kind == ContactKind::no_contact);
   CHECK(rel(b.c_l, -b.gamma_bar - 8.0 * b.p0_bar * b.p0_bar / (pi * pi)) < 1e-12);
   CHECK(rel(b.dw, dw_no_contact(b.p0_bar)) < 1e-12);
 }
@@ -155,9 +156,9 @@ TEST_CASE("Fig. 4: without adhesion the pressure is symmetric and positive, and 
 
 TEST_CASE("Fig. 5: with adhesion the areas are non-unique in P, and contact persists at negative P", "[paper]") {
   const paper::Fig5Data& d = fig5();
-  const BasicCylinder<Asperity> adh(TableSet::embedded().asperity(0.01, 0.1), Geometry{d.rho_over_R, d.N});
-  const BasicCylinder<Asperity> dry(TableSet::embedded().asperity(1e-9, 0.1, Fallback::exact),
-                                    Geometry{d.rho_over_R, d.N});
+  const BasicCylinder<TableAsperity> adh(AsperityTable::embedded().asperity(0.01, 0.1), Geometry{d.rho_over_R, d.N});
+  const BasicCylinder<TableAsperity> dry(AsperityTable::embedded().asperity(1e-9, 0.1, ModelSource::table_or_exact),
+                                         Geometry{d.rho_over_R, d.N});
 
   // Non-unique: over loads across the plotted range, some P is reached at two c with different areas.
   int multi = 0;
@@ -223,7 +224,8 @@ TEST_CASE("Fig. 5: with adhesion the areas are non-unique in P, and contact pers
 
 TEST_CASE("Fig. 6: single-level M jumps at d = -c^r, Gaussian M rises smoothly, both level off", "[paper]") {
   const paper::Fig6Data d = paper::fig6_data();
-  const BasicCylinder<Asperity> cyl(TableSet::embedded().asperity(d.gamma_bar, d.p0_bar), Geometry{d.rho_over_R, d.N});
+  const BasicCylinder<TableAsperity> cyl(AsperityTable::embedded().asperity(d.gamma_bar, d.p0_bar),
+                                         Geometry{d.rho_over_R, d.N});
   const double cr = cyl.c_r_over_R();
   CHECK(cr == d.c_r);
   // The level: N dw/(2 pi), and dw is the no-contact closed form here (lambda = 0.52 <= 0.655; 1e-12: rounding).
@@ -315,6 +317,17 @@ std::string error_of(const std::function<void()>& call, ErrorKind kind) {
   return "";
 }
 
+/// Runs `call`, which must throw the programs' tools::IoError; returns its message.
+std::string io_error_of(const std::function<void()>& call) {
+  try {
+    call();
+  } catch (const adhroll::tools::IoError& e) {
+    return e.what();
+  }
+  FAIL_CHECK("no tools::IoError");
+  return "";
+}
+
 }  // namespace
 
 TEST_CASE("Fig. 5 with Gaussian heights: single smooth curves, real counts, contact at negative P", "[paper]") {
@@ -349,7 +362,7 @@ TEST_CASE("Fig. 5 with Gaussian heights: single smooth curves, real counts, cont
 
 TEST_CASE("Fig. 8: the phase average is the sampled phases' mean, inside their band; the cylinder bobs", "[paper]") {
   const paper::Fig8Data d = paper::fig8_data();
-  const Asperity a = TableSet::embedded().asperity(d.gamma_bar, d.p0_bar);
+  const TableAsperity a = AsperityTable::embedded().asperity(d.gamma_bar, d.p0_bar);
   // The rectangle rule over 64 phases errs by at most the jumps (an asperity enters once per side per
   // period, by its threshold force) over 64, twice for margin; the continuum integral is far more accurate.
   const double jumps = (std::fabs(a.landing().q_over_Estar_rho2) + std::fabs(a.withdrawal(a.c_l()).q_over_Estar_rho2)) *
@@ -382,7 +395,7 @@ TEST_CASE("Fig. 8: the phase average is the sampled phases' mean, inside their b
                                   << d.bobbing.c_max_over_R << "]; the averaged load's root is " << d.average_root);
 }
 
-TEST_CASE("adhroll figures writes the PNGs and CSVs of Figs. 3-8 and sums them up in JSON", "[paper]") {
+TEST_CASE("adhroll-figures writes the PNGs and CSVs of Figs. 3-8 and sums them up in JSON", "[paper]") {
   REQUIRE(std::system("command -v gnuplot >/dev/null 2>&1") == 0);  // scripts/install-deps.sh installs gnuplot-nox
   namespace fs = std::filesystem;
   const fs::path dir =
@@ -421,11 +434,11 @@ TEST_CASE("adhroll figures writes the PNGs and CSVs of Figs. 3-8 and sums them u
   CHECK_THAT(error_of([] { paper::write_figures(""); }, ErrorKind::bad_argument),
              Catch::Matchers::Contains("--out DIR is empty"));
   std::ofstream(dir / "plain-file") << "x";
-  CHECK_THAT(error_of([&] { paper::write_figures((dir / "plain-file" / "out").string()); }, ErrorKind::io),
+  CHECK_THAT(io_error_of([&] { paper::write_figures((dir / "plain-file" / "out").string()); }),
              Catch::Matchers::Contains("cannot create the directory"));
   const std::string path = std::getenv("PATH") ? std::getenv("PATH") : "";
   ::setenv("PATH", (dir / "sub").c_str(), 1);  // a PATH without gnuplot
-  const std::string no_gnuplot = error_of([&] { paper::write_figures((dir / "again").string()); }, ErrorKind::io);
+  const std::string no_gnuplot = io_error_of([&] { paper::write_figures((dir / "again").string()); });
   ::setenv("PATH", path.c_str(), 1);
   CHECK_THAT(no_gnuplot, Catch::Matchers::Contains("needs gnuplot on PATH"));
   std::error_code ec;

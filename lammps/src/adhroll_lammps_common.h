@@ -62,12 +62,14 @@ struct ModelOptions {
 
   /// Consumes `key` and its value if it is one of the four keywords; false if it is not one of them.
   bool parse(const std::string& key, ArgReader& args);
-  adhroll::Fallback fallback() const { return fallback_exact ? adhroll::Fallback::exact : adhroll::Fallback::none; }
+  adhroll::ModelSource source() const {
+    return fallback_exact ? adhroll::ModelSource::table_or_exact : adhroll::ModelSource::table;
+  }
 };
 
 /// Opens the table (or the embedded one) on every rank; stops LAMMPS with the file's error on failure.
-std::shared_ptr<const adhroll::TableSet> open_table(LAMMPS_NS::LAMMPS* lmp, const std::string& style,
-                                                    const ModelOptions& options);
+std::shared_ptr<const adhroll::AsperityTable> open_table(LAMMPS_NS::LAMMPS* lmp, const std::string& style,
+                                                         const ModelOptions& options);
 
 /// Bound models (or anything built from one radius) keyed by the exact radius value, filled lazily.
 /// At most `capacity` entries: inserting into a full cache empties it first (entries are immutable and

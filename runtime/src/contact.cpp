@@ -5,6 +5,7 @@
 
 #include "adhroll/asperity.hpp"
 #include "adhroll/detail/check.hpp"
+#include "adhroll/model.hpp"
 
 namespace adhroll {
 namespace {
@@ -39,9 +40,10 @@ AsperityState step_impl(const Model& m, ContactHistory& h, double c) {
 
 }  // namespace
 
-const char* to_string(Direction d) noexcept { return d == Direction::approach ? "approach" : "withdrawal"; }
+const char* to_string(Branch d) noexcept { return d == Branch::approach ? "approach" : "withdrawal"; }
 
-AsperityState step(const Asperity& model, ContactHistory& h, double c) { return step_impl(model, h, c); }
+AsperityState step(const TableAsperity& model, ContactHistory& h, double c) { return step_impl(model, h, c); }
 AsperityState step(const ExactAsperity& model, ContactHistory& h, double c) { return step_impl(model, h, c); }
+AsperityState step(const CustomAsperity& model, ContactHistory& h, double c) { return step_impl(model, h, c); }
 
 }  // namespace adhroll

@@ -527,9 +527,9 @@ ExactLJAsperity::ExactLJAsperity(const Material& m, double c_max, const LennardJ
 AsperityState ExactLJAsperity::to_rho_units(const LJPoint& p) const noexcept {
   // c = Delta eps, q = P pi w rho (w/(E* rho) = gammabar p0bar), a = A sqrt(rho eps).
   const double F = pi * material_.work_over_Estar_rho();
-  const Branch b = p.P == 0.0 && p.A == 0.0 && p.H0 == 0.0 ? Branch::none
-                   : p.A > 0.0                             ? Branch::contact
-                                                           : Branch::no_contact;
+  const ContactKind b = p.P == 0.0 && p.A == 0.0 && p.H0 == 0.0 ? ContactKind::none
+                   : p.A > 0.0                             ? ContactKind::contact
+                                                           : ContactKind::no_contact;
   return AsperityState{p.delta * eps_, p.P * F, p.A * std::sqrt(eps_), 0.0, b};
 }
 

@@ -66,7 +66,7 @@ LJTableAsperity::LJTableAsperity(const Material& m, const lj::TableData& t)
   // Scales (rho units): c = Delta eps, q = P pi w rho with w/(E* rho) = gammabar p0bar, a = A sqrt(rho eps).
   const double F = pi * m.work_over_Estar_rho(), A = std::sqrt(eps_);
   const auto state = [&](const lj::CurvePoint& p) {
-    return AsperityState{p.delta * eps_, p.P * F, p.A * A, 0.0, p.A > 0 ? Branch::contact : Branch::no_contact};
+    return AsperityState{p.delta * eps_, p.P * F, p.A * A, 0.0, p.A > 0 ? ContactKind::contact : ContactKind::no_contact};
   };
   if (an.delta_r) c_r_ = *an.delta_r * eps_;
   if (an.delta_l) c_l_ = *an.delta_l * eps_;
@@ -128,7 +128,7 @@ void LJTableAsperity::bad_c(double c) const {
 AsperityState LJTableAsperity::lookup(double c, const Piece* pieces, std::size_t n) const {
   if (!(c <= c_max_ && c >= -DBL_MAX)) bad_c(c);
   const double d = c * inv_eps_;
-  if (d < delta_cut_) return AsperityState{c, 0.0, 0.0, 0.0, Branch::none};
+  if (d < delta_cut_) return AsperityState{c, 0.0, 0.0, 0.0, ContactKind::none};
   std::size_t k = 0;
   while (k + 1 < n && d >= pieces[k + 1].lo) ++k;
   const Piece& p = pieces[k];
@@ -137,7 +137,7 @@ AsperityState LJTableAsperity::lookup(double c, const Piece* pieces, std::size_t
   if (cp.cell >= p.cells) cp = {p.cells - 1, 1.0};  // y = 1: the piece's far end
   const detail::QA v = detail::eval_cell(cell_data_ + (p.offset + cp.cell) * detail::kCellStride, cp.t);
   const double a = v.a > 0.0 ? v.a : 0.0;
-  return AsperityState{c, v.q, a, 0.0, a > 0.0 ? Branch::contact : Branch::no_contact};
+  return AsperityState{c, v.q, a, 0.0, a > 0.0 ? ContactKind::contact : ContactKind::no_contact};
 }
 
 AsperityState LJTableAsperity::approach(double c) const { return lookup(c, approach_.data(), approach_.size()); }

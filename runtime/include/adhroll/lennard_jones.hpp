@@ -150,6 +150,9 @@ class ExactLJAsperity {
   /// adhroll::Error if c is not finite or above c_max_over_rho().
   AsperityState approach(double c_over_rho) const;
   AsperityState withdrawal(double c_over_rho) const;
+  AsperityState state(Branch b, double c_over_rho) const {
+    return b == Branch::approach ? approach(c_over_rho) : withdrawal(c_over_rho);
+  }
 
   /// An LJ-unit state converted to rho units.
   AsperityState to_rho_units(const LJPoint& p) const noexcept;

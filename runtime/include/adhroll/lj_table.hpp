@@ -67,6 +67,9 @@ class LJTableAsperity {
   /// adhroll::Error if c is not finite or above c_max_over_rho().
   AsperityState approach(double c_over_rho) const;
   AsperityState withdrawal(double c_over_rho) const;
+  AsperityState state(Branch b, double c_over_rho) const {
+    return b == Branch::approach ? approach(c_over_rho) : withdrawal(c_over_rho);
+  }
   /// Batch calls: n states into q and a (either may be null); checks every c first and throws before writing.
   void approach(const double* c_over_rho, std::size_t n, double* q, double* a) const;
   void withdrawal(const double* c_over_rho, std::size_t n, double* q, double* a) const;
