@@ -19,3 +19,10 @@ add_executable(adhroll-figures figures/main.cpp)
 set_target_properties(adhroll-figures PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 target_link_libraries(adhroll-figures PRIVATE adhroll_paper adhroll_tools_common CLI11::CLI11 adhroll_warnings)
 install(TARGETS adhroll-figures RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+# `adhroll-lj-figures`: the Lennard-Jones and Maugis-Dugdale laws compared (docs/model.md §12), drawn with the
+# gnuplot scripts in lj_figures/. Not installed.
+add_executable(adhroll-lj-figures lj_figures/main.cpp)
+set_target_properties(adhroll-lj-figures PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+target_link_libraries(adhroll-lj-figures PRIVATE adhroll adhroll_tools_common CLI11::CLI11 Boost::headers adhroll_warnings)
+target_compile_definitions(adhroll-lj-figures PRIVATE ADHROLL_LJ_FIGURES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/lj_figures")

@@ -9,7 +9,7 @@ string(TOUPPER "${CMAKE_BUILD_TYPE}" _adhroll_bt)
 string(STRIP "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${_adhroll_bt}} [${CMAKE_BUILD_TYPE}]" _adhroll_flags)
 configure_file(build_info.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/build_info.hpp @ONLY)
 
-add_executable(adhroll-bench bench.cpp bench_cylinder.cpp)
+add_executable(adhroll-bench bench.cpp bench_cylinder.cpp bench_lennard_jones.cpp)
 set_target_properties(adhroll-bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 target_link_libraries(adhroll-bench PRIVATE adhroll::adhroll adhroll_internal benchmark::benchmark adhroll_warnings)
 target_include_directories(adhroll-bench PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
@@ -35,7 +35,7 @@ endif()
 
 # adhroll-report generates its coarse and fine tables with adhroll-generate (found beside itself).
 if(TARGET adhroll-generate)
-  add_executable(adhroll-report report.cpp)
+  add_executable(adhroll-report report.cpp report_lj.cpp)
   set_target_properties(adhroll-report PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
   find_package(nlohmann_json 3.2 CONFIG REQUIRED)
   target_link_libraries(adhroll-report PRIVATE adhroll::adhroll adhroll_internal adhroll_tools_common CLI11::CLI11 nlohmann_json::nlohmann_json adhroll_warnings)

@@ -55,6 +55,7 @@ using std::isnan;
 #include "adhroll_tools/time.hpp"
 #include "build_info.hpp"
 #include "machine.hpp"
+#include "report_lj.hpp"
 #include "sampling.hpp"
 
 namespace {
@@ -1449,6 +1450,7 @@ void write_markdown(const fs::path& path, const Options& opt, const Report& rp, 
   md_breakdown(md, rp);
   md_worst(md, rp);
   md_embedding(md, rp.embed);
+  bench::md_lennard_jones(md, opt.quick, opt.seed);
   md_reading(md, rp);
   tools::write_text(path.string(), md.str());
 }

@@ -74,7 +74,8 @@ std::array<std::vector<Sample>, lj::kPieces> samples(const lj::Layout& l, int de
   for (int p = 0; p < lj::kPieces; ++p) {
     for (std::size_t i = 0; i < l.panels(p); ++i)
       for (int k = 0; k < n; ++k)
-        out[static_cast<std::size_t>(p)].push_back({lj::coordinate_of(l, p, i, detail::chebyshev_point(n, k)), p, i, k});
+        out[static_cast<std::size_t>(p)].push_back(
+            {lj::coordinate_of(l, p, i, detail::chebyshev_point(n, k)), p, i, k});
     std::sort(out[static_cast<std::size_t>(p)].begin(), out[static_cast<std::size_t>(p)].end(),
               [p](const Sample& a, const Sample& b) { return p == 2 ? a.x < b.x : a.x > b.x; });
   }
@@ -156,7 +157,8 @@ LJSpec parse_lj_spec(const std::string& text, const std::string& origin) {
     if (auto h = line.find('#'); h != std::string::npos) line.erase(h);
     if (trim(line).empty()) continue;
     const auto eq = line.find('=');
-    if (eq == std::string::npos) detail::fail(ErrorKind::bad_argument, at + "expected 'key = value', got '" + line + "'");
+    if (eq == std::string::npos)
+      detail::fail(ErrorKind::bad_argument, at + "expected 'key = value', got '" + line + "'");
     const std::string key = trim(line.substr(0, eq)), val = trim(line.substr(eq + 1));
     if (key == "law") {
       if (val != "lj") detail::fail(ErrorKind::bad_argument, at + "law = '" + val + "': this spec is read as law = lj");
@@ -301,8 +303,8 @@ LJVerifyReport verify_lj_family(const LJSpec& s, const lj::Family& f, int thread
   }
   if (!(total.max_err <= s.verify_tolerance) || !(total.max_scalar_err <= s.verify_tolerance))
     detail::fail(ErrorKind::internal, "Lennard-Jones spot checks: error " + detail::format_double(total.max_err) +
-                                          " (at mu = " + detail::format_double(total.worst_mu) + ", sigma = " +
-                                          detail::format_double(total.worst_sigma) + "), scalars " +
+                                          " (at mu = " + detail::format_double(total.worst_mu) +
+                                          ", sigma = " + detail::format_double(total.worst_sigma) + "), scalars " +
                                           detail::format_double(total.max_scalar_err) + ", above the tolerance " +
                                           detail::format_double(s.verify_tolerance));
   return total;

@@ -14,7 +14,7 @@ struct LJSpec {
   double mu_min = 0.05, mu_max = 10.0;
   int mu_nodes_per_decade = 23;
   // Every curve reaches c/eps = delta_max (c = 10 rho needs gamma/(p0 rho) >= 10 (9 sqrt3/16)/delta_max).
-  double delta_max = 1048576;
+  double delta_max = 65536;
   int octave_degree = 12;  ///< polynomial degree per panel and function
   /// The generator refuses a table whose spot checks exceed this (normalised, LJ units).
   double verify_tolerance = 1e-8;
@@ -30,9 +30,9 @@ bool is_lj_spec(const std::string& text);
 LJSpec parse_lj_spec(const std::string& text, const std::string& origin);
 
 struct LJVerifyReport {
-  double max_err = 0;          ///< normalised, over Delta, P and A at the checked parameters
+  double max_err = 0;  ///< normalised, over Delta, P and A at the checked parameters
   double worst_mu = 0, worst_sigma = 0;
-  double max_scalar_err = 0;   ///< c_r, c_l, dw, pull-off of the bound curve against the exact model's
+  double max_scalar_err = 0;  ///< c_r, c_l, dw, pull-off of the bound curve against the exact model's
   long checks = 0;
   int curves = 0;
 };

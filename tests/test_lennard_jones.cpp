@@ -28,7 +28,9 @@ const double inf = std::numeric_limits<double>::infinity();
 // Maugis' lambda of Tabor's mu: lambda^3/mu^3 = (9/(2 pi)) (16/(9 sqrt 3))^3 (docs/model.md §12).
 double lambda_of_mu(double mu) { return mu * std::cbrt(9.0 / (2.0 * pi) * std::pow(16.0 / (9.0 * std::sqrt(3.0)), 3)); }
 // gammabar giving mu at p0bar: mu^3 = p0bar^2 (9 sqrt3/16)^3 / gammabar.
-double gamma_for_mu(double mu, double p0) { return p0 * p0 * std::pow(9.0 * std::sqrt(3.0) / 16.0, 3) / (mu * mu * mu); }
+double gamma_for_mu(double mu, double p0) {
+  return p0 * p0 * std::pow(9.0 * std::sqrt(3.0) / 16.0, 3) / (mu * mu * mu);
+}
 
 double rel(double x, double ref) { return std::fabs(x - ref) / std::max(1.0, std::fabs(ref)); }
 
@@ -55,10 +57,9 @@ TEST_CASE("Lennard-Jones: bad input names the value and the valid range", "[lj]"
     }
     FAIL("no adhroll::Error for " << text);
   };
-  for (const double mu : {0.0, -1.0, 0.01, 25.0, qnan, inf})
-    throws_with([&] { LennardJonesCurve c(mu); }, "mu = ");
+  for (const double mu : {0.0, -1.0, 0.01, 25.0, qnan, inf}) throws_with([&] { LennardJonesCurve c(mu); }, "mu = ");
   throws_with([] { LennardJonesCurve c(1.0, qnan); }, "c_max/eps");
-  throws_with([] { LennardJonesCurve c(1.0, 0.5); }, "c_max/eps = 0.5 is outside the valid range [1, 2e+06]");
+  throws_with([] { LennardJonesCurve c(1.0, 0.5); }, "c_max/eps = 0.5 is outside the valid range [1, 4194304]");
   LennardJonesNumerics bad;
   bad.panel_order = 10;
   throws_with([&] { LennardJonesCurve c(1.0, 10, bad); }, "panel_order = 10");

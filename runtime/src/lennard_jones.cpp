@@ -44,7 +44,7 @@ struct LennardJonesCurve::Impl {
 
   double mu, delta_max, delta_cut;
   lj::Solver solver;
-  std::vector<lj::State> states;   // traced, sigma rising
+  std::vector<lj::State> states;  // traced, sigma rising
   std::vector<LJPoint> points, folds;
   // Monotone pieces between turning points: [sigma_lo, sigma_hi], rising or falling in delta.
   struct Segment {
@@ -70,7 +70,9 @@ struct LennardJonesCurve::Impl {
 };
 
 LennardJonesCurve::Impl::Impl(double mu_, double delta_max_, const LennardJonesNumerics& n)
-    : mu(mu_), delta_max(delta_max_), delta_cut(1.0 - cut_gap(LennardJonesCurve::tail_tolerance)),
+    : mu(mu_),
+      delta_max(delta_max_),
+      delta_cut(1.0 - cut_gap(LennardJonesCurve::tail_tolerance)),
       solver(mu_, lj::Numerics{n.panel_order, n.edge_cell, n.grading, n.reach, n.max_step, 8.0}) {
   trace();
   find_turning_points();
@@ -323,10 +325,10 @@ void LennardJonesCurve::Impl::find_pull_off() {
 
 LennardJonesCurve::LennardJonesCurve(double mu, double delta_max, const LennardJonesNumerics& n) {
   detail::require_in("mu", mu, mu_min, mu_max);
-  detail::require_in("c_max/eps", delta_max, 1.0, 2e6);
+  detail::require_in("c_max/eps", delta_max, 1.0, delta_limit);
   if (!(n.panel_order == 8 || n.panel_order == 12 || n.panel_order == 16 || n.panel_order == 20))
-    detail::fail(ErrorKind::bad_argument, "panel_order = " + std::to_string(n.panel_order) +
-                                              " is invalid: it must be 8, 12, 16 or 20");
+    detail::fail(ErrorKind::bad_argument,
+                 "panel_order = " + std::to_string(n.panel_order) + " is invalid: it must be 8, 12, 16 or 20");
   detail::require_in("edge_cell", n.edge_cell, 1e-6, 1.0);
   detail::require_in("grading", n.grading, 1.2, 2.0);
   detail::require_in("reach", n.reach, 20.0, 1e4);
@@ -517,19 +519,20 @@ ExactLJAsperity::ExactLJAsperity(const Material& m, double c_max, const LennardJ
     : material_(m),
       c_max_(checked_c_max(c_max)),
       eps_(lj_range_over_rho(m.gamma_bar())),
-      curve_(curve_mu(m), std::clamp(c_max_ / eps_, 1.0, 2e6), n) {
-  if (c_max_ / eps_ > 2e6)
+      curve_(curve_mu(m), std::clamp(c_max_ / eps_, 1.0, LennardJonesCurve::delta_limit), n) {
+  if (c_max_ / eps_ > LennardJonesCurve::delta_limit)
     detail::fail(ErrorKind::bad_argument, "c_max/rho = " + detail::format_double(c_max_) + " is " +
                                               detail::format_double(c_max_ / eps_) +
-                                              " eps for this material, beyond the model's 2e6 eps");
+                                              " eps for this material, beyond the model's " +
+                                              detail::format_double(LennardJonesCurve::delta_limit) + " eps");
 }
 
 AsperityState ExactLJAsperity::to_rho_units(const LJPoint& p) const noexcept {
   // c = Delta eps, q = P pi w rho (w/(E* rho) = gammabar p0bar), a = A sqrt(rho eps).
   const double F = pi * material_.work_over_Estar_rho();
   const ContactKind b = p.P == 0.0 && p.A == 0.0 && p.H0 == 0.0 ? ContactKind::none
-                   : p.A > 0.0                             ? ContactKind::contact
-                                                           : ContactKind::no_contact;
+                        : p.A > 0.0                             ? ContactKind::contact
+                                                                : ContactKind::no_contact;
   return AsperityState{p.delta * eps_, p.P * F, p.A * std::sqrt(eps_), 0.0, b};
 }
 
@@ -556,8 +559,8 @@ std::optional<AsperityState> ExactLJAsperity::jump_out_state() const noexcept {
 void ExactLJAsperity::check_c(double c) const {
   if (!(std::isfinite(c) && c <= c_max_))
     detail::fail(ErrorKind::bad_argument, "c/rho = " + detail::format_double(c) +
-                                              " is outside the supported range (-inf, " + detail::format_double(c_max_) +
-                                              "]");
+                                              " is outside the supported range (-inf, " +
+                                              detail::format_double(c_max_) + "]");
 }
 
 AsperityState ExactLJAsperity::approach(double c) const {

@@ -141,8 +141,8 @@ std::vector<double> roots(const Curve& c, G g, bool minima_only) {
       const bool change = minima_only ? (g0 < 0 && g1 > 0) : ((g0 > 0) != (g1 > 0));
       if (change && g0 != 0.0) {
         const auto f = [&](double k) { return g(c, k); };
-        out.push_back(bracketed_root(f, k0, k1, g0, g1, boost::math::tools::eps_tolerance<double>(52),
-                                     RootPick::midpoint));
+        out.push_back(
+            bracketed_root(f, k0, k1, g0, g1, boost::math::tools::eps_tolerance<double>(52), RootPick::midpoint));
       }
       k0 = k1;
       g0 = g1;
@@ -159,13 +159,13 @@ double work(const Curve& c, double a, double b) {
     const double hi = std::min(b, std::floor(lo) + 1.0);
     const double mid = 0.5 * (lo + hi), half = 0.5 * (hi - lo);
     sum += G::integrate(
-        [&](double t) {
-          const double k = std::min(mid + half * t, std::nextafter(std::floor(lo) + 1.0, 0.0));
-          double v[kTableFunctions], d[kTableFunctions];
-          c.eval(k, v, d);
-          return v[1] * d[0];
-        },
-        -1.0, 1.0) *
+               [&](double t) {
+                 const double k = std::min(mid + half * t, std::nextafter(std::floor(lo) + 1.0, 0.0));
+                 double v[kTableFunctions], d[kTableFunctions];
+                 c.eval(k, v, d);
+                 return v[1] * d[0];
+               },
+               -1.0, 1.0) *
            half;
     lo = hi;
   }

@@ -93,8 +93,7 @@ double ring_kernel(double x, double s) {
 
 /// Adds integral of ring_kernel(x, s) l_j(s) ds over [lo, hi] (a part of panel [a, b]) to out[j], by 16-point
 /// Gauss-Legendre.
-void add_interval(const Rule& panel, const Rule& q16, double x, double a, double b, double lo, double hi,
-                  double* out) {
+void add_interval(const Rule& panel, const Rule& q16, double x, double a, double b, double lo, double hi, double* out) {
   const double hw = 0.5 * (hi - lo), c = 0.5 * (hi + lo);
   double l[32];
   for (std::size_t i = 0; i < q16.t.size(); ++i) {

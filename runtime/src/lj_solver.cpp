@@ -10,11 +10,11 @@ namespace adhroll::detail::lj {
 namespace {
 int ceil_log2(double v) { return static_cast<int>(std::ceil(std::log2(v))); }
 
-/// A solve has converged when its last correction is below 1e-12 (relative), or below 1e-10 and no longer
-/// shrinking: the rounding floor of the residual, ~1e-16 times its largest terms (c/eps and x^2/2, which cancel
-/// to the gap), reached in deep contact.
-bool converged(double change, double previous) {
-  return change < 1e-12 || (change < 1e-10 && change > 0.5 * previous);
+/// A solve has converged when its last correction is below 1e-12 (relative), or no longer shrinking and below
+/// the rounding floor of the residual: ~1e-15 times its largest terms (c/eps and x^2/2, which cancel to a gap of
+/// order eps in the contact), so 1e-10 + 1e-14 |c/eps| (measured: ~1e-12 at c/eps = 1500).
+bool converged(double change, double previous, double delta) {
+  return change < 1e-12 || (change < 1e-10 + 1e-14 * std::fabs(delta) && change > 0.5 * previous);
 }
 }  // namespace
 
@@ -61,8 +61,7 @@ double Solver::unhat(double h) noexcept { return std::sinh(h); }
 
 Mesh Solver::mesh_for(double sigma) const {
   const double H0 = sigma < 0 ? kEdgeGap - 0.5 * sigma : kEdgeGap;
-  const double reach =
-      n_.reach * std::max({1.0, std::sqrt(2.0 * H0), sigma > 0 ? std::sqrt(sigma) : 0.0});  // absolute
+  const double reach = n_.reach * std::max({1.0, std::sqrt(2.0 * H0), sigma > 0 ? std::sqrt(sigma) : 0.0});  // absolute
   Mesh me;
   if (sigma < 0 || std::sqrt(sigma) < 4.0 * lt_) {
     // The centre design: 8 panels of lt on [0, 8 lt], the edge (if any) inside them.
@@ -242,7 +241,7 @@ bool Solver::newton(State& s, const Target& t, int max_iterations, int* iteratio
     change = std::max({change, std::fabs(dx(N)) / std::max(1.0, std::fabs(s.Delta)),
                        std::fabs(ds) / std::max(1.0, std::fabs(s.sigma))});
     if (!(change == change)) return false;
-    if (converged(change, previous) && lam == 1.0) {
+    if (converged(change, previous, s.Delta) && lam == 1.0) {
       outputs(s);
       if (iterations) *iterations = it + 1;
       if (last) *last = std::move(lu);
@@ -389,7 +388,7 @@ bool Solver::chord(State& s, const Target& t, Factor& f) const {
     s.sigma += lam * dx(N + 1);
     if (t.row == Row::sigma) s.sigma = t.value;
     if (s.sigma < 0 && t.row == Row::gap) return false;  // the gap row is for sigma >= 0
-    if (converged(change, prev_change) && lam == 1.0) {
+    if (converged(change, prev_change, s.Delta) && lam == 1.0) {
       outputs(s);
       tangent_from(s, f.lu);  // from the kept factorisation: an approximate tangent, for the next prediction
       return true;

@@ -36,7 +36,9 @@ constexpr const char* kNodeDeltaR = "/nodes/delta_r";
 constexpr const char* kNodeDeltaL = "/nodes/delta_l";
 constexpr const char* kNodeTurning = "/nodes/turning_points";
 
-[[noreturn]] void bad(const h5::File& f, const std::string& what) { fail(ErrorKind::bad_table, f.name() + ": " + what); }
+[[noreturn]] void bad(const h5::File& f, const std::string& what) {
+  fail(ErrorKind::bad_table, f.name() + ": " + what);
+}
 
 std::vector<double> read_1d(const h5::File& f, const char* name, std::size_t n = 0) {
   h5::Array a = f.read_doubles(name);
@@ -60,7 +62,8 @@ double attr(const h5::File& f, const char* object, const char* name, double lo, 
 void check_bounds(const h5::File& f, const char* name, const std::vector<double>& b) {
   if (b.size() < 2 || b.front() != 0.0) bad(f, std::string("dataset '") + name + "' must start at 0");
   for (std::size_t i = 1; i < b.size(); ++i)
-    if (!(b[i] > b[i - 1])) bad(f, std::string("dataset '") + name + "' is not strictly increasing at " + std::to_string(i));
+    if (!(b[i] > b[i - 1]))
+      bad(f, std::string("dataset '") + name + "' is not strictly increasing at " + std::to_string(i));
 }
 
 void read_info(const h5::File& f, LJTableInfo& in) {
@@ -90,7 +93,7 @@ TableData load_table(const h5::File& f) {
   LJTableDomain& d = t.domain;
   d.mu_min = attr(f, "/", kMuMin, 0.02, 20.0);
   d.mu_max = attr(f, "/", kMuMax, d.mu_min, 20.0);
-  d.delta_max = attr(f, "/", kDeltaMax, 1.0, 2e6);
+  d.delta_max = attr(f, "/", kDeltaMax, 1.0, LennardJonesCurve::delta_limit / 2);
   d.delta_cut = attr(f, "/", kDeltaCut, -1e4, -1.0);
   (void)attr(f, "/", kTailTolerance, 1e-12, 1e-2);
   fam.mu_min = d.mu_min;
@@ -192,8 +195,8 @@ void write_table(h5::File& f, const Family& fam, const NodeScalars& s, const std
     const std::vector<double>& b = fam.layout.bounds[static_cast<std::size_t>(p)];
     f.write_doubles(kBounds[p], {b.size()}, b.data(), "1", std::string("panel boundaries of ") + what[p]);
   }
-  f.write_doubles(kCoefficients, {n, fam.layout.panels(), static_cast<hsize_t>(kTableFunctions),
-                                  static_cast<hsize_t>(fam.degree + 1)},
+  f.write_doubles(kCoefficients,
+                  {n, fam.layout.panels(), static_cast<hsize_t>(kTableFunctions), static_cast<hsize_t>(fam.degree + 1)},
                   fam.coeffs.data(), "LJ units",
                   "curves [mu node][panel: N, T, C][Delta = c/eps, P = q/(pi w rho), A^2 = (a/sqrt(rho eps))^2][power "
                   "k]: on panel [b_i, b_(i+1)] of its piece, value = sum_k coefficient tau^k at piece variable b_i + "

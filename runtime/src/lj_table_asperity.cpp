@@ -66,7 +66,8 @@ LJTableAsperity::LJTableAsperity(const Material& m, const lj::TableData& t)
   // Scales (rho units): c = Delta eps, q = P pi w rho with w/(E* rho) = gammabar p0bar, a = A sqrt(rho eps).
   const double F = pi * m.work_over_Estar_rho(), A = std::sqrt(eps_);
   const auto state = [&](const lj::CurvePoint& p) {
-    return AsperityState{p.delta * eps_, p.P * F, p.A * A, 0.0, p.A > 0 ? ContactKind::contact : ContactKind::no_contact};
+    return AsperityState{p.delta * eps_, p.P * F, p.A * A, 0.0,
+                         p.A > 0 ? ContactKind::contact : ContactKind::no_contact};
   };
   if (an.delta_r) c_r_ = *an.delta_r * eps_;
   if (an.delta_l) c_l_ = *an.delta_l * eps_;
@@ -141,9 +142,7 @@ AsperityState LJTableAsperity::lookup(double c, const Piece* pieces, std::size_t
 }
 
 AsperityState LJTableAsperity::approach(double c) const { return lookup(c, approach_.data(), approach_.size()); }
-AsperityState LJTableAsperity::withdrawal(double c) const {
-  return lookup(c, withdrawal_.data(), withdrawal_.size());
-}
+AsperityState LJTableAsperity::withdrawal(double c) const { return lookup(c, withdrawal_.data(), withdrawal_.size()); }
 
 void LJTableAsperity::check_batch(const double* c, std::size_t n) const {
   if (n > 0 && c == nullptr) detail::fail(ErrorKind::bad_argument, "batch call: c is null with n > 0");
@@ -201,9 +200,10 @@ LJTableAsperity LJTable::asperity(double g, double p) const {
   if (!(mu >= d.mu_min && mu <= d.mu_max))
     detail::fail(ErrorKind::out_of_domain,
                  "gamma/(p0 rho) = " + detail::format_double(g) + ", p0/E* = " + detail::format_double(p) +
-                     " give Tabor's mu = " + detail::format_double(mu) + ", outside the Lennard-Jones table's domain [" +
-                     detail::format_double(d.mu_min) + ", " + detail::format_double(d.mu_max) +
-                     "] (ExactLJAsperity solves mu in [" + detail::format_double(LennardJonesCurve::mu_min) + ", " +
+                     " give Tabor's mu = " + detail::format_double(mu) +
+                     ", outside the Lennard-Jones table's domain [" + detail::format_double(d.mu_min) + ", " +
+                     detail::format_double(d.mu_max) + "] (ExactLJAsperity solves mu in [" +
+                     detail::format_double(LennardJonesCurve::mu_min) + ", " +
                      detail::format_double(LennardJonesCurve::mu_max) + "])");
   return LJTableAsperity(m, *data_);
 }

@@ -60,8 +60,10 @@ class LennardJonesCurve {
   static constexpr double mu_max = 20.0;
   /// |q| below which the far tail is cut, in units of pi w rho.
   static constexpr double tail_tolerance = 1e-5;
+  /// The largest c/eps a curve is traced to (2^22).
+  static constexpr double delta_limit = 4194304.0;
 
-  /// Traces the curve for mu in [mu_min, mu_max] up to c/eps = delta_max (finite, in [1, 2e6]). Throws
+  /// Traces the curve for mu in [mu_min, mu_max] up to c/eps = delta_max (finite, in [1, delta_limit]). Throws
   /// adhroll::Error naming the value and the range for bad input, or Error(internal) if the continuation fails.
   explicit LennardJonesCurve(double mu, double delta_max = 1e3, const LennardJonesNumerics& numerics = {});
 

@@ -31,9 +31,9 @@
 
 namespace adhroll::detail::lj {
 
-constexpr int kPieces = 3;        ///< N, T, C
+constexpr int kPieces = 3;          ///< N, T, C
 constexpr int kTableFunctions = 3;  ///< Delta, P, A^2
-constexpr int kMuStencil = 10;    ///< Lagrange points in ln mu
+constexpr int kMuStencil = 10;      ///< Lagrange points in ln mu
 
 /// The panel boundaries of the three pieces (in their coordinates u, u and v), from 0, ascending.
 struct Layout {

@@ -48,12 +48,12 @@ inline double pressure_slope(double H) noexcept {
 
 /// The numerical parameters (LennardJonesNumerics in lennard_jones.hpp, validated there).
 struct Numerics {
-  int order = 16;           ///< Gauss-Legendre nodes per panel
-  double edge_cell = 0.1;   ///< finest panel, in units of min(1, 1/m)
-  double grading = 1.5;     ///< size ratio of neighbouring panels near the edge
-  double reach = 100;       ///< the mesh's outer radius, in units of max(1, attraction scale)
-  double max_step = 0.15;   ///< largest continuation step (asinh metric)
-  double near_field = 8;    ///< radius (LJ units) up to which panels grow by `grading`, doubling beyond
+  int order = 16;          ///< Gauss-Legendre nodes per panel
+  double edge_cell = 0.1;  ///< finest panel, in units of min(1, 1/m)
+  double grading = 1.5;    ///< size ratio of neighbouring panels near the edge
+  double reach = 100;      ///< the mesh's outer radius, in units of max(1, attraction scale)
+  double max_step = 0.15;  ///< largest continuation step (asinh metric)
+  double near_field = 8;   ///< radius (LJ units) up to which panels grow by `grading`, doubling beyond
 };
 
 /// A panel layout in xi with its nodes, weights and kernel matrix at unit scale.
@@ -147,9 +147,9 @@ class Solver {
   enum class Row { arc, sigma, delta, gap };
   struct Target {
     Row row;
-    double value;        // sigma, Delta or H0 for Row::sigma / Row::delta / Row::gap
-    double hD, hS;       // predicted point (asinh units) for Row::arc
-    double tD, ts;       // direction for Row::arc
+    double value;   // sigma, Delta or H0 for Row::sigma / Row::delta / Row::gap
+    double hD, hS;  // predicted point (asinh units) for Row::arc
+    double tD, ts;  // direction for Row::arc
   };
   void assemble(const State& s, const Target& t, Eigen::MatrixXd& J, Eigen::VectorXd& F) const;
   bool newton(State& s, const Target& t, int max_iterations, int* iterations,
