@@ -122,7 +122,7 @@ TEST_CASE("Lennard-Jones: far away the force is the rigid Derjaguin force", "[lj
 TEST_CASE("Lennard-Jones: convergence in mesh, domain and continuation step", "[lj]") {
   // docs/model.md §12's convergence table, at mu = 2 (a loop, contact at jump-in). Each refinement changes the
   // jumps, the pull-off, the loss and two states by less than 1e-10 (the solver's Newton tolerance is 1e-12 and
-  // the discretisation error of the default numerics is ~1e-12); a coarse mesh (order 12) must differ by more
+  // the discretisation error of the default numerics is ~1e-12); a coarse edge cell must differ by more
   // than the default does from the refined one, so that the check can see a change.
   const double mu = 2.0, dmax = 8.0;
   const LennardJonesCurve base(mu, dmax);
@@ -156,10 +156,13 @@ TEST_CASE("Lennard-Jones: convergence in mesh, domain and continuation step", "[
     CHECK(d < 1e-10);
     refined = std::max(refined, d);
   }
+  // Order 12 already agrees to ~1e-14 (the quadrature is converged); a coarse edge cell (1 instead of 0.1 of the
+  // attraction zone's width) is what the discretisation is sensitive to.
   LennardJonesNumerics coarse;
-  coarse.panel_order = 12;
+  coarse.edge_cell = 1.0;
   const double dc = compare(LennardJonesCurve(mu, dmax, coarse));
-  INFO("order 12: " << dc << ", refinements at most " << refined);
+  WARN("convergence at mu = 2: refinements change the scalars by at most " << refined << "; edge cell 1: " << dc);
+  INFO("edge cell 1: " << dc << ", refinements at most " << refined);
   CHECK(dc > refined);
 }
 
@@ -170,7 +173,7 @@ TEST_CASE("Lennard-Jones: the pull-off tends to 2 pi w rho (mu -> 0) and 1.5 pi 
   const double p10 = LennardJonesCurve(10.0, 40.0).pull_off(), p20 = LennardJonesCurve(20.0, 40.0).pull_off();
   INFO("pull-off/(pi w rho): mu 0.02 " << p002 << ", 0.05 " << p005 << ", 10 " << p10 << ", 20 " << p20);
   CHECK(p002 < p005);  // closer to -2
-  CHECK(p20 < p10);    // closer to -1.5 from below... (checked below)
+  CHECK(p20 > p10);    // rising to -1.5 from below
   CHECK(std::fabs(p002 + 2.0) < 0.01);
   CHECK(std::fabs(p20 + 1.5) < 0.011);
   CHECK(std::fabs(p20 + 1.5) < std::fabs(p10 + 1.5));

@@ -363,10 +363,11 @@ void check_delta(double delta, double delta_max) {
 LJPoint LennardJonesCurve::approach(double delta) const {
   check_delta(delta, impl_->delta_max);
   if (delta < impl_->delta_cut) return LJPoint{0, delta, 0, 0, 0, 0};
-  // The first rising segment that reaches delta (docs/model.md §12: s_r(c) = inf{s : c(s) >= c}).
+  // The first rising segment that reaches past delta (docs/model.md §12): at a turning point's own delta the
+  // approach has already jumped, so c_r itself gives the landing state, as the Maugis-Dugdale paths do.
   const auto& g = impl_->segments;
   for (std::size_t j = 0; j < g.size(); ++j)
-    if (g[j].rising && impl_->states[g[j].last].Delta >= delta) return point_of(impl_->solve_on(j, delta));
+    if (g[j].rising && impl_->states[g[j].last].Delta > delta) return point_of(impl_->solve_on(j, delta));
   return point_of(impl_->solve_on(g.size() - 1, delta));
 }
 
