@@ -1,4 +1,4 @@
-// adhroll-lj-figures: the two laws compared (docs/model.md §12): the loss per cycle against Tabor's mu for the
+// adhroll-lj-figures: the two laws compared (docs/model.md §14): the loss per cycle against Tabor's mu for the
 // Lennard-Jones law and the Maugis-Dugdale law at the matched lambda = 1.157 mu, and the paper's Fig. 7 (the
 // rolling-resistance moment against the work of adhesion at fixed cohesive stress) under both. Writes
 // DIR/lj_dw.csv, DIR/lj_fig7.csv and draws DIR/lj_dw.png, DIR/lj_fig7.png with the gnuplot scripts beside this
@@ -82,7 +82,7 @@ void fig7(const std::string& dir) {
   tools::write_text(dir + "/lj_fig7.csv", csv.str());
 }
 
-/// The convergence table of docs/model.md §12: each refinement's largest relative change of c_r, c_l, the
+/// The convergence table of docs/model.md §14: each refinement's largest relative change of c_r, c_l, the
 /// pull-off, the loss and four states against the default numerics.
 void convergence(const std::string& dir) {
   std::ostringstream md;
@@ -120,7 +120,7 @@ void convergence(const std::string& dir) {
   tools::write_text(dir + "/lj_convergence.md", md.str());
 }
 
-/// The values of docs/model.md §12 (LJ units), and the critical mu by bisection on the existence of a turning
+/// The values of docs/model.md §14 (LJ units), and the critical mu by bisection on the existence of a turning
 /// point (as tests/test_lennard_jones.cpp finds it).
 void values(const std::string& dir) {
   std::ostringstream md;
@@ -172,7 +172,7 @@ int main(int argc, char** argv) {
         tools::add_help_and_version(app, ADHROLL_VERSION_STRING);
         app.add_option("--out", out, "the directory to write into")->type_name("DIR")->required();
         app.add_flag("--tables", tables,
-                     "also write DIR/lj_convergence.md and DIR/lj_values.md (docs/model.md §12's tables; minutes)");
+                     "also write DIR/lj_convergence.md and DIR/lj_values.md (docs/model.md §14's tables; minutes)");
         return tools::parse_command_line(app, argc, argv);
       },
       [&] {

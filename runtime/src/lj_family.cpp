@@ -1,5 +1,5 @@
 // The Lennard-Jones family: its layout, the mu stencil, a material's interpolated curve and its analysis
-// (adhroll/detail/lj_family.hpp; docs/model.md §12).
+// (adhroll/detail/lj_family.hpp; docs/model.md §14).
 #include "adhroll/detail/lj_family.hpp"
 
 #include <algorithm>

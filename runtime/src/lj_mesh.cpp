@@ -1,5 +1,5 @@
 // The Lennard-Jones solver's meshes: panel layouts, Gauss-Legendre nodes and the ring-kernel matrix
-// (adhroll/detail/lj_solver.hpp; docs/model.md §12).
+// (adhroll/detail/lj_solver.hpp; docs/model.md §14).
 #include <boost/math/constants/constants.hpp>
 #include <boost/math/quadrature/gauss.hpp>
 #include <boost/math/special_functions/ellint_rf.hpp>

@@ -1,5 +1,5 @@
 // The self-consistent Lennard-Jones asperity: the discretised integral equation and its Newton solver
-// (internal; docs/model.md §12). Everything here is in LJ units (lennard_jones.hpp): radii x = r/sqrt(rho eps),
+// (internal; docs/model.md §14). Everything here is in LJ units (lennard_jones.hpp): radii x = r/sqrt(rho eps),
 // gaps H = h/eps, approach Delta = c/eps, pressure P = p/(w/eps), force Q = q/(pi w rho).
 //
 // The equation. With m = mu^(3/2), the gap is

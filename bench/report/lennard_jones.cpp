@@ -4,7 +4,7 @@
 //
 // Errors are normalised per point as the rest of the report does, with the Lennard-Jones scales: q by
 // max(|q_exact|, pi w rho), a by max(a_exact, sqrt(rho eps)).
-#include "report_lj.hpp"
+#include "lennard_jones.hpp"
 
 #include <algorithm>
 #include <chrono>

@@ -1,4 +1,4 @@
-// adhroll-report's Lennard-Jones section (bench/report_lj.cpp).
+// adhroll-report's Lennard-Jones section (bench/report/lennard_jones.cpp).
 #pragma once
 #include <cstdint>
 #include <ostream>
