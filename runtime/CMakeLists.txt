@@ -35,6 +35,7 @@ add_library(adhroll
   src/lj_family.cpp
   src/lj_table.cpp
   src/lj_table_asperity.cpp
+  src/lj_asperity.cpp
   src/family.cpp
   src/asperity.cpp
   src/table.cpp

@@ -37,6 +37,8 @@ target_compile_definitions(test_parametric PRIVATE ADHROLL_TEST_DATA="${CMAKE_CU
 find_package(GSL REQUIRED)
 adhroll_test(test_lennard_jones test_lennard_jones.cpp)
 target_link_libraries(test_lennard_jones PRIVATE adhroll_internal GSL::gsl)
+# One model, two laws: the law in AsperityModel, on every rough body.
+adhroll_test(test_law test_law.cpp)
 # The Lennard-Jones table: the committed default, its validation, bound materials against the exact model.
 adhroll_test(test_lj_table test_lj_table.cpp)
 target_link_libraries(test_lj_table PRIVATE adhroll_generator adhroll_internal hdf5::hdf5)

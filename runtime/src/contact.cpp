@@ -2,6 +2,7 @@
 #include "adhroll/contact.hpp"
 
 #include <cmath>
+#include <type_traits>
 
 #include "adhroll/asperity.hpp"
 #include "adhroll/detail/check.hpp"
@@ -33,9 +34,13 @@ AsperityState step_impl(const Model& m, ContactHistory& h, double c) {
     h.attached = 0.0;                          // jump-out below c^l: one loop completed
     h.detachments += 1.0;
   }
-  AsperityState none;
-  none.c_over_rho = c;
-  return none;
+  if constexpr (std::is_same_v<Model, LJAsperity>) {
+    return s;  // outside the loop the Lennard-Jones law still attracts: its far-field path (the approach's)
+  } else {
+    AsperityState none;
+    none.c_over_rho = c;
+    return none;
+  }
 }
 
 }  // namespace
@@ -45,5 +50,6 @@ const char* to_string(Branch d) noexcept { return d == Branch::approach ? "appro
 AsperityState step(const TableAsperity& model, ContactHistory& h, double c) { return step_impl(model, h, c); }
 AsperityState step(const ExactAsperity& model, ContactHistory& h, double c) { return step_impl(model, h, c); }
 AsperityState step(const CustomAsperity& model, ContactHistory& h, double c) { return step_impl(model, h, c); }
+AsperityState step(const LJAsperity& model, ContactHistory& h, double c) { return step_impl(model, h, c); }
 
 }  // namespace adhroll

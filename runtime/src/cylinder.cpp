@@ -14,6 +14,7 @@ namespace {
 Cylinder::Engine make_engine(const AsperityModel& m, const Geometry& g) {
   if (const TableAsperity* t = m.table_model()) return Cylinder::Engine{m, TableCylinder(*t, g)};
   if (const ExactAsperity* e = m.exact_model()) return Cylinder::Engine{m, ExactCylinder(*e, g)};
+  if (const LJAsperity* l = m.lj_model()) return Cylinder::Engine{m, BasicCylinder<LJAsperity>(*l, g)};
   return Cylinder::Engine{m, BasicCylinder<CustomAsperity>(*m.custom_model(), g)};
 }
 

@@ -103,5 +103,6 @@ const NormalRule& normal_rule(int n) {
 template class BasicCylinder<ExactAsperity>;
 template class BasicCylinder<TableAsperity>;
 template class BasicCylinder<CustomAsperity>;
+template class BasicCylinder<LJAsperity>;
 
 }  // namespace adhroll

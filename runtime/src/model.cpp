@@ -2,6 +2,7 @@
 #include "adhroll/model.hpp"
 
 #include <cmath>
+#include <optional>
 #include <string>
 
 #include "adhroll/detail/check.hpp"
@@ -21,6 +22,29 @@ AsperityModel AsperityModel::bind(ModelSource source, const AsperityTable& table
 AsperityModel AsperityModel::bind(ModelSource source, double g, double p) {
   if (source == ModelSource::exact) return AsperityModel(ExactAsperity(Material(g, p)));
   return AsperityModel(AsperityTable::embedded().asperity(g, p, source));
+}
+
+AsperityModel AsperityModel::bind(ModelSource source, const LJTable& table, double g, double p) {
+  const Material m(g, p);  // validates gamma and p0 first
+  if (source == ModelSource::exact) return AsperityModel(LJAsperity(ExactLJAsperity(m), source));
+  const LJTableDomain& d = table.domain();
+  const double mu = tabor_mu(g, p);
+  if (source == ModelSource::table_or_exact && !(mu >= d.mu_min && mu <= d.mu_max))
+    return AsperityModel(LJAsperity(ExactLJAsperity(m), source));
+  return AsperityModel(LJAsperity(table.asperity(g, p), source));  // out_of_domain names mu and the domain
+}
+
+AsperityModel AsperityModel::bind(AdhesionLaw law, ModelSource source, double g, double p) {
+  if (law == AdhesionLaw::maugis_dugdale) return bind(source, g, p);
+  if (source == ModelSource::exact) return AsperityModel(LJAsperity(ExactLJAsperity(Material(g, p)), source));
+  std::optional<LJTable> table;
+  try {
+    table = LJTable::embedded();
+  } catch (const Error& e) {
+    if (source == ModelSource::table || e.kind() != ErrorKind::bad_table) throw;
+    return AsperityModel(LJAsperity(ExactLJAsperity(Material(g, p)), source));
+  }
+  return bind(source, *table, g, p);
 }
 
 CustomAsperity::CustomAsperity(std::shared_ptr<const AsperityModelConcept> model)
@@ -60,12 +84,26 @@ AsperityModel AsperityModel::custom(std::shared_ptr<const AsperityModelConcept> 
 }
 
 ModelSource AsperityModel::source() const noexcept {
+  if (const LJAsperity* l = lj_model()) return l->source();
   if (const TableAsperity* t = table_model())
     return t->uses_exact_fallback() ? ModelSource::table_or_exact : ModelSource::table;
   return ModelSource::exact;
 }
 
-bool AsperityModel::evaluates_exactly() const noexcept { return source() != ModelSource::table; }
+bool AsperityModel::evaluates_exactly() const noexcept {
+  if (const LJAsperity* l = lj_model()) return l->exact_model() != nullptr;
+  return source() != ModelSource::table;
+}
+
+double AsperityModel::mu() const noexcept {
+  const Material& m = material();
+  return tabor_mu(m.gamma_bar(), m.p0_bar());
+}
+
+double AsperityModel::c_max_over_rho() const noexcept {
+  if (const LJAsperity* l = lj_model()) return l->c_max_over_rho();
+  return max_c_over_rho;
+}
 
 const Material& AsperityModel::material() const noexcept {
   return visit([](const auto& m) -> const Material& { return m.material(); });

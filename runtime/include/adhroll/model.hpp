@@ -18,6 +18,8 @@
 #include "adhroll/contact.hpp"
 #include "adhroll/error.hpp"
 #include "adhroll/exact.hpp"
+#include "adhroll/law.hpp"
+#include "adhroll/lj_asperity.hpp"
 #include "adhroll/model_concept.hpp"
 #include "adhroll/table.hpp"
 
@@ -52,6 +54,8 @@ class CustomAsperity {
 
 /// adhroll::step (adhroll/contact.hpp) on a model of your own.
 AsperityState step(const CustomAsperity& model, ContactHistory& h, double c_over_rho);
+/// adhroll::step under the Lennard-Jones law: outside the loop the state is the law's far-field path.
+AsperityState step(const LJAsperity& model, ContactHistory& h, double c_over_rho);
 
 class AsperityModel {
  public:
@@ -62,6 +66,13 @@ class AsperityModel {
                             double p0_over_Estar);
   /// The same on the embedded default table.
   static AsperityModel bind(ModelSource source, double gamma_over_p0rho, double p0_over_Estar);
+  /// A material under either law: maugis_dugdale is bind(source, gamma, p0) (the same model, bit for bit);
+  /// lennard_jones binds the embedded Lennard-Jones table, or the exact Lennard-Jones model (exact, and
+  /// table_or_exact outside the table's domain or without an embedded table). Throws out_of_domain naming mu
+  /// and the table's domain with ModelSource::table.
+  static AsperityModel bind(AdhesionLaw law, ModelSource source, double gamma_over_p0rho, double p0_over_Estar);
+  /// The Lennard-Jones law on a table of your own (LJTable::open).
+  static AsperityModel bind(ModelSource source, const LJTable& table, double gamma_over_p0rho, double p0_over_Estar);
 
   /// A model of your own (adhroll/model_concept.hpp).
   static AsperityModel custom(std::shared_ptr<const AsperityModelConcept> model);
@@ -69,6 +80,7 @@ class AsperityModel {
   explicit AsperityModel(TableAsperity m) : m_(std::move(m)) {}
   explicit AsperityModel(ExactAsperity m) : m_(std::move(m)) {}
   explicit AsperityModel(CustomAsperity m) : m_(std::move(m)) {}
+  explicit AsperityModel(LJAsperity m) : m_(std::move(m)) {}
 
   static constexpr double max_c_over_rho = ExactAsperity::max_c_over_rho;
 
@@ -83,11 +95,20 @@ class AsperityModel {
   const TableAsperity* table_model() const noexcept { return std::get_if<TableAsperity>(&m_); }
   const ExactAsperity* exact_model() const noexcept { return std::get_if<ExactAsperity>(&m_); }
   const CustomAsperity* custom_model() const noexcept { return std::get_if<CustomAsperity>(&m_); }
+  const LJAsperity* lj_model() const noexcept { return std::get_if<LJAsperity>(&m_); }
+  /// lennard_jones for a Lennard-Jones model, else maugis_dugdale (a model of your own included).
+  AdhesionLaw law() const noexcept { return lj_model() ? AdhesionLaw::lennard_jones : AdhesionLaw::maugis_dugdale; }
+  /// Tabor's mu of the material (tabor_mu; lambda = 1.1570 mu), under either law.
+  double mu() const noexcept;
+  /// Largest c/rho a state reaches: max_c_over_rho, or a Lennard-Jones table material's own c_max_over_rho().
+  double c_max_over_rho() const noexcept;
 
   const Material& material() const noexcept;
   double lambda() const noexcept;
-  double c_r() const noexcept;             ///< jump-in c^r/rho = -gamma/(p0 rho)
-  double c_l() const noexcept;             ///< jump-out c^l/rho
+  /// Jump-in c^r/rho (-gamma/(p0 rho) under Maugis-Dugdale) and jump-out c^l/rho; under Lennard-Jones the
+  /// rough bodies' thresholds (LJAsperity: the tail's cut where the curve is single-valued).
+  double c_r() const noexcept;
+  double c_l() const noexcept;
   double dw() const noexcept;              ///< loss per cycle dw/(E* rho^3)
   double pull_off() const noexcept;        ///< min q/(E* rho^2) over the curve
   AsperityState landing() const noexcept;  ///< the state right after the jump-in at c^r
@@ -110,7 +131,7 @@ class AsperityModel {
   }
 
  private:
-  std::variant<TableAsperity, ExactAsperity, CustomAsperity> m_;
+  std::variant<TableAsperity, ExactAsperity, CustomAsperity, LJAsperity> m_;
 };
 
 }  // namespace adhroll

@@ -311,11 +311,12 @@ using TableCylinder = BasicCylinder<TableAsperity>;
 extern template class BasicCylinder<ExactAsperity>;
 extern template class BasicCylinder<TableAsperity>;
 extern template class BasicCylinder<CustomAsperity>;
+extern template class BasicCylinder<LJAsperity>;
 
 /// What the public adhroll::Cylinder holds: the model and the engine bound to it, at phase 0.
 struct Cylinder::Engine {
   AsperityModel model;
-  std::variant<TableCylinder, ExactCylinder, BasicCylinder<CustomAsperity>> cylinder;
+  std::variant<TableCylinder, ExactCylinder, BasicCylinder<CustomAsperity>, BasicCylinder<LJAsperity>> cylinder;
 };
 
 }  // namespace adhroll
