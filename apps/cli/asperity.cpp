@@ -5,7 +5,10 @@
 namespace adhroll::cli {
 namespace {
 
-Report asperity_report(const AsperityModel& e, const std::vector<double>& cs) {
+/// c_r or c_l as the output gives them: null where the Lennard-Jones curve has no jump.
+Json jump(const std::optional<double>& c) { return c ? Json(*c) : Json(nullptr); }
+
+Report asperity_report(const AsperityModel& e, const std::vector<double>& cs, bool with_law) {
   Report r;
   Table t;
   t.header = {"c [rho]", "q_r [E* rho^2]", "a_r [rho]", "q_l [E* rho^2]", "a_l [rho]"};
@@ -19,11 +22,17 @@ Report asperity_report(const AsperityModel& e, const std::vector<double>& cs) {
                           {"a_l", wd.a_over_rho}});
     t.rows.push_back({c, ap.q_over_Estar_rho2, ap.a_over_rho, wd.q_over_Estar_rho2, wd.a_over_rho});
   }
-  r.json = Json{{"lambda", e.lambda()}, {"c_r", e.c_r()},           {"c_l", e.c_l()},
+  const LJAsperity* lj = e.lj_model();
+  const Json c_r = lj ? jump(lj->jump_in_c()) : Json(e.c_r()), c_l = lj ? jump(lj->jump_out_c()) : Json(e.c_l());
+  r.json = Json{{"lambda", e.lambda()}, {"c_r", c_r},  {"c_l", c_l},
                 {"dw", e.dw()},         {"pull_off", e.pull_off()}, {"points", points}};
+  if (with_law) {
+    r.json["law"] = to_string(e.law());
+    r.json["mu"] = e.mu();
+  }
   r.scalars = {{"lambda", e.lambda()},
-               {"c_r [rho]", e.c_r()},
-               {"c_l [rho]", e.c_l()},
+               {"c_r [rho]", c_r},
+               {"c_l [rho]", c_l},
                {"dw [E* rho^3]", e.dw()},
                {"pull_off [E* rho^2]", e.pull_off()}};
   r.tables.push_back(std::move(t));
@@ -42,7 +51,8 @@ Command asperity_command() {
       "rho "
       "units: c/rho, q/(E* rho^2), a/rho, dw/(E* rho^3); c > 0 is pressed in, q > 0 compressive. The material is "
       "--gamma and --p0, or in SI --radius, --modulus, --work-of-adhesion and --cohesive-stress (the output stays "
-      "in rho units).";
+      "in rho units). With --law, \"law\" and Tabor's \"mu\" follow; under --law lj, c_r and c_l are null and "
+      "dw is 0 where the curve is single-valued (mu below about 0.70).";
   c.example = "adhroll asperity --gamma 0.01 --p0 0.1 --c=-0.017,-0.015,0,0.05";
   c.add_flags = [](CLI::App& s) {
     add_material_flags(s);
@@ -53,7 +63,7 @@ Command asperity_command() {
   };
   c.run = [](const Args& a) {
     const AsperityModel model = model_of(a);
-    return asperity_report(model, a.numbers("c"));
+    return asperity_report(model, a.numbers("c"), a.has("law"));
   };
   return c;
 }

@@ -72,7 +72,12 @@ void add_table_flag(CLI::App& c) {
 }
 
 void add_source_flags(CLI::App& c) {
-  add_value(c, "source", "table|exact", "table (default): interpolate the table; exact: solve the exact model");
+  add_value(c, "law", "md|lj",
+            "the adhesion law: md (default), the Maugis-Dugdale step; lj, the self-consistent Lennard-Jones law "
+            "(docs/model.md §14)");
+  add_value(c, "source", "table|exact",
+            "table (default): interpolate the table; exact: solve the exact model. With --law lj the default is "
+            "the Lennard-Jones table where it covers the material (and one is built in), else the exact model");
   add_table_flag(c);
 }
 
@@ -106,12 +111,34 @@ AsperityTable table_of(const Args& a) {
   return a.has("table") ? AsperityTable::open(a.get("table")) : AsperityTable::embedded();
 }
 
+AdhesionLaw law_of(const Args& a) {
+  const std::string law = a.has("law") ? a.get("law") : "md";
+  if (law != "md" && law != "lj") usage_error(a.command(), "--law = '" + law + "' is invalid: use md or lj");
+  return parse_adhesion_law(law);
+}
+
+namespace {
+AsperityModel lj_model_of(const Args& a, const MaterialInput& m) {
+  const ModelSource source = !a.has("source")        ? ModelSource::table_or_exact
+                             : a.get("source") == "exact" ? ModelSource::exact
+                                                         : ModelSource::table;
+  try {
+    if (a.has("table")) return AsperityModel::bind(source, LJTable::open(a.get("table")), m.gamma_bar, m.p0_bar);
+    return AsperityModel::bind(AdhesionLaw::lennard_jones, source, m.gamma_bar, m.p0_bar);
+  } catch (const Error& e) {
+    throw with_hint(e, "pass --source exact to use the exact Lennard-Jones model");
+  }
+}
+}  // namespace
+
 AsperityModel model_of(const Args& a) {
   const std::string source = a.has("source") ? a.get("source") : "table";
   if (source != "exact" && source != "table")
     usage_error(a.command(), "--source = '" + source + "' is invalid: use table or exact");
   if (source == "exact" && a.has("table")) usage_error(a.command(), "--table is meaningless with --source exact");
+  const AdhesionLaw law = law_of(a);
   const MaterialInput m = material_of(a);
+  if (law == AdhesionLaw::lennard_jones) return lj_model_of(a, m);
   if (source == "exact") return AsperityModel::bind(ModelSource::exact, m.gamma_bar, m.p0_bar);
   try {
     return AsperityModel::bind(ModelSource::table, table_of(a), m.gamma_bar, m.p0_bar);

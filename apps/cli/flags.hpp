@@ -34,6 +34,8 @@ MaterialInput material_of(const Args& a);
 /// --table FILE, or the embedded default table.
 AsperityTable table_of(const Args& a);
 /// The material bound per --source (default: the table), with the tool's hint on an out-of-domain error.
+/// --law (md unless given); a usage error naming any other value.
+AdhesionLaw law_of(const Args& a);
 AsperityModel model_of(const Args& a);
 /// rho/R from --rho-over-R, or from the SI --radius over --cylinder-radius.
 double rho_over_R_of(const Args& a, const MaterialInput& m);
