@@ -360,3 +360,47 @@ TEST_CASE("C API: the rough-cylinder extensions refuse bad input, name the value
   CHECK(untouched());
   adhroll_cylinder_free(cy);
 }
+
+TEST_CASE("C API: the adhesion law, its scalars and its bad input", "[c_api][law]") {
+  // ADHROLL_LAW_MD is the model adhroll_asperity_bind gives, bit for bit.
+  adhroll_asperity *md = nullptr, *md_law = nullptr, *lj = nullptr;
+  REQUIRE(adhroll_asperity_bind(nullptr, 0.01, 0.1, 0, &md) == ADHROLL_OK);
+  REQUIRE(adhroll_asperity_bind_law(ADHROLL_LAW_MD, ADHROLL_SOURCE_EXACT, 0.01, 0.1, &md_law) == ADHROLL_OK);
+  double a[5], b[5];
+  REQUIRE(adhroll_asperity_scalars(md, &a[0], &a[1], &a[2], &a[3], &a[4]) == ADHROLL_OK);
+  REQUIRE(adhroll_asperity_scalars(md_law, &b[0], &b[1], &b[2], &b[3], &b[4]) == ADHROLL_OK);
+  for (int i = 0; i < 5; ++i) CHECK(a[i] == b[i]);
+  int law = -1, jumps = -1;
+  double mu = 0;
+  REQUIRE(adhroll_asperity_law(md_law, &law, &mu, &jumps) == ADHROLL_OK);
+  CHECK(law == ADHROLL_LAW_MD);
+  CHECK(jumps == 1);
+  // The Lennard-Jones law, exact, below the critical mu (0.42 here): no jumps, no loss; the states equal C++'s.
+  REQUIRE(adhroll_asperity_bind_law(ADHROLL_LAW_LJ, ADHROLL_SOURCE_EXACT, 0.5, 0.2, &lj) == ADHROLL_OK);
+  REQUIRE(adhroll_asperity_law(lj, &law, &mu, &jumps) == ADHROLL_OK);
+  CHECK(law == ADHROLL_LAW_LJ);
+  CHECK(jumps == 0);
+  const adhroll::AsperityModel ref =
+      adhroll::AsperityModel::bind(adhroll::AdhesionLaw::lennard_jones, adhroll::ModelSource::exact, 0.5, 0.2);
+  CHECK(mu == ref.mu());
+  double dw = -1;
+  REQUIRE(adhroll_asperity_scalars(lj, nullptr, nullptr, nullptr, &dw, nullptr) == ADHROLL_OK);
+  CHECK(dw == 0.0);
+  const double c[2] = {-0.3, 0.5};
+  double q[2];
+  REQUIRE(adhroll_asperity_eval(lj, ADHROLL_WITHDRAWAL, 2, c, q, nullptr) == ADHROLL_OK);
+  CHECK(q[0] == ref.withdrawal(-0.3).q_over_Estar_rho2);
+  CHECK(q[1] == ref.withdrawal(0.5).q_over_Estar_rho2);
+  // Bad law, bad source, mu outside the exact model's range: the code, the value named, nothing written.
+  adhroll_asperity* none = nullptr;
+  CHECK(adhroll_asperity_bind_law(7, ADHROLL_SOURCE_EXACT, 0.5, 0.2, &none) == ADHROLL_BAD_ARGUMENT);
+  CHECK_THAT(std::string(adhroll_last_error()), Catch::Contains("law = 7 is invalid"));
+  CHECK(adhroll_asperity_bind_law(ADHROLL_LAW_LJ, 9, 0.5, 0.2, &none) == ADHROLL_BAD_ARGUMENT);
+  CHECK_THAT(std::string(adhroll_last_error()), Catch::Contains("source = 9 is invalid"));
+  CHECK(adhroll_asperity_bind_law(ADHROLL_LAW_LJ, ADHROLL_SOURCE_EXACT, 1e-6, 1.0, &none) == ADHROLL_BAD_ARGUMENT);
+  CHECK_THAT(std::string(adhroll_last_error()), Catch::Contains("outside the Lennard-Jones model's range [0.02, 20]"));
+  CHECK(none == nullptr);
+  adhroll_asperity_free(md);
+  adhroll_asperity_free(md_law);
+  adhroll_asperity_free(lj);
+}

@@ -172,7 +172,42 @@ int adhroll_asperity_bind(const adhroll_table* t, double gamma_over_p0rho, doubl
   });
 }
 
+int adhroll_asperity_bind_law(int law, int source, double gamma_over_p0rho, double p0_over_Estar,
+                              adhroll_asperity** out) {
+  return guard("adhroll_asperity_bind_law", [&] {
+    require_out(out, "out");
+    if (law != ADHROLL_LAW_MD && law != ADHROLL_LAW_LJ)
+      fail(ErrorKind::bad_argument, "law = " + std::to_string(law) +
+                                        " is invalid: it must be ADHROLL_LAW_MD (0) or ADHROLL_LAW_LJ (1)");
+    if (source < ADHROLL_SOURCE_TABLE || source > ADHROLL_SOURCE_TABLE_OR_EXACT)
+      fail(ErrorKind::bad_argument, "source = " + std::to_string(source) +
+                                        " is invalid: it must be ADHROLL_SOURCE_TABLE (0), _EXACT (1) or "
+                                        "_TABLE_OR_EXACT (2)");
+    using adhroll::ModelSource;
+    const ModelSource s = source == ADHROLL_SOURCE_TABLE ? ModelSource::table
+                          : source == ADHROLL_SOURCE_EXACT ? ModelSource::exact
+                                                           : ModelSource::table_or_exact;
+    const adhroll::AdhesionLaw l =
+        law == ADHROLL_LAW_LJ ? adhroll::AdhesionLaw::lennard_jones : adhroll::AdhesionLaw::maugis_dugdale;
+    try {
+      *out = new adhroll_asperity{adhroll::AsperityModel::bind(l, s, gamma_over_p0rho, p0_over_Estar)};
+    } catch (const adhroll::Error& e) {
+      throw adhroll::with_hint(e, "pass source = ADHROLL_SOURCE_TABLE_OR_EXACT to use the exact model");
+    }
+  });
+}
+
 void adhroll_asperity_free(adhroll_asperity* a) { delete a; }
+
+int adhroll_asperity_law(const adhroll_asperity* a, int* law, double* mu, int* has_jumps) {
+  return guard("adhroll_asperity_law", [&] {
+    require_handle(a, "asperity");
+    const adhroll::LJAsperity* lj = a->model.lj_model();
+    if (law) *law = lj ? ADHROLL_LAW_LJ : ADHROLL_LAW_MD;
+    put(mu, a->model.mu());
+    if (has_jumps) *has_jumps = lj && lj->single_valued() ? 0 : 1;
+  });
+}
 
 int adhroll_asperity_scalars(const adhroll_asperity* a, double* lambda, double* c_r, double* c_l, double* dw,
                              double* pull_off) {

@@ -32,6 +32,9 @@ enum {
   ADHROLL_INTERNAL = 4
 };
 enum { ADHROLL_APPROACH = 0, ADHROLL_WITHDRAWAL = 1 };
+/* Adhesion laws (docs/model.md §14) and where a bound model's states come from. */
+enum { ADHROLL_LAW_MD = 0, ADHROLL_LAW_LJ = 1 };
+enum { ADHROLL_SOURCE_TABLE = 0, ADHROLL_SOURCE_EXACT = 1, ADHROLL_SOURCE_TABLE_OR_EXACT = 2 };
 typedef struct adhroll_table adhroll_table;       /* opaque */
 typedef struct adhroll_asperity adhroll_asperity; /* opaque: a bound material (table or exact) */
 typedef struct adhroll_cylinder adhroll_cylinder; /* opaque */
@@ -63,7 +66,17 @@ void adhroll_table_free(adhroll_table* t);
    any finite gamma_over_p0rho > 0 and p0_over_Estar > 0. */
 int adhroll_asperity_bind(const adhroll_table* t, double gamma_over_p0rho, double p0_over_Estar, int exact_fallback,
                           adhroll_asperity** out);
+/* Binds a material under an adhesion law on the embedded tables: ADHROLL_LAW_MD gives the model
+   adhroll_asperity_bind gives (on the default table, or exact), ADHROLL_LAW_LJ the Lennard-Jones law's (its
+   table: ADHROLL_OUT_OF_DOMAIN naming mu and the domain outside it, ADHROLL_BAD_TABLE if none is built in;
+   ADHROLL_SOURCE_TABLE_OR_EXACT then uses the exact Lennard-Jones model). source is an ADHROLL_SOURCE_ value. */
+int adhroll_asperity_bind_law(int law, int source, double gamma_over_p0rho, double p0_over_Estar,
+                              adhroll_asperity** out);
 void adhroll_asperity_free(adhroll_asperity* a);
+/* The asperity's law (ADHROLL_LAW_MD or _LJ), Tabor's mu, and whether its curve has jumps (has_jumps 1:
+   c_r and c_l are the law's jumps; 0: a single-valued Lennard-Jones curve, no loop, dw = 0, and c_r, c_l are
+   the thresholds the rough bodies use). Any output may be NULL. */
+int adhroll_asperity_law(const adhroll_asperity* a, int* law, double* mu, int* has_jumps);
 /* Maugis' lambda, jump-in c^r/rho, jump-out c^l/rho, loss per cycle dw/(E* rho^3) and pull-off
    min q/(E* rho^2). Any output may be NULL. */
 int adhroll_asperity_scalars(const adhroll_asperity* a, double* lambda, double* c_r, double* c_l, double* dw,
