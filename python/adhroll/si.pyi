@@ -21,7 +21,10 @@ class Sphere:
         *,
         source: Literal["auto", "table", "exact"] = "auto",
         table: Table | None = None,
+        law: Literal["md", "lj"] = "md",
     ) -> None: ...
+    @property
+    def law(self) -> Literal["md", "lj"]: ...
     @property
     def radius(self) -> float: ...
     @property

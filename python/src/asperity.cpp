@@ -24,9 +24,12 @@ PyTable open_table(py::object path) {
   return PyTable{AsperityTable::open(file), file};
 }
 
-PyAsperity bind_asperity(const PyTable& t, double g, double p, const std::string& fallback) {
+PyAsperity bind_asperity(const PyTable& t, double g, double p, const std::string& fallback,
+                         const std::string& law = "md") {
   const ModelSource source = parse_fallback(fallback);
   try {
+    if (parse_adhesion_law(law) == AdhesionLaw::lennard_jones)  // its own built-in table, not t
+      return PyAsperity(AsperityModel::bind(AdhesionLaw::lennard_jones, source, g, p), t, source);
     return PyAsperity(AsperityModel::bind(source, t.table, g, p), t, source);
   } catch (const Error& e) {
     throw with_hint(e, "pass fallback='exact' to use the exact model");
@@ -62,9 +65,11 @@ void register_table(py::module_& m) {
       .def(py::init(&open_table), py::arg("path") = py::none(),
            "path: an HDF5 table file (tables/README.md); None (the default) for the table built into adhroll.")
       .def("asperity", &bind_asperity, py::arg("gamma_bar"), py::arg("p0_bar"), py::arg("fallback") = "none",
+           py::arg("law") = "md",
            "Binds one material: gamma_bar = gamma/(p0 rho) (the adhesive range over the asperity radius), "
            "p0_bar = p0/E* (the adhesive stress over the contact modulus), both > 0. Outside the table's domain "
-           "raises DomainError, unless fallback='exact' (the exact model serves it).")
+           "raises DomainError, unless fallback='exact' (the exact model serves it). law='md' (the Maugis-Dugdale "
+           "step, on this table) or 'lj' (the self-consistent Lennard-Jones law, on its own built-in table).")
       .def_property_readonly("domain", &domain,
                              "{'gamma_bar': (lo, hi), 'p0_bar': (lo, hi), 'lambda': (lo, hi), 'c_max': c/rho}")
       .def_property_readonly(
@@ -84,9 +89,26 @@ void register_models(py::module_& m) {
       .def_property_readonly(
           "lam", [](Self a) { return a.model.lambda(); }, "Maugis' parameter lambda.")
       .def_property_readonly(
-          "c_r", [](Self a) { return a.model.c_r(); }, "Jump-in penetration c^r/rho (= -gamma_bar).")
+          "c_r",
+          [](Self a) -> py::object {
+            const LJAsperity* l = a.model.lj_model();
+            if (l && l->single_valued()) return py::none();
+            return py::float_(a.model.c_r());
+          },
+          "Jump-in penetration c^r/rho (= -gamma_bar under law 'md'); None where the Lennard-Jones curve has no "
+          "jump.")
       .def_property_readonly(
-          "c_l", [](Self a) { return a.model.c_l(); }, "Jump-out penetration c^l/rho.")
+          "c_l",
+          [](Self a) -> py::object {
+            const LJAsperity* l = a.model.lj_model();
+            if (l && l->single_valued()) return py::none();
+            return py::float_(a.model.c_l());
+          },
+          "Jump-out penetration c^l/rho; None where the Lennard-Jones curve has no jump.")
+      .def_property_readonly(
+          "law", [](Self a) { return std::string(to_string(a.model.law())); }, "The adhesion law: 'md' or 'lj'.")
+      .def_property_readonly(
+          "mu", [](Self a) { return a.model.mu(); }, "Tabor's mu of the material (lambda = 1.1570 mu).")
       .def_property_readonly(
           "dw", [](Self a) { return a.model.dw(); }, "Loss per approach-withdrawal cycle, dw/(E* rho^3).")
       .def_property_readonly(
@@ -117,23 +139,31 @@ void register_models(py::module_& m) {
       .def(py::pickle(
           [](Self a) {
             return py::make_tuple(py::cast(*a.table), a.model.material().gamma_bar(), a.model.material().p0_bar(),
-                                  a.source == ModelSource::table ? "none" : "exact");
+                                  a.source == ModelSource::table ? "none" : "exact", to_string(a.model.law()));
           },
           [](const py::tuple& s) {
             return bind_asperity(s[0].cast<const PyTable&>(), s[1].cast<double>(), s[2].cast<double>(),
-                                 s[3].cast<std::string>());
+                                 s[3].cast<std::string>(), s.size() > 4 ? s[4].cast<std::string>() : "md");
           }));
 
   py::class_<PyExactAsperity, PyAsperity>(m, "ExactAsperity",
                                           "The exact Maugis-Dugdale model for one material (rho units): every state "
                                           "a root solve. Immutable, picklable.")
-      .def(py::init<double, double>(), py::arg("gamma_bar"), py::arg("p0_bar"),
-           "gamma_bar = gamma/(p0 rho) and p0_bar = p0/E*, both finite and > 0.")
+      .def(py::init([](double g, double p, const std::string& law) {
+             return PyExactAsperity(g, p, parse_adhesion_law(law));
+           }),
+           py::arg("gamma_bar"), py::arg("p0_bar"), py::arg("law") = "md",
+           "gamma_bar = gamma/(p0 rho) and p0_bar = p0/E*, both finite and > 0; law='md' (Maugis-Dugdale) or "
+           "'lj' (the exact self-consistent Lennard-Jones model, docs/model.md §14).")
       .def(py::pickle(
           [](const PyExactAsperity& a) {
-            return py::make_tuple(a.model.material().gamma_bar(), a.model.material().p0_bar());
+            return py::make_tuple(a.model.material().gamma_bar(), a.model.material().p0_bar(),
+                                  to_string(a.model.law()));
           },
-          [](const py::tuple& s) { return PyExactAsperity(s[0].cast<double>(), s[1].cast<double>()); }));
+          [](const py::tuple& s) {
+            return PyExactAsperity(s[0].cast<double>(), s[1].cast<double>(),
+                                   parse_adhesion_law(s.size() > 2 ? s[2].cast<std::string>() : "md"));
+          }));
 }
 
 }  // namespace
@@ -145,8 +175,10 @@ std::string repr_of(const PyTable& t) {
 std::string repr_of(const PyAsperity& a) {
   const std::string args =
       "gamma_bar=" + float_repr(a.model.material().gamma_bar()) + ", p0_bar=" + float_repr(a.model.material().p0_bar());
-  if (!a.table) return "adhroll.ExactAsperity(" + args + ")";
-  return repr_of(*a.table) + ".asperity(" + args + (a.source == ModelSource::table ? "" : ", fallback='exact'") + ")";
+  const std::string law = a.model.law() == AdhesionLaw::lennard_jones ? ", law='lj'" : "";
+  if (!a.table) return "adhroll.ExactAsperity(" + args + law + ")";
+  return repr_of(*a.table) + ".asperity(" + args + (a.source == ModelSource::table ? "" : ", fallback='exact'") + law +
+         ")";
 }
 
 void register_asperity(py::module_& m) {

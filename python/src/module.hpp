@@ -37,8 +37,8 @@ struct PyAsperity {
   ModelSource source;            ///< as asked for: table (fallback="none"), table_or_exact or exact
 };
 struct PyExactAsperity : PyAsperity {
-  PyExactAsperity(double g, double p)
-      : PyAsperity(AsperityModel::bind(ModelSource::exact, g, p), {}, ModelSource::exact) {}
+  PyExactAsperity(double g, double p, AdhesionLaw law = AdhesionLaw::maugis_dugdale)
+      : PyAsperity(AsperityModel::bind(law, ModelSource::exact, g, p), {}, ModelSource::exact) {}
 };
 
 /// The expressions that make them again: "adhroll.Table()", "adhroll.Table('t.h5').asperity(gamma_bar=0.01,

@@ -15,6 +15,7 @@ struct PySphere {
   si::Sphere sphere;
   std::string source;            ///< as asked for: "auto", "table" or "exact"
   std::optional<PyTable> table;  ///< a table given by the caller (none: the embedded default)
+  std::string law = "md";        ///< "md" or "lj"
 };
 
 /// adhroll.si.Cylinder, with the Python Sphere it was made on.
@@ -23,10 +24,18 @@ struct PySiCylinder {
   py::object sphere;
 };
 
-PySphere make_sphere(double r, double E, double w, double p0, const std::string& source, const PyTable* table) {
+PySphere make_sphere(double r, double E, double w, double p0, const std::string& source, const PyTable* table,
+                     const std::string& law) {
   const ModelSource s = parse_source(source);
+  const AdhesionLaw l = parse_adhesion_law(law);
+  if (l == AdhesionLaw::lennard_jones) {
+    if (table)
+      throw py::value_error("table = " + repr_of(*table) +
+                            " is a Maugis-Dugdale table: law='lj' uses the built-in Lennard-Jones table");
+    return PySphere{si::Sphere(l, r, E, w, p0, s), source, std::nullopt, law};
+  }
   return PySphere{table ? si::Sphere(table->table, r, E, w, p0, s) : si::Sphere(r, E, w, p0, s), source,
-                  table ? std::optional<PyTable>(*table) : std::nullopt};
+                  table ? std::optional<PyTable>(*table) : std::nullopt, law};
 }
 
 std::string repr(const PySphere& p) {
@@ -35,7 +44,7 @@ std::string repr(const PySphere& p) {
          ", work_of_adhesion=" + float_repr(s.work_of_adhesion()) +
          ", cohesive_stress=" + float_repr(s.cohesive_stress()) +
          (p.source != "auto" ? ", source='" + p.source + "'" : "") + (p.table ? ", table=" + repr_of(*p.table) : "") +
-         ")";
+         (p.law != "md" ? ", law='" + p.law + "'" : "") + ")";
 }
 
 /// The SI keywords of a cylinder call: sigma [m] (> 0 with heights="gaussian"; with "single", the moment's
@@ -135,14 +144,14 @@ py::tuple force_and_penetration(const PySphere& s, py::handle a) {
 py::tuple sphere_state(const PySphere& p) {
   const si::Sphere& s = p.sphere;
   return py::make_tuple(s.radius(), s.elastic_modulus(), s.work_of_adhesion(), s.cohesive_stress(), p.source,
-                        p.table ? py::cast(*p.table) : py::object(py::none()));
+                        p.table ? py::cast(*p.table) : py::object(py::none()), p.law);
 }
 
 PySphere sphere_restore(const py::tuple& t) {
   const py::object table = t[5];
   const PyTable* tp = table.is_none() ? nullptr : &table.cast<const PyTable&>();
   return make_sphere(t[0].cast<double>(), t[1].cast<double>(), t[2].cast<double>(), t[3].cast<double>(),
-                     t[4].cast<std::string>(), tp);
+                     t[4].cast<std::string>(), tp, t.size() > 6 ? t[6].cast<std::string>() : std::string("md"));
 }
 
 void register_sphere(py::module_& si) {
@@ -152,9 +161,14 @@ void register_sphere(py::module_& si) {
                        "ContactEngineering/Adhesion's MaugisDugdale names them. Immutable, picklable.")
       .def(py::init(&make_sphere), py::arg("radius"), py::arg("elastic_modulus"), py::arg("work_of_adhesion"),
            py::arg("cohesive_stress"), py::kw_only(), py::arg("source") = "auto", py::arg("table") = nullptr,
+           py::arg("law") = "md",
            "radius rho [m], elastic_modulus: the contact modulus E* [Pa], work_of_adhesion w [J/m^2], "
            "cohesive_stress p0 [Pa], all finite and > 0. source='auto' (the table, the exact model outside its "
-           "domain), 'table' (refuses materials outside it) or 'exact'; table: a Table (default: the embedded one).")
+           "domain), 'table' (refuses materials outside it) or 'exact'; table: a Table (default: the embedded one). law='md' "
+           "(the Maugis-Dugdale step, the default) or 'lj' (the self-consistent Lennard-Jones law with the same w "
+           "and peak stress p0, on its built-in table or the exact Lennard-Jones model).")
+      .def_property_readonly(
+          "law", [](const PySphere& s) { return s.law; }, "The adhesion law: 'md' or 'lj'.")
       .def_property_readonly(
           "radius", [](Self s) { return s.sphere.radius(); }, "rho [m].")
       .def_property_readonly(

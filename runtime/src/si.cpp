@@ -51,7 +51,8 @@ std::string sphere_args(double rho, double E, double w, double p0) {
          ", work_of_adhesion = " + with_unit(w, "J/m^2") + ", cohesive_stress = " + with_unit(p0, "Pa") + ")";
 }
 
-AsperityModel bind_sphere(const AsperityTable* table, double rho, double E, double w, double p0, ModelSource source) {
+AsperityModel bind_sphere(const AsperityTable* table, double rho, double E, double w, double p0, ModelSource source,
+                          AdhesionLaw law = AdhesionLaw::maugis_dugdale) {
   const char* where = "si::Sphere";
   require_positive_si(where, "radius", rho, "m");
   require_positive_si(where, "elastic_modulus", E, "Pa");
@@ -62,6 +63,7 @@ AsperityModel bind_sphere(const AsperityTable* table, double rho, double E, doub
   // docs/model.md §2: gamma/(p0 rho) = h0/rho with h0 = w/p0, and p0/E*.
   const double gamma_bar = w / (p0 * rho), p0_bar = p0 / E;
   try {
+    if (law == AdhesionLaw::lennard_jones) return AsperityModel::bind(law, source, gamma_bar, p0_bar);
     return table ? AsperityModel::bind(source, *table, gamma_bar, p0_bar)
                  : AsperityModel::bind(source, gamma_bar, p0_bar);
   } catch (const Error& e) {
@@ -87,6 +89,15 @@ Sphere::Sphere(const AsperityTable& table, double radius, double E, double w, do
       Estar_(E),
       w_(w),
       p0_(p0) {}
+
+Sphere::Sphere(AdhesionLaw law, double radius, double E, double w, double p0, ModelSource source)
+    : model_(std::make_shared<const AsperityModel>(bind_sphere(nullptr, radius, E, w, p0, source, law))),
+      rho_(radius),
+      Estar_(E),
+      w_(w),
+      p0_(p0) {}
+
+AdhesionLaw Sphere::law() const noexcept { return model_->law(); }
 
 double Sphere::gamma_over_p0rho() const noexcept { return model_->material().gamma_bar(); }
 double Sphere::p0_over_Estar() const noexcept { return model_->material().p0_bar(); }

@@ -52,6 +52,11 @@ class Sphere {
   /// The same on a given table (ignored with ModelSource::exact).
   Sphere(const AsperityTable& table, double radius, double elastic_modulus, double work_of_adhesion,
          double cohesive_stress, ModelSource source = ModelSource::table_or_exact);
+  /// Under either adhesion law (AsperityModel::bind(law, ...)): maugis_dugdale is the first constructor's model.
+  Sphere(AdhesionLaw law, double radius, double elastic_modulus, double work_of_adhesion, double cohesive_stress,
+         ModelSource source = ModelSource::table_or_exact);
+
+  AdhesionLaw law() const noexcept;
 
   double radius() const noexcept { return rho_; }             ///< m
   double elastic_modulus() const noexcept { return Estar_; }  ///< E*, Pa
