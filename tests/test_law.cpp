@@ -6,6 +6,7 @@
 #include <string>
 
 #include "adhroll/cylinder.hpp"
+#include "adhroll/detail/check.hpp"
 #include "adhroll/lennard_jones.hpp"
 #include "adhroll/model.hpp"
 #include "adhroll/sphere.hpp"
@@ -150,4 +151,27 @@ TEST_CASE("Laws: Lennard-Jones bad input names the value and the range", "[law]"
   }
   CHECK_THAT(message_of([] { (void)AsperityModel::bind(AdhesionLaw::lennard_jones, ModelSource::exact, -1.0, 0.1); }),
              Catch::Contains("-1"));
+}
+
+TEST_CASE("Laws: a warning where the Maugis-Dugdale loss is the step law's", "[law]") {
+  // gammabar 0.2, p0bar 0.05 (lambda ~ 0.3): below 0.8 the cylinder warns, naming lambda, the
+  // loss and what the Lennard-Jones law gives; at the paper's lambda = 1.13 it does not; never under Lennard-Jones.
+  const double g = 0.2, p = 0.05;
+  const AsperityModel md = AsperityModel::bind(ModelSource::exact, g, p);
+  REQUIRE(md.lambda() < WarningLimits::min_maugis_dugdale_lambda);
+  const Cylinder cyl(md, Geometry{1e-3, 2000});
+  const auto has = [](const std::vector<Warning>& w) {
+    for (const Warning& x : w)
+      if (x.kind == WarningKind::step_law_loss) return x.message;
+    return std::string();
+  };
+  const std::string msg = has(cyl.scene_warnings());
+  CHECK_THAT(msg, Catch::Contains("lambda = " + detail::format_double(md.lambda()) + " < 0.8"));
+  CHECK_THAT(msg, Catch::Contains("Lennard-Jones law (mu = " + detail::format_double(md.mu())));
+  CHECK_THAT(msg, Catch::Contains("dw = 0"));
+  CHECK(!has(cyl.warnings(0.0)).empty());
+  const Cylinder paper(AsperityModel::bind(ModelSource::exact, 0.01, 0.1), Geometry{1e-3, 2000});
+  CHECK(has(paper.scene_warnings()).empty());
+  const AsperityModel lj = AsperityModel::bind(AdhesionLaw::lennard_jones, ModelSource::exact, 0.5, 0.2);
+  CHECK(has(Cylinder(lj, Geometry{1e-3, 2000}).scene_warnings()).empty());
 }

@@ -124,15 +124,35 @@ std::vector<ProfilePoint> Cylinder::profile(double c, const Evaluation& e) const
                     engine_->cylinder);
 }
 
+namespace {
+/// The Maugis-Dugdale law where its loss is the step's own (WarningLimits::min_maugis_dugdale_lambda); the
+/// Lennard-Jones law is single-valued there: no loop, no loss, no moment.
+void add_step_law_warning(const AsperityModel& m, std::vector<Warning>& out) {
+  if (m.custom_model() || m.lj_model()) return;
+  const double lam = m.lambda(), limit = WarningLimits::min_maugis_dugdale_lambda;
+  if (!(lam < limit)) return;
+  out.push_back(Warning{WarningKind::step_law_loss, lam, limit,
+                        "lambda = " + detail::format_double(lam) + " < " + detail::format_double(limit) +
+                            ": the Maugis-Dugdale loss per cycle (dw = " + detail::format_double(m.dw()) +
+                            " E* rho^3) is the step law's own; the self-consistent Lennard-Jones law (mu = " +
+                            detail::format_double(m.mu()) +
+                            ", below its critical 0.697) has no loop here: dw = 0 and no rolling moment (law lj)"});
+}
+}  // namespace
+
 std::vector<Warning> Cylinder::warnings(double c, const Evaluation& e) const {
   validate(e);
-  return std::visit(
+  std::vector<Warning> w = std::visit(
       [&](const auto& y) { return e.heights == Heights::gaussian ? y.warnings(c, heights_of(e)) : y.warnings(c); },
       engine_->cylinder);
+  add_step_law_warning(engine_->model, w);
+  return w;
 }
 
 std::vector<Warning> Cylinder::scene_warnings() const {
-  return std::visit([](const auto& y) { return y.scene_warnings(); }, engine_->cylinder);
+  std::vector<Warning> w = std::visit([](const auto& y) { return y.scene_warnings(); }, engine_->cylinder);
+  add_step_law_warning(engine_->model, w);
+  return w;
 }
 
 PhaseRange Cylinder::phase_range(double P) const {

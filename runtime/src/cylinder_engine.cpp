@@ -33,6 +33,7 @@ const char* to_string(WarningKind k) noexcept {
     case WarningKind::spots_overlap: return "spots_overlap";
     case WarningKind::large_contact_radius: return "large_contact_radius";
     case WarningKind::long_adhesive_range: return "long_adhesive_range";
+    case WarningKind::step_law_loss: return "step_law_loss";
   }
   return "?";
 }

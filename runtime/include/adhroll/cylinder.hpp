@@ -93,14 +93,15 @@ enum class WarningKind {
   spots_overlap,         ///< contact radius a > l/2: neighbouring spots overlap, the asperities interact
   large_contact_radius,  ///< a/rho > 0.2: Hertz's small-slope (paraboloid) assumption fails
   long_adhesive_range,   ///< |c^l|/R > 0.01: the adhesive range is not small against the cylinder
+  step_law_loss,         ///< Maugis-Dugdale at lambda < 0.8: its loss is the step law's (Lennard-Jones has none)
 };
 const char* to_string(WarningKind k) noexcept;
 
 /// One stretched assumption, with the value that stretches it and the limit it passes.
 struct Warning {
   WarningKind kind = WarningKind::spots_overlap;
-  double value = 0;     ///< a/R, a/rho or |c^l|/R
-  double limit = 0;     ///< l/(2R), 0.2 or 0.01
+  double value = 0;     ///< a/R, a/rho, |c^l|/R or lambda
+  double limit = 0;     ///< l/(2R), 0.2, 0.01 or 0.8
   std::string message;  ///< names the assumption and both numbers
 };
 
@@ -111,6 +112,9 @@ struct WarningLimits {
   static constexpr double max_a_over_rho = 0.2;
   /// |c^l|/R above which tips hang on more than 1 % of R away from the surface.
   static constexpr double max_jump_out_over_R = 0.01;
+  /// lambda below which the Maugis-Dugdale loss is the step law's own: the Lennard-Jones law with the same w and
+  /// p0 has no loop below Tabor's mu = 0.697, lambda = 0.806 (docs/model.md §14).
+  static constexpr double min_maugis_dugdale_lambda = 0.8;
 };
 
 /// A jump of P(c) over the target: P(c-) and P(c+) lie on opposite sides of it.
