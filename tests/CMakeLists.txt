@@ -39,15 +39,20 @@ adhroll_test(test_lennard_jones test_lennard_jones.cpp)
 target_link_libraries(test_lennard_jones PRIVATE adhroll_internal GSL::gsl)
 # One model, two laws: the law in AsperityModel, on every rough body.
 adhroll_test(test_law test_law.cpp)
-# The Lennard-Jones table: the committed default, its validation, bound materials against the exact model.
-adhroll_test(test_lj_table test_lj_table.cpp)
-target_link_libraries(test_lj_table PRIVATE adhroll_generator adhroll_internal hdf5::hdf5)
-target_compile_definitions(test_lj_table PRIVATE
-  ADHROLL_LJ_TABLE_PATH="${PROJECT_SOURCE_DIR}/tables/lennard_jones.h5"
-  ADHROLL_LJ_SPEC_PATH="${PROJECT_SOURCE_DIR}/tables/lennard_jones.spec"
-  ADHROLL_DEFAULT_TABLE_PATH="${PROJECT_SOURCE_DIR}/tables/default.h5"
-  ADHROLL_DEFAULT_SPEC_PATH="${PROJECT_SOURCE_DIR}/tables/default.spec"
-  ADHROLL_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}")
+# The Lennard-Jones table: the committed default, its validation, bound materials against the exact model. Built
+# only where tables/lennard_jones.h5 exists (it is made by adhroll-generate from tables/lennard_jones.spec).
+if(EXISTS "${PROJECT_SOURCE_DIR}/tables/lennard_jones.h5")
+  adhroll_test(test_lj_table test_lj_table.cpp)
+  target_link_libraries(test_lj_table PRIVATE adhroll_generator adhroll_internal hdf5::hdf5)
+  target_compile_definitions(test_lj_table PRIVATE
+    ADHROLL_LJ_TABLE_PATH="${PROJECT_SOURCE_DIR}/tables/lennard_jones.h5"
+    ADHROLL_LJ_SPEC_PATH="${PROJECT_SOURCE_DIR}/tables/lennard_jones.spec"
+    ADHROLL_DEFAULT_TABLE_PATH="${PROJECT_SOURCE_DIR}/tables/default.h5"
+    ADHROLL_DEFAULT_SPEC_PATH="${PROJECT_SOURCE_DIR}/tables/default.spec"
+    ADHROLL_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}")
+else()
+  message(STATUS "tables/lennard_jones.h5 is missing: test_lj_table is not built")
+endif()
 
 adhroll_test(test_table test_table.cpp)
 target_link_libraries(test_table PRIVATE adhroll_generator Eigen3::Eigen)

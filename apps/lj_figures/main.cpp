@@ -10,6 +10,7 @@
 #include <iostream>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <boost/math/constants/constants.hpp>
@@ -39,45 +40,42 @@ double in_lj_units(double dw, const Material& m) {
   return dw / (pi * m.work_over_Estar_rho() * lj_range_over_rho(m.gamma_bar()));
 }
 
-void loss_against_mu(const std::string& dir) {
-  const LJTable table = LJTable::embedded();
+/// The Lennard-Jones loss per cycle (pi w rho eps) on a grid in mu, by the exact model (it depends on mu alone),
+/// denser near the critical mu where the loop is born.
+std::vector<std::pair<double, double>> lj_losses() {
+  std::vector<std::pair<double, double>> out;
+  for (const double mu : {0.3, 0.5, 0.6, 0.65, 0.7, 0.72, 0.75, 0.8, 0.9, 1.0, 1.2, 1.5, 2.0, 2.5, 3.0, 4.0, 5.0, 6.5,
+                          8.0, 10.0})
+    out.emplace_back(mu, LennardJonesCurve(mu, 4.0).dw());
+  return out;
+}
+
+void loss_against_mu(const std::string& dir, const std::vector<std::pair<double, double>>& lj) {
   std::ostringstream csv;
   csv.precision(10);
-  csv << "mu,lambda,dw_lj,dw_md,source\n";
-  const double lo = table.domain().mu_min, hi = table.domain().mu_max;
-  for (int i = 0; i <= 160; ++i) {
-    const double mu = lo * std::pow(hi / lo, i / 160.0);
+  csv << "mu,lambda,dw_lj,dw_md\n";
+  for (const auto& [mu, dw_lj] : lj) {
     const Material m(gamma_for_mu(mu, kP0), kP0);
-    const LJTableAsperity lj = table.asperity(m.gamma_bar(), m.p0_bar());
-    const ExactAsperity md(m);
-    csv << mu << "," << md.lambda() << "," << in_lj_units(lj.dw(), m) << "," << in_lj_units(md.dw(), m) << ",table\n";
-  }
-  // The exact model at a few mu (markers).
-  for (const double mu : {0.72, 1.0, 2.0, 3.0, 5.0, 10.0}) {
-    const Material m(gamma_for_mu(mu, kP0), kP0);
-    const ExactLJAsperity lj(m, 0.05);
-    const ExactAsperity md(m);
-    csv << mu << "," << md.lambda() << "," << in_lj_units(lj.dw(), m) << "," << in_lj_units(md.dw(), m) << ",exact\n";
+    csv << mu << "," << m.lambda() << "," << dw_lj << "," << in_lj_units(ExactAsperity(m).dw(), m) << "\n";
   }
   tools::write_text(dir + "/lj_dw.csv", csv.str());
 }
 
-void fig7(const std::string& dir) {
+void fig7(const std::string& dir, const std::vector<std::pair<double, double>>& lj) {
   // M = N dw/(2 pi) per row when every asperity reaches c^r (single-level heights; docs/model.md §7), so
-  // M/(E* R^3) = N (dw/(E* rho^3)) (rho/R)^3/(2 pi), against gamma/(p0 R) = gammabar rho/R.
-  const LJTable table = LJTable::embedded();
+  // M/(E* R^3) = N (dw/(E* rho^3)) (rho/R)^3/(2 pi), against gamma/(p0 R) = gammabar rho/R, at fixed p0/E* = 0.1.
   const double N = 1e4;
   std::ostringstream csv;
   csv.precision(10);
   csv << "rho_over_R,gamma_over_p0R,gamma_bar,mu,M_md,M_lj\n";
   for (const double r : {0.01, 0.012})
-    for (int i = 0; i <= 120; ++i) {
-      const double mu = table.domain().mu_max * std::pow(0.21 / table.domain().mu_max, i / 120.0);
+    for (const auto& [mu, dw_lj] : lj) {
       const double g = gamma_for_mu(mu, kP0);
       const Material m(g, kP0);
       const double k = N * r * r * r / (2.0 * pi);
-      csv << r << "," << g * r << "," << g << "," << mu << "," << k * ExactAsperity(m).dw() << ","
-          << k * table.asperity(g, kP0).dw() << "\n";
+      const double dw_lj_rho = dw_lj * pi * m.work_over_Estar_rho() * lj_range_over_rho(g);  // E* rho^3
+      csv << r << "," << g * r << "," << g << "," << mu << "," << k * ExactAsperity(m).dw() << "," << k * dw_lj_rho
+          << "\n";
     }
   tools::write_text(dir + "/lj_fig7.csv", csv.str());
 }
@@ -176,8 +174,9 @@ int main(int argc, char** argv) {
         return tools::parse_command_line(app, argc, argv);
       },
       [&] {
-        loss_against_mu(out);
-        fig7(out);
+        const auto lj = lj_losses();
+        loss_against_mu(out, lj);
+        fig7(out, lj);
         draw(out, "lj_dw");
         draw(out, "lj_fig7");
         if (tables) {

@@ -77,3 +77,29 @@ def test_cli_asperity_law_contract():
     bad = subprocess.run([cli, "asperity", "--law", "xx", "--gamma", "0.5", "--p0", "0.2", "--c", "0"],
                          capture_output=True, text=True)
     assert bad.returncode != 0 and "--law = 'xx' is invalid: use md or lj" in bad.stderr
+
+
+def _cli(*args):
+    cli = os.environ.get("ADHROLL_CLI")
+    if not cli:
+        pytest.skip("ADHROLL_CLI is not set")
+    return subprocess.run([cli, *args], capture_output=True, text=True)
+
+
+def test_cli_cylinder_law():
+    geo = ["--rho-over-R", "1e-3", "--N", "2000", "--c", "2e-3"]
+    lj = _cli("cylinder", "--law", "lj", "--gamma", str(G), "--p0", str(P), *geo)
+    assert lj.returncode == 0, lj.stderr
+    r = json.loads(lj.stdout)
+    assert r["M"] == 0.0 and r["P"] != 0.0  # no loop below the critical mu: no rolling moment
+    assert not any("step law" in w for w in r["warnings"])
+    md = json.loads(_cli("cylinder", "--gamma", str(G), "--p0", str(P), *geo).stdout)
+    assert md["M"] > 0.0
+    assert any("is the step law's own" in w and "Lennard-Jones law (mu = 0.4198" in w for w in md["warnings"])
+    # The table source without a table for the material: a clear error, nonzero exit.
+    bad = _cli("cylinder", "--law", "lj", "--source", "table", "--gamma", "1e-6", "--p0", "1", *geo)
+    assert bad.returncode != 0
+    assert "Lennard-Jones" in bad.stderr and ("mu = " in bad.stderr or "embeds no Lennard-Jones table" in bad.stderr)
+    exact = _cli("asperity", "--law", "lj", "--source", "exact", "--gamma", "1e-6", "--p0", "1", "--c", "0")
+    assert exact.returncode != 0
+    assert "outside the Lennard-Jones model's range [0.02, 20]" in exact.stderr
