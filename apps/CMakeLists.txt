@@ -30,7 +30,7 @@ set_target_properties(adhroll-sphere-figures PROPERTIES RUNTIME_OUTPUT_DIRECTORY
 target_include_directories(adhroll-sphere-figures PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(adhroll-sphere-figures PRIVATE adhroll CLI11::CLI11 Boost::headers adhroll_warnings)
 
-# `adhroll-lj-figures`: the Lennard-Jones and Maugis-Dugdale laws compared (docs/model.md §14), drawn with the
+# `adhroll-lj-figures`: the Lennard-Jones and Maugis-Dugdale laws compared (docs/model.md §15), drawn with the
 # gnuplot scripts in lj_figures/. Not installed.
 add_executable(adhroll-lj-figures lj_figures/main.cpp)
 set_target_properties(adhroll-lj-figures PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -27,6 +27,7 @@ configure_file(src/embedded_lj.S.in ${CMAKE_CURRENT_BINARY_DIR}/embedded_lj.S @O
 set_source_files_properties(${CMAKE_CURRENT_BINARY_DIR}/embedded_lj.S PROPERTIES OBJECT_DEPENDS "${ADHROLL_EMBED_LJ_DEPENDS}")
 
 add_library(adhroll
+  src/buffer.cpp
   src/material.cpp
   src/exact.cpp
   src/lennard_jones.cpp

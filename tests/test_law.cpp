@@ -1,4 +1,4 @@
-// One model, two laws (docs/model.md §14): AsperityModel carries its adhesion law; the Maugis-Dugdale law binds
+// One model, two laws (docs/model.md §15): AsperityModel carries its adhesion law; the Maugis-Dugdale law binds
 // the same model as before, bit for bit; the Lennard-Jones law reaches the cylinder, the rough sphere, Gaussian
 // heights, the phase average and contact histories. Tags [law].
 #include <catch2/catch.hpp>
@@ -14,7 +14,7 @@
 using namespace adhroll;
 
 namespace {
-// gammabar giving Tabor's mu at p0bar: mu^3 = p0bar^2 (9 sqrt3/16)^3 / gammabar (docs/model.md §14).
+// gammabar giving Tabor's mu at p0bar: mu^3 = p0bar^2 (9 sqrt3/16)^3 / gammabar (docs/model.md §15).
 double gamma_for_mu(double mu, double p0) { return p0 * p0 * std::pow(9.0 * std::sqrt(3.0) / 16.0, 3) / (mu * mu * mu); }
 
 template <class F>

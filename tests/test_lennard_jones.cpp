@@ -1,4 +1,4 @@
-// Tests of the exact self-consistent Lennard-Jones model (docs/model.md §14). Tags [lj].
+// Tests of the exact self-consistent Lennard-Jones model (docs/model.md §15). Tags [lj].
 // The model's own proofs: the ring kernel against closed forms, the rigid far field, convergence in the mesh, the
 // domain and the step, the limits of the pull-off, the critical mu, the loss two ways; then loose cross-checks
 // against the Maugis-Dugdale model at the matched lambda, and the displacement-controlled paths.
@@ -25,7 +25,7 @@ using boost::math::double_constants::pi;
 const double qnan = std::numeric_limits<double>::quiet_NaN();
 const double inf = std::numeric_limits<double>::infinity();
 
-// Maugis' lambda of Tabor's mu: lambda^3/mu^3 = (9/(2 pi)) (16/(9 sqrt 3))^3 (docs/model.md §14).
+// Maugis' lambda of Tabor's mu: lambda^3/mu^3 = (9/(2 pi)) (16/(9 sqrt 3))^3 (docs/model.md §15).
 double lambda_of_mu(double mu) { return mu * std::cbrt(9.0 / (2.0 * pi) * std::pow(16.0 / (9.0 * std::sqrt(3.0)), 3)); }
 // gammabar giving mu at p0bar: mu^3 = p0bar^2 (9 sqrt3/16)^3 / gammabar.
 double gamma_for_mu(double mu, double p0) {
@@ -120,7 +120,7 @@ TEST_CASE("Lennard-Jones: far away the force is the rigid Derjaguin force", "[lj
 }
 
 TEST_CASE("Lennard-Jones: convergence in mesh, domain and continuation step", "[lj]") {
-  // docs/model.md §14's convergence table, at mu = 2 (a loop, contact at jump-in). Each refinement changes the
+  // docs/model.md §15's convergence table, at mu = 2 (a loop, contact at jump-in). Each refinement changes the
   // jumps, the pull-off, the loss and two states by less than 1e-10 (the solver's Newton tolerance is 1e-12 and
   // the discretisation error of the default numerics is ~1e-12); a coarse edge cell must differ by more
   // than the default does from the refined one, so that the check can see a change.
@@ -167,7 +167,7 @@ TEST_CASE("Lennard-Jones: convergence in mesh, domain and continuation step", "[
 }
 
 TEST_CASE("Lennard-Jones: the pull-off tends to 2 pi w rho (mu -> 0) and 1.5 pi w rho (mu -> infinity)", "[lj]") {
-  // DMT and JKR limits (docs/model.md §14). The approach is monotone; at the range's ends the measured distances
+  // DMT and JKR limits (docs/model.md §15). The approach is monotone; at the range's ends the measured distances
   // are 0.0061 (mu = 0.02, about 1.2 mu^(2/3)... ) and 0.0073 (mu = 20); the bounds allow 50% more.
   const double p002 = LennardJonesCurve(0.02, 4.0).pull_off(), p005 = LennardJonesCurve(0.05, 4.0).pull_off();
   const double p10 = LennardJonesCurve(10.0, 40.0).pull_off(), p20 = LennardJonesCurve(20.0, 40.0).pull_off();
@@ -182,7 +182,7 @@ TEST_CASE("Lennard-Jones: the pull-off tends to 2 pi w rho (mu -> 0) and 1.5 pi 
 TEST_CASE("Lennard-Jones: the critical mu where the first turning point appears", "[lj]") {
   // Bisection on the existence of a turning point: the least d delta/d sigma over the region where the folds are
   // born (the no-contact part, sigma in [-3, 0.5]) is < 0 above the critical mu and > 0 below. 9 halvings of
-  // [0.6, 0.8] leave an interval of 4e-4. Independent solvers report ~0.70; docs/model.md §14 quotes ours.
+  // [0.6, 0.8] leave an interval of 4e-4. Independent solvers report ~0.70; docs/model.md §15 quotes ours.
   double lo = 0.6, hi = 0.8;
   const auto has_fold = [](double mu) { return least_slope(LennardJonesCurve(mu, 1.0), -3.0, 0.5, 141) < 0; };
   REQUIRE(!has_fold(lo));

@@ -74,7 +74,7 @@ void add_table_flag(CLI::App& c) {
 void add_source_flags(CLI::App& c) {
   add_value(c, "law", "md|lj",
             "the adhesion law: md (default), the Maugis-Dugdale step; lj, the self-consistent Lennard-Jones law "
-            "(docs/model.md §14)");
+            "(docs/model.md §15)");
   add_value(c, "source", "table|exact",
             "table (default): interpolate the table; exact: solve the exact model. With --law lj the default is "
             "the Lennard-Jones table where it covers the material (and one is built in), else the exact model");

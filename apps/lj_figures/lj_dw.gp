@@ -1,4 +1,4 @@
-# The loss per cycle against Tabor's mu under both laws (docs/model.md §14), from `adhroll-lj-figures`:
+# The loss per cycle against Tabor's mu under both laws (docs/model.md §15), from `adhroll-lj-figures`:
 #   gnuplot -e "csv='DIR/lj_dw.csv'; png='DIR/lj_dw.png'" lj_dw.gp
 # CSV columns: mu, lambda (= 1.157 mu), dw_lj, dw_md (both in pi w rho eps; the exact models).
 set terminal pngcairo size 1200,760 enhanced font 'Sans,12' linewidth 1.2

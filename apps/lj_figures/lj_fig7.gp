@@ -1,4 +1,4 @@
-# The paper's Fig. 7 under both laws (docs/model.md §14), from `adhroll-lj-figures`:
+# The paper's Fig. 7 under both laws (docs/model.md §15), from `adhroll-lj-figures`:
 #   gnuplot -e "csv='DIR/lj_fig7.csv'; png='DIR/lj_fig7.png'" lj_fig7.gp
 # CSV columns: rho_over_R, gamma_over_p0R, gamma_bar, mu, M_md, M_lj (M/(E* R^3) per row; p0/E* = 0.1, N = 1e4,
 # single-level heights with every asperity past c^r).

@@ -46,6 +46,9 @@ py::dict domain(const PyTable& t) {
   return r;
 }
 
+// A state at a jump as the tuple (c, q, a), rho units.
+py::tuple jump_state(const AsperityState& s) { return py::make_tuple(s.c_over_rho, s.q_over_Estar_rho2, s.a_over_rho); }
+
 /// (c, q, b) on the contact branch at contact radii a/rho: the exact model's curve (a table model's own).
 py::tuple at_contact_radius(const PyAsperity& self, py::handle a) {
   const Points p = broadcast({{a, "a"}});
@@ -115,6 +118,13 @@ void register_models(py::module_& m) {
           "pull_off", [](Self a) { return a.model.pull_off(); },
           "The most tensile force on the curve, min q/(E* rho^2) (< 0).")
       .def_property_readonly(
+          "jump_out_state", [](Self a) { return jump_state(a.model.jump_out_state()); },
+          "(c, q, a) at the jump-out c^l, rho units: the fold, solved exactly (the reference at the jump, also on "
+          "a table; an evaluation at a rounded c^l is accurate only to about the square root of its rounding).")
+      .def_property_readonly(
+          "jump_in_state", [](Self a) { return jump_state(a.model.jump_in_state()); },
+          "(c, q, a) at the jump-in c^r, rho units: where the jump lands on the stable branch, solved exactly.")
+      .def_property_readonly(
           "gamma_bar", [](Self a) { return a.model.material().gamma_bar(); }, "gamma/(p0 rho).")
       .def_property_readonly(
           "p0_bar", [](Self a) { return a.model.material().p0_bar(); }, "p0/E*.")
@@ -154,7 +164,7 @@ void register_models(py::module_& m) {
            }),
            py::arg("gamma_bar"), py::arg("p0_bar"), py::arg("law") = "md",
            "gamma_bar = gamma/(p0 rho) and p0_bar = p0/E*, both finite and > 0; law='md' (Maugis-Dugdale) or "
-           "'lj' (the exact self-consistent Lennard-Jones model, docs/model.md §14).")
+           "'lj' (the exact self-consistent Lennard-Jones model, docs/model.md §15).")
       .def(py::pickle(
           [](const PyExactAsperity& a) {
             return py::make_tuple(a.model.material().gamma_bar(), a.model.material().p0_bar(),

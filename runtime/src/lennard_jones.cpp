@@ -1,5 +1,5 @@
 // The exact Lennard-Jones curve: tracing, turning points, the displacement-controlled paths, the loss and the
-// pull-off (adhroll/lennard_jones.hpp; docs/model.md §14).
+// pull-off (adhroll/lennard_jones.hpp; docs/model.md §15).
 #include "adhroll/lennard_jones.hpp"
 
 #include <algorithm>
@@ -117,7 +117,7 @@ void LennardJonesCurve::Impl::trace() {
       h *= 0.5;
       if (h < 1e-10)
         internal(mu, behind ? "the curve parameter turns back at c/eps = " + detail::format_double(next.Delta) +
-                                  " (the parametrisation of docs/model.md §14 does not hold)"
+                                  " (the parametrisation of docs/model.md §15 does not hold)"
                             : "the continuation stalls at c/eps = " + detail::format_double(s.Delta));
       continue;
     }
@@ -243,7 +243,7 @@ lj::State LennardJonesCurve::Impl::solve_on(std::size_t seg, double delta) const
 }
 
 double LennardJonesCurve::Impl::energy(const lj::State& s) const {
-  // Total potential energy at fixed c, in pi w rho eps (docs/model.md §14): the elastic energy (1/2) integral p u
+  // Total potential energy at fixed c, in pi w rho eps (docs/model.md §15): the elastic energy (1/2) integral p u
   // dA and the interaction energy integral Phi(h) dA, Phi(H) = integral_H^inf P = H^-8/3 - (4/3) H^-2:
   //   E = integral P u x dx + 2 integral Phi(H) x dx,   u = H - (1 - Delta + x^2/2),
   // plus the analytic tail beyond x_out (H = x^2/2 + const there): 2 integral_Hout^inf Phi dH = 2 (Hout^-7/21 -
@@ -363,7 +363,7 @@ void check_delta(double delta, double delta_max) {
 LJPoint LennardJonesCurve::approach(double delta) const {
   check_delta(delta, impl_->delta_max);
   if (delta < impl_->delta_cut) return LJPoint{0, delta, 0, 0, 0, 0};
-  // The first rising segment that reaches past delta (docs/model.md §14): at a turning point's own delta the
+  // The first rising segment that reaches past delta (docs/model.md §15): at a turning point's own delta the
   // approach has already jumped, so c_r itself gives the landing state, as the Maugis-Dugdale paths do.
   const auto& g = impl_->segments;
   for (std::size_t j = 0; j < g.size(); ++j)

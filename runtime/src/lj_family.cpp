@@ -1,5 +1,5 @@
 // The Lennard-Jones family: its layout, the mu stencil, a material's interpolated curve and its analysis
-// (adhroll/detail/lj_family.hpp; docs/model.md §14).
+// (adhroll/detail/lj_family.hpp; docs/model.md §15).
 #include "adhroll/detail/lj_family.hpp"
 
 #include <algorithm>

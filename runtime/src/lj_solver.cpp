@@ -1,5 +1,5 @@
 // The Lennard-Jones solver: residual, Jacobian, Newton and pseudo-arc-length steps (adhroll/detail/lj_solver.hpp;
-// docs/model.md §14).
+// docs/model.md §15).
 #include <algorithm>
 #include <cmath>
 
@@ -44,7 +44,7 @@ double State::dQ_dsigma() const noexcept { return dQ_dtau / (ts * std::sqrt(1.0 
 // ---- solver ---------------------------------------------------------------------------------------------
 
 Solver::Solver(double mu, const Numerics& n) : mu_(mu), m_(std::pow(mu, 1.5)), n_(n) {
-  // The zone's width scales like 1/m for m > 1 (docs/model.md §14); the finest panel follows it, rounded down to a
+  // The zone's width scales like 1/m for m > 1 (docs/model.md §15); the finest panel follows it, rounded down to a
   // power of 2 so that neighbouring mu share their designs.
   lt_ = std::exp2(std::floor(std::log2(n.edge_cell * std::min(1.0, 1.0 / m_))));
 }

@@ -113,7 +113,7 @@ struct WarningLimits {
   /// |c^l|/R above which tips hang on more than 1 % of R away from the surface.
   static constexpr double max_jump_out_over_R = 0.01;
   /// lambda below which the Maugis-Dugdale loss is the step law's own: the Lennard-Jones law with the same w and
-  /// p0 has no loop below Tabor's mu = 0.697, lambda = 0.806 (docs/model.md §14).
+  /// p0 has no loop below Tabor's mu = 0.697, lambda = 0.806 (docs/model.md §15).
   static constexpr double min_maugis_dugdale_lambda = 0.8;
 };
 

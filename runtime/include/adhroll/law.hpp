@@ -1,4 +1,4 @@
-// adhroll::AdhesionLaw: the interaction between an asperity and the half-space (docs/model.md §14).
+// adhroll::AdhesionLaw: the interaction between an asperity and the half-space (docs/model.md §15).
 //
 // maugis_dugdale is the step law of the paper (a constant tension p0 over a range h0); lennard_jones is the
 // self-consistent Derjaguin 3-9 law it approximates, with the same work of adhesion and peak tension. A bound

@@ -1,4 +1,4 @@
-// The exact self-consistent Lennard-Jones asperity (docs/model.md §14): a rigid paraboloid tip of radius rho
+// The exact self-consistent Lennard-Jones asperity (docs/model.md §15): a rigid paraboloid tip of radius rho
 // over an elastic half-space (E*), the two interacting by the Derjaguin 3-9 law
 //   p(h) = (8w/(3 eps)) [(eps/h)^9 - (eps/h)^3]      (positive pushes apart),
 // with the gap h(r) including the elastic displacement. The law has the work of adhesion w and the peak tension
@@ -20,7 +20,7 @@
 //
 // The tail. The attraction never vanishes: far away q ~ -(8/3) pi w rho (eps/gap)^2. States farther than
 // delta_cut (where |q| falls below tail_tolerance pi w rho) are treated as free (q = a = 0), so that a rough
-// surface's sum has a finite reach; docs/model.md §14 gives the truncation error.
+// surface's sum has a finite reach; docs/model.md §15 gives the truncation error.
 #pragma once
 #include <cstddef>
 #include <memory>
@@ -32,7 +32,7 @@
 
 namespace adhroll {
 
-/// Numerical parameters of the exact Lennard-Jones model. The defaults converge to about 1e-12 (docs/model.md §14
+/// Numerical parameters of the exact Lennard-Jones model. The defaults converge to about 1e-12 (docs/model.md §15
 /// gives the convergence table); the others are for convergence studies. Validated by LennardJonesCurve.
 struct LennardJonesNumerics {
   int panel_order = 16;    ///< Gauss-Legendre nodes per panel: 8, 12, 16 or 20
@@ -44,7 +44,7 @@ struct LennardJonesNumerics {
 
 /// One equilibrium state in LJ units.
 struct LJPoint {
-  double sigma = 0;  ///< the curve parameter: rises along the curve (docs/model.md §14)
+  double sigma = 0;  ///< the curve parameter: rises along the curve (docs/model.md §15)
   double delta = 0;  ///< c/eps
   double P = 0;      ///< q/(pi w rho), compressive positive
   double A = 0;      ///< a/sqrt(rho eps), where the traction changes sign (0 if nowhere)
@@ -88,7 +88,7 @@ class LennardJonesCurve {
   const std::vector<std::pair<LJPoint, LJPoint>>& jumps() const noexcept;
 
   /// Loss per approach-separation cycle, -closed integral of P d delta, in pi w rho eps: the energy the jumps
-  /// release (the total potential energy drops at fixed c; docs/model.md §14).
+  /// release (the total potential energy drops at fixed c; docs/model.md §15).
   double dw() const noexcept;
   double pull_off() const noexcept;  ///< min P over the equilibrium curve
   const LJPoint& pull_off_point() const noexcept;

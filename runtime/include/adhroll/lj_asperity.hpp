@@ -1,4 +1,4 @@
-// adhroll::LJAsperity: one material under the Lennard-Jones law (docs/model.md §14), from the Lennard-Jones table
+// adhroll::LJAsperity: one material under the Lennard-Jones law (docs/model.md §15), from the Lennard-Jones table
 // or the exact model, as adhroll's rough bodies take it (adhroll/model_concept.hpp).
 //
 // approach() and withdrawal() are the law's own paths, the far-field attraction included. The rough bodies count

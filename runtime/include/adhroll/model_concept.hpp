@@ -14,7 +14,8 @@
 //  * The stable branch f(c) = withdrawal(c).q is unimodal: it falls from c_l() to a negative minimum, then
 //    rises without bound (the inverse's bounds prove their completeness from this).
 //  * dw() = -(integral of f over [c_l, c_r]) > 0, the loss of one approach-withdrawal cycle (GM2007 (4.1),
-//    corrected); pull_off() = the minimum of f; landing() = the state at c_r() right after the jump-in.
+//    corrected); pull_off() = the minimum of f; landing() = the state at c_r() right after the jump-in
+//    (jump_in_state()); jump_out_state() = the state at the fold c_l().
 //  * Every finite c <= AsperityModel::max_c_over_rho is answered; any other c raises adhroll::Error
 //    (bad_argument) naming it.
 //  * Every call is const and safe from many threads at once.
@@ -36,6 +37,12 @@ class AsperityModelConcept {
   virtual double dw() const = 0;                                  ///< loss per cycle dw/(E* rho^3)
   virtual double pull_off() const = 0;                            ///< min q/(E* rho^2)
   virtual AsperityState landing() const = 0;                      ///< the state after the jump-in
+  /// The state at the fold c^l, the last stable one on withdrawal (c_l(), q, a). By default withdrawal(c_l());
+  /// a model that can solve the fold itself should, since an evaluation at a rounded c^l is accurate only to
+  /// about the square root of the rounding there.
+  virtual AsperityState jump_out_state() const { return withdrawal(c_l()); }
+  /// The state where the jump-in at c^r lands on the stable branch. By default landing().
+  virtual AsperityState jump_in_state() const { return landing(); }
 };
 
 }  // namespace adhroll

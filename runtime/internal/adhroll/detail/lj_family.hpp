@@ -1,5 +1,5 @@
 // The tabulated Lennard-Jones family in mu and its binding to one material (internal; tables/README.md, "The
-// Lennard-Jones table", and docs/model.md §14). Shared by the generator (which fills and verifies it) and the
+// Lennard-Jones table", and docs/model.md §15). Shared by the generator (which fills and verifies it) and the
 // runtime (which loads, binds and evaluates it).
 //
 // What is stored. Each curve is stored in three pieces, each against a coordinate that rises or falls
