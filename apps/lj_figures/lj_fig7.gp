@@ -9,6 +9,8 @@ set grid lc rgb '#dddddd'
 set key top left box opaque
 set title "Fig. 7 under both laws: rolling-resistance moment against the work of adhesion at fixed p_0 (p_0/E^* = 0.1, N = 10^4)" font ',13'
 set logscale xy
+set format x '10^{%L}'
+set format y '10^{%L}'
 set xlabel '{/Symbol g}/(p_0 R)'
 set ylabel 'M/(E^* R^3)'
 set yrange [1e-12:*]
