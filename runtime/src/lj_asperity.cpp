@@ -52,6 +52,9 @@ void LJAsperity::init() {
         const auto in = m.jump_in_state();
         landing_ = in ? *in : m.approach(c_r_);
         landing_.c_over_rho = c_r_;
+        const auto out = m.jump_out_state();
+        jump_out_ = out ? *out : m.withdrawal(c_l_);
+        jump_out_.c_over_rho = c_l_;
       },
       m_);
 }

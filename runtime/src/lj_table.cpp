@@ -48,7 +48,7 @@ std::vector<double> read_1d(const h5::File& f, const char* name, std::size_t n =
     if (!std::isfinite(a.data[i]) || !(std::fabs(a.data[i]) <= 1e100))
       bad(f, std::string("dataset '") + name + "' has the implausible value " + format_double(a.data[i]) +
                  " at index " + std::to_string(i));
-  return a.data;
+  return a.data.to_vector();
 }
 
 double attr(const h5::File& f, const char* object, const char* name, double lo, double hi) {
@@ -136,7 +136,7 @@ TableData load_table(const h5::File& f) {
     if (!std::isfinite(co.data[i]) || !(std::fabs(co.data[i]) <= 1e100))
       bad(f, std::string("dataset '") + kCoefficients + "' has the implausible value " + format_double(co.data[i]) +
                  " at flat index " + std::to_string(i));
-  fam.coeffs = std::move(co.data);
+  fam.coeffs = co.data.to_vector();
   // Every curve reaches from beyond the cut to delta_max.
   for (std::size_t j = 0; j < n; ++j) {
     Curve c;

@@ -49,6 +49,9 @@ class LJAsperity {
   double dw() const noexcept { return dw_; }              ///< loss per cycle dw/(E* rho^3); 0 without a loop
   double pull_off() const noexcept { return pull_off_; }  ///< min q/(E* rho^2) over the curve
   AsperityState landing() const noexcept { return landing_; }  ///< the state at c_r() on the stable branch
+  AsperityState jump_in_state() const noexcept { return landing_; }
+  /// The state at c_l() before the jump-out (the fold; where single-valued, the curve at the tail's cut).
+  AsperityState jump_out_state() const noexcept { return jump_out_; }
 
   /// The law's paths at c/rho (free below the tail's cut). For c >= c_r() both return the same state, bit for
   /// bit. Throws adhroll::Error naming c unless it is finite and at most c_max_over_rho().
@@ -62,7 +65,7 @@ class LJAsperity {
   Material material_;
   double mu_ = 0, c_max_ = 0, c_r_ = 0, c_l_ = 0, dw_ = 0, pull_off_ = 0;
   std::optional<double> jump_in_c_, jump_out_c_;
-  AsperityState landing_;
+  AsperityState landing_, jump_out_;
 };
 
 }  // namespace adhroll
