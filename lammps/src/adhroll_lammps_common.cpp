@@ -94,6 +94,10 @@ bool ModelOptions::parse(const std::string& key, ArgReader& args) {
       fallback_exact = true;
     else
       args.fail("fallback = '" + v + "' is invalid: it must be none or exact");
+  } else if (key == "law") {
+    const std::string v = args.word("md or lj after 'law'");
+    if (v != "md" && v != "lj") args.fail("law = '" + v + "' is invalid: it must be md or lj");
+    law = adhroll::parse_adhesion_law(v);
   } else if (key == "cache") {
     cache_capacity = static_cast<std::size_t>(args.integer("the cache capacity (radii)", 1, 100000000));
   } else {
@@ -140,12 +144,14 @@ void CommonOptions::finish(ArgReader& args, LAMMPS* lmp) {
   if (!(cohesion > 0)) args.fail("missing 'cohesion P0' (Dugdale cohesive stress, pressure)");
   if (!(modulus > 0)) args.fail("missing 'modulus ESTAR' (contact modulus, pressure)");
   if (model.exact && !model.table_path.empty()) args.fail("'table FILE' cannot be used with 'model exact'");
+  if (model.law == adhroll::AdhesionLaw::lennard_jones && !model.table_path.empty())
+    args.fail("'table FILE' is a Maugis-Dugdale table: it cannot be used with 'law lj'");
   cohesion_e = cohesion / lmp->force->nktv2p;
   modulus_e = modulus / lmp->force->nktv2p;
 }
 
 std::string CommonOptions::keywords() const {
-  return plane_keyword + ", work, cohesion, modulus, model, table, fallback, cache";
+  return plane_keyword + ", work, cohesion, modulus, model, table, fallback, law, cache";
 }
 
 double GlobalVector::get(LAMMPS* lmp, int n) {

@@ -59,8 +59,10 @@ struct ModelOptions {
   std::string table_path;             ///< table FILE (empty: the embedded default table)
   bool fallback_exact = false;        ///< fallback exact: the exact model where the table does not reach
   std::size_t cache_capacity = 4096;  ///< most radii kept bound at once (cache N)
+  /// law md|lj: the adhesion law (docs/model.md §15); fix adhroll/roll takes either, fix adhroll/wall md only.
+  adhroll::AdhesionLaw law = adhroll::AdhesionLaw::maugis_dugdale;
 
-  /// Consumes `key` and its value if it is one of the four keywords; false if it is not one of them.
+  /// Consumes `key` and its value if it is one of the five keywords; false if it is not one of them.
   bool parse(const std::string& key, ArgReader& args);
   adhroll::ModelSource source() const {
     return fallback_exact ? adhroll::ModelSource::table_or_exact : adhroll::ModelSource::table;

@@ -63,10 +63,16 @@ FixAdhrollRoll::FixAdhrollRoll(LAMMPS* lmp, int narg, char** arg) : Fix(lmp, nar
 
   // One asperity material for every disk: gammabar = W/(P0 rho), p0bar = P0/E*.
   const double gamma_bar = opt_.work / (opt_.cohesion_e * rho_), p0_bar = opt_.cohesion / opt_.modulus;
-  const auto table = opt_.model.exact ? nullptr : adhroll_lammps::open_table(lmp, kStyle, opt_.model);
+  const bool lj = opt_.model.law == adhroll::AdhesionLaw::lennard_jones;
+  const auto table = opt_.model.exact || lj ? nullptr : adhroll_lammps::open_table(lmp, kStyle, opt_.model);
   try {
-    model_.emplace(table ? adhroll::AsperityModel::bind(opt_.model.source(), *table, gamma_bar, p0_bar)
-                         : adhroll::AsperityModel::bind(adhroll::ModelSource::exact, gamma_bar, p0_bar));
+    if (lj)  // the Lennard-Jones law's own built-in table, or its exact model
+      model_.emplace(adhroll::AsperityModel::bind(
+          adhroll::AdhesionLaw::lennard_jones, opt_.model.exact ? adhroll::ModelSource::exact : opt_.model.source(),
+          gamma_bar, p0_bar));
+    else
+      model_.emplace(table ? adhroll::AsperityModel::bind(opt_.model.source(), *table, gamma_bar, p0_bar)
+                           : adhroll::AsperityModel::bind(adhroll::ModelSource::exact, gamma_bar, p0_bar));
   } catch (const adhroll::Error& e) {
     args.fail(std::string("the asperity (W/(P0 rho), P0/ESTAR) = (") + num(gamma_bar) + ", " + num(p0_bar) +
               "): " + adhroll::with_hint(e, "use 'model exact' or 'fallback exact'").what());

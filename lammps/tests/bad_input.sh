@@ -73,6 +73,10 @@ case_ 1 sphere 2 1e-5 "fix w all adhroll/wall zplane 0.0 NULL $WALL" "needs a 3-
 case_ 1 sphere 3 1e-5 "fix r all adhroll/roll $ROLL" "needs a 2-d simulation"
 case_ 1 sphere 2 1e-5 "fix r all adhroll/roll yplane 0.0 NULL work 0.05 cohesion 1.0e8 modulus 1.0e9 rho 1e-7 ring 0" "ring N (asperities around the circumference) = 0 is outside the valid range [1, 10000000]"
 case_ 1 sphere 2 1e-5 "fix r all adhroll/roll yplane 0.0 NULL work 0.05 cohesion 1.0e8 modulus 1.0e9 ring 500" "missing 'rho RHO'"
+# The adhesion law: an unknown one, the wall (Maugis-Dugdale only), a mu outside the exact Lennard-Jones range.
+case_ 1 sphere 3 1e-5 "fix w all adhroll/wall zplane 0.0 NULL $WALL law xx" "law = 'xx' is invalid: it must be md or lj"
+case_ 1 sphere 3 1e-5 "fix w all adhroll/wall zplane 0.0 NULL $WALL law lj" "law lj is not available on fix adhroll/wall"
+case_ 1 sphere 2 1e-5 "fix r all adhroll/roll yplane 0.0 NULL work 1e3 cohesion 1.0e8 modulus 1.0e9 rho 1e-7 ring 500 law lj model exact" "outside the Lennard-Jones model's range [0.02, 20]"
 case_ 1 sphere 2 1e-5 "fix r all adhroll/roll yplane 0.0 NULL work 0.05 cohesion 1.0e8 modulus 1.0e9 rho 3e-5 ring 500" "atom 1 has radius 1.0000000000000001e-05 (rho/R = 3"
 case_ 1 sphere 2 1e-5 "fix r all adhroll/roll $ROLL sigma -1" "sigma S (r.m.s. asperity height, length) = -1 is invalid"
 case_ 1 sphere 2 1e-5 "fix r all adhroll/roll $ROLL rows 1e5 inertia 0" "inertia F (I = F m R^2) = 0 is invalid"
