@@ -6,8 +6,10 @@
 
 #include <cmath>
 #include <cstddef>
+#include <optional>
 #include <vector>
 
+#include "adhroll/error.hpp"
 #include "adhroll/lennard_jones.hpp"
 #include "adhroll/lj_table.hpp"
 #include "sampling.hpp"
@@ -27,9 +29,28 @@ struct LJInputs {
   std::vector<double> c_over_rho;  // as BM_AsperityTable's: half over the loop [c_l, c_r], half above c_r to 1 rho
 };
 
+/// The embedded Lennard-Jones table, or empty in a build that embeds none (its benchmarks then skip).
+const std::optional<LJTable>& lj_table() {
+  static const std::optional<LJTable> t = []() -> std::optional<LJTable> {
+    try {
+      return LJTable::embedded();
+    } catch (const Error&) {
+      return std::nullopt;
+    }
+  }();
+  return t;
+}
+
+/// False (and the benchmark marked skipped) in a build without a Lennard-Jones table.
+bool have_lj_table(benchmark::State& state) {
+  if (lj_table()) return true;
+  state.SkipWithError("this build embeds no Lennard-Jones table");
+  return false;
+}
+
 const LJInputs& lj_inputs() {
   static const LJInputs in = [] {
-    LJTableAsperity t = LJTable::embedded().asperity(kGammaBar, kP0Bar);
+    LJTableAsperity t = lj_table()->asperity(kGammaBar, kP0Bar);
     Rng r(0xA5BE7171);
     std::vector<double> c(kPoints);
     for (double& x : c) x = bench::draw_c_mixed(r, *t.c_l(), *t.c_r(), 1.0);
@@ -39,6 +60,7 @@ const LJInputs& lj_inputs() {
 }
 
 void BM_LJTable(benchmark::State& state) {
+  if (!have_lj_table(state)) return;
   const LJInputs& in = lj_inputs();
   std::size_t i = 0;
   for (auto _ : state) {
@@ -51,6 +73,7 @@ void BM_LJTable(benchmark::State& state) {
 BENCHMARK(BM_LJTable);
 
 void BM_LJTableApproach(benchmark::State& state) {
+  if (!have_lj_table(state)) return;
   const LJInputs& in = lj_inputs();
   std::size_t i = 0;
   for (auto _ : state) {
@@ -63,6 +86,7 @@ void BM_LJTableApproach(benchmark::State& state) {
 BENCHMARK(BM_LJTableApproach);
 
 void BM_LJTableBatch(benchmark::State& state) {
+  if (!have_lj_table(state)) return;
   const LJInputs& in = lj_inputs();
   std::vector<double> q(kPoints), a(kPoints);
   for (auto _ : state) {
@@ -75,7 +99,8 @@ void BM_LJTableBatch(benchmark::State& state) {
 BENCHMARK(BM_LJTableBatch);
 
 void BM_LJTableBind(benchmark::State& state) {
-  const LJTable t = LJTable::embedded();
+  if (!have_lj_table(state)) return;
+  const LJTable& t = *lj_table();
   Rng r(0xB1D0B1D0);
   for (auto _ : state) {
     // mu log-uniform over the table's domain at p0/E* = 0.1.
@@ -91,10 +116,15 @@ BENCHMARK(BM_LJTableBind)->Unit(benchmark::kMillisecond);
 void BM_LJExact(benchmark::State& state) {
   // The exact model's construction (the curve traced to c = 1 rho, ~seconds) is outside the timing.
   static const ExactLJAsperity exact(Material(kGammaBar, kP0Bar), 1.0);
-  const LJInputs& in = lj_inputs();
+  static const std::vector<double> c = [] {
+    Rng r(0xA5BE7171);  // as lj_inputs(), over the exact model's own loop
+    std::vector<double> v(kPoints);
+    for (double& x : v) x = bench::draw_c_mixed(r, *exact.c_l(), *exact.c_r(), 1.0);
+    return v;
+  }();
   std::size_t i = 0;
   for (auto _ : state) {
-    AsperityState s = exact.withdrawal(in.c_over_rho[i]);
+    AsperityState s = exact.withdrawal(c[i]);
     benchmark::DoNotOptimize(s);
     i = (i + 1) & kMask;
   }

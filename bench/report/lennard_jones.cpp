@@ -10,11 +10,13 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <vector>
 
 #include <boost/math/constants/constants.hpp>
 
 #include "adhroll/asperity.hpp"
+#include "adhroll/error.hpp"
 #include "adhroll/lennard_jones.hpp"
 #include "adhroll/lj_table.hpp"
 #include "adhroll/table.hpp"
@@ -77,10 +79,42 @@ double ns_per_call(F f, std::size_t n, int reps) {
   return t[t.size() / 2];
 }
 
+/// The exact model against its converged reference (panel order 20, finest panel halved) at a few mu.
+double exact_against_converged(bool quick) {
+  double conv = 0.0;
+  for (const double mu : quick ? std::vector<double>{1.0} : std::vector<double>{0.3, 1.5, 6.0}) {
+    LennardJonesNumerics fine;
+    fine.panel_order = 20;
+    fine.edge_cell = 0.05;
+    const LennardJonesCurve a(mu, 20.0), b(mu, 20.0, fine);
+    for (const double delta : {-4.0, -1.5, 0.0, 3.0, 15.0})
+      for (const bool up : {true, false}) {
+        const LJPoint x = up ? a.approach(delta) : a.withdrawal(delta),
+                      y = up ? b.approach(delta) : b.withdrawal(delta);
+        conv = std::max(
+            {conv, std::fabs(x.P - y.P) / std::max(1.0, std::fabs(y.P)), std::fabs(x.A - y.A) / std::max(1.0, y.A)});
+      }
+    conv = std::max(conv, std::fabs(a.dw() - b.dw()) / std::max(1.0, b.dw()));
+  }
+  return conv;
+}
+
 }  // namespace
 
 void md_lennard_jones(std::ostream& md, bool quick, std::uint64_t seed) {
-  const LJTable table = LJTable::embedded();
+  const double conv = exact_against_converged(quick);
+  std::optional<LJTable> maybe;
+  try {
+    maybe = LJTable::embedded();
+  } catch (const Error&) {
+    md << "\n## Lennard-Jones law\n\n"
+       << "This build embeds no Lennard-Jones table (tables/lennard_jones.h5 is made by adhroll-generate from "
+          "tables/lennard_jones.spec): the table's rows are not measured.\n\n"
+       << "| measure | value |\n|---|---|\n"
+       << "| exact vs its converged reference (order 20, finest panel halved) | " << sci(conv) << " |\n";
+    return;
+  }
+  const LJTable& table = *maybe;
   const LJTableDomain& d = table.domain();
   Rng r(seed * 0x51ED + 17);
   const std::size_t n_materials = quick ? 2 : 8, n_points = quick ? 16 : 48;
@@ -111,22 +145,6 @@ void md_lennard_jones(std::ostream& md, bool quick, std::uint64_t seed) {
   }
   std::sort(all.begin(), all.end());
   const double p99 = all[static_cast<std::size_t>(0.99 * static_cast<double>(all.size() - 1))];
-  // The exact model against its converged reference (panel order 20, finest panel halved) at three mu.
-  double conv = 0.0;
-  for (const double mu : quick ? std::vector<double>{1.0} : std::vector<double>{0.3, 1.5, 6.0}) {
-    LennardJonesNumerics fine;
-    fine.panel_order = 20;
-    fine.edge_cell = 0.05;
-    const LennardJonesCurve a(mu, 20.0), b(mu, 20.0, fine);
-    for (const double delta : {-4.0, -1.5, 0.0, 3.0, 15.0})
-      for (const bool up : {true, false}) {
-        const LJPoint x = up ? a.approach(delta) : a.withdrawal(delta),
-                      y = up ? b.approach(delta) : b.withdrawal(delta);
-        conv = std::max(
-            {conv, std::fabs(x.P - y.P) / std::max(1.0, std::fabs(y.P)), std::fabs(x.A - y.A) / std::max(1.0, y.A)});
-      }
-    conv = std::max(conv, std::fabs(a.dw() - b.dw()) / std::max(1.0, b.dw()));
-  }
   // Cost of a state: the paper's material (mu = 0.973), the same c for both tables.
   const Material pm(0.01, 0.1);
   const LJTableAsperity lt = table.asperity(0.01, 0.1);
