@@ -15,7 +15,9 @@ using namespace adhroll;
 
 namespace {
 // gammabar giving Tabor's mu at p0bar: mu^3 = p0bar^2 (9 sqrt3/16)^3 / gammabar (docs/model.md §15).
-double gamma_for_mu(double mu, double p0) { return p0 * p0 * std::pow(9.0 * std::sqrt(3.0) / 16.0, 3) / (mu * mu * mu); }
+double gamma_for_mu(double mu, double p0) {
+  return p0 * p0 * std::pow(9.0 * std::sqrt(3.0) / 16.0, 3) / (mu * mu * mu);
+}
 
 template <class F>
 std::string message_of(F&& f) {

@@ -24,8 +24,8 @@ Report asperity_report(const AsperityModel& e, const std::vector<double>& cs, bo
   }
   const LJAsperity* lj = e.lj_model();
   const Json c_r = lj ? jump(lj->jump_in_c()) : Json(e.c_r()), c_l = lj ? jump(lj->jump_out_c()) : Json(e.c_l());
-  r.json = Json{{"lambda", e.lambda()}, {"c_r", c_r},  {"c_l", c_l},
-                {"dw", e.dw()},         {"pull_off", e.pull_off()}, {"points", points}};
+  r.json = Json{{"lambda", e.lambda()},     {"c_r", c_r},      {"c_l", c_l}, {"dw", e.dw()},
+                {"pull_off", e.pull_off()}, {"points", points}};
   if (with_law) {
     r.json["law"] = to_string(e.law());
     r.json["mu"] = e.mu();

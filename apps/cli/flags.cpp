@@ -119,9 +119,9 @@ AdhesionLaw law_of(const Args& a) {
 
 namespace {
 AsperityModel lj_model_of(const Args& a, const MaterialInput& m) {
-  const ModelSource source = !a.has("source")        ? ModelSource::table_or_exact
+  const ModelSource source = !a.has("source")             ? ModelSource::table_or_exact
                              : a.get("source") == "exact" ? ModelSource::exact
-                                                         : ModelSource::table;
+                                                          : ModelSource::table;
   try {
     if (a.has("table")) return AsperityModel::bind(source, LJTable::open(a.get("table")), m.gamma_bar, m.p0_bar);
     return AsperityModel::bind(AdhesionLaw::lennard_jones, source, m.gamma_bar, m.p0_bar);

@@ -44,8 +44,8 @@ double in_lj_units(double dw, const Material& m) {
 /// denser near the critical mu where the loop is born.
 std::vector<std::pair<double, double>> lj_losses() {
   std::vector<std::pair<double, double>> out;
-  for (const double mu : {0.3, 0.5, 0.6, 0.65, 0.7, 0.72, 0.75, 0.8, 0.9, 1.0, 1.2, 1.5, 2.0, 2.5, 3.0, 4.0, 5.0, 6.5,
-                          8.0, 10.0})
+  for (const double mu :
+       {0.3, 0.5, 0.6, 0.65, 0.7, 0.72, 0.75, 0.8, 0.9, 1.0, 1.2, 1.5, 2.0, 2.5, 3.0, 4.0, 5.0, 6.5, 8.0, 10.0})
     out.emplace_back(mu, LennardJonesCurve(mu, 4.0).dw());
   return out;
 }

@@ -21,8 +21,8 @@
 #include "adhroll_tools/files.hpp"
 #include "adhroll_tools/time.hpp"
 #include "build_info.hpp"
-#include "machine.hpp"
 #include "lennard_jones.hpp"
+#include "machine.hpp"
 #include "report.hpp"
 
 namespace adhroll::report {

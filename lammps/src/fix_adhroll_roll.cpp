@@ -67,9 +67,9 @@ FixAdhrollRoll::FixAdhrollRoll(LAMMPS* lmp, int narg, char** arg) : Fix(lmp, nar
   const auto table = opt_.model.exact || lj ? nullptr : adhroll_lammps::open_table(lmp, kStyle, opt_.model);
   try {
     if (lj)  // the Lennard-Jones law's own built-in table, or its exact model
-      model_.emplace(adhroll::AsperityModel::bind(
-          adhroll::AdhesionLaw::lennard_jones, opt_.model.exact ? adhroll::ModelSource::exact : opt_.model.source(),
-          gamma_bar, p0_bar));
+      model_.emplace(adhroll::AsperityModel::bind(adhroll::AdhesionLaw::lennard_jones,
+                                                  opt_.model.exact ? adhroll::ModelSource::exact : opt_.model.source(),
+                                                  gamma_bar, p0_bar));
     else
       model_.emplace(table ? adhroll::AsperityModel::bind(opt_.model.source(), *table, gamma_bar, p0_bar)
                            : adhroll::AsperityModel::bind(adhroll::ModelSource::exact, gamma_bar, p0_bar));

@@ -40,8 +40,9 @@ FixAdhrollWall::FixAdhrollWall(LAMMPS* lmp, int narg, char** arg) : Fix(lmp, nar
                    std::string("fix ") + kStyle + ": z is periodic; the walls act only as planes inside the box");
 
   if (opt_.model.law != adhroll::AdhesionLaw::maugis_dugdale)
-    args.fail("law lj is not available on fix adhroll/wall (it binds one Maugis-Dugdale model per radius): use "
-              "law md here, or fix adhroll/roll, which takes either law");
+    args.fail(
+        "law lj is not available on fix adhroll/wall (it binds one Maugis-Dugdale model per radius): use "
+        "law md here, or fix adhroll/roll, which takes either law");
   if (!opt_.model.exact) {
     table_ = adhroll_lammps::open_table(lmp, kStyle, opt_.model);
     const adhroll::TableDomain& d = table_->domain();

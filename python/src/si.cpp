@@ -164,7 +164,8 @@ void register_sphere(py::module_& si) {
            py::arg("law") = "md",
            "radius rho [m], elastic_modulus: the contact modulus E* [Pa], work_of_adhesion w [J/m^2], "
            "cohesive_stress p0 [Pa], all finite and > 0. source='auto' (the table, the exact model outside its "
-           "domain), 'table' (refuses materials outside it) or 'exact'; table: a Table (default: the embedded one). law='md' "
+           "domain), 'table' (refuses materials outside it) or 'exact'; table: a Table (default: the embedded one). "
+           "law='md' "
            "(the Maugis-Dugdale step, the default) or 'lj' (the self-consistent Lennard-Jones law with the same w "
            "and peak stress p0, on its built-in table or the exact Lennard-Jones model).")
       .def_property_readonly(

@@ -178,14 +178,14 @@ int adhroll_asperity_bind_law(int law, int source, double gamma_over_p0rho, doub
   return guard("adhroll_asperity_bind_law", [&] {
     require_out(out, "out");
     if (law != ADHROLL_LAW_MD && law != ADHROLL_LAW_LJ)
-      fail(ErrorKind::bad_argument, "law = " + std::to_string(law) +
-                                        " is invalid: it must be ADHROLL_LAW_MD (0) or ADHROLL_LAW_LJ (1)");
+      fail(ErrorKind::bad_argument,
+           "law = " + std::to_string(law) + " is invalid: it must be ADHROLL_LAW_MD (0) or ADHROLL_LAW_LJ (1)");
     if (source < ADHROLL_SOURCE_TABLE || source > ADHROLL_SOURCE_TABLE_OR_EXACT)
       fail(ErrorKind::bad_argument, "source = " + std::to_string(source) +
                                         " is invalid: it must be ADHROLL_SOURCE_TABLE (0), _EXACT (1) or "
                                         "_TABLE_OR_EXACT (2)");
     using adhroll::ModelSource;
-    const ModelSource s = source == ADHROLL_SOURCE_TABLE ? ModelSource::table
+    const ModelSource s = source == ADHROLL_SOURCE_TABLE   ? ModelSource::table
                           : source == ADHROLL_SOURCE_EXACT ? ModelSource::exact
                                                            : ModelSource::table_or_exact;
     const adhroll::AdhesionLaw l =

@@ -136,7 +136,8 @@ AsperityState LJTableAsperity::lookup(double c, const Piece* pieces, std::size_t
   const double y = (d - p.anchor) * p.dir;  // in (0, 1]: the distance from the anchor over the piece's length
   detail::CellPos cp = detail::cell_of(y > detail::kYMin ? y : detail::kYMin);
   if (cp.cell >= p.cells) cp = {p.cells - 1, 1.0};  // y = 1: the piece's far end
-  const detail::QA v = detail::eval_cell<detail::HotClone::baseline>(cell_data_ + (p.offset + cp.cell) * detail::kCellStride, cp.t);
+  const detail::QA v =
+      detail::eval_cell<detail::HotClone::baseline>(cell_data_ + (p.offset + cp.cell) * detail::kCellStride, cp.t);
   const double a = v.a > 0.0 ? v.a : 0.0;
   return AsperityState{c, v.q, a, 0.0, a > 0.0 ? ContactKind::contact : ContactKind::no_contact};
 }
@@ -175,7 +176,8 @@ LJTable LJTable::open(const std::string& path) {
 }
 
 LJTable LJTable::from_image(const void* data, std::size_t size, const std::string& name) {
-  return LJTable(std::make_shared<const lj::TableData>(lj::load_table(h5::File::open_image(data, size, name, h5::ImageBytes::borrowed))));
+  return LJTable(std::make_shared<const lj::TableData>(
+      lj::load_table(h5::File::open_image(data, size, name, h5::ImageBytes::borrowed))));
 }
 
 LJTable LJTable::embedded() {

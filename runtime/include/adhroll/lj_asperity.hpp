@@ -46,8 +46,8 @@ class LJAsperity {
   /// The rough bodies' thresholds (see the top): the jumps, or the tail's cut where there is none.
   double c_r() const noexcept { return c_r_; }
   double c_l() const noexcept { return c_l_; }
-  double dw() const noexcept { return dw_; }              ///< loss per cycle dw/(E* rho^3); 0 without a loop
-  double pull_off() const noexcept { return pull_off_; }  ///< min q/(E* rho^2) over the curve
+  double dw() const noexcept { return dw_; }                   ///< loss per cycle dw/(E* rho^3); 0 without a loop
+  double pull_off() const noexcept { return pull_off_; }       ///< min q/(E* rho^2) over the curve
   AsperityState landing() const noexcept { return landing_; }  ///< the state at c_r() on the stable branch
   AsperityState jump_in_state() const noexcept { return landing_; }
   /// The state at c_l() before the jump-out (the fold; where single-valued, the curve at the tail's cut).
