@@ -413,105 +413,106 @@ TEST_CASE("C API: the adhesion law, its scalars and its bad input", "[c_api][law
   adhroll_asperity_free(md);
   adhroll_asperity_free(md_law);
   adhroll_asperity_free(lj);
+}
 
-  TEST_CASE("C API: a call that fails after its NULL checks writes nothing, and *out stays NULL", "[c_api]") {
-    // Every output of every call filled with a sentinel; each call then fails on a value (not a NULL pointer), so
-    // that it has run past its checks of the pointers into the computation, and must still leave every output as
-    // it was: an output written before the failure shows as a changed sentinel.
-    Handles h;
-    constexpr double S = -7.25;
-    constexpr long long SL = -7;
-    constexpr std::size_t SZ = 77;
-    double d[8];
-    long long l[2];
-    std::size_t z;
-    int k;
-    char text[16];
-    const auto refill = [&] {
-      std::fill(std::begin(d), std::end(d), S);
-      l[0] = l[1] = SL;
-      z = SZ;
-      k = -7;
-      std::fill(std::begin(text), std::end(text), 'x');
-    };
-    const auto untouched = [&] {
-      return std::all_of(std::begin(d), std::end(d), [&](double x) { return x == S; }) && l[0] == SL && l[1] == SL &&
-             z == SZ && k == -7 && std::all_of(std::begin(text), std::end(text), [](char ch) { return ch == 'x'; });
-    };
-    const auto check = [&](const char* what, int rc, int expected) {
-      INFO(what << ": " << last());
-      CHECK(rc == expected);
-      CHECK(untouched());
-      refill();
-    };
+TEST_CASE("C API: a call that fails after its NULL checks writes nothing, and *out stays NULL", "[c_api]") {
+  // Every output of every call filled with a sentinel; each call then fails on a value (not a NULL pointer), so
+  // that it has run past its checks of the pointers into the computation, and must still leave every output as
+  // it was: an output written before the failure shows as a changed sentinel.
+  Handles h;
+  constexpr double S = -7.25;
+  constexpr long long SL = -7;
+  constexpr std::size_t SZ = 77;
+  double d[8];
+  long long l[2];
+  std::size_t z;
+  int k;
+  char text[16];
+  const auto refill = [&] {
+    std::fill(std::begin(d), std::end(d), S);
+    l[0] = l[1] = SL;
+    z = SZ;
+    k = -7;
+    std::fill(std::begin(text), std::end(text), 'x');
+  };
+  const auto untouched = [&] {
+    return std::all_of(std::begin(d), std::end(d), [&](double x) { return x == S; }) && l[0] == SL && l[1] == SL &&
+           z == SZ && k == -7 && std::all_of(std::begin(text), std::end(text), [](char ch) { return ch == 'x'; });
+  };
+  const auto check = [&](const char* what, int rc, int expected) {
+    INFO(what << ": " << last());
+    CHECK(rc == expected);
+    CHECK(untouched());
     refill();
-    const int bad = ADHROLL_BAD_ARGUMENT;
+  };
+  refill();
+  const int bad = ADHROLL_BAD_ARGUMENT;
 
-    // Handles: *out stays NULL.
-    adhroll_table* t = nullptr;
-    CHECK(adhroll_table_open("/dev/null", &t) == ADHROLL_BAD_TABLE);  // exists, is not HDF5
-    CHECK(t == nullptr);
-    adhroll_asperity* a = nullptr;
-    CHECK(adhroll_asperity_bind(h.table, 0.01, 1e-4, 0, &a) == ADHROLL_OUT_OF_DOMAIN);  // outside the table
-    CHECK(adhroll_asperity_bind(h.table, 0.01, 2.0, 1, &a) == bad);                     // outside the model
-    CHECK(adhroll_asperity_bind(nullptr, 1e-300, 0.1, 0, &a) == bad);                   // lambda outside the model
-    CHECK(adhroll_asperity_bind(h.table, 0.01, 0.1, 2, &a) == bad);                     // exact_fallback = 2
-    CHECK(a == nullptr);
-    adhroll_cylinder* cy = nullptr;
-    for (const double rho : {0.0, 1.0, kNaN}) CHECK(adhroll_cylinder_new(h.asperity, rho, 5000, &cy) == bad);
-    for (const long long N : {0LL, -3LL, 20'000'000LL}) CHECK(adhroll_cylinder_new(h.asperity, 0.01, N, &cy) == bad);
-    for (const double phase : {1.0, -0.25, kNaN})
-      CHECK(adhroll_cylinder_new_phase(h.asperity, 0.01, 5000, phase, &cy) == bad);
-    CHECK(cy == nullptr);
+  // Handles: *out stays NULL.
+  adhroll_table* t = nullptr;
+  CHECK(adhroll_table_open("/dev/null", &t) == ADHROLL_BAD_TABLE);  // exists, is not HDF5
+  CHECK(t == nullptr);
+  adhroll_asperity* a = nullptr;
+  CHECK(adhroll_asperity_bind(h.table, 0.01, 1e-4, 0, &a) == ADHROLL_OUT_OF_DOMAIN);  // outside the table
+  CHECK(adhroll_asperity_bind(h.table, 0.01, 2.0, 1, &a) == bad);                     // outside the model
+  CHECK(adhroll_asperity_bind(nullptr, 1e-300, 0.1, 0, &a) == bad);                   // lambda outside the model
+  CHECK(adhroll_asperity_bind(h.table, 0.01, 0.1, 2, &a) == bad);                     // exact_fallback = 2
+  CHECK(a == nullptr);
+  adhroll_cylinder* cy = nullptr;
+  for (const double rho : {0.0, 1.0, kNaN}) CHECK(adhroll_cylinder_new(h.asperity, rho, 5000, &cy) == bad);
+  for (const long long N : {0LL, -3LL, 20'000'000LL}) CHECK(adhroll_cylinder_new(h.asperity, 0.01, N, &cy) == bad);
+  for (const double phase : {1.0, -0.25, kNaN})
+    CHECK(adhroll_cylinder_new_phase(h.asperity, 0.01, 5000, phase, &cy) == bad);
+  CHECK(cy == nullptr);
 
-    // The asperity: a bad c anywhere in a batch (first, middle, last) leaves both arrays whole.
-    for (adhroll_asperity* m : {h.asperity, h.exact})
-      for (int where = 0; where < 3; ++where) {
-        double c[3] = {0.0, 0.01, 0.1};
-        c[where] = where == 1 ? kNaN : 10.5;
-        check("adhroll_asperity_eval", adhroll_asperity_eval(m, ADHROLL_WITHDRAWAL, 3, c, d, d + 3), bad);
-      }
-    const double c1 = 0.0;
-    check("adhroll_asperity_eval branch", adhroll_asperity_eval(h.asperity, 2, 1, &c1, d, d + 1), bad);
-    adhroll_contact hist{{0.0, 0.0}};
-    check("adhroll_contact_step c", adhroll_contact_step(h.asperity, &hist, kNaN, d, d + 1), bad);
-    hist.state[0] = 0.5;  // neither attached nor detached
-    check("adhroll_contact_step history", adhroll_contact_step(h.asperity, &hist, 0.0, d, d + 1), bad);
-    CHECK((hist.state[0] == 0.5 && hist.state[1] == 0.0));
-
-    // The cylinder: bad c, sigma, phase average and load, every output given.
-    check("adhroll_cylinder_state", adhroll_cylinder_state(h.cylinder, kNaN, d, l, l + 1, d + 1, d + 2), bad);
-    check("adhroll_cylinder_state c_max", adhroll_cylinder_state(h.cylinder, 1.0, d, l, l + 1, d + 1, d + 2), bad);
-    check("adhroll_cylinder_moment c", adhroll_cylinder_moment(h.cylinder, kNaN, 0.0, d), bad);
-    check("adhroll_cylinder_moment sigma", adhroll_cylinder_moment(h.cylinder, 9e-4, -1.0, d), bad);
-    check("adhroll_cylinder_solve_load", adhroll_cylinder_solve_load(h.cylinder, kNaN, 4, d, &z), bad);
-    check("adhroll_cylinder_expected_state sigma reach",
-          adhroll_cylinder_expected_state(h.cylinder, 9e-4, 1.0, 0, d, d + 1, d + 2, d + 3, d + 4), bad);
-    check("adhroll_cylinder_expected_state average",
-          adhroll_cylinder_expected_state(h.cylinder, 9e-4, 0.0, 3, d, d + 1, d + 2, d + 3, d + 4), bad);
-    check("adhroll_cylinder_solve_load_ex", adhroll_cylinder_solve_load_ex(h.cylinder, 1e-4, kNaN, 0, 4, d, &z), bad);
-    check("adhroll_cylinder_phase_range", adhroll_cylinder_phase_range(h.cylinder, kNaN, &k, d, d + 1, d + 2, d + 3),
-          bad);
-    check("adhroll_cylinder_warnings c", adhroll_cylinder_warnings(h.cylinder, kNaN, 0.0, text, sizeof text, &z), bad);
-    check("adhroll_cylinder_warnings sigma", adhroll_cylinder_warnings(h.cylinder, 9e-4, kNaN, text, sizeof text, &z),
-          bad);
-    check("adhroll_asperity_jump_states", adhroll_asperity_jump_states(nullptr, d, d + 3), bad);
-  }
-
-  TEST_CASE("C API: the jump states are the C++ model's, and either array may be NULL", "[c_api][jumps]") {
-    Handles h;
-    for (adhroll_asperity* m : {h.asperity, h.exact}) {
-      const AsperityModel ref = AsperityModel::bind(m == h.exact ? ModelSource::exact : ModelSource::table, 0.01, 0.1);
-      double out[3], in[3];
-      REQUIRE(adhroll_asperity_jump_states(m, out, in) == ADHROLL_OK);
-      const AsperityState o = ref.jump_out_state(), i = ref.jump_in_state();
-      CHECK((out[0] == o.c_over_rho && out[1] == o.q_over_Estar_rho2 && out[2] == o.a_over_rho));
-      CHECK((in[0] == i.c_over_rho && in[1] == i.q_over_Estar_rho2 && in[2] == i.a_over_rho));
-      CHECK(out[0] == ref.c_l());
-      CHECK(in[0] == ref.c_r());
-      double only[3] = {7.0, 7.0, 7.0};
-      REQUIRE(adhroll_asperity_jump_states(m, nullptr, only) == ADHROLL_OK);
-      CHECK(only[2] == i.a_over_rho);
-      REQUIRE(adhroll_asperity_jump_states(m, nullptr, nullptr) == ADHROLL_OK);
+  // The asperity: a bad c anywhere in a batch (first, middle, last) leaves both arrays whole.
+  for (adhroll_asperity* m : {h.asperity, h.exact})
+    for (int where = 0; where < 3; ++where) {
+      double c[3] = {0.0, 0.01, 0.1};
+      c[where] = where == 1 ? kNaN : 10.5;
+      check("adhroll_asperity_eval", adhroll_asperity_eval(m, ADHROLL_WITHDRAWAL, 3, c, d, d + 3), bad);
     }
+  const double c1 = 0.0;
+  check("adhroll_asperity_eval branch", adhroll_asperity_eval(h.asperity, 2, 1, &c1, d, d + 1), bad);
+  adhroll_contact hist{{0.0, 0.0}};
+  check("adhroll_contact_step c", adhroll_contact_step(h.asperity, &hist, kNaN, d, d + 1), bad);
+  hist.state[0] = 0.5;  // neither attached nor detached
+  check("adhroll_contact_step history", adhroll_contact_step(h.asperity, &hist, 0.0, d, d + 1), bad);
+  CHECK((hist.state[0] == 0.5 && hist.state[1] == 0.0));
+
+  // The cylinder: bad c, sigma, phase average and load, every output given.
+  check("adhroll_cylinder_state", adhroll_cylinder_state(h.cylinder, kNaN, d, l, l + 1, d + 1, d + 2), bad);
+  check("adhroll_cylinder_state c_max", adhroll_cylinder_state(h.cylinder, 1.0, d, l, l + 1, d + 1, d + 2), bad);
+  check("adhroll_cylinder_moment c", adhroll_cylinder_moment(h.cylinder, kNaN, 0.0, d), bad);
+  check("adhroll_cylinder_moment sigma", adhroll_cylinder_moment(h.cylinder, 9e-4, -1.0, d), bad);
+  check("adhroll_cylinder_solve_load", adhroll_cylinder_solve_load(h.cylinder, kNaN, 4, d, &z), bad);
+  check("adhroll_cylinder_expected_state sigma reach",
+        adhroll_cylinder_expected_state(h.cylinder, 9e-4, 1.0, 0, d, d + 1, d + 2, d + 3, d + 4), bad);
+  check("adhroll_cylinder_expected_state average",
+        adhroll_cylinder_expected_state(h.cylinder, 9e-4, 0.0, 3, d, d + 1, d + 2, d + 3, d + 4), bad);
+  check("adhroll_cylinder_solve_load_ex", adhroll_cylinder_solve_load_ex(h.cylinder, 1e-4, kNaN, 0, 4, d, &z), bad);
+  check("adhroll_cylinder_phase_range", adhroll_cylinder_phase_range(h.cylinder, kNaN, &k, d, d + 1, d + 2, d + 3),
+        bad);
+  check("adhroll_cylinder_warnings c", adhroll_cylinder_warnings(h.cylinder, kNaN, 0.0, text, sizeof text, &z), bad);
+  check("adhroll_cylinder_warnings sigma", adhroll_cylinder_warnings(h.cylinder, 9e-4, kNaN, text, sizeof text, &z),
+        bad);
+  check("adhroll_asperity_jump_states", adhroll_asperity_jump_states(nullptr, d, d + 3), bad);
+}
+
+TEST_CASE("C API: the jump states are the C++ model's, and either array may be NULL", "[c_api][jumps]") {
+  Handles h;
+  for (adhroll_asperity* m : {h.asperity, h.exact}) {
+    const AsperityModel ref = AsperityModel::bind(m == h.exact ? ModelSource::exact : ModelSource::table, 0.01, 0.1);
+    double out[3], in[3];
+    REQUIRE(adhroll_asperity_jump_states(m, out, in) == ADHROLL_OK);
+    const AsperityState o = ref.jump_out_state(), i = ref.jump_in_state();
+    CHECK((out[0] == o.c_over_rho && out[1] == o.q_over_Estar_rho2 && out[2] == o.a_over_rho));
+    CHECK((in[0] == i.c_over_rho && in[1] == i.q_over_Estar_rho2 && in[2] == i.a_over_rho));
+    CHECK(out[0] == ref.c_l());
+    CHECK(in[0] == ref.c_r());
+    double only[3] = {7.0, 7.0, 7.0};
+    REQUIRE(adhroll_asperity_jump_states(m, nullptr, only) == ADHROLL_OK);
+    CHECK(only[2] == i.a_over_rho);
+    REQUIRE(adhroll_asperity_jump_states(m, nullptr, nullptr) == ADHROLL_OK);
   }
+}
