@@ -11,6 +11,7 @@
 
 #include <adhroll/asperity.hpp>
 #include <adhroll/exact.hpp>
+#include <adhroll/law.hpp>
 #include <adhroll/table.hpp>
 
 #include "lammps_headers.h"
