@@ -72,7 +72,10 @@ if(TARGET adhroll_generator)
   adhroll_test(test_gsl test_gsl.cpp)
   target_link_libraries(test_gsl PRIVATE adhroll_generator)
 endif()
-set(adhroll_clone_runs test_table "~[generator]" test_cylinder "*")
+set(adhroll_clone_runs test_table "~[generator]")
+foreach(t sums inverse models phase gaussian warnings public edges)
+  list(APPEND adhroll_clone_runs test_cylinder_${t} "*")
+endforeach()
 foreach(clone x86-64-v4 x86-64-v3 baseline portable)
   set(args ${adhroll_clone_runs})
   while(args)
@@ -166,3 +169,9 @@ if(ADHROLL_BUILD_PYTHON)
 else()
   add_test(NAME recorded_outputs COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/recorded/recorded.py ${adhroll_recorded_args} --cli-only)
 endif()
+
+# The docs' performance figures (scripts/perf-figures.py): every marked figure as bench/results gives it, and
+# none outside a marker; and the checker itself on a small tree of its own (a wrong figure must fail).
+add_test(NAME perf_figures COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/perf-figures.py --root
+                                   ${PROJECT_SOURCE_DIR})
+add_test(NAME perf_figures_selftest COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/perf_figures_selftest.py)
