@@ -188,7 +188,7 @@ TEST_CASE("the short version flag is the long one, and the help names the aliase
 TEST_CASE("bad command lines are refused in the tool's own words, exactly", "[reliability][cli][input]") {
   const std::string flags =
       "--help, --gamma, --gamma-bar, --p0, --p0-bar, --radius, --modulus, --work-of-adhesion, --cohesive-stress, "
-      "--c, --source, --table, --format";
+      "--c, --law, --source, --table, --format";
   const std::string si = " --radius 1e-6 --modulus 1e9 --work-of-adhesion 0.01 --cohesive-stress 1e8";
   const std::vector<std::pair<std::string, std::string>> cases = {
       {"asperity --gama 0.01 --p0 0.1 --c 0",
@@ -209,7 +209,8 @@ TEST_CASE("bad command lines are refused in the tool's own words, exactly", "[re
        "adhroll cylinder: unknown flag '--sigma' (did you mean --sigma-over-R?); its flags are --help, --gamma, "
        "--gamma-bar, --p0, --p0-bar, --radius, --modulus, --work-of-adhesion, --cohesive-stress, --rho-over-R, "
        "--cylinder-radius, --N, --c, --load, --sigma-over-R, --heights, --phase, --phase-average, --paper-gaussian, "
-       "--profile, --source, --table, --format"},
+       "--profile, --law, --source, --table, --format"},
+      {"asperity --gamma 0.01 --p0 0.1 --c 0 --law dmt", "adhroll asperity: --law = 'dmt' is invalid: use md or lj"},
       {"asperity stray --gamma 0.01 --p0 0.1 --c 0",
        "adhroll asperity: unexpected argument 'stray': every value follows its flag (e.g. --c 0.5)"},
       {"asperity --gamma 0.01 --p0 0.1 --radius 1e-6 --c 0",
