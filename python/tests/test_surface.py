@@ -162,7 +162,7 @@ def test_a_wrong_type_is_named_in_words(name, f):
 def test_keyword_mistakes_get_a_suggestion_and_plain_words():
     with pytest.raises(TypeError, match=r"unexpected keyword argument 'radiuss' \(did you mean 'radius'\?\); its "
                                         r"arguments are radius, elastic_modulus, work_of_adhesion, cohesive_stress, "
-                                        r"source, table$"):
+                                        r"source, table, law$"):
         si.Sphere(radiuss=1e-6, elastic_modulus=1e9, work_of_adhesion=0.01, cohesive_stress=1e8)
     with pytest.raises(TypeError, match=r"^adhroll.si.Sphere\(\) is missing its argument 'cohesive_stress'"):
         si.Sphere(1e-6, 1e9, 0.01)
