@@ -6,8 +6,11 @@ find_package(MPI REQUIRED COMPONENTS CXX)
 # The styles, as a library that the executable (and the plugin) link.
 add_library(adhroll_lammps_styles STATIC
   src/adhroll_lammps_common.cpp
+  src/fix_adhroll_base.cpp
   src/fix_adhroll_wall.cpp
   src/fix_adhroll_roll.cpp
+  src/fix_adhroll_pair_history.cpp
+  src/pair_adhroll.cpp
   src/register.cpp)
 target_include_directories(adhroll_lammps_styles PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(adhroll_lammps_styles PUBLIC adhroll::adhroll LAMMPS::lammps MPI::MPI_CXX PRIVATE adhroll_warnings)
@@ -37,4 +40,14 @@ endif()
 
 if(ADHROLL_BUILD_TESTS)
   add_subdirectory(tests)
+endif()
+
+# For LAMMPS's own Python module (python3-lammps): adhroll.lammps.register(lmp) loads this library from beside
+# the package and calls adhroll_lammps_register (src/register.cpp) on the instance.
+if(ADHROLL_BUILD_PYTHON)
+  add_library(adhroll_lammps_python MODULE src/register.cpp)
+  target_link_libraries(adhroll_lammps_python PRIVATE adhroll_lammps_styles)
+  set_target_properties(adhroll_lammps_python PROPERTIES OUTPUT_NAME _lammps_styles PREFIX "" SUFFIX ".so"
+    LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python/adhroll BUILD_WITH_INSTALL_RPATH ON)
+  install(TARGETS adhroll_lammps_python LIBRARY DESTINATION ${ADHROLL_PYTHON_INSTALL_DIR}/adhroll)
 endif()

@@ -1,6 +1,7 @@
 // Argument parsing, collective errors, table loading (adhroll_lammps_common.h).
 #include "adhroll_lammps_common.h"
 
+#include <algorithm>
 #include <cctype>
 #include <climits>
 #include <cmath>
@@ -17,13 +18,11 @@ using LAMMPS_NS::LAMMPS;
 
 std::string num(double v) {
   char buf[40];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
+  std::snprintf(buf, sizeof buf, "%g", v);
   return buf;
 }
 
-void ArgReader::fail(const std::string& msg) const {
-  lmp_->error->all(FLERR, std::string("fix ") + style_ + ": " + msg);
-}
+void ArgReader::fail(const std::string& msg) const { lmp_->error->all(FLERR, style_ + ": " + msg); }
 
 std::string ArgReader::word(const std::string& what) {
   if (i_ >= narg_) fail("missing value: expected " + what + " after '" + std::string(arg_[i_ - 1]) + "'");
@@ -94,10 +93,6 @@ bool ModelOptions::parse(const std::string& key, ArgReader& args) {
       fallback_exact = true;
     else
       args.fail("fallback = '" + v + "' is invalid: it must be none or exact");
-  } else if (key == "law") {
-    const std::string v = args.word("md or lj after 'law'");
-    if (v != "md" && v != "lj") args.fail("law = '" + v + "' is invalid: it must be md or lj");
-    law = adhroll::parse_adhesion_law(v);
   } else if (key == "cache") {
     cache_capacity = static_cast<std::size_t>(args.integer("the cache capacity (radii)", 1, 100000000));
   } else {
@@ -106,7 +101,7 @@ bool ModelOptions::parse(const std::string& key, ArgReader& args) {
   return true;
 }
 
-std::shared_ptr<const adhroll::AsperityTable> open_table(LAMMPS* lmp, const std::string& style,
+std::shared_ptr<const adhroll::AsperityTable> open_table(LAMMPS* lmp, const std::string& command,
                                                          const ModelOptions& options) {
   std::shared_ptr<const adhroll::AsperityTable> table;
   std::string msg;
@@ -115,7 +110,7 @@ std::shared_ptr<const adhroll::AsperityTable> open_table(LAMMPS* lmp, const std:
                                                                ? adhroll::AsperityTable::embedded()
                                                                : adhroll::AsperityTable::open(options.table_path));
   } catch (const std::exception& e) {
-    msg = "fix " + style + ": cannot use the table " +
+    msg = command + ": cannot use the table " +
           (options.table_path.empty() ? std::string("(embedded default)") : "'" + options.table_path + "'") + ": " +
           e.what();
   }
@@ -124,34 +119,46 @@ std::shared_ptr<const adhroll::AsperityTable> open_table(LAMMPS* lmp, const std:
 }
 
 bool CommonOptions::parse(const std::string& key, ArgReader& args) {
-  if (key == plane_keyword)
-    planes.parse(args, plane_keyword);
-  else if (key == "work")
+  const auto it = std::find(plane_keywords.begin(), plane_keywords.end(), key);
+  if (it != plane_keywords.end()) {
+    if (!plane_keyword.empty() && plane_keyword != key)
+      args.fail("'" + key + "' after '" + plane_keyword + "': give the walls of one axis only");
+    plane_keyword = key;
+    axis = key[0] - 'x';
+    planes.parse(args, key);
+  } else if (key == "work") {
     work = args.positive("work W (energy/area)");
-  else if (key == "cohesion")
+  } else if (key == "cohesion") {
     cohesion = args.positive("cohesion P0 (pressure)");
-  else if (key == "modulus")
+  } else if (key == "modulus") {
     modulus = args.positive("modulus ESTAR (pressure)");
-  else
+  } else {
     return model.parse(key, args);
+  }
   return true;
 }
 
 void CommonOptions::finish(ArgReader& args, LAMMPS* lmp) {
-  const std::string axis(1, static_cast<char>(std::toupper(static_cast<unsigned char>(plane_keyword[0]))));
-  if (!planes.has_lo && !planes.has_hi) args.fail("missing '" + plane_keyword + " " + axis + "LO " + axis + "HI'");
+  const std::string& first = plane_keywords.front();
+  const std::string axis_name(1, static_cast<char>(std::toupper(static_cast<unsigned char>(first[0]))));
+  if (!planes.has_lo && !planes.has_hi) {
+    std::string others;
+    for (std::size_t k = 1; k < plane_keywords.size(); ++k) others += (k > 1 ? ", " : "") + plane_keywords[k];
+    args.fail("missing '" + first + " " + axis_name + "LO " + axis_name + "HI'" +
+              (others.empty() ? "" : " (or " + others + " with the same values)"));
+  }
   if (!(work > 0)) args.fail("missing 'work W' (work of adhesion, energy/area)");
   if (!(cohesion > 0)) args.fail("missing 'cohesion P0' (Dugdale cohesive stress, pressure)");
   if (!(modulus > 0)) args.fail("missing 'modulus ESTAR' (contact modulus, pressure)");
   if (model.exact && !model.table_path.empty()) args.fail("'table FILE' cannot be used with 'model exact'");
-  if (model.law == adhroll::AdhesionLaw::lennard_jones && !model.table_path.empty())
-    args.fail("'table FILE' is a Maugis-Dugdale table: it cannot be used with 'law lj'");
   cohesion_e = cohesion / lmp->force->nktv2p;
   modulus_e = modulus / lmp->force->nktv2p;
 }
 
 std::string CommonOptions::keywords() const {
-  return plane_keyword + ", work, cohesion, modulus, model, table, fallback, law, cache";
+  std::string k;
+  for (const auto& p : plane_keywords) k += p + ", ";
+  return k + "work, cohesion, modulus, model, table, fallback, cache";
 }
 
 double GlobalVector::get(LAMMPS* lmp, int n) {
