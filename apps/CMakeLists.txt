@@ -29,3 +29,10 @@ add_executable(adhroll-sphere-figures sphere_figures/main.cpp)
 set_target_properties(adhroll-sphere-figures PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 target_include_directories(adhroll-sphere-figures PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(adhroll-sphere-figures PRIVATE adhroll CLI11::CLI11 Boost::headers adhroll_warnings)
+
+# `adhroll-lj-figures`: the Lennard-Jones and Maugis-Dugdale laws compared (docs/model.md §15), drawn with the
+# gnuplot scripts in lj_figures/. Not installed.
+add_executable(adhroll-lj-figures lj_figures/main.cpp)
+set_target_properties(adhroll-lj-figures PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+target_link_libraries(adhroll-lj-figures PRIVATE adhroll adhroll_tools_common CLI11::CLI11 Boost::headers adhroll_warnings)
+target_compile_definitions(adhroll-lj-figures PRIVATE ADHROLL_LJ_FIGURES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/lj_figures")

@@ -9,7 +9,7 @@ string(TOUPPER "${CMAKE_BUILD_TYPE}" _adhroll_bt)
 string(STRIP "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${_adhroll_bt}} [${CMAKE_BUILD_TYPE}]" _adhroll_flags)
 configure_file(build_info.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/build_info.hpp @ONLY)
 
-add_executable(adhroll-bench bench.cpp bench_cylinder.cpp bench_sphere.cpp)
+add_executable(adhroll-bench bench.cpp bench_cylinder.cpp bench_sphere.cpp bench_lennard_jones.cpp)
 set_target_properties(adhroll-bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 target_link_libraries(adhroll-bench PRIVATE adhroll::adhroll adhroll_internal benchmark::benchmark adhroll_warnings)
 target_include_directories(adhroll-bench PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
@@ -38,7 +38,8 @@ if(TARGET adhroll-generate)
   # One file per section of REPORT.md (report/report.hpp lists them).
   add_executable(adhroll-report report/main.cpp report/environment.cpp report/queries.cpp report/measure.cpp
                  report/asperity_methods.cpp report/cylinder.cpp report/stages.cpp report/lammps.cpp
-                 report/rolling.cpp report/speed_vs_error.cpp report/details.cpp report/embedding.cpp)
+                 report/rolling.cpp report/speed_vs_error.cpp report/details.cpp report/embedding.cpp
+                 report/lennard_jones.cpp)
   set_target_properties(adhroll-report PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
   find_package(nlohmann_json 3.2 CONFIG REQUIRED)
   target_link_libraries(adhroll-report PRIVATE adhroll::adhroll adhroll_internal adhroll_tools_common CLI11::CLI11 nlohmann_json::nlohmann_json adhroll_warnings)

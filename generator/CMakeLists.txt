@@ -5,7 +5,7 @@ find_package(Threads REQUIRED)
 find_package(CLI11 2 CONFIG REQUIRED)
 find_package(GSL REQUIRED)
 
-add_library(adhroll_generator STATIC build.cpp spec.cpp second_opinion.cpp)
+add_library(adhroll_generator STATIC build.cpp spec.cpp second_opinion.cpp lj_build.cpp)
 target_include_directories(adhroll_generator PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(adhroll_generator PUBLIC adhroll adhroll_internal GSL::gsl PRIVATE Threads::Threads adhroll_warnings)
 

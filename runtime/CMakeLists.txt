@@ -13,11 +13,30 @@ endif()
 enable_language(ASM)
 configure_file(src/embedded.S.in ${CMAKE_CURRENT_BINARY_DIR}/embedded.S @ONLY)
 set_source_files_properties(${CMAKE_CURRENT_BINARY_DIR}/embedded.S PROPERTIES OBJECT_DEPENDS "${ADHROLL_EMBED_DEPENDS}")
+# The default Lennard-Jones table, embedded the same way (LJTable::embedded()).
+set(ADHROLL_LJ_TABLE "${PROJECT_SOURCE_DIR}/tables/lennard_jones.h5" CACHE FILEPATH "Lennard-Jones table embedded in the library")
+if(EXISTS "${ADHROLL_LJ_TABLE}")
+  set(ADHROLL_EMBED_LJ_DIRECTIVE ".incbin \"${ADHROLL_LJ_TABLE}\"")
+  set(ADHROLL_EMBED_LJ_DEPENDS "${ADHROLL_LJ_TABLE}")
+else()
+  message(STATUS "ADHROLL_LJ_TABLE=${ADHROLL_LJ_TABLE} does not exist: the library embeds no Lennard-Jones table")
+  set(ADHROLL_EMBED_LJ_DIRECTIVE "")
+  set(ADHROLL_EMBED_LJ_DEPENDS "")
+endif()
+configure_file(src/embedded_lj.S.in ${CMAKE_CURRENT_BINARY_DIR}/embedded_lj.S @ONLY)
+set_source_files_properties(${CMAKE_CURRENT_BINARY_DIR}/embedded_lj.S PROPERTIES OBJECT_DEPENDS "${ADHROLL_EMBED_LJ_DEPENDS}")
 
 add_library(adhroll
   src/buffer.cpp
   src/material.cpp
   src/exact.cpp
+  src/lennard_jones.cpp
+  src/lj_mesh.cpp
+  src/lj_solver.cpp
+  src/lj_family.cpp
+  src/lj_table.cpp
+  src/lj_table_asperity.cpp
+  src/lj_asperity.cpp
   src/family.cpp
   src/asperity.cpp
   src/table.cpp
@@ -33,6 +52,7 @@ add_library(adhroll
   src/si.cpp
   src/c_api.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/embedded.S
+  ${CMAKE_CURRENT_BINARY_DIR}/embedded_lj.S
 )
 add_library(adhroll::adhroll ALIAS adhroll)
 # family.cpp passes 8-double vectors between always-inline functions of its own; g++ and clang warn that
@@ -52,7 +72,9 @@ set(adhroll_hdf5_installed "")
 foreach(lib ${HDF5_HL_LIBRARIES} ${HDF5_LIBRARIES})
   list(APPEND adhroll_hdf5_installed "$<INSTALL_INTERFACE:${lib}>")
 endforeach()
-target_link_libraries(adhroll PRIVATE $<BUILD_INTERFACE:Boost::headers>
+# Eigen (header-only, private): the Lennard-Jones solver's dense algebra.
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+target_link_libraries(adhroll PRIVATE $<BUILD_INTERFACE:Boost::headers> $<BUILD_INTERFACE:Eigen3::Eigen>
   $<BUILD_INTERFACE:hdf5::hdf5_hl> $<BUILD_INTERFACE:hdf5::hdf5> ${adhroll_hdf5_installed}
   ${ADHROLL_XXHASH_LIBRARY} $<BUILD_INTERFACE:adhroll_warnings>)
 target_compile_features(adhroll PUBLIC cxx_std_17)
@@ -62,7 +84,7 @@ target_compile_features(adhroll PUBLIC cxx_std_17)
 # reader and writer with the HDF5 layer, for the generator, the tests, the benchmarks and the figures.
 add_library(adhroll_internal INTERFACE)
 target_include_directories(adhroll_internal INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/internal)
-target_link_libraries(adhroll_internal INTERFACE adhroll hdf5::hdf5 Boost::headers)
+target_link_libraries(adhroll_internal INTERFACE adhroll hdf5::hdf5 Boost::headers Eigen3::Eigen)
 
 
 # Installation: headers, the library (with its embedded table), the default table file, and an

@@ -21,6 +21,7 @@
 #include "adhroll_tools/files.hpp"
 #include "adhroll_tools/time.hpp"
 #include "build_info.hpp"
+#include "lennard_jones.hpp"
 #include "machine.hpp"
 #include "report.hpp"
 
@@ -91,6 +92,7 @@ void write_markdown(const fs::path& path, const Options& opt, const Report& rp, 
   md_breakdown(md, rp);
   md_worst(md, rp);
   md_embedding(md, rp.embed);
+  bench::md_lennard_jones(md, opt.quick, opt.seed);
   md_reading(md, rp);
   tools::write_text(path.string(), md.str());
 }

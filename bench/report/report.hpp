@@ -10,6 +10,7 @@
 //   speed_vs_error.cpp    section "Speed against error": the rows, the plot data, the plot and the table
 //   details.cpp           sections "Query sets", "Methods", "Where the error sits", "Worst points", "Reading it"
 //   embedding.cpp         section "Embedding surfaces": the C API and Python beside C++ (adhroll-bench-embed)
+//   lennard_jones.cpp     section "Lennard-Jones law": its table against the exact model, the exact model converged
 //   main.cpp              the run: every stage in order, REPORT.md's order, the command line
 #pragma once
 #include <array>
