@@ -460,7 +460,8 @@ int main(int argc, char** argv) {
   s->add_option("--ignore", so.ignore, "columns not compared");
   s->add_option("--from-step", so.from_step);
   s->add_option("--min-frames", so.min_frames);
-  s->add_option("--tol", so.tol, "allowed difference, relative to the column's largest magnitude in the frame (default 0: equal text)");
+  s->add_option("--tol", so.tol,
+                "allowed difference, relative to the column's largest magnitude in the frame (default 0: equal text)");
 
   BandOptions bo;
   auto* b = app.add_subcommand("band", "atoms attached inside the hysteresis band");
