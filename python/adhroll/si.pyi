@@ -142,6 +142,7 @@ class RoughSphere:
         *,
         source: Literal["auto", "table", "exact"] = "auto",
         table: Table | None = None,
+        law: Literal["md", "lj"] = "md",
     ) -> None: ...
     @property
     def radius(self) -> float: ...

@@ -365,8 +365,8 @@ struct PyRoughSphereSI {
 };
 
 PyRoughSphereSI* make_rough_sphere(double R, double rho, double eta, double E, double w, double p0,
-                                   const std::string& source, const PyTable* table) {
-  py::object asperity = py::cast(make_sphere(rho, E, w, p0, source, table));
+                                   const std::string& source, const PyTable* table, const std::string& law) {
+  py::object asperity = py::cast(make_sphere(rho, E, w, p0, source, table, law));
   return new PyRoughSphereSI{si::RoughSphere(asperity.cast<const PySphere&>().sphere, R, eta), asperity};
 }
 
@@ -379,7 +379,7 @@ std::string repr_rough_sphere(const PyRoughSphereSI& s) {
          ", work_of_adhesion=" + float_repr(a.sphere.work_of_adhesion()) +
          ", cohesive_stress=" + float_repr(a.sphere.cohesive_stress()) +
          (a.source != "auto" ? ", source='" + a.source + "'" : "") + (a.table ? ", table=" + repr_of(*a.table) : "") +
-         ")";
+         (a.law != "md" ? ", law='" + a.law + "'" : "") + ")";
 }
 
 /// The rough sphere's states at every point: floats for numbers, arrays of the points' shape otherwise; with
@@ -469,10 +469,10 @@ void register_si_rough_sphere(py::module_& si) {
                                   "over their positions), in steady rolling. Immutable, picklable.");
   cls.def(py::init(&make_rough_sphere), py::arg("radius"), py::arg("tip_radius"), py::arg("asperity_density"),
           py::arg("elastic_modulus"), py::arg("work_of_adhesion"), py::arg("cohesive_stress"), py::kw_only(),
-          py::arg("source") = "auto", py::arg("table") = nullptr,
+          py::arg("source") = "auto", py::arg("table") = nullptr, py::arg("law") = "md",
           "radius R [m] (> tip_radius), tip_radius rho [m], asperity_density eta [1/m^2], elastic_modulus: the "
-          "contact modulus E* [Pa], work_of_adhesion w [J/m^2], cohesive_stress p0 [Pa], all finite and > 0; source "
-          "and table as for Sphere.")
+          "contact modulus E* [Pa], work_of_adhesion w [J/m^2], cohesive_stress p0 [Pa], all finite and > 0; source, "
+          "table and law as for Sphere.")
       .def_property_readonly(
           "radius", [](Self s) { return s.sphere.radius(); }, "R [m].")
       .def_property_readonly(
@@ -500,13 +500,14 @@ void register_si_rough_sphere(py::module_& si) {
             const PySphere& a = s.asperity.cast<const PySphere&>();
             return py::make_tuple(s.sphere.radius(), a.sphere.radius(), s.sphere.asperity_density(),
                                   a.sphere.elastic_modulus(), a.sphere.work_of_adhesion(), a.sphere.cohesive_stress(),
-                                  a.source, a.table ? py::cast(*a.table) : py::object(py::none()));
+                                  a.source, a.table ? py::cast(*a.table) : py::object(py::none()), a.law);
           },
           [](const py::tuple& t) {
             const py::object table = t[7];
             return make_rough_sphere(t[0].cast<double>(), t[1].cast<double>(), t[2].cast<double>(), t[3].cast<double>(),
                                      t[4].cast<double>(), t[5].cast<double>(), t[6].cast<std::string>(),
-                                     table.is_none() ? nullptr : &table.cast<const PyTable&>());
+                                     table.is_none() ? nullptr : &table.cast<const PyTable&>(),
+                                     t[8].cast<std::string>());
           }));
   register_rough_sphere_queries(cls);
 }
