@@ -11,7 +11,7 @@ include(GNUInstallDirs)
 add_library(adhroll_cli_commands STATIC cli/commands.cpp cli/options.cpp cli/flags.cpp cli/output.cpp
             cli/asperity.cpp cli/cylinder.cpp cli/sphere.cpp cli/info.cpp)
 target_include_directories(adhroll_cli_commands PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cli)
-target_link_libraries(adhroll_cli_commands PUBLIC adhroll CLI11::CLI11 nlohmann_json::nlohmann_json PRIVATE adhroll_warnings)
+target_link_libraries(adhroll_cli_commands PUBLIC adhroll CLI11::CLI11 nlohmann_json::nlohmann_json PRIVATE adhroll_tools_text adhroll_warnings)
 
 add_executable(adhroll_cli cli/main.cpp)
 set_target_properties(adhroll_cli PROPERTIES OUTPUT_NAME adhroll RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

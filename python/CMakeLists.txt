@@ -15,7 +15,7 @@ set(adhroll_py_dir ${PROJECT_BINARY_DIR}/python/adhroll)
 pybind11_add_module(adhroll_python MODULE src/module.cpp src/common.cpp src/calls.cpp src/asperity.cpp
                     src/contact.cpp src/cylinder.cpp src/sphere.cpp src/si.cpp)
 set_target_properties(adhroll_python PROPERTIES OUTPUT_NAME _core LIBRARY_OUTPUT_DIRECTORY ${adhroll_py_dir})
-target_link_libraries(adhroll_python PRIVATE adhroll::adhroll adhroll_warnings)
+target_link_libraries(adhroll_python PRIVATE adhroll::adhroll adhroll_tools_text adhroll_warnings)
 
 # The package's own files (its Python modules, type stubs and py.typed), copied beside the extension
 # (re-copied when they change; a file added to python/adhroll/ is picked up at the next configure).

@@ -8,6 +8,7 @@
 #include <map>
 
 #include "adhroll/error.hpp"
+#include "adhroll_tools/edit_distance.hpp"
 
 namespace adhroll::cli {
 namespace {
@@ -34,20 +35,7 @@ bool is_value(const std::string& t) {
   return t.empty() || t[0] != '-' || t.size() == 1 || std::isdigit(static_cast<unsigned char>(t[1]));
 }
 
-std::size_t edit_distance(const std::string& a, const std::string& b) {
-  std::vector<std::size_t> row(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    std::size_t diag = row[0];
-    row[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      const std::size_t up = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
-      diag = up;
-    }
-  }
-  return row[b.size()];
-}
+using tools::edit_distance;
 
 struct Known {
   std::map<std::string, const CLI::Option*> by_spelling;

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "adhroll_tools/edit_distance.hpp"
 #include "common.hpp"
 
 namespace adhroll::python {
@@ -92,20 +93,7 @@ std::string signed_doc(const std::string& name, const std::string& signature, co
 
 // --- the call check -------------------------------------------------------------------------------------
 
-std::size_t edit_distance(const std::string& a, const std::string& b) {
-  std::vector<std::size_t> row(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    std::size_t diag = row[0];
-    row[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      const std::size_t up = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
-      diag = up;
-    }
-  }
-  return row[b.size()];
-}
+using tools::edit_distance;
 
 /// The index of the argument called `key` that a caller may name, or -1.
 long keyword_index(const Record& r, PyObject* key) {
