@@ -251,6 +251,9 @@ def readme_performance(R):
         f"{b('BM_SceneBind')} / {b('BM_SceneBindFoldBand')} † (REPORT.md's setup column, one wall-clock pass over its "
         f"400 materials, hard cases included, is a mean of {t(float(typ['setup µs']) * 1e3)}) |",
         f"| moment, single level / Gaussian | — | exact | — | {b('BM_Moment')} / {b('BM_MomentGaussian')} † |",
+        f"| rough sphere, a rolling state P, M, S_r, N / all roots of P(c) = P (docs/model.md §12) | table | "
+        f"2.6e-12 normalised, against the exact model's integrals (tests/test_sphere.cpp, [accuracy]) | — | "
+        f"{b('BM_SphereState')} / {b('BM_SphereInverse')} † |",
         f"| load and validate the default table (XXH3 checksums verified) | file / embedded image | — | — | "
         f"{t(R.bm('BM_TableLoad/file')[0])} / {t(R.bm('BM_TableLoad/embedded')[0])} † |",
         f"| one state per point from C / Python, 4096 points per call | `adhroll_asperity_eval` / `asp.q(array)` | "
