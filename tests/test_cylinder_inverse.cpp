@@ -77,7 +77,7 @@ TEST_CASE("the same code serves the table model: loads, and every root against a
     CHECK(cyl.counts(c).N_r == ref.counts(c).N_r);
     CHECK(cyl.counts(c).N_l == ref.counts(c).N_l);
     // Each table state is within 1e-7 of max(|q_i|, F) (the runtime's bound; measured 5e-8), so the sum is
-    // within 1e-7 (sum |q_i| + n F), n the interacting asperities: the issue's "1e-7 normalized".
+    // within 1e-7 (sum |q_i| + n F), n the interacting asperities: the required "1e-7 normalized".
     const Counts k = ref.counts(c);
     const double F_R = std::fabs(Material(0.01, 0.1).scales().F_over_Estar_rho2) * rho * rho;
     const double n = c >= ref.c_r_over_R() ? static_cast<double>(1 + k.N_r + k.N_l) : 0.0;

@@ -522,7 +522,7 @@ TEST_CASE("the DMT closed-form loss (17/12) pi p0 b*^4 holds while the loop lies
       CHECK(rel(ex.dw(), closed) <= 16 * eps);
       // The c-integral is converged to ~1e-15, but its abscissae c^l + t^2 carry rounding eps |c^l| relative
       // to the loop width c^r - c^l = 8 p0^2/pi^2 (1.8e6 times smaller than gammabar at lambda = 0.01):
-      // that conditioning (ULP budget 8) is added to the issue's 1e-10.
+      // that conditioning (ULP budget 8) is added to the required 1e-10.
       CHECK(rel(by_c, closed) <= 1e-10 + 8 * eps * std::fabs(ex.c_l()) / (ex.c_r() - ex.c_l()));
       max_err = std::max(max_err, rel(by_c, closed));
     }

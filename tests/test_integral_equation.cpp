@@ -96,7 +96,7 @@ struct ContactCase {
   double lambda, one_minus_alpha, p0;
 };
 
-// The (alpha, lambda) points of the issue: lambda in {0.05, 1, 20}, alpha from 0.02 to 0.999999.
+// The (alpha, lambda) points the accuracy requirement names: lambda in {0.05, 1, 20}, alpha from 0.02 to 0.999999.
 const std::vector<ContactCase>& contact_cases() {
   static const std::vector<ContactCase> cases = [] {
     std::vector<ContactCase> v;
@@ -196,7 +196,7 @@ TEST_CASE("the gap at the edge of the adhesive zone equals h0: h(b) = u(b) + b^2
     const double h = displacement([&](double r) { return ex.pressure(s, r); }, b, a, b) + 0.5 * b * b - c;
     // h(b) is the difference of u(b) and c - b^2/2, both ~b^2/2, so rounding in the pressure and in the
     // quadrature sum leaves ~eps * b^2/2 (observed <= 1.2 eps * b^2/2). That floor (32 ulps of b^2/2) is
-    // allowed on top of the issue's 1e-9 * gammabar; it matters only where b^2/(2 gammabar) > 1e5, i.e. at
+    // allowed on top of the required 1e-9 * gammabar; it matters only where b^2/(2 gammabar) > 1e5, i.e. at
     // alpha = 0.999999 (b^2/(2 gammabar) ~ 4e8).
     const double floor = 32.0 * eps * 0.5 * b * b;
     const double err = std::fabs(h - g) / g;
