@@ -81,7 +81,10 @@ void rings(const Hat& h, double c_r, double lo, double hi, const G& g) {
     add((rk + h.L) * (rk + h.L));
   }
   if (h.X > 0.0) add(2.0 * h.ar + h.X * h.X);
-  std::sort(cut, cut + n);
+  // At most 7 cuts: sorted by insertion (std::sort's long-range path makes GCC 12 warn, under ASan, about
+  // indices past a 9-element array that it never reaches).
+  for (int i = 1; i < n; ++i)
+    for (int j = i; j > 0 && cut[j - 1] > cut[j]; --j) std::swap(cut[j - 1], cut[j]);
   using Rule = boost::math::quadrature::gauss<double, 10>;
   const auto& xs = Rule::abscissa();
   const auto& ws = Rule::weights();
