@@ -5,6 +5,6 @@ p0_bar_min = 0.01
 p0_bar_max = 0.3
 p0_bar_count = 2
 c_max_over_rho = 0.001
-lambda_step = 2
+lambda_step = 1
 octave_degree = 4
 verify_tolerance = 1
