@@ -34,7 +34,7 @@ find_package(HDF5 REQUIRED COMPONENTS C HL)  # imported targets hdf5::hdf5, hdf5
 find_path(ADHROLL_XXHASH_INCLUDE_DIR xxhash.h REQUIRED)
 find_library(ADHROLL_XXHASH_LIBRARY NAMES xxhash REQUIRED)
 
-if(ADHROLL_BUILD_TESTS)
+if(ADHROLL_BUILD_TESTS OR ADHROLL_BUILD_FUZZ)  # the fuzz preset's ctest replays the seeds and findings
   enable_testing()
 endif()
 add_subdirectory(runtime)
