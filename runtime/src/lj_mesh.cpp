@@ -263,7 +263,7 @@ std::shared_ptr<const Design> design(const Numerics& n, int kind, int en, int eo
     if (auto it = cache.find(key); it != cache.end())
       if (auto d = it->second.lock()) return d;
   }
-  std::shared_ptr<const Design> d = build(n, kind, en, eo);  // outside the lock: ~0.1 s
+  std::shared_ptr<const Design> d = build(n, kind, en, eo);  // outside the lock: building is slow
   std::lock_guard<std::mutex> lock(m);
   auto& slot = cache[key];
   if (auto other = slot.lock()) return other;

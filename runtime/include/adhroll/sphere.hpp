@@ -150,8 +150,8 @@ class RoughSphere {
  public:
   /// Binds a model (the table's or the exact one, adhroll/model.hpp): samples its stable branch once.
   RoughSphere(const AsperityModel& model, const SphereGeometry& geometry);
-  /// Binds the table model: about 3 ms (the branch is sampled on 900-1900 nodes, the crescent integrated at
-  /// about 450).
+  /// Binds the table model: samples its stable branch once and integrates the crescent's nodes, so that a state
+  /// afterwards costs a few lookups (bench: BM_SphereBind).
   RoughSphere(const TableAsperity& model, const SphereGeometry& geometry);
   /// Binds the exact model: a few ms more (each node is a root solve).
   RoughSphere(const ExactAsperity& model, const SphereGeometry& geometry);

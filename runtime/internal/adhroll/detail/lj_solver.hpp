@@ -161,8 +161,8 @@ class Solver {
   std::shared_ptr<const Design> keep(std::shared_ptr<const Design> d) const;
   double mu_, m_, lt_;
   Numerics n_;
-  // Every design this solver has used, kept for its lifetime: solves between traced states reuse them (a design
-  // costs ~0.1-0.3 s to build; the shared cache holds a design only while someone uses it).
+  // Every design this solver has used, kept for its lifetime: solves between traced states reuse them (a design is
+  // costly to build; the shared cache holds a design only while someone uses it).
   mutable std::mutex keep_mutex_;
   mutable std::vector<std::shared_ptr<const Design>> kept_;
 };
