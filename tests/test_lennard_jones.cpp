@@ -258,6 +258,27 @@ TEST_CASE("Lennard-Jones: the paths follow the jumps", "[lj]") {
   CHECK(c.pull_off() <= out.P);
 }
 
+TEST_CASE("Lennard-Jones: batch solves next to sigma = 0 at large mu are the single solves", "[lj]") {
+  // At mu = 16.6 one trace step spans sigma in (-0.1, 0), where the curve's features sit (they move like mu^-3),
+  // so no traced state is near these samples: each must be reached by continuation from its neighbour, and a
+  // diverging chord iteration must not pass for a stalled one (both once made the table's node there garbage).
+  const LennardJonesCurve c(16.5566, 20.0);
+  std::vector<double> s;
+  for (double u = 0.25; u > 5e-4; u *= 0.7) s.push_back(-u);
+  const std::vector<LJPoint> batch = c.at_parameters(s);
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const LJPoint one = c.at_parameter(s[i]);
+    // Both converge to ~1e-12 (the solver's tolerance): agreement to 1e-10 leaves a factor 100 for rounding.
+    CHECK(rel(batch[i].delta, one.delta) < 1e-10);
+    CHECK(rel(batch[i].P, one.P) < 1e-10);
+    // Past the centre gap 1.5 eps the tip is still far from the surface: c/eps within [-10, -1], a weak pull.
+    CHECK(batch[i].delta > -10.0);
+    CHECK(batch[i].delta < -1.0);
+    CHECK(batch[i].P < 0.0);
+    CHECK(batch[i].P > -0.2);
+  }
+}
+
 TEST_CASE("Lennard-Jones: loose cross-checks against the Maugis-Dugdale model at lambda = 1.157 mu", "[lj]") {
   // Reported by an independent Lennard-Jones solver (converged to ~1e-5, its figures rounded to two digits): the
   // loss is 0.07, 0.28 and 0.52 of the Maugis-Dugdale loss at mu = 1, 2, 5; the jump-out c^l agrees to 0.6-2.5%;

@@ -63,6 +63,8 @@ struct LennardJonesCurve::Impl {
   void find_turning_points();
   lj::State solve_on(std::size_t seg, double delta) const;
   lj::State solve_at(double sigma) const;
+  /// The state at sigma reached from `from` (on the same side of sigma = 0).
+  lj::State walk(const lj::State& from, double sigma) const;
   const lj::State& nearest(double sigma) const;
   double energy(const lj::State& s) const;
   void paths();
@@ -72,7 +74,7 @@ struct LennardJonesCurve::Impl {
 LennardJonesCurve::Impl::Impl(double mu_, double delta_max_, const LennardJonesNumerics& n)
     : mu(mu_),
       delta_max(delta_max_),
-      delta_cut(1.0 - cut_gap(LennardJonesCurve::tail_tolerance)),
+      delta_cut(lj_delta_cut()),
       solver(mu_, lj::Numerics{n.panel_order, n.edge_cell, n.grading, n.reach, n.max_step, 8.0}) {
   trace();
   find_turning_points();
@@ -133,11 +135,27 @@ void LennardJonesCurve::Impl::trace() {
   internal(mu, "the continuation does not reach c/eps = " + detail::format_double(delta_max));
 }
 
-lj::State LennardJonesCurve::Impl::solve_at(double sigma) const {
-  const lj::State& from = nearest(sigma);
-  lj::State s = solver.predict_sigma(from, sigma);
-  if (!solver.solve_sigma(s, sigma)) internal(mu, "no state at sigma = " + detail::format_double(sigma));
-  return s;
+lj::State LennardJonesCurve::Impl::solve_at(double sigma) const { return walk(nearest(sigma), sigma); }
+
+lj::State LennardJonesCurve::Impl::walk(const lj::State& from, double sigma) const {
+  // Newton at sigma from the prediction along from's tangent; where that fails (far from every traced state, e.g.
+  // next to sigma = 0 at large mu, where one trace step spans the features), natural continuation in sigma from
+  // `from`, halving the step after a failure and doubling it after a success.
+  lj::State at = from;
+  double step = sigma - at.sigma;
+  for (int failures = 0; at.sigma != sigma;) {
+    const double target = std::fabs(step) >= std::fabs(sigma - at.sigma) ? sigma : at.sigma + step;
+    lj::State s = solver.predict_sigma(at, target);
+    if (solver.solve_sigma(s, target)) {
+      at = std::move(s);
+      step *= 2.0;
+    } else if (++failures > 40) {
+      internal(mu, "no state at sigma = " + detail::format_double(sigma));
+    } else {
+      step *= 0.5;
+    }
+  }
+  return at;
 }
 
 const lj::State& LennardJonesCurve::Impl::nearest(double sigma) const {
@@ -402,10 +420,7 @@ std::vector<LJPoint> LennardJonesCurve::at_parameters(const std::vector<double>&
     const bool use_prev = have && ((prev.sigma < 0) == (s < 0) || prev.sigma == 0.0) &&
                           std::fabs(prev.sigma - s) < std::fabs(traced.sigma - s);
     lj::State st = solver.predict_sigma(use_prev ? prev : traced, s);
-    if (!solver.solve_sigma_chord(st, s, factor)) {
-      st = solver.predict_sigma(traced, s);
-      if (!solver.solve_sigma(st, s)) internal(impl_->mu, "no state at sigma = " + detail::format_double(s));
-    }
+    if (!solver.solve_sigma_chord(st, s, factor)) st = impl_->walk(use_prev ? prev : traced, s);
     out.push_back(point_of(st));
     prev = std::move(st);
     have = true;
@@ -498,6 +513,11 @@ double tabor_mu(double g, double p) noexcept {
 }
 
 double lj_range_over_rho(double g) noexcept { return 16.0 * g / (9.0 * std::sqrt(3.0)); }
+
+double lj_delta_cut() noexcept {
+  static const double cut = 1.0 - cut_gap(LennardJonesCurve::tail_tolerance);
+  return cut;
+}
 
 namespace {
 double curve_mu(const Material& m) {

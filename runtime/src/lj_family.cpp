@@ -53,6 +53,7 @@ MuStencil mu_stencil(const Family& f, double mu) noexcept {
 Curve interpolate(const Family& f, double mu) {
   const MuStencil st = mu_stencil(f, mu);
   Curve c;
+  c.mu = mu;
   c.degree = f.degree;
   c.layout = &f.layout;
   const std::size_t n = f.layout.panels() * f.stride();
@@ -67,6 +68,10 @@ Curve interpolate(const Family& f, double mu) {
 }
 
 namespace {
+
+std::string at_mu(const Curve& c) {
+  return "the Lennard-Jones table's curve at mu = " + detail::format_double(c.mu) + ": ";
+}
 
 /// The stored panel and piece of ordered panel i, and d tau/d kappa there.
 struct Where {
@@ -235,7 +240,7 @@ Analysis analyse(const Curve& c) {
     const CurvePoint f = point_at(c, seg[j].hi);
     std::size_t k = j + 1;
     while (k < n && !(seg[k].rising && point_at(c, seg[k].hi).delta > f.delta)) ++k;
-    if (k == n) fail(ErrorKind::internal, "an approach jump has nowhere to land");
+    if (k == n) fail(ErrorKind::internal, at_mu(c) + "an approach jump has nowhere to land");
     const CurvePoint l = landing(k, f.delta);
     up.emplace_back(from, f.kappa);
     a.jumps.emplace_back(f, l);
@@ -254,7 +259,7 @@ Analysis analyse(const Curve& c) {
     std::size_t k = j;
     while (k-- > 0)
       if (seg[k].rising && point_at(c, seg[k].lo).delta < f.delta) break;
-    if (k == static_cast<std::size_t>(-1)) fail(ErrorKind::internal, "a withdrawal jump has nowhere to land");
+    if (k == static_cast<std::size_t>(-1)) fail(ErrorKind::internal, at_mu(c) + "a withdrawal jump has nowhere to land");
     const CurvePoint l = landing(k, f.delta);
     down.emplace_back(f.kappa, to);
     a.jumps.emplace_back(f, l);

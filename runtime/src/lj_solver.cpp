@@ -12,9 +12,12 @@ int ceil_log2(double v) { return static_cast<int>(std::ceil(std::log2(v))); }
 
 /// A solve has converged when its last correction is below 1e-12 (relative), or no longer shrinking and below
 /// the rounding floor of the residual: ~1e-15 times its largest terms (c/eps and x^2/2, which cancel to a gap of
-/// order eps in the contact), so 1e-10 + 1e-14 |c/eps| (measured: ~1e-12 at c/eps = 1500).
+/// order eps in the contact), so 1e-10 + 1e-14 |c/eps| (measured: ~1e-12 at c/eps = 1500). The floor is capped at
+/// 1e-7, its value at the largest c/eps traced (delta_limit), so that a diverging iterate, whose c/eps is huge,
+/// never passes for a stalled one.
 bool converged(double change, double previous, double delta) {
-  return change < 1e-12 || (change < 1e-10 + 1e-14 * std::fabs(delta) && change > 0.5 * previous);
+  const double floor = std::min(1e-10 + 1e-14 * std::fabs(delta), 1e-7);
+  return change < 1e-12 || (change < floor && change > 0.5 * previous);
 }
 }  // namespace
 
@@ -373,8 +376,13 @@ bool Solver::chord(State& s, const Target& t, Factor& f) const {
     for (int j = 0; j < N; ++j) change = std::max(change, std::fabs(dx(j)) / std::max(1.0, std::fabs(s.H[j])));
     change = std::max({change, std::fabs(dx(N)) / std::max(1.0, std::fabs(s.Delta)),
                        std::fabs(dx(N + 1)) / std::max(1.0, std::fabs(s.sigma))});
-    if (!(change < 0.5 * prev) && !refactor) {  // not contracting: take a Newton step instead
-      f.valid = false;
+    if (!(change < 0.5 * prev) && !refactor) {
+      if (converged(change, prev, s.Delta)) {  // stalled at the rounding floor: converged (as in newton)
+        outputs(s);
+        tangent_from(s, f.lu);
+        return true;
+      }
+      f.valid = false;  // not contracting: take a Newton step instead
       continue;
     }
     const double prev_change = prev;

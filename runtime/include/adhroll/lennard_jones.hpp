@@ -121,6 +121,9 @@ class LennardJonesCurve {
 double tabor_mu(double gamma_over_p0rho, double p0_over_Estar) noexcept;
 /// eps/rho = 16 gammabar/(9 sqrt 3).
 double lj_range_over_rho(double gamma_over_p0rho) noexcept;
+/// c/eps below which every curve's tail is cut (LennardJonesCurve::delta_cut(), the same for every mu): about
+/// -515, so that a contact is free farther than about 530 W/p0 from touching.
+double lj_delta_cut() noexcept;
 
 /// The exact Lennard-Jones model for one material, in rho units. Immutable after construction; thread-safe.
 class ExactLJAsperity {

@@ -85,6 +85,7 @@ MuStencil mu_stencil(const Family& f, double mu) noexcept;
 /// from its last (far away) to its first, then T's likewise (u = H0 - 1 falls), then C's from its first, each
 /// crossed at unit speed.
 struct Curve {
+  double mu = 0;  ///< the material's Tabor mu (for messages)
   int degree = 0;
   double sigma_a = 0;
   const Layout* layout = nullptr;
