@@ -75,7 +75,11 @@ void stop_if_any(LAMMPS* lmp, const std::string& local_message) {
 }
 
 bool ModelOptions::parse(const std::string& key, ArgReader& args) {
-  if (key == "model") {
+  if (key == "law") {
+    const std::string v = args.word("md or lj after 'law'");
+    if (v != "md" && v != "lj") args.fail("law = '" + v + "' is invalid: it must be md (Maugis-Dugdale) or lj (Lennard-Jones)");
+    law = adhroll::parse_adhesion_law(v);
+  } else if (key == "model") {
     const std::string v = args.word("table or exact after 'model'");
     if (v == "table")
       exact = false;
@@ -101,21 +105,46 @@ bool ModelOptions::parse(const std::string& key, ArgReader& args) {
   return true;
 }
 
-std::shared_ptr<const adhroll::AsperityTable> open_table(LAMMPS* lmp, const std::string& command,
-                                                         const ModelOptions& options) {
-  std::shared_ptr<const adhroll::AsperityTable> table;
+ModelTables open_tables(LAMMPS* lmp, const std::string& command, const ModelOptions& options) {
+  ModelTables t;
+  if (options.exact) return t;
+  const bool lj = options.lennard_jones();
   std::string msg;
   try {
-    table = std::make_shared<const adhroll::AsperityTable>(options.table_path.empty()
-                                                               ? adhroll::AsperityTable::embedded()
-                                                               : adhroll::AsperityTable::open(options.table_path));
+    if (lj)
+      t.lj = std::make_shared<const adhroll::LJTable>(options.table_path.empty() ? adhroll::LJTable::embedded()
+                                                                                 : adhroll::LJTable::open(options.table_path));
+    else
+      t.md = std::make_shared<const adhroll::AsperityTable>(options.table_path.empty()
+                                                                ? adhroll::AsperityTable::embedded()
+                                                                : adhroll::AsperityTable::open(options.table_path));
   } catch (const std::exception& e) {
-    msg = command + ": cannot use the table " +
+    msg = command + ": cannot use the " + (lj ? "Lennard-Jones table " : "table ") +
           (options.table_path.empty() ? std::string("(embedded default)") : "'" + options.table_path + "'") + ": " +
           e.what();
   }
   stop_if_any(lmp, msg);
-  return table;
+  return t;
+}
+
+adhroll::AsperityModel ModelTables::bind(const ModelOptions& o, double g, double p) const {
+  if (lj) return adhroll::AsperityModel::bind(o.source(), *lj, g, p);
+  if (md) return adhroll::AsperityModel::bind(o.source(), *md, g, p);
+  return adhroll::AsperityModel::bind(o.law, adhroll::ModelSource::exact, g, p);  // model exact
+}
+
+double free_beyond(const ModelOptions& options, double work, double cohesion_e) {
+  if (!options.lennard_jones()) return work / cohesion_e;
+  return -adhroll::lj_delta_cut() * adhroll::lj_range_over_rho(work / cohesion_e);  // eps/rho at rho = 1: eps
+}
+
+std::string outside_lj_table(const ModelOptions& o, const ModelTables& t, double g, double p) {
+  if (!t.lj || o.source() != adhroll::ModelSource::table) return "";
+  const adhroll::LJTableDomain& d = t.lj->domain();
+  const double mu = adhroll::tabor_mu(g, p);
+  if (mu >= d.mu_min && mu <= d.mu_max) return "";
+  return "Tabor's mu = " + num(mu) + " lies outside the Lennard-Jones table's domain [" + num(d.mu_min) + ", " +
+         num(d.mu_max) + "] (mu^3 is proportional to the radius: mu^3 = (P0/ESTAR)^2 (9 sqrt(3)/16)^3 P0 R/W)";
 }
 
 bool CommonOptions::parse(const std::string& key, ArgReader& args) {
@@ -158,7 +187,7 @@ void CommonOptions::finish(ArgReader& args, LAMMPS* lmp) {
 std::string CommonOptions::keywords() const {
   std::string k;
   for (const auto& p : plane_keywords) k += p + ", ";
-  return k + "work, cohesion, modulus, model, table, fallback, cache";
+  return k + "work, cohesion, modulus, law, model, table, fallback, cache";
 }
 
 double GlobalVector::get(LAMMPS* lmp, int n) {

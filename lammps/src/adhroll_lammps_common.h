@@ -11,6 +11,9 @@
 
 #include <adhroll/asperity.hpp>
 #include <adhroll/exact.hpp>
+#include <adhroll/law.hpp>
+#include <adhroll/lj_table.hpp>
+#include <adhroll/model.hpp>
 #include <adhroll/table.hpp>
 
 #include "lammps_headers.h"
@@ -53,24 +56,48 @@ class ArgReader {
 /// lowest such rank. Collective: every rank must call it.
 void stop_if_any(LAMMPS_NS::LAMMPS* lmp, const std::string& local_message);
 
-/// Where the asperity model comes from: the `model`, `table`, `fallback` and `cache` keywords.
+/// Where the asperity model comes from: the `law`, `model`, `table`, `fallback` and `cache` keywords.
 struct ModelOptions {
+  adhroll::AdhesionLaw law = adhroll::AdhesionLaw::maugis_dugdale;  ///< law md|lj
   bool exact = false;                 ///< model exact: the exact model for every radius
-  std::string table_path;             ///< table FILE (empty: the embedded default table)
+  std::string table_path;             ///< table FILE (empty: the embedded default table of the law)
   bool fallback_exact = false;        ///< fallback exact: the exact model where the table does not reach
   std::size_t cache_capacity = 4096;  ///< most radii kept bound at once (cache N)
 
-  /// Consumes `key` and its value if it is one of the four keywords; false if it is not one of them.
+  /// Consumes `key` and its value if it is one of the five keywords; false if it is not one of them.
   bool parse(const std::string& key, ArgReader& args);
   adhroll::ModelSource source() const {
-    return fallback_exact ? adhroll::ModelSource::table_or_exact : adhroll::ModelSource::table;
+    return exact            ? adhroll::ModelSource::exact
+           : fallback_exact ? adhroll::ModelSource::table_or_exact
+                            : adhroll::ModelSource::table;
   }
+  bool lennard_jones() const { return law == adhroll::AdhesionLaw::lennard_jones; }
 };
 
-/// Opens the table (or the embedded one) on every rank; stops LAMMPS with the file's error on failure, the
-/// message starting with `command` (e.g. "fix adhroll/wall").
-std::shared_ptr<const adhroll::AsperityTable> open_table(LAMMPS_NS::LAMMPS* lmp, const std::string& command,
-                                                         const ModelOptions& options);
+/// The table a style's options name, opened once on every rank (both null with model exact; one of them
+/// otherwise, the law's). Binds materials the one way every style does.
+struct ModelTables {
+  std::shared_ptr<const adhroll::AsperityTable> md;  ///< law md
+  std::shared_ptr<const adhroll::LJTable> lj;        ///< law lj
+  /// The material gamma/(p0 rho), p0/E* under the options' law and source; throws adhroll::Error like
+  /// AsperityModel::bind (out_of_domain outside the table's domain without fallback exact).
+  adhroll::AsperityModel bind(const ModelOptions& options, double gamma_over_p0rho, double p0_over_Estar) const;
+};
+
+/// Opens the options' table (or the law's embedded one) on every rank, unless model exact; stops LAMMPS with the
+/// file's error on failure, the message starting with `command` (e.g. "fix adhroll/wall").
+ModelTables open_tables(LAMMPS_NS::LAMMPS* lmp, const std::string& command, const ModelOptions& options);
+
+/// How far beyond touching (c = 0) a detached contact can feel its partner, as a length: -c^r = W/P0 under the
+/// Maugis-Dugdale law, and under Lennard-Jones the tail's cut, -delta_cut eps with eps = 16 W/(9 sqrt(3) P0)
+/// (both independent of the radius). work W (energy/area), cohesion_e P0 (energy/volume).
+double free_beyond(const ModelOptions& options, double work, double cohesion_e);
+
+/// Under law lj on a table without fallback exact: why the material is outside the Lennard-Jones table's domain
+/// (Tabor's mu and the domain), or an empty string if it is inside. Always empty otherwise (the Maugis-Dugdale
+/// table's domain is checked by each style, naming its radii).
+std::string outside_lj_table(const ModelOptions& options, const ModelTables& tables, double gamma_over_p0rho,
+                             double p0_over_Estar);
 
 /// Bound models (or anything built from one radius) keyed by the exact radius value, filled lazily.
 /// At most `capacity` entries: inserting into a full cache empties it first (entries are immutable and
@@ -147,7 +174,7 @@ struct Planes {
 };
 
 /// The keywords both fixes take: the planes (under one of the fix's plane keywords), the asperity material
-/// (work, cohesion, modulus) and the model (model, table, fallback, cache).
+/// (work, cohesion, modulus) and the model (law, model, table, fallback, cache).
 struct CommonOptions {
   /// plane_keywords: the plane keywords the fix takes, the first being the default's name in messages
   /// (e.g. {"zplane", "xplane", "yplane"}); exactly one of them must be given.

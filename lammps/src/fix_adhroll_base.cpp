@@ -12,7 +12,7 @@ FixBase::FixBase(LAMMPS_NS::LAMMPS* lmp, int narg, char** arg, const char* style
     : Fix(lmp, narg, arg), style_(style), opt_(std::move(plane_keywords)) {}
 
 void FixBase::finish_parse() {
-  if (!opt_.model.exact) table_ = open_table(lmp, command(), opt_.model);
+  tables_ = open_tables(lmp, command(), opt_.model);
   restart_global = 1;
   dynamic_group_allow = 1;
   vector_flag = 1;
@@ -22,8 +22,7 @@ void FixBase::finish_parse() {
 }
 
 adhroll::AsperityModel FixBase::bind(double gamma_over_p0rho, double p0_over_Estar) const {
-  return table_ ? adhroll::AsperityModel::bind(opt_.model.source(), *table_, gamma_over_p0rho, p0_over_Estar)
-                : adhroll::AsperityModel::bind(adhroll::ModelSource::exact, gamma_over_p0rho, p0_over_Estar);
+  return tables_.bind(opt_.model, gamma_over_p0rho, p0_over_Estar);
 }
 
 int FixBase::setmask() { return POST_FORCE; }

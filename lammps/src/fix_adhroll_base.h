@@ -1,5 +1,5 @@
 // What fix adhroll/wall and fix adhroll/roll share as LAMMPS fixes: their common keywords, the asperity model
-// (the table, or the exact model, chosen once through adhroll::AsperityModel::bind), their global vector and its
+// (the law's table, or the exact model, chosen once through adhroll::AsperityModel::bind), their global vector and its
 // restart data, init() and setup(). Each fix adds its own keywords, its per-radius cache and its forces.
 #pragma once
 #include <memory>
@@ -28,7 +28,7 @@ class FixBase : public LAMMPS_NS::Fix {
   /// "fix adhroll/wall", the start of every message.
   std::string command() const { return std::string("fix ") + style_; }
   /// Reads the keywords: the common ones here, any other through `extra(key, args)` (false: unknown; `more`
-  /// names them for the message). Then opens the table (unless model exact) and sets the global vector's flags.
+  /// names them for the message). Then opens the law's table (unless model exact) and sets the global vector's flags.
   template <class Extra>
   void parse(int narg, char** arg, Extra&& extra, const std::string& more) {
     ArgReader args(lmp, command(), narg, arg, 3);
@@ -50,7 +50,7 @@ class FixBase : public LAMMPS_NS::Fix {
 
   const char* style_;
   CommonOptions opt_;
-  std::shared_ptr<const adhroll::AsperityTable> table_;  // null with model exact
+  adhroll_lammps::ModelTables tables_;  // the law's table (none with model exact)
   GlobalVector vector_;
 
  private:

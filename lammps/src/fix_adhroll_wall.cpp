@@ -37,10 +37,10 @@ FixAdhrollWall::FixAdhrollWall(LAMMPS* lmp, int narg, char** arg)
   const char axis = static_cast<char>('x' + opt_.axis);
   if (domain->periodicity[opt_.axis])
     error->warning(FLERR, command() + ": " + axis + " is periodic; the walls act only as planes inside the box");
-  jump_in_ = opt_.work / opt_.cohesion_e;
+  jump_in_ = adhroll_lammps::free_beyond(opt_.model, opt_.work, opt_.cohesion_e);
 
-  if (table_) {
-    const adhroll::TableDomain& d = table_->domain();
+  if (tables_.md) {
+    const adhroll::TableDomain& d = tables_.md->domain();
     const double p0bar = opt_.cohesion / opt_.modulus;
     if (!opt_.model.fallback_exact && !(p0bar >= d.p0_bar_min && p0bar <= d.p0_bar_max))
       args.fail("cohesion/modulus = P0/ESTAR = " + num(p0bar) + " is outside the table's domain p0/E* in [" +
@@ -48,6 +48,7 @@ FixAdhrollWall::FixAdhrollWall(LAMMPS* lmp, int narg, char** arg)
   }
   table_cache_.reset(opt_.model.cache_capacity);
   exact_cache_.reset(opt_.model.cache_capacity);
+  lj_cache_.reset(opt_.model.cache_capacity);
 
   restart_peratom = 1;
   create_attribute = 1;
@@ -78,6 +79,10 @@ adhroll::ExactAsperity FixAdhrollWall::bind_exact(double radius) const {
   return *bind(gamma_bar(radius), opt_.cohesion / opt_.modulus).exact_model();
 }
 
+adhroll::LJAsperity FixAdhrollWall::bind_lj(double radius) const {
+  return *bind(gamma_bar(radius), opt_.cohesion / opt_.modulus).lj_model();
+}
+
 void FixAdhrollWall::check_atoms() {
   // Everything a bind or a step would reject, found before the run, on every rank at once.
   std::string msg;
@@ -97,8 +102,13 @@ void FixAdhrollWall::check_atoms() {
       msg = who + ", so gamma/(p0 rho) = W/(P0 radius) = " + num(g) + " is not finite";
       break;
     }
-    if (table_ && !opt_.model.fallback_exact) {
-      const adhroll::TableDomain& d = table_->domain();
+    if (const std::string why = adhroll_lammps::outside_lj_table(opt_.model, tables_, g, opt_.cohesion / opt_.modulus);
+        !why.empty()) {
+      msg = who + ", so " + why + "; " + hint();
+      break;
+    }
+    if (tables_.md && !opt_.model.fallback_exact) {
+      const adhroll::TableDomain& d = tables_.md->domain();
       if (!(g >= d.gamma_bar_min && g <= d.gamma_bar_max)) {
         msg = who + ", so gamma/(p0 rho) = W/(P0 radius) = " + num(g) + " lies outside the table's domain [" +
               num(d.gamma_bar_min) + ", " + num(d.gamma_bar_max) + "] (radii from " +
@@ -122,7 +132,9 @@ void FixAdhrollWall::check_atoms() {
 
 void FixAdhrollWall::post_force(int /*vflag*/) {
   vector_.new_step();
-  if (opt_.model.exact)
+  if (opt_.model.lennard_jones())
+    apply(lj_cache_);
+  else if (opt_.model.exact)
     apply(exact_cache_);
   else
     apply(table_cache_);
@@ -139,6 +151,8 @@ void FixAdhrollWall::apply(adhroll_lammps::RadiusCache<Model>& cache) {
   const auto bind = [this](double r) {
     if constexpr (std::is_same_v<Model, adhroll::TableAsperity>)
       return bind_table(r);
+    else if constexpr (std::is_same_v<Model, adhroll::LJAsperity>)
+      return bind_lj(r);
     else
       return bind_exact(r);
   };
@@ -150,8 +164,9 @@ void FixAdhrollWall::apply(adhroll_lammps::RadiusCache<Model>& cache) {
     si[n_state] = 0.0;
     if (!(mask[i] & groupbit)) continue;
     const double r = radius[i], xa = x[i][axis];
-    // Distance from each plane; detached and farther than r + W/P0 (c < c^r = -W/P0, the comparison step()
-    // makes): nothing acts and nothing changes. This test is all an atom far from the walls costs.
+    // Distance from each plane; detached and farther than r + jump_in_ (under Maugis-Dugdale c < c^r = -W/P0,
+    // the comparison step() makes; under Lennard-Jones beyond the tail's cut): nothing acts and nothing changes.
+    // This test is all an atom far from the walls costs.
     const double dist[2] = {xa - lo, hi - xa};
     const bool near[2] = {has[0] && (si[0] != 0.0 || dist[0] <= r + jump_in_),
                           has[1] && (si[2] != 0.0 || dist[1] <= r + jump_in_)};
@@ -203,6 +218,9 @@ double FixAdhrollWall::memory_usage() {
     bytes += static_cast<double>(sizeof(adhroll::TableAsperity) + a.memory_bytes());
   });
   bytes += static_cast<double>(exact_cache_.size()) * sizeof(adhroll::ExactAsperity);
+  lj_cache_.for_each([&bytes](const adhroll::LJAsperity& a) {  // the table-bound cells (the exact curve: not counted)
+    bytes += static_cast<double>(sizeof(adhroll::LJAsperity) + (a.table_model() ? a.table_model()->memory_bytes() : 0));
+  });
   return bytes;
 }
 

@@ -19,6 +19,7 @@ FixStyle(adhroll/wall,FixAdhrollWall);
 #include <adhroll/asperity.hpp>
 #include <adhroll/contact.hpp>
 #include <adhroll/exact.hpp>
+#include <adhroll/lj_asperity.hpp>
 #include <adhroll/table.hpp>
 
 #include "adhroll_lammps_common.h"
@@ -58,13 +59,15 @@ class FixAdhrollWall : public adhroll_lammps::FixBase {
   double gamma_bar(double radius) const;
   adhroll::TableAsperity bind_table(double radius) const;
   adhroll::ExactAsperity bind_exact(double radius) const;
+  adhroll::LJAsperity bind_lj(double radius) const;
   /// Collective: every atom of the group has a usable radius (stops LAMMPS naming the first bad one).
   void check_atoms() override;
   void warn_flushes(std::size_t flushes);
 
-  double jump_in_ = 0;  // -c^r = W/P0 (length): an atom farther than r + jump_in_ from a wall cannot touch it
+  double jump_in_ = 0;  // free_beyond (length): an atom farther than r + jump_in_ from a wall feels nothing
   adhroll_lammps::RadiusCache<adhroll::TableAsperity> table_cache_;
   adhroll_lammps::RadiusCache<adhroll::ExactAsperity> exact_cache_;
+  adhroll_lammps::RadiusCache<adhroll::LJAsperity> lj_cache_;  // law lj (table or exact)
   std::size_t flushes_warned_ = 0;
 
   double** state_ = nullptr;  // [nmax][n_cols]

@@ -48,6 +48,8 @@ constexpr double kBoundRhoOverR = 0.5;
 struct PairAdhroll::Model {
   /// Per type pair, exact models keyed by R (model exact only).
   std::vector<adhroll_lammps::RadiusCache<adhroll::ExactAsperity>> exact;
+  /// Per type pair, Lennard-Jones models keyed by R (law lj only; table or exact).
+  std::vector<adhroll_lammps::RadiusCache<adhroll::LJAsperity>> lj;
 };
 
 PairAdhroll::PairAdhroll(LAMMPS* lmp) : Pair(lmp) {
@@ -92,10 +94,10 @@ void PairAdhroll::settings(int narg, char** arg) {
   while (!args.done()) {
     const std::string key = args.word("a keyword");
     if (!options_.parse(key, args))
-      args.fail("unknown keyword '" + key + "' (expected model, table, fallback or cache)");
+      args.fail("unknown keyword '" + key + "' (expected law, model, table, fallback or cache)");
   }
   if (options_.exact && !options_.table_path.empty()) args.fail("'table FILE' cannot be used with 'model exact'");
-  table_.reset();
+  tables_ = {};
 }
 
 PairAdhroll::Coeff PairAdhroll::parse_coeff(int narg, char** arg, int first) const {
@@ -211,10 +213,12 @@ void PairAdhroll::init_style() {
     history_ = static_cast<FixAdhrollPairHistory*>(
         modify->add_fix(std::string(FixAdhrollPairHistory::id_name) + " all ADHROLL/PAIR/HISTORY"));
 
-  if (!options_.exact && !table_) table_ = adhroll_lammps::open_table(lmp, kStyle, options_);
+  if (!options_.exact && !tables_.md && !tables_.lj) tables_ = adhroll_lammps::open_tables(lmp, kStyle, options_);
   const std::size_t n = coeff_.size();
-  model_->exact.assign(options_.exact ? n : 0,
+  const bool lj = options_.lennard_jones();
+  model_->exact.assign(options_.exact && !lj ? n : 0,
                        adhroll_lammps::RadiusCache<adhroll::ExactAsperity>(options_.cache_capacity));
+  model_->lj.assign(lj ? n : 0, adhroll_lammps::RadiusCache<adhroll::LJAsperity>(options_.cache_capacity));
   radius_bounds();
   spheres_.clear();
   spheres_.resize(n);
@@ -232,17 +236,15 @@ double PairAdhroll::gamma_bar(int it, int jt, double R) const {
 
 double PairAdhroll::reach(int it, int jt, double R_max, double R_min) {
   // -c^l grows with R for every lambda (the DMT end tends to W/P0, the JKR end grows like R^(1/3)); the maximum
-  // is taken over a log grid of the pair's radii all the same, so that the lists never depend on that.
+  // is taken over a log grid of the pair's radii all the same, so that the lists never depend on that. Under
+  // Lennard-Jones every threshold lies inside the tail's cut, jump_in (c^l >= c_cut): the cut is the reach.
   const Derived& d = derived_[index(it, jt)];
   double most = d.jump_in;
+  if (options_.lennard_jones()) return most;
   const int n = 17;
   for (int k = 0; k < n; ++k) {
     const double R = R_min * std::pow(R_max / R_min, n == 1 ? 1.0 : static_cast<double>(k) / (n - 1));
-    adhroll::AsperityModel m =
-        options_.exact || !table_
-            ? adhroll::AsperityModel::bind(adhroll::ModelSource::exact, gamma_bar(it, jt, R), d.p0_bar)
-            : adhroll::AsperityModel::bind(options_.source(), *table_, gamma_bar(it, jt, R), d.p0_bar);
-    most = std::max(most, -m.c_l() * R);
+    most = std::max(most, -tables_.bind(options_, gamma_bar(it, jt, R), d.p0_bar).c_l() * R);
   }
   return most;
 }
@@ -261,7 +263,8 @@ double PairAdhroll::init_one(int i, int j) {
   d.cohesion_e = c.cohesion / force->nktv2p;
   d.modulus_e = c.modulus / force->nktv2p;
   d.p0_bar = c.cohesion / c.modulus;
-  d.jump_in = c.work / d.cohesion_e;  // -c^r = W/P0, the same for every R
+  d.work_over_cohesion = c.work / d.cohesion_e;
+  d.jump_in = adhroll_lammps::free_beyond(options_, c.work, d.cohesion_e);  // the same for every R
   d.tangential = c.kt > 0.0;
   d.rough = c.rho > 0.0;
   any_tangential_ = any_tangential_ || d.tangential;
@@ -276,8 +279,14 @@ double PairAdhroll::init_one(int i, int j) {
   if (!(R_min > 0.0))
     error->all(FLERR, std::string(kStyle) + ": atoms of type " + std::to_string(rmin_[i] > 0 ? j : i) +
                           " have radius " + num(std::min(rmin_[i], rmin_[j])) + ": every atom must have a radius > 0");
-  if (!d.rough && table_ && options_.source() == adhroll::ModelSource::table) {
-    const adhroll::TableDomain& dom = table_->domain();
+  if (!d.rough)  // mu grows with R: the smallest and the largest effective radii bound its range
+    for (const double R : {R_min, R_max})
+      if (const std::string why = adhroll_lammps::outside_lj_table(options_, tables_, gamma_bar(i, j, R), d.p0_bar);
+          !why.empty())
+        error->all(FLERR, who + ": the effective radius " + num(R) + " gives " + why +
+                              "; use 'pair_style adhroll law lj fallback exact' or 'law lj model exact'");
+  if (!d.rough && tables_.md && options_.source() == adhroll::ModelSource::table) {
+    const adhroll::TableDomain& dom = tables_.md->domain();
     const double g_hi = gamma_bar(i, j, R_min), g_lo = gamma_bar(i, j, R_max);
     if (!(d.p0_bar >= dom.p0_bar_min && d.p0_bar <= dom.p0_bar_max))
       error->all(FLERR, who + ": cohesion/modulus = P0/ESTAR = " + num(d.p0_bar) +
@@ -317,9 +326,7 @@ double PairAdhroll::bind_rough(int it, int jt, double R_min) {
     // One asperity of tip radius RHO: gammabar = W/(P0 RHO), p0bar = P0/E* (docs/model.md §2), the same for every
     // contact of the pair, so that the sphere is bound once.
     const double gb = c.work / (d.cohesion_e * c.rho);
-    const adhroll::AsperityModel m = options_.exact || !table_
-                                         ? adhroll::AsperityModel::bind(adhroll::ModelSource::exact, gb, d.p0_bar)
-                                         : adhroll::AsperityModel::bind(options_.source(), *table_, gb, d.p0_bar);
+    const adhroll::AsperityModel m = tables_.bind(options_, gb, d.p0_bar);
     spheres_[index(it, jt)] = spheres_[index(jt, it)] = std::make_shared<const adhroll::RoughSphere>(
         m, adhroll::SphereGeometry{kBoundRhoOverR, c.density * (c.rho / kBoundRhoOverR) * (c.rho / kBoundRhoOverR)});
   } catch (const std::exception& e) {
@@ -386,8 +393,23 @@ double PairAdhroll::loss_per_cycle(int it, int jt, double R) {
             .get(R, [&](double r) { return adhroll::ExactAsperity(adhroll::Material(gamma_bar(it, jt, r), d.p0_bar)); })
             .dw();
   else
-    dw = adhroll::AsperityModel::bind(options_.source(), *table_, g, d.p0_bar).dw();
+    dw = tables_.bind(options_, g, d.p0_bar).dw();
   return dw * d.modulus_e * R * R * R;  // docs/model.md §5: dw in E* rho^3
+}
+
+const adhroll::LJAsperity& PairAdhroll::lj_model(int it, int jt, double R) {
+  return model_->lj[index(it, jt)].get(
+      R, [&](double r) { return *tables_.bind(options_, gamma_bar(it, jt, r), derived_[index(it, jt)].p0_bar).lj_model(); });
+}
+
+double PairAdhroll::lj_step(int it, int jt, double R, double c_over_R, bool was, bool& now, double share) {
+  const Derived& d = derived_[index(it, jt)];
+  const adhroll::LJAsperity& m = lj_model(it, jt, R);
+  adhroll::ContactHistory h{was ? 1.0 : 0.0, 0.0};
+  const adhroll::AsperityState st = adhroll::step(m, h, c_over_R);
+  now = adhroll::attached(h);
+  if (h.detachments > 0.0) history_->loss() += share * m.dw() * d.modulus_e * R * R * R;  // docs/model.md §5
+  return st.q_over_Estar_rho2 * d.modulus_e * R * R;
 }
 
 void PairAdhroll::fail_pair(int i, int j, double c, const char* what) {
@@ -402,9 +424,9 @@ adhroll::LocatedMaterial& PairAdhroll::located(int i, int jj, double gamma_bar_R
     return located_[static_cast<std::size_t>(k)];
   if (k < 0) {
     k = static_cast<int>(located_.size());
-    located_.push_back(table_->locate(gamma_bar_R, p0_bar, options_.source()));
+    located_.push_back(tables_.md->locate(gamma_bar_R, p0_bar, options_.source()));
   } else if (!located_[static_cast<std::size_t>(k)].is(gamma_bar_R, p0_bar, options_.source())) {
-    located_[static_cast<std::size_t>(k)] = table_->locate(gamma_bar_R, p0_bar, options_.source());  // R changed
+    located_[static_cast<std::size_t>(k)] = tables_.md->locate(gamma_bar_R, p0_bar, options_.source());  // R changed
   }
   return located_[static_cast<std::size_t>(k)];
 }
@@ -456,8 +478,8 @@ void PairAdhroll::compute(int eflag, int vflag) {
         const Derived& d = di[jt];
         const double rj = radius[j], radsum = ri + rj;
         const bool was = flag[jj] != 0.0;
-        // Detached and beyond c^r = -W/P0 (R-independent): nothing acts and nothing changes. This test is all
-        // a pair far apart costs.
+        // Detached and beyond jump_in (c^r = -W/P0, or the Lennard-Jones tail's cut; R-independent): nothing acts
+        // and nothing changes. This test is all a pair far apart costs.
         if (!was && rsq >= (radsum + d.jump_in) * (radsum + d.jump_in)) continue;
         const double r = std::sqrt(rsq);
         const double inv_R = radsum / (ri * rj);  // 1/R, R = r_i r_j/(r_i + r_j)
@@ -466,7 +488,8 @@ void PairAdhroll::compute(int eflag, int vflag) {
         const double share = (newton_pair || j < nlocal) ? 1.0 : 0.5;  // newton off: both ranks list a ghost pair
         double* ex = history_->extra(i, jj);
         const double nx = dx / r, ny = dy / r, nz = dz / r;
-        double fn = 0.0;  // > 0 pushes them apart
+        double fn = 0.0;       // > 0 pushes them apart
+        bool touching = true;  // attached (law lj: false for a detached pair in the tail's attraction)
         if (d.rough) {
           const double n[3] = {nx, ny, nz};
           bool now = false;
@@ -479,8 +502,18 @@ void PairAdhroll::compute(int eflag, int vflag) {
             continue;
           }
           flag[jj] = 1.0;
+        } else if (options_.lennard_jones()) {
+          fn = lj_step(it, jt, R, c * inv_R, was, touching, share);
+          if (was && !touching) {
+            flag[jj] = 0.0;
+            for (int k = 0; k < FixAdhrollPairHistory::n_extra; ++k) ex[k] = 0.0;
+          } else if (touching && !was) {
+            flag[jj] = 1.0;
+            if (d.tangential) ex[kFc] = -lj_model(it, jt, R).pull_off() * d.modulus_e * R * R;
+          }
+          if (!touching && fn == 0.0) continue;  // outside the loop only the tail's attraction acts
         } else {
-          const double c_over_R = c * inv_R, gamma_bar_R = d.jump_in * inv_R;  // gammabar = W/(P0 R)
+          const double c_over_R = c * inv_R, gamma_bar_R = d.work_over_cohesion * inv_R;  // gammabar = W/(P0 R)
           adhroll::AsperityState st;
           if (options_.exact) {
             const adhroll::ExactAsperity& m = model_->exact[index(it, jt)].get(R, [&](double rr) {
@@ -488,7 +521,7 @@ void PairAdhroll::compute(int eflag, int vflag) {
             });
             st = was ? m.withdrawal(c_over_R) : m.approach(c_over_R);
           } else {
-            st = table_->state(was ? adhroll::Branch::withdrawal : adhroll::Branch::approach,
+            st = tables_.md->state(was ? adhroll::Branch::withdrawal : adhroll::Branch::approach,
                                located(i, jj, gamma_bar_R, d.p0_bar), c_over_R);
           }
           const bool now = st.kind != adhroll::ContactKind::none;
@@ -501,20 +534,15 @@ void PairAdhroll::compute(int eflag, int vflag) {
           if (!now) continue;
           if (!was) {
             flag[jj] = 1.0;
-            if (d.tangential) {
-              const adhroll::AsperityModel m =
-                  options_.exact ? adhroll::AsperityModel::bind(adhroll::ModelSource::exact, gamma_bar_R, d.p0_bar)
-                                 : adhroll::AsperityModel::bind(options_.source(), *table_, gamma_bar_R, d.p0_bar);
-              ex[kFc] = -m.pull_off() * d.modulus_e * R * R;
-            }
+            if (d.tangential) ex[kFc] = -tables_.bind(options_, gamma_bar_R, d.p0_bar).pull_off() * d.modulus_e * R * R;
           }
           fn = st.q_over_Estar_rho2 * d.modulus_e * R * R;
         }
-        attached += share;
+        if (touching) attached += share;
 
         double ft[3] = {0.0, 0.0, 0.0};
         const Coeff& cf = coeff_[index(it, jt)];
-        if (cf.damping > 0.0 || d.tangential) {
+        if (touching && (cf.damping > 0.0 || d.tangential)) {
           const double meff = rmass[i] * rmass[j] / (rmass[i] + rmass[j]);
           const double vr[3] = {v[i][0] - v[j][0], v[i][1] - v[j][1], v[i][2] - v[j][2]};
           const double vn = vr[0] * nx + vr[1] * ny + vr[2] * nz;
@@ -585,9 +613,10 @@ double PairAdhroll::single(int i, int j, int itype, int jtype, double rsq, doubl
   svector[1] = attached ? 1.0 : 0.0;
   svector[2] = 0.0;
   fforce = 0.0;
-  if (!attached || r == 0.0) return 0.0;
-  const double R = atom->radius[i] * atom->radius[j] / radsum;
   const Derived& d = derived_[index(itype, jtype)];
+  // Detached: no force, except the Lennard-Jones tail's attraction on a smooth contact.
+  if (r == 0.0 || (!attached && (d.rough || !options_.lennard_jones()))) return 0.0;
+  const double R = atom->radius[i] * atom->radius[j] / radsum;
   if (d.rough) {  // the load of the contact's reduced state
     const double* ex = history_->find_extra(i, j) + kRough;
     const adhroll::SphereContactHistory h{ex[0] / R, ex[1] / R, ex[2] / R, ex[3] / R};
@@ -606,7 +635,9 @@ double PairAdhroll::single(int i, int j, int itype, int jtype, double rsq, doubl
   }
   adhroll::AsperityState st;
   try {
-    if (options_.exact)
+    if (options_.lennard_jones())
+      st = attached ? lj_model(itype, jtype, R).withdrawal(c / R) : lj_model(itype, jtype, R).approach(c / R);
+    else if (options_.exact)
       st = model_->exact[index(itype, jtype)]
                .get(R,
                     [&](double rr) {
@@ -614,7 +645,7 @@ double PairAdhroll::single(int i, int j, int itype, int jtype, double rsq, doubl
                     })
                .withdrawal(c / R);
     else
-      st = table_->state(adhroll::Branch::withdrawal, gamma_bar(itype, jtype, R), d.p0_bar, c / R, options_.source());
+      st = tables_.md->state(adhroll::Branch::withdrawal, gamma_bar(itype, jtype, R), d.p0_bar, c / R, options_.source());
   } catch (const std::exception& e) {
     fail_pair(i, j, c, e.what());
   }
@@ -626,7 +657,8 @@ double PairAdhroll::single(int i, int j, int itype, int jtype, double rsq, doubl
 // ---- restart files: the settings and the coefficients (the contacts' history is in the fix's per-atom data) ----
 
 void PairAdhroll::write_restart_settings(FILE* fp) {
-  const int flags[3] = {options_.exact ? 1 : 0, options_.fallback_exact ? 1 : 0,
+  // flags[1]: bit 0 fallback exact, bit 1 law lj (files written before the law keyword read as law md).
+  const int flags[3] = {options_.exact ? 1 : 0, (options_.fallback_exact ? 1 : 0) | (options_.lennard_jones() ? 2 : 0),
                         static_cast<int>(options_.table_path.size())};
   const double cache = static_cast<double>(options_.cache_capacity);
   std::fwrite(flags, sizeof(int), 3, fp);
@@ -651,10 +683,11 @@ void PairAdhroll::read_restart_settings(FILE* fp) {
   if (flags[2] > 0) MPI_Bcast(&path[0], flags[2], MPI_CHAR, 0, world);
   options_ = adhroll_lammps::ModelOptions{};
   options_.exact = flags[0] != 0;
-  options_.fallback_exact = flags[1] != 0;
+  options_.fallback_exact = (flags[1] & 1) != 0;
+  options_.law = (flags[1] & 2) != 0 ? adhroll::AdhesionLaw::lennard_jones : adhroll::AdhesionLaw::maugis_dugdale;
   options_.cache_capacity = static_cast<std::size_t>(cache);
   options_.table_path = path;
-  table_.reset();
+  tables_ = {};
 }
 
 void PairAdhroll::write_restart(FILE* fp) {
@@ -690,6 +723,10 @@ double PairAdhroll::memory_usage() {
   double bytes = Pair::memory_usage();
   bytes += static_cast<double>(coeff_.size() * (sizeof(Coeff) + sizeof(Derived)));
   for (const auto& cache : model_->exact) bytes += static_cast<double>(cache.size() * sizeof(adhroll::ExactAsperity));
+  for (const auto& cache : model_->lj)  // the table-bound cells (an exact curve's states: not counted)
+    cache.for_each([&bytes](const adhroll::LJAsperity& a) {
+      bytes += static_cast<double>(sizeof(a) + (a.table_model() ? a.table_model()->memory_bytes() : 0));
+    });
   if (!spheres_.empty())  // the rough spheres' bound curves, once per type pair
     for (int i = 1; i <= atom->ntypes; ++i)
       for (int j = i; j <= atom->ntypes; ++j)

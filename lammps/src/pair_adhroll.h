@@ -1,8 +1,8 @@
-// pair_style adhroll: every pair of spheres (atom_style sphere) is one Maugis-Dugdale contact of effective
-// radius R = r_i r_j / (r_i + r_j), with its hysteresis kept per contact (lammps/README.md and
-// lammps/doc/pair_adhroll.rst document the commands).
+// pair_style adhroll: every pair of spheres (atom_style sphere) is one adhesive contact (Maugis-Dugdale, or
+// Lennard-Jones with law lj) of effective radius R = r_i r_j / (r_i + r_j), with its hysteresis kept per contact
+// (lammps/README.md and lammps/doc/pair_adhroll.rst document the commands).
 //
-//   pair_style adhroll [model table|exact] [table FILE] [cache N]
+//   pair_style adhroll [law md|lj] [model table|exact] [table FILE] [fallback none|exact] [cache N]
 //   pair_coeff I J work W cohesion P0 (modulus ESTAR | youngs E poisson NU) [damping GN]
 //       [tangential KT GT MU] [rough RHO DENSITY]
 #ifdef PAIR_CLASS
@@ -19,6 +19,7 @@ PairStyle(adhroll,PairAdhroll);
 #include <vector>
 
 #include <adhroll/exact.hpp>
+#include <adhroll/lj_asperity.hpp>
 #include <adhroll/sphere.hpp>
 #include <adhroll/table.hpp>
 
@@ -61,12 +62,13 @@ class PairAdhroll : public Pair {
   struct Derived {
     double cohesion_e = 0, modulus_e = 0;  ///< P0 and E* as energy/volume
     double p0_bar = 0;                     ///< P0/E*
-    double jump_in = 0;                    ///< -c^r = W/P0: the separation at which contacts form (length)
+    double work_over_cohesion = 0;         ///< W/P0 (length): gammabar = W/(P0 R)
+    double jump_in = 0;  ///< free_beyond: the separation beyond which a detached contact feels nothing (length)
     double reach = 0;                      ///< the largest jump-out separation -c^l over the pair's radii
     bool tangential = false;
     bool rough = false;  ///< rough: the contact is the rough sphere spheres_[index] at each pair's R_eff
   };
-  struct Model;  // the table or the exact-model cache
+  struct Model;  // the per-radius caches of bound models (model exact; law lj)
 
   void allocate();
   Coeff parse_coeff(int narg, char** arg, int first) const;
@@ -77,6 +79,11 @@ class PairAdhroll : public Pair {
   void radius_bounds();
   /// The contact's loss per detachment dw E* R^3 (energy), from a model bound at R.
   double loss_per_cycle(int it, int jt, double R);
+  /// Law lj: the type pair's model bound at effective radius R (cached per type pair, `cache N` radii).
+  const adhroll::LJAsperity& lj_model(int it, int jt, double R);
+  /// Law lj, smooth contacts: the state by adhroll::step (the far-field attraction acts outside the loop too);
+  /// `was`/`now`: attached before and after; adds a completed loop's loss. Returns the normal force.
+  double lj_step(int it, int jt, double R, double c_over_R, bool was, bool& now, double share);
   /// The largest jump-out separation over effective radii in (0, R_max] (bound models, at init).
   double reach(int it, int jt, double R_max, double R_min);
   [[noreturn]] void fail_pair(int i, int j, double c, const char* what);
@@ -90,7 +97,7 @@ class PairAdhroll : public Pair {
                     bool& attached);
 
   adhroll_lammps::ModelOptions options_;
-  std::shared_ptr<const adhroll::AsperityTable> table_;
+  adhroll_lammps::ModelTables tables_;  // the law's table (none with model exact)
   std::unique_ptr<Model> model_;
   std::vector<Coeff> coeff_;  // [(ntypes+1)^2], index it*(ntypes+1)+jt
   std::vector<Derived> derived_;

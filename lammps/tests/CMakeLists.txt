@@ -31,6 +31,9 @@ adhroll_lammps_test(lammps_pair_bad_input pair_bad_input.sh)
 adhroll_lammps_test(lammps_pair_friction pair_friction.sh)
 adhroll_lammps_test(lammps_pair_rough_exact pair_rough.sh exact)
 adhroll_lammps_test(lammps_pair_rough_table pair_rough.sh table)
+if(EXISTS "${PROJECT_SOURCE_DIR}/tables/lennard_jones.h5")  # the Lennard-Jones law on its embedded table
+  adhroll_lammps_test(lammps_lj_cycle lj_cycle.sh)
+endif()
 if(ADHROLL_BUILD_PYTHON)
   # LAMMPS's own Python module (python3-lammps) with adhroll.lammps.register.
   adhroll_lammps_test(lammps_python_register python_register.sh ${Python3_EXECUTABLE})

@@ -77,5 +77,8 @@ case_ 1 sphere 2 1e-5 "fix r all adhroll/roll yplane 0.0 NULL work 0.05 cohesion
 case_ 1 sphere 2 1e-5 "fix r all adhroll/roll $ROLL sigma -1" "sigma S (r.m.s. asperity height, length) = -1 is invalid"
 case_ 1 sphere 2 1e-5 "fix r all adhroll/roll $ROLL rows 1e5 inertia 0" "inertia F (I = F m R^2) = 0 is invalid"
 case_ 1 sphere 2 1e-5 "fix r all adhroll/roll yplane 0.0 NULL work 0.05 cohesion 1.0e8 modulus 1.0e9 rho 1e-12 ring 500" "is outside the table's domain"
+# The adhesion law: an unknown name, and (law lj) a radius whose Tabor mu lies outside the Lennard-Jones table.
+case_ 1 sphere 3 1e-5 "fix w all adhroll/wall zplane 0.0 NULL $WALL law xx" "law = 'xx' is invalid: it must be md (Maugis-Dugdale) or lj (Lennard-Jones)"
+case_ 1 sphere 3 1e-9 "fix w all adhroll/wall zplane 0.0 NULL $WALL law lj" "atom 2 has radius 1e-09, so Tabor's mu = 0.045222 lies outside the Lennard-Jones table's domain [0.05, 10]"
 echo "$pass passed, $fail failed"
 [ $fail -eq 0 ]

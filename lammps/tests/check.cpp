@@ -33,8 +33,10 @@ using boost::math::double_constants::pi;
 struct Material {
   double W = 0, P0 = 0, E = 0;
   double nktv2p = 1;
-  std::string table;  // empty: the embedded table
+  std::string table;  // empty: the embedded table (of the law)
+  std::string law = "md";
   void add(CLI::App& app) {
+    app.add_option("--law", law, "the adhesion law, md or lj")->check(CLI::IsMember({"md", "lj"}));
     app.add_option("--work", W, "W")->required();
     app.add_option("--cohesion", P0, "P0")->required();
     app.add_option("--modulus", E, "E*")->required();
@@ -50,27 +52,37 @@ struct Material {
   }
 };
 
-/// One sphere of radius r under either model, with its own hysteresis.
+/// One sphere of radius r under either model (and either law), with its own hysteresis.
 class Sphere {
  public:
   Sphere(const Material& m, double r, bool exact) : r_(r) {
     const double gb = m.W / (m.P0 * r), pb = m.P0 / m.E;
-    if (exact)
+    if (m.law == "lj") {
+      const adhroll::ModelSource src = exact ? adhroll::ModelSource::exact : adhroll::ModelSource::table;
+      lj_.emplace(m.table.empty() ? adhroll::AsperityModel::bind(adhroll::AdhesionLaw::lennard_jones, src, gb, pb)
+                                  : adhroll::AsperityModel::bind(src, adhroll::LJTable::open(m.table), gb, pb));
+    } else if (exact)
       exact_.emplace(adhroll::Material(gb, pb));
     else
       table_.emplace(m.tables().asperity(gb, pb));
   }
   adhroll::AsperityState step(double c_over_rho) {
+    if (lj_) return lj_->step(h_, c_over_rho);
     return exact_ ? adhroll::step(*exact_, h_, c_over_rho) : adhroll::step(*table_, h_, c_over_rho);
   }
   const adhroll::ContactHistory& history() const { return h_; }
-  double c_r() const { return exact_ ? exact_->c_r() : table_->c_r(); }
-  double c_l() const { return exact_ ? exact_->c_l() : table_->c_l(); }
-  double dw() const { return exact_ ? exact_->dw() : table_->dw(); }
-  double q_landing() const { return (exact_ ? exact_->landing() : table_->landing()).q_over_Estar_rho2; }
-  double q_fold() const { return exact_ ? exact_->withdrawal(c_l()).q_over_Estar_rho2 : table_->q_l(c_l()); }
-  double F() const {  // Maugis force scale F/(E* rho^2) = pi gammabar p0bar
-    const adhroll::Material& m = exact_ ? exact_->material() : table_->material();
+  double c_r() const { return lj_ ? lj_->c_r() : exact_ ? exact_->c_r() : table_->c_r(); }
+  double c_l() const { return lj_ ? lj_->c_l() : exact_ ? exact_->c_l() : table_->c_l(); }
+  double dw() const { return lj_ ? lj_->dw() : exact_ ? exact_->dw() : table_->dw(); }
+  double q_landing() const {
+    return (lj_ ? lj_->landing() : exact_ ? exact_->landing() : table_->landing()).q_over_Estar_rho2;
+  }
+  double q_fold() const {
+    if (lj_) return lj_->jump_out_state().q_over_Estar_rho2;
+    return exact_ ? exact_->withdrawal(c_l()).q_over_Estar_rho2 : table_->q_l(c_l());
+  }
+  double F() const {  // Maugis force scale F/(E* rho^2) = pi gammabar p0bar (pi w rho under either law)
+    const adhroll::Material& m = lj_ ? lj_->material() : exact_ ? exact_->material() : table_->material();
     return m.scales().F_over_Estar_rho2;
   }
   double radius() const { return r_; }
@@ -79,6 +91,7 @@ class Sphere {
   double r_;
   std::optional<adhroll::TableAsperity> table_;
   std::optional<adhroll::ExactAsperity> exact_;
+  std::optional<adhroll::AsperityModel> lj_;  // law lj (table or exact)
   adhroll::ContactHistory h_;
 };
 

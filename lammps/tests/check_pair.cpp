@@ -32,7 +32,9 @@ constexpr double kEps = std::numeric_limits<double>::epsilon();
 struct PairMaterial {
   double W = 0, P0 = 0, E = 0, nktv2p = 1;
   std::string model = "table";
+  std::string law = "md";
   void add(CLI::App& app) {
+    app.add_option("--law", law, "the adhesion law, md or lj")->check(CLI::IsMember({"md", "lj"}));
     app.add_option("--work", W, "W")->required();
     app.add_option("--cohesion", P0, "P0")->required();
     app.add_option("--modulus", E, "the pair's E*")->required();
@@ -45,17 +47,28 @@ struct PairMaterial {
 };
 
 /// One contact replayed independently of the pair style: the hysteresis rule on the exact model or on the
-/// table's unbound states, at R = r_i r_j/(r_i + r_j).
+/// table's unbound states, at R = r_i r_j/(r_i + r_j); under law lj, adhroll::step on the bound model.
 class Contact {
  public:
   Contact(const PairMaterial& m, double R, bool exact) : R_(R), gb_(m.gamma_bar(R)), pb_(m.p0_bar()) {
-    if (exact)
+    if (m.law == "lj")
+      bound_.emplace(adhroll::AsperityModel::bind(adhroll::AdhesionLaw::lennard_jones,
+                                                  exact ? adhroll::ModelSource::exact : adhroll::ModelSource::table,
+                                                  gb_, pb_));
+    else if (exact)
       exact_.emplace(adhroll::Material(gb_, pb_));
     else
       table_ = std::make_shared<adhroll::AsperityTable>(adhroll::AsperityTable::embedded());
   }
   /// q/(E* R^2) at c/R, advancing the state.
   double step(double c_over_R) {
+    if (bound_ && !exact_ && !table_) {  // law lj
+      adhroll::ContactHistory h{attached_ ? 1.0 : 0.0, 0.0};
+      const double q = bound_->step(h, c_over_R).q_over_Estar_rho2;
+      detachments_ += static_cast<int>(h.detachments);
+      attached_ = adhroll::attached(h);
+      return q;
+    }
     const adhroll::Branch b = attached_ ? adhroll::Branch::withdrawal : adhroll::Branch::approach;
     const adhroll::AsperityState s = exact_ ? (attached_ ? exact_->withdrawal(c_over_R) : exact_->approach(c_over_R))
                                             : table_->state(b, gb_, pb_, c_over_R);

@@ -89,5 +89,8 @@ case_ 1 sphere vel 0 1 "pair_style adhroll\npair_coeff 1 1 $MAT" "every atom mus
 case_ 1 sphere vel 5e-6 2 "pair_style adhroll\npair_coeff 1 1 $MAT" "All pair coeffs are not set"
 # A radius that grows during a run beyond its type's largest at the start (fix adapt): the lists would miss it.
 case_ 1 sphere1 vel 5e-6 1 "pair_style adhroll\npair_coeff 1 1 $MAT\nfix i all nve/sphere\nvariable d equal 1.0e-5*(1+elapsed)\nfix a all adapt 1 atom diameter v_d\nrun 3" "pair_style adhroll: atom 1 has radius 1e-05, larger than the largest radius of type 1 when the run started (5e-06)"
+# The adhesion law: an unknown name, and (law lj) effective radii whose Tabor mu lies outside the Lennard-Jones table.
+style "law xx" "pair_style adhroll: law = 'xx' is invalid: it must be md (Maugis-Dugdale) or lj (Lennard-Jones)"
+case_ 1 sphere vel 1e-12 1 "pair_style adhroll law lj\npair_coeff 1 1 $MAT" "pair_coeff 1 1: the effective radius 5e-13 gives Tabor's mu = "
 echo "$pass passed, $fail failed"
 [ $fail -eq 0 ]
