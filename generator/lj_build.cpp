@@ -287,6 +287,7 @@ LJVerifyReport verify_lj_family(const LJSpec& s, const lj::Family& f, int thread
       se = HUGE_VAL;
     }
     r.max_scalar_err = se;
+    r.worst_scalar_mu = mu;
     r.curves = 1;
     if (progress) progress("verify", ++done, mus.size());
   });
@@ -297,7 +298,10 @@ LJVerifyReport verify_lj_family(const LJSpec& s, const lj::Family& f, int thread
       total.worst_mu = r.worst_mu;
       total.worst_sigma = r.worst_sigma;
     }
-    total.max_scalar_err = std::max(total.max_scalar_err, r.max_scalar_err);
+    if (r.max_scalar_err >= total.max_scalar_err) {
+      total.max_scalar_err = r.max_scalar_err;
+      total.worst_scalar_mu = r.worst_scalar_mu;
+    }
     total.checks += r.checks;
     total.curves += r.curves;
   }
@@ -305,7 +309,8 @@ LJVerifyReport verify_lj_family(const LJSpec& s, const lj::Family& f, int thread
     detail::fail(ErrorKind::internal, "Lennard-Jones spot checks: error " + detail::format_double(total.max_err) +
                                           " (at mu = " + detail::format_double(total.worst_mu) +
                                           ", sigma = " + detail::format_double(total.worst_sigma) + "), scalars " +
-                                          detail::format_double(total.max_scalar_err) + ", above the tolerance " +
+                                          detail::format_double(total.max_scalar_err) + " (at mu = " +
+                                          detail::format_double(total.worst_scalar_mu) + "), above the tolerance " +
                                           detail::format_double(s.verify_tolerance));
   return total;
 }

@@ -33,6 +33,7 @@ struct LJVerifyReport {
   double max_err = 0;  ///< normalised, over Delta, P and A at the checked parameters
   double worst_mu = 0, worst_sigma = 0;
   double max_scalar_err = 0;  ///< c_r, c_l, dw, pull-off of the bound curve against the exact model's
+  double worst_scalar_mu = 0;
   long checks = 0;
   int curves = 0;
 };

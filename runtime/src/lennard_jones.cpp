@@ -197,13 +197,15 @@ lj::State LennardJonesCurve::Impl::refine(const lj::State& a0, const lj::State& 
 }
 
 void LennardJonesCurve::Impl::find_turning_points() {
-  // Sign changes of d delta/d sigma between traced states on one side of sigma = 0 (at 0 the parameter's form,
-  // not the curve, changes), each refined and inserted in order; the segments run between them.
+  // Sign changes of d delta/d sigma between neighbouring traced states, each refined and inserted in order; the
+  // segments run between them. The trace lands on sigma = 0, where the parameter's form (not the curve) changes:
+  // the state there has the slope of the form below, so it pairs with its neighbours on both sides (sigma rises
+  // along the curve in both forms, so the sign of d delta/d sigma is the direction of delta in both).
   std::vector<lj::State> out = {states.front()};
   std::vector<bool> fold = {false};
   for (std::size_t i = 1; i < states.size(); ++i) {
     const lj::State &a = states[i - 1], &b = states[i];
-    const bool same_side = (a.sigma < 0) == (b.sigma < 0) || a.sigma == 0.0;
+    const bool same_side = (a.sigma < 0) == (b.sigma < 0) || a.sigma == 0.0 || b.sigma == 0.0;
     if (same_side && (a.dDelta_dsigma() > 0) != (b.dDelta_dsigma() > 0)) {
       lj::State f = refine(a, b, true);
       folds.push_back(point_of(f));
@@ -329,7 +331,7 @@ void LennardJonesCurve::Impl::find_pull_off() {
   lj::State best = states.front();
   for (std::size_t i = 1; i < states.size(); ++i) {
     const lj::State &a = states[i - 1], &b = states[i];
-    const bool same_side = (a.sigma < 0) == (b.sigma < 0) || a.sigma == 0.0;
+    const bool same_side = (a.sigma < 0) == (b.sigma < 0) || a.sigma == 0.0 || b.sigma == 0.0;
     if (same_side && a.dQ_dsigma() < 0 && b.dQ_dsigma() > 0) {
       const lj::State m = refine(a, b, false);
       if (m.Q < best.Q) best = m;

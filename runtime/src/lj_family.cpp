@@ -182,6 +182,34 @@ struct Segment {
   bool rising;
 };
 
+/// The loss: the closed integral of P d delta, approach minus withdrawal. The two paths share the far field and
+/// the deep contact, where the integral of P d delta reaches ~1e13 (P ~ delta^(3/2) up to delta_max): those parts
+/// are left out exactly (each piece of kappa counts up-paths minus down-paths covering it), or their rounding
+/// would swamp a loss of order 1.
+double loop_work(const Curve& c, const std::vector<std::pair<double, double>>& up,
+                 const std::vector<std::pair<double, double>>& down) {
+  std::vector<double> cuts;
+  for (const auto* path : {&up, &down})
+    for (const auto& [lo, hi] : *path) {
+      cuts.push_back(lo);
+      cuts.push_back(hi);
+    }
+  std::sort(cuts.begin(), cuts.end());
+  cuts.erase(std::unique(cuts.begin(), cuts.end()), cuts.end());
+  const auto covered = [](const std::vector<std::pair<double, double>>& path, double k) {
+    int n = 0;
+    for (const auto& [lo, hi] : path) n += lo < k && k < hi ? 1 : 0;
+    return n;
+  };
+  double dw = 0.0;
+  for (std::size_t i = 0; i + 1 < cuts.size(); ++i) {
+    const double mid = 0.5 * (cuts[i] + cuts[i + 1]);
+    const int weight = covered(up, mid) - covered(down, mid);
+    if (weight != 0) dw += weight * work(c, cuts[i], cuts[i + 1]);
+  }
+  return dw;
+}
+
 }  // namespace
 
 double solve_piece(const Curve& c, const PathPiece& p, double delta) {
@@ -275,10 +303,7 @@ Analysis analyse(const Curve& c) {
     a.delta_l = a.jumps.back().first.delta;
     a.jump_out = a.jumps.back().first;
   }
-  // The loss: the closed integral of P d delta, approach minus withdrawal (their common parts cancel).
-  a.dw = 0.0;
-  for (const auto& [lo, hi] : up) a.dw += work(c, lo, hi);
-  for (const auto& [lo, hi] : down) a.dw -= work(c, lo, hi);
+  a.dw = loop_work(c, up, down);
   // The pieces in delta, split where the traction's sign change appears (a ~ sqrt there).
   const double kc = c.kappa_C();
   const auto pieces = [&](const std::vector<std::pair<double, double>>& iv) {
