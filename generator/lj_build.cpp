@@ -309,9 +309,9 @@ LJVerifyReport verify_lj_family(const LJSpec& s, const lj::Family& f, int thread
     detail::fail(ErrorKind::internal, "Lennard-Jones spot checks: error " + detail::format_double(total.max_err) +
                                           " (at mu = " + detail::format_double(total.worst_mu) +
                                           ", sigma = " + detail::format_double(total.worst_sigma) + "), scalars " +
-                                          detail::format_double(total.max_scalar_err) + " (at mu = " +
-                                          detail::format_double(total.worst_scalar_mu) + "), above the tolerance " +
-                                          detail::format_double(s.verify_tolerance));
+                                          detail::format_double(total.max_scalar_err) +
+                                          " (at mu = " + detail::format_double(total.worst_scalar_mu) +
+                                          "), above the tolerance " + detail::format_double(s.verify_tolerance));
   return total;
 }
 

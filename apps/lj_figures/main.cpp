@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <sstream>
@@ -168,12 +169,13 @@ int main(int argc, char** argv) {
                      "Fig. 7 under both). Writes DIR/lj_dw.csv, DIR/lj_fig7.csv and their PNGs (gnuplot).",
                      "adhroll-lj-figures");
         tools::add_help_and_version(app, ADHROLL_VERSION_STRING);
-        app.add_option("--out", out, "the directory to write into")->type_name("DIR")->required();
+        app.add_option("--out", out, "the directory to write into (created if missing)")->type_name("DIR")->required();
         app.add_flag("--tables", tables,
                      "also write DIR/lj_convergence.md and DIR/lj_values.md (docs/model.md §15's tables; minutes)");
         return tools::parse_command_line(app, argc, argv);
       },
       [&] {
+        std::filesystem::create_directories(out);  // before the minutes of solves, so that a bad DIR fails at once
         const auto lj = lj_losses();
         loss_against_mu(out, lj);
         fig7(out, lj);

@@ -77,7 +77,8 @@ void stop_if_any(LAMMPS* lmp, const std::string& local_message) {
 bool ModelOptions::parse(const std::string& key, ArgReader& args) {
   if (key == "law") {
     const std::string v = args.word("md or lj after 'law'");
-    if (v != "md" && v != "lj") args.fail("law = '" + v + "' is invalid: it must be md (Maugis-Dugdale) or lj (Lennard-Jones)");
+    if (v != "md" && v != "lj")
+      args.fail("law = '" + v + "' is invalid: it must be md (Maugis-Dugdale) or lj (Lennard-Jones)");
     law = adhroll::parse_adhesion_law(v);
   } else if (key == "model") {
     const std::string v = args.word("table or exact after 'model'");
@@ -112,8 +113,8 @@ ModelTables open_tables(LAMMPS* lmp, const std::string& command, const ModelOpti
   std::string msg;
   try {
     if (lj)
-      t.lj = std::make_shared<const adhroll::LJTable>(options.table_path.empty() ? adhroll::LJTable::embedded()
-                                                                                 : adhroll::LJTable::open(options.table_path));
+      t.lj = std::make_shared<const adhroll::LJTable>(
+          options.table_path.empty() ? adhroll::LJTable::embedded() : adhroll::LJTable::open(options.table_path));
     else
       t.md = std::make_shared<const adhroll::AsperityTable>(options.table_path.empty()
                                                                 ? adhroll::AsperityTable::embedded()

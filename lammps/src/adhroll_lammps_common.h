@@ -59,7 +59,7 @@ void stop_if_any(LAMMPS_NS::LAMMPS* lmp, const std::string& local_message);
 /// Where the asperity model comes from: the `law`, `model`, `table`, `fallback` and `cache` keywords.
 struct ModelOptions {
   adhroll::AdhesionLaw law = adhroll::AdhesionLaw::maugis_dugdale;  ///< law md|lj
-  bool exact = false;                 ///< model exact: the exact model for every radius
+  bool exact = false;                                               ///< model exact: the exact model for every radius
   std::string table_path;             ///< table FILE (empty: the embedded default table of the law)
   bool fallback_exact = false;        ///< fallback exact: the exact model where the table does not reach
   std::size_t cache_capacity = 4096;  ///< most radii kept bound at once (cache N)

@@ -398,8 +398,9 @@ double PairAdhroll::loss_per_cycle(int it, int jt, double R) {
 }
 
 const adhroll::LJAsperity& PairAdhroll::lj_model(int it, int jt, double R) {
-  return model_->lj[index(it, jt)].get(
-      R, [&](double r) { return *tables_.bind(options_, gamma_bar(it, jt, r), derived_[index(it, jt)].p0_bar).lj_model(); });
+  return model_->lj[index(it, jt)].get(R, [&](double r) {
+    return *tables_.bind(options_, gamma_bar(it, jt, r), derived_[index(it, jt)].p0_bar).lj_model();
+  });
 }
 
 double PairAdhroll::lj_step(int it, int jt, double R, double c_over_R, bool was, bool& now, double share) {
@@ -522,7 +523,7 @@ void PairAdhroll::compute(int eflag, int vflag) {
             st = was ? m.withdrawal(c_over_R) : m.approach(c_over_R);
           } else {
             st = tables_.md->state(was ? adhroll::Branch::withdrawal : adhroll::Branch::approach,
-                               located(i, jj, gamma_bar_R, d.p0_bar), c_over_R);
+                                   located(i, jj, gamma_bar_R, d.p0_bar), c_over_R);
           }
           const bool now = st.kind != adhroll::ContactKind::none;
           if (was && !now) {
@@ -645,7 +646,8 @@ double PairAdhroll::single(int i, int j, int itype, int jtype, double rsq, doubl
                     })
                .withdrawal(c / R);
     else
-      st = tables_.md->state(adhroll::Branch::withdrawal, gamma_bar(itype, jtype, R), d.p0_bar, c / R, options_.source());
+      st = tables_.md->state(adhroll::Branch::withdrawal, gamma_bar(itype, jtype, R), d.p0_bar, c / R,
+                             options_.source());
   } catch (const std::exception& e) {
     fail_pair(i, j, c, e.what());
   }

@@ -64,7 +64,7 @@ class PairAdhroll : public Pair {
     double p0_bar = 0;                     ///< P0/E*
     double work_over_cohesion = 0;         ///< W/P0 (length): gammabar = W/(P0 R)
     double jump_in = 0;  ///< free_beyond: the separation beyond which a detached contact feels nothing (length)
-    double reach = 0;                      ///< the largest jump-out separation -c^l over the pair's radii
+    double reach = 0;    ///< the largest jump-out separation -c^l over the pair's radii
     bool tangential = false;
     bool rough = false;  ///< rough: the contact is the rough sphere spheres_[index] at each pair's R_eff
   };

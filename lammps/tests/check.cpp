@@ -50,48 +50,40 @@ struct Material {
   adhroll::AsperityTable tables() const {
     return table.empty() ? adhroll::AsperityTable::embedded() : adhroll::AsperityTable::open(table);
   }
+  /// The asperity gamma/(p0 rho), p0/E* under the law, on the table (or the exact model).
+  adhroll::AsperityModel bind(double gb, double pb, bool exact) const {
+    if (law == "lj") {
+      const adhroll::ModelSource src = exact ? adhroll::ModelSource::exact : adhroll::ModelSource::table;
+      return table.empty() ? adhroll::AsperityModel::bind(adhroll::AdhesionLaw::lennard_jones, src, gb, pb)
+                           : adhroll::AsperityModel::bind(src, adhroll::LJTable::open(table), gb, pb);
+    }
+    return exact ? adhroll::AsperityModel(adhroll::ExactAsperity(adhroll::Material(gb, pb)))
+                 : adhroll::AsperityModel(tables().asperity(gb, pb));
+  }
 };
 
 /// One sphere of radius r under either model (and either law), with its own hysteresis.
 class Sphere {
  public:
-  Sphere(const Material& m, double r, bool exact) : r_(r) {
-    const double gb = m.W / (m.P0 * r), pb = m.P0 / m.E;
-    if (m.law == "lj") {
-      const adhroll::ModelSource src = exact ? adhroll::ModelSource::exact : adhroll::ModelSource::table;
-      lj_.emplace(m.table.empty() ? adhroll::AsperityModel::bind(adhroll::AdhesionLaw::lennard_jones, src, gb, pb)
-                                  : adhroll::AsperityModel::bind(src, adhroll::LJTable::open(m.table), gb, pb));
-    } else if (exact)
-      exact_.emplace(adhroll::Material(gb, pb));
-    else
-      table_.emplace(m.tables().asperity(gb, pb));
-  }
-  adhroll::AsperityState step(double c_over_rho) {
-    if (lj_) return lj_->step(h_, c_over_rho);
-    return exact_ ? adhroll::step(*exact_, h_, c_over_rho) : adhroll::step(*table_, h_, c_over_rho);
-  }
+  Sphere(const Material& m, double r, bool exact) : r_(r), model_(m.bind(m.W / (m.P0 * r), m.P0 / m.E, exact)) {}
+  adhroll::AsperityState step(double c_over_rho) { return model_.step(h_, c_over_rho); }
   const adhroll::ContactHistory& history() const { return h_; }
-  double c_r() const { return lj_ ? lj_->c_r() : exact_ ? exact_->c_r() : table_->c_r(); }
-  double c_l() const { return lj_ ? lj_->c_l() : exact_ ? exact_->c_l() : table_->c_l(); }
-  double dw() const { return lj_ ? lj_->dw() : exact_ ? exact_->dw() : table_->dw(); }
-  double q_landing() const {
-    return (lj_ ? lj_->landing() : exact_ ? exact_->landing() : table_->landing()).q_over_Estar_rho2;
-  }
+  double c_r() const { return model_.c_r(); }
+  double c_l() const { return model_.c_l(); }
+  double dw() const { return model_.dw(); }
+  double q_landing() const { return model_.landing().q_over_Estar_rho2; }
   double q_fold() const {
-    if (lj_) return lj_->jump_out_state().q_over_Estar_rho2;
-    return exact_ ? exact_->withdrawal(c_l()).q_over_Estar_rho2 : table_->q_l(c_l());
+    if (const adhroll::TableAsperity* t = model_.table_model()) return t->q_l(c_l());
+    if (const adhroll::ExactAsperity* e = model_.exact_model()) return e->withdrawal(c_l()).q_over_Estar_rho2;
+    return model_.jump_out_state().q_over_Estar_rho2;
   }
-  double F() const {  // Maugis force scale F/(E* rho^2) = pi gammabar p0bar (pi w rho under either law)
-    const adhroll::Material& m = lj_ ? lj_->material() : exact_ ? exact_->material() : table_->material();
-    return m.scales().F_over_Estar_rho2;
-  }
+  /// Maugis force scale F/(E* rho^2) = pi gammabar p0bar (pi w rho under either law).
+  double F() const { return model_.material().scales().F_over_Estar_rho2; }
   double radius() const { return r_; }
 
  private:
   double r_;
-  std::optional<adhroll::TableAsperity> table_;
-  std::optional<adhroll::ExactAsperity> exact_;
-  std::optional<adhroll::AsperityModel> lj_;  // law lj (table or exact)
+  adhroll::AsperityModel model_;
   adhroll::ContactHistory h_;
 };
 
@@ -101,6 +93,7 @@ struct CycleOptions {
   std::string dump, model = "table";
   Material mat;
   double plane = 0, tol_exact = 0, tol_same = 0, loss = 0;
+  long long exact_every = 1;  // compare with the exact model at every n-th frame (and the last)
   std::string side = "lo";  // lo: the plane faces +z (ZLO); hi: it faces -z (ZHI)
   long long id = 1;
 };
@@ -118,8 +111,13 @@ void cycle(const CycleOptions& o) {
     const double s = o.side == "lo" ? 1.0 : -1.0;  // the wall's normal, into the box
     const double c = (r - s * (f.at(row, "z") - o.plane)) / r;
     const double q = s * f.at(row, "fz") / Er2;
-    const double qe = exact.step(c).q_over_Estar_rho2, qs = same.step(c).q_over_Estar_rho2;
-    err_exact = std::max(err_exact, std::fabs(q - qe) / std::max(std::fabs(qe), exact.F()));
+    const double qs = same.step(c).q_over_Estar_rho2;
+    // The cycle is monotone each way, so at the frames where the exact model is stepped its history is the one
+    // stepping every frame would give (it depends on which thresholds c has crossed, not on the frames between).
+    if (k % static_cast<std::size_t>(o.exact_every) == 0 || k + 1 == frames.size()) {
+      const double qe = exact.step(c).q_over_Estar_rho2;
+      err_exact = std::max(err_exact, std::fabs(q - qe) / std::max(std::fabs(qe), exact.F()));
+    }
     err_same = std::max(err_same, std::fabs(q - qs) / std::max(std::fabs(qs), exact.F()));
     const std::string att = o.side == "lo" ? "f_w[1]" : "f_w[3]", det = o.side == "lo" ? "f_w[2]" : "f_w[4]";
     const std::string other_att = o.side == "lo" ? "f_w[3]" : "f_w[1]",
@@ -379,8 +377,8 @@ void roll(const RollOptions& o) {
   const double c_over_R = (R - (o.yhi ? *o.yhi - f0.at(r0, "y") : f0.at(r0, "y") - o.ylo)) / R;
   const double rows = o.rows > 0 ? o.rows : static_cast<double>(o.ring) / (2.0 * pi * R);
   const double gb = o.mat.W / (o.mat.P0 * o.rho), pb = o.mat.P0 / o.mat.E;
-  const adhroll::TableAsperity asp = o.mat.tables().asperity(gb, pb);
-  const adhroll::Cylinder cyl(adhroll::AsperityModel(asp), adhroll::Geometry{o.rho / R, o.ring});
+  const adhroll::AsperityModel asp = o.mat.bind(gb, pb, false);
+  const adhroll::Cylinder cyl(asp, adhroll::Geometry{o.rho / R, o.ring});
   // Normal force per unit length: rows x P_row (GM2007 (2.13) through the cylinder model).
   const double P = rows * o.mat.E * R * R * cyl.load_over_EstarR2(c_over_R);
   // The disk presses the lower wall towards -y and the upper one towards +y.
@@ -463,6 +461,8 @@ int main(int argc, char** argv) {
   c->add_option("--side", co.side, "lo (the wall faces +z) or hi (it faces -z)")->check(CLI::IsMember({"lo", "hi"}));
   c->add_option("--id", co.id);
   c->add_option("--tol-exact", co.tol_exact, "max normalized error against the exact model")->required();
+  c->add_option("--exact-every", co.exact_every, "compare with the exact model at every N-th frame (default 1)")
+      ->check(CLI::PositiveNumber);
   c->add_option("--tol-same", co.tol_same, "max normalized error against the run's model")->required();
   c->add_option("--loss", co.loss, "the fix's cumulative loss (f_ID[3])")->required();
 

@@ -127,6 +127,7 @@ struct CycleOptions {
   std::string dump;
   PairMaterial mat;
   double tol_exact = 0, tol_same = 0, loss = 0;
+  long long exact_every = 1;  // compare with the exact model at every n-th frame (and the last)
 };
 
 void pair_cycle(const CycleOptions& o) {
@@ -139,8 +140,12 @@ void pair_cycle(const CycleOptions& o) {
   for (std::size_t k = 0; k < frames.size(); ++k) {
     const Pair2 p = pair_of(frames[k]);
     const double c = p.c / R, q = p.q_on_1 / ER2;
-    const double qe = exact.step(c), qs = same.step(c);
-    err_exact = std::max(err_exact, std::fabs(q - qe) / std::max(std::fabs(qe), exact.F()));
+    const double qs = same.step(c);
+    // Monotone each way: at the frames where the exact model is stepped, its history is that of every frame.
+    if (k % static_cast<std::size_t>(o.exact_every) == 0 || k + 1 == frames.size()) {
+      const double qe = exact.step(c);
+      err_exact = std::max(err_exact, std::fabs(q - qe) / std::max(std::fabs(qe), exact.F()));
+    }
     err_same = std::max(err_same, std::fabs(q - qs) / std::max(std::fabs(qs), exact.F()));
     attached_seen = attached_seen || same.attached();
     if (k > 0) {
@@ -623,6 +628,8 @@ std::function<void()> add_pair_checks(CLI::App& app) {
   c->add_option("--dump", co->dump)->required();
   co->mat.add(*c);
   c->add_option("--tol-exact", co->tol_exact)->required();
+  c->add_option("--exact-every", co->exact_every, "compare with the exact model at every N-th frame (default 1)")
+      ->check(CLI::PositiveNumber);
   c->add_option("--tol-same", co->tol_same)->required();
   c->add_option("--loss", co->loss)->required();
 

@@ -287,7 +287,8 @@ Analysis analyse(const Curve& c) {
     std::size_t k = j;
     while (k-- > 0)
       if (seg[k].rising && point_at(c, seg[k].lo).delta < f.delta) break;
-    if (k == static_cast<std::size_t>(-1)) fail(ErrorKind::internal, at_mu(c) + "a withdrawal jump has nowhere to land");
+    if (k == static_cast<std::size_t>(-1))
+      fail(ErrorKind::internal, at_mu(c) + "a withdrawal jump has nowhere to land");
     const CurvePoint l = landing(k, f.delta);
     down.emplace_back(f.kappa, to);
     a.jumps.emplace_back(f, l);
