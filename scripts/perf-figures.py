@@ -362,6 +362,18 @@ def whole_file(R, rel):
     return "\n```\n" + path.read_text().rstrip("\n") + "\n```\n"
 
 
+def lj_generation(R):
+    path = R.dir / "lj_generation.txt"
+    text = path.read_text()
+    m = re.search(r"; ([\d.]+) s on (\d+) threads", text)
+    machine = re.search(r"^machine: ([^(\n]+)", text, re.M)
+    date = re.search(r"^date: (\S+)", text, re.M)
+    if not (m and machine and date):
+        raise KeyError("bench/results/lj_generation.txt lacks the generator's 'N s on T threads', machine: or date:")
+    return (f"{sig(float(m.group(1)))} s on {m.group(2)} threads (adhroll-generate, {machine.group(1).strip()}, "
+            f"{date.group(1)})")
+
+
 def floor_now(R):
     return f"{t(R.bm('BM_Floor')[0])} ({bench_source(R)})"
 
@@ -377,6 +389,7 @@ FIGURES = {
     "lammps-cache": lammps_cache,
     "lammps-bind": lammps_bind,
     "floor": floor_now,
+    "lj-generation": lj_generation,
 }
 
 

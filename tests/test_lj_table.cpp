@@ -155,7 +155,9 @@ TEST_CASE("LJ table: bound materials match the exact model", "[lj][table]") {
   for (const double mu : {0.3, 0.973, 3.0, 7.0}) {
     const Material m(gamma_for_mu(mu, p0), p0);
     const double eps = lj_range_over_rho(m.gamma_bar()), F = pi * m.work_over_Estar_rho(), A = std::sqrt(eps);
-    const ExactLJAsperity e(m, 0.3);
+    // Up to c = 0.3 rho, or twice the loop's top (c_r + 2 eps <= 2 eps) where eps is large (small mu).
+    const double top = std::max(0.3, 4.0 * eps);
+    const ExactLJAsperity e(m, top);
     const LJTableAsperity a = t.asperity(m.gamma_bar(), m.p0_bar());
     CHECK(a.mu() == Approx(mu).epsilon(1e-14));
     CHECK(a.c_r().has_value() == e.c_r().has_value());
@@ -169,7 +171,7 @@ TEST_CASE("LJ table: bound materials match the exact model", "[lj][table]") {
     const double lo = e.c_l().value_or(-2 * eps) - eps, hi = e.c_r().value_or(0.0) + 2 * eps;
     double worst = 0.0;
     for (int i = 0; i < 12; ++i) {
-      const double c = i < 8 ? lo + (hi - lo) * (i + 0.37) / 8 : hi + (0.3 - hi) * std::pow(0.1, 11 - i);
+      const double c = i < 8 ? lo + (hi - lo) * (i + 0.37) / 8 : hi + (top - hi) * std::pow(0.1, 11 - i);
       for (const Branch b : {Branch::approach, Branch::withdrawal}) {
         const AsperityState x = a.state(b, c), y = e.state(b, c);
         CHECK(x.kind == y.kind);
