@@ -205,6 +205,10 @@ def readme_performance(R):
     rep_floor = R.row("reference", "bare cubic Hermite lookup")
     emb = {r["points per call"]: r for r in rep["rows"] if "points per call" in r}
     py_scalar = float(R.report_match(r"`BM_EmbedPythonScalar` ([\d.]+)", "BM_EmbedPythonScalar's time").group(1))
+    num = r"([\d.]+e[+-]\d+)"
+    lj_max = R.report_match(r"\| table vs exact, max normalised error \(q, a\) \| " + num, "the LJ table's max error").group(1)
+    lj_p99 = R.report_match(r"\| table vs exact, 99th percentile \| " + num, "the LJ table's p99 error").group(1)
+    lj_conv = R.report_match(r"\| exact vs its converged reference[^|]*\| " + num, "the exact LJ model's convergence").group(1)
 
     def b(name):
         return f"{t(R.bm(name)[0])} ({x(R.ratio(name))})"
@@ -254,6 +258,10 @@ def readme_performance(R):
         f"| rough sphere, a rolling state P, M, S_r, N / all roots of P(c) = P (docs/model.md §12) | table | "
         f"2.6e-12 normalised, against the exact model's integrals (tests/test_sphere.cpp, [accuracy]) | — | "
         f"{b('BM_SphereState')} / {b('BM_SphereInverse')} † |",
+        f"| one asperity state under the Lennard-Jones law (docs/model.md §15), one material | Lennard-Jones table "
+        f"(default) / exact model | {lj_max} / {lj_conv} (the exact model against its converged reference) | "
+        f"{lj_p99} / — | {b('BM_LJTable')}, {sig(R.bm('BM_LJTable')[0] / R.bm('BM_AsperityTable')[0], 2)} times "
+        f"BM_AsperityTable / {t(R.bm('BM_LJExact/iterations:8')[0])} † |",
         f"| load and validate the default table (XXH3 checksums verified) | file / embedded image | — | — | "
         f"{t(R.bm('BM_TableLoad/file')[0])} / {t(R.bm('BM_TableLoad/embedded')[0])} † |",
         f"| one state per point from C / Python, 4096 points per call | `adhroll_asperity_eval` / `asp.q(array)` | "

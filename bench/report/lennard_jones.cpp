@@ -45,17 +45,18 @@ double gamma_for_mu(double mu, double p0) {
 }
 
 /// c/rho at which to compare: half over the loop (or, single-valued, the pull-off region), half log-spread above
-/// it to c_max, and a few just below the cut and in the far tail.
+/// it to c_max, and a few just below the cut and in the far tail. At small mu eps exceeds c_max (eps/rho ~ 76 at
+/// mu = 0.05, p0/E* = 0.1), so every draw is held below c_max.
 std::vector<double> draws(Rng& r, const ExactLJAsperity& e, std::size_t n) {
-  const double eps = lj_range_over_rho(e.material().gamma_bar());
+  const double eps = lj_range_over_rho(e.material().gamma_bar()), top = e.c_max_over_rho();
   const double lo = e.c_l().value_or(-2.0 * eps), hi = e.c_r().value_or(0.0);
   std::vector<double> c;
   for (std::size_t i = 0; i < n; ++i) {
     const double u = r.uniform();
-    if (u < 0.45)
-      c.push_back(r.uniform(lo - eps, hi + eps));
+    if (u < 0.45 || !(hi + 1e-3 * eps < top))
+      c.push_back(r.uniform(lo - eps, std::fmin(hi + eps, top)));
     else if (u < 0.9)
-      c.push_back(std::fmin(hi + r.log_uniform(1e-3 * eps, e.c_max_over_rho() - hi), e.c_max_over_rho()));
+      c.push_back(std::fmin(hi + r.log_uniform(1e-3 * eps, top - hi), top));
     else
       c.push_back(r.uniform(e.c_cut(), lo - eps));
   }
@@ -180,7 +181,8 @@ void md_lennard_jones(std::ostream& md, bool quick, std::uint64_t seed) {
      << "| ratio Lennard-Jones / Maugis-Dugdale table | " << fix(t_lj / t_md, 2) << " |\n"
      << "| binding one material to the Lennard-Jones table | " << fix(t_bind, 1) << " ms |\n\n"
      << "Times are medians of " << reps << " passes with std::chrono (wall clock, scalar calls); "
-     << "adhroll-bench's BM_LJTable and BM_AsperityTable give the same ratio under Google Benchmark.\n";
+     << "adhroll-bench's BM_LJTable and BM_AsperityTable time the same calls under Google Benchmark (CPU "
+        "time, one hot material).\n";
   if (sink == 12345.678) md << " ";  // keeps the timed loops' results alive
 }
 
