@@ -94,7 +94,7 @@ struct CycleOptions {
   Material mat;
   double plane = 0, tol_exact = 0, tol_same = 0, loss = 0;
   long long exact_every = 1;  // compare with the exact model at every n-th frame (and the last)
-  std::string side = "lo";  // lo: the plane faces +z (ZLO); hi: it faces -z (ZHI)
+  std::string side = "lo";    // lo: the plane faces +z (ZLO); hi: it faces -z (ZHI)
   long long id = 1;
 };
 
