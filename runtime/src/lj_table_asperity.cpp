@@ -130,8 +130,13 @@ AsperityState LJTableAsperity::lookup(double c, const Piece* pieces, std::size_t
   if (!(c <= c_max_ && c >= -DBL_MAX)) bad_c(c);
   const double d = c * inv_eps_;
   if (d < delta_cut_) return AsperityState{c, 0.0, 0.0, 0.0, ContactKind::none};
-  std::size_t k = 0;
-  while (k + 1 < n && d >= pieces[k + 1].lo) ++k;
+  // The piece: the deep one (the last, where most states of a packing lie) by one comparison, else a search from
+  // the far field.
+  std::size_t k = n - 1;
+  if (d < pieces[k].lo) {
+    k = 0;
+    while (k + 1 < n && d >= pieces[k + 1].lo) ++k;
+  }
   const Piece& p = pieces[k];
   const double y = (d - p.anchor) * p.dir;  // in (0, 1]: the distance from the anchor over the piece's length
   detail::CellPos cp = detail::cell_of(y > detail::kYMin ? y : detail::kYMin);
