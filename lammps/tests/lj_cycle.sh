@@ -1,8 +1,8 @@
-# The Lennard-Jones law (law lj) in the wall fix and the pair style, on the embedded Lennard-Jones table.
+# The Lennard-Jones law (law lj) in the wall fix, the pair style and the roll fix, on the embedded Lennard-Jones table.
 # 1. A sphere through one cycle against the wall (examples/lammps/in.cycle -var law lj) at Tabor's mu = 0.97
 #    (W/(P0 r) = 0.01, P0/E* = 0.1): the dumped force, the tail's attraction before the jump-in included, is
 #    adhroll::step's on the same model replayed (to 1e-12, rounding) and the exact Lennard-Jones model's (to 1e-7
-#    normalized, the table's accuracy; at every 50th frame, as each exact state is a solve of ~10 ms), and the
+#    normalized, the table's accuracy; at every 50th frame, as each exact state is a Newton solve), and the
 #    loss is the law's dw E* r^3.
 # 2. The same below the critical mu (W/(P0 r) = 0.1: mu = 0.45): the curve is single-valued, so the sphere
 #    never jumps and the loss is exactly 0, where the Maugis-Dugdale law loses dw > 0.
