@@ -50,8 +50,9 @@ struct PairMaterial {
 /// table's unbound states, at R = r_i r_j/(r_i + r_j); under law lj, adhroll::step on the bound model.
 class Contact {
  public:
-  Contact(const PairMaterial& m, double R, bool exact) : R_(R), gb_(m.gamma_bar(R)), pb_(m.p0_bar()) {
-    if (m.law == "lj")
+  Contact(const PairMaterial& m, double R, bool exact)
+      : R_(R), gb_(m.gamma_bar(R)), pb_(m.p0_bar()), lj_(m.law == "lj") {
+    if (lj_)
       bound_.emplace(adhroll::AsperityModel::bind(adhroll::AdhesionLaw::lennard_jones,
                                                   exact ? adhroll::ModelSource::exact : adhroll::ModelSource::table,
                                                   gb_, pb_));
@@ -62,7 +63,7 @@ class Contact {
   }
   /// q/(E* R^2) at c/R, advancing the state.
   double step(double c_over_R) {
-    if (bound_ && !exact_ && !table_) {  // law lj
+    if (lj_) {
       adhroll::ContactHistory h{attached_ ? 1.0 : 0.0, 0.0};
       const double q = bound_->step(h, c_over_R).q_over_Estar_rho2;
       detachments_ += static_cast<int>(h.detachments);
@@ -88,6 +89,7 @@ class Contact {
 
  private:
   double R_, gb_, pb_;
+  bool lj_;  // law lj: adhroll::step on bound_
   std::optional<adhroll::ExactAsperity> exact_;
   std::shared_ptr<adhroll::AsperityTable> table_;
   std::optional<adhroll::AsperityModel> bound_;

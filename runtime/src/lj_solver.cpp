@@ -360,6 +360,11 @@ bool Solver::chord(State& s, const Target& t, Factor& f) const {
   Eigen::MatrixXd J;
   Eigen::VectorXd F;
   double prev = HUGE_VAL;
+  const auto done = [&] {
+    outputs(s);
+    tangent_from(s, f.lu);  // from the kept factorisation: an approximate tangent, for the next prediction
+    return true;
+  };
   for (int it = 0, since = 0; it < 60; ++it, ++since) {
     const bool refactor = !f.valid || f.d != s.mesh.d || since >= 8;
     assemble(s, t, J, F);
@@ -377,12 +382,8 @@ bool Solver::chord(State& s, const Target& t, Factor& f) const {
     change = std::max({change, std::fabs(dx(N)) / std::max(1.0, std::fabs(s.Delta)),
                        std::fabs(dx(N + 1)) / std::max(1.0, std::fabs(s.sigma))});
     if (!(change < 0.5 * prev) && !refactor) {
-      if (converged(change, prev, s.Delta)) {  // stalled at the rounding floor: converged (as in newton)
-        outputs(s);
-        tangent_from(s, f.lu);
-        return true;
-      }
-      f.valid = false;  // not contracting: take a Newton step instead
+      if (converged(change, prev, s.Delta)) return done();  // stalled at the rounding floor (as in newton)
+      f.valid = false;                                      // not contracting: take a Newton step instead
       continue;
     }
     const double prev_change = prev;
@@ -396,11 +397,7 @@ bool Solver::chord(State& s, const Target& t, Factor& f) const {
     s.sigma += lam * dx(N + 1);
     if (t.row == Row::sigma) s.sigma = t.value;
     if (s.sigma < 0 && t.row == Row::gap) return false;  // the gap row is for sigma >= 0
-    if (converged(change, prev_change, s.Delta) && lam == 1.0) {
-      outputs(s);
-      tangent_from(s, f.lu);  // from the kept factorisation: an approximate tangent, for the next prediction
-      return true;
-    }
+    if (converged(change, prev_change, s.Delta) && lam == 1.0) return done();
   }
   return false;
 }
